@@ -1,0 +1,1 @@
+//! twinsync co-design core and agent (see later issues).

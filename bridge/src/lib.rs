@@ -1,0 +1,1 @@
+//! twinsync UDP bridge (see later issues).

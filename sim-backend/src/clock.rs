@@ -1,0 +1,118 @@
+//! Pacing of the simulated robot's 1 ms cycle: a virtual clock (as fast as possible, bit-for-bit
+//! deterministic) or real time with absolute-time sleeps (`clock_nanosleep(TIMER_ABSTIME)` on
+//! `CLOCK_MONOTONIC`, so lateness never accumulates as drift).
+
+/// Reads `CLOCK_MONOTONIC` in ns. Allocation-free and, through the vDSO, without a syscall.
+pub fn monotonic_ns() -> u64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: `ts` is a valid, writable timespec.
+    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}
+
+fn sleep_until_ns(deadline_ns: u64) {
+    let ts = libc::timespec {
+        tv_sec: (deadline_ns / 1_000_000_000) as libc::time_t,
+        tv_nsec: (deadline_ns % 1_000_000_000) as libc::c_long,
+    };
+    loop {
+        // SAFETY: `ts` is a valid timespec; a null remainder is allowed with TIMER_ABSTIME.
+        let rc = unsafe { libc::clock_nanosleep(libc::CLOCK_MONOTONIC, libc::TIMER_ABSTIME, &ts, core::ptr::null_mut()) };
+        if rc != libc::EINTR {
+            return;
+        }
+    }
+}
+
+/// How the cycle is paced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pacing {
+    /// No sleeping: time is the cycle count. Deterministic.
+    Virtual,
+    /// Absolute-time sleeps on `CLOCK_MONOTONIC`.
+    RealTime,
+}
+
+/// When a cycle started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Wake {
+    /// When the cycle was due, ns (virtual: since start; real time: `CLOCK_MONOTONIC`).
+    pub deadline_ns: u64,
+    /// How late the wake-up was, ns; `None` on the virtual clock.
+    pub lateness_ns: Option<u64>,
+}
+
+/// Paces cycles of a fixed period.
+#[derive(Debug, Clone)]
+pub struct Pacer {
+    pacing: Pacing,
+    period_ns: u64,
+    origin_ns: u64,
+    cycle: u64,
+}
+
+impl Pacer {
+    /// A pacer whose first cycle is due one period from now.
+    pub fn new(pacing: Pacing, period_ns: u64) -> Self {
+        let origin_ns = match pacing {
+            Pacing::Virtual => 0,
+            Pacing::RealTime => monotonic_ns(),
+        };
+        Self { pacing, period_ns, origin_ns, cycle: 0 }
+    }
+
+    /// The pacing mode.
+    pub fn pacing(&self) -> Pacing {
+        self.pacing
+    }
+
+    /// Cycles started so far.
+    pub fn cycles(&self) -> u64 {
+        self.cycle
+    }
+
+    /// Waits for the next cycle's deadline and says how late the wake-up was.
+    pub fn wait_next(&mut self) -> Wake {
+        self.cycle += 1;
+        let deadline_ns = self.origin_ns + self.cycle * self.period_ns;
+        match self.pacing {
+            Pacing::Virtual => Wake { deadline_ns, lateness_ns: None },
+            Pacing::RealTime => {
+                sleep_until_ns(deadline_ns);
+                let now = monotonic_ns();
+                Wake { deadline_ns, lateness_ns: Some(now.saturating_sub(deadline_ns)) }
+            }
+        }
+    }
+
+    /// Lets `cycles` periods pass without a wake-up (a stalled host or link).
+    pub fn skip(&mut self, cycles: u64) {
+        self.cycle += cycles;
+        if self.pacing == Pacing::RealTime {
+            sleep_until_ns(self.origin_ns + self.cycle * self.period_ns);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn virtual_clock_counts_periods_and_never_reports_lateness() {
+        let mut p = Pacer::new(Pacing::Virtual, 1_000_000);
+        assert_eq!(p.wait_next(), Wake { deadline_ns: 1_000_000, lateness_ns: None });
+        p.skip(3);
+        assert_eq!(p.wait_next().deadline_ns, 5_000_000);
+    }
+
+    #[test]
+    fn real_time_wakes_at_or_after_the_deadline() {
+        let mut p = Pacer::new(Pacing::RealTime, 200_000);
+        for _ in 0..5 {
+            let w = p.wait_next();
+            assert!(monotonic_ns() >= w.deadline_ns);
+            assert!(w.lateness_ns.is_some());
+        }
+    }
+}

@@ -1,0 +1,32 @@
+//! The simulated Franka Emika Panda world of twinsync: a plain, deterministic library that
+//! depends on nothing else of the project.
+//!
+//! - [`world`]: the arm behind its motion generators, with the Panda's limits and reflexes;
+//! - [`kinematics`]: forward and inverse kinematics from the published DH parameters;
+//! - [`operator`], [`replay`]: motion sources (the star-drawing operator, recorded trajectories);
+//! - [`clock`]: the virtual clock and real-time pacing; [`faults`]: fault injection.
+//!
+//! # Examples
+//! ```
+//! use sim_backend::{operator::{star_session, StarConfig}, targets::Target, world::{Command, SimConfig, SimPanda}};
+//! let stream = star_session(1, &StarConfig { duration_s: 1.0, ..StarConfig::default() })?;
+//! let mut arm = SimPanda::new(SimConfig { start_q_rad: stream.start_q_rad, ..SimConfig::default() });
+//! arm.step(Some(&Command::JointPositions(stream.start_q_rad)));
+//! assert!(arm.state().reflex.is_none());
+//! assert!(matches!(stream.targets[0].target, Target::Joint(_)));
+//! # Ok::<(), sim_backend::kinematics::IkError>(())
+//! ```
+#![warn(missing_docs)]
+
+pub mod clock;
+pub mod faults;
+pub mod kinematics;
+pub mod limits;
+pub mod operator;
+pub mod reflex;
+pub mod replay;
+pub mod series;
+pub mod targets;
+pub mod world;
+
+pub use reflex::Reflex;
