@@ -1,1 +1,40 @@
-pub fn x(){}
+//! twinsync's hard real-time core.
+//!
+//! - [`frames`]: the IPC payloads (`JointFrame`, `TeleopTarget`, `RtStats`), defined once;
+//! - [`backend`]: the contract (the backend owns the 1 kHz loop and calls the [`backend::Tick`]);
+//! - [`sim`]: the simulated Panda behind that contract;
+//! - [`tick`]: the control tick; [`limiter`]: rate limiting to the Panda limits;
+//! - [`ipc`]: iceoryx2 services and ports; [`stats`]: loop statistics off the RT thread;
+//! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run.
+//!
+//! # Examples
+//! A two-second star session on the virtual clock, frames kept in memory:
+//! ```
+//! use std::sync::{Arc, atomic::AtomicBool};
+//! use rt_core::{backend::RobotBackend, ports::{MemorySink, StreamTargets}, sim::{SimBackend, SimBackendConfig},
+//!     stats::TickShared, tick::{ControlTick, TickConfig}};
+//! use sim_backend::operator::{star_session, StarConfig};
+//! let stream = star_session(1, &StarConfig { duration_s: 2.0, ..StarConfig::default() })?;
+//! let cfg = TickConfig { max_ticks: 2000, ..TickConfig::default() };
+//! let mut tick = ControlTick::new(cfg, MemorySink::with_capacity(2000), StreamTargets::new(stream.cursor()),
+//!     TickShared::new(), Arc::new(AtomicBool::new(false)));
+//! let report = SimBackend::new(SimBackendConfig::default()).run(&mut tick)?;
+//! assert_eq!(report.states_delivered, 2000);
+//! assert_eq!(tick.sink().frames().len(), 2000);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+#![warn(missing_docs)]
+
+pub mod backend;
+pub mod cli;
+pub mod config;
+pub mod frames;
+pub mod ipc;
+pub mod limiter;
+pub mod ports;
+pub mod record;
+pub mod rt;
+pub mod session;
+pub mod sim;
+pub mod stats;
+pub mod tick;

@@ -85,7 +85,13 @@ pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<Joint
     };
     let targets: Vec<TimedTarget> =
         rows.iter().enumerate().map(|(k, r)| TimedTarget { t_ns: k as u64 * PERIOD_NS, target: Target::Joint(to_q(r)) }).collect();
-    let start_q_rad = to_q(&rows[0]);
+    // The arm starts where it was measured to be (the q columns), whichever columns it replays.
+    let mut start_q_rad = opts.fill_rad;
+    for j in 0..JOINTS {
+        if series.present[j] {
+            start_q_rad[j] = rows[0][j];
+        }
+    }
     let group = series.group.map(|g| format!(", recording {g}")).unwrap_or_default();
     let which = if commanded { "commanded qc1..qc7" } else { "measured q" };
     Ok(JointReplay {
@@ -219,9 +225,10 @@ mod tests {
         let p = write("rec.csv", "t_s,q1,q2,q3,q4,q5,q6,q7,qc1,qc2,qc3,qc4,qc5,qc6,qc7\n0,1,1,1,-1,1,1,1,2,2,2,-2,2,2,2\n0.001,1,1,1,-1,1,1,1,2,2,2,-2,2,2,2\n");
         let r = load_joint_replay(&p, &JointReplayOptions::default()).expect("loads");
         assert_eq!(r.columns, ReplayedColumns::Commanded);
-        assert_eq!(r.stream.start_q_rad[0], 2.0);
+        assert_eq!(r.stream.targets[0].target, Target::Joint([2.0, 2.0, 2.0, -2.0, 2.0, 2.0, 2.0]));
+        assert_eq!(r.stream.start_q_rad[0], 1.0, "the arm starts at the measured pose");
         let r = load_joint_replay(&p, &JointReplayOptions { prefer_commanded: false, ..Default::default() }).expect("loads");
-        assert_eq!(r.stream.start_q_rad[0], 1.0);
+        assert_eq!(r.stream.targets[0].target, Target::Joint([1.0, 1.0, 1.0, -1.0, 1.0, 1.0, 1.0]));
     }
 
     #[test]

@@ -1,0 +1,116 @@
+//! The backend contract. As with libfranka, the robot is the clock: the backend owns the 1 kHz
+//! loop and calls [`Tick::on_state`] once per cycle with the newest state, and applies the command
+//! the tick returns, until the tick says it has finished.
+//!
+//! The same contract is implemented by [`crate::sim::SimBackend`] (the simulated Panda) and, with
+//! the `franka` feature of a later issue, by a libfranka-rs backend.
+
+use crate::frames::JOINTS;
+
+/// The robot state handed to the tick (the part of libfranka's `RobotState` twinsync uses).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobotState {
+    /// Robot time, ns (real time: `CLOCK_MONOTONIC` at the cycle's deadline; virtual clock: since
+    /// the start). Strictly increasing.
+    pub time_ns: u64,
+    /// Measured joint angles, rad. May be non-finite when the sensor data is corrupt.
+    pub q_rad: [f64; JOINTS],
+    /// Measured joint velocities, rad/s.
+    pub dq_rad_s: [f64; JOINTS],
+    /// Measured link-side torques, Nm.
+    pub tau_j_nm: [f64; JOINTS],
+    /// Joint angles the robot's controller tracks (its last accepted command), rad.
+    pub q_d_rad: [f64; JOINTS],
+    /// Measured end-effector pose `O_T_EE`, column-major 4x4.
+    pub o_t_ee: [f64; 16],
+    /// Reflex code (`sim_backend::Reflex` as integer), 0 when none.
+    pub reflex: u32,
+}
+
+/// What the tick asks of the robot for the next cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Command {
+    /// No motion generator: the arm holds still.
+    Idle,
+    /// Joint-position motion generator, rad.
+    JointPositions([f64; JOINTS]),
+    /// Cartesian-pose motion generator, `O_T_EE` column-major.
+    CartesianPose([f64; 16]),
+}
+
+/// The tick's answer: a command, and whether this was the last cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TickOutput {
+    /// Command for the next cycle.
+    pub command: Command,
+    /// End the loop after applying `command` (libfranka's `motion_finished`).
+    pub finished: bool,
+}
+
+/// When the current cycle started, as far as the backend knows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TickTiming {
+    /// Time since the previous delivered state, ns (1 ms normally; more after lost states).
+    pub period_ns: u64,
+    /// Wake-up lateness against the cycle's absolute deadline, ns; `None` when unknown (virtual
+    /// clock, or a backend that only sees arrival times).
+    pub lateness_ns: Option<u64>,
+}
+
+/// The per-cycle callback.
+///
+/// Contract: `on_state` runs on the real-time thread once per cycle. It must not allocate, lock,
+/// log, make syscalls that block, or wait for another process; its budget is about 300 µs.
+pub trait Tick {
+    /// Handles one state and returns the command for the next cycle.
+    fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput;
+}
+
+/// How a run ended well.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunReport {
+    /// Cycles the robot ran.
+    pub cycles: u64,
+    /// States delivered to the tick.
+    pub states_delivered: u64,
+    /// States lost on the way (dropped or during stalls).
+    pub states_lost: u64,
+    /// The last state delivered.
+    pub final_state: RobotState,
+}
+
+/// How a run ended badly. `Copy` and free of strings: it is produced on the real-time path.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum BackendError {
+    /// The arm stopped with a reflex.
+    #[error("the arm stopped with reflex {}", reflex_name(*.code))]
+    Reflex {
+        /// Reflex code.
+        code: u32,
+        /// Robot time of the reflex, ns.
+        at_ns: u64,
+        /// The run so far.
+        report: RunReport,
+    },
+    /// No state arrived for longer than the link timeout.
+    #[error("no robot state for {silent_ms} ms: the link is lost")]
+    LinkLost {
+        /// Milliseconds without a state.
+        silent_ms: u64,
+        /// The run so far.
+        report: RunReport,
+    },
+}
+
+/// libfranka's name for a reflex code.
+pub fn reflex_name(code: u32) -> &'static str {
+    sim_backend::Reflex::try_from(code).map_or("unknown_reflex", |r| r.name())
+}
+
+/// A robot that owns the loop.
+pub trait RobotBackend {
+    /// Runs the loop: calls `tick.on_state` every cycle until it returns `finished`, the arm
+    /// stops with a reflex, or the link is lost. After a reflex the tick is called once more
+    /// with the state that carries it (so it can be published), and its command is ignored.
+    fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError>;
+}

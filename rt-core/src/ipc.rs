@@ -1,0 +1,234 @@
+//! iceoryx2 services of twinsync: names, settings shared by every process, dead-node cleanup,
+//! and the ports the tick uses.
+//!
+//! Every service has safe overflow on and publishers use `DiscardData`, so a slow, stalled or
+//! killed subscriber can never stall the tick. Service names start with a prefix (default
+//! `twinsync`) so parallel tests and sessions never collide.
+
+use crate::frames::{JointFrame, RtStats, TeleopTarget};
+use crate::ports::{FrameSink, PublishError, TargetInput};
+use iceoryx2::port::publisher::Publisher;
+use iceoryx2::port::subscriber::Subscriber;
+use iceoryx2::prelude::*;
+use iceoryx2::service::port_factory::publish_subscribe::PortFactory;
+
+/// Most frames a subscriber can buffer.
+pub const FRAME_BUFFER_MAX: usize = 1024;
+
+/// A failure to set up IPC (not on the real-time path).
+#[derive(Debug, thiserror::Error)]
+#[error("iceoryx2: cannot {action} `{name}`: {detail}")]
+pub struct IpcError {
+    /// What was attempted.
+    pub action: &'static str,
+    /// Service or node name.
+    pub name: String,
+    /// iceoryx2's error.
+    pub detail: String,
+}
+
+fn err(action: &'static str, name: &str, e: impl core::fmt::Debug) -> IpcError {
+    IpcError { action, name: name.to_string(), detail: format!("{e:?}") }
+}
+
+/// The service names of one twinsync deployment.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ServiceNames {
+    prefix: String,
+}
+
+impl ServiceNames {
+    /// Names under `prefix` (e.g. `twinsync`, or a per-test prefix).
+    pub fn new(prefix: &str) -> Self {
+        Self { prefix: prefix.trim_end_matches('/').to_string() }
+    }
+
+    /// The prefix.
+    pub fn prefix(&self) -> &str {
+        &self.prefix
+    }
+
+    /// Joint frames, 1 kHz, from rt-core.
+    pub fn joint_frames(&self) -> String {
+        format!("{}/rt/joint_frames", self.prefix)
+    }
+
+    /// Operator targets, to rt-core.
+    pub fn teleop_targets(&self) -> String {
+        format!("{}/rt/teleop_targets", self.prefix)
+    }
+
+    /// Loop health, about 1 Hz, from rt-core.
+    pub fn rt_stats(&self) -> String {
+        format!("{}/rt/stats", self.prefix)
+    }
+}
+
+impl Default for ServiceNames {
+    fn default() -> Self {
+        Self::new("twinsync")
+    }
+}
+
+/// Removes what dead nodes (killed processes) left behind; returns how many were cleaned.
+pub fn cleanup_dead_nodes() -> usize {
+    let mut cleaned = 0;
+    let _ = Node::<ipc::Service>::list(Config::global_config(), |state| {
+        if let NodeState::<ipc::Service>::Dead(view) = state {
+            if view.try_remove_stale_resources().is_ok() {
+                cleaned += 1;
+            }
+        }
+        CallbackProgression::Continue
+    });
+    cleaned
+}
+
+/// A node for this thread (iceoryx2's `ipc::Service` is single-threaded), after cleaning up
+/// dead nodes. Signal handling stays with the application.
+pub fn create_node(name: &str) -> Result<Node<ipc::Service>, IpcError> {
+    cleanup_dead_nodes();
+    let node_name: NodeName = name.try_into().map_err(|e| err("name node", name, e))?;
+    NodeBuilder::new()
+        .name(&node_name)
+        .signal_handling_mode(SignalHandlingMode::Disabled)
+        .create::<ipc::Service>()
+        .map_err(|e| err("create node", name, e))
+}
+
+fn service_name(name: &str) -> Result<ServiceName, IpcError> {
+    name.try_into().map_err(|e| err("name service", name, e))
+}
+
+/// The joint-frame service (created or opened with the settings every process shares).
+pub fn joint_frame_service(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<PortFactory<ipc::Service, JointFrame, ()>, IpcError> {
+    let name = names.joint_frames();
+    node.service_builder(&service_name(&name)?)
+        .publish_subscribe::<JointFrame>()
+        .max_publishers(2)
+        .max_subscribers(16)
+        .max_nodes(32)
+        .history_size(0)
+        .subscriber_max_buffer_size(FRAME_BUFFER_MAX)
+        .enable_safe_overflow(true)
+        .open_or_create()
+        .map_err(|e| err("open service", &name, e))
+}
+
+/// The teleop-target service.
+pub fn teleop_target_service(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<PortFactory<ipc::Service, TeleopTarget, ()>, IpcError> {
+    let name = names.teleop_targets();
+    node.service_builder(&service_name(&name)?)
+        .publish_subscribe::<TeleopTarget>()
+        .max_publishers(4)
+        .max_subscribers(4)
+        .max_nodes(32)
+        .history_size(0)
+        .subscriber_max_buffer_size(16)
+        .enable_safe_overflow(true)
+        .open_or_create()
+        .map_err(|e| err("open service", &name, e))
+}
+
+/// The loop-health service; late subscribers get the last publication.
+pub fn rt_stats_service(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<PortFactory<ipc::Service, RtStats, ()>, IpcError> {
+    let name = names.rt_stats();
+    node.service_builder(&service_name(&name)?)
+        .publish_subscribe::<RtStats>()
+        .max_publishers(2)
+        .max_subscribers(16)
+        .max_nodes(32)
+        .history_size(1)
+        .subscriber_max_buffer_size(4)
+        .enable_safe_overflow(true)
+        .open_or_create()
+        .map_err(|e| err("open service", &name, e))
+}
+
+/// A subscriber to joint frames buffering up to `buffer` frames (at most [`FRAME_BUFFER_MAX`]).
+pub fn frame_subscriber(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+    buffer: usize,
+) -> Result<Subscriber<ipc::Service, JointFrame, ()>, IpcError> {
+    joint_frame_service(node, names)?
+        .subscriber_builder()
+        .buffer_size(buffer.clamp(1, FRAME_BUFFER_MAX))
+        .create()
+        .map_err(|e| err("subscribe to", &names.joint_frames(), e))
+}
+
+/// A publisher of teleop targets (for operators, tools and tests).
+pub fn target_publisher(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<Publisher<ipc::Service, TeleopTarget, ()>, IpcError> {
+    teleop_target_service(node, names)?
+        .publisher_builder()
+        .backpressure_strategy(BackpressureStrategy::DiscardData)
+        .create()
+        .map_err(|e| err("publish to", &names.teleop_targets(), e))
+}
+
+/// The tick's frame publisher: `loan_uninit` → `write_payload` → `send`, never blocking.
+#[derive(Debug)]
+pub struct IpcFrameSink {
+    publisher: Publisher<ipc::Service, JointFrame, ()>,
+}
+
+impl IpcFrameSink {
+    /// A publisher on the joint-frame service.
+    pub fn new(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<Self, IpcError> {
+        let publisher = joint_frame_service(node, names)?
+            .publisher_builder()
+            .backpressure_strategy(BackpressureStrategy::DiscardData)
+            .max_loaned_samples(2)
+            .create()
+            .map_err(|e| err("publish to", &names.joint_frames(), e))?;
+        Ok(Self { publisher })
+    }
+}
+
+impl FrameSink for IpcFrameSink {
+    fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
+        let sample = self.publisher.loan_uninit().map_err(|_| PublishError::Loan)?;
+        sample.write_payload(*frame).send().map(|_| ()).map_err(|_| PublishError::Send)
+    }
+}
+
+/// The tick's target input: drains the subscriber and keeps the newest target.
+#[derive(Debug)]
+pub struct IpcTargets {
+    subscriber: Subscriber<ipc::Service, TeleopTarget, ()>,
+    receive_errors: u64,
+}
+
+impl IpcTargets {
+    /// A subscriber on the teleop-target service.
+    pub fn new(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<Self, IpcError> {
+        let subscriber = teleop_target_service(node, names)?
+            .subscriber_builder()
+            .buffer_size(16)
+            .create()
+            .map_err(|e| err("subscribe to", &names.teleop_targets(), e))?;
+        Ok(Self { subscriber, receive_errors: 0 })
+    }
+
+    /// Receives that failed (counted, never fatal).
+    pub fn receive_errors(&self) -> u64 {
+        self.receive_errors
+    }
+}
+
+impl TargetInput for IpcTargets {
+    fn poll(&mut self, _elapsed_ns: u64) -> Option<TeleopTarget> {
+        let mut newest = None;
+        loop {
+            match self.subscriber.receive() {
+                Ok(Some(sample)) => newest = Some(*sample.payload()),
+                Ok(None) => return newest,
+                Err(_) => {
+                    self.receive_errors += 1;
+                    return newest;
+                }
+            }
+        }
+    }
+}

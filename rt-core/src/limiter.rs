@@ -1,0 +1,340 @@
+//! Rate limiting: turns any target stream (steps, 120 Hz motion capture, NaN-free garbage) into
+//! commands that never break a Panda limit, checked as the robot checks them: by finite
+//! differences of consecutive commands.
+//!
+//! Each axis is a jerk-limited tracker. Its state is the last command and its finite-difference
+//! velocity and acceleration; every cycle it picks the next acceleration inside the intersection
+//! of what the jerk, acceleration and velocity limits allow, including "can still stop
+//! accelerating before the velocity limit". The acceleration it aims for follows a braking curve
+//! towards the target. A target that is already reachable within the limits in one cycle is
+//! taken exactly, so a feasible 1 kHz stream passes unchanged (like libfranka's `limitRate`).
+//!
+//! # Examples
+//! ```
+//! use rt_core::limiter::{Goal, JointRateLimiter};
+//! use sim_backend::limits::{Q_HOME_RAD, DQ_MAX_RAD_S};
+//! let mut lim = JointRateLimiter::new(Q_HOME_RAD, 1.0);
+//! let mut target = Q_HOME_RAD;
+//! target[0] += 1.0; // a 1 rad step
+//! let mut last = Q_HOME_RAD;
+//! for _ in 0..3000 {
+//!     let q = lim.step(&Goal::Track(target));
+//!     assert!((q[0] - last[0]).abs() / 1e-3 <= DQ_MAX_RAD_S[0]);
+//!     last = q;
+//! }
+//! assert!((last[0] - target[0]).abs() < 1e-9);
+//! ```
+
+use sim_backend::limits::*;
+
+/// Cycle time, s.
+const DT: f64 = PERIOD_S;
+/// Time constant of the velocity loop, s.
+const VELOCITY_TIME_CONSTANT_S: f64 = 0.005;
+/// Gain of the linear zone near the target, 1/s.
+const POSITION_GAIN: f64 = 20.0;
+/// Fraction of the acceleration limit the braking curve plans with (the rest is headroom).
+const BRAKING_SHARE: f64 = 0.5;
+
+/// Limits of one axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisLimits {
+    /// Lowest position a target is clamped to.
+    pub min: f64,
+    /// Highest position a target is clamped to.
+    pub max: f64,
+    /// Velocity limit (per second).
+    pub v: f64,
+    /// Acceleration limit.
+    pub a: f64,
+    /// Jerk limit.
+    pub j: f64,
+}
+
+/// What an axis should do this cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Goal<const N: usize> {
+    /// Move towards these positions.
+    Track([f64; N]),
+    /// Come to rest as fast as the limits allow, wherever that is.
+    Stop,
+}
+
+/// N independent jerk-limited trackers. Allocation-free.
+#[derive(Debug, Clone)]
+pub struct JerkLimitedTracker<const N: usize> {
+    limits: [AxisLimits; N],
+    x: [f64; N],
+    v: [f64; N],
+    a: [f64; N],
+}
+
+/// The largest acceleration `a > 0` from velocity `v` that can still be ramped down to zero by
+/// the jerk limit before `v` passes `v_max` (discrete: one more cycle at `a`, then the ramp).
+fn accel_room(v: f64, v_max: f64, j_max: f64) -> f64 {
+    let room = v_max - v;
+    if room <= 0.0 {
+        return 0.0;
+    }
+    // a*DT + a^2/(2 j) + a*DT/2 <= room
+    let b = 1.5 * DT;
+    j_max * (-b + (b * b + 2.0 * room / j_max).sqrt())
+}
+
+impl<const N: usize> JerkLimitedTracker<N> {
+    /// At rest at `x0`.
+    pub fn new(limits: [AxisLimits; N], x0: [f64; N]) -> Self {
+        Self { limits, x: x0, v: [0.0; N], a: [0.0; N] }
+    }
+
+    /// The last command.
+    pub fn position(&self) -> &[f64; N] {
+        &self.x
+    }
+
+    /// The last command's finite-difference velocity.
+    pub fn velocity(&self) -> &[f64; N] {
+        &self.v
+    }
+
+    /// Whether every axis is at rest.
+    pub fn at_rest(&self) -> bool {
+        self.v.iter().all(|v| *v == 0.0) && self.a.iter().all(|a| *a == 0.0)
+    }
+
+    /// The next command.
+    pub fn step(&mut self, goal: &Goal<N>) -> [f64; N] {
+        for i in 0..N {
+            let target = match goal {
+                Goal::Track(t) if t[i].is_finite() => Some(t[i].clamp(self.limits[i].min, self.limits[i].max)),
+                _ => None,
+            };
+            self.step_axis(i, target);
+        }
+        self.x
+    }
+
+    fn step_axis(&mut self, i: usize, target: Option<f64>) {
+        let l = self.limits[i];
+        let (x, v, a) = (self.x[i], self.v[i], self.a[i]);
+        // Bounds on the next acceleration.
+        let mut lo = (a - l.j * DT).max(-l.a).max((-l.v - v) / DT);
+        let mut hi = (a + l.j * DT).min(l.a).min((l.v - v) / DT);
+        hi = hi.min(accel_room(v, l.v, l.j).max(0.0));
+        lo = lo.max(-accel_room(-v, l.v, l.j).max(0.0));
+        if lo > hi {
+            // Only reachable from a state the tracker did not produce; prefer the jerk limit.
+            let mid = a.clamp(lo.min(hi), lo.max(hi));
+            lo = mid;
+            hi = mid;
+        }
+        if let Some(t) = target {
+            // Exact hit if the limits allow it.
+            let v1 = (t - x) / DT;
+            let a1 = (v1 - v) / DT;
+            let can_stop = v1 <= braking_speed(l.max - t, &l) + l.a * DT && -v1 <= braking_speed(t - l.min, &l) + l.a * DT;
+            // The tolerance only absorbs round-off of re-deriving v and a from positions, so a
+            // stream this tracker produced replays through it exactly.
+            let tol = 1e-8 * l.a.max(1.0);
+            if a1 >= lo - tol && a1 <= hi + tol && v1.abs() <= l.v + tol * DT && can_stop {
+                self.x[i] = t;
+                self.v[i] = v1;
+                self.a[i] = a1;
+                return;
+            }
+        }
+        let v_des = match target {
+            Some(t) => {
+                let e = t - x;
+                e.signum() * braking_speed(e.abs(), &l).min(POSITION_GAIN * e.abs()).min(l.v)
+            }
+            None => 0.0,
+        };
+        // Never faster towards a position bound than the arm can still stop before it.
+        let v_des = v_des.clamp(-braking_speed(x - l.min, &l), braking_speed(l.max - x, &l));
+        let a_des = (v_des - v) / VELOCITY_TIME_CONSTANT_S;
+        let a_next = a_des.clamp(lo, hi);
+        let v_next = v + a_next * DT;
+        self.x[i] = x + v_next * DT;
+        self.v[i] = v_next;
+        self.a[i] = a_next;
+    }
+}
+
+/// Speed from which the axis can still stop within `distance` (0 when negative), planning with
+/// part of its acceleration.
+fn braking_speed(distance: f64, l: &AxisLimits) -> f64 {
+    (2.0 * BRAKING_SHARE * l.a * distance.max(0.0)).sqrt()
+}
+
+/// Margin kept from the joint position limits, rad.
+pub const JOINT_MARGIN_RAD: f64 = 0.01;
+
+/// The joint limits of the Panda scaled by `scale` (velocity, acceleration, jerk), with target
+/// positions kept [`JOINT_MARGIN_RAD`] inside the position limits.
+pub fn panda_joint_limits(scale: f64) -> [AxisLimits; JOINTS] {
+    core::array::from_fn(|j| AxisLimits {
+        min: Q_MIN_RAD[j] + JOINT_MARGIN_RAD,
+        max: Q_MAX_RAD[j] - JOINT_MARGIN_RAD,
+        v: (DQ_MAX_RAD_S[j] - LIMIT_EPS) * scale,
+        a: (DDQ_MAX_RAD_S2[j] - LIMIT_EPS) * scale,
+        j: (DDDQ_MAX_RAD_S3[j] - LIMIT_EPS) * scale,
+    })
+}
+
+/// Rate limiter for joint-position commands.
+#[derive(Debug, Clone)]
+pub struct JointRateLimiter {
+    tracker: JerkLimitedTracker<JOINTS>,
+}
+
+impl JointRateLimiter {
+    /// At rest at `q0`, using `scale` (0..=1] of the Panda's limits.
+    pub fn new(q0: [f64; JOINTS], scale: f64) -> Self {
+        Self { tracker: JerkLimitedTracker::new(panda_joint_limits(scale), q0) }
+    }
+
+    /// The next joint command.
+    pub fn step(&mut self, goal: &Goal<JOINTS>) -> [f64; JOINTS] {
+        self.tracker.step(goal)
+    }
+
+    /// The tracker.
+    pub fn tracker(&self) -> &JerkLimitedTracker<JOINTS> {
+        &self.tracker
+    }
+}
+
+/// Whether `q` is inside the joint position limits, for a target (clamping happens in the tracker).
+pub fn joint_target_clamped(q: &[f64; JOINTS]) -> bool {
+    let l = panda_joint_limits(1.0);
+    q.iter().zip(l.iter()).any(|(q, l)| *q < l.min || *q > l.max)
+}
+
+/// Rate limiter for Cartesian-pose commands: translation and the rotation vector relative to the
+/// start orientation, each axis at 1/sqrt(3) of the Cartesian norm limits so the norm holds.
+#[derive(Debug, Clone)]
+pub struct CartesianRateLimiter {
+    tracker: JerkLimitedTracker<6>,
+    origin: nalgebra::UnitQuaternion<f64>,
+}
+
+impl CartesianRateLimiter {
+    /// At rest at `pose`, using `scale` of the Panda's Cartesian limits.
+    pub fn new(pose: &sim_backend::kinematics::Pose, scale: f64) -> Self {
+        let k = scale / 3f64.sqrt();
+        let lin = AxisLimits { min: -2.0, max: 2.0, v: (P_DOT_MAX_M_S - LIMIT_EPS) * k, a: (P_DDOT_MAX_M_S2 - LIMIT_EPS) * k, j: (P_DDDOT_MAX_M_S3 - LIMIT_EPS) * k };
+        let rot = AxisLimits {
+            min: -core::f64::consts::PI,
+            max: core::f64::consts::PI,
+            v: (W_MAX_RAD_S - LIMIT_EPS) * k,
+            a: (W_DOT_MAX_RAD_S2 - LIMIT_EPS) * k,
+            j: (W_DDOT_MAX_RAD_S3 - LIMIT_EPS) * k,
+        };
+        let t = pose.translation.vector;
+        Self { tracker: JerkLimitedTracker::new([lin, lin, lin, rot, rot, rot], [t.x, t.y, t.z, 0.0, 0.0, 0.0]), origin: pose.rotation }
+    }
+
+    /// The next pose command.
+    pub fn step(&mut self, target: Option<&sim_backend::kinematics::Pose>) -> sim_backend::kinematics::Pose {
+        let goal = match target {
+            Some(p) => {
+                let t = p.translation.vector;
+                let r = (p.rotation * self.origin.inverse()).scaled_axis();
+                Goal::Track([t.x, t.y, t.z, r.x, r.y, r.z])
+            }
+            None => Goal::Stop,
+        };
+        let x = self.tracker.step(&goal);
+        let rot = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(x[3], x[4], x[5])) * self.origin;
+        sim_backend::kinematics::Pose::from_parts(nalgebra::Translation3::new(x[0], x[1], x[2]), rot)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Checks a command sequence as the robot does; returns the first broken limit.
+    pub(crate) fn first_violation(q0: [f64; JOINTS], cmds: &[[f64; JOINTS]]) -> Option<String> {
+        let (mut prev, mut v_prev, mut a_prev) = (q0, [0.0; JOINTS], [0.0; JOINTS]);
+        for (k, q) in cmds.iter().enumerate() {
+            for j in 0..JOINTS {
+                let v = (q[j] - prev[j]) / DT;
+                let a = (v - v_prev[j]) / DT;
+                let jerk = (a - a_prev[j]) / DT;
+                let tol = 1e-6;
+                if !q[j].is_finite() || q[j] < Q_MIN_RAD[j] || q[j] > Q_MAX_RAD[j] {
+                    return Some(format!("cycle {k} joint {j}: position {}", q[j]));
+                }
+                if v.abs() > DQ_MAX_RAD_S[j] * (1.0 + tol) {
+                    return Some(format!("cycle {k} joint {j}: velocity {v}"));
+                }
+                if a.abs() > DDQ_MAX_RAD_S2[j] * (1.0 + tol) {
+                    return Some(format!("cycle {k} joint {j}: acceleration {a}"));
+                }
+                if jerk.abs() > DDDQ_MAX_RAD_S3[j] * (1.0 + tol) {
+                    return Some(format!("cycle {k} joint {j}: jerk {jerk}"));
+                }
+                v_prev[j] = v;
+                a_prev[j] = a;
+            }
+            prev = *q;
+        }
+        None
+    }
+
+    #[test]
+    fn a_far_step_is_reached_without_breaking_a_limit() {
+        let mut lim = JointRateLimiter::new(Q_HOME_RAD, 1.0);
+        let target = [2.8, 1.7, -2.8, -0.1, 2.8, 3.7, -2.8];
+        let cmds: Vec<_> = (0..6000).map(|_| lim.step(&Goal::Track(target))).collect();
+        assert_eq!(first_violation(Q_HOME_RAD, &cmds), None);
+        let last = cmds[cmds.len() - 1];
+        for j in 0..JOINTS {
+            let clamped = target[j].clamp(Q_MIN_RAD[j] + JOINT_MARGIN_RAD, Q_MAX_RAD[j] - JOINT_MARGIN_RAD);
+            assert!((last[j] - clamped).abs() < 1e-9, "joint {j}: {} vs {clamped}", last[j]);
+        }
+    }
+
+    #[test]
+    fn a_feasible_stream_passes_unchanged() {
+        let mut lim = JointRateLimiter::new(Q_HOME_RAD, 1.0);
+        for k in 0..2000 {
+            let mut t = Q_HOME_RAD;
+            t[1] += 0.1 * (1.0 - (k as f64 * 1e-3 * 3.0).cos());
+            assert_eq!(lim.step(&Goal::Track(t)), t, "cycle {k}");
+        }
+    }
+
+    #[test]
+    fn stop_decelerates_and_comes_to_rest() {
+        let mut lim = JointRateLimiter::new(Q_HOME_RAD, 1.0);
+        let mut target = Q_HOME_RAD;
+        target[0] += 2.0;
+        let mut cmds: Vec<_> = (0..400).map(|_| lim.step(&Goal::Track(target))).collect();
+        assert!(lim.tracker().velocity()[0] > 1.0, "moving fast before the stop");
+        cmds.extend((0..2000).map(|_| lim.step(&Goal::Stop)));
+        assert_eq!(first_violation(Q_HOME_RAD, &cmds), None);
+        assert!(lim.tracker().velocity()[0].abs() < 1e-6);
+        assert!(cmds[cmds.len() - 1][0] < target[0], "stopped short of the target");
+    }
+
+    #[test]
+    fn cartesian_steps_stay_inside_the_cartesian_limits() {
+        let start = sim_backend::kinematics::forward(&Q_HOME_RAD);
+        let mut lim = CartesianRateLimiter::new(&start, 1.0);
+        let mut target = start;
+        target.translation.vector.y += 0.2;
+        let (mut p_prev, mut v_prev, mut a_prev) = (start.translation.vector, nalgebra::Vector3::zeros(), nalgebra::Vector3::zeros());
+        for k in 0..3000 {
+            let p = lim.step(Some(&target)).translation.vector;
+            let v = (p - p_prev) / DT;
+            let a = (v - v_prev) / DT;
+            let j = (a - a_prev) / DT;
+            assert!(v.norm() <= P_DOT_MAX_M_S && a.norm() <= P_DDOT_MAX_M_S2 && j.norm() <= P_DDDOT_MAX_M_S3 * (1.0 + 1e-6), "cycle {k}: {v:?} {a:?} {j:?}");
+            (p_prev, v_prev, a_prev) = (p, v, a);
+        }
+        assert!((p_prev - target.translation.vector).norm() < 1e-9);
+    }
+}

@@ -1,0 +1,282 @@
+//! A whole session: build the source, the backend and the tick from validated [`Settings`], run
+//! the loop on its own real-time thread, collect statistics on another, and summarise.
+
+use crate::backend::{BackendError, RobotBackend};
+use crate::config::{Settings, Source};
+use crate::frames::JointFrame;
+use crate::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
+use crate::ports::{FrameSink, MemorySink, NoTargets, NullSink, PublishError, StreamTargets, TargetInput};
+use crate::rt::{self, RtReport};
+use crate::sim::{SimBackend, SimBackendConfig};
+use crate::stats::{self, PercentilesUs, StatsOutcome, TickShared};
+use crate::tick::{ControlTick, FrameClock, TickConfig};
+use sim_backend::clock::Pacing;
+use sim_backend::operator::{star_session, StarConfig};
+use sim_backend::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
+use sim_backend::targets::TargetStream;
+use sim_backend::world::SimConfig;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::sync::Arc;
+use std::time::Duration;
+
+/// Why a session could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum SessionError {
+    /// The motion source could not be built.
+    #[error("source: {0}")]
+    Source(String),
+    /// IPC setup failed.
+    #[error(transparent)]
+    Ipc(#[from] ipc::IpcError),
+    /// Real time was required and not permitted.
+    #[error(transparent)]
+    Rt(#[from] rt::RtSetupError),
+    /// The loop thread died.
+    #[error("the real-time thread panicked")]
+    LoopPanicked,
+    /// The recording could not be written.
+    #[error("cannot write recording {path}: {source}")]
+    Record {
+        /// File.
+        path: std::path::PathBuf,
+        /// Cause.
+        source: std::io::Error,
+    },
+}
+
+/// The summary of a session, written as JSON at exit.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SessionSummary {
+    /// "sim".
+    pub backend: &'static str,
+    /// What drove the arm.
+    pub source: String,
+    /// What loading the source did (resampling report), if anything.
+    pub source_report: Option<String>,
+    /// "virtual" or "real-time".
+    pub clock: &'static str,
+    /// Seed.
+    pub seed: u64,
+    /// Requested length, s.
+    pub duration_s: f64,
+    /// "finished", "reflex" or "link-lost".
+    pub end: &'static str,
+    /// The error that ended the run, if any.
+    pub error: Option<String>,
+    /// libfranka name of the reflex that stopped the arm, if any.
+    pub reflex: Option<&'static str>,
+    /// Ticks run.
+    pub ticks: u64,
+    /// Frames handed to the sinks.
+    pub frames_published: u64,
+    /// Frames not delivered.
+    pub publish_failures: u64,
+    /// Ticks that ended after the next deadline.
+    pub overruns: u64,
+    /// Wake-ups more than a period late.
+    pub late_wakeups: u64,
+    /// States lost on the link.
+    pub states_lost: u64,
+    /// Wake-up lateness (empty on the virtual clock), µs.
+    pub lateness_us: PercentilesUs,
+    /// Tick duration, µs.
+    pub tick_us: PercentilesUs,
+    /// Publish cost per frame, µs.
+    pub publish_us: PercentilesUs,
+    /// Most subscribers attached at once.
+    pub subscribers_max: u64,
+    /// Ticks holding.
+    pub holding_ticks: u64,
+    /// Holds started because targets stopped.
+    pub watchdog_trips: u64,
+    /// Targets taken.
+    pub targets_received: u64,
+    /// Targets refused.
+    pub targets_rejected: u64,
+    /// Targets clamped.
+    pub targets_clamped: u64,
+    /// Non-finite states.
+    pub invalid_states: u64,
+    /// Timing samples missed.
+    pub samples_dropped: u64,
+    /// FNV-1a 64 of every frame's bytes in order: equal digests mean identical streams.
+    pub frames_digest: Option<String>,
+    /// Frames written to the recording.
+    pub recorded_frames: Option<usize>,
+    /// Real-time setup.
+    pub rt: RtReport,
+}
+
+/// 64-bit FNV-1a over the frames' bytes.
+pub fn frames_digest(frames: &[JointFrame]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for f in frames {
+        for b in f.to_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    h
+}
+
+/// Builds the target stream of a source (non-RT: IK and resampling happen here).
+pub fn build_stream(source: &Source, seed: u64, duration: Duration) -> Result<Option<(TargetStream, Option<String>)>, SessionError> {
+    Ok(match source {
+        Source::Star => {
+            let cfg = StarConfig { duration_s: duration.as_secs_f64(), ..StarConfig::default() };
+            Some((star_session(seed, &cfg).map_err(|e| SessionError::Source(e.to_string()))?, None))
+        }
+        Source::Replay { path, group } => {
+            let r = load_joint_replay(path, &JointReplayOptions { group: *group, ..Default::default() }).map_err(|e| SessionError::Source(e.to_string()))?;
+            let mut report = r.report.to_string();
+            if !r.filled_joints.is_empty() {
+                report.push_str(&format!("; joints {:?} not in the file, held at the home pose", r.filled_joints));
+            }
+            Some((r.stream, Some(report)))
+        }
+        Source::EePath { path, group, time_scale } => {
+            let r = load_ee_path_replay(path, &EePathOptions { group: *group, time_scale: *time_scale }).map_err(|e| SessionError::Source(e.to_string()))?;
+            Some((r.stream, Some(r.report.to_string())))
+        }
+        Source::Ipc | Source::Hold => None,
+    })
+}
+
+/// A sink that publishes and, optionally, records.
+enum Sink {
+    Ipc(IpcFrameSink),
+    Null(NullSink),
+}
+
+impl FrameSink for Sink {
+    fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
+        match self {
+            Sink::Ipc(s) => s.publish(frame),
+            Sink::Null(s) => s.publish(frame),
+        }
+    }
+}
+
+enum Input<'a> {
+    Stream(StreamTargets<'a>),
+    Ipc(IpcTargets),
+    None(NoTargets),
+}
+
+impl TargetInput for Input<'_> {
+    fn poll(&mut self, elapsed_ns: u64) -> Option<crate::frames::TeleopTarget> {
+        match self {
+            Input::Stream(s) => s.poll(elapsed_ns),
+            Input::Ipc(s) => s.poll(elapsed_ns),
+            Input::None(s) => s.poll(elapsed_ns),
+        }
+    }
+}
+
+struct LoopResult {
+    run: Result<crate::backend::RunReport, BackendError>,
+    rt: RtReport,
+    frames: Option<Vec<JointFrame>>,
+}
+
+/// Runs a session to its end. `stop` ends it early (e.g. on Ctrl-C).
+pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<SessionSummary, SessionError> {
+    let stream = build_stream(&settings.source, settings.seed, settings.duration)?;
+    let start_q = stream.as_ref().map_or(sim_backend::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
+    let names = ServiceNames::new(&settings.service_prefix);
+    let shared = TickShared::new();
+    let stats_done = Arc::new(AtomicBool::new(false));
+    let stats_thread = stats::spawn(shared.clone(), stats_done.clone(), settings.ipc.then(|| names.clone()), Duration::from_secs(1));
+    let keep_frames = settings.record.is_some() || settings.pacing == Pacing::Virtual;
+    let ticks = settings.ticks();
+
+    let result = std::thread::scope(|scope| {
+        let handle = std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(scope, || -> Result<LoopResult, SessionError> {
+            // Ports first (they allocate), then RT setup, then the loop.
+            let node = if settings.ipc { Some(ipc::create_node("twinsync-rt-core")?) } else { None };
+            let sink = match &node {
+                Some(n) => Sink::Ipc(IpcFrameSink::new(n, &names)?),
+                None => Sink::Null(NullSink),
+            };
+            let input = match (&settings.source, &stream, &node) {
+                (Source::Ipc, _, Some(n)) => Input::Ipc(IpcTargets::new(n, &names)?),
+                (_, Some((s, _)), _) => Input::Stream(StreamTargets::new(s.cursor())),
+                _ => Input::None(NoTargets),
+            };
+            let memory = MemorySink::with_capacity(if keep_frames { ticks as usize + 1 } else { 0 });
+            let cfg = TickConfig {
+                limit_scale: settings.limit_scale,
+                max_target_age_ns: settings.max_target_age_ns,
+                max_ticks: ticks,
+                clock: if settings.pacing == Pacing::Virtual { FrameClock::Virtual } else { FrameClock::Monotonic },
+            };
+            let mut tick = ControlTick::new(cfg, (sink, memory), input, shared.clone(), stop.clone());
+            let mut backend = SimBackend::new(SimBackendConfig {
+                world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
+                pacing: settings.pacing,
+                faults: settings.faults.clone(),
+                link_timeout_ms: 100,
+            });
+            let rt = rt::apply(&settings.rt)?;
+            let run = backend.run(&mut tick);
+            let (_, memory) = tick.into_sink();
+            Ok(LoopResult { run, rt, frames: keep_frames.then(|| memory.into_frames()) })
+        });
+        match handle {
+            Ok(h) => h.join().map_err(|_| SessionError::LoopPanicked)?,
+            Err(e) => Err(SessionError::Source(format!("cannot start the real-time thread: {e}"))),
+        }
+    });
+    stats_done.store(true, Relaxed);
+    let outcome: StatsOutcome = stats_thread.join().map_err(|_| SessionError::LoopPanicked)?;
+    let result = result?;
+
+    let mut recorded_frames = None;
+    if let (Some(path), Some(frames)) = (&settings.record, &result.frames) {
+        crate::record::write_frames_file(path, frames).map_err(|source| SessionError::Record { path: path.clone(), source })?;
+        recorded_frames = Some(frames.len());
+    }
+    let s = outcome.stats;
+    let (end, error, states_lost) = match &result.run {
+        Ok(r) => ("finished", None, r.states_lost),
+        Err(e @ BackendError::Reflex { report, .. }) => ("reflex", Some(e.to_string()), report.states_lost),
+        Err(e @ BackendError::LinkLost { report, .. }) => ("link-lost", Some(e.to_string()), report.states_lost),
+    };
+    Ok(SessionSummary {
+        backend: "sim",
+        source: stream.as_ref().map_or_else(
+            || match settings.source {
+                Source::Ipc => "teleop targets over iceoryx2".to_string(),
+                _ => "none (the arm holds)".to_string(),
+            },
+            |(s, _)| s.description.clone(),
+        ),
+        source_report: stream.as_ref().and_then(|(_, r)| r.clone()),
+        clock: if settings.pacing == Pacing::Virtual { "virtual" } else { "real-time" },
+        seed: settings.seed,
+        duration_s: settings.duration.as_secs_f64(),
+        end,
+        error,
+        reflex: sim_backend::Reflex::try_from(s.reflex).ok().map(|r| r.name()),
+        ticks: s.ticks,
+        frames_published: s.frames_published,
+        publish_failures: s.publish_failures,
+        overruns: s.overruns,
+        late_wakeups: s.late_wakeups,
+        states_lost,
+        lateness_us: s.lateness_ns.into(),
+        tick_us: s.tick_ns.into(),
+        publish_us: s.publish_ns.into(),
+        subscribers_max: outcome.subscribers_max,
+        holding_ticks: s.holding_ticks,
+        watchdog_trips: s.watchdog_trips,
+        targets_received: s.targets_received,
+        targets_rejected: s.targets_rejected,
+        targets_clamped: s.targets_clamped,
+        invalid_states: s.invalid_states,
+        samples_dropped: s.samples_dropped,
+        frames_digest: result.frames.as_ref().map(|f| format!("{:016x}", frames_digest(f))),
+        recorded_frames,
+        rt: result.rt,
+    })
+}

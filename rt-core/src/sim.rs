@@ -1,0 +1,259 @@
+//! The simulated Panda behind the backend contract: [`sim_backend::world::SimPanda`] paced by a
+//! virtual clock or real time, with a [`FaultPlan`] applied to the link between arm and host.
+
+use crate::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming};
+use sim_backend::clock::{Pacer, Pacing};
+use sim_backend::faults::{Fault, FaultPlan};
+use sim_backend::kinematics::Pose;
+use sim_backend::world::{self, SimConfig, SimPanda};
+use sim_backend::Reflex;
+
+const PERIOD_NS: u64 = 1_000_000;
+
+/// Column-major 4x4 of a pose.
+pub fn pose_to_array(p: &Pose) -> [f64; 16] {
+    let m = p.to_homogeneous();
+    let mut out = [0.0; 16];
+    out.copy_from_slice(m.as_slice());
+    out
+}
+
+/// A pose from a column-major 4x4; `None` when it is not finite or not a rigid transform.
+pub fn array_to_pose(a: &[f64; 16]) -> Option<Pose> {
+    if a.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let m = nalgebra::Matrix4::from_column_slice(a);
+    let r = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let orthonormal = (r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-6 && (r.determinant() - 1.0).abs() < 1e-6;
+    let bottom_ok = (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
+    if !(orthonormal && bottom_ok) {
+        return None;
+    }
+    let rot = nalgebra::UnitQuaternion::from_matrix(&r);
+    Some(Pose::from_parts(nalgebra::Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]), rot))
+}
+
+/// Settings of [`SimBackend`].
+#[derive(Debug, Clone)]
+pub struct SimBackendConfig {
+    /// The simulated arm.
+    pub world: SimConfig,
+    /// Virtual clock or real time.
+    pub pacing: Pacing,
+    /// What goes wrong on the link, and when.
+    pub faults: FaultPlan,
+    /// Silence after which the run ends with [`BackendError::LinkLost`], ms.
+    pub link_timeout_ms: u64,
+}
+
+impl Default for SimBackendConfig {
+    fn default() -> Self {
+        Self { world: SimConfig::default(), pacing: Pacing::Virtual, faults: FaultPlan::none(), link_timeout_ms: 100 }
+    }
+}
+
+/// The simulated Panda as a [`RobotBackend`].
+#[derive(Debug)]
+pub struct SimBackend {
+    arm: SimPanda,
+    cfg: SimBackendConfig,
+}
+
+impl SimBackend {
+    /// A backend around a fresh simulated arm.
+    pub fn new(cfg: SimBackendConfig) -> Self {
+        Self { arm: SimPanda::new(cfg.world.clone()), cfg }
+    }
+
+    /// The simulated arm (for inspection after a run).
+    pub fn arm(&self) -> &SimPanda {
+        &self.arm
+    }
+
+    fn robot_state(&self, time_ns: u64) -> RobotState {
+        let s = self.arm.state();
+        RobotState {
+            time_ns,
+            q_rad: s.q_rad,
+            dq_rad_s: s.dq_rad_s,
+            tau_j_nm: s.tau_j_nm,
+            q_d_rad: s.q_d_rad,
+            o_t_ee: pose_to_array(&s.o_t_ee),
+            reflex: s.reflex.map_or(0, Reflex::code),
+        }
+    }
+}
+
+fn to_world(c: &Command) -> world::Command {
+    match c {
+        Command::Idle => world::Command::Idle,
+        Command::JointPositions(q) => world::Command::JointPositions(*q),
+        Command::CartesianPose(m) => match array_to_pose(m) {
+            Some(p) => world::Command::CartesianPose(p),
+            // Not a pose: the robot refuses it like a NaN command.
+            None => world::Command::JointPositions([f64::NAN; sim_backend::limits::JOINTS]),
+        },
+    }
+}
+
+impl RobotBackend for SimBackend {
+    fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError> {
+        let mut pacer = Pacer::new(self.cfg.pacing, PERIOD_NS);
+        let mut report = RunReport { cycles: 0, states_delivered: 0, states_lost: 0, final_state: self.robot_state(0) };
+        let (mut drop_left, mut nan_left, mut dead) = (0u32, 0u32, false);
+        let mut silent_ms = 0u64;
+        let mut last_delivery_cycle = 0u64;
+        let time_of = |pacer: &Pacer, deadline_ns: u64| match pacer.pacing() {
+            Pacing::Virtual => pacer.cycles() * PERIOD_NS,
+            Pacing::RealTime => deadline_ns,
+        };
+        loop {
+            let wake = pacer.wait_next();
+            report.cycles += 1;
+            while let Some(f) = self.cfg.faults.due(pacer.cycles()) {
+                match f {
+                    Fault::Stall { cycles } => {
+                        for _ in 0..cycles {
+                            self.arm.step(None);
+                        }
+                        report.states_lost += u64::from(cycles);
+                        report.cycles += u64::from(cycles);
+                        silent_ms += u64::from(cycles);
+                        pacer.skip(u64::from(cycles));
+                    }
+                    Fault::DropStates { count } => drop_left += count,
+                    Fault::DeadLink => dead = true,
+                    Fault::Reflex(r) => self.arm.inject_reflex(r),
+                    Fault::NanState { count } => nan_left += count,
+                }
+            }
+            let now_ns = time_of(&pacer, wake.deadline_ns);
+            if dead || drop_left > 0 {
+                drop_left = drop_left.saturating_sub(1);
+                self.arm.step(None);
+                report.states_lost += 1;
+                silent_ms += 1;
+                if silent_ms > self.cfg.link_timeout_ms {
+                    return Err(BackendError::LinkLost { silent_ms, report });
+                }
+                continue;
+            }
+            if let Some(r) = self.arm.state().reflex {
+                let mut state = self.robot_state(now_ns);
+                state.reflex = r.code();
+                let timing = TickTiming { period_ns: (pacer.cycles() - last_delivery_cycle) * PERIOD_NS, lateness_ns: wake.lateness_ns };
+                tick.on_state(&state, &timing);
+                report.states_delivered += 1;
+                report.final_state = state;
+                return Err(BackendError::Reflex { code: r.code(), at_ns: now_ns, report });
+            }
+            silent_ms = 0;
+            let mut state = self.robot_state(now_ns);
+            if nan_left > 0 {
+                nan_left -= 1;
+                state.q_rad = [f64::NAN; sim_backend::limits::JOINTS];
+                state.tau_j_nm = [f64::NAN; sim_backend::limits::JOINTS];
+            }
+            let timing = TickTiming { period_ns: (pacer.cycles() - last_delivery_cycle) * PERIOD_NS, lateness_ns: wake.lateness_ns };
+            last_delivery_cycle = pacer.cycles();
+            let out = tick.on_state(&state, &timing);
+            report.states_delivered += 1;
+            report.final_state = state;
+            self.arm.step(Some(&to_world(&out.command)));
+            if out.finished {
+                return Ok(report);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backend::TickOutput;
+
+    struct Hold {
+        seen: Vec<(RobotState, TickTiming)>,
+        stop_after: usize,
+    }
+
+    impl Tick for Hold {
+        fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
+            self.seen.push((*state, *timing));
+            TickOutput { command: Command::JointPositions(self.seen[0].0.q_rad), finished: self.seen.len() >= self.stop_after }
+        }
+    }
+
+    fn backend(faults: Vec<sim_backend::faults::FaultEvent>) -> SimBackend {
+        SimBackend::new(SimBackendConfig { faults: FaultPlan::new(faults), ..SimBackendConfig::default() })
+    }
+
+    #[test]
+    fn the_backend_calls_the_tick_every_millisecond_until_finished() {
+        let mut b = backend(vec![]);
+        let mut t = Hold { seen: Vec::new(), stop_after: 10 };
+        let r = b.run(&mut t).expect("clean run");
+        assert_eq!(r.states_delivered, 10);
+        let times: Vec<u64> = t.seen.iter().map(|(s, _)| s.time_ns).collect();
+        assert_eq!(times, (1..=10).map(|k| k * 1_000_000).collect::<Vec<_>>());
+        assert!(t.seen.iter().all(|(_, tm)| tm.period_ns == 1_000_000 && tm.lateness_ns.is_none()));
+    }
+
+    #[test]
+    fn dropped_states_show_as_a_longer_period() {
+        use sim_backend::faults::{Fault, FaultEvent};
+        let mut b = backend(vec![FaultEvent { at_ms: 3, fault: Fault::DropStates { count: 2 } }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: 5 };
+        let r = b.run(&mut t).expect("clean run");
+        assert_eq!(r.states_lost, 2);
+        assert_eq!(t.seen[2].1.period_ns, 3_000_000);
+        assert_eq!(t.seen[2].0.time_ns, 5_000_000);
+    }
+
+    #[test]
+    fn a_dead_link_ends_the_run_with_an_error() {
+        use sim_backend::faults::{Fault, FaultEvent};
+        let mut b = backend(vec![FaultEvent { at_ms: 5, fault: Fault::DeadLink }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: usize::MAX };
+        match b.run(&mut t) {
+            Err(BackendError::LinkLost { silent_ms, report }) => {
+                assert_eq!(silent_ms, 101);
+                assert_eq!(report.states_delivered, 4);
+            }
+            other => panic!("expected a lost link, got {other:?}"),
+        }
+        // behind the dead link the arm stopped itself after 20 lost commands, as the Panda does
+        assert_eq!(b.arm().state().reflex, Some(Reflex::CommunicationConstraintsViolation));
+    }
+
+    #[test]
+    fn an_injected_reflex_is_delivered_once_then_the_run_ends() {
+        use sim_backend::faults::{Fault, FaultEvent};
+        let mut b = backend(vec![FaultEvent { at_ms: 4, fault: Fault::Reflex(Reflex::CartesianReflex) }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: usize::MAX };
+        let e = b.run(&mut t).expect_err("reflex");
+        assert!(matches!(e, BackendError::Reflex { code, .. } if code == Reflex::CartesianReflex.code()));
+        assert_eq!(t.seen.last().map(|(s, _)| s.reflex), Some(Reflex::CartesianReflex.code()));
+        assert!(e.to_string().contains("cartesian_reflex"), "{e}");
+    }
+
+    #[test]
+    fn nan_states_reach_the_tick() {
+        use sim_backend::faults::{Fault, FaultEvent};
+        let mut b = backend(vec![FaultEvent { at_ms: 2, fault: Fault::NanState { count: 1 } }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: 3 };
+        b.run(&mut t).expect("clean run");
+        assert!(t.seen[1].0.q_rad[0].is_nan());
+        assert!(t.seen[2].0.q_rad[0].is_finite());
+    }
+
+    #[test]
+    fn poses_round_trip_through_arrays_and_garbage_is_refused() {
+        let p = sim_backend::kinematics::forward(&sim_backend::limits::Q_HOME_RAD);
+        let back = array_to_pose(&pose_to_array(&p)).expect("a pose");
+        assert!(sim_backend::kinematics::pose_error(&p, &back).norm() < 1e-12);
+        assert!(array_to_pose(&[0.0; 16]).is_none());
+        assert!(array_to_pose(&[f64::NAN; 16]).is_none());
+    }
+}

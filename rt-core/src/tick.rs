@@ -1,0 +1,268 @@
+//! The 1 kHz tick: publish the frame, take the newest target, rate-limit it, watch its age.
+//!
+//! Everything here is a plain function over fixed-size arrays: no allocation, no lock, no log,
+//! no waiting. Timing samples go to the stats thread through a lock-free queue; counters are
+//! relaxed atomics.
+
+use crate::backend::{Command, RobotState, Tick, TickOutput, TickTiming};
+use crate::frames::{status, JointFrame, TargetMode, TeleopTarget, JOINTS};
+use crate::limiter::{joint_target_clamped, CartesianRateLimiter, Goal, JointRateLimiter};
+use crate::ports::{FrameSink, TargetInput};
+use crate::sim::{array_to_pose, pose_to_array};
+use crate::stats::{TickSample, TickShared};
+use sim_backend::clock::monotonic_ns;
+use sim_backend::kinematics::Pose;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::sync::Arc;
+
+const PERIOD_NS: u64 = 1_000_000;
+
+/// Which clock frame timestamps are on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FrameClock {
+    /// The robot's time is the host's `CLOCK_MONOTONIC`: `sent_ns` is read from it.
+    Monotonic,
+    /// Virtual time: `sent_ns` equals `stamp_ns`, keeping frames deterministic.
+    Virtual,
+}
+
+/// Validated settings of the tick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TickConfig {
+    /// Fraction (0, 1] of the Panda limits the rate limiter uses.
+    pub limit_scale: f64,
+    /// The arm holds when the newest target is older than this, ns.
+    pub max_target_age_ns: u64,
+    /// Stop after this many ticks (`u64::MAX`: until stopped).
+    pub max_ticks: u64,
+    /// Clock of the frame timestamps.
+    pub clock: FrameClock,
+}
+
+impl Default for TickConfig {
+    fn default() -> Self {
+        Self { limit_scale: 1.0, max_target_age_ns: 50_000_000, max_ticks: u64::MAX, clock: FrameClock::Virtual }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+enum ActiveTarget {
+    Joint([f64; JOINTS]),
+    Cartesian(Pose),
+}
+
+#[derive(Debug, Clone)]
+enum Motion {
+    None,
+    Joint(JointRateLimiter),
+    Cartesian(CartesianRateLimiter),
+}
+
+/// The control tick, generic over where frames go and where targets come from.
+#[derive(Debug)]
+pub struct ControlTick<S: FrameSink, I: TargetInput> {
+    cfg: TickConfig,
+    sink: S,
+    input: I,
+    shared: Arc<TickShared>,
+    stop: Arc<AtomicBool>,
+    seq: u64,
+    origin_ns: Option<u64>,
+    motion: Motion,
+    target: Option<(ActiveTarget, u64, bool)>,
+    was_fresh: bool,
+    last_valid: Option<([f64; JOINTS], [f64; 16])>,
+}
+
+impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
+    /// A tick that has seen nothing yet. `stop` ends the loop at the next tick when set.
+    pub fn new(cfg: TickConfig, sink: S, input: I, shared: Arc<TickShared>, stop: Arc<AtomicBool>) -> Self {
+        Self {
+            cfg,
+            sink,
+            input,
+            shared,
+            stop,
+            seq: 0,
+            origin_ns: None,
+            motion: Motion::None,
+            target: None,
+            was_fresh: false,
+            last_valid: None,
+        }
+    }
+
+    /// The sink (to read a [`crate::ports::MemorySink`] after a run).
+    pub fn sink(&self) -> &S {
+        &self.sink
+    }
+
+    /// Takes the sink out.
+    pub fn into_sink(self) -> S {
+        self.sink
+    }
+
+    /// Ticks run.
+    pub fn ticks(&self) -> u64 {
+        self.seq
+    }
+
+    fn take_target(&mut self, t: &TeleopTarget, elapsed_ns: u64) -> u32 {
+        let c = &self.shared.counters;
+        c.targets_received.fetch_add(1, Relaxed);
+        let candidate = match TargetMode::try_from(t.mode) {
+            Ok(TargetMode::Joint) if t.q_rad.iter().all(|v| v.is_finite()) => Some(ActiveTarget::Joint(t.q_rad)),
+            Ok(TargetMode::Cartesian) => array_to_pose(&t.o_t_ee).map(ActiveTarget::Cartesian),
+            _ => None,
+        };
+        let fits_motion = matches!(
+            (&self.motion, &candidate),
+            (Motion::None, _) | (Motion::Joint(_), Some(ActiveTarget::Joint(_))) | (Motion::Cartesian(_), Some(ActiveTarget::Cartesian(_)))
+        );
+        match candidate {
+            Some(a) if fits_motion => {
+                let clamped = matches!(a, ActiveTarget::Joint(q) if joint_target_clamped(&q));
+                if clamped {
+                    c.targets_clamped.fetch_add(1, Relaxed);
+                }
+                self.target = Some((a, elapsed_ns, clamped));
+                0
+            }
+            _ => {
+                c.targets_rejected.fetch_add(1, Relaxed);
+                status::TARGET_REJECTED
+            }
+        }
+    }
+
+    fn command(&mut self, fresh: bool, state: &RobotState) -> Command {
+        if state.reflex != 0 {
+            // The arm stopped; a new motion must start from wherever it is.
+            self.motion = Motion::None;
+            return Command::Idle;
+        }
+        let target = self.target.filter(|_| fresh).map(|t| t.0);
+        if let (Motion::None, Some(t), Some((q, pose))) = (&self.motion, target, self.last_valid) {
+            self.motion = match t {
+                ActiveTarget::Joint(_) => Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale)),
+                ActiveTarget::Cartesian(_) => match array_to_pose(&pose) {
+                    Some(p) => Motion::Cartesian(CartesianRateLimiter::new(&p, self.cfg.limit_scale)),
+                    None => Motion::None,
+                },
+            };
+        }
+        match &mut self.motion {
+            Motion::None => Command::Idle,
+            Motion::Joint(l) => {
+                let goal = match target {
+                    Some(ActiveTarget::Joint(q)) => Goal::Track(q),
+                    _ => Goal::Stop,
+                };
+                Command::JointPositions(l.step(&goal))
+            }
+            Motion::Cartesian(l) => {
+                let goal = match &target {
+                    Some(ActiveTarget::Cartesian(p)) => Some(p),
+                    _ => None,
+                };
+                Command::CartesianPose(pose_to_array(&l.step(goal)))
+            }
+        }
+    }
+}
+
+fn finite(a: &[f64]) -> bool {
+    a.iter().all(|v| v.is_finite())
+}
+
+impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
+    fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
+        let t0 = monotonic_ns();
+        let origin = *self.origin_ns.get_or_insert(state.time_ns);
+        let elapsed_ns = state.time_ns.saturating_sub(origin);
+        let mut bits = 0u32;
+
+        if finite(&state.q_rad) && finite(&state.dq_rad_s) && finite(&state.tau_j_nm) && finite(&state.o_t_ee) {
+            self.last_valid = Some((state.q_rad, state.o_t_ee));
+        } else {
+            bits |= status::STATE_INVALID;
+            self.shared.counters.invalid_states.fetch_add(1, Relaxed);
+        }
+        if timing.period_ns > PERIOD_NS {
+            bits |= status::GAP;
+        }
+        let late = timing.lateness_ns.is_some_and(|l| l > PERIOD_NS);
+        if late {
+            bits |= status::LATE;
+        }
+        if state.reflex != 0 {
+            bits |= status::REFLEX;
+        }
+
+        if let Some(t) = self.input.poll(elapsed_ns) {
+            bits |= self.take_target(&t, elapsed_ns);
+        }
+        let fresh = self.target.is_some_and(|(_, seen, _)| elapsed_ns - seen <= self.cfg.max_target_age_ns);
+        if !fresh {
+            bits |= status::HOLDING;
+            self.shared.counters.holding_ticks.fetch_add(1, Relaxed);
+            if self.was_fresh {
+                self.shared.counters.watchdog_trips.fetch_add(1, Relaxed);
+            }
+        }
+        self.was_fresh = fresh;
+        if self.target.is_some_and(|(_, _, clamped)| clamped) && fresh {
+            bits |= status::TARGET_CLAMPED;
+        }
+
+        let command = self.command(fresh, state);
+        let q_cmd_rad = match &command {
+            Command::JointPositions(q) => *q,
+            _ => state.q_d_rad,
+        };
+        match self.motion {
+            Motion::None => {}
+            Motion::Joint(_) => bits |= status::MOTION,
+            Motion::Cartesian(_) => bits |= status::MOTION | status::CARTESIAN,
+        }
+
+        let p0 = monotonic_ns();
+        let frame = JointFrame {
+            seq: self.seq,
+            stamp_ns: state.time_ns,
+            sent_ns: match self.cfg.clock {
+                FrameClock::Monotonic => p0,
+                FrameClock::Virtual => state.time_ns,
+            },
+            q_rad: state.q_rad,
+            dq_rad_s: state.dq_rad_s,
+            tau_measured_nm: state.tau_j_nm,
+            q_cmd_rad,
+            status: bits,
+            reflex: state.reflex,
+        };
+        match self.sink.publish(&frame) {
+            Ok(()) => self.shared.counters.frames_published.fetch_add(1, Relaxed),
+            Err(_) => self.shared.counters.publish_failures.fetch_add(1, Relaxed),
+        };
+        let t1 = monotonic_ns();
+        self.seq += 1;
+        self.shared.counters.ticks.fetch_add(1, Relaxed);
+
+        let tick_ns = t1.saturating_sub(t0);
+        if timing.lateness_ns.unwrap_or(0) + tick_ns > PERIOD_NS {
+            self.shared.counters.overruns.fetch_add(1, Relaxed);
+        }
+        if late {
+            self.shared.counters.late_wakeups.fetch_add(1, Relaxed);
+        }
+        self.shared.counters.reflex.store(state.reflex, Relaxed);
+        let sample = TickSample { lateness_ns: timing.lateness_ns.unwrap_or(u64::MAX), tick_ns, publish_ns: t1.saturating_sub(p0) };
+        if self.shared.samples.push(sample).is_err() {
+            self.shared.counters.samples_dropped.fetch_add(1, Relaxed);
+        }
+
+        let finished = self.seq >= self.cfg.max_ticks || self.stop.load(Relaxed);
+        TickOutput { command, finished }
+    }
+}
