@@ -323,7 +323,7 @@ impl Settings {
         if !(age_ms.is_finite() && (1.0..=10_000.0).contains(&age_ms)) {
             return Err(invalid("control.max-target-age-ms", format!("must be within 1..=10000 ms, got {age_ms}")));
         }
-        let limit_scale = c.control.limit_scale.unwrap_or(0.9);
+        let limit_scale = c.control.limit_scale.unwrap_or(crate::limiter::DEFAULT_LIMIT_SCALE);
         if !(limit_scale > 0.0 && limit_scale <= 1.0) {
             return Err(invalid("control.limit-scale", format!("must be within (0, 1], got {limit_scale}")));
         }

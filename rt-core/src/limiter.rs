@@ -67,6 +67,8 @@ pub struct JerkLimitedTracker<const N: usize> {
     x: [f64; N],
     v: [f64; N],
     a: [f64; N],
+    /// The previous cycle's (clamped) target, NaN when there was none.
+    last_target: [f64; N],
 }
 
 /// The largest acceleration `a > 0` from velocity `v` that can still be ramped down to zero by
@@ -84,7 +86,7 @@ fn accel_room(v: f64, v_max: f64, j_max: f64) -> f64 {
 impl<const N: usize> JerkLimitedTracker<N> {
     /// At rest at `x0`.
     pub fn new(limits: [AxisLimits; N], x0: [f64; N]) -> Self {
-        Self { limits, x: x0, v: [0.0; N], a: [0.0; N] }
+        Self { limits, x: x0, v: [0.0; N], a: [0.0; N], last_target: [f64::NAN; N] }
     }
 
     /// The last command.
@@ -110,6 +112,7 @@ impl<const N: usize> JerkLimitedTracker<N> {
                 _ => None,
             };
             self.step_axis(i, target);
+            self.last_target[i] = target.unwrap_or(f64::NAN);
         }
         self.x
     }
@@ -128,8 +131,11 @@ impl<const N: usize> JerkLimitedTracker<N> {
             lo = mid;
             hi = mid;
         }
-        if let Some(t) = target {
-            // Exact hit if the limits allow it.
+        // Exact hit if the limits allow it, for a target that moves (a stream): snapping onto a
+        // target that stands still would leave the axis moving at the target, and ring.
+        let moving = target.is_some_and(|t| t != self.last_target[i]);
+        let arrived = target.is_some_and(|t| (t - x).abs() <= 1e-9);
+        if let Some(t) = target.filter(|_| moving || arrived) {
             let v1 = (t - x) / DT;
             let a1 = (v1 - v) / DT;
             let can_stop = v1 <= braking_speed(l.max - t, &l) + l.a * DT && -v1 <= braking_speed(t - l.min, &l) + l.a * DT;
@@ -166,6 +172,11 @@ impl<const N: usize> JerkLimitedTracker<N> {
 fn braking_speed(distance: f64, l: &AxisLimits) -> f64 {
     (2.0 * BRAKING_SHARE * l.a * distance.max(0.0)).sqrt()
 }
+
+/// Default fraction of the Panda's velocity, acceleration and jerk limits the limiter plans with.
+/// Commanding at 100 % leaves no room for the joint controllers' following error: the measured
+/// velocity then overshoots the limit and the arm stops with `joint_velocity_violation`.
+pub const DEFAULT_LIMIT_SCALE: f64 = 0.9;
 
 /// Margin kept from the joint position limits, rad.
 pub const JOINT_MARGIN_RAD: f64 = 0.01;

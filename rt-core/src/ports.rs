@@ -81,6 +81,16 @@ impl<A: FrameSink, B: FrameSink> FrameSink for (A, B) {
     }
 }
 
+/// An optional sink: `None` takes every frame and keeps nothing.
+impl<S: FrameSink> FrameSink for Option<S> {
+    fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
+        match self {
+            Some(s) => s.publish(frame),
+            None => Ok(()),
+        }
+    }
+}
+
 impl<S: FrameSink + ?Sized> FrameSink for &mut S {
     fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
         (**self).publish(frame)

@@ -203,7 +203,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                 (_, Some((s, _)), _) => Input::Stream(StreamTargets::new(s.cursor())),
                 _ => Input::None(NoTargets),
             };
-            let memory = MemorySink::with_capacity(if keep_frames { ticks as usize + 1 } else { 0 });
+            let memory = keep_frames.then(|| MemorySink::with_capacity(ticks as usize + 1));
             let cfg = TickConfig {
                 limit_scale: settings.limit_scale,
                 max_target_age_ns: settings.max_target_age_ns,
@@ -220,7 +220,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             let rt = rt::apply(&settings.rt)?;
             let run = backend.run(&mut tick);
             let (_, memory) = tick.into_sink();
-            Ok(LoopResult { run, rt, frames: keep_frames.then(|| memory.into_frames()) })
+            Ok(LoopResult { run, rt, frames: memory.map(MemorySink::into_frames) })
         });
         match handle {
             Ok(h) => h.join().map_err(|_| SessionError::LoopPanicked)?,

@@ -41,7 +41,7 @@ pub struct TickConfig {
 
 impl Default for TickConfig {
     fn default() -> Self {
-        Self { limit_scale: 1.0, max_target_age_ns: 50_000_000, max_ticks: u64::MAX, clock: FrameClock::Virtual }
+        Self { limit_scale: crate::limiter::DEFAULT_LIMIT_SCALE, max_target_age_ns: 50_000_000, max_ticks: u64::MAX, clock: FrameClock::Virtual }
     }
 }
 
@@ -71,6 +71,8 @@ pub struct ControlTick<S: FrameSink, I: TargetInput> {
     motion: Motion,
     target: Option<(ActiveTarget, u64, bool)>,
     was_fresh: bool,
+    /// Where a new motion starts: the robot's desired joint angles (noise-free, what its
+    /// motion generator compares the first command with) and its end-effector pose.
     last_valid: Option<([f64; JOINTS], [f64; 16])>,
 }
 
@@ -183,7 +185,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         let mut bits = 0u32;
 
         if finite(&state.q_rad) && finite(&state.dq_rad_s) && finite(&state.tau_j_nm) && finite(&state.o_t_ee) {
-            self.last_valid = Some((state.q_rad, state.o_t_ee));
+            self.last_valid = Some((state.q_d_rad, state.o_t_ee));
         } else {
             bits |= status::STATE_INVALID;
             self.shared.counters.invalid_states.fetch_add(1, Relaxed);
