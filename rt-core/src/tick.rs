@@ -137,7 +137,10 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         }
     }
 
-    fn command(&mut self, fresh: bool, state: &RobotState) -> Command {
+    /// The next command. After a gap (`cycles` > 1: lost or stalled states) the limiter advances
+    /// over the missed cycles, so the robot's finite differences over the gap see the same smooth
+    /// trajectory instead of a velocity drop.
+    fn command(&mut self, fresh: bool, state: &RobotState, cycles: u64) -> Command {
         if state.reflex != 0 {
             // The arm stopped; a new motion must start from wherever it is.
             self.motion = Motion::None;
@@ -160,14 +163,22 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
                     Some(ActiveTarget::Joint(q)) => Goal::Track(q),
                     _ => Goal::Stop,
                 };
-                Command::JointPositions(l.step(&goal))
+                let mut q = l.step(&goal);
+                for _ in 1..cycles {
+                    q = l.step(&goal);
+                }
+                Command::JointPositions(q)
             }
             Motion::Cartesian(l) => {
                 let goal = match &target {
                     Some(ActiveTarget::Cartesian(p)) => Some(p),
                     _ => None,
                 };
-                Command::CartesianPose(pose_to_array(&l.step(goal)))
+                let mut p = l.step(goal);
+                for _ in 1..cycles {
+                    p = l.step(goal);
+                }
+                Command::CartesianPose(pose_to_array(&p))
             }
         }
     }
@@ -217,7 +228,9 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
             bits |= status::TARGET_CLAMPED;
         }
 
-        let command = self.command(fresh, state);
+        // The robot stops after 20 lost cycles, so a longer gap is never bridged.
+        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(sim_backend::world::MAX_LOST_COMMANDS));
+        let command = self.command(fresh, state, cycles);
         let q_cmd_rad = match &command {
             Command::JointPositions(q) => *q,
             _ => state.q_d_rad,

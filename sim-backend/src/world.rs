@@ -150,6 +150,8 @@ pub struct SimPanda {
     cart_last: Pose,
     /// Cycles since the last received command (1 when every command arrives).
     cycles_since_command: u32,
+    /// Commands left before acceleration and jerk are checked again after a gap.
+    reprime: u8,
 }
 
 impl SimPanda {
@@ -182,6 +184,7 @@ impl SimPanda {
             cart_origin: pose,
             cart_last: pose,
             cycles_since_command: 1,
+            reprime: 0,
         }
     }
 
@@ -299,9 +302,17 @@ impl SimPanda {
         }
     }
 
-    /// The joint motion generator's checks, by finite differences over the cycles since the last
-    /// accepted command.
+    /// The joint motion generator's checks, by finite differences of consecutive commands.
+    ///
+    /// Across lost cycles there is nothing to difference against: how the Panda treats them is
+    /// not documented in detail, so the generator here checks the average velocity over the gap
+    /// and re-primes its acceleration and jerk history over the next two commands. Twenty lost
+    /// commands in a row still stop the arm ([`MAX_LOST_COMMANDS`]).
     fn check_joint_command(&mut self, qc: &[f64; JOINTS]) -> Option<Reflex> {
+        let gap = self.cycles_since_command > 1;
+        if gap {
+            self.reprime = 2;
+        }
         let dt = PERIOD_S * f64::from(self.cycles_since_command);
         let h = self.joint_cmd;
         let mut next = h;
@@ -315,15 +326,20 @@ impl SimPanda {
             if v.abs() > DQ_MAX_RAD_S[j] + slack(DQ_MAX_RAD_S[j]) {
                 return Some(Reflex::JointMotionGeneratorVelocityLimitsViolation);
             }
-            if a.abs() > DDQ_MAX_RAD_S2[j] + slack(DDQ_MAX_RAD_S2[j]) {
-                return Some(Reflex::JointMotionGeneratorVelocityDiscontinuity);
-            }
-            if jerk.abs() > DDDQ_MAX_RAD_S3[j] + slack(DDDQ_MAX_RAD_S3[j]) {
-                return Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity);
+            if self.reprime == 0 {
+                if a.abs() > DDQ_MAX_RAD_S2[j] + slack(DDQ_MAX_RAD_S2[j]) {
+                    return Some(Reflex::JointMotionGeneratorVelocityDiscontinuity);
+                }
+                if jerk.abs() > DDDQ_MAX_RAD_S3[j] + slack(DDDQ_MAX_RAD_S3[j]) {
+                    return Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity);
+                }
             }
             next.x[j] = qc[j];
             next.v[j] = v;
-            next.a[j] = a;
+            next.a[j] = if gap { 0.0 } else { a };
+        }
+        if !gap {
+            self.reprime = self.reprime.saturating_sub(1);
         }
         self.joint_cmd = next;
         self.state.q_d_rad = *qc;
@@ -549,6 +565,33 @@ mod tests {
             let c = Command::JointPositions(q);
             assert_eq!(a.step(if lost { None } else { Some(&c) }), None, "cycle {k}");
         }
+    }
+
+    #[test]
+    fn after_a_gap_velocity_is_checked_over_the_gap_then_the_history_reprimes() {
+        let traj = |k: u32| {
+            let t = f64::from(k) * 1e-3;
+            let mut q = Q_HOME_RAD;
+            q[1] += 0.5 * t * t; // 1 rad/s^2 on joint 2
+            q
+        };
+        let mut a = arm();
+        for k in 0..500 {
+            a.step(Some(&Command::JointPositions(traj(k))));
+        }
+        for _ in 0..5 {
+            a.step(None);
+        }
+        for k in 505..520 {
+            assert_eq!(a.step(Some(&Command::JointPositions(traj(k)))), None, "cycle {k}");
+        }
+        // a jump over a gap is still a velocity violation
+        let mut b = arm();
+        b.step(Some(&Command::JointPositions(Q_HOME_RAD)));
+        b.step(None);
+        let mut far = Q_HOME_RAD;
+        far[1] += 0.01; // 5 rad/s over 2 ms
+        assert_eq!(b.step(Some(&Command::JointPositions(far))), Some(Reflex::JointMotionGeneratorVelocityLimitsViolation));
     }
 
     #[test]
