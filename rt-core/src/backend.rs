@@ -112,5 +112,8 @@ pub trait RobotBackend {
     /// Runs the loop: calls `tick.on_state` every cycle until it returns `finished`, the arm
     /// stops with a reflex, or the link is lost. After a reflex the tick is called once more
     /// with the state that carries it (so it can be published), and its command is ignored.
+    // The error carries the run report by value: it is made once, on the RT thread, where boxing
+    // would allocate.
+    #[allow(clippy::result_large_err)]
     fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError>;
 }

@@ -28,7 +28,11 @@ pub struct IpcError {
 }
 
 fn err(action: &'static str, name: &str, e: impl core::fmt::Debug) -> IpcError {
-    IpcError { action, name: name.to_string(), detail: format!("{e:?}") }
+    IpcError {
+        action,
+        name: name.to_string(),
+        detail: format!("{e:?}"),
+    }
 }
 
 /// The service names of one twinsync deployment.
@@ -40,7 +44,9 @@ pub struct ServiceNames {
 impl ServiceNames {
     /// Names under `prefix` (e.g. `twinsync`, or a per-test prefix).
     pub fn new(prefix: &str) -> Self {
-        Self { prefix: prefix.trim_end_matches('/').to_string() }
+        Self {
+            prefix: prefix.trim_end_matches('/').to_string(),
+        }
     }
 
     /// The prefix.
@@ -101,7 +107,10 @@ fn service_name(name: &str) -> Result<ServiceName, IpcError> {
 }
 
 /// The joint-frame service (created or opened with the settings every process shares).
-pub fn joint_frame_service(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<PortFactory<ipc::Service, JointFrame, ()>, IpcError> {
+pub fn joint_frame_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, JointFrame, ()>, IpcError> {
     let name = names.joint_frames();
     node.service_builder(&service_name(&name)?)
         .publish_subscribe::<JointFrame>()
@@ -116,7 +125,10 @@ pub fn joint_frame_service(node: &Node<ipc::Service>, names: &ServiceNames) -> R
 }
 
 /// The teleop-target service.
-pub fn teleop_target_service(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<PortFactory<ipc::Service, TeleopTarget, ()>, IpcError> {
+pub fn teleop_target_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, TeleopTarget, ()>, IpcError> {
     let name = names.teleop_targets();
     node.service_builder(&service_name(&name)?)
         .publish_subscribe::<TeleopTarget>()
@@ -131,7 +143,10 @@ pub fn teleop_target_service(node: &Node<ipc::Service>, names: &ServiceNames) ->
 }
 
 /// The loop-health service; late subscribers get the last publication.
-pub fn rt_stats_service(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<PortFactory<ipc::Service, RtStats, ()>, IpcError> {
+pub fn rt_stats_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, RtStats, ()>, IpcError> {
     let name = names.rt_stats();
     node.service_builder(&service_name(&name)?)
         .publish_subscribe::<RtStats>()
@@ -159,7 +174,10 @@ pub fn frame_subscriber(
 }
 
 /// A publisher of teleop targets (for operators, tools and tests).
-pub fn target_publisher(node: &Node<ipc::Service>, names: &ServiceNames) -> Result<Publisher<ipc::Service, TeleopTarget, ()>, IpcError> {
+pub fn target_publisher(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<Publisher<ipc::Service, TeleopTarget, ()>, IpcError> {
     teleop_target_service(node, names)?
         .publisher_builder()
         .backpressure_strategy(BackpressureStrategy::DiscardData)
@@ -188,8 +206,15 @@ impl IpcFrameSink {
 
 impl FrameSink for IpcFrameSink {
     fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
-        let sample = self.publisher.loan_uninit().map_err(|_| PublishError::Loan)?;
-        sample.write_payload(*frame).send().map(|_| ()).map_err(|_| PublishError::Send)
+        let sample = self
+            .publisher
+            .loan_uninit()
+            .map_err(|_| PublishError::Loan)?;
+        sample
+            .write_payload(*frame)
+            .send()
+            .map(|_| ())
+            .map_err(|_| PublishError::Send)
     }
 }
 
@@ -208,7 +233,10 @@ impl IpcTargets {
             .buffer_size(16)
             .create()
             .map_err(|e| err("subscribe to", &names.teleop_targets(), e))?;
-        Ok(Self { subscriber, receive_errors: 0 })
+        Ok(Self {
+            subscriber,
+            receive_errors: 0,
+        })
     }
 
     /// Receives that failed (counted, never fatal).

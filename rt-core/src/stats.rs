@@ -69,7 +69,10 @@ pub struct TickShared {
 impl TickShared {
     /// Fresh counters and an empty queue of [`SAMPLE_QUEUE_LEN`].
     pub fn new() -> Arc<Self> {
-        Arc::new(Self { counters: TickCounters::default(), samples: ArrayQueue::new(SAMPLE_QUEUE_LEN) })
+        Arc::new(Self {
+            counters: TickCounters::default(),
+            samples: ArrayQueue::new(SAMPLE_QUEUE_LEN),
+        })
     }
 }
 
@@ -91,7 +94,13 @@ pub struct PercentilesUs {
 impl From<Percentiles> for PercentilesUs {
     fn from(p: Percentiles) -> Self {
         let us = |v: u64| v as f64 / 1e3;
-        Self { p50: us(p.p50), p99: us(p.p99), p999: us(p.p999), max: us(p.max), count: p.count }
+        Self {
+            p50: us(p.p50),
+            p99: us(p.p99),
+            p999: us(p.p999),
+            max: us(p.max),
+            count: p.count,
+        }
     }
 }
 
@@ -105,19 +114,30 @@ pub struct Collector {
 
 fn histogram() -> Histogram<u64> {
     // 1 ns .. 100 s at 3 significant digits; bounds are constant and valid.
-    Histogram::new_with_bounds(1, 100_000_000_000, 3).unwrap_or_else(|_| Histogram::new(3).unwrap_or_else(|_| unreachable!()))
+    Histogram::new_with_bounds(1, 100_000_000_000, 3)
+        .unwrap_or_else(|_| Histogram::new(3).unwrap_or_else(|_| unreachable!()))
 }
 
 fn percentiles(h: &Histogram<u64>) -> Percentiles {
     if h.is_empty() {
         return Percentiles::default();
     }
-    Percentiles { p50: h.value_at_quantile(0.5), p99: h.value_at_quantile(0.99), p999: h.value_at_quantile(0.999), max: h.max(), count: h.len() }
+    Percentiles {
+        p50: h.value_at_quantile(0.5),
+        p99: h.value_at_quantile(0.99),
+        p999: h.value_at_quantile(0.999),
+        max: h.max(),
+        count: h.len(),
+    }
 }
 
 impl Default for Collector {
     fn default() -> Self {
-        Self { lateness: histogram(), tick: histogram(), publish: histogram() }
+        Self {
+            lateness: histogram(),
+            tick: histogram(),
+            publish: histogram(),
+        }
     }
 }
 
@@ -134,7 +154,13 @@ impl Collector {
     }
 
     /// The current statistics.
-    pub fn snapshot(&self, shared: &TickShared, seq: u64, uptime: Duration, subscribers: u64) -> RtStats {
+    pub fn snapshot(
+        &self,
+        shared: &TickShared,
+        seq: u64,
+        uptime: Duration,
+        subscribers: u64,
+    ) -> RtStats {
         let c = &shared.counters;
         RtStats {
             seq,
@@ -174,14 +200,24 @@ pub struct StatsOutcome {
 
 /// Runs the stats thread until `done` is set. With `names`, publishes [`RtStats`] every
 /// `interval` and watches the frame service's subscriber count.
-pub fn spawn(shared: Arc<TickShared>, done: Arc<AtomicBool>, names: Option<ServiceNames>, interval: Duration) -> std::thread::JoinHandle<StatsOutcome> {
+pub fn spawn(
+    shared: Arc<TickShared>,
+    done: Arc<AtomicBool>,
+    names: Option<ServiceNames>,
+    interval: Duration,
+) -> std::thread::JoinHandle<StatsOutcome> {
     std::thread::Builder::new()
         .name("twinsync-stats".into())
         .spawn(move || run(&shared, &done, names.as_ref(), interval))
         .unwrap_or_else(|e| panic!("cannot start the stats thread: {e}"))
 }
 
-fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, interval: Duration) -> StatsOutcome {
+fn run(
+    shared: &TickShared,
+    done: &AtomicBool,
+    names: Option<&ServiceNames>,
+    interval: Duration,
+) -> StatsOutcome {
     let start = Instant::now();
     let mut collector = Collector::default();
     // iceoryx2 ports live on this thread (ipc::Service is single-threaded).
@@ -189,10 +225,18 @@ fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, int
         let node = ipc::create_node("twinsync-rt-stats").ok()?;
         let frames = ipc::joint_frame_service(&node, n).ok()?;
         let stats = ipc::rt_stats_service(&node, n).ok()?;
-        let publisher = stats.publisher_builder().backpressure_strategy(iceoryx2::prelude::BackpressureStrategy::DiscardData).create().ok()?;
+        let publisher = stats
+            .publisher_builder()
+            .backpressure_strategy(iceoryx2::prelude::BackpressureStrategy::DiscardData)
+            .create()
+            .ok()?;
         Some((node, frames, publisher))
     });
-    let subscribers = || ports.as_ref().map_or(0, |(_, f, _)| f.dynamic_config().number_of_subscribers() as u64);
+    let subscribers = || {
+        ports.as_ref().map_or(0, |(_, f, _)| {
+            f.dynamic_config().number_of_subscribers() as u64
+        })
+    };
     let (mut seq, mut subscribers_max, mut last_publish) = (0u64, 0u64, Instant::now());
     loop {
         let finishing = done.load(Relaxed);
@@ -206,7 +250,11 @@ fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, int
             seq += 1;
             last_publish = Instant::now();
             if finishing {
-                return StatsOutcome { stats: snap, subscribers_max, published: ports.is_some() };
+                return StatsOutcome {
+                    stats: snap,
+                    subscribers_max,
+                    published: ports.is_some(),
+                };
             }
         }
         std::thread::sleep(Duration::from_millis(20));

@@ -41,7 +41,12 @@ pub struct TickConfig {
 
 impl Default for TickConfig {
     fn default() -> Self {
-        Self { limit_scale: crate::limiter::DEFAULT_LIMIT_SCALE, max_target_age_ns: 50_000_000, max_ticks: u64::MAX, clock: FrameClock::Virtual }
+        Self {
+            limit_scale: crate::limiter::DEFAULT_LIMIT_SCALE,
+            max_target_age_ns: 50_000_000,
+            max_ticks: u64::MAX,
+            clock: FrameClock::Virtual,
+        }
     }
 }
 
@@ -78,7 +83,13 @@ pub struct ControlTick<S: FrameSink, I: TargetInput> {
 
 impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
     /// A tick that has seen nothing yet. `stop` ends the loop at the next tick when set.
-    pub fn new(cfg: TickConfig, sink: S, input: I, shared: Arc<TickShared>, stop: Arc<AtomicBool>) -> Self {
+    pub fn new(
+        cfg: TickConfig,
+        sink: S,
+        input: I,
+        shared: Arc<TickShared>,
+        stop: Arc<AtomicBool>,
+    ) -> Self {
         Self {
             cfg,
             sink,
@@ -113,13 +124,17 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         let c = &self.shared.counters;
         c.targets_received.fetch_add(1, Relaxed);
         let candidate = match TargetMode::try_from(t.mode) {
-            Ok(TargetMode::Joint) if t.q_rad.iter().all(|v| v.is_finite()) => Some(ActiveTarget::Joint(t.q_rad)),
+            Ok(TargetMode::Joint) if t.q_rad.iter().all(|v| v.is_finite()) => {
+                Some(ActiveTarget::Joint(t.q_rad))
+            }
             Ok(TargetMode::Cartesian) => array_to_pose(&t.o_t_ee).map(ActiveTarget::Cartesian),
             _ => None,
         };
         let fits_motion = matches!(
             (&self.motion, &candidate),
-            (Motion::None, _) | (Motion::Joint(_), Some(ActiveTarget::Joint(_))) | (Motion::Cartesian(_), Some(ActiveTarget::Cartesian(_)))
+            (Motion::None, _)
+                | (Motion::Joint(_), Some(ActiveTarget::Joint(_)))
+                | (Motion::Cartesian(_), Some(ActiveTarget::Cartesian(_)))
         );
         match candidate {
             Some(a) if fits_motion => {
@@ -149,9 +164,13 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         let target = self.target.filter(|_| fresh).map(|t| t.0);
         if let (Motion::None, Some(t), Some((q, pose))) = (&self.motion, target, self.last_valid) {
             self.motion = match t {
-                ActiveTarget::Joint(_) => Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale)),
+                ActiveTarget::Joint(_) => {
+                    Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale))
+                }
                 ActiveTarget::Cartesian(_) => match array_to_pose(&pose) {
-                    Some(p) => Motion::Cartesian(CartesianRateLimiter::new(&p, self.cfg.limit_scale)),
+                    Some(p) => {
+                        Motion::Cartesian(CartesianRateLimiter::new(&p, self.cfg.limit_scale))
+                    }
                     None => Motion::None,
                 },
             };
@@ -195,7 +214,11 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         let elapsed_ns = state.time_ns.saturating_sub(origin);
         let mut bits = 0u32;
 
-        if finite(&state.q_rad) && finite(&state.dq_rad_s) && finite(&state.tau_j_nm) && finite(&state.o_t_ee) {
+        if finite(&state.q_rad)
+            && finite(&state.dq_rad_s)
+            && finite(&state.tau_j_nm)
+            && finite(&state.o_t_ee)
+        {
             self.last_valid = Some((state.q_d_rad, state.o_t_ee));
         } else {
             bits |= status::STATE_INVALID;
@@ -215,7 +238,9 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         if let Some(t) = self.input.poll(elapsed_ns) {
             bits |= self.take_target(&t, elapsed_ns);
         }
-        let fresh = self.target.is_some_and(|(_, seen, _)| elapsed_ns - seen <= self.cfg.max_target_age_ns);
+        let fresh = self
+            .target
+            .is_some_and(|(_, seen, _)| elapsed_ns - seen <= self.cfg.max_target_age_ns);
         if !fresh {
             bits |= status::HOLDING;
             self.shared.counters.holding_ticks.fetch_add(1, Relaxed);
@@ -229,7 +254,8 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         }
 
         // The robot stops after 20 lost cycles, so a longer gap is never bridged.
-        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(sim_backend::world::MAX_LOST_COMMANDS));
+        let cycles = (timing.period_ns / PERIOD_NS)
+            .clamp(1, u64::from(sim_backend::world::MAX_LOST_COMMANDS));
         let command = self.command(fresh, state, cycles);
         let q_cmd_rad = match &command {
             Command::JointPositions(q) => *q,
@@ -272,7 +298,11 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
             self.shared.counters.late_wakeups.fetch_add(1, Relaxed);
         }
         self.shared.counters.reflex.store(state.reflex, Relaxed);
-        let sample = TickSample { lateness_ns: timing.lateness_ns.unwrap_or(u64::MAX), tick_ns, publish_ns: t1.saturating_sub(p0) };
+        let sample = TickSample {
+            lateness_ns: timing.lateness_ns.unwrap_or(u64::MAX),
+            tick_ns,
+            publish_ns: t1.saturating_sub(p0),
+        };
         if self.shared.samples.push(sample).is_err() {
             self.shared.counters.samples_dropped.fetch_add(1, Relaxed);
         }

@@ -15,7 +15,9 @@ use std::sync::Arc;
 
 /// The project's test data folder.
 pub fn testdata(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../testdata")
+        .join(name)
 }
 
 /// A fresh temporary folder for one test.
@@ -34,17 +36,41 @@ pub struct Run {
 }
 
 /// Runs `ticks` ticks on the virtual clock from `start_q`, frames kept in memory.
-pub fn run_virtual<I: TargetInput>(seed: u64, start_q: [f64; 7], ticks: u64, input: I, faults: FaultPlan, cfg: TickConfig) -> Run {
+pub fn run_virtual<I: TargetInput>(
+    seed: u64,
+    start_q: [f64; 7],
+    ticks: u64,
+    input: I,
+    faults: FaultPlan,
+    cfg: TickConfig,
+) -> Run {
     let shared = TickShared::new();
-    let cfg = TickConfig { max_ticks: ticks, ..cfg };
-    let mut tick = ControlTick::new(cfg, MemorySink::with_capacity(ticks as usize + 1), input, shared.clone(), Arc::new(AtomicBool::new(false)));
+    let cfg = TickConfig {
+        max_ticks: ticks,
+        ..cfg
+    };
+    let mut tick = ControlTick::new(
+        cfg,
+        MemorySink::with_capacity(ticks as usize + 1),
+        input,
+        shared.clone(),
+        Arc::new(AtomicBool::new(false)),
+    );
     let mut backend = SimBackend::new(SimBackendConfig {
-        world: SimConfig { seed, start_q_rad: start_q, ..SimConfig::default() },
+        world: SimConfig {
+            seed,
+            start_q_rad: start_q,
+            ..SimConfig::default()
+        },
         faults,
         ..SimBackendConfig::default()
     });
     let result = backend.run(&mut tick);
-    Run { frames: tick.into_sink().into_frames(), result, shared }
+    Run {
+        frames: tick.into_sink().into_frames(),
+        result,
+        shared,
+    }
 }
 
 /// The frames as one byte string.

@@ -69,17 +69,39 @@ impl Reflex {
             Reflex::JointPositionLimitsViolation => "joint_position_limits_violation",
             Reflex::JointVelocityViolation => "joint_velocity_violation",
             Reflex::TauJRangeViolation => "tau_j_range_violation",
-            Reflex::JointPositionMotionGeneratorStartPoseInvalid => "joint_position_motion_generator_start_pose_invalid",
-            Reflex::JointMotionGeneratorPositionLimitsViolation => "joint_motion_generator_position_limits_violation",
-            Reflex::JointMotionGeneratorVelocityLimitsViolation => "joint_motion_generator_velocity_limits_violation",
-            Reflex::JointMotionGeneratorVelocityDiscontinuity => "joint_motion_generator_velocity_discontinuity",
-            Reflex::JointMotionGeneratorAccelerationDiscontinuity => "joint_motion_generator_acceleration_discontinuity",
-            Reflex::CartesianPositionMotionGeneratorStartPoseInvalid => "cartesian_position_motion_generator_start_pose_invalid",
-            Reflex::CartesianMotionGeneratorVelocityLimitsViolation => "cartesian_motion_generator_velocity_limits_violation",
-            Reflex::CartesianMotionGeneratorVelocityDiscontinuity => "cartesian_motion_generator_velocity_discontinuity",
-            Reflex::CartesianMotionGeneratorAccelerationDiscontinuity => "cartesian_motion_generator_acceleration_discontinuity",
-            Reflex::CartesianMotionGeneratorJointPositionLimitsViolation => "cartesian_motion_generator_joint_position_limits_violation",
-            Reflex::CartesianMotionGeneratorJointVelocityLimitsViolation => "cartesian_motion_generator_joint_velocity_limits_violation",
+            Reflex::JointPositionMotionGeneratorStartPoseInvalid => {
+                "joint_position_motion_generator_start_pose_invalid"
+            }
+            Reflex::JointMotionGeneratorPositionLimitsViolation => {
+                "joint_motion_generator_position_limits_violation"
+            }
+            Reflex::JointMotionGeneratorVelocityLimitsViolation => {
+                "joint_motion_generator_velocity_limits_violation"
+            }
+            Reflex::JointMotionGeneratorVelocityDiscontinuity => {
+                "joint_motion_generator_velocity_discontinuity"
+            }
+            Reflex::JointMotionGeneratorAccelerationDiscontinuity => {
+                "joint_motion_generator_acceleration_discontinuity"
+            }
+            Reflex::CartesianPositionMotionGeneratorStartPoseInvalid => {
+                "cartesian_position_motion_generator_start_pose_invalid"
+            }
+            Reflex::CartesianMotionGeneratorVelocityLimitsViolation => {
+                "cartesian_motion_generator_velocity_limits_violation"
+            }
+            Reflex::CartesianMotionGeneratorVelocityDiscontinuity => {
+                "cartesian_motion_generator_velocity_discontinuity"
+            }
+            Reflex::CartesianMotionGeneratorAccelerationDiscontinuity => {
+                "cartesian_motion_generator_acceleration_discontinuity"
+            }
+            Reflex::CartesianMotionGeneratorJointPositionLimitsViolation => {
+                "cartesian_motion_generator_joint_position_limits_violation"
+            }
+            Reflex::CartesianMotionGeneratorJointVelocityLimitsViolation => {
+                "cartesian_motion_generator_joint_velocity_limits_violation"
+            }
             Reflex::CommandNotFinite => "command_not_finite",
             Reflex::CommunicationConstraintsViolation => "communication_constraints_violation",
             Reflex::CartesianReflex => "cartesian_reflex",
@@ -95,7 +117,11 @@ impl Reflex {
 impl TryFrom<u32> for Reflex {
     type Error = u32;
     fn try_from(code: u32) -> Result<Self, u32> {
-        Reflex::ALL.iter().copied().find(|r| r.code() == code).ok_or(code)
+        Reflex::ALL
+            .iter()
+            .copied()
+            .find(|r| r.code() == code)
+            .ok_or(code)
     }
 }
 

@@ -129,7 +129,11 @@ struct Differences<const N: usize> {
 
 impl<const N: usize> Differences<N> {
     fn at_rest(x: [f64; N]) -> Self {
-        Self { x, v: [0.0; N], a: [0.0; N] }
+        Self {
+            x,
+            v: [0.0; N],
+            a: [0.0; N],
+        }
     }
 }
 
@@ -283,7 +287,9 @@ impl SimPanda {
             }
             Command::CartesianPose(pose) => {
                 let t = pose.translation.vector;
-                if !(t.iter().all(|v| v.is_finite()) && pose.rotation.coords.iter().all(|v| v.is_finite())) {
+                if !(t.iter().all(|v| v.is_finite())
+                    && pose.rotation.coords.iter().all(|v| v.is_finite()))
+                {
                     return Some(Reflex::CommandNotFinite);
                 }
                 if self.state.mode != MotionMode::CartesianPose {
@@ -317,7 +323,9 @@ impl SimPanda {
         let h = self.joint_cmd;
         let mut next = h;
         for j in 0..JOINTS {
-            if qc[j] < Q_MIN_RAD[j] - slack(Q_MIN_RAD[j]) || qc[j] > Q_MAX_RAD[j] + slack(Q_MAX_RAD[j]) {
+            if qc[j] < Q_MIN_RAD[j] - slack(Q_MIN_RAD[j])
+                || qc[j] > Q_MAX_RAD[j] + slack(Q_MAX_RAD[j])
+            {
                 return Some(Reflex::JointMotionGeneratorPositionLimitsViolation);
             }
             let v = (qc[j] - h.x[j]) / dt;
@@ -352,7 +360,14 @@ impl SimPanda {
         // translation, then the rotation increment from the last command
         let dp = pose.translation.vector - self.cart_last.translation.vector;
         let dr = (pose.rotation * self.cart_last.rotation.inverse()).scaled_axis();
-        let v = [dp.x / dt, dp.y / dt, dp.z / dt, dr.x / dt, dr.y / dt, dr.z / dt];
+        let v = [
+            dp.x / dt,
+            dp.y / dt,
+            dp.z / dt,
+            dr.x / dt,
+            dr.y / dt,
+            dr.z / dt,
+        ];
         let mut a = [0.0; 6];
         let mut jerk = [0.0; 6];
         for i in 0..6 {
@@ -361,16 +376,38 @@ impl SimPanda {
         }
         let norm3 = |x: &[f64; 6], o: usize| Vector3::new(x[o], x[o + 1], x[o + 2]).norm();
         let checks = [
-            (norm3(&v, 0), P_DOT_MAX_M_S, norm3(&v, 3), W_MAX_RAD_S, Reflex::CartesianMotionGeneratorVelocityLimitsViolation),
-            (norm3(&a, 0), P_DDOT_MAX_M_S2, norm3(&a, 3), W_DOT_MAX_RAD_S2, Reflex::CartesianMotionGeneratorVelocityDiscontinuity),
-            (norm3(&jerk, 0), P_DDDOT_MAX_M_S3, norm3(&jerk, 3), W_DDOT_MAX_RAD_S3, Reflex::CartesianMotionGeneratorAccelerationDiscontinuity),
+            (
+                norm3(&v, 0),
+                P_DOT_MAX_M_S,
+                norm3(&v, 3),
+                W_MAX_RAD_S,
+                Reflex::CartesianMotionGeneratorVelocityLimitsViolation,
+            ),
+            (
+                norm3(&a, 0),
+                P_DDOT_MAX_M_S2,
+                norm3(&a, 3),
+                W_DOT_MAX_RAD_S2,
+                Reflex::CartesianMotionGeneratorVelocityDiscontinuity,
+            ),
+            (
+                norm3(&jerk, 0),
+                P_DDDOT_MAX_M_S3,
+                norm3(&jerk, 3),
+                W_DDOT_MAX_RAD_S3,
+                Reflex::CartesianMotionGeneratorAccelerationDiscontinuity,
+            ),
         ];
         for (lin, lin_max, rot, rot_max, reflex) in checks {
             if lin > lin_max + slack(lin_max) || rot > rot_max + slack(rot_max) {
                 return Some(reflex);
             }
         }
-        let ik = IkOptions { max_iterations: 20, tolerance_m: 1e-6, ..IkOptions::default() };
+        let ik = IkOptions {
+            max_iterations: 20,
+            tolerance_m: 1e-6,
+            ..IkOptions::default()
+        };
         let Ok(qc) = inverse(pose, &self.joint_cmd.x, &ik) else {
             return Some(Reflex::CartesianMotionGeneratorJointPositionLimitsViolation);
         };
@@ -407,7 +444,11 @@ impl SimPanda {
         let wn = 2.0 * core::f64::consts::PI * self.cfg.tracking_bandwidth_hz;
         let h = PERIOD_S / SUBSTEPS as f64;
         let moving = self.state.mode != MotionMode::Idle;
-        let (q_d, v_d) = if moving { (self.joint_cmd.x, self.joint_cmd.v) } else { (self.q, [0.0; JOINTS]) };
+        let (q_d, v_d) = if moving {
+            (self.joint_cmd.x, self.joint_cmd.v)
+        } else {
+            (self.q, [0.0; JOINTS])
+        };
         let mut ddq_last = [0.0; JOINTS];
         if moving || self.dq.iter().any(|v| *v != 0.0) {
             for _ in 0..SUBSTEPS {
@@ -456,7 +497,10 @@ fn slack(limit: f64) -> f64 {
 }
 
 fn max_abs_diff(a: &[f64; JOINTS], b: &[f64; JOINTS]) -> f64 {
-    a.iter().zip(b.iter()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b.iter())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 /// A standard normal sample (Box–Muller), from a seeded generator.
@@ -490,11 +534,17 @@ mod tests {
         let mut q = Q_HOME_RAD;
         a.step(Some(&Command::JointPositions(q)));
         q[0] += 0.01; // 10 rad/s in one cycle
-        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::JointMotionGeneratorVelocityLimitsViolation));
+        assert_eq!(
+            a.step(Some(&Command::JointPositions(q))),
+            Some(Reflex::JointMotionGeneratorVelocityLimitsViolation)
+        );
         assert_eq!(a.state().mode, MotionMode::Idle);
         // commands are ignored until recovery
         assert_eq!(a.step(Some(&Command::JointPositions(Q_HOME_RAD))), None);
-        assert_eq!(a.state().reflex, Some(Reflex::JointMotionGeneratorVelocityLimitsViolation));
+        assert_eq!(
+            a.state().reflex,
+            Some(Reflex::JointMotionGeneratorVelocityLimitsViolation)
+        );
         a.recover().expect("inside limits");
         assert_eq!(a.state().reflex, None);
     }
@@ -506,7 +556,10 @@ mod tests {
         a.step(Some(&Command::JointPositions(q)));
         // 1 rad/s in one cycle from rest: 1000 rad/s^2 on joint 2 (limit 7.5)
         q[1] += 1e-3;
-        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::JointMotionGeneratorVelocityDiscontinuity));
+        assert_eq!(
+            a.step(Some(&Command::JointPositions(q))),
+            Some(Reflex::JointMotionGeneratorVelocityDiscontinuity)
+        );
     }
 
     #[test]
@@ -516,7 +569,10 @@ mod tests {
         a.step(Some(&Command::JointPositions(q)));
         // 5 rad/s^2 in one cycle from rest: 5000 rad/s^3 on joint 2 (limit 3750)
         q[1] += 5.0 * 1e-6;
-        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity));
+        assert_eq!(
+            a.step(Some(&Command::JointPositions(q))),
+            Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity)
+        );
     }
 
     #[test]
@@ -524,17 +580,26 @@ mod tests {
         let mut a = arm();
         let mut q = Q_HOME_RAD;
         q[3] += 0.1;
-        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::JointPositionMotionGeneratorStartPoseInvalid));
+        assert_eq!(
+            a.step(Some(&Command::JointPositions(q))),
+            Some(Reflex::JointPositionMotionGeneratorStartPoseInvalid)
+        );
     }
 
     #[test]
     fn commands_outside_the_position_limits_are_refused() {
-        let mut a = SimPanda::new(SimConfig { start_q_rad: [0.0, 0.0, 0.0, -0.0698, 0.0, 1.0, 0.0], ..SimConfig::default() });
+        let mut a = SimPanda::new(SimConfig {
+            start_q_rad: [0.0, 0.0, 0.0, -0.0698, 0.0, 1.0, 0.0],
+            ..SimConfig::default()
+        });
         let mut q = a.state().q_rad;
         q[3] = -0.0698;
         a.step(Some(&Command::JointPositions(q)));
         q[3] = -0.0698 + 1e-7;
-        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::JointMotionGeneratorPositionLimitsViolation));
+        assert_eq!(
+            a.step(Some(&Command::JointPositions(q))),
+            Some(Reflex::JointMotionGeneratorPositionLimitsViolation)
+        );
     }
 
     #[test]
@@ -542,7 +607,10 @@ mod tests {
         let mut a = arm();
         let mut q = Q_HOME_RAD;
         q[2] = f64::NAN;
-        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::CommandNotFinite));
+        assert_eq!(
+            a.step(Some(&Command::JointPositions(q))),
+            Some(Reflex::CommandNotFinite)
+        );
     }
 
     #[test]
@@ -552,7 +620,10 @@ mod tests {
         for i in 1..MAX_LOST_COMMANDS {
             assert_eq!(a.step(None), None, "lost command {i}");
         }
-        assert_eq!(a.step(None), Some(Reflex::CommunicationConstraintsViolation));
+        assert_eq!(
+            a.step(None),
+            Some(Reflex::CommunicationConstraintsViolation)
+        );
     }
 
     #[test]
@@ -563,7 +634,11 @@ mod tests {
             q[0] = Q_HOME_RAD[0] + 0.2 * (1.0 - (k as f64 * 0.002).cos());
             let lost = k % 50 == 25;
             let c = Command::JointPositions(q);
-            assert_eq!(a.step(if lost { None } else { Some(&c) }), None, "cycle {k}");
+            assert_eq!(
+                a.step(if lost { None } else { Some(&c) }),
+                None,
+                "cycle {k}"
+            );
         }
     }
 
@@ -583,7 +658,11 @@ mod tests {
             a.step(None);
         }
         for k in 505..520 {
-            assert_eq!(a.step(Some(&Command::JointPositions(traj(k)))), None, "cycle {k}");
+            assert_eq!(
+                a.step(Some(&Command::JointPositions(traj(k)))),
+                None,
+                "cycle {k}"
+            );
         }
         // a jump over a gap is still a velocity violation
         let mut b = arm();
@@ -591,7 +670,10 @@ mod tests {
         b.step(None);
         let mut far = Q_HOME_RAD;
         far[1] += 0.01; // 5 rad/s over 2 ms
-        assert_eq!(b.step(Some(&Command::JointPositions(far))), Some(Reflex::JointMotionGeneratorVelocityLimitsViolation));
+        assert_eq!(
+            b.step(Some(&Command::JointPositions(far))),
+            Some(Reflex::JointMotionGeneratorVelocityLimitsViolation)
+        );
     }
 
     #[test]
@@ -606,7 +688,10 @@ mod tests {
             worst = worst.max((a.state().q_rad[1] - q[1]).abs());
         }
         assert!(worst < 5e-3, "tracking error {worst}");
-        assert!(worst > 1e-6, "the arm should lag its command a little: {worst}");
+        assert!(
+            worst > 1e-6,
+            "the arm should lag its command a little: {worst}"
+        );
     }
 
     #[test]
@@ -635,17 +720,25 @@ mod tests {
         let mut p = a.state().o_t_ee;
         a.step(Some(&Command::CartesianPose(p)));
         p.translation.vector.x += 0.01; // 10 m/s
-        assert_eq!(a.step(Some(&Command::CartesianPose(p))), Some(Reflex::CartesianMotionGeneratorVelocityLimitsViolation));
+        assert_eq!(
+            a.step(Some(&Command::CartesianPose(p))),
+            Some(Reflex::CartesianMotionGeneratorVelocityLimitsViolation)
+        );
     }
 
     #[test]
     fn the_same_seed_gives_the_same_measurements() {
         let run = |seed| {
-            let mut a = SimPanda::new(SimConfig { seed, ..SimConfig::default() });
-            (0..50).map(|_| {
-                a.step(Some(&Command::Idle));
-                a.state().q_rad
-            }).collect::<Vec<_>>()
+            let mut a = SimPanda::new(SimConfig {
+                seed,
+                ..SimConfig::default()
+            });
+            (0..50)
+                .map(|_| {
+                    a.step(Some(&Command::Idle));
+                    a.state().q_rad
+                })
+                .collect::<Vec<_>>()
         };
         assert_eq!(run(7), run(7));
         assert_ne!(run(7), run(8));

@@ -1,1 +1,85 @@
+//! Helpers of twinsync's multi-process system tests: child processes whose stdout lines are
+//! awaited as events (with a generous deadline, never a sleep).
 
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
+use std::time::{Duration, Instant};
+
+/// How long to wait for a line before calling the child stuck.
+pub const DEADLINE: Duration = Duration::from_secs(60);
+
+/// A child process and its stdout, line by line.
+#[derive(Debug)]
+pub struct ChildLines {
+    /// The process.
+    pub child: Child,
+    lines: Receiver<String>,
+}
+
+impl ChildLines {
+    /// Starts `program` with `args`.
+    pub fn spawn(program: &str, args: &[&str]) -> Self {
+        let mut child = Command::new(program)
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start {program}: {e}"));
+        let stdout = child
+            .stdout
+            .take()
+            .unwrap_or_else(|| panic!("{program} has no stdout"));
+        let (tx, lines) = channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                if tx.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        Self { child, lines }
+    }
+
+    /// The first line (from now on) that satisfies `pred`.
+    pub fn wait_for(&self, what: &str, mut pred: impl FnMut(&str) -> bool) -> String {
+        let end = Instant::now() + DEADLINE;
+        loop {
+            let left = end.saturating_duration_since(Instant::now());
+            match self.lines.recv_timeout(left) {
+                Ok(l) if pred(&l) => return l,
+                Ok(_) => {}
+                Err(RecvTimeoutError::Timeout) => panic!("no `{what}` within {DEADLINE:?}"),
+                Err(RecvTimeoutError::Disconnected) => panic!("the child exited before `{what}`"),
+            }
+        }
+    }
+
+    /// Waits for a `seq S` line with S above `above`; returns S.
+    pub fn wait_for_seq_above(&self, above: u64) -> u64 {
+        let line = self.wait_for(&format!("seq > {above}"), |l| {
+            l.strip_prefix("seq ")
+                .and_then(|s| s.parse::<u64>().ok())
+                .is_some_and(|s| s > above)
+        });
+        line.trim_start_matches("seq ").parse().unwrap_or_default()
+    }
+
+    /// SIGKILL and reap.
+    pub fn kill(mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+impl Drop for ChildLines {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// A service prefix unique to this process and test.
+pub fn prefix(test: &str) -> String {
+    format!("systest-{}-{test}", std::process::id())
+}

@@ -1,0 +1,163 @@
+//! The `rt-core` binary as a user runs it: JSON summary, clear errors for bad input, and a
+//! recording that replays to the same stream.
+
+mod common;
+use std::process::Command;
+
+fn rt_core(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_rt-core"))
+        .args(args)
+        .output()
+        .expect("rt-core runs")
+}
+
+fn json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).expect("summary written"))
+        .expect("valid JSON")
+}
+
+const FAST: [&str; 6] = [
+    "--clock",
+    "virtual",
+    "--priority",
+    "0",
+    "--no-mlock",
+    "--no-ipc",
+];
+
+#[test]
+fn the_summary_json_has_the_documented_fields() {
+    let out = common::temp_dir("cli-json").join("s.json");
+    let o = rt_core(
+        &[
+            &FAST[..],
+            &[
+                "--duration",
+                "2s",
+                "--seed",
+                "3",
+                "--json",
+                out.to_str().expect("utf8"),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&out);
+    assert_eq!(v["frames_published"], 2000);
+    assert_eq!(v["overruns"], 0);
+    assert_eq!(v["end"], "finished");
+    for k in ["p50", "p99", "p999", "max"] {
+        assert!(v["lateness_us"][k].is_number(), "lateness_us.{k}");
+        assert!(
+            v["tick_us"][k].as_f64().is_some_and(|x| x > 0.0),
+            "tick_us.{k}"
+        );
+    }
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("2000 frames published"), "{text}");
+}
+
+#[test]
+fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
+    let out = common::temp_dir("cli-rt").join("s.json");
+    let prefix = format!("test-cli-{}", std::process::id());
+    let o = rt_core(&[
+        "--duration",
+        "1s",
+        "--priority",
+        "0",
+        "--no-mlock",
+        "--service-prefix",
+        &prefix,
+        "--json",
+        out.to_str().expect("utf8"),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&out);
+    assert_eq!(v["clock"], "real-time");
+    assert_eq!(v["frames_published"], 1000);
+    assert_eq!(v["publish_failures"], 0);
+    assert_eq!(v["lateness_us"]["count"], 1000);
+}
+
+#[test]
+fn an_unknown_config_key_is_refused_by_name() {
+    let dir = common::temp_dir("cli-config");
+    let cfg = dir.join("bad.toml");
+    std::fs::write(&cfg, "[session]\nduration = \"1s\"\n[rt]\npriorty = 80\n").expect("write");
+    let o = rt_core(&["--config", cfg.to_str().expect("utf8")]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("priorty") && err.contains("bad.toml"), "{err}");
+}
+
+#[test]
+fn a_broken_trajectory_is_a_clear_error() {
+    let dir = common::temp_dir("cli-broken");
+    let csv = dir.join("broken.csv");
+    std::fs::write(&csv, "t_s,q1,q2\n0,0.1,0.2\n0.001,oops,0.2\n").expect("write");
+    let o = rt_core(
+        &[
+            &FAST[..],
+            &["--source", "replay", csv.to_str().expect("utf8")],
+        ]
+        .concat(),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("line 3") && err.contains("oops"), "{err}");
+}
+
+#[test]
+fn a_recording_replays_to_the_same_digest() {
+    let dir = common::temp_dir("cli-replay");
+    let rec = dir.join("star.csv");
+    let (a, b) = (dir.join("a.json"), dir.join("b.json"));
+    let o = rt_core(
+        &[
+            &FAST[..],
+            &[
+                "--duration",
+                "3s",
+                "--seed",
+                "9",
+                "--record",
+                rec.to_str().expect("utf8"),
+                "--json",
+                a.to_str().expect("utf8"),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = rt_core(
+        &[
+            &FAST[..],
+            &[
+                "--duration",
+                "3s",
+                "--seed",
+                "9",
+                "--source",
+                "replay",
+                rec.to_str().expect("utf8"),
+                "--json",
+                b.to_str().expect("utf8"),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (json(&a), json(&b));
+    assert_eq!(a["recorded_frames"], 3000);
+    assert!(a["frames_digest"].is_string());
+    assert_eq!(a["frames_digest"], b["frames_digest"]);
+    assert!(
+        b["source"]
+            .as_str()
+            .is_some_and(|s| s.contains("commanded")),
+        "{}",
+        b["source"]
+    );
+}
