@@ -15,7 +15,7 @@
 //!     stats::TickShared, tick::{ControlTick, TickConfig}};
 //! use sim_backend::operator::{star_session, StarConfig};
 //! let stream = star_session(1, &StarConfig { duration_s: 2.0, ..StarConfig::default() })?;
-//! let cfg = TickConfig { max_ticks: 2000, ..TickConfig::default() };
+//! let cfg = TickConfig { duration_ns: 2_000_000_000, ..TickConfig::default() };
 //! let mut tick = ControlTick::new(cfg, MemorySink::with_capacity(2000), StreamTargets::new(stream.cursor()),
 //!     TickShared::new(), Arc::new(AtomicBool::new(false)));
 //! let report = SimBackend::new(SimBackendConfig::default()).run(&mut tick)?;

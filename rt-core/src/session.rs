@@ -258,7 +258,7 @@ pub fn run_session(
                 let cfg = TickConfig {
                     limit_scale: settings.limit_scale,
                     max_target_age_ns: settings.max_target_age_ns,
-                    max_ticks: ticks,
+                    duration_ns: settings.duration.as_nanos() as u64,
                     clock: if settings.pacing == Pacing::Virtual {
                         FrameClock::Virtual
                     } else {

@@ -132,6 +132,14 @@ impl RobotBackend for SimBackend {
         loop {
             let wake = pacer.wait_next();
             report.cycles += 1;
+            // Woke a period or more late: the robot's states of the cycles in between are gone
+            // (libfranka keeps only the newest datagram) and the arm ran them on the last command.
+            let missed = pacer.drop_missed(wake.lateness_ns.unwrap_or(0));
+            for _ in 0..missed {
+                self.arm.step(None);
+            }
+            report.cycles += missed;
+            report.states_lost += missed;
             while let Some(f) = self.cfg.faults.due(pacer.cycles()) {
                 match f {
                     Fault::Stall { cycles } => {
@@ -149,7 +157,7 @@ impl RobotBackend for SimBackend {
                     Fault::NanState { count } => nan_left += count,
                 }
             }
-            let now_ns = time_of(&pacer, wake.deadline_ns);
+            let now_ns = time_of(&pacer, wake.deadline_ns + missed * PERIOD_NS);
             if dead || drop_left > 0 {
                 drop_left = drop_left.saturating_sub(1);
                 self.arm.step(None);

@@ -33,8 +33,9 @@ pub struct TickConfig {
     pub limit_scale: f64,
     /// The arm holds when the newest target is older than this, ns.
     pub max_target_age_ns: u64,
-    /// Stop after this many ticks (`u64::MAX`: until stopped).
-    pub max_ticks: u64,
+    /// Session length in robot time, ns: the tick whose cycle ends at or after it is the last
+    /// (`u64::MAX`: until stopped). Lost cycles count: a stalled session still ends on time.
+    pub duration_ns: u64,
     /// Clock of the frame timestamps.
     pub clock: FrameClock,
 }
@@ -44,7 +45,7 @@ impl Default for TickConfig {
         Self {
             limit_scale: crate::limiter::DEFAULT_LIMIT_SCALE,
             max_target_age_ns: 50_000_000,
-            max_ticks: u64::MAX,
+            duration_ns: u64::MAX,
             clock: FrameClock::Virtual,
         }
     }
@@ -307,7 +308,8 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
             self.shared.counters.samples_dropped.fetch_add(1, Relaxed);
         }
 
-        let finished = self.seq >= self.cfg.max_ticks || self.stop.load(Relaxed);
+        let finished =
+            elapsed_ns.saturating_add(PERIOD_NS) >= self.cfg.duration_ns || self.stop.load(Relaxed);
         TickOutput { command, finished }
     }
 }

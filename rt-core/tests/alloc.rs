@@ -84,7 +84,7 @@ impl<T: Tick> Tick for Watch<T> {
 /// Allocations (count, bytes) over the measured window of a virtual-clock run.
 fn count<S: FrameSink, I: TargetInput>(sink: S, input: I, start_q: [f64; 7]) -> (u64, u64) {
     let cfg = TickConfig {
-        max_ticks: WARMUP + MEASURED,
+        duration_ns: (WARMUP + MEASURED) * 1_000_000,
         ..TickConfig::default()
     };
     let tick = ControlTick::new(

@@ -76,9 +76,11 @@ fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v = json(&out);
     assert_eq!(v["clock"], "real-time");
-    assert_eq!(v["frames_published"], 1000);
+    // a VM stall longer than a period drops those cycles' states, as the robot's stream would
+    let lost = v["states_lost"].as_u64().expect("states_lost");
+    assert_eq!(v["frames_published"].as_u64(), Some(1000 - lost));
     assert_eq!(v["publish_failures"], 0);
-    assert_eq!(v["lateness_us"]["count"], 1000);
+    assert_eq!(v["lateness_us"]["count"].as_u64(), Some(1000 - lost));
 }
 
 #[test]

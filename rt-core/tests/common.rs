@@ -46,7 +46,7 @@ pub fn run_virtual<I: TargetInput>(
 ) -> Run {
     let shared = TickShared::new();
     let cfg = TickConfig {
-        max_ticks: ticks,
+        duration_ns: ticks * 1_000_000,
         ..cfg
     };
     let mut tick = ControlTick::new(

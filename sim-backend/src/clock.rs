@@ -106,6 +106,15 @@ impl Pacer {
         }
     }
 
+    /// After a wake-up `lateness_ns` late, the deadlines already past are dropped, as cyclictest
+    /// does and as a robot's state stream does (the states of those cycles are gone). Returns how
+    /// many cycles were missed; the next [`Pacer::wait_next`] sleeps for the first future one.
+    pub fn drop_missed(&mut self, lateness_ns: u64) -> u64 {
+        let missed = lateness_ns / self.period_ns;
+        self.cycle += missed;
+        missed
+    }
+
     /// Lets `cycles` periods pass without a wake-up (a stalled host or link).
     pub fn skip(&mut self, cycles: u64) {
         self.cycle += cycles;
@@ -131,6 +140,15 @@ mod tests {
         );
         p.skip(3);
         assert_eq!(p.wait_next().deadline_ns, 5_000_000);
+    }
+
+    #[test]
+    fn missed_deadlines_are_dropped() {
+        let mut p = Pacer::new(Pacing::Virtual, 1_000_000);
+        p.wait_next();
+        assert_eq!(p.drop_missed(3_500_000), 3);
+        assert_eq!(p.wait_next().deadline_ns, 5_000_000);
+        assert_eq!(p.drop_missed(999_999), 0);
     }
 
     #[test]

@@ -9,9 +9,13 @@ use system_tests::{prefix, ChildLines};
 
 const LISTENER: &str = env!("CARGO_BIN_EXE_frame-listener");
 
+/// Real-time runs hold the arm still: on this VM a 20 ms stall can happen, and the moving arm
+/// would then stop with communication_constraints_violation, as the real one does. That is the
+/// fault tests' business, not this one's.
 fn settings(prefix: &str, clock: &str, duration: &str) -> Settings {
+    let source = if clock == "real-time" { "hold" } else { "star" };
     let toml = format!(
-        "[session]\nduration = \"{duration}\"\nclock = \"{clock}\"\nseed = 5\n[rt]\npriority = 0\nlock-memory = false\n[ipc]\nservice-prefix = \"{prefix}\"\n"
+        "[session]\nduration = \"{duration}\"\nclock = \"{clock}\"\nseed = 5\nsource = \"{source}\"\n[rt]\npriority = 0\nlock-memory = false\n[ipc]\nservice-prefix = \"{prefix}\"\n"
     );
     Settings::from_file_config(
         &FileConfig::parse(&toml, std::path::Path::new("test.toml")).expect("toml"),
