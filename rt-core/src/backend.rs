@@ -116,4 +116,8 @@ pub trait RobotBackend {
     // would allocate.
     #[allow(clippy::result_large_err)]
     fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError>;
+
+    /// Clears a reflex (libfranka's `automaticErrorRecovery`) so that `run` can be called again;
+    /// the robot's clock goes on. Returns whether the arm is ready. Not RT: call between runs.
+    fn recover(&mut self) -> bool;
 }

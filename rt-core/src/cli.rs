@@ -63,6 +63,9 @@ pub struct Args {
     /// Fraction (0, 1] of the Panda limits the rate limiter uses.
     #[arg(long)]
     pub limit_scale: Option<f64>,
+    /// Recover automatically from up to N reflexes and carry on (sim and benchmarks).
+    #[arg(long)]
+    pub auto_recover: Option<u32>,
     /// Print only the JSON summary.
     #[arg(long, short)]
     pub quiet: bool,
@@ -128,6 +131,7 @@ impl Args {
         over!(c.ipc.service_prefix, self.service_prefix);
         over!(c.control.max_target_age_ms, self.max_target_age_ms);
         over!(c.control.limit_scale, self.limit_scale);
+        over!(c.control.auto_recover, self.auto_recover);
         if self.no_mlock {
             c.rt.lock_memory = Some(false);
         }

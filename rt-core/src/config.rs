@@ -134,6 +134,9 @@ pub struct ControlSection {
     pub max_target_age_ms: Option<f64>,
     /// Fraction (0, 1] of the Panda limits the rate limiter uses.
     pub limit_scale: Option<f64>,
+    /// Recover automatically from up to this many reflexes and carry on (default 0). For the
+    /// simulated arm and benchmarks; on a real arm a person should decide.
+    pub auto_recover: Option<u32>,
 }
 
 /// `[ipc]`.
@@ -295,6 +298,8 @@ pub struct Settings {
     pub max_target_age_ns: u64,
     /// Limit scale.
     pub limit_scale: f64,
+    /// Reflexes to recover from automatically.
+    pub auto_recover: u32,
     /// Service prefix.
     pub service_prefix: String,
     /// Publish over iceoryx2.
@@ -440,6 +445,7 @@ impl Settings {
             },
             max_target_age_ns: (age_ms * 1e6) as u64,
             limit_scale,
+            auto_recover: c.control.auto_recover.unwrap_or(0),
             service_prefix: prefix,
             ipc,
             faults: FaultPlan::new(events),

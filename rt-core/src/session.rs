@@ -107,6 +107,8 @@ pub struct SessionSummary {
     pub frames_digest: Option<String>,
     /// Frames written to the recording.
     pub recorded_frames: Option<usize>,
+    /// Reflexes the session recovered from automatically (`auto-recover`), by libfranka name.
+    pub reflexes_recovered: Vec<&'static str>,
     /// Real-time setup.
     pub rt: RtReport,
 }
@@ -210,6 +212,8 @@ impl TargetInput for Input<'_> {
 
 struct LoopResult {
     run: Result<crate::backend::RunReport, BackendError>,
+    /// Reflexes recovered from: code and robot time.
+    recovered: Vec<(u32, u64)>,
     rt: RtReport,
     frames: Option<Vec<JointFrame>>,
 }
@@ -278,10 +282,23 @@ pub fn run_session(
                     link_timeout_ms: 100,
                 });
                 let rt = rt::apply(&settings.rt)?;
-                let run = backend.run(&mut tick);
+                let mut recovered = Vec::new();
+                let run = loop {
+                    match backend.run(&mut tick) {
+                        Err(BackendError::Reflex { code, at_ns, .. })
+                            if (recovered.len() as u32) < settings.auto_recover
+                                && !stop.load(Relaxed)
+                                && backend.recover() =>
+                        {
+                            recovered.push((code, at_ns));
+                        }
+                        other => break other,
+                    }
+                };
                 let (_, memory) = tick.into_sink();
                 Ok(LoopResult {
                     run,
+                    recovered,
                     rt,
                     frames: memory.map(MemorySink::into_frames),
                 })
@@ -361,6 +378,11 @@ pub fn run_session(
             .as_ref()
             .map(|f| format!("{:016x}", frames_digest(f))),
         recorded_frames,
+        reflexes_recovered: result
+            .recovered
+            .iter()
+            .map(|(code, _)| crate::backend::reflex_name(*code))
+            .collect(),
         rt: result.rt,
     })
 }
@@ -417,6 +439,14 @@ impl core::fmt::Display for SessionSummary {
             s.watchdog_trips
         )?;
         writeln!(f, "  subscribers {} at most", s.subscribers_max)?;
+        if !s.reflexes_recovered.is_empty() {
+            writeln!(
+                f,
+                "  recovered   {} reflexes: {}",
+                s.reflexes_recovered.len(),
+                s.reflexes_recovered.join(", ")
+            )?;
+        }
         let rt = &s.rt;
         writeln!(
             f,

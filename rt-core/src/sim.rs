@@ -70,6 +70,9 @@ impl Default for SimBackendConfig {
 pub struct SimBackend {
     arm: SimPanda,
     cfg: SimBackendConfig,
+    /// The robot's clock: it keeps running across runs (after a recovery, time goes on).
+    pacer: Option<Pacer>,
+    last_delivery_cycle: u64,
 }
 
 impl SimBackend {
@@ -78,6 +81,8 @@ impl SimBackend {
         Self {
             arm: SimPanda::new(cfg.world.clone()),
             cfg,
+            pacer: None,
+            last_delivery_cycle: 0,
         }
     }
 
@@ -115,7 +120,27 @@ fn to_world(c: &Command) -> world::Command {
 impl RobotBackend for SimBackend {
     #[allow(clippy::result_large_err)]
     fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError> {
-        let mut pacer = Pacer::new(self.cfg.pacing, PERIOD_NS);
+        let mut pacer = self
+            .pacer
+            .take()
+            .unwrap_or_else(|| Pacer::new(self.cfg.pacing, PERIOD_NS));
+        let result = self.run_with(&mut pacer, tick);
+        self.pacer = Some(pacer);
+        result
+    }
+
+    fn recover(&mut self) -> bool {
+        self.arm.recover().is_ok()
+    }
+}
+
+impl SimBackend {
+    #[allow(clippy::result_large_err)]
+    fn run_with<T: Tick>(
+        &mut self,
+        pacer: &mut Pacer,
+        tick: &mut T,
+    ) -> Result<RunReport, BackendError> {
         let mut report = RunReport {
             cycles: 0,
             states_delivered: 0,
@@ -124,7 +149,6 @@ impl RobotBackend for SimBackend {
         };
         let (mut drop_left, mut nan_left, mut dead) = (0u32, 0u32, false);
         let mut silent_ms = 0u64;
-        let mut last_delivery_cycle = 0u64;
         let time_of = |pacer: &Pacer, deadline_ns: u64| match pacer.pacing() {
             Pacing::Virtual => pacer.cycles() * PERIOD_NS,
             Pacing::RealTime => deadline_ns,
@@ -157,7 +181,7 @@ impl RobotBackend for SimBackend {
                     Fault::NanState { count } => nan_left += count,
                 }
             }
-            let now_ns = time_of(&pacer, wake.deadline_ns + missed * PERIOD_NS);
+            let now_ns = time_of(pacer, wake.deadline_ns + missed * PERIOD_NS);
             if dead || drop_left > 0 {
                 drop_left = drop_left.saturating_sub(1);
                 self.arm.step(None);
@@ -172,10 +196,11 @@ impl RobotBackend for SimBackend {
                 let mut state = self.robot_state(now_ns);
                 state.reflex = r.code();
                 let timing = TickTiming {
-                    period_ns: (pacer.cycles() - last_delivery_cycle) * PERIOD_NS,
+                    period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
                     lateness_ns: wake.lateness_ns,
                 };
                 tick.on_state(&state, &timing);
+                self.last_delivery_cycle = pacer.cycles();
                 report.states_delivered += 1;
                 report.final_state = state;
                 return Err(BackendError::Reflex {
@@ -192,10 +217,10 @@ impl RobotBackend for SimBackend {
                 state.tau_j_nm = [f64::NAN; sim_backend::limits::JOINTS];
             }
             let timing = TickTiming {
-                period_ns: (pacer.cycles() - last_delivery_cycle) * PERIOD_NS,
+                period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
                 lateness_ns: wake.lateness_ns,
             };
-            last_delivery_cycle = pacer.cycles();
+            self.last_delivery_cycle = pacer.cycles();
             let out = tick.on_state(&state, &timing);
             report.states_delivered += 1;
             report.final_state = state;

@@ -277,3 +277,26 @@ fn a_six_joint_recording_replays_with_its_gaps_filled_and_reported() {
         .iter()
         .all(|f| within_position_limits(&f.q_cmd_rad) && f.reflex == 0));
 }
+
+#[test]
+fn auto_recovery_clears_a_reflex_and_the_session_goes_on() {
+    let toml = "[session]\nduration = \"3s\"\nclock = \"virtual\"\nseed = 8\n[control]\nauto-recover = 1\n[ipc]\nenabled = false\n\
+                [[faults]]\nkind = \"reflex\"\nat-ms = 1000\nreflex = \"cartesian_reflex\"\n[[faults]]\nkind = \"reflex\"\nat-ms = 2000\nreflex = \"cartesian_reflex\"\n";
+    let s = rt_core::config::Settings::from_file_config(
+        &rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml"),
+    )
+    .expect("valid");
+    let summary = rt_core::session::run_session(
+        &s,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
+    )
+    .expect("session");
+    // the first reflex is recovered from, the second (past the budget of one) ends the session
+    assert_eq!(summary.reflexes_recovered, vec!["cartesian_reflex"]);
+    assert_eq!(summary.end, "reflex");
+    assert!(
+        summary.ticks > 1990 && summary.ticks < 2010,
+        "ran on after the first reflex: {} ticks",
+        summary.ticks
+    );
+}

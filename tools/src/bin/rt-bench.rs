@@ -129,7 +129,7 @@ fn main() -> anyhow::Result<()> {
         other_cpu,
     )?;
     let toml = format!(
-        "[session]\nduration = \"{}s\"\nclock = \"real-time\"\nsource = \"star\"\nseed = 1\n[rt]\npriority = {}\n{}[ipc]\nservice-prefix = \"{prefix}\"\n",
+        "[session]\nduration = \"{}s\"\nclock = \"real-time\"\nsource = \"star\"\nseed = 1\n[control]\nauto-recover = 1000\n[rt]\npriority = {}\n{}[ipc]\nservice-prefix = \"{prefix}\"\n",
         args.seconds,
         args.priority,
         args.cpu.map(|c| format!("cpu = {c}\n")).unwrap_or_default()
@@ -155,6 +155,19 @@ fn main() -> anyhow::Result<()> {
         reference_publisher(&ref_prefix, args.reference_seconds, args.priority, args.cpu)?;
     let raw = finish_probe(probe, probe_out)?;
 
+    println!(
+        "session: {} after {} ticks ({} states lost, {} reflexes recovered from: {}){}",
+        summary.end,
+        summary.ticks,
+        summary.states_lost,
+        summary.reflexes_recovered.len(),
+        summary.reflexes_recovered.join(", "),
+        summary
+            .error
+            .as_ref()
+            .map(|e| format!(": {e}"))
+            .unwrap_or_default()
+    );
     let l = summary.lateness_us;
     let c = cyc.latency_us;
     println!(
@@ -204,7 +217,7 @@ fn main() -> anyhow::Result<()> {
         let v = json!({
             "seconds": args.seconds,
             "priority": args.priority,
-            "loop": { "lateness_us": l, "overruns": summary.overruns, "late_wakeups": summary.late_wakeups, "tick_us": t, "publish_us": p,
+            "loop": { "end": summary.end, "error": summary.error, "ticks": summary.ticks, "states_lost": summary.states_lost, "reflexes_recovered": summary.reflexes_recovered, "lateness_us": l, "overruns": summary.overruns, "late_wakeups": summary.late_wakeups, "tick_us": t, "publish_us": p,
                       "frames_published": summary.frames_published, "publish_failures": summary.publish_failures, "rt": summary.rt },
             "cyclictest": cyc,
             "ratio_loop_to_cyclictest": { "p50": ratio(l.p50, c.p50), "p99": ratio(l.p99, c.p99), "p999": ratio(l.p999, c.p999), "max": ratio(l.max, c.max) },
