@@ -163,7 +163,11 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             return Command::Idle;
         }
         let target = self.target.filter(|_| fresh).map(|t| t.0);
+        let mut cycles = cycles;
         if let (Motion::None, Some(t), Some((q, pose))) = (&self.motion, target, self.last_valid) {
+            // A new motion starts where the robot is: nothing to carry across a gap, and the
+            // generator refuses a first command away from its current pose.
+            cycles = 1;
             self.motion = match t {
                 ActiveTarget::Joint(_) => {
                     Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale))

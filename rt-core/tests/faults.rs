@@ -300,3 +300,61 @@ fn auto_recovery_clears_a_reflex_and_the_session_goes_on() {
         summary.ticks
     );
 }
+
+#[test]
+fn after_recovering_from_a_long_stall_the_motion_restarts_cleanly() {
+    // regression: rt-bench on this VM saw joint_position_motion_generator_start_pose_invalid
+    // right after recovering from communication_constraints_violation
+    let toml = "[session]\nduration = \"4s\"\nclock = \"virtual\"\nseed = 8\n[control]\nauto-recover = 5\n[ipc]\nenabled = false\n\
+                [[faults]]\nkind = \"stall\"\nat-ms = 1500\ncycles = 30\n";
+    let s = rt_core::config::Settings::from_file_config(
+        &rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml"),
+    )
+    .expect("valid");
+    let summary = rt_core::session::run_session(
+        &s,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
+    )
+    .expect("session");
+    assert_eq!(
+        summary.reflexes_recovered,
+        vec!["communication_constraints_violation"]
+    );
+    assert_eq!(summary.end, "finished", "{:?}", summary.error);
+}
+
+/// One far joint target from 500 ms on.
+struct LateTarget;
+
+impl TargetInput for LateTarget {
+    fn poll(&mut self, elapsed_ns: u64) -> Option<TeleopTarget> {
+        let mut q = Q_HOME_RAD;
+        q[0] += 1.0;
+        (elapsed_ns >= 500_000_000).then(|| TeleopTarget::joint(1, elapsed_ns, q))
+    }
+}
+
+#[test]
+fn a_motion_that_starts_right_after_a_gap_starts_at_the_current_pose() {
+    // regression: the limiter was advanced over the gap at motion start, and the first command
+    // was 10 ms of motion away from the arm: joint_position_motion_generator_start_pose_invalid
+    let faults = FaultPlan::new(vec![FaultEvent {
+        at_ms: 495,
+        fault: Fault::DropStates { count: 12 },
+    }]);
+    let run = run_virtual(
+        9,
+        Q_HOME_RAD,
+        2000,
+        LateTarget,
+        faults,
+        TickConfig::default(),
+    );
+    assert!(run.result.is_ok(), "{:?}", run.result);
+    let moved = run
+        .frames
+        .last()
+        .map(|f| f.q_cmd_rad[0] - Q_HOME_RAD[0])
+        .unwrap_or_default();
+    assert!(moved > 0.5, "the arm moved towards the target: {moved}");
+}

@@ -439,21 +439,30 @@ impl SimPanda {
     }
 
     /// The joint impedance controller and link dynamics: each joint follows the command as a
-    /// critically damped second-order system, with the command velocity as feed-forward.
+    /// critically damped second-order system, with the command velocity as feed-forward. The
+    /// controller's torque is saturated at 95 % of the joint's limit (minus what gravity takes), as
+    /// a real joint controller's is, so the arm can lag a violent command but its own effort never
+    /// trips `tau_j_range_violation`.
     fn integrate(&mut self) {
         let wn = 2.0 * core::f64::consts::PI * self.cfg.tracking_bandwidth_hz;
         let h = PERIOD_S / SUBSTEPS as f64;
         let moving = self.state.mode != MotionMode::Idle;
-        let (q_d, v_d) = if moving {
+        let (q_d, v_d) = if moving && self.cycles_since_command == 1 {
             (self.joint_cmd.x, self.joint_cmd.v)
+        } else if moving {
+            // no command this cycle: hold the last one, without feed-forward
+            (self.joint_cmd.x, [0.0; JOINTS])
         } else {
             (self.q, [0.0; JOINTS])
         };
+        let g = gravity_torque(&self.q);
         let mut ddq_last = [0.0; JOINTS];
         if moving || self.dq.iter().any(|v| *v != 0.0) {
             for _ in 0..SUBSTEPS {
                 for j in 0..JOINTS {
-                    let ddq = wn * wn * (q_d[j] - self.q[j]) + 2.0 * wn * (v_d[j] - self.dq[j]);
+                    let wanted = wn * wn * (q_d[j] - self.q[j]) + 2.0 * wn * (v_d[j] - self.dq[j]);
+                    let room = (0.95 * TAU_MAX_NM[j] - g[j].abs()).max(0.0) / JOINT_INERTIA[j];
+                    let ddq = wanted.clamp(-room, room);
                     self.dq[j] += ddq * h;
                     self.q[j] += self.dq[j] * h;
                     ddq_last[j] = ddq;
