@@ -1,7 +1,10 @@
 //! `rt-bench`: the real-time benchmark. Runs the 1 kHz loop on the sim backend under SCHED_FIFO
 //! with a subscriber process attached and, in the same run and concurrently, `cyclictest` at the
-//! same period and priority; then a bare iceoryx2 publisher as the IPC reference. Prints both side
-//! by side and writes JSON (`--json`).
+//! same period and priority; then a bare iceoryx2 publisher (no simulator, no tick) as the IPC
+//! reference, again beside cyclictest. Prints both side by side and writes JSON (`--json`).
+//!
+//! Concurrent, not one after the other: the VM's millisecond stalls then hit both runs alike,
+//! and the ratio measures the loop rather than the minute it ran in.
 
 use anyhow::Context;
 use clap::Parser;
@@ -151,8 +154,17 @@ fn main() -> anyhow::Result<()> {
     );
     let ref_prefix = format!("rt-bench-ref-{pid}");
     let (probe, probe_out) = start_probe(&ref_prefix)?;
+    // cyclictest runs beside the bare publisher too, so both IPC runs share the same conditions
+    let cyc_ref = cyclictest::start(
+        &args.cyclictest,
+        args.priority,
+        1000,
+        args.reference_seconds * 1000,
+        other_cpu,
+    )?;
     let ref_publish =
         reference_publisher(&ref_prefix, args.reference_seconds, args.priority, args.cpu)?;
+    let _ = cyclictest::finish(cyc_ref, 1000)?;
     let raw = finish_probe(probe, probe_out)?;
 
     println!(
