@@ -1,1 +1,8 @@
-//! twinsync co-design core and agent (see later issues).
+//! twinsync's agent: the co-design core of Meng, She, Zhao and De Martini (IEEE JSAC 2023) —
+//! segments and sampling, the channel, reconstruction, predictors, the twin's receiver and the
+//! tracking error — and the offline environment built on it. Policies, KC-TD3 and the evaluation
+//! build on these (issue 3, in progress).
+#![warn(missing_docs)]
+
+pub mod codesign;
+pub mod env;

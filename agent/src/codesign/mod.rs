@@ -1,0 +1,14 @@
+//! The co-design core of Meng et al. (JSAC 2023), shared by the offline environment and the live
+//! twin: segments and the sampling rule, the outage bound N_min, the channel, reconstruction,
+//! predictors, the twin's receiver, and the tracking error.
+
+pub mod channel;
+pub mod error;
+pub mod outage;
+pub mod predict;
+pub mod reconstruct;
+pub mod sampling;
+pub mod twin;
+
+/// Joints of the Panda (the paper used joint 1 only; twinsync tracks all seven).
+pub const JOINTS: usize = 7;

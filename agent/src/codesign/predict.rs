@@ -1,0 +1,208 @@
+//! Predictors: from the last `L_in` rebuilt slots, the next `horizon` slots. One trait, so the
+//! offline environment and the live twin use the same ones.
+//!
+//! Convention (shared with the ONNX models of a later step): the input is the last `L_in` rebuilt
+//! samples, oldest first; the output is the next `horizon` samples, the first one being the slot
+//! right after the input.
+
+use crate::codesign::JOINTS;
+
+/// Predicts the next slots from rebuilt history.
+pub trait Predictor: Send {
+    /// Short name for tables.
+    fn name(&self) -> &'static str;
+    /// How many past slots it reads (`L_in`).
+    fn input_len(&self) -> usize;
+    /// Writes `horizon` predicted slots into `out` (cleared first). `history` holds at least one
+    /// sample and at most `input_len()`, oldest first.
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>);
+}
+
+/// No prediction: the last rebuilt value, held.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Hold;
+
+impl Predictor for Hold {
+    fn name(&self) -> &'static str {
+        "hold"
+    }
+    fn input_len(&self) -> usize {
+        1
+    }
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+        out.clear();
+        let last = history[history.len() - 1];
+        out.extend(std::iter::repeat_n(last, horizon));
+    }
+}
+
+/// Least-squares line through the last `fit_len` slots, extended.
+#[derive(Debug, Clone, Copy)]
+pub struct LinearExtrapolation {
+    /// Slots the line is fitted to.
+    pub fit_len: usize,
+}
+
+impl Default for LinearExtrapolation {
+    fn default() -> Self {
+        Self { fit_len: 20 }
+    }
+}
+
+impl Predictor for LinearExtrapolation {
+    fn name(&self) -> &'static str {
+        "linear"
+    }
+    fn input_len(&self) -> usize {
+        self.fit_len
+    }
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+        out.clear();
+        let h = &history[history.len().saturating_sub(self.fit_len)..];
+        let n = h.len() as f64;
+        if h.len() < 2 {
+            return Hold.predict(history, horizon, out);
+        }
+        // x = 0..n-1; slope = cov(x, y) / var(x), anchored at the fitted last point
+        let x_mean = (n - 1.0) / 2.0;
+        let var_x: f64 = (0..h.len()).map(|i| (i as f64 - x_mean).powi(2)).sum();
+        let mut slope = [0.0; JOINTS];
+        let mut at_last = [0.0; JOINTS];
+        for j in 0..JOINTS {
+            let y_mean = h.iter().map(|q| q[j]).sum::<f64>() / n;
+            let cov: f64 = h.iter().enumerate().map(|(i, q)| (i as f64 - x_mean) * (q[j] - y_mean)).sum();
+            slope[j] = cov / var_x;
+            at_last[j] = y_mean + slope[j] * (n - 1.0 - x_mean);
+        }
+        out.extend((1..=horizon).map(|s| core::array::from_fn(|j| at_last[j] + slope[j] * s as f64)));
+    }
+}
+
+/// A constant-acceleration Kalman filter per joint, run over the history, then extrapolated.
+/// State (q, dq, ddq), white jerk of spectral density `jerk_psd`, measurement noise `r_rad`.
+#[derive(Debug, Clone, Copy)]
+pub struct KalmanCa {
+    /// Slots of history filtered.
+    pub window: usize,
+    /// Process noise: white jerk power spectral density, rad^2/s^5.
+    pub jerk_psd: f64,
+    /// Measurement noise of the rebuilt samples, rad.
+    pub r_rad: f64,
+    /// Extrapolate with the acceleration fading by this factor per second (1/s; 0 keeps it).
+    pub accel_fade_per_s: f64,
+}
+
+impl Default for KalmanCa {
+    fn default() -> Self {
+        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0 }
+    }
+}
+
+impl Predictor for KalmanCa {
+    fn name(&self) -> &'static str {
+        "kalman-ca"
+    }
+    fn input_len(&self) -> usize {
+        self.window
+    }
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+        out.clear();
+        let dt: f64 = 1e-3;
+        let h = &history[history.len().saturating_sub(self.window)..];
+        let q = self.jerk_psd;
+        // discrete white-jerk process noise for (p, v, a)
+        let qm = [
+            [q * dt.powi(5) / 20.0, q * dt.powi(4) / 8.0, q * dt.powi(3) / 6.0],
+            [q * dt.powi(4) / 8.0, q * dt.powi(3) / 3.0, q * dt.powi(2) / 2.0],
+            [q * dt.powi(3) / 6.0, q * dt.powi(2) / 2.0, q * dt],
+        ];
+        let r = self.r_rad * self.r_rad;
+        let mut states = [[0.0f64; 3]; JOINTS];
+        for j in 0..JOINTS {
+            let mut x = [h[0][j], 0.0, 0.0];
+            let mut p = [[r, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 100.0]];
+            for z in h.iter().skip(1).map(|s| s[j]) {
+                // predict: F = [[1, dt, dt^2/2], [0, 1, dt], [0, 0, 1]]
+                x = [x[0] + dt * x[1] + 0.5 * dt * dt * x[2], x[1] + dt * x[2], x[2]];
+                let f = [[1.0, dt, 0.5 * dt * dt], [0.0, 1.0, dt], [0.0, 0.0, 1.0]];
+                let mut fp = [[0.0; 3]; 3];
+                for a in 0..3 {
+                    for b in 0..3 {
+                        fp[a][b] = (0..3).map(|c| f[a][c] * p[c][b]).sum();
+                    }
+                }
+                for a in 0..3 {
+                    for b in 0..3 {
+                        p[a][b] = (0..3).map(|c| fp[a][c] * f[b][c]).sum::<f64>() + qm[a][b];
+                    }
+                }
+                // update with H = [1, 0, 0]
+                let s = p[0][0] + r;
+                let k = [p[0][0] / s, p[1][0] / s, p[2][0] / s];
+                let innov = z - x[0];
+                for a in 0..3 {
+                    x[a] += k[a] * innov;
+                }
+                let row0 = p[0];
+                for a in 0..3 {
+                    for b in 0..3 {
+                        p[a][b] -= k[a] * row0[b];
+                    }
+                }
+            }
+            states[j] = x;
+        }
+        let fade = self.accel_fade_per_s;
+        out.extend((1..=horizon).map(|s| {
+            let t = s as f64 * dt;
+            // the acceleration fades as exp(-fade t); its double integral is
+            // (t - (1 - exp(-fade t)) / fade) / fade, or t^2 / 2 without fading
+            let iia = if fade > 0.0 { (t - (1.0 - (-fade * t).exp()) / fade) / fade } else { 0.5 * t * t };
+            core::array::from_fn(|j| {
+                let [p0, v0, a0] = states[j];
+                p0 + v0 * t + a0 * iia
+            })
+        }));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ramp(n: usize, slope: f64) -> Vec<[f64; JOINTS]> {
+        (0..n).map(|i| [i as f64 * slope; JOINTS]).collect()
+    }
+
+    #[test]
+    fn hold_repeats_the_last_value() {
+        let mut out = Vec::new();
+        Hold.predict(&ramp(5, 1.0), 3, &mut out);
+        assert_eq!(out, vec![[4.0; JOINTS]; 3]);
+    }
+
+    #[test]
+    fn linear_extrapolation_continues_a_line_exactly() {
+        let mut out = Vec::new();
+        LinearExtrapolation { fit_len: 10 }.predict(&ramp(30, 0.01), 5, &mut out);
+        for (s, q) in out.iter().enumerate() {
+            assert!((q[3] - (29 + s + 1) as f64 * 0.01).abs() < 1e-12, "step {s}: {}", q[3]);
+        }
+    }
+
+    #[test]
+    fn the_kalman_filter_tracks_a_ramp_and_beats_hold_on_a_curve() {
+        let mut out = Vec::new();
+        let mut k = KalmanCa::default();
+        k.predict(&ramp(60, 1e-3), 10, &mut out);
+        assert!((out[9][0] - 69e-3).abs() < 2e-4, "{}", out[9][0]);
+        // a sine of 1 Hz, 0.3 rad: predict 50 ms ahead
+        let sine: Vec<[f64; JOINTS]> = (0..200).map(|i| [0.3 * (i as f64 * 1e-3 * core::f64::consts::TAU).sin(); JOINTS]).collect();
+        let truth = 0.3 * (249.0 * 1e-3 * core::f64::consts::TAU).sin();
+        k.predict(&sine, 50, &mut out);
+        let kalman_err = (out[49][0] - truth).abs();
+        Hold.predict(&sine, 50, &mut out);
+        let hold_err = (out[49][0] - truth).abs();
+        assert!(kalman_err < 0.5 * hold_err, "kalman {kalman_err} vs hold {hold_err}");
+    }
+}

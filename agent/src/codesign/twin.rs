@@ -1,0 +1,190 @@
+//! The twin's side of the co-design: collect a segment's samples, rebuild it, predict ahead, and
+//! say what the twin shows at any slot. The offline environment and the live twin (bridge, a
+//! later issue) both drive this one type, so an offline result predicts the live one.
+
+use crate::codesign::predict::Predictor;
+use crate::codesign::reconstruct::{rebuild, Point, Reconstruction};
+use crate::codesign::sampling::Segment;
+use crate::codesign::JOINTS;
+
+/// Settings of the twin.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TwinConfig {
+    /// How the stream is rebuilt.
+    pub reconstruction: Reconstruction,
+    /// Slots each prediction covers (H_max), from the last known slot on.
+    pub horizon_slots: usize,
+}
+
+impl Default for TwinConfig {
+    fn default() -> Self {
+        Self { reconstruction: Reconstruction::Linear, horizon_slots: 250 }
+    }
+}
+
+/// What closing a segment did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Closed {
+    /// Rebuilt from this many samples.
+    Rebuilt(usize),
+    /// Fewer samples than a reconstruction needs arrived (two; one when only one was sent): what
+    /// did arrive is used, and the twin keeps showing its prediction where nothing is known.
+    Outage(usize),
+}
+
+/// The twin: what it knows of the arm (rebuilt up to the last received sample), its newest
+/// prediction, and counters.
+pub struct Twin<P: Predictor> {
+    cfg: TwinConfig,
+    predictor: P,
+    /// Known slots, oldest first: slot `history_start + i`.
+    history: Vec<[f64; JOINTS]>,
+    history_start: u64,
+    /// The newest prediction: slot `prediction_start + i`.
+    prediction: Vec<[f64; JOINTS]>,
+    prediction_start: u64,
+    scratch: Vec<[f64; JOINTS]>,
+    points: Vec<Point>,
+    outages: u64,
+    segments: u64,
+}
+
+impl<P: Predictor> core::fmt::Debug for Twin<P> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Twin").field("predictor", &self.predictor.name()).field("history_end", &self.history_end()).field("outages", &self.outages).finish()
+    }
+}
+
+impl<P: Predictor> Twin<P> {
+    /// A twin that knows only the arm's pose `start` at `start_slot`.
+    pub fn new(cfg: TwinConfig, predictor: P, start_slot: u64, start: [f64; JOINTS]) -> Self {
+        Self {
+            cfg,
+            predictor,
+            history: vec![start],
+            history_start: start_slot,
+            prediction: Vec::new(),
+            prediction_start: start_slot + 1,
+            scratch: Vec::new(),
+            points: Vec::new(),
+            outages: 0,
+            segments: 0,
+        }
+    }
+
+    /// One past the last known slot.
+    pub fn history_end(&self) -> u64 {
+        self.history_start + self.history.len() as u64
+    }
+
+    /// Segments closed, and how many were outages.
+    pub fn counts(&self) -> (u64, u64) {
+        (self.segments, self.outages)
+    }
+
+    /// The predictor.
+    pub fn predictor(&self) -> &P {
+        &self.predictor
+    }
+
+    /// What the twin shows for `slot` now: the newest prediction from its first slot on, the
+    /// known history before that, the last known value otherwise.
+    pub fn shown(&self, slot: u64) -> [f64; JOINTS] {
+        if slot >= self.prediction_start && !self.prediction.is_empty() {
+            let i = ((slot - self.prediction_start) as usize).min(self.prediction.len() - 1);
+            return self.prediction[i];
+        }
+        if slot >= self.history_start {
+            if let Some(v) = self.history.get((slot - self.history_start) as usize) {
+                return *v;
+            }
+        }
+        self.history[self.history.len() - 1]
+    }
+
+    /// Closes `segment` with the samples that arrived (absolute slots, any order), extends the
+    /// known stream with them and predicts the slots after the last one.
+    pub fn close_segment(&mut self, segment: &Segment, arrived: &[Point]) -> Closed {
+        self.segments += 1;
+        let known_until = self.history_end();
+        self.points.clear();
+        self.points.push(Point { slot: known_until - 1, q: self.history[self.history.len() - 1] });
+        let mut fresh: Vec<Point> = arrived.iter().copied().filter(|p| p.slot >= known_until).collect();
+        fresh.sort_by_key(|p| p.slot);
+        fresh.dedup_by_key(|p| p.slot);
+        let needed = if segment.plan.samples_per_segment == 1 { 1 } else { 2 };
+        let outcome = if fresh.len() >= needed { Closed::Rebuilt(fresh.len()) } else { Closed::Outage(fresh.len()) };
+        if matches!(outcome, Closed::Outage(_)) {
+            self.outages += 1;
+        }
+        if fresh.is_empty() {
+            // nothing new: keep showing the prediction
+            return outcome;
+        }
+        self.points.extend_from_slice(&fresh);
+        let before = self.history.len().checked_sub(2).map(|i| self.history[i]);
+        rebuild(self.cfg.reconstruction, &self.points, before.as_ref(), &mut self.scratch);
+        self.history.extend_from_slice(&self.scratch);
+        // bound memory: keep what the predictor reads, plus slack
+        let keep = self.predictor.input_len().max(2) + 512;
+        if self.history.len() > 2 * keep {
+            let drop = self.history.len() - keep;
+            self.history.drain(..drop);
+            self.history_start += drop as u64;
+        }
+        let n = self.predictor.input_len().max(1).min(self.history.len());
+        let input = &self.history[self.history.len() - n..];
+        let mut out = std::mem::take(&mut self.prediction);
+        self.predictor.predict(input, self.cfg.horizon_slots, &mut out);
+        self.prediction = out;
+        self.prediction_start = self.history_end();
+        outcome
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codesign::predict::{Hold, LinearExtrapolation};
+    use crate::codesign::sampling::SegmentPlan;
+
+    fn seg(index: u64, start: u64, w: u32, n: u32) -> Segment {
+        Segment { index, start_slot: start, plan: SegmentPlan::new(w, n).expect("valid") }
+    }
+
+    fn samples(segment: &Segment, f: impl Fn(u64) -> f64) -> Vec<Point> {
+        segment.sample_slots().map(|s| Point { slot: s, q: [f(s); JOINTS] }).collect()
+    }
+
+    #[test]
+    fn a_ramp_is_rebuilt_and_extrapolated_exactly() {
+        let ramp = |s: u64| s as f64 * 1e-3;
+        let mut twin = Twin::new(TwinConfig::default(), LinearExtrapolation { fit_len: 10 }, 0, [0.0; JOINTS]);
+        let s0 = seg(0, 0, 20, 5); // samples at 0, 4, 8, 12, 16
+        assert_eq!(twin.close_segment(&s0, &samples(&s0, ramp)), Closed::Rebuilt(4), "slot 0 was known already");
+        assert_eq!(twin.history_end(), 17, "known up to the last sample");
+        for s in 0..60 {
+            assert!((twin.shown(s)[0] - ramp(s)).abs() < 1e-9, "slot {s}: {}", twin.shown(s)[0]);
+        }
+        // the next segment's samples fill the tail 17..20 by interpolation
+        let s1 = seg(1, 20, 20, 2);
+        twin.close_segment(&s1, &samples(&s1, ramp));
+        assert_eq!(twin.history_end(), 31);
+        assert!((twin.shown(18)[0] - ramp(18)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn an_outage_keeps_showing_the_prediction_and_is_counted() {
+        let mut twin = Twin::new(TwinConfig::default(), Hold, 0, [0.5; JOINTS]);
+        let s0 = seg(0, 1, 10, 5);
+        let before = twin.shown(5);
+        assert_eq!(twin.close_segment(&s0, &[]), Closed::Outage(0));
+        assert_eq!(twin.counts(), (1, 1));
+        assert_eq!(twin.shown(5), before);
+        // one sample of five: still an outage, but what arrived is used
+        let s1 = seg(1, 11, 10, 5);
+        assert_eq!(twin.close_segment(&s1, &[Point { slot: 13, q: [1.5; JOINTS] }]), Closed::Outage(1));
+        assert_eq!(twin.shown(13), [1.5; JOINTS]);
+        assert_eq!(twin.counts(), (2, 2));
+    }
+}
