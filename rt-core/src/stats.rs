@@ -76,8 +76,8 @@ impl TickShared {
     }
 }
 
-/// Percentiles in microseconds, for JSON.
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+/// Percentiles in microseconds, for JSON and reports.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct PercentilesUs {
     /// Median.
     pub p50: f64,
@@ -116,6 +116,16 @@ fn histogram() -> Histogram<u64> {
     // 1 ns .. 100 s at 3 significant digits; bounds are constant and valid.
     Histogram::new_with_bounds(1, 100_000_000_000, 3)
         .unwrap_or_else(|_| Histogram::new(3).unwrap_or_else(|_| unreachable!()))
+}
+
+/// A histogram of ns values from 1 ns to 100 s at 3 significant digits.
+pub fn histogram_ns() -> Histogram<u64> {
+    histogram()
+}
+
+/// The percentiles of a histogram of ns values, in µs.
+pub fn percentiles_us(h: &Histogram<u64>) -> PercentilesUs {
+    percentiles(h).into()
 }
 
 fn percentiles(h: &Histogram<u64>) -> Percentiles {

@@ -21,7 +21,7 @@ pub fn log_outage_probability(n: u32, p: f64) -> f64 {
 /// The smallest N (>= 2) with outage probability at most `outage`, or `None` when no N up to
 /// `n_max` reaches it (p = 1, or a target of 0 with p > 0).
 pub fn min_samples(p: f64, outage: f64, n_max: u32) -> Option<u32> {
-    if !(0.0..=1.0).contains(&p) || !(outage > 0.0) {
+    if !(0.0..=1.0).contains(&p) || outage.is_nan() || outage <= 0.0 {
         return None;
     }
     let target = outage.ln();
@@ -44,7 +44,11 @@ mod tests {
 
     #[test]
     fn edge_cases() {
-        assert_eq!(min_samples(0.0, 1e-9, 100), Some(2), "no loss: two samples suffice");
+        assert_eq!(
+            min_samples(0.0, 1e-9, 100),
+            Some(2),
+            "no loss: two samples suffice"
+        );
         assert_eq!(min_samples(1.0, 1e-5, 100), None, "everything lost");
         assert_eq!(min_samples(0.1, 0.0, 100), None);
         // tiny targets do not underflow in the log domain
