@@ -4,5 +4,8 @@
 //! build on these (issue 3, in progress).
 #![warn(missing_docs)]
 
+pub mod baselines;
 pub mod codesign;
 pub mod env;
+pub mod eval;
+pub mod trajectory;

@@ -1,0 +1,292 @@
+//! Policies without learning: the paper's Baseline (every sample, no prediction), a fixed (W, n),
+//! exhaustive search over all static (W, n), and a predictive deadband sender.
+
+use crate::codesign::channel::{Channel, Delivery};
+use crate::codesign::error::tracking_error_deg2;
+use crate::codesign::predict::Predictor;
+use crate::codesign::reconstruct::Point;
+use crate::codesign::sampling::{Segment, SegmentPlan};
+use crate::codesign::twin::Twin;
+use crate::codesign::JOINTS;
+use crate::env::{run_fixed, EnvConfig};
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+/// What a policy achieved over a session.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Outcome {
+    /// Mean of n/W over segments (deadband: samples sent per slot).
+    pub load: f64,
+    /// Mean per-segment error, deg^2 (the paper's (1/N) sum e(k)).
+    pub avg_error_deg2: f64,
+    /// Per-segment errors, deg^2 (deadband: per 100 ms window).
+    pub segment_errors_deg2: Vec<f64>,
+    /// The plan, for static policies.
+    pub plan: Option<(u32, u32)>,
+    /// The deadband threshold, deg, for the deadband sender.
+    pub threshold_deg: Option<f64>,
+}
+
+impl Outcome {
+    /// The q-quantile of the per-segment error (nearest rank).
+    pub fn error_quantile(&self, q: f64) -> f64 {
+        let mut v = self.segment_errors_deg2.clone();
+        if v.is_empty() {
+            return 0.0;
+        }
+        v.sort_by(f64::total_cmp);
+        let i = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1;
+        v[i]
+    }
+}
+
+/// Runs one static plan.
+pub fn fixed<P: Predictor>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: P,
+    plan: SegmentPlan,
+) -> Outcome {
+    let steps = run_fixed(traj.clone(), *cfg, predictor, plan);
+    let n = steps.len().max(1) as f64;
+    Outcome {
+        load: steps.iter().map(|s| -s.reward).sum::<f64>() / n,
+        avg_error_deg2: steps.iter().map(|s| s.cost).sum::<f64>() / n,
+        segment_errors_deg2: steps.iter().map(|s| s.cost).collect(),
+        plan: Some((plan.segment_len_slots, plan.samples_per_segment)),
+        threshold_deg: None,
+    }
+}
+
+/// The paper's Baseline: every reading sent, the twin shows each on arrival (no prediction).
+/// Its error is reported over segments of `w_report` slots so it compares with the others.
+pub fn baseline(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, w_report: u32) -> Outcome {
+    let mut o = fixed(
+        traj,
+        cfg,
+        crate::codesign::predict::Hold,
+        SegmentPlan {
+            segment_len_slots: 1,
+            samples_per_segment: 1,
+        },
+    );
+    o.segment_errors_deg2 = o
+        .segment_errors_deg2
+        .chunks(w_report as usize)
+        .map(|c| c.iter().sum::<f64>() / c.len() as f64)
+        .collect();
+    o.avg_error_deg2 =
+        o.segment_errors_deg2.iter().sum::<f64>() / o.segment_errors_deg2.len().max(1) as f64;
+    o
+}
+
+/// The static plans of an exhaustive search: W from `w_range` in steps of `w_step`, every n from
+/// `n_min` to W.
+pub fn grid(w_range: (u32, u32), w_step: u32, n_min: u32) -> Vec<SegmentPlan> {
+    let mut out = Vec::new();
+    let mut w = w_range.0;
+    while w <= w_range.1 {
+        for n in n_min.max(1)..=w {
+            out.push(SegmentPlan {
+                segment_len_slots: w,
+                samples_per_segment: n,
+            });
+        }
+        w += w_step.max(1);
+    }
+    out
+}
+
+/// Evaluates every plan (on all cores) and returns the outcomes in plan order.
+pub fn sweep<P: Predictor + Clone + Sync>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    plans: &[SegmentPlan],
+) -> Vec<Outcome> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let chunk = plans.len().div_ceil(threads).max(1);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = plans
+            .chunks(chunk)
+            .map(|c| {
+                s.spawn(move || {
+                    c.iter()
+                        .map(|p| fixed(traj, cfg, predictor.clone(), *p))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap_or_default())
+            .collect()
+    })
+}
+
+/// The static plan with the lowest load whose average error meets `bound` (ties: lower error).
+pub fn best_static(outcomes: &[Outcome], bound: f64) -> Option<&Outcome> {
+    outcomes
+        .iter()
+        .filter(|o| o.avg_error_deg2 <= bound)
+        .min_by(|a, b| {
+            a.load
+                .total_cmp(&b.load)
+                .then(a.avg_error_deg2.total_cmp(&b.avg_error_deg2))
+        })
+}
+
+/// The predictive deadband (dead-reckoning) sender: the device runs the twin's predictor on what
+/// it has sent and sends a reading when that prediction is off by more than `threshold_deg` on
+/// any joint. The twin receives those readings through the channel.
+pub fn deadband<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    threshold_deg: f64,
+    window: usize,
+) -> Outcome {
+    let thr = threshold_deg.to_radians();
+    let mut mirror = Twin::new(cfg.twin, predictor.clone(), 0, traj[0]);
+    let mut twin = Twin::new(cfg.twin, predictor.clone(), 0, traj[0]);
+    let mut channel = Channel::new(cfg.channel, cfg.seed);
+    let mut in_flight: VecDeque<(u64, Segment, Point)> = VecDeque::new();
+    let (mut sent, mut last_sent) = (0u64, 0u64);
+    let mut shown = Vec::with_capacity(traj.len());
+    for (slot, q) in traj.iter().enumerate() {
+        let slot = slot as u64;
+        let off = mirror
+            .shown(slot)
+            .iter()
+            .zip(q.iter())
+            .any(|(p, a)| (p - a).abs() > thr);
+        if off && slot > 0 {
+            let seg = Segment {
+                index: sent,
+                start_slot: last_sent + 1,
+                plan: SegmentPlan {
+                    segment_len_slots: (slot - last_sent) as u32,
+                    samples_per_segment: 1,
+                },
+            };
+            let point = Point { slot, q: *q };
+            mirror.close_segment(&seg, &[point]);
+            if let Delivery::Arrives(at) = channel.forward(slot) {
+                in_flight.push_back((at, seg, point));
+            }
+            sent += 1;
+            last_sent = slot;
+        }
+        while in_flight.front().is_some_and(|(at, _, _)| *at <= slot) {
+            if let Some((_, seg, p)) = in_flight.pop_front() {
+                twin.close_segment(&seg, &[p]);
+            }
+        }
+        shown.push(twin.shown(slot));
+    }
+    let errors: Vec<f64> = traj
+        .chunks(window)
+        .zip(shown.chunks(window))
+        .map(|(t, s)| tracking_error_deg2(t, s).overall_deg2)
+        .collect();
+    Outcome {
+        load: sent as f64 / traj.len() as f64,
+        avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
+        segment_errors_deg2: errors,
+        plan: None,
+        threshold_deg: Some(threshold_deg),
+    }
+}
+
+/// The largest deadband threshold that meets `bound`, by bisection on a log scale (error grows
+/// with the threshold, up to noise).
+pub fn tune_deadband<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    bound: f64,
+    window: usize,
+) -> Option<Outcome> {
+    let (mut lo, mut hi) = (1e-4f64, 30.0f64);
+    let mut best = None;
+    let at_lo = deadband(traj, cfg, predictor, lo, window);
+    if at_lo.avg_error_deg2 > bound {
+        return None;
+    }
+    best = best.or(Some(at_lo));
+    for _ in 0..30 {
+        let mid = (lo * hi).sqrt();
+        let o = deadband(traj, cfg, predictor, mid, window);
+        if o.avg_error_deg2 <= bound {
+            lo = mid;
+            if best.as_ref().is_none_or(|b: &Outcome| o.load < b.load) {
+                best = Some(o);
+            }
+        } else {
+            hi = mid;
+        }
+        if hi / lo < 1.01 {
+            break;
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codesign::channel::ChannelConfig;
+    use crate::codesign::predict::LinearExtrapolation;
+    use crate::codesign::twin::TwinConfig;
+
+    fn traj() -> Arc<[[f64; JOINTS]]> {
+        (0..6000)
+            .map(|i| {
+                core::array::from_fn(|j| 0.3 * ((i as f64) * 1e-3 * (1.0 + 0.3 * j as f64)).sin())
+            })
+            .collect::<Vec<_>>()
+            .into()
+    }
+
+    fn cfg() -> EnvConfig {
+        EnvConfig {
+            channel: ChannelConfig::table2(),
+            twin: TwinConfig::default(),
+            seed: 1,
+        }
+    }
+
+    #[test]
+    fn the_grid_covers_w_and_n() {
+        let g = grid((50, 60), 5, 2);
+        assert_eq!(g.len(), 49 + 54 + 59);
+        assert!(g
+            .iter()
+            .all(|p| p.samples_per_segment <= p.segment_len_slots));
+    }
+
+    #[test]
+    fn exhaustive_search_finds_a_cheaper_plan_than_sending_everything() {
+        let t = traj();
+        let base = baseline(&t, &cfg(), 50);
+        let plans = grid((50, 100), 25, 2);
+        let outs = sweep(&t, &cfg(), &LinearExtrapolation::default(), &plans);
+        assert_eq!(outs.len(), plans.len());
+        let best = best_static(&outs, base.avg_error_deg2 / 8.0)
+            .expect("a plan meets 1/8 of the baseline");
+        assert!(best.load < 0.5, "load {}", best.load);
+        assert!(best.avg_error_deg2 <= base.avg_error_deg2 / 8.0);
+    }
+
+    #[test]
+    fn deadband_trades_load_for_error_and_tunes_to_the_bound() {
+        let t = traj();
+        let p = LinearExtrapolation::default();
+        let tight = deadband(&t, &cfg(), &p, 0.05, 100);
+        let loose = deadband(&t, &cfg(), &p, 1.0, 100);
+        assert!(tight.load > loose.load && tight.avg_error_deg2 < loose.avg_error_deg2);
+        let bound = baseline(&t, &cfg(), 50).avg_error_deg2 / 8.0;
+        let tuned = tune_deadband(&t, &cfg(), &p, bound, 100).expect("reachable");
+        assert!(tuned.avg_error_deg2 <= bound);
+    }
+}

@@ -1,0 +1,213 @@
+//! The paper's Table II on any trajectory: normalised load and average error of each policy at a
+//! constraint given as a fraction of the no-prediction Baseline's error, plus the tail of the
+//! per-segment error.
+
+use crate::baselines::{self, Outcome};
+use crate::codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use crate::codesign::outage::min_samples;
+use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
+use crate::codesign::twin::TwinConfig;
+use crate::env::EnvConfig;
+use crate::trajectory::Trajectory;
+
+/// Which predictor the twin runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PredictorKind {
+    /// No prediction.
+    Hold,
+    /// Least-squares line.
+    Linear,
+    /// Constant-acceleration Kalman filter.
+    KalmanCa,
+}
+
+impl std::str::FromStr for PredictorKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "hold" => Ok(Self::Hold),
+            "linear" => Ok(Self::Linear),
+            "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
+            other => Err(format!(
+                "unknown predictor `{other}` (hold, linear, kalman)"
+            )),
+        }
+    }
+}
+
+/// Settings of an evaluation.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct EvalConfig {
+    /// One-way delay each way, ms (D_max is the same: the paper's W >= D_max >= delay).
+    pub delay_ms: f64,
+    /// Bernoulli loss probability.
+    pub loss: f64,
+    /// Outage target for N_min.
+    pub outage: f64,
+    /// Constraints, as fractions of the Baseline's average error.
+    pub constraint_ratios: Vec<f64>,
+    /// Segment lengths searched, slots.
+    pub w_range: (u32, u32),
+    /// Step of the W grid, slots.
+    pub w_step: u32,
+    /// The twin's predictor.
+    pub predictor: PredictorKind,
+    /// Seed of the channel.
+    pub seed: u64,
+}
+
+impl EvalConfig {
+    /// The environment settings.
+    pub fn env(&self) -> EnvConfig {
+        let d_max = self.delay_ms.ceil().max(1.0) as u32;
+        let loss = if self.loss > 0.0 {
+            LossModel::Bernoulli { p: self.loss }
+        } else {
+            LossModel::None
+        };
+        EnvConfig {
+            channel: ChannelConfig {
+                forward: DelayModel::Constant { ms: self.delay_ms },
+                feedback: DelayModel::Constant { ms: self.delay_ms },
+                d_max_slots: d_max,
+                loss,
+            },
+            twin: TwinConfig::default(),
+            seed: self.seed,
+        }
+    }
+
+    /// The smallest n allowed: N_min from the outage target (2 without loss).
+    pub fn n_min(&self) -> u32 {
+        if self.loss > 0.0 {
+            min_samples(self.loss, self.outage, self.w_range.0).unwrap_or(self.w_range.0)
+        } else {
+            2
+        }
+    }
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Row {
+    /// Trajectory.
+    pub session: String,
+    /// Policy.
+    pub policy: String,
+    /// Constraint as a fraction of the Baseline's error.
+    pub constraint_ratio: f64,
+    /// Normalised load.
+    pub load: f64,
+    /// Average per-segment error, deg^2.
+    pub avg_error_deg2: f64,
+    /// 99th percentile of the per-segment error, deg^2.
+    pub p99_error_deg2: f64,
+    /// 99.9th percentile, deg^2.
+    pub p999_error_deg2: f64,
+    /// Whether the average error is at most the bound.
+    pub constraint_met: bool,
+    /// (W, n) of a static policy.
+    pub plan: Option<(u32, u32)>,
+    /// Deadband threshold, deg.
+    pub threshold_deg: Option<f64>,
+}
+
+fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row {
+    Row {
+        session: session.to_string(),
+        policy: policy.to_string(),
+        constraint_ratio: ratio,
+        load: o.load,
+        avg_error_deg2: o.avg_error_deg2,
+        p99_error_deg2: o.error_quantile(0.99),
+        p999_error_deg2: o.error_quantile(0.999),
+        constraint_met: o.avg_error_deg2 <= bound,
+        plan: o.plan,
+        threshold_deg: o.threshold_deg,
+    }
+}
+
+fn with_predictor<R>(kind: PredictorKind, f: &mut dyn FnMut(&dyn PredictorFactory) -> R) -> R {
+    match kind {
+        PredictorKind::Hold => f(&Hold),
+        PredictorKind::Linear => f(&LinearExtrapolation::default()),
+        PredictorKind::KalmanCa => f(&KalmanCa::default()),
+    }
+}
+
+/// Runs the policies that need a concrete predictor type.
+trait PredictorFactory {
+    fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome>;
+    fn deadband(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        bound: f64,
+        window: usize,
+    ) -> Option<Outcome>;
+    fn deadband_at(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        threshold_deg: f64,
+        window: usize,
+    ) -> Outcome;
+}
+
+impl<P: Predictor + Clone + Sync> PredictorFactory for P {
+    fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
+        let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
+        baselines::sweep(&t.q, &cfg.env(), self, &plans)
+    }
+    fn deadband(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        bound: f64,
+        window: usize,
+    ) -> Option<Outcome> {
+        baselines::tune_deadband(&t.q, &cfg.env(), self, bound, window)
+    }
+    fn deadband_at(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        threshold_deg: f64,
+        window: usize,
+    ) -> Outcome {
+        baselines::deadband(&t.q, &cfg.env(), self, threshold_deg, window)
+    }
+}
+
+/// The table for one trajectory: Baseline, then per constraint the best static plan found by
+/// exhaustive search and the tuned deadband sender.
+pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
+    let env = cfg.env();
+    let base = baselines::baseline(&t.q, &env, cfg.w_range.0);
+    let mut rows = vec![row(&t.name, "baseline", 1.0, base.avg_error_deg2, &base)];
+    let outcomes = with_predictor(cfg.predictor, &mut |p| p.sweep(t, cfg));
+    for &ratio in &cfg.constraint_ratios {
+        let bound = ratio * base.avg_error_deg2;
+        // when no static plan meets the bound, the row shows the most accurate one (not met)
+        let most_accurate = outcomes
+            .iter()
+            .min_by(|a, b| a.avg_error_deg2.total_cmp(&b.avg_error_deg2));
+        if let Some(o) = baselines::best_static(&outcomes, bound).or(most_accurate) {
+            rows.push(row(&t.name, "exhaustive-search", ratio, bound, o));
+        }
+        match with_predictor(cfg.predictor, &mut |p| {
+            p.deadband(t, cfg, bound, cfg.w_range.0 as usize)
+        }) {
+            Some(o) => rows.push(row(&t.name, "deadband", ratio, bound, &o)),
+            // even the finest threshold misses the bound: show the finest (not met)
+            None => {
+                let o = with_predictor(cfg.predictor, &mut |p| {
+                    p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize)
+                });
+                rows.push(row(&t.name, "deadband", ratio, bound, &o));
+            }
+        }
+    }
+    (base.avg_error_deg2, rows)
+}

@@ -1,0 +1,164 @@
+//! Trajectories to evaluate on, as joint angles on the 1 ms grid: the star session (the simulated
+//! Panda following the star-drawing operator), any joint CSV of DESIGN.md §4, or an end-effector
+//! path run through the simulated arm's Cartesian generator.
+
+use crate::codesign::JOINTS;
+use rt_core::backend::RobotBackend;
+use rt_core::ports::{MemorySink, StreamTargets};
+use rt_core::sim::{SimBackend, SimBackendConfig};
+use rt_core::stats::TickShared;
+use rt_core::tick::{ControlTick, TickConfig};
+use sim_backend::targets::{Target, TargetStream};
+use sim_backend::world::SimConfig;
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
+/// A named trajectory.
+#[derive(Debug, Clone)]
+pub struct Trajectory {
+    /// For tables.
+    pub name: String,
+    /// Joint angles per 1 ms slot, rad.
+    pub q: Arc<[[f64; JOINTS]]>,
+    /// What loading did (resampling, filled joints), if anything.
+    pub note: Option<String>,
+}
+
+/// Why a trajectory could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum TrajectoryLoadError {
+    /// Reading the file.
+    #[error("{0}")]
+    File(String),
+    /// The simulated arm stopped.
+    #[error("the simulated arm stopped while following the source: {0}")]
+    Arm(String),
+}
+
+/// Runs `stream` through the simulated arm on the virtual clock; returns the measured angles.
+pub fn through_the_arm(
+    stream: &TargetStream,
+    seed: u64,
+    duration_ms: u64,
+) -> Result<Vec<[f64; JOINTS]>, TrajectoryLoadError> {
+    let cfg = TickConfig {
+        duration_ns: duration_ms * 1_000_000,
+        ..TickConfig::default()
+    };
+    let mut tick = ControlTick::new(
+        cfg,
+        MemorySink::with_capacity(duration_ms as usize + 1),
+        StreamTargets::new(stream.cursor()),
+        TickShared::new(),
+        Arc::new(AtomicBool::new(false)),
+    );
+    let mut backend = SimBackend::new(SimBackendConfig {
+        world: SimConfig {
+            seed,
+            start_q_rad: stream.start_q_rad,
+            ..SimConfig::default()
+        },
+        ..SimBackendConfig::default()
+    });
+    backend
+        .run(&mut tick)
+        .map_err(|e| TrajectoryLoadError::Arm(e.to_string()))?;
+    Ok(tick
+        .into_sink()
+        .into_frames()
+        .iter()
+        .map(|f| f.q_rad)
+        .collect())
+}
+
+/// The paper's scenario: the arm following a person drawing a star for `duration_s`.
+pub fn star(seed: u64, duration_s: f64) -> Result<Trajectory, TrajectoryLoadError> {
+    let cfg = sim_backend::operator::StarConfig {
+        duration_s,
+        ..Default::default()
+    };
+    let stream = sim_backend::operator::star_session(seed, &cfg)
+        .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+    let q = through_the_arm(&stream, seed, (duration_s * 1000.0) as u64)?;
+    Ok(Trajectory {
+        name: format!("star (seed {seed}, {duration_s} s)"),
+        q: q.into(),
+        note: None,
+    })
+}
+
+/// A joint CSV (`t_s,q1..q7`), resampled to 1 ms; the recorded angles themselves, not re-run.
+pub fn joint_csv(path: &Path, group: Option<i64>) -> Result<Trajectory, TrajectoryLoadError> {
+    let r = sim_backend::replay::load_joint_replay(
+        path,
+        &sim_backend::replay::JointReplayOptions {
+            group,
+            prefer_commanded: false,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+    let q: Vec<[f64; JOINTS]> = r
+        .stream
+        .targets
+        .iter()
+        .filter_map(|t| {
+            if let Target::Joint(q) = t.target {
+                Some(q)
+            } else {
+                None
+            }
+        })
+        .collect();
+    let mut note = r.report.to_string();
+    if !r.filled_joints.is_empty() {
+        note.push_str(&format!(
+            "; joints {:?} absent, held constant",
+            r.filled_joints
+        ));
+    }
+    Ok(Trajectory {
+        name: path.display().to_string(),
+        q: q.into(),
+        note: Some(note),
+    })
+}
+
+/// An end-effector path (`t_s`/`t_nominal_s`, `x,y,z`) through the simulated arm.
+pub fn ee_path_csv(
+    path: &Path,
+    group: Option<i64>,
+    time_scale: f64,
+    seed: u64,
+) -> Result<Trajectory, TrajectoryLoadError> {
+    let r = sim_backend::replay::load_ee_path_replay(
+        path,
+        &sim_backend::replay::EePathOptions { group, time_scale },
+    )
+    .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+    let q = through_the_arm(&r.stream, seed, r.stream.targets.len() as u64)?;
+    Ok(Trajectory {
+        name: format!("{} (time scale {time_scale})", path.display()),
+        q: q.into(),
+        note: Some(r.report.to_string()),
+    })
+}
+
+/// Loads a CSV by its columns: `x,y,z` means an end-effector path, otherwise joints.
+pub fn from_csv(
+    path: &Path,
+    group: Option<i64>,
+    time_scale: f64,
+    seed: u64,
+) -> Result<Trajectory, TrajectoryLoadError> {
+    let header = std::fs::read_to_string(path)
+        .map_err(|e| TrajectoryLoadError::File(format!("cannot read {}: {e}", path.display())))?;
+    let first = header.lines().next().unwrap_or_default();
+    let cols: Vec<&str> = first.split(',').map(str::trim).collect();
+    if ["x", "y", "z"].iter().all(|c| cols.contains(c)) && !cols.contains(&"q1") {
+        ee_path_csv(path, group, time_scale, seed)
+    } else {
+        joint_csv(path, group)
+    }
+}
