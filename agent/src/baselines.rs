@@ -41,12 +41,7 @@ impl Outcome {
 }
 
 /// Runs one static plan.
-pub fn fixed<P: Predictor>(
-    traj: &Arc<[[f64; JOINTS]]>,
-    cfg: &EnvConfig,
-    predictor: P,
-    plan: SegmentPlan,
-) -> Outcome {
+pub fn fixed<P: Predictor>(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, predictor: P, plan: SegmentPlan) -> Outcome {
     let steps = run_fixed(traj.clone(), *cfg, predictor, plan);
     let n = steps.len().max(1) as f64;
     Outcome {
@@ -61,22 +56,11 @@ pub fn fixed<P: Predictor>(
 /// The paper's Baseline: every reading sent, the twin shows each on arrival (no prediction).
 /// Its error is reported over segments of `w_report` slots so it compares with the others.
 pub fn baseline(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, w_report: u32) -> Outcome {
-    let mut o = fixed(
-        traj,
-        cfg,
-        crate::codesign::predict::Hold,
-        SegmentPlan {
-            segment_len_slots: 1,
-            samples_per_segment: 1,
-        },
-    );
-    o.segment_errors_deg2 = o
-        .segment_errors_deg2
-        .chunks(w_report as usize)
-        .map(|c| c.iter().sum::<f64>() / c.len() as f64)
-        .collect();
-    o.avg_error_deg2 =
-        o.segment_errors_deg2.iter().sum::<f64>() / o.segment_errors_deg2.len().max(1) as f64;
+    let mut o =
+        fixed(traj, cfg, crate::codesign::predict::Hold, SegmentPlan { segment_len_slots: 1, samples_per_segment: 1 });
+    o.segment_errors_deg2 =
+        o.segment_errors_deg2.chunks(w_report as usize).map(|c| c.iter().sum::<f64>() / c.len() as f64).collect();
+    o.avg_error_deg2 = o.segment_errors_deg2.iter().sum::<f64>() / o.segment_errors_deg2.len().max(1) as f64;
     o
 }
 
@@ -87,10 +71,7 @@ pub fn grid(w_range: (u32, u32), w_step: u32, n_min: u32) -> Vec<SegmentPlan> {
     let mut w = w_range.0;
     while w <= w_range.1 {
         for n in n_min.max(1)..=w {
-            out.push(SegmentPlan {
-                segment_len_slots: w,
-                samples_per_segment: n,
-            });
+            out.push(SegmentPlan { segment_len_slots: w, samples_per_segment: n });
         }
         w += w_step.max(1);
     }
@@ -109,18 +90,9 @@ pub fn sweep<P: Predictor + Clone + Sync>(
     std::thread::scope(|s| {
         let handles: Vec<_> = plans
             .chunks(chunk)
-            .map(|c| {
-                s.spawn(move || {
-                    c.iter()
-                        .map(|p| fixed(traj, cfg, predictor.clone(), *p))
-                        .collect::<Vec<_>>()
-                })
-            })
+            .map(|c| s.spawn(move || c.iter().map(|p| fixed(traj, cfg, predictor.clone(), *p)).collect::<Vec<_>>()))
             .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap_or_default())
-            .collect()
+        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
     })
 }
 
@@ -129,11 +101,7 @@ pub fn best_static(outcomes: &[Outcome], bound: f64) -> Option<&Outcome> {
     outcomes
         .iter()
         .filter(|o| o.avg_error_deg2 <= bound)
-        .min_by(|a, b| {
-            a.load
-                .total_cmp(&b.load)
-                .then(a.avg_error_deg2.total_cmp(&b.avg_error_deg2))
-        })
+        .min_by(|a, b| a.load.total_cmp(&b.load).then(a.avg_error_deg2.total_cmp(&b.avg_error_deg2)))
 }
 
 /// The predictive deadband (dead-reckoning) sender: the device runs the twin's predictor on what
@@ -155,19 +123,12 @@ pub fn deadband<P: Predictor + Clone>(
     let mut shown = Vec::with_capacity(traj.len());
     for (slot, q) in traj.iter().enumerate() {
         let slot = slot as u64;
-        let off = mirror
-            .shown(slot)
-            .iter()
-            .zip(q.iter())
-            .any(|(p, a)| (p - a).abs() > thr);
+        let off = mirror.shown(slot).iter().zip(q.iter()).any(|(p, a)| (p - a).abs() > thr);
         if off && slot > 0 {
             let seg = Segment {
                 index: sent,
                 start_slot: last_sent + 1,
-                plan: SegmentPlan {
-                    segment_len_slots: (slot - last_sent) as u32,
-                    samples_per_segment: 1,
-                },
+                plan: SegmentPlan { segment_len_slots: (slot - last_sent) as u32, samples_per_segment: 1 },
             };
             let point = Point { slot, q: *q };
             mirror.close_segment(&seg, &[point]);
@@ -184,11 +145,8 @@ pub fn deadband<P: Predictor + Clone>(
         }
         shown.push(twin.shown(slot));
     }
-    let errors: Vec<f64> = traj
-        .chunks(window)
-        .zip(shown.chunks(window))
-        .map(|(t, s)| tracking_error_deg2(t, s).overall_deg2)
-        .collect();
+    let errors: Vec<f64> =
+        traj.chunks(window).zip(shown.chunks(window)).map(|(t, s)| tracking_error_deg2(t, s).overall_deg2).collect();
     Outcome {
         load: sent as f64 / traj.len() as f64,
         avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
@@ -241,28 +199,20 @@ mod tests {
 
     fn traj() -> Arc<[[f64; JOINTS]]> {
         (0..6000)
-            .map(|i| {
-                core::array::from_fn(|j| 0.3 * ((i as f64) * 1e-3 * (1.0 + 0.3 * j as f64)).sin())
-            })
+            .map(|i| core::array::from_fn(|j| 0.3 * ((i as f64) * 1e-3 * (1.0 + 0.3 * j as f64)).sin()))
             .collect::<Vec<_>>()
             .into()
     }
 
     fn cfg() -> EnvConfig {
-        EnvConfig {
-            channel: ChannelConfig::table2(),
-            twin: TwinConfig::default(),
-            seed: 1,
-        }
+        EnvConfig { channel: ChannelConfig::table2(), twin: TwinConfig::default(), seed: 1 }
     }
 
     #[test]
     fn the_grid_covers_w_and_n() {
         let g = grid((50, 60), 5, 2);
         assert_eq!(g.len(), 49 + 54 + 59);
-        assert!(g
-            .iter()
-            .all(|p| p.samples_per_segment <= p.segment_len_slots));
+        assert!(g.iter().all(|p| p.samples_per_segment <= p.segment_len_slots));
     }
 
     #[test]
@@ -272,8 +222,7 @@ mod tests {
         let plans = grid((50, 100), 25, 2);
         let outs = sweep(&t, &cfg(), &LinearExtrapolation::default(), &plans);
         assert_eq!(outs.len(), plans.len());
-        let best = best_static(&outs, base.avg_error_deg2 / 8.0)
-            .expect("a plan meets 1/8 of the baseline");
+        let best = best_static(&outs, base.avg_error_deg2 / 8.0).expect("a plan meets 1/8 of the baseline");
         assert!(best.load < 0.5, "load {}", best.load);
         assert!(best.avg_error_deg2 <= base.avg_error_deg2 / 8.0);
     }

@@ -136,15 +136,8 @@ impl<P: Predictor> CodesignEnv<P> {
         let start = self.next_start;
         let left = (self.len_slots() - start.min(self.len_slots())).max(1) as u32;
         let w = plan.segment_len_slots.min(left);
-        let plan = SegmentPlan {
-            segment_len_slots: w,
-            samples_per_segment: plan.samples_per_segment.min(w),
-        };
-        let segment = Segment {
-            index: self.k,
-            start_slot: start,
-            plan,
-        };
+        let plan = SegmentPlan { segment_len_slots: w, samples_per_segment: plan.samples_per_segment.min(w) };
+        let segment = Segment { index: self.k, start_slot: start, plan };
 
         // send this segment's samples
         let d_max = u64::from(self.cfg.channel.d_max_slots);
@@ -156,10 +149,7 @@ impl<P: Predictor> CodesignEnv<P> {
             match self.channel.forward(slot) {
                 Delivery::Arrives(at) => {
                     latest = latest.max(at);
-                    points.push(Point {
-                        slot,
-                        q: self.traj[slot as usize],
-                    });
+                    points.push(Point { slot, q: self.traj[slot as usize] });
                 }
                 Delivery::Lost | Delivery::Late => all = false,
             }
@@ -167,11 +157,7 @@ impl<P: Predictor> CodesignEnv<P> {
         let arrived = points.len() as u32;
         let at_slot = if all { latest } else { last_sample + d_max }.max(self.last_close);
         self.last_close = at_slot;
-        self.pending.push_back(PendingClose {
-            at_slot,
-            segment,
-            points,
-        });
+        self.pending.push_back(PendingClose { at_slot, segment, points });
 
         // walk the segment's slots: closures land when due, the twin shows what it knows
         let shown_from = self.shown.len();
@@ -220,8 +206,7 @@ mod tests {
         (0..len)
             .map(|i| {
                 core::array::from_fn(|j| {
-                    0.2 * ((i as f64) * 1e-3 * core::f64::consts::TAU * (0.3 + 0.1 * j as f64))
-                        .sin()
+                    0.2 * ((i as f64) * 1e-3 * core::f64::consts::TAU * (0.3 + 0.1 * j as f64)).sin()
                 })
             })
             .collect::<Vec<_>>()
@@ -248,12 +233,7 @@ mod tests {
     #[test]
     fn no_delay_and_every_sample_shows_the_truth() {
         let traj = sine(2000);
-        let steps = run_fixed(
-            traj,
-            cfg(0.0, 10, LossModel::None),
-            Hold,
-            SegmentPlan::new(1, 1).expect("valid"),
-        );
+        let steps = run_fixed(traj, cfg(0.0, 10, LossModel::None), Hold, SegmentPlan::new(1, 1).expect("valid"));
         assert_eq!(steps.len(), 2000);
         assert!(mean_cost(&steps) < 1e-20, "{}", mean_cost(&steps));
         assert!(steps.iter().all(|s| (s.reward + 1.0).abs() < 1e-12));
@@ -263,12 +243,8 @@ mod tests {
     fn the_baseline_lags_by_the_delay() {
         // every sample, no prediction, 50 ms: the twin shows the arm as it was 50 ms ago
         let traj = sine(5000);
-        let steps = run_fixed(
-            traj.clone(),
-            cfg(50.0, 50, LossModel::None),
-            Hold,
-            SegmentPlan::new(1, 1).expect("valid"),
-        );
+        let steps =
+            run_fixed(traj.clone(), cfg(50.0, 50, LossModel::None), Hold, SegmentPlan::new(1, 1).expect("valid"));
         let k = 3000;
         let shown = {
             let mut env = CodesignEnv::new(traj.clone(), cfg(50.0, 50, LossModel::None), Hold);
@@ -285,18 +261,8 @@ mod tests {
     fn prediction_beats_holding_at_the_same_load() {
         let traj = sine(6000);
         let plan = SegmentPlan::new(50, 10).expect("valid");
-        let hold = mean_cost(&run_fixed(
-            traj.clone(),
-            cfg(50.0, 50, LossModel::None),
-            Hold,
-            plan,
-        ));
-        let lin = mean_cost(&run_fixed(
-            traj,
-            cfg(50.0, 50, LossModel::None),
-            LinearExtrapolation::default(),
-            plan,
-        ));
+        let hold = mean_cost(&run_fixed(traj.clone(), cfg(50.0, 50, LossModel::None), Hold, plan));
+        let lin = mean_cost(&run_fixed(traj, cfg(50.0, 50, LossModel::None), LinearExtrapolation::default(), plan));
         assert!(lin < 0.2 * hold, "linear {lin} vs hold {hold}");
     }
 
@@ -308,8 +274,7 @@ mod tests {
             let mut c = cfg(20.0, 50, LossModel::Bernoulli { p: 0.4 });
             c.seed = seed;
             let mut env = CodesignEnv::new(traj.clone(), c, LinearExtrapolation::default());
-            let costs: Vec<f64> =
-                std::iter::from_fn(|| (!env.done()).then(|| env.step(plan).cost)).collect();
+            let costs: Vec<f64> = std::iter::from_fn(|| (!env.done()).then(|| env.step(plan).cost)).collect();
             (costs, env.outages())
         };
         let (a, outages) = run(3);

@@ -29,9 +29,7 @@ impl std::str::FromStr for PredictorKind {
             "hold" => Ok(Self::Hold),
             "linear" => Ok(Self::Linear),
             "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
-            other => Err(format!(
-                "unknown predictor `{other}` (hold, linear, kalman)"
-            )),
+            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman)")),
         }
     }
 }
@@ -53,19 +51,17 @@ pub struct EvalConfig {
     pub w_step: u32,
     /// The twin's predictor.
     pub predictor: PredictorKind,
-    /// Seed of the channel.
+    /// Seed of the channel and of training.
     pub seed: u64,
+    /// KC-TD3 training episodes per constraint (0: no KC-TD3 row).
+    pub episodes: usize,
 }
 
 impl EvalConfig {
     /// The environment settings.
     pub fn env(&self) -> EnvConfig {
         let d_max = self.delay_ms.ceil().max(1.0) as u32;
-        let loss = if self.loss > 0.0 {
-            LossModel::Bernoulli { p: self.loss }
-        } else {
-            LossModel::None
-        };
+        let loss = if self.loss > 0.0 { LossModel::Bernoulli { p: self.loss } } else { LossModel::None };
         EnvConfig {
             channel: ChannelConfig {
                 forward: DelayModel::Constant { ms: self.delay_ms },
@@ -139,20 +135,9 @@ fn with_predictor<R>(kind: PredictorKind, f: &mut dyn FnMut(&dyn PredictorFactor
 /// Runs the policies that need a concrete predictor type.
 trait PredictorFactory {
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome>;
-    fn deadband(
-        &self,
-        t: &Trajectory,
-        cfg: &EvalConfig,
-        bound: f64,
-        window: usize,
-    ) -> Option<Outcome>;
-    fn deadband_at(
-        &self,
-        t: &Trajectory,
-        cfg: &EvalConfig,
-        threshold_deg: f64,
-        window: usize,
-    ) -> Outcome;
+    fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
+    fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
+    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64) -> Option<Outcome>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -160,23 +145,39 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
         baselines::sweep(&t.q, &cfg.env(), self, &plans)
     }
-    fn deadband(
-        &self,
-        t: &Trajectory,
-        cfg: &EvalConfig,
-        bound: f64,
-        window: usize,
-    ) -> Option<Outcome> {
+    fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome> {
         baselines::tune_deadband(&t.q, &cfg.env(), self, bound, window)
     }
-    fn deadband_at(
-        &self,
-        t: &Trajectory,
-        cfg: &EvalConfig,
-        threshold_deg: f64,
-        window: usize,
-    ) -> Outcome {
+    fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
         baselines::deadband(&t.q, &cfg.env(), self, threshold_deg, window)
+    }
+    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64) -> Option<Outcome> {
+        use crate::rl::kctd3::{run_policy, train, ActionSpace, KcTd3Config};
+        let space = ActionSpace { w_min: cfg.w_range.0, w_max: cfg.w_range.1, n_min: cfg.n_min() };
+        let kc = KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, ..KcTd3Config::default() };
+        let env = cfg.env();
+        let trained = train(&t.q, &env, self, space, bound, kc, |e| {
+            if e.episode % 10 == 9 {
+                eprintln!(
+                    "agent: kc-td3 episode {:>4}: load {:.3} error {:.3e} lambda {:.3}",
+                    e.episode + 1,
+                    e.load,
+                    e.avg_error_deg2,
+                    e.lambda
+                );
+            }
+        });
+        let (agent, _log) = trained.map_err(|e| eprintln!("agent: kc-td3 training failed: {e}")).ok()?;
+        let run = run_policy(&agent, &t.q, &env, self.clone(), space, bound)
+            .map_err(|e| eprintln!("agent: kc-td3 evaluation failed: {e}"))
+            .ok()?;
+        Some(Outcome {
+            load: run.load,
+            avg_error_deg2: run.avg_error_deg2,
+            segment_errors_deg2: run.trace.iter().map(|x| x.2).collect(),
+            plan: run.trace.first().map(|(w, n, _)| (*w, *n)),
+            threshold_deg: None,
+        })
     }
 }
 
@@ -190,21 +191,20 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
     for &ratio in &cfg.constraint_ratios {
         let bound = ratio * base.avg_error_deg2;
         // when no static plan meets the bound, the row shows the most accurate one (not met)
-        let most_accurate = outcomes
-            .iter()
-            .min_by(|a, b| a.avg_error_deg2.total_cmp(&b.avg_error_deg2));
+        let most_accurate = outcomes.iter().min_by(|a, b| a.avg_error_deg2.total_cmp(&b.avg_error_deg2));
         if let Some(o) = baselines::best_static(&outcomes, bound).or(most_accurate) {
             rows.push(row(&t.name, "exhaustive-search", ratio, bound, o));
         }
-        match with_predictor(cfg.predictor, &mut |p| {
-            p.deadband(t, cfg, bound, cfg.w_range.0 as usize)
-        }) {
+        if cfg.episodes > 0 {
+            if let Some(o) = with_predictor(cfg.predictor, &mut |p| p.kctd3(t, cfg, bound)) {
+                rows.push(row(&t.name, "kc-td3", ratio, bound, &o));
+            }
+        }
+        match with_predictor(cfg.predictor, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
             Some(o) => rows.push(row(&t.name, "deadband", ratio, bound, &o)),
             // even the finest threshold misses the bound: show the finest (not met)
             None => {
-                let o = with_predictor(cfg.predictor, &mut |p| {
-                    p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize)
-                });
+                let o = with_predictor(cfg.predictor, &mut |p| p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize));
                 rows.push(row(&t.name, "deadband", ratio, bound, &o));
             }
         }

@@ -8,4 +8,5 @@ pub mod baselines;
 pub mod codesign;
 pub mod env;
 pub mod eval;
+pub mod rl;
 pub mod trajectory;

@@ -49,6 +49,9 @@ enum Cmd {
         /// Step of the W grid of the exhaustive search.
         #[arg(long, default_value_t = 5)]
         w_step: u32,
+        /// KC-TD3 training episodes per constraint (0 skips KC-TD3; the paper: 800).
+        #[arg(long, default_value_t = 0)]
+        episodes: usize,
         /// Write `{"rows": [...]}` here.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -68,22 +71,14 @@ fn main() -> anyhow::Result<()> {
         predictor,
         w_max,
         w_step,
+        episodes,
         json,
     } = Cli::parse().command;
-    anyhow::ensure!(
-        delay_ms >= 0.0 && delay_ms.is_finite(),
-        "--delay-ms must be a non-negative number"
-    );
+    anyhow::ensure!(delay_ms >= 0.0 && delay_ms.is_finite(), "--delay-ms must be a non-negative number");
     anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
-    anyhow::ensure!(
-        constraint_ratios.iter().all(|r| *r > 0.0),
-        "--constraint-ratio must be positive"
-    );
+    anyhow::ensure!(constraint_ratios.iter().all(|r| *r > 0.0), "--constraint-ratio must be positive");
     let w_min = (delay_ms.ceil() as u32).max(1);
-    anyhow::ensure!(
-        w_max >= w_min,
-        "--w-max {w_max} is below D_max = {w_min} ms"
-    );
+    anyhow::ensure!(w_max >= w_min, "--w-max {w_max} is below D_max = {w_min} ms");
     let mut all = Vec::new();
     for seed in 1..=seeds {
         let t = match &trajectory {
@@ -102,6 +97,7 @@ fn main() -> anyhow::Result<()> {
             w_step,
             predictor,
             seed,
+            episodes,
         };
         let (base, rows) = table(&t, &cfg);
         println!("{} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2", t.name);
@@ -129,10 +125,7 @@ fn main() -> anyhow::Result<()> {
         all.extend(rows);
     }
     if let Some(path) = json {
-        std::fs::write(
-            &path,
-            serde_json::to_string_pretty(&serde_json::json!({ "rows": all }))?,
-        )?;
+        std::fs::write(&path, serde_json::to_string_pretty(&serde_json::json!({ "rows": all }))?)?;
     }
     Ok(())
 }

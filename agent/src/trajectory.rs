@@ -42,10 +42,7 @@ pub fn through_the_arm(
     seed: u64,
     duration_ms: u64,
 ) -> Result<Vec<[f64; JOINTS]>, TrajectoryLoadError> {
-    let cfg = TickConfig {
-        duration_ns: duration_ms * 1_000_000,
-        ..TickConfig::default()
-    };
+    let cfg = TickConfig { duration_ns: duration_ms * 1_000_000, ..TickConfig::default() };
     let mut tick = ControlTick::new(
         cfg,
         MemorySink::with_capacity(duration_ms as usize + 1),
@@ -54,75 +51,36 @@ pub fn through_the_arm(
         Arc::new(AtomicBool::new(false)),
     );
     let mut backend = SimBackend::new(SimBackendConfig {
-        world: SimConfig {
-            seed,
-            start_q_rad: stream.start_q_rad,
-            ..SimConfig::default()
-        },
+        world: SimConfig { seed, start_q_rad: stream.start_q_rad, ..SimConfig::default() },
         ..SimBackendConfig::default()
     });
-    backend
-        .run(&mut tick)
-        .map_err(|e| TrajectoryLoadError::Arm(e.to_string()))?;
-    Ok(tick
-        .into_sink()
-        .into_frames()
-        .iter()
-        .map(|f| f.q_rad)
-        .collect())
+    backend.run(&mut tick).map_err(|e| TrajectoryLoadError::Arm(e.to_string()))?;
+    Ok(tick.into_sink().into_frames().iter().map(|f| f.q_rad).collect())
 }
 
 /// The paper's scenario: the arm following a person drawing a star for `duration_s`.
 pub fn star(seed: u64, duration_s: f64) -> Result<Trajectory, TrajectoryLoadError> {
-    let cfg = sim_backend::operator::StarConfig {
-        duration_s,
-        ..Default::default()
-    };
-    let stream = sim_backend::operator::star_session(seed, &cfg)
-        .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+    let cfg = sim_backend::operator::StarConfig { duration_s, ..Default::default() };
+    let stream =
+        sim_backend::operator::star_session(seed, &cfg).map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
     let q = through_the_arm(&stream, seed, (duration_s * 1000.0) as u64)?;
-    Ok(Trajectory {
-        name: format!("star (seed {seed}, {duration_s} s)"),
-        q: q.into(),
-        note: None,
-    })
+    Ok(Trajectory { name: format!("star (seed {seed}, {duration_s} s)"), q: q.into(), note: None })
 }
 
 /// A joint CSV (`t_s,q1..q7`), resampled to 1 ms; the recorded angles themselves, not re-run.
 pub fn joint_csv(path: &Path, group: Option<i64>) -> Result<Trajectory, TrajectoryLoadError> {
     let r = sim_backend::replay::load_joint_replay(
         path,
-        &sim_backend::replay::JointReplayOptions {
-            group,
-            prefer_commanded: false,
-            ..Default::default()
-        },
+        &sim_backend::replay::JointReplayOptions { group, prefer_commanded: false, ..Default::default() },
     )
     .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
-    let q: Vec<[f64; JOINTS]> = r
-        .stream
-        .targets
-        .iter()
-        .filter_map(|t| {
-            if let Target::Joint(q) = t.target {
-                Some(q)
-            } else {
-                None
-            }
-        })
-        .collect();
+    let q: Vec<[f64; JOINTS]> =
+        r.stream.targets.iter().filter_map(|t| if let Target::Joint(q) = t.target { Some(q) } else { None }).collect();
     let mut note = r.report.to_string();
     if !r.filled_joints.is_empty() {
-        note.push_str(&format!(
-            "; joints {:?} absent, held constant",
-            r.filled_joints
-        ));
+        note.push_str(&format!("; joints {:?} absent, held constant", r.filled_joints));
     }
-    Ok(Trajectory {
-        name: path.display().to_string(),
-        q: q.into(),
-        note: Some(note),
-    })
+    Ok(Trajectory { name: path.display().to_string(), q: q.into(), note: Some(note) })
 }
 
 /// An end-effector path (`t_s`/`t_nominal_s`, `x,y,z`) through the simulated arm.
@@ -132,11 +90,8 @@ pub fn ee_path_csv(
     time_scale: f64,
     seed: u64,
 ) -> Result<Trajectory, TrajectoryLoadError> {
-    let r = sim_backend::replay::load_ee_path_replay(
-        path,
-        &sim_backend::replay::EePathOptions { group, time_scale },
-    )
-    .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+    let r = sim_backend::replay::load_ee_path_replay(path, &sim_backend::replay::EePathOptions { group, time_scale })
+        .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
     let q = through_the_arm(&r.stream, seed, r.stream.targets.len() as u64)?;
     Ok(Trajectory {
         name: format!("{} (time scale {time_scale})", path.display()),

@@ -26,8 +26,7 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
         .expect("agent runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).expect("json written"))
-            .expect("valid JSON");
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("json written")).expect("valid JSON");
     let rows = v["rows"].as_array().expect("rows");
     // baseline, then exhaustive search and deadband at each of the two default constraints
     assert_eq!(rows.len(), 5);
@@ -47,10 +46,7 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     }
     assert_eq!(rows[0]["policy"], "baseline");
     assert!((rows[0]["load"].as_f64().expect("load") - 1.0).abs() < 1e-12);
-    let search: Vec<_> = rows
-        .iter()
-        .filter(|r| r["policy"] == "exhaustive-search")
-        .collect();
+    let search: Vec<_> = rows.iter().filter(|r| r["policy"] == "exhaustive-search").collect();
     assert_eq!(search.len(), 2);
     for r in search {
         assert_eq!(r["constraint_met"], true, "{r}");
@@ -60,10 +56,7 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
 
 #[test]
 fn bad_arguments_are_clear_errors() {
-    let o = Command::new(env!("CARGO_BIN_EXE_agent"))
-        .args(["eval", "--loss", "1.5"])
-        .output()
-        .expect("agent runs");
+    let o = Command::new(env!("CARGO_BIN_EXE_agent")).args(["eval", "--loss", "1.5"]).output().expect("agent runs");
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--loss"));
     let o = Command::new(env!("CARGO_BIN_EXE_agent"))

@@ -71,15 +71,9 @@ pub struct Args {
     pub quiet: bool,
 }
 
-fn parse_kebab<T: serde::de::DeserializeOwned>(
-    key: &'static str,
-    value: &str,
-) -> Result<T, ConfigError> {
+fn parse_kebab<T: serde::de::DeserializeOwned>(key: &'static str, value: &str) -> Result<T, ConfigError> {
     T::deserialize(serde::de::value::StrDeserializer::<serde::de::value::Error>::new(value))
-        .map_err(|e| ConfigError::Invalid {
-            key,
-            message: format!("`{value}`: {e}"),
-        })
+        .map_err(|e| ConfigError::Invalid { key, message: format!("`{value}`: {e}") })
 }
 
 impl Args {
@@ -93,10 +87,7 @@ impl Args {
         if self.backend != "sim" {
             return Err(ConfigError::Invalid {
                 key: "backend",
-                message: format!(
-                    "`{}` is not built into this binary (available: sim)",
-                    self.backend
-                ),
+                message: format!("`{}` is not built into this binary (available: sim)", self.backend),
             });
         }
         let mut c = match &self.config {
@@ -151,36 +142,13 @@ mod tests {
 
     #[test]
     fn flags_override_and_validate() {
-        let a = Args::parse_from([
-            "rt-core",
-            "--source",
-            "replay",
-            "x.csv",
-            "--clock",
-            "virtual",
-            "--duration",
-            "2s",
-        ]);
+        let a = Args::parse_from(["rt-core", "--source", "replay", "x.csv", "--clock", "virtual", "--duration", "2s"]);
         let s = a.settings().expect("valid");
-        assert_eq!(
-            s.source,
-            crate::config::Source::Replay {
-                path: "x.csv".into(),
-                group: None
-            }
-        );
+        assert_eq!(s.source, crate::config::Source::Replay { path: "x.csv".into(), group: None });
         assert_eq!(s.ticks(), 2000);
         let a = Args::parse_from(["rt-core", "--source", "teleporter"]);
-        assert!(a
-            .settings()
-            .expect_err("bad source")
-            .to_string()
-            .contains("teleporter"));
+        assert!(a.settings().expect_err("bad source").to_string().contains("teleporter"));
         let a = Args::parse_from(["rt-core", "--backend", "franka"]);
-        assert!(a
-            .settings()
-            .expect_err("not built")
-            .to_string()
-            .contains("franka"));
+        assert!(a.settings().expect_err("not built").to_string().contains("franka"));
     }
 }

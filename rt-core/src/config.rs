@@ -56,10 +56,7 @@ pub enum ConfigError {
 }
 
 fn invalid(key: &'static str, message: impl Into<String>) -> ConfigError {
-    ConfigError::Invalid {
-        key,
-        message: message.into(),
-    }
+    ConfigError::Invalid { key, message: message.into() }
 }
 
 /// How the clock runs.
@@ -212,41 +209,29 @@ pub struct FileConfig {
 impl FileConfig {
     /// Reads and parses a TOML file.
     pub fn load(path: &Path) -> Result<Self, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| ConfigError::Read { path: path.to_path_buf(), source })?;
         Self::parse(&text, path)
     }
 
     /// Parses TOML text (`path` is for messages).
     pub fn parse(text: &str, path: &Path) -> Result<Self, ConfigError> {
-        toml::from_str(text).map_err(|e| ConfigError::Parse {
-            path: path.to_path_buf(),
-            message: e.to_string().trim_end().to_string(),
-        })
+        toml::from_str(text)
+            .map_err(|e| ConfigError::Parse { path: path.to_path_buf(), message: e.to_string().trim_end().to_string() })
     }
 }
 
 /// Parses "250ms", "5s", "1.5s", "2m".
 pub fn parse_duration(text: &str) -> Result<Duration, String> {
     let t = text.trim();
-    let split = t
-        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-        .unwrap_or(t.len());
+    let split = t.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(t.len());
     let (num, unit) = t.split_at(split);
-    let value: f64 = num
-        .parse()
-        .map_err(|_| format!("`{text}` is not a duration like 500ms, 5s or 2m"))?;
+    let value: f64 = num.parse().map_err(|_| format!("`{text}` is not a duration like 500ms, 5s or 2m"))?;
     let seconds = match unit.trim() {
         "ms" => value / 1e3,
         "s" | "" => value,
         "m" | "min" => value * 60.0,
-        other => {
-            return Err(format!(
-                "unknown unit `{other}` in `{text}` (use ms, s or m)"
-            ))
-        }
+        other => return Err(format!("unknown unit `{other}` in `{text}` (use ms, s or m)")),
     };
     if !(seconds.is_finite() && seconds > 0.0) {
         return Err(format!("`{text}` must be positive"));
@@ -324,31 +309,21 @@ impl Settings {
         }
         let kind = c.session.source.unwrap_or(SourceKind::Star);
         let need_file = |key| {
-            c.session.trajectory.clone().ok_or_else(|| {
-                invalid(
-                    key,
-                    "this source needs a trajectory file (--source replay FILE)",
-                )
-            })
+            c.session
+                .trajectory
+                .clone()
+                .ok_or_else(|| invalid(key, "this source needs a trajectory file (--source replay FILE)"))
         };
         let time_scale = c.session.time_scale.unwrap_or(1.0);
         if !(time_scale.is_finite() && time_scale > 0.0) {
-            return Err(invalid(
-                "session.time-scale",
-                format!("must be positive, got {time_scale}"),
-            ));
+            return Err(invalid("session.time-scale", format!("must be positive, got {time_scale}")));
         }
         let source = match kind {
             SourceKind::Star => Source::Star,
-            SourceKind::Replay => Source::Replay {
-                path: need_file("session.trajectory")?,
-                group: c.session.group,
-            },
-            SourceKind::EePath => Source::EePath {
-                path: need_file("session.trajectory")?,
-                group: c.session.group,
-                time_scale,
-            },
+            SourceKind::Replay => Source::Replay { path: need_file("session.trajectory")?, group: c.session.group },
+            SourceKind::EePath => {
+                Source::EePath { path: need_file("session.trajectory")?, group: c.session.group, time_scale }
+            }
             SourceKind::Ipc => Source::Ipc,
             SourceKind::Hold => Source::Hold,
         };
@@ -365,31 +340,16 @@ impl Settings {
         };
         let age_ms = c.control.max_target_age_ms.unwrap_or(50.0);
         if !(age_ms.is_finite() && (1.0..=10_000.0).contains(&age_ms)) {
-            return Err(invalid(
-                "control.max-target-age-ms",
-                format!("must be within 1..=10000 ms, got {age_ms}"),
-            ));
+            return Err(invalid("control.max-target-age-ms", format!("must be within 1..=10000 ms, got {age_ms}")));
         }
-        let limit_scale = c
-            .control
-            .limit_scale
-            .unwrap_or(crate::limiter::DEFAULT_LIMIT_SCALE);
+        let limit_scale = c.control.limit_scale.unwrap_or(crate::limiter::DEFAULT_LIMIT_SCALE);
         if !(limit_scale > 0.0 && limit_scale <= 1.0) {
-            return Err(invalid(
-                "control.limit-scale",
-                format!("must be within (0, 1], got {limit_scale}"),
-            ));
+            return Err(invalid("control.limit-scale", format!("must be within (0, 1], got {limit_scale}")));
         }
-        let prefix = c
-            .ipc
-            .service_prefix
-            .clone()
-            .unwrap_or_else(|| "twinsync".into());
+        let prefix = c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into());
         if prefix.is_empty()
             || prefix.len() > 128
-            || !prefix
-                .chars()
-                .all(|ch| ch.is_ascii_alphanumeric() || "-_/.".contains(ch))
+            || !prefix.chars().all(|ch| ch.is_ascii_alphanumeric() || "-_/.".contains(ch))
         {
             return Err(invalid(
                 "ipc.service-prefix",
@@ -400,25 +360,16 @@ impl Settings {
         for f in &c.faults {
             let (at_ms, fault) = match f {
                 FaultSpec::Stall { at_ms, cycles } => (*at_ms, Fault::Stall { cycles: *cycles }),
-                FaultSpec::DropStates { at_ms, count } => {
-                    (*at_ms, Fault::DropStates { count: *count })
-                }
+                FaultSpec::DropStates { at_ms, count } => (*at_ms, Fault::DropStates { count: *count }),
                 FaultSpec::DeadLink { at_ms } => (*at_ms, Fault::DeadLink),
                 FaultSpec::NanState { at_ms, count } => (*at_ms, Fault::NanState { count: *count }),
                 FaultSpec::Reflex { at_ms, reflex } => {
-                    let r = Reflex::ALL
-                        .iter()
-                        .copied()
-                        .find(|r| r.name() == reflex)
-                        .ok_or_else(|| {
-                            invalid(
-                                "faults.reflex",
-                                format!(
-                                    "unknown reflex `{reflex}` (known: {})",
-                                    Reflex::ALL.map(|r| r.name()).join(", ")
-                                ),
-                            )
-                        })?;
+                    let r = Reflex::ALL.iter().copied().find(|r| r.name() == reflex).ok_or_else(|| {
+                        invalid(
+                            "faults.reflex",
+                            format!("unknown reflex `{reflex}` (known: {})", Reflex::ALL.map(|r| r.name()).join(", ")),
+                        )
+                    })?;
                     (*at_ms, Fault::Reflex(r))
                 }
             };
@@ -484,8 +435,7 @@ mod tests {
         assert!(m.contains("duraton") && m.contains("line 2"), "{m}");
         let e = parse("[rt]\npriority = 80\nturbo = true\n").expect_err("typo");
         assert!(e.to_string().contains("turbo"), "{e}");
-        let e = parse("[[faults]]\nkind = \"stall\"\nat-ms = 1\ncycles = 2\nlength = 3\n")
-            .expect_err("typo");
+        let e = parse("[[faults]]\nkind = \"stall\"\nat-ms = 1\ncycles = 2\nlength = 3\n").expect_err("typo");
         assert!(e.to_string().contains("length"), "{e}");
     }
 
@@ -494,17 +444,11 @@ mod tests {
         for (text, key) in [
             ("[rt]\npriority = 120\n", "rt.priority"),
             ("[control]\nlimit-scale = 1.5\n", "control.limit-scale"),
-            (
-                "[control]\nmax-target-age-ms = 0\n",
-                "control.max-target-age-ms",
-            ),
+            ("[control]\nmax-target-age-ms = 0\n", "control.max-target-age-ms"),
             ("[session]\nduration = \"-3s\"\n", "session.duration"),
             ("[session]\nsource = \"replay\"\n", "session.trajectory"),
             ("[ipc]\nservice-prefix = \"a b\"\n", "ipc.service-prefix"),
-            (
-                "[[faults]]\nkind = \"reflex\"\nat-ms = 5\nreflex = \"sneeze\"\n",
-                "faults.reflex",
-            ),
+            ("[[faults]]\nkind = \"reflex\"\nat-ms = 5\nreflex = \"sneeze\"\n", "faults.reflex"),
         ] {
             match parse(text) {
                 Err(ConfigError::Invalid { key: k, .. }) => assert_eq!(k, key, "{text}"),
@@ -520,19 +464,9 @@ mod tests {
              [[faults]]\nkind = \"nan-state\"\nat-ms = 10\ncount = 2\n[[faults]]\nkind = \"reflex\"\nat-ms = 5\nreflex = \"cartesian_reflex\"\n",
         )
         .expect("valid");
-        assert_eq!(
-            s.source,
-            Source::EePath {
-                path: "p.csv".into(),
-                group: None,
-                time_scale: 1.43
-            }
-        );
+        assert_eq!(s.source, Source::EePath { path: "p.csv".into(), group: None, time_scale: 1.43 });
         assert_eq!(s.faults.events().len(), 2);
-        assert_eq!(
-            s.faults.events()[0].fault,
-            Fault::Reflex(Reflex::CartesianReflex)
-        );
+        assert_eq!(s.faults.events()[0].fault, Fault::Reflex(Reflex::CartesianReflex));
     }
 
     #[test]

@@ -121,26 +121,12 @@ pub struct TeleopTarget {
 impl TeleopTarget {
     /// A joint-space target.
     pub fn joint(seq: u64, stamp_ns: u64, q_rad: [f64; JOINTS]) -> Self {
-        Self {
-            seq,
-            stamp_ns,
-            mode: TargetMode::Joint as u32,
-            reserved: 0,
-            q_rad,
-            o_t_ee: [0.0; 16],
-        }
+        Self { seq, stamp_ns, mode: TargetMode::Joint as u32, reserved: 0, q_rad, o_t_ee: [0.0; 16] }
     }
 
     /// A Cartesian target.
     pub fn cartesian(seq: u64, stamp_ns: u64, o_t_ee: [f64; 16]) -> Self {
-        Self {
-            seq,
-            stamp_ns,
-            mode: TargetMode::Cartesian as u32,
-            reserved: 0,
-            q_rad: [0.0; JOINTS],
-            o_t_ee,
-        }
+        Self { seq, stamp_ns, mode: TargetMode::Cartesian as u32, reserved: 0, q_rad: [0.0; JOINTS], o_t_ee }
     }
 }
 
@@ -216,10 +202,7 @@ mod tests {
     fn frame_layout_is_fixed() {
         assert_eq!(core::mem::size_of::<JointFrame>(), 256);
         assert_eq!(core::mem::align_of::<JointFrame>(), 8);
-        assert_eq!(
-            core::mem::size_of::<TeleopTarget>(),
-            8 * 2 + 4 * 2 + 8 * 7 + 8 * 16
-        );
+        assert_eq!(core::mem::size_of::<TeleopTarget>(), 8 * 2 + 4 * 2 + 8 * 7 + 8 * 16);
     }
 
     #[test]

@@ -28,11 +28,7 @@ pub struct IpcError {
 }
 
 fn err(action: &'static str, name: &str, e: impl core::fmt::Debug) -> IpcError {
-    IpcError {
-        action,
-        name: name.to_string(),
-        detail: format!("{e:?}"),
-    }
+    IpcError { action, name: name.to_string(), detail: format!("{e:?}") }
 }
 
 /// The service names of one twinsync deployment.
@@ -44,9 +40,7 @@ pub struct ServiceNames {
 impl ServiceNames {
     /// Names under `prefix` (e.g. `twinsync`, or a per-test prefix).
     pub fn new(prefix: &str) -> Self {
-        Self {
-            prefix: prefix.trim_end_matches('/').to_string(),
-        }
+        Self { prefix: prefix.trim_end_matches('/').to_string() }
     }
 
     /// The prefix.
@@ -206,15 +200,8 @@ impl IpcFrameSink {
 
 impl FrameSink for IpcFrameSink {
     fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
-        let sample = self
-            .publisher
-            .loan_uninit()
-            .map_err(|_| PublishError::Loan)?;
-        sample
-            .write_payload(*frame)
-            .send()
-            .map(|_| ())
-            .map_err(|_| PublishError::Send)
+        let sample = self.publisher.loan_uninit().map_err(|_| PublishError::Loan)?;
+        sample.write_payload(*frame).send().map(|_| ()).map_err(|_| PublishError::Send)
     }
 }
 
@@ -233,10 +220,7 @@ impl IpcTargets {
             .buffer_size(16)
             .create()
             .map_err(|e| err("subscribe to", &names.teleop_targets(), e))?;
-        Ok(Self {
-            subscriber,
-            receive_errors: 0,
-        })
+        Ok(Self { subscriber, receive_errors: 0 })
     }
 
     /// Receives that failed (counted, never fatal).

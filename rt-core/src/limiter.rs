@@ -86,13 +86,7 @@ fn accel_room(v: f64, v_max: f64, j_max: f64) -> f64 {
 impl<const N: usize> JerkLimitedTracker<N> {
     /// At rest at `x0`.
     pub fn new(limits: [AxisLimits; N], x0: [f64; N]) -> Self {
-        Self {
-            limits,
-            x: x0,
-            v: [0.0; N],
-            a: [0.0; N],
-            last_target: [f64::NAN; N],
-        }
+        Self { limits, x: x0, v: [0.0; N], a: [0.0; N], last_target: [f64::NAN; N] }
     }
 
     /// The last command.
@@ -114,9 +108,7 @@ impl<const N: usize> JerkLimitedTracker<N> {
     pub fn step(&mut self, goal: &Goal<N>) -> [f64; N] {
         for i in 0..N {
             let target = match goal {
-                Goal::Track(t) if t[i].is_finite() => {
-                    Some(t[i].clamp(self.limits[i].min, self.limits[i].max))
-                }
+                Goal::Track(t) if t[i].is_finite() => Some(t[i].clamp(self.limits[i].min, self.limits[i].max)),
                 _ => None,
             };
             self.step_axis(i, target);
@@ -146,8 +138,8 @@ impl<const N: usize> JerkLimitedTracker<N> {
         if let Some(t) = target.filter(|_| moving || arrived) {
             let v1 = (t - x) / DT;
             let a1 = (v1 - v) / DT;
-            let can_stop = v1 <= braking_speed(l.max - t, &l) + l.a * DT
-                && -v1 <= braking_speed(t - l.min, &l) + l.a * DT;
+            let can_stop =
+                v1 <= braking_speed(l.max - t, &l) + l.a * DT && -v1 <= braking_speed(t - l.min, &l) + l.a * DT;
             // The tolerance only absorbs round-off of re-deriving v and a from positions, so a
             // stream this tracker produced replays through it exactly.
             let tol = 1e-8 * l.a.max(1.0);
@@ -161,10 +153,7 @@ impl<const N: usize> JerkLimitedTracker<N> {
         let v_des = match target {
             Some(t) => {
                 let e = t - x;
-                e.signum()
-                    * braking_speed(e.abs(), &l)
-                        .min(POSITION_GAIN * e.abs())
-                        .min(l.v)
+                e.signum() * braking_speed(e.abs(), &l).min(POSITION_GAIN * e.abs()).min(l.v)
             }
             None => 0.0,
         };
@@ -214,9 +203,7 @@ pub struct JointRateLimiter {
 impl JointRateLimiter {
     /// At rest at `q0`, using `scale` (0..=1] of the Panda's limits.
     pub fn new(q0: [f64; JOINTS], scale: f64) -> Self {
-        Self {
-            tracker: JerkLimitedTracker::new(panda_joint_limits(scale), q0),
-        }
+        Self { tracker: JerkLimitedTracker::new(panda_joint_limits(scale), q0) }
     }
 
     /// The next joint command.
@@ -233,9 +220,7 @@ impl JointRateLimiter {
 /// Whether `q` is inside the joint position limits, for a target (clamping happens in the tracker).
 pub fn joint_target_clamped(q: &[f64; JOINTS]) -> bool {
     let l = panda_joint_limits(1.0);
-    q.iter()
-        .zip(l.iter())
-        .any(|(q, l)| *q < l.min || *q > l.max)
+    q.iter().zip(l.iter()).any(|(q, l)| *q < l.min || *q > l.max)
 }
 
 /// Rate limiter for Cartesian-pose commands: translation and the rotation vector relative to the
@@ -266,19 +251,13 @@ impl CartesianRateLimiter {
         };
         let t = pose.translation.vector;
         Self {
-            tracker: JerkLimitedTracker::new(
-                [lin, lin, lin, rot, rot, rot],
-                [t.x, t.y, t.z, 0.0, 0.0, 0.0],
-            ),
+            tracker: JerkLimitedTracker::new([lin, lin, lin, rot, rot, rot], [t.x, t.y, t.z, 0.0, 0.0, 0.0]),
             origin: pose.rotation,
         }
     }
 
     /// The next pose command.
-    pub fn step(
-        &mut self,
-        target: Option<&sim_backend::kinematics::Pose>,
-    ) -> sim_backend::kinematics::Pose {
+    pub fn step(&mut self, target: Option<&sim_backend::kinematics::Pose>) -> sim_backend::kinematics::Pose {
         let goal = match target {
             Some(p) => {
                 let t = p.translation.vector;
@@ -288,13 +267,8 @@ impl CartesianRateLimiter {
             None => Goal::Stop,
         };
         let x = self.tracker.step(&goal);
-        let rot =
-            nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(x[3], x[4], x[5]))
-                * self.origin;
-        sim_backend::kinematics::Pose::from_parts(
-            nalgebra::Translation3::new(x[0], x[1], x[2]),
-            rot,
-        )
+        let rot = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(x[3], x[4], x[5])) * self.origin;
+        sim_backend::kinematics::Pose::from_parts(nalgebra::Translation3::new(x[0], x[1], x[2]), rot)
     }
 }
 
@@ -339,15 +313,8 @@ mod tests {
         assert_eq!(first_violation(Q_HOME_RAD, &cmds), None);
         let last = cmds[cmds.len() - 1];
         for j in 0..JOINTS {
-            let clamped = target[j].clamp(
-                Q_MIN_RAD[j] + JOINT_MARGIN_RAD,
-                Q_MAX_RAD[j] - JOINT_MARGIN_RAD,
-            );
-            assert!(
-                (last[j] - clamped).abs() < 1e-9,
-                "joint {j}: {} vs {clamped}",
-                last[j]
-            );
+            let clamped = target[j].clamp(Q_MIN_RAD[j] + JOINT_MARGIN_RAD, Q_MAX_RAD[j] - JOINT_MARGIN_RAD);
+            assert!((last[j] - clamped).abs() < 1e-9, "joint {j}: {} vs {clamped}", last[j]);
         }
     }
 
@@ -367,17 +334,11 @@ mod tests {
         let mut target = Q_HOME_RAD;
         target[0] += 2.0;
         let mut cmds: Vec<_> = (0..400).map(|_| lim.step(&Goal::Track(target))).collect();
-        assert!(
-            lim.tracker().velocity()[0] > 1.0,
-            "moving fast before the stop"
-        );
+        assert!(lim.tracker().velocity()[0] > 1.0, "moving fast before the stop");
         cmds.extend((0..2000).map(|_| lim.step(&Goal::Stop)));
         assert_eq!(first_violation(Q_HOME_RAD, &cmds), None);
         assert!(lim.tracker().velocity()[0].abs() < 1e-6);
-        assert!(
-            cmds[cmds.len() - 1][0] < target[0],
-            "stopped short of the target"
-        );
+        assert!(cmds[cmds.len() - 1][0] < target[0], "stopped short of the target");
     }
 
     #[test]
@@ -386,20 +347,15 @@ mod tests {
         let mut lim = CartesianRateLimiter::new(&start, 1.0);
         let mut target = start;
         target.translation.vector.y += 0.2;
-        let (mut p_prev, mut v_prev, mut a_prev) = (
-            start.translation.vector,
-            nalgebra::Vector3::zeros(),
-            nalgebra::Vector3::zeros(),
-        );
+        let (mut p_prev, mut v_prev, mut a_prev) =
+            (start.translation.vector, nalgebra::Vector3::zeros(), nalgebra::Vector3::zeros());
         for k in 0..3000 {
             let p = lim.step(Some(&target)).translation.vector;
             let v = (p - p_prev) / DT;
             let a = (v - v_prev) / DT;
             let j = (a - a_prev) / DT;
             assert!(
-                v.norm() <= P_DOT_MAX_M_S
-                    && a.norm() <= P_DDOT_MAX_M_S2
-                    && j.norm() <= P_DDDOT_MAX_M_S3 * (1.0 + 1e-6),
+                v.norm() <= P_DOT_MAX_M_S && a.norm() <= P_DDOT_MAX_M_S2 && j.norm() <= P_DDDOT_MAX_M_S3 * (1.0 + 1e-6),
                 "cycle {k}: {v:?} {a:?} {j:?}"
             );
             (p_prev, v_prev, a_prev) = (p, v, a);

@@ -27,9 +27,7 @@ fn main() -> std::process::ExitCode {
 fn run() -> anyhow::Result<std::process::ExitCode> {
     let args = Args::parse();
     let settings = args.settings()?;
-    let stop = STOP
-        .get_or_init(|| Arc::new(AtomicBool::new(false)))
-        .clone();
+    let stop = STOP.get_or_init(|| Arc::new(AtomicBool::new(false))).clone();
     // SAFETY: the handler only loads an initialised OnceLock and stores to an atomic, both
     // async-signal-safe; Ctrl-C ends the session at the next tick and the summary is still written.
     unsafe {
@@ -49,9 +47,5 @@ fn run() -> anyhow::Result<std::process::ExitCode> {
     } else {
         print!("{summary}");
     }
-    Ok(if summary.end == "finished" {
-        std::process::ExitCode::SUCCESS
-    } else {
-        std::process::ExitCode::from(1)
-    })
+    Ok(if summary.end == "finished" { std::process::ExitCode::SUCCESS } else { std::process::ExitCode::from(1) })
 }

@@ -42,10 +42,7 @@ pub struct MemorySink {
 impl MemorySink {
     /// A sink for up to `capacity` frames.
     pub fn with_capacity(capacity: usize) -> Self {
-        Self {
-            frames: Vec::with_capacity(capacity),
-            dropped: 0,
-        }
+        Self { frames: Vec::with_capacity(capacity), dropped: 0 }
     }
 
     /// The frames kept.

@@ -21,13 +21,7 @@ pub fn write_frames<W: Write>(out: &mut W, frames: &[JointFrame]) -> std::io::Re
     let t0 = frames.first().map_or(0, |f| f.stamp_ns);
     for f in frames {
         write!(out, "{}", (f.stamp_ns - t0) as f64 / 1e9)?;
-        for v in f
-            .q_rad
-            .iter()
-            .chain(&f.dq_rad_s)
-            .chain(&f.tau_measured_nm)
-            .chain(&f.q_cmd_rad)
-        {
+        for v in f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).chain(&f.q_cmd_rad) {
             write!(out, ",{v}")?;
         }
         writeln!(out, ",{},{},{}", f.seq, f.status, f.reflex)?;

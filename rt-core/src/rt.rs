@@ -26,13 +26,7 @@ pub struct RtSettings {
 
 impl Default for RtSettings {
     fn default() -> Self {
-        Self {
-            priority: Some(80),
-            cpu: None,
-            lock_memory: true,
-            prefault_stack_kib: 256,
-            require: false,
-        }
+        Self { priority: Some(80), cpu: None, lock_memory: true, prefault_stack_kib: 256, require: false }
     }
 }
 
@@ -69,27 +63,20 @@ pub struct RtSetupError {
 /// Sets up the calling thread.
 pub fn apply(s: &RtSettings) -> Result<RtReport, RtSetupError> {
     let mut report = RtReport::default();
-    let fail =
-        |report: &mut RtReport, step: &'static str, detail: String| -> Result<(), RtSetupError> {
-            if s.require {
-                return Err(RtSetupError { step, detail });
-            }
-            report
-                .warnings
-                .push(format!("{step} failed ({detail}): running soft real-time"));
-            Ok(())
-        };
+    let fail = |report: &mut RtReport, step: &'static str, detail: String| -> Result<(), RtSetupError> {
+        if s.require {
+            return Err(RtSetupError { step, detail });
+        }
+        report.warnings.push(format!("{step} failed ({detail}): running soft real-time"));
+        Ok(())
+    };
     if s.lock_memory {
         // SAFETY: plain syscall with constant flags.
         let rc = unsafe { libc::mlockall(libc::MCL_CURRENT | libc::MCL_FUTURE) };
         if rc == 0 {
             report.memory_locked = true;
         } else {
-            fail(
-                &mut report,
-                "mlockall",
-                std::io::Error::last_os_error().to_string(),
-            )?;
+            fail(&mut report, "mlockall", std::io::Error::last_os_error().to_string())?;
         }
     }
     if let Some(cpu) = s.cpu {
@@ -102,17 +89,11 @@ pub fn apply(s: &RtSettings) -> Result<RtReport, RtSetupError> {
         if rc == 0 {
             report.cpu = Some(cpu);
         } else {
-            fail(
-                &mut report,
-                "CPU affinity",
-                std::io::Error::last_os_error().to_string(),
-            )?;
+            fail(&mut report, "CPU affinity", std::io::Error::last_os_error().to_string())?;
         }
     }
     if let Some(p) = s.priority {
-        let prio = ThreadPriority::from_posix(ScheduleParams {
-            sched_priority: i32::from(p),
-        });
+        let prio = ThreadPriority::from_posix(ScheduleParams { sched_priority: i32::from(p) });
         match set_thread_priority_and_policy(
             thread_native_id(),
             prio,
@@ -149,43 +130,22 @@ mod tests {
 
     #[test]
     fn nothing_requested_is_hard_failure_free() {
-        let r = apply(&RtSettings {
-            priority: None,
-            cpu: None,
-            lock_memory: false,
-            prefault_stack_kib: 64,
-            require: true,
-        })
-        .expect("no-op setup");
+        let r =
+            apply(&RtSettings { priority: None, cpu: None, lock_memory: false, prefault_stack_kib: 64, require: true })
+                .expect("no-op setup");
         assert!(r.warnings.is_empty());
         assert!(!r.is_hard_real_time(), "no FIFO priority was asked for");
     }
 
     #[test]
     fn an_impossible_cpu_warns_or_fails_as_asked() {
-        let s = RtSettings {
-            priority: None,
-            cpu: Some(1023),
-            lock_memory: false,
-            prefault_stack_kib: 0,
-            require: false,
-        };
-        let r = std::thread::spawn(move || apply(&s))
-            .join()
-            .expect("thread")
-            .expect("soft fallback");
+        let s =
+            RtSettings { priority: None, cpu: Some(1023), lock_memory: false, prefault_stack_kib: 0, require: false };
+        let r = std::thread::spawn(move || apply(&s)).join().expect("thread").expect("soft fallback");
         assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
-        let s = RtSettings {
-            priority: None,
-            cpu: Some(1023),
-            lock_memory: false,
-            prefault_stack_kib: 0,
-            require: true,
-        };
-        let e = std::thread::spawn(move || apply(&s))
-            .join()
-            .expect("thread")
-            .expect_err("required");
+        let s =
+            RtSettings { priority: None, cpu: Some(1023), lock_memory: false, prefault_stack_kib: 0, require: true };
+        let e = std::thread::spawn(move || apply(&s)).join().expect("thread").expect_err("required");
         assert_eq!(e.step, "CPU affinity");
     }
 }

@@ -5,18 +5,14 @@ use crate::backend::{BackendError, RobotBackend};
 use crate::config::{Settings, Source};
 use crate::frames::JointFrame;
 use crate::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
-use crate::ports::{
-    FrameSink, MemorySink, NoTargets, NullSink, PublishError, StreamTargets, TargetInput,
-};
+use crate::ports::{FrameSink, MemorySink, NoTargets, NullSink, PublishError, StreamTargets, TargetInput};
 use crate::rt::{self, RtReport};
 use crate::sim::{SimBackend, SimBackendConfig};
 use crate::stats::{self, PercentilesUs, StatsOutcome, TickShared};
 use crate::tick::{ControlTick, FrameClock, TickConfig};
 use sim_backend::clock::Pacing;
 use sim_backend::operator::{star_session, StarConfig};
-use sim_backend::replay::{
-    load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions,
-};
+use sim_backend::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
 use sim_backend::targets::TargetStream;
 use sim_backend::world::SimConfig;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
@@ -133,46 +129,21 @@ pub fn build_stream(
 ) -> Result<Option<(TargetStream, Option<String>)>, SessionError> {
     Ok(match source {
         Source::Star => {
-            let cfg = StarConfig {
-                duration_s: duration.as_secs_f64(),
-                ..StarConfig::default()
-            };
-            Some((
-                star_session(seed, &cfg).map_err(|e| SessionError::Source(e.to_string()))?,
-                None,
-            ))
+            let cfg = StarConfig { duration_s: duration.as_secs_f64(), ..StarConfig::default() };
+            Some((star_session(seed, &cfg).map_err(|e| SessionError::Source(e.to_string()))?, None))
         }
         Source::Replay { path, group } => {
-            let r = load_joint_replay(
-                path,
-                &JointReplayOptions {
-                    group: *group,
-                    ..Default::default()
-                },
-            )
-            .map_err(|e| SessionError::Source(e.to_string()))?;
+            let r = load_joint_replay(path, &JointReplayOptions { group: *group, ..Default::default() })
+                .map_err(|e| SessionError::Source(e.to_string()))?;
             let mut report = r.report.to_string();
             if !r.filled_joints.is_empty() {
-                report.push_str(&format!(
-                    "; joints {:?} not in the file, held at the home pose",
-                    r.filled_joints
-                ));
+                report.push_str(&format!("; joints {:?} not in the file, held at the home pose", r.filled_joints));
             }
             Some((r.stream, Some(report)))
         }
-        Source::EePath {
-            path,
-            group,
-            time_scale,
-        } => {
-            let r = load_ee_path_replay(
-                path,
-                &EePathOptions {
-                    group: *group,
-                    time_scale: *time_scale,
-                },
-            )
-            .map_err(|e| SessionError::Source(e.to_string()))?;
+        Source::EePath { path, group, time_scale } => {
+            let r = load_ee_path_replay(path, &EePathOptions { group: *group, time_scale: *time_scale })
+                .map_err(|e| SessionError::Source(e.to_string()))?;
             Some((r.stream, Some(r.report.to_string())))
         }
         Source::Ipc | Source::Hold => None,
@@ -219,36 +190,23 @@ struct LoopResult {
 }
 
 /// Runs a session to its end. `stop` ends it early (e.g. on Ctrl-C).
-pub fn run_session(
-    settings: &Settings,
-    stop: Arc<AtomicBool>,
-) -> Result<SessionSummary, SessionError> {
+pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<SessionSummary, SessionError> {
     let stream = build_stream(&settings.source, settings.seed, settings.duration)?;
-    let start_q = stream
-        .as_ref()
-        .map_or(sim_backend::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
+    let start_q = stream.as_ref().map_or(sim_backend::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
     let names = ServiceNames::new(&settings.service_prefix);
     let shared = TickShared::new();
     let stats_done = Arc::new(AtomicBool::new(false));
-    let stats_thread = stats::spawn(
-        shared.clone(),
-        stats_done.clone(),
-        settings.ipc.then(|| names.clone()),
-        Duration::from_secs(1),
-    );
+    let stats_thread =
+        stats::spawn(shared.clone(), stats_done.clone(), settings.ipc.then(|| names.clone()), Duration::from_secs(1));
     let keep_frames = settings.record.is_some() || settings.pacing == Pacing::Virtual;
     let ticks = settings.ticks();
 
     let result = std::thread::scope(|scope| {
-        let handle = std::thread::Builder::new()
-            .name("twinsync-rt".into())
-            .spawn_scoped(scope, || -> Result<LoopResult, SessionError> {
+        let handle = std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(
+            scope,
+            || -> Result<LoopResult, SessionError> {
                 // Ports first (they allocate), then RT setup, then the loop.
-                let node = if settings.ipc {
-                    Some(ipc::create_node("twinsync-rt-core")?)
-                } else {
-                    None
-                };
+                let node = if settings.ipc { Some(ipc::create_node("twinsync-rt-core")?) } else { None };
                 let sink = match &node {
                     Some(n) => Sink::Ipc(IpcFrameSink::new(n, &names)?),
                     None => Sink::Null(NullSink),
@@ -263,20 +221,11 @@ pub fn run_session(
                     limit_scale: settings.limit_scale,
                     max_target_age_ns: settings.max_target_age_ns,
                     duration_ns: settings.duration.as_nanos() as u64,
-                    clock: if settings.pacing == Pacing::Virtual {
-                        FrameClock::Virtual
-                    } else {
-                        FrameClock::Monotonic
-                    },
+                    clock: if settings.pacing == Pacing::Virtual { FrameClock::Virtual } else { FrameClock::Monotonic },
                 };
-                let mut tick =
-                    ControlTick::new(cfg, (sink, memory), input, shared.clone(), stop.clone());
+                let mut tick = ControlTick::new(cfg, (sink, memory), input, shared.clone(), stop.clone());
                 let mut backend = SimBackend::new(SimBackendConfig {
-                    world: SimConfig {
-                        seed: settings.seed,
-                        start_q_rad: start_q,
-                        ..SimConfig::default()
-                    },
+                    world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
                     pacing: settings.pacing,
                     faults: settings.faults.clone(),
                     link_timeout_ms: 100,
@@ -296,43 +245,29 @@ pub fn run_session(
                     }
                 };
                 let (_, memory) = tick.into_sink();
-                Ok(LoopResult {
-                    run,
-                    recovered,
-                    rt,
-                    frames: memory.map(MemorySink::into_frames),
-                })
-            });
+                Ok(LoopResult { run, recovered, rt, frames: memory.map(MemorySink::into_frames) })
+            },
+        );
         match handle {
             Ok(h) => h.join().map_err(|_| SessionError::LoopPanicked)?,
-            Err(e) => Err(SessionError::Source(format!(
-                "cannot start the real-time thread: {e}"
-            ))),
+            Err(e) => Err(SessionError::Source(format!("cannot start the real-time thread: {e}"))),
         }
     });
     stats_done.store(true, Relaxed);
-    let outcome: StatsOutcome = stats_thread
-        .join()
-        .map_err(|_| SessionError::LoopPanicked)?;
+    let outcome: StatsOutcome = stats_thread.join().map_err(|_| SessionError::LoopPanicked)?;
     let result = result?;
 
     let mut recorded_frames = None;
     if let (Some(path), Some(frames)) = (&settings.record, &result.frames) {
-        crate::record::write_frames_file(path, frames).map_err(|source| SessionError::Record {
-            path: path.clone(),
-            source,
-        })?;
+        crate::record::write_frames_file(path, frames)
+            .map_err(|source| SessionError::Record { path: path.clone(), source })?;
         recorded_frames = Some(frames.len());
     }
     let s = outcome.stats;
     let (end, error, states_lost) = match &result.run {
         Ok(r) => ("finished", None, r.states_lost),
-        Err(e @ BackendError::Reflex { report, .. }) => {
-            ("reflex", Some(e.to_string()), report.states_lost)
-        }
-        Err(e @ BackendError::LinkLost { report, .. }) => {
-            ("link-lost", Some(e.to_string()), report.states_lost)
-        }
+        Err(e @ BackendError::Reflex { report, .. }) => ("reflex", Some(e.to_string()), report.states_lost),
+        Err(e @ BackendError::LinkLost { report, .. }) => ("link-lost", Some(e.to_string()), report.states_lost),
     };
     Ok(SessionSummary {
         backend: "sim",
@@ -344,18 +279,12 @@ pub fn run_session(
             |(s, _)| s.description.clone(),
         ),
         source_report: stream.as_ref().and_then(|(_, r)| r.clone()),
-        clock: if settings.pacing == Pacing::Virtual {
-            "virtual"
-        } else {
-            "real-time"
-        },
+        clock: if settings.pacing == Pacing::Virtual { "virtual" } else { "real-time" },
         seed: settings.seed,
         duration_s: settings.duration.as_secs_f64(),
         end,
         error,
-        reflex: sim_backend::Reflex::try_from(s.reflex)
-            .ok()
-            .map(|r| r.name()),
+        reflex: sim_backend::Reflex::try_from(s.reflex).ok().map(|r| r.name()),
         ticks: s.ticks,
         frames_published: s.frames_published,
         publish_failures: s.publish_failures,
@@ -373,16 +302,9 @@ pub fn run_session(
         targets_clamped: s.targets_clamped,
         invalid_states: s.invalid_states,
         samples_dropped: s.samples_dropped,
-        frames_digest: result
-            .frames
-            .as_ref()
-            .map(|f| format!("{:016x}", frames_digest(f))),
+        frames_digest: result.frames.as_ref().map(|f| format!("{:016x}", frames_digest(f))),
         recorded_frames,
-        reflexes_recovered: result
-            .recovered
-            .iter()
-            .map(|(code, _)| crate::backend::reflex_name(*code))
-            .collect(),
+        reflexes_recovered: result.recovered.iter().map(|(code, _)| crate::backend::reflex_name(*code)).collect(),
         rt: result.rt,
     })
 }
@@ -390,62 +312,33 @@ pub fn run_session(
 impl core::fmt::Display for SessionSummary {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         let s = self;
-        writeln!(
-            f,
-            "twinsync rt-core: {} backend, {} clock, seed {}",
-            s.backend, s.clock, s.seed
-        )?;
+        writeln!(f, "twinsync rt-core: {} backend, {} clock, seed {}", s.backend, s.clock, s.seed)?;
         writeln!(f, "  source      {}", s.source)?;
         if let Some(r) = &s.source_report {
             writeln!(f, "  loaded      {r}")?;
         }
-        writeln!(
-            f,
-            "  ended       {}{}",
-            s.end,
-            s.error
-                .as_ref()
-                .map(|e| format!(": {e}"))
-                .unwrap_or_default()
-        )?;
+        writeln!(f, "  ended       {}{}", s.end, s.error.as_ref().map(|e| format!(": {e}")).unwrap_or_default())?;
         writeln!(
             f,
             "  ticks       {} ({} frames published, {} failed, {} states lost)",
             s.ticks, s.frames_published, s.publish_failures, s.states_lost
         )?;
-        let p = |x: &PercentilesUs| {
-            format!(
-                "p50 {:.1}  p99 {:.1}  p99.9 {:.1}  max {:.1} us",
-                x.p50, x.p99, x.p999, x.max
-            )
-        };
+        let p =
+            |x: &PercentilesUs| format!("p50 {:.1}  p99 {:.1}  p99.9 {:.1}  max {:.1} us", x.p50, x.p99, x.p999, x.max);
         if s.lateness_us.count > 0 {
             writeln!(f, "  lateness    {}", p(&s.lateness_us))?;
         }
         writeln!(f, "  tick        {}", p(&s.tick_us))?;
         writeln!(f, "  publish     {}", p(&s.publish_us))?;
-        writeln!(
-            f,
-            "  overruns    {} (late wake-ups {})",
-            s.overruns, s.late_wakeups
-        )?;
+        writeln!(f, "  overruns    {} (late wake-ups {})", s.overruns, s.late_wakeups)?;
         writeln!(
             f,
             "  targets     {} taken, {} refused, {} clamped; holding {} ticks, watchdog trips {}",
-            s.targets_received,
-            s.targets_rejected,
-            s.targets_clamped,
-            s.holding_ticks,
-            s.watchdog_trips
+            s.targets_received, s.targets_rejected, s.targets_clamped, s.holding_ticks, s.watchdog_trips
         )?;
         writeln!(f, "  subscribers {} at most", s.subscribers_max)?;
         if !s.reflexes_recovered.is_empty() {
-            writeln!(
-                f,
-                "  recovered   {} reflexes: {}",
-                s.reflexes_recovered.len(),
-                s.reflexes_recovered.join(", ")
-            )?;
+            writeln!(f, "  recovered   {} reflexes: {}", s.reflexes_recovered.len(), s.reflexes_recovered.join(", "))?;
         }
         let rt = &s.rt;
         writeln!(
@@ -453,11 +346,7 @@ impl core::fmt::Display for SessionSummary {
             "  real time   SCHED_FIFO {}, cpu {}, memory {}",
             rt.fifo_priority.map_or("off".into(), |p| p.to_string()),
             rt.cpu.map_or("any".into(), |c| c.to_string()),
-            if rt.memory_locked {
-                "locked"
-            } else {
-                "not locked"
-            }
+            if rt.memory_locked { "locked" } else { "not locked" }
         )?;
         Ok(())
     }

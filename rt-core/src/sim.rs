@@ -1,9 +1,7 @@
 //! The simulated Panda behind the backend contract: [`sim_backend::world::SimPanda`] paced by a
 //! virtual clock or real time, with a [`FaultPlan`] applied to the link between arm and host.
 
-use crate::backend::{
-    BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming,
-};
+use crate::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming};
 use sim_backend::clock::{Pacer, Pacing};
 use sim_backend::faults::{Fault, FaultPlan};
 use sim_backend::kinematics::Pose;
@@ -27,18 +25,14 @@ pub fn array_to_pose(a: &[f64; 16]) -> Option<Pose> {
     }
     let m = nalgebra::Matrix4::from_column_slice(a);
     let r = m.fixed_view::<3, 3>(0, 0).into_owned();
-    let orthonormal = (r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-6
-        && (r.determinant() - 1.0).abs() < 1e-6;
-    let bottom_ok =
-        (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
+    let orthonormal =
+        (r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-6 && (r.determinant() - 1.0).abs() < 1e-6;
+    let bottom_ok = (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
     if !(orthonormal && bottom_ok) {
         return None;
     }
     let rot = nalgebra::UnitQuaternion::from_matrix(&r);
-    Some(Pose::from_parts(
-        nalgebra::Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]),
-        rot,
-    ))
+    Some(Pose::from_parts(nalgebra::Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]), rot))
 }
 
 /// Settings of [`SimBackend`].
@@ -56,12 +50,7 @@ pub struct SimBackendConfig {
 
 impl Default for SimBackendConfig {
     fn default() -> Self {
-        Self {
-            world: SimConfig::default(),
-            pacing: Pacing::Virtual,
-            faults: FaultPlan::none(),
-            link_timeout_ms: 100,
-        }
+        Self { world: SimConfig::default(), pacing: Pacing::Virtual, faults: FaultPlan::none(), link_timeout_ms: 100 }
     }
 }
 
@@ -78,12 +67,7 @@ pub struct SimBackend {
 impl SimBackend {
     /// A backend around a fresh simulated arm.
     pub fn new(cfg: SimBackendConfig) -> Self {
-        Self {
-            arm: SimPanda::new(cfg.world.clone()),
-            cfg,
-            pacer: None,
-            last_delivery_cycle: 0,
-        }
+        Self { arm: SimPanda::new(cfg.world.clone()), cfg, pacer: None, last_delivery_cycle: 0 }
     }
 
     /// The simulated arm (for inspection after a run).
@@ -120,10 +104,7 @@ fn to_world(c: &Command) -> world::Command {
 impl RobotBackend for SimBackend {
     #[allow(clippy::result_large_err)]
     fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError> {
-        let mut pacer = self
-            .pacer
-            .take()
-            .unwrap_or_else(|| Pacer::new(self.cfg.pacing, PERIOD_NS));
+        let mut pacer = self.pacer.take().unwrap_or_else(|| Pacer::new(self.cfg.pacing, PERIOD_NS));
         let result = self.run_with(&mut pacer, tick);
         self.pacer = Some(pacer);
         result
@@ -136,17 +117,8 @@ impl RobotBackend for SimBackend {
 
 impl SimBackend {
     #[allow(clippy::result_large_err)]
-    fn run_with<T: Tick>(
-        &mut self,
-        pacer: &mut Pacer,
-        tick: &mut T,
-    ) -> Result<RunReport, BackendError> {
-        let mut report = RunReport {
-            cycles: 0,
-            states_delivered: 0,
-            states_lost: 0,
-            final_state: self.robot_state(0),
-        };
+    fn run_with<T: Tick>(&mut self, pacer: &mut Pacer, tick: &mut T) -> Result<RunReport, BackendError> {
+        let mut report = RunReport { cycles: 0, states_delivered: 0, states_lost: 0, final_state: self.robot_state(0) };
         let (mut drop_left, mut nan_left, mut dead) = (0u32, 0u32, false);
         let mut silent_ms = 0u64;
         let time_of = |pacer: &Pacer, deadline_ns: u64| match pacer.pacing() {
@@ -203,11 +175,7 @@ impl SimBackend {
                 self.last_delivery_cycle = pacer.cycles();
                 report.states_delivered += 1;
                 report.final_state = state;
-                return Err(BackendError::Reflex {
-                    code: r.code(),
-                    at_ns: now_ns,
-                    report,
-                });
+                return Err(BackendError::Reflex { code: r.code(), at_ns: now_ns, report });
             }
             silent_ms = 0;
             let mut state = self.robot_state(now_ns);
@@ -253,40 +221,25 @@ mod tests {
     }
 
     fn backend(faults: Vec<sim_backend::faults::FaultEvent>) -> SimBackend {
-        SimBackend::new(SimBackendConfig {
-            faults: FaultPlan::new(faults),
-            ..SimBackendConfig::default()
-        })
+        SimBackend::new(SimBackendConfig { faults: FaultPlan::new(faults), ..SimBackendConfig::default() })
     }
 
     #[test]
     fn the_backend_calls_the_tick_every_millisecond_until_finished() {
         let mut b = backend(vec![]);
-        let mut t = Hold {
-            seen: Vec::new(),
-            stop_after: 10,
-        };
+        let mut t = Hold { seen: Vec::new(), stop_after: 10 };
         let r = b.run(&mut t).expect("clean run");
         assert_eq!(r.states_delivered, 10);
         let times: Vec<u64> = t.seen.iter().map(|(s, _)| s.time_ns).collect();
         assert_eq!(times, (1..=10).map(|k| k * 1_000_000).collect::<Vec<_>>());
-        assert!(t
-            .seen
-            .iter()
-            .all(|(_, tm)| tm.period_ns == 1_000_000 && tm.lateness_ns.is_none()));
+        assert!(t.seen.iter().all(|(_, tm)| tm.period_ns == 1_000_000 && tm.lateness_ns.is_none()));
     }
 
     #[test]
     fn dropped_states_show_as_a_longer_period() {
         use sim_backend::faults::{Fault, FaultEvent};
-        let mut b = backend(vec![FaultEvent {
-            at_ms: 3,
-            fault: Fault::DropStates { count: 2 },
-        }]);
-        let mut t = Hold {
-            seen: Vec::new(),
-            stop_after: 5,
-        };
+        let mut b = backend(vec![FaultEvent { at_ms: 3, fault: Fault::DropStates { count: 2 } }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: 5 };
         let r = b.run(&mut t).expect("clean run");
         assert_eq!(r.states_lost, 2);
         assert_eq!(t.seen[2].1.period_ns, 3_000_000);
@@ -296,14 +249,8 @@ mod tests {
     #[test]
     fn a_dead_link_ends_the_run_with_an_error() {
         use sim_backend::faults::{Fault, FaultEvent};
-        let mut b = backend(vec![FaultEvent {
-            at_ms: 5,
-            fault: Fault::DeadLink,
-        }]);
-        let mut t = Hold {
-            seen: Vec::new(),
-            stop_after: usize::MAX,
-        };
+        let mut b = backend(vec![FaultEvent { at_ms: 5, fault: Fault::DeadLink }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: usize::MAX };
         match b.run(&mut t) {
             Err(BackendError::LinkLost { silent_ms, report }) => {
                 assert_eq!(silent_ms, 101);
@@ -312,45 +259,25 @@ mod tests {
             other => panic!("expected a lost link, got {other:?}"),
         }
         // behind the dead link the arm stopped itself after 20 lost commands, as the Panda does
-        assert_eq!(
-            b.arm().state().reflex,
-            Some(Reflex::CommunicationConstraintsViolation)
-        );
+        assert_eq!(b.arm().state().reflex, Some(Reflex::CommunicationConstraintsViolation));
     }
 
     #[test]
     fn an_injected_reflex_is_delivered_once_then_the_run_ends() {
         use sim_backend::faults::{Fault, FaultEvent};
-        let mut b = backend(vec![FaultEvent {
-            at_ms: 4,
-            fault: Fault::Reflex(Reflex::CartesianReflex),
-        }]);
-        let mut t = Hold {
-            seen: Vec::new(),
-            stop_after: usize::MAX,
-        };
+        let mut b = backend(vec![FaultEvent { at_ms: 4, fault: Fault::Reflex(Reflex::CartesianReflex) }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: usize::MAX };
         let e = b.run(&mut t).expect_err("reflex");
-        assert!(
-            matches!(e, BackendError::Reflex { code, .. } if code == Reflex::CartesianReflex.code())
-        );
-        assert_eq!(
-            t.seen.last().map(|(s, _)| s.reflex),
-            Some(Reflex::CartesianReflex.code())
-        );
+        assert!(matches!(e, BackendError::Reflex { code, .. } if code == Reflex::CartesianReflex.code()));
+        assert_eq!(t.seen.last().map(|(s, _)| s.reflex), Some(Reflex::CartesianReflex.code()));
         assert!(e.to_string().contains("cartesian_reflex"), "{e}");
     }
 
     #[test]
     fn nan_states_reach_the_tick() {
         use sim_backend::faults::{Fault, FaultEvent};
-        let mut b = backend(vec![FaultEvent {
-            at_ms: 2,
-            fault: Fault::NanState { count: 1 },
-        }]);
-        let mut t = Hold {
-            seen: Vec::new(),
-            stop_after: 3,
-        };
+        let mut b = backend(vec![FaultEvent { at_ms: 2, fault: Fault::NanState { count: 1 } }]);
+        let mut t = Hold { seen: Vec::new(), stop_after: 3 };
         b.run(&mut t).expect("clean run");
         assert!(t.seen[1].0.q_rad[0].is_nan());
         assert!(t.seen[2].0.q_rad[0].is_finite());

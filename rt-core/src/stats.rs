@@ -69,10 +69,7 @@ pub struct TickShared {
 impl TickShared {
     /// Fresh counters and an empty queue of [`SAMPLE_QUEUE_LEN`].
     pub fn new() -> Arc<Self> {
-        Arc::new(Self {
-            counters: TickCounters::default(),
-            samples: ArrayQueue::new(SAMPLE_QUEUE_LEN),
-        })
+        Arc::new(Self { counters: TickCounters::default(), samples: ArrayQueue::new(SAMPLE_QUEUE_LEN) })
     }
 }
 
@@ -94,13 +91,7 @@ pub struct PercentilesUs {
 impl From<Percentiles> for PercentilesUs {
     fn from(p: Percentiles) -> Self {
         let us = |v: u64| v as f64 / 1e3;
-        Self {
-            p50: us(p.p50),
-            p99: us(p.p99),
-            p999: us(p.p999),
-            max: us(p.max),
-            count: p.count,
-        }
+        Self { p50: us(p.p50), p99: us(p.p99), p999: us(p.p999), max: us(p.max), count: p.count }
     }
 }
 
@@ -143,11 +134,7 @@ fn percentiles(h: &Histogram<u64>) -> Percentiles {
 
 impl Default for Collector {
     fn default() -> Self {
-        Self {
-            lateness: histogram(),
-            tick: histogram(),
-            publish: histogram(),
-        }
+        Self { lateness: histogram(), tick: histogram(), publish: histogram() }
     }
 }
 
@@ -164,13 +151,7 @@ impl Collector {
     }
 
     /// The current statistics.
-    pub fn snapshot(
-        &self,
-        shared: &TickShared,
-        seq: u64,
-        uptime: Duration,
-        subscribers: u64,
-    ) -> RtStats {
+    pub fn snapshot(&self, shared: &TickShared, seq: u64, uptime: Duration, subscribers: u64) -> RtStats {
         let c = &shared.counters;
         RtStats {
             seq,
@@ -222,12 +203,7 @@ pub fn spawn(
         .unwrap_or_else(|e| panic!("cannot start the stats thread: {e}"))
 }
 
-fn run(
-    shared: &TickShared,
-    done: &AtomicBool,
-    names: Option<&ServiceNames>,
-    interval: Duration,
-) -> StatsOutcome {
+fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, interval: Duration) -> StatsOutcome {
     let start = Instant::now();
     let mut collector = Collector::default();
     // iceoryx2 ports live on this thread (ipc::Service is single-threaded).
@@ -242,11 +218,7 @@ fn run(
             .ok()?;
         Some((node, frames, publisher))
     });
-    let subscribers = || {
-        ports.as_ref().map_or(0, |(_, f, _)| {
-            f.dynamic_config().number_of_subscribers() as u64
-        })
-    };
+    let subscribers = || ports.as_ref().map_or(0, |(_, f, _)| f.dynamic_config().number_of_subscribers() as u64);
     let (mut seq, mut subscribers_max, mut last_publish) = (0u64, 0u64, Instant::now());
     loop {
         let finishing = done.load(Relaxed);
@@ -260,11 +232,7 @@ fn run(
             seq += 1;
             last_publish = Instant::now();
             if finishing {
-                return StatsOutcome {
-                    stats: snap,
-                    subscribers_max,
-                    published: ports.is_some(),
-                };
+                return StatsOutcome { stats: snap, subscribers_max, published: ports.is_some() };
             }
         }
         std::thread::sleep(Duration::from_millis(20));

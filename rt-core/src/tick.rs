@@ -84,13 +84,7 @@ pub struct ControlTick<S: FrameSink, I: TargetInput> {
 
 impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
     /// A tick that has seen nothing yet. `stop` ends the loop at the next tick when set.
-    pub fn new(
-        cfg: TickConfig,
-        sink: S,
-        input: I,
-        shared: Arc<TickShared>,
-        stop: Arc<AtomicBool>,
-    ) -> Self {
+    pub fn new(cfg: TickConfig, sink: S, input: I, shared: Arc<TickShared>, stop: Arc<AtomicBool>) -> Self {
         Self {
             cfg,
             sink,
@@ -125,9 +119,7 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         let c = &self.shared.counters;
         c.targets_received.fetch_add(1, Relaxed);
         let candidate = match TargetMode::try_from(t.mode) {
-            Ok(TargetMode::Joint) if t.q_rad.iter().all(|v| v.is_finite()) => {
-                Some(ActiveTarget::Joint(t.q_rad))
-            }
+            Ok(TargetMode::Joint) if t.q_rad.iter().all(|v| v.is_finite()) => Some(ActiveTarget::Joint(t.q_rad)),
             Ok(TargetMode::Cartesian) => array_to_pose(&t.o_t_ee).map(ActiveTarget::Cartesian),
             _ => None,
         };
@@ -169,13 +161,9 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             // generator refuses a first command away from its current pose.
             cycles = 1;
             self.motion = match t {
-                ActiveTarget::Joint(_) => {
-                    Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale))
-                }
+                ActiveTarget::Joint(_) => Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale)),
                 ActiveTarget::Cartesian(_) => match array_to_pose(&pose) {
-                    Some(p) => {
-                        Motion::Cartesian(CartesianRateLimiter::new(&p, self.cfg.limit_scale))
-                    }
+                    Some(p) => Motion::Cartesian(CartesianRateLimiter::new(&p, self.cfg.limit_scale)),
                     None => Motion::None,
                 },
             };
@@ -219,11 +207,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         let elapsed_ns = state.time_ns.saturating_sub(origin);
         let mut bits = 0u32;
 
-        if finite(&state.q_rad)
-            && finite(&state.dq_rad_s)
-            && finite(&state.tau_j_nm)
-            && finite(&state.o_t_ee)
-        {
+        if finite(&state.q_rad) && finite(&state.dq_rad_s) && finite(&state.tau_j_nm) && finite(&state.o_t_ee) {
             self.last_valid = Some((state.q_d_rad, state.o_t_ee));
         } else {
             bits |= status::STATE_INVALID;
@@ -243,9 +227,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         if let Some(t) = self.input.poll(elapsed_ns) {
             bits |= self.take_target(&t, elapsed_ns);
         }
-        let fresh = self
-            .target
-            .is_some_and(|(_, seen, _)| elapsed_ns - seen <= self.cfg.max_target_age_ns);
+        let fresh = self.target.is_some_and(|(_, seen, _)| elapsed_ns - seen <= self.cfg.max_target_age_ns);
         if !fresh {
             bits |= status::HOLDING;
             self.shared.counters.holding_ticks.fetch_add(1, Relaxed);
@@ -259,8 +241,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         }
 
         // The robot stops after 20 lost cycles, so a longer gap is never bridged.
-        let cycles = (timing.period_ns / PERIOD_NS)
-            .clamp(1, u64::from(sim_backend::world::MAX_LOST_COMMANDS));
+        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(sim_backend::world::MAX_LOST_COMMANDS));
         let command = self.command(fresh, state, cycles);
         let q_cmd_rad = match &command {
             Command::JointPositions(q) => *q,
@@ -312,8 +293,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
             self.shared.counters.samples_dropped.fetch_add(1, Relaxed);
         }
 
-        let finished =
-            elapsed_ns.saturating_add(PERIOD_NS) >= self.cfg.duration_ns || self.stop.load(Relaxed);
+        let finished = elapsed_ns.saturating_add(PERIOD_NS) >= self.cfg.duration_ns || self.stop.load(Relaxed);
         TickOutput { command, finished }
     }
 }

@@ -83,23 +83,11 @@ impl<T: Tick> Tick for Watch<T> {
 
 /// Allocations (count, bytes) over the measured window of a virtual-clock run.
 fn count<S: FrameSink, I: TargetInput>(sink: S, input: I, start_q: [f64; 7]) -> (u64, u64) {
-    let cfg = TickConfig {
-        duration_ns: (WARMUP + MEASURED) * 1_000_000,
-        ..TickConfig::default()
-    };
-    let tick = ControlTick::new(
-        cfg,
-        sink,
-        input,
-        TickShared::new(),
-        Arc::new(AtomicBool::new(false)),
-    );
+    let cfg = TickConfig { duration_ns: (WARMUP + MEASURED) * 1_000_000, ..TickConfig::default() };
+    let tick = ControlTick::new(cfg, sink, input, TickShared::new(), Arc::new(AtomicBool::new(false)));
     let mut watch = Watch { inner: tick, n: 0 };
     let mut backend = SimBackend::new(SimBackendConfig {
-        world: SimConfig {
-            start_q_rad: start_q,
-            ..SimConfig::default()
-        },
+        world: SimConfig { start_q_rad: start_q, ..SimConfig::default() },
         ..SimBackendConfig::default()
     });
     let report = backend.run(&mut watch).expect("clean run");
@@ -111,10 +99,7 @@ fn count<S: FrameSink, I: TargetInput>(sink: S, input: I, start_q: [f64; 7]) -> 
 fn the_loop_never_allocates_in_joint_mode() {
     let stream = sim_backend::operator::star_session(
         2,
-        &sim_backend::operator::StarConfig {
-            duration_s: 12.0,
-            ..Default::default()
-        },
+        &sim_backend::operator::StarConfig { duration_s: 12.0, ..Default::default() },
     )
     .expect("star");
     let (n, bytes) = count(
@@ -122,11 +107,7 @@ fn the_loop_never_allocates_in_joint_mode() {
         StreamTargets::new(stream.cursor()),
         stream.start_q_rad,
     );
-    assert_eq!(
-        (n, bytes),
-        (0, 0),
-        "the joint-mode loop allocated {n} times ({bytes} bytes) in {MEASURED} ticks"
-    );
+    assert_eq!((n, bytes), (0, 0), "the joint-mode loop allocated {n} times ({bytes} bytes) in {MEASURED} ticks");
 }
 
 #[test]
@@ -136,16 +117,8 @@ fn the_loop_never_allocates_in_cartesian_mode() {
         &Default::default(),
     )
     .expect("path");
-    let (n, bytes) = count(
-        NullSink,
-        StreamTargets::new(r.stream.cursor()),
-        r.stream.start_q_rad,
-    );
-    assert_eq!(
-        (n, bytes),
-        (0, 0),
-        "the Cartesian-mode loop allocated {n} times ({bytes} bytes) in {MEASURED} ticks"
-    );
+    let (n, bytes) = count(NullSink, StreamTargets::new(r.stream.cursor()), r.stream.start_q_rad);
+    assert_eq!((n, bytes), (0, 0), "the Cartesian-mode loop allocated {n} times ({bytes} bytes) in {MEASURED} ticks");
 }
 
 #[test]
@@ -154,16 +127,12 @@ fn iceoryx2_publish_costs_one_small_allocation_per_frame_and_nothing_else_alloca
     let node = ipc::create_node("alloc-test").expect("node");
     let sink = IpcFrameSink::new(&node, &names).expect("publisher");
     let targets = IpcTargets::new(&node, &names).expect("subscriber");
-    let _reader =
-        ipc::frame_subscriber(&node, &names, 16).expect("a subscriber, so frames are delivered");
+    let _reader = ipc::frame_subscriber(&node, &names, 16).expect("a subscriber, so frames are delivered");
     let (n, bytes) = count(sink, targets, sim_backend::limits::Q_HOME_RAD);
     // One `Rc` per loan inside iceoryx2 (SampleMutUninit's shared chunk state); `send_copy` loans
     // the same way, so it cannot avoid it. glibc serves it from the thread cache: no lock, no
     // syscall. If this starts failing because iceoryx2 stopped allocating, celebrate and update
     // docs/benchmarks.md.
-    assert_eq!(
-        n, MEASURED,
-        "allocations in {MEASURED} published ticks ({bytes} bytes)"
-    );
+    assert_eq!(n, MEASURED, "allocations in {MEASURED} published ticks ({bytes} bytes)");
     assert!(bytes / n <= 64, "{} bytes per allocation", bytes / n);
 }

@@ -5,43 +5,19 @@ mod common;
 use std::process::Command;
 
 fn rt_core(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_rt-core"))
-        .args(args)
-        .output()
-        .expect("rt-core runs")
+    Command::new(env!("CARGO_BIN_EXE_rt-core")).args(args).output().expect("rt-core runs")
 }
 
 fn json(path: &std::path::Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).expect("summary written"))
-        .expect("valid JSON")
+    serde_json::from_str(&std::fs::read_to_string(path).expect("summary written")).expect("valid JSON")
 }
 
-const FAST: [&str; 6] = [
-    "--clock",
-    "virtual",
-    "--priority",
-    "0",
-    "--no-mlock",
-    "--no-ipc",
-];
+const FAST: [&str; 6] = ["--clock", "virtual", "--priority", "0", "--no-mlock", "--no-ipc"];
 
 #[test]
 fn the_summary_json_has_the_documented_fields() {
     let out = common::temp_dir("cli-json").join("s.json");
-    let o = rt_core(
-        &[
-            &FAST[..],
-            &[
-                "--duration",
-                "2s",
-                "--seed",
-                "3",
-                "--json",
-                out.to_str().expect("utf8"),
-            ],
-        ]
-        .concat(),
-    );
+    let o = rt_core(&[&FAST[..], &["--duration", "2s", "--seed", "3", "--json", out.to_str().expect("utf8")]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v = json(&out);
     assert_eq!(v["frames_published"], 2000);
@@ -49,10 +25,7 @@ fn the_summary_json_has_the_documented_fields() {
     assert_eq!(v["end"], "finished");
     for k in ["p50", "p99", "p999", "max"] {
         assert!(v["lateness_us"][k].is_number(), "lateness_us.{k}");
-        assert!(
-            v["tick_us"][k].as_f64().is_some_and(|x| x > 0.0),
-            "tick_us.{k}"
-        );
+        assert!(v["tick_us"][k].as_f64().is_some_and(|x| x > 0.0), "tick_us.{k}");
     }
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("2000 frames published"), "{text}");
@@ -99,13 +72,7 @@ fn a_broken_trajectory_is_a_clear_error() {
     let dir = common::temp_dir("cli-broken");
     let csv = dir.join("broken.csv");
     std::fs::write(&csv, "t_s,q1,q2\n0,0.1,0.2\n0.001,oops,0.2\n").expect("write");
-    let o = rt_core(
-        &[
-            &FAST[..],
-            &["--source", "replay", csv.to_str().expect("utf8")],
-        ]
-        .concat(),
-    );
+    let o = rt_core(&[&FAST[..], &["--source", "replay", csv.to_str().expect("utf8")]].concat());
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("line 3") && err.contains("oops"), "{err}");
@@ -155,11 +122,5 @@ fn a_recording_replays_to_the_same_digest() {
     assert_eq!(a["recorded_frames"], 3000);
     assert!(a["frames_digest"].is_string());
     assert_eq!(a["frames_digest"], b["frames_digest"]);
-    assert!(
-        b["source"]
-            .as_str()
-            .is_some_and(|s| s.contains("commanded")),
-        "{}",
-        b["source"]
-    );
+    assert!(b["source"].as_str().is_some_and(|s| s.contains("commanded")), "{}", b["source"]);
 }

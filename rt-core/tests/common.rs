@@ -15,9 +15,7 @@ use std::sync::Arc;
 
 /// The project's test data folder.
 pub fn testdata(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../testdata")
-        .join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata").join(name)
 }
 
 /// A fresh temporary folder for one test.
@@ -45,10 +43,7 @@ pub fn run_virtual<I: TargetInput>(
     cfg: TickConfig,
 ) -> Run {
     let shared = TickShared::new();
-    let cfg = TickConfig {
-        duration_ns: ticks * 1_000_000,
-        ..cfg
-    };
+    let cfg = TickConfig { duration_ns: ticks * 1_000_000, ..cfg };
     let mut tick = ControlTick::new(
         cfg,
         MemorySink::with_capacity(ticks as usize + 1),
@@ -57,20 +52,12 @@ pub fn run_virtual<I: TargetInput>(
         Arc::new(AtomicBool::new(false)),
     );
     let mut backend = SimBackend::new(SimBackendConfig {
-        world: SimConfig {
-            seed,
-            start_q_rad: start_q,
-            ..SimConfig::default()
-        },
+        world: SimConfig { seed, start_q_rad: start_q, ..SimConfig::default() },
         faults,
         ..SimBackendConfig::default()
     });
     let result = backend.run(&mut tick);
-    Run {
-        frames: tick.into_sink().into_frames(),
-        result,
-        shared,
-    }
+    Run { frames: tick.into_sink().into_frames(), result, shared }
 }
 
 /// The frames as one byte string.

@@ -13,14 +13,7 @@ use sim_backend::replay::{load_joint_replay, JointReplayOptions, ReplayedColumns
 const TICKS: u64 = 4000;
 
 fn star_run(seed: u64) -> Run {
-    let stream = star_session(
-        seed,
-        &StarConfig {
-            duration_s: 4.0,
-            ..StarConfig::default()
-        },
-    )
-    .expect("reachable star");
+    let stream = star_session(seed, &StarConfig { duration_s: 4.0, ..StarConfig::default() }).expect("reachable star");
     run_virtual(
         seed,
         stream.start_q_rad,
@@ -36,15 +29,9 @@ fn the_same_seed_gives_byte_identical_frame_streams() {
     let (a, b) = (star_run(11), star_run(11));
     assert!(a.result.is_ok() && b.result.is_ok());
     assert_eq!(a.frames.len() as u64, TICKS);
-    assert!(
-        bytes(&a.frames) == bytes(&b.frames),
-        "two runs of seed 11 differ"
-    );
+    assert!(bytes(&a.frames) == bytes(&b.frames), "two runs of seed 11 differ");
     let c = star_run(12);
-    assert!(
-        bytes(&a.frames) != bytes(&c.frames),
-        "seed 12 should differ from seed 11"
-    );
+    assert!(bytes(&a.frames) != bytes(&c.frames), "seed 12 should differ from seed 11");
     // the arm really moved (not a trivially identical still stream)
     let moved = (a.frames[TICKS as usize - 1].q_rad[0] - a.frames[0].q_rad[0]).abs()
         + (a.frames[2000].q_rad[1] - a.frames[0].q_rad[1]).abs();
@@ -71,9 +58,6 @@ fn a_recorded_run_replays_to_the_same_stream() {
     assert!(again.result.is_ok());
     assert_eq!(again.frames.len(), original.frames.len());
     for (k, (a, b)) in original.frames.iter().zip(again.frames.iter()).enumerate() {
-        assert!(
-            a.to_bytes() == b.to_bytes(),
-            "frame {k} differs:\n{a:?}\n{b:?}"
-        );
+        assert!(a.to_bytes() == b.to_bytes(), "frame {k} differs:\n{a:?}\n{b:?}");
     }
 }

@@ -10,21 +10,13 @@ use rt_core::tick::TickConfig;
 use sim_backend::faults::{Fault, FaultEvent, FaultPlan};
 use sim_backend::limits::{within_position_limits, Q_HOME_RAD};
 use sim_backend::operator::{star_session, StarConfig};
-use sim_backend::replay::{
-    load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions,
-};
+use sim_backend::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
 use sim_backend::Reflex;
 use std::sync::atomic::Ordering::Relaxed;
 
 fn star_with(faults: Vec<FaultEvent>, ticks: u64) -> Run {
-    let stream = star_session(
-        4,
-        &StarConfig {
-            duration_s: ticks as f64 / 1000.0,
-            ..StarConfig::default()
-        },
-    )
-    .expect("star");
+    let stream =
+        star_session(4, &StarConfig { duration_s: ticks as f64 / 1000.0, ..StarConfig::default() }).expect("star");
     run_virtual(
         4,
         stream.start_q_rad,
@@ -37,59 +29,27 @@ fn star_with(faults: Vec<FaultEvent>, ticks: u64) -> Run {
 
 #[test]
 fn nan_states_are_flagged_and_the_arm_carries_on() {
-    let run = star_with(
-        vec![FaultEvent {
-            at_ms: 1500,
-            fault: Fault::NanState { count: 3 },
-        }],
-        3000,
-    );
+    let run = star_with(vec![FaultEvent { at_ms: 1500, fault: Fault::NanState { count: 3 } }], 3000);
     assert!(run.result.is_ok(), "{:?}", run.result);
-    let invalid: Vec<u64> = run
-        .frames
-        .iter()
-        .filter(|f| f.status & status::STATE_INVALID != 0)
-        .map(|f| f.seq)
-        .collect();
+    let invalid: Vec<u64> =
+        run.frames.iter().filter(|f| f.status & status::STATE_INVALID != 0).map(|f| f.seq).collect();
     assert_eq!(invalid.len(), 3);
     assert_eq!(run.shared.counters.invalid_states.load(Relaxed), 3);
-    assert!(run
-        .frames
-        .iter()
-        .all(|f| f.reflex == 0 && f.q_cmd_rad.iter().all(|v| v.is_finite())));
+    assert!(run.frames.iter().all(|f| f.reflex == 0 && f.q_cmd_rad.iter().all(|v| v.is_finite())));
 }
 
 #[test]
 fn a_short_stall_is_bridged_and_flagged() {
-    let run = star_with(
-        vec![FaultEvent {
-            at_ms: 1000,
-            fault: Fault::Stall { cycles: 5 },
-        }],
-        3000,
-    );
+    let run = star_with(vec![FaultEvent { at_ms: 1000, fault: Fault::Stall { cycles: 5 } }], 3000);
     assert!(run.result.is_ok(), "{:?}", run.result);
-    let gaps: Vec<_> = run
-        .frames
-        .iter()
-        .filter(|f| f.status & status::GAP != 0)
-        .collect();
+    let gaps: Vec<_> = run.frames.iter().filter(|f| f.status & status::GAP != 0).collect();
     assert_eq!(gaps.len(), 1);
-    assert_eq!(
-        gaps[0].stamp_ns - run.frames[gaps[0].seq as usize - 1].stamp_ns,
-        6_000_000
-    );
+    assert_eq!(gaps[0].stamp_ns - run.frames[gaps[0].seq as usize - 1].stamp_ns, 6_000_000);
 }
 
 #[test]
 fn a_long_stall_stops_the_arm_like_the_panda_and_keeps_every_frame() {
-    let run = star_with(
-        vec![FaultEvent {
-            at_ms: 1000,
-            fault: Fault::Stall { cycles: 25 },
-        }],
-        3000,
-    );
+    let run = star_with(vec![FaultEvent { at_ms: 1000, fault: Fault::Stall { cycles: 25 } }], 3000);
     match run.result {
         Err(BackendError::Reflex { code, report, .. }) => {
             assert_eq!(code, Reflex::CommunicationConstraintsViolation.code());
@@ -98,27 +58,14 @@ fn a_long_stall_stops_the_arm_like_the_panda_and_keeps_every_frame() {
         other => panic!("expected communication_constraints_violation, got {other:?}"),
     }
     let last = run.frames.last().expect("frames");
-    assert_eq!(
-        last.reflex,
-        Reflex::CommunicationConstraintsViolation.code()
-    );
+    assert_eq!(last.reflex, Reflex::CommunicationConstraintsViolation.code());
     assert_ne!(last.status & status::REFLEX, 0);
-    assert!(
-        run.frames.len() >= 999,
-        "frames before the stall are kept: {}",
-        run.frames.len()
-    );
+    assert!(run.frames.len() >= 999, "frames before the stall are kept: {}", run.frames.len());
 }
 
 #[test]
 fn a_dead_link_is_a_lost_link_error() {
-    let run = star_with(
-        vec![FaultEvent {
-            at_ms: 500,
-            fault: Fault::DeadLink,
-        }],
-        3000,
-    );
+    let run = star_with(vec![FaultEvent { at_ms: 500, fault: Fault::DeadLink }], 3000);
     let e = run.result.expect_err("dead link");
     assert!(matches!(e, BackendError::LinkLost { .. }), "{e:?}");
     assert!(e.to_string().contains("link is lost"), "{e}");
@@ -127,19 +74,10 @@ fn a_dead_link_is_a_lost_link_error() {
 
 #[test]
 fn an_injected_reflex_ends_the_run_with_its_name() {
-    let run = star_with(
-        vec![FaultEvent {
-            at_ms: 700,
-            fault: Fault::Reflex(Reflex::CartesianReflex),
-        }],
-        3000,
-    );
+    let run = star_with(vec![FaultEvent { at_ms: 700, fault: Fault::Reflex(Reflex::CartesianReflex) }], 3000);
     let e = run.result.expect_err("reflex");
     assert!(e.to_string().contains("cartesian_reflex"), "{e}");
-    assert_eq!(
-        run.frames.last().map(|f| f.reflex),
-        Some(Reflex::CartesianReflex.code())
-    );
+    assert_eq!(run.frames.last().map(|f| f.reflex), Some(Reflex::CartesianReflex.code()));
 }
 
 /// A target that goes bad after a while: NaN, an unknown mode, then the other motion generator.
@@ -154,10 +92,7 @@ impl TargetInput for BadTargets {
         q[0] += 0.3;
         Some(match self.n {
             300 => TeleopTarget::joint(self.n, elapsed_ns, [f64::NAN; 7]),
-            301 => TeleopTarget {
-                mode: 9,
-                ..TeleopTarget::joint(self.n, elapsed_ns, q)
-            },
+            301 => TeleopTarget { mode: 9, ..TeleopTarget::joint(self.n, elapsed_ns, q) },
             302 => TeleopTarget::cartesian(
                 self.n,
                 elapsed_ns,
@@ -172,47 +107,24 @@ impl TargetInput for BadTargets {
 
 #[test]
 fn bad_targets_are_refused_and_counted_and_out_of_range_ones_clamped() {
-    let run = run_virtual(
-        5,
-        Q_HOME_RAD,
-        1500,
-        BadTargets { n: 0 },
-        FaultPlan::none(),
-        TickConfig::default(),
-    );
+    let run = run_virtual(5, Q_HOME_RAD, 1500, BadTargets { n: 0 }, FaultPlan::none(), TickConfig::default());
     assert!(run.result.is_ok(), "{:?}", run.result);
     let c = &run.shared.counters;
-    assert_eq!(
-        c.targets_rejected.load(Relaxed),
-        3,
-        "NaN, unknown mode, other generator"
-    );
+    assert_eq!(c.targets_rejected.load(Relaxed), 3, "NaN, unknown mode, other generator");
     assert_eq!(c.targets_clamped.load(Relaxed), 1);
     for k in 299..302 {
-        assert_ne!(
-            run.frames[k].status & status::TARGET_REJECTED,
-            0,
-            "frame {k}"
-        );
+        assert_ne!(run.frames[k].status & status::TARGET_REJECTED, 0, "frame {k}");
     }
     assert_ne!(run.frames[302].status & status::TARGET_CLAMPED, 0);
-    assert!(run
-        .frames
-        .iter()
-        .all(|f| f.reflex == 0 && within_position_limits(&f.q_cmd_rad)));
+    assert!(run.frames.iter().all(|f| f.reflex == 0 && within_position_limits(&f.q_cmd_rad)));
 }
 
 #[test]
 fn a_recorded_end_effector_path_runs_through_the_cartesian_generator() {
     for time_scale in [1.0, 1.43] {
-        let r = load_ee_path_replay(
-            &testdata("unimore-symbol17-rec0-6s.csv"),
-            &EePathOptions {
-                group: None,
-                time_scale,
-            },
-        )
-        .expect("path");
+        let r =
+            load_ee_path_replay(&testdata("unimore-symbol17-rec0-6s.csv"), &EePathOptions { group: None, time_scale })
+                .expect("path");
         let ticks = r.stream.targets.len() as u64;
         let run = run_virtual(
             6,
@@ -222,43 +134,24 @@ fn a_recorded_end_effector_path_runs_through_the_cartesian_generator() {
             FaultPlan::none(),
             TickConfig::default(),
         );
-        assert!(
-            run.result.is_ok(),
-            "time scale {time_scale}: {:?}",
-            run.result
-        );
-        assert!(run
-            .frames
-            .iter()
-            .all(|f| f.status & status::CARTESIAN != 0 && f.reflex == 0));
+        assert!(run.result.is_ok(), "time scale {time_scale}: {:?}", run.result);
+        assert!(run.frames.iter().all(|f| f.status & status::CARTESIAN != 0 && f.reflex == 0));
         // the tool followed the recorded path closely (the limiter adds a few ms of lag)
         let mut worst: f64 = 0.0;
         for (f, t) in run.frames.iter().zip(r.stream.targets.iter()).skip(200) {
-            let sim_backend::targets::Target::Cartesian(p) = t.target else {
-                unreachable!()
-            };
-            let at = sim_backend::kinematics::forward(&f.q_rad)
-                .translation
-                .vector;
+            let sim_backend::targets::Target::Cartesian(p) = t.target else { unreachable!() };
+            let at = sim_backend::kinematics::forward(&f.q_rad).translation.vector;
             worst = worst.max((at - p.translation.vector).norm());
         }
-        assert!(
-            worst < 0.01,
-            "time scale {time_scale}: worst tracking error {worst} m"
-        );
+        assert!(worst < 0.01, "time scale {time_scale}: worst tracking error {worst} m");
     }
 }
 
 #[test]
 fn a_six_joint_recording_replays_with_its_gaps_filled_and_reported() {
-    let r = load_joint_replay(&testdata("schunk-run1.csv"), &JointReplayOptions::default())
-        .expect("schunk run");
+    let r = load_joint_replay(&testdata("schunk-run1.csv"), &JointReplayOptions::default()).expect("schunk run");
     assert_eq!(r.filled_joints, vec![7]);
-    assert!(
-        (r.report.median_interval_ms - 4.0).abs() < 1e-9,
-        "{}",
-        r.report
-    );
+    assert!((r.report.median_interval_ms - 4.0).abs() < 1e-9, "{}", r.report);
     assert!(r.report.irregular);
     let ticks = r.stream.targets.len() as u64;
     let run = run_virtual(
@@ -272,10 +165,7 @@ fn a_six_joint_recording_replays_with_its_gaps_filled_and_reported() {
     assert!(run.result.is_ok(), "{:?}", run.result);
     // the Schunk's joint 4 leaves the Panda's range: those targets are clamped, never followed
     assert!(run.shared.counters.targets_clamped.load(Relaxed) > 0);
-    assert!(run
-        .frames
-        .iter()
-        .all(|f| within_position_limits(&f.q_cmd_rad) && f.reflex == 0));
+    assert!(run.frames.iter().all(|f| within_position_limits(&f.q_cmd_rad) && f.reflex == 0));
 }
 
 #[test]
@@ -286,19 +176,12 @@ fn auto_recovery_clears_a_reflex_and_the_session_goes_on() {
         &rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml"),
     )
     .expect("valid");
-    let summary = rt_core::session::run_session(
-        &s,
-        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
-    )
-    .expect("session");
+    let summary = rt_core::session::run_session(&s, std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)))
+        .expect("session");
     // the first reflex is recovered from, the second (past the budget of one) ends the session
     assert_eq!(summary.reflexes_recovered, vec!["cartesian_reflex"]);
     assert_eq!(summary.end, "reflex");
-    assert!(
-        summary.ticks > 1990 && summary.ticks < 2010,
-        "ran on after the first reflex: {} ticks",
-        summary.ticks
-    );
+    assert!(summary.ticks > 1990 && summary.ticks < 2010, "ran on after the first reflex: {} ticks", summary.ticks);
 }
 
 #[test]
@@ -311,15 +194,9 @@ fn after_recovering_from_a_long_stall_the_motion_restarts_cleanly() {
         &rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml"),
     )
     .expect("valid");
-    let summary = rt_core::session::run_session(
-        &s,
-        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
-    )
-    .expect("session");
-    assert_eq!(
-        summary.reflexes_recovered,
-        vec!["communication_constraints_violation"]
-    );
+    let summary = rt_core::session::run_session(&s, std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)))
+        .expect("session");
+    assert_eq!(summary.reflexes_recovered, vec!["communication_constraints_violation"]);
     assert_eq!(summary.end, "finished", "{:?}", summary.error);
 }
 
@@ -338,23 +215,9 @@ impl TargetInput for LateTarget {
 fn a_motion_that_starts_right_after_a_gap_starts_at_the_current_pose() {
     // regression: the limiter was advanced over the gap at motion start, and the first command
     // was 10 ms of motion away from the arm: joint_position_motion_generator_start_pose_invalid
-    let faults = FaultPlan::new(vec![FaultEvent {
-        at_ms: 495,
-        fault: Fault::DropStates { count: 12 },
-    }]);
-    let run = run_virtual(
-        9,
-        Q_HOME_RAD,
-        2000,
-        LateTarget,
-        faults,
-        TickConfig::default(),
-    );
+    let faults = FaultPlan::new(vec![FaultEvent { at_ms: 495, fault: Fault::DropStates { count: 12 } }]);
+    let run = run_virtual(9, Q_HOME_RAD, 2000, LateTarget, faults, TickConfig::default());
     assert!(run.result.is_ok(), "{:?}", run.result);
-    let moved = run
-        .frames
-        .last()
-        .map(|f| f.q_cmd_rad[0] - Q_HOME_RAD[0])
-        .unwrap_or_default();
+    let moved = run.frames.last().map(|f| f.q_cmd_rad[0] - Q_HOME_RAD[0]).unwrap_or_default();
     assert!(moved > 0.5, "the arm moved towards the target: {moved}");
 }

@@ -13,10 +13,7 @@ use sim_backend::limits::*;
 use sim_backend::operator::{star_session, StarConfig};
 
 /// Checks commands as the robot does (finite differences); the first broken limit, if any.
-fn first_violation(
-    q0: [f64; JOINTS],
-    cmds: impl IntoIterator<Item = [f64; JOINTS]>,
-) -> Option<String> {
+fn first_violation(q0: [f64; JOINTS], cmds: impl IntoIterator<Item = [f64; JOINTS]>) -> Option<String> {
     let (mut prev, mut v_prev, mut a_prev) = (q0, [0.0; JOINTS], [0.0; JOINTS]);
     for (k, q) in cmds.into_iter().enumerate() {
         for j in 0..JOINTS {
@@ -36,11 +33,7 @@ fn first_violation(
                 None
             };
             if let Some(what) = broken {
-                return Some(format!(
-                    "cycle {k}, joint {}: {what} (q {} v {v} a {a} j {jerk})",
-                    j + 1,
-                    q[j]
-                ));
+                return Some(format!("cycle {k}, joint {}: {what} (q {} v {v} a {a} j {jerk})", j + 1, q[j]));
             }
             v_prev[j] = v;
             a_prev[j] = a;
@@ -125,60 +118,26 @@ fn the_watchdog_holds_the_arm_when_targets_stop() {
         })
         .collect();
     let age_ms = 50;
-    let cfg = TickConfig {
-        max_target_age_ns: age_ms * 1_000_000,
-        ..TickConfig::default()
-    };
-    let run = run_virtual(
-        3,
-        Q_HOME_RAD,
-        2000,
-        Scripted { targets, next: 0 },
-        FaultPlan::none(),
-        cfg,
-    );
+    let cfg = TickConfig { max_target_age_ns: age_ms * 1_000_000, ..TickConfig::default() };
+    let run = run_virtual(3, Q_HOME_RAD, 2000, Scripted { targets, next: 0 }, FaultPlan::none(), cfg);
     assert!(run.result.is_ok(), "{:?}", run.result);
     let f = &run.frames;
     let hold_from = 599 + age_ms as usize + 1;
+    assert!(f[..hold_from].iter().all(|fr| fr.status & status::HOLDING == 0), "not holding while targets are fresh");
     assert!(
-        f[..hold_from]
-            .iter()
-            .all(|fr| fr.status & status::HOLDING == 0),
-        "not holding while targets are fresh"
-    );
-    assert!(
-        f[hold_from..]
-            .iter()
-            .all(|fr| fr.status & status::HOLDING != 0),
+        f[hold_from..].iter().all(|fr| fr.status & status::HOLDING != 0),
         "holding once the newest target is stale"
     );
     let speed = |k: usize| (f[k].q_cmd_rad[0] - f[k - 1].q_cmd_rad[0]) / PERIOD_S;
-    assert!(
-        speed(hold_from) > 1.0,
-        "moving fast when the hold starts: {}",
-        speed(hold_from)
-    );
+    assert!(speed(hold_from) > 1.0, "moving fast when the hold starts: {}", speed(hold_from));
     assert_eq!(
         first_violation(Q_HOME_RAD, f.iter().map(|fr| fr.q_cmd_rad)),
         None,
         "the hold decelerates within the limits"
     );
-    assert!(
-        speed(1999).abs() < 1e-9,
-        "at rest at the end: {}",
-        speed(1999)
-    );
-    assert!(
-        f[1999].q_cmd_rad[0] < Q_HOME_RAD[0] + 2.0,
-        "stopped short of the abandoned target"
-    );
-    assert_eq!(
-        run.shared
-            .counters
-            .watchdog_trips
-            .load(std::sync::atomic::Ordering::Relaxed),
-        1
-    );
+    assert!(speed(1999).abs() < 1e-9, "at rest at the end: {}", speed(1999));
+    assert!(f[1999].q_cmd_rad[0] < Q_HOME_RAD[0] + 2.0, "stopped short of the abandoned target");
+    assert_eq!(run.shared.counters.watchdog_trips.load(std::sync::atomic::Ordering::Relaxed), 1);
 }
 
 #[test]
@@ -190,24 +149,14 @@ fn a_full_star_session_stays_inside_the_limits_with_no_reflex() {
         20_000,
         StreamTargets::new(stream.cursor()),
         FaultPlan::none(),
-        TickConfig {
-            limit_scale: 0.9,
-            ..TickConfig::default()
-        },
+        TickConfig { limit_scale: 0.9, ..TickConfig::default() },
     );
     assert!(run.result.is_ok(), "{:?}", run.result);
     assert_eq!(run.frames.len(), 20_000);
-    assert_eq!(
-        first_violation(stream.start_q_rad, run.frames.iter().map(|f| f.q_cmd_rad)),
-        None
-    );
+    assert_eq!(first_violation(stream.start_q_rad, run.frames.iter().map(|f| f.q_cmd_rad)), None);
     for f in &run.frames {
         assert_eq!(f.reflex, 0);
-        assert!(
-            within_position_limits(&f.q_rad),
-            "measured q outside the limits at seq {}",
-            f.seq
-        );
+        assert!(within_position_limits(&f.q_rad), "measured q outside the limits at seq {}", f.seq);
         assert_eq!(
             f.status & (status::HOLDING | status::TARGET_CLAMPED | status::TARGET_REJECTED),
             0,
@@ -217,17 +166,8 @@ fn a_full_star_session_stays_inside_the_limits_with_no_reflex() {
         );
     }
     // the arm followed the operator: the end effector swept the star's width
-    let ys: Vec<f64> = run
-        .frames
-        .iter()
-        .map(|f| {
-            sim_backend::kinematics::forward(&f.q_rad)
-                .translation
-                .vector
-                .y
-        })
-        .collect();
-    let span =
-        ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min);
+    let ys: Vec<f64> =
+        run.frames.iter().map(|f| sim_backend::kinematics::forward(&f.q_rad).translation.vector.y).collect();
+    let span = ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min);
     assert!(span > 0.18, "the end effector swept {span} m");
 }

@@ -4,10 +4,7 @@
 
 /// Reads `CLOCK_MONOTONIC` in ns. Allocation-free and, through the vDSO, without a syscall.
 pub fn monotonic_ns() -> u64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
     // SAFETY: `ts` is a valid, writable timespec.
     unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
     ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
@@ -20,14 +17,8 @@ fn sleep_until_ns(deadline_ns: u64) {
     };
     loop {
         // SAFETY: `ts` is a valid timespec; a null remainder is allowed with TIMER_ABSTIME.
-        let rc = unsafe {
-            libc::clock_nanosleep(
-                libc::CLOCK_MONOTONIC,
-                libc::TIMER_ABSTIME,
-                &ts,
-                core::ptr::null_mut(),
-            )
-        };
+        let rc =
+            unsafe { libc::clock_nanosleep(libc::CLOCK_MONOTONIC, libc::TIMER_ABSTIME, &ts, core::ptr::null_mut()) };
         if rc != libc::EINTR {
             return;
         }
@@ -68,12 +59,7 @@ impl Pacer {
             Pacing::Virtual => 0,
             Pacing::RealTime => monotonic_ns(),
         };
-        Self {
-            pacing,
-            period_ns,
-            origin_ns,
-            cycle: 0,
-        }
+        Self { pacing, period_ns, origin_ns, cycle: 0 }
     }
 
     /// The pacing mode.
@@ -91,17 +77,11 @@ impl Pacer {
         self.cycle += 1;
         let deadline_ns = self.origin_ns + self.cycle * self.period_ns;
         match self.pacing {
-            Pacing::Virtual => Wake {
-                deadline_ns,
-                lateness_ns: None,
-            },
+            Pacing::Virtual => Wake { deadline_ns, lateness_ns: None },
             Pacing::RealTime => {
                 sleep_until_ns(deadline_ns);
                 let now = monotonic_ns();
-                Wake {
-                    deadline_ns,
-                    lateness_ns: Some(now.saturating_sub(deadline_ns)),
-                }
+                Wake { deadline_ns, lateness_ns: Some(now.saturating_sub(deadline_ns)) }
             }
         }
     }
@@ -131,13 +111,7 @@ mod tests {
     #[test]
     fn virtual_clock_counts_periods_and_never_reports_lateness() {
         let mut p = Pacer::new(Pacing::Virtual, 1_000_000);
-        assert_eq!(
-            p.wait_next(),
-            Wake {
-                deadline_ns: 1_000_000,
-                lateness_ns: None
-            }
-        );
+        assert_eq!(p.wait_next(), Wake { deadline_ns: 1_000_000, lateness_ns: None });
         p.skip(3);
         assert_eq!(p.wait_next().deadline_ns, 5_000_000);
     }

@@ -78,14 +78,8 @@ mod tests {
     #[test]
     fn faults_come_out_once_in_time_order() {
         let mut p = FaultPlan::new(vec![
-            FaultEvent {
-                at_ms: 30,
-                fault: Fault::DeadLink,
-            },
-            FaultEvent {
-                at_ms: 10,
-                fault: Fault::Stall { cycles: 5 },
-            },
+            FaultEvent { at_ms: 30, fault: Fault::DeadLink },
+            FaultEvent { at_ms: 10, fault: Fault::Stall { cycles: 5 } },
         ]);
         assert_eq!(p.due(5), None);
         assert_eq!(p.due(10), Some(Fault::Stall { cycles: 5 }));

@@ -12,9 +12,7 @@
 //! ```
 
 use crate::limits::{JOINTS, Q_MAX_RAD, Q_MIN_RAD};
-use nalgebra::{
-    Isometry3, Matrix6, Point3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6,
-};
+use nalgebra::{Isometry3, Matrix6, Point3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6};
 
 /// An end-effector pose in the robot base frame (libfranka's `O_T_EE`).
 pub type Pose = Isometry3<f64>;
@@ -39,15 +37,11 @@ const LINK_MASS_KG: [f64; JOINTS + 1] = [2.74, 2.74, 2.38, 2.38, 2.74, 1.55, 0.5
 
 fn dh_transform(a: f64, d: f64, alpha: f64, theta: f64) -> Isometry3<f64> {
     // Craig: RotX(alpha) * TransX(a) * RotZ(theta) * TransZ(d)
-    let rot_x = Isometry3::from_parts(
-        Translation3::identity(),
-        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), alpha),
-    );
+    let rot_x =
+        Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(&Vector3::x_axis(), alpha));
     let trans_x = Isometry3::translation(a, 0.0, 0.0);
-    let rot_z = Isometry3::from_parts(
-        Translation3::identity(),
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), theta),
-    );
+    let rot_z =
+        Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(&Vector3::z_axis(), theta));
     let trans_z = Isometry3::translation(0.0, 0.0, d);
     rot_x * trans_x * rot_z * trans_z
 }
@@ -115,12 +109,7 @@ pub struct IkOptions {
 
 impl Default for IkOptions {
     fn default() -> Self {
-        Self {
-            damping: 0.01,
-            tolerance_m: 1e-7,
-            max_iterations: 200,
-            max_step_rad: 0.2,
-        }
+        Self { damping: 0.01, tolerance_m: 1e-7, max_iterations: 200, max_step_rad: 0.2 }
     }
 }
 
@@ -138,11 +127,7 @@ pub struct IkError {
 
 /// Damped-least-squares inverse kinematics from `seed`, staying inside the joint limits.
 /// Allocation-free (fixed-size matrices), so it may run every millisecond.
-pub fn inverse(
-    target: &Pose,
-    seed: &[f64; JOINTS],
-    opts: &IkOptions,
-) -> Result<[f64; JOINTS], IkError> {
+pub fn inverse(target: &Pose, seed: &[f64; JOINTS], opts: &IkOptions) -> Result<[f64; JOINTS], IkError> {
     let mut q = *seed;
     clamp_to_limits(&mut q);
     let lambda2 = opts.damping * opts.damping;
@@ -155,11 +140,7 @@ pub fn inverse(
         let j = jacobian(&q);
         let jjt: Matrix6<f64> = j * j.transpose() + Matrix6::identity() * lambda2;
         let Some(chol) = jjt.cholesky() else {
-            return Err(IkError {
-                residual_m: ep,
-                residual_rad: er,
-                iterations: it,
-            });
+            return Err(IkError { residual_m: ep, residual_rad: er, iterations: it });
         };
         let mut dq = j.transpose() * chol.solve(&err);
         let step = dq.amax();
@@ -176,11 +157,7 @@ pub fn inverse(
     if ep < opts.tolerance_m * 100.0 && er < opts.tolerance_m * 1000.0 {
         return Ok(q);
     }
-    Err(IkError {
-        residual_m: ep,
-        residual_rad: er,
-        iterations: opts.max_iterations,
-    })
+    Err(IkError { residual_m: ep, residual_rad: er, iterations: opts.max_iterations })
 }
 
 fn clamp_to_limits(q: &mut [f64; JOINTS]) {
@@ -224,10 +201,7 @@ mod tests {
         assert!(t.y.abs() < 1e-9, "y = {}", t.y);
         assert!((t.z - 0.4869).abs() < 2e-3, "z = {}", t.z);
         let z_axis = p.rotation * Vector3::z();
-        assert!(
-            (z_axis.z + 1.0).abs() < 1e-9,
-            "tool z must point down: {z_axis:?}"
-        );
+        assert!((z_axis.z + 1.0).abs() < 1e-9, "tool z must point down: {z_axis:?}");
     }
 
     #[test]
@@ -248,12 +222,7 @@ mod tests {
             qp[i] += h;
             let d = pose_error(&forward(&q), &forward(&qp)) / h;
             for r in 0..6 {
-                assert!(
-                    (d[r] - j[(r, i)]).abs() < 1e-5,
-                    "J[{r},{i}] = {} vs {}",
-                    j[(r, i)],
-                    d[r]
-                );
+                assert!((d[r] - j[(r, i)]).abs() < 1e-5, "J[{r},{i}] = {} vs {}", j[(r, i)], d[r]);
             }
         }
     }
@@ -271,15 +240,9 @@ mod tests {
     #[test]
     fn ik_reports_an_unreachable_pose() {
         let target = Isometry3::translation(3.0, 0.0, 0.5) * forward(&Q_HOME_RAD).rotation;
-        assert!(inverse(
-            &Pose::from(target),
-            &Q_HOME_RAD,
-            &IkOptions {
-                max_iterations: 50,
-                ..Default::default()
-            }
-        )
-        .is_err());
+        assert!(
+            inverse(&Pose::from(target), &Q_HOME_RAD, &IkOptions { max_iterations: 50, ..Default::default() }).is_err()
+        );
     }
 
     #[test]
@@ -289,12 +252,7 @@ mod tests {
         assert!(tau[1].abs() > 1.0 && tau[1].abs() < 87.0, "J2 {}", tau[1]);
         assert!(tau[3].abs() > 1.0 && tau[3].abs() < 87.0, "J4 {}", tau[3]);
         for (j, t) in tau.iter().enumerate() {
-            assert!(
-                t.abs() < crate::limits::TAU_MAX_NM[j],
-                "joint {} {}",
-                j + 1,
-                t
-            );
+            assert!(t.abs() < crate::limits::TAU_MAX_NM[j], "joint {} {}", j + 1, t);
         }
     }
 }

@@ -15,16 +15,13 @@ pub const LIMIT_EPS: f64 = 1e-3;
 /// Upper joint position limits, rad.
 pub const Q_MAX_RAD: [f64; JOINTS] = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973];
 /// Lower joint position limits, rad.
-pub const Q_MIN_RAD: [f64; JOINTS] = [
-    -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973,
-];
+pub const Q_MIN_RAD: [f64; JOINTS] = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973];
 /// Joint velocity limits, rad/s.
 pub const DQ_MAX_RAD_S: [f64; JOINTS] = [2.1750, 2.1750, 2.1750, 2.1750, 2.6100, 2.6100, 2.6100];
 /// Joint acceleration limits, rad/s^2.
 pub const DDQ_MAX_RAD_S2: [f64; JOINTS] = [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0];
 /// Joint jerk limits, rad/s^3.
-pub const DDDQ_MAX_RAD_S3: [f64; JOINTS] =
-    [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0];
+pub const DDDQ_MAX_RAD_S3: [f64; JOINTS] = [7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0];
 /// Joint torque limits, Nm.
 pub const TAU_MAX_NM: [f64; JOINTS] = [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0];
 /// Joint torque rate limit, Nm/s (every joint).
@@ -56,9 +53,7 @@ pub const Q_HOME_RAD: [f64; JOINTS] = [
 
 /// Is `q` inside the joint position limits (inclusive)?
 pub fn within_position_limits(q: &[f64; JOINTS]) -> bool {
-    q.iter()
-        .zip(Q_MIN_RAD.iter().zip(Q_MAX_RAD.iter()))
-        .all(|(q, (lo, hi))| *q >= *lo && *q <= *hi)
+    q.iter().zip(Q_MIN_RAD.iter().zip(Q_MAX_RAD.iter())).all(|(q, (lo, hi))| *q >= *lo && *q <= *hi)
 }
 
 #[cfg(test)]

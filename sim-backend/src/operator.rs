@@ -89,12 +89,7 @@ fn plan_legs(cfg: &StarConfig, rng: &mut ChaCha8Rng) -> Vec<Leg> {
     let mut legs = Vec::new();
     let mut t = 0.5;
     let mut at = vertex(0, rng);
-    legs.push(Leg {
-        t0: t,
-        dur: 1.5,
-        a: home,
-        b: at,
-    });
+    legs.push(Leg { t0: t, dur: 1.5, a: home, b: at });
     t += 1.5;
     let order = [2usize, 4, 1, 3, 0];
     let mut k = 0;
@@ -102,12 +97,7 @@ fn plan_legs(cfg: &StarConfig, rng: &mut ChaCha8Rng) -> Vec<Leg> {
         t += rng.gen_range(cfg.pause_s.0..=cfg.pause_s.1);
         let next = vertex(order[k % order.len()], rng);
         let dur = cfg.stroke_s * rng.gen_range(0.85..=1.15);
-        legs.push(Leg {
-            t0: t,
-            dur,
-            a: at,
-            b: next,
-        });
+        legs.push(Leg { t0: t, dur, a: at, b: next });
         t += dur;
         at = next;
         k += 1;
@@ -130,14 +120,8 @@ fn hand_at(legs: &[Leg], t: f64) -> Vector3<f64> {
 pub fn star_capture(seed: u64, cfg: &StarConfig) -> Vec<(u64, Pose)> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let legs = plan_legs(cfg, &mut rng);
-    let tremor: Vec<(f64, f64)> = (0..3)
-        .map(|_| {
-            (
-                rng.gen_range(8.0..12.0),
-                rng.gen_range(0.0..core::f64::consts::TAU),
-            )
-        })
-        .collect();
+    let tremor: Vec<(f64, f64)> =
+        (0..3).map(|_| (rng.gen_range(8.0..12.0), rng.gen_range(0.0..core::f64::consts::TAU))).collect();
     let rotation = tool_down(0.0);
     let n = (cfg.duration_s * cfg.capture_rate_hz).round() as u64;
     (0..=n)
@@ -145,8 +129,8 @@ pub fn star_capture(seed: u64, cfg: &StarConfig) -> Vec<(u64, Pose)> {
             let t = k as f64 / cfg.capture_rate_hz;
             let mut p = hand_at(&legs, t);
             for (axis, (f, ph)) in tremor.iter().enumerate() {
-                p[axis] += cfg.tremor_m * (core::f64::consts::TAU * f * t + ph).sin()
-                    + cfg.marker_noise_m * gauss(&mut rng);
+                p[axis] +=
+                    cfg.tremor_m * (core::f64::consts::TAU * f * t + ph).sin() + cfg.marker_noise_m * gauss(&mut rng);
             }
             let t_ns = (k as f64 * 1e9 / cfg.capture_rate_hz).round() as u64;
             (t_ns, Pose::from_parts(Translation3::from(p), rotation))
@@ -157,26 +141,17 @@ pub fn star_capture(seed: u64, cfg: &StarConfig) -> Vec<(u64, Pose)> {
 /// A star session as joint targets: each captured pose through IK, warm-started from the last.
 pub fn star_session(seed: u64, cfg: &StarConfig) -> Result<TargetStream, IkError> {
     let capture = star_capture(seed, cfg);
-    let ik = IkOptions {
-        max_iterations: 100,
-        ..IkOptions::default()
-    };
+    let ik = IkOptions { max_iterations: 100, ..IkOptions::default() };
     let mut q: [f64; JOINTS] = Q_HOME_RAD;
     let mut targets = Vec::with_capacity(capture.len());
     for (t_ns, pose) in capture {
         q = inverse(&pose, &q, &ik)?;
-        targets.push(TimedTarget {
-            t_ns,
-            target: Target::Joint(q),
-        });
+        targets.push(TimedTarget { t_ns, target: Target::Joint(q) });
     }
     Ok(TargetStream {
         targets,
         start_q_rad: Q_HOME_RAD,
-        description: format!(
-            "star operator, seed {seed}, {} s at {} Hz",
-            cfg.duration_s, cfg.capture_rate_hz
-        ),
+        description: format!("star operator, seed {seed}, {} s at {} Hz", cfg.duration_s, cfg.capture_rate_hz),
     })
 }
 
@@ -186,10 +161,7 @@ mod tests {
 
     #[test]
     fn the_same_seed_draws_the_same_star() {
-        let cfg = StarConfig {
-            duration_s: 3.0,
-            ..StarConfig::default()
-        };
+        let cfg = StarConfig { duration_s: 3.0, ..StarConfig::default() };
         assert_eq!(star_capture(1, &cfg), star_capture(1, &cfg));
         assert_ne!(star_capture(1, &cfg), star_capture(2, &cfg));
     }
@@ -206,26 +178,17 @@ mod tests {
         // a person drawing: tens of cm/s, well under the arm's 1.7 m/s
         assert!(peak > 0.2 && peak < 1.0, "peak speed {peak} m/s");
         let ys: Vec<f64> = cap.iter().map(|(_, p)| p.translation.vector.y).collect();
-        let span = ys.iter().cloned().fold(f64::MIN, f64::max)
-            - ys.iter().cloned().fold(f64::MAX, f64::min);
-        assert!(
-            span > 1.5 * cfg.radius_m,
-            "the star spans {span} m sideways"
-        );
+        let span = ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min);
+        assert!(span > 1.5 * cfg.radius_m, "the star spans {span} m sideways");
     }
 
     #[test]
     fn every_captured_pose_has_a_joint_target_that_reaches_it() {
-        let cfg = StarConfig {
-            duration_s: 8.0,
-            ..StarConfig::default()
-        };
+        let cfg = StarConfig { duration_s: 8.0, ..StarConfig::default() };
         let s = star_session(5, &cfg).expect("reachable star");
         let cap = star_capture(5, &cfg);
         for (tt, (_, pose)) in s.targets.iter().zip(cap.iter()) {
-            let Target::Joint(q) = tt.target else {
-                panic!("joint targets expected")
-            };
+            let Target::Joint(q) = tt.target else { panic!("joint targets expected") };
             let e = (forward(&q).translation.vector - pose.translation.vector).norm();
             assert!(e < 1e-5, "IK residual {e} m at {} ns", tt.t_ns);
             assert!(crate::limits::within_position_limits(&q));

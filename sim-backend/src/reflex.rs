@@ -72,15 +72,9 @@ impl Reflex {
             Reflex::JointPositionMotionGeneratorStartPoseInvalid => {
                 "joint_position_motion_generator_start_pose_invalid"
             }
-            Reflex::JointMotionGeneratorPositionLimitsViolation => {
-                "joint_motion_generator_position_limits_violation"
-            }
-            Reflex::JointMotionGeneratorVelocityLimitsViolation => {
-                "joint_motion_generator_velocity_limits_violation"
-            }
-            Reflex::JointMotionGeneratorVelocityDiscontinuity => {
-                "joint_motion_generator_velocity_discontinuity"
-            }
+            Reflex::JointMotionGeneratorPositionLimitsViolation => "joint_motion_generator_position_limits_violation",
+            Reflex::JointMotionGeneratorVelocityLimitsViolation => "joint_motion_generator_velocity_limits_violation",
+            Reflex::JointMotionGeneratorVelocityDiscontinuity => "joint_motion_generator_velocity_discontinuity",
             Reflex::JointMotionGeneratorAccelerationDiscontinuity => {
                 "joint_motion_generator_acceleration_discontinuity"
             }
@@ -117,11 +111,7 @@ impl Reflex {
 impl TryFrom<u32> for Reflex {
     type Error = u32;
     fn try_from(code: u32) -> Result<Self, u32> {
-        Reflex::ALL
-            .iter()
-            .copied()
-            .find(|r| r.code() == code)
-            .ok_or(code)
+        Reflex::ALL.iter().copied().find(|r| r.code() == code).ok_or(code)
     }
 }
 

@@ -40,11 +40,7 @@ pub struct JointReplayOptions {
 
 impl Default for JointReplayOptions {
     fn default() -> Self {
-        Self {
-            group: None,
-            prefer_commanded: true,
-            fill_rad: Q_HOME_RAD,
-        }
+        Self { group: None, prefer_commanded: true, fill_rad: Q_HOME_RAD }
     }
 }
 
@@ -62,10 +58,7 @@ pub struct JointReplay {
 }
 
 /// Loads a joint trajectory CSV as a 1 kHz target stream.
-pub fn load_joint_replay(
-    path: &Path,
-    opts: &JointReplayOptions,
-) -> Result<JointReplay, TrajectoryError> {
+pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<JointReplay, TrajectoryError> {
     let mut columns: Vec<&str> = Q_COLUMNS.to_vec();
     columns.extend_from_slice(&QC_COLUMNS);
     let sel = CsvSelection {
@@ -85,10 +78,7 @@ pub fn load_joint_replay(
     }
     let commanded = opts.prefer_commanded && series.present[JOINTS..].iter().all(|p| *p);
     let offset = if commanded { JOINTS } else { 0 };
-    let filled_joints: Vec<usize> = (0..JOINTS)
-        .filter(|j| !series.present[offset + j])
-        .map(|j| j + 1)
-        .collect();
+    let filled_joints: Vec<usize> = (0..JOINTS).filter(|j| !series.present[offset + j]).map(|j| j + 1).collect();
     let (rows, report) = resample(&series, PERIOD_NS, GAP_NS);
     let to_q = |row: &[f64]| {
         let mut q = opts.fill_rad;
@@ -102,10 +92,7 @@ pub fn load_joint_replay(
     let targets: Vec<TimedTarget> = rows
         .iter()
         .enumerate()
-        .map(|(k, r)| TimedTarget {
-            t_ns: k as u64 * PERIOD_NS,
-            target: Target::Joint(to_q(r)),
-        })
+        .map(|(k, r)| TimedTarget { t_ns: k as u64 * PERIOD_NS, target: Target::Joint(to_q(r)) })
         .collect();
     // The arm starts where it was measured to be (the q columns), whichever columns it replays.
     let mut start_q_rad = opts.fill_rad;
@@ -114,15 +101,8 @@ pub fn load_joint_replay(
             start_q_rad[j] = rows[0][j];
         }
     }
-    let group = series
-        .group
-        .map(|g| format!(", recording {g}"))
-        .unwrap_or_default();
-    let which = if commanded {
-        "commanded qc1..qc7"
-    } else {
-        "measured q"
-    };
+    let group = series.group.map(|g| format!(", recording {g}")).unwrap_or_default();
+    let which = if commanded { "commanded qc1..qc7" } else { "measured q" };
     Ok(JointReplay {
         stream: TargetStream {
             targets,
@@ -130,11 +110,7 @@ pub fn load_joint_replay(
             description: format!("joint replay of {}{group} ({which})", path.display()),
         },
         report,
-        columns: if commanded {
-            ReplayedColumns::Commanded
-        } else {
-            ReplayedColumns::Measured
-        },
+        columns: if commanded { ReplayedColumns::Commanded } else { ReplayedColumns::Measured },
         filled_joints,
     })
 }
@@ -150,10 +126,7 @@ pub struct EePathOptions {
 
 impl Default for EePathOptions {
     fn default() -> Self {
-        Self {
-            group: None,
-            time_scale: 1.0,
-        }
+        Self { group: None, time_scale: 1.0 }
     }
 }
 
@@ -198,14 +171,7 @@ pub fn reach(p: &Vector3<f64>) -> Result<([f64; JOINTS], Pose), IkError> {
     let mut seed = Q_HOME_RAD;
     seed[0] = yaw.clamp(-2.8, 2.8);
     let pose = Pose::from_parts(Translation3::from(*p), tool_down(seed[0]));
-    let q = inverse(
-        &pose,
-        &seed,
-        &IkOptions {
-            max_iterations: 500,
-            ..IkOptions::default()
-        },
-    )?;
+    let q = inverse(&pose, &seed, &IkOptions { max_iterations: 500, ..IkOptions::default() })?;
     Ok((q, pose))
 }
 
@@ -219,11 +185,7 @@ pub fn load_ee_path_replay(path: &Path, opts: &EePathOptions) -> Result<EePathRe
         group: opts.group,
     };
     let series = read_csv(path, &sel)?;
-    if let Some(missing) = ["x", "y", "z"]
-        .iter()
-        .zip(series.present.iter())
-        .find(|(_, p)| !**p)
-    {
+    if let Some(missing) = ["x", "y", "z"].iter().zip(series.present.iter()).find(|(_, p)| !**p) {
         return Err(TrajectoryError::MissingColumn {
             path: path.to_path_buf(),
             column: missing.0.to_string(),
@@ -233,27 +195,17 @@ pub fn load_ee_path_replay(path: &Path, opts: &EePathOptions) -> Result<EePathRe
     }
     let (rows, report) = resample(&series, PERIOD_NS, GAP_NS);
     let p0 = Vector3::new(rows[0][0], rows[0][1], rows[0][2]);
-    let (start_q_rad, start_pose) = reach(&p0).map_err(|source| EePathError::Unreachable {
-        x: p0.x,
-        y: p0.y,
-        z: p0.z,
-        source,
-    })?;
+    let (start_q_rad, start_pose) =
+        reach(&p0).map_err(|source| EePathError::Unreachable { x: p0.x, y: p0.y, z: p0.z, source })?;
     let targets = rows
         .iter()
         .enumerate()
         .map(|(k, r)| TimedTarget {
             t_ns: k as u64 * PERIOD_NS,
-            target: Target::Cartesian(Pose::from_parts(
-                Translation3::new(r[0], r[1], r[2]),
-                start_pose.rotation,
-            )),
+            target: Target::Cartesian(Pose::from_parts(Translation3::new(r[0], r[1], r[2]), start_pose.rotation)),
         })
         .collect();
-    let group = series
-        .group
-        .map(|g| format!(", recording {g}"))
-        .unwrap_or_default();
+    let group = series.group.map(|g| format!(", recording {g}")).unwrap_or_default();
     Ok(EePathReplay {
         stream: TargetStream {
             targets,
@@ -277,18 +229,13 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("sim-backend-replay-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("temp dir");
         let p = dir.join(name);
-        std::fs::File::create(&p)
-            .and_then(|mut f| f.write_all(text.as_bytes()))
-            .expect("write");
+        std::fs::File::create(&p).and_then(|mut f| f.write_all(text.as_bytes())).expect("write");
         p
     }
 
     #[test]
     fn six_joint_data_fills_the_seventh_joint_and_says_so() {
-        let p = write(
-            "six.csv",
-            "run,t_s,q1,q2,q3,q4,q5,q6\n1,0,0.1,0.2,0.3,-1,0.5,1\n1,0.004,0.1,0.2,0.3,-1,0.5,1\n",
-        );
+        let p = write("six.csv", "run,t_s,q1,q2,q3,q4,q5,q6\n1,0,0.1,0.2,0.3,-1,0.5,1\n1,0.004,0.1,0.2,0.3,-1,0.5,1\n");
         let r = load_joint_replay(&p, &JointReplayOptions::default()).expect("loads");
         assert_eq!(r.filled_joints, vec![7]);
         assert_eq!(r.stream.targets.len(), 5, "4 ms at 1 ms is 5 grid points");
@@ -301,26 +248,11 @@ mod tests {
         let p = write("rec.csv", "t_s,q1,q2,q3,q4,q5,q6,q7,qc1,qc2,qc3,qc4,qc5,qc6,qc7\n0,1,1,1,-1,1,1,1,2,2,2,-2,2,2,2\n0.001,1,1,1,-1,1,1,1,2,2,2,-2,2,2,2\n");
         let r = load_joint_replay(&p, &JointReplayOptions::default()).expect("loads");
         assert_eq!(r.columns, ReplayedColumns::Commanded);
-        assert_eq!(
-            r.stream.targets[0].target,
-            Target::Joint([2.0, 2.0, 2.0, -2.0, 2.0, 2.0, 2.0])
-        );
-        assert_eq!(
-            r.stream.start_q_rad[0], 1.0,
-            "the arm starts at the measured pose"
-        );
-        let r = load_joint_replay(
-            &p,
-            &JointReplayOptions {
-                prefer_commanded: false,
-                ..Default::default()
-            },
-        )
-        .expect("loads");
-        assert_eq!(
-            r.stream.targets[0].target,
-            Target::Joint([1.0, 1.0, 1.0, -1.0, 1.0, 1.0, 1.0])
-        );
+        assert_eq!(r.stream.targets[0].target, Target::Joint([2.0, 2.0, 2.0, -2.0, 2.0, 2.0, 2.0]));
+        assert_eq!(r.stream.start_q_rad[0], 1.0, "the arm starts at the measured pose");
+        let r = load_joint_replay(&p, &JointReplayOptions { prefer_commanded: false, ..Default::default() })
+            .expect("loads");
+        assert_eq!(r.stream.targets[0].target, Target::Joint([1.0, 1.0, 1.0, -1.0, 1.0, 1.0, 1.0]));
     }
 
     #[test]
@@ -332,20 +264,11 @@ mod tests {
 
     #[test]
     fn an_ee_path_starts_at_an_ik_solution_of_its_first_point() {
-        let p = write(
-            "path.csv",
-            "rec,t_nominal_s,x,y,z\n0,0,-0.52,-0.25,0.26\n0,0.001,-0.52,-0.25,0.26\n",
-        );
+        let p = write("path.csv", "rec,t_nominal_s,x,y,z\n0,0,-0.52,-0.25,0.26\n0,0.001,-0.52,-0.25,0.26\n");
         let r = load_ee_path_replay(&p, &EePathOptions::default()).expect("reachable");
         let at = forward(&r.stream.start_q_rad).translation.vector;
-        assert!(
-            (at - Vector3::new(-0.52, -0.25, 0.26)).norm() < 1e-5,
-            "{at:?}"
-        );
+        assert!((at - Vector3::new(-0.52, -0.25, 0.26)).norm() < 1e-5, "{at:?}");
         let far = write("far.csv", "t_s,x,y,z\n0,2,0,0.3\n0.001,2,0,0.3\n");
-        assert!(matches!(
-            load_ee_path_replay(&far, &EePathOptions::default()),
-            Err(EePathError::Unreachable { .. })
-        ));
+        assert!(matches!(load_ee_path_replay(&far, &EePathOptions::default()), Err(EePathError::Unreachable { .. })));
     }
 }

@@ -105,25 +105,13 @@ impl core::fmt::Display for ResampleReport {
             write!(f, " (already on the grid, values unchanged)")?;
         }
         if self.repeated_timestamps > 0 {
-            write!(
-                f,
-                "; {} repeated timestamps dropped",
-                self.repeated_timestamps
-            )?;
+            write!(f, "; {} repeated timestamps dropped", self.repeated_timestamps)?;
         }
         if self.backward_timestamps > 0 {
-            write!(
-                f,
-                "; {} backward timestamps dropped",
-                self.backward_timestamps
-            )?;
+            write!(f, "; {} backward timestamps dropped", self.backward_timestamps)?;
         }
         if self.gaps > 0 {
-            write!(
-                f,
-                "; {} gaps bridged (longest {:.1} ms)",
-                self.gaps, self.longest_interval_ms
-            )?;
+            write!(f, "; {} gaps bridged (longest {:.1} ms)", self.gaps, self.longest_interval_ms)?;
         }
         Ok(())
     }
@@ -160,15 +148,12 @@ pub struct CsvSeries {
 }
 
 fn parse_cell(path: &Path, line: u64, column: &str, text: &str) -> Result<f64, TrajectoryError> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| TrajectoryError::BadNumber {
-            path: path.to_path_buf(),
-            line,
-            column: column.to_string(),
-            text: text.to_string(),
-        })?;
+    let v: f64 = text.trim().parse().map_err(|_| TrajectoryError::BadNumber {
+        path: path.to_path_buf(),
+        line,
+        column: column.to_string(),
+        text: text.to_string(),
+    })?;
     if !v.is_finite() {
         return Err(TrajectoryError::BadNumber {
             path: path.to_path_buf(),
@@ -184,18 +169,10 @@ fn parse_cell(path: &Path, line: u64, column: &str, text: &str) -> Result<f64, T
 /// and counted; any unparsable cell is an error naming its line and column.
 pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, TrajectoryError> {
     if !(sel.time_scale.is_finite() && sel.time_scale > 0.0) {
-        return Err(TrajectoryError::InvalidOption(format!(
-            "time scale must be positive, got {}",
-            sel.time_scale
-        )));
+        return Err(TrajectoryError::InvalidOption(format!("time scale must be positive, got {}", sel.time_scale)));
     }
-    let file = std::fs::File::open(path).map_err(|source| TrajectoryError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(std::io::BufReader::new(file));
+    let file = std::fs::File::open(path).map_err(|source| TrajectoryError::Io { path: path.to_path_buf(), source })?;
+    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(std::io::BufReader::new(file));
     let malformed = |e: csv::Error| TrajectoryError::Malformed {
         path: path.to_path_buf(),
         line: e.position().map_or(0, |p| p.line()),
@@ -204,11 +181,7 @@ pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, Trajec
     let header = reader.headers().map_err(malformed)?.clone();
     let find = |name: &str| header.iter().position(|h| h == name);
     let available = || header.iter().collect::<Vec<_>>().join(",");
-    let Some((time_idx, time_name)) = sel
-        .time_columns
-        .iter()
-        .find_map(|n| find(n).map(|i| (i, *n)))
-    else {
+    let Some((time_idx, time_name)) = sel.time_columns.iter().find_map(|n| find(n).map(|i| (i, *n))) else {
         return Err(TrajectoryError::MissingColumn {
             path: path.to_path_buf(),
             column: sel.time_columns.join("` or `"),
@@ -216,10 +189,7 @@ pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, Trajec
         });
     };
     let col_idx: Vec<Option<usize>> = sel.columns.iter().map(|c| find(c)).collect();
-    let group_idx = sel
-        .group_columns
-        .iter()
-        .find_map(|n| find(n).map(|i| (i, *n)));
+    let group_idx = sel.group_columns.iter().find_map(|n| find(n).map(|i| (i, *n)));
 
     let mut out = CsvSeries {
         t_ns: Vec::new(),
@@ -247,8 +217,7 @@ pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, Trajec
             }
         }
         out.report.rows_read += 1;
-        let t_s =
-            parse_cell(path, line, time_name, record.get(time_idx).unwrap_or(""))? * sel.time_scale;
+        let t_s = parse_cell(path, line, time_name, record.get(time_idx).unwrap_or(""))? * sel.time_scale;
         let start = *t0.get_or_insert(t_s);
         let rel = t_s - start;
         if rel < 0.0 {
@@ -278,26 +247,15 @@ pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, Trajec
     }
     out.report.rows_used = out.t_ns.len();
     if out.t_ns.len() < 2 {
-        let group = out
-            .group
-            .map(|g| format!(" in group {g}"))
-            .unwrap_or_default();
-        return Err(TrajectoryError::TooShort {
-            path: path.to_path_buf(),
-            rows: out.t_ns.len(),
-            group,
-        });
+        let group = out.group.map(|g| format!(" in group {g}")).unwrap_or_default();
+        return Err(TrajectoryError::TooShort { path: path.to_path_buf(), rows: out.t_ns.len(), group });
     }
     Ok(out)
 }
 
 /// Interpolates `series` linearly onto a grid of `period_ns` from its first timestamp to its
 /// last. Intervals longer than `gap_ns` are bridged and counted as gaps.
-pub fn resample(
-    series: &CsvSeries,
-    period_ns: u64,
-    gap_ns: u64,
-) -> (Vec<Vec<f64>>, ResampleReport) {
+pub fn resample(series: &CsvSeries, period_ns: u64, gap_ns: u64) -> (Vec<Vec<f64>>, ResampleReport) {
     let mut report = series.report.clone();
     report.period_ns = period_ns;
     let t = &series.t_ns;
@@ -306,8 +264,7 @@ pub fn resample(
     report.irregular = intervals.iter().any(|d| *d != period_ns);
     intervals.sort_unstable();
     report.longest_interval_ms = intervals.last().copied().unwrap_or(0) as f64 / 1e6;
-    report.median_interval_ms =
-        intervals.get(intervals.len() / 2).copied().unwrap_or(0) as f64 / 1e6;
+    report.median_interval_ms = intervals.get(intervals.len() / 2).copied().unwrap_or(0) as f64 / 1e6;
 
     let end = *t.last().unwrap_or(&0);
     let points = (end / period_ns) as usize + 1;
@@ -324,12 +281,7 @@ pub fn resample(
         }
         let w = (tk - t[i]) as f64 / (t[i + 1] - t[i]) as f64;
         let (a, b) = (&series.rows[i], &series.rows[i + 1]);
-        out.push(
-            a.iter()
-                .zip(b.iter())
-                .map(|(x, y)| x + (y - x) * w)
-                .collect(),
-        );
+        out.push(a.iter().zip(b.iter()).map(|(x, y)| x + (y - x) * w).collect());
     }
     report.grid_points = out.len();
     (out, report)
@@ -344,9 +296,7 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("sim-backend-series-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("temp dir");
         let p = dir.join(name);
-        std::fs::File::create(&p)
-            .and_then(|mut f| f.write_all(text.as_bytes()))
-            .expect("write");
+        std::fs::File::create(&p).and_then(|mut f| f.write_all(text.as_bytes())).expect("write");
         p
     }
 
@@ -360,10 +310,7 @@ mod tests {
 
     #[test]
     fn irregular_rows_repeats_and_gaps_are_handled_and_reported() {
-        let p = write(
-            "irregular.csv",
-            "t_s,a\n0,0\n0.0015,1.5\n0.0015,9\n0.001,7\n0.003,3\n0.020,20\n",
-        );
+        let p = write("irregular.csv", "t_s,a\n0,0\n0.0015,1.5\n0.0015,9\n0.001,7\n0.003,3\n0.020,20\n");
         let s = read_csv(&p, &SEL).expect("readable");
         assert_eq!(s.present, vec![true, false]);
         assert_eq!(s.report.repeated_timestamps, 1);
@@ -377,18 +324,12 @@ mod tests {
         assert!((rows[10][0] - 10.0).abs() < 1e-12);
         assert!(rows[5][1].is_nan(), "absent column stays NaN");
         let text = report.to_string();
-        assert!(
-            text.contains("1 repeated") && text.contains("1 gaps bridged"),
-            "{text}"
-        );
+        assert!(text.contains("1 repeated") && text.contains("1 gaps bridged"), "{text}");
     }
 
     #[test]
     fn rows_on_the_grid_pass_unchanged() {
-        let p = write(
-            "grid.csv",
-            "t_s,a,b\n0,0.1,0.2\n0.001,0.30000000000000004,0.4\n0.002,0.5,0.6\n",
-        );
+        let p = write("grid.csv", "t_s,a,b\n0,0.1,0.2\n0.001,0.30000000000000004,0.4\n0.002,0.5,0.6\n");
         let s = read_csv(&p, &SEL).expect("readable");
         let (rows, report) = resample(&s, 1_000_000, 10_000_000);
         assert!(!report.irregular);
@@ -397,20 +338,10 @@ mod tests {
 
     #[test]
     fn the_first_group_is_kept_unless_one_is_chosen() {
-        let p = write(
-            "groups.csv",
-            "run,t_s,a\n1,0,1\n1,0.001,1\n2,0,2\n2,0.001,2\n2,0.002,2\n",
-        );
+        let p = write("groups.csv", "run,t_s,a\n1,0,1\n1,0.001,1\n2,0,2\n2,0.001,2\n2,0.002,2\n");
         let s = read_csv(&p, &SEL).expect("readable");
         assert_eq!((s.group, s.rows.len()), (Some(1), 2));
-        let s = read_csv(
-            &p,
-            &CsvSelection {
-                group: Some(2),
-                ..SEL
-            },
-        )
-        .expect("readable");
+        let s = read_csv(&p, &CsvSelection { group: Some(2), ..SEL }).expect("readable");
         assert_eq!((s.group, s.rows.len()), (Some(2), 3));
     }
 
@@ -418,34 +349,16 @@ mod tests {
     fn broken_files_are_clear_errors() {
         let p = write("nan.csv", "t_s,a\n0,1\n0.001,nan\n");
         let e = read_csv(&p, &SEL).expect_err("NaN cell");
-        assert!(
-            e.to_string().contains("line 3") && e.to_string().contains("`a`"),
-            "{e}"
-        );
+        assert!(e.to_string().contains("line 3") && e.to_string().contains("`a`"), "{e}");
         let p = write("word.csv", "t_s,a\n0,1\nsoon,2\n");
-        assert!(matches!(
-            read_csv(&p, &SEL),
-            Err(TrajectoryError::BadNumber { .. })
-        ));
+        assert!(matches!(read_csv(&p, &SEL), Err(TrajectoryError::BadNumber { .. })));
         let p = write("notime.csv", "time,a\n0,1\n");
         let e = read_csv(&p, &SEL).expect_err("no time column");
-        assert!(
-            e.to_string().contains("t_s") && e.to_string().contains("time,a"),
-            "{e}"
-        );
+        assert!(e.to_string().contains("t_s") && e.to_string().contains("time,a"), "{e}");
         let p = write("ragged.csv", "t_s,a\n0,1\n0.001,2,3\n");
-        assert!(matches!(
-            read_csv(&p, &SEL),
-            Err(TrajectoryError::Malformed { .. })
-        ));
+        assert!(matches!(read_csv(&p, &SEL), Err(TrajectoryError::Malformed { .. })));
         let p = write("short.csv", "t_s,a\n0,1\n");
-        assert!(matches!(
-            read_csv(&p, &SEL),
-            Err(TrajectoryError::TooShort { rows: 1, .. })
-        ));
-        assert!(matches!(
-            read_csv(Path::new("/nonexistent/x.csv"), &SEL),
-            Err(TrajectoryError::Io { .. })
-        ));
+        assert!(matches!(read_csv(&p, &SEL), Err(TrajectoryError::TooShort { rows: 1, .. })));
+        assert!(matches!(read_csv(Path::new("/nonexistent/x.csv"), &SEL), Err(TrajectoryError::Io { .. })));
     }
 }

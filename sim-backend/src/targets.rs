@@ -42,10 +42,7 @@ impl TargetStream {
 
     /// A cursor that yields each target once, when its time has come.
     pub fn cursor(&self) -> TargetCursor<'_> {
-        TargetCursor {
-            stream: self,
-            next: 0,
-        }
+        TargetCursor { stream: self, next: 0 }
     }
 }
 
@@ -85,23 +82,14 @@ mod tests {
     #[test]
     fn cursor_yields_the_newest_due_target_once() {
         let s = TargetStream {
-            targets: (0..5)
-                .map(|k| TimedTarget {
-                    t_ns: k * 10,
-                    target: Target::Joint([k as f64; JOINTS]),
-                })
-                .collect(),
+            targets: (0..5).map(|k| TimedTarget { t_ns: k * 10, target: Target::Joint([k as f64; JOINTS]) }).collect(),
             start_q_rad: [0.0; JOINTS],
             description: String::new(),
         };
         let mut c = s.cursor();
         assert_eq!(c.poll(0).map(|t| t.t_ns), Some(0));
         assert_eq!(c.poll(5), None);
-        assert_eq!(
-            c.poll(35).map(|t| t.t_ns),
-            Some(30),
-            "20 is skipped: 30 is newer"
-        );
+        assert_eq!(c.poll(35).map(|t| t.t_ns), Some(30), "20 is skipped: 30 is newer");
         assert!(!c.finished());
         assert_eq!(c.poll(1000).map(|t| t.t_ns), Some(40));
         assert!(c.finished());

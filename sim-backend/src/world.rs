@@ -129,11 +129,7 @@ struct Differences<const N: usize> {
 
 impl<const N: usize> Differences<N> {
     fn at_rest(x: [f64; N]) -> Self {
-        Self {
-            x,
-            v: [0.0; N],
-            a: [0.0; N],
-        }
+        Self { x, v: [0.0; N], a: [0.0; N] }
     }
 }
 
@@ -287,9 +283,7 @@ impl SimPanda {
             }
             Command::CartesianPose(pose) => {
                 let t = pose.translation.vector;
-                if !(t.iter().all(|v| v.is_finite())
-                    && pose.rotation.coords.iter().all(|v| v.is_finite()))
-                {
+                if !(t.iter().all(|v| v.is_finite()) && pose.rotation.coords.iter().all(|v| v.is_finite())) {
                     return Some(Reflex::CommandNotFinite);
                 }
                 if self.state.mode != MotionMode::CartesianPose {
@@ -323,9 +317,7 @@ impl SimPanda {
         let h = self.joint_cmd;
         let mut next = h;
         for j in 0..JOINTS {
-            if qc[j] < Q_MIN_RAD[j] - slack(Q_MIN_RAD[j])
-                || qc[j] > Q_MAX_RAD[j] + slack(Q_MAX_RAD[j])
-            {
+            if qc[j] < Q_MIN_RAD[j] - slack(Q_MIN_RAD[j]) || qc[j] > Q_MAX_RAD[j] + slack(Q_MAX_RAD[j]) {
                 return Some(Reflex::JointMotionGeneratorPositionLimitsViolation);
             }
             let v = (qc[j] - h.x[j]) / dt;
@@ -360,14 +352,7 @@ impl SimPanda {
         // translation, then the rotation increment from the last command
         let dp = pose.translation.vector - self.cart_last.translation.vector;
         let dr = (pose.rotation * self.cart_last.rotation.inverse()).scaled_axis();
-        let v = [
-            dp.x / dt,
-            dp.y / dt,
-            dp.z / dt,
-            dr.x / dt,
-            dr.y / dt,
-            dr.z / dt,
-        ];
+        let v = [dp.x / dt, dp.y / dt, dp.z / dt, dr.x / dt, dr.y / dt, dr.z / dt];
         let mut a = [0.0; 6];
         let mut jerk = [0.0; 6];
         for i in 0..6 {
@@ -403,11 +388,7 @@ impl SimPanda {
                 return Some(reflex);
             }
         }
-        let ik = IkOptions {
-            max_iterations: 20,
-            tolerance_m: 1e-6,
-            ..IkOptions::default()
-        };
+        let ik = IkOptions { max_iterations: 20, tolerance_m: 1e-6, ..IkOptions::default() };
         let Ok(qc) = inverse(pose, &self.joint_cmd.x, &ik) else {
             return Some(Reflex::CartesianMotionGeneratorJointPositionLimitsViolation);
         };
@@ -506,10 +487,7 @@ fn slack(limit: f64) -> f64 {
 }
 
 fn max_abs_diff(a: &[f64; JOINTS], b: &[f64; JOINTS]) -> f64 {
-    a.iter()
-        .zip(b.iter())
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+    a.iter().zip(b.iter()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
 
 /// A standard normal sample (Box–Muller), from a seeded generator.
@@ -550,10 +528,7 @@ mod tests {
         assert_eq!(a.state().mode, MotionMode::Idle);
         // commands are ignored until recovery
         assert_eq!(a.step(Some(&Command::JointPositions(Q_HOME_RAD))), None);
-        assert_eq!(
-            a.state().reflex,
-            Some(Reflex::JointMotionGeneratorVelocityLimitsViolation)
-        );
+        assert_eq!(a.state().reflex, Some(Reflex::JointMotionGeneratorVelocityLimitsViolation));
         a.recover().expect("inside limits");
         assert_eq!(a.state().reflex, None);
     }
@@ -565,10 +540,7 @@ mod tests {
         a.step(Some(&Command::JointPositions(q)));
         // 1 rad/s in one cycle from rest: 1000 rad/s^2 on joint 2 (limit 7.5)
         q[1] += 1e-3;
-        assert_eq!(
-            a.step(Some(&Command::JointPositions(q))),
-            Some(Reflex::JointMotionGeneratorVelocityDiscontinuity)
-        );
+        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::JointMotionGeneratorVelocityDiscontinuity));
     }
 
     #[test]
@@ -597,10 +569,8 @@ mod tests {
 
     #[test]
     fn commands_outside_the_position_limits_are_refused() {
-        let mut a = SimPanda::new(SimConfig {
-            start_q_rad: [0.0, 0.0, 0.0, -0.0698, 0.0, 1.0, 0.0],
-            ..SimConfig::default()
-        });
+        let mut a =
+            SimPanda::new(SimConfig { start_q_rad: [0.0, 0.0, 0.0, -0.0698, 0.0, 1.0, 0.0], ..SimConfig::default() });
         let mut q = a.state().q_rad;
         q[3] = -0.0698;
         a.step(Some(&Command::JointPositions(q)));
@@ -616,10 +586,7 @@ mod tests {
         let mut a = arm();
         let mut q = Q_HOME_RAD;
         q[2] = f64::NAN;
-        assert_eq!(
-            a.step(Some(&Command::JointPositions(q))),
-            Some(Reflex::CommandNotFinite)
-        );
+        assert_eq!(a.step(Some(&Command::JointPositions(q))), Some(Reflex::CommandNotFinite));
     }
 
     #[test]
@@ -629,10 +596,7 @@ mod tests {
         for i in 1..MAX_LOST_COMMANDS {
             assert_eq!(a.step(None), None, "lost command {i}");
         }
-        assert_eq!(
-            a.step(None),
-            Some(Reflex::CommunicationConstraintsViolation)
-        );
+        assert_eq!(a.step(None), Some(Reflex::CommunicationConstraintsViolation));
     }
 
     #[test]
@@ -643,11 +607,7 @@ mod tests {
             q[0] = Q_HOME_RAD[0] + 0.2 * (1.0 - (k as f64 * 0.002).cos());
             let lost = k % 50 == 25;
             let c = Command::JointPositions(q);
-            assert_eq!(
-                a.step(if lost { None } else { Some(&c) }),
-                None,
-                "cycle {k}"
-            );
+            assert_eq!(a.step(if lost { None } else { Some(&c) }), None, "cycle {k}");
         }
     }
 
@@ -667,11 +627,7 @@ mod tests {
             a.step(None);
         }
         for k in 505..520 {
-            assert_eq!(
-                a.step(Some(&Command::JointPositions(traj(k)))),
-                None,
-                "cycle {k}"
-            );
+            assert_eq!(a.step(Some(&Command::JointPositions(traj(k)))), None, "cycle {k}");
         }
         // a jump over a gap is still a velocity violation
         let mut b = arm();
@@ -697,10 +653,7 @@ mod tests {
             worst = worst.max((a.state().q_rad[1] - q[1]).abs());
         }
         assert!(worst < 5e-3, "tracking error {worst}");
-        assert!(
-            worst > 1e-6,
-            "the arm should lag its command a little: {worst}"
-        );
+        assert!(worst > 1e-6, "the arm should lag its command a little: {worst}");
     }
 
     #[test]
@@ -738,10 +691,7 @@ mod tests {
     #[test]
     fn the_same_seed_gives_the_same_measurements() {
         let run = |seed| {
-            let mut a = SimPanda::new(SimConfig {
-                seed,
-                ..SimConfig::default()
-            });
+            let mut a = SimPanda::new(SimConfig { seed, ..SimConfig::default() });
             (0..50)
                 .map(|_| {
                     a.step(Some(&Command::Idle));

@@ -26,10 +26,7 @@ impl ChildLines {
             .stderr(Stdio::inherit())
             .spawn()
             .unwrap_or_else(|e| panic!("cannot start {program}: {e}"));
-        let stdout = child
-            .stdout
-            .take()
-            .unwrap_or_else(|| panic!("{program} has no stdout"));
+        let stdout = child.stdout.take().unwrap_or_else(|| panic!("{program} has no stdout"));
         let (tx, lines) = channel();
         std::thread::spawn(move || {
             for line in BufReader::new(stdout).lines().map_while(Result::ok) {
@@ -58,9 +55,7 @@ impl ChildLines {
     /// Waits for a `seq S` line with S above `above`; returns S.
     pub fn wait_for_seq_above(&self, above: u64) -> u64 {
         let line = self.wait_for(&format!("seq > {above}"), |l| {
-            l.strip_prefix("seq ")
-                .and_then(|s| s.parse::<u64>().ok())
-                .is_some_and(|s| s > above)
+            l.strip_prefix("seq ").and_then(|s| s.parse::<u64>().ok()).is_some_and(|s| s > above)
         });
         line.trim_start_matches("seq ").parse().unwrap_or_default()
     }

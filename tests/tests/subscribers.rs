@@ -17,10 +17,8 @@ fn settings(prefix: &str, clock: &str, duration: &str) -> Settings {
     let toml = format!(
         "[session]\nduration = \"{duration}\"\nclock = \"{clock}\"\nseed = 5\nsource = \"{source}\"\n[rt]\npriority = 0\nlock-memory = false\n[ipc]\nservice-prefix = \"{prefix}\"\n"
     );
-    Settings::from_file_config(
-        &FileConfig::parse(&toml, std::path::Path::new("test.toml")).expect("toml"),
-    )
-    .expect("valid")
+    Settings::from_file_config(&FileConfig::parse(&toml, std::path::Path::new("test.toml")).expect("toml"))
+        .expect("valid")
 }
 
 #[test]
@@ -33,10 +31,7 @@ fn stalled_and_killed_subscribers_never_stall_the_publisher_and_a_restart_reatta
         std::thread::spawn(move || rt_core::session::run_session(&s, stop))
     };
 
-    let stalled = ChildLines::spawn(
-        LISTENER,
-        &["--prefix", &prefix, "--stop-reading-after", "50"],
-    );
+    let stalled = ChildLines::spawn(LISTENER, &["--prefix", &prefix, "--stop-reading-after", "50"]);
     stalled.wait_for("stalled", |l| l == "stalled");
     let victim = ChildLines::spawn(LISTENER, &["--prefix", &prefix]);
     let last_seen = victim.wait_for_seq_above(0);
@@ -50,16 +45,11 @@ fn stalled_and_killed_subscribers_never_stall_the_publisher_and_a_restart_reatta
 
     // The killed subscriber's port was cleaned up: only the stalled and the restarted remain.
     let node = rt_core::ipc::create_node("subscribers-test").expect("node");
-    let service =
-        rt_core::ipc::joint_frame_service(&node, &rt_core::ipc::ServiceNames::new(&prefix))
-            .expect("service");
+    let service = rt_core::ipc::joint_frame_service(&node, &rt_core::ipc::ServiceNames::new(&prefix)).expect("service");
     assert_eq!(service.dynamic_config().number_of_subscribers(), 2);
 
     stop.store(true, Relaxed);
-    let summary = session
-        .join()
-        .expect("session thread")
-        .expect("session ran");
+    let summary = session.join().expect("session thread").expect("session ran");
     assert_eq!(summary.end, "finished");
     assert_eq!(summary.publish_failures, 0);
     assert_eq!(summary.frames_published, summary.ticks);
@@ -72,14 +62,10 @@ fn stalled_and_killed_subscribers_never_stall_the_publisher_and_a_restart_reatta
 fn a_publisher_outrunning_a_stalled_subscriber_publishes_every_frame() {
     // The virtual clock publishes as fast as the CPU allows: far faster than any subscriber.
     let prefix = prefix("outrun");
-    let stalled = ChildLines::spawn(
-        LISTENER,
-        &["--prefix", &prefix, "--stop-reading-after", "1"],
-    );
+    let stalled = ChildLines::spawn(LISTENER, &["--prefix", &prefix, "--stop-reading-after", "1"]);
     stalled.wait_for("ready", |l| l == "ready");
     let s = settings(&prefix, "virtual", "60s");
-    let summary =
-        rt_core::session::run_session(&s, Arc::new(AtomicBool::new(false))).expect("session ran");
+    let summary = rt_core::session::run_session(&s, Arc::new(AtomicBool::new(false))).expect("session ran");
     assert_eq!(summary.frames_published, 60_000);
     assert_eq!(summary.publish_failures, 0);
     assert!(summary.subscribers_max >= 1);

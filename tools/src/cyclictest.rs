@@ -59,21 +59,14 @@ pub fn start(
     cmd.stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .map_err(|source| CyclictestError::Missing {
-            program: program.to_string(),
-            source,
-        })
+        .map_err(|source| CyclictestError::Missing { program: program.to_string(), source })
 }
 
 /// Waits for a run started by [`start`] and parses it.
 pub fn finish(child: Child, interval_us: u32) -> Result<CyclictestResult, CyclictestError> {
-    let out = child
-        .wait_with_output()
-        .map_err(|e| CyclictestError::Failed(e.to_string()))?;
+    let out = child.wait_with_output().map_err(|e| CyclictestError::Failed(e.to_string()))?;
     if !out.status.success() {
-        return Err(CyclictestError::Failed(
-            String::from_utf8_lossy(&out.stderr).into_owned(),
-        ));
+        return Err(CyclictestError::Failed(String::from_utf8_lossy(&out.stderr).into_owned()));
     }
     parse(&String::from_utf8_lossy(&out.stdout), interval_us)
 }
@@ -87,21 +80,14 @@ pub fn parse(text: &str, interval_us: u32) -> Result<CyclictestResult, Cyclictes
     for line in text.lines() {
         let l = line.trim();
         if let Some(rest) = l.strip_prefix("# Max Latencies:") {
-            max_us = rest
-                .split_whitespace()
-                .filter_map(|v| v.parse::<u64>().ok())
-                .max();
+            max_us = rest.split_whitespace().filter_map(|v| v.parse::<u64>().ok()).max();
         } else if let Some(rest) = l.strip_prefix("# Histogram Overflows:") {
-            overflows = rest
-                .split_whitespace()
-                .filter_map(|v| v.parse::<u64>().ok())
-                .sum();
+            overflows = rest.split_whitespace().filter_map(|v| v.parse::<u64>().ok()).sum();
         } else if !l.starts_with('#') {
             let mut it = l.split_whitespace();
-            if let (Some(b), Some(c)) = (
-                it.next().and_then(|v| v.parse::<u64>().ok()),
-                it.next().and_then(|v| v.parse::<u64>().ok()),
-            ) {
+            if let (Some(b), Some(c)) =
+                (it.next().and_then(|v| v.parse::<u64>().ok()), it.next().and_then(|v| v.parse::<u64>().ok()))
+            {
                 if c > 0 {
                     h.saturating_record_n((b * 1000).max(1), c);
                     if b > u64::from(interval_us) {
@@ -111,8 +97,7 @@ pub fn parse(text: &str, interval_us: u32) -> Result<CyclictestResult, Cyclictes
             }
         }
     }
-    let max_us = max_us
-        .ok_or_else(|| CyclictestError::Failed("no `# Max Latencies` line in its output".into()))?;
+    let max_us = max_us.ok_or_else(|| CyclictestError::Failed("no `# Max Latencies` line in its output".into()))?;
     // Overflows are later than the histogram's range (far beyond one period): record them at the
     // maximum so the tail percentiles are not understated.
     if overflows > 0 {
@@ -121,10 +106,7 @@ pub fn parse(text: &str, interval_us: u32) -> Result<CyclictestResult, Cyclictes
     }
     let mut latency_us = summarise_ns(&h);
     latency_us.max = max_us as f64;
-    Ok(CyclictestResult {
-        latency_us,
-        overruns,
-    })
+    Ok(CyclictestResult { latency_us, overruns })
 }
 
 #[cfg(test)]

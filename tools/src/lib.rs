@@ -11,7 +11,5 @@ use std::path::PathBuf;
 pub fn sibling_binary(name: &str) -> Option<PathBuf> {
     let exe = std::env::current_exe().ok()?;
     let dir = exe.parent()?;
-    [dir.join(name), dir.join("..").join(name)]
-        .into_iter()
-        .find(|p| p.is_file())
+    [dir.join(name), dir.join("..").join(name)].into_iter().find(|p| p.is_file())
 }

@@ -59,12 +59,7 @@ impl LossModel {
         match *self {
             LossModel::None => 0.0,
             LossModel::Bernoulli { p } => p,
-            LossModel::GilbertElliott {
-                p_good_to_bad,
-                p_bad_to_good,
-                loss_good,
-                loss_bad,
-            } => {
+            LossModel::GilbertElliott { p_good_to_bad, p_bad_to_good, loss_good, loss_bad } => {
                 let pi_bad = p_good_to_bad / (p_good_to_bad + p_bad_to_good);
                 (1.0 - pi_bad) * loss_good + pi_bad * loss_bad
             }
@@ -136,10 +131,7 @@ fn draw_delay_ms(m: &DelayModel, rng: &mut ChaCha8Rng) -> f64 {
                 min_ms
             }
         }
-        DelayModel::ShiftedExponential {
-            floor_ms,
-            mean_tail_ms,
-        } => {
+        DelayModel::ShiftedExponential { floor_ms, mean_tail_ms } => {
             let u: f64 = rng.gen::<f64>().max(f64::MIN_POSITIVE);
             floor_ms - mean_tail_ms * u.ln()
         }
@@ -149,11 +141,7 @@ fn draw_delay_ms(m: &DelayModel, rng: &mut ChaCha8Rng) -> f64 {
 impl Channel {
     /// A channel with its own random stream.
     pub fn new(cfg: ChannelConfig, seed: u64) -> Self {
-        Self {
-            cfg,
-            rng: ChaCha8Rng::seed_from_u64(seed),
-            bad: false,
-        }
+        Self { cfg, rng: ChaCha8Rng::seed_from_u64(seed), bad: false }
     }
 
     /// The settings.
@@ -166,18 +154,9 @@ impl Channel {
         let lost = match self.cfg.loss {
             LossModel::None => false,
             LossModel::Bernoulli { p } => self.rng.gen::<f64>() < p,
-            LossModel::GilbertElliott {
-                p_good_to_bad,
-                p_bad_to_good,
-                loss_good,
-                loss_bad,
-            } => {
+            LossModel::GilbertElliott { p_good_to_bad, p_bad_to_good, loss_good, loss_bad } => {
                 let flip = self.rng.gen::<f64>();
-                self.bad = if self.bad {
-                    flip >= p_bad_to_good
-                } else {
-                    flip < p_good_to_bad
-                };
+                self.bad = if self.bad { flip >= p_bad_to_good } else { flip < p_good_to_bad };
                 self.rng.gen::<f64>() < if self.bad { loss_bad } else { loss_good }
             }
         };
@@ -194,9 +173,7 @@ impl Channel {
 
     /// Feedback delay of one message, slots.
     pub fn feedback_slots(&mut self) -> u64 {
-        draw_delay_ms(&self.cfg.feedback, &mut self.rng)
-            .max(0.0)
-            .ceil() as u64
+        draw_delay_ms(&self.cfg.feedback, &mut self.rng).max(0.0).ceil() as u64
     }
 }
 
@@ -218,23 +195,12 @@ mod tests {
         for (loss, expect) in [
             (LossModel::Bernoulli { p: 0.1 }, 0.1),
             (
-                LossModel::GilbertElliott {
-                    p_good_to_bad: 0.01,
-                    p_bad_to_good: 0.1,
-                    loss_good: 0.0,
-                    loss_bad: 0.5,
-                },
+                LossModel::GilbertElliott { p_good_to_bad: 0.01, p_bad_to_good: 0.1, loss_good: 0.0, loss_bad: 0.5 },
                 0.5 / 11.0,
             ),
         ] {
             assert!((loss.mean_loss() - expect).abs() < 1e-12);
-            let mut c = Channel::new(
-                ChannelConfig {
-                    loss,
-                    ..ChannelConfig::table1()
-                },
-                7,
-            );
+            let mut c = Channel::new(ChannelConfig { loss, ..ChannelConfig::table1() }, 7);
             let n = 200_000;
             let lost = (0..n).filter(|s| c.forward(*s) == Delivery::Lost).count();
             let rate = lost as f64 / n as f64;
@@ -244,22 +210,9 @@ mod tests {
 
     #[test]
     fn gilbert_elliott_losses_come_in_bursts() {
-        let loss = LossModel::GilbertElliott {
-            p_good_to_bad: 0.01,
-            p_bad_to_good: 0.1,
-            loss_good: 0.0,
-            loss_bad: 1.0,
-        };
-        let mut c = Channel::new(
-            ChannelConfig {
-                loss,
-                ..ChannelConfig::table1()
-            },
-            3,
-        );
-        let seq: Vec<bool> = (0..100_000)
-            .map(|s| c.forward(s) == Delivery::Lost)
-            .collect();
+        let loss = LossModel::GilbertElliott { p_good_to_bad: 0.01, p_bad_to_good: 0.1, loss_good: 0.0, loss_bad: 1.0 };
+        let mut c = Channel::new(ChannelConfig { loss, ..ChannelConfig::table1() }, 3);
+        let seq: Vec<bool> = (0..100_000).map(|s| c.forward(s) == Delivery::Lost).collect();
         let runs = seq.windows(2).filter(|w| !w[0] && w[1]).count();
         let lost = seq.iter().filter(|l| **l).count();
         // mean burst length is 1 / p_bad_to_good = 10
@@ -271,10 +224,7 @@ mod tests {
     fn the_same_seed_gives_the_same_channel() {
         let cfg = ChannelConfig {
             loss: LossModel::Bernoulli { p: 0.3 },
-            forward: DelayModel::Uniform {
-                min_ms: 1.0,
-                max_ms: 9.0,
-            },
+            forward: DelayModel::Uniform { min_ms: 1.0, max_ms: 9.0 },
             ..ChannelConfig::table1()
         };
         let run = |seed| {

@@ -28,10 +28,7 @@ pub fn tracking_error_deg2(truth: &[[f64; JOINTS]], shown: &[[f64; JOINTS]]) -> 
     for p in &mut per {
         *p /= n as f64;
     }
-    TrackingError {
-        per_joint_deg2: per,
-        overall_deg2: per.iter().sum::<f64>() / JOINTS as f64,
-    }
+    TrackingError { per_joint_deg2: per, overall_deg2: per.iter().sum::<f64>() / JOINTS as f64 }
 }
 
 #[cfg(test)]

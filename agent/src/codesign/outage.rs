@@ -44,11 +44,7 @@ mod tests {
 
     #[test]
     fn edge_cases() {
-        assert_eq!(
-            min_samples(0.0, 1e-9, 100),
-            Some(2),
-            "no loss: two samples suffice"
-        );
+        assert_eq!(min_samples(0.0, 1e-9, 100), Some(2), "no loss: two samples suffice");
         assert_eq!(min_samples(1.0, 1e-5, 100), None, "everything lost");
         assert_eq!(min_samples(0.1, 0.0, 100), None);
         // tiny targets do not underflow in the log domain

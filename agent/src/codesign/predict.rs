@@ -70,17 +70,11 @@ impl Predictor for LinearExtrapolation {
         let mut at_last = [0.0; JOINTS];
         for j in 0..JOINTS {
             let y_mean = h.iter().map(|q| q[j]).sum::<f64>() / n;
-            let cov: f64 = h
-                .iter()
-                .enumerate()
-                .map(|(i, q)| (i as f64 - x_mean) * (q[j] - y_mean))
-                .sum();
+            let cov: f64 = h.iter().enumerate().map(|(i, q)| (i as f64 - x_mean) * (q[j] - y_mean)).sum();
             slope[j] = cov / var_x;
             at_last[j] = y_mean + slope[j] * (n - 1.0 - x_mean);
         }
-        out.extend(
-            (1..=horizon).map(|s| core::array::from_fn(|j| at_last[j] + slope[j] * s as f64)),
-        );
+        out.extend((1..=horizon).map(|s| core::array::from_fn(|j| at_last[j] + slope[j] * s as f64)));
     }
 }
 
@@ -100,12 +94,7 @@ pub struct KalmanCa {
 
 impl Default for KalmanCa {
     fn default() -> Self {
-        Self {
-            window: 60,
-            jerk_psd: 50.0,
-            r_rad: 1e-4,
-            accel_fade_per_s: 10.0,
-        }
+        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0 }
     }
 }
 
@@ -123,16 +112,8 @@ impl Predictor for KalmanCa {
         let q = self.jerk_psd;
         // discrete white-jerk process noise for (p, v, a)
         let qm = [
-            [
-                q * dt.powi(5) / 20.0,
-                q * dt.powi(4) / 8.0,
-                q * dt.powi(3) / 6.0,
-            ],
-            [
-                q * dt.powi(4) / 8.0,
-                q * dt.powi(3) / 3.0,
-                q * dt.powi(2) / 2.0,
-            ],
+            [q * dt.powi(5) / 20.0, q * dt.powi(4) / 8.0, q * dt.powi(3) / 6.0],
+            [q * dt.powi(4) / 8.0, q * dt.powi(3) / 3.0, q * dt.powi(2) / 2.0],
             [q * dt.powi(3) / 6.0, q * dt.powi(2) / 2.0, q * dt],
         ];
         let r = self.r_rad * self.r_rad;
@@ -142,11 +123,7 @@ impl Predictor for KalmanCa {
             let mut p = [[r, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 100.0]];
             for z in h.iter().skip(1).map(|s| s[j]) {
                 // predict: F = [[1, dt, dt^2/2], [0, 1, dt], [0, 0, 1]]
-                x = [
-                    x[0] + dt * x[1] + 0.5 * dt * dt * x[2],
-                    x[1] + dt * x[2],
-                    x[2],
-                ];
+                x = [x[0] + dt * x[1] + 0.5 * dt * dt * x[2], x[1] + dt * x[2], x[2]];
                 let f = [[1.0, dt, 0.5 * dt * dt], [0.0, 1.0, dt], [0.0, 0.0, 1.0]];
                 let mut fp = [[0.0; 3]; 3];
                 for a in 0..3 {
@@ -180,11 +157,7 @@ impl Predictor for KalmanCa {
             let t = s as f64 * dt;
             // the acceleration fades as exp(-fade t); its double integral is
             // (t - (1 - exp(-fade t)) / fade) / fade, or t^2 / 2 without fading
-            let iia = if fade > 0.0 {
-                (t - (1.0 - (-fade * t).exp()) / fade) / fade
-            } else {
-                0.5 * t * t
-            };
+            let iia = if fade > 0.0 { (t - (1.0 - (-fade * t).exp()) / fade) / fade } else { 0.5 * t * t };
             core::array::from_fn(|j| {
                 let [p0, v0, a0] = states[j];
                 p0 + v0 * t + a0 * iia
@@ -213,11 +186,7 @@ mod tests {
         let mut out = Vec::new();
         LinearExtrapolation { fit_len: 10 }.predict(&ramp(30, 0.01), 5, &mut out);
         for (s, q) in out.iter().enumerate() {
-            assert!(
-                (q[3] - (29 + s + 1) as f64 * 0.01).abs() < 1e-12,
-                "step {s}: {}",
-                q[3]
-            );
+            assert!((q[3] - (29 + s + 1) as f64 * 0.01).abs() < 1e-12, "step {s}: {}", q[3]);
         }
     }
 
@@ -228,17 +197,13 @@ mod tests {
         k.predict(&ramp(60, 1e-3), 10, &mut out);
         assert!((out[9][0] - 69e-3).abs() < 2e-4, "{}", out[9][0]);
         // a sine of 1 Hz, 0.3 rad: predict 50 ms ahead
-        let sine: Vec<[f64; JOINTS]> = (0..200)
-            .map(|i| [0.3 * (i as f64 * 1e-3 * core::f64::consts::TAU).sin(); JOINTS])
-            .collect();
+        let sine: Vec<[f64; JOINTS]> =
+            (0..200).map(|i| [0.3 * (i as f64 * 1e-3 * core::f64::consts::TAU).sin(); JOINTS]).collect();
         let truth = 0.3 * (249.0 * 1e-3 * core::f64::consts::TAU).sin();
         k.predict(&sine, 50, &mut out);
         let kalman_err = (out[49][0] - truth).abs();
         Hold.predict(&sine, 50, &mut out);
         let hold_err = (out[49][0] - truth).abs();
-        assert!(
-            kalman_err < 0.5 * hold_err,
-            "kalman {kalman_err} vs hold {hold_err}"
-        );
+        assert!(kalman_err < 0.5 * hold_err, "kalman {kalman_err} vs hold {hold_err}");
     }
 }

@@ -33,12 +33,7 @@ pub struct Point {
 /// Fills the slots after `points[0]` (the anchor) up to and including the last point into `out`
 /// (cleared first). `points` are sorted by slot with distinct slots. `before` is the value one
 /// slot before the anchor, if known (the cubic's first tangent).
-pub fn rebuild(
-    kind: Reconstruction,
-    points: &[Point],
-    before: Option<&[f64; JOINTS]>,
-    out: &mut Vec<[f64; JOINTS]>,
-) {
+pub fn rebuild(kind: Reconstruction, points: &[Point], before: Option<&[f64; JOINTS]>, out: &mut Vec<[f64; JOINTS]>) {
     out.clear();
     if points.len() < 2 {
         return;
@@ -63,9 +58,7 @@ pub fn rebuild(
             Reconstruction::Cubic => {
                 // tangents from the neighbours, scaled to the uneven spacing
                 let p0 = match (i, before) {
-                    (0, Some(bq)) => core::array::from_fn(|j| {
-                        a.q[j] + (bq[j] - a.q[j]) * (b.slot - a.slot) as f64
-                    }),
+                    (0, Some(bq)) => core::array::from_fn(|j| a.q[j] + (bq[j] - a.q[j]) * (b.slot - a.slot) as f64),
                     (0, None) => extrapolate_to(&b.q, &a.q, 1.0, 1.0),
                     _ => rescale(&points[i - 1], a, b),
                 };
@@ -117,10 +110,7 @@ mod tests {
     use super::*;
 
     fn p(slot: u64, v: f64) -> Point {
-        Point {
-            slot,
-            q: [v; JOINTS],
-        }
+        Point { slot, q: [v; JOINTS] }
     }
 
     fn col(out: &[[f64; JOINTS]]) -> Vec<f64> {
@@ -130,24 +120,14 @@ mod tests {
     #[test]
     fn linear_by_hand() {
         let mut out = Vec::new();
-        rebuild(
-            Reconstruction::Linear,
-            &[p(10, 0.0), p(14, 4.0), p(18, 0.0)],
-            None,
-            &mut out,
-        );
+        rebuild(Reconstruction::Linear, &[p(10, 0.0), p(14, 4.0), p(18, 0.0)], None, &mut out);
         assert_eq!(col(&out), vec![1.0, 2.0, 3.0, 4.0, 3.0, 2.0, 1.0, 0.0]);
     }
 
     #[test]
     fn zero_order_hold_by_hand() {
         let mut out = Vec::new();
-        rebuild(
-            Reconstruction::ZeroOrderHold,
-            &[p(0, 1.0), p(3, 5.0), p(5, 2.0)],
-            None,
-            &mut out,
-        );
+        rebuild(Reconstruction::ZeroOrderHold, &[p(0, 1.0), p(3, 5.0), p(5, 2.0)], None, &mut out);
         assert_eq!(col(&out), vec![1.0, 1.0, 5.0, 5.0, 2.0]);
     }
 
@@ -155,12 +135,7 @@ mod tests {
     fn cubic_passes_through_the_samples_and_is_exact_on_a_line() {
         let mut out = Vec::new();
         let points = [p(0, 0.0), p(3, 0.3), p(10, 1.0), p(15, 1.5), p(20, 2.0)];
-        rebuild(
-            Reconstruction::Cubic,
-            &points,
-            Some(&[-0.1; JOINTS]),
-            &mut out,
-        );
+        rebuild(Reconstruction::Cubic, &points, Some(&[-0.1; JOINTS]), &mut out);
         for (i, v) in col(&out).iter().enumerate() {
             let slot = i + 1;
             assert!((v - slot as f64 * 0.1).abs() < 1e-12, "slot {slot}: {v}");

@@ -36,15 +36,9 @@ impl SegmentPlan {
             return Err(PlanError::EmptySegment);
         }
         if samples_per_segment == 0 || samples_per_segment > segment_len_slots {
-            return Err(PlanError::SamplesOutOfRange {
-                len: segment_len_slots,
-                samples: samples_per_segment,
-            });
+            return Err(PlanError::SamplesOutOfRange { len: segment_len_slots, samples: samples_per_segment });
         }
-        Ok(Self {
-            segment_len_slots,
-            samples_per_segment,
-        })
+        Ok(Self { segment_len_slots, samples_per_segment })
     }
 
     /// Normalised load n/W: the share of readings sent.
@@ -85,9 +79,7 @@ impl Segment {
 
     /// Absolute slots of the sent readings.
     pub fn sample_slots(&self) -> impl Iterator<Item = u64> + '_ {
-        self.plan
-            .sample_offsets()
-            .map(move |o| self.start_slot + u64::from(o))
+        self.plan.sample_offsets().map(move |o| self.start_slot + u64::from(o))
     }
 }
 
@@ -124,19 +116,7 @@ mod tests {
     #[test]
     fn bad_plans_are_refused() {
         assert_eq!(SegmentPlan::new(0, 1), Err(PlanError::EmptySegment));
-        assert_eq!(
-            SegmentPlan::new(10, 0),
-            Err(PlanError::SamplesOutOfRange {
-                len: 10,
-                samples: 0
-            })
-        );
-        assert_eq!(
-            SegmentPlan::new(10, 11),
-            Err(PlanError::SamplesOutOfRange {
-                len: 10,
-                samples: 11
-            })
-        );
+        assert_eq!(SegmentPlan::new(10, 0), Err(PlanError::SamplesOutOfRange { len: 10, samples: 0 }));
+        assert_eq!(SegmentPlan::new(10, 11), Err(PlanError::SamplesOutOfRange { len: 10, samples: 11 }));
     }
 }

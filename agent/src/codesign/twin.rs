@@ -18,10 +18,7 @@ pub struct TwinConfig {
 
 impl Default for TwinConfig {
     fn default() -> Self {
-        Self {
-            reconstruction: Reconstruction::Linear,
-            horizon_slots: 250,
-        }
+        Self { reconstruction: Reconstruction::Linear, horizon_slots: 250 }
     }
 }
 
@@ -115,27 +112,12 @@ impl<P: Predictor> Twin<P> {
         self.segments += 1;
         let known_until = self.history_end();
         self.points.clear();
-        self.points.push(Point {
-            slot: known_until - 1,
-            q: self.history[self.history.len() - 1],
-        });
-        let mut fresh: Vec<Point> = arrived
-            .iter()
-            .copied()
-            .filter(|p| p.slot >= known_until)
-            .collect();
+        self.points.push(Point { slot: known_until - 1, q: self.history[self.history.len() - 1] });
+        let mut fresh: Vec<Point> = arrived.iter().copied().filter(|p| p.slot >= known_until).collect();
         fresh.sort_by_key(|p| p.slot);
         fresh.dedup_by_key(|p| p.slot);
-        let needed = if segment.plan.samples_per_segment == 1 {
-            1
-        } else {
-            2
-        };
-        let outcome = if fresh.len() >= needed {
-            Closed::Rebuilt(fresh.len())
-        } else {
-            Closed::Outage(fresh.len())
-        };
+        let needed = if segment.plan.samples_per_segment == 1 { 1 } else { 2 };
+        let outcome = if fresh.len() >= needed { Closed::Rebuilt(fresh.len()) } else { Closed::Outage(fresh.len()) };
         if matches!(outcome, Closed::Outage(_)) {
             self.outages += 1;
         }
@@ -145,12 +127,7 @@ impl<P: Predictor> Twin<P> {
         }
         self.points.extend_from_slice(&fresh);
         let before = self.history.len().checked_sub(2).map(|i| self.history[i]);
-        rebuild(
-            self.cfg.reconstruction,
-            &self.points,
-            before.as_ref(),
-            &mut self.scratch,
-        );
+        rebuild(self.cfg.reconstruction, &self.points, before.as_ref(), &mut self.scratch);
         self.history.extend_from_slice(&self.scratch);
         // bound memory: keep what the predictor reads, plus slack
         let keep = self.predictor.input_len().max(2) + 512;
@@ -162,8 +139,7 @@ impl<P: Predictor> Twin<P> {
         let n = self.predictor.input_len().max(1).min(self.history.len());
         let input = &self.history[self.history.len() - n..];
         let mut out = std::mem::take(&mut self.prediction);
-        self.predictor
-            .predict(input, self.cfg.horizon_slots, &mut out);
+        self.predictor.predict(input, self.cfg.horizon_slots, &mut out);
         self.prediction = out;
         self.prediction_start = self.history_end();
         outcome
@@ -177,45 +153,22 @@ mod tests {
     use crate::codesign::sampling::SegmentPlan;
 
     fn seg(index: u64, start: u64, w: u32, n: u32) -> Segment {
-        Segment {
-            index,
-            start_slot: start,
-            plan: SegmentPlan::new(w, n).expect("valid"),
-        }
+        Segment { index, start_slot: start, plan: SegmentPlan::new(w, n).expect("valid") }
     }
 
     fn samples(segment: &Segment, f: impl Fn(u64) -> f64) -> Vec<Point> {
-        segment
-            .sample_slots()
-            .map(|s| Point {
-                slot: s,
-                q: [f(s); JOINTS],
-            })
-            .collect()
+        segment.sample_slots().map(|s| Point { slot: s, q: [f(s); JOINTS] }).collect()
     }
 
     #[test]
     fn a_ramp_is_rebuilt_and_extrapolated_exactly() {
         let ramp = |s: u64| s as f64 * 1e-3;
-        let mut twin = Twin::new(
-            TwinConfig::default(),
-            LinearExtrapolation { fit_len: 10 },
-            0,
-            [0.0; JOINTS],
-        );
+        let mut twin = Twin::new(TwinConfig::default(), LinearExtrapolation { fit_len: 10 }, 0, [0.0; JOINTS]);
         let s0 = seg(0, 0, 20, 5); // samples at 0, 4, 8, 12, 16
-        assert_eq!(
-            twin.close_segment(&s0, &samples(&s0, ramp)),
-            Closed::Rebuilt(4),
-            "slot 0 was known already"
-        );
+        assert_eq!(twin.close_segment(&s0, &samples(&s0, ramp)), Closed::Rebuilt(4), "slot 0 was known already");
         assert_eq!(twin.history_end(), 17, "known up to the last sample");
         for s in 0..60 {
-            assert!(
-                (twin.shown(s)[0] - ramp(s)).abs() < 1e-9,
-                "slot {s}: {}",
-                twin.shown(s)[0]
-            );
+            assert!((twin.shown(s)[0] - ramp(s)).abs() < 1e-9, "slot {s}: {}", twin.shown(s)[0]);
         }
         // the next segment's samples fill the tail 17..20 by interpolation
         let s1 = seg(1, 20, 20, 2);
@@ -234,16 +187,7 @@ mod tests {
         assert_eq!(twin.shown(5), before);
         // one sample of five: still an outage, but what arrived is used
         let s1 = seg(1, 11, 10, 5);
-        assert_eq!(
-            twin.close_segment(
-                &s1,
-                &[Point {
-                    slot: 13,
-                    q: [1.5; JOINTS]
-                }]
-            ),
-            Closed::Outage(1)
-        );
+        assert_eq!(twin.close_segment(&s1, &[Point { slot: 13, q: [1.5; JOINTS] }]), Closed::Outage(1));
         assert_eq!(twin.shown(13), [1.5; JOINTS]);
         assert_eq!(twin.counts(), (2, 2));
     }

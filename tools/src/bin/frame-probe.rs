@@ -60,13 +60,6 @@ fn main() -> anyhow::Result<()> {
             Err(e) => anyhow::bail!("receive failed: {e:?}"),
         }
     }
-    println!(
-        "{}",
-        serde_json::to_string(&Report {
-            latency_us: summarise_ns(&h),
-            frames,
-            missed
-        })?
-    );
+    println!("{}", serde_json::to_string(&Report { latency_us: summarise_ns(&h), frames, missed })?);
     Ok(())
 }

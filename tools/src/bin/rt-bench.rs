@@ -62,10 +62,7 @@ fn start_probe(prefix: &str) -> anyhow::Result<(Child, BufReader<std::process::C
     Ok((child, out))
 }
 
-fn finish_probe(
-    mut child: Child,
-    mut out: BufReader<std::process::ChildStdout>,
-) -> anyhow::Result<ProbeReport> {
+fn finish_probe(mut child: Child, mut out: BufReader<std::process::ChildStdout>) -> anyhow::Result<ProbeReport> {
     let mut line = String::new();
     out.read_line(&mut line)?;
     child.wait()?;
@@ -73,12 +70,7 @@ fn finish_probe(
 }
 
 /// A bare 1 kHz iceoryx2 publisher with the same RT setup: no simulator, no tick.
-fn reference_publisher(
-    prefix: &str,
-    seconds: u64,
-    priority: u8,
-    cpu: Option<usize>,
-) -> anyhow::Result<Summary> {
+fn reference_publisher(prefix: &str, seconds: u64, priority: u8, cpu: Option<usize>) -> anyhow::Result<Summary> {
     let prefix = prefix.to_string();
     let h = std::thread::spawn(move || -> anyhow::Result<Summary> {
         let names = rt_core::ipc::ServiceNames::new(&prefix);
@@ -89,22 +81,13 @@ fn reference_publisher(
             .backpressure_strategy(iceoryx2::prelude::BackpressureStrategy::DiscardData)
             .create()
             .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-        rt_core::rt::apply(&rt_core::rt::RtSettings {
-            priority: Some(priority),
-            cpu,
-            ..Default::default()
-        })?;
-        let mut pacer =
-            sim_backend::clock::Pacer::new(sim_backend::clock::Pacing::RealTime, 1_000_000);
+        rt_core::rt::apply(&rt_core::rt::RtSettings { priority: Some(priority), cpu, ..Default::default() })?;
+        let mut pacer = sim_backend::clock::Pacer::new(sim_backend::clock::Pacing::RealTime, 1_000_000);
         let mut cost = histogram();
         for seq in 0..seconds * 1000 {
             pacer.wait_next();
             let t0 = sim_backend::clock::monotonic_ns();
-            let frame = rt_core::frames::JointFrame {
-                seq,
-                sent_ns: t0,
-                ..rt_core::frames::JointFrame::ZERO
-            };
+            let frame = rt_core::frames::JointFrame { seq, sent_ns: t0, ..rt_core::frames::JointFrame::ZERO };
             if let Ok(s) = publisher.loan_uninit() {
                 let _ = s.write_payload(frame).send();
             }
@@ -112,8 +95,7 @@ fn reference_publisher(
         }
         Ok(summarise_ns(&cost))
     });
-    h.join()
-        .map_err(|_| anyhow::anyhow!("reference publisher panicked"))?
+    h.join().map_err(|_| anyhow::anyhow!("reference publisher panicked"))?
 }
 
 fn main() -> anyhow::Result<()> {
@@ -124,46 +106,26 @@ fn main() -> anyhow::Result<()> {
 
     // 1. The loop and cyclictest, concurrently, with a subscriber process attached.
     let (probe, probe_out) = start_probe(&prefix)?;
-    let cyc = cyclictest::start(
-        &args.cyclictest,
-        args.priority,
-        1000,
-        args.seconds * 1000,
-        other_cpu,
-    )?;
+    let cyc = cyclictest::start(&args.cyclictest, args.priority, 1000, args.seconds * 1000, other_cpu)?;
     let toml = format!(
         "[session]\nduration = \"{}s\"\nclock = \"real-time\"\nsource = \"star\"\nseed = 1\n[control]\nauto-recover = 1000\n[rt]\npriority = {}\n{}[ipc]\nservice-prefix = \"{prefix}\"\n",
         args.seconds,
         args.priority,
         args.cpu.map(|c| format!("cpu = {c}\n")).unwrap_or_default()
     );
-    let settings =
-        Settings::from_file_config(&FileConfig::parse(&toml, std::path::Path::new("rt-bench"))?)?;
-    eprintln!(
-        "rt-bench: {} s of the 1 kHz loop (SCHED_FIFO {}) beside cyclictest ...",
-        args.seconds, args.priority
-    );
+    let settings = Settings::from_file_config(&FileConfig::parse(&toml, std::path::Path::new("rt-bench"))?)?;
+    eprintln!("rt-bench: {} s of the 1 kHz loop (SCHED_FIFO {}) beside cyclictest ...", args.seconds, args.priority);
     let summary = rt_core::session::run_session(&settings, Arc::new(AtomicBool::new(false)))?;
     let cyc = cyclictest::finish(cyc, 1000)?;
     let frames = finish_probe(probe, probe_out)?;
 
     // 2. The IPC reference: a bare publisher, same subscriber process.
-    eprintln!(
-        "rt-bench: {} s of a bare iceoryx2 publisher ...",
-        args.reference_seconds
-    );
+    eprintln!("rt-bench: {} s of a bare iceoryx2 publisher ...", args.reference_seconds);
     let ref_prefix = format!("rt-bench-ref-{pid}");
     let (probe, probe_out) = start_probe(&ref_prefix)?;
     // cyclictest runs beside the bare publisher too, so both IPC runs share the same conditions
-    let cyc_ref = cyclictest::start(
-        &args.cyclictest,
-        args.priority,
-        1000,
-        args.reference_seconds * 1000,
-        other_cpu,
-    )?;
-    let ref_publish =
-        reference_publisher(&ref_prefix, args.reference_seconds, args.priority, args.cpu)?;
+    let cyc_ref = cyclictest::start(&args.cyclictest, args.priority, 1000, args.reference_seconds * 1000, other_cpu)?;
+    let ref_publish = reference_publisher(&ref_prefix, args.reference_seconds, args.priority, args.cpu)?;
     let _ = cyclictest::finish(cyc_ref, 1000)?;
     let raw = finish_probe(probe, probe_out)?;
 
@@ -174,18 +136,11 @@ fn main() -> anyhow::Result<()> {
         summary.states_lost,
         summary.reflexes_recovered.len(),
         summary.reflexes_recovered.join(", "),
-        summary
-            .error
-            .as_ref()
-            .map(|e| format!(": {e}"))
-            .unwrap_or_default()
+        summary.error.as_ref().map(|e| format!(": {e}")).unwrap_or_default()
     );
     let l = summary.lateness_us;
     let c = cyc.latency_us;
-    println!(
-        "wake-up lateness, us      {:>9} {:>9} {:>9} {:>9} {:>9}",
-        "p50", "p99", "p99.9", "max", "overruns"
-    );
+    println!("wake-up lateness, us      {:>9} {:>9} {:>9} {:>9} {:>9}", "p50", "p99", "p99.9", "max", "overruns");
     println!(
         "  twinsync loop           {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9}",
         l.p50, l.p99, l.p999, l.max, summary.overruns
@@ -202,12 +157,12 @@ fn main() -> anyhow::Result<()> {
         ratio(l.max, c.max)
     );
     let t = summary.tick_us;
-    println!(
-        "tick duration, us         {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
-        t.p50, t.p99, t.p999, t.max
-    );
+    println!("tick duration, us         {:>9.1} {:>9.1} {:>9.1} {:>9.1}", t.p50, t.p99, t.p999, t.max);
     let p = summary.publish_us;
-    println!("publish per frame, us     {:>9.2} {:>9.2} {:>9.2} {:>9.2}   (bare publisher: {:.2} {:.2} {:.2} {:.2})", p.p50, p.p99, p.p999, p.max, ref_publish.p50, ref_publish.p99, ref_publish.p999, ref_publish.max);
+    println!(
+        "publish per frame, us     {:>9.2} {:>9.2} {:>9.2} {:>9.2}   (bare publisher: {:.2} {:.2} {:.2} {:.2})",
+        p.p50, p.p99, p.p999, p.max, ref_publish.p50, ref_publish.p99, ref_publish.p999, ref_publish.max
+    );
     let (f, r) = (frames.latency_us, raw.latency_us);
     println!(
         "one-way iceoryx2, us      {:>9.1} {:>9.1} {:>9.1} {:>9.1}   ({} frames, {} missed)",

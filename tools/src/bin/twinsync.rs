@@ -32,11 +32,7 @@ enum Cmd {
 }
 
 fn main() -> anyhow::Result<()> {
-    let Cmd::Demo {
-        duration,
-        seed,
-        json,
-    } = Cli::parse().command;
+    let Cmd::Demo { duration, seed, json } = Cli::parse().command;
     let settings = rt_core::cli::Args {
         duration: Some(duration),
         seed: Some(seed),
@@ -44,7 +40,10 @@ fn main() -> anyhow::Result<()> {
         ..rt_core::cli::Args::default_for_demo()
     }
     .settings()?;
-    println!("twinsync demo: the simulated Panda follows a person drawing a star, 1 kHz, frames over iceoryx2 (`{}`)", rt_core::ipc::ServiceNames::new(&settings.service_prefix).joint_frames());
+    println!(
+        "twinsync demo: the simulated Panda follows a person drawing a star, 1 kHz, frames over iceoryx2 (`{}`)",
+        rt_core::ipc::ServiceNames::new(&settings.service_prefix).joint_frames()
+    );
     let summary = rt_core::session::run_session(&settings, Arc::new(AtomicBool::new(false)))?;
     for w in &summary.rt.warnings {
         eprintln!("twinsync: warning: {w}");
@@ -53,10 +52,6 @@ fn main() -> anyhow::Result<()> {
         std::fs::write(path, serde_json::to_string_pretty(&summary)?)?;
     }
     print!("{summary}");
-    anyhow::ensure!(
-        summary.end == "finished",
-        "the session ended early: {}",
-        summary.error.unwrap_or_default()
-    );
+    anyhow::ensure!(summary.end == "finished", "the session ended early: {}", summary.error.unwrap_or_default());
     Ok(())
 }

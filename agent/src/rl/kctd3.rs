@@ -1,0 +1,467 @@
+//! KC-TD3 (Meng et al., JSAC 2023): primal–dual TD3 with the paper's four pieces of expert knowledge
+//! — twin reward critics with a min target and twin cost critics with a max target; the scalar
+//! error as the state; the (W, n/W) action with a sigmoid on the share; the accelerated dual update
+//! (APDO) from replay samples every `lambda_every` iterations — plus TD3's delayed actor updates,
+//! target policy smoothing and Polyak-averaged targets.
+//!
+//! Costs are the segment error divided by the bound, so the constraint reads "average cost <= 1",
+//! and since Q_C estimates a discounted sum, the dual update compares (1 - gamma) Q_C with 1.
+
+use crate::codesign::predict::Predictor;
+use crate::codesign::sampling::SegmentPlan;
+use crate::codesign::JOINTS;
+use crate::env::{CodesignEnv, EnvConfig};
+use crate::rl::nets::{init_rng, Mlp};
+use crate::rl::replay::{ReplayBuffer, Transition};
+use candle_core::{Device, Result, Tensor, D};
+use candle_nn::{AdamW, Module, Optimizer, ParamsAdamW};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
+
+/// Hyper-parameters and ablation switches.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct KcTd3Config {
+    /// Training episodes (passes over the trajectory).
+    pub episodes: usize,
+    /// Discount.
+    pub gamma: f64,
+    /// Polyak factor of the targets.
+    pub tau: f64,
+    /// Actor learning rate.
+    pub lr_actor: f64,
+    /// Critic learning rate.
+    pub lr_critic: f64,
+    /// Mini-batch size.
+    pub batch: usize,
+    /// Replay capacity.
+    pub buffer: usize,
+    /// Random actions before learning starts.
+    pub warmup_steps: usize,
+    /// Actor (and target) update every this many critic updates.
+    pub policy_delay: usize,
+    /// Target policy smoothing noise (std) and its clip.
+    pub target_noise: (f64, f64),
+    /// Exploration noise (std) on the normalised actions.
+    pub explore_noise: f64,
+    /// Dual step size beta.
+    pub lambda_lr: f64,
+    /// Dual update every this many iterations (d_lambda).
+    pub lambda_every: usize,
+    /// Hidden layer width.
+    pub hidden: usize,
+    /// Seed of the networks, exploration and replay.
+    pub seed: u64,
+    /// Twin critics with min (reward) / max (cost) targets; off: single critics (ablation).
+    pub double_q: bool,
+}
+
+impl Default for KcTd3Config {
+    fn default() -> Self {
+        Self {
+            episodes: 100,
+            gamma: 0.95,
+            tau: 0.005,
+            lr_actor: 3e-4,
+            lr_critic: 1e-3,
+            batch: 128,
+            buffer: 200_000,
+            warmup_steps: 1000,
+            policy_delay: 2,
+            target_noise: (0.1, 0.25),
+            explore_noise: 0.15,
+            lambda_lr: 0.02,
+            lambda_every: 10,
+            hidden: 64,
+            seed: 1,
+            double_q: true,
+        }
+    }
+}
+
+/// Decodes the normalised action into a segment plan.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ActionSpace {
+    /// Shortest segment (D_max), slots.
+    pub w_min: u32,
+    /// Longest segment, slots.
+    pub w_max: u32,
+    /// Fewest samples (N_min).
+    pub n_min: u32,
+}
+
+impl ActionSpace {
+    /// `a[0]` in [-1, 1] picks W; `a[1]` in [0, 1] is the share n/W (the paper's interdependent
+    /// normalisation), clamped to at least N_min.
+    pub fn decode(&self, a: [f32; 2]) -> SegmentPlan {
+        // a non-finite output falls back to the safe end: shortest segment, every sample
+        let a0 = if a[0].is_finite() { a[0].clamp(-1.0, 1.0) } else { -1.0 };
+        let a1 = if a[1].is_finite() { a[1].clamp(0.0, 1.0) } else { 1.0 };
+        let span = f64::from(self.w_max - self.w_min);
+        let w = (f64::from(self.w_min) + (f64::from(a0) + 1.0) / 2.0 * span).round() as u32;
+        let n = (f64::from(a1) * f64::from(w)).round() as u32;
+        SegmentPlan { segment_len_slots: w, samples_per_segment: n.clamp(self.n_min.min(w), w) }
+    }
+}
+
+/// The learner.
+pub struct KcTd3 {
+    cfg: KcTd3Config,
+    device: Device,
+    actor: Mlp,
+    actor_target: Mlp,
+    reward_critics: Vec<Mlp>,
+    reward_targets: Vec<Mlp>,
+    cost_critics: Vec<Mlp>,
+    cost_targets: Vec<Mlp>,
+    opt_actor: AdamW,
+    opt_reward: AdamW,
+    opt_cost: AdamW,
+    /// The dual variable.
+    pub lambda: f64,
+    rng: ChaCha8Rng,
+    replay: ReplayBuffer,
+    iterations: usize,
+}
+
+impl core::fmt::Debug for KcTd3 {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("KcTd3").field("lambda", &self.lambda).field("iterations", &self.iterations).finish()
+    }
+}
+
+fn adam(vars: Vec<candle_core::Var>, lr: f64) -> Result<AdamW> {
+    // plain Adam: no weight decay (candle's default is 0.01)
+    AdamW::new(vars, ParamsAdamW { lr, weight_decay: 0.0, ..ParamsAdamW::default() })
+}
+
+impl KcTd3 {
+    /// Fresh networks from `cfg.seed`.
+    pub fn new(cfg: KcTd3Config) -> Result<Self> {
+        let device = Device::Cpu;
+        let mut init = init_rng(cfg.seed);
+        let h = cfg.hidden;
+        let actor = Mlp::new(&[1, h, h, 2], &mut init, &device)?;
+        let critics = if cfg.double_q { 2 } else { 1 };
+        let mk = |init: &mut ChaCha8Rng| -> Result<Vec<Mlp>> {
+            (0..critics).map(|_| Mlp::new(&[3, h, h, 1], init, &device)).collect()
+        };
+        let reward_critics = mk(&mut init)?;
+        let cost_critics = mk(&mut init)?;
+        let dup = |v: &[Mlp]| -> Result<Vec<Mlp>> { v.iter().map(Mlp::duplicate).collect() };
+        let all = |v: &[Mlp]| v.iter().flat_map(Mlp::vars).collect::<Vec<_>>();
+        Ok(Self {
+            opt_actor: adam(actor.vars(), cfg.lr_actor)?,
+            opt_reward: adam(all(&reward_critics), cfg.lr_critic)?,
+            opt_cost: adam(all(&cost_critics), cfg.lr_critic)?,
+            actor_target: actor.duplicate()?,
+            reward_targets: dup(&reward_critics)?,
+            cost_targets: dup(&cost_critics)?,
+            actor,
+            reward_critics,
+            cost_critics,
+            lambda: 0.0,
+            rng: rand::SeedableRng::seed_from_u64(cfg.seed),
+            replay: ReplayBuffer::new(cfg.buffer),
+            iterations: 0,
+            device,
+            cfg,
+        })
+    }
+
+    /// The actor: raw outputs squashed, tanh for W, sigmoid for the share.
+    fn policy(actor: &Mlp, states: &Tensor) -> Result<Tensor> {
+        let raw = actor.forward(states)?;
+        let w = raw.narrow(1, 0, 1)?.tanh()?;
+        let share = candle_nn::ops::sigmoid(&raw.narrow(1, 1, 1)?)?;
+        Tensor::cat(&[&w, &share], 1)
+    }
+
+    /// The deterministic action for `state`.
+    pub fn act(&self, state: f32) -> Result<[f32; 2]> {
+        let s = Tensor::from_vec(vec![state], (1, 1), &self.device)?;
+        let a = Self::policy(&self.actor, &s)?.to_vec2::<f32>()?;
+        Ok([a[0][0], a[0][1]])
+    }
+
+    fn explore(&mut self, state: f32) -> Result<[f32; 2]> {
+        let a = self.act(state)?;
+        let sd = self.cfg.explore_noise as f32;
+        let n0: f32 = gaussian(&mut self.rng) * sd;
+        let n1: f32 = gaussian(&mut self.rng) * sd;
+        Ok([(a[0] + n0).clamp(-1.0, 1.0), (a[1] + n1).clamp(0.0, 1.0)])
+    }
+
+    fn q(critic: &Mlp, s: &Tensor, a: &Tensor) -> Result<Tensor> {
+        critic.forward(&Tensor::cat(&[s, a], 1)?)
+    }
+
+    /// One critic update (and, every `policy_delay`, actor and targets; every `lambda_every`, the
+    /// dual variable).
+    fn update(&mut self) -> Result<()> {
+        let batch = self.replay.sample(self.cfg.batch, &mut self.rng);
+        let n = batch.len();
+        let col = |f: &dyn Fn(&Transition) -> f32| {
+            Tensor::from_vec(batch.iter().map(f).collect::<Vec<f32>>(), (n, 1), &self.device)
+        };
+        let s = col(&|t| t.state)?;
+        let s2 = col(&|t| t.next_state)?;
+        let r = col(&|t| t.reward)?;
+        let c = col(&|t| t.cost)?;
+        let not_done = col(&|t| if t.done { 0.0 } else { 1.0 })?;
+        let a = Tensor::from_vec(batch.iter().flat_map(|t| t.action).collect::<Vec<f32>>(), (n, 2), &self.device)?;
+
+        // target actions with clipped smoothing noise
+        let (sd, clip) = self.cfg.target_noise;
+        let noise: Vec<f32> =
+            (0..2 * n).map(|_| (gaussian(&mut self.rng) * sd as f32).clamp(-clip as f32, clip as f32)).collect();
+        let a2 = (Self::policy(&self.actor_target, &s2)? + Tensor::from_vec(noise, (n, 2), &self.device)?)?;
+        let a2 = Tensor::cat(&[&a2.narrow(1, 0, 1)?.clamp(-1f32, 1f32)?, &a2.narrow(1, 1, 1)?.clamp(0f32, 1f32)?], 1)?;
+        let gamma = self.cfg.gamma;
+        let reduce = |targets: &[Mlp], pessimistic_max: bool| -> Result<Tensor> {
+            let qs: Vec<Tensor> = targets.iter().map(|t| Self::q(t, &s2, &a2)).collect::<Result<_>>()?;
+            let stacked = Tensor::cat(&qs, 1)?;
+            if pessimistic_max {
+                stacked.max_keepdim(D::Minus1)
+            } else {
+                stacked.min_keepdim(D::Minus1)
+            }
+        };
+        let y_r = (&r + (reduce(&self.reward_targets, false)? * &not_done)?.affine(gamma, 0.0)?)?.detach();
+        let y_c = (&c + (reduce(&self.cost_targets, true)? * &not_done)?.affine(gamma, 0.0)?)?.detach();
+        let loss = |critics: &[Mlp], y: &Tensor| -> Result<Tensor> {
+            let mut total = Tensor::zeros((), candle_core::DType::F32, &self.device)?;
+            for cr in critics {
+                total = (total + Self::q(cr, &s, &a)?.sub(y)?.sqr()?.mean_all()?)?;
+            }
+            Ok(total)
+        };
+        let lr = loss(&self.reward_critics, &y_r)?;
+        self.opt_reward.backward_step(&lr)?;
+        let lc = loss(&self.cost_critics, &y_c)?;
+        self.opt_cost.backward_step(&lc)?;
+        self.iterations += 1;
+
+        if self.iterations.is_multiple_of(self.cfg.policy_delay) {
+            let pa = Self::policy(&self.actor, &s)?;
+            let qr = Self::q(&self.reward_critics[0], &s, &pa)?.mean_all()?;
+            let qc = Self::q(&self.cost_critics[0], &s, &pa)?.mean_all()?;
+            let actor_loss = (qc.affine(self.lambda, 0.0)? - qr)?;
+            self.opt_actor.backward_step(&actor_loss)?;
+            let tau = self.cfg.tau;
+            self.actor_target.soft_update(&self.actor, tau)?;
+            for (t, s) in self
+                .reward_targets
+                .iter()
+                .zip(&self.reward_critics)
+                .chain(self.cost_targets.iter().zip(&self.cost_critics))
+            {
+                t.soft_update(s, tau)?;
+            }
+        }
+        if self.iterations.is_multiple_of(self.cfg.lambda_every) {
+            // APDO: lambda <- max(0, lambda + beta ((1 - gamma) Q_C(s, mu(s)) - 1)), on replay states
+            let pa = Self::policy(&self.actor, &s)?;
+            let qc = Self::q(&self.cost_critics[0], &s, &pa)?.mean_all()?.to_scalar::<f32>()?;
+            self.lambda = dual_step(self.lambda, self.cfg.lambda_lr, gamma, f64::from(qc));
+        }
+        Ok(())
+    }
+
+    /// Actor weights, `[out][in]` per layer (for export).
+    pub fn actor_layers(&self) -> Result<Vec<crate::rl::nets::DenseLayer>> {
+        self.actor.export()
+    }
+}
+
+/// The APDO dual step with costs normalised by the bound (so the bound is 1):
+/// `lambda <- max(0, lambda + beta ((1 - gamma) Q_C - 1))`, the paper's
+/// `lambda + beta (Q_C - Gamma_c / (1 - gamma))` scaled by (1 - gamma) / Gamma_c.
+pub fn dual_step(lambda: f64, beta: f64, gamma: f64, q_c: f64) -> f64 {
+    (lambda + beta * ((1.0 - gamma) * q_c - 1.0)).max(0.0)
+}
+
+fn gaussian(rng: &mut ChaCha8Rng) -> f32 {
+    let u1: f32 = rng.gen::<f32>().max(f32::MIN_POSITIVE);
+    let u2: f32 = rng.gen::<f32>();
+    (-2.0 * u1.ln()).sqrt() * (core::f32::consts::TAU * u2).cos()
+}
+
+/// The state the agent sees: the last segment's error over the bound, capped.
+pub fn normalise_state(error_deg2: f64, bound_deg2: f64) -> f32 {
+    (error_deg2 / bound_deg2).min(10.0) as f32
+}
+
+/// One training episode's summary (a row of the training log).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct EpisodeLog {
+    /// Episode, from 0.
+    pub episode: usize,
+    /// Mean n/W.
+    pub load: f64,
+    /// Mean segment error, deg^2.
+    pub avg_error_deg2: f64,
+    /// Dual variable at the end.
+    pub lambda: f64,
+    /// Segments.
+    pub segments: usize,
+}
+
+/// A policy run without exploration: per-segment plans and errors.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PolicyRun {
+    /// Mean n/W.
+    pub load: f64,
+    /// Mean segment error, deg^2.
+    pub avg_error_deg2: f64,
+    /// (W, n, error deg^2) per segment.
+    pub trace: Vec<(u32, u32, f64)>,
+}
+
+/// Trains KC-TD3 on `traj` under `bound_deg2`; returns the learner and the training log.
+pub fn train<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    env_cfg: &EnvConfig,
+    predictor: &P,
+    space: ActionSpace,
+    bound_deg2: f64,
+    cfg: KcTd3Config,
+    mut progress: impl FnMut(&EpisodeLog),
+) -> Result<(KcTd3, Vec<EpisodeLog>)> {
+    let mut agent = KcTd3::new(cfg)?;
+    let mut log = Vec::with_capacity(agent.cfg.episodes);
+    let mut steps = 0usize;
+    for episode in 0..agent.cfg.episodes {
+        let mut env = CodesignEnv::new(traj.clone(), *env_cfg, predictor.clone());
+        let mut state = 0f32;
+        let (mut load, mut err, mut segments) = (0.0, 0.0, 0usize);
+        while !env.done() {
+            let action = if steps < agent.cfg.warmup_steps {
+                [agent.rng.gen_range(-1.0..=1.0), agent.rng.gen_range(0.0..=1.0)]
+            } else {
+                agent.explore(state)?
+            };
+            let step = env.step(space.decode(action));
+            let next = normalise_state(step.observation, bound_deg2);
+            agent.replay.push(Transition {
+                state,
+                action,
+                reward: step.reward as f32,
+                cost: (step.cost / bound_deg2) as f32,
+                next_state: next,
+                done: step.done,
+            });
+            state = next;
+            steps += 1;
+            load += -step.reward;
+            err += step.cost;
+            segments += 1;
+            if steps >= agent.cfg.warmup_steps && agent.replay.len() >= agent.cfg.batch {
+                agent.update()?;
+            }
+        }
+        let entry = EpisodeLog {
+            episode,
+            load: load / segments as f64,
+            avg_error_deg2: err / segments as f64,
+            lambda: agent.lambda,
+            segments,
+        };
+        progress(&entry);
+        log.push(entry);
+    }
+    Ok((agent, log))
+}
+
+/// Runs the deterministic policy over `traj`.
+pub fn run_policy<P: Predictor>(
+    agent: &KcTd3,
+    traj: &Arc<[[f64; JOINTS]]>,
+    env_cfg: &EnvConfig,
+    predictor: P,
+    space: ActionSpace,
+    bound_deg2: f64,
+) -> Result<PolicyRun> {
+    let mut env = CodesignEnv::new(traj.clone(), *env_cfg, predictor);
+    let mut state = 0f32;
+    let mut trace = Vec::new();
+    while !env.done() {
+        let plan = space.decode(agent.act(state)?);
+        let step = env.step(plan);
+        trace.push((step.segment.plan.segment_len_slots, step.segment.plan.samples_per_segment, step.cost));
+        state = normalise_state(step.observation, bound_deg2);
+    }
+    let n = trace.len().max(1) as f64;
+    Ok(PolicyRun {
+        load: trace.iter().map(|(w, k, _)| f64::from(*k) / f64::from(*w)).sum::<f64>() / n,
+        avg_error_deg2: trace.iter().map(|t| t.2).sum::<f64>() / n,
+        trace,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn actions_decode_to_valid_plans() {
+        let s = ActionSpace { w_min: 50, w_max: 100, n_min: 7 };
+        assert_eq!(s.decode([-1.0, 0.0]), SegmentPlan { segment_len_slots: 50, samples_per_segment: 7 });
+        assert_eq!(s.decode([1.0, 1.0]), SegmentPlan { segment_len_slots: 100, samples_per_segment: 100 });
+        assert_eq!(s.decode([0.0, 0.5]), SegmentPlan { segment_len_slots: 75, samples_per_segment: 38 });
+        assert_eq!(s.decode([f32::NAN, 2.0]).segment_len_slots, 50);
+    }
+}
+
+#[cfg(test)]
+mod training_tests {
+    use super::*;
+    use crate::codesign::channel::ChannelConfig;
+    use crate::codesign::predict::LinearExtrapolation;
+    use crate::codesign::twin::TwinConfig;
+
+    fn setup() -> (Arc<[[f64; JOINTS]]>, EnvConfig, ActionSpace) {
+        let traj: Vec<[f64; JOINTS]> = (0..3000)
+            .map(|i| core::array::from_fn(|j| 0.3 * ((i as f64) * 1e-3 * (1.0 + 0.2 * j as f64)).sin()))
+            .collect();
+        let env = EnvConfig { channel: ChannelConfig::table2(), twin: TwinConfig::default(), seed: 1 };
+        (traj.into(), env, ActionSpace { w_min: 50, w_max: 100, n_min: 2 })
+    }
+
+    fn short() -> KcTd3Config {
+        KcTd3Config { episodes: 6, warmup_steps: 100, batch: 32, hidden: 16, ..KcTd3Config::default() }
+    }
+
+    #[test]
+    fn the_same_seed_trains_the_same_policy() {
+        let (traj, env, space) = setup();
+        let run = |seed| {
+            let (agent, log) = train(
+                &traj,
+                &env,
+                &LinearExtrapolation::default(),
+                space,
+                0.01,
+                KcTd3Config { seed, ..short() },
+                |_| {},
+            )
+            .expect("trains");
+            (agent.actor_layers().expect("weights"), log)
+        };
+        let (a, log_a) = run(3);
+        let (b, log_b) = run(3);
+        assert_eq!(a, b, "same seed, same actor");
+        assert_eq!(log_a, log_b, "same seed, same training log");
+        let (c, _) = run(4);
+        assert_ne!(a, c);
+    }
+
+    #[test]
+    fn the_dual_step_by_hand() {
+        // Q_C = 20 with gamma 0.9 is an average cost of 2, twice the bound: lambda rises
+        assert!((dual_step(0.0, 0.1, 0.9, 20.0) - 0.1).abs() < 1e-12);
+        // an average cost of half the bound lowers lambda, never below zero
+        assert!((dual_step(0.2, 0.1, 0.9, 5.0) - 0.15).abs() < 1e-12);
+        assert_eq!(dual_step(0.01, 0.1, 0.9, 5.0), 0.0);
+    }
+}

@@ -1,0 +1,5 @@
+//! Constrained reinforcement learning for the co-design: KC-TD3 on candle.
+
+pub mod kctd3;
+pub mod nets;
+pub mod replay;

@@ -1,0 +1,83 @@
+//! The replay buffer: a fixed-capacity ring of transitions, sampled with a seeded generator.
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// One transition. Actions are the actor's normalised outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition {
+    /// State (the normalised error of the last segment).
+    pub state: f32,
+    /// Normalised action: segment length in [-1, 1], share of samples in [0, 1].
+    pub action: [f32; 2],
+    /// Reward, -n/W.
+    pub reward: f32,
+    /// Cost, e(k) / bound.
+    pub cost: f32,
+    /// Next state.
+    pub next_state: f32,
+    /// Whether the episode ended here.
+    pub done: bool,
+}
+
+/// A ring buffer of transitions.
+#[derive(Debug, Clone)]
+pub struct ReplayBuffer {
+    items: Vec<Transition>,
+    capacity: usize,
+    next: usize,
+}
+
+impl ReplayBuffer {
+    /// An empty buffer of `capacity`.
+    pub fn new(capacity: usize) -> Self {
+        Self { items: Vec::with_capacity(capacity.min(1 << 20)), capacity: capacity.max(1), next: 0 }
+    }
+
+    /// Adds a transition, overwriting the oldest when full.
+    pub fn push(&mut self, t: Transition) {
+        if self.items.len() < self.capacity {
+            self.items.push(t);
+        } else {
+            self.items[self.next] = t;
+        }
+        self.next = (self.next + 1) % self.capacity;
+    }
+
+    /// Transitions held.
+    pub fn len(&self) -> usize {
+        self.items.len()
+    }
+
+    /// Whether it holds none.
+    pub fn is_empty(&self) -> bool {
+        self.items.is_empty()
+    }
+
+    /// `n` transitions drawn uniformly with replacement.
+    pub fn sample(&self, n: usize, rng: &mut ChaCha8Rng) -> Vec<Transition> {
+        (0..n).map(|_| self.items[rng.gen_range(0..self.items.len())]).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn t(state: f32) -> Transition {
+        Transition { state, action: [0.0, 0.0], reward: 0.0, cost: 0.0, next_state: 0.0, done: false }
+    }
+
+    #[test]
+    fn the_ring_keeps_the_newest() {
+        let mut b = ReplayBuffer::new(3);
+        for i in 0..5 {
+            b.push(t(i as f32));
+        }
+        assert_eq!(b.len(), 3);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let s = b.sample(100, &mut rng);
+        assert!(s.iter().all(|x| x.state >= 2.0));
+    }
+}
