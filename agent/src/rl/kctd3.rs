@@ -274,6 +274,14 @@ impl KcTd3 {
     }
 }
 
+/// candle's CPU kernels split work over rayon's global pool; for these 64-wide networks the
+/// splitting costs far more than it saves (measured here: 17x slower on 2 cores), and training
+/// runs in parallel per seed instead. Sets the global pool to one thread, once; a pool that already
+/// exists is left as it is.
+pub fn single_threaded_kernels() {
+    let _ = rayon::ThreadPoolBuilder::new().num_threads(1).build_global();
+}
+
 /// The APDO dual step with costs normalised by the bound (so the bound is 1):
 /// `lambda <- max(0, lambda + beta ((1 - gamma) Q_C - 1))`, the paper's
 /// `lambda + beta (Q_C - Gamma_c / (1 - gamma))` scaled by (1 - gamma) / Gamma_c.
@@ -328,6 +336,7 @@ pub fn train<P: Predictor + Clone>(
     cfg: KcTd3Config,
     mut progress: impl FnMut(&EpisodeLog),
 ) -> Result<(KcTd3, Vec<EpisodeLog>)> {
+    single_threaded_kernels();
     let mut agent = KcTd3::new(cfg)?;
     let mut log = Vec::with_capacity(agent.cfg.episodes);
     let mut steps = 0usize;
