@@ -8,6 +8,7 @@ use crate::codesign::outage::min_samples;
 use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
 use crate::codesign::twin::TwinConfig;
 use crate::env::EnvConfig;
+use crate::rl::kctd3::Variant;
 use crate::trajectory::Trajectory;
 
 /// Which predictor the twin runs.
@@ -53,8 +54,10 @@ pub struct EvalConfig {
     pub predictor: PredictorKind,
     /// Seed of the channel and of training.
     pub seed: u64,
-    /// KC-TD3 training episodes per constraint (0: no KC-TD3 row).
+    /// KC-TD3 training episodes per constraint (0: no learned rows).
     pub episodes: usize,
+    /// Learners to train, with their row names.
+    pub learners: Vec<(Variant, &'static str)>,
 }
 
 impl EvalConfig {
@@ -137,7 +140,7 @@ trait PredictorFactory {
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome>;
     fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
-    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64) -> Option<Outcome>;
+    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, variant: Variant) -> Option<Outcome>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -151,15 +154,20 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
         baselines::deadband(&t.q, &cfg.env(), self, threshold_deg, window)
     }
-    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64) -> Option<Outcome> {
+    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, variant: Variant) -> Option<Outcome> {
         use crate::rl::kctd3::{run_policy, train, ActionSpace, KcTd3Config};
-        let space = ActionSpace { w_min: cfg.w_range.0, w_max: cfg.w_range.1, n_min: cfg.n_min() };
-        let kc = KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, ..KcTd3Config::default() };
+        let space = ActionSpace {
+            w_min: cfg.w_range.0,
+            w_max: cfg.w_range.1,
+            n_min: cfg.n_min(),
+            interdependent: variant != Variant::NoActionNorm,
+        };
+        let kc = KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, variant, ..KcTd3Config::default() };
         let env = cfg.env();
         let trained = train(&t.q, &env, self, space, bound, kc, |e| {
             if e.episode % 10 == 9 {
                 eprintln!(
-                    "agent: kc-td3 episode {:>4}: load {:.3} error {:.3e} lambda {:.3}",
+                    "agent: {variant:?} episode {:>4}: load {:.3} error {:.3e} lambda {:.3}",
                     e.episode + 1,
                     e.load,
                     e.avg_error_deg2,
@@ -196,8 +204,10 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
             rows.push(row(&t.name, "exhaustive-search", ratio, bound, o));
         }
         if cfg.episodes > 0 {
-            if let Some(o) = with_predictor(cfg.predictor, &mut |p| p.kctd3(t, cfg, bound)) {
-                rows.push(row(&t.name, "kc-td3", ratio, bound, &o));
+            for &(variant, name) in &cfg.learners {
+                if let Some(o) = with_predictor(cfg.predictor, &mut |p| p.kctd3(t, cfg, bound, variant)) {
+                    rows.push(row(&t.name, name, ratio, bound, &o));
+                }
             }
         }
         match with_predictor(cfg.predictor, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {

@@ -52,6 +52,9 @@ enum Cmd {
         /// KC-TD3 training episodes per constraint (0 skips KC-TD3; the paper: 800).
         #[arg(long, default_value_t = 0)]
         episodes: usize,
+        /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm.
+        #[arg(long = "also")]
+        also: Vec<agent::rl::kctd3::Variant>,
         /// Write `{"rows": [...]}` here.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -72,8 +75,22 @@ fn main() -> anyhow::Result<()> {
         w_max,
         w_step,
         episodes,
+        also,
         json,
     } = Cli::parse().command;
+    let mut learners = vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")];
+    for v in also {
+        use agent::rl::kctd3::Variant;
+        learners.push((
+            v,
+            match v {
+                Variant::KcTd3 => "kc-td3",
+                Variant::NoDoubleQ => "kc-td3 without double Q",
+                Variant::NoActionNorm => "kc-td3 without action normalisation",
+                Variant::DdpgLag => "ddpg-lag",
+            },
+        ));
+    }
     anyhow::ensure!(delay_ms >= 0.0 && delay_ms.is_finite(), "--delay-ms must be a non-negative number");
     anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
     anyhow::ensure!(constraint_ratios.iter().all(|r| *r > 0.0), "--constraint-ratio must be positive");
@@ -98,11 +115,12 @@ fn main() -> anyhow::Result<()> {
             predictor,
             seed,
             episodes,
+            learners: learners.clone(),
         };
         let (base, rows) = table(&t, &cfg);
         println!("{} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2", t.name);
         println!(
-            "  {:<28} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
+            "  {:<36} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
             "policy", "bound", "load", "avg deg^2", "p99", "p99.9", "met"
         );
         for r in &rows {
@@ -112,7 +130,7 @@ fn main() -> anyhow::Result<()> {
                 _ => String::new(),
             };
             println!(
-                "  {:<28} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}",
+                "  {:<36} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}",
                 r.policy,
                 r.constraint_ratio,
                 100.0 * r.load,

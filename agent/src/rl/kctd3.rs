@@ -19,6 +19,35 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
 
+/// The learner and its ablations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Variant {
+    /// All four techniques.
+    KcTd3,
+    /// Without the double-Q extension: one reward and one cost critic.
+    NoDoubleQ,
+    /// Without interdependent action normalisation: the second output picks n on its own range
+    /// [N_min, W_max], clipped to W.
+    NoActionNorm,
+    /// Plain primal–dual DDPG: one critic each, no target smoothing, no delayed actor, and the dual
+    /// variable updated once an episode from the episode's average cost.
+    DdpgLag,
+}
+
+impl std::str::FromStr for Variant {
+    type Err = String;
+    fn from_str(s: &str) -> core::result::Result<Self, String> {
+        match s {
+            "kc-td3" => Ok(Self::KcTd3),
+            "no-double-q" => Ok(Self::NoDoubleQ),
+            "no-action-norm" => Ok(Self::NoActionNorm),
+            "ddpg-lag" => Ok(Self::DdpgLag),
+            other => Err(format!("unknown variant `{other}` (kc-td3, no-double-q, no-action-norm, ddpg-lag)")),
+        }
+    }
+}
+
 /// Hyper-parameters and ablation switches.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct KcTd3Config {
@@ -52,8 +81,17 @@ pub struct KcTd3Config {
     pub hidden: usize,
     /// Seed of the networks, exploration and replay.
     pub seed: u64,
-    /// Twin critics with min (reward) / max (cost) targets; off: single critics (ablation).
-    pub double_q: bool,
+    /// Which learner.
+    pub variant: Variant,
+}
+
+impl KcTd3Config {
+    fn double_q(&self) -> bool {
+        matches!(self.variant, Variant::KcTd3 | Variant::NoActionNorm)
+    }
+    fn td3_tricks(&self) -> bool {
+        self.variant != Variant::DdpgLag
+    }
 }
 
 impl Default for KcTd3Config {
@@ -74,7 +112,7 @@ impl Default for KcTd3Config {
             lambda_every: 10,
             hidden: 64,
             seed: 1,
-            double_q: true,
+            variant: Variant::KcTd3,
         }
     }
 }
@@ -88,6 +126,8 @@ pub struct ActionSpace {
     pub w_max: u32,
     /// Fewest samples (N_min).
     pub n_min: u32,
+    /// The paper's interdependent normalisation (share n/W); off: n on its own range.
+    pub interdependent: bool,
 }
 
 impl ActionSpace {
@@ -99,7 +139,11 @@ impl ActionSpace {
         let a1 = if a[1].is_finite() { a[1].clamp(0.0, 1.0) } else { 1.0 };
         let span = f64::from(self.w_max - self.w_min);
         let w = (f64::from(self.w_min) + (f64::from(a0) + 1.0) / 2.0 * span).round() as u32;
-        let n = (f64::from(a1) * f64::from(w)).round() as u32;
+        let n = if self.interdependent {
+            (f64::from(a1) * f64::from(w)).round() as u32
+        } else {
+            (f64::from(self.n_min) + f64::from(a1) * f64::from(self.w_max - self.n_min.min(self.w_max))).round() as u32
+        };
         SegmentPlan { segment_len_slots: w, samples_per_segment: n.clamp(self.n_min.min(w), w) }
     }
 }
@@ -142,7 +186,7 @@ impl KcTd3 {
         let mut init = init_rng(cfg.seed);
         let h = cfg.hidden;
         let actor = Mlp::new(&[1, h, h, 2], &mut init, &device)?;
-        let critics = if cfg.double_q { 2 } else { 1 };
+        let critics = if cfg.double_q() { 2 } else { 1 };
         let mk = |init: &mut ChaCha8Rng| -> Result<Vec<Mlp>> {
             (0..critics).map(|_| Mlp::new(&[3, h, h, 1], init, &device)).collect()
         };
@@ -212,7 +256,7 @@ impl KcTd3 {
         let a = Tensor::from_vec(batch.iter().flat_map(|t| t.action).collect::<Vec<f32>>(), (n, 2), &self.device)?;
 
         // target actions with clipped smoothing noise
-        let (sd, clip) = self.cfg.target_noise;
+        let (sd, clip) = if self.cfg.td3_tricks() { self.cfg.target_noise } else { (0.0, 0.0) };
         let noise: Vec<f32> =
             (0..2 * n).map(|_| (gaussian(&mut self.rng) * sd as f32).clamp(-clip as f32, clip as f32)).collect();
         let a2 = (Self::policy(&self.actor_target, &s2)? + Tensor::from_vec(noise, (n, 2), &self.device)?)?;
@@ -242,7 +286,8 @@ impl KcTd3 {
         self.opt_cost.backward_step(&lc)?;
         self.iterations += 1;
 
-        if self.iterations.is_multiple_of(self.cfg.policy_delay) {
+        let delay = if self.cfg.td3_tricks() { self.cfg.policy_delay } else { 1 };
+        if self.iterations.is_multiple_of(delay) {
             let pa = Self::policy(&self.actor, &s)?;
             let qr = Self::q(&self.reward_critics[0], &s, &pa)?.mean_all()?;
             let qc = Self::q(&self.cost_critics[0], &s, &pa)?.mean_all()?;
@@ -259,7 +304,7 @@ impl KcTd3 {
                 t.soft_update(s, tau)?;
             }
         }
-        if self.iterations.is_multiple_of(self.cfg.lambda_every) {
+        if self.cfg.td3_tricks() && self.iterations.is_multiple_of(self.cfg.lambda_every) {
             // APDO: lambda <- max(0, lambda + beta ((1 - gamma) Q_C(s, mu(s)) - 1)), on replay states
             let pa = Self::policy(&self.actor, &s)?;
             let qc = Self::q(&self.cost_critics[0], &s, &pa)?.mean_all()?.to_scalar::<f32>()?;
@@ -369,6 +414,11 @@ pub fn train<P: Predictor + Clone>(
                 agent.update()?;
             }
         }
+        if !agent.cfg.td3_tricks() && steps >= agent.cfg.warmup_steps {
+            // plain primal-dual: the episode's average normalised cost against the bound of 1
+            let avg_cost = err / segments.max(1) as f64 / bound_deg2;
+            agent.lambda = (agent.lambda + agent.cfg.lambda_lr * (avg_cost - 1.0)).max(0.0);
+        }
         let entry = EpisodeLog {
             episode,
             load: load / segments as f64,
@@ -414,11 +464,15 @@ mod tests {
 
     #[test]
     fn actions_decode_to_valid_plans() {
-        let s = ActionSpace { w_min: 50, w_max: 100, n_min: 7 };
+        let s = ActionSpace { w_min: 50, w_max: 100, n_min: 7, interdependent: true };
         assert_eq!(s.decode([-1.0, 0.0]), SegmentPlan { segment_len_slots: 50, samples_per_segment: 7 });
         assert_eq!(s.decode([1.0, 1.0]), SegmentPlan { segment_len_slots: 100, samples_per_segment: 100 });
         assert_eq!(s.decode([0.0, 0.5]), SegmentPlan { segment_len_slots: 75, samples_per_segment: 38 });
         assert_eq!(s.decode([f32::NAN, 2.0]).segment_len_slots, 50);
+        // without interdependent normalisation n has its own range and is clipped to W
+        let flat = ActionSpace { interdependent: false, ..s };
+        assert_eq!(flat.decode([-1.0, 1.0]), SegmentPlan { segment_len_slots: 50, samples_per_segment: 50 });
+        assert_eq!(flat.decode([1.0, 0.5]).samples_per_segment, 54);
     }
 }
 
@@ -434,7 +488,7 @@ mod training_tests {
             .map(|i| core::array::from_fn(|j| 0.3 * ((i as f64) * 1e-3 * (1.0 + 0.2 * j as f64)).sin()))
             .collect();
         let env = EnvConfig { channel: ChannelConfig::table2(), twin: TwinConfig::default(), seed: 1 };
-        (traj.into(), env, ActionSpace { w_min: 50, w_max: 100, n_min: 2 })
+        (traj.into(), env, ActionSpace { w_min: 50, w_max: 100, n_min: 2, interdependent: true })
     }
 
     fn short() -> KcTd3Config {
