@@ -14,6 +14,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Cmd {
+    /// Train KC-TD3 (or an ablation) on a trajectory; write the training log (CSV) and the actor.
+    Train(TrainArgs),
     /// The paper's Table II on a trajectory (the star session by default).
     Eval {
         /// A trajectory CSV (joints `t_s,q1..q7`, or an end-effector path `t_s,x,y,z`).
@@ -61,7 +63,142 @@ enum Cmd {
     },
 }
 
+/// Arguments of `agent train`.
+#[derive(Debug, clap::Args)]
+struct TrainArgs {
+    /// A trajectory CSV (the star session when absent).
+    #[arg(long)]
+    trajectory: Option<PathBuf>,
+    /// Time scale of an end-effector path file.
+    #[arg(long, default_value_t = 1.0)]
+    time_scale: f64,
+    /// Length of the star session, s.
+    #[arg(long, default_value_t = 20.0)]
+    duration_s: f64,
+    /// Constraint as a fraction of the Baseline's error.
+    #[arg(long, default_value_t = 0.125)]
+    constraint_ratio: f64,
+    /// One-way delay, ms (D_max equals it).
+    #[arg(long, default_value_t = 50.0)]
+    delay_ms: f64,
+    /// Packet loss probability.
+    #[arg(long, default_value_t = 0.0)]
+    loss: f64,
+    /// Training episodes (the paper: 800).
+    #[arg(long, default_value_t = 800)]
+    episodes: usize,
+    /// Seed of the session, channel, networks and exploration.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// kc-td3, no-double-q, no-action-norm or ddpg-lag.
+    #[arg(long, default_value = "kc-td3")]
+    variant: agent::rl::kctd3::Variant,
+    /// Training log, one CSV row per episode.
+    #[arg(long)]
+    log: Option<PathBuf>,
+    /// Where to write the trained actor (JSON).
+    #[arg(long)]
+    checkpoint: Option<PathBuf>,
+}
+
+fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
+    use agent::rl::checkpoint::Checkpoint;
+    use agent::rl::kctd3::{run_policy, train, ActionSpace, KcTd3Config, Variant};
+    use std::io::Write;
+    anyhow::ensure!((0.0..1.0).contains(&a.loss), "--loss must be within [0, 1)");
+    anyhow::ensure!(a.constraint_ratio > 0.0, "--constraint-ratio must be positive");
+    let t = match &a.trajectory {
+        Some(p) => agent::trajectory::from_csv(p, None, a.time_scale, a.seed)?,
+        None => agent::trajectory::star(a.seed, a.duration_s)?,
+    };
+    let w_min = (a.delay_ms.ceil() as u32).max(1);
+    let cfg = EvalConfig {
+        delay_ms: a.delay_ms,
+        loss: a.loss,
+        outage: 1e-5,
+        constraint_ratios: vec![a.constraint_ratio],
+        w_range: (w_min, 100.max(w_min)),
+        w_step: 5,
+        predictor: PredictorKind::KalmanCa,
+        seed: a.seed,
+        episodes: a.episodes,
+        learners: Vec::new(),
+    };
+    let env = cfg.env();
+    let base = agent::baselines::baseline(&t.q, &env, w_min).avg_error_deg2;
+    let bound = a.constraint_ratio * base;
+    let space = ActionSpace {
+        w_min,
+        w_max: cfg.w_range.1,
+        n_min: cfg.n_min(),
+        interdependent: a.variant != Variant::NoActionNorm,
+    };
+    let kc = KcTd3Config { episodes: a.episodes, seed: a.seed, variant: a.variant, ..KcTd3Config::default() };
+    eprintln!(
+        "agent: training {:?} on {} for {} episodes; bound {bound:.3e} deg^2 ({} x baseline {base:.3e})",
+        a.variant, t.name, a.episodes, a.constraint_ratio
+    );
+    let mut log = match &a.log {
+        Some(p) => {
+            let mut f = std::io::BufWriter::new(std::fs::File::create(p)?);
+            writeln!(f, "episode,load,avg_error_deg2,lambda,segments")?;
+            Some(f)
+        }
+        None => None,
+    };
+    let start = std::time::Instant::now();
+    let predictor = agent::codesign::predict::KalmanCa::default();
+    let mut write_err = None;
+    let (learner, episodes) = train(&t.q, &env, &predictor, space, bound, kc.clone(), |e| {
+        if let Some(f) = log.as_mut() {
+            // the log is flushed every episode so an interrupted run keeps what it had
+            if let Err(err) = writeln!(f, "{},{},{},{},{}", e.episode, e.load, e.avg_error_deg2, e.lambda, e.segments)
+                .and_then(|_| f.flush())
+            {
+                write_err.get_or_insert(err);
+            }
+        }
+        if e.episode % 10 == 9 {
+            eprintln!(
+                "agent: episode {:>4}/{}: load {:.3} error {:.3e} lambda {:.3}",
+                e.episode + 1,
+                a.episodes,
+                e.load,
+                e.avg_error_deg2,
+                e.lambda
+            );
+        }
+    })?;
+    if let Some(e) = write_err {
+        anyhow::bail!("cannot write the training log: {e}");
+    }
+    let secs = start.elapsed().as_secs_f64();
+    let steps: usize = episodes.iter().map(|e| e.segments).sum();
+    let run = run_policy(&learner, &t.q, &env, predictor, space, bound)?;
+    println!(
+        "{:?} after {} episodes ({:.0} s, {:.0} steps/s): load {:.2} %, average error {:.3e} deg^2 (bound {bound:.3e}: {})",
+        a.variant,
+        a.episodes,
+        secs,
+        steps as f64 / secs,
+        100.0 * run.load,
+        run.avg_error_deg2,
+        if run.avg_error_deg2 <= bound { "met" } else { "NOT met" }
+    );
+    if let Some(p) = &a.checkpoint {
+        Checkpoint::of(&learner, &kc, space, bound)?.save(p)?;
+    }
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
+    match Cli::parse().command {
+        Cmd::Train(args) => train_cmd(args),
+        eval @ Cmd::Eval { .. } => eval_cmd(eval),
+    }
+}
+
+fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
     let Cmd::Eval {
         trajectory,
         group,
@@ -77,7 +214,10 @@ fn main() -> anyhow::Result<()> {
         episodes,
         also,
         json,
-    } = Cli::parse().command;
+    } = cmd
+    else {
+        anyhow::bail!("internal: not an eval command");
+    };
     let mut learners = vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")];
     for v in also {
         use agent::rl::kctd3::Variant;

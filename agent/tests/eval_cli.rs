@@ -66,3 +66,26 @@ fn bad_arguments_are_clear_errors() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("nonexistent"));
 }
+
+#[test]
+fn train_writes_a_log_and_an_actor_and_the_same_seed_repeats_them() {
+    let dir = std::env::temp_dir().join(format!("agent-train-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let run = |name: &str, seed: &str| {
+        let (log, ckpt) = (dir.join(format!("{name}.csv")), dir.join(format!("{name}.json")));
+        let o = Command::new(env!("CARGO_BIN_EXE_agent"))
+            .args(["train", "--duration-s", "4", "--episodes", "6", "--seed", seed])
+            .args(["--log", log.to_str().expect("utf8"), "--checkpoint", ckpt.to_str().expect("utf8")])
+            .output()
+            .expect("agent runs");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (std::fs::read_to_string(log).expect("log"), std::fs::read_to_string(&ckpt).expect("checkpoint"), ckpt)
+    };
+    let (log_a, ckpt_a, path) = run("a", "2");
+    assert_eq!(log_a.lines().count(), 7, "a header and one row per episode:\n{log_a}");
+    assert!(log_a.starts_with("episode,load,avg_error_deg2,lambda,segments"));
+    agent::rl::checkpoint::Checkpoint::load(&path).expect("the checkpoint loads");
+    let (log_b, ckpt_b, _) = run("b", "2");
+    assert_eq!(log_a, log_b);
+    assert_eq!(ckpt_a, ckpt_b, "same seed, same actor");
+}
