@@ -30,9 +30,12 @@ enum Cmd {
         /// Length of the star session, s.
         #[arg(long, default_value_t = 20.0)]
         duration_s: f64,
-        /// Seeds (the star session and the channel).
+        /// How many seeds (the star session, the channel and training), from --first-seed on.
         #[arg(long, default_value_t = 1)]
         seeds: u64,
+        /// The first seed.
+        #[arg(long, default_value_t = 1)]
+        first_seed: u64,
         /// Constraint as a fraction of the Baseline's error (repeat for several).
         #[arg(long = "constraint-ratio", default_values_t = [0.125, 0.4375])]
         constraint_ratios: Vec<f64>,
@@ -205,6 +208,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
         time_scale,
         duration_s,
         seeds,
+        first_seed,
         constraint_ratios,
         delay_ms,
         loss,
@@ -237,7 +241,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
     let w_min = (delay_ms.ceil() as u32).max(1);
     anyhow::ensure!(w_max >= w_min, "--w-max {w_max} is below D_max = {w_min} ms");
     let mut all = Vec::new();
-    for seed in 1..=seeds {
+    for seed in first_seed..first_seed + seeds {
         let t = match &trajectory {
             Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
             None => agent::trajectory::star(seed, duration_s)?,
