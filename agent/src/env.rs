@@ -47,6 +47,9 @@ pub struct StepResult {
     pub done: bool,
 }
 
+/// A segment with the truth and what the twin showed over it.
+pub type SegmentView<'a> = (Segment, &'a [[f64; JOINTS]], &'a [[f64; JOINTS]]);
+
 struct PendingClose {
     at_slot: u64,
     segment: Segment,
@@ -65,6 +68,8 @@ pub struct CodesignEnv<P: Predictor> {
     shown: Vec<[f64; JOINTS]>,
     last_close: u64,
     outages: u64,
+    /// The last two segments run, newest last.
+    recent: VecDeque<Segment>,
 }
 
 impl<P: Predictor> core::fmt::Debug for CodesignEnv<P> {
@@ -92,6 +97,7 @@ impl<P: Predictor> CodesignEnv<P> {
             shown: Vec::new(),
             last_close: 0,
             outages: 0,
+            recent: VecDeque::with_capacity(3),
         }
     }
 
@@ -113,6 +119,17 @@ impl<P: Predictor> CodesignEnv<P> {
     /// Segments so far that were outages.
     pub fn outages(&self) -> u64 {
         self.outages
+    }
+
+    /// The last two segments run (oldest first) with the truth and what the twin showed over each.
+    pub fn recent_segments(&self) -> Vec<SegmentView<'_>> {
+        self.recent
+            .iter()
+            .map(|s| {
+                let (a, b) = (s.start_slot as usize, s.end_slot() as usize);
+                (*s, &self.traj[a..b], &self.shown[a..b])
+            })
+            .collect()
     }
 
     /// What the twin showed in each slot so far.
@@ -169,6 +186,10 @@ impl<P: Predictor> CodesignEnv<P> {
         let error = tracking_error_deg2(truth, &self.shown[shown_from..]);
         self.next_start = start + u64::from(w);
         self.k += 1;
+        self.recent.push_back(segment);
+        if self.recent.len() > 2 {
+            self.recent.pop_front();
+        }
         StepResult {
             segment,
             error,

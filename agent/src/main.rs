@@ -57,7 +57,7 @@ enum Cmd {
         /// KC-TD3 training episodes per constraint (0 skips KC-TD3; the paper: 800).
         #[arg(long, default_value_t = 0)]
         episodes: usize,
-        /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm.
+        /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm, full-state.
         #[arg(long = "also")]
         also: Vec<agent::rl::kctd3::Variant>,
         /// Write `{"rows": [...]}` here.
@@ -232,6 +232,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
                 Variant::NoDoubleQ => "kc-td3 without double Q",
                 Variant::NoActionNorm => "kc-td3 without action normalisation",
                 Variant::DdpgLag => "ddpg-lag",
+                Variant::FullState => "kc-td3 without state reduction",
             },
         ));
     }

@@ -12,6 +12,9 @@ use std::path::Path;
 pub struct Checkpoint {
     /// Format version.
     pub version: u32,
+    /// Inputs of the actor: 1 (the scalar error) or the full state of the ablation.
+    #[serde(default = "one")]
+    pub state_dim: usize,
     /// Layers, input first: weights `[out][in]`, biases `[out]`; ReLU between, then tanh on output 0
     /// and a sigmoid on output 1.
     pub layers: Vec<DenseLayer>,
@@ -27,6 +30,10 @@ pub struct Checkpoint {
     pub bound_deg2: f64,
     /// The training settings, for the record.
     pub trained_with: serde_json::Value,
+}
+
+fn one() -> usize {
+    1
 }
 
 /// Why a checkpoint could not be used.
@@ -50,6 +57,7 @@ impl Checkpoint {
     pub fn of(agent: &KcTd3, cfg: &KcTd3Config, space: ActionSpace, bound_deg2: f64) -> candle_core::Result<Self> {
         Ok(Self {
             version: 1,
+            state_dim: cfg.state_dim(),
             layers: agent.actor_layers()?,
             w_min: space.w_min,
             w_max: space.w_max,
@@ -77,7 +85,7 @@ impl Checkpoint {
     }
 
     fn check(&self) -> Result<(), CheckpointError> {
-        let mut width = 1;
+        let mut width = self.state_dim;
         for (i, (w, b)) in self.layers.iter().enumerate() {
             if w.len() != b.len() || w.iter().any(|row| row.len() != width) {
                 return Err(CheckpointError::Shape(format!("layer {i} does not take {width} inputs")));
@@ -95,9 +103,19 @@ impl Checkpoint {
         ActionSpace { w_min: self.w_min, w_max: self.w_max, n_min: self.n_min, interdependent: self.interdependent }
     }
 
-    /// The plan for the next segment after a segment error of `error_deg2`.
+    /// The plan for the next segment after a segment error of `error_deg2` (scalar-state actors;
+    /// a full-state actor needs [`Checkpoint::plan_for_state`]).
     pub fn plan(&self, error_deg2: f64) -> SegmentPlan {
-        let mut x = vec![normalise_state(error_deg2, self.bound_deg2)];
+        self.plan_for_state(&[normalise_state(error_deg2, self.bound_deg2)])
+    }
+
+    /// The plan for a state of `state_dim` numbers; a state of the wrong size gets the safe plan
+    /// (shortest segment, every sample).
+    pub fn plan_for_state(&self, state: &[f32]) -> SegmentPlan {
+        if state.len() != self.state_dim {
+            return self.space().decode([f32::NAN, f32::NAN]);
+        }
+        let mut x = state.to_vec();
         for (i, (w, b)) in self.layers.iter().enumerate() {
             let mut y: Vec<f32> =
                 w.iter().zip(b).map(|(row, bias)| row.iter().zip(&x).map(|(a, v)| a * v).sum::<f32>() + bias).collect();
@@ -124,7 +142,7 @@ mod tests {
         c.save(&path).expect("save");
         let back = Checkpoint::load(&path).expect("load");
         for e in [0.0, 0.01, 0.05, 0.3, 5.0] {
-            let by_candle = space.decode(agent.act(normalise_state(e, 0.05)).expect("act"));
+            let by_candle = space.decode(agent.act(&[normalise_state(e, 0.05)]).expect("act"));
             assert_eq!(back.plan(e), by_candle, "error {e}");
         }
     }

@@ -33,7 +33,15 @@ pub enum Variant {
     /// Plain primal–dual DDPG: one critic each, no target smoothing, no delayed actor, and the dual
     /// variable updated once an episode from the episode's average cost.
     DdpgLag,
+    /// Without state-space reduction: the state is the last two segments' true and shown joint
+    /// angles ([`FULL_STATE_DIM`] numbers) instead of the scalar error.
+    FullState,
 }
+
+/// Points per segment in the full state (each segment resampled to this many slots).
+pub const FULL_STATE_POINTS: usize = 10;
+/// Size of the full state: 2 segments x (true, shown) x points x 7 joints.
+pub const FULL_STATE_DIM: usize = 2 * 2 * FULL_STATE_POINTS * JOINTS;
 
 impl std::str::FromStr for Variant {
     type Err = String;
@@ -43,7 +51,10 @@ impl std::str::FromStr for Variant {
             "no-double-q" => Ok(Self::NoDoubleQ),
             "no-action-norm" => Ok(Self::NoActionNorm),
             "ddpg-lag" => Ok(Self::DdpgLag),
-            other => Err(format!("unknown variant `{other}` (kc-td3, no-double-q, no-action-norm, ddpg-lag)")),
+            "full-state" => Ok(Self::FullState),
+            other => {
+                Err(format!("unknown variant `{other}` (kc-td3, no-double-q, no-action-norm, full-state, ddpg-lag)"))
+            }
         }
     }
 }
@@ -87,7 +98,15 @@ pub struct KcTd3Config {
 
 impl KcTd3Config {
     fn double_q(&self) -> bool {
-        matches!(self.variant, Variant::KcTd3 | Variant::NoActionNorm)
+        matches!(self.variant, Variant::KcTd3 | Variant::NoActionNorm | Variant::FullState)
+    }
+    /// Inputs of the actor.
+    pub fn state_dim(&self) -> usize {
+        if self.variant == Variant::FullState {
+            FULL_STATE_DIM
+        } else {
+            1
+        }
     }
     fn td3_tricks(&self) -> bool {
         self.variant != Variant::DdpgLag
@@ -185,10 +204,11 @@ impl KcTd3 {
         let device = Device::Cpu;
         let mut init = init_rng(cfg.seed);
         let h = cfg.hidden;
-        let actor = Mlp::new(&[1, h, h, 2], &mut init, &device)?;
+        let dim = cfg.state_dim();
+        let actor = Mlp::new(&[dim, h, h, 2], &mut init, &device)?;
         let critics = if cfg.double_q() { 2 } else { 1 };
         let mk = |init: &mut ChaCha8Rng| -> Result<Vec<Mlp>> {
-            (0..critics).map(|_| Mlp::new(&[3, h, h, 1], init, &device)).collect()
+            (0..critics).map(|_| Mlp::new(&[dim + 2, h, h, 1], init, &device)).collect()
         };
         let reward_critics = mk(&mut init)?;
         let cost_critics = mk(&mut init)?;
@@ -222,13 +242,13 @@ impl KcTd3 {
     }
 
     /// The deterministic action for `state`.
-    pub fn act(&self, state: f32) -> Result<[f32; 2]> {
-        let s = Tensor::from_vec(vec![state], (1, 1), &self.device)?;
+    pub fn act(&self, state: &[f32]) -> Result<[f32; 2]> {
+        let s = Tensor::from_vec(state.to_vec(), (1, state.len()), &self.device)?;
         let a = Self::policy(&self.actor, &s)?.to_vec2::<f32>()?;
         Ok([a[0][0], a[0][1]])
     }
 
-    fn explore(&mut self, state: f32) -> Result<[f32; 2]> {
+    fn explore(&mut self, state: &[f32]) -> Result<[f32; 2]> {
         let a = self.act(state)?;
         let sd = self.cfg.explore_noise as f32;
         let n0: f32 = gaussian(&mut self.rng) * sd;
@@ -248,8 +268,16 @@ impl KcTd3 {
         let col = |f: &dyn Fn(&Transition) -> f32| {
             Tensor::from_vec(batch.iter().map(f).collect::<Vec<f32>>(), (n, 1), &self.device)
         };
-        let s = col(&|t| t.state)?;
-        let s2 = col(&|t| t.next_state)?;
+        let dim = self.cfg.state_dim();
+        let states = |f: &dyn Fn(&Transition) -> &Vec<f32>| {
+            Tensor::from_vec(
+                batch.iter().flat_map(|t| f(t).iter().copied()).collect::<Vec<f32>>(),
+                (n, dim),
+                &self.device,
+            )
+        };
+        let s = states(&|t| &t.state)?;
+        let s2 = states(&|t| &t.next_state)?;
         let r = col(&|t| t.reward)?;
         let c = col(&|t| t.cost)?;
         let not_done = col(&|t| if t.done { 0.0 } else { 1.0 })?;
@@ -345,6 +373,37 @@ pub fn normalise_state(error_deg2: f64, bound_deg2: f64) -> f32 {
     (error_deg2 / bound_deg2).min(10.0) as f32
 }
 
+/// The state after a step: the scalar normalised error, or the full state of the ablation.
+pub fn observe<P: Predictor>(
+    env: &CodesignEnv<P>,
+    observation_deg2: f64,
+    bound_deg2: f64,
+    variant: Variant,
+) -> Vec<f32> {
+    if variant != Variant::FullState {
+        return vec![normalise_state(observation_deg2, bound_deg2)];
+    }
+    let mut out = vec![0f32; FULL_STATE_DIM];
+    let recent = env.recent_segments();
+    let Some((_, last_truth, _)) = recent.last() else { return out };
+    let anchor = last_truth[last_truth.len() - 1];
+    // older segment first; a missing one stays zero (padding)
+    let offset = 2 - recent.len();
+    for (k, (_, truth, shown)) in recent.iter().enumerate() {
+        for (kind, series) in [truth, shown].into_iter().enumerate() {
+            for p in 0..FULL_STATE_POINTS {
+                let q = series[p * series.len() / FULL_STATE_POINTS];
+                for j in 0..JOINTS {
+                    let i = (((k + offset) * 2 + kind) * FULL_STATE_POINTS + p) * JOINTS + j;
+                    // relative to the newest true angle, in units of 0.1 rad
+                    out[i] = ((q[j] - anchor[j]) * 10.0) as f32;
+                }
+            }
+        }
+    }
+    out
+}
+
 /// One training episode's summary (a row of the training log).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct EpisodeLog {
@@ -387,22 +446,22 @@ pub fn train<P: Predictor + Clone>(
     let mut steps = 0usize;
     for episode in 0..agent.cfg.episodes {
         let mut env = CodesignEnv::new(traj.clone(), *env_cfg, predictor.clone());
-        let mut state = 0f32;
+        let mut state = vec![0f32; agent.cfg.state_dim()];
         let (mut load, mut err, mut segments) = (0.0, 0.0, 0usize);
         while !env.done() {
             let action = if steps < agent.cfg.warmup_steps {
                 [agent.rng.gen_range(-1.0..=1.0), agent.rng.gen_range(0.0..=1.0)]
             } else {
-                agent.explore(state)?
+                agent.explore(&state)?
             };
             let step = env.step(space.decode(action));
-            let next = normalise_state(step.observation, bound_deg2);
+            let next = observe(&env, step.observation, bound_deg2, agent.cfg.variant);
             agent.replay.push(Transition {
-                state,
+                state: std::mem::take(&mut state),
                 action,
                 reward: step.reward as f32,
                 cost: (step.cost / bound_deg2) as f32,
-                next_state: next,
+                next_state: next.clone(),
                 done: step.done,
             });
             state = next;
@@ -442,13 +501,13 @@ pub fn run_policy<P: Predictor>(
     bound_deg2: f64,
 ) -> Result<PolicyRun> {
     let mut env = CodesignEnv::new(traj.clone(), *env_cfg, predictor);
-    let mut state = 0f32;
+    let mut state = vec![0f32; agent.cfg.state_dim()];
     let mut trace = Vec::new();
     while !env.done() {
-        let plan = space.decode(agent.act(state)?);
+        let plan = space.decode(agent.act(&state)?);
         let step = env.step(plan);
         trace.push((step.segment.plan.segment_len_slots, step.segment.plan.samples_per_segment, step.cost));
-        state = normalise_state(step.observation, bound_deg2);
+        state = observe(&env, step.observation, bound_deg2, agent.cfg.variant);
     }
     let n = trace.len().max(1) as f64;
     Ok(PolicyRun {
@@ -481,6 +540,7 @@ mod training_tests {
     use super::*;
     use crate::codesign::channel::ChannelConfig;
     use crate::codesign::predict::LinearExtrapolation;
+    use crate::codesign::sampling::SegmentPlan;
     use crate::codesign::twin::TwinConfig;
 
     fn setup() -> (Arc<[[f64; JOINTS]]>, EnvConfig, ActionSpace) {
@@ -517,6 +577,22 @@ mod training_tests {
         assert_eq!(log_a, log_b, "same seed, same training log");
         let (c, _) = run(4);
         assert_ne!(a, c);
+    }
+
+    #[test]
+    fn the_full_state_is_two_segments_of_truth_and_twin_padded_at_the_start() {
+        let (traj, env_cfg, _) = setup();
+        let mut env = CodesignEnv::new(traj, env_cfg, LinearExtrapolation::default());
+        let step = env.step(SegmentPlan { segment_len_slots: 50, samples_per_segment: 5 });
+        let s = observe(&env, step.observation, 0.01, Variant::FullState);
+        assert_eq!(s.len(), FULL_STATE_DIM);
+        let half = FULL_STATE_DIM / 2;
+        assert!(s[..half].iter().all(|v| *v == 0.0), "no older segment yet: zero padding");
+        assert!(s[half..].iter().any(|v| *v != 0.0));
+        env.step(SegmentPlan { segment_len_slots: 60, samples_per_segment: 6 });
+        let s = observe(&env, 0.0, 0.01, Variant::FullState);
+        assert!(s[..half].iter().any(|v| *v != 0.0), "two segments now");
+        assert_eq!(observe(&env, 0.02, 0.01, Variant::KcTd3), vec![2.0]);
     }
 
     #[test]

@@ -4,10 +4,10 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
 /// One transition. Actions are the actor's normalised outputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Transition {
-    /// State (the normalised error of the last segment).
-    pub state: f32,
+    /// State (the normalised error of the last segment, or the full state of the ablation).
+    pub state: Vec<f32>,
     /// Normalised action: segment length in [-1, 1], share of samples in [0, 1].
     pub action: [f32; 2],
     /// Reward, -n/W.
@@ -15,7 +15,7 @@ pub struct Transition {
     /// Cost, e(k) / bound.
     pub cost: f32,
     /// Next state.
-    pub next_state: f32,
+    pub next_state: Vec<f32>,
     /// Whether the episode ended here.
     pub done: bool,
 }
@@ -56,7 +56,7 @@ impl ReplayBuffer {
 
     /// `n` transitions drawn uniformly with replacement.
     pub fn sample(&self, n: usize, rng: &mut ChaCha8Rng) -> Vec<Transition> {
-        (0..n).map(|_| self.items[rng.gen_range(0..self.items.len())]).collect()
+        (0..n).map(|_| self.items[rng.gen_range(0..self.items.len())].clone()).collect()
     }
 }
 
@@ -66,7 +66,14 @@ mod tests {
     use rand::SeedableRng;
 
     fn t(state: f32) -> Transition {
-        Transition { state, action: [0.0, 0.0], reward: 0.0, cost: 0.0, next_state: 0.0, done: false }
+        Transition {
+            state: vec![state],
+            action: [0.0, 0.0],
+            reward: 0.0,
+            cost: 0.0,
+            next_state: vec![0.0],
+            done: false,
+        }
     }
 
     #[test]
@@ -78,6 +85,6 @@ mod tests {
         assert_eq!(b.len(), 3);
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let s = b.sample(100, &mut rng);
-        assert!(s.iter().all(|x| x.state >= 2.0));
+        assert!(s.iter().all(|x| x.state[0] >= 2.0));
     }
 }
