@@ -21,6 +21,8 @@ pub enum PredictorKind {
     Linear,
     /// Constant-acceleration Kalman filter.
     KalmanCa,
+    /// The MLP, an ONNX model run by tract (`EvalConfig::model`).
+    Mlp,
 }
 
 impl std::str::FromStr for PredictorKind {
@@ -30,7 +32,8 @@ impl std::str::FromStr for PredictorKind {
             "hold" => Ok(Self::Hold),
             "linear" => Ok(Self::Linear),
             "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
-            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman)")),
+            "mlp" => Ok(Self::Mlp),
+            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, mlp)")),
         }
     }
 }
@@ -58,6 +61,9 @@ pub struct EvalConfig {
     pub episodes: usize,
     /// Learners to train, with their row names.
     pub learners: Vec<(Variant, &'static str)>,
+    /// The loaded ONNX predictor, for [`PredictorKind::Mlp`].
+    #[serde(skip)]
+    pub model: Option<crate::codesign::onnx_predictor::OnnxPredictor>,
 }
 
 impl EvalConfig {
@@ -127,8 +133,13 @@ fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row 
     }
 }
 
-fn with_predictor<R>(kind: PredictorKind, f: &mut dyn FnMut(&dyn PredictorFactory) -> R) -> R {
-    match kind {
+fn with_predictor<R>(cfg: &EvalConfig, f: &mut dyn FnMut(&dyn PredictorFactory) -> R) -> R {
+    match cfg.predictor {
+        PredictorKind::Mlp => match &cfg.model {
+            Some(m) => f(m),
+            // validated by the caller; fall back to the default predictor rather than panic
+            None => f(&KalmanCa::default()),
+        },
         PredictorKind::Hold => f(&Hold),
         PredictorKind::Linear => f(&LinearExtrapolation::default()),
         PredictorKind::KalmanCa => f(&KalmanCa::default()),
@@ -195,7 +206,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
     let env = cfg.env();
     let base = baselines::baseline(&t.q, &env, cfg.w_range.0);
     let mut rows = vec![row(&t.name, "baseline", 1.0, base.avg_error_deg2, &base)];
-    let outcomes = with_predictor(cfg.predictor, &mut |p| p.sweep(t, cfg));
+    let outcomes = with_predictor(cfg, &mut |p| p.sweep(t, cfg));
     for &ratio in &cfg.constraint_ratios {
         let bound = ratio * base.avg_error_deg2;
         // when no static plan meets the bound, the row shows the most accurate one (not met)
@@ -205,16 +216,16 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         }
         if cfg.episodes > 0 {
             for &(variant, name) in &cfg.learners {
-                if let Some(o) = with_predictor(cfg.predictor, &mut |p| p.kctd3(t, cfg, bound, variant)) {
+                if let Some(o) = with_predictor(cfg, &mut |p| p.kctd3(t, cfg, bound, variant)) {
                     rows.push(row(&t.name, name, ratio, bound, &o));
                 }
             }
         }
-        match with_predictor(cfg.predictor, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
+        match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
             Some(o) => rows.push(row(&t.name, "deadband", ratio, bound, &o)),
             // even the finest threshold misses the bound: show the finest (not met)
             None => {
-                let o = with_predictor(cfg.predictor, &mut |p| p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize));
+                let o = with_predictor(cfg, &mut |p| p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize));
                 rows.push(row(&t.name, "deadband", ratio, bound, &o));
             }
         }

@@ -8,5 +8,7 @@ pub mod baselines;
 pub mod codesign;
 pub mod env;
 pub mod eval;
+pub mod onnx;
+pub mod predictor_training;
 pub mod rl;
 pub mod trajectory;

@@ -16,6 +16,9 @@ struct Cli {
 enum Cmd {
     /// Train KC-TD3 (or an ablation) on a trajectory; write the training log (CSV) and the actor.
     Train(TrainArgs),
+    /// Train the MLP predictor on star sessions, write it as ONNX, compare it with the others on a
+    /// held-out session and the recordings.
+    TrainPredictor(TrainPredictorArgs),
     /// The paper's Table II on a trajectory (the star session by default).
     Eval {
         /// A trajectory CSV (joints `t_s,q1..q7`, or an end-effector path `t_s,x,y,z`).
@@ -45,9 +48,12 @@ enum Cmd {
         /// Packet loss probability.
         #[arg(long, default_value_t = 0.0)]
         loss: f64,
-        /// Twin predictor: hold, linear, kalman.
+        /// Twin predictor: hold, linear, kalman, mlp (the ONNX model of --model).
         #[arg(long, default_value = "kalman")]
         predictor: PredictorKind,
+        /// The ONNX predictor for --predictor mlp.
+        #[arg(long, default_value = "models/mlp-predictor.onnx")]
+        model: PathBuf,
         /// Largest segment, slots (the smallest is D_max).
         #[arg(long, default_value_t = 100)]
         w_max: u32,
@@ -64,6 +70,92 @@ enum Cmd {
         #[arg(long)]
         json: Option<PathBuf>,
     },
+}
+
+/// Arguments of `agent train-predictor`.
+#[derive(Debug, clap::Args)]
+struct TrainPredictorArgs {
+    /// Where to write the model.
+    #[arg(long, default_value = "models/mlp-predictor.onnx")]
+    out: PathBuf,
+    /// Training sessions (star, seeds 101..).
+    #[arg(long, default_value_t = 8)]
+    sessions: u64,
+    /// Adam steps.
+    #[arg(long, default_value_t = 3000)]
+    steps: usize,
+    /// Seed of the networks and sampling.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write the held-out comparison as JSON here.
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
+fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
+    use agent::codesign::onnx_predictor::{OnnxPredictor, DEFAULT_SCALE};
+    use agent::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
+    use agent::predictor_training::{held_out_cases, horizon_errors, train_mlp, MlpTrainConfig};
+    let cfg = MlpTrainConfig { steps: a.steps, seed: a.seed, ..MlpTrainConfig::default() };
+    eprintln!("agent: simulating {} star sessions for training ...", a.sessions);
+    let trajs: Vec<_> =
+        (0..a.sessions).map(|k| agent::trajectory::star(101 + k, 20.0).map(|t| t.q)).collect::<Result<_, _>>()?;
+    let start = std::time::Instant::now();
+    let (layers, loss) = train_mlp(&trajs, &cfg)?;
+    eprintln!("agent: {} Adam steps in {:.1} s, final loss {loss:.3e}", cfg.steps, start.elapsed().as_secs_f64());
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    let meta = [
+        ("twinsync.scale", DEFAULT_SCALE.to_string()),
+        ("twinsync.convention", "input [batch, L_in]: last L_in rebuilt angles of one joint minus the newest, times scale; output [batch, H]: next H angles minus the newest, times scale".to_string()),
+        ("twinsync.trained_on", format!("star sessions, seeds 101..={}, histories rebuilt from samples {}..={} ms apart", 100 + a.sessions, cfg.spacing.0, cfg.spacing.1)),
+    ];
+    agent::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
+    let mut mlp = OnnxPredictor::load(&a.out)?;
+    let held_out = vec![
+        ("star seed 99 (held out)".to_string(), agent::trajectory::star(99, 20.0)?.q),
+        (
+            "UNIMORE rec 0".to_string(),
+            agent::trajectory::ee_path_csv(
+                std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../testdata/unimore-symbol17-rec0-6s.csv")),
+                None,
+                1.43,
+                1,
+            )?
+            .q,
+        ),
+    ];
+    let horizons = [10, 25, 50, 100, 150, 200, 250];
+    let mut report = Vec::new();
+    for (name, traj) in &held_out {
+        for spacing in [10, 35] {
+            let cases = held_out_cases(traj, 400, spacing, cfg.input_len, cfg.horizon, 7);
+            println!("{name}, samples {spacing} ms apart: prediction MSE (deg^2) at horizon (ms)");
+            println!("  {:<12} {}", "predictor", horizons.iter().map(|h| format!("{h:>10}")).collect::<String>());
+            let mut preds: Vec<Box<dyn Predictor>> = vec![
+                Box::new(Hold),
+                Box::new(LinearExtrapolation::default()),
+                Box::new(KalmanCa::default()),
+                Box::new(mlp.clone()),
+            ];
+            for p in preds.iter_mut() {
+                let e = horizon_errors(p.as_mut(), &cases, &horizons);
+                println!(
+                    "  {:<12} {}",
+                    e.predictor,
+                    e.by_horizon.iter().map(|(_, v)| format!("{v:>10.3e}")).collect::<String>()
+                );
+                report.push(serde_json::json!({ "session": name, "spacing_ms": spacing, "predictor": e.predictor, "mse_deg2_by_horizon_ms": e.by_horizon }));
+            }
+        }
+    }
+    anyhow::ensure!(mlp.failures() == 0, "the ONNX model failed to run {} times", mlp.failures());
+    if let Some(p) = a.json {
+        std::fs::write(p, serde_json::to_string_pretty(&serde_json::json!({ "rows": report }))?)?;
+    }
+    println!("wrote {}", a.out.display());
+    Ok(())
 }
 
 /// Arguments of `agent train`.
@@ -126,6 +218,7 @@ fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         seed: a.seed,
         episodes: a.episodes,
         learners: Vec::new(),
+        model: None,
     };
     let env = cfg.env();
     let base = agent::baselines::baseline(&t.q, &env, w_min).avg_error_deg2;
@@ -197,6 +290,7 @@ fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
         Cmd::Train(args) => train_cmd(args),
+        Cmd::TrainPredictor(args) => train_predictor_cmd(args),
         eval @ Cmd::Eval { .. } => eval_cmd(eval),
     }
 }
@@ -213,6 +307,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
         delay_ms,
         loss,
         predictor,
+        model,
         w_max,
         w_step,
         episodes,
@@ -221,6 +316,10 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
     } = cmd
     else {
         anyhow::bail!("internal: not an eval command");
+    };
+    let onnx_model = match predictor {
+        PredictorKind::Mlp => Some(agent::codesign::onnx_predictor::OnnxPredictor::load(&model)?),
+        _ => None,
     };
     let mut learners = vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")];
     for v in also {
@@ -261,6 +360,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
             seed,
             episodes,
             learners: learners.clone(),
+            model: onnx_model.clone(),
         };
         let (base, rows) = table(&t, &cfg);
         println!("{} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2", t.name);

@@ -277,7 +277,9 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         self.shared.counters.ticks.fetch_add(1, Relaxed);
 
         let tick_ns = t1.saturating_sub(t0);
-        if timing.lateness_ns.unwrap_or(0) + tick_ns > PERIOD_NS {
+        // An overrun is a tick that ends after the next deadline: only meaningful against a real
+        // deadline (on the virtual clock a preempted test machine is not an overrun).
+        if timing.lateness_ns.is_some_and(|l| l + tick_ns > PERIOD_NS) {
             self.shared.counters.overruns.fetch_add(1, Relaxed);
         }
         if late {

@@ -4,6 +4,7 @@
 
 pub mod channel;
 pub mod error;
+pub mod onnx_predictor;
 pub mod outage;
 pub mod predict;
 pub mod reconstruct;

@@ -1,0 +1,97 @@
+//! A predictor that is an ONNX model, run by tract.
+//!
+//! Convention (what a PyTorch export must follow to drop in): one input `[batch, L_in]` float, one
+//! output `[batch, H]` float; each row is one joint. Input row: the last `L_in` rebuilt angles of
+//! the joint, oldest first, minus the newest one, times `scale`; output row: the next `H` angles
+//! minus the newest one, times `scale`. `scale` is the metadata property `twinsync.scale`
+//! (default 10: units of 0.1 rad). The twin runs all seven joints as one batch.
+
+use crate::codesign::predict::Predictor;
+use crate::codesign::JOINTS;
+use crate::onnx::{self, OnnxError, Plan};
+use std::path::Path;
+
+/// Scale when the model's metadata does not say.
+pub const DEFAULT_SCALE: f64 = 10.0;
+
+/// An ONNX predictor.
+#[derive(Clone)]
+pub struct OnnxPredictor {
+    plan: Plan,
+    input_len: usize,
+    horizon: usize,
+    scale: f64,
+    failures: u64,
+}
+
+impl core::fmt::Debug for OnnxPredictor {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("OnnxPredictor")
+            .field("input_len", &self.input_len)
+            .field("horizon", &self.horizon)
+            .field("scale", &self.scale)
+            .finish()
+    }
+}
+
+impl OnnxPredictor {
+    /// Loads a model that follows the convention.
+    pub fn load(path: &Path) -> Result<Self, OnnxError> {
+        let iface = onnx::interface(path)?;
+        let scale = match iface.metadata.iter().find(|(k, _)| k == "twinsync.scale") {
+            Some((_, v)) => {
+                v.parse::<f64>().ok().filter(|s| s.is_finite() && *s > 0.0).ok_or_else(|| OnnxError::Convention {
+                    path: path.display().to_string(),
+                    message: format!("twinsync.scale `{v}` is not a positive number"),
+                })?
+            }
+            None => DEFAULT_SCALE,
+        };
+        let plan = onnx::load(path, JOINTS, iface.input_width)?;
+        Ok(Self { plan, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0 })
+    }
+
+    /// Slots the model predicts.
+    pub fn horizon(&self) -> usize {
+        self.horizon
+    }
+
+    /// Runs that failed (the prediction then holds the last value).
+    pub fn failures(&self) -> u64 {
+        self.failures
+    }
+}
+
+impl Predictor for OnnxPredictor {
+    fn name(&self) -> &'static str {
+        "mlp-onnx"
+    }
+    fn input_len(&self) -> usize {
+        self.input_len
+    }
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+        out.clear();
+        let last = history[history.len() - 1];
+        let l = self.input_len;
+        let mut input = Vec::with_capacity(JOINTS * l);
+        for j in 0..JOINTS {
+            for i in 0..l {
+                // pad on the left with the oldest sample when the history is short
+                let k = (history.len() + i).saturating_sub(l);
+                input.push(((history[k.min(history.len() - 1)][j] - last[j]) * self.scale) as f32);
+            }
+        }
+        match onnx::run(&self.plan, input, JOINTS, l) {
+            Ok(y) if y.len() == JOINTS * self.horizon => {
+                for s in 0..horizon {
+                    let s = s.min(self.horizon - 1);
+                    out.push(core::array::from_fn(|j| last[j] + f64::from(y[j * self.horizon + s]) / self.scale));
+                }
+            }
+            _ => {
+                self.failures += 1;
+                out.extend(std::iter::repeat_n(last, horizon));
+            }
+        }
+    }
+}

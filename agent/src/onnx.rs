@@ -1,0 +1,325 @@
+//! Dense networks to ONNX and back: written with the protobuf types tract-onnx ships
+//! (`tract_onnx::pb`, encoded with prost), run with tract.
+//!
+//! The graph is what PyTorch exports for a stack of `nn.Linear` + `nn.ReLU`: `Gemm(transB = 1)`
+//! with `[out, in]` weights, `Relu` between, a symbolic batch dimension.
+
+use crate::rl::nets::DenseLayer;
+use prost::Message;
+use std::path::Path;
+use tract_onnx::pb;
+
+/// Why a model could not be written or read.
+#[derive(Debug, thiserror::Error)]
+pub enum OnnxError {
+    /// File system.
+    #[error("{path}: {message}")]
+    Io {
+        /// File.
+        path: String,
+        /// What happened.
+        message: String,
+    },
+    /// Not a model of the expected convention.
+    #[error("{path}: {message}")]
+    Convention {
+        /// File.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// tract refused it.
+    #[error("{path}: tract: {message}")]
+    Tract {
+        /// File.
+        path: String,
+        /// tract's error.
+        message: String,
+    },
+}
+
+fn value_info(name: &str, width: usize) -> pb::ValueInfoProto {
+    use pb::tensor_shape_proto::{dimension::Value, Dimension};
+    let dim = |v: Value| Dimension { denotation: String::new(), value: Some(v) };
+    pb::ValueInfoProto {
+        name: name.into(),
+        r#type: Some(pb::TypeProto {
+            denotation: String::new(),
+            value: Some(pb::type_proto::Value::TensorType(pb::type_proto::Tensor {
+                elem_type: pb::tensor_proto::DataType::Float as i32,
+                shape: Some(pb::TensorShapeProto {
+                    dim: vec![dim(Value::DimParam("batch".into())), dim(Value::DimValue(width as i64))],
+                }),
+            })),
+        }),
+        doc_string: String::new(),
+    }
+}
+
+fn tensor(name: &str, dims: &[usize], data: Vec<f32>) -> pb::TensorProto {
+    pb::TensorProto {
+        dims: dims.iter().map(|d| *d as i64).collect(),
+        data_type: pb::tensor_proto::DataType::Float as i32,
+        float_data: data,
+        name: name.into(),
+        ..Default::default()
+    }
+}
+
+/// The ONNX bytes of a dense ReLU network `layers` (input first) from `input` to `output`, with
+/// `metadata` as the model's metadata properties.
+pub fn dense_to_onnx(layers: &[DenseLayer], input: &str, output: &str, metadata: &[(&str, String)]) -> Vec<u8> {
+    let mut nodes = Vec::new();
+    let mut inits = Vec::new();
+    let mut x = input.to_string();
+    for (i, (w, b)) in layers.iter().enumerate() {
+        let (out_dim, in_dim) = (w.len(), w.first().map_or(0, Vec::len));
+        inits.push(tensor(&format!("w{i}"), &[out_dim, in_dim], w.iter().flatten().copied().collect()));
+        inits.push(tensor(&format!("b{i}"), &[out_dim], b.clone()));
+        let last = i + 1 == layers.len();
+        let y = if last { output.to_string() } else { format!("gemm{i}") };
+        nodes.push(pb::NodeProto {
+            input: vec![x.clone(), format!("w{i}"), format!("b{i}")],
+            output: vec![y.clone()],
+            name: format!("linear{i}"),
+            op_type: "Gemm".into(),
+            attribute: vec![pb::AttributeProto {
+                name: "transB".into(),
+                i: 1,
+                r#type: pb::attribute_proto::AttributeType::Int as i32,
+                ..Default::default()
+            }],
+            ..Default::default()
+        });
+        x = y;
+        if !last {
+            let r = format!("relu{i}");
+            nodes.push(pb::NodeProto {
+                input: vec![x.clone()],
+                output: vec![r.clone()],
+                name: r.clone(),
+                op_type: "Relu".into(),
+                ..Default::default()
+            });
+            x = r;
+        }
+    }
+    let in_w = layers.first().and_then(|l| l.0.first()).map_or(0, Vec::len);
+    let out_w = layers.last().map_or(0, |l| l.1.len());
+    let model = pb::ModelProto {
+        ir_version: 8,
+        opset_import: vec![pb::OperatorSetIdProto { domain: String::new(), version: 13 }],
+        producer_name: "twinsync".into(),
+        producer_version: env!("CARGO_PKG_VERSION").into(),
+        graph: Some(pb::GraphProto {
+            node: nodes,
+            name: "twinsync-dense".into(),
+            initializer: inits,
+            input: vec![value_info(input, in_w)],
+            output: vec![value_info(output, out_w)],
+            ..Default::default()
+        }),
+        metadata_props: metadata
+            .iter()
+            .map(|(k, v)| pb::StringStringEntryProto { key: (*k).into(), value: v.clone() })
+            .collect(),
+        ..Default::default()
+    };
+    model.encode_to_vec()
+}
+
+/// Writes [`dense_to_onnx`] to `path`.
+pub fn write_dense(
+    path: &Path,
+    layers: &[DenseLayer],
+    input: &str,
+    output: &str,
+    metadata: &[(&str, String)],
+) -> Result<(), OnnxError> {
+    std::fs::write(path, dense_to_onnx(layers, input, output, metadata))
+        .map_err(|e| OnnxError::Io { path: path.display().to_string(), message: e.to_string() })
+}
+
+/// What the file says about its interface: input and output widths and metadata.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Interface {
+    /// Width of the (only) input, after the batch dimension.
+    pub input_width: usize,
+    /// Width of the first output.
+    pub output_width: usize,
+    /// Metadata properties.
+    pub metadata: Vec<(String, String)>,
+}
+
+fn width_of(v: &pb::ValueInfoProto) -> Option<usize> {
+    let pb::type_proto::Value::TensorType(t) = v.r#type.as_ref()?.value.as_ref()?;
+    let dims = &t.shape.as_ref()?.dim;
+    match dims.get(1)?.value.as_ref()? {
+        pb::tensor_shape_proto::dimension::Value::DimValue(d) if *d > 0 && dims.len() == 2 => Some(*d as usize),
+        _ => None,
+    }
+}
+
+/// Reads the interface of an ONNX file: one input `[batch, n]`, an output `[batch, m]`.
+pub fn interface(path: &Path) -> Result<Interface, OnnxError> {
+    let p = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| OnnxError::Io { path: p.clone(), message: e.to_string() })?;
+    let model = pb::ModelProto::decode(bytes.as_slice())
+        .map_err(|e| OnnxError::Convention { path: p.clone(), message: format!("not an ONNX model: {e}") })?;
+    let graph =
+        model.graph.as_ref().ok_or_else(|| OnnxError::Convention { path: p.clone(), message: "no graph".into() })?;
+    let initialisers: Vec<&str> = graph.initializer.iter().map(|t| t.name.as_str()).collect();
+    let inputs: Vec<&pb::ValueInfoProto> =
+        graph.input.iter().filter(|i| !initialisers.contains(&i.name.as_str())).collect();
+    let bad = |m: &str| OnnxError::Convention { path: p.clone(), message: m.to_string() };
+    let [input] = inputs.as_slice() else { return Err(bad("expected exactly one input")) };
+    let input_width = width_of(input).ok_or_else(|| bad("the input must be float [batch, n] with n fixed"))?;
+    let output_width = graph
+        .output
+        .first()
+        .and_then(width_of)
+        .ok_or_else(|| bad("the output must be float [batch, m] with m fixed"))?;
+    Ok(Interface {
+        input_width,
+        output_width,
+        metadata: model.metadata_props.iter().map(|e| (e.key.clone(), e.value.clone())).collect(),
+    })
+}
+
+/// A loaded model, optimised by tract for a fixed batch.
+pub type Plan = std::sync::Arc<tract_onnx::prelude::TypedRunnableModel>;
+
+/// Loads `path` into tract for inputs of `[batch, input_width]`.
+pub fn load(path: &Path, batch: usize, input_width: usize) -> Result<Plan, OnnxError> {
+    use tract_onnx::prelude::*;
+    let p = path.display().to_string();
+    let t = |e: TractError| OnnxError::Tract { path: p.clone(), message: format!("{e:#}") };
+    let model = tract_onnx::onnx()
+        .model_for_path(path)
+        .map_err(t)?
+        .with_input_fact(0, f32::fact([batch, input_width]).into())
+        .map_err(t)?
+        .into_optimized()
+        .map_err(t)?
+        .into_runnable()
+        .map_err(t)?;
+    Ok(model)
+}
+
+/// Runs a loaded plan on `[batch, width]` row-major input; returns the first output, row-major.
+pub fn run(plan: &Plan, input: Vec<f32>, batch: usize, width: usize) -> Result<Vec<f32>, String> {
+    use tract_onnx::prelude::*;
+    let x: Tensor = tract_ndarray::Array2::from_shape_vec((batch, width), input).map_err(|e| e.to_string())?.into();
+    let out = plan.run(tvec!(x.into())).map_err(|e| format!("{e:#}"))?;
+    let view = out[0].to_plain_array_view::<f32>().map_err(|e| format!("{e:#}"))?;
+    Ok(view.iter().copied().collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codesign::onnx_predictor::OnnxPredictor;
+    use crate::codesign::predict::Predictor;
+    use crate::codesign::JOINTS;
+
+    fn layers() -> Vec<DenseLayer> {
+        // 4 inputs -> 3 hidden (ReLU) -> 2 outputs, small exact numbers
+        vec![
+            (vec![vec![1.0, 0.0, 0.0, -1.0], vec![0.5, 0.5, 0.0, 0.0], vec![-1.0, 0.0, 0.0, 0.0]], vec![0.0, 0.1, 0.0]),
+            (vec![vec![1.0, 1.0, 1.0], vec![0.0, 2.0, 0.0]], vec![0.0, -0.5]),
+        ]
+    }
+
+    fn forward(l: &[DenseLayer], x: &[f32]) -> Vec<f32> {
+        let mut x = x.to_vec();
+        for (i, (w, b)) in l.iter().enumerate() {
+            x = w.iter().zip(b).map(|(r, b)| r.iter().zip(&x).map(|(a, v)| a * v).sum::<f32>() + b).collect();
+            if i + 1 < l.len() {
+                x.iter_mut().for_each(|v| *v = v.max(0.0));
+            }
+        }
+        x
+    }
+
+    fn temp(name: &str) -> std::path::PathBuf {
+        std::env::temp_dir().join(format!("agent-onnx-{}-{name}", std::process::id()))
+    }
+
+    #[test]
+    fn a_written_network_runs_in_tract_with_the_same_outputs() {
+        let path = temp("dense.onnx");
+        write_dense(&path, &layers(), "x", "y", &[("twinsync.scale", "10".into())]).expect("write");
+        let iface = interface(&path).expect("interface");
+        assert_eq!((iface.input_width, iface.output_width), (4, 2));
+        let plan = load(&path, 2, 4).expect("tract loads it");
+        let input = vec![1.0, 2.0, 3.0, 4.0, -1.0, 0.5, 0.0, 2.0];
+        let y = run(&plan, input.clone(), 2, 4).expect("runs");
+        let expect: Vec<f32> = input.chunks(4).flat_map(|r| forward(&layers(), r)).collect();
+        for (a, b) in y.iter().zip(&expect) {
+            assert!((a - b).abs() < 1e-6, "{y:?} vs {expect:?}");
+        }
+    }
+
+    /// The shape of graph `torch.onnx.export` writes for `nn.Linear` when it does not fuse to Gemm:
+    /// MatMul with `[in, out]` weights, then Add; no twinsync metadata.
+    fn pytorch_style(path: &std::path::Path, l_in: usize, h: usize) {
+        let w: Vec<f32> = (0..l_in * h).map(|k| if k % (h + 1) == 0 { 1.0 } else { 0.0 }).collect();
+        let graph = pb::GraphProto {
+            node: vec![
+                pb::NodeProto {
+                    input: vec!["input.1".into(), "weight_t".into()],
+                    output: vec!["mm".into()],
+                    op_type: "MatMul".into(),
+                    name: "/fc/MatMul".into(),
+                    ..Default::default()
+                },
+                pb::NodeProto {
+                    input: vec!["mm".into(), "bias".into()],
+                    output: vec!["out".into()],
+                    op_type: "Add".into(),
+                    name: "/fc/Add".into(),
+                    ..Default::default()
+                },
+            ],
+            name: "main_graph".into(),
+            initializer: vec![tensor("weight_t", &[l_in, h], w), tensor("bias", &[h], vec![0.0; h])],
+            input: vec![value_info("input.1", l_in)],
+            output: vec![value_info("out", h)],
+            ..Default::default()
+        };
+        let model = pb::ModelProto {
+            ir_version: 7,
+            opset_import: vec![pb::OperatorSetIdProto { domain: String::new(), version: 17 }],
+            producer_name: "pytorch".into(),
+            graph: Some(graph),
+            ..Default::default()
+        };
+        std::fs::write(path, model.encode_to_vec()).expect("write");
+    }
+
+    #[test]
+    fn a_pytorch_style_export_drops_in_as_a_predictor() {
+        // a "predictor" that copies input slot k to output slot k: with L_in = H = 8 it repeats
+        // the last eight slots (relative to the newest), which is easy to check
+        let path = temp("torch.onnx");
+        pytorch_style(&path, 8, 8);
+        let mut p = OnnxPredictor::load(&path).expect("loads without twinsync metadata");
+        assert_eq!((p.input_len(), p.horizon()), (8, 8));
+        let history: Vec<[f64; JOINTS]> = (0..8).map(|i| [i as f64 * 0.01; JOINTS]).collect();
+        let mut out = Vec::new();
+        p.predict(&history, 8, &mut out);
+        assert_eq!(p.failures(), 0);
+        // output s = input s = history[s] - last; plus last back: history[s]
+        for (s, q) in out.iter().enumerate() {
+            assert!((q[3] - history[s][3]).abs() < 1e-6, "slot {s}: {}", q[3]);
+        }
+    }
+
+    #[test]
+    fn files_that_break_the_convention_are_refused_clearly() {
+        let path = temp("junk.onnx");
+        std::fs::write(&path, b"\x08\x01garbage that is not protobuf \xff\xff").expect("write");
+        assert!(matches!(interface(&path), Err(OnnxError::Convention { .. })));
+        assert!(matches!(OnnxPredictor::load(std::path::Path::new("/nonexistent.onnx")), Err(OnnxError::Io { .. })));
+    }
+}
