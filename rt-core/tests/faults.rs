@@ -168,16 +168,18 @@ fn a_six_joint_recording_replays_with_its_gaps_filled_and_reported() {
     assert!(run.frames.iter().all(|f| within_position_limits(&f.q_cmd_rad) && f.reflex == 0));
 }
 
+/// A whole session (as `rt-core` runs it) from a TOML config.
+fn session(toml: &str) -> rt_core::session::SessionSummary {
+    let file = rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml");
+    let s = rt_core::config::Settings::from_file_config(&file).expect("valid");
+    rt_core::session::run_session(&s, std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false))).expect("session")
+}
+
 #[test]
 fn auto_recovery_clears_a_reflex_and_the_session_goes_on() {
     let toml = "[session]\nduration = \"3s\"\nclock = \"virtual\"\nseed = 8\n[control]\nauto-recover = 1\n[ipc]\nenabled = false\n\
                 [[faults]]\nkind = \"reflex\"\nat-ms = 1000\nreflex = \"cartesian_reflex\"\n[[faults]]\nkind = \"reflex\"\nat-ms = 2000\nreflex = \"cartesian_reflex\"\n";
-    let s = rt_core::config::Settings::from_file_config(
-        &rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml"),
-    )
-    .expect("valid");
-    let summary = rt_core::session::run_session(&s, std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)))
-        .expect("session");
+    let summary = session(toml);
     // the first reflex is recovered from, the second (past the budget of one) ends the session
     assert_eq!(summary.reflexes_recovered, vec!["cartesian_reflex"]);
     assert_eq!(summary.end, "reflex");
@@ -190,12 +192,7 @@ fn after_recovering_from_a_long_stall_the_motion_restarts_cleanly() {
     // right after recovering from communication_constraints_violation
     let toml = "[session]\nduration = \"4s\"\nclock = \"virtual\"\nseed = 8\n[control]\nauto-recover = 5\n[ipc]\nenabled = false\n\
                 [[faults]]\nkind = \"stall\"\nat-ms = 1500\ncycles = 30\n";
-    let s = rt_core::config::Settings::from_file_config(
-        &rt_core::config::FileConfig::parse(toml, std::path::Path::new("t.toml")).expect("toml"),
-    )
-    .expect("valid");
-    let summary = rt_core::session::run_session(&s, std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)))
-        .expect("session");
+    let summary = session(toml);
     assert_eq!(summary.reflexes_recovered, vec!["communication_constraints_violation"]);
     assert_eq!(summary.end, "finished", "{:?}", summary.error);
 }
