@@ -112,7 +112,7 @@ fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
         ("twinsync.trained_on", format!("star sessions, seeds 101..={}, histories rebuilt from samples {}..={} ms apart", 100 + a.sessions, cfg.spacing.0, cfg.spacing.1)),
     ];
     agent::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
-    let mut mlp = OnnxPredictor::load(&a.out)?;
+    let mlp = OnnxPredictor::load(&a.out)?;
     let held_out = vec![
         ("star seed 99 (held out)".to_string(), agent::trajectory::star(99, 20.0)?.q),
         (
