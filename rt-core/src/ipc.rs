@@ -100,22 +100,39 @@ fn service_name(name: &str) -> Result<ServiceName, IpcError> {
     name.try_into().map_err(|e| err("name service", name, e))
 }
 
+/// Capacities of one service. Every twinsync service also has safe overflow on and room for 32
+/// nodes, so every process opens it with the same settings.
+struct Capacity {
+    publishers: usize,
+    subscribers: usize,
+    history: usize,
+    buffer: usize,
+}
+
+fn open_service<T: core::fmt::Debug + ZeroCopySend>(
+    node: &Node<ipc::Service>,
+    name: &str,
+    c: Capacity,
+) -> Result<PortFactory<ipc::Service, T, ()>, IpcError> {
+    node.service_builder(&service_name(name)?)
+        .publish_subscribe::<T>()
+        .max_publishers(c.publishers)
+        .max_subscribers(c.subscribers)
+        .max_nodes(32)
+        .history_size(c.history)
+        .subscriber_max_buffer_size(c.buffer)
+        .enable_safe_overflow(true)
+        .open_or_create()
+        .map_err(|e| err("open service", name, e))
+}
+
 /// The joint-frame service (created or opened with the settings every process shares).
 pub fn joint_frame_service(
     node: &Node<ipc::Service>,
     names: &ServiceNames,
 ) -> Result<PortFactory<ipc::Service, JointFrame, ()>, IpcError> {
-    let name = names.joint_frames();
-    node.service_builder(&service_name(&name)?)
-        .publish_subscribe::<JointFrame>()
-        .max_publishers(2)
-        .max_subscribers(16)
-        .max_nodes(32)
-        .history_size(0)
-        .subscriber_max_buffer_size(FRAME_BUFFER_MAX)
-        .enable_safe_overflow(true)
-        .open_or_create()
-        .map_err(|e| err("open service", &name, e))
+    let c = Capacity { publishers: 2, subscribers: 16, history: 0, buffer: FRAME_BUFFER_MAX };
+    open_service(node, &names.joint_frames(), c)
 }
 
 /// The teleop-target service.
@@ -123,17 +140,7 @@ pub fn teleop_target_service(
     node: &Node<ipc::Service>,
     names: &ServiceNames,
 ) -> Result<PortFactory<ipc::Service, TeleopTarget, ()>, IpcError> {
-    let name = names.teleop_targets();
-    node.service_builder(&service_name(&name)?)
-        .publish_subscribe::<TeleopTarget>()
-        .max_publishers(4)
-        .max_subscribers(4)
-        .max_nodes(32)
-        .history_size(0)
-        .subscriber_max_buffer_size(16)
-        .enable_safe_overflow(true)
-        .open_or_create()
-        .map_err(|e| err("open service", &name, e))
+    open_service(node, &names.teleop_targets(), Capacity { publishers: 4, subscribers: 4, history: 0, buffer: 16 })
 }
 
 /// The loop-health service; late subscribers get the last publication.
@@ -141,17 +148,7 @@ pub fn rt_stats_service(
     node: &Node<ipc::Service>,
     names: &ServiceNames,
 ) -> Result<PortFactory<ipc::Service, RtStats, ()>, IpcError> {
-    let name = names.rt_stats();
-    node.service_builder(&service_name(&name)?)
-        .publish_subscribe::<RtStats>()
-        .max_publishers(2)
-        .max_subscribers(16)
-        .max_nodes(32)
-        .history_size(1)
-        .subscriber_max_buffer_size(4)
-        .enable_safe_overflow(true)
-        .open_or_create()
-        .map_err(|e| err("open service", &name, e))
+    open_service(node, &names.rt_stats(), Capacity { publishers: 2, subscribers: 16, history: 1, buffer: 4 })
 }
 
 /// A subscriber to joint frames buffering up to `buffer` frames (at most [`FRAME_BUFFER_MAX`]).

@@ -5,7 +5,7 @@ use crate::backend::{BackendError, RobotBackend};
 use crate::config::{Settings, Source};
 use crate::frames::JointFrame;
 use crate::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
-use crate::ports::{FrameSink, MemorySink, NoTargets, NullSink, PublishError, StreamTargets, TargetInput};
+use crate::ports::{MemorySink, NoTargets, StreamTargets, TargetInput};
 use crate::rt::{self, RtReport};
 use crate::sim::{SimBackend, SimBackendConfig};
 use crate::stats::{self, PercentilesUs, StatsOutcome, TickShared};
@@ -150,21 +150,6 @@ pub fn build_stream(
     })
 }
 
-/// A sink that publishes and, optionally, records.
-enum Sink {
-    Ipc(IpcFrameSink),
-    Null(NullSink),
-}
-
-impl FrameSink for Sink {
-    fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
-        match self {
-            Sink::Ipc(s) => s.publish(frame),
-            Sink::Null(s) => s.publish(frame),
-        }
-    }
-}
-
 enum Input<'a> {
     Stream(StreamTargets<'a>),
     Ipc(IpcTargets),
@@ -207,10 +192,8 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             || -> Result<LoopResult, SessionError> {
                 // Ports first (they allocate), then RT setup, then the loop.
                 let node = if settings.ipc { Some(ipc::create_node("twinsync-rt-core")?) } else { None };
-                let sink = match &node {
-                    Some(n) => Sink::Ipc(IpcFrameSink::new(n, &names)?),
-                    None => Sink::Null(NullSink),
-                };
+                // no IPC: frames go nowhere (`None` is a sink that takes everything)
+                let sink = node.as_ref().map(|n| IpcFrameSink::new(n, &names)).transpose()?;
                 let input = match (&settings.source, &stream, &node) {
                     (Source::Ipc, _, Some(n)) => Input::Ipc(IpcTargets::new(n, &names)?),
                     (_, Some((s, _)), _) => Input::Stream(StreamTargets::new(s.cursor())),

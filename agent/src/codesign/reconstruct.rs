@@ -59,14 +59,10 @@ pub fn rebuild(kind: Reconstruction, points: &[Point], before: Option<&[f64; JOI
                 // tangents from the neighbours, scaled to the uneven spacing
                 let p0 = match (i, before) {
                     (0, Some(bq)) => core::array::from_fn(|j| a.q[j] + (bq[j] - a.q[j]) * (b.slot - a.slot) as f64),
-                    (0, None) => extrapolate_to(&b.q, &a.q, 1.0, 1.0),
+                    (0, None) => mirror(&b.q, &a.q),
                     _ => rescale(&points[i - 1], a, b),
                 };
-                let p3 = if i + 2 < points.len() {
-                    rescale(&points[i + 2], b, a)
-                } else {
-                    extrapolate_to(&a.q, &b.q, 1.0, 1.0)
-                };
+                let p3 = if i + 2 < points.len() { rescale(&points[i + 2], b, a) } else { mirror(&a.q, &b.q) };
                 catmull_rom(&p0, &a.q, &b.q, &p3, t)
             }
         });
@@ -77,9 +73,9 @@ fn lerp(a: &[f64; JOINTS], b: &[f64; JOINTS], t: f64) -> [f64; JOINTS] {
     core::array::from_fn(|j| a[j] + (b[j] - a[j]) * t)
 }
 
-/// The point a step of `to - from` (scaled by `span / step`) beyond `to`.
-fn extrapolate_to(from: &[f64; JOINTS], to: &[f64; JOINTS], step: f64, span: f64) -> [f64; JOINTS] {
-    core::array::from_fn(|j| to[j] + (to[j] - from[j]) * span / step)
+/// `from` mirrored about `to`: the next point of the line through both, one spacing on.
+fn mirror(from: &[f64; JOINTS], to: &[f64; JOINTS]) -> [f64; JOINTS] {
+    core::array::from_fn(|j| 2.0 * to[j] - from[j])
 }
 
 /// Neighbour `n` of the interval (`near`, `far`), moved along its line to the interval's spacing.
