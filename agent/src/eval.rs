@@ -64,6 +64,9 @@ pub struct EvalConfig {
     /// The loaded ONNX predictor, for [`PredictorKind::Mlp`].
     #[serde(skip)]
     pub model: Option<crate::codesign::onnx_predictor::OnnxPredictor>,
+    /// Where learners keep their training logs, checkpoints and outcomes (and where finished
+    /// runs are read back from instead of trained again).
+    pub out_dir: Option<std::path::PathBuf>,
 }
 
 impl EvalConfig {
@@ -116,6 +119,8 @@ pub struct Row {
     pub plan: Option<(u32, u32)>,
     /// Deadband threshold, deg.
     pub threshold_deg: Option<f64>,
+    /// The Baseline's average error on this session, deg^2 (the bound is ratio times this).
+    pub baseline_error_deg2: f64,
 }
 
 fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row {
@@ -130,6 +135,7 @@ fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row 
         constraint_met: o.avg_error_deg2 <= bound,
         plan: o.plan,
         threshold_deg: o.threshold_deg,
+        baseline_error_deg2: bound / ratio,
     }
 }
 
@@ -151,7 +157,7 @@ trait PredictorFactory {
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome>;
     fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
-    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, variant: Variant) -> Option<Outcome>;
+    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -165,8 +171,9 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
         baselines::deadband(&t.q, &cfg.env(), self, threshold_deg, window)
     }
-    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, variant: Variant) -> Option<Outcome> {
-        use crate::rl::kctd3::{run_policy, train, ActionSpace, KcTd3Config};
+    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome> {
+        use crate::rl::kctd3::{ActionSpace, KcTd3Config};
+        use crate::runs::{stem, train_recorded, RunFiles, RunSpec};
         let space = ActionSpace {
             w_min: cfg.w_range.0,
             w_max: cfg.w_range.1,
@@ -174,11 +181,16 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
             interdependent: variant != Variant::NoActionNorm,
         };
         let kc = KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, variant, ..KcTd3Config::default() };
-        let env = cfg.env();
-        let trained = train(&t.q, &env, self, space, bound, kc, |e| {
-            if e.episode % 10 == 9 {
+        let files = match &cfg.out_dir {
+            Some(dir) => RunFiles::in_dir(dir, &stem(&t.name, variant, ratio, cfg.seed)),
+            None => RunFiles::default(),
+        };
+        let spec = RunSpec { session: &t.name, constraint_ratio: ratio, baseline_error_deg2: base, space };
+        let label = format!("{} {variant:?} bound {ratio}", t.name);
+        let run = train_recorded(&t.q, &cfg.env(), self, spec, &kc, &files, |e| {
+            if e.episode % 50 == 49 {
                 eprintln!(
-                    "agent: {variant:?} episode {:>4}: load {:.3} error {:.3e} lambda {:.3}",
+                    "agent: {label} episode {:>4}: load {:.3} error {:.3e} lambda {:.3}",
                     e.episode + 1,
                     e.load,
                     e.avg_error_deg2,
@@ -186,17 +198,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
                 );
             }
         });
-        let (agent, _log) = trained.map_err(|e| eprintln!("agent: kc-td3 training failed: {e}")).ok()?;
-        let run = run_policy(&agent, &t.q, &env, self.clone(), space, bound)
-            .map_err(|e| eprintln!("agent: kc-td3 evaluation failed: {e}"))
-            .ok()?;
-        Some(Outcome {
-            load: run.load,
-            avg_error_deg2: run.avg_error_deg2,
-            segment_errors_deg2: run.trace.iter().map(|x| x.2).collect(),
-            plan: run.trace.first().map(|(w, n, _)| (*w, *n)),
-            threshold_deg: None,
-        })
+        run.map_err(|e| eprintln!("agent: {label}: training failed: {e:#}")).ok().map(|r| r.outcome())
     }
 }
 
@@ -216,7 +218,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         }
         if cfg.episodes > 0 {
             for &(variant, name) in &cfg.learners {
-                if let Some(o) = with_predictor(cfg, &mut |p| p.kctd3(t, cfg, bound, variant)) {
+                if let Some(o) = with_predictor(cfg, &mut |p| p.kctd3(t, cfg, base.avg_error_deg2, ratio, variant)) {
                     rows.push(row(&t.name, name, ratio, bound, &o));
                 }
             }

@@ -1,7 +1,7 @@
 //! twinsync's agent: the co-design core of Meng, She, Zhao and De Martini (IEEE JSAC 2023) —
 //! segments and sampling, the channel, reconstruction, predictors, the twin's receiver and the
-//! tracking error — and the offline environment built on it. Policies, KC-TD3 and the evaluation
-//! build on these (issue 3, in progress).
+//! tracking error — and the offline environment built on it; the policies (baselines, KC-TD3 and its
+//! ablations), recorded training runs, and the evaluation that builds the paper's Table II.
 #![warn(missing_docs)]
 
 pub mod baselines;
@@ -11,4 +11,5 @@ pub mod eval;
 pub mod onnx;
 pub mod predictor_training;
 pub mod rl;
+pub mod runs;
 pub mod trajectory;

@@ -69,6 +69,13 @@ enum Cmd {
         /// Write `{"rows": [...]}` here.
         #[arg(long)]
         json: Option<PathBuf>,
+        /// Keep each learner's training log, checkpoints and outcome here; runs already finished
+        /// there are read back instead of trained again (a stopped evaluation resumes).
+        #[arg(long)]
+        out_dir: Option<PathBuf>,
+        /// Seeds evaluated at once (each learner trains on one thread).
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
     },
 }
 
@@ -191,15 +198,22 @@ struct TrainArgs {
     /// Training log, one CSV row per episode.
     #[arg(long)]
     log: Option<PathBuf>,
-    /// Where to write the trained actor (JSON).
+    /// Where to write the trained actor (JSON); rewritten during training too.
     #[arg(long)]
     checkpoint: Option<PathBuf>,
+    /// Rewrite the checkpoint every this many episodes (0: only at the end).
+    #[arg(long, default_value_t = 50)]
+    checkpoint_every: usize,
+    /// Write the run's outcome (the trained policy run once over the session, with its
+    /// per-segment trace, and the training throughput) as JSON here; if the file holds a finished
+    /// run of the same seed and episodes, it is reported instead of training again.
+    #[arg(long)]
+    result: Option<PathBuf>,
 }
 
 fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
-    use agent::rl::checkpoint::Checkpoint;
-    use agent::rl::kctd3::{run_policy, train, ActionSpace, KcTd3Config, Variant};
-    use std::io::Write;
+    use agent::rl::kctd3::{ActionSpace, KcTd3Config, Variant};
+    use agent::runs::{train_recorded, RunFiles, RunSpec};
     anyhow::ensure!((0.0..1.0).contains(&a.loss), "--loss must be within [0, 1)");
     anyhow::ensure!(a.constraint_ratio > 0.0, "--constraint-ratio must be positive");
     let t = match &a.trajectory {
@@ -219,6 +233,7 @@ fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         episodes: a.episodes,
         learners: Vec::new(),
         model: None,
+        out_dir: None,
     };
     let env = cfg.env();
     let base = agent::baselines::baseline(&t.q, &env, w_min).avg_error_deg2;
@@ -234,26 +249,11 @@ fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         "agent: training {:?} on {} for {} episodes; bound {bound:.3e} deg^2 ({} x baseline {base:.3e})",
         a.variant, t.name, a.episodes, a.constraint_ratio
     );
-    let mut log = match &a.log {
-        Some(p) => {
-            let mut f = std::io::BufWriter::new(std::fs::File::create(p)?);
-            writeln!(f, "episode,load,avg_error_deg2,lambda,segments")?;
-            Some(f)
-        }
-        None => None,
-    };
-    let start = std::time::Instant::now();
+    let files =
+        RunFiles { log: a.log, checkpoint: a.checkpoint, checkpoint_every: a.checkpoint_every, result: a.result };
+    let spec = RunSpec { session: &t.name, constraint_ratio: a.constraint_ratio, baseline_error_deg2: base, space };
     let predictor = agent::codesign::predict::KalmanCa::default();
-    let mut write_err = None;
-    let (learner, episodes) = train(&t.q, &env, &predictor, space, bound, kc.clone(), |e| {
-        if let Some(f) = log.as_mut() {
-            // the log is flushed every episode so an interrupted run keeps what it had
-            if let Err(err) = writeln!(f, "{},{},{},{},{}", e.episode, e.load, e.avg_error_deg2, e.lambda, e.segments)
-                .and_then(|_| f.flush())
-            {
-                write_err.get_or_insert(err);
-            }
-        }
+    let r = train_recorded(&t.q, &env, &predictor, spec, &kc, &files, |e| {
         if e.episode % 10 == 9 {
             eprintln!(
                 "agent: episode {:>4}/{}: load {:.3} error {:.3e} lambda {:.3}",
@@ -265,29 +265,28 @@ fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
             );
         }
     })?;
-    if let Some(e) = write_err {
-        anyhow::bail!("cannot write the training log: {e}");
-    }
-    let secs = start.elapsed().as_secs_f64();
-    let steps: usize = episodes.iter().map(|e| e.segments).sum();
-    let run = run_policy(&learner, &t.q, &env, predictor, space, bound)?;
     println!(
-        "{:?} after {} episodes ({:.0} s, {:.0} steps/s): load {:.2} %, average error {:.3e} deg^2 (bound {bound:.3e}: {})",
+        "{:?} after {} episodes ({:.0} s, {:.0} steps/s, {:.0} updates/s): load {:.2} %, average error {:.3e} deg^2 (bound {bound:.3e}: {})",
         a.variant,
         a.episodes,
-        secs,
-        steps as f64 / secs,
-        100.0 * run.load,
-        run.avg_error_deg2,
-        if run.avg_error_deg2 <= bound { "met" } else { "NOT met" }
+        r.train_seconds,
+        r.env_steps as f64 / r.train_seconds,
+        r.updates as f64 / r.train_seconds,
+        100.0 * r.load,
+        r.avg_error_deg2,
+        if r.constraint_met() { "met" } else { "NOT met" }
     );
-    if let Some(p) = &a.checkpoint {
-        Checkpoint::of(&learner, &kc, space, bound)?.save(p)?;
-    }
     Ok(())
 }
 
 fn main() -> anyhow::Result<()> {
+    // candle asks for its thread count on every kernel and, without this variable, counts physical
+    // cores by reading /proc/cpuinfo each time (a seventh of a training run, profiled); the
+    // learners run single-threaded kernels anyway (see `single_threaded_kernels`). Set here, before
+    // any thread exists.
+    if std::env::var_os("RAYON_NUM_THREADS").is_none() {
+        std::env::set_var("RAYON_NUM_THREADS", "1");
+    }
     match Cli::parse().command {
         Cmd::Train(args) => train_cmd(args),
         Cmd::TrainPredictor(args) => train_predictor_cmd(args),
@@ -313,6 +312,8 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
         episodes,
         also,
         json,
+        out_dir,
+        jobs,
     } = cmd
     else {
         anyhow::bail!("internal: not an eval command");
@@ -340,8 +341,11 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
     anyhow::ensure!(constraint_ratios.iter().all(|r| *r > 0.0), "--constraint-ratio must be positive");
     let w_min = (delay_ms.ceil() as u32).max(1);
     anyhow::ensure!(w_max >= w_min, "--w-max {w_max} is below D_max = {w_min} ms");
-    let mut all = Vec::new();
-    for seed in first_seed..first_seed + seeds {
+    if let Some(d) = &out_dir {
+        std::fs::create_dir_all(d)?;
+    }
+    anyhow::ensure!(jobs >= 1, "--jobs must be at least 1");
+    let evaluate = |seed: u64| -> anyhow::Result<(String, f64, Vec<agent::eval::Row>)> {
         let t = match &trajectory {
             Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
             None => agent::trajectory::star(seed, duration_s)?,
@@ -361,34 +365,90 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
             episodes,
             learners: learners.clone(),
             model: onnx_model.clone(),
+            out_dir: out_dir.clone(),
         };
         let (base, rows) = table(&t, &cfg);
-        println!("{} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2", t.name);
-        println!(
-            "  {:<36} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
-            "policy", "bound", "load", "avg deg^2", "p99", "p99.9", "met"
-        );
-        for r in &rows {
-            let plan = match (r.plan, r.threshold_deg) {
-                (Some((w, n)), _) => format!("W={w} n={n}"),
-                (_, Some(th)) => format!("threshold {th:.3} deg"),
-                _ => String::new(),
-            };
-            println!(
-                "  {:<36} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}",
-                r.policy,
-                r.constraint_ratio,
-                100.0 * r.load,
-                r.avg_error_deg2,
-                r.p99_error_deg2,
-                r.p999_error_deg2,
-                if r.constraint_met { "yes" } else { "NO" }
-            );
+        Ok((t.name, base, rows))
+    };
+    // seeds are independent: `jobs` workers take them in turn; printed in seed order
+    let seed_list: Vec<u64> = (first_seed..first_seed + seeds).collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.min(seed_list.len()) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&seed) = seed_list.get(i) else { break };
+                let r = evaluate(seed);
+                results.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, r));
+            });
         }
+    });
+    let mut results = results.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
+    results.sort_by_key(|(i, _)| *i);
+    let mut all = Vec::new();
+    for (_, r) in results {
+        let (name, base, rows) = r?;
+        println!("{name} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2");
+        print_rows(&rows);
         all.extend(rows);
+    }
+    if seeds > 1 {
+        println!("over {seeds} seeds (mean; met = seeds meeting their own bound)");
+        print_summary(&all);
     }
     if let Some(path) = json {
         std::fs::write(&path, serde_json::to_string_pretty(&serde_json::json!({ "rows": all }))?)?;
     }
     Ok(())
+}
+
+fn print_rows(rows: &[agent::eval::Row]) {
+    println!(
+        "  {:<36} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
+        "policy", "bound", "load", "avg deg^2", "p99", "p99.9", "met"
+    );
+    for r in rows {
+        let plan = match (r.plan, r.threshold_deg) {
+            (Some((w, n)), _) => format!("W={w} n={n}"),
+            (_, Some(th)) => format!("threshold {th:.3} deg"),
+            _ => String::new(),
+        };
+        println!(
+            "  {:<36} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}",
+            r.policy,
+            r.constraint_ratio,
+            100.0 * r.load,
+            r.avg_error_deg2,
+            r.p99_error_deg2,
+            r.p999_error_deg2,
+            if r.constraint_met { "yes" } else { "NO" }
+        );
+    }
+}
+
+fn print_summary(rows: &[agent::eval::Row]) {
+    let mut keys: Vec<(String, f64)> = Vec::new();
+    for r in rows {
+        if !keys.iter().any(|(p, c)| *p == r.policy && *c == r.constraint_ratio) {
+            keys.push((r.policy.clone(), r.constraint_ratio));
+        }
+    }
+    println!("  {:<36} {:>6} {:>7} {:>11} {:>11} {:>8}", "policy", "bound", "load", "avg/bound", "p99.9", "met");
+    for (policy, ratio) in keys {
+        let group: Vec<_> = rows.iter().filter(|r| r.policy == policy && r.constraint_ratio == ratio).collect();
+        let n = group.len() as f64;
+        let mean = |f: &dyn Fn(&agent::eval::Row) -> f64| group.iter().map(|r| f(r)).sum::<f64>() / n;
+        let met = group.iter().filter(|r| r.constraint_met).count();
+        println!(
+            "  {:<36} {:>6.4} {:>6.2}% {:>11.3} {:>11.3e} {:>5}/{}",
+            policy,
+            ratio,
+            100.0 * mean(&|r| r.load),
+            mean(&|r| r.avg_error_deg2 / (r.constraint_ratio * r.baseline_error_deg2)),
+            mean(&|r| r.p999_error_deg2),
+            met,
+            group.len()
+        );
+    }
 }

@@ -11,9 +11,9 @@ use crate::codesign::predict::Predictor;
 use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::{CodesignEnv, EnvConfig};
-use crate::rl::nets::{init_rng, Mlp};
+use crate::rl::nets::{init_rng, Ensemble, Mlp};
 use crate::rl::replay::{ReplayBuffer, Transition};
-use candle_core::{Device, Result, Tensor, D};
+use candle_core::{Device, Result, Tensor};
 use candle_nn::{AdamW, Module, Optimizer, ParamsAdamW};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -173,13 +173,12 @@ pub struct KcTd3 {
     device: Device,
     actor: Mlp,
     actor_target: Mlp,
-    reward_critics: Vec<Mlp>,
-    reward_targets: Vec<Mlp>,
-    cost_critics: Vec<Mlp>,
-    cost_targets: Vec<Mlp>,
+    /// Reward critics first, then as many cost critics (one ensemble: members `0..k` reward,
+    /// `k..2k` cost, k = 2 with the double-Q extension).
+    critics: Ensemble,
+    critic_targets: Ensemble,
     opt_actor: AdamW,
-    opt_reward: AdamW,
-    opt_cost: AdamW,
+    opt_critics: AdamW,
     /// The dual variable.
     pub lambda: f64,
     rng: ChaCha8Rng,
@@ -206,24 +205,17 @@ impl KcTd3 {
         let h = cfg.hidden;
         let dim = cfg.state_dim();
         let actor = Mlp::new(&[dim, h, h, 2], &mut init, &device)?;
-        let critics = if cfg.double_q() { 2 } else { 1 };
-        let mk = |init: &mut ChaCha8Rng| -> Result<Vec<Mlp>> {
-            (0..critics).map(|_| Mlp::new(&[dim + 2, h, h, 1], init, &device)).collect()
-        };
-        let reward_critics = mk(&mut init)?;
-        let cost_critics = mk(&mut init)?;
-        let dup = |v: &[Mlp]| -> Result<Vec<Mlp>> { v.iter().map(Mlp::duplicate).collect() };
-        let all = |v: &[Mlp]| v.iter().flat_map(Mlp::vars).collect::<Vec<_>>();
+        let per_kind = if cfg.double_q() { 2 } else { 1 };
+        let critics = Ensemble::new(2 * per_kind, &[dim + 2, h, h, 1], &mut init, &device)?;
         Ok(Self {
             opt_actor: adam(actor.vars(), cfg.lr_actor)?,
-            opt_reward: adam(all(&reward_critics), cfg.lr_critic)?,
-            opt_cost: adam(all(&cost_critics), cfg.lr_critic)?,
+            // one optimiser over all critics: Adam is per parameter, and the members share no
+            // parameters, so this is the same as one optimiser per critic with the same rate
+            opt_critics: adam(critics.vars(), cfg.lr_critic)?,
             actor_target: actor.duplicate()?,
-            reward_targets: dup(&reward_critics)?,
-            cost_targets: dup(&cost_critics)?,
+            critic_targets: critics.duplicate()?,
             actor,
-            reward_critics,
-            cost_critics,
+            critics,
             lambda: 0.0,
             rng: rand::SeedableRng::seed_from_u64(cfg.seed),
             replay: ReplayBuffer::new(cfg.buffer),
@@ -256,12 +248,13 @@ impl KcTd3 {
         Ok([(a[0] + n0).clamp(-1.0, 1.0), (a[1] + n1).clamp(0.0, 1.0)])
     }
 
-    fn q(critic: &Mlp, s: &Tensor, a: &Tensor) -> Result<Tensor> {
-        critic.forward(&Tensor::cat(&[s, a], 1)?)
+    /// Every critic at (s, a): `[2k, batch, 1]`, reward critics first.
+    fn q_all(critics: &Ensemble, s: &Tensor, a: &Tensor) -> Result<Tensor> {
+        critics.forward(&Tensor::cat(&[s, a], 1)?)
     }
 
-    /// One critic update (and, every `policy_delay`, actor and targets; every `lambda_every`, the
-    /// dual variable).
+    /// One update of all critics (and, every `policy_delay`, actor and targets; every
+    /// `lambda_every`, the dual variable).
     fn update(&mut self) -> Result<()> {
         let batch = self.replay.sample(self.cfg.batch, &mut self.rng);
         let n = batch.len();
@@ -290,55 +283,44 @@ impl KcTd3 {
         let a2 = (Self::policy(&self.actor_target, &s2)? + Tensor::from_vec(noise, (n, 2), &self.device)?)?;
         let a2 = Tensor::cat(&[&a2.narrow(1, 0, 1)?.clamp(-1f32, 1f32)?, &a2.narrow(1, 1, 1)?.clamp(0f32, 1f32)?], 1)?;
         let gamma = self.cfg.gamma;
-        let reduce = |targets: &[Mlp], pessimistic_max: bool| -> Result<Tensor> {
-            let qs: Vec<Tensor> = targets.iter().map(|t| Self::q(t, &s2, &a2)).collect::<Result<_>>()?;
-            let stacked = Tensor::cat(&qs, 1)?;
-            if pessimistic_max {
-                stacked.max_keepdim(D::Minus1)
-            } else {
-                stacked.min_keepdim(D::Minus1)
-            }
-        };
-        let y_r = (&r + (reduce(&self.reward_targets, false)? * &not_done)?.affine(gamma, 0.0)?)?.detach();
-        let y_c = (&c + (reduce(&self.cost_targets, true)? * &not_done)?.affine(gamma, 0.0)?)?.detach();
-        let loss = |critics: &[Mlp], y: &Tensor| -> Result<Tensor> {
-            let mut total = Tensor::zeros((), candle_core::DType::F32, &self.device)?;
-            for cr in critics {
-                total = (total + Self::q(cr, &s, &a)?.sub(y)?.sqr()?.mean_all()?)?;
-            }
-            Ok(total)
-        };
-        let lr = loss(&self.reward_critics, &y_r)?;
-        self.opt_reward.backward_step(&lr)?;
-        let lc = loss(&self.cost_critics, &y_c)?;
-        self.opt_cost.backward_step(&lc)?;
+        let k = self.critics.members() / 2;
+        // min over the reward targets, max over the cost targets (pessimistic on both)
+        let next = Self::q_all(&self.critic_targets, &s2, &a2)?;
+        let r_next = next.narrow(0, 0, k)?.min_keepdim(0)?.squeeze(0)?;
+        let c_next = next.narrow(0, k, k)?.max_keepdim(0)?.squeeze(0)?;
+        let y_r = (&r + (r_next * &not_done)?.affine(gamma, 0.0)?)?.detach();
+        let y_c = (&c + (c_next * &not_done)?.affine(gamma, 0.0)?)?.detach();
+        let ys: Vec<&Tensor> = (0..2 * k).map(|m| if m < k { &y_r } else { &y_c }).collect();
+        let y = Tensor::stack(&ys, 0)?;
+        // the sum over critics of each one's mean squared TD error
+        let loss = Self::q_all(&self.critics, &s, &a)?.sub(&y)?.sqr()?.mean(1)?.sum_all()?;
+        self.opt_critics.backward_step(&loss)?;
         self.iterations += 1;
 
         let delay = if self.cfg.td3_tricks() { self.cfg.policy_delay } else { 1 };
         if self.iterations.is_multiple_of(delay) {
             let pa = Self::policy(&self.actor, &s)?;
-            let qr = Self::q(&self.reward_critics[0], &s, &pa)?.mean_all()?;
-            let qc = Self::q(&self.cost_critics[0], &s, &pa)?.mean_all()?;
+            let q = Self::q_all(&self.critics, &s, &pa)?;
+            let qr = q.get(0)?.mean_all()?;
+            let qc = q.get(k)?.mean_all()?;
             let actor_loss = (qc.affine(self.lambda, 0.0)? - qr)?;
             self.opt_actor.backward_step(&actor_loss)?;
             let tau = self.cfg.tau;
             self.actor_target.soft_update(&self.actor, tau)?;
-            for (t, s) in self
-                .reward_targets
-                .iter()
-                .zip(&self.reward_critics)
-                .chain(self.cost_targets.iter().zip(&self.cost_critics))
-            {
-                t.soft_update(s, tau)?;
-            }
+            self.critic_targets.soft_update(&self.critics, tau)?;
         }
         if self.cfg.td3_tricks() && self.iterations.is_multiple_of(self.cfg.lambda_every) {
             // APDO: lambda <- max(0, lambda + beta ((1 - gamma) Q_C(s, mu(s)) - 1)), on replay states
             let pa = Self::policy(&self.actor, &s)?;
-            let qc = Self::q(&self.cost_critics[0], &s, &pa)?.mean_all()?.to_scalar::<f32>()?;
+            let qc = Self::q_all(&self.critics, &s, &pa)?.get(k)?.mean_all()?.to_scalar::<f32>()?;
             self.lambda = dual_step(self.lambda, self.cfg.lambda_lr, gamma, f64::from(qc));
         }
         Ok(())
+    }
+
+    /// Learning updates so far (critic updates; the actor is updated every `policy_delay`).
+    pub fn updates(&self) -> usize {
+        self.iterations
     }
 
     /// Actor weights, `[out][in]` per layer (for export).
@@ -431,6 +413,7 @@ pub struct PolicyRun {
 }
 
 /// Trains KC-TD3 on `traj` under `bound_deg2`; returns the learner and the training log.
+/// `progress` sees every episode's log row and the learner as it stands (for checkpoints).
 pub fn train<P: Predictor + Clone>(
     traj: &Arc<[[f64; JOINTS]]>,
     env_cfg: &EnvConfig,
@@ -438,7 +421,7 @@ pub fn train<P: Predictor + Clone>(
     space: ActionSpace,
     bound_deg2: f64,
     cfg: KcTd3Config,
-    mut progress: impl FnMut(&EpisodeLog),
+    mut progress: impl FnMut(&EpisodeLog, &KcTd3),
 ) -> Result<(KcTd3, Vec<EpisodeLog>)> {
     single_threaded_kernels();
     let mut agent = KcTd3::new(cfg)?;
@@ -485,7 +468,7 @@ pub fn train<P: Predictor + Clone>(
             lambda: agent.lambda,
             segments,
         };
-        progress(&entry);
+        progress(&entry, &agent);
         log.push(entry);
     }
     Ok((agent, log))
@@ -566,7 +549,7 @@ mod training_tests {
                 space,
                 0.01,
                 KcTd3Config { seed, ..short() },
-                |_| {},
+                |_, _| {},
             )
             .expect("trains");
             (agent.actor_layers().expect("weights"), log)

@@ -103,3 +103,103 @@ pub fn matrix(rows: &[Vec<f32>], device: &Device) -> Result<Tensor> {
     let flat: Vec<f32> = rows.iter().flatten().copied().collect();
     Tensor::from_vec(flat, (rows.len(), cols), device)?.to_dtype(DType::F32)
 }
+
+/// `k` networks of the same shape evaluated as one: every layer is a batched matrix product over a
+/// leading member axis, so KC-TD3's four critics cost one forward, one backward and one optimiser
+/// step instead of four (candle's per-op overhead dominates at these sizes). Member `m` starts with
+/// exactly the weights `Mlp::new` would give it when members are built one after another from the
+/// same generator.
+#[derive(Debug)]
+pub struct Ensemble {
+    members: usize,
+    /// Per layer: weights `[k, in, out]`, biases `[k, 1, out]`.
+    vars: Vec<Var>,
+}
+
+impl Ensemble {
+    /// `members` networks with layers of `sizes` (input first), initialised as [`Mlp::new`].
+    pub fn new(members: usize, sizes: &[usize], rng: &mut ChaCha8Rng, device: &Device) -> Result<Self> {
+        use rand::Rng;
+        let layers = sizes.len() - 1;
+        let mut weights: Vec<Vec<f32>> = vec![Vec::new(); layers];
+        let mut biases: Vec<Vec<f32>> = vec![Vec::new(); layers];
+        for _ in 0..members {
+            for (l, w) in sizes.windows(2).enumerate() {
+                let (fan_in, fan_out) = (w[0], w[1]);
+                let bound = 1.0 / (fan_in as f32).sqrt();
+                // drawn `[out][in]` as Mlp::new does, stored transposed
+                let drawn: Vec<f32> = (0..fan_in * fan_out).map(|_| rng.gen_range(-bound..bound)).collect();
+                weights[l].extend((0..fan_in * fan_out).map(|i| drawn[(i % fan_out) * fan_in + i / fan_out]));
+                biases[l].extend((0..fan_out).map(|_| rng.gen_range(-bound..bound)));
+            }
+        }
+        let mut vars = Vec::with_capacity(2 * layers);
+        for (l, w) in sizes.windows(2).enumerate() {
+            let (fan_in, fan_out) = (w[0], w[1]);
+            vars.push(Var::from_vec(std::mem::take(&mut weights[l]), (members, fan_in, fan_out), device)?);
+            vars.push(Var::from_vec(std::mem::take(&mut biases[l]), (members, 1, fan_out), device)?);
+        }
+        Ok(Self { members, vars })
+    }
+
+    /// Members.
+    pub fn members(&self) -> usize {
+        self.members
+    }
+
+    /// A copy with its own variables (the targets).
+    pub fn duplicate(&self) -> Result<Self> {
+        let vars = self.vars.iter().map(|v| Var::from_tensor(&v.as_tensor().copy()?)).collect::<Result<_>>()?;
+        Ok(Self { members: self.members, vars })
+    }
+
+    /// The trainable variables.
+    pub fn vars(&self) -> Vec<Var> {
+        self.vars.clone()
+    }
+
+    /// Every member on the same input `[batch, in]`: `[k, batch, out]`.
+    pub fn forward(&self, xs: &Tensor) -> Result<Tensor> {
+        let (batch, width) = xs.dims2()?;
+        let mut x = xs.unsqueeze(0)?.broadcast_as((self.members, batch, width))?.contiguous()?;
+        let layers = self.vars.len() / 2;
+        for (l, pair) in self.vars.chunks(2).enumerate() {
+            x = x.matmul(pair[0].as_tensor())?.broadcast_add(pair[1].as_tensor())?;
+            if l + 1 < layers {
+                x = x.relu()?;
+            }
+        }
+        Ok(x)
+    }
+
+    /// `self <- (1 - tau) self + tau source`.
+    pub fn soft_update(&self, source: &Ensemble, tau: f64) -> Result<()> {
+        for (t, s) in self.vars.iter().zip(source.vars.iter()) {
+            t.set(&((t.as_tensor() * (1.0 - tau))? + (s.as_tensor() * tau)?)?)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_ensemble_member_is_the_mlp_built_from_the_same_draws() {
+        let device = Device::Cpu;
+        let sizes = [3, 5, 4, 1];
+        let ens = Ensemble::new(2, &sizes, &mut init_rng(7), &device).expect("ensemble");
+        let mut rng = init_rng(7);
+        let first = Mlp::new(&sizes, &mut rng, &device).expect("mlp");
+        let second = Mlp::new(&sizes, &mut rng, &device).expect("mlp");
+        let x = Tensor::from_vec(vec![0.1f32, -0.4, 0.7, 1.2, 0.0, -0.3], (2, 3), &device).expect("input");
+        let both = ens.forward(&x).expect("forward").to_vec3::<f32>().expect("values");
+        for (m, net) in [first, second].iter().enumerate() {
+            let one = net.forward(&x).expect("forward").to_vec2::<f32>().expect("values");
+            for (a, b) in both[m].iter().zip(&one) {
+                assert!((a[0] - b[0]).abs() < 1e-6, "member {m}: {} vs {}", a[0], b[0]);
+            }
+        }
+    }
+}
