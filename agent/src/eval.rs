@@ -203,34 +203,77 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
 }
 
 /// The table for one trajectory: Baseline, then per constraint the best static plan found by
-/// exhaustive search and the tuned deadband sender.
+/// exhaustive search, the learners and the tuned deadband sender. With `cfg.out_dir`, it also
+/// writes `<session>.table.json` there: every static plan's load and error (the fixed-policy map),
+/// each row's per-segment errors (for tails), and the deadband sender's load and error over a
+/// range of thresholds (its trade-off curve).
 pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
     let env = cfg.env();
     let base = baselines::baseline(&t.q, &env, cfg.w_range.0);
-    let mut rows = vec![row(&t.name, "baseline", 1.0, base.avg_error_deg2, &base)];
+    let mut rows = Vec::new();
+    let mut tails = Vec::new();
+    let mut push = |policy: &str, ratio: f64, bound: f64, o: &Outcome| {
+        rows.push(row(&t.name, policy, ratio, bound, o));
+        tails.push(serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "segment_errors_deg2": o.segment_errors_deg2 }));
+    };
+    push("baseline", 1.0, base.avg_error_deg2, &base);
     let outcomes = with_predictor(cfg, &mut |p| p.sweep(t, cfg));
     for &ratio in &cfg.constraint_ratios {
         let bound = ratio * base.avg_error_deg2;
         // when no static plan meets the bound, the row shows the most accurate one (not met)
         let most_accurate = outcomes.iter().min_by(|a, b| a.avg_error_deg2.total_cmp(&b.avg_error_deg2));
         if let Some(o) = baselines::best_static(&outcomes, bound).or(most_accurate) {
-            rows.push(row(&t.name, "exhaustive-search", ratio, bound, o));
+            push("exhaustive-search", ratio, bound, o);
         }
         if cfg.episodes > 0 {
             for &(variant, name) in &cfg.learners {
                 if let Some(o) = with_predictor(cfg, &mut |p| p.kctd3(t, cfg, base.avg_error_deg2, ratio, variant)) {
-                    rows.push(row(&t.name, name, ratio, bound, &o));
+                    push(name, ratio, bound, &o);
                 }
             }
         }
         match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
-            Some(o) => rows.push(row(&t.name, "deadband", ratio, bound, &o)),
+            Some(o) => push("deadband", ratio, bound, &o),
             // even the finest threshold misses the bound: show the finest (not met)
             None => {
                 let o = with_predictor(cfg, &mut |p| p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize));
-                rows.push(row(&t.name, "deadband", ratio, bound, &o));
+                push("deadband", ratio, bound, &o);
             }
+        }
+    }
+    if let Some(dir) = &cfg.out_dir {
+        let deadband: Vec<_> = DEADBAND_CURVE_DEG
+            .iter()
+            .map(|&th| {
+                let o = with_predictor(cfg, &mut |p| p.deadband_at(t, cfg, th, cfg.w_range.0 as usize));
+                serde_json::json!({ "threshold_deg": th, "load": o.load, "avg_error_deg2": o.avg_error_deg2 })
+            })
+            .collect();
+        let map: Vec<_> = outcomes
+            .iter()
+            .filter_map(|o| o.plan.map(|(w, n)| serde_json::json!([w, n, o.load, o.avg_error_deg2])))
+            .collect();
+        let doc = serde_json::json!({
+            "session": t.name,
+            "seed": cfg.seed,
+            "delay_ms": cfg.delay_ms,
+            "loss": cfg.loss,
+            "predictor": cfg.predictor,
+            "baseline_error_deg2": base.avg_error_deg2,
+            "rows": rows,
+            "segment_errors": tails,
+            "static_plans_w_n_load_error": map,
+            "deadband_curve": deadband,
+        });
+        let path = dir.join(format!("{}.table.json", crate::runs::slug(&t.name)));
+        if let Err(e) =
+            serde_json::to_string(&doc).map_err(std::io::Error::other).and_then(|j| std::fs::write(&path, j))
+        {
+            eprintln!("agent: cannot write {}: {e}", path.display());
         }
     }
     (base.avg_error_deg2, rows)
 }
+
+/// Thresholds of the deadband sender's trade-off curve, deg.
+pub const DEADBAND_CURVE_DEG: [f64; 12] = [0.03, 0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.5, 2.0];

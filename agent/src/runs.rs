@@ -89,15 +89,20 @@ impl RunFiles {
     }
 }
 
-/// A file-name stem for a run: lower-case letters, digits and dashes.
-pub fn stem(session: &str, variant: Variant, ratio: f64, seed: u64) -> String {
+/// A session name as a file name: lower-case letters, digits and single dashes.
+pub fn slug(session: &str) -> String {
     let mut s: String =
         session.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' }).collect();
     while s.contains("--") {
         s = s.replace("--", "-");
     }
+    s.trim_matches('-').to_string()
+}
+
+/// A file-name stem for a run: the session's [`slug`], the learner, the bound ratio and the seed.
+pub fn stem(session: &str, variant: Variant, ratio: f64, seed: u64) -> String {
     let v = serde_json::to_value(variant).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default();
-    format!("{}_{v}_c{ratio}_s{seed}", s.trim_matches('-'))
+    format!("{}_{v}_c{ratio}_s{seed}", slug(session))
 }
 
 /// What the run is: the session and the learner's settings.

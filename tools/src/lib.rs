@@ -3,6 +3,7 @@
 #![warn(missing_docs)]
 
 pub mod cyclictest;
+pub mod figures;
 pub mod latency;
 
 use std::path::PathBuf;

@@ -1,0 +1,527 @@
+//! The evaluation's figures, each drawn on any plotters backend (the binary renders every one as
+//! SVG and as PNG).
+
+use super::data::{ccdf, frontier, mean_std, smooth, PredictorCurve, Run, Table};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// A drawing error of backend `DB`.
+pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Series colours (colour-blind safe, Okabe-Ito).
+pub const COLOURS: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(230, 159, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(86, 180, 233),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 0, 0),
+];
+
+const FONT: &str = "sans-serif";
+
+/// A named series of (x, mean, std).
+#[derive(Debug, Clone)]
+pub struct Band {
+    /// Legend.
+    pub label: String,
+    /// Colour.
+    pub colour: RGBColor,
+    /// Mean and std per x (x = index).
+    pub points: Vec<(f64, f64)>,
+}
+
+fn range_of(bands: &[Band], floor_zero: bool, extra: Option<f64>) -> (f64, f64) {
+    let lo = bands.iter().flat_map(|b| b.points.iter().map(|p| p.0 - p.1)).fold(f64::INFINITY, f64::min);
+    let hi = bands.iter().flat_map(|b| b.points.iter().map(|p| p.0 + p.1)).fold(f64::NEG_INFINITY, f64::max);
+    let hi = extra.map_or(hi, |e| hi.max(e * 1.1));
+    let lo = if floor_zero { 0.0 } else { lo };
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        return (0.0, 1.0);
+    }
+    (lo, hi + 0.05 * (hi - lo))
+}
+
+/// A panel of mean curves with a shaded ±1 std band, optionally a dashed reference line.
+pub fn band_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    y_desc: &str,
+    bands: &[Band],
+    reference: Option<(f64, &str)>,
+) -> DrawResult<DB> {
+    let len = bands.iter().map(|b| b.points.len()).max().unwrap_or(1).max(1) as f64;
+    let (lo, hi) = range_of(bands, true, reference.map(|r| r.0));
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, (FONT, 17))
+        .margin(8)
+        .x_label_area_size(32)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0f64..len, lo..hi)?;
+    chart.configure_mesh().x_desc("episode").y_desc(y_desc).label_style((FONT, 13)).draw()?;
+    for b in bands {
+        let upper = b.points.iter().enumerate().map(|(i, p)| (i as f64, (p.0 + p.1).min(hi)));
+        let lower = b.points.iter().enumerate().rev().map(|(i, p)| (i as f64, (p.0 - p.1).max(lo)));
+        chart.draw_series(std::iter::once(Polygon::new(upper.chain(lower).collect::<Vec<_>>(), b.colour.mix(0.18))))?;
+    }
+    for b in bands {
+        let c = b.colour;
+        chart
+            .draw_series(LineSeries::new(b.points.iter().enumerate().map(|(i, p)| (i as f64, p.0)), c.stroke_width(2)))?
+            .label(b.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    if let Some((y, label)) = reference {
+        chart
+            .draw_series(DashedLineSeries::new(vec![(0.0, y), (len, y)], 6, 4, BLACK.stroke_width(1)))?
+            .label(label)
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()?;
+    Ok(())
+}
+
+/// Training curves (load, error over the bound, lambda) per constraint, mean ± std over seeds.
+pub fn training_curves<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    runs: &[Run],
+    window: usize,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let panels = root.split_evenly((3, 1));
+    let mut ratios: Vec<f64> = runs.iter().map(|r| r.constraint_ratio).collect();
+    ratios.sort_by(f64::total_cmp);
+    ratios.dedup();
+    let bands = |f: &dyn Fn(&Run, &super::data::Episode) -> f64| -> Vec<Band> {
+        ratios
+            .iter()
+            .enumerate()
+            .map(|(i, ratio)| {
+                let group: Vec<&Run> = runs.iter().filter(|r| r.constraint_ratio == *ratio).collect();
+                Band {
+                    label: format!("bound {} x baseline ({} seeds)", ratio_label(*ratio), group.len()),
+                    colour: COLOURS[i % COLOURS.len()],
+                    points: smooth(&mean_std(&group, f), window),
+                }
+            })
+            .collect()
+    };
+    band_panel(&panels[0], "KC-TD3 training: load per episode", "load n/W", &bands(&|_, e| e.load), None)?;
+    band_panel(
+        &panels[1],
+        "average segment error over the bound",
+        "error / bound",
+        &bands(&|r, e| e.error_deg2 / r.bound_deg2),
+        Some((1.0, "bound")),
+    )?;
+    band_panel(&panels[2], "dual variable", "lambda", &bands(&|_, e| e.lambda), None)?;
+    root.present()
+}
+
+/// Ablations at one constraint: load and error over the bound per learner, mean ± std over seeds.
+pub fn ablations<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[Run], window: usize) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let panels = root.split_evenly((2, 1));
+    let mut variants: Vec<String> = runs.iter().map(|r| r.variant.clone()).collect();
+    variants.dedup();
+    variants.sort();
+    variants.dedup();
+    // KC-TD3 first, in the first colour
+    variants.sort_by_key(|v| v != "kc-td3");
+    let ratio = runs.first().map_or(0.0, |r| r.constraint_ratio);
+    let bands = |f: &dyn Fn(&Run, &super::data::Episode) -> f64| -> Vec<Band> {
+        variants
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let group: Vec<&Run> = runs.iter().filter(|r| &r.variant == v).collect();
+                Band {
+                    label: format!("{} ({} seeds)", variant_label(v), group.len()),
+                    colour: COLOURS[i % COLOURS.len()],
+                    points: smooth(&mean_std(&group, f), window),
+                }
+            })
+            .collect()
+    };
+    let title = format!("ablations at bound {} x baseline: load per episode", ratio_label(ratio));
+    band_panel(&panels[0], &title, "load n/W", &bands(&|_, e| e.load), None)?;
+    band_panel(
+        &panels[1],
+        "average segment error over the bound",
+        "error / bound",
+        &bands(&|r, e| e.error_deg2 / r.bound_deg2),
+        Some((1.0, "bound")),
+    )?;
+    root.present()
+}
+
+/// A human name for a learner.
+pub fn variant_label(v: &str) -> String {
+    match v {
+        "kc-td3" => "KC-TD3".into(),
+        "ddpg-lag" => "DDPG-Lag".into(),
+        "no-double-q" => "without double Q".into(),
+        "no-action-norm" => "without action normalisation".into(),
+        "full-state" => "without state reduction".into(),
+        other => other.into(),
+    }
+}
+
+/// 0.125 -> "1/8", 0.4375 -> "7/16".
+pub fn ratio_label(r: f64) -> String {
+    for d in [2u32, 4, 8, 16, 32] {
+        let n = r * f64::from(d);
+        if (n - n.round()).abs() < 1e-9 && n.round() >= 1.0 {
+            let n = n.round() as u32;
+            if n % 2 == 1 || d == 2 {
+                return format!("{n}/{d}");
+            }
+        }
+    }
+    format!("{r}")
+}
+
+/// A log-axis label: 1e-3, 0.02, 0.5, 3.
+fn sci(v: f64) -> String {
+    if v == 0.0 || (0.01..100.0).contains(&v.abs()) {
+        let s = format!("{v:.2}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{v:.0e}")
+    }
+}
+
+fn heat(t: f64) -> HSLColor {
+    // 0 (low error) blue .. 1 (high) red
+    HSLColor(0.66 * (1.0 - t.clamp(0.0, 1.0)), 0.75, 0.5)
+}
+
+/// The fixed-policy map of one session: error of every static (W, n) as a heat map, and every
+/// plan's load against its error with the two bounds.
+pub fn fixed_policies<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Table, ratios: &[f64]) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let (left, right) = root.split_horizontally(root.dim_in_pixel().0 / 2);
+    let plans = &t.static_plans_w_n_load_error;
+    let base = t.baseline_error_deg2;
+    let w_max = plans.iter().map(|p| p.0).max().unwrap_or(100);
+    let w_min = plans.iter().map(|p| p.0).min().unwrap_or(50);
+    let mut ws: Vec<u32> = plans.iter().map(|p| p.0).collect();
+    ws.dedup();
+    let step = ws.windows(2).map(|w| w[1] - w[0]).min().unwrap_or(5).max(1);
+    let (lo, hi) = (-2.5f64, 1.0f64); // log10(error / baseline) colour range
+    let mut chart = ChartBuilder::on(&left)
+        .caption(format!("{}: error of static plans, log10(error / baseline)", t.session), (FONT, 15))
+        .margin(8)
+        .x_label_area_size(32)
+        .y_label_area_size(45)
+        .build_cartesian_2d(f64::from(w_min)..f64::from(w_max + step), 0f64..f64::from(w_max + 1))?;
+    chart.configure_mesh().disable_mesh().x_desc("W (slots of 1 ms)").y_desc("n").label_style((FONT, 13)).draw()?;
+    chart.draw_series(plans.iter().map(|&(w, n, _, e)| {
+        let v = ((e / base).max(1e-12).log10() - lo) / (hi - lo);
+        Rectangle::new([(f64::from(w), f64::from(n)), (f64::from(w + step), f64::from(n + 1))], heat(v).filled())
+    }))?;
+    // the cells meeting each bound, outlined by their edge
+    for (i, r) in ratios.iter().enumerate() {
+        let c = [BLACK, WHITE][i % 2];
+        chart
+            .draw_series(plans.iter().filter(|p| p.3 <= r * base).map(|&(w, n, _, _)| {
+                Circle::new((f64::from(w) + f64::from(step) / 2.0, f64::from(n) + 0.5), 1, c.filled())
+            }))?
+            .label(format!("meets {} x baseline", ratio_label(*r)))
+            .legend(move |(x, y)| Circle::new((x + 8, y), 3, c.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(RGBColor(200, 200, 200).mix(0.9))
+        .label_font((FONT, 12))
+        .draw()?;
+
+    let pts: Vec<(f64, f64)> = plans.iter().map(|p| (p.2.max(1e-4), (p.3 / base).max(1e-4))).collect();
+    let y_hi = pts.iter().map(|p| p.1).fold(1.0f64, f64::max) * 1.5;
+    let y_lo = pts.iter().map(|p| p.1).fold(1.0f64, f64::min) / 1.5;
+    let mut chart = ChartBuilder::on(&right)
+        .caption("every static plan: load against error", (FONT, 15))
+        .margin(8)
+        .x_label_area_size(32)
+        .y_label_area_size(55)
+        .build_cartesian_2d((0.01f64..1.05f64).log_scale(), (y_lo..y_hi).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("load n/W")
+        .y_desc("error / baseline")
+        .x_label_formatter(&|v| sci(*v))
+        .y_label_formatter(&|v| sci(*v))
+        .label_style((FONT, 13))
+        .draw()?;
+    chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, COLOURS[0].mix(0.5).filled())))?;
+    for (i, r) in ratios.iter().enumerate() {
+        let c = COLOURS[(i + 1) % COLOURS.len()];
+        chart
+            .draw_series(DashedLineSeries::new(vec![(0.01, *r), (1.05, *r)], 6, 4, c.stroke_width(2)))?
+            .label(format!("bound {} x baseline", ratio_label(*r)))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()?;
+    root.present()
+}
+
+/// KC-TD3's chosen (W, n) per segment over the session, one panel per constraint.
+pub fn action_traces<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[&Run]) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let panels = root.split_evenly((runs.len().max(1), 1));
+    for (panel, run) in panels.iter().zip(runs) {
+        let mut t = 0.0;
+        let mut w_pts = Vec::new();
+        let mut n_pts = Vec::new();
+        for &(w, n, _) in &run.trace {
+            w_pts.push((t / 1000.0, f64::from(w)));
+            n_pts.push((t / 1000.0, f64::from(n)));
+            t += f64::from(w);
+        }
+        let y_hi = w_pts.iter().map(|p| p.1).fold(10.0f64, f64::max) * 1.1;
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!(
+                    "KC-TD3, seed {}, bound {} x baseline: load {:.2} %, error {:.2} x bound",
+                    run.seed,
+                    ratio_label(run.constraint_ratio),
+                    100.0 * run.load,
+                    run.avg_error_deg2 / run.bound_deg2
+                ),
+                (FONT, 15),
+            )
+            .margin(8)
+            .x_label_area_size(32)
+            .y_label_area_size(45)
+            .build_cartesian_2d(0f64..(t / 1000.0).max(0.1), 0f64..y_hi)?;
+        chart.configure_mesh().x_desc("session time (s)").y_desc("slots").label_style((FONT, 13)).draw()?;
+        for (pts, label, c) in [(w_pts, "segment length W", COLOURS[0]), (n_pts, "samples sent n", COLOURS[5])] {
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FONT, 13))
+            .draw()?;
+    }
+    root.present()
+}
+
+/// A named sample of per-segment errors for a CCDF.
+#[derive(Debug, Clone)]
+pub struct Sample {
+    /// Legend.
+    pub label: String,
+    /// Colour.
+    pub colour: RGBColor,
+    /// Dashed line.
+    pub dashed: bool,
+    /// deg^2 per segment.
+    pub values: Vec<f64>,
+}
+
+/// CCDF of the per-segment error, log-log.
+pub fn ccdf_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    samples: &[Sample],
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let curves: Vec<Vec<(f64, f64)>> =
+        samples.iter().map(|s| ccdf(&s.values).into_iter().filter(|p| p.0 > 0.0).collect()).collect();
+    let x_lo = curves.iter().flatten().map(|p| p.0).fold(f64::INFINITY, f64::min).max(1e-6);
+    let x_hi = curves.iter().flatten().map(|p| p.0).fold(0.0f64, f64::max).max(x_lo * 10.0);
+    let y_lo = curves.iter().flatten().map(|p| p.1).fold(1.0f64, f64::min).max(1e-5);
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FONT, 17))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(60)
+        .build_cartesian_2d((x_lo..x_hi * 1.2).log_scale(), (y_lo / 1.5..1.0).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("per-segment error e(k), deg^2")
+        .y_desc("P(e > x)")
+        .x_label_formatter(&|v| sci(*v))
+        .y_label_formatter(&|v| sci(*v))
+        .label_style((FONT, 13))
+        .draw()?;
+    for (s, pts) in samples.iter().zip(&curves) {
+        let c = s.colour;
+        // a step function: each distinct value holds its probability until the next
+        let mut step = Vec::with_capacity(2 * pts.len());
+        for w in pts.windows(2) {
+            step.push(w[0]);
+            step.push((w[1].0, w[0].1));
+        }
+        if let Some(last) = pts.last() {
+            step.push(*last);
+        }
+        let style = c.stroke_width(2);
+        if s.dashed {
+            chart.draw_series(DashedLineSeries::new(step, 7, 4, style))?
+        } else {
+            chart.draw_series(LineSeries::new(step, style))?
+        }
+        .label(s.label.clone())
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 13))
+        .draw()?;
+    root.present()
+}
+
+/// One loss setting of the trade-off figure.
+#[derive(Debug, Clone)]
+pub struct TradeOff {
+    /// Bernoulli loss.
+    pub loss: f64,
+    /// The session's table at that loss.
+    pub table: Table,
+}
+
+/// Load against error: the lower envelope of all static plans and the deadband sender's curve for
+/// each loss setting, and learned policies as points.
+pub fn tradeoff<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    settings: &[TradeOff],
+    learned: &[(String, Vec<(f64, f64)>)],
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(root)
+        .caption("load-error trade-off (star session; error over the no-loss Baseline's)", (FONT, 17))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(60)
+        .build_cartesian_2d((0.01f64..3.0f64).log_scale(), (0.003f64..1.05f64).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("average error / Baseline's average error")
+        .y_desc("load (samples per reading)")
+        .label_style((FONT, 13))
+        .draw()?;
+    let reference = settings.iter().find(|s| s.loss == 0.0).map_or(1.0, |s| s.table.baseline_error_deg2);
+    for (i, s) in settings.iter().enumerate() {
+        let c = COLOURS[i % COLOURS.len()];
+        let pts: Vec<(f64, f64)> = s.table.static_plans_w_n_load_error.iter().map(|p| (p.3 / reference, p.2)).collect();
+        let env: Vec<(f64, f64)> = frontier(&pts).into_iter().filter(|p| p.0 >= 0.01 && p.0 <= 3.0).collect();
+        chart
+            .draw_series(LineSeries::new(env, c.stroke_width(2)))?
+            .label(format!("best static (W, n), loss {} %", 100.0 * s.loss))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        let db: Vec<(f64, f64)> = s
+            .table
+            .deadband_curve
+            .iter()
+            .map(|d| (d.avg_error_deg2 / reference, d.load.max(0.003)))
+            .filter(|p| p.0 >= 0.01 && p.0 <= 3.0)
+            .collect();
+        chart
+            .draw_series(DashedLineSeries::new(db.clone(), 6, 4, c.stroke_width(2)))?
+            .label(format!("deadband sender, loss {} %", 100.0 * s.loss))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 6, y)], c.stroke_width(2)));
+        chart.draw_series(db.iter().map(|p| TriangleMarker::new(*p, 4, c.filled())))?;
+    }
+    for (i, (label, pts)) in learned.iter().enumerate() {
+        let c = COLOURS[(settings.len() + i) % COLOURS.len()];
+        chart
+            .draw_series(pts.iter().map(|p| Cross::new(*p, 5, c.stroke_width(2))))?
+            .label(label.clone())
+            .legend(move |(x, y)| Cross::new((x + 8, y), 5, c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 12))
+        .draw()?;
+    root.present()
+}
+
+/// Each predictor's error against the prediction horizon, one panel per session.
+pub fn predictors<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    curves: &[PredictorCurve],
+    spacing_ms: u32,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let mut sessions: Vec<&str> = curves.iter().map(|c| c.session.as_str()).collect();
+    sessions.dedup();
+    let panels = root.split_evenly((1, sessions.len().max(1)));
+    for (panel, session) in panels.iter().zip(&sessions) {
+        let group: Vec<&PredictorCurve> =
+            curves.iter().filter(|c| c.session == *session && c.spacing_ms == spacing_ms).collect();
+        let ys = group.iter().flat_map(|c| c.mse_deg2_by_horizon_ms.iter().map(|p| p.1)).filter(|v| *v > 0.0);
+        let (lo, hi) = ys.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+        let x_hi = group.iter().flat_map(|c| c.mse_deg2_by_horizon_ms.iter().map(|p| p.0)).fold(10.0f64, f64::max);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(format!("{session}, samples {spacing_ms} ms apart"), (FONT, 15))
+            .margin(8)
+            .x_label_area_size(32)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0f64..x_hi * 1.05, (lo.min(1.0) / 2.0..hi.max(lo) * 2.0).log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc("horizon (ms)")
+            .y_desc("prediction MSE, deg^2")
+            .y_label_formatter(&|v| sci(*v))
+            .label_style((FONT, 13))
+            .draw()?;
+        for (i, c) in group.iter().enumerate() {
+            let col = COLOURS[i % COLOURS.len()];
+            let pts: Vec<(f64, f64)> = c.mse_deg2_by_horizon_ms.iter().copied().filter(|p| p.1 > 0.0).collect();
+            chart
+                .draw_series(LineSeries::new(pts.clone(), col.stroke_width(2)))?
+                .label(c.predictor.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], col.stroke_width(2)));
+            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, col.filled())))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FONT, 13))
+            .draw()?;
+    }
+    root.present()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ratios_read_as_fractions() {
+        assert_eq!(ratio_label(0.125), "1/8");
+        assert_eq!(ratio_label(0.4375), "7/16");
+        assert_eq!(ratio_label(0.5), "1/2");
+        assert_eq!(ratio_label(0.3), "0.3");
+    }
+}

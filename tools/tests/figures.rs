@@ -1,0 +1,120 @@
+//! The figures tool on a small synthetic evaluation: every figure is written as SVG and PNG, the
+//! files are what they say they are, and a missing font is a clear error.
+
+use std::path::{Path, PathBuf};
+use tools::figures::{render_all, Inputs};
+
+const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("figures-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("scratch dir");
+    d
+}
+
+fn write_run(dir: &Path, variant: &str, ratio: f64, seed: u64) {
+    let stem = format!("star_{variant}_c{ratio}_s{seed}");
+    let mut log = String::from("episode,load,avg_error_deg2,lambda,segments\n");
+    for e in 0..40 {
+        let load = 0.5 / (1.0 + e as f64) + 0.02 * seed as f64;
+        log.push_str(&format!("{e},{load},{},{},150\n", 0.05 + 0.001 * e as f64, 0.01 * e as f64));
+    }
+    std::fs::write(dir.join(format!("{stem}.log.csv")), log).expect("log");
+    let trace: Vec<(u32, u32, f64)> =
+        (0..150).map(|k| (50 + (k % 50) as u32, 2 + (k % 3) as u32, 0.01 * (1 + k % 7) as f64)).collect();
+    let result = serde_json::json!({
+        "session": "star", "variant": variant, "seed": seed, "constraint_ratio": ratio,
+        "baseline_error_deg2": 0.5, "bound_deg2": ratio * 0.5, "episodes": 40, "train_seconds": 2.0,
+        "env_steps": 6000, "updates": 5000, "load": 0.03, "avg_error_deg2": 0.04, "trace": trace,
+    });
+    std::fs::write(dir.join(format!("{stem}.result.json")), result.to_string()).expect("result");
+}
+
+fn write_table(dir: &Path, seed: u64, loss: f64) {
+    let mut plans = Vec::new();
+    for w in (50..=100).step_by(5) {
+        for n in 2..=w {
+            plans.push(serde_json::json!([w, n, n as f64 / w as f64, 0.5 * (w as f64 / 100.0).powi(3) / n as f64]));
+        }
+    }
+    let errs: Vec<f64> = (0..200).map(|k| 0.001 * (1 + k % 37) as f64).collect();
+    let table = serde_json::json!({
+        "session": "star", "seed": seed, "delay_ms": 50.0, "loss": loss, "predictor": "kalman-ca",
+        "baseline_error_deg2": 0.5, "rows": [],
+        "segment_errors": [
+            {"policy": "baseline", "constraint_ratio": 1.0, "segment_errors_deg2": errs},
+            {"policy": "exhaustive-search", "constraint_ratio": 0.125, "segment_errors_deg2": errs},
+            {"policy": "kc-td3", "constraint_ratio": 0.125, "segment_errors_deg2": errs},
+        ],
+        "static_plans_w_n_load_error": plans,
+        "deadband_curve": [
+            {"threshold_deg": 0.1, "load": 0.05, "avg_error_deg2": 0.01},
+            {"threshold_deg": 1.0, "load": 0.01, "avg_error_deg2": 0.2}
+        ],
+    });
+    std::fs::write(dir.join(format!("star-seed-{seed}.table.json")), table.to_string()).expect("table");
+}
+
+#[test]
+fn every_figure_is_written_as_svg_and_png() {
+    let runs = scratch("runs");
+    let ablations = scratch("ablations");
+    let lossy = scratch("lossy");
+    for seed in 1..=2 {
+        for ratio in [0.125, 0.4375] {
+            write_run(&runs, "kc-td3", ratio, seed);
+        }
+        write_table(&runs, seed, 0.0);
+        for v in ["kc-td3", "ddpg-lag", "full-state"] {
+            write_run(&ablations, v, 0.125, seed);
+        }
+    }
+    write_table(&lossy, 1, 0.1);
+    let predictors = runs.join("predictors.json");
+    let curve = r#"{"rows":[{"session":"s","spacing_ms":35,"predictor":"hold","mse_deg2_by_horizon_ms":[[10,0.01],[100,1.0]]}]}"#;
+    std::fs::write(&predictors, curve).expect("predictors");
+    let out = scratch("out");
+    let written = render_all(&Inputs {
+        runs: runs.clone(),
+        ablations: Some(ablations),
+        tradeoff: vec![runs.clone(), lossy],
+        predictors: Some(predictors),
+        font: FONT.into(),
+        smooth: 5,
+        out: out.clone(),
+    })
+    .expect("figures render");
+    let names: Vec<String> =
+        written.iter().map(|p| p.file_name().expect("name").to_string_lossy().into_owned()).collect();
+    for fig in ["training-curves", "action-trace", "fixed-policies", "ccdf", "tradeoff", "ablations", "predictors"] {
+        for ext in ["svg", "png"] {
+            assert!(names.contains(&format!("{fig}.{ext}")), "{fig}.{ext} missing from {names:?}");
+        }
+        let png = std::fs::read(out.join(format!("{fig}.png"))).expect("png");
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{fig}.png is a PNG");
+        assert!(png.len() > 10_000, "{fig}.png has content ({} bytes)", png.len());
+        let svg = std::fs::read_to_string(out.join(format!("{fig}.svg"))).expect("svg");
+        assert!(svg.starts_with("<svg") && svg.contains("</svg>"), "{fig}.svg is an SVG");
+    }
+    let training = std::fs::read_to_string(out.join("training-curves.svg")).expect("svg");
+    assert!(training.contains("episode") && training.contains("bound 1/8 x baseline (2 seeds)"));
+    let ablation = std::fs::read_to_string(out.join("ablations.svg")).expect("svg");
+    assert!(ablation.contains("DDPG-Lag") && ablation.contains("without state reduction"));
+}
+
+#[test]
+fn a_missing_font_is_a_clear_error() {
+    let out = scratch("nofont");
+    let err = render_all(&Inputs {
+        runs: out.clone(),
+        ablations: None,
+        tradeoff: Vec::new(),
+        predictors: None,
+        font: out.join("no-such-font.ttf"),
+        smooth: 1,
+        out: out.join("figs"),
+    })
+    .expect_err("no font");
+    assert!(format!("{err:#}").contains("fonts-dejavu-core"), "{err:#}");
+}
