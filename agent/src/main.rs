@@ -19,6 +19,15 @@ enum Cmd {
     /// Train the MLP predictor on star sessions, write it as ONNX, compare it with the others on a
     /// held-out session and the recordings.
     TrainPredictor(TrainPredictorArgs),
+    /// Write a trained actor (a checkpoint of `agent train`) as ONNX for the live agent.
+    ExportActor {
+        /// The checkpoint (JSON).
+        #[arg(long)]
+        checkpoint: PathBuf,
+        /// The ONNX file to write.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// The paper's Table II on a trajectory (the star session by default).
     Eval {
         /// A trajectory CSV (joints `t_s,q1..q7`, or an end-effector path `t_s,x,y,z`).
@@ -290,6 +299,17 @@ fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
         Cmd::Train(args) => train_cmd(args),
         Cmd::TrainPredictor(args) => train_predictor_cmd(args),
+        Cmd::ExportActor { checkpoint, out } => {
+            let ck = agent::rl::checkpoint::Checkpoint::load(&checkpoint)?;
+            agent::rl::actor_onnx::export(&ck, &out)?;
+            let mut back = agent::rl::actor_onnx::OnnxActor::load(&out)?;
+            // the file must plan as the checkpoint does before it is handed on
+            for e in [0.0, 0.5 * ck.bound_deg2, ck.bound_deg2, 2.0 * ck.bound_deg2] {
+                anyhow::ensure!(back.plan(e) == ck.plan(e), "the ONNX actor disagrees with the checkpoint at {e}");
+            }
+            println!("wrote {}", out.display());
+            Ok(())
+        }
         eval @ Cmd::Eval { .. } => eval_cmd(eval),
     }
 }

@@ -66,9 +66,8 @@ fn tensor(name: &str, dims: &[usize], data: Vec<f32>) -> pb::TensorProto {
     }
 }
 
-/// The ONNX bytes of a dense ReLU network `layers` (input first) from `input` to `output`, with
-/// `metadata` as the model's metadata properties.
-pub fn dense_to_onnx(layers: &[DenseLayer], input: &str, output: &str, metadata: &[(&str, String)]) -> Vec<u8> {
+/// The nodes and initialisers of a dense ReLU network `layers` (input first), `input` to `output`.
+fn dense_nodes(layers: &[DenseLayer], input: &str, output: &str) -> (Vec<pb::NodeProto>, Vec<pb::TensorProto>) {
     let mut nodes = Vec::new();
     let mut inits = Vec::new();
     let mut x = input.to_string();
@@ -94,18 +93,31 @@ pub fn dense_to_onnx(layers: &[DenseLayer], input: &str, output: &str, metadata:
         x = y;
         if !last {
             let r = format!("relu{i}");
-            nodes.push(pb::NodeProto {
-                input: vec![x.clone()],
-                output: vec![r.clone()],
-                name: r.clone(),
-                op_type: "Relu".into(),
-                ..Default::default()
-            });
+            nodes.push(node("Relu", &r, &[&x], &[]));
             x = r;
         }
     }
-    let in_w = layers.first().and_then(|l| l.0.first()).map_or(0, Vec::len);
-    let out_w = layers.last().map_or(0, |l| l.1.len());
+    (nodes, inits)
+}
+
+fn node(op: &str, output: &str, inputs: &[&str], attribute: &[pb::AttributeProto]) -> pb::NodeProto {
+    pb::NodeProto {
+        input: inputs.iter().map(|s| s.to_string()).collect(),
+        output: vec![output.into()],
+        name: output.into(),
+        op_type: op.into(),
+        attribute: attribute.to_vec(),
+        ..Default::default()
+    }
+}
+
+fn model_bytes(
+    nodes: Vec<pb::NodeProto>,
+    inits: Vec<pb::TensorProto>,
+    (input, in_w): (&str, usize),
+    (output, out_w): (&str, usize),
+    metadata: &[(&str, String)],
+) -> Vec<u8> {
     let model = pb::ModelProto {
         ir_version: 8,
         opset_import: vec![pb::OperatorSetIdProto { domain: String::new(), version: 13 }],
@@ -126,6 +138,46 @@ pub fn dense_to_onnx(layers: &[DenseLayer], input: &str, output: &str, metadata:
         ..Default::default()
     };
     model.encode_to_vec()
+}
+
+fn widths(layers: &[DenseLayer]) -> (usize, usize) {
+    (layers.first().and_then(|l| l.0.first()).map_or(0, Vec::len), layers.last().map_or(0, |l| l.1.len()))
+}
+
+/// The ONNX bytes of a dense ReLU network `layers` (input first) from `input` to `output`, with
+/// `metadata` as the model's metadata properties.
+pub fn dense_to_onnx(layers: &[DenseLayer], input: &str, output: &str, metadata: &[(&str, String)]) -> Vec<u8> {
+    let (nodes, inits) = dense_nodes(layers, input, output);
+    let (in_w, out_w) = widths(layers);
+    model_bytes(nodes, inits, (input, in_w), (output, out_w), metadata)
+}
+
+/// The ONNX bytes of a KC-TD3 actor: the dense ReLU network, then the action head — tanh on the
+/// first output (the segment length, in [-1, 1]) and a sigmoid on the second (the share n/W, in
+/// [0, 1]) — concatenated into `action` `[batch, 2]`. Input `state` `[batch, state_dim]`.
+pub fn actor_to_onnx(layers: &[DenseLayer], metadata: &[(&str, String)]) -> Vec<u8> {
+    let (mut nodes, mut inits) = dense_nodes(layers, "state", "raw");
+    let ints = |name: &str, v: i64| pb::TensorProto {
+        dims: vec![1],
+        data_type: pb::tensor_proto::DataType::Int64 as i32,
+        int64_data: vec![v],
+        name: name.into(),
+        ..Default::default()
+    };
+    inits.extend([ints("zero", 0), ints("one", 1), ints("two", 2)]);
+    nodes.push(node("Slice", "raw_w", &["raw", "zero", "one", "one"], &[]));
+    nodes.push(node("Slice", "raw_share", &["raw", "one", "two", "one"], &[]));
+    nodes.push(node("Tanh", "w", &["raw_w"], &[]));
+    nodes.push(node("Sigmoid", "share", &["raw_share"], &[]));
+    let axis = pb::AttributeProto {
+        name: "axis".into(),
+        i: 1,
+        r#type: pb::attribute_proto::AttributeType::Int as i32,
+        ..Default::default()
+    };
+    nodes.push(node("Concat", "action", &["w", "share"], &[axis]));
+    let (in_w, _) = widths(layers);
+    model_bytes(nodes, inits, ("state", in_w), ("action", 2), metadata)
 }
 
 /// Writes [`dense_to_onnx`] to `path`.

@@ -69,7 +69,8 @@ impl RunRecord {
 pub struct RunFiles {
     /// Training log, one CSV row per episode.
     pub log: Option<PathBuf>,
-    /// Actor checkpoint (JSON), rewritten every `checkpoint_every` episodes and at the end.
+    /// Actor checkpoint (JSON), rewritten every `checkpoint_every` episodes and at the end, when
+    /// the same actor is also written as ONNX beside it (extension `.onnx`).
     pub checkpoint: Option<PathBuf>,
     /// Episodes between checkpoints (0: only at the end).
     pub checkpoint_every: usize,
@@ -173,7 +174,10 @@ pub fn train_recorded<P: Predictor + Clone>(
     }
     let secs = start.elapsed().as_secs_f64();
     if let Some(p) = &files.checkpoint {
-        Checkpoint::of(&learner, cfg, spec.space, bound)?.save(p)?;
+        let ck = Checkpoint::of(&learner, cfg, spec.space, bound)?;
+        ck.save(p)?;
+        // the same actor as ONNX for the live agent, beside the JSON
+        crate::rl::actor_onnx::export(&ck, &p.with_extension("onnx"))?;
     }
     let run = run_policy(&learner, traj, env, predictor.clone(), spec.space, bound)?;
     let record = RunRecord {
@@ -227,7 +231,10 @@ mod tests {
             log.lines().skip(1).map(|l| l.rsplit(',').next().and_then(|v| v.parse::<usize>().ok()).unwrap_or(0)).sum();
         assert_eq!(first.env_steps, logged, "steps are the segments of the three logged episodes");
         assert!(first.trace.len() >= 2000 / 100 && first.trace.len() <= 2000 / 50 + 1);
-        assert!(Checkpoint::load(files.checkpoint.as_ref().expect("ckpt")).is_ok());
+        let ckpt = files.checkpoint.as_ref().expect("ckpt");
+        let ck = Checkpoint::load(ckpt).expect("checkpoint");
+        let mut onnx = crate::rl::actor_onnx::OnnxActor::load(&ckpt.with_extension("onnx")).expect("ONNX actor");
+        assert_eq!(onnx.plan(0.01), ck.plan(0.01));
         // mark the stored outcome: reading it back returns the mark, so nothing was retrained
         let result = files.result.as_ref().expect("result");
         let mut stored = first.clone();

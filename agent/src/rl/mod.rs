@@ -1,5 +1,6 @@
 //! Constrained reinforcement learning for the co-design: KC-TD3 on candle.
 
+pub mod actor_onnx;
 pub mod checkpoint;
 pub mod kctd3;
 pub mod nets;
