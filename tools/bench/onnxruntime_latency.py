@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Inference latency of an ONNX predictor through onnxruntime (PyPI), timed as predictor-bench
+times tract: [7, L_in] float32 in, one thread, the same inputs, perf_counter_ns around each run."""
+import argparse
+import json
+import math
+import time
+
+import numpy as np
+import onnxruntime as ort
+
+
+def percentiles(ns):
+    ns = sorted(ns)
+    q = lambda p: ns[min(max(math.ceil(p * len(ns)), 1), len(ns)) - 1] / 1000.0
+    return {"p50_us": q(0.5), "p90_us": q(0.9), "p99_us": q(0.99), "p999_us": q(0.999), "max_us": q(1.0), "calls": len(ns)}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--model", default="models/mlp-predictor.onnx")
+    ap.add_argument("--calls", type=int, default=20000)
+    ap.add_argument("--warmup", type=int, default=1000)
+    ap.add_argument("--json")
+    a = ap.parse_args()
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    opts.inter_op_num_threads = 1
+    opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    sess = ort.InferenceSession(a.model, opts, providers=["CPUExecutionProvider"])
+    inp = sess.get_inputs()[0]
+    l_in = inp.shape[1]
+    joints = 7
+    i = np.arange(joints * l_in) % l_in
+    inputs = [(0.3 * np.sin(i * 0.05 + k) - 0.3 * math.sin(k)).astype(np.float32).reshape(joints, l_in) for k in range(64)]
+    name = inp.name
+    for k in range(a.warmup):
+        sess.run(None, {name: inputs[k % 64]})
+    ns = []
+    sink = 0.0
+    for k in range(a.calls):
+        t = time.perf_counter_ns()
+        y = sess.run(None, {name: inputs[k % 64]})
+        ns.append(time.perf_counter_ns() - t)
+        sink += float(y[0][0, 0])
+    report = {"runtime": f"onnxruntime {ort.__version__}", "model": a.model, "input": [joints, l_in],
+              "inference": percentiles(ns), "first_outputs": [float(v) for v in sess.run(None, {name: inputs[0]})[0][0, :4]],
+              "checksum": sink}
+    print(json.dumps(report, indent=2))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(report, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()

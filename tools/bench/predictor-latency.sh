@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Predictor inference latency: tract (predictor-bench) against onnxruntime from PyPI on the same
+# ONNX file, alternating two rounds of each in one run so both see the same machine.
+# Usage: tools/bench/predictor-latency.sh [MODEL] [OUT_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+model=${1:-models/mlp-predictor.onnx}
+out=${2:-out/predictor-latency}
+mkdir -p "$out"
+python3 -c "import onnxruntime" 2>/dev/null || pip install --quiet onnxruntime numpy
+cargo build --release -p agent --bin predictor-bench
+for round in 1 2; do
+    ./target/release/predictor-bench --model "$model" --json "$out/tract-$round.json" > /dev/null
+    python3 tools/bench/onnxruntime_latency.py --model "$model" --json "$out/ort-$round.json" > /dev/null
+done
+python3 - "$out" <<'PY'
+import json, sys
+d = sys.argv[1]
+print("| round | runtime | p50 us | p90 us | p99 us | p99.9 us | p50 ratio tract/ort |")
+print("|---|---|---:|---:|---:|---:|---:|")
+for r in (1, 2):
+    t = json.load(open(f"{d}/tract-{r}.json")); o = json.load(open(f"{d}/ort-{r}.json"))
+    for x in (t, o):
+        i = x["inference"]
+        ratio = t["inference"]["p50_us"] / o["inference"]["p50_us"]
+        print(f"| {r} | {x['runtime']} | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | {ratio:.2f} |")
+    dev = max(abs(a - b) for a, b in zip(t["first_outputs"], o["first_outputs"]))
+    print(f"|   | same outputs (max abs difference on the first row) | {dev:.2e} | | | | |")
+    for k in ("predict_call_mlp", "predict_call_kalman"):
+        i = t[k]
+        print(f"| {r} | tract: whole {k[13:]} predict() call | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | |")
+PY
