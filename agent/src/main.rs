@@ -75,6 +75,9 @@ enum Cmd {
         /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm, full-state.
         #[arg(long = "also")]
         also: Vec<agent::rl::kctd3::Variant>,
+        /// Train only the learners of --also, not KC-TD3 itself (to split learners over processes).
+        #[arg(long)]
+        no_kc_td3: bool,
         /// Write `{"rows": [...]}` here.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -331,6 +334,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
         w_step,
         episodes,
         also,
+        no_kc_td3,
         json,
         out_dir,
         jobs,
@@ -342,7 +346,7 @@ fn eval_cmd(cmd: Cmd) -> anyhow::Result<()> {
         PredictorKind::Mlp => Some(agent::codesign::onnx_predictor::OnnxPredictor::load(&model)?),
         _ => None,
     };
-    let mut learners = vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")];
+    let mut learners = if no_kc_td3 { Vec::new() } else { vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")] };
     for v in also {
         use agent::rl::kctd3::Variant;
         learners.push((
