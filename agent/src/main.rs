@@ -106,6 +106,10 @@ struct TrainPredictorArgs {
     /// Seed of the networks and sampling.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Training operators: `default` uses the evaluation's operator for all sessions (the
+    /// committed model); `varied` draws each session's star size, stroke speed and tremor (seeded).
+    #[arg(long, default_value = "default")]
+    operators: String,
     /// Write the held-out comparison as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -117,8 +121,25 @@ fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     use agent::predictor_training::{held_out_cases, horizon_errors, train_mlp, MlpTrainConfig};
     let cfg = MlpTrainConfig { steps: a.steps, seed: a.seed, ..MlpTrainConfig::default() };
     eprintln!("agent: simulating {} star sessions for training ...", a.sessions);
-    let trajs: Vec<_> =
-        (0..a.sessions).map(|k| agent::trajectory::star(101 + k, 20.0).map(|t| t.q)).collect::<Result<_, _>>()?;
+    anyhow::ensure!(matches!(a.operators.as_str(), "varied" | "default"), "--operators is `varied` or `default`");
+    let operator = |k: u64| {
+        use rand::{Rng, SeedableRng};
+        let base = sim_backend::operator::StarConfig { duration_s: 20.0, ..Default::default() };
+        if a.operators == "default" {
+            return base;
+        }
+        // slower and smaller strokes than the evaluation's operator, down to a slow guiding hand
+        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + k);
+        sim_backend::operator::StarConfig {
+            radius_m: r.gen_range(0.05..0.16),
+            stroke_s: r.gen_range(0.8..3.0),
+            tremor_m: r.gen_range(0.0..2.0 * base.tremor_m),
+            ..base
+        }
+    };
+    let trajs: Vec<_> = (0..a.sessions)
+        .map(|k| agent::trajectory::star_with(101 + k, &operator(k)).map(|t| t.q))
+        .collect::<Result<_, _>>()?;
     let start = std::time::Instant::now();
     let (layers, loss) = train_mlp(&trajs, &cfg)?;
     eprintln!("agent: {} Adam steps in {:.1} s, final loss {loss:.3e}", cfg.steps, start.elapsed().as_secs_f64());
@@ -128,7 +149,7 @@ fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     let meta = [
         ("twinsync.scale", DEFAULT_SCALE.to_string()),
         ("twinsync.convention", "input [batch, L_in]: last L_in rebuilt angles of one joint minus the newest, times scale; output [batch, H]: next H angles minus the newest, times scale".to_string()),
-        ("twinsync.trained_on", format!("star sessions, seeds 101..={}, histories rebuilt from samples {}..={} ms apart", 100 + a.sessions, cfg.spacing.0, cfg.spacing.1)),
+        ("twinsync.trained_on", format!("star sessions ({} operators), seeds 101..={}, histories rebuilt from samples {}..={} ms apart", a.operators, 100 + a.sessions, cfg.spacing.0, cfg.spacing.1)),
     ];
     agent::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
     let mlp = OnnxPredictor::load(&a.out)?;

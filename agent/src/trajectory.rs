@@ -60,9 +60,14 @@ pub fn through_the_arm(
 
 /// The paper's scenario: the arm following a person drawing a star for `duration_s`.
 pub fn star(seed: u64, duration_s: f64) -> Result<Trajectory, TrajectoryLoadError> {
-    let cfg = sim_backend::operator::StarConfig { duration_s, ..Default::default() };
+    star_with(seed, &sim_backend::operator::StarConfig { duration_s, ..Default::default() })
+}
+
+/// A star session by an operator with other habits (size, speed, tremor).
+pub fn star_with(seed: u64, cfg: &sim_backend::operator::StarConfig) -> Result<Trajectory, TrajectoryLoadError> {
+    let duration_s = cfg.duration_s;
     let stream =
-        sim_backend::operator::star_session(seed, &cfg).map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+        sim_backend::operator::star_session(seed, cfg).map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
     let q = through_the_arm(&stream, seed, (duration_s * 1000.0) as u64)?;
     Ok(Trajectory { name: format!("star (seed {seed}, {duration_s} s)"), q: q.into(), note: None })
 }
