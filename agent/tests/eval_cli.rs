@@ -89,3 +89,53 @@ fn train_writes_a_log_and_an_actor_and_the_same_seed_repeats_them() {
     assert_eq!(log_a, log_b);
     assert_eq!(ckpt_a, ckpt_b, "same seed, same actor");
 }
+
+#[test]
+fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
+    let dir = std::env::temp_dir().join(format!("agent-eval-out-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../testdata/schunk-run1.csv");
+    let run = |json: &str| {
+        let o = Command::new(env!("CARGO_BIN_EXE_agent"))
+            .args(["eval", "--trajectory", data, "--delay-ms", "20", "--w-max", "60", "--w-step", "10"])
+            .args(["--constraint-ratio", "0.5", "--episodes", "2", "--seeds", "2", "--jobs", "2"])
+            .args(["--also", "ddpg-lag", "--out-dir", dir.to_str().expect("utf8"), "--json"])
+            .arg(dir.join(json))
+            .output()
+            .expect("agent runs");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let printed = run("first.json");
+    assert!(printed.contains("over 2 seeds"), "a summary over seeds: {printed}");
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("out dir")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    // two seeds x two learners, each with log, checkpoint, ONNX actor and outcome
+    for ext in [".log.csv", ".actor.json", ".actor.onnx", ".result.json"] {
+        assert_eq!(names.iter().filter(|n| n.ends_with(ext)).count(), 4, "{ext} in {names:?}");
+    }
+    let table = names.iter().find(|n| n.ends_with(".table.json")).expect("a session table");
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join(table)).expect("read")).expect("json");
+    // W from 20 to 60 in steps of 10, every n from 2 to W
+    let plans: usize = [20usize, 30, 40, 50, 60].iter().map(|w| w - 1).sum();
+    assert_eq!(t["static_plans_w_n_load_error"].as_array().expect("plans").len(), plans);
+    assert_eq!(t["segment_errors"].as_array().expect("tails").len(), t["rows"].as_array().expect("rows").len());
+    assert!(!t["deadband_curve"].as_array().expect("curve").is_empty());
+    // the second time every run is read back: the same rows, and the outcome files untouched
+    let stamp = |n: &str| std::fs::metadata(dir.join(n)).expect("meta").modified().expect("mtime");
+    let results: Vec<&String> = names.iter().filter(|n| n.ends_with(".result.json")).collect();
+    let before: Vec<_> = results.iter().map(|n| stamp(n)).collect();
+    run("second.json");
+    let after: Vec<_> = results.iter().map(|n| stamp(n)).collect();
+    assert_eq!(before, after, "finished runs are not trained again");
+    let rows = |f: &str| -> serde_json::Value {
+        serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(dir.join(f)).expect("read")).expect("json")
+            ["rows"]
+            .clone()
+    };
+    assert_eq!(rows("first.json"), rows("second.json"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
