@@ -11,7 +11,7 @@ cargo build --release -p agent --bin agent
 cargo build --release -p tools --bin figures
 A=./target/release/agent
 mkdir -p out/full out/ablations out/recordings out/tradeoff-l0.01 out/tradeoff-l0.1
-$A eval --duration-s 10 --episodes 800 --seeds 10 --jobs "$jobs" --out-dir out/full --json out/full/table2-kctd3.json | tee out/full/eval-report.txt
+$A eval --duration-s 10 --episodes 800 --seeds 10 --jobs "$jobs" --w-step 1 --out-dir out/full --json out/full/table2-kctd3.json | tee out/full/eval-report.txt
 common="eval --duration-s 10 --episodes 400 --seeds 3 --jobs 1 --constraint-ratio 0.125 --out-dir out/ablations"
 $A $common --also ddpg-lag --also no-double-q --json out/ablations/table2-a.json > out/ablations/eval-a.txt &
 $A $common --no-kc-td3 --also no-action-norm --also full-state --json out/ablations/table2-b.json > out/ablations/eval-b.txt
@@ -20,7 +20,7 @@ $A eval --trajectory testdata/schunk-run1.csv --episodes 800 --out-dir out/recor
 $A eval --trajectory testdata/unimore-symbol17-rec0-6s.csv --time-scale 1.43 --episodes 800 --out-dir out/recordings --json out/recordings/unimore.json > out/recordings/unimore.txt
 wait
 for l in 0.01 0.1; do
-    $A eval --duration-s 10 --loss $l --out-dir out/tradeoff-l$l --json out/tradeoff-l$l/table.json > out/tradeoff-l$l/eval.txt
+    $A eval --duration-s 10 --loss $l --w-step 1 --out-dir out/tradeoff-l$l --json out/tradeoff-l$l/table.json > out/tradeoff-l$l/eval.txt
 done
 $A train-predictor --out out/mlp-predictor.onnx --json out/predictors.json > out/predictors.txt
 ./target/release/figures --runs out/full --ablations out/ablations --tradeoff out/full --tradeoff out/tradeoff-l0.01 \

@@ -215,9 +215,20 @@ pub fn fixed_policies<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Tab
     let mut ws: Vec<u32> = plans.iter().map(|p| p.0).collect();
     ws.dedup();
     let step = ws.windows(2).map(|w| w[1] - w[0]).min().unwrap_or(5).max(1);
-    let (lo, hi) = (-2.5f64, 1.0f64); // log10(error / baseline) colour range
+    // colour: log10(error / baseline) over the plans' own range, blue (low) to red (high)
+    let logs = plans.iter().map(|p| (p.3 / base).max(1e-12).log10());
+    let (lo, hi) = logs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (lo, hi) = if hi > lo { (lo, hi) } else { (lo - 1.0, lo + 1.0) };
     let mut chart = ChartBuilder::on(&left)
-        .caption(format!("{}: error of static plans, log10(error / baseline)", t.session), (FONT, 15))
+        .caption(
+            format!(
+                "{}: error / baseline of static plans, {:.3} (blue) .. {:.3} (red)",
+                t.session,
+                10f64.powf(lo),
+                10f64.powf(hi)
+            ),
+            (FONT, 15),
+        )
         .margin(8)
         .x_label_area_size(32)
         .y_label_area_size(45)
@@ -227,28 +238,26 @@ pub fn fixed_policies<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Tab
         let v = ((e / base).max(1e-12).log10() - lo) / (hi - lo);
         Rectangle::new([(f64::from(w), f64::from(n)), (f64::from(w + step), f64::from(n + 1))], heat(v).filled())
     }))?;
-    // the cells meeting each bound, outlined by their edge
-    for (i, r) in ratios.iter().enumerate() {
-        let c = [BLACK, WHITE][i % 2];
-        chart
-            .draw_series(plans.iter().filter(|p| p.3 <= r * base).map(|&(w, n, _, _)| {
-                Circle::new((f64::from(w) + f64::from(step) / 2.0, f64::from(n) + 0.5), 1, c.filled())
-            }))?
-            .label(format!("meets {} x baseline", ratio_label(*r)))
-            .legend(move |(x, y)| Circle::new((x + 8, y), 3, c.filled()));
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(RGBColor(200, 200, 200).mix(0.9))
-        .label_font((FONT, 12))
-        .draw()?;
-
     let pts: Vec<(f64, f64)> = plans.iter().map(|p| (p.2.max(1e-4), (p.3 / base).max(1e-4))).collect();
     let y_hi = pts.iter().map(|p| p.1).fold(1.0f64, f64::max) * 1.5;
     let y_lo = pts.iter().map(|p| p.1).fold(1.0f64, f64::min) / 1.5;
     let mut chart = ChartBuilder::on(&right)
-        .caption("every static plan: load against error", (FONT, 15))
+        .caption(
+            format!(
+                "every static plan: load against error ({})",
+                ratios
+                    .iter()
+                    .map(|r| format!(
+                        "{} of {} meet {}",
+                        plans.iter().filter(|p| p.3 <= r * base).count(),
+                        plans.len(),
+                        ratio_label(*r)
+                    ))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            (FONT, 15),
+        )
         .margin(8)
         .x_label_area_size(32)
         .y_label_area_size(55)
