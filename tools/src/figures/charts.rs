@@ -106,7 +106,7 @@ pub fn training_curves<DB: DrawingBackend>(
             .map(|(i, ratio)| {
                 let group: Vec<&Run> = runs.iter().filter(|r| r.constraint_ratio == *ratio).collect();
                 Band {
-                    label: format!("bound {} x baseline ({} seeds)", ratio_label(*ratio), group.len()),
+                    label: format!("bound {} x baseline ({})", ratio_label(*ratio), seeds(group.len())),
                     colour: COLOURS[i % COLOURS.len()],
                     points: smooth(&mean_std(&group, f), window),
                 }
@@ -143,7 +143,7 @@ pub fn ablations<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[Run]
             .map(|(i, v)| {
                 let group: Vec<&Run> = runs.iter().filter(|r| &r.variant == v).collect();
                 Band {
-                    label: format!("{} ({} seeds)", variant_label(v), group.len()),
+                    label: format!("{} ({})", variant_label(v), seeds(group.len())),
                     colour: COLOURS[i % COLOURS.len()],
                     points: smooth(&mean_std(&group, f), window),
                 }
@@ -160,6 +160,14 @@ pub fn ablations<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[Run]
         Some((1.0, "bound")),
     )?;
     root.present()
+}
+
+fn seeds(n: usize) -> String {
+    if n == 1 {
+        "1 seed".into()
+    } else {
+        format!("{n} seeds")
+    }
 }
 
 /// A human name for a learner.
