@@ -70,7 +70,7 @@ pub fn band_panel<DB: DrawingBackend>(
         chart
             .draw_series(LineSeries::new(b.points.iter().enumerate().map(|(i, p)| (i as f64, p.0)), c.stroke_width(2)))?
             .label(b.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+            .legend(line_key(c));
     }
     if let Some((y, label)) = reference {
         chart
@@ -78,13 +78,7 @@ pub fn band_panel<DB: DrawingBackend>(
             .label(label)
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
     Ok(())
 }
 
@@ -196,6 +190,26 @@ pub fn ratio_label(r: f64) -> String {
     format!("{r}")
 }
 
+/// The legend box every chart uses.
+fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    at: SeriesLabelPosition,
+    font_size: u32,
+) -> DrawResult<DB> {
+    chart
+        .configure_series_labels()
+        .position(at)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, font_size))
+        .draw()
+}
+
+/// A legend key: a short thick line in `c`.
+fn line_key(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+}
+
 /// A log-axis label: 1e-3, 0.02, 0.5, 3.
 fn sci(v: f64) -> String {
     if v == 0.0 || (0.01..100.0).contains(&v.abs()) {
@@ -284,15 +298,9 @@ pub fn fixed_policies<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Tab
         chart
             .draw_series(DashedLineSeries::new(vec![(0.01, *r), (1.05, *r)], 6, 4, c.stroke_width(2)))?
             .label(format!("bound {} x baseline", ratio_label(*r)))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+            .legend(line_key(c));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
     root.present()
 }
 
@@ -330,16 +338,10 @@ pub fn action_traces<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[
             chart
                 .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?
                 .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+                .legend(line_key(c));
             chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font((FONT, 13))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
     }
     root.present()
 }
@@ -401,15 +403,9 @@ pub fn ccdf_chart<DB: DrawingBackend>(
             chart.draw_series(LineSeries::new(step, style))?
         }
         .label(s.label.clone())
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        .legend(line_key(c));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 13))
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::LowerLeft, 13)?;
     root.present()
 }
 
@@ -450,7 +446,7 @@ pub fn tradeoff<DB: DrawingBackend>(
         chart
             .draw_series(LineSeries::new(env, c.stroke_width(2)))?
             .label(format!("best static (W, n), loss {} %", 100.0 * s.loss))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+            .legend(line_key(c));
         let db: Vec<(f64, f64)> = s
             .table
             .deadband_curve
@@ -471,13 +467,7 @@ pub fn tradeoff<DB: DrawingBackend>(
             .label(label.clone())
             .legend(move |(x, y)| Cross::new((x + 8, y), 5, c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 12))
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight, 12)?;
     root.present()
 }
 
@@ -516,16 +506,10 @@ pub fn predictors<DB: DrawingBackend>(
             chart
                 .draw_series(LineSeries::new(pts.clone(), col.stroke_width(2)))?
                 .label(c.predictor.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], col.stroke_width(2)));
+                .legend(line_key(col));
             chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, col.filled())))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font((FONT, 13))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
     }
     root.present()
 }
