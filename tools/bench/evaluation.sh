@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The full evaluation behind docs/results.md, in the order it was run: KC-TD3 on 10 seeds at both
-# constraints (800 episodes), the ablations and DDPG-Lag (3 seeds, 400 episodes, tight constraint),
+# constraints (800 episodes), DDPG-Lag the same way at 1/8, the ablations and DDPG-Lag (3 seeds, 400 episodes, tight constraint),
 # KC-TD3 on the two recordings, the trade-off tables at 1 % and 10 % loss, then the figures.
 # Runs already finished in an --out-dir are read back, so a stopped run resumes.
-# About 2.5 hours on 2 cores. Usage: tools/bench/evaluation.sh [JOBS]
+# About 3 hours on 2 cores. Usage: tools/bench/evaluation.sh [JOBS]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 jobs=${1:-2}
@@ -12,6 +12,9 @@ cargo build --release -p tools --bin figures
 A=./target/release/agent
 mkdir -p out/full out/ablations out/recordings out/tradeoff-l0.01 out/tradeoff-l0.1
 $A eval --duration-s 10 --episodes 800 --seeds 10 --jobs "$jobs" --w-step 1 --out-dir out/full --json out/full/table2-kctd3.json | tee out/full/eval-report.txt
+mkdir -p out/ddpg
+$A eval --duration-s 10 --episodes 800 --seeds 10 --jobs "$jobs" --w-step 1 --constraint-ratio 0.125 --no-kc-td3 \
+    --also ddpg-lag --out-dir out/ddpg --json out/ddpg/table2-ddpg-lag.json > out/ddpg/eval.txt
 common="eval --duration-s 10 --episodes 400 --seeds 3 --jobs 1 --constraint-ratio 0.125 --out-dir out/ablations"
 $A $common --also ddpg-lag --also no-double-q --json out/ablations/table2-a.json > out/ablations/eval-a.txt &
 $A $common --no-kc-td3 --also no-action-norm --also full-state --json out/ablations/table2-b.json > out/ablations/eval-b.txt
