@@ -4,6 +4,7 @@
 //! ablations), recorded training runs, and the evaluation that builds the paper's Table II.
 #![warn(missing_docs)]
 
+pub mod atomic_file;
 pub mod baselines;
 pub mod codesign;
 pub mod env;

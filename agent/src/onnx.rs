@@ -82,12 +82,7 @@ fn dense_nodes(layers: &[DenseLayer], input: &str, output: &str) -> (Vec<pb::Nod
             output: vec![y.clone()],
             name: format!("linear{i}"),
             op_type: "Gemm".into(),
-            attribute: vec![pb::AttributeProto {
-                name: "transB".into(),
-                i: 1,
-                r#type: pb::attribute_proto::AttributeType::Int as i32,
-                ..Default::default()
-            }],
+            attribute: vec![int_attribute("transB", 1)],
             ..Default::default()
         });
         x = y;
@@ -98,6 +93,15 @@ fn dense_nodes(layers: &[DenseLayer], input: &str, output: &str) -> (Vec<pb::Nod
         }
     }
     (nodes, inits)
+}
+
+fn int_attribute(name: &str, value: i64) -> pb::AttributeProto {
+    pb::AttributeProto {
+        name: name.into(),
+        i: value,
+        r#type: pb::attribute_proto::AttributeType::Int as i32,
+        ..Default::default()
+    }
 }
 
 fn node(op: &str, output: &str, inputs: &[&str], attribute: &[pb::AttributeProto]) -> pb::NodeProto {
@@ -169,13 +173,7 @@ pub fn actor_to_onnx(layers: &[DenseLayer], metadata: &[(&str, String)]) -> Vec<
     nodes.push(node("Slice", "raw_share", &["raw", "one", "two", "one"], &[]));
     nodes.push(node("Tanh", "w", &["raw_w"], &[]));
     nodes.push(node("Sigmoid", "share", &["raw_share"], &[]));
-    let axis = pb::AttributeProto {
-        name: "axis".into(),
-        i: 1,
-        r#type: pb::attribute_proto::AttributeType::Int as i32,
-        ..Default::default()
-    };
-    nodes.push(node("Concat", "action", &["w", "share"], &[axis]));
+    nodes.push(node("Concat", "action", &["w", "share"], &[int_attribute("axis", 1)]));
     let (in_w, _) = widths(layers);
     model_bytes(nodes, inits, ("state", in_w), ("action", 2), metadata)
 }

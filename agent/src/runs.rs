@@ -196,10 +196,7 @@ pub fn train_recorded<P: Predictor + Clone>(
         trace: run.trace,
     };
     if let Some(p) = &files.result {
-        let mut tmp = p.as_os_str().to_owned();
-        tmp.push(".partial");
-        std::fs::write(&tmp, serde_json::to_string(&record)?)?;
-        std::fs::rename(&tmp, p)?;
+        crate::atomic_file::write(p, serde_json::to_string(&record)?)?;
     }
     Ok(record)
 }

@@ -29,12 +29,8 @@ pub fn export(ck: &Checkpoint, path: &Path) -> Result<(), OnnxError> {
                 .to_string(),
         ),
     ];
-    let bytes = onnx::actor_to_onnx(&ck.layers, &meta);
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".partial");
-    let io = |e: std::io::Error| OnnxError::Io { path: path.display().to_string(), message: e.to_string() };
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
+    crate::atomic_file::write(path, onnx::actor_to_onnx(&ck.layers, &meta))
+        .map_err(|e| OnnxError::Io { path: path.display().to_string(), message: e.to_string() })
 }
 
 /// An exported actor loaded into tract.

@@ -73,10 +73,7 @@ impl Checkpoint {
     pub fn save(&self, path: &Path) -> Result<(), CheckpointError> {
         let io = |e: String| CheckpointError::Io { path: path.display().to_string(), message: e };
         let text = serde_json::to_string(self).map_err(|e| io(e.to_string()))?;
-        let mut tmp = path.as_os_str().to_owned();
-        tmp.push(".partial");
-        std::fs::write(&tmp, text).map_err(|e| io(e.to_string()))?;
-        std::fs::rename(&tmp, path).map_err(|e| io(e.to_string()))
+        crate::atomic_file::write(path, text).map_err(|e| io(e.to_string()))
     }
 
     /// Reads and checks JSON.
