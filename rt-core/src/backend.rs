@@ -3,7 +3,7 @@
 //! the tick returns, until the tick says it has finished.
 //!
 //! The same contract is implemented by [`crate::sim::SimBackend`] (the simulated Panda) and, with
-//! the `franka` feature of a later issue, by a libfranka-rs backend.
+//! the `franka` feature, by `crate::franka::FrankaBackend` (libfranka-rs, FCI protocol version 5).
 
 use crate::frames::JOINTS;
 
@@ -100,6 +100,56 @@ pub enum BackendError {
         /// The run so far.
         report: RunReport,
     },
+    /// The motion ended without a reflex of the arm: refused by the robot, or stopped by the
+    /// backend because it could not go on safely.
+    #[error("the motion was aborted: {cause}")]
+    Aborted {
+        /// Why.
+        cause: AbortCause,
+        /// The run so far.
+        report: RunReport,
+    },
+}
+
+/// Why a run was aborted (see [`BackendError::Aborted`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AbortCause {
+    /// The robot refused to start the motion (another one runs, or the mode does not allow it).
+    MotionRejected,
+    /// The tick commanded a value that is not a number; it was not sent and the arm holds.
+    CommandNotFinite,
+    /// The tick commanded another motion generator than the one running; the arm holds.
+    WrongGenerator,
+    /// The robot library panicked; the connection is closed.
+    LibraryPanicked,
+    /// The robot library failed (see the backend's last error); the connection is closed.
+    LibraryFailed,
+    /// An earlier failure left the connection unusable: connect again.
+    Disconnected,
+}
+
+impl core::fmt::Display for AbortCause {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            AbortCause::MotionRejected => "the robot refused to start the motion",
+            AbortCause::CommandNotFinite => "the tick commanded a non-finite value (not sent; the arm holds)",
+            AbortCause::WrongGenerator => "the tick commanded another motion generator than the running one",
+            AbortCause::LibraryPanicked => "libfranka-rs panicked; the connection is closed",
+            AbortCause::LibraryFailed => "libfranka-rs failed; the connection is closed",
+            AbortCause::Disconnected => "the robot connection is unusable after an earlier failure",
+        })
+    }
+}
+
+impl BackendError {
+    /// The run so far, whatever ended it.
+    pub fn report(&self) -> &RunReport {
+        match self {
+            BackendError::Reflex { report, .. }
+            | BackendError::LinkLost { report, .. }
+            | BackendError::Aborted { report, .. } => report,
+        }
+    }
 }
 
 /// libfranka's name for a reflex code.

@@ -2,7 +2,8 @@
 //!
 //! - [`frames`]: the IPC payloads (`JointFrame`, `TeleopTarget`, `RtStats`), defined once;
 //! - [`backend`]: the contract (the backend owns the 1 kHz loop and calls the [`backend::Tick`]);
-//! - [`sim`]: the simulated Panda behind that contract;
+//! - [`sim`]: the simulated Panda behind that contract; `franka` (feature `franka`): the real arm
+//!   through libfranka-rs;
 //! - [`tick`]: the control tick; [`limiter`]: rate limiting to the Panda limits;
 //! - [`ipc`]: iceoryx2 services and ports; [`stats`]: loop statistics off the RT thread;
 //! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run.
@@ -29,6 +30,8 @@ pub mod backend;
 pub mod cli;
 pub mod config;
 pub mod frames;
+#[cfg(feature = "franka")]
+pub mod franka;
 pub mod ipc;
 pub mod limiter;
 pub mod ports;

@@ -251,6 +251,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         Ok(r) => ("finished", None, r.states_lost),
         Err(e @ BackendError::Reflex { report, .. }) => ("reflex", Some(e.to_string()), report.states_lost),
         Err(e @ BackendError::LinkLost { report, .. }) => ("link-lost", Some(e.to_string()), report.states_lost),
+        Err(e @ BackendError::Aborted { report, .. }) => ("aborted", Some(e.to_string()), report.states_lost),
     };
     Ok(SessionSummary {
         backend: "sim",

@@ -4,36 +4,12 @@
 use crate::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming};
 use sim_backend::clock::{Pacer, Pacing};
 use sim_backend::faults::{Fault, FaultPlan};
-use sim_backend::kinematics::Pose;
 use sim_backend::world::{self, SimConfig, SimPanda};
 use sim_backend::Reflex;
 
 const PERIOD_NS: u64 = 1_000_000;
 
-/// Column-major 4x4 of a pose.
-pub fn pose_to_array(p: &Pose) -> [f64; 16] {
-    let m = p.to_homogeneous();
-    let mut out = [0.0; 16];
-    out.copy_from_slice(m.as_slice());
-    out
-}
-
-/// A pose from a column-major 4x4; `None` when it is not finite or not a rigid transform.
-pub fn array_to_pose(a: &[f64; 16]) -> Option<Pose> {
-    if a.iter().any(|v| !v.is_finite()) {
-        return None;
-    }
-    let m = nalgebra::Matrix4::from_column_slice(a);
-    let r = m.fixed_view::<3, 3>(0, 0).into_owned();
-    let orthonormal =
-        (r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-6 && (r.determinant() - 1.0).abs() < 1e-6;
-    let bottom_ok = (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
-    if !(orthonormal && bottom_ok) {
-        return None;
-    }
-    let rot = nalgebra::UnitQuaternion::from_matrix(&r);
-    Some(Pose::from_parts(nalgebra::Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]), rot))
-}
+pub use sim_backend::kinematics::{array_to_pose, pose_to_array};
 
 /// Settings of [`SimBackend`].
 #[derive(Debug, Clone)]
@@ -62,12 +38,21 @@ pub struct SimBackend {
     /// The robot's clock: it keeps running across runs (after a recovery, time goes on).
     pacer: Option<Pacer>,
     last_delivery_cycle: u64,
+    live: Option<std::sync::mpsc::Receiver<Fault>>,
 }
 
 impl SimBackend {
     /// A backend around a fresh simulated arm.
     pub fn new(cfg: SimBackendConfig) -> Self {
-        Self { arm: SimPanda::new(cfg.world.clone()), cfg, pacer: None, last_delivery_cycle: 0 }
+        Self { arm: SimPanda::new(cfg.world.clone()), cfg, pacer: None, last_delivery_cycle: 0, live: None }
+    }
+
+    /// A handle that injects faults while the backend runs (from the tick or another thread):
+    /// each takes effect at the next cycle, as one of the fault plan's would.
+    pub fn fault_injector(&mut self) -> std::sync::mpsc::Sender<Fault> {
+        let (tx, rx) = std::sync::mpsc::channel();
+        self.live = Some(rx);
+        tx
     }
 
     /// The simulated arm (for inspection after a run).
@@ -136,7 +121,10 @@ impl SimBackend {
             }
             report.cycles += missed;
             report.states_lost += missed;
-            while let Some(f) = self.cfg.faults.due(pacer.cycles()) {
+            let live = &self.live;
+            while let Some(f) =
+                self.cfg.faults.due(pacer.cycles()).or_else(|| live.as_ref().and_then(|rx| rx.try_recv().ok()))
+            {
                 match f {
                     Fault::Stall { cycles } => {
                         for _ in 0..cycles {

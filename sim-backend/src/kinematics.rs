@@ -187,6 +187,31 @@ pub fn gravity_torque(q: &[f64; JOINTS]) -> [f64; JOINTS] {
     tau
 }
 
+/// Column-major 4x4 of a pose.
+pub fn pose_to_array(p: &Pose) -> [f64; 16] {
+    let m = p.to_homogeneous();
+    let mut out = [0.0; 16];
+    out.copy_from_slice(m.as_slice());
+    out
+}
+
+/// A pose from a column-major 4x4; `None` when it is not finite or not a rigid transform.
+pub fn array_to_pose(a: &[f64; 16]) -> Option<Pose> {
+    if a.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let m = nalgebra::Matrix4::from_column_slice(a);
+    let r = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let orthonormal =
+        (r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-6 && (r.determinant() - 1.0).abs() < 1e-6;
+    let bottom_ok = (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
+    if !(orthonormal && bottom_ok) {
+        return None;
+    }
+    let rot = nalgebra::UnitQuaternion::from_matrix(&r);
+    Some(Pose::from_parts(nalgebra::Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]), rot))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,7 +4,8 @@
 //! - [`world`]: the arm behind its motion generators, with the Panda's limits and reflexes;
 //! - [`kinematics`]: forward and inverse kinematics from the published DH parameters;
 //! - [`operator`], [`replay`]: motion sources (the star-drawing operator, recorded trajectories);
-//! - [`clock`]: the virtual clock and real-time pacing; [`faults`]: fault injection.
+//! - [`clock`]: the virtual clock and real-time pacing; [`faults`]: fault injection;
+//! - [`fci`]: the arm's network interface (FCI protocol version 5) served by the simulated arm.
 //!
 //! # Examples
 //! ```
@@ -20,6 +21,7 @@
 
 pub mod clock;
 pub mod faults;
+pub mod fci;
 pub mod kinematics;
 pub mod limits;
 pub mod operator;

@@ -39,11 +39,17 @@ pub enum Reflex {
     CommunicationConstraintsViolation = 16,
     /// A reflex injected by a fault plan (an external collision, say).
     CartesianReflex = 17,
+    /// A joint's external torque above its collision threshold (a real arm's collision).
+    JointReflex = 18,
+    /// The arm would have collided with itself (reported by a real arm).
+    SelfCollisionAvoidanceViolation = 19,
+    /// The commanded motion needs more power than allowed (reported by a real arm).
+    PowerLimitViolation = 20,
 }
 
 impl Reflex {
     /// Every reflex, in code order.
-    pub const ALL: [Reflex; 17] = [
+    pub const ALL: [Reflex; 20] = [
         Reflex::JointPositionLimitsViolation,
         Reflex::JointVelocityViolation,
         Reflex::TauJRangeViolation,
@@ -61,6 +67,9 @@ impl Reflex {
         Reflex::CommandNotFinite,
         Reflex::CommunicationConstraintsViolation,
         Reflex::CartesianReflex,
+        Reflex::JointReflex,
+        Reflex::SelfCollisionAvoidanceViolation,
+        Reflex::PowerLimitViolation,
     ];
 
     /// libfranka's name of the error.
@@ -99,6 +108,9 @@ impl Reflex {
             Reflex::CommandNotFinite => "command_not_finite",
             Reflex::CommunicationConstraintsViolation => "communication_constraints_violation",
             Reflex::CartesianReflex => "cartesian_reflex",
+            Reflex::JointReflex => "joint_reflex",
+            Reflex::SelfCollisionAvoidanceViolation => "self_collision_avoidance_violation",
+            Reflex::PowerLimitViolation => "power_limit_violation",
         }
     }
 

@@ -198,6 +198,18 @@ impl SimPanda {
         &self.cfg
     }
 
+    /// The motion generator's command history: the commanded joint angles, velocities and
+    /// accelerations by finite differences (libfranka's `q_d`, `dq_d`, `ddq_d`; zeros at rest).
+    pub fn commanded(&self) -> ([f64; JOINTS], [f64; JOINTS], [f64; JOINTS]) {
+        (self.joint_cmd.x, self.joint_cmd.v, self.joint_cmd.a)
+    }
+
+    /// The Cartesian generator's command history: commanded end-effector twist and its rate,
+    /// base frame, translation first (libfranka's `O_dP_EE_c`, `O_ddP_EE_c`).
+    pub fn commanded_cartesian(&self) -> ([f64; 6], [f64; 6]) {
+        (self.cart_cmd.v, self.cart_cmd.a)
+    }
+
     /// Stops the arm with `reflex`, as an external event (a collision, say) would.
     pub fn inject_reflex(&mut self, reflex: Reflex) {
         self.stop_with(reflex);

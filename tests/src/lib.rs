@@ -1,6 +1,9 @@
 //! Helpers of twinsync's multi-process system tests: child processes whose stdout lines are
 //! awaited as events (with a generous deadline, never a sleep).
 
+pub mod conformance;
+pub mod fci;
+
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};

@@ -1,0 +1,137 @@
+//! The two rigs of the conformance suite: the simulated Panda directly, and the whole real-arm
+//! path (FrankaBackend -> libfranka-rs -> the FCI v5 server of sim-backend -> simulated Panda).
+
+use crate::conformance::Rig;
+use rt_core::franka::watchdog::HangReport;
+use rt_core::franka::{FrankaBackend, FrankaConfig};
+use rt_core::rt::RtSettings;
+use rt_core::sim::{SimBackend, SimBackendConfig};
+use rt_core::tick::FrameClock;
+use sim_backend::faults::Fault;
+use sim_backend::fci::server::{FaultInjector, FciServer, FciServerConfig, LinkFault};
+use sim_backend::Reflex;
+use std::net::IpAddr;
+use std::sync::mpsc::Sender;
+use std::sync::{Arc, Mutex};
+
+/// The simulated Panda on the virtual clock.
+#[derive(Debug)]
+pub struct SimRig {
+    backend: SimBackend,
+    faults: Sender<Fault>,
+}
+
+impl SimRig {
+    /// A fresh arm at home.
+    pub fn new() -> Self {
+        let mut backend = SimBackend::new(SimBackendConfig::default());
+        let faults = backend.fault_injector();
+        Self { backend, faults }
+    }
+}
+
+impl Default for SimRig {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Rig for SimRig {
+    type Backend = SimBackend;
+    fn backend(&mut self) -> &mut SimBackend {
+        &mut self.backend
+    }
+    fn reflex_injector(&mut self) -> Box<dyn FnMut(Reflex)> {
+        let tx = self.faults.clone();
+        Box::new(move |r| {
+            let _ = tx.send(Fault::Reflex(r));
+        })
+    }
+    fn frame_clock(&self) -> FrameClock {
+        FrameClock::Virtual
+    }
+}
+
+/// Hangs the watchdog saw (tests record them instead of exiting).
+pub type Hangs = Arc<Mutex<Vec<HangReport>>>;
+
+/// An FCI server on its own loopback address (libfranka-rs's port is fixed, so parallel tests
+/// each take one) and a FrankaBackend connected to it, in real time.
+#[derive(Debug)]
+pub struct FciRig {
+    /// The simulated robot's network interface.
+    pub server: FciServer,
+    /// The backend under test.
+    pub backend: FrankaBackend,
+    /// Hangs reported by the backend's watchdog.
+    pub hangs: Hangs,
+}
+
+/// The address of test number `n`: 127.0.0.(10 + n).
+pub fn test_address(n: u8) -> IpAddr {
+    IpAddr::from([127, 0, 0, 10 + n])
+}
+
+/// A server for test `n`.
+pub fn server(n: u8, version: u16) -> FciServer {
+    FciServer::start(FciServerConfig {
+        address: test_address(n),
+        version,
+        fifo_priority: Some(80),
+        ..FciServerConfig::default()
+    })
+    .unwrap_or_else(|e| panic!("cannot serve on {}: {e}", test_address(n)))
+}
+
+/// Backend settings for test `n` whose hangs are recorded in `hangs`.
+pub fn backend_config(n: u8, hangs: &Hangs) -> FrankaConfig {
+    let h = hangs.clone();
+    FrankaConfig {
+        on_hang: Arc::new(move |r: &HangReport| h.lock().expect("not poisoned").push(r.clone())),
+        ..FrankaConfig::new(test_address(n))
+    }
+}
+
+/// The calling thread runs SCHED_FIFO where permitted, as rt-core's loop does, so that other
+/// tests on the machine do not starve it.
+pub fn real_time_thread() {
+    let _ = rt_core::rt::apply(&RtSettings {
+        priority: Some(70),
+        cpu: None,
+        lock_memory: false,
+        prefault_stack_kib: 64,
+        require: false,
+    });
+}
+
+impl FciRig {
+    /// Server and backend for test `n`; `tweak` adjusts the backend's settings.
+    pub fn start(n: u8, tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
+        real_time_thread();
+        let server = server(n, sim_backend::fci::wire::VERSION);
+        let hangs = Hangs::default();
+        let mut cfg = backend_config(n, &hangs);
+        tweak(&mut cfg);
+        let backend = FrankaBackend::connect(cfg).unwrap_or_else(|e| panic!("cannot connect: {e}"));
+        Self { server, backend, hangs }
+    }
+
+    /// The server's fault injector.
+    pub fn faults(&self) -> FaultInjector {
+        self.server.injector()
+    }
+}
+
+impl Rig for FciRig {
+    type Backend = FrankaBackend;
+    fn backend(&mut self) -> &mut FrankaBackend {
+        &mut self.backend
+    }
+    fn reflex_injector(&mut self) -> Box<dyn FnMut(Reflex)> {
+        let f = self.server.injector();
+        Box::new(move |r| f.inject(LinkFault::Reflex(r)))
+    }
+    fn frame_clock(&self) -> FrameClock {
+        FrameClock::Monotonic
+    }
+}

@@ -1,0 +1,45 @@
+//! The backend conformance suite on both paths: the simulated Panda directly, and
+//! FrankaBackend -> libfranka-rs -> FCI v5 server -> simulated Panda over loopback.
+
+use system_tests::conformance::{follows_the_star, holds_still, largest_difference, reflex_then_recovery, star_run};
+use system_tests::fci::{FciRig, SimRig};
+
+#[test]
+fn sim_holds_still() {
+    holds_still(&mut SimRig::new());
+}
+
+#[test]
+fn fci_holds_still() {
+    holds_still(&mut FciRig::start(1, |_| {}));
+}
+
+#[test]
+fn sim_reflex_then_recovery() {
+    reflex_then_recovery(&mut SimRig::new());
+}
+
+#[test]
+fn fci_reflex_then_recovery() {
+    reflex_then_recovery(&mut FciRig::start(2, |_| {}));
+}
+
+/// Both paths follow the star within the same tolerance, and each other closely.
+#[test]
+fn both_paths_follow_the_star_operator_within_the_limits() {
+    let sim = star_run(&mut SimRig::new(), 4.0);
+    let sim_worst = follows_the_star(&sim, 0, 0.1);
+    let mut rig = FciRig::start(3, |_| {});
+    let fci = star_run(&mut rig, 4.0);
+    let fci_worst = follows_the_star(&fci, 0, 0.1);
+    let apart = largest_difference(&sim, &fci);
+    eprintln!(
+        "worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4} rad; paths {apart:.4} rad apart"
+    );
+    // the same session on both paths: libfranka's 100 Hz command filter delays the arm by ~1.6 ms
+    // (1.6 mrad at 1 rad/s), and a real-time run may lose a cycle or two
+    assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+    let stats = rig.server.stats();
+    assert_eq!(stats.motions_started, 1);
+    assert_eq!(stats.motions_finished, 1, "the motion ended as the tick asked: {stats:?}");
+}
