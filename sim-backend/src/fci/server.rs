@@ -109,6 +109,8 @@ pub struct ServerStats {
     pub last_reflex: Option<Reflex>,
     /// Settings the host made.
     pub settings: Option<RobotSettings>,
+    /// Faults injected and applied.
+    pub faults_applied: u32,
     /// Whether SCHED_FIFO was granted.
     pub fifo: bool,
 }
@@ -170,6 +172,16 @@ impl FciServer {
     /// Injects a fault; it takes effect at the next cycle.
     pub fn inject(&self, fault: LinkFault) {
         let _ = self.faults.send(fault);
+    }
+
+    /// Injects a fault and returns once the robot has applied it (within a few cycles).
+    pub fn inject_now(&self, fault: LinkFault) {
+        let before = self.stats().faults_applied;
+        self.inject(fault);
+        let end = std::time::Instant::now() + std::time::Duration::from_secs(5);
+        while self.stats().faults_applied == before && std::time::Instant::now() < end {
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
     }
 
     /// A handle that injects faults from elsewhere (a tick, another thread).
@@ -290,6 +302,7 @@ impl Robot {
     }
 
     fn apply(&mut self, f: LinkFault) {
+        self.stats.faults_applied += 1;
         match f {
             LinkFault::DropCommands(n) => self.drop_commands += n,
             LinkFault::DropStates(n) => self.drop_states += n,
@@ -317,8 +330,6 @@ impl Robot {
                 let _ = tcp.set_nodelay(true);
                 self.conn = Some(Connection { tcp, peer: peer.ip(), client_udp: None, inbox: Vec::new() });
                 self.connected = false;
-                self.silent = false;
-                self.ignore_requests = false;
                 self.stats.connections += 1;
             }
         }
