@@ -8,9 +8,17 @@ use std::path::PathBuf;
 #[derive(Debug, Parser)]
 #[command(name = "rt-core", version, about)]
 pub struct Args {
-    /// Robot backend. Only `sim` (the simulated Panda) is built in; `franka` comes with its feature.
-    #[arg(long, default_value = "sim")]
-    pub backend: String,
+    /// Robot backend: `sim` (the simulated Panda, default) or `franka` (the arm through
+    /// libfranka-rs; needs the `franka` feature and `--robot`).
+    #[arg(long)]
+    pub backend: Option<String>,
+    /// The arm's FCI address (franka backend), e.g. 172.16.0.2.
+    #[arg(long)]
+    pub robot: Option<String>,
+    /// Motion generator on the arm: `monitor`, `joint-position` or `cartesian-pose` (default: from
+    /// the source).
+    #[arg(long)]
+    pub motion: Option<String>,
     /// What drives the arm: `star`, `replay FILE` (joint CSV), `ee-path FILE` (end-effector CSV),
     /// `ipc` (TeleopTargets from other processes) or `hold`.
     #[arg(long, num_args = 1..=2, value_names = ["KIND", "FILE"])]
@@ -84,12 +92,6 @@ impl Args {
 
     /// The file configuration with these flags applied on top, validated.
     pub fn settings(&self) -> Result<Settings, ConfigError> {
-        if self.backend != "sim" {
-            return Err(ConfigError::Invalid {
-                key: "backend",
-                message: format!("`{}` is not built into this binary (available: sim)", self.backend),
-            });
-        }
         let mut c = match &self.config {
             Some(p) => FileConfig::load(p)?,
             None => FileConfig::default(),
@@ -100,6 +102,15 @@ impl Args {
             if let Some(file) = self.source.get(1) {
                 s.trajectory = Some(file.into());
             }
+        }
+        if let Some(b) = &self.backend {
+            c.robot.backend = Some(parse_kebab("backend", b)?);
+        }
+        if let Some(m) = &self.motion {
+            c.robot.motion = Some(parse_kebab("motion", m)?);
+        }
+        if let Some(a) = &self.robot {
+            c.robot.address = Some(a.clone());
         }
         if let Some(clock) = &self.clock {
             s.clock = Some(parse_kebab::<ClockKind>("clock", clock)?);
@@ -149,6 +160,8 @@ mod tests {
         let a = Args::parse_from(["rt-core", "--source", "teleporter"]);
         assert!(a.settings().expect_err("bad source").to_string().contains("teleporter"));
         let a = Args::parse_from(["rt-core", "--backend", "franka"]);
-        assert!(a.settings().expect_err("not built").to_string().contains("franka"));
+        assert!(a.settings().expect_err("no address, or not built").to_string().contains("franka"));
+        let a = Args::parse_from(["rt-core", "--backend", "ufo"]);
+        assert!(a.settings().expect_err("unknown").to_string().contains("ufo"));
     }
 }

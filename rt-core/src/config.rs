@@ -55,7 +55,7 @@ pub enum ConfigError {
     },
 }
 
-fn invalid(key: &'static str, message: impl Into<String>) -> ConfigError {
+pub(crate) fn invalid(key: &'static str, message: impl Into<String>) -> ConfigError {
     ConfigError::Invalid { key, message: message.into() }
 }
 
@@ -202,6 +202,8 @@ pub struct FileConfig {
     pub control: ControlSection,
     /// `[ipc]`.
     pub ipc: IpcSection,
+    /// `[robot]`.
+    pub robot: crate::robot_config::RobotSection,
     /// `[[faults]]`.
     pub faults: Vec<FaultSpec>,
 }
@@ -295,6 +297,8 @@ pub struct Settings {
     pub record: Option<PathBuf>,
     /// JSON summary.
     pub json: Option<PathBuf>,
+    /// The backend.
+    pub backend: crate::robot_config::BackendSettings,
 }
 
 impl Settings {
@@ -375,6 +379,8 @@ impl Settings {
             };
             events.push(FaultEvent { at_ms, fault });
         }
+        let clock = c.session.clock.unwrap_or(ClockKind::RealTime);
+        let backend = crate::robot_config::validate(&c.robot, kind, clock == ClockKind::Virtual, c.faults.len())?;
         let ipc = c.ipc.enabled.unwrap_or(true);
         if kind == SourceKind::Ipc && !ipc {
             return Err(invalid("ipc.enabled", "the ipc source needs iceoryx2"));
@@ -382,7 +388,7 @@ impl Settings {
         Ok(Self {
             duration,
             seed: c.session.seed.unwrap_or(0),
-            pacing: match c.session.clock.unwrap_or(ClockKind::RealTime) {
+            pacing: match clock {
                 ClockKind::Virtual => Pacing::Virtual,
                 ClockKind::RealTime => Pacing::RealTime,
             },
@@ -402,6 +408,7 @@ impl Settings {
             faults: FaultPlan::new(events),
             record: c.session.record.clone(),
             json: c.session.json.clone(),
+            backend,
         })
     }
 

@@ -36,6 +36,7 @@ pub mod ipc;
 pub mod limiter;
 pub mod ports;
 pub mod record;
+pub mod robot_config;
 pub mod rt;
 pub mod session;
 pub mod sim;

@@ -6,6 +6,7 @@ use crate::config::{Settings, Source};
 use crate::frames::JointFrame;
 use crate::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
 use crate::ports::{MemorySink, NoTargets, StreamTargets, TargetInput};
+use crate::robot_config::BackendSettings;
 use crate::rt::{self, RtReport};
 use crate::sim::{SimBackend, SimBackendConfig};
 use crate::stats::{self, PercentilesUs, StatsOutcome, TickShared};
@@ -34,6 +35,9 @@ pub enum SessionError {
     /// The loop thread died.
     #[error("the real-time thread panicked")]
     LoopPanicked,
+    /// The robot could not be reached or set up.
+    #[error("robot: {0}")]
+    Robot(String),
     /// The recording could not be written.
     #[error("cannot write recording {path}: {source}")]
     Record {
@@ -47,7 +51,7 @@ pub enum SessionError {
 /// The summary of a session, written as JSON at exit.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct SessionSummary {
-    /// "sim".
+    /// "sim" or "franka".
     pub backend: &'static str,
     /// What drove the arm.
     pub source: String,
@@ -59,7 +63,7 @@ pub struct SessionSummary {
     pub seed: u64,
     /// Requested length, s.
     pub duration_s: f64,
-    /// "finished", "reflex" or "link-lost".
+    /// "finished", "reflex", "link-lost" or "aborted".
     pub end: &'static str,
     /// The error that ended the run, if any.
     pub error: Option<String>,
@@ -172,6 +176,56 @@ struct LoopResult {
     recovered: Vec<(u32, u64)>,
     rt: RtReport,
     frames: Option<Vec<JointFrame>>,
+    /// The robot library's own message about the failure, if any.
+    detail: Option<String>,
+}
+
+/// Runs the backend, recovering from up to `auto_recover` reflexes.
+#[allow(clippy::result_large_err)]
+fn drive<B: RobotBackend, T: crate::backend::Tick>(
+    backend: &mut B,
+    tick: &mut T,
+    auto_recover: u32,
+    stop: &AtomicBool,
+    recovered: &mut Vec<(u32, u64)>,
+) -> Result<crate::backend::RunReport, BackendError> {
+    loop {
+        match backend.run(tick) {
+            Err(BackendError::Reflex { code, at_ns, .. })
+                if (recovered.len() as u32) < auto_recover && !stop.load(Relaxed) && backend.recover() =>
+            {
+                recovered.push((code, at_ns));
+            }
+            other => return other,
+        }
+    }
+}
+
+type FrankaOutcome = (Result<crate::backend::RunReport, BackendError>, Option<String>);
+
+#[cfg(feature = "franka")]
+fn franka_run<T: crate::backend::Tick>(
+    f: &crate::robot_config::FrankaSettings,
+    tick: &mut T,
+    auto_recover: u32,
+    stop: &AtomicBool,
+    recovered: &mut Vec<(u32, u64)>,
+) -> Result<FrankaOutcome, SessionError> {
+    let cfg = crate::franka::FrankaConfig::from_settings(f);
+    let mut backend = crate::franka::FrankaBackend::connect(cfg).map_err(|e| SessionError::Robot(e.to_string()))?;
+    let run = drive(&mut backend, tick, auto_recover, stop, recovered);
+    Ok((run, backend.last_error().map(str::to_string)))
+}
+
+#[cfg(not(feature = "franka"))]
+fn franka_run<T: crate::backend::Tick>(
+    _: &crate::robot_config::FrankaSettings,
+    _: &mut T,
+    _: u32,
+    _: &AtomicBool,
+    _: &mut Vec<(u32, u64)>,
+) -> Result<FrankaOutcome, SessionError> {
+    Err(SessionError::Robot("this rt-core was built without the `franka` feature".into()))
 }
 
 /// Runs a session to its end. `stop` ends it early (e.g. on Ctrl-C).
@@ -207,28 +261,27 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                     clock: if settings.pacing == Pacing::Virtual { FrameClock::Virtual } else { FrameClock::Monotonic },
                 };
                 let mut tick = ControlTick::new(cfg, (sink, memory), input, shared.clone(), stop.clone());
-                let mut backend = SimBackend::new(SimBackendConfig {
-                    world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
-                    pacing: settings.pacing,
-                    faults: settings.faults.clone(),
-                    link_timeout_ms: 100,
-                });
                 let rt = rt::apply(&settings.rt)?;
                 let mut recovered = Vec::new();
-                let run = loop {
-                    match backend.run(&mut tick) {
-                        Err(BackendError::Reflex { code, at_ns, .. })
-                            if (recovered.len() as u32) < settings.auto_recover
-                                && !stop.load(Relaxed)
-                                && backend.recover() =>
-                        {
-                            recovered.push((code, at_ns));
-                        }
-                        other => break other,
+                let mut detail = None;
+                let run = match &settings.backend {
+                    BackendSettings::Sim => {
+                        let mut backend = SimBackend::new(SimBackendConfig {
+                            world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
+                            pacing: settings.pacing,
+                            faults: settings.faults.clone(),
+                            link_timeout_ms: 100,
+                        });
+                        drive(&mut backend, &mut tick, settings.auto_recover, &stop, &mut recovered)
+                    }
+                    BackendSettings::Franka(f) => {
+                        let (run, last_error) = franka_run(f, &mut tick, settings.auto_recover, &stop, &mut recovered)?;
+                        detail = last_error;
+                        run
                     }
                 };
                 let (_, memory) = tick.into_sink();
-                Ok(LoopResult { run, recovered, rt, frames: memory.map(MemorySink::into_frames) })
+                Ok(LoopResult { run, recovered, rt, frames: memory.map(MemorySink::into_frames), detail })
             },
         );
         match handle {
@@ -253,8 +306,15 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         Err(e @ BackendError::LinkLost { report, .. }) => ("link-lost", Some(e.to_string()), report.states_lost),
         Err(e @ BackendError::Aborted { report, .. }) => ("aborted", Some(e.to_string()), report.states_lost),
     };
+    let error = match (error, &result.detail) {
+        (Some(e), Some(d)) => Some(format!("{e} (libfranka-rs: {d})")),
+        (e, _) => e,
+    };
     Ok(SessionSummary {
-        backend: "sim",
+        backend: match settings.backend {
+            BackendSettings::Sim => "sim",
+            BackendSettings::Franka(_) => "franka",
+        },
         source: stream.as_ref().map_or_else(
             || match settings.source {
                 Source::Ipc => "teleop targets over iceoryx2".to_string(),

@@ -71,7 +71,7 @@ pub fn holds_still(rig: &mut impl Rig) {
     let mut lost = 0;
     for w in tick.seen.windows(2) {
         let dt = w[1].0.time_ns - w[0].0.time_ns;
-        assert!(dt >= 1_000_000 && dt % 1_000_000 == 0, "robot time steps in whole cycles: {dt} ns");
+        assert!(dt >= 1_000_000 && dt.is_multiple_of(1_000_000), "robot time steps in whole cycles: {dt} ns");
         assert_eq!(w[1].1.period_ns, dt, "the period is the robot time since the last state");
         lost += dt / 1_000_000 - 1;
     }
@@ -163,9 +163,6 @@ pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64) -> f6
         }
         let target = target_at(&run.stream, f.stamp_ns - origin);
         let err = (0..JOINTS).map(|j| (f.q_rad[j] - target[j]).abs()).fold(0.0, f64::max);
-        if std::env::var_os("TWINSYNC_TRACE").is_some() && (f.stamp_ns - origin) % 100_000_000 == 0 {
-            eprintln!("{} ms: {err:.4}", (f.stamp_ns - origin) / 1_000_000);
-        }
         worst = worst.max(err);
     }
     assert!(worst < tolerance_rad, "the arm strayed {worst:.4} rad from the operator");
@@ -181,11 +178,16 @@ pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64) -> f6
     worst
 }
 
-/// The largest joint-angle difference between two runs, frame by frame from their starts.
-pub fn largest_difference(a: &StarRun, b: &StarRun) -> f64 {
-    a.frames
-        .iter()
-        .zip(&b.frames)
+/// The largest joint-angle difference between two runs, frame by frame from their starts, up to
+/// the first frame after lost states in either (from there on the arm has held a command for
+/// the missing cycles and the runs are no longer alike). Returns it and the frames compared.
+pub fn largest_difference(a: &StarRun, b: &StarRun) -> (f64, usize) {
+    let gap = |f: &JointFrame| f.status & rt_core::frames::status::GAP != 0;
+    let alike = a.frames.iter().zip(&b.frames).take_while(|(x, y)| !gap(x) && !gap(y));
+    let mut n = 0;
+    let worst = alike
+        .inspect(|_| n += 1)
         .flat_map(|(x, y)| (0..JOINTS).map(move |j| (x.q_rad[j] - y.q_rad[j]).abs()))
-        .fold(0.0, f64::max)
+        .fold(0.0, f64::max);
+    (worst, n)
 }

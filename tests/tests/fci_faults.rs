@@ -177,7 +177,7 @@ fn a_dropped_connection_mid_motion_is_reported_instead_of_hanging() {
     let (hangs, returned) = hang_or_return(rig, move |rig| {
         let mut tick =
             Hold::new(usize::MAX).with_event(100, Box::new(move || close.inject(LinkFault::CloseConnection)));
-        rig.backend.run(&mut tick).map(|r| r.states_delivered)
+        rig.backend.run(&mut tick).map(|r| r.states_delivered).map_err(|e| e.to_string())
     });
     // libfranka-rs times out on UDP after 1 s, then spins on the closed TCP connection for the
     // StopMove response: the watchdog reports it

@@ -37,28 +37,7 @@ use watchdog::{Call, HangHandler, Watchdog};
 
 const PERIOD_NS: u64 = 1_000_000;
 
-/// Which motion a run is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Motion {
-    /// Read-only monitoring (`Robot::read`): the arm is not commanded; motion commands are
-    /// ignored and counted.
-    Monitor,
-    /// Joint-position motion generator, joint impedance controller.
-    JointPosition,
-    /// Cartesian-pose motion generator, Cartesian impedance controller.
-    CartesianPose,
-}
-
-/// Whether libfranka-rs demands a real-time kernel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Realtime {
-    /// libfranka-rs's `Enforce`: needs `/sys/kernel/realtime`, then sets SCHED_FIFO itself.
-    Enforce,
-    /// libfranka-rs's `Ignore`: twinsync's own `[rt]` setup (SCHED_FIFO, mlockall) applies.
-    Ignore,
-}
+pub use crate::robot_config::{Motion, Realtime};
 
 /// Contact and collision thresholds (libfranka's `setCollisionBehavior`, nominal and
 /// acceleration phases alike).
@@ -131,6 +110,20 @@ impl FrankaConfig {
             joint_impedance: [3000.0, 3000.0, 3000.0, 2500.0, 2500.0, 2000.0, 2000.0],
             hang_timeout: Duration::from_millis(2500),
             on_hang: watchdog::exit_on_hang(),
+        }
+    }
+}
+
+impl FrankaConfig {
+    /// From validated session settings (hangs end the process).
+    pub fn from_settings(s: &crate::robot_config::FrankaSettings) -> Self {
+        Self {
+            realtime: s.realtime,
+            motion: s.motion,
+            limit_rate: s.limit_rate,
+            cutoff_hz: s.cutoff_hz,
+            hang_timeout: s.hang_timeout,
+            ..Self::new(s.address)
         }
     }
 }

@@ -215,7 +215,7 @@ mod tests {
             m.extend_from_slice(&v.to_le_bytes());
         }
         m.extend_from_slice(body);
-        (Header::parse(&m).unwrap(), m)
+        (Header::parse(&m).expect("a header"), m)
     }
 
     fn f64_body(v: &[f64]) -> Vec<u8> {
@@ -264,7 +264,7 @@ mod tests {
         assert_eq!(h.effect, Effect::Close);
         let h = f.send(CommandKind::Connect, 2, &[5, 0, 0x39, 0x30]);
         assert_eq!(status(&h), wire::connect_status::SUCCESS);
-        assert_eq!(&h.reply.unwrap()[13..], &5u16.to_le_bytes());
+        assert_eq!(&h.reply.expect("a reply")[13..], &5u16.to_le_bytes());
         assert_eq!(f.send(CommandKind::Connect, 3, &[5, 0, 0, 0]).effect, Effect::Close);
     }
 

@@ -529,12 +529,12 @@ mod tests {
         assert_eq!(&b[..8], &0x0102_0304_0506_0708u64.to_le_bytes());
         // q follows message_id, six 4x4 frames, 26 doubles of load, 4 of elbow, three 7-vectors
         let q_at = 8 + 6 * 128 + 26 * 8 + 4 * 8 + 3 * 56;
-        assert_eq!(f64::from_le_bytes(b[q_at..q_at + 8].try_into().unwrap()), 1.5);
+        assert_eq!(f64::from_le_bytes(b[q_at..q_at + 8].try_into().expect("8 bytes")), 1.5);
         let modes_at = STATE_BYTES - 8 - 1 - 2 * ERROR_COUNT - 2;
         assert_eq!(b[modes_at], generator_mode::JOINT_POSITION);
         assert_eq!(b[modes_at + 2 + ERROR_COUNT + 25], 1);
         assert_eq!(b[STATE_BYTES - 9], robot_mode::MOVE);
-        assert_eq!(f64::from_le_bytes(b[STATE_BYTES - 8..].try_into().unwrap()), 0.5);
+        assert_eq!(f64::from_le_bytes(b[STATE_BYTES - 8..].try_into().expect("8 bytes")), 0.5);
     }
 
     #[test]

@@ -1,0 +1,84 @@
+//! The `rt-core` process on the franka backend, against the simulated arm's FCI v5 server: a
+//! session runs to its end, and a robot that goes away or speaks another version ends the
+//! process with a clear message instead of a hang or a panic.
+#![cfg(feature = "franka")]
+
+mod common;
+use sim_backend::fci::server::{FciServer, FciServerConfig, LinkFault};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn server(last: u8, version: u16) -> FciServer {
+    FciServer::start(FciServerConfig {
+        address: [127, 0, 0, last].into(),
+        version,
+        fifo_priority: Some(80),
+        ..FciServerConfig::default()
+    })
+    .expect("server")
+}
+
+fn rt_core(last: u8, extra: &[&str]) -> Command {
+    let robot = format!("127.0.0.{last}");
+    let mut c = Command::new(env!("CARGO_BIN_EXE_rt-core"));
+    c.args(["--backend", "franka", "--robot", &robot, "--no-ipc", "--no-mlock"]).args(extra);
+    c
+}
+
+#[test]
+fn a_star_session_runs_through_libfranka_rs_to_its_end() {
+    let srv = server(30, 5);
+    let out = common::temp_dir("franka-cli").join("s.json");
+    let o = rt_core(30, &["--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")])
+        .output()
+        .expect("rt-core runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).expect("summary")).expect("JSON");
+    assert_eq!(v["backend"], "franka");
+    assert_eq!(v["end"], "finished");
+    let lost = v["states_lost"].as_u64().expect("states_lost");
+    assert_eq!(v["frames_published"].as_u64(), Some(v["ticks"].as_u64().expect("ticks")));
+    assert!(v["ticks"].as_u64().expect("ticks") + lost >= 1999, "{v}");
+    let s = srv.stop();
+    assert_eq!((s.motions_started, s.motions_finished, s.motions_aborted), (1, 1, 0), "{s:?}");
+}
+
+#[test]
+fn a_robot_that_goes_away_ends_the_process_with_a_message() {
+    let srv = server(31, 5);
+    let mut child = rt_core(31, &["--source", "star", "--duration", "20s"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("rt-core starts");
+    // wait until the motion runs, then pull the plug
+    let end = Instant::now() + Duration::from_secs(30);
+    while srv.stats().motions_started == 0 && Instant::now() < end {
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    std::thread::sleep(Duration::from_millis(300));
+    srv.inject(LinkFault::CloseConnection);
+    let cut = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("wait") {
+            break s;
+        }
+        assert!(cut.elapsed() < Duration::from_secs(15), "rt-core still running 15 s after the robot went away");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr).expect("stderr");
+    assert_eq!(status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("no answer from the robot at 127.0.0.31"), "{stderr}");
+    assert!(stderr.contains("exiting instead of hanging"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
+
+#[test]
+fn a_robot_speaking_another_version_is_refused_by_name() {
+    let _srv = server(32, 4);
+    let o = rt_core(32, &["--source", "hold", "--duration", "1s"]).output().expect("rt-core runs");
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("FCI protocol version 4") && e.contains("only version 5"), "{e}");
+}
