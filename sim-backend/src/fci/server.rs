@@ -109,6 +109,8 @@ pub struct ServerStats {
     pub last_reflex: Option<Reflex>,
     /// Settings the host made.
     pub settings: Option<RobotSettings>,
+    /// Round trips from a state to the command answering it (during motions).
+    pub round_trip_us: RoundTrips,
     /// Faults injected and applied.
     pub faults_applied: u32,
     /// Whether SCHED_FIFO was granted.
@@ -123,6 +125,44 @@ impl FaultInjector {
     /// Injects a fault; it takes effect at the next cycle.
     pub fn inject(&self, fault: LinkFault) {
         let _ = self.0.send(fault);
+    }
+}
+
+const ROUND_TRIP_BUCKETS: usize = 1001;
+
+/// Percentiles of the state-to-command round trip, µs (1 µs resolution; 1000 means 1 ms or
+/// more: a command the robot took at the next cycle, or lost).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RoundTrips {
+    /// Round trips timed.
+    pub count: u64,
+    /// Median.
+    pub p50: u32,
+    /// 99th percentile.
+    pub p99: u32,
+    /// 99.9th percentile.
+    pub p999: u32,
+    /// Largest.
+    pub max: u32,
+}
+
+impl RoundTrips {
+    fn from_histogram(h: &[u64; ROUND_TRIP_BUCKETS]) -> Self {
+        let count: u64 = h.iter().sum();
+        let at = |q: f64| {
+            let rank = ((count as f64 * q).ceil() as u64).max(1);
+            let mut seen = 0;
+            h.iter()
+                .position(|n| {
+                    seen += n;
+                    seen >= rank
+                })
+                .unwrap_or(0) as u32
+        };
+        if count == 0 {
+            return Self::default();
+        }
+        Self { count, p50: at(0.5), p99: at(0.99), p999: at(0.999), max: at(1.0) }
     }
 }
 
@@ -154,8 +194,8 @@ impl FciServer {
             let mut pacer = Pacer::new(Pacing::RealTime, 1_000_000);
             while !stop2.load(Ordering::Relaxed) {
                 let wake = pacer.wait_next();
-                pacer.drop_missed(wake.lateness_ns.unwrap_or(0));
-                robot.cycle();
+                let missed = pacer.drop_missed(wake.lateness_ns.unwrap_or(0));
+                robot.cycle(wake.deadline_ns + (missed + 1) * 1_000_000);
                 if let Ok(mut s) = stats2.lock() {
                     *s = robot.stats;
                 }
@@ -252,6 +292,8 @@ struct Robot {
     ignore_requests: bool,
     malformed: bool,
     push: ([f64; 7], u32),
+    /// Histogram of state-to-command round trips, 1 µs buckets (the last: 1 ms or more).
+    round_trip_us: Box<[u64; ROUND_TRIP_BUCKETS]>,
     stats: ServerStats,
     out: Box<[u8; wire::STATE_BYTES]>,
 }
@@ -282,12 +324,14 @@ impl Robot {
             ignore_requests: false,
             malformed: false,
             push: ([0.0; 7], 0),
+            round_trip_us: Box::new([0; ROUND_TRIP_BUCKETS]),
             stats: ServerStats::default(),
             out: Box::new([0u8; wire::STATE_BYTES]),
         }
     }
 
-    fn cycle(&mut self) {
+    /// One cycle; the next is due at `next_deadline_ns`.
+    fn cycle(&mut self, next_deadline_ns: u64) {
         self.accept();
         self.serve_tcp();
         self.receive_udp();
@@ -295,9 +339,16 @@ impl Robot {
             self.apply(f);
         }
         self.step();
+        let sent_ns = crate::clock::monotonic_ns();
         self.send_state();
         self.push.1 = self.push.1.saturating_sub(1);
+        if self.motion.is_some() {
+            self.await_command(sent_ns, next_deadline_ns);
+        }
         self.stats.cycles = self.arm.state().time_ns / 1_000_000;
+        if self.stats.cycles % 100 == 0 {
+            self.stats.round_trip_us = RoundTrips::from_histogram(&self.round_trip_us);
+        }
         self.stats.settings = Some(self.settings);
     }
 
@@ -431,6 +482,32 @@ impl Robot {
         }
         if gone {
             self.close();
+        }
+    }
+
+    /// Waits (until shortly before the next cycle) for the command answering the state just
+    /// sent, to time the round trip; what arrives later is taken, or lost, at the next cycle.
+    fn await_command(&mut self, sent_ns: u64, next_deadline_ns: u64) {
+        use std::os::fd::AsRawFd;
+        const MARGIN_NS: u64 = 50_000;
+        while self.pending.is_none() {
+            let now = crate::clock::monotonic_ns();
+            if now + MARGIN_NS >= next_deadline_ns {
+                return;
+            }
+            let left = next_deadline_ns - MARGIN_NS - now;
+            let timeout = libc::timespec { tv_sec: 0, tv_nsec: left as libc::c_long };
+            let mut fd = libc::pollfd { fd: self.udp.as_raw_fd(), events: libc::POLLIN, revents: 0 };
+            // SAFETY: one valid pollfd, a valid timeout, no signal mask.
+            let ready = unsafe { libc::ppoll(&mut fd, 1, &timeout, core::ptr::null()) };
+            if ready < 0 {
+                return;
+            }
+            self.receive_udp();
+            if self.pending.is_some() {
+                let us = (crate::clock::monotonic_ns() - sent_ns) / 1000;
+                self.round_trip_us[(us as usize).min(ROUND_TRIP_BUCKETS - 1)] += 1;
+            }
         }
     }
 
@@ -603,4 +680,20 @@ fn write_fully(tcp: &mut TcpStream, mut bytes: &[u8]) -> bool {
         }
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_percentiles_come_from_the_histogram() {
+        let mut h = [0u64; ROUND_TRIP_BUCKETS];
+        h[40] = 990;
+        h[120] = 9;
+        h[ROUND_TRIP_BUCKETS - 1] = 1;
+        let r = RoundTrips::from_histogram(&h);
+        assert_eq!(r, RoundTrips { count: 1000, p50: 40, p99: 40, p999: 120, max: 1000 });
+        assert_eq!(RoundTrips::from_histogram(&[0; ROUND_TRIP_BUCKETS]), RoundTrips::default());
+    }
 }

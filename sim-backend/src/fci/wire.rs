@@ -360,6 +360,17 @@ impl WireState {
     }
 }
 
+/// `message_id` and desired joint angles `q_d` of a state datagram (what a minimal client needs to
+/// answer it); `None` for a datagram of another size.
+pub fn peek_state(b: &[u8]) -> Option<(u64, [f64; 7])> {
+    if b.len() != STATE_BYTES {
+        return None;
+    }
+    let q_d_at = 8 + 6 * 128 + 26 * 8 + 4 * 8 + 3 * 56 + 56;
+    let mut r = Reader::new(&b[q_d_at..]);
+    Some((u64::from_le_bytes(b[..8].try_into().ok()?), r.f64s::<7>()))
+}
+
 /// libfranka's error index for a reflex of the simulation.
 pub fn error_index(r: Reflex) -> usize {
     match r {
@@ -535,6 +546,10 @@ mod tests {
         assert_eq!(b[modes_at + 2 + ERROR_COUNT + 25], 1);
         assert_eq!(b[STATE_BYTES - 9], robot_mode::MOVE);
         assert_eq!(f64::from_le_bytes(b[STATE_BYTES - 8..].try_into().expect("8 bytes")), 0.5);
+        s.q_d[6] = -0.25;
+        s.encode(&mut b);
+        assert_eq!(peek_state(&b).map(|(id, q_d)| (id, q_d[6])), Some((0x0102_0304_0506_0708, -0.25)));
+        assert_eq!(peek_state(&b[1..]), None);
     }
 
     #[test]

@@ -1,0 +1,185 @@
+//! `fci-latency`: how long the libfranka-rs path takes to answer the robot, against a bare UDP
+//! client on the same machine in the same run.
+//!
+//! The simulated arm's FCI server times every cycle of a motion from sending the state to the
+//! command that answers it. Rounds alternate: a minimal client that answers each state at once
+//! (std sockets, no libfranka-rs, no tick: the floor of this machine's loopback and scheduler),
+//! then FrankaBackend running the control tick on the star operator. Both clients run
+//! SCHED_FIFO at the same priority where permitted. Printed and written as JSON: percentiles per
+//! round and the ratio of the libfranka-rs path to the bare client.
+
+use anyhow::{bail, Context};
+use clap::Parser;
+use rt_core::backend::RobotBackend;
+use rt_core::franka::{FrankaBackend, FrankaConfig};
+use rt_core::ports::{NullSink, StreamTargets};
+use rt_core::rt::RtSettings;
+use rt_core::stats::TickShared;
+use rt_core::tick::{ControlTick, FrameClock, TickConfig};
+use sim_backend::fci::server::{FciServer, FciServerConfig, RoundTrips, ServerStats};
+use sim_backend::fci::wire::{self, CommandKind, RobotCommand};
+use sim_backend::operator::{star_session, StarConfig};
+use std::io::{Read, Write};
+use std::net::{IpAddr, TcpStream, UdpSocket};
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Times the robot's state-to-command round trip through libfranka-rs and through a bare client.
+#[derive(Debug, Parser)]
+struct Args {
+    /// Seconds per round.
+    #[arg(long, default_value_t = 20)]
+    seconds: u64,
+    /// Rounds of each client, alternated.
+    #[arg(long, default_value_t = 3)]
+    rounds: u32,
+    /// SCHED_FIFO priority of the clients (the server runs 5 above).
+    #[arg(long, default_value_t = 80)]
+    priority: u8,
+    /// Loopback address of the simulated robot.
+    #[arg(long, default_value = "127.0.0.2")]
+    address: IpAddr,
+    /// Write the results here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+}
+
+fn request(kind: CommandKind, id: u32, body: &[u8]) -> Vec<u8> {
+    let mut m = Vec::new();
+    for v in [kind as u32, id, (wire::HEADER_BYTES + body.len()) as u32] {
+        m.extend_from_slice(&v.to_le_bytes());
+    }
+    m.extend_from_slice(body);
+    m
+}
+
+/// The minimal FCI client: connect, start a joint-position motion, answer every state with its
+/// own desired pose.
+fn bare_client(address: IpAddr, seconds: u64) -> anyhow::Result<()> {
+    let udp = UdpSocket::bind(("0.0.0.0", 0))?; // as libfranka: the robot answers the TCP peer address
+    udp.set_read_timeout(Some(Duration::from_secs(1)))?;
+    let port = udp.local_addr()?.port();
+    let mut tcp = TcpStream::connect((address, wire::COMMAND_PORT))?;
+    tcp.set_nodelay(true)?;
+    let body = [wire::VERSION.to_le_bytes(), port.to_le_bytes()].concat();
+    tcp.write_all(&request(CommandKind::Connect, 0, &body))?;
+    let mut response = [0u8; 15];
+    tcp.read_exact(&mut response)?;
+    if response[12] != wire::connect_status::SUCCESS {
+        bail!("the server refused the connection");
+    }
+    let mut buf = [0u8; wire::STATE_BYTES];
+    let (n, server) = udp.recv_from(&mut buf)?;
+    wire::peek_state(&buf[..n]).context("not a state")?;
+    tcp.write_all(&request(CommandKind::Move, 1, &[0u8; 56]))?;
+    let mut response = [0u8; 13];
+    tcp.read_exact(&mut response)?;
+    if response[12] != wire::move_status::MOTION_STARTED {
+        bail!("the server refused the motion: status {}", response[12]);
+    }
+    let end = Instant::now() + Duration::from_secs(seconds);
+    let mut finished = false;
+    loop {
+        let (n, _) = udp.recv_from(&mut buf)?;
+        let Some((message_id, q_d)) = wire::peek_state(&buf[..n]) else { continue };
+        let done = Instant::now() >= end;
+        let c = RobotCommand { message_id, q_c: q_d, dq_c: [0.0; 7], o_t_ee_c: [0.0; 16], motion_finished: done };
+        udp.send_to(&c.encode(), server)?;
+        if finished {
+            break;
+        }
+        finished = done;
+    }
+    tcp.read_exact(&mut response)?; // the Move's final response
+    Ok(())
+}
+
+fn franka_client(address: IpAddr, seconds: u64) -> anyhow::Result<()> {
+    let stream = star_session(1, &StarConfig { duration_s: seconds as f64, ..StarConfig::default() })?;
+    let cfg =
+        TickConfig { duration_ns: seconds * 1_000_000_000, clock: FrameClock::Monotonic, ..TickConfig::default() };
+    let mut tick = ControlTick::new(
+        cfg,
+        NullSink,
+        StreamTargets::new(stream.cursor()),
+        TickShared::new(),
+        Arc::new(AtomicBool::new(false)),
+    );
+    let mut backend = FrankaBackend::connect(FrankaConfig::new(address))?;
+    backend.run(&mut tick).map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(())
+}
+
+fn round(a: &Args, libfranka: bool) -> anyhow::Result<ServerStats> {
+    let server = FciServer::start(FciServerConfig {
+        address: a.address,
+        fifo_priority: Some(a.priority.saturating_add(5).min(99)),
+        ..FciServerConfig::default()
+    })
+    .with_context(|| format!("cannot serve on {}", a.address))?;
+    if libfranka {
+        franka_client(a.address, a.seconds)?;
+    } else {
+        bare_client(a.address, a.seconds)?;
+    }
+    Ok(server.stop())
+}
+
+fn line(name: &str, r: &RoundTrips, s: &ServerStats) -> String {
+    format!(
+        "{name:<12} p50 {:>4} us  p99 {:>4}  p99.9 {:>4}  max {:>4}  ({} round trips, {} commands lost)",
+        r.p50, r.p99, r.p999, r.max, r.count, s.commands_lost
+    )
+}
+
+fn main() -> anyhow::Result<()> {
+    let a = Args::parse();
+    let rt = rt_core::rt::apply(&RtSettings {
+        priority: Some(a.priority),
+        cpu: None,
+        lock_memory: true,
+        prefault_stack_kib: 256,
+        require: false,
+    })?;
+    for w in &rt.warnings {
+        eprintln!("fci-latency: warning: {w}");
+    }
+    let mut rows = Vec::new();
+    for k in 0..a.rounds {
+        for libfranka in [false, true] {
+            let s = round(&a, libfranka)?;
+            let name = if libfranka { "libfranka-rs" } else { "bare UDP" };
+            println!("round {}: {}", k + 1, line(name, &s.round_trip_us, &s));
+            rows.push((libfranka, s));
+        }
+    }
+    let pick = |lf: bool| rows.iter().filter(move |(l, _)| *l == lf).map(|(_, s)| s.round_trip_us);
+    let median = |lf: bool, f: fn(&RoundTrips) -> u32| {
+        let mut v: Vec<u32> = pick(lf).map(|r| f(&r)).collect();
+        v.sort_unstable();
+        v[v.len() / 2]
+    };
+    let ratio = |f: fn(&RoundTrips) -> u32| f64::from(median(true, f)) / f64::from(median(false, f).max(1));
+    let (r50, r99) = (ratio(|r| r.p50), ratio(|r| r.p99));
+    println!("libfranka-rs / bare UDP (median over rounds): p50 {r50:.2}x, p99 {r99:.2}x");
+    if let Some(path) = &a.json {
+        let round_json = |(lf, s): &(bool, ServerStats)| {
+            let r = s.round_trip_us;
+            serde_json::json!({
+                "client": if *lf { "libfranka-rs" } else { "bare-udp" },
+                "round_trips": r.count, "p50_us": r.p50, "p99_us": r.p99, "p999_us": r.p999, "max_us": r.max,
+                "commands_lost": s.commands_lost, "max_lost_in_a_row": s.max_lost_in_a_row,
+            })
+        };
+        let v = serde_json::json!({
+            "seconds_per_round": a.seconds,
+            "rounds": rows.iter().map(round_json).collect::<Vec<_>>(),
+            "ratio_p50": r50,
+            "ratio_p99": r99,
+            "fifo": rt.fifo_priority,
+        });
+        std::fs::write(path, serde_json::to_string_pretty(&v)?)?;
+    }
+    Ok(())
+}
