@@ -346,7 +346,7 @@ impl Robot {
             self.await_command(sent_ns, next_deadline_ns);
         }
         self.stats.cycles = self.arm.state().time_ns / 1_000_000;
-        if self.stats.cycles % 100 == 0 {
+        if self.stats.cycles.is_multiple_of(100) {
             self.stats.round_trip_us = RoundTrips::from_histogram(&self.round_trip_us);
         }
         self.stats.settings = Some(self.settings);

@@ -1,4 +1,6 @@
-//! `twinsync`: the launcher. `twinsync demo` runs the main job on the simulated Panda.
+//! `twinsync`: the launcher. `twinsync demo` runs the main job on the simulated Panda;
+//! `twinsync fci-server` serves the simulated Panda over the arm's own network interface (FCI
+//! protocol version 5), for rt-core's franka backend to run against without an arm.
 //!
 //! Until the agent, bridge and twin exist (later issues), the demo is the real-time core on the
 //! sim backend with the star-drawing operator, publishing every frame over iceoryx2.
@@ -29,10 +31,90 @@ enum Cmd {
         #[arg(long)]
         json: Option<std::path::PathBuf>,
     },
+    /// Serve the simulated Panda as an FCI v5 robot (TCP 1337, UDP state stream at 1 kHz) until
+    /// Ctrl-C or `--duration`.
+    FciServer {
+        /// Address to serve on (libfranka-rs's port is fixed: one robot per address).
+        #[arg(long, default_value = "127.0.0.2")]
+        address: std::net::IpAddr,
+        /// Protocol version to speak (5: Panda system 4.2.1 and later).
+        #[arg(long, default_value_t = sim_backend::fci::wire::VERSION)]
+        version: u16,
+        /// Seed of the simulated arm's sensor noise.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// SCHED_FIFO priority of the robot's cycle (0: normal scheduler).
+        #[arg(long, default_value_t = 85)]
+        priority: u8,
+        /// Stop after this long, e.g. 60s (default: until Ctrl-C).
+        #[arg(long)]
+        duration: Option<String>,
+    },
+}
+
+static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+extern "C" fn on_signal(_: libc::c_int) {
+    STOP.store(true, std::sync::atomic::Ordering::Relaxed);
+}
+
+fn fci_server(
+    address: std::net::IpAddr,
+    version: u16,
+    seed: u64,
+    priority: u8,
+    duration: Option<String>,
+) -> anyhow::Result<()> {
+    use sim_backend::fci::server::{FciServer, FciServerConfig};
+    let limit = duration.map(|d| rt_core::config::parse_duration(&d).map_err(anyhow::Error::msg)).transpose()?;
+    let server = FciServer::start(FciServerConfig {
+        address,
+        version,
+        world: sim_backend::world::SimConfig { seed, ..Default::default() },
+        fifo_priority: (priority > 0).then_some(priority),
+        ..FciServerConfig::default()
+    })
+    .map_err(|e| anyhow::anyhow!("cannot serve on {address}:1337: {e}"))?;
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+    }
+    println!(
+        "twinsync fci-server: a simulated Panda speaking FCI v{version} on {} (rt-core --backend franka --robot {address})",
+        server.address()
+    );
+    let start = std::time::Instant::now();
+    while !STOP.load(std::sync::atomic::Ordering::Relaxed) && limit.is_none_or(|l| start.elapsed() < l) {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let s = server.stop();
+    println!(
+        "{} cycles, {} connections ({} refused for their version), {} motions ({} finished, {} stopped by a reflex{}), \
+         {} commands used, {} lost (at most {} in a row); round trip p50 {} us, p99 {} us",
+        s.cycles,
+        s.connections,
+        s.version_refusals,
+        s.motions_started,
+        s.motions_finished,
+        s.motions_aborted,
+        s.last_reflex.map(|r| format!(", last {r}")).unwrap_or_default(),
+        s.commands_used,
+        s.commands_lost,
+        s.max_lost_in_a_row,
+        s.round_trip_us.p50,
+        s.round_trip_us.p99,
+    );
+    Ok(())
 }
 
 fn main() -> anyhow::Result<()> {
-    let Cmd::Demo { duration, seed, json } = Cli::parse().command;
+    let (duration, seed, json) = match Cli::parse().command {
+        Cmd::Demo { duration, seed, json } => (duration, seed, json),
+        Cmd::FciServer { address, version, seed, priority, duration } => {
+            return fci_server(address, version, seed, priority, duration)
+        }
+    };
     let settings = rt_core::cli::Args {
         duration: Some(duration),
         seed: Some(seed),
