@@ -358,7 +358,14 @@ impl SimPanda {
         None
     }
 
+    /// The Cartesian generator's checks, with the same rule across lost cycles as the joint
+    /// generator's: the average velocity over the gap is checked, acceleration and jerk re-prime
+    /// over the next two commands.
     fn check_cartesian_command(&mut self, pose: &Pose) -> Option<Reflex> {
+        let gap = self.cycles_since_command > 1;
+        if gap {
+            self.reprime = 2;
+        }
         let dt = PERIOD_S * f64::from(self.cycles_since_command);
         let h = self.cart_cmd;
         // translation, then the rotation increment from the last command
@@ -395,7 +402,8 @@ impl SimPanda {
                 Reflex::CartesianMotionGeneratorAccelerationDiscontinuity,
             ),
         ];
-        for (lin, lin_max, rot, rot_max, reflex) in checks {
+        let checked = if self.reprime == 0 { &checks[..] } else { &checks[..1] };
+        for &(lin, lin_max, rot, rot_max, reflex) in checked {
             if lin > lin_max + slack(lin_max) || rot > rot_max + slack(rot_max) {
                 return Some(reflex);
             }
@@ -416,8 +424,11 @@ impl SimPanda {
         }
         let mut next = h;
         next.v = v;
-        next.a = a;
+        next.a = if gap { [0.0; 6] } else { a };
         self.cart_cmd = next;
+        if !gap {
+            self.reprime = self.reprime.saturating_sub(1);
+        }
         self.cart_last = *pose;
         let mut jn = self.joint_cmd;
         for j in 0..JOINTS {
@@ -686,6 +697,27 @@ mod tests {
         }
         let moved = a.state().o_t_ee.translation.vector - start.translation.vector;
         assert!((moved.y - 0.05).abs() < 1e-3, "moved {moved:?}");
+    }
+
+    #[test]
+    fn a_cartesian_motion_across_a_gap_reprimes_like_a_joint_motion() {
+        // 8 m/s^2 along y after a 1.6 ms jerk ramp; three commands lost at 40 ms. Differenced
+        // naively across the gap, the next command reads as 20 m/s^2 (> 13).
+        let mut a = arm();
+        let start = a.state().o_t_ee;
+        let (mut x, mut v, mut acc) = (0.0, 0.0, 0.0);
+        for k in 0..80 {
+            acc = f64::min(acc + 5000.0 * 1e-3, 8.0);
+            v += acc * 1e-3;
+            x += v * 1e-3;
+            if (40..43).contains(&k) {
+                assert_eq!(a.step(None), None);
+                continue;
+            }
+            let mut p = start;
+            p.translation.vector.y += x;
+            assert_eq!(a.step(Some(&Command::CartesianPose(p))), None, "cycle {k}");
+        }
     }
 
     #[test]

@@ -123,6 +123,12 @@ pub struct StarRun {
 /// The star operator for `seconds`, through the control tick.
 pub fn star_run(rig: &mut impl Rig, seconds: f64) -> StarRun {
     let stream = star_session(1, &StarConfig { duration_s: seconds, ..StarConfig::default() }).expect("star");
+    stream_run(rig, stream, seconds)
+}
+
+/// Any target stream for `seconds`, through the control tick (the arm must stand at the stream's
+/// start).
+pub fn stream_run(rig: &mut impl Rig, stream: TargetStream, seconds: f64) -> StarRun {
     let ticks = (seconds * 1000.0) as u64;
     let cfg = TickConfig { duration_ns: ticks * 1_000_000, clock: rig.frame_clock(), ..TickConfig::default() };
     let mut tick = ControlTick::new(
@@ -132,8 +138,25 @@ pub fn star_run(rig: &mut impl Rig, seconds: f64) -> StarRun {
         TickShared::new(),
         Arc::new(AtomicBool::new(false)),
     );
-    let report = rig.backend().run(&mut tick).expect("the star session runs to its end");
+    let report = rig.backend().run(&mut tick).expect("the session runs to its end");
     StarRun { frames: tick.into_sink().into_frames(), report, stream }
+}
+
+/// The end-effector path a Cartesian stream asks for at `elapsed_ns`, against where the arm's end
+/// effector was: the largest distance, m, after `settle_ms`.
+pub fn follows_the_path(run: &StarRun, settle_ms: u64, tolerance_m: f64) -> f64 {
+    assert_eq!(run.report.states_delivered as usize, run.frames.len());
+    let origin = run.frames[0].stamp_ns;
+    let mut worst: f64 = 0.0;
+    for f in run.frames.iter().filter(|f| f.stamp_ns - origin >= settle_ms * 1_000_000) {
+        assert_eq!(f.reflex, 0, "no reflex");
+        let i = run.stream.targets.partition_point(|t| t.t_ns <= f.stamp_ns - origin).saturating_sub(1);
+        let Target::Cartesian(goal) = run.stream.targets[i].target else { panic!("a Cartesian stream") };
+        let at = sim_backend::kinematics::forward(&f.q_rad);
+        worst = worst.max((at.translation.vector - goal.translation.vector).norm());
+    }
+    assert!(worst < tolerance_m, "the end effector strayed {worst:.4} m from the path");
+    worst
 }
 
 /// The operator's joint target at `elapsed_ns` into the session.

@@ -9,6 +9,7 @@ use rt_core::sim::{SimBackend, SimBackendConfig};
 use rt_core::tick::FrameClock;
 use sim_backend::faults::Fault;
 use sim_backend::fci::server::{FaultInjector, FciServer, FciServerConfig, LinkFault};
+use sim_backend::world::SimConfig;
 use sim_backend::Reflex;
 use std::net::IpAddr;
 use std::sync::mpsc::Sender;
@@ -24,7 +25,13 @@ pub struct SimRig {
 impl SimRig {
     /// A fresh arm at home.
     pub fn new() -> Self {
-        let mut backend = SimBackend::new(SimBackendConfig::default());
+        Self::at(sim_backend::limits::Q_HOME_RAD)
+    }
+
+    /// A fresh arm standing at `q`.
+    pub fn at(q: [f64; 7]) -> Self {
+        let world = SimConfig { start_q_rad: q, ..SimConfig::default() };
+        let mut backend = SimBackend::new(SimBackendConfig { world, ..SimBackendConfig::default() });
         let faults = backend.fault_injector();
         Self { backend, faults }
     }
@@ -74,9 +81,15 @@ pub fn test_address(n: u8) -> IpAddr {
 
 /// A server for test `n`.
 pub fn server(n: u8, version: u16) -> FciServer {
+    server_at(n, version, sim_backend::limits::Q_HOME_RAD)
+}
+
+/// A server for test `n` whose arm stands at `q`.
+pub fn server_at(n: u8, version: u16, q: [f64; 7]) -> FciServer {
     FciServer::start(FciServerConfig {
         address: test_address(n),
         version,
+        world: SimConfig { start_q_rad: q, ..SimConfig::default() },
         fifo_priority: Some(80),
         ..FciServerConfig::default()
     })
@@ -107,8 +120,13 @@ pub fn real_time_thread() {
 impl FciRig {
     /// Server and backend for test `n`; `tweak` adjusts the backend's settings.
     pub fn start(n: u8, tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
+        Self::start_at(n, sim_backend::limits::Q_HOME_RAD, tweak)
+    }
+
+    /// As [`FciRig::start`], with the arm standing at `q`.
+    pub fn start_at(n: u8, q: [f64; 7], tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
         real_time_thread();
-        let server = server(n, sim_backend::fci::wire::VERSION);
+        let server = server_at(n, sim_backend::fci::wire::VERSION, q);
         let hangs = Hangs::default();
         let mut cfg = backend_config(n, &hangs);
         tweak(&mut cfg);

@@ -1,7 +1,11 @@
 //! The backend conformance suite on both paths: the simulated Panda directly, and
 //! FrankaBackend -> libfranka-rs -> FCI v5 server -> simulated Panda over loopback.
 
-use system_tests::conformance::{follows_the_star, holds_still, largest_difference, reflex_then_recovery, star_run};
+use rt_core::config::Source;
+use rt_core::franka::Motion;
+use system_tests::conformance::{
+    follows_the_path, follows_the_star, holds_still, largest_difference, reflex_then_recovery, star_run, stream_run,
+};
 use system_tests::fci::{FciRig, SimRig};
 
 #[test]
@@ -49,4 +53,34 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     }
     assert_eq!(stats.motions_started, 1);
     assert_eq!(stats.motions_finished, 1, "the motion ended as the tick asked: {stats:?}");
+}
+
+/// A recorded end-effector path (a person guiding a Panda) through the Cartesian-pose generator,
+/// on both paths.
+#[test]
+fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generator() {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata/unimore-symbol17-rec0-6s.csv");
+    let source = Source::EePath { path, group: None, time_scale: 1.43 };
+    let stream = || {
+        rt_core::session::build_stream(&source, 0, std::time::Duration::from_secs(4))
+            .expect("the recording loads")
+            .expect("a stream")
+            .0
+    };
+    let start = stream().start_q_rad;
+    let sim = stream_run(&mut SimRig::at(start), stream(), 4.0);
+    let sim_worst = follows_the_path(&sim, 0, 0.01);
+    let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
+    let fci = stream_run(&mut rig, stream(), 4.0);
+    let fci_worst = follows_the_path(&fci, 0, 0.01);
+    let (apart, compared) = largest_difference(&sim, &fci);
+    eprintln!(
+        "worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m; joints {apart:.4} rad apart over \
+         the first {compared} frames"
+    );
+    if compared >= 500 {
+        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+    }
+    let stats = rig.server.stats();
+    assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
 }
