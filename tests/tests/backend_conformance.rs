@@ -18,6 +18,14 @@ fn fci_holds_still() {
     holds_still(&mut FciRig::start(1, |_| {}));
 }
 
+/// Read-only monitoring (`Robot::read`): the same contract, and the robot never starts a motion.
+#[test]
+fn fci_monitoring_holds_still_without_a_motion() {
+    let mut rig = FciRig::start(15, |c| c.motion = Motion::Monitor);
+    holds_still(&mut rig);
+    assert_eq!(rig.server.stats().motions_started, 0);
+}
+
 #[test]
 fn sim_reflex_then_recovery() {
     reflex_then_recovery(&mut SimRig::new());

@@ -189,6 +189,20 @@ fn a_dropped_connection_mid_motion_is_reported_instead_of_hanging() {
 }
 
 #[test]
+fn a_dead_udp_link_mid_motion_is_reported_instead_of_hanging() {
+    let rig = FciRig::start(17, |c| c.hang_timeout = Duration::from_millis(2500));
+    let silence = rig.faults();
+    let (hangs, returned) = hang_or_return(rig, move |rig| {
+        let mut tick = Hold::new(usize::MAX).with_event(100, Box::new(move || silence.inject(LinkFault::Silence)));
+        rig.backend.run(&mut tick).map(|r| r.states_delivered).map_err(|e| e.to_string())
+    });
+    // libfranka-rs times out after 1 s, stops the motion over TCP, then waits for a state saying
+    // the motion has stopped, one 1 s timeout after another: the watchdog reports it
+    assert!(returned.is_none(), "expected the hang to be reported, got {returned:?}");
+    assert_eq!(hangs.lock().expect("not poisoned")[0].call, Call::Loop);
+}
+
+#[test]
 fn an_unanswered_request_is_reported_instead_of_hanging() {
     let rig = FciRig::start(13, |c| c.hang_timeout = Duration::from_millis(1000));
     rig.server.inject_now(LinkFault::IgnoreRequests);
@@ -197,4 +211,22 @@ fn an_unanswered_request_is_reported_instead_of_hanging() {
     let hangs = hangs.lock().expect("not poisoned");
     assert_eq!(hangs[0].call, Call::Recovery);
     assert!(hangs[0].to_string().contains("automatic error recovery"), "{}", hangs[0]);
+}
+
+#[test]
+fn enforced_real_time_without_a_real_time_kernel_says_what_to_do() {
+    let _server = server(16, 5);
+    let hangs = Hangs::default();
+    let mut cfg = backend_config(16, &hangs);
+    cfg.realtime = rt_core::franka::Realtime::Enforce;
+    let r = FrankaBackend::connect(cfg);
+    if std::path::Path::new("/sys/kernel/realtime").exists() {
+        // a real-time kernel: libfranka-rs's Enforce mode is satisfied and the connection stands
+        r.expect("connects on a real-time kernel");
+        return;
+    }
+    let e = r.expect_err("refused before connecting");
+    assert!(matches!(e, FrankaError::NoRealtimeKernel), "{e:?}");
+    let msg = e.to_string();
+    assert!(msg.contains("/sys/kernel/realtime") && msg.contains("realtime = \"ignore\""), "{msg}");
 }
