@@ -1,4 +1,5 @@
-//! `rt-core`: runs the 1 kHz loop on the sim backend and prints (or writes) its summary.
+//! `rt-core`: runs the 1 kHz loop on a robot backend (the simulated Panda, or the real arm through
+//! libfranka-rs with the `franka` feature) and prints (or writes) its summary.
 
 use anyhow::Context;
 use clap::Parser;

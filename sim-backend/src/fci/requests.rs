@@ -80,6 +80,22 @@ fn valid(values: &[f64]) -> bool {
     values.iter().all(|v| v.is_finite() && *v >= 0.0)
 }
 
+/// A setter of non-negative values: validated, stored, answered.
+fn set<const N: usize>(
+    robot: &mut Robot<'_>,
+    kind: CommandKind,
+    id: u32,
+    v: [f64; N],
+    store: impl FnOnce(&mut RobotSettings, [f64; N]),
+) -> Handled {
+    if !valid(&v) {
+        return reply(kind, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
+    }
+    store(robot.settings, v);
+    robot.settings.setters_accepted += 1;
+    reply(kind, id, wire::setter_status::SUCCESS)
+}
+
 /// Robot-side state the requests act on.
 #[derive(Debug)]
 pub struct Robot<'a> {
@@ -178,24 +194,8 @@ pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
             robot.settings.setters_accepted += 1;
             reply(kind, id, wire::setter_status::SUCCESS)
         }
-        SetJointImpedance => {
-            let v = body_f64s::<7>(body);
-            if !valid(&v) {
-                return reply(kind, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
-            }
-            robot.settings.joint_impedance = v;
-            robot.settings.setters_accepted += 1;
-            reply(kind, id, wire::setter_status::SUCCESS)
-        }
-        SetCartesianImpedance => {
-            let v = body_f64s::<6>(body);
-            if !valid(&v) {
-                return reply(kind, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
-            }
-            robot.settings.cartesian_impedance = v;
-            robot.settings.setters_accepted += 1;
-            reply(kind, id, wire::setter_status::SUCCESS)
-        }
+        SetJointImpedance => set(robot, kind, id, body_f64s::<7>(body), |s, v| s.joint_impedance = v),
+        SetCartesianImpedance => set(robot, kind, id, body_f64s::<6>(body), |s, v| s.cartesian_impedance = v),
         SetGuidingMode | SetEeToK | SetNeToEe | SetLoad | SetFilters => {
             robot.settings.setters_accepted += 1;
             reply(kind, id, wire::setter_status::SUCCESS)
