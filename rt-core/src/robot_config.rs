@@ -119,6 +119,9 @@ pub fn validate(
     let address: IpAddr = text
         .parse()
         .map_err(|_| invalid("robot.address", format!("`{text}` is not an IP address (FCI: e.g. 172.16.0.2)")))?;
+    if address.is_ipv6() {
+        return Err(invalid("robot.address", format!("`{text}`: libfranka-rs speaks IPv4 only")));
+    }
     if virtual_clock {
         return Err(invalid("session.clock", "the real arm runs in real time: drop clock = \"virtual\""));
     }
@@ -195,6 +198,7 @@ mod tests {
         let base = "[robot]\nbackend = \"franka\"\n";
         assert_eq!(key_of(base), "robot.address");
         assert_eq!(key_of(&format!("{base}address = \"panda.local\"\n")), "robot.address");
+        assert_eq!(key_of(&format!("{base}address = \"::1\"\n")), "robot.address");
         let ok = format!("{base}address = \"10.0.0.2\"\n");
         match parse(&ok).expect("valid").backend {
             BackendSettings::Franka(f) => {

@@ -207,6 +207,10 @@ impl FrankaBackend {
             return Err(FrankaError::NoRealtimeKernel);
         }
         let address = cfg.address;
+        if address.is_ipv6() {
+            // libfranka-rs formats "address:port" and binds its UDP socket on 0.0.0.0
+            return Err(FrankaError::Unreachable { address, detail: "libfranka-rs speaks IPv4 only".into() });
+        }
         let watchdog = Watchdog::spawn(address.to_string(), cfg.on_hang.clone()).map_err(FrankaError::Watchdog)?;
         let realtime = match cfg.realtime {
             Realtime::Enforce => RealtimeConfig::Enforce,
