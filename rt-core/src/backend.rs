@@ -19,8 +19,14 @@ pub struct RobotState {
     pub dq_rad_s: [f64; JOINTS],
     /// Measured link-side torques, Nm.
     pub tau_j_nm: [f64; JOINTS],
-    /// Joint angles the robot's controller tracks (its last accepted command), rad.
+    /// Joint angles the robot's controller tracks (its last accepted command, or after a lost one
+    /// its extrapolation), rad.
     pub q_d_rad: [f64; JOINTS],
+    /// The robot's motion generator's velocity (libfranka's `dq_d`), rad/s.
+    pub dq_d_rad_s: [f64; JOINTS],
+    /// The robot's motion generator's acceleration (libfranka's `ddq_d`), rad/s^2. After lost
+    /// commands the generator goes on at constant acceleration from here.
+    pub ddq_d_rad_s2: [f64; JOINTS],
     /// Measured end-effector pose `O_T_EE`, column-major 4x4.
     pub o_t_ee: [f64; 16],
     /// Reflex code (`sim_backend::Reflex` as integer), 0 when none.

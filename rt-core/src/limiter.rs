@@ -99,6 +99,14 @@ impl<const N: usize> JerkLimitedTracker<N> {
         &self.v
     }
 
+    /// Continues from the robot's own command state (after lost cycles the robot extrapolated
+    /// its generator; the next command must follow on from there). Non-finite input is ignored.
+    pub fn resync(&mut self, x: &[f64; N], v: &[f64; N], a: &[f64; N]) {
+        if x.iter().chain(v).chain(a).all(|e| e.is_finite()) {
+            (self.x, self.v, self.a) = (*x, *v, *a);
+        }
+    }
+
     /// Whether every axis is at rest.
     pub fn at_rest(&self) -> bool {
         self.v.iter().all(|v| *v == 0.0) && self.a.iter().all(|a| *a == 0.0)
@@ -209,6 +217,11 @@ impl JointRateLimiter {
     /// The next joint command.
     pub fn step(&mut self, goal: &Goal<JOINTS>) -> [f64; JOINTS] {
         self.tracker.step(goal)
+    }
+
+    /// Continues from the robot's joint command state (`q_d`, `dq_d`, `ddq_d`).
+    pub fn resync(&mut self, q: &[f64; JOINTS], dq: &[f64; JOINTS], ddq: &[f64; JOINTS]) {
+        self.tracker.resync(q, dq, ddq);
     }
 
     /// The tracker.

@@ -68,6 +68,8 @@ impl SimBackend {
             dq_rad_s: s.dq_rad_s,
             tau_j_nm: s.tau_j_nm,
             q_d_rad: s.q_d_rad,
+            dq_d_rad_s: self.arm.commanded().1,
+            ddq_d_rad_s2: self.arm.commanded().2,
             o_t_ee: pose_to_array(&s.o_t_ee),
             reflex: s.reflex.map_or(0, Reflex::code),
         }

@@ -145,9 +145,10 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         }
     }
 
-    /// The next command. After a gap (`cycles` > 1: lost or stalled states) the limiter advances
-    /// over the missed cycles, so the robot's finite differences over the gap see the same smooth
-    /// trajectory instead of a velocity drop.
+    /// The next command. After a gap (`cycles` > 1: lost or stalled states) the robot's joint
+    /// generator went on at constant acceleration (FCI's model of a lost command), so the joint
+    /// limiter continues from the robot's reported `q_d`, `dq_d`, `ddq_d`; the Cartesian limiter
+    /// advances over the missed cycles.
     fn command(&mut self, fresh: bool, state: &RobotState, cycles: u64) -> Command {
         if state.reflex != 0 {
             // The arm stopped; a new motion must start from wherever it is.
@@ -175,11 +176,10 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
                     Some(ActiveTarget::Joint(q)) => Goal::Track(q),
                     _ => Goal::Stop,
                 };
-                let mut q = l.step(&goal);
-                for _ in 1..cycles {
-                    q = l.step(&goal);
+                if cycles > 1 {
+                    l.resync(&state.q_d_rad, &state.dq_d_rad_s, &state.ddq_d_rad_s2);
                 }
-                Command::JointPositions(q)
+                Command::JointPositions(l.step(&goal))
             }
             Motion::Cartesian(l) => {
                 let goal = match &target {

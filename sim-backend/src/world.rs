@@ -255,12 +255,31 @@ impl SimPanda {
     }
 
     fn lose_command(&mut self) -> Option<Reflex> {
-        self.cycles_since_command += 1;
         self.state.lost_commands += 1;
         if self.state.mode != MotionMode::Idle && self.state.lost_commands >= MAX_LOST_COMMANDS {
             return Some(Reflex::CommunicationConstraintsViolation);
         }
+        if self.state.mode == MotionMode::JointPosition {
+            self.extrapolate_joints();
+        } else {
+            self.cycles_since_command += 1;
+        }
         None
+    }
+
+    /// A lost joint command: the generator goes on from its history at constant acceleration, as
+    /// FCI does ("when a packet is lost, FCI assumes a constant acceleration model", libfranka's
+    /// `rate_limiting.h`), velocities saturated at the limits. The next command is checked against
+    /// the extrapolated history one cycle on, and the state reports it (`q_d`, `dq_d`, `ddq_d`),
+    /// which is what libfranka's rate limiter and rt-core's tick continue from.
+    fn extrapolate_joints(&mut self) {
+        let mut h = self.joint_cmd;
+        for j in 0..JOINTS {
+            h.v[j] = (h.v[j] + h.a[j] * PERIOD_S).clamp(-DQ_MAX_RAD_S[j], DQ_MAX_RAD_S[j]);
+            h.x[j] = (h.x[j] + h.v[j] * PERIOD_S).clamp(Q_MIN_RAD[j], Q_MAX_RAD[j]);
+        }
+        self.joint_cmd = h;
+        self.state.q_d_rad = h.x;
     }
 
     fn stop_with(&mut self, reflex: Reflex) {
@@ -314,12 +333,10 @@ impl SimPanda {
         }
     }
 
-    /// The joint motion generator's checks, by finite differences of consecutive commands.
-    ///
-    /// Across lost cycles there is nothing to difference against: how the Panda treats them is
-    /// not documented in detail, so the generator here checks the average velocity over the gap
-    /// and re-primes its acceleration and jerk history over the next two commands. Twenty lost
-    /// commands in a row still stop the arm ([`MAX_LOST_COMMANDS`]).
+    /// The joint motion generator's checks, by finite differences of consecutive commands (after
+    /// lost commands, against the history it extrapolated: [`Self::extrapolate_joints`]). Twenty
+    /// lost commands in a row still stop the arm ([`MAX_LOST_COMMANDS`]). The `gap` branch is for
+    /// a motion that starts after a pause.
     fn check_joint_command(&mut self, qc: &[f64; JOINTS]) -> Option<Reflex> {
         let gap = self.cycles_since_command > 1;
         if gap {
@@ -358,9 +375,10 @@ impl SimPanda {
         None
     }
 
-    /// The Cartesian generator's checks, with the same rule across lost cycles as the joint
-    /// generator's: the average velocity over the gap is checked, acceleration and jerk re-prime
-    /// over the next two commands.
+    /// The Cartesian generator's checks. Across lost cycles (unlike the joint generator, which
+    /// extrapolates as FCI does) the average velocity over the gap is checked and acceleration and
+    /// jerk re-prime over the next two commands: rt-core's Cartesian limiter advances over a gap
+    /// rather than continuing from the robot's `O_dP_EE_c`.
     fn check_cartesian_command(&mut self, pose: &Pose) -> Option<Reflex> {
         let gap = self.cycles_since_command > 1;
         if gap {
@@ -635,7 +653,7 @@ mod tests {
     }
 
     #[test]
-    fn after_a_gap_velocity_is_checked_over_the_gap_then_the_history_reprimes() {
+    fn lost_joint_commands_are_extrapolated_at_constant_acceleration() {
         let traj = |k: u32| {
             let t = f64::from(k) * 1e-3;
             let mut q = Q_HOME_RAD;
@@ -646,12 +664,24 @@ mod tests {
         for k in 0..500 {
             a.step(Some(&Command::JointPositions(traj(k))));
         }
-        for _ in 0..5 {
-            a.step(None);
+        for k in 500..505 {
+            assert_eq!(a.step(None), None);
+            // the generator went on along the parabola: its desired angle is the trajectory's
+            assert!((a.state().q_d_rad[1] - traj(k)[1]).abs() < 1e-12, "cycle {k}");
         }
         for k in 505..520 {
             assert_eq!(a.step(Some(&Command::JointPositions(traj(k)))), None, "cycle {k}");
         }
+        // a command held through the gap is a stop from 0.5 rad/s within 1 ms: refused
+        let mut c = arm();
+        for k in 0..500 {
+            c.step(Some(&Command::JointPositions(traj(k))));
+        }
+        c.step(None);
+        assert_eq!(
+            c.step(Some(&Command::JointPositions(traj(499)))),
+            Some(Reflex::JointMotionGeneratorVelocityDiscontinuity)
+        );
         // a jump over a gap is still a velocity violation
         let mut b = arm();
         b.step(Some(&Command::JointPositions(Q_HOME_RAD)));
@@ -700,7 +730,7 @@ mod tests {
     }
 
     #[test]
-    fn a_cartesian_motion_across_a_gap_reprimes_like_a_joint_motion() {
+    fn a_cartesian_motion_across_a_gap_reprimes_its_acceleration_and_jerk() {
         // 8 m/s^2 along y after a 1.6 ms jerk ramp; three commands lost at 40 ms. Differenced
         // naively across the gap, the next command reads as 20 m/s^2 (> 13).
         let mut a = arm();

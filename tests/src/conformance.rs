@@ -168,27 +168,67 @@ pub fn target_at(stream: &TargetStream, elapsed_ns: u64) -> [f64; JOINTS] {
     }
 }
 
+/// Frames within this long after lost states or commands are not held to the tracking tolerance:
+/// the robot's generator went on at constant acceleration through the gap, as FCI's does, and the
+/// arm and libfranka's command filter settle back onto the tick's trajectory (the joint
+/// controller settles in ~40 ms, the filter in ~8 ms).
+pub const CATCH_UP_MS: u64 = 100;
+
+/// For each frame, whether it is within [`CATCH_UP_MS`] after lost states (a `GAP` frame) or a
+/// lost command (`lost_ms`: robot times, ms, from the FCI server's log).
+pub fn catching_up(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
+    let mut last: Option<u64> = None;
+    run.frames
+        .iter()
+        .map(|f| {
+            let ms = f.stamp_ns / 1_000_000;
+            if f.status & rt_core::frames::status::GAP != 0 || lost_ms.binary_search(&ms).is_ok() {
+                last = Some(ms);
+            }
+            last.is_some_and(|g| ms - g < CATCH_UP_MS)
+        })
+        .collect()
+}
+
 /// The star session follows the operator within the Panda's limits: no reflex, measured joint
-/// velocities under the limits, and, once the arm has reached the star (after `settle_ms`), within
-/// `tolerance_rad` of the operator's target, which it trails by the rate limiter and the joint
-/// controller. Returns the worst distance.
-pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64) -> f64 {
+/// velocities under the limits, and, once the arm has reached the star (after `settle_ms`) and
+/// outside the catch-up after lost cycles ([`catching_up`]), within `tolerance_rad` of the
+/// operator's target, which it trails by the rate limiter and the joint controller. Returns the
+/// worst distance.
+pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_ms: &[u64]) -> f64 {
     assert_eq!(run.report.states_delivered as usize, run.frames.len());
     let origin = run.frames[0].stamp_ns;
-    let mut worst: f64 = 0.0;
-    for f in &run.frames {
+    let skip = catching_up(run, lost_ms);
+    let (mut worst, mut worst_at, mut checked) = (0.0f64, 0, 0usize);
+    for (f, catching_up) in run.frames.iter().zip(skip) {
         assert_eq!(f.reflex, 0, "no reflex");
         for j in 0..JOINTS {
             assert!(f.dq_rad_s[j].abs() <= DQ_MAX_RAD_S[j], "joint {j} at {} rad/s", f.dq_rad_s[j]);
         }
-        if f.stamp_ns - origin < settle_ms * 1_000_000 {
+        let t = f.stamp_ns - origin;
+        if t < settle_ms * 1_000_000 || catching_up {
             continue;
         }
-        let target = target_at(&run.stream, f.stamp_ns - origin);
+        checked += 1;
+        let target = target_at(&run.stream, t);
         let err = (0..JOINTS).map(|j| (f.q_rad[j] - target[j]).abs()).fold(0.0, f64::max);
-        worst = worst.max(err);
+        if err > worst {
+            (worst, worst_at) = (err, t);
+        }
     }
-    assert!(worst < tolerance_rad, "the arm strayed {worst:.4} rad from the operator");
+    assert!(
+        checked >= run.frames.len() / 2,
+        "only {checked} of {} frames outside a catch-up ({} states, {} commands lost)",
+        run.frames.len(),
+        run.report.states_lost,
+        lost_ms.len()
+    );
+    assert!(
+        worst < tolerance_rad,
+        "the arm strayed {worst:.4} rad from the operator at {} ms ({} states lost in the run)",
+        worst_at / 1_000_000,
+        run.report.states_lost
+    );
     // it really moved: the operator's star spans more than the tolerance
     let span = (0..JOINTS)
         .map(|j| {
@@ -201,16 +241,21 @@ pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64) -> f6
     worst
 }
 
-/// The largest joint-angle difference between two runs, frame by frame from their starts, up to
-/// the first frame after lost states in either (from there on the arm has held a command for
-/// the missing cycles and the runs are no longer alike). Returns it and the frames compared.
-pub fn largest_difference(a: &StarRun, b: &StarRun) -> (f64, usize) {
-    let gap = |f: &JointFrame| f.status & rt_core::frames::status::GAP != 0;
-    let alike = a.frames.iter().zip(&b.frames).take_while(|(x, y)| !gap(x) && !gap(y));
+/// The largest joint-angle difference between a run on the virtual clock (`reference`: one frame
+/// per cycle) and a real-time run of the same session, at the same robot time since their starts,
+/// over the frames of `run` outside a catch-up ([`catching_up`]): the tick's commands are the same
+/// on both, so away from lost cycles the arms are too. Returns it and the frames compared.
+pub fn largest_difference(reference: &StarRun, run: &StarRun, lost_ms: &[u64]) -> (f64, usize) {
+    let (r0, o0) = (reference.frames[0].stamp_ns, run.frames[0].stamp_ns);
     let mut n = 0;
-    let worst = alike
-        .inspect(|_| n += 1)
-        .flat_map(|(x, y)| (0..JOINTS).map(move |j| (x.q_rad[j] - y.q_rad[j]).abs()))
-        .fold(0.0, f64::max);
+    let mut worst: f64 = 0.0;
+    for (f, skip) in run.frames.iter().zip(catching_up(run, lost_ms)) {
+        let Some(r) = reference.frames.get(((f.stamp_ns - o0) / 1_000_000) as usize) else { continue };
+        assert_eq!(r.stamp_ns - r0, f.stamp_ns - o0, "the reference has one frame per cycle");
+        if !skip {
+            n += 1;
+            worst = (0..JOINTS).map(|j| (f.q_rad[j] - r.q_rad[j]).abs()).fold(worst, f64::max);
+        }
+    }
     (worst, n)
 }

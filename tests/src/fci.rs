@@ -106,14 +106,14 @@ pub fn backend_config(n: u8, hangs: &Hangs) -> FrankaConfig {
     }
 }
 
-/// The calling thread runs SCHED_FIFO where permitted, as rt-core's loop does, so that other
-/// tests on the machine do not starve it.
+/// The calling thread runs SCHED_FIFO with memory locked where permitted, as rt-core's loop does,
+/// so that other tests on the machine do not starve it and page faults do not stall it.
 pub fn real_time_thread() {
     let _ = rt_core::rt::apply(&RtSettings {
         priority: Some(70),
         cpu: None,
-        lock_memory: false,
-        prefault_stack_kib: 64,
+        lock_memory: true,
+        prefault_stack_kib: 256,
         require: false,
     });
 }

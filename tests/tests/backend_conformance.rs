@@ -40,25 +40,24 @@ fn fci_reflex_then_recovery() {
 #[test]
 fn both_paths_follow_the_star_operator_within_the_limits() {
     let sim = star_run(&mut SimRig::new(), 4.0);
-    let sim_worst = follows_the_star(&sim, 0, 0.1);
+    let sim_worst = follows_the_star(&sim, 0, 0.1, &[]);
     let mut rig = FciRig::start(3, |_| {});
     let fci = star_run(&mut rig, 4.0);
-    let fci_worst = follows_the_star(&fci, 0, 0.1);
-    let (apart, compared) = largest_difference(&sim, &fci);
+    let lost = rig.server.lost_commands_ms();
+    let fci_worst = follows_the_star(&fci, 0, 0.1, &lost);
+    let (apart, compared) = largest_difference(&sim, &fci, &lost);
     let stats = rig.server.stats();
     eprintln!(
         "worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4} rad; paths {apart:.4} rad apart \
-         over the first {compared} frames; {} states lost on the FCI path",
-        fci.report.states_lost
+         over {compared} frames; {} states and {} commands lost on the FCI path",
+        fci.report.states_lost,
+        lost.len()
     );
-    // Until the real-time run loses a state (a stalled VM does that; the arm then holds the last
-    // command, as the Panda does) it is the same session: libfranka's 100 Hz command filter delays
-    // the arm by ~1.6 ms, 1.6 mrad at 1 rad/s.
-    if compared >= 500 {
-        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
-    } else {
-        eprintln!("a state was lost within {compared} ms: too short a stretch to compare the paths");
-    }
+    // The same session on both paths: libfranka's 100 Hz command filter delays the arm by ~1.6 ms
+    // (1.6 mrad at 1 rad/s). Where the real-time run lost a state or a command (a stalled VM does
+    // that), the arm held its last command, as the Panda does: the catch-up after it is left out.
+    assert!(compared >= fci.frames.len() / 2, "only {compared} frames compared");
+    assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
     assert_eq!(stats.motions_started, 1);
     assert_eq!(stats.motions_finished, 1, "the motion ended as the tick asked: {stats:?}");
 }
@@ -81,14 +80,13 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
     let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
     let fci = stream_run(&mut rig, stream(), 4.0);
     let fci_worst = follows_the_path(&fci, 0, 0.01);
-    let (apart, compared) = largest_difference(&sim, &fci);
+    let (apart, compared) = largest_difference(&sim, &fci, &rig.server.lost_commands_ms());
     eprintln!(
         "worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m; joints {apart:.4} rad apart over \
-         the first {compared} frames"
+         {compared} frames"
     );
-    if compared >= 500 {
-        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
-    }
+    assert!(compared >= fci.frames.len() / 2, "only {compared} frames compared");
+    assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
     let stats = rig.server.stats();
     assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
 }

@@ -286,6 +286,8 @@ fn blank_state() -> RobotState {
         dq_rad_s: [0.0; 7],
         tau_j_nm: [0.0; 7],
         q_d_rad: [0.0; 7],
+        dq_d_rad_s: [0.0; 7],
+        ddq_d_rad_s2: [0.0; 7],
         o_t_ee: [0.0; 16],
         reflex: 0,
     }
@@ -308,6 +310,8 @@ fn convert(s: &franka::RobotState) -> RobotState {
         dq_rad_s: s.dq,
         tau_j_nm: s.tau_J,
         q_d_rad: s.q_d,
+        dq_d_rad_s: s.dq_d,
+        ddq_d_rad_s2: s.ddq_d,
         o_t_ee: s.O_T_EE,
         reflex: 0,
     }

@@ -129,6 +129,7 @@ impl FaultInjector {
 }
 
 const ROUND_TRIP_BUCKETS: usize = 1001;
+const LOST_LOG: usize = 4096;
 
 /// Percentiles of the state-to-command round trip, µs (1 µs resolution; 1000 means 1 ms or
 /// more: a command the robot took at the next cycle, or lost).
@@ -173,6 +174,7 @@ pub struct FciServer {
     stop: Arc<AtomicBool>,
     faults: Sender<LinkFault>,
     stats: Arc<Mutex<ServerStats>>,
+    lost: Arc<Mutex<Vec<u64>>>,
     thread: Option<JoinHandle<()>>,
 }
 
@@ -188,7 +190,8 @@ impl FciServer {
         let stats = Arc::new(Mutex::new(ServerStats::default()));
         let (faults, fault_rx) = mpsc::channel();
         let mut robot = Robot::new(cfg, listener, udp, fault_rx);
-        let (stop2, stats2) = (stop.clone(), stats.clone());
+        let lost = Arc::new(Mutex::new(Vec::new()));
+        let (stop2, stats2, lost2) = (stop.clone(), stats.clone(), lost.clone());
         let thread = std::thread::Builder::new().name("fci-server".into()).spawn(move || {
             robot.stats.fifo = robot.cfg.fifo_priority.is_some_and(set_fifo);
             let mut pacer = Pacer::new(Pacing::RealTime, 1_000_000);
@@ -199,9 +202,15 @@ impl FciServer {
                 if let Ok(mut s) = stats2.lock() {
                     *s = robot.stats;
                 }
+                if robot.lost_log.len() != robot.lost_logged {
+                    if let Ok(mut l) = lost2.lock() {
+                        l.extend_from_slice(&robot.lost_log[robot.lost_logged..]);
+                        robot.lost_logged = robot.lost_log.len();
+                    }
+                }
             }
         })?;
-        Ok(Self { address, stop, faults, stats, thread: Some(thread) })
+        Ok(Self { address, stop, faults, stats, lost, thread: Some(thread) })
     }
 
     /// The command channel's address.
@@ -232,6 +241,12 @@ impl FciServer {
     /// What the server has seen so far.
     pub fn stats(&self) -> ServerStats {
         self.stats.lock().map(|s| *s).unwrap_or_default()
+    }
+
+    /// Robot times (ms) of the cycles whose command was lost, after each motion's first command
+    /// (the first 4096).
+    pub fn lost_commands_ms(&self) -> Vec<u64> {
+        self.lost.lock().map(|l| l.clone()).unwrap_or_default()
     }
 
     /// Stops the robot and returns its final statistics.
@@ -292,6 +307,11 @@ struct Robot {
     ignore_requests: bool,
     malformed: bool,
     push: ([f64; 7], u32),
+    /// Whether the running motion has had a command yet.
+    commanded: bool,
+    /// Robot times of lost commands (bounded), and how many the shared copy has.
+    lost_log: Vec<u64>,
+    lost_logged: usize,
     /// Histogram of state-to-command round trips, 1 µs buckets (the last: 1 ms or more).
     round_trip_us: Box<[u64; ROUND_TRIP_BUCKETS]>,
     stats: ServerStats,
@@ -325,6 +345,9 @@ impl Robot {
             malformed: false,
             push: ([0.0; 7], 0),
             round_trip_us: Box::new([0; ROUND_TRIP_BUCKETS]),
+            commanded: false,
+            lost_log: Vec::with_capacity(LOST_LOG),
+            lost_logged: 0,
             stats: ServerStats::default(),
             out: Box::new([0u8; wire::STATE_BYTES]),
         }
@@ -450,6 +473,7 @@ impl Robot {
             let handled = requests::handle(&mut robot, &h, &msg);
             if self.motion.is_some() && !was_moving {
                 self.stats.motions_started += 1;
+                self.commanded = false;
                 self.reflex_reason = [false; wire::ERROR_COUNT];
                 self.lost_in_a_row = 0;
                 self.success = [true; 100];
@@ -542,6 +566,7 @@ impl Robot {
         match &command {
             Some(c) => {
                 self.stats.commands_used += 1;
+                self.commanded = true;
                 self.lost_in_a_row = 0;
                 let world = match motion.generator {
                     Generator::JointPosition => Command::JointPositions(c.q_c),
@@ -557,6 +582,9 @@ impl Robot {
             }
             None => {
                 self.stats.commands_lost += 1;
+                if self.commanded && self.lost_log.len() < LOST_LOG {
+                    self.lost_log.push(self.arm.state().time_ns / 1_000_000 + 1);
+                }
                 self.lost_in_a_row += 1;
                 self.stats.max_lost_in_a_row = self.stats.max_lost_in_a_row.max(self.lost_in_a_row);
                 self.arm.step(None);
