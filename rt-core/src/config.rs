@@ -17,6 +17,9 @@
 //! at-ms = 2000
 //! cycles = 5
 //! ```
+//!
+//! `[robot]` chooses the backend (the simulated Panda, or the arm through libfranka-rs): see
+//! [`crate::robot_config`].
 
 use crate::rt::RtSettings;
 use sim_backend::clock::Pacing;
