@@ -29,6 +29,10 @@ pub struct RobotState {
     pub ddq_d_rad_s2: [f64; JOINTS],
     /// Measured end-effector pose `O_T_EE`, column-major 4x4.
     pub o_t_ee: [f64; 16],
+    /// The Cartesian generator's commanded pose (`O_T_EE_c`), or `o_t_ee` when it does not run.
+    pub o_t_ee_c: [f64; 16],
+    /// Its twist (`O_dP_EE_c`: m/s, then rad/s, base frame) and the twist's rate (`O_ddP_EE_c`).
+    pub o_dp_ee_c: [[f64; 6]; 2],
     /// Reflex code (`sim_backend::Reflex` as integer), 0 when none.
     pub reflex: u32,
 }

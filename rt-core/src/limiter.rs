@@ -269,6 +269,16 @@ impl CartesianRateLimiter {
         }
     }
 
+    /// Continues from the robot's Cartesian command state: pose, twist and its rate (translation
+    /// first, base frame). The rotation is tracked as a rotation vector from the start
+    /// orientation, whose rate is taken as the angular velocity (exact for rotations about one
+    /// axis, close for the small ones teleoperation makes).
+    pub fn resync(&mut self, pose: &sim_backend::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
+        let t = pose.translation.vector;
+        let r = (pose.rotation * self.origin.inverse()).scaled_axis();
+        self.tracker.resync(&[t.x, t.y, t.z, r.x, r.y, r.z], twist, rate);
+    }
+
     /// The next pose command.
     pub fn step(&mut self, target: Option<&sim_backend::kinematics::Pose>) -> sim_backend::kinematics::Pose {
         let goal = match target {

@@ -71,6 +71,14 @@ impl SimBackend {
             dq_d_rad_s: self.arm.commanded().1,
             ddq_d_rad_s2: self.arm.commanded().2,
             o_t_ee: pose_to_array(&s.o_t_ee),
+            o_t_ee_c: pose_to_array(&self.arm.commanded_pose().unwrap_or(s.o_t_ee)),
+            o_dp_ee_c: match self.arm.commanded_pose() {
+                Some(_) => {
+                    let (v, a) = self.arm.commanded_cartesian();
+                    [v, a]
+                }
+                None => [[0.0; 6]; 2],
+            },
             reflex: s.reflex.map_or(0, Reflex::code),
         }
     }

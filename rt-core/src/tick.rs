@@ -145,10 +145,10 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         }
     }
 
-    /// The next command. After a gap (`cycles` > 1: lost or stalled states) the robot's joint
-    /// generator went on at constant acceleration (FCI's model of a lost command), so the joint
-    /// limiter continues from the robot's reported `q_d`, `dq_d`, `ddq_d`; the Cartesian limiter
-    /// advances over the missed cycles.
+    /// The next command. After a gap (`cycles` > 1: lost or stalled states) the robot's motion
+    /// generator went on at constant acceleration (FCI's model of a lost command), so the limiter
+    /// continues from the robot's reported command state (`q_d`, `dq_d`, `ddq_d`, or `O_T_EE_c`,
+    /// `O_dP_EE_c`, `O_ddP_EE_c`), as libfranka's rate limiter does.
     fn command(&mut self, fresh: bool, state: &RobotState, cycles: u64) -> Command {
         if state.reflex != 0 {
             // The arm stopped; a new motion must start from wherever it is.
@@ -186,11 +186,12 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
                     Some(ActiveTarget::Cartesian(p)) => Some(p),
                     _ => None,
                 };
-                let mut p = l.step(goal);
-                for _ in 1..cycles {
-                    p = l.step(goal);
+                if cycles > 1 {
+                    if let Some(c) = array_to_pose(&state.o_t_ee_c) {
+                        l.resync(&c, &state.o_dp_ee_c[0], &state.o_dp_ee_c[1]);
+                    }
                 }
-                Command::CartesianPose(pose_to_array(&p))
+                Command::CartesianPose(pose_to_array(&l.step(goal)))
             }
         }
     }

@@ -204,6 +204,11 @@ impl SimPanda {
         (self.joint_cmd.x, self.joint_cmd.v, self.joint_cmd.a)
     }
 
+    /// The Cartesian generator's commanded pose (libfranka's `O_T_EE_c`), while it runs.
+    pub fn commanded_pose(&self) -> Option<Pose> {
+        (self.state.mode == MotionMode::CartesianPose).then_some(self.cart_last)
+    }
+
     /// The Cartesian generator's command history: commanded end-effector twist and its rate,
     /// base frame, translation first (libfranka's `O_dP_EE_c`, `O_ddP_EE_c`).
     pub fn commanded_cartesian(&self) -> ([f64; 6], [f64; 6]) {
@@ -259,12 +264,27 @@ impl SimPanda {
         if self.state.mode != MotionMode::Idle && self.state.lost_commands >= MAX_LOST_COMMANDS {
             return Some(Reflex::CommunicationConstraintsViolation);
         }
-        if self.state.mode == MotionMode::JointPosition {
-            self.extrapolate_joints();
-        } else {
-            self.cycles_since_command += 1;
+        match self.state.mode {
+            MotionMode::JointPosition => self.extrapolate_joints(),
+            MotionMode::CartesianPose => self.extrapolate_cartesian(),
+            MotionMode::Idle => self.cycles_since_command += 1,
         }
         None
+    }
+
+    /// A lost Cartesian command: the pose goes on at constant acceleration of its twist (FCI's
+    /// model, as for joints), and the joint history behind it likewise.
+    fn extrapolate_cartesian(&mut self) {
+        let mut c = self.cart_cmd;
+        for i in 0..6 {
+            c.v[i] += c.a[i] * PERIOD_S;
+        }
+        let step = Vector3::new(c.v[0], c.v[1], c.v[2]) * PERIOD_S;
+        let turn = nalgebra::UnitQuaternion::from_scaled_axis(Vector3::new(c.v[3], c.v[4], c.v[5]) * PERIOD_S);
+        let last = self.cart_last;
+        self.cart_last = Pose::from_parts((last.translation.vector + step).into(), turn * last.rotation);
+        self.cart_cmd = c;
+        self.extrapolate_joints();
     }
 
     /// A lost joint command: the generator goes on from its history at constant acceleration, as
@@ -375,10 +395,9 @@ impl SimPanda {
         None
     }
 
-    /// The Cartesian generator's checks. Across lost cycles (unlike the joint generator, which
-    /// extrapolates as FCI does) the average velocity over the gap is checked and acceleration and
-    /// jerk re-prime over the next two commands: rt-core's Cartesian limiter advances over a gap
-    /// rather than continuing from the robot's `O_dP_EE_c`.
+    /// The Cartesian generator's checks (after lost commands, against the history it extrapolated:
+    /// [`Self::extrapolate_cartesian`]). The `gap` branch is for a motion that starts after a
+    /// pause.
     fn check_cartesian_command(&mut self, pose: &Pose) -> Option<Reflex> {
         let gap = self.cycles_since_command > 1;
         if gap {
@@ -730,9 +749,9 @@ mod tests {
     }
 
     #[test]
-    fn a_cartesian_motion_across_a_gap_reprimes_its_acceleration_and_jerk() {
+    fn a_cartesian_motion_goes_on_at_constant_acceleration_across_lost_commands() {
         // 8 m/s^2 along y after a 1.6 ms jerk ramp; three commands lost at 40 ms. Differenced
-        // naively across the gap, the next command reads as 20 m/s^2 (> 13).
+        // naively across the gap, the next command would read as 20 m/s^2 (> 13).
         let mut a = arm();
         let start = a.state().o_t_ee;
         let (mut x, mut v, mut acc) = (0.0, 0.0, 0.0);

@@ -129,17 +129,47 @@ pub fn star_run(rig: &mut impl Rig, seconds: f64) -> StarRun {
 /// Any target stream for `seconds`, through the control tick (the arm must stand at the stream's
 /// start).
 pub fn stream_run(rig: &mut impl Rig, stream: TargetStream, seconds: f64) -> StarRun {
+    stream_run_with(rig, stream, seconds, Vec::new())
+}
+
+/// Calls `events` at their tick counts around an inner tick.
+struct WithEvents<T> {
+    inner: T,
+    ticks: usize,
+    events: Vec<(usize, Box<dyn FnMut()>)>,
+}
+
+impl<T: Tick> Tick for WithEvents<T> {
+    fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
+        self.ticks += 1;
+        for (k, f) in &mut self.events {
+            if *k == self.ticks {
+                f();
+            }
+        }
+        self.inner.on_state(state, timing)
+    }
+}
+
+/// As [`stream_run`], calling each event's function at its tick.
+pub fn stream_run_with(
+    rig: &mut impl Rig,
+    stream: TargetStream,
+    seconds: f64,
+    events: Vec<(usize, Box<dyn FnMut()>)>,
+) -> StarRun {
     let ticks = (seconds * 1000.0) as u64;
     let cfg = TickConfig { duration_ns: ticks * 1_000_000, clock: rig.frame_clock(), ..TickConfig::default() };
-    let mut tick = ControlTick::new(
+    let inner = ControlTick::new(
         cfg,
         MemorySink::with_capacity(ticks as usize + 10),
         StreamTargets::new(stream.cursor()),
         TickShared::new(),
         Arc::new(AtomicBool::new(false)),
     );
+    let mut tick = WithEvents { inner, ticks: 0, events };
     let report = rig.backend().run(&mut tick).expect("the session runs to its end");
-    StarRun { frames: tick.into_sink().into_frames(), report, stream }
+    StarRun { frames: tick.inner.into_sink().into_frames(), report, stream }
 }
 
 /// The end-effector path a Cartesian stream asks for at `elapsed_ns`, against where the arm's end

@@ -75,7 +75,7 @@ pub struct FciRig {
 }
 
 /// The address of test number `n`: 127.0.0.(10 + n). Taken: 1-3, 14, 15 (backend_conformance),
-/// 4-13, 16, 17 (fci_faults); rt-core's own process tests use 127.0.0.30-32.
+/// 4-13, 16-19 (fci_faults); rt-core's own process tests use 127.0.0.30-32.
 pub fn test_address(n: u8) -> IpAddr {
     IpAddr::from([127, 0, 0, 10 + n])
 }

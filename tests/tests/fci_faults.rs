@@ -8,7 +8,7 @@ use sim_backend::fci::server::LinkFault;
 use sim_backend::Reflex;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
-use system_tests::conformance::Hold;
+use system_tests::conformance::{follows_the_path, follows_the_star, stream_run_with, Hold};
 use system_tests::fci::{backend_config, real_time_thread, server, FciRig, Hangs};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
@@ -229,4 +229,39 @@ fn enforced_real_time_without_a_real_time_kernel_says_what_to_do() {
     assert!(matches!(e, FrankaError::NoRealtimeKernel), "{e:?}");
     let msg = e.to_string();
     assert!(msg.contains("/sys/kernel/realtime") && msg.contains("realtime = \"ignore\""), "{msg}");
+}
+
+/// Commands and states lost in the middle of a motion, on both generators: the robot goes on at
+/// constant acceleration (FCI's model), libfranka's rate limiter and the tick continue from the
+/// robot's reported command state, and the session runs to its end.
+#[test]
+fn losses_mid_motion_are_bridged_on_both_generators() {
+    let losses = |rig: &FciRig| -> Vec<(usize, Box<dyn FnMut()>)> {
+        let (a, b) = (rig.faults(), rig.faults());
+        vec![
+            (1200, Box::new(move || a.inject(LinkFault::DropCommands(8)))),
+            (2200, Box::new(move || b.inject(LinkFault::DropStates(6)))),
+        ]
+    };
+    let star = sim_backend::operator::star_session(
+        1,
+        &sim_backend::operator::StarConfig { duration_s: 3.0, ..Default::default() },
+    )
+    .expect("star");
+    let mut rig = FciRig::start(18, |_| {});
+    let events = losses(&rig);
+    let run = stream_run_with(&mut rig, star, 3.0, events);
+    follows_the_star(&run, 0, 0.1, &rig.server.lost_commands_ms());
+    assert!(rig.server.stats().max_lost_in_a_row >= 8);
+
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata/unimore-symbol17-rec0-6s.csv");
+    let source = rt_core::config::Source::EePath { path, group: None, time_scale: 1.43 };
+    let (stream, _) = rt_core::session::build_stream(&source, 0, Duration::from_secs(3))
+        .expect("the recording loads")
+        .expect("a stream");
+    let mut rig = FciRig::start_at(19, stream.start_q_rad, |c| c.motion = rt_core::franka::Motion::CartesianPose);
+    let events = losses(&rig);
+    let run = stream_run_with(&mut rig, stream, 3.0, events);
+    follows_the_path(&run, 0, 0.01);
+    assert!(rig.server.stats().max_lost_in_a_row >= 8);
 }

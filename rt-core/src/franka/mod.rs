@@ -289,6 +289,8 @@ fn blank_state() -> RobotState {
         dq_d_rad_s: [0.0; 7],
         ddq_d_rad_s2: [0.0; 7],
         o_t_ee: [0.0; 16],
+        o_t_ee_c: [0.0; 16],
+        o_dp_ee_c: [[0.0; 6]; 2],
         reflex: 0,
     }
 }
@@ -313,6 +315,8 @@ fn convert(s: &franka::RobotState) -> RobotState {
         dq_d_rad_s: s.dq_d,
         ddq_d_rad_s2: s.ddq_d,
         o_t_ee: s.O_T_EE,
+        o_t_ee_c: s.O_T_EE_c,
+        o_dp_ee_c: [s.O_dP_EE_c, s.O_ddP_EE_c],
         reflex: 0,
     }
 }

@@ -296,7 +296,6 @@ struct Robot {
     last_sent: u64,
     /// The command answering it, if it arrived.
     pending: Option<RobotCommand>,
-    last_pose_c: [f64; 16],
     reflex_reason: [bool; wire::ERROR_COUNT],
     lost_in_a_row: u32,
     /// Whether each of the last 100 motion cycles had its command.
@@ -321,7 +320,6 @@ struct Robot {
 impl Robot {
     fn new(cfg: FciServerConfig, listener: TcpListener, udp: UdpSocket, fault_rx: Receiver<LinkFault>) -> Self {
         let arm = SimPanda::new(cfg.world.clone());
-        let last_pose_c = pose_to_array(&arm.state().o_t_ee);
         Self {
             cfg,
             listener,
@@ -334,7 +332,6 @@ impl Robot {
             connected: false,
             last_sent: 0,
             pending: None,
-            last_pose_c,
             reflex_reason: [false; wire::ERROR_COUNT],
             lost_in_a_row: 0,
             success: [true; 100],
@@ -575,9 +572,6 @@ impl Robot {
                         None => Command::JointPositions([f64::NAN; 7]),
                     },
                 };
-                if motion.generator == Generator::CartesianPose {
-                    self.last_pose_c = c.o_t_ee_c;
-                }
                 self.arm.step(Some(&world));
             }
             None => {
@@ -645,11 +639,7 @@ impl Robot {
             message_id,
             o_t_ee: pose_to_array(&s.o_t_ee),
             o_t_ee_d: pose_to_array(&forward(&q_c)),
-            o_t_ee_c: if self.motion.is_some_and(|m| m.generator == Generator::CartesianPose) {
-                self.last_pose_c
-            } else {
-                pose_to_array(&forward(&q_c))
-            },
+            o_t_ee_c: pose_to_array(&self.arm.commanded_pose().unwrap_or_else(|| forward(&q_c))),
             o_dp_ee_c: match self.motion.map(|m| m.generator) {
                 Some(Generator::CartesianPose) => {
                     let (v, a) = self.arm.commanded_cartesian();
