@@ -62,23 +62,20 @@ impl SimBackend {
 
     fn robot_state(&self, time_ns: u64) -> RobotState {
         let s = self.arm.state();
+        let (_, dq_d, ddq_d) = self.arm.commanded();
+        let pose_c = self.arm.commanded_pose();
+        let (twist, rate) = if pose_c.is_some() { self.arm.commanded_cartesian() } else { ([0.0; 6], [0.0; 6]) };
         RobotState {
             time_ns,
             q_rad: s.q_rad,
             dq_rad_s: s.dq_rad_s,
             tau_j_nm: s.tau_j_nm,
             q_d_rad: s.q_d_rad,
-            dq_d_rad_s: self.arm.commanded().1,
-            ddq_d_rad_s2: self.arm.commanded().2,
+            dq_d_rad_s: dq_d,
+            ddq_d_rad_s2: ddq_d,
             o_t_ee: pose_to_array(&s.o_t_ee),
-            o_t_ee_c: pose_to_array(&self.arm.commanded_pose().unwrap_or(s.o_t_ee)),
-            o_dp_ee_c: match self.arm.commanded_pose() {
-                Some(_) => {
-                    let (v, a) = self.arm.commanded_cartesian();
-                    [v, a]
-                }
-                None => [[0.0; 6]; 2],
-            },
+            o_t_ee_c: pose_to_array(&pose_c.unwrap_or(s.o_t_ee)),
+            o_dp_ee_c: [twist, rate],
             reflex: s.reflex.map_or(0, Reflex::code),
         }
     }

@@ -148,10 +148,6 @@ pub struct SimPanda {
     cart_cmd: Differences<6>,
     cart_origin: Pose,
     cart_last: Pose,
-    /// Cycles since the last received command (1 when every command arrives).
-    cycles_since_command: u32,
-    /// Commands left before acceleration and jerk are checked again after a gap.
-    reprime: u8,
 }
 
 impl SimPanda {
@@ -183,8 +179,6 @@ impl SimPanda {
             cart_cmd: Differences::at_rest([0.0; 6]),
             cart_origin: pose,
             cart_last: pose,
-            cycles_since_command: 1,
-            reprime: 0,
         }
     }
 
@@ -230,7 +224,6 @@ impl SimPanda {
         }
         self.state.reflex = None;
         self.state.lost_commands = 0;
-        self.cycles_since_command = 1;
         Ok(())
     }
 
@@ -241,7 +234,6 @@ impl SimPanda {
             None => self.lose_command(),
             Some(c) if self.state.reflex.is_none() => {
                 let r = self.accept(c);
-                self.cycles_since_command = 1;
                 self.state.lost_commands = 0;
                 r
             }
@@ -267,7 +259,7 @@ impl SimPanda {
         match self.state.mode {
             MotionMode::JointPosition => self.extrapolate_joints(),
             MotionMode::CartesianPose => self.extrapolate_cartesian(),
-            MotionMode::Idle => self.cycles_since_command += 1,
+            MotionMode::Idle => {}
         }
         None
     }
@@ -355,14 +347,9 @@ impl SimPanda {
 
     /// The joint motion generator's checks, by finite differences of consecutive commands (after
     /// lost commands, against the history it extrapolated: [`Self::extrapolate_joints`]). Twenty
-    /// lost commands in a row still stop the arm ([`MAX_LOST_COMMANDS`]). The `gap` branch is for
-    /// a motion that starts after a pause.
+    /// lost commands in a row still stop the arm ([`MAX_LOST_COMMANDS`]).
     fn check_joint_command(&mut self, qc: &[f64; JOINTS]) -> Option<Reflex> {
-        let gap = self.cycles_since_command > 1;
-        if gap {
-            self.reprime = 2;
-        }
-        let dt = PERIOD_S * f64::from(self.cycles_since_command);
+        let dt = PERIOD_S;
         let h = self.joint_cmd;
         let mut next = h;
         for j in 0..JOINTS {
@@ -375,20 +362,15 @@ impl SimPanda {
             if v.abs() > DQ_MAX_RAD_S[j] + slack(DQ_MAX_RAD_S[j]) {
                 return Some(Reflex::JointMotionGeneratorVelocityLimitsViolation);
             }
-            if self.reprime == 0 {
-                if a.abs() > DDQ_MAX_RAD_S2[j] + slack(DDQ_MAX_RAD_S2[j]) {
-                    return Some(Reflex::JointMotionGeneratorVelocityDiscontinuity);
-                }
-                if jerk.abs() > DDDQ_MAX_RAD_S3[j] + slack(DDDQ_MAX_RAD_S3[j]) {
-                    return Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity);
-                }
+            if a.abs() > DDQ_MAX_RAD_S2[j] + slack(DDQ_MAX_RAD_S2[j]) {
+                return Some(Reflex::JointMotionGeneratorVelocityDiscontinuity);
+            }
+            if jerk.abs() > DDDQ_MAX_RAD_S3[j] + slack(DDDQ_MAX_RAD_S3[j]) {
+                return Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity);
             }
             next.x[j] = qc[j];
             next.v[j] = v;
-            next.a[j] = if gap { 0.0 } else { a };
-        }
-        if !gap {
-            self.reprime = self.reprime.saturating_sub(1);
+            next.a[j] = a;
         }
         self.joint_cmd = next;
         self.state.q_d_rad = *qc;
@@ -396,14 +378,9 @@ impl SimPanda {
     }
 
     /// The Cartesian generator's checks (after lost commands, against the history it extrapolated:
-    /// [`Self::extrapolate_cartesian`]). The `gap` branch is for a motion that starts after a
-    /// pause.
+    /// [`Self::extrapolate_cartesian`]).
     fn check_cartesian_command(&mut self, pose: &Pose) -> Option<Reflex> {
-        let gap = self.cycles_since_command > 1;
-        if gap {
-            self.reprime = 2;
-        }
-        let dt = PERIOD_S * f64::from(self.cycles_since_command);
+        let dt = PERIOD_S;
         let h = self.cart_cmd;
         // translation, then the rotation increment from the last command
         let dp = pose.translation.vector - self.cart_last.translation.vector;
@@ -439,8 +416,7 @@ impl SimPanda {
                 Reflex::CartesianMotionGeneratorAccelerationDiscontinuity,
             ),
         ];
-        let checked = if self.reprime == 0 { &checks[..] } else { &checks[..1] };
-        for &(lin, lin_max, rot, rot_max, reflex) in checked {
+        for (lin, lin_max, rot, rot_max, reflex) in checks {
             if lin > lin_max + slack(lin_max) || rot > rot_max + slack(rot_max) {
                 return Some(reflex);
             }
@@ -461,11 +437,8 @@ impl SimPanda {
         }
         let mut next = h;
         next.v = v;
-        next.a = if gap { [0.0; 6] } else { a };
+        next.a = a;
         self.cart_cmd = next;
-        if !gap {
-            self.reprime = self.reprime.saturating_sub(1);
-        }
         self.cart_last = *pose;
         let mut jn = self.joint_cmd;
         for j in 0..JOINTS {
@@ -488,14 +461,7 @@ impl SimPanda {
         let wn = 2.0 * core::f64::consts::PI * self.cfg.tracking_bandwidth_hz;
         let h = PERIOD_S / SUBSTEPS as f64;
         let moving = self.state.mode != MotionMode::Idle;
-        let (q_d, v_d) = if moving && self.cycles_since_command == 1 {
-            (self.joint_cmd.x, self.joint_cmd.v)
-        } else if moving {
-            // no command this cycle: hold the last one, without feed-forward
-            (self.joint_cmd.x, [0.0; JOINTS])
-        } else {
-            (self.q, [0.0; JOINTS])
-        };
+        let (q_d, v_d) = if moving { (self.joint_cmd.x, self.joint_cmd.v) } else { (self.q, [0.0; JOINTS]) };
         let g = gravity_torque(&self.q);
         let mut ddq_last = [0.0; JOINTS];
         if moving || self.dq.iter().any(|v| *v != 0.0) {

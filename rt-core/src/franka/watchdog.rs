@@ -160,29 +160,24 @@ impl Drop for Watchdog {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::sync::Mutex;
 
     #[test]
     fn a_call_that_overruns_is_reported_once_and_a_fed_one_is_not() {
-        let seen: Arc<Mutex<Vec<HangReport>>> = Arc::default();
-        let s = seen.clone();
-        let w = Watchdog::spawn(
-            "127.0.0.1".into(),
-            Arc::new(move |r: &HangReport| s.lock().expect("not poisoned").push(r.clone())),
-        )
-        .expect("thread");
-        w.arm(Call::Loop, Duration::from_millis(500));
+        let (tx, rx) = std::sync::mpsc::channel();
+        let w = Watchdog::spawn("127.0.0.1".into(), Arc::new(move |r: &HangReport| tx.send(r.clone()).expect("open")))
+            .expect("thread");
+        // fed far inside its deadline for 200 ms: never reported
+        w.arm(Call::Loop, Duration::from_secs(5));
         for _ in 0..10 {
-            std::thread::sleep(Duration::from_millis(20));
-            w.feed(500_000_000);
+            std::thread::sleep(Duration::from_millis(20)); // time passing, not a timing assumption
+            w.feed(5_000_000_000);
         }
-        assert!(seen.lock().expect("not poisoned").is_empty());
         w.arm(Call::Recovery, Duration::from_millis(30));
-        std::thread::sleep(Duration::from_millis(300));
-        let seen = seen.lock().expect("not poisoned");
-        assert_eq!(seen.len(), 1);
-        assert_eq!(seen[0].call, Call::Recovery);
-        assert!(seen[0].silent >= Duration::from_millis(30));
-        assert!(seen[0].to_string().contains("automatic error recovery"), "{}", seen[0]);
+        let r = rx.recv_timeout(Duration::from_secs(30)).expect("the overrun is reported");
+        assert_eq!(r.call, Call::Recovery, "the fed call was not reported");
+        assert!(r.silent >= Duration::from_millis(30));
+        assert!(r.to_string().contains("automatic error recovery"), "{r}");
+        assert!(rx.recv_timeout(Duration::from_millis(100)).is_err(), "reported once");
+        assert!(w.fired());
     }
 }

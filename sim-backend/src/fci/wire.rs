@@ -18,6 +18,9 @@ pub const HEADER_BYTES: usize = 12;
 pub const STATE_BYTES: usize = 2373;
 /// Bytes of the UDP robot command.
 pub const COMMAND_BYTES: usize = 370;
+/// Offset of `q_d` in the state: after `message_id`, six 4x4 frames, 26 doubles of end effector
+/// and load, 4 of elbow, `tau_J`, `tau_J_d`, `dtau_J` and `q`.
+const Q_D_AT: usize = 8 + 6 * 128 + 26 * 8 + 4 * 8 + 4 * 56;
 /// Errors (and reflex reasons) in the state: libfranka's `Errors`, in index order.
 pub const ERROR_COUNT: usize = 41;
 
@@ -366,8 +369,7 @@ pub fn peek_state(b: &[u8]) -> Option<(u64, [f64; 7])> {
     if b.len() != STATE_BYTES {
         return None;
     }
-    let q_d_at = 8 + 6 * 128 + 26 * 8 + 4 * 8 + 3 * 56 + 56;
-    let mut r = Reader::new(&b[q_d_at..]);
+    let mut r = Reader::new(&b[Q_D_AT..]);
     Some((u64::from_le_bytes(b[..8].try_into().ok()?), r.f64s::<7>()))
 }
 
@@ -538,8 +540,7 @@ mod tests {
         let mut b = [0u8; STATE_BYTES];
         s.encode(&mut b);
         assert_eq!(&b[..8], &0x0102_0304_0506_0708u64.to_le_bytes());
-        // q follows message_id, six 4x4 frames, 26 doubles of load, 4 of elbow, three 7-vectors
-        let q_at = 8 + 6 * 128 + 26 * 8 + 4 * 8 + 3 * 56;
+        let q_at = Q_D_AT - 56;
         assert_eq!(f64::from_le_bytes(b[q_at..q_at + 8].try_into().expect("8 bytes")), 1.5);
         let modes_at = STATE_BYTES - 8 - 1 - 2 * ERROR_COUNT - 2;
         assert_eq!(b[modes_at], generator_mode::JOINT_POSITION);
