@@ -1,14 +1,15 @@
 //! Policies without learning: the paper's Baseline (every sample, no prediction), a fixed (W, n),
 //! exhaustive search over all static (W, n), and a predictive deadband sender.
 
+use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
 use crate::codesign::channel::{Channel, Delivery};
+use crate::codesign::display::Display;
 use crate::codesign::error::tracking_error_deg2;
 use crate::codesign::predict::Predictor;
-use crate::codesign::reconstruct::Point;
-use crate::codesign::sampling::{Segment, SegmentPlan};
-use crate::codesign::twin::Twin;
+use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::{run_fixed, EnvConfig};
+use crate::policy::deadband::DeadbandSender;
 use std::collections::VecDeque;
 use std::sync::Arc;
 
@@ -40,14 +41,16 @@ impl Outcome {
     }
 }
 
-/// Runs one static plan.
+/// Runs one static plan. The load is over every segment; the error over the segments whose error
+/// is known (all of them unless the twin starts knowing nothing: `cfg.start_known`).
 pub fn fixed<P: Predictor>(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, predictor: P, plan: SegmentPlan) -> Outcome {
     let steps = run_fixed(traj.clone(), *cfg, predictor, plan);
     let n = steps.len().max(1) as f64;
+    let errors: Vec<f64> = steps.iter().map(|s| s.cost).filter(|c| c.is_finite()).collect();
     Outcome {
         load: steps.iter().map(|s| -s.reward).sum::<f64>() / n,
-        avg_error_deg2: steps.iter().map(|s| s.cost).sum::<f64>() / n,
-        segment_errors_deg2: steps.iter().map(|s| s.cost).collect(),
+        avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
+        segment_errors_deg2: errors,
         plan: Some((plan.segment_len_slots, plan.samples_per_segment)),
         threshold_deg: None,
     }
@@ -104,9 +107,11 @@ pub fn best_static(outcomes: &[Outcome], bound: f64) -> Option<&Outcome> {
         .min_by(|a, b| a.load.total_cmp(&b.load).then(a.avg_error_deg2.total_cmp(&b.avg_error_deg2)))
 }
 
-/// The predictive deadband (dead-reckoning) sender: the device runs the twin's predictor on what
-/// it has sent and sends a reading when that prediction is off by more than `threshold_deg` on
-/// any joint. The twin receives those readings through the channel.
+/// The predictive deadband (dead-reckoning) sender ([`DeadbandSender`]): each reading it sends
+/// is a one-slot segment; the twin receives them through the channel and closes them by the
+/// live twin's rule. Errors are over windows of `window` slots (with `cfg.start_known` off, the
+/// windows before the twin's first close are left out, and the start reading is sent so the twin
+/// can anchor, as the live agent does).
 pub fn deadband<P: Predictor + Clone>(
     traj: &Arc<[[f64; JOINTS]]>,
     cfg: &EnvConfig,
@@ -114,39 +119,44 @@ pub fn deadband<P: Predictor + Clone>(
     threshold_deg: f64,
     window: usize,
 ) -> Outcome {
-    let thr = threshold_deg.to_radians();
-    let mut mirror = Twin::new(cfg.twin, predictor.clone(), 0, traj[0]);
-    let mut twin = Twin::new(cfg.twin, predictor.clone(), 0, traj[0]);
+    let mut sender = DeadbandSender::new(cfg.twin, predictor.clone(), threshold_deg, 0, traj[0]);
+    let mut display = if cfg.start_known {
+        Display::with_start(cfg.twin, predictor.clone(), 0, traj[0])
+    } else {
+        Display::new(cfg.twin, predictor.clone())
+    };
+    let mut assembler = SegmentAssembler::new(cfg.channel.d_max_slots, 0);
     let mut channel = Channel::new(cfg.channel, cfg.seed);
-    let mut in_flight: VecDeque<(u64, Segment, Point)> = VecDeque::new();
-    let (mut sent, mut last_sent) = (0u64, 0u64);
+    let mut in_flight: VecDeque<(u64, SampleMeta, [f64; JOINTS])> = VecDeque::new();
+    let mut sent = 0u64;
     let mut shown = Vec::with_capacity(traj.len());
     for (slot, q) in traj.iter().enumerate() {
         let slot = slot as u64;
-        let off = mirror.shown(slot).iter().zip(q.iter()).any(|(p, a)| (p - a).abs() > thr);
-        if off && slot > 0 {
-            let seg = Segment {
-                index: sent,
-                start_slot: last_sent + 1,
-                plan: SegmentPlan { segment_len_slots: (slot - last_sent) as u32, samples_per_segment: 1 },
-            };
-            let point = Point { slot, q: *q };
-            mirror.close_segment(&seg, &[point]);
+        let announce = slot == 0 && !cfg.start_known;
+        if announce || sender.on_reading(slot, q) {
+            let meta = SampleMeta { segment_id: sent, first_slot: slot, plan: SegmentPlan::ONE, index: 0 };
             if let Delivery::Arrives(at) = channel.forward(slot) {
-                in_flight.push_back((at, seg, point));
+                let i = in_flight.partition_point(|(a, _, _)| *a <= at);
+                in_flight.insert(i, (at, meta, *q));
             }
             sent += 1;
-            last_sent = slot;
         }
         while in_flight.front().is_some_and(|(at, _, _)| *at <= slot) {
-            if let Some((_, seg, p)) = in_flight.pop_front() {
-                twin.close_segment(&seg, &[p]);
+            if let Some((_, meta, q)) = in_flight.pop_front() {
+                assembler.on_sample(meta, q, slot);
             }
         }
-        shown.push(twin.shown(slot));
+        while let Some(c) = assembler.due(slot, 0) {
+            display.push(c);
+        }
+        shown.push(display.show(slot).unwrap_or([f64::NAN; JOINTS]));
     }
-    let errors: Vec<f64> =
-        traj.chunks(window).zip(shown.chunks(window)).map(|(t, s)| tracking_error_deg2(t, s).overall_deg2).collect();
+    let errors: Vec<f64> = traj
+        .chunks(window)
+        .zip(shown.chunks(window))
+        .map(|(t, s)| tracking_error_deg2(t, s).overall_deg2)
+        .filter(|e| e.is_finite())
+        .collect();
     Outcome {
         load: sent as f64 / traj.len() as f64,
         avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
@@ -205,7 +215,7 @@ mod tests {
     }
 
     fn cfg() -> EnvConfig {
-        EnvConfig { channel: ChannelConfig::table2(), twin: TwinConfig::default(), seed: 1 }
+        EnvConfig::new(ChannelConfig::table2(), TwinConfig::default(), 1)
     }
 
     #[test]

@@ -1,21 +1,41 @@
 //! The offline environment: a segment-level simulation of a session over a recorded trajectory.
 //! Each step takes the agent's action (W, n) for the next segment, sends its samples through the
-//! channel, lets the twin (the same [`Twin`] the live bridge runs) rebuild and predict, and
-//! returns the observation, the reward -n/W and the cost e(k).
+//! channel, lets the twin rebuild and predict, and returns the observation, the reward -n/W and
+//! the cost e(k).
 //!
-//! Time is walked slot by slot inside each segment: a segment's samples reach the twin when the
-//! channel says, the twin closes the segment once all of them are in (or D_max after its last one),
-//! and what the twin shows in each slot is what it knew at that slot.
+//! Time is walked slot by slot: samples reach the twin when the channel says, the twin closes
+//! segments by the live twin's own rule ([`SegmentAssembler`]) and shows what it knows in each
+//! slot ([`Display`], the type the live twin and the device run too). The observation is e(k) as
+//! the device would know it when it decides the next plan ([`ErrorLedger`]): the newest error
+//! whose receive reports have come back over the feedback channel ([`FeedbackModel`]), not the
+//! instant truth.
 
-use crate::codesign::channel::{Channel, ChannelConfig, Delivery};
+use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
+use crate::codesign::channel::{feedback_seed, Channel, ChannelConfig, Delivery};
+use crate::codesign::display::Display;
 use crate::codesign::error::{tracking_error_deg2, TrackingError};
+use crate::codesign::feedback::{ErrorLedger, FeedbackModel};
 use crate::codesign::predict::Predictor;
-use crate::codesign::reconstruct::Point;
 use crate::codesign::sampling::{Segment, SegmentPlan};
-use crate::codesign::twin::{Closed, Twin, TwinConfig};
+use crate::codesign::twin::TwinConfig;
 use crate::codesign::JOINTS;
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 use std::sync::Arc;
+
+/// How the device learns the error (the live bridge's feedback path).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct FeedbackConfig {
+    /// Segment reports each feedback datagram repeats.
+    pub redundancy: u32,
+    /// The next plan is decided this many slots before its segment starts.
+    pub lead_slots: u32,
+}
+
+impl Default for FeedbackConfig {
+    fn default() -> Self {
+        Self { redundancy: 4, lead_slots: 2 }
+    }
+}
 
 /// Settings of the environment.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -26,6 +46,18 @@ pub struct EnvConfig {
     pub twin: TwinConfig,
     /// Seed of the channel.
     pub seed: u64,
+    /// The feedback path.
+    pub feedback: FeedbackConfig,
+    /// The twin knows the arm's pose in slot 0 from the start (the evaluation); off, it knows
+    /// nothing until its first close, as the live twin (errors before that are unknown: NaN).
+    pub start_known: bool,
+}
+
+impl EnvConfig {
+    /// Settings with the default feedback path and a twin that knows the start pose.
+    pub fn new(channel: ChannelConfig, twin: TwinConfig, seed: u64) -> Self {
+        Self { channel, twin, seed, feedback: FeedbackConfig::default(), start_known: true }
+    }
 }
 
 /// One step's result.
@@ -35,11 +67,12 @@ pub struct StepResult {
     pub segment: Segment,
     /// e(k): what the twin showed against the truth over the segment.
     pub error: TrackingError,
-    /// The paper's scalar state for the next decision: e(k), deg^2.
+    /// The state for the next decision: the newest e(j) the device knows when it decides the
+    /// next plan, deg^2 (0 before any is known).
     pub observation: f64,
     /// -n/W.
     pub reward: f64,
-    /// e(k), deg^2 (overall).
+    /// e(k), deg^2 (overall); NaN when the twin showed nothing yet (`start_known` off).
     pub cost: f64,
     /// Samples of this segment that arrived in time.
     pub samples_arrived: u32,
@@ -50,24 +83,23 @@ pub struct StepResult {
 /// A segment with the truth and what the twin showed over it.
 pub type SegmentView<'a> = (Segment, &'a [[f64; JOINTS]], &'a [[f64; JOINTS]]);
 
-struct PendingClose {
-    at_slot: u64,
-    segment: Segment,
-    points: Vec<Point>,
-}
-
 /// The environment over one trajectory.
 pub struct CodesignEnv<P: Predictor> {
     traj: Arc<[[f64; JOINTS]]>,
     cfg: EnvConfig,
     channel: Channel,
-    twin: Twin<P>,
+    assembler: SegmentAssembler,
+    display: Display<P>,
+    feedback: FeedbackModel,
+    ledger: ErrorLedger,
+    /// Samples on their way: (arrival slot, send order) -> sample.
+    in_flight: BTreeMap<(u64, u64), (SampleMeta, [f64; JOINTS])>,
+    sent: u64,
     next_start: u64,
     k: u64,
-    pending: VecDeque<PendingClose>,
     shown: Vec<[f64; JOINTS]>,
-    last_close: u64,
-    outages: u64,
+    /// Slots walked so far.
+    walked: u64,
     /// The last two segments run, newest last.
     recent: VecDeque<Segment>,
 }
@@ -77,7 +109,7 @@ impl<P: Predictor> core::fmt::Debug for CodesignEnv<P> {
         f.debug_struct("CodesignEnv")
             .field("slot", &self.next_start)
             .field("segment", &self.k)
-            .field("twin", &self.twin)
+            .field("display", &self.display)
             .finish()
     }
 }
@@ -85,18 +117,31 @@ impl<P: Predictor> core::fmt::Debug for CodesignEnv<P> {
 impl<P: Predictor> CodesignEnv<P> {
     /// A session over `traj` (1 ms slots; at least two).
     pub fn new(traj: Arc<[[f64; JOINTS]]>, cfg: EnvConfig, predictor: P) -> Self {
-        let twin = Twin::new(cfg.twin, predictor, 0, traj[0]);
+        let display = if cfg.start_known {
+            Display::with_start(cfg.twin, predictor, 0, traj[0])
+        } else {
+            Display::new(cfg.twin, predictor)
+        };
+        let ch = &cfg.channel;
+        let round_trip = [ch.forward, ch.feedback].iter().map(typical_delay_slots).sum();
         Self {
             channel: Channel::new(cfg.channel, cfg.seed),
+            assembler: SegmentAssembler::new(cfg.channel.d_max_slots, 0),
+            display,
+            feedback: FeedbackModel::new(
+                Channel::new(cfg.channel, feedback_seed(cfg.seed)),
+                cfg.feedback.redundancy,
+                round_trip,
+            ),
+            ledger: ErrorLedger::new(0),
+            in_flight: BTreeMap::new(),
+            sent: 0,
             traj,
             cfg,
-            twin,
             next_start: 0,
             k: 0,
-            pending: VecDeque::new(),
             shown: Vec::new(),
-            last_close: 0,
-            outages: 0,
+            walked: 0,
             recent: VecDeque::with_capacity(3),
         }
     }
@@ -111,14 +156,19 @@ impl<P: Predictor> CodesignEnv<P> {
         self.next_start >= self.len_slots()
     }
 
-    /// The twin.
-    pub fn twin(&self) -> &Twin<P> {
-        &self.twin
+    /// What the twin shows, slot by slot.
+    pub fn display(&self) -> &Display<P> {
+        &self.display
     }
 
     /// Segments so far that were outages.
     pub fn outages(&self) -> u64 {
-        self.outages
+        self.display.counts().1
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &EnvConfig {
+        &self.cfg
     }
 
     /// The last two segments run (oldest first) with the truth and what the twin showed over each.
@@ -132,20 +182,26 @@ impl<P: Predictor> CodesignEnv<P> {
             .collect()
     }
 
-    /// What the twin showed in each slot so far.
+    /// What the twin showed in each slot so far (NaN before it showed anything).
     pub fn shown(&self) -> &[[f64; JOINTS]] {
         &self.shown
     }
 
-    fn apply_closures_due(&mut self, slot: u64) {
-        while self.pending.front().is_some_and(|p| p.at_slot <= slot) {
-            let Some(p) = self.pending.pop_front() else {
+    /// Walks one slot: arrivals, closes (and their feedback), what the twin shows.
+    fn walk(&mut self, slot: u64) -> Option<[f64; JOINTS]> {
+        while let Some(entry) = self.in_flight.first_entry() {
+            if entry.key().0 > slot {
                 break;
-            };
-            if let Closed::Outage(_) = self.twin.close_segment(&p.segment, &p.points) {
-                self.outages += 1;
             }
+            let (meta, q) = entry.remove();
+            self.assembler.on_sample(meta, q, slot);
         }
+        while let Some(c) = self.assembler.due(slot, 0) {
+            self.feedback.on_close(c.segment.index, slot, &mut self.ledger);
+            self.display.push(c);
+        }
+        self.walked = slot + 1;
+        self.display.show(slot)
     }
 
     /// Runs the next segment with `plan` (clipped to the trajectory's end).
@@ -157,34 +213,39 @@ impl<P: Predictor> CodesignEnv<P> {
         let segment = Segment { index: self.k, start_slot: start, plan };
 
         // send this segment's samples
-        let d_max = u64::from(self.cfg.channel.d_max_slots);
-        let mut points = Vec::with_capacity(plan.samples_per_segment as usize);
-        let (mut latest, mut all) = (0u64, true);
-        let mut last_sample = start;
-        for slot in segment.sample_slots() {
-            last_sample = slot;
-            match self.channel.forward(slot) {
-                Delivery::Arrives(at) => {
-                    latest = latest.max(at);
-                    points.push(Point { slot, q: self.traj[slot as usize] });
-                }
-                Delivery::Lost | Delivery::Late => all = false,
+        self.assembler.register(segment);
+        let mut arrived = 0;
+        for (index, slot) in segment.sample_slots().enumerate() {
+            self.sent += 1;
+            if let Delivery::Arrives(at) = self.channel.forward(slot) {
+                arrived += 1;
+                let meta = SampleMeta { segment_id: self.k, first_slot: start, plan, index: index as u32 };
+                self.in_flight.insert((at, self.sent), (meta, self.traj[slot as usize]));
             }
         }
-        let arrived = points.len() as u32;
-        let at_slot = if all { latest } else { last_sample + d_max }.max(self.last_close);
-        self.last_close = at_slot;
-        self.pending.push_back(PendingClose { at_slot, segment, points });
+        self.ledger.segment(self.k, segment.end_slot());
 
-        // walk the segment's slots: closures land when due, the twin shows what it knows
-        let shown_from = self.shown.len();
-        for slot in start..start + u64::from(w) {
-            self.apply_closures_due(slot);
-            self.shown.push(self.twin.shown(slot));
+        // walk the segment's slots; the next plan is decided `lead` slots before the end
+        let decide_at = segment.end_slot().saturating_sub(u64::from(self.cfg.feedback.lead_slots)).max(start);
+        let mut observation = 0.0;
+        let mut known = true;
+        for slot in start..segment.end_slot() {
+            match self.walk(slot) {
+                Some(q) => self.shown.push(q),
+                None => {
+                    known = false;
+                    self.shown.push([f64::NAN; JOINTS]);
+                }
+            }
+            if slot == decide_at {
+                observation = self.ledger.state_at(slot).map_or(0.0, |(_, e)| e);
+            }
         }
-        let truth = &self.traj[start as usize..(start + u64::from(w)) as usize];
-        let error = tracking_error_deg2(truth, &self.shown[shown_from..]);
-        self.next_start = start + u64::from(w);
+        let truth = &self.traj[start as usize..segment.end_slot() as usize];
+        let error = tracking_error_deg2(truth, &self.shown[start as usize..]);
+        let cost = if known { error.overall_deg2 } else { f64::NAN };
+        self.ledger.error(self.k, known.then_some(error.overall_deg2));
+        self.next_start = segment.end_slot();
         self.k += 1;
         self.recent.push_back(segment);
         if self.recent.len() > 2 {
@@ -193,13 +254,24 @@ impl<P: Predictor> CodesignEnv<P> {
         StepResult {
             segment,
             error,
-            observation: error.overall_deg2,
+            observation,
             reward: -plan.load(),
-            cost: error.overall_deg2,
+            cost,
             samples_arrived: arrived,
             done: self.done(),
         }
     }
+}
+
+/// A delay model's typical value, slots (the mean; for the feedback model's round trip).
+fn typical_delay_slots(m: &crate::codesign::channel::DelayModel) -> u64 {
+    use crate::codesign::channel::DelayModel;
+    let ms = match *m {
+        DelayModel::Constant { ms } => ms,
+        DelayModel::Uniform { min_ms, max_ms } => 0.5 * (min_ms + max_ms),
+        DelayModel::ShiftedExponential { floor_ms, mean_tail_ms } => floor_ms + mean_tail_ms,
+    };
+    ms.max(0.0).ceil() as u64
 }
 
 /// Runs a whole session with one fixed plan; returns every step.
@@ -235,16 +307,14 @@ mod tests {
     }
 
     fn cfg(delay_ms: f64, d_max: u32, loss: LossModel) -> EnvConfig {
-        EnvConfig {
-            channel: ChannelConfig {
-                forward: DelayModel::Constant { ms: delay_ms },
-                feedback: DelayModel::Constant { ms: delay_ms },
-                d_max_slots: d_max,
-                loss,
-            },
-            twin: TwinConfig::default(),
-            seed: 1,
-        }
+        let channel = ChannelConfig {
+            forward: DelayModel::Constant { ms: delay_ms },
+            feedback: DelayModel::Constant { ms: delay_ms },
+            d_max_slots: d_max,
+            loss,
+            feedback_loss: LossModel::None,
+        };
+        EnvConfig::new(channel, TwinConfig::default(), 1)
     }
 
     fn mean_cost(steps: &[StepResult]) -> f64 {

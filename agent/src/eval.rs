@@ -5,38 +5,12 @@
 use crate::baselines::{self, Outcome};
 use crate::codesign::channel::{ChannelConfig, DelayModel, LossModel};
 use crate::codesign::outage::min_samples;
+pub use crate::codesign::predict::PredictorKind;
 use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
 use crate::codesign::twin::TwinConfig;
 use crate::env::EnvConfig;
 use crate::rl::kctd3::Variant;
 use crate::trajectory::Trajectory;
-
-/// Which predictor the twin runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum PredictorKind {
-    /// No prediction.
-    Hold,
-    /// Least-squares line.
-    Linear,
-    /// Constant-acceleration Kalman filter.
-    KalmanCa,
-    /// The MLP, an ONNX model run by tract (`EvalConfig::model`).
-    Mlp,
-}
-
-impl std::str::FromStr for PredictorKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "hold" => Ok(Self::Hold),
-            "linear" => Ok(Self::Linear),
-            "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
-            "mlp" => Ok(Self::Mlp),
-            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, mlp)")),
-        }
-    }
-}
 
 /// Settings of an evaluation.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -74,16 +48,14 @@ impl EvalConfig {
     pub fn env(&self) -> EnvConfig {
         let d_max = self.delay_ms.ceil().max(1.0) as u32;
         let loss = if self.loss > 0.0 { LossModel::Bernoulli { p: self.loss } } else { LossModel::None };
-        EnvConfig {
-            channel: ChannelConfig {
-                forward: DelayModel::Constant { ms: self.delay_ms },
-                feedback: DelayModel::Constant { ms: self.delay_ms },
-                d_max_slots: d_max,
-                loss,
-            },
-            twin: TwinConfig::default(),
-            seed: self.seed,
-        }
+        let channel = ChannelConfig {
+            forward: DelayModel::Constant { ms: self.delay_ms },
+            feedback: DelayModel::Constant { ms: self.delay_ms },
+            d_max_slots: d_max,
+            loss,
+            feedback_loss: LossModel::None,
+        };
+        EnvConfig::new(channel, TwinConfig::default(), self.seed)
     }
 
     /// The smallest n allowed: N_min from the outage target (2 without loss).

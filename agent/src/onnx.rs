@@ -4,10 +4,12 @@
 //! The graph is what PyTorch exports for a stack of `nn.Linear` + `nn.ReLU`: `Gemm(transB = 1)`
 //! with `[out, in]` weights, `Relu` between, a symbolic batch dimension.
 
-use crate::rl::nets::DenseLayer;
 use prost::Message;
 use std::path::Path;
 use tract_onnx::pb;
+
+/// One dense layer: weights `[out][in]` (PyTorch's layout) and biases `[out]`.
+pub type DenseLayer = (Vec<Vec<f32>>, Vec<f32>);
 
 /// Why a model could not be written or read.
 #[derive(Debug, thiserror::Error)]

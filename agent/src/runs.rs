@@ -177,7 +177,7 @@ pub fn train_recorded<P: Predictor + Clone>(
         let ck = Checkpoint::of(&learner, cfg, spec.space, bound)?;
         ck.save(p)?;
         // the same actor as ONNX for the live agent, beside the JSON
-        crate::rl::actor_onnx::export(&ck, &p.with_extension("onnx"))?;
+        crate::rl::actor_export::export(&ck, &p.with_extension("onnx"))?;
     }
     let run = run_policy(&learner, traj, env, predictor.clone(), spec.space, bound)?;
     let record = RunRecord {
@@ -213,7 +213,7 @@ mod tests {
     fn a_finished_run_is_read_back_and_a_different_one_trains() {
         let traj: Arc<[[f64; JOINTS]]> =
             (0..2000).map(|i| core::array::from_fn(|j| 0.2 * (i as f64 * 1e-3 * (1.0 + j as f64)).sin())).collect();
-        let env = EnvConfig { channel: ChannelConfig::table2(), twin: TwinConfig::default(), seed: 1 };
+        let env = EnvConfig::new(ChannelConfig::table2(), TwinConfig::default(), 1);
         let space = ActionSpace { w_min: 50, w_max: 100, n_min: 2, interdependent: true };
         let spec = RunSpec { session: "sine", constraint_ratio: 0.5, baseline_error_deg2: 0.02, space };
         let dir = std::env::temp_dir().join(format!("agent-runs-{}", std::process::id()));
@@ -230,7 +230,7 @@ mod tests {
         assert!(first.trace.len() >= 2000 / 100 && first.trace.len() <= 2000 / 50 + 1);
         let ckpt = files.checkpoint.as_ref().expect("ckpt");
         let ck = Checkpoint::load(ckpt).expect("checkpoint");
-        let mut onnx = crate::rl::actor_onnx::OnnxActor::load(&ckpt.with_extension("onnx")).expect("ONNX actor");
+        let mut onnx = crate::policy::onnx_actor::OnnxActor::load(&ckpt.with_extension("onnx")).expect("ONNX actor");
         assert_eq!(onnx.plan(0.01), ck.plan(0.01));
         // mark the stored outcome: reading it back returns the mark, so nothing was retrained
         let result = files.result.as_ref().expect("result");

@@ -19,7 +19,8 @@
 //! ```
 //!
 //! `[robot]` chooses the backend (the simulated Panda, or the arm through libfranka-rs): see
-//! [`crate::robot_config`].
+//! [`crate::robot_config`]. The same file configures the other processes of a session (`[link]`,
+//! `[agent]`, `[twin]`, `[proxy]`): see [`crate::session_config`].
 
 use crate::rt::RtSettings;
 use sim_backend::clock::Pacing;
@@ -209,6 +210,14 @@ pub struct FileConfig {
     pub robot: crate::robot_config::RobotSection,
     /// `[[faults]]`.
     pub faults: Vec<FaultSpec>,
+    /// `[link]` (the bridge endpoints and the agent).
+    pub link: crate::session_config::LinkSection,
+    /// `[agent]`.
+    pub agent: crate::session_config::AgentSection,
+    /// `[twin]`.
+    pub twin: crate::session_config::TwinSection,
+    /// `[proxy]`.
+    pub proxy: crate::session_config::ProxySection,
 }
 
 impl FileConfig {

@@ -6,10 +6,12 @@
 //! `twinsync`) so parallel tests and sessions never collide.
 
 use crate::frames::{JointFrame, RtStats, TeleopTarget};
+use crate::link::{LinkFeedback, LinkStats, SamplingPlan};
 use crate::ports::{FrameSink, PublishError, TargetInput};
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
 use iceoryx2::prelude::*;
+use iceoryx2::prelude::PortFactory as _;
 use iceoryx2::service::port_factory::publish_subscribe::PortFactory;
 
 /// Most frames a subscriber can buffer.
@@ -61,6 +63,21 @@ impl ServiceNames {
     /// Loop health, about 1 Hz, from rt-core.
     pub fn rt_stats(&self) -> String {
         format!("{}/rt/stats", self.prefix)
+    }
+
+    /// Sampling plans, from the agent to the bridge device.
+    pub fn sampling_plans(&self) -> String {
+        format!("{}/link/plans", self.prefix)
+    }
+
+    /// What the bridge sent and what the twin reported, from the bridge device to the agent.
+    pub fn link_feedback(&self) -> String {
+        format!("{}/link/feedback", self.prefix)
+    }
+
+    /// The link's health, about 10 Hz, from the bridge device.
+    pub fn link_stats(&self) -> String {
+        format!("{}/link/stats", self.prefix)
     }
 }
 
@@ -149,6 +166,61 @@ pub fn rt_stats_service(
     names: &ServiceNames,
 ) -> Result<PortFactory<ipc::Service, RtStats, ()>, IpcError> {
     open_service(node, &names.rt_stats(), Capacity { publishers: 2, subscribers: 16, history: 1, buffer: 4 })
+}
+
+/// The sampling-plan service.
+pub fn sampling_plan_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, SamplingPlan, ()>, IpcError> {
+    open_service(node, &names.sampling_plans(), Capacity { publishers: 2, subscribers: 8, history: 0, buffer: 256 })
+}
+
+/// The link-feedback service (a segment a millisecond at the Baseline: room for a second of it).
+pub fn link_feedback_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, LinkFeedback, ()>, IpcError> {
+    open_service(node, &names.link_feedback(), Capacity { publishers: 2, subscribers: 8, history: 0, buffer: 4096 })
+}
+
+/// The link-health service; late subscribers get the last publication.
+pub fn link_stats_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, LinkStats, ()>, IpcError> {
+    open_service(node, &names.link_stats(), Capacity { publishers: 2, subscribers: 16, history: 1, buffer: 16 })
+}
+
+/// A publisher that never blocks (`DiscardData`) on a service opened by `service`.
+pub fn publisher<T: core::fmt::Debug + ZeroCopySend>(
+    factory: &PortFactory<ipc::Service, T, ()>,
+    name: &str,
+) -> Result<Publisher<ipc::Service, T, ()>, IpcError> {
+    factory
+        .publisher_builder()
+        .backpressure_strategy(BackpressureStrategy::DiscardData)
+        .create()
+        .map_err(|e| err("publish to", name, e))
+}
+
+/// A subscriber buffering up to `buffer` samples (at most the service's buffer).
+pub fn subscriber<T: core::fmt::Debug + ZeroCopySend>(
+    factory: &PortFactory<ipc::Service, T, ()>,
+    name: &str,
+    buffer: usize,
+) -> Result<Subscriber<ipc::Service, T, ()>, IpcError> {
+    let max = factory.static_config().subscriber_max_buffer_size();
+    factory.subscriber_builder().buffer_size(buffer.clamp(1, max)).create().map_err(|e| err("subscribe to", name, e))
+}
+
+/// Publishes one sample; a failure is returned, never waited on.
+pub fn send_copy<T: core::fmt::Debug + ZeroCopySend + Copy>(
+    publisher: &Publisher<ipc::Service, T, ()>,
+    value: T,
+) -> Result<(), PublishError> {
+    let sample = publisher.loan_uninit().map_err(|_| PublishError::Loan)?;
+    sample.write_payload(value).send().map(|_| ()).map_err(|_| PublishError::Send)
 }
 
 /// A subscriber to joint frames buffering up to `buffer` frames (at most [`FRAME_BUFFER_MAX`]).

@@ -5,6 +5,7 @@
 //! - [`sim`]: the simulated Panda behind that contract; `franka` (feature `franka`): the real arm
 //!   through libfranka-rs;
 //! - [`tick`]: the control tick; [`limiter`]: rate limiting to the Panda limits;
+//! - [`link`]: the agent's plans and the link's feedback and health, beside the frames;
 //! - [`ipc`]: iceoryx2 services and ports; [`stats`]: loop statistics off the RT thread;
 //! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run.
 //!
@@ -34,11 +35,13 @@ pub mod frames;
 pub mod franka;
 pub mod ipc;
 pub mod limiter;
+pub mod link;
 pub mod ports;
 pub mod record;
 pub mod robot_config;
 pub mod rt;
 pub mod session;
+pub mod session_config;
 pub mod sim;
 pub mod stats;
 pub mod tick;

@@ -76,8 +76,15 @@ pub struct ChannelConfig {
     pub feedback: DelayModel,
     /// Packets older than this on arrival are dropped, slots (ms).
     pub d_max_slots: u32,
-    /// Loss.
+    /// Loss device to twin.
     pub loss: LossModel,
+    /// Loss of the feedback, twin to device (none unless said).
+    #[serde(default = "no_loss")]
+    pub feedback_loss: LossModel,
+}
+
+fn no_loss() -> LossModel {
+    LossModel::None
 }
 
 impl ChannelConfig {
@@ -88,6 +95,7 @@ impl ChannelConfig {
             feedback: DelayModel::Constant { ms: 50.0 },
             d_max_slots: 50,
             loss: LossModel::None,
+            feedback_loss: LossModel::None,
         }
     }
 
@@ -98,6 +106,7 @@ impl ChannelConfig {
             feedback: DelayModel::Constant { ms: 10.0 },
             d_max_slots: 10,
             loss: LossModel::None,
+            feedback_loss: LossModel::None,
         }
     }
 }
@@ -111,6 +120,22 @@ pub enum Delivery {
     Lost,
     /// Arrived later than D_max and was dropped.
     Late,
+}
+
+/// One packet's fate, as drawn: lost or not, and its one-way delay.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fate {
+    /// Lost on the way.
+    pub lost: bool,
+    /// One-way delay, ms (drawn for lost packets too, so the stream of draws does not depend on
+    /// which were lost).
+    pub delay_ms: f64,
+}
+
+/// The seed of the feedback direction's own stream, derived from a session's seed (the offline
+/// environment and the impairment proxy derive it the same way).
+pub fn feedback_seed(seed: u64) -> u64 {
+    seed ^ 0x9e37_79b9_7f4a_7c15
 }
 
 /// A seeded channel.
@@ -149,9 +174,8 @@ impl Channel {
         &self.cfg
     }
 
-    /// Sends a device-to-twin packet in `slot`.
-    pub fn forward(&mut self, slot: u64) -> Delivery {
-        let lost = match self.cfg.loss {
+    fn lost(&mut self, model: LossModel) -> bool {
+        match model {
             LossModel::None => false,
             LossModel::Bernoulli { p } => self.rng.gen::<f64>() < p,
             LossModel::GilbertElliott { p_good_to_bad, p_bad_to_good, loss_good, loss_bad } => {
@@ -159,16 +183,41 @@ impl Channel {
                 self.bad = if self.bad { flip >= p_bad_to_good } else { flip < p_good_to_bad };
                 self.rng.gen::<f64>() < if self.bad { loss_bad } else { loss_good }
             }
-        };
-        let delay = draw_delay_ms(&self.cfg.forward, &mut self.rng);
-        if lost {
+        }
+    }
+
+    /// The fate of the next device-to-twin packet (the impairment proxy applies it as drawn).
+    pub fn forward_fate(&mut self) -> Fate {
+        let lost = self.lost(self.cfg.loss);
+        Fate { lost, delay_ms: draw_delay_ms(&self.cfg.forward, &mut self.rng) }
+    }
+
+    /// The fate of the next twin-to-device packet (on a channel of its own: [`feedback_seed`]).
+    pub fn feedback_fate(&mut self) -> Fate {
+        let lost = self.lost(self.cfg.feedback_loss);
+        Fate { lost, delay_ms: draw_delay_ms(&self.cfg.feedback, &mut self.rng) }
+    }
+
+    /// Sends a device-to-twin packet in `slot`.
+    pub fn forward(&mut self, slot: u64) -> Delivery {
+        let f = self.forward_fate();
+        if f.lost {
             return Delivery::Lost;
         }
-        let slots = delay.max(0.0).ceil() as u64;
+        let slots = f.delay_ms.max(0.0).ceil() as u64;
         if slots > u64::from(self.cfg.d_max_slots) {
             return Delivery::Late;
         }
         Delivery::Arrives(slot + slots)
+    }
+
+    /// Sends a twin-to-device packet in `slot` (no D_max on this side).
+    pub fn feedback(&mut self, slot: u64) -> Delivery {
+        let f = self.feedback_fate();
+        if f.lost {
+            return Delivery::Lost;
+        }
+        Delivery::Arrives(slot + f.delay_ms.max(0.0).ceil() as u64)
     }
 
     /// Feedback delay of one message, slots.

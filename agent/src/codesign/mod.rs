@@ -1,13 +1,19 @@
 //! The co-design core of Meng et al. (JSAC 2023), shared by the offline environment and the live
 //! twin: segments and the sampling rule, the outage bound N_min, the channel, reconstruction,
-//! predictors, the twin's receiver, and the tracking error.
+//! predictors, the twin's receiver, and the tracking error; when the twin closes a segment
+//! ([`assembler`]), what it shows slot by slot ([`display`]), and what the device knows of the
+//! error and when ([`feedback`]).
 
+pub mod assembler;
 pub mod channel;
+pub mod display;
 pub mod error;
+pub mod feedback;
 pub mod onnx_predictor;
 pub mod outage;
 pub mod predict;
 pub mod reconstruct;
+pub mod settings;
 pub mod sampling;
 pub mod twin;
 

@@ -18,6 +18,61 @@ pub trait Predictor: Send {
     fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>);
 }
 
+impl<P: Predictor + ?Sized> Predictor for Box<P> {
+    fn name(&self) -> &'static str {
+        (**self).name()
+    }
+    fn input_len(&self) -> usize {
+        (**self).input_len()
+    }
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+        (**self).predict(history, horizon, out)
+    }
+}
+
+/// Which predictor the twin runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PredictorKind {
+    /// No prediction.
+    Hold,
+    /// Least-squares line.
+    Linear,
+    /// Constant-acceleration Kalman filter.
+    KalmanCa,
+    /// The MLP, an ONNX model run by tract.
+    Mlp,
+}
+
+impl std::str::FromStr for PredictorKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "hold" => Ok(Self::Hold),
+            "linear" => Ok(Self::Linear),
+            "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
+            "mlp" => Ok(Self::Mlp),
+            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, mlp)")),
+        }
+    }
+}
+
+impl PredictorKind {
+    /// The predictor with its default settings; `mlp` is the already loaded `model` (an error
+    /// without one).
+    pub fn build(
+        self,
+        model: Option<&crate::codesign::onnx_predictor::OnnxPredictor>,
+    ) -> Result<Box<dyn Predictor>, String> {
+        Ok(match self {
+            PredictorKind::Hold => Box::new(Hold),
+            PredictorKind::Linear => Box::new(LinearExtrapolation::default()),
+            PredictorKind::KalmanCa => Box::new(KalmanCa::default()),
+            PredictorKind::Mlp => Box::new(model.cloned().ok_or("the mlp predictor needs an ONNX model")?),
+        })
+    }
+}
+
 /// No prediction: the last rebuilt value, held.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Hold;

@@ -30,6 +30,9 @@ pub enum PlanError {
 }
 
 impl SegmentPlan {
+    /// One slot, one reading (an event-triggered update).
+    pub const ONE: SegmentPlan = SegmentPlan { segment_len_slots: 1, samples_per_segment: 1 };
+
     /// A checked plan.
     pub fn new(segment_len_slots: u32, samples_per_segment: u32) -> Result<Self, PlanError> {
         if segment_len_slots == 0 {

@@ -1,6 +1,7 @@
 //! The twin's side of the co-design: collect a segment's samples, rebuild it, predict ahead, and
-//! say what the twin shows at any slot. The offline environment and the live twin (bridge, a
-//! later issue) both drive this one type, so an offline result predicts the live one.
+//! say what the twin shows at any slot. The offline environment, the live twin (bridge) and the
+//! device's re-run of it all drive this one type (through [`crate::codesign::display`]), so an
+//! offline result predicts the live one.
 
 use crate::codesign::predict::Predictor;
 use crate::codesign::reconstruct::{rebuild, Point, Reconstruction};
@@ -84,6 +85,11 @@ impl<P: Predictor> Twin<P> {
     /// Segments closed, and how many were outages.
     pub fn counts(&self) -> (u64, u64) {
         (self.segments, self.outages)
+    }
+
+    /// The newest prediction: its first slot and the predicted slots (empty before the first).
+    pub fn prediction(&self) -> (u64, &[[f64; JOINTS]]) {
+        (self.prediction_start, &self.prediction)
     }
 
     /// The predictor.

@@ -3,7 +3,8 @@
 //! can be inspected, compared and run anywhere.
 
 use crate::codesign::sampling::SegmentPlan;
-use crate::rl::kctd3::{normalise_state, ActionSpace, KcTd3, KcTd3Config};
+use crate::policy::action::{normalise_state, ActionSpace};
+use crate::rl::kctd3::{KcTd3, KcTd3Config};
 use crate::rl::nets::DenseLayer;
 use std::path::Path;
 

@@ -8,7 +8,7 @@
 //! and since Q_C estimates a discounted sum, the dual update compares (1 - gamma) Q_C with 1.
 
 use crate::codesign::predict::Predictor;
-use crate::codesign::sampling::SegmentPlan;
+pub use crate::policy::action::{normalise_state, ActionSpace};
 use crate::codesign::JOINTS;
 use crate::env::{CodesignEnv, EnvConfig};
 use crate::rl::nets::{init_rng, Ensemble, Mlp};
@@ -133,37 +133,6 @@ impl Default for KcTd3Config {
             seed: 1,
             variant: Variant::KcTd3,
         }
-    }
-}
-
-/// Decodes the normalised action into a segment plan.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct ActionSpace {
-    /// Shortest segment (D_max), slots.
-    pub w_min: u32,
-    /// Longest segment, slots.
-    pub w_max: u32,
-    /// Fewest samples (N_min).
-    pub n_min: u32,
-    /// The paper's interdependent normalisation (share n/W); off: n on its own range.
-    pub interdependent: bool,
-}
-
-impl ActionSpace {
-    /// `a[0]` in [-1, 1] picks W; `a[1]` in [0, 1] is the share n/W (the paper's interdependent
-    /// normalisation), clamped to at least N_min.
-    pub fn decode(&self, a: [f32; 2]) -> SegmentPlan {
-        // a non-finite output falls back to the safe end: shortest segment, every sample
-        let a0 = if a[0].is_finite() { a[0].clamp(-1.0, 1.0) } else { -1.0 };
-        let a1 = if a[1].is_finite() { a[1].clamp(0.0, 1.0) } else { 1.0 };
-        let span = f64::from(self.w_max - self.w_min);
-        let w = (f64::from(self.w_min) + (f64::from(a0) + 1.0) / 2.0 * span).round() as u32;
-        let n = if self.interdependent {
-            (f64::from(a1) * f64::from(w)).round() as u32
-        } else {
-            (f64::from(self.n_min) + f64::from(a1) * f64::from(self.w_max - self.n_min.min(self.w_max))).round() as u32
-        };
-        SegmentPlan { segment_len_slots: w, samples_per_segment: n.clamp(self.n_min.min(w), w) }
     }
 }
 
@@ -350,11 +319,6 @@ fn gaussian(rng: &mut ChaCha8Rng) -> f32 {
     (-2.0 * u1.ln()).sqrt() * (core::f32::consts::TAU * u2).cos()
 }
 
-/// The state the agent sees: the last segment's error over the bound, capped.
-pub fn normalise_state(error_deg2: f64, bound_deg2: f64) -> f32 {
-    (error_deg2 / bound_deg2).min(10.0) as f32
-}
-
 /// The state after a step: the scalar normalised error, or the full state of the ablation.
 pub fn observe<P: Predictor>(
     env: &CodesignEnv<P>,
@@ -501,24 +465,6 @@ pub fn run_policy<P: Predictor>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn actions_decode_to_valid_plans() {
-        let s = ActionSpace { w_min: 50, w_max: 100, n_min: 7, interdependent: true };
-        assert_eq!(s.decode([-1.0, 0.0]), SegmentPlan { segment_len_slots: 50, samples_per_segment: 7 });
-        assert_eq!(s.decode([1.0, 1.0]), SegmentPlan { segment_len_slots: 100, samples_per_segment: 100 });
-        assert_eq!(s.decode([0.0, 0.5]), SegmentPlan { segment_len_slots: 75, samples_per_segment: 38 });
-        assert_eq!(s.decode([f32::NAN, 2.0]).segment_len_slots, 50);
-        // without interdependent normalisation n has its own range and is clipped to W
-        let flat = ActionSpace { interdependent: false, ..s };
-        assert_eq!(flat.decode([-1.0, 1.0]), SegmentPlan { segment_len_slots: 50, samples_per_segment: 50 });
-        assert_eq!(flat.decode([1.0, 0.5]).samples_per_segment, 54);
-    }
-}
-
-#[cfg(test)]
 mod training_tests {
     use super::*;
     use crate::codesign::channel::ChannelConfig;
@@ -530,7 +476,7 @@ mod training_tests {
         let traj: Vec<[f64; JOINTS]> = (0..3000)
             .map(|i| core::array::from_fn(|j| 0.3 * ((i as f64) * 1e-3 * (1.0 + 0.2 * j as f64)).sin()))
             .collect();
-        let env = EnvConfig { channel: ChannelConfig::table2(), twin: TwinConfig::default(), seed: 1 };
+        let env = EnvConfig::new(ChannelConfig::table2(), TwinConfig::default(), 1);
         (traj.into(), env, ActionSpace { w_min: 50, w_max: 100, n_min: 2, interdependent: true })
     }
 

@@ -1,6 +1,6 @@
 //! Constrained reinforcement learning for the co-design: KC-TD3 on candle.
 
-pub mod actor_onnx;
+pub mod actor_export;
 pub mod checkpoint;
 pub mod kctd3;
 pub mod nets;

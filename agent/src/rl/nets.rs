@@ -6,8 +6,7 @@ use candle_nn::{Linear, Module};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-/// One dense layer's weights `[out][in]` and biases `[out]`.
-pub type DenseLayer = (Vec<Vec<f32>>, Vec<f32>);
+pub use crate::onnx::DenseLayer;
 
 /// A multilayer perceptron with ReLU between layers; the last layer is linear.
 #[derive(Debug)]

@@ -1,0 +1,265 @@
+//! When the twin closes a segment: the rule shared by the offline environment and the live twin.
+//!
+//! A segment closes once all of its n samples are in, or D_max slots after its last planned
+//! sample (what has not arrived by then is stale anyway), and segments close in order: one that
+//! is complete early waits for the one before it. A close takes effect from a slot on (the
+//! *effective* slot): the slot it happened in, never before the previous close, and never before
+//! a floor the caller gives (the live twin passes the slot after the last one it has shown, so a
+//! close never changes what was already shown).
+//!
+//! Segments are known from their samples (the live twin) or registered up front (the offline
+//! environment knows every segment it sent). A segment of which nothing arrived is unknown to the
+//! live twin: it is closed empty, in order, when a later one closes.
+
+use crate::codesign::reconstruct::Point;
+use crate::codesign::sampling::{Segment, SegmentPlan};
+use std::collections::BTreeMap;
+
+/// What a sample says about its segment (on the wire: segment id, first slot, W, n, index).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SampleMeta {
+    /// The segment's id, increasing by one per segment.
+    pub segment_id: u64,
+    /// The segment's first slot.
+    pub first_slot: u64,
+    /// The segment's plan.
+    pub plan: SegmentPlan,
+    /// Which of the segment's samples this is, from 0.
+    pub index: u32,
+}
+
+impl SampleMeta {
+    /// The slot the sample was taken in: `first_slot + floor(W/n) * index`.
+    pub fn slot(&self) -> u64 {
+        self.first_slot + u64::from(self.plan.segment_len_slots / self.plan.samples_per_segment) * u64::from(self.index)
+    }
+
+    /// The segment.
+    pub fn segment(&self) -> Segment {
+        Segment { index: self.segment_id, start_slot: self.first_slot, plan: self.plan }
+    }
+}
+
+/// What happened to a sample handed to [`SegmentAssembler::on_sample`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SampleVerdict {
+    /// Kept for its segment.
+    Accepted,
+    /// This sample was already in.
+    Duplicate,
+    /// Its segment is already closed.
+    AlreadyClosed,
+    /// It contradicts an earlier sample of its segment (another plan), or its index is not below n.
+    Inconsistent,
+}
+
+/// A closed segment, for the twin.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClosedSegment {
+    /// The segment (an empty close of a segment never heard of has a zero-length plan and
+    /// `known == false`).
+    pub segment: Segment,
+    /// Whether any sample of it was ever seen (or it was registered).
+    pub known: bool,
+    /// The samples that arrived, in index order.
+    pub points: Vec<Point>,
+    /// Which of the n samples arrived (index order).
+    pub arrived: Vec<bool>,
+    /// The first slot the close shows in.
+    pub effective_slot: u64,
+}
+
+#[derive(Debug, Clone)]
+struct Pending {
+    segment: Segment,
+    samples: Vec<Option<Point>>,
+    count: u32,
+    deadline: u64,
+    complete_at: Option<u64>,
+}
+
+impl Pending {
+    fn new(segment: Segment, d_max: u64) -> Self {
+        let last = segment.sample_slots().last().unwrap_or(segment.start_slot);
+        Self {
+            segment,
+            samples: vec![None; segment.plan.samples_per_segment as usize],
+            count: 0,
+            deadline: last + d_max,
+            complete_at: None,
+        }
+    }
+}
+
+/// Segments being collected, closed by the shared rule.
+#[derive(Debug, Clone)]
+pub struct SegmentAssembler {
+    d_max_slots: u64,
+    pending: BTreeMap<u64, Pending>,
+    next_id: u64,
+    last_effective: u64,
+}
+
+impl SegmentAssembler {
+    /// An assembler whose first segment is `first_id`.
+    pub fn new(d_max_slots: u32, first_id: u64) -> Self {
+        Self { d_max_slots: u64::from(d_max_slots), pending: BTreeMap::new(), next_id: first_id, last_effective: 0 }
+    }
+
+    /// D_max, slots.
+    pub fn d_max_slots(&self) -> u64 {
+        self.d_max_slots
+    }
+
+    /// Changes D_max for segments heard of from now on.
+    pub fn set_d_max_slots(&mut self, d_max_slots: u32) {
+        self.d_max_slots = u64::from(d_max_slots);
+    }
+
+    /// The id of the next segment to close.
+    pub fn next_id(&self) -> u64 {
+        self.next_id
+    }
+
+    /// Segments waiting.
+    pub fn pending(&self) -> usize {
+        self.pending.len()
+    }
+
+    /// Makes a segment known before any of its samples (the offline environment).
+    pub fn register(&mut self, segment: Segment) {
+        if segment.index >= self.next_id {
+            let d = self.d_max_slots;
+            self.pending.entry(segment.index).or_insert_with(|| Pending::new(segment, d));
+        }
+    }
+
+    /// A sample that arrived in `now_slot` (already checked for staleness by the caller).
+    pub fn on_sample(&mut self, meta: SampleMeta, q: [f64; crate::codesign::JOINTS], now_slot: u64) -> SampleVerdict {
+        if meta.segment_id < self.next_id {
+            return SampleVerdict::AlreadyClosed;
+        }
+        if meta.index >= meta.plan.samples_per_segment {
+            return SampleVerdict::Inconsistent;
+        }
+        let d = self.d_max_slots;
+        let p = self.pending.entry(meta.segment_id).or_insert_with(|| Pending::new(meta.segment(), d));
+        if p.segment.start_slot != meta.first_slot || p.segment.plan != meta.plan {
+            return SampleVerdict::Inconsistent;
+        }
+        let slot = &mut p.samples[meta.index as usize];
+        if slot.is_some() {
+            return SampleVerdict::Duplicate;
+        }
+        *slot = Some(Point { slot: meta.slot(), q });
+        p.count += 1;
+        if p.count == p.segment.plan.samples_per_segment {
+            p.complete_at = Some(now_slot);
+        }
+        SampleVerdict::Accepted
+    }
+
+    /// The next close due by `now_slot`, if any; call until `None`. `floor` is the earliest
+    /// effective slot allowed (0 offline; the live twin's first unshown slot).
+    pub fn due(&mut self, now_slot: u64, floor: u64) -> Option<ClosedSegment> {
+        let (&id, p) = self.pending.iter().next()?;
+        let natural = match p.complete_at {
+            Some(at) => at,
+            None if now_slot >= p.deadline => p.deadline,
+            None => return None,
+        };
+        let effective = natural.max(floor).max(self.last_effective);
+        if id > self.next_id {
+            // segments never heard of before this one: closed empty, in order
+            let skipped = self.next_id;
+            self.next_id += 1;
+            self.last_effective = effective;
+            return Some(ClosedSegment {
+                segment: Segment {
+                    index: skipped,
+                    start_slot: p.segment.start_slot,
+                    plan: SegmentPlan { segment_len_slots: 0, samples_per_segment: 0 },
+                },
+                known: false,
+                points: Vec::new(),
+                arrived: Vec::new(),
+                effective_slot: effective,
+            });
+        }
+        let p = self.pending.remove(&id)?;
+        self.next_id = id + 1;
+        self.last_effective = effective;
+        let arrived = p.samples.iter().map(Option::is_some).collect();
+        Some(ClosedSegment {
+            segment: p.segment,
+            known: true,
+            points: p.samples.into_iter().flatten().collect(),
+            arrived,
+            effective_slot: effective,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codesign::JOINTS;
+
+    fn meta(id: u64, first: u64, w: u32, n: u32, index: u32) -> SampleMeta {
+        SampleMeta { segment_id: id, first_slot: first, plan: SegmentPlan::new(w, n).expect("plan"), index }
+    }
+
+    #[test]
+    fn a_complete_segment_closes_when_its_last_sample_arrives() {
+        let mut a = SegmentAssembler::new(50, 0);
+        assert_eq!(a.on_sample(meta(0, 0, 50, 2, 0), [0.0; JOINTS], 50), SampleVerdict::Accepted);
+        assert_eq!(a.due(60, 0), None, "one of two");
+        assert_eq!(a.on_sample(meta(0, 0, 50, 2, 1), [1.0; JOINTS], 75), SampleVerdict::Accepted);
+        let c = a.due(75, 0).expect("complete");
+        assert_eq!((c.effective_slot, c.points.len(), c.arrived), (75, 2, vec![true, true]));
+        assert_eq!(c.points[1].slot, 25);
+        assert_eq!(a.on_sample(meta(0, 0, 50, 2, 1), [1.0; JOINTS], 76), SampleVerdict::AlreadyClosed);
+    }
+
+    #[test]
+    fn an_incomplete_segment_closes_d_max_after_its_last_planned_sample() {
+        let mut a = SegmentAssembler::new(50, 0);
+        a.on_sample(meta(0, 100, 50, 2, 0), [0.0; JOINTS], 150);
+        assert_eq!(a.due(174, 0), None);
+        let c = a.due(175, 0).expect("deadline: last planned sample 125 + 50");
+        assert_eq!((c.effective_slot, c.arrived.clone()), (175, vec![true, false]));
+        // noticed late: the close still takes effect at its deadline, unless the floor is later
+        let mut b = SegmentAssembler::new(50, 0);
+        b.on_sample(meta(0, 100, 50, 2, 0), [0.0; JOINTS], 150);
+        assert_eq!(b.clone().due(190, 0).expect("due").effective_slot, 175);
+        assert_eq!(b.due(190, 181).expect("due").effective_slot, 181);
+    }
+
+    #[test]
+    fn closes_are_in_order_and_unheard_segments_close_empty() {
+        let mut a = SegmentAssembler::new(10, 0);
+        // segment 1 complete at slot 30 while segment 0 waits for its deadline (slot 5 + 10)
+        a.on_sample(meta(0, 0, 10, 2, 0), [0.0; JOINTS], 3);
+        a.on_sample(meta(1, 10, 10, 1, 0), [0.0; JOINTS], 12);
+        let c0 = a.due(15, 0).expect("segment 0 at its deadline");
+        assert_eq!((c0.segment.index, c0.effective_slot), (0, 15));
+        let c1 = a.due(15, 0).expect("segment 1 right after");
+        assert_eq!((c1.segment.index, c1.effective_slot), (1, 15), "complete at 12, shown after segment 0");
+        // segment 2 never heard of; segment 3 complete
+        a.on_sample(meta(3, 30, 10, 1, 0), [0.0; JOINTS], 33);
+        let c2 = a.due(33, 0).expect("empty close of 2");
+        assert!(!c2.known && c2.points.is_empty() && c2.segment.index == 2);
+        assert_eq!(a.due(33, 0).expect("3").segment.index, 3);
+        assert_eq!(a.due(1000, 0), None);
+    }
+
+    #[test]
+    fn duplicates_and_contradictions_are_refused() {
+        let mut a = SegmentAssembler::new(10, 0);
+        assert_eq!(a.on_sample(meta(0, 0, 10, 2, 0), [0.0; JOINTS], 1), SampleVerdict::Accepted);
+        assert_eq!(a.on_sample(meta(0, 0, 10, 2, 0), [0.0; JOINTS], 2), SampleVerdict::Duplicate);
+        assert_eq!(a.on_sample(meta(0, 0, 20, 2, 1), [0.0; JOINTS], 2), SampleVerdict::Inconsistent);
+        assert_eq!(a.on_sample(meta(0, 0, 10, 2, 2), [0.0; JOINTS], 2), SampleVerdict::Inconsistent);
+        assert_eq!(a.on_sample(meta(0, 1, 10, 2, 1), [0.0; JOINTS], 2), SampleVerdict::Inconsistent);
+    }
+}

@@ -1,0 +1,6 @@
+//! Policies the live agent runs without the training stack: the action and state conventions of
+//! the learned policy, the trained actor as ONNX (run by tract), and the deadband sender's decision.
+
+pub mod action;
+pub mod deadband;
+pub mod onnx_actor;

@@ -1,0 +1,459 @@
+//! `agent`'s training and evaluation commands (feature `train`): `train`, `train-predictor`,
+//! `export-actor` and `eval`.
+
+use agent::eval::{table, EvalConfig, PredictorKind};
+use std::path::PathBuf;
+
+/// Arguments of `agent eval`.
+#[derive(Debug, clap::Args)]
+pub struct EvalArgs {
+    /// A trajectory CSV (joints `t_s,q1..q7`, or an end-effector path `t_s,x,y,z`).
+    #[arg(long)]
+    pub trajectory: Option<PathBuf>,
+    /// Recording to use from a file of several.
+    #[arg(long)]
+    pub group: Option<i64>,
+    /// Time scale of an end-effector path file.
+    #[arg(long, default_value_t = 1.0)]
+    pub time_scale: f64,
+    /// Length of the star session, s.
+    #[arg(long, default_value_t = 20.0)]
+    pub duration_s: f64,
+    /// How many seeds (the star session, the channel and training), from --first-seed on.
+    #[arg(long, default_value_t = 1)]
+    pub seeds: u64,
+    /// The first seed.
+    #[arg(long, default_value_t = 1)]
+    pub first_seed: u64,
+    /// Constraint as a fraction of the Baseline's error (repeat for several).
+    #[arg(long = "constraint-ratio", default_values_t = [0.125, 0.4375])]
+    pub constraint_ratios: Vec<f64>,
+    /// One-way delay, ms (D_max equals it).
+    #[arg(long, default_value_t = 50.0)]
+    pub delay_ms: f64,
+    /// Packet loss probability.
+    #[arg(long, default_value_t = 0.0)]
+    pub loss: f64,
+    /// Twin predictor: hold, linear, kalman, mlp (the ONNX model of --model).
+    #[arg(long, default_value = "kalman")]
+    pub predictor: PredictorKind,
+    /// The ONNX predictor for --predictor mlp.
+    #[arg(long, default_value = "models/mlp-predictor.onnx")]
+    pub model: PathBuf,
+    /// Largest segment, slots (the smallest is D_max).
+    #[arg(long, default_value_t = 100)]
+    pub w_max: u32,
+    /// Step of the W grid of the exhaustive search.
+    #[arg(long, default_value_t = 5)]
+    pub w_step: u32,
+    /// KC-TD3 training episodes per constraint (0 skips KC-TD3; the paper: 800).
+    #[arg(long, default_value_t = 0)]
+    pub episodes: usize,
+    /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm, full-state.
+    #[arg(long = "also")]
+    pub also: Vec<agent::rl::kctd3::Variant>,
+    /// Train only the learners of --also, not KC-TD3 itself (to split learners over processes).
+    #[arg(long)]
+    pub no_kc_td3: bool,
+    /// Write `{"rows": [...]}` here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Keep each learner's training log, checkpoints and outcome here; runs already finished
+    /// there are read back instead of trained again (a stopped evaluation resumes).
+    #[arg(long)]
+    pub out_dir: Option<PathBuf>,
+    /// Seeds evaluated at once (each learner trains on one thread).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+}
+
+/// Arguments of `agent train-predictor`.
+#[derive(Debug, clap::Args)]
+pub struct TrainPredictorArgs {
+    /// Where to write the model.
+    #[arg(long, default_value = "models/mlp-predictor.onnx")]
+    pub out: PathBuf,
+    /// Training sessions (star, seeds 101..).
+    #[arg(long, default_value_t = 8)]
+    pub sessions: u64,
+    /// Adam steps.
+    #[arg(long, default_value_t = 3000)]
+    pub steps: usize,
+    /// Seed of the networks and sampling.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Training operators: `default` uses the evaluation's operator for all sessions (the
+    /// committed model); `varied` draws each session's star size, stroke speed and tremor (seeded).
+    #[arg(long, default_value = "default")]
+    pub operators: String,
+    /// Write the held-out comparison as JSON here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
+    use agent::codesign::onnx_predictor::{OnnxPredictor, DEFAULT_SCALE};
+    use agent::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
+    use agent::predictor_training::{held_out_cases, horizon_errors, train_mlp, MlpTrainConfig};
+    let cfg = MlpTrainConfig { steps: a.steps, seed: a.seed, ..MlpTrainConfig::default() };
+    eprintln!("agent: simulating {} star sessions for training ...", a.sessions);
+    anyhow::ensure!(matches!(a.operators.as_str(), "varied" | "default"), "--operators is `varied` or `default`");
+    let operator = |k: u64| {
+        use rand::{Rng, SeedableRng};
+        let base = sim_backend::operator::StarConfig { duration_s: 20.0, ..Default::default() };
+        if a.operators == "default" {
+            return base;
+        }
+        // slower and smaller strokes than the evaluation's operator, down to a slow guiding hand
+        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + k);
+        sim_backend::operator::StarConfig {
+            radius_m: r.gen_range(0.05..0.16),
+            stroke_s: r.gen_range(0.8..3.0),
+            tremor_m: r.gen_range(0.0..2.0 * base.tremor_m),
+            ..base
+        }
+    };
+    let trajs: Vec<_> = (0..a.sessions)
+        .map(|k| agent::trajectory::star_with(101 + k, &operator(k)).map(|t| t.q))
+        .collect::<Result<_, _>>()?;
+    let start = std::time::Instant::now();
+    let (layers, loss) = train_mlp(&trajs, &cfg)?;
+    eprintln!("agent: {} Adam steps in {:.1} s, final loss {loss:.3e}", cfg.steps, start.elapsed().as_secs_f64());
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    let meta = [
+        ("twinsync.scale", DEFAULT_SCALE.to_string()),
+        ("twinsync.convention", "input [batch, L_in]: last L_in rebuilt angles of one joint minus the newest, times scale; output [batch, H]: next H angles minus the newest, times scale".to_string()),
+        ("twinsync.trained_on", format!("star sessions ({} operators), seeds 101..={}, histories rebuilt from samples {}..={} ms apart", a.operators, 100 + a.sessions, cfg.spacing.0, cfg.spacing.1)),
+    ];
+    agent::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
+    let mlp = OnnxPredictor::load(&a.out)?;
+    let held_out = vec![
+        ("star seed 99 (held out)".to_string(), agent::trajectory::star(99, 20.0)?.q),
+        (
+            "UNIMORE rec 0".to_string(),
+            agent::trajectory::ee_path_csv(
+                std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../testdata/unimore-symbol17-rec0-6s.csv")),
+                None,
+                1.43,
+                1,
+            )?
+            .q,
+        ),
+    ];
+    let horizons = [10, 25, 50, 100, 150, 200, 250];
+    let mut report = Vec::new();
+    for (name, traj) in &held_out {
+        for spacing in [10, 35] {
+            let cases = held_out_cases(traj, 400, spacing, cfg.input_len, cfg.horizon, 7);
+            println!("{name}, samples {spacing} ms apart: prediction MSE (deg^2) at horizon (ms)");
+            println!("  {:<12} {}", "predictor", horizons.iter().map(|h| format!("{h:>10}")).collect::<String>());
+            let mut preds: Vec<Box<dyn Predictor>> = vec![
+                Box::new(Hold),
+                Box::new(LinearExtrapolation::default()),
+                Box::new(KalmanCa::default()),
+                Box::new(mlp.clone()),
+            ];
+            for p in preds.iter_mut() {
+                let e = horizon_errors(p.as_mut(), &cases, &horizons);
+                println!(
+                    "  {:<12} {}",
+                    e.predictor,
+                    e.by_horizon.iter().map(|(_, v)| format!("{v:>10.3e}")).collect::<String>()
+                );
+                report.push(serde_json::json!({ "session": name, "spacing_ms": spacing, "predictor": e.predictor, "mse_deg2_by_horizon_ms": e.by_horizon }));
+            }
+        }
+    }
+    anyhow::ensure!(mlp.failures() == 0, "the ONNX model failed to run {} times", mlp.failures());
+    if let Some(p) = a.json {
+        std::fs::write(p, serde_json::to_string_pretty(&serde_json::json!({ "rows": report }))?)?;
+    }
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+/// Arguments of `agent train`.
+#[derive(Debug, clap::Args)]
+pub struct TrainArgs {
+    /// A trajectory CSV (the star session when absent).
+    #[arg(long)]
+    pub trajectory: Option<PathBuf>,
+    /// Time scale of an end-effector path file.
+    #[arg(long, default_value_t = 1.0)]
+    pub time_scale: f64,
+    /// Length of the star session, s.
+    #[arg(long, default_value_t = 20.0)]
+    pub duration_s: f64,
+    /// Constraint as a fraction of the Baseline's error.
+    #[arg(long, default_value_t = 0.125)]
+    pub constraint_ratio: f64,
+    /// One-way delay, ms (D_max equals it).
+    #[arg(long, default_value_t = 50.0)]
+    pub delay_ms: f64,
+    /// Packet loss probability.
+    #[arg(long, default_value_t = 0.0)]
+    pub loss: f64,
+    /// Training episodes (the paper: 800).
+    #[arg(long, default_value_t = 800)]
+    pub episodes: usize,
+    /// Seed of the session, channel, networks and exploration.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// kc-td3, no-double-q, no-action-norm or ddpg-lag.
+    #[arg(long, default_value = "kc-td3")]
+    pub variant: agent::rl::kctd3::Variant,
+    /// Training log, one CSV row per episode.
+    #[arg(long)]
+    pub log: Option<PathBuf>,
+    /// Where to write the trained actor (JSON); rewritten during training too.
+    #[arg(long)]
+    pub checkpoint: Option<PathBuf>,
+    /// Rewrite the checkpoint every this many episodes (0: only at the end).
+    #[arg(long, default_value_t = 50)]
+    pub checkpoint_every: usize,
+    /// Write the run's outcome (the trained policy run once over the session, with its
+    /// per-segment trace, and the training throughput) as JSON here; if the file holds a finished
+    /// run of the same seed and episodes, it is reported instead of training again.
+    #[arg(long)]
+    pub result: Option<PathBuf>,
+}
+
+pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
+    use agent::rl::kctd3::{ActionSpace, KcTd3Config, Variant};
+    use agent::runs::{train_recorded, RunFiles, RunSpec};
+    anyhow::ensure!((0.0..1.0).contains(&a.loss), "--loss must be within [0, 1)");
+    anyhow::ensure!(a.constraint_ratio > 0.0, "--constraint-ratio must be positive");
+    let t = match &a.trajectory {
+        Some(p) => agent::trajectory::from_csv(p, None, a.time_scale, a.seed)?,
+        None => agent::trajectory::star(a.seed, a.duration_s)?,
+    };
+    let w_min = (a.delay_ms.ceil() as u32).max(1);
+    let cfg = EvalConfig {
+        delay_ms: a.delay_ms,
+        loss: a.loss,
+        outage: 1e-5,
+        constraint_ratios: vec![a.constraint_ratio],
+        w_range: (w_min, 100.max(w_min)),
+        w_step: 5,
+        predictor: PredictorKind::KalmanCa,
+        seed: a.seed,
+        episodes: a.episodes,
+        learners: Vec::new(),
+        model: None,
+        out_dir: None,
+    };
+    let env = cfg.env();
+    let base = agent::baselines::baseline(&t.q, &env, w_min).avg_error_deg2;
+    let bound = a.constraint_ratio * base;
+    let space = ActionSpace {
+        w_min,
+        w_max: cfg.w_range.1,
+        n_min: cfg.n_min(),
+        interdependent: a.variant != Variant::NoActionNorm,
+    };
+    let kc = KcTd3Config { episodes: a.episodes, seed: a.seed, variant: a.variant, ..KcTd3Config::default() };
+    eprintln!(
+        "agent: training {:?} on {} for {} episodes; bound {bound:.3e} deg^2 ({} x baseline {base:.3e})",
+        a.variant, t.name, a.episodes, a.constraint_ratio
+    );
+    let files =
+        RunFiles { log: a.log, checkpoint: a.checkpoint, checkpoint_every: a.checkpoint_every, result: a.result };
+    let spec = RunSpec { session: &t.name, constraint_ratio: a.constraint_ratio, baseline_error_deg2: base, space };
+    let predictor = agent::codesign::predict::KalmanCa::default();
+    let r = train_recorded(&t.q, &env, &predictor, spec, &kc, &files, |e| {
+        if e.episode % 10 == 9 {
+            eprintln!(
+                "agent: episode {:>4}/{}: load {:.3} error {:.3e} lambda {:.3}",
+                e.episode + 1,
+                a.episodes,
+                e.load,
+                e.avg_error_deg2,
+                e.lambda
+            );
+        }
+    })?;
+    println!(
+        "{:?} after {} episodes ({:.0} s, {:.0} steps/s, {:.0} updates/s): load {:.2} %, average error {:.3e} deg^2 (bound {bound:.3e}: {})",
+        a.variant,
+        a.episodes,
+        r.train_seconds,
+        r.env_steps as f64 / r.train_seconds,
+        r.updates as f64 / r.train_seconds,
+        100.0 * r.load,
+        r.avg_error_deg2,
+        if r.constraint_met() { "met" } else { "NOT met" }
+    );
+    Ok(())
+}
+
+/// `agent export-actor`: the checkpoint as ONNX, checked to plan as the checkpoint does.
+pub fn export_actor_cmd(checkpoint: &std::path::Path, out: &std::path::Path) -> anyhow::Result<()> {
+    let ck = agent::rl::checkpoint::Checkpoint::load(checkpoint)?;
+    agent::rl::actor_export::export(&ck, out)?;
+    let mut back = agent::policy::onnx_actor::OnnxActor::load(out)?;
+    // the file must plan as the checkpoint does before it is handed on
+    for e in [0.0, 0.5 * ck.bound_deg2, ck.bound_deg2, 2.0 * ck.bound_deg2] {
+        anyhow::ensure!(back.plan(e) == ck.plan(e), "the ONNX actor disagrees with the checkpoint at {e}");
+    }
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
+pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
+    let EvalArgs {
+        trajectory,
+        group,
+        time_scale,
+        duration_s,
+        seeds,
+        first_seed,
+        constraint_ratios,
+        delay_ms,
+        loss,
+        predictor,
+        model,
+        w_max,
+        w_step,
+        episodes,
+        also,
+        no_kc_td3,
+        json,
+        out_dir,
+        jobs,
+    } = a;
+    let onnx_model = match predictor {
+        PredictorKind::Mlp => Some(agent::codesign::onnx_predictor::OnnxPredictor::load(&model)?),
+        _ => None,
+    };
+    let mut learners = if no_kc_td3 { Vec::new() } else { vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")] };
+    for v in also {
+        use agent::rl::kctd3::Variant;
+        learners.push((
+            v,
+            match v {
+                Variant::KcTd3 => "kc-td3",
+                Variant::NoDoubleQ => "kc-td3 without double Q",
+                Variant::NoActionNorm => "kc-td3 without action normalisation",
+                Variant::DdpgLag => "ddpg-lag",
+                Variant::FullState => "kc-td3 without state reduction",
+            },
+        ));
+    }
+    anyhow::ensure!(delay_ms >= 0.0 && delay_ms.is_finite(), "--delay-ms must be a non-negative number");
+    anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
+    anyhow::ensure!(constraint_ratios.iter().all(|r| *r > 0.0), "--constraint-ratio must be positive");
+    let w_min = (delay_ms.ceil() as u32).max(1);
+    anyhow::ensure!(w_max >= w_min, "--w-max {w_max} is below D_max = {w_min} ms");
+    if let Some(d) = &out_dir {
+        std::fs::create_dir_all(d)?;
+    }
+    anyhow::ensure!(jobs >= 1, "--jobs must be at least 1");
+    let evaluate = |seed: u64| -> anyhow::Result<(String, f64, Vec<agent::eval::Row>)> {
+        let t = match &trajectory {
+            Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
+            None => agent::trajectory::star(seed, duration_s)?,
+        };
+        if let Some(n) = &t.note {
+            eprintln!("agent: {}: {n}", t.name);
+        }
+        let cfg = EvalConfig {
+            delay_ms,
+            loss,
+            outage: 1e-5,
+            constraint_ratios: constraint_ratios.clone(),
+            w_range: (w_min, w_max),
+            w_step,
+            predictor,
+            seed,
+            episodes,
+            learners: learners.clone(),
+            model: onnx_model.clone(),
+            out_dir: out_dir.clone(),
+        };
+        let (base, rows) = table(&t, &cfg);
+        Ok((t.name, base, rows))
+    };
+    // seeds are independent: `jobs` workers take them in turn; printed in seed order
+    let seed_list: Vec<u64> = (first_seed..first_seed + seeds).collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.min(seed_list.len()) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&seed) = seed_list.get(i) else { break };
+                let r = evaluate(seed);
+                results.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, r));
+            });
+        }
+    });
+    let mut results = results.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
+    results.sort_by_key(|(i, _)| *i);
+    let mut all = Vec::new();
+    for (_, r) in results {
+        let (name, base, rows) = r?;
+        println!("{name} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2");
+        print_rows(&rows);
+        all.extend(rows);
+    }
+    if seeds > 1 {
+        println!("over {seeds} seeds (mean; met = seeds meeting their own bound)");
+        print_summary(&all);
+    }
+    if let Some(path) = json {
+        std::fs::write(&path, serde_json::to_string_pretty(&serde_json::json!({ "rows": all }))?)?;
+    }
+    Ok(())
+}
+
+fn print_rows(rows: &[agent::eval::Row]) {
+    println!(
+        "  {:<36} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
+        "policy", "bound", "load", "avg deg^2", "p99", "p99.9", "met"
+    );
+    for r in rows {
+        let plan = match (r.plan, r.threshold_deg) {
+            (Some((w, n)), _) => format!("W={w} n={n}"),
+            (_, Some(th)) => format!("threshold {th:.3} deg"),
+            _ => String::new(),
+        };
+        println!(
+            "  {:<36} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}",
+            r.policy,
+            r.constraint_ratio,
+            100.0 * r.load,
+            r.avg_error_deg2,
+            r.p99_error_deg2,
+            r.p999_error_deg2,
+            if r.constraint_met { "yes" } else { "NO" }
+        );
+    }
+}
+
+fn print_summary(rows: &[agent::eval::Row]) {
+    let mut keys: Vec<(String, f64)> = Vec::new();
+    for r in rows {
+        if !keys.iter().any(|(p, c)| *p == r.policy && *c == r.constraint_ratio) {
+            keys.push((r.policy.clone(), r.constraint_ratio));
+        }
+    }
+    println!("  {:<36} {:>6} {:>7} {:>11} {:>11} {:>8}", "policy", "bound", "load", "avg/bound", "p99.9", "met");
+    for (policy, ratio) in keys {
+        let group: Vec<_> = rows.iter().filter(|r| r.policy == policy && r.constraint_ratio == ratio).collect();
+        let n = group.len() as f64;
+        let mean = |f: &dyn Fn(&agent::eval::Row) -> f64| group.iter().map(|r| f(r)).sum::<f64>() / n;
+        let met = group.iter().filter(|r| r.constraint_met).count();
+        println!(
+            "  {:<36} {:>6.4} {:>6.2}% {:>11.3} {:>11.3e} {:>5}/{}",
+            policy,
+            ratio,
+            100.0 * mean(&|r| r.load),
+            mean(&|r| r.avg_error_deg2 / (r.constraint_ratio * r.baseline_error_deg2)),
+            mean(&|r| r.p999_error_deg2),
+            met,
+            group.len()
+        );
+    }
+}

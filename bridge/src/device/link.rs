@@ -1,0 +1,560 @@
+//! The device's side of the link: handshake, probing, heartbeats, sealing samples, and taking in
+//! what the twin sends (every datagram that is not accepted is dropped and counted by reason).
+//!
+//! Phases: `Connecting` (Hello every 200 ms until a HelloAck), `Probing` (the path is measured:
+//! clock offset, one-way delay, loss; D_max and N_min follow), `Up` (samples go out; a probe every
+//! heartbeat keeps the estimates current). A twin silent for `twin_silence` is reported; silent
+//! for `rehandshake_after` it is taken as gone (a restarted twin has forgotten the session), and
+//! a new session is opened until one answers.
+
+use crate::crypto::{Direction, HandshakeCipher, Psk, SessionKeys};
+use crate::drops::{DropCounts, DropReason};
+use crate::probe::{d_max_us, PathEstimate, PathEstimator};
+use crate::replay::ReplayWindow;
+use crate::wire::{
+    Body, Close, FeedbackMode, Header, Hello, MsgType, PredictionChunk, Probe, Report, ReportRequest, Sample,
+    MAX_DATAGRAM,
+};
+use std::net::{SocketAddr, UdpSocket};
+use std::time::Duration;
+
+/// How D_max is set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DMax {
+    /// Fixed, µs.
+    Fixed(u64),
+    /// Measured at session start: the one-way delay's percentile plus a margin.
+    Probe {
+        /// Percentile, e.g. 99.
+        percentile: f64,
+        /// Margin, ms.
+        margin_ms: f64,
+    },
+}
+
+/// Settings of the device's link.
+#[derive(Debug, Clone)]
+pub struct LinkConfig {
+    /// The twin (or the proxy in front of it).
+    pub twin: SocketAddr,
+    /// Local address.
+    pub bind: SocketAddr,
+    /// D_max.
+    pub d_max: DMax,
+    /// Outage target for N_min.
+    pub outage: f64,
+    /// N_min instead of the measured one.
+    pub n_min: Option<u32>,
+    /// Probes at session start.
+    pub probes: u32,
+    /// Their spacing.
+    pub probe_interval: Duration,
+    /// Heartbeat interval once up.
+    pub heartbeat: Duration,
+    /// Silence after which the twin is reported silent.
+    pub twin_silence: Duration,
+    /// Feedback asked for.
+    pub feedback: FeedbackMode,
+    /// Reports per feedback datagram.
+    pub redundancy: u8,
+}
+
+/// The phase of the link.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Handshaking.
+    Connecting,
+    /// Measuring the path.
+    Probing,
+    /// Sending.
+    Up,
+}
+
+/// What the link heard, for the bridge's loop.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LinkEvent {
+    /// A session is up (probing done): its id (the epoch) and what the probe found.
+    SessionUp {
+        /// Session id.
+        epoch: u64,
+        /// D_max, µs.
+        d_max_us: u64,
+        /// N_min.
+        n_min: u32,
+        /// The probe's estimate.
+        estimate: Option<PathEstimate>,
+    },
+    /// Segment reports, in order without gaps (repeats already removed), and the twin's as-of.
+    Reports {
+        /// Reports.
+        reports: Vec<Report>,
+        /// As of.
+        as_of_slot: u64,
+    },
+    /// The twin's as-of advanced (from a probe answer).
+    AsOf(u64),
+    /// A chunk of a prediction (feedback mode `predictions`).
+    Prediction(PredictionChunk),
+    /// Nothing from the twin for the silence limit.
+    TwinSilent {
+        /// How long, µs.
+        silent_us: u64,
+    },
+    /// The twin was gone and a new session is being opened.
+    Reconnecting,
+}
+
+/// Counters of the link.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct LinkCounters {
+    /// Datagrams sent.
+    pub datagrams_sent: u64,
+    /// Bytes sent (UDP payload).
+    pub bytes_sent: u64,
+    /// Datagrams received and accepted.
+    pub datagrams_accepted: u64,
+    /// Bytes received (UDP payload), accepted or not.
+    pub bytes_received: u64,
+    /// Samples sent.
+    pub samples_sent: u64,
+    /// Samples not sent because the link was not up.
+    pub samples_unsent: u64,
+    /// Feedback datagrams accepted.
+    pub feedback_datagrams: u64,
+    /// Feedback bytes received (accepted feedback and prediction datagrams).
+    pub feedback_bytes: u64,
+    /// Reports asked for again.
+    pub report_requests: u64,
+    /// Sessions opened.
+    pub sessions: u64,
+    /// Send calls that failed.
+    pub send_errors: u64,
+}
+
+/// The device's link.
+pub struct DeviceLink {
+    cfg: LinkConfig,
+    socket: UdpSocket,
+    psk: Psk,
+    handshake: HandshakeCipher,
+    phase: Phase,
+    session_id: u64,
+    device_nonce: [u8; 32],
+    keys: Option<SessionKeys>,
+    tx_seq: u64,
+    rx_window: ReplayWindow,
+    estimator: PathEstimator,
+    probe_id: u32,
+    probes_sent_in_phase: u32,
+    next_probe_ns: u64,
+    next_hello_ns: u64,
+    probing_since_ns: u64,
+    d_max_us: u64,
+    n_min: u32,
+    last_rx_ns: u64,
+    silent_reported: bool,
+    /// The next report id the agent gets (None until the first report of the session).
+    next_report: Option<u32>,
+    early_reports: std::collections::BTreeMap<u32, Report>,
+    last_request_ns: u64,
+    last_as_of: u64,
+    drops: DropCounts,
+    counters: LinkCounters,
+    /// Newest (slot, robot time) of the frames, for the twin's slot clock.
+    slot_ref: (u64, u64),
+    reconnect_probes: bool,
+}
+
+impl core::fmt::Debug for DeviceLink {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("DeviceLink").field("phase", &self.phase).field("session", &self.session_id).finish()
+    }
+}
+
+/// The time on the device's clock, ns (`CLOCK_MONOTONIC`, the clock of the frames' stamps).
+pub fn now_ns() -> u64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own; CLOCK_MONOTONIC always exists.
+    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}
+
+const HELLO_RETRY_NS: u64 = 200_000_000;
+const PROBE_TIMEOUT_NS: u64 = 2_000_000_000;
+const REHANDSHAKE_AFTER_NS: u64 = 500_000_000;
+
+impl DeviceLink {
+    /// Binds the socket; the handshake starts at the first `poll`.
+    pub fn new(cfg: LinkConfig, psk: Psk) -> std::io::Result<Self> {
+        let socket = UdpSocket::bind(cfg.bind)?;
+        socket.set_nonblocking(true)?;
+        let handshake = psk.handshake();
+        let n_min = cfg.n_min.unwrap_or(2);
+        Ok(Self {
+            estimator: PathEstimator::new(256),
+            d_max_us: match cfg.d_max {
+                DMax::Fixed(us) => us,
+                DMax::Probe { .. } => 0,
+            },
+            cfg,
+            socket,
+            psk,
+            handshake,
+            phase: Phase::Connecting,
+            session_id: 0,
+            device_nonce: [0; 32],
+            keys: None,
+            tx_seq: 0,
+            rx_window: ReplayWindow::default(),
+            probe_id: 0,
+            probes_sent_in_phase: 0,
+            next_probe_ns: 0,
+            next_hello_ns: 0,
+            probing_since_ns: 0,
+            n_min,
+            last_rx_ns: 0,
+            silent_reported: false,
+            next_report: None,
+            early_reports: std::collections::BTreeMap::new(),
+            last_request_ns: 0,
+            last_as_of: 0,
+            drops: DropCounts::default(),
+            counters: LinkCounters::default(),
+            slot_ref: (0, 0),
+            reconnect_probes: false,
+        })
+    }
+
+    /// The local address.
+    pub fn local_addr(&self) -> std::io::Result<SocketAddr> {
+        self.socket.local_addr()
+    }
+
+    /// The phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The session id (the epoch), 0 before the first.
+    pub fn epoch(&self) -> u64 {
+        if self.phase == Phase::Up {
+            self.session_id
+        } else {
+            0
+        }
+    }
+
+    /// D_max in use, µs (0 until known).
+    pub fn d_max_us(&self) -> u64 {
+        self.d_max_us
+    }
+
+    /// N_min.
+    pub fn n_min(&self) -> u32 {
+        self.n_min
+    }
+
+    /// The path estimate now.
+    pub fn estimate(&self) -> Option<PathEstimate> {
+        let pct = match self.cfg.d_max {
+            DMax::Probe { percentile, .. } => percentile,
+            DMax::Fixed(_) => 99.0,
+        };
+        self.estimator.estimate(pct)
+    }
+
+    /// Clock drift, ppm.
+    pub fn drift_ppm(&self) -> f64 {
+        self.estimator.drift_ppm()
+    }
+
+    /// Drops by reason.
+    pub fn drops(&self) -> DropCounts {
+        self.drops
+    }
+
+    /// Counters.
+    pub fn counters(&self) -> LinkCounters {
+        self.counters
+    }
+
+    /// Time since the twin was last heard from, ns.
+    pub fn twin_silent_ns(&self, now: u64) -> u64 {
+        if self.last_rx_ns == 0 {
+            return 0;
+        }
+        now.saturating_sub(self.last_rx_ns)
+    }
+
+    /// The newest frame's slot and robot time (for the twin's clock).
+    pub fn set_slot_ref(&mut self, slot: u64, stamp_ns: u64) {
+        self.slot_ref = (slot, stamp_ns);
+    }
+
+    fn send_raw(&mut self, bytes: &[u8]) {
+        match self.socket.send_to(bytes, self.cfg.twin) {
+            Ok(_) => {
+                self.counters.datagrams_sent += 1;
+                self.counters.bytes_sent += bytes.len() as u64;
+            }
+            Err(_) => self.counters.send_errors += 1,
+        }
+    }
+
+    fn send_session(&mut self, body: &Body) {
+        let Some(keys) = self.keys.as_ref() else { return };
+        self.tx_seq += 1;
+        let h = Header { kind: body.kind(), session_id: self.session_id, seq: self.tx_seq };
+        let d = keys.seal(Direction::DeviceToTwin, &h, &body.encode());
+        debug_assert!(d.len() <= MAX_DATAGRAM);
+        self.send_raw(&d);
+    }
+
+    fn start_session(&mut self, now: u64) {
+        self.session_id = u64::from_le_bytes(crate::crypto::random_bytes());
+        self.device_nonce = crate::crypto::random_bytes();
+        self.keys = None;
+        self.tx_seq = 0;
+        self.rx_window = ReplayWindow::default();
+        self.phase = Phase::Connecting;
+        self.next_hello_ns = now;
+        self.next_report = None;
+        self.early_reports.clear();
+        self.silent_reported = false;
+    }
+
+    fn send_hello(&mut self, now: u64) {
+        let body = Body::Hello(Hello {
+            device_nonce: self.device_nonce,
+            device_time_ns: now,
+            feedback: self.cfg.feedback,
+            redundancy: self.cfg.redundancy,
+        });
+        let h = Header { kind: MsgType::Hello, session_id: self.session_id, seq: 0 };
+        let d = self.handshake.seal(&h, &body.encode());
+        self.send_raw(&d);
+        self.next_hello_ns = now + HELLO_RETRY_NS;
+    }
+
+    fn send_probe(&mut self, now: u64) {
+        self.probe_id = self.probe_id.wrapping_add(1);
+        let offset = self.estimator.offset_ns().unwrap_or(0);
+        let body = Body::Probe(Probe {
+            probe_id: self.probe_id,
+            t1_ns: now,
+            offset_ns: offset,
+            slot_ref: self.slot_ref.0,
+            stamp_ref_ns: self.slot_ref.1,
+            d_max_us: self.d_max_us.min(u64::from(u32::MAX)) as u32,
+        });
+        self.estimator.sent(self.probe_id, now);
+        self.send_session(&body);
+        self.probes_sent_in_phase += 1;
+    }
+
+    /// Sends sample `sample` if the link is up; false otherwise (counted).
+    pub fn send_sample(&mut self, sample: Sample) -> bool {
+        if self.phase != Phase::Up {
+            self.counters.samples_unsent += 1;
+            return false;
+        }
+        self.counters.samples_sent += 1;
+        self.send_session(&Body::Sample(Sample { d_max_us: self.d_max_us as u32, ..sample }));
+        true
+    }
+
+    /// Ends the session (best effort).
+    pub fn close(&mut self) {
+        if self.keys.is_some() {
+            self.send_session(&Body::Close(Close { reason: 1 }));
+        }
+    }
+
+    /// Timers and everything received since the last call.
+    pub fn poll(&mut self, now: u64, events: &mut Vec<LinkEvent>) {
+        self.receive(events);
+        match self.phase {
+            Phase::Connecting => {
+                if self.session_id == 0 {
+                    self.start_session(now);
+                }
+                if now >= self.next_hello_ns {
+                    self.send_hello(now);
+                }
+            }
+            Phase::Probing => {
+                let wanted = if self.reconnect_probes { (self.cfg.probes / 4).max(8) } else { self.cfg.probes };
+                if self.probes_sent_in_phase < wanted && now >= self.next_probe_ns {
+                    self.send_probe(now);
+                    self.next_probe_ns = now + self.cfg.probe_interval.as_nanos() as u64;
+                }
+                let enough = self.estimator.count() as u32 >= wanted.div_ceil(2);
+                let all_sent = self.probes_sent_in_phase >= wanted;
+                let waited = now.saturating_sub(self.probing_since_ns) > PROBE_TIMEOUT_NS;
+                if (all_sent && enough && now >= self.next_probe_ns) || (waited && self.estimator.count() > 0) {
+                    self.finish_probing(events);
+                } else if waited {
+                    // no answer to any probe: start over
+                    self.start_session(now);
+                }
+            }
+            Phase::Up => {
+                if now >= self.next_probe_ns {
+                    self.send_probe(now);
+                    self.next_probe_ns = now + self.cfg.heartbeat.as_nanos() as u64;
+                }
+                let silent = self.twin_silent_ns(now);
+                if silent > self.cfg.twin_silence.as_nanos() as u64 && !self.silent_reported {
+                    self.silent_reported = true;
+                    events.push(LinkEvent::TwinSilent { silent_us: silent / 1000 });
+                }
+                if silent > REHANDSHAKE_AFTER_NS.max(2 * self.cfg.twin_silence.as_nanos() as u64) {
+                    events.push(LinkEvent::Reconnecting);
+                    self.reconnect_probes = true;
+                    self.start_session(now);
+                }
+            }
+        }
+    }
+
+    fn finish_probing(&mut self, events: &mut Vec<LinkEvent>) {
+        let estimate = self.estimate();
+        if let (DMax::Probe { margin_ms, .. }, Some(e)) = (self.cfg.d_max, estimate.as_ref()) {
+            self.d_max_us = d_max_us(e, margin_ms);
+        }
+        if self.cfg.n_min.is_none() {
+            let loss = estimate.as_ref().map_or(0.0, |e| e.loss);
+            self.n_min = agent::codesign::outage::min_samples(loss, self.cfg.outage, 1024).unwrap_or(1024);
+        }
+        self.phase = Phase::Up;
+        self.counters.sessions += 1;
+        events.push(LinkEvent::SessionUp {
+            epoch: self.session_id,
+            d_max_us: self.d_max_us,
+            n_min: self.n_min,
+            estimate,
+        });
+    }
+
+    fn receive(&mut self, events: &mut Vec<LinkEvent>) {
+        let mut buf = [0u8; 2048];
+        for _ in 0..256 {
+            let (len, from) = match self.socket.recv_from(&mut buf) {
+                Ok(x) => x,
+                Err(_) => return,
+            };
+            self.counters.bytes_received += len as u64;
+            if from != self.cfg.twin {
+                self.drops.add(DropReason::UnknownSession);
+                continue;
+            }
+            let t4 = now_ns();
+            if let Err(r) = self.accept(&buf[..len], t4, events) {
+                self.drops.add(r);
+            }
+        }
+    }
+
+    fn accept(&mut self, d: &[u8], t4: u64, events: &mut Vec<LinkEvent>) -> Result<(), DropReason> {
+        let h = Header::parse(d)?;
+        if h.kind.device_to_twin() {
+            return Err(DropReason::Malformed);
+        }
+        if h.session_id != self.session_id || self.session_id == 0 {
+            return Err(DropReason::UnknownSession);
+        }
+        if h.kind == MsgType::HelloAck {
+            let plain = self.handshake.open(d)?;
+            let Ok(Body::HelloAck(ack)) = Body::decode(MsgType::HelloAck, &plain) else {
+                return Err(DropReason::Malformed);
+            };
+            if self.phase != Phase::Connecting || ack.device_nonce != self.device_nonce {
+                return Err(DropReason::Replayed);
+            }
+            self.keys = Some(self.psk.session(self.session_id, &self.device_nonce, &ack.twin_nonce));
+            self.phase = Phase::Probing;
+            self.probes_sent_in_phase = 0;
+            self.probing_since_ns = t4;
+            self.next_probe_ns = t4;
+            self.estimator = PathEstimator::new(256);
+            self.last_rx_ns = t4;
+            self.counters.datagrams_accepted += 1;
+            return Ok(());
+        }
+        let keys = self.keys.as_ref().ok_or(DropReason::UnknownSession)?;
+        let plain = keys.open(Direction::TwinToDevice, &h, d)?;
+        if !self.rx_window.accept(h.seq) {
+            return Err(DropReason::Replayed);
+        }
+        let body = Body::decode(h.kind, &plain).map_err(|_| DropReason::Malformed)?;
+        self.last_rx_ns = t4;
+        self.silent_reported = false;
+        self.counters.datagrams_accepted += 1;
+        match body {
+            Body::ProbeReply(r) => {
+                self.estimator.answered(r.probe_id, r.t1_ns, r.t2_ns, r.t3_ns, t4);
+                self.as_of(r.as_of_slot, events);
+            }
+            Body::Feedback(f) => {
+                self.counters.feedback_datagrams += 1;
+                self.counters.feedback_bytes += d.len() as u64;
+                self.take_reports(f.reports, f.as_of_slot, t4, events);
+            }
+            Body::Prediction(p) => {
+                self.counters.feedback_bytes += d.len() as u64;
+                events.push(LinkEvent::Prediction(p));
+            }
+            Body::Close(_) => {
+                // the twin ended the session: open a new one
+                events.push(LinkEvent::Reconnecting);
+                self.start_session(t4);
+            }
+            _ => return Err(DropReason::Malformed),
+        }
+        Ok(())
+    }
+
+    fn as_of(&mut self, as_of: u64, events: &mut Vec<LinkEvent>) {
+        if as_of > self.last_as_of {
+            self.last_as_of = as_of;
+            events.push(LinkEvent::AsOf(as_of));
+        }
+    }
+
+    /// Reports in order without gaps: repeats dropped, early ones kept until the gap is filled
+    /// (asked for again, at most once per heartbeat).
+    fn take_reports(&mut self, reports: Vec<Report>, as_of: u64, now: u64, events: &mut Vec<LinkEvent>) {
+        let mut ready = Vec::new();
+        for r in reports {
+            let next = *self.next_report.get_or_insert(r.segment_id);
+            if r.segment_id.wrapping_sub(next) > u32::MAX / 2 {
+                continue; // already had it
+            }
+            self.early_reports.insert(r.segment_id, r);
+        }
+        while let Some(next) = self.next_report {
+            let Some(r) = self.early_reports.remove(&next) else { break };
+            ready.push(r);
+            self.next_report = Some(next.wrapping_add(1));
+        }
+        if let (Some(next), Some((&first_early, _))) = (self.next_report, self.early_reports.iter().next()) {
+            let heartbeat = self.cfg.heartbeat.as_nanos() as u64;
+            if now.saturating_sub(self.last_request_ns) > heartbeat {
+                self.last_request_ns = now;
+                self.counters.report_requests += 1;
+                let count = first_early.wrapping_sub(next).min(u32::from(u16::MAX)) as u16;
+                self.send_session(&Body::ReportRequest(ReportRequest { from_segment_id: next, count }));
+            }
+            // a gap the twin cannot fill any more is given up after 4096 newer reports
+            if self.early_reports.len() > 4096 {
+                self.next_report = Some(first_early);
+            }
+        }
+        if !ready.is_empty() {
+            self.last_as_of = self.last_as_of.max(as_of);
+            events.push(LinkEvent::Reports { reports: ready, as_of_slot: as_of });
+        } else {
+            self.as_of(as_of, events);
+        }
+    }
+}

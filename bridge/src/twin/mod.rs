@@ -1,0 +1,443 @@
+//! The bridge twin (on the twin's host): one UDP socket, many sessions (device address +
+//! session id). For each it rebuilds and predicts with the co-design core, returns the receive
+//! reports, and streams the predicted "now" pose to local viewers.
+//!
+//! Every datagram that is not accepted is dropped and counted by reason: per session where the
+//! session is known, per endpoint otherwise. Nothing any datagram says can make it panic, and a
+//! flood of them can only cost the time to classify each (sessions are bounded in number and
+//! half-open ones expire).
+
+pub mod session;
+
+use crate::crypto::Psk;
+use crate::drops::{DropCounts, DropReason};
+use crate::wire::{Body, Header, HelloAck, MsgType, MAX_DATAGRAM};
+use agent::codesign::predict::Predictor;
+use agent::codesign::twin::TwinConfig;
+use session::{Outgoing, SessionCounters, TwinSession};
+use std::collections::{HashMap, HashSet, VecDeque};
+use std::net::{SocketAddr, UdpSocket};
+use std::os::fd::AsRawFd;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::time::Duration;
+
+/// Validated settings of the twin endpoint.
+#[derive(Debug, Clone)]
+pub struct TwinSettings {
+    /// Where it listens.
+    pub listen: SocketAddr,
+    /// The twin's reconstruction and horizon.
+    pub twin: TwinConfig,
+    /// Where poses go.
+    pub viewers: Vec<SocketAddr>,
+    /// Time between poses of a session.
+    pub pose_period: Duration,
+    /// Sessions at once.
+    pub max_sessions: usize,
+    /// A session with nothing from its device for this long is closed.
+    pub session_timeout: Duration,
+    /// Stop after this long (None: until stopped).
+    pub duration: Option<Duration>,
+}
+
+/// Why the endpoint could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum TwinError {
+    /// The socket.
+    #[error("cannot listen on {addr}: {source}")]
+    Socket {
+        /// Address.
+        addr: SocketAddr,
+        /// Cause.
+        source: std::io::Error,
+    },
+}
+
+/// One session's line in the summary.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SessionSummary {
+    /// Session id, hex.
+    pub session: String,
+    /// The device's address.
+    pub peer: String,
+    /// Counters.
+    pub counters: SessionCounters,
+    /// Drops attributed to it.
+    pub drops: DropCounts,
+    /// Why it ended ("open" while it was still up at exit).
+    pub end: &'static str,
+}
+
+/// Percentiles, µs.
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct LatencyUs {
+    /// Samples.
+    pub count: u64,
+    /// Median.
+    pub p50: f64,
+    /// 99th percentile.
+    pub p99: f64,
+    /// 99.9th percentile.
+    pub p999: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+impl LatencyUs {
+    /// From a histogram of ns.
+    pub fn of(h: &hdrhistogram::Histogram<u64>) -> Self {
+        let us = |q: f64| h.value_at_quantile(q) as f64 / 1e3;
+        Self { count: h.len(), p50: us(0.5), p99: us(0.99), p999: us(0.999), max: h.max() as f64 / 1e3 }
+    }
+}
+
+/// The summary at exit (`--json`).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TwinSummary {
+    /// Datagrams received.
+    pub datagrams: u64,
+    /// Bytes received.
+    pub bytes: u64,
+    /// Drops not attributable to a session, by reason.
+    pub drops_unattributed: DropCounts,
+    /// Drops of every kind, sessions included.
+    pub drops_total: DropCounts,
+    /// Hellos accepted (sessions opened).
+    pub sessions_opened: u64,
+    /// Hellos refused because the endpoint was full.
+    pub sessions_refused: u64,
+    /// Every session.
+    pub sessions: Vec<SessionSummary>,
+    /// Arrival of a datagram to the feedback it caused, sent.
+    pub arrival_to_feedback_us: LatencyUs,
+    /// Seconds run.
+    pub seconds: f64,
+}
+
+/// The nonces of Hellos seen, bounded (a replayed Hello is refused).
+struct SeenNonces {
+    set: HashSet<[u8; 32]>,
+    order: VecDeque<[u8; 32]>,
+}
+
+impl SeenNonces {
+    fn insert(&mut self, n: [u8; 32]) -> bool {
+        if !self.set.insert(n) {
+            return false;
+        }
+        self.order.push_back(n);
+        if self.order.len() > 65_536 {
+            if let Some(old) = self.order.pop_front() {
+                self.set.remove(&old);
+            }
+        }
+        true
+    }
+}
+
+/// The endpoint.
+pub struct TwinEndpoint<P: Predictor, F: FnMut() -> P> {
+    s: TwinSettings,
+    psk: Psk,
+    handshake: crate::crypto::HandshakeCipher,
+    socket: UdpSocket,
+    viewer_socket: UdpSocket,
+    sessions: HashMap<(SocketAddr, u64), TwinSession<P>>,
+    make_predictor: F,
+    seen: SeenNonces,
+    sum: TwinSummary,
+    latency: hdrhistogram::Histogram<u64>,
+    out: Vec<Outgoing>,
+}
+
+impl<P: Predictor, F: FnMut() -> P> core::fmt::Debug for TwinEndpoint<P, F> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("TwinEndpoint").field("listen", &self.s.listen).field("sessions", &self.sessions.len()).finish()
+    }
+}
+
+impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
+    /// Binds the socket; `make_predictor` gives each new session its predictor.
+    pub fn bind(s: TwinSettings, psk: Psk, make_predictor: F) -> Result<Self, TwinError> {
+        let socket = UdpSocket::bind(s.listen).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
+        let _ = socket.set_nonblocking(true);
+        let local = if s.listen.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
+        let viewer_socket = UdpSocket::bind(local).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
+        let _ = viewer_socket.set_nonblocking(true);
+        let handshake = psk.handshake();
+        Ok(Self {
+            s,
+            psk,
+            handshake,
+            socket,
+            viewer_socket,
+            sessions: HashMap::new(),
+            make_predictor,
+            seen: SeenNonces { set: HashSet::new(), order: VecDeque::new() },
+            sum: TwinSummary {
+                datagrams: 0,
+                bytes: 0,
+                drops_unattributed: DropCounts::default(),
+                drops_total: DropCounts::default(),
+                sessions_opened: 0,
+                sessions_refused: 0,
+                sessions: Vec::new(),
+                arrival_to_feedback_us: LatencyUs::default(),
+                seconds: 0.0,
+            },
+            latency: hdrhistogram::Histogram::new_with_bounds(1, 60_000_000_000, 3)
+                .unwrap_or_else(|_| hdrhistogram::Histogram::new(3).unwrap_or_else(|_| unreachable_hist())),
+            out: Vec::new(),
+        })
+    }
+
+    /// The bound address.
+    pub fn local_addr(&self) -> std::io::Result<SocketAddr> {
+        self.socket.local_addr()
+    }
+
+    /// Sessions open now.
+    pub fn session_count(&self) -> usize {
+        self.sessions.len()
+    }
+
+    fn drop_unattributed(&mut self, r: DropReason) {
+        self.sum.drops_unattributed.add(r);
+    }
+
+    fn on_hello(&mut self, h: &Header, d: &[u8], from: SocketAddr, now: u64) -> Result<(), DropReason> {
+        let plain = self.handshake.open(d)?;
+        let Ok(Body::Hello(hello)) = Body::decode(MsgType::Hello, &plain) else {
+            return Err(DropReason::Malformed);
+        };
+        if let Some(s) = self.sessions.get(&(from, h.session_id)) {
+            if s.device_nonce == hello.device_nonce && !s.used {
+                // our HelloAck was lost: the same answer again
+                let ack = s.ack.clone();
+                self.send(&Outgoing { to: from, bytes: ack });
+                return Ok(());
+            }
+        }
+        if !self.seen.insert(hello.device_nonce) {
+            return Err(DropReason::Replayed);
+        }
+        if self.sessions.len() >= self.s.max_sessions && !self.sessions.contains_key(&(from, h.session_id)) {
+            // evict a half-open session first; with none, refuse
+            let half_open = self.sessions.iter().find(|(_, s)| !s.used).map(|(k, _)| *k);
+            match half_open {
+                Some(k) => {
+                    self.sessions.remove(&k);
+                }
+                None => {
+                    self.sum.sessions_refused += 1;
+                    return Ok(());
+                }
+            }
+        }
+        let twin_nonce: [u8; 32] = crate::crypto::random_bytes();
+        let keys = self.psk.session(h.session_id, &hello.device_nonce, &twin_nonce);
+        let ack_body = Body::HelloAck(HelloAck { device_nonce: hello.device_nonce, twin_nonce, twin_time_ns: now });
+        let ack_h = Header { kind: MsgType::HelloAck, session_id: h.session_id, seq: 0 };
+        let ack = self.handshake.seal(&ack_h, &ack_body.encode());
+        let session = TwinSession::new(
+            h.session_id,
+            from,
+            hello.device_nonce,
+            ack.clone(),
+            keys,
+            hello.feedback,
+            hello.redundancy,
+            self.s.twin,
+            (self.make_predictor)(),
+            now,
+        );
+        if let Some(old) = self.sessions.insert((from, h.session_id), session) {
+            self.retire(old, "replaced");
+        }
+        self.sum.sessions_opened += 1;
+        self.send(&Outgoing { to: from, bytes: ack });
+        Ok(())
+    }
+
+    fn retire(&mut self, s: TwinSession<P>, end: &'static str) {
+        self.sum.drops_total.merge(&s.drops);
+        self.sum.sessions.push(SessionSummary {
+            session: format!("{:016x}", s.id),
+            peer: s.peer.to_string(),
+            counters: s.counters,
+            drops: s.drops,
+            end,
+        });
+    }
+
+    fn send(&self, o: &Outgoing) {
+        let _ = self.socket.send_to(&o.bytes, o.to);
+    }
+
+    /// One datagram from `from`, received at `now` (twin clock, ns).
+    pub fn on_datagram(&mut self, d: &[u8], from: SocketAddr, now: u64) {
+        self.sum.datagrams += 1;
+        self.sum.bytes += d.len() as u64;
+        let h = match Header::parse(d) {
+            Ok(h) => h,
+            Err(r) => return self.drop_unattributed(r),
+        };
+        if h.kind == MsgType::Hello {
+            if let Err(r) = self.on_hello(&h, d, from, now) {
+                self.drop_unattributed(r);
+            }
+            return;
+        }
+        if !h.kind.device_to_twin() {
+            return self.drop_unattributed(DropReason::Malformed);
+        }
+        let Some(s) = self.sessions.get_mut(&(from, h.session_id)) else {
+            return self.drop_unattributed(DropReason::UnknownSession);
+        };
+        let mut out = std::mem::take(&mut self.out);
+        if let Err(r) = s.on_datagram(&h, d, now, &mut out) {
+            s.drops.add(r);
+        }
+        // a sample that completes a segment closes it in this same pass
+        let (outcome, pose) = s.tick(now, self.s.pose_period.as_nanos() as u64, &mut out);
+        if outcome.feedback_sent > 0 {
+            let _ = self.latency.record(crate::device::link::now_ns().saturating_sub(now).max(1));
+        }
+        for o in out.drain(..) {
+            self.send(&o);
+        }
+        self.out = out;
+        if let Some(p) = pose {
+            self.send_pose(&p);
+        }
+    }
+
+    fn send_pose(&self, p: &crate::viewer::Pose) {
+        let bytes = p.encode();
+        for v in &self.s.viewers {
+            let _ = self.viewer_socket.send_to(&bytes, v);
+        }
+    }
+
+    /// Timers of every session: closes due, display, poses, time-outs.
+    pub fn tick(&mut self, now: u64, log: &mut dyn FnMut(&str)) {
+        let period = self.s.pose_period.as_nanos() as u64;
+        let mut out = std::mem::take(&mut self.out);
+        let mut poses = Vec::new();
+        for s in self.sessions.values_mut() {
+            let (_, pose) = s.tick(now, period, &mut out);
+            poses.extend(pose);
+        }
+        for o in out.drain(..) {
+            self.send(&o);
+        }
+        self.out = out;
+        for p in &poses {
+            self.send_pose(p);
+        }
+        let timeout = self.s.session_timeout.as_nanos() as u64;
+        let expired: Vec<_> = self
+            .sessions
+            .iter()
+            .filter(|(_, s)| s.last_rx_ns == 0 || now.saturating_sub(s.last_rx_ns) > timeout)
+            .map(|(k, _)| *k)
+            .collect();
+        for k in expired {
+            if let Some(s) = self.sessions.remove(&k) {
+                let (why, end) = if s.last_rx_ns == 0 {
+                    ("the device closed it", "closed")
+                } else {
+                    ("nothing from the device", "timed out")
+                };
+                log(&format!(
+                    "session {:016x} from {} ended: {why} ({} samples accepted, {} segments closed)",
+                    s.id, s.peer, s.counters.samples_accepted, s.counters.segments_closed
+                ));
+                self.retire(s, end);
+            }
+        }
+    }
+
+    /// Receives until nothing is waiting (at most `max` datagrams).
+    pub fn receive(&mut self, max: usize) -> usize {
+        let mut buf = [0u8; MAX_DATAGRAM + 64];
+        let mut n = 0;
+        while n < max {
+            match self.socket.recv_from(&mut buf) {
+                Ok((len, from)) => {
+                    let now = crate::device::link::now_ns();
+                    self.on_datagram(&buf[..len.min(buf.len())], from, now);
+                    n += 1;
+                }
+                Err(_) => break,
+            }
+        }
+        n
+    }
+
+    /// Waits up to `timeout` for a datagram.
+    pub fn wait(&self, timeout: Duration) {
+        let mut fds = libc::pollfd { fd: self.socket.as_raw_fd(), events: libc::POLLIN, revents: 0 };
+        let t = timeout.min(Duration::from_secs(1));
+        let ts = libc::timespec { tv_sec: t.as_secs() as libc::time_t, tv_nsec: t.subsec_nanos() as libc::c_long };
+        // SAFETY: one pollfd and one timespec we own, for the duration of the call; no signal mask.
+        unsafe { libc::ppoll(&mut fds, 1, &ts, std::ptr::null()) };
+    }
+
+    /// The summary so far (sessions still open included as "open").
+    pub fn summary(&self, seconds: f64) -> TwinSummary {
+        let mut sum = self.sum.clone();
+        for s in self.sessions.values() {
+            sum.drops_total.merge(&s.drops);
+            sum.sessions.push(SessionSummary {
+                session: format!("{:016x}", s.id),
+                peer: s.peer.to_string(),
+                counters: s.counters,
+                drops: s.drops,
+                end: "open",
+            });
+        }
+        sum.drops_total.merge(&self.sum.drops_unattributed);
+        sum.arrival_to_feedback_us = LatencyUs::of(&self.latency);
+        sum.seconds = seconds;
+        sum
+    }
+}
+
+fn unreachable_hist() -> hdrhistogram::Histogram<u64> {
+    // new(3) only fails for sigfig > 5
+    hdrhistogram::Histogram::new(2).unwrap_or_else(|_| std::process::abort())
+}
+
+/// Runs the endpoint until `stop` (or the duration).
+pub fn run<P: Predictor, F: FnMut() -> P>(
+    s: &TwinSettings,
+    psk: Psk,
+    make_predictor: F,
+    stop: &AtomicBool,
+    log: &mut dyn FnMut(&str),
+    ready: &mut dyn FnMut(SocketAddr),
+) -> Result<TwinSummary, TwinError> {
+    let mut ep = TwinEndpoint::bind(s.clone(), psk, make_predictor)?;
+    if let Ok(a) = ep.local_addr() {
+        ready(a);
+    }
+    let start = crate::device::link::now_ns();
+    let mut known = 0usize;
+    while !stop.load(Relaxed) {
+        let now = crate::device::link::now_ns();
+        if s.duration.is_some_and(|d| now - start > d.as_nanos() as u64) {
+            break;
+        }
+        ep.receive(4096);
+        ep.tick(crate::device::link::now_ns(), log);
+        if ep.session_count() > known {
+            log(&format!("{} session(s) open", ep.session_count()));
+        }
+        known = ep.session_count();
+        // wake for the next datagram or the next slot
+        let into_ms = crate::device::link::now_ns() % 1_000_000;
+        ep.wait(Duration::from_nanos(1_000_000 - into_ms));
+    }
+    Ok(ep.summary((crate::device::link::now_ns() - start) as f64 / 1e9))
+}

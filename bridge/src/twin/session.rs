@@ -1,0 +1,386 @@
+//! One device's session at the twin: its keys and replay window, its clock (the device's slot
+//! now), the segment assembler and the display — the same [`Display`] the offline environment and
+//! the device run — and the receive reports it sends back.
+
+use crate::crypto::{Direction, SessionKeys};
+use crate::drops::{DropCounts, DropReason};
+use crate::replay::ReplayWindow;
+use crate::wire::{
+    Body, Feedback, FeedbackMode, Header, MsgType, Probe, ProbeReply, Report, Sample, HEADER_LEN, MAX_DATAGRAM,
+    TAG_LEN,
+};
+use agent::codesign::assembler::{ClosedSegment, SampleMeta, SampleVerdict, SegmentAssembler};
+use agent::codesign::display::Display;
+use agent::codesign::predict::Predictor;
+use agent::codesign::sampling::SegmentPlan;
+use agent::codesign::twin::TwinConfig;
+use std::collections::{HashMap, VecDeque};
+use std::net::SocketAddr;
+
+/// Reports kept for repeats and requests.
+const REPORTS_KEPT: usize = 4096;
+
+/// Counters of one session.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct SessionCounters {
+    /// Samples accepted.
+    pub samples_accepted: u64,
+    /// Samples already in (duplicates) or for a segment already closed.
+    pub samples_duplicate: u64,
+    /// Samples that contradicted their segment.
+    pub samples_inconsistent: u64,
+    /// Segments closed (reports made).
+    pub segments_closed: u64,
+    /// Segments closed with fewer samples than rebuilding needs.
+    pub outages: u64,
+    /// Feedback datagrams sent.
+    pub feedback_datagrams: u64,
+    /// Feedback bytes sent.
+    pub feedback_bytes: u64,
+    /// Reports sent again on request.
+    pub reports_resent: u64,
+    /// Probes answered.
+    pub probes: u64,
+    /// Poses sent to viewers.
+    pub poses: u64,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct Delays {
+    sum_us: u64,
+    max_us: u64,
+    count: u64,
+}
+
+/// A datagram to send.
+#[derive(Debug, Clone)]
+pub struct Outgoing {
+    /// To.
+    pub to: SocketAddr,
+    /// Bytes.
+    pub bytes: Vec<u8>,
+}
+
+/// One session.
+pub struct TwinSession<P: Predictor> {
+    /// Session id (chosen by the device).
+    pub id: u64,
+    /// The device's address.
+    pub peer: SocketAddr,
+    /// The device's nonce (a Hello seen again is answered with the same ack until the session is
+    /// in use).
+    pub device_nonce: [u8; 32],
+    /// The sealed HelloAck, for a repeated Hello.
+    pub ack: Vec<u8>,
+    keys: SessionKeys,
+    rx: ReplayWindow,
+    tx_seq: u64,
+    feedback: FeedbackMode,
+    redundancy: usize,
+    offset_ns: i64,
+    slot_ref: Option<(u64, u64)>,
+    d_max_us: u64,
+    assembler: Option<SegmentAssembler>,
+    display: Display<P>,
+    frontier: Option<u64>,
+    reports: VecDeque<Report>,
+    delays: HashMap<u64, Delays>,
+    ghost: Option<(u64, [f64; 7])>,
+    /// Twin clock of the last accepted datagram.
+    pub last_rx_ns: u64,
+    /// Whether any session datagram was accepted.
+    pub used: bool,
+    /// Counters.
+    pub counters: SessionCounters,
+    /// Drops attributed to this session.
+    pub drops: DropCounts,
+    next_pose_ns: u64,
+}
+
+impl<P: Predictor> core::fmt::Debug for TwinSession<P> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("TwinSession").field("id", &self.id).field("peer", &self.peer).finish()
+    }
+}
+
+/// What a session's tick produced for the endpoint's own accounting.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TickOutcome {
+    /// Feedback datagrams sent this tick.
+    pub feedback_sent: u32,
+}
+
+impl<P: Predictor> TwinSession<P> {
+    /// A session after a verified Hello.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        id: u64,
+        peer: SocketAddr,
+        device_nonce: [u8; 32],
+        ack: Vec<u8>,
+        keys: SessionKeys,
+        feedback: FeedbackMode,
+        redundancy: u8,
+        twin: TwinConfig,
+        predictor: P,
+        now_ns: u64,
+    ) -> Self {
+        Self {
+            id,
+            peer,
+            device_nonce,
+            ack,
+            keys,
+            rx: ReplayWindow::default(),
+            tx_seq: 0,
+            feedback,
+            redundancy: usize::from(redundancy.clamp(1, 16)),
+            offset_ns: 0,
+            slot_ref: None,
+            d_max_us: 0,
+            assembler: None,
+            display: Display::new(twin, predictor),
+            frontier: None,
+            reports: VecDeque::new(),
+            delays: HashMap::new(),
+            ghost: None,
+            last_rx_ns: now_ns,
+            used: false,
+            counters: SessionCounters::default(),
+            drops: DropCounts::default(),
+            next_pose_ns: 0,
+        }
+    }
+
+    /// The feedback mode asked for.
+    pub fn feedback_mode(&self) -> FeedbackMode {
+        self.feedback
+    }
+
+    fn seal(&mut self, body: &Body) -> Outgoing {
+        self.tx_seq += 1;
+        let h = Header { kind: body.kind(), session_id: self.id, seq: self.tx_seq };
+        Outgoing { to: self.peer, bytes: self.keys.seal(Direction::TwinToDevice, &h, &body.encode()) }
+    }
+
+    /// The device's slot at twin time `now_ns`, once known.
+    pub fn slot_now(&self, now_ns: u64) -> Option<u64> {
+        let (slot, stamp) = self.slot_ref?;
+        let device_now = now_ns as i64 - self.offset_ns;
+        let ahead = (device_now - stamp as i64).max(0) as u64 / 1_000_000;
+        Some(slot + ahead)
+    }
+
+    fn as_of(&self, now_slot: u64) -> u64 {
+        self.frontier.map_or(now_slot, |f| f.max(now_slot)) + 1
+    }
+
+    /// A datagram of this session (header already parsed, address matched).
+    pub fn on_datagram(
+        &mut self,
+        h: &Header,
+        d: &[u8],
+        now_ns: u64,
+        out: &mut Vec<Outgoing>,
+    ) -> Result<(), DropReason> {
+        if !h.kind.device_to_twin() || h.kind == MsgType::Hello {
+            return Err(DropReason::Malformed);
+        }
+        let plain = self.keys.open(Direction::DeviceToTwin, h, d)?;
+        if !self.rx.accept(h.seq) {
+            return Err(DropReason::Replayed);
+        }
+        let body = Body::decode(h.kind, &plain).map_err(|_| DropReason::Malformed)?;
+        self.last_rx_ns = now_ns;
+        self.used = true;
+        match body {
+            Body::Sample(s) => self.on_sample(&s, now_ns)?,
+            Body::Probe(p) => self.on_probe(&p, now_ns, out),
+            Body::ReportRequest(r) => {
+                let first = self.reports.front().map(|r| r.segment_id);
+                if let Some(first) = first {
+                    let from = r.from_segment_id.wrapping_sub(first) as usize;
+                    let wanted: Vec<Report> =
+                        self.reports.iter().skip(from).take(usize::from(r.count).max(1)).copied().collect();
+                    for chunk in pack(&wanted) {
+                        self.counters.reports_resent += chunk.len() as u64;
+                        let as_of = self.as_of(0);
+                        let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
+                        out.push(o);
+                    }
+                }
+            }
+            Body::Close(_) => self.last_rx_ns = 0, // the endpoint evicts it
+            _ => return Err(DropReason::Malformed),
+        }
+        Ok(())
+    }
+
+    fn on_probe(&mut self, p: &Probe, t2: u64, out: &mut Vec<Outgoing>) {
+        self.offset_ns = p.offset_ns;
+        if p.stamp_ref_ns > 0 && self.slot_ref.is_none_or(|(s, _)| p.slot_ref > s) {
+            self.slot_ref = Some((p.slot_ref, p.stamp_ref_ns));
+        }
+        if p.d_max_us > 0 {
+            self.d_max_us = u64::from(p.d_max_us);
+        }
+        self.counters.probes += 1;
+        let as_of = self.slot_now(t2).map_or(0, |s| self.as_of(s));
+        let reply = ProbeReply {
+            probe_id: p.probe_id,
+            t1_ns: p.t1_ns,
+            t2_ns: t2,
+            t3_ns: crate::device::link::now_ns(),
+            as_of_slot: as_of,
+            accepted: self.counters.samples_accepted,
+            stale: self.drops.get(DropReason::Stale) as u32,
+            duplicates: self.counters.samples_duplicate as u32,
+        };
+        let o = self.seal(&Body::ProbeReply(reply));
+        out.push(o);
+    }
+
+    fn on_sample(&mut self, s: &Sample, now_ns: u64) -> Result<(), DropReason> {
+        self.d_max_us = u64::from(s.d_max_us);
+        let age_ns = now_ns as i64 - self.offset_ns - s.stamp_ns as i64;
+        if age_ns > self.d_max_us as i64 * 1000 {
+            return Err(DropReason::Stale);
+        }
+        if self.slot_ref.is_none_or(|(slot, _)| s.slot > slot) {
+            self.slot_ref = Some((s.slot, s.stamp_ns));
+        }
+        let now_slot = self.slot_now(now_ns).unwrap_or(s.slot);
+        let d_max_slots = (self.d_max_us / 1000).min(u64::from(u32::MAX)) as u32;
+        let asm = self.assembler.get_or_insert_with(|| SegmentAssembler::new(d_max_slots, u64::from(s.segment_id)));
+        asm.set_d_max_slots(d_max_slots);
+        let plan = SegmentPlan { segment_len_slots: u32::from(s.w), samples_per_segment: u32::from(s.n) };
+        let offset = u64::from(s.w / s.n) * u64::from(s.index);
+        let meta = SampleMeta {
+            segment_id: u64::from(s.segment_id),
+            first_slot: s.slot - offset,
+            plan,
+            index: u32::from(s.index),
+        };
+        let q = s.q.map(f64::from);
+        match asm.on_sample(meta, q, now_slot) {
+            SampleVerdict::Accepted => {
+                self.counters.samples_accepted += 1;
+                let d = self.delays.entry(meta.segment_id).or_default();
+                let us = (age_ns.max(0) / 1000) as u64;
+                d.sum_us += us;
+                d.max_us = d.max_us.max(us);
+                d.count += 1;
+                if self.ghost.is_none_or(|(slot, _)| s.slot > slot) {
+                    self.ghost = Some((s.slot, q));
+                }
+                Ok(())
+            }
+            SampleVerdict::Duplicate | SampleVerdict::AlreadyClosed => {
+                self.counters.samples_duplicate += 1;
+                Ok(())
+            }
+            SampleVerdict::Inconsistent => {
+                self.counters.samples_inconsistent += 1;
+                Err(DropReason::Malformed)
+            }
+        }
+    }
+
+    fn report(&mut self, c: &ClosedSegment) -> Report {
+        let mut arrived = [0u64; 16];
+        for (i, a) in c.arrived.iter().enumerate().take(1024) {
+            if *a {
+                arrived[i / 64] |= 1 << (i % 64);
+            }
+        }
+        let d = self.delays.remove(&c.segment.index).unwrap_or_default();
+        let to10 = |us: u64| (us / 10).min(u64::from(u16::MAX)) as u16;
+        Report {
+            segment_id: c.segment.index as u32,
+            effective_delta: if c.known { (c.effective_slot.saturating_sub(c.segment.start_slot)) as u32 } else { 0 },
+            n: if c.known { c.segment.plan.samples_per_segment as u16 } else { 0 },
+            arrived,
+            mean_delay_10us: to10(d.sum_us / d.count.max(1)),
+            max_delay_10us: to10(d.max_us),
+        }
+    }
+
+    /// Closes what is due, sends its feedback, shows the slot now. Returns the pose to stream
+    /// when `pose_period_ns` has passed since the last.
+    pub fn tick(
+        &mut self,
+        now_ns: u64,
+        pose_period_ns: u64,
+        out: &mut Vec<Outgoing>,
+    ) -> (TickOutcome, Option<crate::viewer::Pose>) {
+        let mut outcome = TickOutcome::default();
+        let Some(now_slot) = self.slot_now(now_ns) else { return (outcome, None) };
+        let floor = self.frontier.map_or(0, |f| f + 1);
+        let as_of = self.as_of(now_slot);
+        let mut closes = Vec::new();
+        if let Some(asm) = self.assembler.as_mut() {
+            while let Some(c) = asm.due(now_slot, floor) {
+                closes.push(c);
+            }
+        }
+        for c in closes {
+            let r = self.report(&c);
+            if c.known && c.points.len() < usize::from(c.segment.plan.samples_per_segment.min(2) as u16) {
+                self.counters.outages += 1;
+            }
+            self.counters.segments_closed += 1;
+            self.reports.push_back(r);
+            while self.reports.len() > REPORTS_KEPT {
+                self.reports.pop_front();
+            }
+            self.display.push(c);
+            // one feedback datagram per close, repeating the last few reports
+            let recent: Vec<Report> =
+                self.reports.iter().rev().take(self.redundancy).rev().copied().collect();
+            let chunk = pack(&recent).pop().unwrap_or_default();
+            let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
+            self.counters.feedback_datagrams += 1;
+            self.counters.feedback_bytes += o.bytes.len() as u64;
+            outcome.feedback_sent += 1;
+            out.push(o);
+        }
+        if self.frontier.is_some_and(|f| now_slot <= f) {
+            return (outcome, None);
+        }
+        self.display.apply_due(now_slot);
+        self.frontier = Some(now_slot);
+        if now_ns < self.next_pose_ns {
+            return (outcome, None);
+        }
+        self.next_pose_ns = now_ns + pose_period_ns;
+        self.counters.poses += 1;
+        let pose = crate::viewer::Pose {
+            session_id: self.id,
+            slot: now_slot,
+            twin_time_ns: now_ns,
+            shown: self.display.peek(now_slot),
+            ghost: self.ghost,
+            samples_accepted: self.counters.samples_accepted,
+        };
+        (outcome, Some(pose))
+    }
+}
+
+/// Reports packed into feedback datagrams (the last chunk holds the newest).
+fn pack(reports: &[Report]) -> Vec<Vec<Report>> {
+    let budget = MAX_DATAGRAM - HEADER_LEN - TAG_LEN - 9;
+    let mut out: Vec<Vec<Report>> = Vec::new();
+    let mut used = usize::MAX;
+    for r in reports {
+        let len = r.encoded_len();
+        if used.saturating_add(len) > budget || out.last().is_some_and(|c| c.len() >= crate::wire::MAX_REPORTS) {
+            out.push(Vec::new());
+            used = 0;
+        }
+        used += len;
+        if let Some(c) = out.last_mut() {
+            c.push(*r);
+        }
+    }
+    out
+}
