@@ -14,6 +14,7 @@ pub mod codesign;
 pub mod env;
 #[cfg(feature = "train")]
 pub mod eval;
+pub mod live;
 pub mod onnx;
 pub mod policy;
 #[cfg(feature = "train")]

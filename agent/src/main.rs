@@ -16,6 +16,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Cmd {
+    /// Run the policy live: frames in, plans out, e(k) from the twin's reports (iceoryx2).
+    Run(RunArgs),
     /// Train KC-TD3 (or an ablation) on a trajectory; write the training log (CSV) and the actor.
     #[cfg(feature = "train")]
     Train(train_commands::TrainArgs),
@@ -38,6 +40,98 @@ enum Cmd {
     Eval(Box<train_commands::EvalArgs>),
 }
 
+/// Arguments of `agent run` (flags override the session file's `[agent]` and `[twin]`).
+#[derive(Debug, clap::Args)]
+struct RunArgs {
+    /// The session file (TOML).
+    #[arg(long)]
+    config: Option<std::path::PathBuf>,
+    /// kc-td3, fixed, deadband or baseline.
+    #[arg(long)]
+    policy: Option<String>,
+    /// The actor (ONNX) for kc-td3.
+    #[arg(long)]
+    model: Option<std::path::PathBuf>,
+    /// W of the fixed plan.
+    #[arg(long)]
+    w: Option<u32>,
+    /// n of the fixed plan.
+    #[arg(long)]
+    n: Option<u32>,
+    /// Threshold of the deadband sender, deg.
+    #[arg(long)]
+    threshold_deg: Option<f64>,
+    /// The bound on the average error, deg^2.
+    #[arg(long)]
+    bound_deg2: Option<f64>,
+    /// Prefix of the iceoryx2 service names.
+    #[arg(long)]
+    service_prefix: Option<String>,
+    /// Write what the twin showed, slot by slot, here (binary records of 128 bytes).
+    #[arg(long)]
+    display_log: Option<std::path::PathBuf>,
+    /// Write the JSON summary here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+}
+
+static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+extern "C" fn on_signal(_: libc::c_int) {
+    STOP.store(true, std::sync::atomic::Ordering::Relaxed);
+}
+
+fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
+    use anyhow::Context;
+    let mut c = match &a.config {
+        Some(p) => rt_core::config::FileConfig::load(p)?,
+        None => rt_core::config::FileConfig::default(),
+    };
+    let g = &mut c.agent;
+    macro_rules! over {
+        ($($f:ident),*) => { $(if a.$f.is_some() { g.$f = a.$f.clone(); })* };
+    }
+    over!(policy, model, w, n, threshold_deg, bound_deg2, display_log, json);
+    if a.service_prefix.is_some() {
+        c.ipc.service_prefix = a.service_prefix.clone();
+    }
+    let json = c.agent.json.clone();
+    let settings = agent::live::AgentSettings::from_file_config(&c)?;
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+    }
+    let say = |l: &str| {
+        use std::io::Write;
+        let mut o = std::io::stdout().lock();
+        let _ = writeln!(o, "agent: {l}");
+        let _ = o.flush();
+    };
+    say(&format!(
+        "running {} (bound {})",
+        settings.policy.name(),
+        settings.bound_deg2.map_or("none".into(), |b| format!("{b:.4e} deg^2"))
+    ));
+    let s = agent::live::run(settings, &STOP, &mut |l| say(l))?;
+    say(&format!(
+        "done: {} frames, load {:.2} % ({:.4} readings per slot), average error {:.3e} deg^2 over {} of {} segments{}; {} fallbacks",
+        s.frames,
+        100.0 * s.load,
+        s.packets_per_slot,
+        s.avg_error_deg2,
+        s.errors_known,
+        s.errors_counted,
+        s.constraint_met.map_or(String::new(), |m| if m { ", within the bound".into() } else { ", ABOVE the bound".into() }),
+        s.fallbacks
+    ));
+    if let Some(p) = json {
+        std::fs::write(&p, serde_json::to_string_pretty(&s)?)
+            .with_context(|| format!("cannot write {}", p.display()))?;
+    }
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
     // candle asks for its thread count on every kernel and, without this variable, counts physical
     // cores by reading /proc/cpuinfo each time (a seventh of a training run, profiled); the
@@ -47,6 +141,7 @@ fn main() -> anyhow::Result<()> {
         std::env::set_var("RAYON_NUM_THREADS", "1");
     }
     match Cli::parse().command {
+        Cmd::Run(args) => run_cmd(args),
         #[cfg(feature = "train")]
         Cmd::Train(args) => train_commands::train_cmd(args),
         #[cfg(feature = "train")]

@@ -99,8 +99,8 @@ pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettin
             n_min: l.n_min,
             probes,
             probe_interval: ms("link.probe-interval-ms", l.probe_interval_ms, 4.0, (0.1, 1000.0))?,
-            heartbeat: ms("link.heartbeat-ms", l.heartbeat_ms, 25.0, (1.0, 10_000.0))?,
-            twin_silence: ms("link.twin-silence-ms", l.twin_silence_ms, 100.0, (5.0, 60_000.0))?,
+            heartbeat: ms("link.heartbeat-ms", l.heartbeat_ms, 20.0, (1.0, 10_000.0))?,
+            twin_silence: ms("link.twin-silence-ms", l.twin_silence_ms, 75.0, (5.0, 60_000.0))?,
             feedback,
             redundancy: redundancy as u8,
         },
@@ -121,7 +121,8 @@ pub fn twin(c: &FileConfig, duration: Option<Duration>) -> Result<(TwinSettings,
     let t = &c.twin;
     let model = TwinModel::from_section(t)?;
     let listen = addr("twin.listen", t.listen.as_deref().unwrap_or("127.0.0.1:47100"))?;
-    let viewers = t.viewers.clone().unwrap_or_default().iter().map(|v| addr("twin.viewers", v)).collect::<Result<_, _>>()?;
+    let viewers =
+        t.viewers.clone().unwrap_or_default().iter().map(|v| addr("twin.viewers", v)).collect::<Result<_, _>>()?;
     let rate = t.viewer_rate_hz.unwrap_or(100.0);
     if !(rate.is_finite() && (0.1..=1000.0).contains(&rate)) {
         return Err(invalid("twin.viewer-rate-hz", format!("must be within 0.1..=1000, got {rate}")));

@@ -171,7 +171,8 @@ impl SessionKeys {
         out.extend_from_slice(&h);
         out.extend_from_slice(plain);
         let nonce = session_nonce(dir, header.seq);
-        if let Ok(tag) = self.cipher(dir).encrypt_in_place_detached(Nonce::from_slice(&nonce), &h, &mut out[HEADER_LEN..])
+        if let Ok(tag) =
+            self.cipher(dir).encrypt_in_place_detached(Nonce::from_slice(&nonce), &h, &mut out[HEADER_LEN..])
         {
             out.extend_from_slice(&tag);
         }

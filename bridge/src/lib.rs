@@ -9,8 +9,8 @@
 //!   co-design core, receive reports back); [`viewer`]: the pose stream to local viewers.
 #![warn(missing_docs)]
 
-pub mod crypto;
 pub mod config;
+pub mod crypto;
 pub mod device;
 pub mod drops;
 pub mod keyfile;

@@ -106,7 +106,8 @@ fn say(who: &str, line: &str) {
 
 fn write_json(path: &Option<PathBuf>, value: &impl serde::Serialize) -> anyhow::Result<()> {
     if let Some(p) = path {
-        std::fs::write(p, serde_json::to_string_pretty(value)?).with_context(|| format!("cannot write {}", p.display()))?;
+        std::fs::write(p, serde_json::to_string_pretty(value)?)
+            .with_context(|| format!("cannot write {}", p.display()))?;
     }
     Ok(())
 }

@@ -213,7 +213,7 @@ mod tests {
         assert!(est.one_way_pct_us > 54_000.0, "the queued probes are in the tail: {}", est.one_way_pct_us);
         assert_eq!(est.loss, 0.0);
         let d = d_max_us(&est, 2.0);
-        assert!(d >= est.one_way_pct_us as u64 + 2_000 && d % 1000 == 0, "{d}");
+        assert!(d >= est.one_way_pct_us as u64 + 2_000 && d.is_multiple_of(1000), "{d}");
     }
 
     #[test]

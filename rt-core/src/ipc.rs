@@ -10,8 +10,8 @@ use crate::link::{LinkFeedback, LinkStats, SamplingPlan};
 use crate::ports::{FrameSink, PublishError, TargetInput};
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
-use iceoryx2::prelude::*;
 use iceoryx2::prelude::PortFactory as _;
+use iceoryx2::prelude::*;
 use iceoryx2::service::port_factory::publish_subscribe::PortFactory;
 
 /// Most frames a subscriber can buffer.
@@ -75,7 +75,7 @@ impl ServiceNames {
         format!("{}/link/feedback", self.prefix)
     }
 
-    /// The link's health, about 10 Hz, from the bridge device.
+    /// The link's health, 20 Hz, from the bridge device.
     pub fn link_stats(&self) -> String {
         format!("{}/link/stats", self.prefix)
     }

@@ -240,7 +240,7 @@ int_enum! {
 pub const DROP_REASON_NAMES: [&str; 8] =
     ["wrong-version", "truncated", "oversized", "unknown-session", "bad-tag", "replayed", "stale", "malformed"];
 
-/// The link's health, published by the bridge device about 10 times a second.
+/// The link's health, published by the bridge device 20 times a second.
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, serde::Serialize)]
 #[repr(C)]
 #[type_name("twinsync::LinkStats/v1")]

@@ -53,9 +53,9 @@ pub struct LinkSection {
     pub probes: Option<u32>,
     /// Spacing of those probes, ms (default 4).
     pub probe_interval_ms: Option<f64>,
-    /// Heartbeat (probe) interval once up, ms (default 25).
+    /// Heartbeat (probe) interval once up, ms (default 20).
     pub heartbeat_ms: Option<f64>,
-    /// The twin is silent when nothing came from it for this long, ms (default 100).
+    /// The twin is silent when nothing came from it for this long, ms (default 75).
     pub twin_silence_ms: Option<f64>,
     /// `report` (default: which samples arrived and when; the device re-runs the twin) or
     /// `predictions` (the twin's predicted trajectory, as the paper sends it).

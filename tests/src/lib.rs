@@ -3,6 +3,7 @@
 
 pub mod conformance;
 pub mod fci;
+pub mod live;
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};

@@ -1,9 +1,10 @@
 //! Shared pieces of twinsync's command-line tools: the cyclictest reference run, latency
-//! summaries, and finding sibling binaries.
+//! summaries, the impairment proxy, and finding sibling binaries.
 #![warn(missing_docs)]
 
 pub mod cyclictest;
 pub mod figures;
+pub mod impair;
 pub mod latency;
 
 use std::path::PathBuf;

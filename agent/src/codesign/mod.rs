@@ -13,8 +13,8 @@ pub mod onnx_predictor;
 pub mod outage;
 pub mod predict;
 pub mod reconstruct;
-pub mod settings;
 pub mod sampling;
+pub mod settings;
 pub mod twin;
 
 /// Joints of the Panda (the paper used joint 1 only; twinsync tracks all seven).

@@ -74,6 +74,11 @@ impl OnnxActor {
         self.failures
     }
 
+    /// The bound the state is normalised by (the constraint it was trained for), deg^2.
+    pub fn bound_deg2(&self) -> f64 {
+        self.bound_deg2
+    }
+
     /// The action space.
     pub fn space(&self) -> ActionSpace {
         self.space

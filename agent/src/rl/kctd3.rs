@@ -8,9 +8,9 @@
 //! and since Q_C estimates a discounted sum, the dual update compares (1 - gamma) Q_C with 1.
 
 use crate::codesign::predict::Predictor;
-pub use crate::policy::action::{normalise_state, ActionSpace};
 use crate::codesign::JOINTS;
 use crate::env::{CodesignEnv, EnvConfig};
+pub use crate::policy::action::{normalise_state, ActionSpace};
 use crate::rl::nets::{init_rng, Ensemble, Mlp};
 use crate::rl::replay::{ReplayBuffer, Transition};
 use candle_core::{Device, Result, Tensor};

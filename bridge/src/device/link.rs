@@ -286,6 +286,11 @@ impl DeviceLink {
         now.saturating_sub(self.last_rx_ns)
     }
 
+    /// Whether the twin has been silent past the limit.
+    pub fn twin_is_silent(&self, now: u64) -> bool {
+        self.twin_silent_ns(now) > self.cfg.twin_silence.as_nanos() as u64
+    }
+
     /// The newest frame's slot and robot time (for the twin's clock).
     pub fn set_slot_ref(&mut self, slot: u64, stamp_ns: u64) {
         self.slot_ref = (slot, stamp_ns);
@@ -493,7 +498,15 @@ impl DeviceLink {
         match body {
             Body::ProbeReply(r) => {
                 self.estimator.answered(r.probe_id, r.t1_ns, r.t2_ns, r.t3_ns, t4);
-                self.as_of(r.as_of_slot, events);
+                // the twin's as-of holds only with every report it made in hand
+                let all_in = match (r.next_report_id, self.next_report) {
+                    (0, _) => true,
+                    (n, Some(next)) => u64::from(next) >= n && self.early_reports.is_empty(),
+                    (_, None) => false,
+                };
+                if all_in {
+                    self.as_of(r.as_of_slot, events);
+                }
             }
             Body::Feedback(f) => {
                 self.counters.feedback_datagrams += 1;
@@ -550,6 +563,8 @@ impl DeviceLink {
                 self.next_report = Some(first_early);
             }
         }
+        // the datagram's as-of holds only without a gap before its reports
+        let as_of = if self.early_reports.is_empty() { as_of } else { self.last_as_of };
         if !ready.is_empty() {
             self.last_as_of = self.last_as_of.max(as_of);
             events.push(LinkEvent::Reports { reports: ready, as_of_slot: as_of });

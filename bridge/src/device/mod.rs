@@ -3,7 +3,7 @@
 //! reports and the link's health to the agent over iceoryx2.
 //!
 //! With no plans coming (the agent not started, or dead) it sends on its default plan and says
-//! so; plans resume when the agent does. One thread: iceoryx2's ports are single-threaded, and
+//! so; plans resume when the agent does. The link's health goes out 20 times a second. One thread: iceoryx2's ports are single-threaded, and
 //! nothing here waits on anything but a short sleep.
 
 pub mod link;
@@ -132,8 +132,8 @@ pub fn run(
     let feedback = ipc::publisher(&feedback_service, &names.link_feedback())?;
     let stats_service = ipc::link_stats_service(&node, &names)?;
     let stats = ipc::publisher(&stats_service, &names.link_stats())?;
-    let mut link = DeviceLink::new(s.link.clone(), psk)
-        .map_err(|source| DeviceError::Socket { addr: s.link.bind, source })?;
+    let mut link =
+        DeviceLink::new(s.link.clone(), psk).map_err(|source| DeviceError::Socket { addr: s.link.bind, source })?;
     if let Ok(a) = link.local_addr() {
         log(&format!("sending from {a} to the twin at {}", s.link.twin));
     }
@@ -297,7 +297,7 @@ pub fn run(
         }
 
         if now >= next_stats {
-            next_stats = now + 100_000_000;
+            next_stats = now + 50_000_000;
             stats_seq += 1;
             let st = link_stats(&link, stats_seq, now, on_default, last_plan_ns, &sum);
             let _ = ipc::send_copy(&stats, st);
@@ -345,7 +345,7 @@ fn link_stats(
     let state = match link.phase() {
         Phase::Connecting => LinkState::Connecting,
         Phase::Probing => LinkState::Probing,
-        Phase::Up if link.twin_silent_ns(now) > 100_000_000 => LinkState::TwinSilent,
+        Phase::Up if link.twin_is_silent(now) => LinkState::TwinSilent,
         Phase::Up => LinkState::Up,
     };
     let e = link.estimate();

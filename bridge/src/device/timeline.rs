@@ -12,6 +12,9 @@ use agent::codesign::sampling::SegmentPlan;
 use rt_core::link::{PlanKind, PolicyId, SamplingPlan, MAX_SAMPLES_PER_SEGMENT, MAX_SEGMENT_LEN_SLOTS};
 use std::collections::VecDeque;
 
+/// How far ahead of the newest frame an event may be, slots.
+const MAX_EVENT_AHEAD: u64 = 1000;
+
 /// A segment the bridge started.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Started {
@@ -77,6 +80,10 @@ pub struct Timeline {
     /// Where the next segment starts (None before the first).
     boundary: Option<u64>,
     plans: VecDeque<(u64, SegmentPlan, PolicyId)>,
+    /// Events for frames not seen yet (the agent can be a frame ahead of the bridge).
+    events: VecDeque<(u64, PolicyId)>,
+    /// The agent's newest plan was an event or a keepalive: no boundaries to keep while it lives.
+    event_mode: bool,
     next_id: u32,
     /// Newest slot seen.
     slot: Option<u64>,
@@ -92,7 +99,16 @@ fn valid_plan(w: u32, n: u32) -> Option<SegmentPlan> {
 impl Timeline {
     /// A timeline whose first segment id is `first_id`.
     pub fn new(cfg: TimelineConfig, first_id: u32) -> Self {
-        Self { cfg, active: None, boundary: None, plans: VecDeque::new(), next_id: first_id, slot: None }
+        Self {
+            cfg,
+            active: None,
+            boundary: None,
+            plans: VecDeque::new(),
+            events: VecDeque::new(),
+            event_mode: false,
+            next_id: first_id,
+            slot: None,
+        }
     }
 
     /// The next segment id.
@@ -136,20 +152,26 @@ impl Timeline {
     pub fn on_plan(&mut self, p: &SamplingPlan, out: &mut Vec<Action>) -> Result<(), PlanRefused> {
         let policy = PolicyId::try_from(p.policy).unwrap_or(PolicyId::Fixed);
         match PlanKind::try_from(p.kind) {
-            Ok(PlanKind::Keepalive) => Ok(()),
+            Ok(PlanKind::Keepalive) => {
+                self.event_mode = true;
+                Ok(())
+            }
             Ok(PlanKind::Event) => {
-                let plan = SegmentPlan::ONE;
-                let seg = Started { id: self.next_id, first_slot: p.first_slot, plan, policy };
-                if self.slot.is_some_and(|s| p.first_slot > s) {
+                self.event_mode = true;
+                let newest = self.slot.unwrap_or(p.first_slot);
+                if p.first_slot > newest + MAX_EVENT_AHEAD || self.events.len() >= 1024 {
                     return Err(PlanRefused::Invalid);
                 }
-                self.next_id = self.next_id.wrapping_add(1);
-                out.push(Action::Start(seg));
-                out.push(Action::Send(Due { segment: seg, index: 0, slot: p.first_slot }));
+                if self.events.back().is_some_and(|(s, _)| p.first_slot <= *s) {
+                    return Err(PlanRefused::Late);
+                }
+                self.events.push_back((p.first_slot, policy));
+                self.send_events(newest, out);
                 Ok(())
             }
             Ok(PlanKind::Segment) => {
                 let plan = valid_plan(p.segment_len_slots, p.samples_per_segment).ok_or(PlanRefused::Invalid)?;
+                self.event_mode = false;
                 let covered = self.boundary.is_some_and(|b| p.first_slot < b);
                 if covered || self.plans.back().is_some_and(|(f, _, _)| p.first_slot <= *f) {
                     return Err(PlanRefused::Late);
@@ -168,7 +190,25 @@ impl Timeline {
     /// The frame of `slot` arrived; `agent_alive` says whether plans are still coming.
     pub fn on_frame(&mut self, slot: u64, agent_alive: bool, out: &mut Vec<Action>) {
         self.slot = Some(slot);
+        self.send_events(slot, out);
         self.advance(slot, !agent_alive, out);
+    }
+
+    /// Sends the events whose frame has arrived.
+    fn send_events(&mut self, slot: u64, out: &mut Vec<Action>) {
+        if self.slot.is_none() {
+            return;
+        }
+        while let Some(&(s, policy)) = self.events.front() {
+            if s > slot {
+                break;
+            }
+            self.events.pop_front();
+            let seg = Started { id: self.next_id, first_slot: s, plan: SegmentPlan::ONE, policy };
+            self.next_id = self.next_id.wrapping_add(1);
+            out.push(Action::Start(seg));
+            out.push(Action::Send(Due { segment: seg, index: 0, slot: s }));
+        }
     }
 
     fn advance(&mut self, slot: u64, agent_silent: bool, out: &mut Vec<Action>) {
@@ -192,6 +232,11 @@ impl Timeline {
                     }
                     self.plans.pop_front();
                     self.start(f, plan, policy, out);
+                }
+                None if self.event_mode && !agent_silent => {
+                    // an event-triggered agent: no segments, and none of the default
+                    self.boundary = None;
+                    return;
                 }
                 None => {
                     let start = match boundary {
@@ -264,7 +309,10 @@ mod tests {
         // nothing for 40 within 3 slots: the default plan from 40 (sent from slot 43 on)
         assert_eq!(starts(&out).last(), Some(&(40, 10, PolicyId::Default)));
         // a plan for 40 now is late
-        assert_eq!(t.on_plan(&SamplingPlan::segment(3, 40, 20, 2, PolicyId::KcTd3, 0.0), &mut out), Err(PlanRefused::Late));
+        assert_eq!(
+            t.on_plan(&SamplingPlan::segment(3, 40, 20, 2, PolicyId::KcTd3, 0.0), &mut out),
+            Err(PlanRefused::Late)
+        );
     }
 
     #[test]
@@ -274,7 +322,15 @@ mod tests {
         for s in 0..35 {
             t.on_frame(s, false, &mut out);
         }
-        assert_eq!(starts(&out), vec![(0, 10, PolicyId::Default), (10, 10, PolicyId::Default), (20, 10, PolicyId::Default), (30, 10, PolicyId::Default)]);
+        assert_eq!(
+            starts(&out),
+            vec![
+                (0, 10, PolicyId::Default),
+                (10, 10, PolicyId::Default),
+                (20, 10, PolicyId::Default),
+                (30, 10, PolicyId::Default)
+            ]
+        );
         assert_eq!(sends(&out).len(), 35, "every reading on the default plan");
         assert_eq!(sends(&out)[0].0, 5, "ids from the first one");
         out.clear();
@@ -292,9 +348,31 @@ mod tests {
         t.on_frame(10, true, &mut out);
         t.on_plan(&SamplingPlan::event(1, 10, PolicyId::Deadband), &mut out).expect("ok");
         assert_eq!(sends(&out), vec![(0, 0, 10)]);
-        assert_eq!(t.on_plan(&SamplingPlan::event(2, 99, PolicyId::Deadband), &mut out), Err(PlanRefused::Invalid), "future");
-        assert_eq!(t.on_plan(&SamplingPlan::segment(3, 20, 10, 11, PolicyId::Fixed, 0.0), &mut out), Err(PlanRefused::Invalid));
-        assert_eq!(t.on_plan(&SamplingPlan::segment(3, 20, 0, 0, PolicyId::Fixed, 0.0), &mut out), Err(PlanRefused::Invalid));
+        // an event for a frame not here yet waits for it; one far ahead is refused
+        t.on_plan(&SamplingPlan::event(2, 11, PolicyId::Deadband), &mut out).expect("ok");
+        assert_eq!(sends(&out), vec![(0, 0, 10)]);
+        t.on_frame(11, true, &mut out);
+        assert_eq!(sends(&out), vec![(0, 0, 10), (1, 0, 11)]);
+        assert_eq!(t.on_plan(&SamplingPlan::event(3, 5000, PolicyId::Deadband), &mut out), Err(PlanRefused::Invalid));
+        // an agent back to events after segment plans gets no default segments between events
+        t.on_plan(&SamplingPlan::segment(4, 12, 5, 5, PolicyId::Fallback, 0.0), &mut out).expect("ok");
+        for s in 12..17 {
+            t.on_frame(s, true, &mut out);
+        }
+        t.on_plan(&SamplingPlan::keepalive(5, PolicyId::Deadband), &mut out).expect("ok");
+        out.clear();
+        for s in 17..40 {
+            t.on_frame(s, true, &mut out);
+        }
+        assert!(out.is_empty(), "{out:?}");
+        assert_eq!(
+            t.on_plan(&SamplingPlan::segment(3, 20, 10, 11, PolicyId::Fixed, 0.0), &mut out),
+            Err(PlanRefused::Invalid)
+        );
+        assert_eq!(
+            t.on_plan(&SamplingPlan::segment(3, 20, 0, 0, PolicyId::Fixed, 0.0), &mut out),
+            Err(PlanRefused::Invalid)
+        );
         let mut bad = SamplingPlan::keepalive(4, PolicyId::Deadband);
         bad.kind = 42;
         assert_eq!(t.on_plan(&bad, &mut out), Err(PlanRefused::Invalid));

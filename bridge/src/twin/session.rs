@@ -6,8 +6,7 @@ use crate::crypto::{Direction, SessionKeys};
 use crate::drops::{DropCounts, DropReason};
 use crate::replay::ReplayWindow;
 use crate::wire::{
-    Body, Feedback, FeedbackMode, Header, MsgType, Probe, ProbeReply, Report, Sample, HEADER_LEN, MAX_DATAGRAM,
-    TAG_LEN,
+    Body, Feedback, FeedbackMode, Header, MsgType, Probe, ProbeReply, Report, Sample, HEADER_LEN, MAX_DATAGRAM, TAG_LEN,
 };
 use agent::codesign::assembler::{ClosedSegment, SampleMeta, SampleVerdict, SegmentAssembler};
 use agent::codesign::display::Display;
@@ -171,8 +170,9 @@ impl<P: Predictor> TwinSession<P> {
         Some(slot + ahead)
     }
 
-    fn as_of(&self, now_slot: u64) -> u64 {
-        self.frontier.map_or(now_slot, |f| f.max(now_slot)) + 1
+    /// Every close effective before this slot has been reported (the slot after the last shown).
+    fn as_of(&self) -> u64 {
+        self.frontier.map_or(0, |f| f + 1)
     }
 
     /// A datagram of this session (header already parsed, address matched).
@@ -204,7 +204,7 @@ impl<P: Predictor> TwinSession<P> {
                         self.reports.iter().skip(from).take(usize::from(r.count).max(1)).copied().collect();
                     for chunk in pack(&wanted) {
                         self.counters.reports_resent += chunk.len() as u64;
-                        let as_of = self.as_of(0);
+                        let as_of = self.as_of();
                         let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
                         out.push(o);
                     }
@@ -225,7 +225,7 @@ impl<P: Predictor> TwinSession<P> {
             self.d_max_us = u64::from(p.d_max_us);
         }
         self.counters.probes += 1;
-        let as_of = self.slot_now(t2).map_or(0, |s| self.as_of(s));
+        let as_of = self.as_of();
         let reply = ProbeReply {
             probe_id: p.probe_id,
             t1_ns: p.t1_ns,
@@ -235,6 +235,7 @@ impl<P: Predictor> TwinSession<P> {
             accepted: self.counters.samples_accepted,
             stale: self.drops.get(DropReason::Stale) as u32,
             duplicates: self.counters.samples_duplicate as u32,
+            next_report_id: self.reports.back().map_or(0, |r| u64::from(r.segment_id) + 1),
         };
         let o = self.seal(&Body::ProbeReply(reply));
         out.push(o);
@@ -315,8 +316,11 @@ impl<P: Predictor> TwinSession<P> {
     ) -> (TickOutcome, Option<crate::viewer::Pose>) {
         let mut outcome = TickOutcome::default();
         let Some(now_slot) = self.slot_now(now_ns) else { return (outcome, None) };
+        // a slot is shown once it is over, so a sample that arrives in slot s shows from s on, as
+        // in the offline environment; a close never changes a slot already shown
+        let show_slot = now_slot.saturating_sub(1);
         let floor = self.frontier.map_or(0, |f| f + 1);
-        let as_of = self.as_of(now_slot);
+        let as_of = self.frontier.map_or(show_slot, |f| f.max(show_slot)) + 1;
         let mut closes = Vec::new();
         if let Some(asm) = self.assembler.as_mut() {
             while let Some(c) = asm.due(now_slot, floor) {
@@ -335,8 +339,7 @@ impl<P: Predictor> TwinSession<P> {
             }
             self.display.push(c);
             // one feedback datagram per close, repeating the last few reports
-            let recent: Vec<Report> =
-                self.reports.iter().rev().take(self.redundancy).rev().copied().collect();
+            let recent: Vec<Report> = self.reports.iter().rev().take(self.redundancy).rev().copied().collect();
             let chunk = pack(&recent).pop().unwrap_or_default();
             let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
             self.counters.feedback_datagrams += 1;
@@ -344,11 +347,11 @@ impl<P: Predictor> TwinSession<P> {
             outcome.feedback_sent += 1;
             out.push(o);
         }
-        if self.frontier.is_some_and(|f| now_slot <= f) {
+        if self.frontier.is_some_and(|f| show_slot <= f) {
             return (outcome, None);
         }
-        self.display.apply_due(now_slot);
-        self.frontier = Some(now_slot);
+        self.display.apply_due(show_slot);
+        self.frontier = Some(show_slot);
         if now_ns < self.next_pose_ns {
             return (outcome, None);
         }
@@ -356,9 +359,9 @@ impl<P: Predictor> TwinSession<P> {
         self.counters.poses += 1;
         let pose = crate::viewer::Pose {
             session_id: self.id,
-            slot: now_slot,
+            slot: show_slot,
             twin_time_ns: now_ns,
-            shown: self.display.peek(now_slot),
+            shown: self.display.peek(show_slot),
             ghost: self.ghost,
             samples_accepted: self.counters.samples_accepted,
         };

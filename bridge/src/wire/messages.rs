@@ -169,6 +169,9 @@ pub struct ProbeReply {
     pub stale: u32,
     /// Samples it dropped as duplicates or late for their segment.
     pub duplicates: u32,
+    /// One past the id of the newest segment it closed (0: none yet): `as_of_slot` holds once the
+    /// device has every report before it.
+    pub next_report_id: u64,
 }
 
 /// Device to twin: send reports again.
@@ -267,7 +270,7 @@ impl Body {
             }
             Body::ProbeReply(p) => {
                 w.u32(p.probe_id).u64(p.t1_ns).u64(p.t2_ns).u64(p.t3_ns).u64(p.as_of_slot);
-                w.u64(p.accepted).u32(p.stale).u32(p.duplicates);
+                w.u64(p.accepted).u32(p.stale).u32(p.duplicates).u64(p.next_report_id);
             }
             Body::ReportRequest(r) => {
                 w.u32(r.from_segment_id).u16(r.count);
@@ -395,10 +398,9 @@ impl Body {
                 accepted: r.u64()?,
                 stale: r.u32()?,
                 duplicates: r.u32()?,
+                next_report_id: r.u64()?,
             }),
-            MsgType::ReportRequest => {
-                Body::ReportRequest(ReportRequest { from_segment_id: r.u32()?, count: r.u16()? })
-            }
+            MsgType::ReportRequest => Body::ReportRequest(ReportRequest { from_segment_id: r.u32()?, count: r.u16()? }),
             MsgType::Close => Body::Close(Close { reason: r.u8()? }),
         };
         if r.remaining() != 0 {
@@ -440,14 +442,33 @@ mod tests {
         let mut arrived = [0u64; 16];
         arrived[0] = 0b101;
         let bodies = vec![
-            Body::Hello(Hello { device_nonce: [7; 32], device_time_ns: 9, feedback: FeedbackMode::Predictions, redundancy: 4 }),
+            Body::Hello(Hello {
+                device_nonce: [7; 32],
+                device_time_ns: 9,
+                feedback: FeedbackMode::Predictions,
+                redundancy: 4,
+            }),
             Body::HelloAck(HelloAck { device_nonce: [7; 32], twin_nonce: [8; 32], twin_time_ns: 10 }),
             Body::Sample(sample()),
             Body::Feedback(Feedback {
                 as_of_slot: 99,
                 reports: vec![
-                    Report { segment_id: 4, effective_delta: 60, n: 3, arrived, mean_delay_10us: 5000, max_delay_10us: 5010 },
-                    Report { segment_id: 5, effective_delta: 0, n: 0, arrived: [0; 16], mean_delay_10us: 0, max_delay_10us: 0 },
+                    Report {
+                        segment_id: 4,
+                        effective_delta: 60,
+                        n: 3,
+                        arrived,
+                        mean_delay_10us: 5000,
+                        max_delay_10us: 5010,
+                    },
+                    Report {
+                        segment_id: 5,
+                        effective_delta: 0,
+                        n: 0,
+                        arrived: [0; 16],
+                        mean_delay_10us: 0,
+                        max_delay_10us: 0,
+                    },
                 ],
             }),
             Body::Prediction(PredictionChunk {
@@ -468,6 +489,7 @@ mod tests {
                 accepted: 6,
                 stale: 7,
                 duplicates: 8,
+                next_report_id: 9,
             }),
             Body::ReportRequest(ReportRequest { from_segment_id: 3, count: 9 }),
             Body::Close(Close { reason: 1 }),

@@ -31,6 +31,34 @@ enum Cmd {
         #[arg(long)]
         json: Option<std::path::PathBuf>,
     },
+    /// The impairment proxy between bridge device and twin (delay, loss, reordering, duplication,
+    /// rate limit; every packet's fate seeded as the offline environment draws it).
+    Proxy {
+        /// The session file (its `[proxy]`).
+        #[arg(long)]
+        config: Option<std::path::PathBuf>,
+        /// Listen here (the device's twin-address).
+        #[arg(long)]
+        listen: Option<String>,
+        /// The twin endpoint.
+        #[arg(long)]
+        twin: Option<String>,
+        /// Seed of the packets' fates.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// One-way delay both ways, ms.
+        #[arg(long)]
+        delay_ms: Option<f64>,
+        /// Loss device to twin (Bernoulli).
+        #[arg(long)]
+        loss: Option<f64>,
+        /// Stop after this long, e.g. 60s.
+        #[arg(long)]
+        duration: Option<String>,
+        /// Write the JSON summary here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
     /// Serve the simulated Panda as an FCI v5 robot (TCP 1337, UDP state stream at 1 kHz) until
     /// Ctrl-C or `--duration`.
     FciServer {
@@ -108,9 +136,74 @@ fn fci_server(
     Ok(())
 }
 
+#[allow(clippy::too_many_arguments)]
+fn proxy(
+    config: Option<std::path::PathBuf>,
+    listen: Option<String>,
+    twin: Option<String>,
+    seed: Option<u64>,
+    delay_ms: Option<f64>,
+    loss: Option<f64>,
+    duration: Option<String>,
+    json: Option<std::path::PathBuf>,
+) -> anyhow::Result<()> {
+    let mut c = match &config {
+        Some(p) => rt_core::config::FileConfig::load(p)?,
+        None => rt_core::config::FileConfig::default(),
+    };
+    let p = &mut c.proxy;
+    if listen.is_some() {
+        p.listen = listen;
+    }
+    if twin.is_some() {
+        p.twin = twin;
+    }
+    if seed.is_some() {
+        p.seed = seed;
+    }
+    if let Some(d) = delay_ms {
+        p.forward.delay_ms = Some(d);
+        p.backward.delay_ms = Some(d);
+    }
+    if loss.is_some() {
+        p.forward.loss = loss;
+    }
+    if duration.is_some() {
+        p.duration = duration;
+    }
+    let s = tools::impair::ProxySettings::from_file_config(&c)?;
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+    }
+    let sum = tools::impair::run(&s, &STOP, &mut |a| {
+        use std::io::Write;
+        let mut o = std::io::stdout().lock();
+        let _ = writeln!(o, "twinsync proxy: listening on {a}, relaying to {} (seed {})", s.twin, s.seed);
+        let _ = o.flush();
+    })?;
+    println!(
+        "twinsync proxy: forward {} in, {} lost, {} delivered; backward {} in, {} lost, {} delivered",
+        sum.forward.received,
+        sum.forward.lost,
+        sum.forward.delivered,
+        sum.backward.received,
+        sum.backward.lost,
+        sum.backward.delivered
+    );
+    if let Some(p) = json {
+        std::fs::write(p, serde_json::to_string_pretty(&sum)?)?;
+    }
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
     let (duration, seed, json) = match Cli::parse().command {
         Cmd::Demo { duration, seed, json } => (duration, seed, json),
+        Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
+            return proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
+        }
         Cmd::FciServer { address, version, seed, priority, duration } => {
             return fci_server(address, version, seed, priority, duration)
         }

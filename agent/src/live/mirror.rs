@@ -1,0 +1,369 @@
+//! The device's re-run of the twin: the segments the bridge started, the twin's receive reports
+//! for them, and the frames the arm really gave, through the same [`Display`] the twin runs. It
+//! says exactly what the twin showed in every slot, and from that e(k) for every segment (and
+//! every window, for the event-triggered sender).
+//!
+//! The display of slot s is final once every close effective at or before s is known: closes
+//! come in segment order and a later segment's close is never effective before its own first
+//! slot, so with the reports of every segment started before s in hand, s is final (and the
+//! twin's "as of" says the same directly).
+
+use crate::codesign::assembler::ClosedSegment;
+use crate::codesign::display::Display;
+use crate::codesign::feedback::ErrorLedger;
+use crate::codesign::predict::Predictor;
+use crate::codesign::reconstruct::Point;
+use crate::codesign::sampling::{Segment, SegmentPlan};
+use crate::codesign::settings::TwinModel;
+use crate::codesign::JOINTS;
+use rt_core::link::{LinkFeedback, PolicyId};
+use std::collections::BTreeMap;
+use std::io::Write;
+
+/// Slots of truth kept.
+const TRUTH: usize = 1 << 16;
+
+/// A segment the bridge started, as the agent tracks it.
+#[derive(Debug, Clone, Copy)]
+pub struct Tracked {
+    /// First slot.
+    pub first_slot: u64,
+    /// Plan.
+    pub plan: SegmentPlan,
+    /// Who chose it.
+    pub policy: PolicyId,
+    /// The epoch it was sent in (0: the link was down).
+    pub epoch: u64,
+    /// Slot when its report arrived.
+    pub reported_at: Option<u64>,
+    /// e(k), once the display over it is final (`Some(NaN)`: unknowable).
+    pub error_deg2: Option<f64>,
+    sum: [f64; JOINTS],
+    count: u32,
+    unknown: bool,
+}
+
+impl Tracked {
+    /// One past its last slot.
+    pub fn end_slot(&self) -> u64 {
+        self.first_slot + u64::from(self.plan.segment_len_slots)
+    }
+
+    /// Slot of its last planned sample.
+    pub fn last_sample_slot(&self) -> u64 {
+        let step = u64::from(self.plan.segment_len_slots / self.plan.samples_per_segment.max(1));
+        self.first_slot + step * u64::from(self.plan.samples_per_segment.saturating_sub(1))
+    }
+}
+
+/// A window's error (event-triggered sender).
+#[derive(Debug, Clone, Copy, Default)]
+struct Window {
+    sum: [f64; JOINTS],
+    count: u32,
+    unknown: bool,
+}
+
+/// The mirror.
+pub struct Mirror {
+    model: TwinModel,
+    display: Display<Box<dyn Predictor>>,
+    epoch: u64,
+    truth: Vec<Option<(u64, [f64; JOINTS])>>,
+    /// Segments by wire id.
+    pub segments: BTreeMap<u64, Tracked>,
+    /// The error ledger of the current epoch (the policy's state).
+    pub ledger: ErrorLedger,
+    first_reported: Option<u64>,
+    next_unreported: Option<u64>,
+    as_of: u64,
+    shown_until: Option<u64>,
+    cursor: Option<u64>,
+    windows: BTreeMap<u64, Window>,
+    window_slots: u64,
+    window_origin: Option<u64>,
+    /// Finished window errors, deg^2 (NaN: unknowable), in order.
+    pub window_errors: Vec<f64>,
+    log: Option<std::io::BufWriter<std::fs::File>>,
+    /// Slots whose display was computed (and logged).
+    pub slots_shown: u64,
+    /// Reports for segments the agent never saw start.
+    pub reports_unknown: u64,
+}
+
+impl core::fmt::Debug for Mirror {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Mirror").field("epoch", &self.epoch).field("shown_until", &self.shown_until).finish()
+    }
+}
+
+/// One record of the display log: slot (u64), valid (u8) and 7 bytes of padding, what the twin
+/// showed (7 x f64, zero when not valid) and the truth (7 x f64), all little-endian: 128 bytes.
+pub const DISPLAY_RECORD: usize = 128;
+
+impl Mirror {
+    /// A mirror of the twin of `model`; `window_slots` for the window errors; the display log
+    /// goes to `log` if given.
+    pub fn new(model: TwinModel, window_slots: u32, log: Option<std::fs::File>) -> Self {
+        let display = Display::new(model.cfg, model.predictor());
+        Self {
+            model,
+            display,
+            epoch: 0,
+            truth: vec![None; TRUTH],
+            segments: BTreeMap::new(),
+            ledger: ErrorLedger::new(0),
+            first_reported: None,
+            next_unreported: None,
+            as_of: 0,
+            shown_until: None,
+            cursor: None,
+            windows: BTreeMap::new(),
+            window_slots: u64::from(window_slots.max(1)),
+            window_origin: None,
+            window_errors: Vec::new(),
+            log: log.map(std::io::BufWriter::new),
+            slots_shown: 0,
+            reports_unknown: 0,
+        }
+    }
+
+    /// The epoch mirrored.
+    pub fn epoch(&self) -> u64 {
+        self.epoch
+    }
+
+    /// A frame: the truth of `slot`.
+    pub fn on_frame(&mut self, slot: u64, q: [f64; JOINTS]) {
+        self.truth[slot as usize % TRUTH] = Some((slot, q));
+        self.window_origin.get_or_insert(slot);
+    }
+
+    fn truth(&self, slot: u64) -> Option<[f64; JOINTS]> {
+        self.truth[slot as usize % TRUTH].filter(|(s, _)| *s == slot).map(|(_, q)| q)
+    }
+
+    fn reset(&mut self, epoch: u64) {
+        self.epoch = epoch;
+        self.display = Display::new(self.model.cfg, self.model.predictor());
+        self.first_reported = None;
+        self.next_unreported = None;
+        self.shown_until = None;
+        self.as_of = 0;
+    }
+
+    /// A segment started (feedback `SegmentStarted`).
+    pub fn on_started(&mut self, fb: &LinkFeedback) {
+        let plan = SegmentPlan { segment_len_slots: fb.segment_len_slots, samples_per_segment: fb.samples_per_segment };
+        self.segments.insert(
+            fb.segment_id,
+            Tracked {
+                first_slot: fb.first_slot,
+                plan,
+                policy: PolicyId::try_from(fb.policy).unwrap_or(PolicyId::Fixed),
+                epoch: fb.epoch,
+                reported_at: None,
+                error_deg2: None,
+                sum: [0.0; JOINTS],
+                count: 0,
+                unknown: false,
+            },
+        );
+        if fb.epoch == self.epoch && self.first_reported.is_some() {
+            self.ledger.segment(fb.segment_id, fb.first_slot + u64::from(fb.segment_len_slots));
+        }
+        // keep a bounded history
+        while self.segments.len() > 200_000 {
+            self.segments.pop_first();
+        }
+    }
+
+    /// A segment's report (feedback `SegmentClosed`) received in slot `now_slot`.
+    pub fn on_closed(&mut self, fb: &LinkFeedback, now_slot: u64) {
+        if fb.epoch != self.epoch {
+            self.reset(fb.epoch);
+        }
+        let Some(t) = self.segments.get_mut(&fb.segment_id) else {
+            self.reports_unknown += 1;
+            return;
+        };
+        t.reported_at = Some(now_slot);
+        let t = *t;
+        if self.first_reported.is_none() {
+            self.first_reported = Some(fb.segment_id);
+            self.ledger = ErrorLedger::new(fb.segment_id);
+            self.shown_until = Some(t.first_slot);
+            self.cursor = Some(fb.segment_id);
+            for (id, s) in self.segments.range(fb.segment_id..) {
+                self.ledger.segment(*id, s.end_slot());
+            }
+        }
+        self.ledger.report(fb.segment_id, now_slot);
+        self.next_unreported = Some(fb.segment_id + 1);
+        self.as_of = self.as_of.max(fb.as_of_slot);
+        let segment = Segment { index: fb.segment_id, start_slot: t.first_slot, plan: t.plan };
+        let step = u64::from(t.plan.segment_len_slots / t.plan.samples_per_segment.max(1));
+        let mut points = Vec::new();
+        let mut arrived = Vec::with_capacity(t.plan.samples_per_segment as usize);
+        for i in 0..t.plan.samples_per_segment {
+            let a = fb.sample_arrived(i);
+            arrived.push(a);
+            if a {
+                let slot = t.first_slot + step * u64::from(i);
+                // the twin has the f32 the wire carried: so does the mirror
+                if let Some(q) = self.truth(slot) {
+                    points.push(Point { slot, q: q.map(|v| f64::from(v as f32)) });
+                }
+            }
+        }
+        let known = !points.is_empty();
+        self.display.push(ClosedSegment { segment, known, points, arrived, effective_slot: fb.effective_slot });
+    }
+
+    /// The twin's as-of (feedback `AsOf`).
+    pub fn on_as_of(&mut self, fb: &LinkFeedback) {
+        if fb.epoch == self.epoch {
+            self.as_of = self.as_of.max(fb.as_of_slot);
+        }
+    }
+
+    /// The oldest segment of this epoch without a report, if any.
+    pub fn oldest_unreported(&self) -> Option<(u64, Tracked)> {
+        let from = self.next_unreported.or(self.first_reported)?;
+        self.segments.range(from..).next().map(|(id, t)| (*id, *t)).filter(|(_, t)| t.epoch == self.epoch)
+    }
+
+    /// How far the final display is behind the frame of `slot`, slots (`None` before the first
+    /// report of the session).
+    pub fn display_lag(&self, slot: u64) -> Option<u64> {
+        self.shown_until.map(|s| slot.saturating_sub(s))
+    }
+
+    /// Computes the display for every slot now final, up to the newest frame `newest_slot`.
+    pub fn advance(&mut self, newest_slot: u64) {
+        let Some(mut s) = self.shown_until else { return };
+        let blocked = self.oldest_unreported().map_or(newest_slot + 1, |(_, t)| t.first_slot.min(newest_slot + 1));
+        let until = blocked.max(self.as_of).min(newest_slot + 1);
+        while s < until {
+            let shown = self.display.show(s);
+            let truth = self.truth(s);
+            self.log_slot(s, shown, truth);
+            self.account(s, shown, truth);
+            s += 1;
+            self.slots_shown += 1;
+        }
+        self.shown_until = Some(s);
+    }
+
+    fn log_slot(&mut self, s: u64, shown: Option<[f64; JOINTS]>, truth: Option<[f64; JOINTS]>) {
+        let Some(w) = self.log.as_mut() else { return };
+        let mut rec = [0u8; DISPLAY_RECORD];
+        rec[..8].copy_from_slice(&s.to_le_bytes());
+        rec[8] = u8::from(shown.is_some()) | (u8::from(truth.is_some()) << 1);
+        for (j, v) in shown.unwrap_or([0.0; JOINTS]).iter().enumerate() {
+            rec[16 + 8 * j..24 + 8 * j].copy_from_slice(&v.to_le_bytes());
+        }
+        for (j, v) in truth.unwrap_or([0.0; JOINTS]).iter().enumerate() {
+            rec[72 + 8 * j..80 + 8 * j].copy_from_slice(&v.to_le_bytes());
+        }
+        if w.write_all(&rec).is_err() {
+            self.log = None;
+        }
+    }
+
+    fn account(&mut self, s: u64, shown: Option<[f64; JOINTS]>, truth: Option<[f64; JOINTS]>) {
+        let sq = match (shown, truth) {
+            (Some(a), Some(b)) => Some(core::array::from_fn::<f64, JOINTS, _>(|j| (a[j] - b[j]).to_degrees().powi(2))),
+            _ => None,
+        };
+        // the segment holding s (segments are in slot order)
+        let mut id = self.cursor.unwrap_or(0);
+        while let Some(t) = self.segments.get(&id) {
+            if s < t.end_slot() {
+                break;
+            }
+            id += 1;
+        }
+        self.cursor = Some(id);
+        let finished = if let Some(t) = self.segments.get_mut(&id).filter(|t| s >= t.first_slot) {
+            match sq {
+                Some(e) => {
+                    for j in 0..JOINTS {
+                        t.sum[j] += e[j];
+                    }
+                    t.count += 1;
+                }
+                None => t.unknown = true,
+            }
+            (s + 1 == t.end_slot()).then(|| {
+                let e = if t.unknown || t.count == 0 {
+                    f64::NAN
+                } else {
+                    t.sum.iter().sum::<f64>() / (JOINTS as f64 * f64::from(t.count))
+                };
+                t.error_deg2 = Some(e);
+                e
+            })
+        } else {
+            None
+        };
+        if let Some(e) = finished {
+            self.ledger.error(id, e.is_finite().then_some(e));
+        }
+        // windows from the first frame
+        let origin = self.window_origin.unwrap_or(s);
+        if s >= origin {
+            let k = (s - origin) / self.window_slots;
+            let w = self.windows.entry(k).or_default();
+            match sq {
+                Some(e) => {
+                    for j in 0..JOINTS {
+                        w.sum[j] += e[j];
+                    }
+                    w.count += 1;
+                }
+                None => w.unknown = true,
+            }
+            if (s - origin + 1).is_multiple_of(self.window_slots) {
+                if let Some(w) = self.windows.remove(&k) {
+                    let e = if w.unknown || w.count == 0 {
+                        f64::NAN
+                    } else {
+                        w.sum.iter().sum::<f64>() / (JOINTS as f64 * f64::from(w.count))
+                    };
+                    self.window_errors.push(e);
+                }
+            }
+        }
+    }
+
+    /// Flushes the display log.
+    pub fn flush(&mut self) {
+        if let Some(w) = self.log.as_mut() {
+            let _ = w.flush();
+        }
+    }
+}
+
+/// One record of a display log: the slot, what the twin showed (if anything) and the truth (if
+/// the frame was seen).
+pub type DisplayRecord = (u64, Option<[f64; JOINTS]>, Option<[f64; JOINTS]>);
+
+/// Reads a display log.
+pub fn read_display_log(bytes: &[u8]) -> Vec<DisplayRecord> {
+    bytes
+        .chunks_exact(DISPLAY_RECORD)
+        .map(|r| {
+            let f = |at: usize| -> [f64; JOINTS] {
+                core::array::from_fn(|j| {
+                    let mut b = [0u8; 8];
+                    b.copy_from_slice(&r[at + 8 * j..at + 8 * j + 8]);
+                    f64::from_le_bytes(b)
+                })
+            };
+            let mut s = [0u8; 8];
+            s.copy_from_slice(&r[..8]);
+            (u64::from_le_bytes(s), (r[8] & 1 != 0).then(|| f(16)), (r[8] & 2 != 0).then(|| f(72)))
+        })
+        .collect()
+}

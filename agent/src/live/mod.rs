@@ -1,0 +1,472 @@
+//! `agent run`: the co-design live. Follows the frames, publishes the plan of each next segment
+//! (or, for the deadband sender, each reading to send), and re-runs the twin from its receive
+//! reports to know e(k) exactly as the twin showed it ([`mirror`]). The policy's state is e(k)
+//! as the device knows it when the reports are in ([`crate::codesign::feedback::ErrorLedger`],
+//! the same rule as the offline environment's).
+//!
+//! When the twin's feedback stops (a report overdue, the twin silent, no session), the agent
+//! falls back to a safe plan and says so; when feedback returns, the policy resumes.
+
+pub mod mirror;
+pub mod policy;
+
+use crate::codesign::settings::TwinModel;
+use crate::policy::deadband::DeadbandSender;
+use crate::policy::onnx_actor::OnnxActor;
+use mirror::Mirror;
+use policy::LivePolicy;
+use rt_core::config::{ConfigError, FileConfig};
+use rt_core::ipc::{self, ServiceNames};
+use rt_core::link::{FeedbackKind, LinkState, LinkStats, PolicyId, SamplingPlan};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::time::Duration;
+
+use crate::codesign::sampling::SegmentPlan;
+
+/// Validated settings of the live agent.
+#[derive(Debug)]
+pub struct AgentSettings {
+    /// The policy.
+    pub policy: LivePolicy,
+    /// The bound on the average error, deg^2, if known.
+    pub bound_deg2: Option<f64>,
+    /// The twin the agent mirrors (the same `[twin]` the endpoint runs).
+    pub twin: TwinModel,
+    /// The safe plan.
+    pub fallback: SegmentPlan,
+    /// Slack on a report's due time.
+    pub feedback_slack_slots: u64,
+    /// Plans go out this many slots before their segment.
+    pub lead_slots: u64,
+    /// Window of the deadband's errors.
+    pub error_window_slots: u32,
+    /// Stop after this many slots of frames.
+    pub max_slots: Option<u64>,
+    /// Stop when no frame came for this long after the first.
+    pub idle_exit: Option<Duration>,
+    /// The display log.
+    pub display_log: Option<PathBuf>,
+    /// iceoryx2 service prefix.
+    pub service_prefix: String,
+}
+
+fn invalid(key: &'static str, message: impl Into<String>) -> ConfigError {
+    ConfigError::Invalid { key, message: message.into() }
+}
+
+impl AgentSettings {
+    /// From the session file's `[agent]` and `[twin]` (flags already merged).
+    pub fn from_file_config(c: &FileConfig) -> Result<Self, ConfigError> {
+        let a = &c.agent;
+        let twin = TwinModel::from_section(&c.twin)?;
+        let policy = match a.policy.as_deref().unwrap_or("kc-td3") {
+            "kc-td3" => {
+                let path = a.model.clone().unwrap_or_else(|| "models/kc-td3-actor-star-bound-1_8.onnx".into());
+                LivePolicy::KcTd3(OnnxActor::load(&path).map_err(|e| invalid("agent.model", e.to_string()))?)
+            }
+            "fixed" => {
+                let (w, n) = (a.w.unwrap_or(70), a.n.unwrap_or(2));
+                LivePolicy::Fixed(SegmentPlan::new(w, n).map_err(|e| invalid("agent.n", e.to_string()))?)
+            }
+            "baseline" => LivePolicy::Baseline,
+            "deadband" => {
+                let t = a.threshold_deg.unwrap_or(0.3);
+                if !(t.is_finite() && t > 0.0) {
+                    return Err(invalid("agent.threshold-deg", format!("must be positive, got {t}")));
+                }
+                LivePolicy::Deadband { threshold_deg: t, sender: None }
+            }
+            other => {
+                return Err(invalid("agent.policy", format!("`{other}`: use kc-td3, fixed, deadband or baseline")))
+            }
+        };
+        let bound_deg2 = a.bound_deg2.or(policy.trained_bound_deg2());
+        if let Some(b) = bound_deg2 {
+            if !(b.is_finite() && b > 0.0) {
+                return Err(invalid("agent.bound-deg2", format!("must be positive, got {b}")));
+            }
+        }
+        let fallback = SegmentPlan::new(a.fallback_w.unwrap_or(50), a.fallback_n.unwrap_or(50))
+            .map_err(|e| invalid("agent.fallback-n", e.to_string()))?;
+        let slack = a.feedback_slack_ms.unwrap_or(30.0);
+        if !(slack.is_finite() && (0.0..=10_000.0).contains(&slack)) {
+            return Err(invalid("agent.feedback-slack-ms", format!("must be within 0..=10000, got {slack}")));
+        }
+        let idle = a.idle_exit_ms.unwrap_or(2000.0);
+        if !(idle.is_finite() && idle >= 0.0) {
+            return Err(invalid("agent.idle-exit-ms", format!("must be non-negative, got {idle}")));
+        }
+        Ok(Self {
+            policy,
+            bound_deg2,
+            twin,
+            fallback,
+            feedback_slack_slots: slack.ceil() as u64,
+            lead_slots: u64::from(a.lead_slots.unwrap_or(2).min(1000)),
+            error_window_slots: a.error_window_slots.unwrap_or(100).max(1),
+            max_slots: a.max_slots,
+            idle_exit: (idle > 0.0).then(|| Duration::from_secs_f64(idle / 1e3)),
+            display_log: a.display_log.clone(),
+            service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
+        })
+    }
+}
+
+/// Why the agent could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum AgentError {
+    /// iceoryx2.
+    #[error(transparent)]
+    Ipc(#[from] ipc::IpcError),
+    /// The display log.
+    #[error("cannot write the display log {path}: {source}")]
+    Log {
+        /// File.
+        path: PathBuf,
+        /// Cause.
+        source: std::io::Error,
+    },
+}
+
+/// One segment in the summary.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct SegmentRow {
+    /// First slot.
+    pub first_slot: u64,
+    /// W.
+    pub w: u32,
+    /// n.
+    pub n: u32,
+    /// Who chose it.
+    pub policy: &'static str,
+    /// e(k), deg^2 (null: not known).
+    pub error_deg2: Option<f64>,
+    /// The state the plan was chosen on (e(j) as the device knew it), deg^2 (null: the bridge's
+    /// default, or no state yet).
+    pub state_deg2: Option<f64>,
+}
+
+/// The summary at exit (`--json`).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct AgentSummary {
+    /// The policy.
+    pub policy: &'static str,
+    /// Frames seen.
+    pub frames: u64,
+    /// First and last slot seen.
+    pub slots: (u64, u64),
+    /// The first slot of the first segment the agent planned (where the measured span starts).
+    pub first_planned_slot: Option<u64>,
+    /// Load over the agent's segments: mean of n/W over segments (the paper's; the deadband:
+    /// readings sent per slot).
+    pub load: f64,
+    /// Readings sent per slot over the measured span (one load for every policy).
+    pub packets_per_slot: f64,
+    /// Mean of the known per-segment (deadband: per-window) errors, deg^2.
+    pub avg_error_deg2: f64,
+    /// Segments (windows) whose error is known / counted.
+    pub errors_known: usize,
+    /// Segments (windows) counted.
+    pub errors_counted: usize,
+    /// The bound, deg^2.
+    pub bound_deg2: Option<f64>,
+    /// Whether the average error is at most the bound.
+    pub constraint_met: Option<bool>,
+    /// Plans published.
+    pub plans_published: u64,
+    /// Times the agent fell back to the safe plan.
+    pub fallbacks: u64,
+    /// Slots planned on the safe plan.
+    pub fallback_slots: u64,
+    /// Segments the bridge ran on its default plan.
+    pub default_segments: u64,
+    /// Twin sessions seen.
+    pub epochs: u64,
+    /// Slots whose display the agent computed.
+    pub slots_shown: u64,
+    /// Every segment counted.
+    pub segments: Vec<SegmentRow>,
+    /// Window errors (deadband), deg^2.
+    pub window_errors_deg2: Vec<f64>,
+    /// (slot, reason) of each fallback, and the slot each ended.
+    pub fallback_log: Vec<(u64, String)>,
+}
+
+/// The display may lag the frames by D_max, a round trip and the slack, plus this much (a
+/// long segment), before the feedback counts as missing.
+const MAX_LAG_SEGMENT_SLOTS: u64 = 100;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    Policy,
+    Fallback,
+}
+
+/// Runs the agent until `stop`, `max_slots` or the frames stop.
+pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Result<AgentSummary, AgentError> {
+    let AgentSettings { mut policy, .. } = s;
+    let names = ServiceNames::new(&s.service_prefix);
+    let node = ipc::create_node("twinsync-agent")?;
+    let frames = ipc::frame_subscriber(&node, &names, ipc::FRAME_BUFFER_MAX)?;
+    let plan_service = ipc::sampling_plan_service(&node, &names)?;
+    let plans = ipc::publisher(&plan_service, &names.sampling_plans())?;
+    let fb_service = ipc::link_feedback_service(&node, &names)?;
+    let feedback = ipc::subscriber(&fb_service, &names.link_feedback(), 4096)?;
+    let stats_service = ipc::link_stats_service(&node, &names)?;
+    let stats_sub = ipc::subscriber(&stats_service, &names.link_stats(), 16)?;
+    let log_file = match &s.display_log {
+        Some(p) => Some(std::fs::File::create(p).map_err(|source| AgentError::Log { path: p.clone(), source })?),
+        None => None,
+    };
+    let mut mirror = Mirror::new(s.twin.clone(), s.error_window_slots, log_file);
+    let mut link = LinkStats::default();
+    let mut seq = 0u64;
+    let mut publish = |p: SamplingPlan| {
+        seq += 1;
+        let _ = ipc::send_copy(&plans, SamplingPlan { seq, issued_ns: now_ns(), ..p });
+    };
+    let mut sum = AgentSummary {
+        policy: policy.name(),
+        frames: 0,
+        slots: (0, 0),
+        first_planned_slot: None,
+        load: 0.0,
+        packets_per_slot: 0.0,
+        avg_error_deg2: f64::NAN,
+        errors_known: 0,
+        errors_counted: 0,
+        bound_deg2: s.bound_deg2,
+        constraint_met: None,
+        plans_published: 0,
+        fallbacks: 0,
+        fallback_slots: 0,
+        default_segments: 0,
+        epochs: 0,
+        slots_shown: 0,
+        segments: Vec::new(),
+        window_errors_deg2: Vec::new(),
+        fallback_log: Vec::new(),
+    };
+    let mut newest: Option<u64> = None;
+    let mut next_first: Option<u64> = None;
+    let mut last_frame_ns = 0u64;
+    let mut last_keepalive_slot = 0u64;
+    let mut mode = Mode::Policy;
+    let mut twin_silent = false;
+    let mut epoch_seen = 0u64;
+    let mut states: std::collections::HashMap<u64, f64> = std::collections::HashMap::new();
+    loop {
+        let now = now_ns();
+        if stop.load(Relaxed) {
+            break;
+        }
+        if let Some(idle) = s.idle_exit {
+            if last_frame_ns > 0 && now - last_frame_ns > idle.as_nanos() as u64 {
+                log("the frames stopped: exiting");
+                break;
+            }
+        }
+        if s.max_slots.is_some_and(|m| sum.frames >= m) {
+            break;
+        }
+        while let Ok(Some(st)) = stats_sub.receive() {
+            link = *st.payload();
+        }
+        // the link's feedback
+        let now_slot = newest.unwrap_or(0);
+        for _ in 0..8192 {
+            let Ok(Some(fb)) = feedback.receive() else { break };
+            let fb = *fb.payload();
+            match FeedbackKind::try_from(fb.kind) {
+                Ok(FeedbackKind::SegmentStarted) => {
+                    mirror.on_started(&fb);
+                    if fb.policy == PolicyId::Default as u32 {
+                        sum.default_segments += 1;
+                        // the bridge ran its default: the next plan is for the slot after it
+                        let end = fb.first_slot + u64::from(fb.segment_len_slots);
+                        if !policy.is_event_triggered() || mode == Mode::Fallback {
+                            next_first = Some(next_first.map_or(end, |n| n.max(end)));
+                        }
+                    }
+                }
+                Ok(FeedbackKind::SegmentClosed) => {
+                    if fb.epoch != epoch_seen {
+                        epoch_seen = fb.epoch;
+                        sum.epochs += 1;
+                    }
+                    mirror.on_closed(&fb, now_slot);
+                    twin_silent = false;
+                }
+                Ok(FeedbackKind::AsOf) => mirror.on_as_of(&fb),
+                Ok(FeedbackKind::TwinSilent) => twin_silent = true,
+                Ok(FeedbackKind::TwinSession) => twin_silent = false,
+                Err(_) => {}
+            }
+        }
+        // the frames
+        for _ in 0..ipc::FRAME_BUFFER_MAX {
+            let Ok(Some(f)) = frames.receive() else { break };
+            let f = *f.payload();
+            last_frame_ns = now;
+            sum.frames += 1;
+            if newest.is_none() {
+                sum.slots.0 = f.seq;
+                log(&format!("first frame: slot {}", f.seq));
+            }
+            newest = Some(newest.map_or(f.seq, |n| n.max(f.seq)));
+            sum.slots.1 = f.seq;
+            mirror.on_frame(f.seq, f.q_rad);
+            let slot = f.seq;
+
+            // feedback missing?
+            let stats_age = now.saturating_sub(link.stamp_ns);
+            let d_max = link.d_max_us.div_ceil(1000).max(1);
+            let one_way = link.one_way_us.div_ceil(1000);
+            let lag_limit = d_max + 2 * one_way + s.feedback_slack_slots + MAX_LAG_SEGMENT_SLOTS;
+            let lag = mirror.display_lag(slot);
+            let reason = if link.seq == 0 && slot.saturating_sub(sum.slots.0) > 1000 {
+                Some("no word from the bridge device".to_string())
+            } else if link.seq > 0 && stats_age > 1_000_000_000 {
+                Some(format!("no word from the bridge device for {} ms", stats_age / 1_000_000))
+            } else if twin_silent || link.state == LinkState::TwinSilent as u32 {
+                Some("the twin is silent".to_string())
+            } else if link.seq > 0 && (link.state != LinkState::Up as u32 || link.epoch == 0) {
+                Some("no session with the twin".to_string())
+            } else if lag.is_some_and(|l| l > lag_limit) {
+                Some(format!("the twin's reports are {} ms behind", lag.unwrap_or(0)))
+            } else {
+                None
+            };
+            match (mode, reason) {
+                (Mode::Policy, Some(r)) => {
+                    mode = Mode::Fallback;
+                    if let LivePolicy::Deadband { sender, .. } = &mut policy {
+                        // its model of the twin is void once the twin gets something else
+                        *sender = None;
+                    }
+                    sum.fallbacks += 1;
+                    log(&format!(
+                        "slot {slot}: {r}: falling back to the safe plan (W = {}, n = {})",
+                        s.fallback.segment_len_slots, s.fallback.samples_per_segment
+                    ));
+                    sum.fallback_log.push((slot, r));
+                }
+                (Mode::Fallback, None) => {
+                    mode = Mode::Policy;
+                    log(&format!("slot {slot}: the twin's feedback is back: {} resumes", policy.name()));
+                    sum.fallback_log.push((slot, "resumed".into()));
+                }
+                _ => {}
+            }
+
+            if policy.is_event_triggered() && mode == Mode::Policy {
+                next_first = None;
+                let LivePolicy::Deadband { threshold_deg, sender } = &mut policy else { unreachable!() };
+                match sender {
+                    None => {
+                        *sender =
+                            Some(DeadbandSender::new(s.twin.cfg, s.twin.predictor(), *threshold_deg, slot, f.q_rad));
+                        // the start reading, so the twin can anchor
+                        publish(SamplingPlan::event(0, slot, PolicyId::Deadband));
+                        sum.plans_published += 1;
+                        sum.first_planned_slot.get_or_insert(slot);
+                        last_keepalive_slot = slot;
+                    }
+                    Some(d) => {
+                        if d.on_reading(slot, &f.q_rad) {
+                            publish(SamplingPlan::event(0, slot, PolicyId::Deadband));
+                            sum.plans_published += 1;
+                            last_keepalive_slot = slot;
+                        } else if slot >= last_keepalive_slot + 20 {
+                            publish(SamplingPlan::keepalive(0, PolicyId::Deadband));
+                            last_keepalive_slot = slot;
+                        }
+                    }
+                }
+                continue;
+            }
+            // segment plans: the next one goes out `lead` slots before it starts; the first waits
+            // for the link's N_min (the bridge's first statistics)
+            if next_first.is_none() && link.seq == 0 {
+                continue;
+            }
+            let first = *next_first.get_or_insert(slot + s.lead_slots);
+            if slot + s.lead_slots >= first {
+                let state = mirror.ledger.state_at(slot).map_or(0.0, |(_, e)| e);
+                let (plan, id) = match mode {
+                    Mode::Policy => (policy.plan(state, link.n_min.max(1)), policy.id()),
+                    Mode::Fallback => (s.fallback, PolicyId::Fallback),
+                };
+                if mode == Mode::Fallback {
+                    sum.fallback_slots += u64::from(plan.segment_len_slots);
+                }
+                publish(SamplingPlan::segment(0, first, plan.segment_len_slots, plan.samples_per_segment, id, state));
+                sum.plans_published += 1;
+                sum.first_planned_slot.get_or_insert(first);
+                states.insert(first, state);
+                next_first = Some(first + u64::from(plan.segment_len_slots));
+            }
+        }
+        if let Some(n) = newest {
+            mirror.advance(n);
+        }
+        std::thread::sleep(Duration::from_micros(200));
+    }
+    mirror.flush();
+    finish(&mut sum, &mirror, policy.is_event_triggered(), s.bound_deg2, &states);
+    Ok(sum)
+}
+
+fn finish(
+    sum: &mut AgentSummary,
+    mirror: &Mirror,
+    event_triggered: bool,
+    bound: Option<f64>,
+    states: &std::collections::HashMap<u64, f64>,
+) {
+    sum.slots_shown = mirror.slots_shown;
+    let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
+    let end = sum.slots.1 + 1;
+    let counted: Vec<_> =
+        mirror.segments.values().filter(|t| t.first_slot >= start && t.end_slot() <= end).copied().collect();
+    sum.segments = counted
+        .iter()
+        .map(|t| SegmentRow {
+            first_slot: t.first_slot,
+            w: t.plan.segment_len_slots,
+            n: t.plan.samples_per_segment,
+            policy: t.policy.name(),
+            error_deg2: t.error_deg2.filter(|e| e.is_finite()),
+            state_deg2: states.get(&t.first_slot).copied(),
+        })
+        .collect();
+    let sent: u64 = counted.iter().map(|t| u64::from(t.plan.samples_per_segment)).sum();
+    sum.packets_per_slot = sent as f64 / (end.saturating_sub(start)).max(1) as f64;
+    let errors: Vec<f64> = if event_triggered {
+        sum.window_errors_deg2 = mirror.window_errors.clone();
+        sum.errors_counted = mirror.window_errors.len();
+        mirror.window_errors.iter().copied().filter(|e| e.is_finite()).collect()
+    } else {
+        sum.errors_counted = sum.segments.len();
+        sum.segments.iter().filter_map(|r| r.error_deg2).collect()
+    };
+    sum.load = if event_triggered {
+        sum.packets_per_slot
+    } else {
+        counted.iter().map(|t| t.plan.load()).sum::<f64>() / counted.len().max(1) as f64
+    };
+    sum.errors_known = errors.len();
+    if !errors.is_empty() {
+        sum.avg_error_deg2 = errors.iter().sum::<f64>() / errors.len() as f64;
+    }
+    sum.constraint_met = bound.filter(|_| !errors.is_empty()).map(|b| sum.avg_error_deg2 <= b);
+}
+
+/// `CLOCK_MONOTONIC`, ns (the clock of the frames' stamps and of the bridge's statistics).
+pub fn now_ns() -> u64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own; CLOCK_MONOTONIC always exists.
+    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}

@@ -1,0 +1,305 @@
+//! A whole live session for the tests: the twin endpoint, the impairment proxy, the bridge
+//! device, the agent and rt-core as separate processes (the workspace's own binaries), wired by
+//! one session file on loopback addresses of their own, and the reference viewer receiver.
+
+use crate::ChildLines;
+use std::io::Write;
+use std::net::{SocketAddr, UdpSocket};
+use std::os::unix::fs::OpenOptionsExt;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// A binary of the workspace, built beside the test (`target/<profile>/NAME`).
+pub fn bin(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap_or_default();
+    let dir = exe.parent().and_then(Path::parent).map(Path::to_path_buf).unwrap_or_default();
+    let p = dir.join(name);
+    assert!(p.is_file(), "{} is not built (cargo build --workspace --bins)", p.display());
+    p
+}
+
+/// The workspace root.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// A loopback address of this test alone (127.x.y.z from the test name and the process id).
+pub fn loopback(test: &str) -> std::net::Ipv4Addr {
+    let h = test.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
+    let pid = u64::from(std::process::id());
+    std::net::Ipv4Addr::new(127, 20 + (h % 200) as u8, 1 + (pid % 250) as u8, 1 + ((pid / 250 + h / 200) % 250) as u8)
+}
+
+/// A scratch folder for one test.
+pub fn scratch(test: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("twinsync-live-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap_or_else(|e| panic!("cannot create {}: {e}", d.display()));
+    d
+}
+
+/// Writes a fresh key (mode 600) to `dir/key`.
+pub fn key(dir: &Path) -> PathBuf {
+    let p = dir.join("key");
+    let mut f = std::fs::OpenOptions::new().write(true).create_new(true).mode(0o600).open(&p).expect("key file");
+    let bytes: Vec<u8> = (0..32).map(|i| (i as u8).wrapping_mul(37).wrapping_add(std::process::id() as u8)).collect();
+    let hex: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
+    writeln!(f, "{hex}").expect("write key");
+    p
+}
+
+/// The addresses of one session.
+#[derive(Debug, Clone)]
+pub struct Addresses {
+    /// The twin endpoint.
+    pub twin: SocketAddr,
+    /// The proxy (where the device sends).
+    pub proxy: SocketAddr,
+    /// The reference viewer.
+    pub viewer: SocketAddr,
+}
+
+impl Addresses {
+    /// Addresses on this test's loopback address.
+    pub fn new(test: &str) -> Self {
+        let ip = loopback(test);
+        Self {
+            twin: SocketAddr::from((ip, 47100)),
+            proxy: SocketAddr::from((ip, 47101)),
+            viewer: SocketAddr::from((ip, 47102)),
+        }
+    }
+}
+
+/// The session file of a live test: `extra` is appended (the `[agent]` section and any more).
+/// rt-core runs at SCHED_FIFO 80 as in production (as root; it falls back to the normal
+/// scheduler and says so otherwise): under the normal scheduler this VM's stalls lose states,
+/// and the arm's path then jumps between consecutive slots. A stall long enough to stop the arm
+/// (communication_constraints_violation) is recovered from, up to five times, as on the bench.
+pub fn session_file(
+    dir: &Path,
+    test: &str,
+    a: &Addresses,
+    duration: &str,
+    seed: u64,
+    channel: &str,
+    extra: &str,
+) -> PathBuf {
+    let key = key(dir);
+    let text = format!(
+        r#"[session]
+duration = "{duration}"
+seed = {seed}
+source = "star"
+[rt]
+priority = 80
+lock-memory = false
+[control]
+auto-recover = 5
+[ipc]
+service-prefix = "{prefix}"
+[link]
+twin-address = "{proxy}"
+key-file = "{key}"
+# D_max covers this VM's scheduling spikes too (a sample held up in the proxy or the twin by a
+# stall would be stale, a loss the offline channel does not have)
+d-max-margin-ms = 10
+# and the twin counts as silent only after 300 ms (the fault tests use the default, 75 ms)
+twin-silence-ms = 300
+[twin]
+listen = "{twin}"
+viewers = ["{viewer}"]
+[proxy]
+listen = "{proxy}"
+twin = "{twin}"
+seed = {seed}
+{channel}
+{extra}
+"#,
+        prefix = crate::prefix(test),
+        proxy = a.proxy,
+        twin = a.twin,
+        viewer = a.viewer,
+        key = key.display(),
+    );
+    let p = dir.join("session.toml");
+    std::fs::write(&p, text).expect("session file");
+    p
+}
+
+/// Poses received by the reference viewer, with the raw bytes' decoded value.
+#[derive(Debug, Default)]
+pub struct Viewer {
+    /// Every pose.
+    pub poses: Arc<Mutex<Vec<bridge::viewer::Pose>>>,
+    /// Datagrams that were not poses.
+    pub junk: Arc<Mutex<u64>>,
+}
+
+impl Viewer {
+    /// Listens on `addr` in a thread until the process ends.
+    pub fn listen(addr: SocketAddr) -> Self {
+        let sock = UdpSocket::bind(addr).unwrap_or_else(|e| panic!("viewer cannot bind {addr}: {e}"));
+        let v = Viewer::default();
+        let (poses, junk) = (v.poses.clone(), v.junk.clone());
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 2048];
+            while let Ok(n) = sock.recv(&mut buf) {
+                match bridge::viewer::Pose::decode(&buf[..n]) {
+                    Some(p) => poses.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push(p),
+                    None => *junk.lock().unwrap_or_else(std::sync::PoisonError::into_inner) += 1,
+                }
+            }
+        });
+        v
+    }
+
+    /// The poses so far.
+    pub fn poses(&self) -> Vec<bridge::viewer::Pose> {
+        self.poses.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clone()
+    }
+}
+
+/// The long-running processes of a session.
+#[derive(Debug)]
+pub struct Session {
+    /// The session file.
+    pub file: PathBuf,
+    /// Scratch folder (JSON summaries land here).
+    pub dir: PathBuf,
+    /// The twin endpoint.
+    pub twin: Option<ChildLines>,
+    /// The proxy.
+    pub proxy: Option<ChildLines>,
+    /// The bridge device.
+    pub device: Option<ChildLines>,
+    /// The agent.
+    pub agent: Option<ChildLines>,
+}
+
+fn cfg(file: &Path) -> String {
+    file.display().to_string()
+}
+
+impl Session {
+    /// Starts the twin and the proxy, then the device, and waits for the device's session.
+    pub fn start(file: &Path, dir: &Path) -> Self {
+        let f = cfg(file);
+        let j = |n: &str| dir.join(n).display().to_string();
+        let twin = ChildLines::spawn(
+            bin("bridge").to_str().unwrap_or_default(),
+            &["twin", "--config", &f, "--json", &j("twin.json")],
+        );
+        twin.wait_for("twin listening", |l| l.contains("listening on"));
+        let proxy = ChildLines::spawn(
+            bin("twinsync").to_str().unwrap_or_default(),
+            &["proxy", "--config", &f, "--json", &j("proxy.json")],
+        );
+        proxy.wait_for("proxy listening", |l| l.contains("listening on"));
+        let device = Self::spawn_device(file, dir, "device.json");
+        device.wait_for("session up", |l| l.contains("is up"));
+        Self {
+            file: file.to_path_buf(),
+            dir: dir.to_path_buf(),
+            twin: Some(twin),
+            proxy: Some(proxy),
+            device: Some(device),
+            agent: None,
+        }
+    }
+
+    /// A bridge device process.
+    pub fn spawn_device(file: &Path, dir: &Path, json: &str) -> ChildLines {
+        let j = dir.join(json).display().to_string();
+        ChildLines::spawn(
+            bin("bridge").to_str().unwrap_or_default(),
+            &["device", "--config", &cfg(file), "--json", &j, "--idle-exit-ms", "1500"],
+        )
+    }
+
+    /// An agent process writing `json` (and the display log beside it).
+    pub fn spawn_agent(&self, json: &str) -> ChildLines {
+        let j = self.dir.join(json).display().to_string();
+        let d = self.dir.join(format!("{json}.display")).display().to_string();
+        let a = ChildLines::spawn(
+            bin("agent").to_str().unwrap_or_default(),
+            &["run", "--config", &cfg(&self.file), "--json", &j, "--display-log", &d],
+        );
+        a.wait_for("agent running", |l| l.contains("running"));
+        a
+    }
+
+    /// Runs rt-core to its end (the session's duration, real time) from the workspace root.
+    pub fn run_rt_core(&self) -> serde_json::Value {
+        let j = self.dir.join("rt.json");
+        let rec = self.dir.join("frames.csv");
+        let out = std::process::Command::new(bin("rt-core"))
+            .args(["--config", &cfg(&self.file), "--json", &j.display().to_string(), "-q"])
+            .args(["--record", &rec.display().to_string()])
+            .current_dir(root())
+            .output()
+            .expect("rt-core runs");
+        assert!(
+            out.status.success(),
+            "rt-core failed: {}{}",
+            String::from_utf8_lossy(&out.stderr),
+            String::from_utf8_lossy(&out.stdout)
+        );
+        read_json(&j)
+    }
+
+    /// Waits for a child to exit on its own (after the frames stop), up to a minute.
+    pub fn wait_exit(child: &mut ChildLines) {
+        let end = Instant::now() + Duration::from_secs(60);
+        while Instant::now() < end {
+            if let Ok(Some(_)) = child.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        panic!("a child did not exit within a minute");
+    }
+
+    /// Ends the twin and the proxy with SIGINT, so they write their summaries.
+    pub fn stop(&mut self) {
+        for c in [self.twin.as_mut(), self.proxy.as_mut()].into_iter().flatten() {
+            // SAFETY: kill(2) on our own child's pid.
+            unsafe { libc::kill(c.child.id() as libc::pid_t, libc::SIGINT) };
+        }
+        for c in [self.twin.as_mut(), self.proxy.as_mut()].into_iter().flatten() {
+            Self::wait_exit(c);
+        }
+    }
+}
+
+/// The joint angles of rt-core's recording (`--record`), by slot (its `seq` column).
+pub fn recorded_frames(dir: &Path) -> Vec<(u64, [f64; 7])> {
+    let text = std::fs::read_to_string(dir.join("frames.csv")).expect("the recording");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let q: Vec<usize> = (1..=7).map(|j| col(&format!("q{j}"))).collect();
+    let seq = col("seq");
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let v = |i: usize| f[i].parse::<f64>().unwrap_or(f64::NAN);
+            (f[seq].parse().unwrap_or(0), core::array::from_fn(|j| v(q[j])))
+        })
+        .collect()
+}
+
+/// Reads a JSON file, waiting up to 10 s for it to appear.
+pub fn read_json(p: &Path) -> serde_json::Value {
+    let end = Instant::now() + Duration::from_secs(10);
+    loop {
+        if let Ok(t) = std::fs::read_to_string(p) {
+            if let Ok(v) = serde_json::from_str(&t) {
+                return v;
+            }
+        }
+        assert!(Instant::now() < end, "{} never appeared", p.display());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}

@@ -1,0 +1,217 @@
+//! The whole live loop across processes — rt-core, agent run, bridge device, the impairment proxy
+//! (50 ms each way, 1 % loss device to twin), bridge twin and a reference viewer — against the
+//! offline environment on the same trajectory, seed and channel.
+
+use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use agent::codesign::predict::KalmanCa;
+use agent::codesign::sampling::SegmentPlan;
+use agent::codesign::twin::TwinConfig;
+use agent::env::{CodesignEnv, EnvConfig};
+use agent::live::mirror::read_display_log;
+use std::sync::Arc;
+use system_tests::live::{read_json, recorded_frames, root, scratch, session_file, Addresses, Session, Viewer};
+
+const CHANNEL: &str = "forward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 50 }";
+const SEED: u64 = 5;
+
+struct Live {
+    agent: serde_json::Value,
+    device: serde_json::Value,
+    twin: serde_json::Value,
+    proxy: serde_json::Value,
+    display: Vec<agent::live::mirror::DisplayRecord>,
+    poses: Vec<bridge::viewer::Pose>,
+    rt: serde_json::Value,
+    frames: Vec<(u64, [f64; 7])>,
+}
+
+fn live(test: &str, agent_section: &str, channel: &str) -> Live {
+    let dir = scratch(test);
+    let a = Addresses::new(test);
+    let file = session_file(&dir, test, &a, "20s", SEED, channel, agent_section);
+    let viewer = Viewer::listen(a.viewer);
+    let mut s = Session::start(&file, &dir);
+    let mut agent = s.spawn_agent("agent.json");
+    let rt = s.run_rt_core();
+    Session::wait_exit(&mut agent);
+    if let Some(d) = s.device.as_mut() {
+        Session::wait_exit(d);
+    }
+    s.stop();
+    let display = read_display_log(&std::fs::read(dir.join("agent.json.display")).expect("display log"));
+    Live {
+        agent: read_json(&dir.join("agent.json")),
+        device: read_json(&dir.join("device.json")),
+        twin: read_json(&dir.join("twin.json")),
+        proxy: read_json(&dir.join("proxy.json")),
+        display,
+        poses: viewer.poses(),
+        rt,
+        frames: recorded_frames(&dir),
+    }
+}
+
+/// The arm's joint angles (rt-core's recording), slot by slot from `from`, up to `to` (exclusive).
+fn truth(l: &Live, from: u64, to: u64) -> Arc<[[f64; 7]]> {
+    let v: Vec<[f64; 7]> = l.frames.iter().filter(|(s, _)| (from..to).contains(s)).map(|(_, q)| *q).collect();
+    assert_eq!(v.len() as u64, to - from, "every frame of the span recorded");
+    v.into()
+}
+
+fn env_config(l: &Live, loss: f64) -> EnvConfig {
+    let d_max = l.device["d_max_us"].as_u64().expect("d_max") / 1000;
+    let channel = ChannelConfig {
+        forward: DelayModel::Constant { ms: 50.0 },
+        feedback: DelayModel::Constant { ms: 50.0 },
+        d_max_slots: d_max as u32,
+        loss: LossModel::Bernoulli { p: loss },
+        feedback_loss: LossModel::None,
+    };
+    EnvConfig { start_known: false, ..EnvConfig::new(channel, TwinConfig::default(), SEED) }
+}
+
+/// The span of the agent's counted segments.
+fn span(l: &Live) -> (u64, u64) {
+    let segs = l.agent["segments"].as_array().expect("segments");
+    let first = segs.first().and_then(|s| s["first_slot"].as_u64()).expect("a segment");
+    let last = segs.last().expect("a segment");
+    (first, last["first_slot"].as_u64().unwrap_or(0) + last["w"].as_u64().unwrap_or(0))
+}
+
+fn offline_segments(traj: Arc<[[f64; 7]]>, cfg: EnvConfig, mut plan: impl FnMut(f64) -> SegmentPlan) -> (f64, f64) {
+    let mut env = CodesignEnv::new(traj, cfg, KalmanCa::default());
+    let (mut loads, mut errors, mut obs) = (Vec::new(), Vec::new(), 0.0);
+    while !env.done() {
+        let step = env.step(plan(obs));
+        obs = step.observation;
+        loads.push(step.segment.plan.load());
+        if step.cost.is_finite() {
+            errors.push(step.cost);
+        }
+    }
+    (loads.iter().sum::<f64>() / loads.len() as f64, errors.iter().sum::<f64>() / errors.len() as f64)
+}
+
+fn assert_agrees(what: &str, l: &Live, offline: (f64, f64)) {
+    let (load, err) = (l.agent["load"].as_f64().expect("load"), l.agent["avg_error_deg2"].as_f64().expect("error"));
+    eprintln!("{what}: live load {load:.5} error {err:.5e}; offline load {:.5} error {:.5e}", offline.0, offline.1);
+    assert!((load - offline.0).abs() <= 0.02 * offline.0, "{what}: live load {load} vs offline {}", offline.0);
+    assert!((err - offline.1).abs() <= 0.10 * offline.1, "{what}: live error {err} vs offline {}", offline.1);
+}
+
+fn assert_healthy(what: &str, l: &Live) {
+    assert_eq!(l.rt["frames_published"], l.rt["ticks"], "{what}: every frame published");
+    assert_eq!(l.agent["fallbacks"].as_u64(), Some(0), "{what}: {}", l.agent["fallback_log"]);
+    assert_eq!(l.device["default_segments"].as_u64(), Some(0), "{what}: the agent planned every segment");
+    assert_eq!(l.device["plans_late"].as_u64(), Some(0), "{what}");
+    assert_eq!(l.twin["drops_total"]["bad-tag"].as_u64(), Some(0), "{what}");
+    assert!(
+        l.proxy["forward"]["lost"].as_u64().unwrap_or(0) > 0 || l.proxy["forward"]["data"].as_u64().unwrap_or(0) < 100,
+        "{what}: 1 % loss happened"
+    );
+}
+
+#[test]
+fn a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_bit_for_bit() {
+    let l = live("fixed", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL);
+    assert_healthy("fixed", &l);
+    let (from, to) = span(&l);
+    let plan = SegmentPlan::new(70, 2).expect("plan");
+    assert_agrees("fixed", &l, offline_segments(truth(&l, from, to), env_config(&l, 0.01), |_| plan));
+
+    // every pose the twin streamed equals the device's reconstruction of that slot, bit for bit
+    let by_slot: std::collections::HashMap<u64, [f64; 7]> =
+        l.display.iter().filter_map(|(s, shown, _)| shown.map(|q| (*s, q))).collect();
+    // poses of slots the arm ran (the twin goes on predicting after the frames stop, until the
+    // device closes the session)
+    let last = l.agent["slots"][1].as_u64().expect("last slot");
+    let shown: Vec<_> =
+        l.poses.iter().filter(|p| p.slot <= last).filter_map(|p| p.shown.map(|q| (p.slot, q))).collect();
+    assert!(shown.len() > 1000, "poses at 100 Hz for 20 s: {}", shown.len());
+    let mut compared = 0;
+    for (slot, q) in &shown {
+        if let Some(d) = by_slot.get(slot) {
+            assert_eq!(d.map(f64::to_bits), q.map(f64::to_bits), "slot {slot}: device {d:?} twin {q:?}");
+            compared += 1;
+        }
+    }
+    assert!(compared + 5 >= shown.len(), "compared {compared} of {}", shown.len());
+    // the compact feedback: a report per segment, about a hundred bytes each
+    let fb = l.device["feedback_bytes_per_s"].as_f64().expect("feedback");
+    assert!(fb > 0.0 && fb < 5_000.0, "feedback {fb} B/s");
+}
+
+/// The trained actor's plan for a state, n kept at N_min or above (as the live agent does).
+fn actor_plan(actor: &mut agent::policy::onnx_actor::OnnxActor, state: f64, n_min: u32) -> SegmentPlan {
+    let p = actor.plan(state);
+    SegmentPlan { samples_per_segment: p.samples_per_segment.max(n_min).min(p.segment_len_slots), ..p }
+}
+
+#[test]
+fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
+    let model = root().join("models/kc-td3-actor-star-bound-1_8.onnx");
+    let l = live("kctd3", &format!("[agent]\npolicy = \"kc-td3\"\nmodel = \"{}\"\n", model.display()), CHANNEL);
+    assert_healthy("kc-td3", &l);
+    let (from, to) = span(&l);
+    let traj = truth(&l, from, to);
+    let n_min = l.device["n_min"].as_u64().expect("n_min") as u32;
+    let cfg = env_config(&l, 0.01);
+
+    // the live plans on the same fates: the loop itself (transport, twin, reports, the device's
+    // re-run) against the offline environment
+    let live_plans: Vec<SegmentPlan> = l.agent["segments"]
+        .as_array()
+        .expect("segments")
+        .iter()
+        .map(|s| SegmentPlan {
+            segment_len_slots: s["w"].as_u64().unwrap_or(0) as u32,
+            samples_per_segment: s["n"].as_u64().unwrap_or(0) as u32,
+        })
+        .collect();
+    let mut k = 0;
+    assert_agrees(
+        "kc-td3, the live plans",
+        &l,
+        offline_segments(traj.clone(), cfg, |_| {
+            k += 1;
+            live_plans[(k - 1).min(live_plans.len() - 1)]
+        }),
+    );
+
+    // the actor in the loop: its plans follow the state, and a state a slot early or late flips
+    // W, so single sessions differ as much as two channel seeds do. The live session must fall
+    // where the offline ones do: within the 2 % (load) and 10 % (error) of the mean of
+    // 8 offline seeds, or three of their standard deviations where those are wider.
+    let mut actor = agent::policy::onnx_actor::OnnxActor::load(&model).expect("actor");
+    let runs: Vec<(f64, f64)> = (0..8u64)
+        .map(|i| {
+            let c = EnvConfig { seed: SEED + i, ..cfg };
+            offline_segments(traj.clone(), c, |e| actor_plan(&mut actor, e, n_min))
+        })
+        .collect();
+    let same_seed = runs[0];
+    let stats = |f: fn(&(f64, f64)) -> f64| {
+        let v: Vec<f64> = runs.iter().map(f).collect();
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        (m, (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt())
+    };
+    let ((lm, ls), (em, es)) = (stats(|r| r.0), stats(|r| r.1));
+    let (load, err) = (l.agent["load"].as_f64().expect("load"), l.agent["avg_error_deg2"].as_f64().expect("error"));
+    eprintln!(
+        "kc-td3 in the loop: live load {load:.5} error {err:.4e}; offline, same seed: load {:.5} error {:.4e}; 8 seeds: load {lm:.5} sd {ls:.5}, error {em:.4e} sd {es:.4e}",
+        same_seed.0, same_seed.1
+    );
+    assert!((load - lm).abs() <= (3.0 * ls).max(0.02 * lm), "live load {load} vs offline {lm} sd {ls}");
+    assert!((err - em).abs() <= (3.0 * es).max(0.10 * em), "live error {err} vs offline {em} sd {es}");
+}
+
+#[test]
+fn the_deadband_sender_live_agrees_with_offline() {
+    let l = live("deadband", "[agent]\npolicy = \"deadband\"\nthreshold-deg = 0.3\n", CHANNEL);
+    assert_healthy("deadband", &l);
+    let first = l.agent["slots"][0].as_u64().expect("first slot");
+    let last = l.agent["slots"][1].as_u64().expect("last slot");
+    let traj = truth(&l, first, last + 1);
+    let o = agent::baselines::deadband(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100);
+    assert_agrees("deadband", &l, (o.load, o.avg_error_deg2));
+}

@@ -1,0 +1,444 @@
+//! The impairment proxy: a UDP relay between the bridge device and the bridge twin that does in
+//! user space what netem would (this kernel has none). Per direction: a delay (constant, uniform
+//! jitter or an exponential queueing tail), Bernoulli or Gilbert–Elliott loss, reordering,
+//! duplication and a rate limit.
+//!
+//! Each packet's delay and loss come from `agent::codesign::channel`, seeded: samples from the
+//! session's forward stream and feedback datagrams from its feedback stream, in the order they
+//! pass, exactly as the offline environment draws them for the same seed — so a live session and
+//! the offline one see the same fate per packet. Other messages (handshake, probes) draw from
+//! streams of their own, and reordering, duplication and the rate limit from another, so they
+//! never shift those fates. Loopback addresses only; bounded in time, packets and memory.
+
+use agent::codesign::channel::{feedback_seed, Channel, ChannelConfig, DelayModel, Fate, LossModel};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rt_core::config::{parse_duration, ConfigError, FileConfig};
+use rt_core::session_config::DirectionSection;
+use std::collections::{BinaryHeap, HashMap};
+use std::net::{SocketAddr, UdpSocket};
+use std::os::fd::AsRawFd;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::time::Duration;
+
+/// The extra impairments of one direction.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Extras {
+    /// Probability a packet is held back.
+    pub reorder: f64,
+    /// By how long, ms.
+    pub reorder_ms: f64,
+    /// Probability a packet is sent twice.
+    pub duplicate: f64,
+    /// Packets per second at most (0: no limit).
+    pub rate_pps: f64,
+}
+
+/// Validated settings of the proxy.
+#[derive(Debug, Clone)]
+pub struct ProxySettings {
+    /// Where the device sends.
+    pub listen: SocketAddr,
+    /// The twin.
+    pub twin: SocketAddr,
+    /// Both directions' delay and loss (forward: device to twin; feedback: back).
+    pub channel: ChannelConfig,
+    /// Forward extras.
+    pub forward_extras: Extras,
+    /// Backward extras.
+    pub backward_extras: Extras,
+    /// The seed.
+    pub seed: u64,
+    /// Stop after this long.
+    pub duration: Option<Duration>,
+    /// Stop after this many packets.
+    pub max_packets: Option<u64>,
+    /// Packets held at once, at most.
+    pub max_in_flight: usize,
+}
+
+fn invalid(key: &'static str, message: impl Into<String>) -> ConfigError {
+    ConfigError::Invalid { key, message: message.into() }
+}
+
+fn loopback(key: &'static str, text: &str) -> Result<SocketAddr, ConfigError> {
+    let a: SocketAddr = text.parse().map_err(|_| invalid(key, format!("`{text}` is not an address")))?;
+    if !a.ip().is_loopback() {
+        return Err(invalid(key, format!("{a} is not a loopback address: the proxy is for tests on one host")));
+    }
+    Ok(a)
+}
+
+fn prob(key: &'static str, v: Option<f64>) -> Result<f64, ConfigError> {
+    let v = v.unwrap_or(0.0);
+    if !(0.0..1.0).contains(&v) {
+        return Err(invalid(key, format!("must be within [0, 1), got {v}")));
+    }
+    Ok(v)
+}
+
+fn direction(d: &DirectionSection, keys: [&'static str; 8]) -> Result<(DelayModel, LossModel, Extras), ConfigError> {
+    let non_neg = |key, v: Option<f64>| -> Result<f64, ConfigError> {
+        let v = v.unwrap_or(0.0);
+        if !(v.is_finite() && (0.0..=60_000.0).contains(&v)) {
+            return Err(invalid(key, format!("must be within 0..=60000 ms, got {v}")));
+        }
+        Ok(v)
+    };
+    let delay = non_neg(keys[0], d.delay_ms)?;
+    let delay_model = match (d.jitter_ms, d.tail_ms) {
+        (Some(_), Some(_)) => return Err(invalid(keys[1], "give jitter-ms or tail-ms, not both")),
+        (Some(j), None) => {
+            let j = non_neg(keys[1], Some(j))?;
+            if j > delay {
+                return Err(invalid(keys[1], format!("jitter {j} ms is more than the delay {delay} ms")));
+            }
+            DelayModel::Uniform { min_ms: delay - j, max_ms: delay + j }
+        }
+        (None, Some(t)) => DelayModel::ShiftedExponential { floor_ms: delay, mean_tail_ms: non_neg(keys[2], Some(t))? },
+        (None, None) => DelayModel::Constant { ms: delay },
+    };
+    let loss = prob(keys[3], d.loss)?;
+    let loss_model = match d.burst {
+        _ if loss == 0.0 => LossModel::None,
+        None => LossModel::Bernoulli { p: loss },
+        Some(b) if b.is_finite() && b >= 1.0 => {
+            let p_bad_to_good = 1.0 / b;
+            LossModel::GilbertElliott {
+                p_good_to_bad: (loss * p_bad_to_good / (1.0 - loss)).min(1.0),
+                p_bad_to_good,
+                loss_good: 0.0,
+                loss_bad: 1.0,
+            }
+        }
+        Some(b) => return Err(invalid(keys[4], format!("a mean burst is at least 1 packet, got {b}"))),
+    };
+    let extras = Extras {
+        reorder: prob(keys[5], d.reorder)?,
+        reorder_ms: non_neg(keys[5], Some(d.reorder_ms.unwrap_or(5.0)))?,
+        duplicate: prob(keys[6], d.duplicate)?,
+        rate_pps: {
+            let r = d.rate_pps.unwrap_or(0.0);
+            if !(r.is_finite() && r >= 0.0) {
+                return Err(invalid(keys[7], format!("must be non-negative, got {r}")));
+            }
+            r
+        },
+    };
+    Ok((delay_model, loss_model, extras))
+}
+
+impl ProxySettings {
+    /// From the session file's `[proxy]` (flags already merged).
+    pub fn from_file_config(c: &FileConfig) -> Result<Self, ConfigError> {
+        let p = &c.proxy;
+        let listen = loopback("proxy.listen", p.listen.as_deref().unwrap_or("127.0.0.1:47101"))?;
+        let twin = loopback("proxy.twin", p.twin.as_deref().unwrap_or("127.0.0.1:47100"))?;
+        let f = [
+            "proxy.forward.delay-ms",
+            "proxy.forward.jitter-ms",
+            "proxy.forward.tail-ms",
+            "proxy.forward.loss",
+            "proxy.forward.burst",
+            "proxy.forward.reorder",
+            "proxy.forward.duplicate",
+            "proxy.forward.rate-pps",
+        ];
+        let b = [
+            "proxy.backward.delay-ms",
+            "proxy.backward.jitter-ms",
+            "proxy.backward.tail-ms",
+            "proxy.backward.loss",
+            "proxy.backward.burst",
+            "proxy.backward.reorder",
+            "proxy.backward.duplicate",
+            "proxy.backward.rate-pps",
+        ];
+        let (fd, fl, fe) = direction(&p.forward, f)?;
+        let (bd, bl, be) = direction(&p.backward, b)?;
+        let d_max = c.link.d_max_ms.unwrap_or(0.0).max(0.0).ceil() as u32;
+        Ok(Self {
+            listen,
+            twin,
+            channel: ChannelConfig { forward: fd, feedback: bd, d_max_slots: d_max, loss: fl, feedback_loss: bl },
+            forward_extras: fe,
+            backward_extras: be,
+            seed: p.seed.unwrap_or(1),
+            duration: p
+                .duration
+                .as_deref()
+                .map(parse_duration)
+                .transpose()
+                .map_err(|m| invalid("proxy.duration", m))?,
+            max_packets: p.max_packets,
+            max_in_flight: p.max_in_flight.unwrap_or(65_536).clamp(16, 1 << 22),
+        })
+    }
+}
+
+/// Counters of one direction.
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct DirectionCounts {
+    /// Packets in.
+    pub received: u64,
+    /// Samples (forward) or feedback datagrams (backward) in.
+    pub data: u64,
+    /// Lost by the channel.
+    pub lost: u64,
+    /// Delivered (duplicates included).
+    pub delivered: u64,
+    /// Sent twice.
+    pub duplicated: u64,
+    /// Held back (reordering).
+    pub reordered: u64,
+    /// Dropped by the rate limit.
+    pub rate_dropped: u64,
+    /// Dropped because too many were held.
+    pub overflow_dropped: u64,
+}
+
+/// The summary at exit.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ProxySummary {
+    /// Device to twin.
+    pub forward: DirectionCounts,
+    /// Twin to device.
+    pub backward: DirectionCounts,
+    /// Devices seen.
+    pub devices: usize,
+    /// Seconds run.
+    pub seconds: f64,
+    /// The seed.
+    pub seed: u64,
+}
+
+#[derive(Debug, PartialEq, Eq)]
+struct Held {
+    at_ns: u64,
+    order: u64,
+    forward: bool,
+    device: SocketAddr,
+    bytes: Vec<u8>,
+}
+
+impl Ord for Held {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        // a min-heap on release time, then arrival order
+        o.at_ns.cmp(&self.at_ns).then(o.order.cmp(&self.order))
+    }
+}
+
+impl PartialOrd for Held {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+struct Direction {
+    data: Channel,
+    control: Channel,
+    extras: Extras,
+    rng: ChaCha8Rng,
+    tokens: f64,
+    last_refill_ns: u64,
+    counts: DirectionCounts,
+}
+
+impl Direction {
+    fn fate(&mut self, forward: bool, is_data: bool) -> Fate {
+        match (forward, is_data) {
+            (true, true) => self.data.forward_fate(),
+            (true, false) => self.control.forward_fate(),
+            (false, true) => self.data.feedback_fate(),
+            (false, false) => self.control.feedback_fate(),
+        }
+    }
+
+    fn rate_ok(&mut self, now: u64) -> bool {
+        if self.extras.rate_pps <= 0.0 {
+            return true;
+        }
+        let dt = now.saturating_sub(self.last_refill_ns) as f64 / 1e9;
+        self.last_refill_ns = now;
+        self.tokens = (self.tokens + dt * self.extras.rate_pps).min(self.extras.rate_pps.max(1.0));
+        if self.tokens >= 1.0 {
+            self.tokens -= 1.0;
+            true
+        } else {
+            false
+        }
+    }
+}
+
+/// The message type byte of a twinsync datagram (None for anything else).
+fn msg_type(d: &[u8]) -> Option<u8> {
+    (d.len() > 3 && d[..3] == [b'T', b'S', bridge::wire::VERSION]).then(|| d[3])
+}
+
+fn now_ns() -> u64 {
+    bridge::device::link::now_ns()
+}
+
+/// Runs the proxy until `stop`, the duration or the packet limit. `ready` gets the listening
+/// address.
+pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAddr)) -> std::io::Result<ProxySummary> {
+    let front = UdpSocket::bind(s.listen)?;
+    front.set_nonblocking(true)?;
+    ready(front.local_addr()?);
+    let mk = |data_seed: u64, control_seed: u64, extras: Extras, rng_seed: u64| Direction {
+        data: Channel::new(s.channel, data_seed),
+        control: Channel::new(s.channel, control_seed),
+        extras,
+        rng: ChaCha8Rng::seed_from_u64(rng_seed),
+        tokens: extras.rate_pps.max(1.0),
+        last_refill_ns: now_ns(),
+        counts: DirectionCounts::default(),
+    };
+    let mut fwd = mk(s.seed, s.seed ^ 0x5151_0000_c0c0_0001, s.forward_extras, s.seed ^ 0x00e1_7a5e_0000_0001);
+    let mut back =
+        mk(feedback_seed(s.seed), s.seed ^ 0x5151_0000_c0c0_0002, s.backward_extras, s.seed ^ 0x00e1_7a5e_0000_0002);
+    // one upstream socket per device, so the twin tells devices apart by address
+    let mut upstream: HashMap<SocketAddr, UdpSocket> = HashMap::new();
+    let mut by_fd: Vec<(i32, SocketAddr)> = Vec::new();
+    let mut held: BinaryHeap<Held> = BinaryHeap::new();
+    let start = now_ns();
+    let mut order = 0u64;
+    let mut packets = 0u64;
+    let mut buf = vec![0u8; 65_536];
+    let schedule = |dir: &mut Direction,
+                    held: &mut BinaryHeap<Held>,
+                    order: &mut u64,
+                    forward: bool,
+                    device: SocketAddr,
+                    bytes: &[u8],
+                    now: u64| {
+        dir.counts.received += 1;
+        let kind = msg_type(bytes);
+        let is_data = if forward {
+            kind == Some(bridge::wire::MsgType::Sample as u8)
+        } else {
+            kind == Some(bridge::wire::MsgType::Feedback as u8)
+        };
+        if is_data {
+            dir.counts.data += 1;
+        }
+        let fate = dir.fate(forward, is_data);
+        if fate.lost {
+            dir.counts.lost += 1;
+            return;
+        }
+        if !dir.rate_ok(now) {
+            dir.counts.rate_dropped += 1;
+            return;
+        }
+        let mut delay_ns = (fate.delay_ms.max(0.0) * 1e6) as u64;
+        if dir.extras.reorder > 0.0 && dir.rng.gen::<f64>() < dir.extras.reorder {
+            dir.counts.reordered += 1;
+            delay_ns += (dir.extras.reorder_ms * 1e6) as u64;
+        }
+        let copies = if dir.extras.duplicate > 0.0 && dir.rng.gen::<f64>() < dir.extras.duplicate {
+            dir.counts.duplicated += 1;
+            2
+        } else {
+            1
+        };
+        for _ in 0..copies {
+            if held.len() >= s.max_in_flight {
+                dir.counts.overflow_dropped += 1;
+                return;
+            }
+            *order += 1;
+            held.push(Held { at_ns: now + delay_ns, order: *order, forward, device, bytes: bytes.to_vec() });
+        }
+    };
+    while !stop.load(Relaxed) {
+        let now = now_ns();
+        if s.duration.is_some_and(|d| now - start > d.as_nanos() as u64) || s.max_packets.is_some_and(|m| packets >= m)
+        {
+            break;
+        }
+        // device side
+        while let Ok((len, from)) = front.recv_from(&mut buf) {
+            packets += 1;
+            if let std::collections::hash_map::Entry::Vacant(v) = upstream.entry(from) {
+                let local = if s.twin.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
+                let up = UdpSocket::bind(local)?;
+                up.set_nonblocking(true)?;
+                by_fd.push((up.as_raw_fd(), from));
+                v.insert(up);
+            }
+            schedule(&mut fwd, &mut held, &mut order, true, from, &buf[..len], now_ns());
+        }
+        // twin side
+        for (_, device) in &by_fd {
+            let Some(up) = upstream.get(device) else { continue };
+            while let Ok((len, from)) = up.recv_from(&mut buf) {
+                if from != s.twin {
+                    continue;
+                }
+                packets += 1;
+                schedule(&mut back, &mut held, &mut order, false, *device, &buf[..len], now_ns());
+            }
+        }
+        // release what is due
+        let now = now_ns();
+        while held.peek().is_some_and(|h| h.at_ns <= now) {
+            let Some(h) = held.pop() else { break };
+            if h.forward {
+                if let Some(up) = upstream.get(&h.device) {
+                    if up.send_to(&h.bytes, s.twin).is_ok() {
+                        fwd.counts.delivered += 1;
+                    }
+                }
+            } else if front.send_to(&h.bytes, h.device).is_ok() {
+                back.counts.delivered += 1;
+            }
+        }
+        // sleep until the next release or a packet, at most 1 ms
+        let wait = held.peek().map_or(1_000_000, |h| h.at_ns.saturating_sub(now_ns()).min(1_000_000));
+        let mut fds: Vec<libc::pollfd> = std::iter::once(front.as_raw_fd())
+            .chain(by_fd.iter().map(|(fd, _)| *fd))
+            .map(|fd| libc::pollfd { fd, events: libc::POLLIN, revents: 0 })
+            .collect();
+        let ts = libc::timespec { tv_sec: 0, tv_nsec: wait as libc::c_long };
+        // SAFETY: the pollfds and the timespec are ours for the duration of the call.
+        unsafe { libc::ppoll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, &ts, std::ptr::null()) };
+    }
+    Ok(ProxySummary {
+        forward: fwd.counts,
+        backward: back.counts,
+        devices: upstream.len(),
+        seconds: (now_ns() - start) as f64 / 1e9,
+        seed: s.seed,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(t: &str) -> Result<ProxySettings, ConfigError> {
+        ProxySettings::from_file_config(&FileConfig::parse(t, std::path::Path::new("t.toml")).expect("toml"))
+    }
+
+    #[test]
+    fn settings_become_the_channel_models() {
+        let s = parse("[proxy]\nforward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 20, jitter-ms = 5, loss = 0.2, burst = 4 }\n")
+            .expect("valid");
+        assert_eq!(s.channel.forward, DelayModel::Constant { ms: 50.0 });
+        assert_eq!(s.channel.loss, LossModel::Bernoulli { p: 0.01 });
+        assert_eq!(s.channel.feedback, DelayModel::Uniform { min_ms: 15.0, max_ms: 25.0 });
+        assert!((s.channel.feedback_loss.mean_loss() - 0.2).abs() < 1e-12, "{:?}", s.channel.feedback_loss);
+        for (t, key) in [
+            ("[proxy]\nlisten = \"10.0.0.1:5\"\n", "proxy.listen"),
+            ("[proxy]\nforward = { loss = 1.5 }\n", "proxy.forward.loss"),
+            ("[proxy]\nforward = { delay-ms = 1, jitter-ms = 2 }\n", "proxy.forward.jitter-ms"),
+            ("[proxy]\nbackward = { loss = 0.1, burst = 0.5 }\n", "proxy.backward.burst"),
+        ] {
+            match parse(t) {
+                Err(ConfigError::Invalid { key: k, .. }) => assert_eq!(k, key, "{t}"),
+                other => panic!("{t}: {other:?}"),
+            }
+        }
+    }
+}
