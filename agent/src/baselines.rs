@@ -119,6 +119,19 @@ pub fn deadband<P: Predictor + Clone>(
     threshold_deg: f64,
     window: usize,
 ) -> Outcome {
+    deadband_with_missing(traj, cfg, predictor, threshold_deg, window, &[])
+}
+
+/// [`deadband`] where the readings of the `missing` slots do not exist (a live session's lost
+/// states): the sender never sees them, so never sends them.
+pub fn deadband_with_missing<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    threshold_deg: f64,
+    window: usize,
+    missing: &[bool],
+) -> Outcome {
     let mut sender = DeadbandSender::new(cfg.twin, predictor.clone(), threshold_deg, 0, traj[0]);
     let mut display = if cfg.start_known {
         Display::with_start(cfg.twin, predictor.clone(), 0, traj[0])
@@ -133,7 +146,8 @@ pub fn deadband<P: Predictor + Clone>(
     for (slot, q) in traj.iter().enumerate() {
         let slot = slot as u64;
         let announce = slot == 0 && !cfg.start_known;
-        if announce || sender.on_reading(slot, q) {
+        let seen = !missing.get(slot as usize).copied().unwrap_or(false);
+        if seen && (announce || sender.on_reading(slot, q)) {
             let meta = SampleMeta { segment_id: sent, first_slot: slot, plan: SegmentPlan::ONE, index: 0 };
             if let Delivery::Arrives(at) = channel.forward(slot) {
                 let i = in_flight.partition_point(|(a, _, _)| *a <= at);

@@ -102,6 +102,8 @@ pub struct CodesignEnv<P: Predictor> {
     walked: u64,
     /// The last two segments run, newest last.
     recent: VecDeque<Segment>,
+    /// Slots whose reading does not exist (states the robot lost): never sent.
+    missing: Vec<bool>,
 }
 
 impl<P: Predictor> core::fmt::Debug for CodesignEnv<P> {
@@ -143,7 +145,15 @@ impl<P: Predictor> CodesignEnv<P> {
             shown: Vec::new(),
             walked: 0,
             recent: VecDeque::with_capacity(3),
+            missing: Vec::new(),
         }
+    }
+
+    /// Marks the slots whose reading does not exist (a live session's lost states): a sample due
+    /// in one is not sent, as the live bridge cannot send it.
+    pub fn with_missing(mut self, missing: Vec<bool>) -> Self {
+        self.missing = missing;
+        self
     }
 
     /// Slots in the trajectory.
@@ -216,6 +226,9 @@ impl<P: Predictor> CodesignEnv<P> {
         self.assembler.register(segment);
         let mut arrived = 0;
         for (index, slot) in segment.sample_slots().enumerate() {
+            if self.missing.get(slot as usize).copied().unwrap_or(false) {
+                continue;
+            }
             self.sent += 1;
             if let Delivery::Arrives(at) = self.channel.forward(slot) {
                 arrived += 1;

@@ -70,6 +70,14 @@ impl JointFrame {
         reflex: 0,
     };
 
+    /// The co-design's slot of this reading: robot time in whole milliseconds (`stamp_ns / 1e6`).
+    /// Every process derives it the same way, and a state the robot lost (a late cycle) leaves
+    /// its slot empty instead of squeezing time: consecutive frames can be more than one slot
+    /// apart, never less.
+    pub fn slot(&self) -> u64 {
+        self.stamp_ns / 1_000_000
+    }
+
     /// The frame's bytes, for byte-for-byte comparisons of streams.
     pub fn to_bytes(&self) -> [u8; core::mem::size_of::<JointFrame>()] {
         // SAFETY: JointFrame is repr(C), Copy, made of u64/f64/u32 fields with no padding

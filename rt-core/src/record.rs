@@ -11,7 +11,7 @@ pub fn header() -> String {
     for prefix in ["q", "dq", "tau", "qc"] {
         cols.extend((1..=JOINTS).map(|j| format!("{prefix}{j}")));
     }
-    cols.extend(["seq", "status", "reflex"].map(String::from));
+    cols.extend(["seq", "status", "reflex", "stamp_ns"].map(String::from));
     cols.join(",")
 }
 
@@ -24,7 +24,7 @@ pub fn write_frames<W: Write>(out: &mut W, frames: &[JointFrame]) -> std::io::Re
         for v in f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).chain(&f.q_cmd_rad) {
             write!(out, ",{v}")?;
         }
-        writeln!(out, ",{},{},{}", f.seq, f.status, f.reflex)?;
+        writeln!(out, ",{},{},{},{}", f.seq, f.status, f.reflex, f.stamp_ns)?;
     }
     out.flush()
 }
@@ -48,7 +48,7 @@ mod tests {
     fn the_header_is_the_trajectory_format() {
         let h = header();
         assert!(h.starts_with("t_s,q1,q2,q3,q4,q5,q6,q7,dq1"), "{h}");
-        assert!(h.contains("qc7,seq,status,reflex"));
+        assert!(h.contains("qc7,seq,status,reflex,stamp_ns"));
     }
 
     #[test]

@@ -91,6 +91,11 @@ pub struct AgentSection {
     /// The bound on the average error, deg^2 (default: the actor's own; required otherwise for
     /// `constraint_met`).
     pub bound_deg2: Option<f64>,
+    /// Keep the bound with the learned policy: while the mean of the last `guard-window` errors
+    /// is above it, segments are held to the action space's shortest (default true).
+    pub guard: Option<bool>,
+    /// Errors the guard averages (default 20).
+    pub guard_window: Option<u32>,
     /// The safe plan while feedback is missing: W (default 50).
     pub fallback_w: Option<u32>,
     /// ... and n (default 50).

@@ -72,11 +72,19 @@ impl Addresses {
     }
 }
 
-/// The session file of a live test: `extra` is appended (the `[agent]` section and any more).
+/// `[link]` settings of the agreement tests: D_max covers this VM's scheduling spikes too (a
+/// sample held up in the proxy or the twin by a stall would be stale, a loss the offline channel
+/// does not have), and the twin counts as silent only after 300 ms (a stall is not a fault there;
+/// the fault tests keep the default, 75 ms).
+pub const CALM_LINK: &str = "d-max-margin-ms = 10\ntwin-silence-ms = 300";
+
+/// The session file of a live test: `link` goes into `[link]`, `extra` is appended (the
+/// `[agent]` section and any more).
 /// rt-core runs at SCHED_FIFO 80 as in production (as root; it falls back to the normal
 /// scheduler and says so otherwise): under the normal scheduler this VM's stalls lose states,
 /// and the arm's path then jumps between consecutive slots. A stall long enough to stop the arm
 /// (communication_constraints_violation) is recovered from, up to five times, as on the bench.
+#[allow(clippy::too_many_arguments)]
 pub fn session_file(
     dir: &Path,
     test: &str,
@@ -84,6 +92,7 @@ pub fn session_file(
     duration: &str,
     seed: u64,
     channel: &str,
+    link: &str,
     extra: &str,
 ) -> PathBuf {
     let key = key(dir);
@@ -102,11 +111,7 @@ service-prefix = "{prefix}"
 [link]
 twin-address = "{proxy}"
 key-file = "{key}"
-# D_max covers this VM's scheduling spikes too (a sample held up in the proxy or the twin by a
-# stall would be stale, a loss the offline channel does not have)
-d-max-margin-ms = 10
-# and the twin counts as silent only after 300 ms (the fault tests use the default, 75 ms)
-twin-silence-ms = 300
+{link}
 [twin]
 listen = "{twin}"
 viewers = ["{viewer}"]
@@ -273,19 +278,39 @@ impl Session {
     }
 }
 
-/// The joint angles of rt-core's recording (`--record`), by slot (its `seq` column).
-pub fn recorded_frames(dir: &Path) -> Vec<(u64, [f64; 7])> {
+/// The joint angles of rt-core's recording (`--record`) by slot (robot time in ms, its
+/// `stamp_ns` column), with the slots whose state the robot lost filled by a straight line (the
+/// arm moved through them) and marked: (slot, q, recorded).
+pub fn recorded_frames(dir: &Path) -> Vec<(u64, [f64; 7], bool)> {
+    let raw = recorded_rows(dir);
+    let mut out: Vec<(u64, [f64; 7], bool)> = Vec::with_capacity(raw.len());
+    for (slot, q) in raw {
+        if let Some(&(prev, pq, _)) = out.last() {
+            if slot <= prev {
+                continue;
+            }
+            for s in prev + 1..slot {
+                let t = (s - prev) as f64 / (slot - prev) as f64;
+                out.push((s, core::array::from_fn(|j| pq[j] + (q[j] - pq[j]) * t), false));
+            }
+        }
+        out.push((slot, q, true));
+    }
+    out
+}
+
+fn recorded_rows(dir: &Path) -> Vec<(u64, [f64; 7])> {
     let text = std::fs::read_to_string(dir.join("frames.csv")).expect("the recording");
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
     let q: Vec<usize> = (1..=7).map(|j| col(&format!("q{j}"))).collect();
-    let seq = col("seq");
+    let stamp = col("stamp_ns");
     lines
         .map(|l| {
             let f: Vec<&str> = l.split(',').collect();
             let v = |i: usize| f[i].parse::<f64>().unwrap_or(f64::NAN);
-            (f[seq].parse().unwrap_or(0), core::array::from_fn(|j| v(q[j])))
+            (f[stamp].parse::<u64>().unwrap_or(0) / 1_000_000, core::array::from_fn(|j| v(q[j])))
         })
         .collect()
 }

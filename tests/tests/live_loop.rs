@@ -9,7 +9,9 @@ use agent::codesign::twin::TwinConfig;
 use agent::env::{CodesignEnv, EnvConfig};
 use agent::live::mirror::read_display_log;
 use std::sync::Arc;
-use system_tests::live::{read_json, recorded_frames, root, scratch, session_file, Addresses, Session, Viewer};
+use system_tests::live::{
+    read_json, recorded_frames, root, scratch, session_file, Addresses, Session, Viewer, CALM_LINK,
+};
 
 const CHANNEL: &str = "forward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 50 }";
 const SEED: u64 = 5;
@@ -22,13 +24,13 @@ struct Live {
     display: Vec<agent::live::mirror::DisplayRecord>,
     poses: Vec<bridge::viewer::Pose>,
     rt: serde_json::Value,
-    frames: Vec<(u64, [f64; 7])>,
+    frames: Vec<(u64, [f64; 7], bool)>,
 }
 
 fn live(test: &str, agent_section: &str, channel: &str) -> Live {
     let dir = scratch(test);
     let a = Addresses::new(test);
-    let file = session_file(&dir, test, &a, "20s", SEED, channel, agent_section);
+    let file = session_file(&dir, test, &a, "20s", SEED, channel, CALM_LINK, agent_section);
     let viewer = Viewer::listen(a.viewer);
     let mut s = Session::start(&file, &dir);
     let mut agent = s.spawn_agent("agent.json");
@@ -51,11 +53,12 @@ fn live(test: &str, agent_section: &str, channel: &str) -> Live {
     }
 }
 
-/// The arm's joint angles (rt-core's recording), slot by slot from `from`, up to `to` (exclusive).
-fn truth(l: &Live, from: u64, to: u64) -> Arc<[[f64; 7]]> {
-    let v: Vec<[f64; 7]> = l.frames.iter().filter(|(s, _)| (from..to).contains(s)).map(|(_, q)| *q).collect();
-    assert_eq!(v.len() as u64, to - from, "every frame of the span recorded");
-    v.into()
+/// The arm's joint angles (rt-core's recording), slot by slot from `from`, up to `to`
+/// (exclusive), and which slots have no reading (states the robot lost).
+fn truth(l: &Live, from: u64, to: u64) -> (Arc<[[f64; 7]]>, Vec<bool>) {
+    let span: Vec<_> = l.frames.iter().filter(|(s, _, _)| (from..to).contains(s)).collect();
+    assert_eq!(span.len() as u64, to - from, "every slot of the span");
+    (span.iter().map(|(_, q, _)| *q).collect::<Vec<_>>().into(), span.iter().map(|(_, _, rec)| !rec).collect())
 }
 
 fn env_config(l: &Live, loss: f64) -> EnvConfig {
@@ -78,8 +81,12 @@ fn span(l: &Live) -> (u64, u64) {
     (first, last["first_slot"].as_u64().unwrap_or(0) + last["w"].as_u64().unwrap_or(0))
 }
 
-fn offline_segments(traj: Arc<[[f64; 7]]>, cfg: EnvConfig, mut plan: impl FnMut(f64) -> SegmentPlan) -> (f64, f64) {
-    let mut env = CodesignEnv::new(traj, cfg, KalmanCa::default());
+fn offline_segments(
+    (traj, missing): (Arc<[[f64; 7]]>, Vec<bool>),
+    cfg: EnvConfig,
+    mut plan: impl FnMut(f64) -> SegmentPlan,
+) -> (f64, f64) {
+    let mut env = CodesignEnv::new(traj, cfg, KalmanCa::default()).with_missing(missing);
     let (mut loads, mut errors, mut obs) = (Vec::new(), Vec::new(), 0.0);
     while !env.done() {
         let step = env.step(plan(obs));
@@ -150,7 +157,12 @@ fn actor_plan(actor: &mut agent::policy::onnx_actor::OnnxActor, state: f64, n_mi
 #[test]
 fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
     let model = root().join("models/kc-td3-actor-star-bound-1_8.onnx");
-    let l = live("kctd3", &format!("[agent]\npolicy = \"kc-td3\"\nmodel = \"{}\"\n", model.display()), CHANNEL);
+    // the actor itself, without the live constraint guard (the offline environment has none)
+    let l = live(
+        "kctd3",
+        &format!("[agent]\npolicy = \"kc-td3\"\nguard = false\nmodel = \"{}\"\n", model.display()),
+        CHANNEL,
+    );
     assert_healthy("kc-td3", &l);
     let (from, to) = span(&l);
     let traj = truth(&l, from, to);
@@ -211,7 +223,8 @@ fn the_deadband_sender_live_agrees_with_offline() {
     assert_healthy("deadband", &l);
     let first = l.agent["slots"][0].as_u64().expect("first slot");
     let last = l.agent["slots"][1].as_u64().expect("last slot");
-    let traj = truth(&l, first, last + 1);
-    let o = agent::baselines::deadband(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100);
+    let (traj, missing) = truth(&l, first, last + 1);
+    let o =
+        agent::baselines::deadband_with_missing(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100, &missing);
     assert_agrees("deadband", &l, (o.load, o.avg_error_deg2));
 }

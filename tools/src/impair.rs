@@ -189,6 +189,9 @@ pub struct DirectionCounts {
     pub delivered: u64,
     /// Sent twice.
     pub duplicated: u64,
+    /// Of those, session datagrams (not the handshake): the receiver's replay window drops the
+    /// second copy of each.
+    pub duplicated_session: u64,
     /// Held back (reordering).
     pub reordered: u64,
     /// Dropped by the rate limit.
@@ -338,6 +341,10 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
         }
         let copies = if dir.extras.duplicate > 0.0 && dir.rng.gen::<f64>() < dir.extras.duplicate {
             dir.counts.duplicated += 1;
+            let handshake = [bridge::wire::MsgType::Hello as u8, bridge::wire::MsgType::HelloAck as u8];
+            if !kind.is_some_and(|k| handshake.contains(&k)) {
+                dir.counts.duplicated_session += 1;
+            }
             2
         } else {
             1

@@ -89,6 +89,11 @@ pub struct Mirror {
     pub slots_shown: u64,
     /// Reports for segments the agent never saw start.
     pub reports_unknown: u64,
+    /// Errors that became known since the last [`Mirror::take_new_errors`], deg^2.
+    new_errors: Vec<f64>,
+    last_frame: Option<(u64, [f64; JOINTS])>,
+    /// Slots without a frame (states the robot lost), filled in.
+    pub slots_filled: u64,
 }
 
 impl core::fmt::Debug for Mirror {
@@ -125,6 +130,9 @@ impl Mirror {
             log: log.map(std::io::BufWriter::new),
             slots_shown: 0,
             reports_unknown: 0,
+            new_errors: Vec::new(),
+            last_frame: None,
+            slots_filled: 0,
         }
     }
 
@@ -133,8 +141,20 @@ impl Mirror {
         self.epoch
     }
 
-    /// A frame: the truth of `slot`.
+    /// A frame: the truth of `slot`. Slots the robot lost since the previous frame are filled
+    /// by a straight line between the two (the arm moved through them), and counted.
     pub fn on_frame(&mut self, slot: u64, q: [f64; JOINTS]) {
+        if let Some((prev, pq)) = self.last_frame {
+            let gap = slot.saturating_sub(prev);
+            if (2..=1000).contains(&gap) {
+                for s in prev + 1..slot {
+                    let t = (s - prev) as f64 / gap as f64;
+                    self.truth[s as usize % TRUTH] = Some((s, core::array::from_fn(|j| pq[j] + (q[j] - pq[j]) * t)));
+                    self.slots_filled += 1;
+                }
+            }
+        }
+        self.last_frame = Some((slot, q));
         self.truth[slot as usize % TRUTH] = Some((slot, q));
         self.window_origin.get_or_insert(slot);
     }
@@ -233,6 +253,11 @@ impl Mirror {
         self.segments.range(from..).next().map(|(id, t)| (*id, *t)).filter(|(_, t)| t.epoch == self.epoch)
     }
 
+    /// The segment errors that became known since the last call, oldest first.
+    pub fn take_new_errors(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.new_errors)
+    }
+
     /// How far the final display is behind the frame of `slot`, slots (`None` before the first
     /// report of the session).
     pub fn display_lag(&self, slot: u64) -> Option<u64> {
@@ -309,6 +334,9 @@ impl Mirror {
         };
         if let Some(e) = finished {
             self.ledger.error(id, e.is_finite().then_some(e));
+            if e.is_finite() {
+                self.new_errors.push(e);
+            }
         }
         // windows from the first frame
         let origin = self.window_origin.unwrap_or(s);

@@ -41,6 +41,8 @@ pub struct AgentSettings {
     pub lead_slots: u64,
     /// Window of the deadband's errors.
     pub error_window_slots: u32,
+    /// The constraint guard (learned policy only; None: off).
+    pub guard: Option<policy::ConstraintGuard>,
     /// Stop after this many slots of frames.
     pub max_slots: Option<u64>,
     /// Stop when no frame came for this long after the first.
@@ -97,7 +99,14 @@ impl AgentSettings {
         if !(idle.is_finite() && idle >= 0.0) {
             return Err(invalid("agent.idle-exit-ms", format!("must be non-negative, got {idle}")));
         }
+        let guard = match (&policy, bound_deg2, a.guard.unwrap_or(true)) {
+            (LivePolicy::KcTd3(actor), Some(b), true) => {
+                Some(policy::ConstraintGuard::new(b, a.guard_window.unwrap_or(20) as usize, actor.space().w_min))
+            }
+            _ => None,
+        };
         Ok(Self {
+            guard,
             policy,
             bound_deg2,
             twin,
@@ -175,6 +184,8 @@ pub struct AgentSummary {
     pub constraint_met: Option<bool>,
     /// Plans published.
     pub plans_published: u64,
+    /// Times the constraint guard engaged, and segments it capped.
+    pub guard: Option<(u64, u64)>,
     /// Times the agent fell back to the safe plan.
     pub fallbacks: u64,
     /// Slots planned on the safe plan.
@@ -185,6 +196,8 @@ pub struct AgentSummary {
     pub epochs: u64,
     /// Slots whose display the agent computed.
     pub slots_shown: u64,
+    /// Slots without a frame (states the robot lost in late cycles), filled by a straight line.
+    pub slots_lost: u64,
     /// Every segment counted.
     pub segments: Vec<SegmentRow>,
     /// Window errors (deadband), deg^2.
@@ -192,6 +205,9 @@ pub struct AgentSummary {
     /// (slot, reason) of each fallback, and the slot each ended.
     pub fallback_log: Vec<(u64, String)>,
 }
+
+/// Frames the agent listens for the bridge's running segments before it plans its first.
+const STARTUP_LISTEN_SLOTS: u64 = 100;
 
 /// The display may lag the frames by D_max, a round trip and the slack, plus this much (a
 /// long segment), before the feedback counts as missing.
@@ -205,7 +221,7 @@ enum Mode {
 
 /// Runs the agent until `stop`, `max_slots` or the frames stop.
 pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Result<AgentSummary, AgentError> {
-    let AgentSettings { mut policy, .. } = s;
+    let AgentSettings { mut policy, mut guard, .. } = s;
     let names = ServiceNames::new(&s.service_prefix);
     let node = ipc::create_node("twinsync-agent")?;
     let frames = ipc::frame_subscriber(&node, &names, ipc::FRAME_BUFFER_MAX)?;
@@ -238,12 +254,14 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         errors_counted: 0,
         bound_deg2: s.bound_deg2,
         constraint_met: None,
+        guard: None,
         plans_published: 0,
         fallbacks: 0,
         fallback_slots: 0,
         default_segments: 0,
         epochs: 0,
         slots_shown: 0,
+        slots_lost: 0,
         segments: Vec::new(),
         window_errors_deg2: Vec::new(),
         fallback_log: Vec::new(),
@@ -281,6 +299,11 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
             match FeedbackKind::try_from(fb.kind) {
                 Ok(FeedbackKind::SegmentStarted) => {
                     mirror.on_started(&fb);
+                    if next_first.is_none() && !policy.is_event_triggered() {
+                        // a bridge already running segments (the agent restarted): plan from the
+                        // end of its current one
+                        next_first = Some(fb.first_slot + u64::from(fb.segment_len_slots));
+                    }
                     if fb.policy == PolicyId::Default as u32 {
                         sum.default_segments += 1;
                         // the bridge ran its default: the next plan is for the slot after it
@@ -310,14 +333,17 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
             let f = *f.payload();
             last_frame_ns = now;
             sum.frames += 1;
+            let slot = f.slot();
             if newest.is_none() {
-                sum.slots.0 = f.seq;
-                log(&format!("first frame: slot {}", f.seq));
+                sum.slots.0 = slot;
+                log(&format!("first frame: slot {slot}"));
             }
-            newest = Some(newest.map_or(f.seq, |n| n.max(f.seq)));
-            sum.slots.1 = f.seq;
-            mirror.on_frame(f.seq, f.q_rad);
-            let slot = f.seq;
+            if newest.is_some_and(|n| slot <= n) {
+                continue; // a frame out of order or twice: never happens with one rt-core
+            }
+            newest = Some(slot);
+            sum.slots.1 = slot;
+            mirror.on_frame(slot, f.q_rad);
 
             // feedback missing?
             let stats_age = now.saturating_sub(link.stamp_ns);
@@ -387,15 +413,19 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                 continue;
             }
             // segment plans: the next one goes out `lead` slots before it starts; the first waits
-            // for the link's N_min (the bridge's first statistics)
-            if next_first.is_none() && link.seq == 0 {
+            // for the link's N_min (the bridge's first statistics) and listens a moment for
+            // segments the bridge is already running (then it plans from their end)
+            if next_first.is_none() && (link.seq == 0 || slot.saturating_sub(sum.slots.0) < STARTUP_LISTEN_SLOTS) {
                 continue;
             }
             let first = *next_first.get_or_insert(slot + s.lead_slots);
             if slot + s.lead_slots >= first {
                 let state = mirror.ledger.state_at(slot).map_or(0.0, |(_, e)| e);
                 let (plan, id) = match mode {
-                    Mode::Policy => (policy.plan(state, link.n_min.max(1)), policy.id()),
+                    Mode::Policy => {
+                        let p = policy.plan(state, link.n_min.max(1));
+                        (guard.as_mut().map_or(p, |g| g.apply(p)), policy.id())
+                    }
                     Mode::Fallback => (s.fallback, PolicyId::Fallback),
                 };
                 if mode == Mode::Fallback {
@@ -410,10 +440,23 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         }
         if let Some(n) = newest {
             mirror.advance(n);
+            for e in mirror.take_new_errors() {
+                if let Some(g) = guard.as_mut() {
+                    if g.on_error(e) {
+                        log(&format!(
+                            "slot {n}: the recent errors average {:.3e} deg^2 against the bound {:.3e}: {}",
+                            g.recent_mean(),
+                            s.bound_deg2.unwrap_or(0.0),
+                            if g.active() { format!("segments held to W <= {}", g.w_cap) } else { "released".into() }
+                        ));
+                    }
+                }
+            }
         }
         std::thread::sleep(Duration::from_micros(200));
     }
     mirror.flush();
+    sum.guard = guard.as_ref().map(|g| (g.engagements, g.capped_segments));
     finish(&mut sum, &mirror, policy.is_event_triggered(), s.bound_deg2, &states);
     Ok(sum)
 }
@@ -426,6 +469,7 @@ fn finish(
     states: &std::collections::HashMap<u64, f64>,
 ) {
     sum.slots_shown = mirror.slots_shown;
+    sum.slots_lost = mirror.slots_filled;
     let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
     let end = sum.slots.1 + 1;
     let counted: Vec<_> =

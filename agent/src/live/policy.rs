@@ -75,3 +75,110 @@ impl LivePolicy {
         }
     }
 }
+
+/// A guard on the constraint for the learned policy, beside it: while the mean of the last
+/// `window` known errors is above the bound, segments are kept at most `w_cap` long (the error
+/// grows with W far more than with n); below `release` times the bound the policy's W is used
+/// again. Not in the paper: a trained actor meets its bound only on the motion, channel and
+/// state timing it was trained for, and an operator needs the bound kept when those shift.
+#[derive(Debug, Clone)]
+pub struct ConstraintGuard {
+    bound_deg2: f64,
+    window: usize,
+    recent: std::collections::VecDeque<f64>,
+    /// The cap on W while active, slots.
+    pub w_cap: u32,
+    release: f64,
+    active: bool,
+    /// Segments planned under the cap.
+    pub capped_segments: u64,
+    /// Times it engaged.
+    pub engagements: u64,
+}
+
+impl ConstraintGuard {
+    /// A guard for `bound_deg2`.
+    pub fn new(bound_deg2: f64, window: usize, w_cap: u32) -> Self {
+        Self {
+            bound_deg2,
+            window: window.max(1),
+            recent: std::collections::VecDeque::new(),
+            w_cap,
+            release: 0.8,
+            active: false,
+            capped_segments: 0,
+            engagements: 0,
+        }
+    }
+
+    /// A newly known e(k); returns true when the guard engages or releases.
+    pub fn on_error(&mut self, e: f64) -> bool {
+        self.recent.push_back(e);
+        if self.recent.len() > self.window {
+            self.recent.pop_front();
+        }
+        if self.recent.len() < self.window.min(5) {
+            return false;
+        }
+        let mean = self.recent.iter().sum::<f64>() / self.recent.len() as f64;
+        let was = self.active;
+        if mean > self.bound_deg2 {
+            self.active = true;
+        } else if mean < self.release * self.bound_deg2 {
+            self.active = false;
+        }
+        if self.active && !was {
+            self.engagements += 1;
+        }
+        self.active != was
+    }
+
+    /// Whether it holds W down now.
+    pub fn active(&self) -> bool {
+        self.active
+    }
+
+    /// The plan after the guard.
+    pub fn apply(&mut self, p: SegmentPlan) -> SegmentPlan {
+        if !self.active || p.segment_len_slots <= self.w_cap {
+            return p;
+        }
+        self.capped_segments += 1;
+        let w = self.w_cap;
+        SegmentPlan { segment_len_slots: w, samples_per_segment: p.samples_per_segment.min(w) }
+    }
+
+    /// The mean of the recent errors, deg^2.
+    pub fn recent_mean(&self) -> f64 {
+        self.recent.iter().sum::<f64>() / self.recent.len().max(1) as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_guard_caps_w_above_the_bound_and_releases_well_below_it() {
+        let mut g = ConstraintGuard::new(1.0, 5, 50);
+        let p = SegmentPlan::new(90, 2).expect("plan");
+        for _ in 0..5 {
+            g.on_error(0.5);
+        }
+        assert_eq!(g.apply(p), p);
+        for _ in 0..5 {
+            g.on_error(1.5);
+        }
+        assert!(g.active());
+        assert_eq!(g.apply(p).segment_len_slots, 50);
+        for _ in 0..5 {
+            g.on_error(0.9); // under the bound, not yet 0.8 of it: still held
+        }
+        assert!(g.active());
+        for _ in 0..5 {
+            g.on_error(0.5);
+        }
+        assert!(!g.active());
+        assert_eq!((g.engagements, g.capped_segments), (1, 2));
+    }
+}

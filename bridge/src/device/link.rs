@@ -449,23 +449,21 @@ impl DeviceLink {
                 Err(_) => return,
             };
             self.counters.bytes_received += len as u64;
-            if from != self.cfg.twin {
-                self.drops.add(DropReason::UnknownSession);
-                continue;
-            }
             let t4 = now_ns();
-            if let Err(r) = self.accept(&buf[..len], t4, events) {
+            if let Err(r) = self.accept(&buf[..len], from, t4, events) {
                 self.drops.add(r);
             }
         }
     }
 
-    fn accept(&mut self, d: &[u8], t4: u64, events: &mut Vec<LinkEvent>) -> Result<(), DropReason> {
+    /// Classifies and takes in one datagram: its size, version and type first, then who sent it
+    /// and for which session, then its tag, its sequence number and its body.
+    fn accept(&mut self, d: &[u8], from: SocketAddr, t4: u64, events: &mut Vec<LinkEvent>) -> Result<(), DropReason> {
         let h = Header::parse(d)?;
         if h.kind.device_to_twin() {
             return Err(DropReason::Malformed);
         }
-        if h.session_id != self.session_id || self.session_id == 0 {
+        if from != self.cfg.twin || h.session_id != self.session_id || self.session_id == 0 {
             return Err(DropReason::UnknownSession);
         }
         if h.kind == MsgType::HelloAck {

@@ -71,7 +71,7 @@ pub struct DeviceSummary {
     pub plans_late: u64,
     /// Plans refused as invalid.
     pub plans_invalid: u64,
-    /// Readings due whose frame was no longer kept.
+    /// Readings due whose frame does not exist (a state the robot lost) or was no longer kept.
     pub frames_missing: u64,
     /// Reports whose segment was no longer in the sent log.
     pub reports_unmatched: u64,
@@ -211,11 +211,12 @@ pub fn run(
         for _ in 0..RING {
             let Ok(Some(f)) = frames.receive() else { break };
             let f = *f.payload();
-            let i = f.seq as usize % RING;
+            let slot = f.slot();
+            let i = slot as usize % RING;
             ring[i] = f;
             ring_valid[i] = true;
             sum.frames_seen += 1;
-            link.set_slot_ref(f.seq, f.stamp_ns);
+            link.set_slot_ref(slot, f.stamp_ns);
             if last_frame_ns == 0 {
                 last_plan_ns = last_plan_ns.max(now); // the agent gets its silence limit from the first frame
             }
@@ -230,7 +231,7 @@ pub fn run(
                     s.timeline.default_plan.samples_per_segment
                 ));
             }
-            timeline.on_frame(f.seq, agent_alive, &mut actions);
+            timeline.on_frame(slot, agent_alive, &mut actions);
             handle_actions(&mut actions, &mut link, &ring, &ring_valid, &mut sent, &mut sum, &mut |fb| {
                 publish(fb, &mut feedback_seq)
             });
@@ -405,7 +406,8 @@ fn handle_actions(
             }
             Action::Send(due) => {
                 let i = due.slot as usize % RING;
-                if !ring_valid[i] || ring[i].seq != due.slot {
+                if !ring_valid[i] || ring[i].slot() != due.slot {
+                    // the robot lost that state (a late cycle): its reading does not exist
                     sum.frames_missing += 1;
                     continue;
                 }
