@@ -203,15 +203,32 @@ impl Session {
         );
         proxy.wait_for("proxy listening", |l| l.contains("listening on"));
         let device = Self::spawn_device(file, dir, "device.json");
-        device.wait_for("session up", |l| l.contains("is up"));
-        Self {
+        let from = device.wait_for("device address", |l| l.contains("sending from"));
+        let up = device.wait_for("session up", |l| l.contains("is up"));
+        let s = Self {
             file: file.to_path_buf(),
             dir: dir.to_path_buf(),
             twin: Some(twin),
             proxy: Some(proxy),
             device: Some(device),
             agent: None,
-        }
+        };
+        s.record_device(&from, &up);
+        s
+    }
+
+    fn record_device(&self, from: &str, up: &str) {
+        let addr = from.split_whitespace().find(|w| w.parse::<SocketAddr>().is_ok()).unwrap_or_default();
+        let session = up.split_whitespace().nth(3).unwrap_or_default();
+        let _ = std::fs::write(self.dir.join("device-address"), addr);
+        let _ = std::fs::write(self.dir.join("session-id"), session);
+    }
+
+    /// The device's local address and the session id of its first session.
+    pub fn device_identity(&self) -> (SocketAddr, u64) {
+        let a = std::fs::read_to_string(self.dir.join("device-address")).unwrap_or_default();
+        let s = std::fs::read_to_string(self.dir.join("session-id")).unwrap_or_default();
+        (a.trim().parse().expect("the device's address"), u64::from_str_radix(s.trim(), 16).expect("a session id"))
     }
 
     /// A bridge device process.

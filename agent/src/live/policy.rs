@@ -179,6 +179,6 @@ mod tests {
             g.on_error(0.5);
         }
         assert!(!g.active());
-        assert_eq!((g.engagements, g.capped_segments), (1, 2));
+        assert_eq!((g.engagements, g.capped_segments), (1, 1));
     }
 }

@@ -375,6 +375,11 @@ impl DeviceLink {
         }
     }
 
+    /// Takes in what has arrived, without timers (after `close`).
+    pub fn drain(&mut self, events: &mut Vec<LinkEvent>) {
+        self.receive(events);
+    }
+
     /// Timers and everything received since the last call.
     pub fn poll(&mut self, now: u64, events: &mut Vec<LinkEvent>) {
         self.receive(events);

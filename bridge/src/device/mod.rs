@@ -305,7 +305,15 @@ pub fn run(
         }
         std::thread::sleep(s.poll);
     }
+    // goodbye, then take in what is still on the way (answers to the last probes), so every
+    // datagram the twin sent is counted
     link.close();
+    let drain_until = link::now_ns() + 250_000_000;
+    while link::now_ns() < drain_until {
+        link.drain(&mut events);
+        events.clear();
+        std::thread::sleep(Duration::from_millis(2));
+    }
     let end = link::now_ns();
     sum.link = link.counters();
     sum.drops = link.drops();

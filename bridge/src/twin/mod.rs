@@ -21,6 +21,9 @@ use std::os::fd::AsRawFd;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::time::Duration;
 
+/// A session the device closed is kept this long, so copies still on the way count as replays.
+const CLOSED_LINGER_NS: u64 = 2_000_000_000;
+
 /// Validated settings of the twin endpoint.
 #[derive(Debug, Clone)]
 pub struct TwinSettings {
@@ -339,12 +342,15 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
         let expired: Vec<_> = self
             .sessions
             .iter()
-            .filter(|(_, s)| s.last_rx_ns == 0 || now.saturating_sub(s.last_rx_ns) > timeout)
+            .filter(|(_, s)| {
+                s.closed_at_ns.is_some_and(|c| now.saturating_sub(c) > CLOSED_LINGER_NS)
+                    || now.saturating_sub(s.last_rx_ns) > timeout
+            })
             .map(|(k, _)| *k)
             .collect();
         for k in expired {
             if let Some(s) = self.sessions.remove(&k) {
-                let (why, end) = if s.last_rx_ns == 0 {
+                let (why, end) = if s.closed_at_ns.is_some() {
                     ("the device closed it", "closed")
                 } else {
                     ("nothing from the device", "timed out")

@@ -89,6 +89,8 @@ pub struct TwinSession<P: Predictor> {
     pub last_rx_ns: u64,
     /// Whether any session datagram was accepted.
     pub used: bool,
+    /// When the device closed it (it lingers a moment, so late copies still count as replays).
+    pub closed_at_ns: Option<u64>,
     /// Counters.
     pub counters: SessionCounters,
     /// Drops attributed to this session.
@@ -145,6 +147,7 @@ impl<P: Predictor> TwinSession<P> {
             ghost: None,
             last_rx_ns: now_ns,
             used: false,
+            closed_at_ns: None,
             counters: SessionCounters::default(),
             drops: DropCounts::default(),
             next_pose_ns: 0,
@@ -210,7 +213,7 @@ impl<P: Predictor> TwinSession<P> {
                     }
                 }
             }
-            Body::Close(_) => self.last_rx_ns = 0, // the endpoint evicts it
+            Body::Close(_) => self.closed_at_ns = Some(now_ns), // the endpoint evicts it soon
             _ => return Err(DropReason::Malformed),
         }
         Ok(())
