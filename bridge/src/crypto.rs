@@ -103,6 +103,21 @@ impl HandshakeCipher {
         out
     }
 
+    /// `seal` with a given nonce: for the worked example in the tests only (a handshake nonce must
+    /// be fresh every time).
+    #[cfg(test)]
+    pub(crate) fn seal_with_nonce(&self, header: &Header, plain: &[u8], nonce: [u8; HANDSHAKE_NONCE_LEN]) -> Vec<u8> {
+        let h = header.encode();
+        let mut out = h.to_vec();
+        out.extend_from_slice(&nonce);
+        let mut body = plain.to_vec();
+        if let Ok(tag) = self.0.encrypt_in_place_detached(XNonce::from_slice(&nonce), &h, &mut body) {
+            out.extend_from_slice(&body);
+            out.extend_from_slice(&tag);
+        }
+        out
+    }
+
     /// The plaintext body of a handshake datagram, or `BadTag`.
     pub fn open(&self, datagram: &[u8]) -> Result<Vec<u8>, DropReason> {
         open_with(datagram, HANDSHAKE_NONCE_LEN, |h, nonce, body, tag| {

@@ -6,7 +6,7 @@
 //! `twinsync`) so parallel tests and sessions never collide.
 
 use crate::frames::{JointFrame, RtStats, TeleopTarget};
-use crate::link::{LinkFeedback, LinkStats, SamplingPlan};
+use crate::link::{LinkFeedback, LinkStats, SamplingPlan, TwinPrediction};
 use crate::ports::{FrameSink, PublishError, TargetInput};
 use iceoryx2::port::publisher::Publisher;
 use iceoryx2::port::subscriber::Subscriber;
@@ -73,6 +73,11 @@ impl ServiceNames {
     /// What the bridge sent and what the twin reported, from the bridge device to the agent.
     pub fn link_feedback(&self) -> String {
         format!("{}/link/feedback", self.prefix)
+    }
+
+    /// The twin's predictions (feedback mode `predictions`), from the bridge device to the agent.
+    pub fn twin_predictions(&self) -> String {
+        format!("{}/link/predictions", self.prefix)
     }
 
     /// The link's health, 20 Hz, from the bridge device.
@@ -182,6 +187,14 @@ pub fn link_feedback_service(
     names: &ServiceNames,
 ) -> Result<PortFactory<ipc::Service, LinkFeedback, ()>, IpcError> {
     open_service(node, &names.link_feedback(), Capacity { publishers: 2, subscribers: 8, history: 0, buffer: 4096 })
+}
+
+/// The twin-prediction service.
+pub fn twin_prediction_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, TwinPrediction, ()>, IpcError> {
+    open_service(node, &names.twin_predictions(), Capacity { publishers: 2, subscribers: 8, history: 0, buffer: 256 })
 }
 
 /// The link-health service; late subscribers get the last publication.

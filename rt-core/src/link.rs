@@ -222,6 +222,33 @@ impl LinkFeedback {
     }
 }
 
+/// Longest prediction carried to the agent, slots.
+pub const MAX_PREDICTION_SLOTS: usize = 512;
+
+/// The twin's prediction made at a segment's close (feedback mode `predictions`), reassembled by
+/// the bridge device from its chunks.
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[repr(C)]
+#[type_name("twinsync::TwinPrediction/v1")]
+pub struct TwinPrediction {
+    /// The bridge's counter.
+    pub seq: u64,
+    /// The twin session.
+    pub epoch: u64,
+    /// The segment whose close made it.
+    pub segment_id: u64,
+    /// The first slot the twin showed it in.
+    pub effective_slot: u64,
+    /// The slot of `q[0]`.
+    pub start_slot: u64,
+    /// Slots in `q` (at most [`MAX_PREDICTION_SLOTS`]).
+    pub len: u32,
+    /// Reserved, zero.
+    pub reserved: u32,
+    /// Predicted joint angles, rad, one row per slot.
+    pub q: [[f32; 7]; MAX_PREDICTION_SLOTS],
+}
+
 int_enum! {
     /// Where the link stands.
     LinkState {

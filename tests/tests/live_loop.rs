@@ -28,9 +28,13 @@ struct Live {
 }
 
 fn live(test: &str, agent_section: &str, channel: &str) -> Live {
+    live_with(test, agent_section, channel, CALM_LINK)
+}
+
+fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Live {
     let dir = scratch(test);
     let a = Addresses::new(test);
-    let file = session_file(&dir, test, &a, "20s", SEED, channel, CALM_LINK, agent_section);
+    let file = session_file(&dir, test, &a, "20s", SEED, channel, link, agent_section);
     let viewer = Viewer::listen(a.viewer);
     let mut s = Session::start(&file, &dir);
     let mut agent = s.spawn_agent("agent.json");
@@ -145,6 +149,7 @@ fn a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_
     assert!(compared + 5 >= shown.len(), "compared {compared} of {}", shown.len());
     // the compact feedback: a report per segment, about a hundred bytes each
     let fb = l.device["feedback_bytes_per_s"].as_f64().expect("feedback");
+    eprintln!("receive reports fed back: {fb:.0} B/s");
     assert!(fb > 0.0 && fb < 5_000.0, "feedback {fb} B/s");
 }
 
@@ -227,4 +232,35 @@ fn the_deadband_sender_live_agrees_with_offline() {
     let o =
         agent::baselines::deadband_with_missing(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100, &missing);
     assert_agrees("deadband", &l, (o.load, o.avg_error_deg2));
+}
+
+#[test]
+fn with_the_predictions_fed_back_the_device_knows_what_the_twin_showed_to_f32_precision() {
+    let link = format!("{CALM_LINK}\nfeedback = \"predictions\"");
+    let l = live_with("predictions", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL, &link);
+    assert_healthy("predictions", &l);
+    // the device's display from the twin's own predictions against the poses it streamed: the
+    // predictions cross the wire as f32
+    let last = l.agent["slots"][1].as_u64().expect("last slot");
+    let by_slot: std::collections::HashMap<u64, [f64; 7]> =
+        l.display.iter().filter_map(|(s, shown, _)| shown.map(|q| (*s, q))).collect();
+    let mut compared = 0;
+    for p in l.poses.iter().filter(|p| p.slot <= last) {
+        if let (Some(q), Some(d)) = (p.shown, by_slot.get(&p.slot)) {
+            for j in 0..7 {
+                assert!((q[j] - d[j]).abs() <= 1e-6 * q[j].abs().max(1.0), "slot {}: twin {q:?} device {d:?}", p.slot);
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared > 1000, "compared {compared}");
+    assert_eq!(l.agent["predictions_missing"].as_u64(), Some(0));
+    // the same session's error as the offline environment's
+    let (from, to) = span(&l);
+    let plan = SegmentPlan::new(70, 2).expect("plan");
+    assert_agrees("predictions", &l, offline_segments(truth(&l, from, to), env_config(&l, 0.01), |_| plan));
+    // the paper's feedback costs: 250 predicted slots x 7 joints x 4 bytes a segment
+    let fb = l.device["feedback_bytes_per_s"].as_f64().expect("feedback");
+    eprintln!("predictions fed back: {fb:.0} B/s");
+    assert!(fb > 50_000.0, "feedback {fb} B/s");
 }

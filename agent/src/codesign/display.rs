@@ -70,33 +70,45 @@ impl<P: Predictor> Display<P> {
 
     /// Applies every queued close effective at or before `slot`; returns how many.
     pub fn apply_due(&mut self, slot: u64) -> usize {
-        let mut applied = 0;
-        while self.queue.front().is_some_and(|c| c.effective_slot <= slot) {
-            if let Some(c) = self.queue.pop_front() {
-                self.apply(&c);
-                applied += 1;
-            }
-        }
-        applied
+        self.apply_due_with(slot, |_, _, _| {})
     }
 
-    fn apply(&mut self, c: &ClosedSegment) {
+    /// [`Display::apply_due`], calling `applied(close, twin, predicted)` after each close
+    /// (`predicted`: the close made a new prediction).
+    pub fn apply_due_with(&mut self, slot: u64, mut applied: impl FnMut(&ClosedSegment, &Twin<P>, bool)) -> usize {
+        let mut n = 0;
+        while self.queue.front().is_some_and(|c| c.effective_slot <= slot) {
+            if let Some(c) = self.queue.pop_front() {
+                let predicted = self.apply(&c);
+                if let Some(t) = self.twin.as_ref() {
+                    applied(&c, t, predicted);
+                }
+                n += 1;
+            }
+        }
+        n
+    }
+
+    /// Applies one close; true when it made a new prediction.
+    fn apply(&mut self, c: &ClosedSegment) -> bool {
         self.closes += 1;
         if self.twin.is_none() {
             let (Some(first), Some(p)) = (c.points.iter().min_by_key(|p| p.slot), self.predictor.take()) else {
-                return;
+                return false;
             };
             self.anchor_slot = Some(first.slot);
             self.twin = Some(Twin::new(self.cfg, p, first.slot, first.q));
         }
-        if let Some(twin) = self.twin.as_mut() {
-            if !c.known {
-                return;
-            }
-            if let Closed::Outage(_) = twin.close_segment(&c.segment, &c.points) {
-                self.outages += 1;
-            }
+        let Some(twin) = self.twin.as_mut() else { return false };
+        if !c.known {
+            return false;
         }
+        let before = twin.history_end();
+        let outcome = twin.close_segment(&c.segment, &c.points);
+        if let Closed::Outage(_) = outcome {
+            self.outages += 1;
+        }
+        twin.history_end() > before
     }
 
     /// What the twin shows in `slot`, after applying the closes due by then; `None` before the

@@ -94,6 +94,14 @@ pub struct Mirror {
     last_frame: Option<(u64, [f64; JOINTS])>,
     /// Slots without a frame (states the robot lost), filled in.
     pub slots_filled: u64,
+    /// Feedback mode `predictions`: the display is the twin's own predictions, not a re-run.
+    predictions_mode: bool,
+    predictions: std::collections::VecDeque<(u64, u64, Vec<[f64; JOINTS]>)>,
+    current_prediction: Option<(u64, Vec<[f64; JOINTS]>)>,
+    /// A reported close whose prediction has not come yet: (segment, effective slot).
+    awaiting: Option<(u64, u64)>,
+    /// Reported closes with samples whose prediction never came (lost on the way).
+    pub predictions_missing: u64,
 }
 
 impl core::fmt::Debug for Mirror {
@@ -133,7 +141,42 @@ impl Mirror {
             new_errors: Vec::new(),
             last_frame: None,
             slots_filled: 0,
+            predictions_mode: false,
+            predictions: std::collections::VecDeque::new(),
+            current_prediction: None,
+            awaiting: None,
+            predictions_missing: 0,
         }
+    }
+
+    /// Shows the twin's own predictions (feedback mode `predictions`) instead of re-running it.
+    pub fn with_predictions(mut self) -> Self {
+        self.predictions_mode = true;
+        self
+    }
+
+    /// A prediction of the twin (feedback mode `predictions`).
+    pub fn on_prediction(&mut self, p: &rt_core::link::TwinPrediction) {
+        if p.epoch != self.epoch || !self.predictions_mode {
+            return;
+        }
+        if self.awaiting.is_some_and(|(id, _)| id == p.segment_id) {
+            self.awaiting = None;
+        }
+        let n = (p.len as usize).min(p.q.len());
+        let q = p.q[..n].iter().map(|r| r.map(f64::from)).collect();
+        self.predictions.push_back((p.effective_slot, p.start_slot, q));
+    }
+
+    fn show_prediction(&mut self, s: u64) -> Option<[f64; JOINTS]> {
+        while self.predictions.front().is_some_and(|(e, _, _)| *e <= s) {
+            if let Some((_, start, q)) = self.predictions.pop_front() {
+                self.current_prediction = Some((start, q));
+            }
+        }
+        let (start, q) = self.current_prediction.as_ref()?;
+        let i = (s.saturating_sub(*start) as usize).min(q.len().checked_sub(1)?);
+        Some(q[i])
     }
 
     /// The epoch mirrored.
@@ -170,6 +213,9 @@ impl Mirror {
         self.next_unreported = None;
         self.shown_until = None;
         self.as_of = 0;
+        self.predictions.clear();
+        self.current_prediction = None;
+        self.awaiting = None;
     }
 
     /// A segment started (feedback `SegmentStarted`).
@@ -237,6 +283,15 @@ impl Mirror {
             }
         }
         let known = !points.is_empty();
+        if self.predictions_mode {
+            if self.awaiting.take().is_some() {
+                self.predictions_missing += 1;
+            }
+            if known {
+                self.awaiting = Some((fb.segment_id, fb.effective_slot));
+            }
+            return;
+        }
         self.display.push(ClosedSegment { segment, known, points, arrived, effective_slot: fb.effective_slot });
     }
 
@@ -268,9 +323,12 @@ impl Mirror {
     pub fn advance(&mut self, newest_slot: u64) {
         let Some(mut s) = self.shown_until else { return };
         let blocked = self.oldest_unreported().map_or(newest_slot + 1, |(_, t)| t.first_slot.min(newest_slot + 1));
-        let until = blocked.max(self.as_of).min(newest_slot + 1);
+        let mut until = blocked.max(self.as_of).min(newest_slot + 1);
+        if let Some((_, effective)) = self.awaiting {
+            until = until.min(effective); // its prediction shows from there on
+        }
         while s < until {
-            let shown = self.display.show(s);
+            let shown = if self.predictions_mode { self.show_prediction(s) } else { self.display.show(s) };
             let truth = self.truth(s);
             self.log_slot(s, shown, truth);
             self.account(s, shown, truth);

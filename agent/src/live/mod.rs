@@ -49,6 +49,8 @@ pub struct AgentSettings {
     pub idle_exit: Option<Duration>,
     /// The display log.
     pub display_log: Option<PathBuf>,
+    /// The link's feedback is the twin's predictions (`[link] feedback = "predictions"`).
+    pub predictions_feedback: bool,
     /// iceoryx2 service prefix.
     pub service_prefix: String,
 }
@@ -117,6 +119,11 @@ impl AgentSettings {
             max_slots: a.max_slots,
             idle_exit: (idle > 0.0).then(|| Duration::from_secs_f64(idle / 1e3)),
             display_log: a.display_log.clone(),
+            predictions_feedback: match c.link.feedback.as_deref() {
+                None | Some("report") => false,
+                Some("predictions") => true,
+                Some(o) => return Err(invalid("link.feedback", format!("`{o}`: use report or predictions"))),
+            },
             service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
         })
     }
@@ -198,6 +205,8 @@ pub struct AgentSummary {
     pub slots_shown: u64,
     /// Slots without a frame (states the robot lost in late cycles), filled by a straight line.
     pub slots_lost: u64,
+    /// Feedback mode `predictions`: closes whose prediction never came.
+    pub predictions_missing: u64,
     /// Every segment counted.
     pub segments: Vec<SegmentRow>,
     /// Window errors (deadband), deg^2.
@@ -236,6 +245,11 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         None => None,
     };
     let mut mirror = Mirror::new(s.twin.clone(), s.error_window_slots, log_file);
+    if s.predictions_feedback {
+        mirror = mirror.with_predictions();
+    }
+    let prediction_service = ipc::twin_prediction_service(&node, &names)?;
+    let predictions = ipc::subscriber(&prediction_service, &names.twin_predictions(), 256)?;
     let mut link = LinkStats::default();
     let mut seq = 0u64;
     let mut publish = |p: SamplingPlan| {
@@ -262,6 +276,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         epochs: 0,
         slots_shown: 0,
         slots_lost: 0,
+        predictions_missing: 0,
         segments: Vec::new(),
         window_errors_deg2: Vec::new(),
         fallback_log: Vec::new(),
@@ -326,6 +341,9 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                 Ok(FeedbackKind::TwinSession) => twin_silent = false,
                 Err(_) => {}
             }
+        }
+        while let Ok(Some(p)) = predictions.receive() {
+            mirror.on_prediction(p.payload());
         }
         // the frames
         for _ in 0..ipc::FRAME_BUFFER_MAX {
@@ -470,6 +488,7 @@ fn finish(
 ) {
     sum.slots_shown = mirror.slots_shown;
     sum.slots_lost = mirror.slots_filled;
+    sum.predictions_missing = mirror.predictions_missing;
     let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
     let end = sum.slots.1 + 1;
     let counted: Vec<_> =

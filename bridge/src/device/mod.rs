@@ -16,7 +16,7 @@ use crate::wire::Sample;
 use link::{DeviceLink, LinkConfig, LinkCounters, LinkEvent, Phase};
 use rt_core::frames::JointFrame;
 use rt_core::ipc::{self, ServiceNames};
-use rt_core::link::{FeedbackKind, LinkFeedback, LinkState, LinkStats, PolicyId};
+use rt_core::link::{FeedbackKind, LinkFeedback, LinkState, LinkStats, PolicyId, TwinPrediction, MAX_PREDICTION_SLOTS};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::time::Duration;
 use timeline::{Action, Started, Timeline, TimelineConfig};
@@ -77,6 +77,10 @@ pub struct DeviceSummary {
     pub reports_unmatched: u64,
     /// Samples the twin reported as arrived.
     pub samples_arrived: u64,
+    /// The twin's predictions received whole (feedback mode `predictions`).
+    pub predictions: u64,
+    /// Predictions given up with a chunk missing.
+    pub predictions_incomplete: u64,
     /// Segments the twin reported closed.
     pub segments_closed: u64,
     /// The link's counters.
@@ -100,6 +104,31 @@ pub struct DeviceSummary {
 }
 
 const RING: usize = 8192;
+
+/// A prediction being put together from its chunks.
+struct Assembly {
+    rows: Vec<Option<[f32; 7]>>,
+    filled: usize,
+}
+
+impl Assembly {
+    fn new(c: &crate::wire::PredictionChunk) -> Self {
+        Self { rows: vec![None; usize::from(c.total)], filled: 0 }
+    }
+
+    /// Adds a chunk; the whole prediction once every row is in.
+    fn add(&mut self, c: &crate::wire::PredictionChunk) -> Option<Vec<[f32; 7]>> {
+        for (i, q) in c.q.iter().enumerate() {
+            if let Some(slot) = self.rows.get_mut(usize::from(c.first) + i) {
+                if slot.is_none() {
+                    self.filled += 1;
+                }
+                *slot = Some(*q);
+            }
+        }
+        (self.filled == self.rows.len()).then(|| self.rows.iter().flatten().copied().collect())
+    }
+}
 
 struct SentLog {
     slots: Vec<Option<Started>>,
@@ -130,6 +159,10 @@ pub fn run(
     let plans = ipc::subscriber(&plan_service, &names.sampling_plans(), 256)?;
     let feedback_service = ipc::link_feedback_service(&node, &names)?;
     let feedback = ipc::publisher(&feedback_service, &names.link_feedback())?;
+    let prediction_service = ipc::twin_prediction_service(&node, &names)?;
+    let predictions = ipc::publisher(&prediction_service, &names.twin_predictions())?;
+    let mut assembling: std::collections::BTreeMap<u32, Assembly> = std::collections::BTreeMap::new();
+    let mut prediction_seq = 0u64;
     let stats_service = ipc::link_stats_service(&node, &names)?;
     let stats = ipc::publisher(&stats_service, &names.link_stats())?;
     let mut link =
@@ -152,6 +185,8 @@ pub fn run(
         frames_missing: 0,
         reports_unmatched: 0,
         samples_arrived: 0,
+        predictions: 0,
+        predictions_incomplete: 0,
         segments_closed: 0,
         link: LinkCounters::default(),
         drops: DropCounts::default(),
@@ -286,7 +321,37 @@ pub fn run(
                         publish(&mut fb, &mut feedback_seq);
                     }
                 }
-                LinkEvent::Prediction(_) => {}
+                LinkEvent::Prediction(chunk) => {
+                    let Some(seg) = sent.get(chunk.segment_id) else {
+                        sum.reports_unmatched += 1;
+                        continue;
+                    };
+                    let a = assembling.entry(chunk.segment_id).or_insert_with(|| Assembly::new(&chunk));
+                    if let Some(done) = a.add(&chunk) {
+                        assembling.remove(&chunk.segment_id);
+                        prediction_seq += 1;
+                        let mut p = TwinPrediction {
+                            seq: prediction_seq,
+                            epoch: link.epoch(),
+                            segment_id: u64::from(chunk.segment_id),
+                            effective_slot: seg.first_slot + u64::from(chunk.effective_delta),
+                            start_slot: chunk.start_slot,
+                            len: done.len().min(MAX_PREDICTION_SLOTS) as u32,
+                            reserved: 0,
+                            q: [[0.0; 7]; MAX_PREDICTION_SLOTS],
+                        };
+                        for (row, q) in p.q.iter_mut().zip(&done) {
+                            *row = *q;
+                        }
+                        sum.predictions += 1;
+                        let _ = ipc::send_copy(&predictions, p);
+                    }
+                    // an unfinished one (a chunk lost) is given up once newer ones complete
+                    while assembling.len() > 16 {
+                        assembling.pop_first();
+                        sum.predictions_incomplete += 1;
+                    }
+                }
                 LinkEvent::TwinSilent { silent_us } => {
                     log(&format!("the twin has been silent for {} ms", silent_us / 1000));
                     let mut fb = LinkFeedback::new(FeedbackKind::TwinSilent);

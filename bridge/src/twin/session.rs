@@ -340,20 +340,34 @@ impl<P: Predictor> TwinSession<P> {
             while self.reports.len() > REPORTS_KEPT {
                 self.reports.pop_front();
             }
+            let id = c.segment.index;
             self.display.push(c);
-            // one feedback datagram per close, repeating the last few reports
-            let recent: Vec<Report> = self.reports.iter().rev().take(self.redundancy).rev().copied().collect();
-            let chunk = pack(&recent).pop().unwrap_or_default();
-            let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
-            self.counters.feedback_datagrams += 1;
-            self.counters.feedback_bytes += o.bytes.len() as u64;
-            outcome.feedback_sent += 1;
-            out.push(o);
+            // one feedback datagram per close, repeating the last few reports (with predictions,
+            // when the close is shown, its prediction right behind it)
+            if self.feedback == FeedbackMode::Report {
+                self.send_feedback(id, as_of, out);
+                outcome.feedback_sent += 1;
+            }
         }
         if self.frontier.is_some_and(|f| show_slot <= f) {
             return (outcome, None);
         }
-        self.display.apply_due(show_slot);
+        let mut applied = Vec::new();
+        let want = self.feedback == FeedbackMode::Predictions;
+        self.display.apply_due_with(show_slot, |c, twin, predicted| {
+            if want {
+                let p = predicted.then(|| (twin.prediction().0, twin.prediction().1.to_vec()));
+                applied.push((c.segment, c.effective_slot, p));
+            }
+        });
+        let as_of = show_slot + 1;
+        for (segment, effective, p) in applied {
+            self.send_feedback(segment.index, as_of, out);
+            outcome.feedback_sent += 1;
+            if let Some((start, q)) = p {
+                self.send_prediction(&segment, effective, start, &q, out);
+            }
+        }
         self.frontier = Some(show_slot);
         if now_ns < self.next_pose_ns {
             return (outcome, None);
@@ -369,6 +383,47 @@ impl<P: Predictor> TwinSession<P> {
             samples_accepted: self.counters.samples_accepted,
         };
         (outcome, Some(pose))
+    }
+}
+
+impl<P: Predictor> TwinSession<P> {
+    /// The feedback datagram of segment `id`'s close: its report and the few before it.
+    fn send_feedback(&mut self, id: u64, as_of: u64, out: &mut Vec<Outgoing>) {
+        let end =
+            self.reports.iter().rposition(|r| u64::from(r.segment_id) == id).map_or(self.reports.len(), |i| i + 1);
+        let recent: Vec<Report> = self.reports.iter().take(end).rev().take(self.redundancy).rev().copied().collect();
+        let chunk = pack(&recent).pop().unwrap_or_default();
+        let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
+        self.counters.feedback_datagrams += 1;
+        self.counters.feedback_bytes += o.bytes.len() as u64;
+        out.push(o);
+    }
+
+    /// The prediction a close made, in chunks that fit a datagram (feedback mode `predictions`).
+    fn send_prediction(
+        &mut self,
+        segment: &agent::codesign::sampling::Segment,
+        effective: u64,
+        start: u64,
+        q: &[[f64; 7]],
+        out: &mut Vec<Outgoing>,
+    ) {
+        let total = q.len().min(crate::wire::MAX_PREDICTION_SLOTS);
+        for first in (0..total).step_by(crate::wire::PREDICTION_CHUNK_SLOTS) {
+            let end = (first + crate::wire::PREDICTION_CHUNK_SLOTS).min(total);
+            let chunk = crate::wire::PredictionChunk {
+                segment_id: segment.index as u32,
+                effective_delta: effective.saturating_sub(segment.start_slot) as u32,
+                start_slot: start,
+                total: total as u16,
+                first: first as u16,
+                q: q[first..end].iter().map(|r| r.map(|v| v as f32)).collect(),
+            };
+            let o = self.seal(&Body::Prediction(chunk));
+            self.counters.feedback_datagrams += 1;
+            self.counters.feedback_bytes += o.bytes.len() as u64;
+            out.push(o);
+        }
     }
 }
 

@@ -7,6 +7,8 @@
 //! that does not parse is a [`DropReason`].
 
 pub mod bytes;
+#[cfg(test)]
+mod example;
 pub mod messages;
 
 pub use messages::*;
