@@ -56,6 +56,12 @@ pub enum TwinError {
     },
 }
 
+/// A latency histogram, ns (1 ns to a minute, 3 significant digits).
+pub fn histogram() -> hdrhistogram::Histogram<u64> {
+    hdrhistogram::Histogram::new_with_bounds(1, 60_000_000_000, 3)
+        .unwrap_or_else(|_| hdrhistogram::Histogram::new(3).unwrap_or_else(|_| unreachable_hist()))
+}
+
 /// One session's line in the summary.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct SessionSummary {
@@ -67,6 +73,8 @@ pub struct SessionSummary {
     pub counters: SessionCounters,
     /// Drops attributed to it.
     pub drops: DropCounts,
+    /// Age of its samples on acceptance: robot time of the reading to accepted here, µs.
+    pub sample_age_us: LatencyUs,
     /// Why it ended ("open" while it was still up at exit).
     pub end: &'static str,
 }
@@ -111,8 +119,11 @@ pub struct TwinSummary {
     pub sessions_refused: u64,
     /// Every session.
     pub sessions: Vec<SessionSummary>,
-    /// Arrival of a datagram to the feedback it caused, sent.
+    /// Reading a datagram to sending the feedback it caused, µs.
     pub arrival_to_feedback_us: LatencyUs,
+    /// The device's sending of the sample that closed a segment (its robot time, on the device's
+    /// clock) to the feedback sent, µs: the socket's queue included.
+    pub sample_to_feedback_us: LatencyUs,
     /// Seconds run.
     pub seconds: f64,
 }
@@ -150,6 +161,7 @@ pub struct TwinEndpoint<P: Predictor, F: FnMut() -> P> {
     seen: SeenNonces,
     sum: TwinSummary,
     latency: hdrhistogram::Histogram<u64>,
+    stamp_latency: hdrhistogram::Histogram<u64>,
     out: Vec<Outgoing>,
 }
 
@@ -164,6 +176,7 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
     pub fn bind(s: TwinSettings, psk: Psk, make_predictor: F) -> Result<Self, TwinError> {
         let socket = UdpSocket::bind(s.listen).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
         let _ = socket.set_nonblocking(true);
+        grow_receive_buffer(&socket, RECEIVE_BUFFER_BYTES);
         let local = if s.listen.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
         let viewer_socket = UdpSocket::bind(local).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
         let _ = viewer_socket.set_nonblocking(true);
@@ -186,10 +199,11 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
                 sessions_refused: 0,
                 sessions: Vec::new(),
                 arrival_to_feedback_us: LatencyUs::default(),
+                sample_to_feedback_us: LatencyUs::default(),
                 seconds: 0.0,
             },
-            latency: hdrhistogram::Histogram::new_with_bounds(1, 60_000_000_000, 3)
-                .unwrap_or_else(|_| hdrhistogram::Histogram::new(3).unwrap_or_else(|_| unreachable_hist())),
+            latency: histogram(),
+            stamp_latency: histogram(),
             out: Vec::new(),
         })
     }
@@ -269,6 +283,7 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             peer: s.peer.to_string(),
             counters: s.counters,
             drops: s.drops,
+            sample_age_us: LatencyUs::of(&s.sample_age),
             end,
         });
     }
@@ -304,7 +319,13 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
         // a sample that completes a segment closes it in this same pass
         let (outcome, pose) = s.tick(now, self.s.pose_period.as_nanos() as u64, &mut out);
         if outcome.feedback_sent > 0 {
-            let _ = self.latency.record(crate::device::link::now_ns().saturating_sub(now).max(1));
+            let sent = crate::device::link::now_ns();
+            let _ = self.latency.record(sent.saturating_sub(now).max(1));
+            if h.kind == MsgType::Sample {
+                if let Some(stamp) = s.last_accepted_stamp_ns {
+                    let _ = self.stamp_latency.record((sent as i64 - s.offset_ns() - stamp as i64).max(1) as u64);
+                }
+            }
         }
         for o in out.drain(..) {
             self.send(&o);
@@ -390,6 +411,17 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
         unsafe { libc::ppoll(&mut fds, 1, &ts, std::ptr::null()) };
     }
 
+    /// The open sessions' histograms of sample age on acceptance, ns, with the device's clock
+    /// offset taken out and (second) on one clock (benchmarks on loopback).
+    pub fn sample_age_histograms(&self) -> Vec<(hdrhistogram::Histogram<u64>, hdrhistogram::Histogram<u64>)> {
+        self.sessions.values().map(|s| (s.sample_age.clone(), s.sample_age_one_clock.clone())).collect()
+    }
+
+    /// The open sessions' clock offsets (the devices' estimates), ns.
+    pub fn offsets_ns(&self) -> Vec<i64> {
+        self.sessions.values().map(|s| s.offset_ns()).collect()
+    }
+
     /// The summary so far (sessions still open included as "open").
     pub fn summary(&self, seconds: f64) -> TwinSummary {
         let mut sum = self.sum.clone();
@@ -400,13 +432,35 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
                 peer: s.peer.to_string(),
                 counters: s.counters,
                 drops: s.drops,
+                sample_age_us: LatencyUs::of(&s.sample_age),
                 end: "open",
             });
         }
         sum.drops_total.merge(&self.sum.drops_unattributed);
         sum.arrival_to_feedback_us = LatencyUs::of(&self.latency);
+        sum.sample_to_feedback_us = LatencyUs::of(&self.stamp_latency);
         sum.seconds = seconds;
         sum
+    }
+}
+
+/// The twin's socket buffer: room for about 100 ms of 256 sessions sending every slot, so a
+/// burst or a stall of the loop does not overflow it.
+const RECEIVE_BUFFER_BYTES: usize = 8 << 20;
+
+/// Asks for a larger receive buffer (beyond `net.core.rmem_max` when permitted); the kernel may
+/// give less, never an error.
+fn grow_receive_buffer(socket: &UdpSocket, bytes: usize) {
+    let v = bytes as libc::c_int;
+    let len = std::mem::size_of::<libc::c_int>() as libc::socklen_t;
+    for opt in [libc::SO_RCVBUFFORCE, libc::SO_RCVBUF] {
+        // SAFETY: setsockopt on our own socket with a c_int we own for the call.
+        let r = unsafe {
+            libc::setsockopt(socket.as_raw_fd(), libc::SOL_SOCKET, opt, (&v as *const libc::c_int).cast(), len)
+        };
+        if r == 0 {
+            return;
+        }
     }
 }
 

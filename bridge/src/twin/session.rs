@@ -96,6 +96,14 @@ pub struct TwinSession<P: Predictor> {
     /// Drops attributed to this session.
     pub drops: DropCounts,
     next_pose_ns: u64,
+    /// The device-clock robot time of the sample accepted last (for the endpoint's latency).
+    pub last_accepted_stamp_ns: Option<u64>,
+    /// Sample age on acceptance (robot time of the reading to accepted here, the clock offset
+    /// taken out), ns.
+    pub sample_age: hdrhistogram::Histogram<u64>,
+    /// The same without the offset: meaningful only with device and twin on one host and clock
+    /// (benchmarks on loopback), ns.
+    pub sample_age_one_clock: hdrhistogram::Histogram<u64>,
 }
 
 impl<P: Predictor> core::fmt::Debug for TwinSession<P> {
@@ -151,6 +159,9 @@ impl<P: Predictor> TwinSession<P> {
             counters: SessionCounters::default(),
             drops: DropCounts::default(),
             next_pose_ns: 0,
+            last_accepted_stamp_ns: None,
+            sample_age: crate::twin::histogram(),
+            sample_age_one_clock: crate::twin::histogram(),
         }
     }
 
@@ -163,6 +174,11 @@ impl<P: Predictor> TwinSession<P> {
         self.tx_seq += 1;
         let h = Header { kind: body.kind(), session_id: self.id, seq: self.tx_seq };
         Outgoing { to: self.peer, bytes: self.keys.seal(Direction::TwinToDevice, &h, &body.encode()) }
+    }
+
+    /// Twin clock minus device clock, ns (the device's estimate).
+    pub fn offset_ns(&self) -> i64 {
+        self.offset_ns
     }
 
     /// The device's slot at twin time `now_ns`, once known.
@@ -269,6 +285,10 @@ impl<P: Predictor> TwinSession<P> {
         match asm.on_sample(meta, q, now_slot) {
             SampleVerdict::Accepted => {
                 self.counters.samples_accepted += 1;
+                self.last_accepted_stamp_ns = Some(s.stamp_ns);
+                let now = crate::device::link::now_ns() as i64;
+                let _ = self.sample_age.record((now - self.offset_ns - s.stamp_ns as i64).max(1) as u64);
+                let _ = self.sample_age_one_clock.record((now - s.stamp_ns as i64).max(1) as u64);
                 let d = self.delays.entry(meta.segment_id).or_default();
                 let us = (age_ns.max(0) / 1000) as u64;
                 d.sum_us += us;

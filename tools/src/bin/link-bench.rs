@@ -1,0 +1,381 @@
+//! `link-bench`: the bridge's costs on loopback, each beside a reference in the same run.
+//!
+//! 1. **Sample to twin**: a reading seen by the bridge device to the sample decrypted and accepted
+//!    by the bridge twin (the real `DeviceLink` and `TwinEndpoint`, handshake and probe included),
+//!    against a bare UDP datagram of the same size sent and received the same way; the two
+//!    alternate in rounds so the VM's slow minutes hit both alike.
+//! 2. **Sealing**: ChaCha20-Poly1305 seal and open of a sample's body, per datagram.
+//! 3. **Capacity**: N sessions each sending every slot (1000 samples a second) to one twin
+//!    endpoint; from the sample's sending to the feedback of the segment it completed, p50/p99,
+//!    and whether every sample was taken in — for growing N, to see where it bends.
+
+use bridge::crypto::{Direction, Psk};
+use bridge::device::link::{now_ns, DMax, DeviceLink, LinkConfig, Phase};
+use bridge::twin::{TwinEndpoint, TwinSettings};
+use bridge::wire::{Body, FeedbackMode, Header, Hello, MsgType, Sample};
+use clap::Parser;
+use serde_json::json;
+use std::net::{SocketAddr, UdpSocket};
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::sync::Arc;
+use std::time::Duration;
+use tools::latency::{histogram, summarise_ns};
+
+/// Benchmarks the bridge on loopback.
+#[derive(Debug, Parser)]
+struct Args {
+    /// Seconds of each latency round.
+    #[arg(long, default_value_t = 3)]
+    round_seconds: u64,
+    /// Rounds of each (bridge and bare UDP, alternated).
+    #[arg(long, default_value_t = 4)]
+    rounds: u32,
+    /// Session counts of the capacity test.
+    #[arg(long, value_delimiter = ',', default_value = "1,8,16,32,64,96,128")]
+    sessions: Vec<usize>,
+    /// Seconds of each capacity step.
+    #[arg(long, default_value_t = 4)]
+    capacity_seconds: u64,
+    /// Write the results here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+}
+
+fn pin(cpu: usize) {
+    // SAFETY: a cpu_set_t we own, for this thread; a failure leaves the thread unpinned.
+    unsafe {
+        let mut set: libc::cpu_set_t = std::mem::zeroed();
+        libc::CPU_SET(cpu, &mut set);
+        libc::sched_setaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &set);
+    }
+}
+
+fn key() -> Psk {
+    Psk::from_bytes([0x5a; 32])
+}
+
+fn twin_settings(listen: SocketAddr) -> TwinSettings {
+    TwinSettings {
+        listen,
+        twin: agent::codesign::twin::TwinConfig::default(),
+        viewers: Vec::new(),
+        pose_period: Duration::from_millis(10),
+        max_sessions: 1024,
+        session_timeout: Duration::from_secs(30),
+        duration: None,
+    }
+}
+
+type Hist = hdrhistogram::Histogram<u64>;
+type TwinOutcome = (bridge::twin::TwinSummary, Vec<(Hist, Hist)>, Vec<i64>);
+
+/// Runs a twin endpoint on `cpu` until `stop`; returns its summary and its sessions' sample ages.
+fn spawn_twin(listen: SocketAddr, cpu: usize, stop: Arc<AtomicBool>) -> std::thread::JoinHandle<TwinOutcome> {
+    std::thread::spawn(move || {
+        pin(cpu);
+        let mut ep = TwinEndpoint::bind(twin_settings(listen), key(), || agent::codesign::predict::KalmanCa::default())
+            .unwrap_or_else(|e| panic!("{e}"));
+        let start = now_ns();
+        while !stop.load(Relaxed) {
+            ep.receive(4096);
+            ep.tick(now_ns(), &mut |_| {});
+            let into = now_ns() % 1_000_000;
+            ep.wait(Duration::from_nanos(1_000_000 - into));
+        }
+        (ep.summary((now_ns() - start) as f64 / 1e9), ep.sample_age_histograms(), ep.offsets_ns())
+    })
+}
+
+/// One round of the bridge: a device link to a fresh twin, a sample a millisecond, each stamped
+/// with the moment it is handed to the link; the twin records its age on acceptance.
+fn bridge_round(port: u16, seconds: u64) -> (Hist, Hist, u64, i64) {
+    let listen: SocketAddr = ([127, 0, 0, 1], port).into();
+    let stop = Arc::new(AtomicBool::new(false));
+    let twin = spawn_twin(listen, 1, stop.clone());
+    std::thread::sleep(Duration::from_millis(100));
+    pin(0);
+    let cfg = LinkConfig {
+        twin: listen,
+        bind: ([127, 0, 0, 1], 0).into(),
+        d_max: DMax::Fixed(50_000),
+        outage: 1e-5,
+        n_min: Some(2),
+        probes: 16,
+        probe_interval: Duration::from_millis(2),
+        heartbeat: Duration::from_millis(20),
+        twin_silence: Duration::from_millis(500),
+        feedback: FeedbackMode::Report,
+        redundancy: 4,
+    };
+    let mut link = DeviceLink::new(cfg, key()).unwrap_or_else(|e| panic!("device socket: {e}"));
+    let mut events = Vec::new();
+    let deadline = now_ns() + 5_000_000_000;
+    while link.phase() != Phase::Up && now_ns() < deadline {
+        link.poll(now_ns(), &mut events);
+        std::thread::sleep(Duration::from_micros(200));
+    }
+    assert_eq!(link.phase(), Phase::Up, "the bench's session never came up");
+    let n = seconds * 1000;
+    let t0 = now_ns();
+    for i in 0..n {
+        let due = t0 + i * 1_000_000;
+        // the device's loop: poll the link while waiting (the real one sleeps 100 µs between
+        // polls), so the probes' answers are timed as they would be
+        while now_ns() < due {
+            link.poll(now_ns(), &mut events);
+            events.clear();
+            std::thread::sleep(Duration::from_micros(50));
+        }
+        let seen = now_ns();
+        let slot = t0 / 1_000_000 + i;
+        link.set_slot_ref(slot, seen);
+        link.send_sample(Sample {
+            slot,
+            stamp_ns: seen,
+            segment_id: (i / 100) as u32,
+            w: 100,
+            n: 100,
+            index: (i % 100) as u16,
+            d_max_us: 0,
+            q: [0.1 + i as f32 * 1e-4; 7],
+        });
+        link.poll(now_ns(), &mut events);
+        events.clear();
+    }
+    std::thread::sleep(Duration::from_millis(100));
+    stop.store(true, Relaxed);
+    let (sum, ages, offsets) = twin.join().unwrap_or_else(|_| panic!("twin thread"));
+    let (mut h, mut one) = (histogram(), histogram());
+    for (a, b) in &ages {
+        let _ = h.add(a);
+        let _ = one.add(b);
+    }
+    (h, one, sum.sessions.iter().map(|s| s.counters.samples_accepted).sum(), offsets.first().copied().unwrap_or(0))
+}
+
+/// One round of bare UDP: the same size, the same sending, a receiver thread stamping arrival.
+fn raw_round(port: u16, seconds: u64, size: usize) -> hdrhistogram::Histogram<u64> {
+    let listen: SocketAddr = ([127, 0, 0, 1], port).into();
+    let rx = UdpSocket::bind(listen).unwrap_or_else(|e| panic!("{e}"));
+    let n = seconds * 1000;
+    let receiver = std::thread::spawn(move || {
+        pin(1);
+        let mut h = histogram();
+        let mut buf = [0u8; 2048];
+        let _ = rx.set_read_timeout(Some(Duration::from_secs(2)));
+        for _ in 0..n {
+            let Ok(len) = rx.recv(&mut buf) else { break };
+            let now = now_ns();
+            if len >= 8 {
+                let mut b = [0u8; 8];
+                b.copy_from_slice(&buf[..8]);
+                let _ = h.record(now.saturating_sub(u64::from_le_bytes(b)).max(1));
+            }
+        }
+        h
+    });
+    pin(0);
+    let tx = UdpSocket::bind("127.0.0.1:0").unwrap_or_else(|e| panic!("{e}"));
+    let mut d = vec![0u8; size];
+    let t0 = now_ns();
+    for i in 0..n {
+        let due = t0 + i * 1_000_000;
+        while now_ns() < due {
+            std::thread::sleep(Duration::from_micros(50));
+        }
+        d[..8].copy_from_slice(&now_ns().to_le_bytes());
+        let _ = tx.send_to(&d, listen);
+    }
+    receiver.join().unwrap_or_else(|_| panic!("receiver"))
+}
+
+/// ns per seal and per open of a sample (median of 11 batches of 20,000).
+fn sealing() -> (f64, f64) {
+    let keys = key().session(1, &[1; 32], &[2; 32]);
+    let body = Body::Sample(Sample {
+        slot: 1,
+        stamp_ns: 1,
+        segment_id: 1,
+        w: 70,
+        n: 2,
+        index: 0,
+        d_max_us: 50_000,
+        q: [0.5; 7],
+    })
+    .encode();
+    let mut seal = Vec::new();
+    let mut open = Vec::new();
+    for b in 0..11u64 {
+        let t = now_ns();
+        let mut last = Vec::new();
+        for i in 0..20_000u64 {
+            let h = Header { kind: MsgType::Sample, session_id: 1, seq: b * 20_000 + i + 1 };
+            last = keys.seal(Direction::DeviceToTwin, &h, &body);
+        }
+        seal.push((now_ns() - t) as f64 / 20_000.0);
+        let h = Header::parse(&last).unwrap_or_else(|r| panic!("{r:?}"));
+        let t = now_ns();
+        for _ in 0..20_000 {
+            let _ = std::hint::black_box(keys.open(Direction::DeviceToTwin, &h, &last));
+        }
+        open.push((now_ns() - t) as f64 / 20_000.0);
+    }
+    seal.sort_by(f64::total_cmp);
+    open.sort_by(f64::total_cmp);
+    (seal[5], open[5])
+}
+
+/// A session of the capacity test's generator.
+struct Gen {
+    sock: UdpSocket,
+    id: u64,
+    keys: bridge::crypto::SessionKeys,
+    seq: u64,
+}
+
+fn handshake(sock: &UdpSocket, twin: SocketAddr, id: u64) -> Option<bridge::crypto::SessionKeys> {
+    let psk = key();
+    let hs = psk.handshake();
+    let nonce: [u8; 32] = bridge::crypto::random_bytes();
+    let hello = Body::Hello(Hello {
+        device_nonce: nonce,
+        device_time_ns: now_ns(),
+        feedback: FeedbackMode::Report,
+        redundancy: 4,
+    });
+    let d = hs.seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode());
+    let _ = sock.set_read_timeout(Some(Duration::from_millis(500)));
+    for _ in 0..5 {
+        let _ = sock.send_to(&d, twin);
+        let mut buf = [0u8; 2048];
+        if let Ok(n) = sock.recv(&mut buf) {
+            let plain = hs.open(&buf[..n]).ok()?;
+            if let Ok(Body::HelloAck(a)) = Body::decode(MsgType::HelloAck, &plain) {
+                return Some(psk.session(id, &nonce, &a.twin_nonce));
+            }
+        }
+    }
+    None
+}
+
+fn capacity(sessions: usize, seconds: u64, port: u16) -> serde_json::Value {
+    let listen: SocketAddr = ([127, 0, 0, 1], port).into();
+    let stop = Arc::new(AtomicBool::new(false));
+    let twin = spawn_twin(listen, 1, stop.clone());
+    std::thread::sleep(Duration::from_millis(100));
+    pin(0);
+    let mut gens: Vec<Gen> = (0..sessions)
+        .filter_map(|i| {
+            let sock = UdpSocket::bind("127.0.0.1:0").ok()?;
+            let id = 0x0bad_0000 + i as u64;
+            let keys = handshake(&sock, listen, id)?;
+            let _ = sock.set_nonblocking(true);
+            Some(Gen { sock, id, keys, seq: 0 })
+        })
+        .collect();
+    let n = seconds * 1000;
+    let t0 = now_ns();
+    let (mut sent, mut behind) = (0u64, 0u64);
+    let mut buf = [0u8; 2048];
+    for i in 0..n {
+        let due = t0 + i * 1_000_000;
+        if now_ns() > due + 1_000_000 {
+            behind += 1;
+        }
+        while now_ns() < due {
+            std::thread::sleep(Duration::from_micros(50));
+        }
+        for g in gens.iter_mut() {
+            let now = now_ns();
+            g.seq += 1;
+            let s = Body::Sample(Sample {
+                slot: t0 / 1_000_000 + i,
+                stamp_ns: now,
+                segment_id: (i / 100) as u32,
+                w: 100,
+                n: 100,
+                index: (i % 100) as u16,
+                d_max_us: 50_000,
+                q: [0.1 + i as f32 * 1e-4; 7],
+            });
+            let d = g.keys.seal(
+                Direction::DeviceToTwin,
+                &Header { kind: MsgType::Sample, session_id: g.id, seq: g.seq },
+                &s.encode(),
+            );
+            if g.sock.send_to(&d, listen).is_ok() {
+                sent += 1;
+            }
+            while g.sock.recv(&mut buf).is_ok() {} // the twin's feedback
+        }
+    }
+    std::thread::sleep(Duration::from_millis(200));
+    stop.store(true, Relaxed);
+    let (sum, _, _) = twin.join().unwrap_or_else(|_| panic!("twin thread"));
+    let accepted: u64 = sum.sessions.iter().map(|s| s.counters.samples_accepted).sum();
+    let closed: u64 = sum.sessions.iter().map(|s| s.counters.segments_closed).sum();
+    json!({
+        "sessions": gens.len(),
+        "samples_sent": sent,
+        "samples_accepted": accepted,
+        "segments_closed": closed,
+        "generator_late_ms": behind,
+        "sample_to_feedback_us": sum.sample_to_feedback_us,
+        "read_to_feedback_us": sum.arrival_to_feedback_us,
+        "drops": sum.drops_total,
+    })
+}
+
+fn main() -> anyhow::Result<()> {
+    let a = Args::parse();
+    let base = 47_800 + (std::process::id() % 100) as u16 * 10;
+    // 1. latency, alternated
+    let (mut bridge_h, mut one_h, mut raw_h) = (histogram(), histogram(), histogram());
+    let (mut accepted, mut offsets) = (0, Vec::new());
+    for r in 0..a.rounds {
+        eprintln!("link-bench: round {}/{}: bridge, then bare UDP", r + 1, a.rounds);
+        let (h, one, n, off) = bridge_round(base + 2 * r as u16, a.round_seconds);
+        accepted += n;
+        offsets.push(off);
+        bridge_h.add(&h).ok();
+        one_h.add(&one).ok();
+        raw_h.add(&raw_round(base + 2 * r as u16 + 1, a.round_seconds, 94)).ok();
+    }
+    let (b, o, r) = (summarise_ns(&bridge_h), summarise_ns(&one_h), summarise_ns(&raw_h));
+    println!("sample to twin (seen by the device -> accepted by the twin), {accepted} samples:");
+    println!("  bridge    p50 {:8.1} us  p99 {:8.1} us  (one clock)", o.p50, o.p99);
+    println!(
+        "  bridge    p50 {:8.1} us  p99 {:8.1} us  (as the twin sees it: the probed offset {offsets:?} ns taken out)",
+        b.p50, b.p99
+    );
+    println!("  bare UDP  p50 {:8.1} us  p99 {:8.1} us  (94-byte datagrams, the same sending)", r.p50, r.p99);
+    println!("  difference p50 {:+.1} us, ratio {:.2}", o.p50 - r.p50, o.p50 / r.p50);
+    // 2. sealing
+    let (seal, open) = sealing();
+    println!("ChaCha20-Poly1305 on a sample: seal {seal:.0} ns, open {open:.0} ns");
+    // 3. capacity
+    let mut cap = Vec::new();
+    for (i, n) in a.sessions.iter().enumerate() {
+        let c = capacity(*n, a.capacity_seconds, base + 50 + i as u16);
+        println!(
+            "capacity {:>4} sessions: {} of {} samples taken, sample -> feedback p50 {} us p99 {} us",
+            n,
+            c["samples_accepted"],
+            c["samples_sent"],
+            c["sample_to_feedback_us"]["p50"],
+            c["sample_to_feedback_us"]["p99"]
+        );
+        cap.push(c);
+    }
+    if let Some(p) = a.json {
+        let out = json!({
+            "sample_to_twin": {"bridge_one_clock_us": o, "bridge_offset_taken_out_us": b, "probed_offsets_ns": offsets,
+                "bare_udp_us": r, "samples": accepted, "rounds": a.rounds, "round_seconds": a.round_seconds,
+                "note": "bridge: seen by the device (stamped) to accepted by the twin, on one clock and with the device's probed offset taken out; bare UDP: one-way of a 94-byte datagram, the same sending and receiving threads"},
+            "sealing_ns": {"seal": seal, "open": open},
+            "capacity": cap,
+        });
+        std::fs::write(p, serde_json::to_string_pretty(&out)?)?;
+    }
+    Ok(())
+}
