@@ -3,6 +3,7 @@
 #![warn(missing_docs)]
 
 pub mod cyclictest;
+pub mod demo;
 pub mod figures;
 pub mod impair;
 pub mod latency;

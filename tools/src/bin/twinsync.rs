@@ -1,13 +1,9 @@
-//! `twinsync`: the launcher. `twinsync demo` runs the main job on the simulated Panda;
-//! `twinsync fci-server` serves the simulated Panda over the arm's own network interface (FCI
-//! protocol version 5), for rt-core's franka backend to run against without an arm.
-//!
-//! Until the agent, bridge and twin exist (later issues), the demo is the real-time core on the
-//! sim backend with the star-drawing operator, publishing every frame over iceoryx2.
+//! `twinsync`: the launcher. `twinsync demo` runs the main job, the whole system on the simulated
+//! Panda; `twinsync proxy` is the impairment proxy; `twinsync fci-server` serves the simulated
+//! Panda over the arm's own network interface (FCI protocol version 5), for rt-core's franka
+//! backend to run against without an arm.
 
 use clap::{Parser, Subcommand};
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 
 /// twinsync: keep a robot arm's digital twin in step over a real network.
 #[derive(Debug, Parser)]
@@ -19,14 +15,33 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Cmd {
-    /// Run the demo on the simulated Panda: the star operator drives the arm at 1 kHz.
+    /// The whole system on the simulated Panda: rt-core, the agent, the bridge device, the
+    /// impairment proxy and the bridge twin as processes; then a summary against the Baseline.
     Demo {
-        /// Length, e.g. 5s, 20s.
-        #[arg(long, default_value = "5s")]
+        /// Length, e.g. 20s.
+        #[arg(long, default_value = "20s")]
         duration: String,
-        /// Seed of the simulated world and the operator.
+        /// kc-td3 (the shipped actor), fixed, deadband or baseline.
+        #[arg(long, default_value = "kc-td3")]
+        policy: String,
+        /// One-way delay each way, ms.
+        #[arg(long, default_value_t = 50.0)]
+        delay_ms: f64,
+        /// Loss device to twin.
+        #[arg(long, default_value_t = 0.01)]
+        loss: f64,
+        /// Replay this joint trajectory (CSV `t_s,q1..q7`) instead of the star operator.
+        #[arg(long)]
+        trajectory: Option<std::path::PathBuf>,
+        /// Seed of the world, the operator and the channel.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Feedback: report (default) or predictions (the paper's).
+        #[arg(long, default_value = "report")]
+        feedback: String,
+        /// Where the session's files go (default out/demo-<time>-<pid>).
+        #[arg(long)]
+        out_dir: Option<std::path::PathBuf>,
         /// Write the JSON summary here.
         #[arg(long)]
         json: Option<std::path::PathBuf>,
@@ -199,34 +214,37 @@ fn proxy(
 }
 
 fn main() -> anyhow::Result<()> {
-    let (duration, seed, json) = match Cli::parse().command {
-        Cmd::Demo { duration, seed, json } => (duration, seed, json),
+    match Cli::parse().command {
+        Cmd::Demo { duration, policy, delay_ms, loss, trajectory, seed, feedback, out_dir, json } => {
+            anyhow::ensure!(delay_ms.is_finite() && delay_ms >= 0.0, "--delay-ms must be a non-negative number");
+            anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
+            rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+            // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+            unsafe {
+                libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+                libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+            }
+            let o = tools::demo::DemoOptions { duration, policy, delay_ms, loss, trajectory, seed, feedback, out_dir };
+            println!(
+                "twinsync demo: the simulated Panda, {} of the {}, {} ms each way and {:.0} % loss, the {} policy",
+                o.duration,
+                if o.trajectory.is_some() { "recorded trajectory" } else { "star operator" },
+                o.delay_ms,
+                100.0 * o.loss,
+                o.policy
+            );
+            let s = tools::demo::run(&o, &STOP, &mut std::io::stdout())?;
+            println!("{s}");
+            if let Some(p) = json {
+                std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
+            }
+            Ok(())
+        }
         Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
-            return proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
+            proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
         }
         Cmd::FciServer { address, version, seed, priority, duration } => {
-            return fci_server(address, version, seed, priority, duration)
+            fci_server(address, version, seed, priority, duration)
         }
-    };
-    let settings = rt_core::cli::Args {
-        duration: Some(duration),
-        seed: Some(seed),
-        json: json.clone(),
-        ..rt_core::cli::Args::default_for_demo()
     }
-    .settings()?;
-    println!(
-        "twinsync demo: the simulated Panda follows a person drawing a star, 1 kHz, frames over iceoryx2 (`{}`)",
-        rt_core::ipc::ServiceNames::new(&settings.service_prefix).joint_frames()
-    );
-    let summary = rt_core::session::run_session(&settings, Arc::new(AtomicBool::new(false)))?;
-    for w in &summary.rt.warnings {
-        eprintln!("twinsync: warning: {w}");
-    }
-    if let Some(path) = &json {
-        std::fs::write(path, serde_json::to_string_pretty(&summary)?)?;
-    }
-    print!("{summary}");
-    anyhow::ensure!(summary.end == "finished", "the session ended early: {}", summary.error.unwrap_or_default());
-    Ok(())
 }
