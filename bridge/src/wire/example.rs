@@ -4,6 +4,7 @@
 
 use crate::crypto::{Direction, Psk};
 use crate::wire::{Body, Feedback, FeedbackMode, Header, Hello, MsgType, Report, Sample};
+use core::f32::consts::{FRAC_PI_2, FRAC_PI_4};
 
 /// The example's pre-shared key: bytes 0x00..=0x1f.
 pub fn key() -> Psk {
@@ -40,7 +41,7 @@ pub fn datagrams() -> Vec<(&'static str, String, String)> {
         n: 2,
         index: 1,
         d_max_us: 53_000,
-        q: [0.0, -0.785_398, 0.0, -2.356_194, 0.0, 1.570_796, 0.785_398],
+        q: [0.0, -FRAC_PI_4, 0.0, -3.0 * FRAC_PI_4, 0.0, FRAC_PI_2, FRAC_PI_4],
     });
     let sample_h = Header { kind: MsgType::Sample, session_id: SESSION, seq: 1 };
     let sample_d = keys.seal(Direction::DeviceToTwin, &sample_h, &sample.encode());

@@ -73,7 +73,7 @@ type TwinOutcome = (bridge::twin::TwinSummary, Vec<(Hist, Hist)>, Vec<i64>);
 fn spawn_twin(listen: SocketAddr, cpu: usize, stop: Arc<AtomicBool>) -> std::thread::JoinHandle<TwinOutcome> {
     std::thread::spawn(move || {
         pin(cpu);
-        let mut ep = TwinEndpoint::bind(twin_settings(listen), key(), || agent::codesign::predict::KalmanCa::default())
+        let mut ep = TwinEndpoint::bind(twin_settings(listen), key(), agent::codesign::predict::KalmanCa::default)
             .unwrap_or_else(|e| panic!("{e}"));
         let start = now_ns();
         while !stop.load(Relaxed) {
@@ -339,7 +339,7 @@ fn main() -> anyhow::Result<()> {
         offsets.push(off);
         bridge_h.add(&h).ok();
         one_h.add(&one).ok();
-        raw_h.add(&raw_round(base + 2 * r as u16 + 1, a.round_seconds, 94)).ok();
+        raw_h.add(raw_round(base + 2 * r as u16 + 1, a.round_seconds, 94)).ok();
     }
     let (b, o, r) = (summarise_ns(&bridge_h), summarise_ns(&one_h), summarise_ns(&raw_h));
     println!("sample to twin (seen by the device -> accepted by the twin), {accepted} samples:");
