@@ -33,7 +33,7 @@ pub struct FeedbackConfig {
 
 impl Default for FeedbackConfig {
     fn default() -> Self {
-        Self { redundancy: 4, lead_slots: 2 }
+        Self { redundancy: 4, lead_slots: 10 }
     }
 }
 

@@ -106,7 +106,7 @@ pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettin
         },
         timeline: TimelineConfig {
             default_plan: plan("link.default-w", l.default_w, l.default_n)?,
-            grace_slots: l.plan_grace_slots.unwrap_or(3).min(1000),
+            grace_slots: l.plan_grace_slots.unwrap_or(5).min(1000),
         },
         agent_silence: ms("link.agent-silence-ms", l.agent_silence_ms, 200.0, (10.0, 60_000.0))?,
         service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),

@@ -68,7 +68,7 @@ pub struct LinkSection {
     pub default_n: Option<u32>,
     /// No plan from the agent for this long means the agent is gone, ms (default 200).
     pub agent_silence_ms: Option<f64>,
-    /// Slots the bridge waits for a late plan before it starts the default one (default 3).
+    /// Slots the bridge waits for a late plan before it starts the default one (default 5).
     pub plan_grace_slots: Option<u32>,
 }
 
@@ -103,7 +103,9 @@ pub struct AgentSection {
     /// Feedback is missing when a segment's report is this late, ms beyond when it was due
     /// (default 30).
     pub feedback_slack_ms: Option<f64>,
-    /// Plans are published this many slots before their segment starts (default 2).
+    /// Plans are published this many slots before their segment starts (default 10: the agent is
+    /// not real-time, and a plan 10 ms ahead costs the state 10 ms of age beside a feedback delay
+    /// of tens).
     pub lead_slots: Option<u32>,
     /// Stop after this many slots of frames (default: run until the frames stop or Ctrl-C).
     pub max_slots: Option<u64>,

@@ -114,7 +114,7 @@ impl AgentSettings {
             twin,
             fallback,
             feedback_slack_slots: slack.ceil() as u64,
-            lead_slots: u64::from(a.lead_slots.unwrap_or(2).min(1000)),
+            lead_slots: u64::from(a.lead_slots.unwrap_or(10).min(1000)),
             error_window_slots: a.error_window_slots.unwrap_or(100).max(1),
             max_slots: a.max_slots,
             idle_exit: (idle > 0.0).then(|| Duration::from_secs_f64(idle / 1e3)),
