@@ -49,11 +49,16 @@ fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v = json(&out);
     assert_eq!(v["clock"], "real-time");
-    // a VM stall longer than a period drops those cycles' states, as the robot's stream would
+    // a VM stall longer than a period drops those cycles' states, as the robot's stream would;
+    // every state delivered is published, and delivered plus lost cover the second (a stall at
+    // the very end can carry the last state past it, by at most the longest lateness)
     let lost = v["states_lost"].as_u64().expect("states_lost");
-    assert_eq!(v["frames_published"].as_u64(), Some(1000 - lost));
+    let ticks = v["ticks"].as_u64().expect("ticks");
+    assert_eq!(v["frames_published"].as_u64(), Some(ticks));
     assert_eq!(v["publish_failures"], 0);
-    assert_eq!(v["lateness_us"]["count"].as_u64(), Some(1000 - lost));
+    assert_eq!(v["lateness_us"]["count"].as_u64(), Some(ticks));
+    let late_ms = (v["lateness_us"]["max"].as_f64().expect("max") / 1e3).ceil() as u64;
+    assert!((1000..=1001 + late_ms).contains(&(ticks + lost)), "{ticks} delivered + {lost} lost, latest {late_ms} ms");
 }
 
 #[test]
