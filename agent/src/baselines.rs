@@ -26,6 +26,9 @@ pub struct Outcome {
     pub plan: Option<(u32, u32)>,
     /// The deadband threshold, deg, for the deadband sender.
     pub threshold_deg: Option<f64>,
+    /// The deadband sender: every window's error in order, NaN where the twin showed nothing yet.
+    #[serde(skip)]
+    pub window_errors_deg2: Option<Vec<f64>>,
 }
 
 impl Outcome {
@@ -53,6 +56,7 @@ pub fn fixed<P: Predictor>(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, predict
         segment_errors_deg2: errors,
         plan: Some((plan.segment_len_slots, plan.samples_per_segment)),
         threshold_deg: None,
+        window_errors_deg2: None,
     }
 }
 
@@ -165,13 +169,11 @@ pub fn deadband_with_missing<P: Predictor + Clone>(
         }
         shown.push(display.show(slot).unwrap_or([f64::NAN; JOINTS]));
     }
-    let errors: Vec<f64> = traj
-        .chunks(window)
-        .zip(shown.chunks(window))
-        .map(|(t, s)| tracking_error_deg2(t, s).overall_deg2)
-        .filter(|e| e.is_finite())
-        .collect();
+    let windows: Vec<f64> =
+        traj.chunks(window).zip(shown.chunks(window)).map(|(t, s)| tracking_error_deg2(t, s).overall_deg2).collect();
+    let errors: Vec<f64> = windows.iter().copied().filter(|e| e.is_finite()).collect();
     Outcome {
+        window_errors_deg2: Some(windows),
         load: sent as f64 / traj.len() as f64,
         avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
         segment_errors_deg2: errors,

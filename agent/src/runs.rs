@@ -55,6 +55,7 @@ impl RunRecord {
             segment_errors_deg2: self.trace.iter().map(|t| t.2).collect(),
             plan: self.trace.first().map(|(w, n, _)| (*w, *n)),
             threshold_deg: None,
+            window_errors_deg2: None,
         }
     }
 

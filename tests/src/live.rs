@@ -316,6 +316,34 @@ pub fn recorded_frames(dir: &Path) -> Vec<(u64, [f64; 7], bool)> {
     out
 }
 
+/// Slots where the machine disturbed the arm: a stall that lost 5 states or more (the slots
+/// missing from the recording) or a reflex (the arm stopped, e.g. after 20 lost commands), and
+/// `reach` slots after each. The twin then tracks a jump or a sudden stop, which its predictor
+/// follows very differently on any other set of samples, so comparisons leave out the segments
+/// that see one. (A state or two lost is a straight line through the gap: kept.)
+pub fn disturbed_slots(dir: &Path, reach: u64) -> std::collections::BTreeSet<u64> {
+    use rt_core::frames::status::REFLEX;
+    let text = std::fs::read_to_string(dir.join("frames.csv")).expect("the recording");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let (stamp, status) = (col("stamp_ns"), col("status"));
+    let mut out = std::collections::BTreeSet::new();
+    let mut prev: Option<u64> = None;
+    for l in lines {
+        let f: Vec<&str> = l.split(',').collect();
+        let slot = f[stamp].parse::<u64>().unwrap_or(0) / 1_000_000;
+        let st = f[status].parse::<u32>().unwrap_or(0);
+        let stalled = prev.is_some_and(|p| slot >= p + 6);
+        if stalled || st & REFLEX != 0 {
+            let from = prev.map_or(slot, |p| p + 1);
+            out.extend(from..=slot + reach);
+        }
+        prev = Some(slot);
+    }
+    out
+}
+
 fn recorded_rows(dir: &Path) -> Vec<(u64, [f64; 7])> {
     let text = std::fs::read_to_string(dir.join("frames.csv")).expect("the recording");
     let mut lines = text.lines();
@@ -344,4 +372,32 @@ pub fn read_json(p: &Path) -> serde_json::Value {
         assert!(Instant::now() < end, "{} never appeared", p.display());
         std::thread::sleep(Duration::from_millis(50));
     }
+}
+
+/// One segment's (first slot, load n/W, error; NaN unknown).
+pub type SegmentOutcome = (u64, f64, f64);
+
+/// The live agent's segments from its summary.
+pub fn live_segments(agent: &serde_json::Value) -> Vec<SegmentOutcome> {
+    agent["segments"]
+        .as_array()
+        .expect("segments")
+        .iter()
+        .map(|s| {
+            let (w, n) = (s["w"].as_f64().unwrap_or(1.0), s["n"].as_f64().unwrap_or(0.0));
+            (s["first_slot"].as_u64().unwrap_or(0), n / w, s["error_deg2"].as_f64().unwrap_or(f64::NAN))
+        })
+        .collect()
+}
+
+/// Mean load over every segment, mean error over the known segments the machine did not disturb
+/// (`w` slots each at most: a segment is disturbed when any of its slots is).
+pub fn means(disturbed: &std::collections::BTreeSet<u64>, segs: &[SegmentOutcome], w: u64) -> (f64, f64, usize) {
+    let load = segs.iter().map(|s| s.1).sum::<f64>() / segs.len().max(1) as f64;
+    let clean: Vec<f64> = segs
+        .iter()
+        .filter(|s| s.2.is_finite() && disturbed.range(s.0..s.0 + w).next().is_none())
+        .map(|s| s.2)
+        .collect();
+    (load, clean.iter().sum::<f64>() / clean.len().max(1) as f64, segs.len() - clean.len())
 }

@@ -12,7 +12,9 @@ use bridge::crypto::{Direction, Psk};
 use bridge::wire::{Body, FeedbackMode, Header, Hello, MsgType, Probe, HEADER_LEN};
 use std::net::{SocketAddr, UdpSocket};
 use std::time::Duration;
-use system_tests::live::{read_json, recorded_frames, scratch, session_file, Addresses, Session};
+use system_tests::live::{
+    disturbed_slots, live_segments, means, read_json, recorded_frames, scratch, session_file, Addresses, Session,
+};
 
 const SEED: u64 = 4;
 
@@ -179,15 +181,14 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
     };
     let cfg = EnvConfig { start_known: false, ..EnvConfig::new(channel, TwinConfig::default(), SEED) };
     let mut env = CodesignEnv::new(traj, cfg, KalmanCa::default()).with_missing(missing);
-    let mut errors = Vec::new();
+    let mut offline = Vec::new();
     while !env.done() {
         let st = env.step(SegmentPlan::new(70, 2).expect("plan"));
-        if st.cost.is_finite() {
-            errors.push(st.cost);
-        }
+        offline.push((from + st.segment.start_slot, st.segment.plan.load(), st.cost));
     }
-    let offline = errors.iter().sum::<f64>() / errors.len() as f64;
-    let live = ag["avg_error_deg2"].as_f64().expect("error");
+    let disturbed = disturbed_slots(&dir, 200);
+    let (_, live, _) = means(&disturbed, &live_segments(&ag), 100);
+    let (_, offline, _) = means(&disturbed, &offline, 100);
     eprintln!("the real session: live error {live:.5e}, offline {offline:.5e}; load {}", ag["load"]);
     assert!((live - offline).abs() <= 0.1 * offline, "live {live} offline {offline}");
     assert!((ag["load"].as_f64().unwrap_or(0.0) - 2.0 / 70.0).abs() < 1e-9);

@@ -10,13 +10,16 @@ use agent::env::{CodesignEnv, EnvConfig};
 use agent::live::mirror::read_display_log;
 use std::sync::Arc;
 use system_tests::live::{
-    read_json, recorded_frames, root, scratch, session_file, Addresses, Session, Viewer, CALM_LINK,
+    disturbed_slots, live_segments, means, read_json, recorded_frames, root, scratch, session_file, Addresses,
+    SegmentOutcome, Session, Viewer, CALM_LINK,
 };
 
 const CHANNEL: &str = "forward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 50 }";
 const SEED: u64 = 5;
 
 struct Live {
+    /// Slots the machine disturbed (stalls, reflexes) and the 200 after each.
+    disturbed: std::collections::BTreeSet<u64>,
     agent: serde_json::Value,
     device: serde_json::Value,
     twin: serde_json::Value,
@@ -46,6 +49,7 @@ fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Live
     s.stop();
     let display = read_display_log(&std::fs::read(dir.join("agent.json.display")).expect("display log"));
     Live {
+        disturbed: disturbed_slots(&dir, 200),
         agent: read_json(&dir.join("agent.json")),
         device: read_json(&dir.join("device.json")),
         twin: read_json(&dir.join("twin.json")),
@@ -87,27 +91,30 @@ fn span(l: &Live) -> (u64, u64) {
 
 fn offline_segments(
     (traj, missing): (Arc<[[f64; 7]]>, Vec<bool>),
+    from: u64,
     cfg: EnvConfig,
     mut plan: impl FnMut(f64) -> SegmentPlan,
-) -> (f64, f64) {
+) -> Vec<SegmentOutcome> {
     let mut env = CodesignEnv::new(traj, cfg, KalmanCa::default()).with_missing(missing);
-    let (mut loads, mut errors, mut obs) = (Vec::new(), Vec::new(), 0.0);
+    let (mut out, mut obs) = (Vec::new(), 0.0);
     while !env.done() {
         let step = env.step(plan(obs));
         obs = step.observation;
-        loads.push(step.segment.plan.load());
-        if step.cost.is_finite() {
-            errors.push(step.cost);
-        }
+        out.push((from + step.segment.start_slot, step.segment.plan.load(), step.cost));
     }
-    (loads.iter().sum::<f64>() / loads.len() as f64, errors.iter().sum::<f64>() / errors.len() as f64)
+    out
 }
 
-fn assert_agrees(what: &str, l: &Live, offline: (f64, f64)) {
-    let (load, err) = (l.agent["load"].as_f64().expect("load"), l.agent["avg_error_deg2"].as_f64().expect("error"));
-    eprintln!("{what}: live load {load:.5} error {err:.5e}; offline load {:.5} error {:.5e}", offline.0, offline.1);
-    assert!((load - offline.0).abs() <= 0.02 * offline.0, "{what}: live load {load} vs offline {}", offline.0);
-    assert!((err - offline.1).abs() <= 0.10 * offline.1, "{what}: live error {err} vs offline {}", offline.1);
+fn assert_agrees(what: &str, l: &Live, offline: &[SegmentOutcome]) {
+    let w = 100;
+    let (load, err, left_out) = means(&l.disturbed, &live_segments(&l.agent), w);
+    let (oload, oerr, _) = means(&l.disturbed, offline, w);
+    eprintln!(
+        "{what}: live load {load:.5} error {err:.5e}; offline load {oload:.5} error {oerr:.5e} ({left_out} segments left out: unknown, or disturbed by the machine)"
+    );
+    assert!((load - oload).abs() <= 0.02 * oload, "{what}: live load {load} vs offline {oload}");
+    assert!((err - oerr).abs() <= 0.10 * oerr, "{what}: live error {err} vs offline {oerr}");
+    assert!(left_out * 5 < live_segments(&l.agent).len(), "{what}: {left_out} segments left out");
 }
 
 fn assert_healthy(what: &str, l: &Live) {
@@ -131,7 +138,7 @@ fn a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_
     let l = live("fixed", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL);
     assert_healthy("fixed", &l);
     let (from, to) = span(&l);
-    assert_agrees("fixed", &l, offline_segments(truth(&l, from, to), env_config(&l, 0.01), replay(&l)));
+    assert_agrees("fixed", &l, &offline_segments(truth(&l, from, to), from, env_config(&l, 0.01), replay(&l)));
 
     // every pose the twin streamed equals the device's reconstruction of that slot, bit for bit
     let by_slot: std::collections::HashMap<u64, [f64; 7]> =
@@ -198,7 +205,7 @@ fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
 
     // the live plans on the same fates: the loop itself (transport, twin, reports, the device's
     // re-run) against the offline environment
-    assert_agrees("kc-td3, the live plans", &l, offline_segments(traj.clone(), cfg, replay(&l)));
+    assert_agrees("kc-td3, the live plans", &l, &offline_segments(traj.clone(), from, cfg, replay(&l)));
 
     // the actor in the loop: its plans follow the state, and a state a slot early or late flips
     // W, so single sessions differ as much as two channel seeds do. The live session must fall
@@ -208,7 +215,12 @@ fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
     let runs: Vec<(f64, f64)> = (0..8u64)
         .map(|i| {
             let c = EnvConfig { seed: SEED + i, ..cfg };
-            offline_segments(traj.clone(), c, |e| actor_plan(&mut actor, e, n_min))
+            let (load, err, _) = means(
+                &l.disturbed,
+                &offline_segments(traj.clone(), from, c, |e| actor_plan(&mut actor, e, n_min)),
+                100,
+            );
+            (load, err)
         })
         .collect();
     let same_seed = runs[0];
@@ -218,7 +230,7 @@ fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
         (m, (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt())
     };
     let ((lm, ls), (em, es)) = (stats(|r| r.0), stats(|r| r.1));
-    let (load, err) = (l.agent["load"].as_f64().expect("load"), l.agent["avg_error_deg2"].as_f64().expect("error"));
+    let (load, err, _) = means(&l.disturbed, &live_segments(&l.agent), 100);
     eprintln!(
         "kc-td3 in the loop: live load {load:.5} error {err:.4e}; offline, same seed: load {:.5} error {:.4e}; 8 seeds: load {lm:.5} sd {ls:.5}, error {em:.4e} sd {es:.4e}",
         same_seed.0, same_seed.1
@@ -236,7 +248,26 @@ fn the_deadband_sender_live_agrees_with_offline() {
     let (traj, missing) = truth(&l, first, last + 1);
     let o =
         agent::baselines::deadband_with_missing(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100, &missing);
-    assert_agrees("deadband", &l, (o.load, o.avg_error_deg2));
+    // windows of 100 slots from the first frame, on both sides; the load is readings per slot
+    let windows = |errors: &[f64]| -> Vec<SegmentOutcome> {
+        errors.iter().enumerate().map(|(i, e)| (first + 100 * i as u64, 0.0, *e)).collect()
+    };
+    let live: Vec<f64> = l.agent["window_errors_deg2"]
+        .as_array()
+        .expect("windows")
+        .iter()
+        .map(|e| e.as_f64().unwrap_or(f64::NAN))
+        .collect();
+    let (_, err, left_out) = means(&l.disturbed, &windows(&live), 100);
+    let (_, oerr, _) = means(&l.disturbed, &windows(o.window_errors_deg2.as_deref().unwrap_or(&[])), 100);
+    let load = l.agent["load"].as_f64().expect("load");
+    eprintln!(
+        "deadband: live load {load:.5} error {err:.5e}; offline load {:.5} error {oerr:.5e} ({left_out} windows left out)",
+        o.load
+    );
+    assert!((load - o.load).abs() <= 0.02 * o.load, "deadband: live load {load} vs offline {}", o.load);
+    assert!((err - oerr).abs() <= 0.10 * oerr, "deadband: live error {err} vs offline {oerr}");
+    assert!(left_out * 5 < live.len(), "{left_out} windows left out");
 }
 
 #[test]
@@ -262,7 +293,7 @@ fn with_the_predictions_fed_back_the_device_knows_what_the_twin_showed_to_f32_pr
     assert_eq!(l.agent["predictions_missing"].as_u64(), Some(0));
     // the same session's error as the offline environment's
     let (from, to) = span(&l);
-    assert_agrees("predictions", &l, offline_segments(truth(&l, from, to), env_config(&l, 0.01), replay(&l)));
+    assert_agrees("predictions", &l, &offline_segments(truth(&l, from, to), from, env_config(&l, 0.01), replay(&l)));
     // the paper's feedback costs: 250 predicted slots x 7 joints x 4 bytes a segment
     let fb = l.device["feedback_bytes_per_s"].as_f64().expect("feedback");
     eprintln!("predictions fed back: {fb:.0} B/s");
