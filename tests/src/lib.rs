@@ -2,6 +2,7 @@
 //! awaited as events (with a generous deadline, never a sleep).
 
 pub mod conformance;
+#[cfg(feature = "franka")]
 pub mod fci;
 pub mod live;
 
