@@ -1,5 +1,5 @@
 //! Shared pieces of twinsync's command-line tools: the cyclictest reference run, latency
-//! summaries, the impairment proxy, and finding sibling binaries.
+//! summaries, the impairment proxy, the recorder, and finding sibling binaries.
 #![warn(missing_docs)]
 
 pub mod cyclictest;
@@ -7,6 +7,7 @@ pub mod demo;
 pub mod figures;
 pub mod impair;
 pub mod latency;
+pub mod record;
 
 use std::path::PathBuf;
 

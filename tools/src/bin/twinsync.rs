@@ -1,5 +1,6 @@
 //! `twinsync`: the launcher. `twinsync demo` runs the main job, the whole system on the simulated
-//! Panda; `twinsync proxy` is the impairment proxy; `twinsync fci-server` serves the simulated
+//! Panda; `twinsync proxy` is the impairment proxy; `twinsync record` writes a session to MCAP and
+//! `twinsync recover` mends a recording cut by a kill; `twinsync fci-server` serves the simulated
 //! Panda over the arm's own network interface (FCI protocol version 5), for rt-core's franka
 //! backend to run against without an arm.
 
@@ -70,6 +71,45 @@ enum Cmd {
         /// Stop after this long, e.g. 60s.
         #[arg(long)]
         duration: Option<String>,
+        /// Write the JSON summary here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
+    /// Record a session's streams to MCAP (frames, the arm's and the twin's link frames, plans,
+    /// feedback, link statistics, the loop's health, log lines on stdin) until Ctrl-C.
+    Record {
+        /// The session file (its `[ipc]` prefix and the first of `[twin] viewers`).
+        #[arg(long)]
+        config: Option<std::path::PathBuf>,
+        /// The iceoryx2 service prefix (over the file's).
+        #[arg(long)]
+        service_prefix: Option<String>,
+        /// Listen for the twin's pose stream here (over the file's first viewer).
+        #[arg(long)]
+        viewer: Option<String>,
+        /// The MCAP file to write.
+        #[arg(long, short)]
+        out: std::path::PathBuf,
+        /// Take log lines (`name: message`) on stdin.
+        #[arg(long)]
+        log_stdin: bool,
+        /// Print a `status {json}` line every this many ms.
+        #[arg(long)]
+        status_ms: Option<u64>,
+        /// zstd level (1 fastest .. 19).
+        #[arg(long, default_value_t = 3)]
+        zstd_level: u32,
+        /// Write the JSON summary here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
+    /// Turn a recording whose recorder was killed into a valid indexed MCAP file.
+    Recover {
+        /// The cut recording.
+        input: std::path::PathBuf,
+        /// The file to write (default: INPUT with `.recovered.mcap`).
+        #[arg(long, short)]
+        out: Option<std::path::PathBuf>,
         /// Write the JSON summary here.
         #[arg(long)]
         json: Option<std::path::PathBuf>,
@@ -213,6 +253,75 @@ fn proxy(
     Ok(())
 }
 
+#[allow(clippy::too_many_arguments)]
+fn record(
+    config: Option<std::path::PathBuf>,
+    service_prefix: Option<String>,
+    viewer: Option<String>,
+    out: std::path::PathBuf,
+    log_stdin: bool,
+    status_ms: Option<u64>,
+    zstd_level: u32,
+    json: Option<std::path::PathBuf>,
+) -> anyhow::Result<()> {
+    let c = match &config {
+        Some(p) => rt_core::config::FileConfig::load(p)?,
+        None => rt_core::config::FileConfig::default(),
+    };
+    anyhow::ensure!((1..=19).contains(&zstd_level), "--zstd-level must be within 1..=19");
+    let s = tools::record::RecordSettings {
+        service_prefix: service_prefix.or(c.ipc.service_prefix.clone()).unwrap_or_else(|| "twinsync".into()),
+        out,
+        viewer: viewer.or_else(|| c.twin.viewers.as_ref().and_then(|v| v.first().cloned())),
+        log_stdin,
+        status_every: status_ms.map(std::time::Duration::from_millis),
+        zstd_level,
+    };
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+    }
+    let sum = tools::record::run(&s, &STOP)?;
+    println!(
+        "recorded {} messages ({} frames, {} missed) to {} ({} bytes)",
+        sum.total_messages,
+        sum.messages.get(tools::record::topics::Topic::ArmJoints.name()).copied().unwrap_or(0),
+        sum.frames_missed,
+        sum.path.display(),
+        sum.bytes
+    );
+    if let Some(p) = json {
+        std::fs::write(p, serde_json::to_string_pretty(&sum)?)?;
+    }
+    Ok(())
+}
+
+fn recover(
+    input: std::path::PathBuf,
+    out: Option<std::path::PathBuf>,
+    json: Option<std::path::PathBuf>,
+) -> anyhow::Result<()> {
+    let out = out.unwrap_or_else(|| input.with_extension("recovered.mcap"));
+    let r = tools::record::recover::recover(&input, &out)?;
+    let span = r.log_time_ns.map_or(0.0, |(a, b)| (b - a) as f64 / 1e9);
+    println!(
+        "recovered {} messages over {span:.3} s from {} into {}{}",
+        r.total_messages,
+        r.input.display(),
+        r.output.display(),
+        match (&r.stopped_at, r.input_was_finished) {
+            (_, true) => " (it was a finished recording)".to_string(),
+            (Some(why), false) => format!(" (the rest was cut: {why})"),
+            (None, false) => String::new(),
+        }
+    );
+    if let Some(p) = json {
+        std::fs::write(p, serde_json::to_string_pretty(&r)?)?;
+    }
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
         Cmd::Demo { duration, policy, delay_ms, loss, trajectory, seed, feedback, out_dir, json } => {
@@ -233,7 +342,7 @@ fn main() -> anyhow::Result<()> {
                 100.0 * o.loss,
                 o.policy
             );
-            let s = tools::demo::run(&o, &STOP, &mut std::io::stdout())?;
+            let s = tools::demo::run(&o, &STOP)?;
             println!("{s}");
             if let Some(p) = json {
                 std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
@@ -243,6 +352,10 @@ fn main() -> anyhow::Result<()> {
         Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
             proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
         }
+        Cmd::Record { config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json } => {
+            record(config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json)
+        }
+        Cmd::Recover { input, out, json } => recover(input, out, json),
         Cmd::FciServer { address, version, seed, priority, duration } => {
             fci_server(address, version, seed, priority, duration)
         }

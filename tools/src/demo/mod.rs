@@ -10,11 +10,10 @@ use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
 use agent::codesign::twin::TwinConfig;
 use agent::env::EnvConfig;
 use anyhow::{bail, Context};
-use std::io::{BufRead, BufReader, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
-use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
 
 /// What the demo is asked to run.
@@ -69,89 +68,29 @@ pub struct DemoSummary {
     pub n_min: u64,
     /// Times the agent fell back.
     pub fallbacks: u64,
-    /// The recording of every frame (CSV).
+    /// The recording of every stream (MCAP).
     pub recording: PathBuf,
+    /// Messages in the recording, per topic.
+    pub recorded_messages: std::collections::BTreeMap<String, u64>,
+    /// Frames in the recording.
+    pub frames_recorded: u64,
+    /// Frames the recorder did not see.
+    pub frames_missed_by_recorder: u64,
+    /// Whether the recording was finished (summary and index written).
+    pub recording_finished: bool,
+    /// rt-core's own recording of every frame (CSV; the Baseline is computed on it).
+    pub frames_csv: PathBuf,
+    /// Every line of every part.
+    pub parts_log: PathBuf,
     /// The session's folder (its file, the key, every part's JSON summary).
     pub dir: PathBuf,
 }
 
-struct Part {
-    name: &'static str,
-    child: Child,
-}
+pub mod parts;
+pub mod status;
 
-impl Drop for Part {
-    fn drop(&mut self) {
-        if let Ok(None) = self.child.try_wait() {
-            let _ = self.child.kill();
-        }
-        let _ = self.child.wait();
-    }
-}
-
-fn spawn(
-    name: &'static str,
-    bin: &Path,
-    args: &[String],
-    lines: &Sender<(&'static str, String)>,
-) -> anyhow::Result<Part> {
-    use std::os::unix::process::CommandExt;
-    let mut child = Command::new(bin)
-        .args(args)
-        // a group of its own: a Ctrl-C reaches the demo, which ends the parts in order
-        .process_group(0)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .with_context(|| format!("cannot start {}", bin.display()))?;
-    for pipe in [
-        child.stdout.take().map(|o| Box::new(o) as Box<dyn std::io::Read + Send>),
-        child.stderr.take().map(|e| Box::new(e) as Box<dyn std::io::Read + Send>),
-    ]
-    .into_iter()
-    .flatten()
-    {
-        let tx = lines.clone();
-        std::thread::spawn(move || {
-            for l in BufReader::new(pipe).lines().map_while(Result::ok) {
-                if tx.send((name, l)).is_err() {
-                    break;
-                }
-            }
-        });
-    }
-    Ok(Part { name, child })
-}
-
-/// Waits for a line of `who` containing `what`, echoing every line; fails when a part exits.
-fn wait_line(
-    rx: &Receiver<(&'static str, String)>,
-    parts: &mut [Part],
-    who: &str,
-    what: &str,
-    log: &mut dyn Write,
-) -> anyhow::Result<()> {
-    let end = Instant::now() + Duration::from_secs(30);
-    while Instant::now() < end {
-        if let Ok((name, l)) = rx.recv_timeout(Duration::from_millis(50)) {
-            let _ = writeln!(log, "{name}: {l}");
-            if name == who && l.contains(what) {
-                return Ok(());
-            }
-        }
-        check_alive(parts)?;
-    }
-    bail!("{who} did not say `{what}` within 30 s")
-}
-
-fn check_alive(parts: &mut [Part]) -> anyhow::Result<()> {
-    for p in parts.iter_mut() {
-        if let Ok(Some(status)) = p.child.try_wait() {
-            bail!("{} exited early ({status}); its messages are above", p.name);
-        }
-    }
-    Ok(())
-}
+use parts::{Part, Parts};
+use status::StatusLine;
 
 fn need(name: &str) -> anyhow::Result<PathBuf> {
     sibling_binary(name).with_context(|| {
@@ -163,25 +102,10 @@ fn json(path: &Path) -> serde_json::Value {
     std::fs::read_to_string(path).ok().and_then(|t| serde_json::from_str(&t).ok()).unwrap_or(serde_json::Value::Null)
 }
 
-fn sigint(p: &Part) {
-    // SAFETY: kill(2) on our own child's pid.
-    unsafe { libc::kill(p.child.id() as libc::pid_t, libc::SIGINT) };
-}
-
-fn wait_exit(p: &mut Part, limit: Duration) -> bool {
-    let end = Instant::now() + limit;
-    while Instant::now() < end {
-        if let Ok(Some(_)) = p.child.try_wait() {
-            return true;
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    false
-}
-
-/// Runs the demo; `stop` (Ctrl-C) ends the arm's session early and still summarises it. Lines of
-/// every part go to `log`.
-pub fn run(o: &DemoOptions, stop: &AtomicBool, log: &mut dyn Write) -> anyhow::Result<DemoSummary> {
+/// Runs the demo; `stop` (Ctrl-C) ends the arm's session early and still summarises it. Every
+/// line of every part goes to the session's `parts.log` and into the recording; the terminal
+/// shows the status line and the notable lines.
+pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
     let (rt_core, agent_bin, bridge_bin) = (need("rt-core")?, need("agent")?, need("bridge")?);
     let me = std::env::current_exe().context("the demo's own binary")?;
     let pid = std::process::id();
@@ -248,69 +172,135 @@ model = "{model}"
     )?;
     let cfg = file.display().to_string();
     let j = |n: &str| dir.join(n).display().to_string();
+    let recording = dir.join("recording.mcap");
+    let log_path = dir.join("parts.log");
+    let mut log = std::io::BufWriter::new(
+        std::fs::File::create(&log_path).with_context(|| format!("cannot create {}", log_path.display()))?,
+    );
+    let status = std::rc::Rc::new(std::cell::RefCell::new(StatusLine::new()));
     let (tx, rx) = channel();
-    let mut parts = Vec::new();
-    parts.push(spawn(
+    let sink_status = status.clone();
+    let mut parts = Parts {
+        parts: Vec::new(),
+        rx,
+        sink: Box::new(move |parts: &mut [Part], name: &str, line: &str| {
+            if name == "recorder" {
+                if let Some(j) = line.strip_prefix("status ") {
+                    if let Ok(live) = serde_json::from_str(j) {
+                        sink_status.borrow_mut().update(live);
+                    }
+                    return;
+                }
+            }
+            if name == "agent" {
+                if let Some(b) = line.split("(bound ").nth(1).and_then(|r| r.split(' ').next()) {
+                    sink_status.borrow_mut().bound_deg2 = b.parse().ok();
+                }
+            }
+            let _ = writeln!(log, "{name}: {line}");
+            if let Some(r) = parts.iter_mut().find(|p| p.name == "recorder") {
+                if let Some(stdin) = r.stdin.as_mut() {
+                    let _ = writeln!(stdin, "{name}: {line}");
+                }
+            }
+            if status::notable(line) {
+                // the parts name themselves already ("agent: ..."), most of them
+                let own = line.strip_prefix(name).and_then(|r| r.strip_prefix(": ")).unwrap_or(line);
+                sink_status.borrow().println(&format!("{name}: {own}"));
+            }
+        }),
+    };
+    let rec_args = [
+        "record",
+        "--config",
+        &cfg,
+        "--out",
+        &recording.display().to_string(),
+        "--log-stdin",
+        "--status-ms",
+        "250",
+        "--json",
+        &j("recording.json"),
+    ]
+    .map(String::from);
+    parts.parts.push(Part::spawn("recorder", &me, &rec_args, &tx, true)?);
+    parts.wait_line("recorder", "recording to")?;
+    parts.parts.push(Part::spawn(
         "twin",
         &bridge_bin,
         &["twin".into(), "--config".into(), cfg.clone(), "--json".into(), j("twin.json")],
         &tx,
+        false,
     )?);
-    wait_line(&rx, &mut parts, "twin", "listening on", log)?;
-    parts.push(spawn(
+    parts.wait_line("twin", "listening on")?;
+    parts.parts.push(Part::spawn(
         "proxy",
         &me,
         &["proxy".into(), "--config".into(), cfg.clone(), "--json".into(), j("proxy.json")],
         &tx,
+        false,
     )?);
-    wait_line(&rx, &mut parts, "proxy", "listening on", log)?;
+    parts.wait_line("proxy", "listening on")?;
     let dev_args =
         ["device", "--config", &cfg, "--json", &j("device.json"), "--idle-exit-ms", "2000"].map(String::from);
-    parts.push(spawn("device", &bridge_bin, &dev_args, &tx)?);
-    wait_line(&rx, &mut parts, "device", "is up", log)?;
+    parts.parts.push(Part::spawn("device", &bridge_bin, &dev_args, &tx, false)?);
+    parts.wait_line("device", "is up")?;
     let agent_args = ["run", "--config", &cfg, "--json", &j("agent.json")].map(String::from);
-    parts.push(spawn("agent", &agent_bin, &agent_args, &tx)?);
-    wait_line(&rx, &mut parts, "agent", "running", log)?;
+    parts.parts.push(Part::spawn("agent", &agent_bin, &agent_args, &tx, false)?);
+    parts.wait_line("agent", "running")?;
     let rt_args = ["--config", &cfg, "--json", &j("rt.json"), "--record", &j("frames.csv")].map(String::from);
-    let mut rt = spawn("rt-core", &rt_core, &rt_args, &tx)?;
-    // the arm's session: echo every part, pass a Ctrl-C on to rt-core
+    parts.parts.push(Part::spawn("rt-core", &rt_core, &rt_args, &tx, false)?);
+    status.borrow_mut().start();
+    // the arm's session: pass a Ctrl-C on to rt-core
     let mut forwarded = false;
     loop {
-        while let Ok((name, l)) = rx.try_recv() {
-            let _ = writeln!(log, "{name}: {l}");
-        }
+        parts.pump(Duration::from_millis(50));
         if stop.load(Relaxed) && !forwarded {
             forwarded = true;
-            let _ = writeln!(log, "demo: stopping the arm's session (Ctrl-C)");
-            sigint(&rt);
+            status.borrow().println("demo: stopping the arm's session (Ctrl-C)");
+            if let Some(rt) = parts.get("rt-core") {
+                rt.interrupt();
+            }
         }
-        if let Ok(Some(status)) = rt.child.try_wait() {
-            if !status.success() && json(&dir.join("rt.json")).is_null() {
-                bail!("rt-core failed ({status}); its messages are above");
+        let Some(rt) = parts.get("rt-core") else { break };
+        if let Ok(Some(st)) = rt.child.try_wait() {
+            if !st.success() && json(&dir.join("rt.json")).is_null() {
+                let words = rt.last_words();
+                status.borrow().finish();
+                bail!("rt-core failed ({st}){words}");
             }
             break;
         }
         if !stop.load(Relaxed) {
-            check_alive(&mut parts)?;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    // the agent and the device exit once the frames stop; then the twin and the proxy
-    for name in ["agent", "device"] {
-        if let Some(p) = parts.iter_mut().find(|p| p.name == name) {
-            if !wait_exit(p, Duration::from_secs(10)) {
-                sigint(p);
-                wait_exit(p, Duration::from_secs(5));
+            if let Err(e) = parts.check_alive(&["rt-core"]) {
+                status.borrow().finish();
+                return Err(e);
             }
         }
     }
-    for p in parts.iter_mut().filter(|p| p.name == "twin" || p.name == "proxy") {
-        sigint(p);
-        wait_exit(p, Duration::from_secs(5));
+    // the agent and the device exit once the frames stop; then the twin, the proxy, the recorder
+    for name in ["agent", "device"] {
+        let end = Instant::now() + Duration::from_secs(10);
+        while parts.get(name).is_some_and(|p| matches!(p.child.try_wait(), Ok(None))) && Instant::now() < end {
+            parts.pump(Duration::from_millis(20));
+        }
+        if let Some(p) = parts.get(name) {
+            p.stop(Duration::from_secs(5));
+        }
     }
-    while let Ok((name, l)) = rx.recv_timeout(Duration::from_millis(100)) {
-        let _ = writeln!(log, "{name}: {l}");
+    for name in ["twin", "proxy"] {
+        if let Some(p) = parts.get(name) {
+            p.stop(Duration::from_secs(5));
+        }
     }
+    parts.pump(Duration::from_millis(200));
+    status.borrow().finish();
+    if let Some(r) = parts.get("recorder") {
+        // its log lines end here; it writes the summary and index on SIGINT
+        r.stdin = None;
+        r.stop(Duration::from_secs(20));
+    }
+    parts.pump(Duration::from_millis(100));
     drop(parts);
     summarise(o, &dir)
 }
@@ -325,8 +315,11 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
     if ag.is_null() || dev.is_null() {
         bail!("the agent or the bridge device wrote no summary; their messages are above");
     }
-    let recording = dir.join("frames.csv");
-    let baseline = baseline_error(&recording, o, dev["d_max_us"].as_u64().unwrap_or(50_000))?;
+    let rec = json(&dir.join("recording.json"));
+    let recorded_messages: std::collections::BTreeMap<String, u64> =
+        serde_json::from_value(rec["messages"].clone()).unwrap_or_default();
+    let frames_csv = dir.join("frames.csv");
+    let baseline = baseline_error(&frames_csv, o, dev["d_max_us"].as_u64().unwrap_or(50_000))?;
     let accepted: u64 = twin["sessions"]
         .as_array()
         .map_or(0, |v| v.iter().filter_map(|s| s["counters"]["samples_accepted"].as_u64()).sum());
@@ -346,7 +339,13 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         d_max_ms: dev["d_max_us"].as_u64().unwrap_or(0) as f64 / 1e3,
         n_min: dev["n_min"].as_u64().unwrap_or(0),
         fallbacks: ag["fallbacks"].as_u64().unwrap_or(0),
-        recording,
+        recording: dir.join("recording.mcap"),
+        frames_recorded: recorded_messages.get(crate::record::topics::Topic::ArmJoints.name()).copied().unwrap_or(0),
+        recorded_messages,
+        frames_missed_by_recorder: rec["frames_missed"].as_u64().unwrap_or(0),
+        recording_finished: rec["finished"].as_bool().unwrap_or(false),
+        frames_csv,
+        parts_log: dir.join("parts.log"),
         dir: dir.to_path_buf(),
     })
 }
@@ -385,7 +384,14 @@ impl core::fmt::Display for DemoSummary {
             "  {} frames; {} samples sent, {} lost; feedback {:.0} B/s; {} fallbacks",
             s.frames_published, s.packets_sent, s.packets_lost, s.feedback_bytes_per_s, s.fallbacks
         )?;
-        writeln!(f, "  recording {}", s.recording.display())?;
+        writeln!(
+            f,
+            "  recording {} ({} messages, {} frames{})",
+            s.recording.display(),
+            s.recorded_messages.values().sum::<u64>(),
+            s.frames_recorded,
+            if s.recording_finished { "" } else { "; NOT finished: twinsync recover mends it" }
+        )?;
         write!(f, "  session files {}", s.dir.display())
     }
 }

@@ -1,0 +1,110 @@
+//! The recorder as a process beside rt-core: a SIGKILLed recording is recovered into a valid
+//! indexed MCAP file that lost at most the last second, and holds every frame up to there in
+//! order. Read back with the `mcap` crate (the CI also reads the demo's recording with the
+//! Python `mcap` package and Foxglove's own schemas).
+
+use std::path::Path;
+use std::time::Duration;
+use system_tests::live::{bin, read_json, root, scratch};
+use system_tests::ChildLines;
+
+fn monotonic_ns() -> u64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}
+
+/// (seq, stamp_ns) of every `/arm/frame_timing` message, in file order.
+fn frame_timing(mcap_bytes: &[u8]) -> Vec<(u64, u64)> {
+    mcap::MessageStream::new(mcap_bytes)
+        .expect("a readable MCAP file")
+        .map(|m| m.expect("every message of the recovered file reads"))
+        .filter(|m| m.channel.topic == "/arm/frame_timing")
+        .map(|m| {
+            let v: serde_json::Value = serde_json::from_slice(&m.data).expect("json");
+            (v["seq"].as_u64().expect("seq"), v["stamp_ns"].as_u64().expect("stamp"))
+        })
+        .collect()
+}
+
+fn session(dir: &Path, test: &str, duration: &str) -> std::path::PathBuf {
+    let p = dir.join("session.toml");
+    let text = format!(
+        "[session]\nduration = \"{duration}\"\nsource = \"star\"\n[rt]\npriority = 80\nlock-memory = false\n\
+         [ipc]\nservice-prefix = \"{}\"\n",
+        system_tests::prefix(test)
+    );
+    std::fs::write(&p, text).expect("session file");
+    p
+}
+
+#[test]
+fn a_killed_recording_is_recovered_losing_at_most_the_last_second() {
+    let dir = scratch("recording-kill");
+    let file = session(&dir, "recording-kill", "8s");
+    let cut = dir.join("cut.mcap");
+    let twinsync = bin("twinsync");
+    let recorder = ChildLines::spawn(
+        twinsync.to_str().unwrap_or_default(),
+        &["record", "--config", &file.display().to_string(), "--out", &cut.display().to_string()],
+    );
+    recorder.wait_for("recording", |l| l.contains("recording to"));
+    let mut rt = std::process::Command::new(bin("rt-core"))
+        .args(["--config", &file.display().to_string(), "-q", "--json", &dir.join("rt.json").display().to_string()])
+        .current_dir(root())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("rt-core starts");
+    // mid-session: several chunks are closed, one is open
+    std::thread::sleep(Duration::from_millis(4300));
+    let killed_at = monotonic_ns();
+    recorder.kill();
+    assert!(rt.wait().expect("rt-core ends").success(), "rt-core failed");
+    let published = read_json(&dir.join("rt.json"))["frames_published"].as_u64().expect("frames_published");
+
+    let cut_bytes = std::fs::read(&cut).expect("the cut recording");
+    assert!(!cut_bytes.ends_with(mcap::MAGIC), "the killed recorder cannot have finished its file");
+    assert!(mcap::Summary::read(&cut_bytes).is_err() || mcap::Summary::read(&cut_bytes).ok().flatten().is_none());
+
+    let fixed = dir.join("recovered.mcap");
+    let out = std::process::Command::new(&twinsync)
+        .args(["recover", &cut.display().to_string(), "--out", &fixed.display().to_string()])
+        .args(["--json", &dir.join("recover.json").display().to_string()])
+        .output()
+        .expect("recover runs");
+    assert!(out.status.success(), "recover failed: {}", String::from_utf8_lossy(&out.stderr));
+    let report = read_json(&dir.join("recover.json"));
+
+    let bytes = std::fs::read(&fixed).expect("the recovered file");
+    let summary = mcap::Summary::read(&bytes).expect("a summary section").expect("a summary");
+    let stats = summary.stats.as_ref().expect("statistics");
+    assert_eq!(stats.message_count, report["total_messages"].as_u64().unwrap_or(0));
+    assert!(!summary.chunk_indexes.is_empty(), "the recovered file is indexed");
+    let frames = frame_timing(&bytes);
+    assert!(!frames.is_empty(), "no frame recovered");
+    // every frame from the first, in order, none missing
+    for (i, (seq, _)) in frames.iter().enumerate() {
+        assert_eq!(*seq, i as u64, "frame {i} of the recovered file has seq {seq}");
+    }
+    let last_stamp = frames.last().map_or(0, |f| f.1);
+    let lost_ns = killed_at.saturating_sub(last_stamp);
+    eprintln!(
+        "kept {} of {published} frames; the recovered file ends {:.3} s before the kill",
+        frames.len(),
+        lost_ns as f64 / 1e9
+    );
+    assert!(
+        lost_ns <= 1_000_000_000,
+        "the recovered recording ends {:.3} s before the kill (at most 1 s may be lost); {} of {published} frames kept",
+        lost_ns as f64 / 1e9,
+        frames.len()
+    );
+    assert!(frames.len() as u64 <= published);
+    assert_eq!(
+        report["messages"]["/arm/joint_states"].as_u64(),
+        Some(frames.len() as u64),
+        "as many joint states as frame timings"
+    );
+    assert_eq!(report["messages"]["/robot_description"].as_u64(), Some(1));
+}

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Checks a twinsync demo's recording with readers that are not ours.
+
+  check_recording.py DEMO_SUMMARY.json FOXGLOVE_SCHEMAS.json
+
+DEMO_SUMMARY.json is `twinsync demo --json`; FOXGLOVE_SCHEMAS.json holds Foxglove's own JSON
+Schemas (from the npm package @foxglove/schemas, see .ci/run). The recording is read with the
+`mcap` package from PyPI (its zstd chunks through `zstandard`); every foxglove.JointStates,
+foxglove.FrameTransforms and foxglove.Log message is validated against Foxglove's schema with
+`jsonschema`. Exits 1 with the reasons when anything disagrees."""
+import json
+import sys
+import xml.etree.ElementTree as ET
+from collections import Counter
+
+import jsonschema
+from mcap.reader import make_reader
+
+FOXGLOVE = ("foxglove.JointStates", "foxglove.FrameTransforms", "foxglove.Log")
+
+
+def main(summary_path, schemas_path):
+    summary = json.load(open(summary_path))
+    official = json.load(open(schemas_path))
+    validators = {name: jsonschema.Draft7Validator(official[name.split(".")[1]]) for name in FOXGLOVE}
+    problems = []
+
+    def check(cond, what):
+        if not cond:
+            problems.append(what)
+
+    check(summary.get("constraint_met") is True, f"constraint not met: {summary.get('avg_error_deg2')} "
+                                                 f"against {summary.get('bound_deg2')}")
+    check(summary.get("recording_finished") is True, "the recording was not finished")
+    with open(summary["recording"], "rb") as f:
+        reader = make_reader(f)
+        s = reader.get_summary()
+        check(s is not None and s.statistics is not None, "the recording has no summary statistics")
+        stats = {s.channels[cid].topic: n for cid, n in s.statistics.channel_message_counts.items()}
+        counted = Counter()
+        validated = Counter()
+        schema_of = {}
+        urdf_links = set()
+        tf_children = {"/arm/tf": set(), "/twin/tf": set()}
+        for schema, channel, message in reader.iter_messages():
+            counted[channel.topic] += 1
+            schema_of[channel.topic] = (schema.name if schema else None, schema.encoding if schema else None,
+                                        channel.message_encoding)
+            if schema is None:
+                continue
+            data = json.loads(message.data)
+            if schema.name in validators:
+                errors = list(validators[schema.name].iter_errors(data))
+                if errors and validated[schema.name + " invalid"] < 3:
+                    problems.append(f"{channel.topic} message {message.sequence} is not a valid {schema.name}: "
+                                    f"{errors[0].message}")
+                validated[schema.name + (" invalid" if errors else "")] += 1
+            if channel.topic in tf_children:
+                tf_children[channel.topic].update(t["child_frame_id"] for t in data["transforms"])
+            if channel.topic == "/robot_description":
+                urdf_links = {l.get("name") for l in ET.fromstring(data["data"]).iter("link")}
+    recorded = summary["recorded_messages"]
+    check(dict(counted) == stats, f"messages read {dict(counted)} differ from the file's statistics {stats}")
+    check(dict(counted) == recorded, f"messages read {dict(counted)} differ from the demo's summary {recorded}")
+    check(counted["/arm/joint_states"] == summary["frames_published"],
+          f"{counted['/arm/joint_states']} frames recorded, {summary['frames_published']} published")
+    for topic, want in [("/arm/joint_states", "foxglove.JointStates"), ("/arm/tf", "foxglove.FrameTransforms"),
+                        ("/twin/joint_states", "foxglove.JointStates"), ("/twin/tf", "foxglove.FrameTransforms"),
+                        ("/log", "foxglove.Log")]:
+        check(schema_of.get(topic) == (want, "jsonschema", "json"), f"{topic}: schema {schema_of.get(topic)}")
+        check(counted[topic] > 0, f"{topic}: no messages")
+    for name in FOXGLOVE:
+        check(validated[name + " invalid"] == 0, f"{validated[name + ' invalid']} invalid {name} messages")
+    check(tf_children["/arm/tf"] == urdf_links, f"arm frames {sorted(tf_children['/arm/tf'])} are not the "
+                                                f"robot description's links {sorted(urdf_links)}")
+    check(tf_children["/twin/tf"] == {"twin/" + l for l in urdf_links}, "the twin's tree is not under twin/")
+    report = {"messages": dict(counted), "validated": dict(validated), "problems": problems}
+    print(json.dumps(report, indent=1))
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))

@@ -1,0 +1,348 @@
+//! `twinsync record`: the recorder process. It subscribes to every stream of a session over
+//! iceoryx2 (frames, plans, feedback, link statistics, the loop's health), listens to the twin's
+//! pose stream as a viewer, takes the parts' log lines on stdin (`name: message`), and writes all
+//! of it to one MCAP file with zstd chunks. Compression runs here, never on the real-time core.
+//!
+//! Crash safety: the open chunk is closed twice a second, so a recorder killed with
+//! SIGKILL loses at most the last second (`twinsync recover` turns such a file into an indexed
+//! one); a normal stop (SIGINT/SIGTERM, or stdin closing with `--until-stdin-closes`) writes the
+//! summary and the index.
+
+pub mod recover;
+pub mod tf;
+pub mod topics;
+
+use anyhow::Context;
+use rt_core::frames::{JointFrame, RtStats};
+use rt_core::ipc::{self, ServiceNames};
+use rt_core::link::{LinkFeedback, LinkStats, SamplingPlan};
+use std::collections::{BTreeMap, HashMap};
+use std::io::{BufRead, BufWriter};
+use std::net::UdpSocket;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+use topics::Topic;
+
+/// The robot description written into every recording (our own URDF: the Panda's joint origins
+/// from Franka's DH parameters, links drawn as primitives; MIT OR Apache-2.0 like the rest).
+pub const PANDA_URDF: &str = include_str!("../../assets/panda.urdf");
+
+/// The arm's transforms go in every this many slots (100 Hz): enough for a 3D view.
+pub const ARM_TF_EVERY_SLOTS: u64 = 10;
+
+/// How often the open chunk is closed at the latest: twice a second, so that even a recorder
+/// stalled for half a second loses at most the last second to a SIGKILL.
+pub const CHUNK_PERIOD: Duration = Duration::from_millis(500);
+
+/// What the recorder is asked to do.
+#[derive(Debug, Clone)]
+pub struct RecordSettings {
+    /// The session's iceoryx2 prefix.
+    pub service_prefix: String,
+    /// The MCAP file to write.
+    pub out: PathBuf,
+    /// Listen for the twin's pose stream here (a viewer address of `[twin]`).
+    pub viewer: Option<String>,
+    /// Read `name: message` log lines from stdin.
+    pub log_stdin: bool,
+    /// Print a `status {json}` line this often (the demo's status line).
+    pub status_every: Option<Duration>,
+    /// zstd level.
+    pub zstd_level: u32,
+}
+
+/// What a recording holds (`--json`).
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct RecordSummary {
+    /// The file.
+    pub path: PathBuf,
+    /// Messages per topic.
+    pub messages: BTreeMap<String, u64>,
+    /// Every message.
+    pub total_messages: u64,
+    /// Frames the recorder did not see (gaps in the frames' sequence numbers: its buffer overflowed).
+    pub frames_missed: u64,
+    /// Frames with a value that is not finite (recorded with 0 in its place, and counted here).
+    pub frames_not_finite: u64,
+    /// Pose datagrams that were not poses.
+    pub poses_malformed: u64,
+    /// Chunks closed by the once-a-second rule (besides those closed for size).
+    pub chunks_flushed: u64,
+    /// Bytes of the finished file.
+    pub bytes: u64,
+    /// Whether the summary and index were written.
+    pub finished: bool,
+}
+
+/// The recorder's live view, printed as a `status` line (the demo's status line).
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct LiveStatus {
+    /// Frames recorded.
+    pub frames: u64,
+    /// Mean n/W of the plans so far.
+    pub load: Option<f64>,
+    /// Mean of the errors the agent's plans were chosen on, deg^2 (the e(k) known to the device).
+    pub error_deg2: Option<f64>,
+    /// The loop's p99 wake-up lateness, µs.
+    pub lateness_p99_us: Option<f64>,
+    /// Samples the device sent.
+    pub sent: u64,
+    /// Samples sent that the twin's reports do not have.
+    pub lost: u64,
+    /// Datagrams the endpoints dropped (every reason).
+    pub dropped: u64,
+    /// The device is on its default plan.
+    pub default_plan: bool,
+}
+
+struct Recording {
+    w: mcap::Writer<BufWriter<std::fs::File>>,
+    channels: HashMap<Topic, u16>,
+    seq: HashMap<Topic, u32>,
+    sum: RecordSummary,
+}
+
+impl Recording {
+    fn create(path: &std::path::Path, level: u32) -> anyhow::Result<Self> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        }
+        let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+        let mut w = mcap::WriteOptions::new()
+            .compression(Some(mcap::Compression::Zstd))
+            .compression_level(level)
+            .profile("")
+            .library(concat!("twinsync-record ", env!("CARGO_PKG_VERSION")))
+            .create(BufWriter::with_capacity(1 << 20, file))
+            .context("cannot start the MCAP file")?;
+        let mut channels = HashMap::new();
+        let mut schemas: HashMap<&str, u16> = HashMap::new();
+        for t in Topic::ALL {
+            let sid = match schemas.get(t.schema_name()) {
+                Some(id) => *id,
+                None => {
+                    let id = w.add_schema(t.schema_name(), "jsonschema", t.schema().to_string().as_bytes())?;
+                    schemas.insert(t.schema_name(), id);
+                    id
+                }
+            };
+            channels.insert(t, w.add_channel(sid, t.name(), "json", &BTreeMap::new())?);
+        }
+        Ok(Self {
+            w,
+            channels,
+            seq: HashMap::new(),
+            sum: RecordSummary { path: path.to_path_buf(), ..Default::default() },
+        })
+    }
+
+    fn put(&mut self, topic: Topic, log_ns: u64, publish_ns: u64, data: &[u8]) -> anyhow::Result<()> {
+        let seq = self.seq.entry(topic).or_insert(0);
+        *seq += 1;
+        let header = mcap::records::MessageHeader {
+            channel_id: self.channels[&topic],
+            sequence: *seq,
+            log_time: log_ns,
+            publish_time: publish_ns,
+        };
+        self.w.write_to_known_channel(&header, data).context("cannot write to the recording")?;
+        *self.sum.messages.entry(topic.name().to_string()).or_insert(0) += 1;
+        self.sum.total_messages += 1;
+        Ok(())
+    }
+}
+
+fn clock(id: libc::clockid_t) -> u64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own; both clocks always exist.
+    unsafe { libc::clock_gettime(id, &mut ts) };
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}
+
+/// Monotonic time to wall time: recordings carry wall-clock times (what Foxglove shows), the
+/// streams carry `CLOCK_MONOTONIC` (the robot's clock).
+#[derive(Debug, Clone, Copy)]
+struct WallClock {
+    offset_ns: u64,
+}
+
+impl WallClock {
+    fn now() -> Self {
+        let (m, r) = (clock(libc::CLOCK_MONOTONIC), clock(libc::CLOCK_REALTIME));
+        Self { offset_ns: r.saturating_sub(m) }
+    }
+    fn wall(&self, mono_ns: u64) -> u64 {
+        mono_ns + self.offset_ns
+    }
+}
+
+/// Runs the recorder until `stop` (or stdin closing, when log lines come on stdin and
+/// `stop_on_eof`).
+pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummary> {
+    let names = ServiceNames::new(&s.service_prefix);
+    let node = ipc::create_node("twinsync-recorder")?;
+    let frames = ipc::frame_subscriber(&node, &names, ipc::FRAME_BUFFER_MAX)?;
+    let plan_service = ipc::sampling_plan_service(&node, &names)?;
+    let plans = ipc::subscriber::<SamplingPlan>(&plan_service, &names.sampling_plans(), 256)?;
+    let fb_service = ipc::link_feedback_service(&node, &names)?;
+    let feedback = ipc::subscriber::<LinkFeedback>(&fb_service, &names.link_feedback(), 4096)?;
+    let ls_service = ipc::link_stats_service(&node, &names)?;
+    let link_stats = ipc::subscriber::<LinkStats>(&ls_service, &names.link_stats(), 16)?;
+    let rt_service = ipc::rt_stats_service(&node, &names)?;
+    let rt_stats = ipc::subscriber::<RtStats>(&rt_service, &names.rt_stats(), 4)?;
+    let viewer = match &s.viewer {
+        Some(a) => {
+            let sock = UdpSocket::bind(a).with_context(|| format!("cannot listen for the twin's poses on {a}"))?;
+            sock.set_nonblocking(true)?;
+            Some(sock)
+        }
+        None => None,
+    };
+    let (log_tx, log_rx) = mpsc::channel::<String>();
+    if s.log_stdin {
+        std::thread::spawn(move || {
+            for l in std::io::stdin().lock().lines().map_while(Result::ok) {
+                if log_tx.send(l).is_err() {
+                    break;
+                }
+            }
+        });
+    }
+    let mut rec = Recording::create(&s.out, s.zstd_level)?;
+    let clock = WallClock::now();
+    let now_mono = || self::clock(libc::CLOCK_MONOTONIC);
+    let start = now_mono();
+    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &topics::robot_description(PANDA_URDF))?;
+    println!("recording to {} (ipc {})", s.out.display(), s.service_prefix);
+
+    let mut live = LiveStatus::default();
+    let (mut load_sum, mut load_n, mut err_sum, mut err_n) = (0.0, 0u64, 0.0, 0u64);
+    let mut last_seq: Option<u64> = None;
+    let mut last_flush = Instant::now();
+    let mut last_status = Instant::now();
+    let mut buf = [0u8; 2048];
+    loop {
+        let stopping = stop.load(Relaxed);
+        let mut got = 0usize;
+        while let Some(f) = frames.receive().ok().flatten() {
+            let f: JointFrame = *f.payload();
+            let rx = now_mono();
+            got += 1;
+            if let Some(l) = last_seq {
+                rec.sum.frames_missed += f.seq.saturating_sub(l + 1);
+            }
+            last_seq = Some(f.seq);
+            if !(f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).all(|v| v.is_finite())) {
+                rec.sum.frames_not_finite += 1;
+            }
+            let t = clock.wall(f.stamp_ns);
+            let js = topics::joint_states(t, &f.q_rad, Some(&f.dq_rad_s), Some(&f.tau_measured_nm));
+            rec.put(Topic::ArmJoints, t, clock.wall(f.sent_ns), &js)?;
+            rec.put(Topic::FrameTiming, t, clock.wall(rx), &topics::frame_timing(&f, rx))?;
+            if f.slot().is_multiple_of(ARM_TF_EVERY_SLOTS) && f.q_rad.iter().all(|v| v.is_finite()) {
+                rec.put(Topic::ArmTf, t, t, &topics::frame_transforms(t, &f.q_rad, ""))?;
+            }
+            live.frames += 1;
+        }
+        while let Some(p) = plans.receive().ok().flatten() {
+            let p: SamplingPlan = *p.payload();
+            let rx = clock.wall(now_mono());
+            got += 1;
+            if p.kind == rt_core::link::PlanKind::Segment as u32 && p.segment_len_slots > 0 {
+                load_sum += f64::from(p.samples_per_segment) / f64::from(p.segment_len_slots);
+                load_n += 1;
+                if p.state_error_deg2.is_finite() {
+                    err_sum += p.state_error_deg2;
+                    err_n += 1;
+                }
+            }
+            rec.put(Topic::Plans, rx, rx, &topics::plan(&p))?;
+        }
+        while let Some(fb) = feedback.receive().ok().flatten() {
+            let fb: LinkFeedback = *fb.payload();
+            let rx = clock.wall(now_mono());
+            got += 1;
+            rec.put(
+                Topic::Feedback,
+                rx,
+                if fb.stamp_ns > 0 { clock.wall(fb.stamp_ns) } else { rx },
+                &topics::feedback(&fb),
+            )?;
+        }
+        while let Some(st) = link_stats.receive().ok().flatten() {
+            let st: LinkStats = *st.payload();
+            let rx = clock.wall(now_mono());
+            got += 1;
+            live.sent = st.samples_sent;
+            live.lost = st.samples_sent.saturating_sub(st.samples_arrived);
+            live.dropped = st.drops.iter().sum();
+            live.default_plan = st.on_default_plan != 0;
+            rec.put(
+                Topic::LinkStats,
+                rx,
+                if st.stamp_ns > 0 { clock.wall(st.stamp_ns) } else { rx },
+                &topics::link_stats(&st),
+            )?;
+        }
+        while let Some(st) = rt_stats.receive().ok().flatten() {
+            let st: RtStats = *st.payload();
+            let rx = clock.wall(now_mono());
+            got += 1;
+            if st.lateness_ns.count > 0 {
+                live.lateness_p99_us = Some(st.lateness_ns.p99 as f64 / 1e3);
+            }
+            rec.put(Topic::RtStats, rx, rx, &topics::rt_stats(&st))?;
+        }
+        if let Some(sock) = &viewer {
+            while let Ok((n, _)) = sock.recv_from(&mut buf) {
+                got += 1;
+                let rx = now_mono();
+                let Some(p) = bridge::viewer::Pose::decode(&buf[..n]) else {
+                    rec.sum.poses_malformed += 1;
+                    continue;
+                };
+                rec.put(Topic::TwinPose, clock.wall(rx), clock.wall(rx), &topics::twin_pose(&p))?;
+                if let Some(q) = p.shown.filter(|q| q.iter().all(|v| v.is_finite())) {
+                    // the shown pose is the twin's picture of the arm at that slot's robot time
+                    let t = clock.wall(p.slot * 1_000_000);
+                    rec.put(Topic::TwinJoints, t, clock.wall(rx), &topics::joint_states(t, &q, None, None))?;
+                    rec.put(Topic::TwinTf, t, clock.wall(rx), &topics::frame_transforms(t, &q, "twin/"))?;
+                }
+            }
+        }
+        while let Ok(l) = log_rx.try_recv() {
+            got += 1;
+            let t = clock.wall(now_mono());
+            let (name, msg) = l.split_once(": ").unwrap_or(("demo", l.as_str()));
+            rec.put(Topic::Log, t, t, &topics::log(t, name, msg))?;
+        }
+        if last_flush.elapsed() >= CHUNK_PERIOD {
+            rec.w.flush().context("cannot close a chunk of the recording")?;
+            rec.sum.chunks_flushed += 1;
+            last_flush = Instant::now();
+        }
+        if let Some(every) = s.status_every {
+            if last_status.elapsed() >= every {
+                live.load = (load_n > 0).then(|| load_sum / load_n as f64);
+                live.error_deg2 = (err_n > 0).then(|| err_sum / err_n as f64);
+                println!("status {}", serde_json::to_string(&live).unwrap_or_default());
+                last_status = Instant::now();
+            }
+        }
+        if stopping {
+            // one last pass drained what was queued when the stop came
+            break;
+        }
+        if got == 0 {
+            std::thread::sleep(Duration::from_micros(250));
+        }
+    }
+    rec.w.finish().context("cannot write the recording's summary and index")?;
+    let mut sum = rec.sum;
+    drop(rec.w);
+    sum.finished = true;
+    sum.bytes = std::fs::metadata(&s.out).map_or(0, |m| m.len());
+    Ok(sum)
+}
