@@ -20,6 +20,7 @@ pub struct Args {
     #[arg(long)]
     pub motion: Option<String>,
     /// What drives the arm: `star`, `replay FILE` (joint CSV), `ee-path FILE` (end-effector CSV),
+    /// `mcap FILE` (a twinsync recording),
     /// `ipc` (TeleopTargets from other processes) or `hold`.
     #[arg(long, num_args = 1..=2, value_names = ["KIND", "FILE"])]
     pub source: Vec<String>,

@@ -6,7 +6,7 @@
 //! duration = "20s"
 //! seed = 7
 //! clock = "real-time"      # or "virtual"
-//! source = "star"          # star | replay | ee-path | ipc | hold
+//! source = "star"          # star | replay | ee-path | mcap | ipc | hold
 //!
 //! [rt]
 //! priority = 80
@@ -83,6 +83,8 @@ pub enum SourceKind {
     Replay,
     /// A recorded end-effector path (CSV) through the Cartesian-pose generator.
     EePath,
+    /// A twinsync recording (MCAP): its measured joints replayed.
+    Mcap,
     /// `TeleopTarget`s over iceoryx2 from another process.
     Ipc,
     /// No operator: the arm holds still.
@@ -265,6 +267,11 @@ pub enum Source {
         /// Recording.
         group: Option<i64>,
     },
+    /// A twinsync recording (MCAP).
+    Mcap {
+        /// File.
+        path: PathBuf,
+    },
     /// End-effector path.
     EePath {
         /// File.
@@ -340,6 +347,7 @@ impl Settings {
             SourceKind::EePath => {
                 Source::EePath { path: need_file("session.trajectory")?, group: c.session.group, time_scale }
             }
+            SourceKind::Mcap => Source::Mcap { path: need_file("session.trajectory")? },
             SourceKind::Ipc => Source::Ipc,
             SourceKind::Hold => Source::Hold,
         };

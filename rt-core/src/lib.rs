@@ -38,6 +38,7 @@ pub mod limiter;
 pub mod link;
 pub mod ports;
 pub mod record;
+pub mod recording_source;
 pub mod robot_config;
 pub mod rt;
 pub mod session;

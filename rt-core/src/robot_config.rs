@@ -131,7 +131,7 @@ pub fn validate(
     let default_motion = match source {
         SourceKind::Hold => Motion::Monitor,
         SourceKind::EePath => Motion::CartesianPose,
-        SourceKind::Star | SourceKind::Replay | SourceKind::Ipc => Motion::JointPosition,
+        SourceKind::Star | SourceKind::Replay | SourceKind::Mcap | SourceKind::Ipc => Motion::JointPosition,
     };
     let motion = r.motion.unwrap_or(default_motion);
     let fits = match motion {

@@ -145,6 +145,18 @@ pub fn build_stream(
             }
             Some((r.stream, Some(report)))
         }
+        Source::Mcap { path } => {
+            let (r, rep) = crate::recording_source::load_recording(path).map_err(SessionError::Source)?;
+            let mut report = format!("{} joint states from the recording", rep.states);
+            if rep.malformed + rep.out_of_order > 0 {
+                report.push_str(&format!("; {} malformed and {} out of order dropped", rep.malformed, rep.out_of_order));
+            }
+            if rep.cut {
+                report.push_str("; the recording ends in a cut chunk (a killed recorder): replayed up to it");
+            }
+            report.push_str(&format!("; {}", r.report));
+            Some((r.stream, Some(report)))
+        }
         Source::EePath { path, group, time_scale } => {
             let r = load_ee_path_replay(path, &EePathOptions { group: *group, time_scale: *time_scale })
                 .map_err(|e| SessionError::Source(e.to_string()))?;

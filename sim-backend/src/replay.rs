@@ -8,7 +8,7 @@
 
 use crate::kinematics::{forward, inverse, IkError, IkOptions, Pose};
 use crate::limits::{JOINTS, Q_HOME_RAD};
-use crate::series::{read_csv, resample, CsvSelection, ResampleReport, TrajectoryError};
+use crate::series::{read_csv, resample, CsvSelection, CsvSeries, ResampleReport, TrajectoryError};
 use crate::targets::{Target, TargetStream, TimedTarget};
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use std::path::Path;
@@ -76,14 +76,22 @@ pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<Joint
             available: "a joint trajectory needs t_s and q1 (up to q7)".into(),
         });
     }
-    let commanded = opts.prefer_commanded && series.present[JOINTS..].iter().all(|p| *p);
+    Ok(joint_replay_from_series(&series, opts, &path.display().to_string()))
+}
+
+/// A joint trajectory read from elsewhere (a recording) as a 1 kHz target stream: `series` holds
+/// `q1..q7` and, optionally, `qc1..qc7` (14 columns, `present` saying which), timestamps from 0;
+/// `what` names it in the stream's description.
+pub fn joint_replay_from_series(series: &CsvSeries, opts: &JointReplayOptions, what: &str) -> JointReplay {
+    let commanded = opts.prefer_commanded && series.present.len() >= 2 * JOINTS && series.present[JOINTS..].iter().all(|p| *p);
     let offset = if commanded { JOINTS } else { 0 };
-    let filled_joints: Vec<usize> = (0..JOINTS).filter(|j| !series.present[offset + j]).map(|j| j + 1).collect();
-    let (rows, report) = resample(&series, PERIOD_NS, GAP_NS);
+    let filled_joints: Vec<usize> =
+        (0..JOINTS).filter(|j| !series.present.get(offset + j).copied().unwrap_or(false)).map(|j| j + 1).collect();
+    let (rows, report) = resample(series, PERIOD_NS, GAP_NS);
     let to_q = |row: &[f64]| {
         let mut q = opts.fill_rad;
         for j in 0..JOINTS {
-            if series.present[offset + j] {
+            if series.present.get(offset + j).copied().unwrap_or(false) {
                 q[j] = row[offset + j];
             }
         }
@@ -97,22 +105,18 @@ pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<Joint
     // The arm starts where it was measured to be (the q columns), whichever columns it replays.
     let mut start_q_rad = opts.fill_rad;
     for j in 0..JOINTS {
-        if series.present[j] {
+        if series.present.get(j).copied().unwrap_or(false) {
             start_q_rad[j] = rows[0][j];
         }
     }
     let group = series.group.map(|g| format!(", recording {g}")).unwrap_or_default();
     let which = if commanded { "commanded qc1..qc7" } else { "measured q" };
-    Ok(JointReplay {
-        stream: TargetStream {
-            targets,
-            start_q_rad,
-            description: format!("joint replay of {}{group} ({which})", path.display()),
-        },
+    JointReplay {
+        stream: TargetStream { targets, start_q_rad, description: format!("joint replay of {what}{group} ({which})") },
         report,
         columns: if commanded { ReplayedColumns::Commanded } else { ReplayedColumns::Measured },
         filled_joints,
-    })
+    }
 }
 
 /// Options of [`load_ee_path_replay`].

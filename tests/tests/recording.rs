@@ -108,3 +108,39 @@ fn a_killed_recording_is_recovered_losing_at_most_the_last_second() {
     );
     assert_eq!(report["messages"]["/robot_description"].as_u64(), Some(1));
 }
+
+fn rt_core(args: &[&str]) -> serde_json::Value {
+    let out = std::process::Command::new(bin("rt-core")).args(args).current_dir(root()).output().expect("rt-core runs");
+    assert!(out.status.success(), "rt-core {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("rt-core -q prints its JSON summary")
+}
+
+#[test]
+fn a_recording_drives_the_arm_again_as_its_csv_does() {
+    let dir = scratch("recording-replay");
+    let file = session(&dir, "recording-replay", "3s");
+    let rec = dir.join("session.mcap");
+    let mut recorder = ChildLines::spawn(
+        bin("twinsync").to_str().unwrap_or_default(),
+        &["record", "--config", &file.display().to_string(), "--out", &rec.display().to_string()],
+    );
+    recorder.wait_for("recording", |l| l.contains("recording to"));
+    let csv = dir.join("frames.csv");
+    let live = rt_core(&["--config", &file.display().to_string(), "-q", "--record", &csv.display().to_string()]);
+    // SAFETY: kill(2) on our own child's pid.
+    unsafe { libc::kill(recorder.child.id() as libc::pid_t, libc::SIGINT) };
+    recorder.wait_for("the recorder's summary", |l| l.starts_with("recorded "));
+    let _ = recorder.child.wait();
+
+    let (r, c) = (rec.display().to_string(), csv.display().to_string());
+    let from_mcap = rt_core(&["--source", "mcap", &r, "--clock", "virtual", "--duration", "3s", "-q"]);
+    let from_csv = rt_core(&["--source", "replay", &c, "--clock", "virtual", "--duration", "3s", "-q"]);
+    let report = from_mcap["source_report"].as_str().unwrap_or_default().to_string();
+    assert!(report.contains(&format!("{} joint states", live["frames_published"])), "{report}");
+    assert!(from_mcap["source"].as_str().unwrap_or_default().contains("commanded"), "{}", from_mcap["source"]);
+    assert_eq!(from_mcap["frames_published"], from_csv["frames_published"]);
+    assert_eq!(
+        from_mcap["frames_digest"], from_csv["frames_digest"],
+        "the MCAP recording and rt-core's CSV of the same frames replay differently"
+    );
+}

@@ -240,6 +240,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             let t = clock.wall(f.stamp_ns);
             let js = topics::joint_states(t, &f.q_rad, Some(&f.dq_rad_s), Some(&f.tau_measured_nm));
             rec.put(Topic::ArmJoints, t, clock.wall(f.sent_ns), &js)?;
+            rec.put(Topic::ArmCommanded, t, clock.wall(f.sent_ns), &topics::joint_states(t, &f.q_cmd_rad, None, None))?;
             rec.put(Topic::FrameTiming, t, clock.wall(rx), &topics::frame_timing(&f, rx))?;
             if f.slot().is_multiple_of(ARM_TF_EVERY_SLOTS) && f.q_rad.iter().all(|v| v.is_finite()) {
                 rec.put(Topic::ArmTf, t, t, &topics::frame_transforms(t, &f.q_rad, ""))?;

@@ -18,6 +18,8 @@ pub const JOINT_NAMES: [&str; 7] =
 pub enum Topic {
     /// Every frame's joints (`foxglove.JointStates`).
     ArmJoints,
+    /// Every frame's commanded joints (`foxglove.JointStates`, positions only): what a replay plays.
+    ArmCommanded,
     /// Every frame's timing: robot stamp, hand-off to iceoryx2, receipt by the recorder.
     FrameTiming,
     /// The arm's links from forward kinematics (`foxglove.FrameTransforms`), every 10th slot.
@@ -44,9 +46,10 @@ pub enum Topic {
 
 impl Topic {
     /// Every topic, in the order the recording declares them.
-    pub const ALL: [Topic; 12] = [
+    pub const ALL: [Topic; 13] = [
         Topic::RobotDescription,
         Topic::ArmJoints,
+        Topic::ArmCommanded,
         Topic::FrameTiming,
         Topic::ArmTf,
         Topic::TwinJoints,
@@ -63,6 +66,7 @@ impl Topic {
     pub fn name(self) -> &'static str {
         match self {
             Topic::ArmJoints => "/arm/joint_states",
+            Topic::ArmCommanded => "/arm/commanded_joints",
             Topic::FrameTiming => "/arm/frame_timing",
             Topic::ArmTf => "/arm/tf",
             Topic::TwinJoints => "/twin/joint_states",
@@ -80,7 +84,7 @@ impl Topic {
     /// The schema's name.
     pub fn schema_name(self) -> &'static str {
         match self {
-            Topic::ArmJoints | Topic::TwinJoints => "foxglove.JointStates",
+            Topic::ArmJoints | Topic::ArmCommanded | Topic::TwinJoints => "foxglove.JointStates",
             Topic::ArmTf | Topic::TwinTf => "foxglove.FrameTransforms",
             Topic::Log => "foxglove.Log",
             Topic::FrameTiming => "twinsync.FrameTiming",
@@ -104,7 +108,7 @@ impl Topic {
         let quat = json!({"type": "object", "properties": {
             "x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}, "w": {"type": "number"}}});
         let mut s = match self {
-            Topic::ArmJoints | Topic::TwinJoints => json!({"type": "object", "properties": {
+            Topic::ArmJoints | Topic::ArmCommanded | Topic::TwinJoints => json!({"type": "object", "properties": {
                 "timestamp": time,
                 "joints": {"type": "array", "items": {"type": "object", "properties": {
                     "name": {"type": "string"}, "position": {"type": "number"},

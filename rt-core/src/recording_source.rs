@@ -1,0 +1,153 @@
+//! A twinsync recording (MCAP, as `twinsync record` writes it) as the arm's source, so any
+//! session can be run again offline (`rt-core --source mcap FILE`): its `/arm/commanded_joints`
+//! (what the arm was commanded, slot by slot) are replayed as joint targets on the 1 kHz grid,
+//! as the CSV replay plays a recording's `qc` columns; a recording without them replays its
+//! measured `/arm/joint_states`. A recording whose recorder was killed replays up to its last
+//! whole chunk.
+
+use sim_backend::limits::JOINTS;
+use sim_backend::replay::{joint_replay_from_series, JointReplay, JointReplayOptions};
+use sim_backend::series::{CsvSeries, ResampleReport};
+use std::path::Path;
+
+/// The measured joints.
+pub const JOINTS_TOPIC: &str = "/arm/joint_states";
+/// The commanded joints.
+pub const COMMANDED_TOPIC: &str = "/arm/commanded_joints";
+
+/// What reading a recording found.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RecordingReport {
+    /// Joint states read.
+    pub states: usize,
+    /// Whether the commanded joints were replayed (else the measured ones).
+    pub commanded: bool,
+    /// Joint states dropped: not JSON of the schema, a joint missing, a value not finite.
+    pub malformed: usize,
+    /// Joint states dropped for a timestamp not after the one before.
+    pub out_of_order: usize,
+    /// Whether reading stopped at a cut record (a killed recorder's last chunk).
+    pub cut: bool,
+}
+
+fn joints_of(data: &[u8]) -> Option<(u64, [f64; JOINTS])> {
+    let v: serde_json::Value = serde_json::from_slice(data).ok()?;
+    let t = v.get("timestamp")?;
+    let ns = t.get("sec")?.as_u64()?.checked_mul(1_000_000_000)?.checked_add(t.get("nsec")?.as_u64()?)?;
+    let mut q = [f64::NAN; JOINTS];
+    for j in v.get("joints")?.as_array()? {
+        let name = j.get("name")?.as_str()?;
+        let i: usize = name.strip_prefix("panda_joint")?.parse().ok()?;
+        if (1..=JOINTS).contains(&i) {
+            q[i - 1] = j.get("position")?.as_f64()?;
+        }
+    }
+    q.iter().all(|v| v.is_finite()).then_some((ns, q))
+}
+
+/// Reads the arm's joint states of the recording at `path` as a replay.
+pub fn load_recording(path: &Path) -> Result<(JointReplay, RecordingReport), String> {
+    let data = std::fs::read(path).map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
+    if !data.starts_with(mcap::MAGIC) {
+        return Err(format!("{} is not an MCAP recording (no MCAP magic at its start)", path.display()));
+    }
+    let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())
+        .map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
+    let mut report = RecordingReport::default();
+    let mut t_ns: Vec<u64> = Vec::new();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut commanded: std::collections::HashMap<u64, [f64; JOINTS]> = std::collections::HashMap::new();
+    for m in stream {
+        let m = match m {
+            Ok(m) => m,
+            Err(_) => {
+                report.cut = true;
+                break;
+            }
+        };
+        let measured = m.channel.topic == JOINTS_TOPIC;
+        if !measured && m.channel.topic != COMMANDED_TOPIC {
+            continue;
+        }
+        let Some((ns, q)) = joints_of(&m.data) else {
+            report.malformed += 1;
+            continue;
+        };
+        if !measured {
+            commanded.insert(ns, q);
+            continue;
+        }
+        if t_ns.last().is_some_and(|last| ns <= *last) {
+            report.out_of_order += 1;
+            continue;
+        }
+        report.states += 1;
+        t_ns.push(ns);
+        let mut row = q.to_vec();
+        row.extend([f64::NAN; JOINTS]);
+        rows.push(row);
+    }
+    // the commanded joints are replayed when every measured state has them
+    report.commanded = !t_ns.is_empty() && t_ns.iter().all(|t| commanded.contains_key(t));
+    if report.commanded {
+        for (t, row) in t_ns.iter().zip(rows.iter_mut()) {
+            row[JOINTS..].copy_from_slice(&commanded[t]);
+        }
+    }
+    if t_ns.len() < 2 {
+        return Err(format!(
+            "the recording {} holds {} joint states on {JOINTS_TOPIC} ({} malformed): nothing to replay",
+            path.display(),
+            t_ns.len(),
+            report.malformed
+        ));
+    }
+    let t0 = t_ns[0];
+    let series = CsvSeries {
+        t_ns: t_ns.iter().map(|t| t - t0).collect(),
+        rows,
+        present: [[true; JOINTS], [report.commanded; JOINTS]].concat(),
+        group: None,
+        report: ResampleReport {
+            rows_read: report.states + report.malformed + report.out_of_order,
+            rows_used: report.states,
+            backward_timestamps: report.out_of_order,
+            ..Default::default()
+        },
+    };
+    let opts = JointReplayOptions { prefer_commanded: true, ..Default::default() };
+    Ok((joint_replay_from_series(&series, &opts, &format!("the recording {}", path.display())), report))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_joint_state_reads_by_name_whatever_the_order() {
+        let msg = br#"{"timestamp":{"sec":2,"nsec":5},"joints":[
+            {"name":"panda_joint7","position":0.7},{"name":"panda_joint1","position":0.1},
+            {"name":"panda_joint2","position":0.2},{"name":"panda_joint3","position":0.3},
+            {"name":"panda_joint4","position":-1.4},{"name":"panda_joint5","position":0.5},
+            {"name":"panda_joint6","position":1.6}]}"#;
+        let (ns, q) = joints_of(msg).expect("a joint state");
+        assert_eq!(ns, 2_000_000_005);
+        assert_eq!(q, [0.1, 0.2, 0.3, -1.4, 0.5, 1.6, 0.7]);
+    }
+
+    #[test]
+    fn a_joint_state_missing_a_joint_or_not_json_is_malformed() {
+        assert!(joints_of(br#"{"timestamp":{"sec":0,"nsec":0},"joints":[{"name":"panda_joint1","position":0}]}"#).is_none());
+        assert!(joints_of(b"not json").is_none());
+        assert!(joints_of(br#"{"joints":[]}"#).is_none());
+    }
+
+    #[test]
+    fn a_file_that_is_not_a_recording_is_refused_by_name() {
+        let p = std::env::temp_dir().join(format!("rt-core-not-mcap-{}.mcap", std::process::id()));
+        std::fs::write(&p, b"t_s,q1\n0,0\n").expect("write");
+        let e = load_recording(&p).expect_err("not MCAP");
+        assert!(e.contains("not an MCAP recording"), "{e}");
+        let _ = std::fs::remove_file(&p);
+    }
+}
