@@ -137,7 +137,9 @@ mod tests {
 
     #[test]
     fn a_joint_state_missing_a_joint_or_not_json_is_malformed() {
-        assert!(joints_of(br#"{"timestamp":{"sec":0,"nsec":0},"joints":[{"name":"panda_joint1","position":0}]}"#).is_none());
+        assert!(
+            joints_of(br#"{"timestamp":{"sec":0,"nsec":0},"joints":[{"name":"panda_joint1","position":0}]}"#).is_none()
+        );
         assert!(joints_of(b"not json").is_none());
         assert!(joints_of(br#"{"joints":[]}"#).is_none());
     }

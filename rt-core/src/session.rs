@@ -149,7 +149,8 @@ pub fn build_stream(
             let (r, rep) = crate::recording_source::load_recording(path).map_err(SessionError::Source)?;
             let mut report = format!("{} joint states from the recording", rep.states);
             if rep.malformed + rep.out_of_order > 0 {
-                report.push_str(&format!("; {} malformed and {} out of order dropped", rep.malformed, rep.out_of_order));
+                report
+                    .push_str(&format!("; {} malformed and {} out of order dropped", rep.malformed, rep.out_of_order));
             }
             if rep.cut {
                 report.push_str("; the recording ends in a cut chunk (a killed recorder): replayed up to it");

@@ -83,7 +83,8 @@ pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<Joint
 /// `q1..q7` and, optionally, `qc1..qc7` (14 columns, `present` saying which), timestamps from 0;
 /// `what` names it in the stream's description.
 pub fn joint_replay_from_series(series: &CsvSeries, opts: &JointReplayOptions, what: &str) -> JointReplay {
-    let commanded = opts.prefer_commanded && series.present.len() >= 2 * JOINTS && series.present[JOINTS..].iter().all(|p| *p);
+    let commanded =
+        opts.prefer_commanded && series.present.len() >= 2 * JOINTS && series.present[JOINTS..].iter().all(|p| *p);
     let offset = if commanded { JOINTS } else { 0 };
     let filled_joints: Vec<usize> =
         (0..JOINTS).filter(|j| !series.present.get(offset + j).copied().unwrap_or(false)).map(|j| j + 1).collect();

@@ -18,9 +18,9 @@ def origin(a, d, alpha):
     return (a, -d * math.sin(alpha), d * math.cos(alpha)), (alpha, 0.0, 0.0)
 
 
-def rot_x(v, t):
-    x, y, z = v
-    return (x, y * math.cos(t) - z * math.sin(t), y * math.sin(t) + z * math.cos(t))
+def f(v):
+    """Six decimals, no negative zero."""
+    return f"{0.0 if abs(v) < 5e-7 else v:.6f}"
 
 
 def cylinder_to(p, radius, color):
@@ -33,8 +33,8 @@ def cylinder_to(p, radius, color):
     pitch = math.acos(max(-1.0, min(1.0, uz)))
     yaw = math.atan2(uy, ux)
     mid = tuple(c / 2 for c in p)
-    return (f'    <visual><origin xyz="{mid[0]:.6f} {mid[1]:.6f} {mid[2]:.6f}" rpy="0 {pitch:.6f} {yaw:.6f}"/>'
-            f'<geometry><cylinder radius="{radius}" length="{length:.6f}"/></geometry>'
+    return (f'    <visual><origin xyz="{f(mid[0])} {f(mid[1])} {f(mid[2])}" rpy="0 {f(pitch)} {f(yaw)}"/>'
+            f'<geometry><cylinder radius="{radius}" length="{f(length)}"/></geometry>'
             f'<material name="{color}"/></visual>\n')
 
 
@@ -64,16 +64,16 @@ def main():
         (x, y, z), (r, p, yy) = origin(*DH[i])
         lo, hi = LIMITS[i]
         out.append(f'  <joint name="panda_joint{i + 1}" type="revolute"><parent link="{names[i]}"/>'
-                   f'<child link="{names[i + 1]}"/><origin xyz="{x:.6f} {y:.6f} {z:.6f}" rpy="{r:.6f} {p:.6f} {yy:.6f}"/>'
+                   f'<child link="{names[i + 1]}"/><origin xyz="{f(x)} {f(y)} {f(z)}" rpy="{f(r)} {f(p)} {f(yy)}"/>'
                    f'<axis xyz="0 0 1"/><limit lower="{lo}" upper="{hi}" effort="87" velocity="2.175"/></joint>')
     (x, y, z), (r, p, yy) = origin(*DH[7])
     out.append(f'  <joint name="panda_joint8" type="fixed"><parent link="panda_link7"/><child link="panda_link8"/>'
-               f'<origin xyz="{x:.6f} {y:.6f} {z:.6f}" rpy="{r:.6f} {p:.6f} {yy:.6f}"/></joint>')
+               f'<origin xyz="{f(x)} {f(y)} {f(z)}" rpy="{f(r)} {f(p)} {f(yy)}"/></joint>')
     out.append(f'  <joint name="panda_hand_tcp_joint" type="fixed"><parent link="panda_link8"/>'
-               f'<child link="panda_hand_tcp"/><origin xyz="0 0 {HAND_TCP}" rpy="0 0 {-math.pi / 4:.6f}"/></joint>')
+               f'<child link="panda_hand_tcp"/><origin xyz="0 0 {HAND_TCP}" rpy="0 0 {f(-math.pi / 4)}"/></joint>')
     out.append('</robot>')
-    with open("tools/assets/panda.urdf", "w") as f:
-        f.write("\n".join(out) + "\n")
+    with open("tools/assets/panda.urdf", "w") as out_file:
+        out_file.write("\n".join(out) + "\n")
 
 
 if __name__ == "__main__":

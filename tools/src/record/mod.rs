@@ -347,3 +347,41 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     sum.bytes = std::fs::metadata(&s.out).map_or(0, |m| m.len());
     Ok(sum)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_robot_description_names_the_links_the_transforms_name() {
+        let links: std::collections::BTreeSet<&str> =
+            PANDA_URDF.split("<link name=\"").skip(1).filter_map(|r| r.split('"').next()).collect();
+        let tree: std::collections::BTreeSet<&str> = tf::links(&[0.0; 7]).iter().map(|l| l.child).collect();
+        assert_eq!(links, tree);
+        // the URDF's joint 4 origin is the DH row (a = 0.0825, alpha = pi/2)
+        assert!(PANDA_URDF.contains(r#"<origin xyz="0.082500 0.000000 0.000000" rpy="1.570796 0.000000 0.000000"/>"#));
+    }
+
+    #[test]
+    fn the_foxglove_layout_reads_topics_a_recording_has() {
+        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/foxglove-layout.json");
+        let layout: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&p).expect("layout")).expect("json");
+        let names: Vec<&str> = Topic::ALL.iter().map(|t| t.name()).collect();
+        let mut seen = 0;
+        for (id, panel) in layout["configById"].as_object().expect("panels") {
+            for path in panel["paths"].as_array().into_iter().flatten() {
+                let topic = path["value"].as_str().and_then(|v| v.split('.').next()).unwrap_or_default();
+                assert!(names.contains(&topic), "{id} plots {topic}, which no recording has");
+                seen += 1;
+            }
+            for layer in panel["layers"].as_object().into_iter().flat_map(|l| l.values()) {
+                if let Some(topic) = layer["topic"].as_str() {
+                    assert!(names.contains(&topic), "{id} draws {topic}, which no recording has");
+                    seen += 1;
+                }
+            }
+        }
+        assert!(seen >= 5, "the layout reads {seen} topics");
+    }
+}
