@@ -140,6 +140,10 @@ pub fn twin(c: &FileConfig, duration: Option<Duration>) -> Result<(TwinSettings,
             max_sessions: max_sessions as usize,
             session_timeout: ms("twin.session-timeout-ms", t.session_timeout_ms, 5000.0, (100.0, 3_600_000.0))?,
             duration,
+            arrivals_prefix: t
+                .publish_arrivals
+                .unwrap_or(false)
+                .then(|| c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into())),
         },
         model,
     ))

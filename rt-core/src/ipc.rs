@@ -84,6 +84,11 @@ impl ServiceNames {
     pub fn link_stats(&self) -> String {
         format!("{}/link/stats", self.prefix)
     }
+
+    /// Samples the twin accepted, from the twin endpoint (when it publishes them).
+    pub fn sample_arrivals(&self) -> String {
+        format!("{}/twin/arrivals", self.prefix)
+    }
 }
 
 impl Default for ServiceNames {
@@ -203,6 +208,14 @@ pub fn link_stats_service(
     names: &ServiceNames,
 ) -> Result<PortFactory<ipc::Service, LinkStats, ()>, IpcError> {
     open_service(node, &names.link_stats(), Capacity { publishers: 2, subscribers: 16, history: 1, buffer: 16 })
+}
+
+/// The twin's accepted samples (a burst of sessions fits the buffer).
+pub fn sample_arrival_service(
+    node: &Node<ipc::Service>,
+    names: &ServiceNames,
+) -> Result<PortFactory<ipc::Service, crate::link::SampleArrival, ()>, IpcError> {
+    open_service(node, &names.sample_arrivals(), Capacity { publishers: 2, subscribers: 8, history: 0, buffer: 4096 })
 }
 
 /// A publisher that never blocks (`DiscardData`) on a service opened by `service`.

@@ -249,6 +249,42 @@ pub struct TwinPrediction {
     pub q: [[f32; 7]; MAX_PREDICTION_SLOTS],
 }
 
+/// One sample the twin accepted, published by the twin endpoint on its own host (`[twin]
+/// publish-arrivals`): what a recorder and the profiler need for the one-way path per sample.
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[repr(C)]
+#[type_name("twinsync::SampleArrival/v1")]
+pub struct SampleArrival {
+    /// The session.
+    pub session_id: u64,
+    /// The reading's slot.
+    pub slot: u64,
+    /// Robot time of the reading, the device's clock, ns.
+    pub stamp_ns: u64,
+    /// When the twin accepted it, the twin's clock (`CLOCK_MONOTONIC`), ns.
+    pub accepted_ns: u64,
+    /// The twin's estimate of its clock minus the device's, ns (from the probe).
+    pub offset_ns: i64,
+    /// The segment.
+    pub segment_id: u64,
+    /// Which of the segment's n samples.
+    pub index: u32,
+    /// n.
+    pub samples_per_segment: u32,
+    /// W.
+    pub segment_len_slots: u32,
+    /// Reserved, zero.
+    pub reserved: u32,
+}
+
+impl SampleArrival {
+    /// Reading to accepted at the twin with the clock offset taken out, ns (negative only if the
+    /// offset estimate is off by more than the path).
+    pub fn age_ns(&self) -> i64 {
+        self.accepted_ns as i64 - self.offset_ns - self.stamp_ns as i64
+    }
+}
+
 int_enum! {
     /// Where the link stands.
     LinkState {

@@ -137,6 +137,9 @@ pub struct TwinSection {
     pub viewer_rate_hz: Option<f64>,
     /// Sessions at once (default 256).
     pub max_sessions: Option<u32>,
+    /// Publish every accepted sample over iceoryx2 on this host (`[ipc] service-prefix`), for a
+    /// recorder and the profiler (default false).
+    pub publish_arrivals: Option<bool>,
     /// A session with nothing from its device for this long is closed, ms (default 5000).
     pub session_timeout_ms: Option<f64>,
     /// Write the JSON summary here.

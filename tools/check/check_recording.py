@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Checks a twinsync demo's recording with readers that are not ours.
 
-  check_recording.py DEMO_SUMMARY.json FOXGLOVE_SCHEMAS.json
+  check_recording.py DEMO_SUMMARY.json FOXGLOVE_SCHEMAS.json [PROFILE.json]
 
 DEMO_SUMMARY.json is `twinsync demo --json`; FOXGLOVE_SCHEMAS.json holds Foxglove's own JSON
 Schemas (from the npm package @foxglove/schemas, see .ci/run). The recording is read with the
 `mcap` package from PyPI (its zstd chunks through `zstandard`); every foxglove.JointStates,
 foxglove.FrameTransforms and foxglove.Log message is validated against Foxglove's schema with
-`jsonschema`. Exits 1 with the reasons when anything disagrees."""
+`jsonschema`. With PROFILE.json (`twinsync profile --json` of the same recording), every stage of
+the profile must be there with counts matching the frames, the samples the twin accepted and the
+poses. Exits 1 with the reasons when anything disagrees."""
 import json
 import sys
 import xml.etree.ElementTree as ET
@@ -19,7 +21,25 @@ from mcap.reader import make_reader
 FOXGLOVE = ("foxglove.JointStates", "foxglove.FrameTransforms", "foxglove.Log")
 
 
-def main(summary_path, schemas_path):
+def check_profile(profile, summary, counted, check):
+    stages = {s["name"]: s for s in profile["stages"]}
+    want = ["rt.deadline_to_handoff", "ipc.handoff_to_recorder", "link.reading_to_twin", "link.feedback_return",
+            "twin.display_lag"]
+    check(sorted(stages) == sorted(want), f"profile stages {sorted(stages)}")
+    count = lambda name: stages.get(name, {}).get("count", -1) + stages.get(name, {}).get("negative", 0)
+    frames = summary["frames_published"]
+    accepted = summary["packets_sent"] - summary["packets_lost"]
+    check(count("rt.deadline_to_handoff") == frames, f"rt stage: {count('rt.deadline_to_handoff')} of {frames}")
+    check(count("ipc.handoff_to_recorder") == frames, f"ipc stage: {count('ipc.handoff_to_recorder')} of {frames}")
+    check(count("link.reading_to_twin") == accepted == counted["/twin/arrivals"],
+          f"one-way stage: {count('link.reading_to_twin')}, accepted {accepted}, arrivals {counted['/twin/arrivals']}")
+    check(0 < count("link.feedback_return") <= counted["/link/plans"] + 1,
+          f"feedback stage: {count('link.feedback_return')} segments, {counted['/link/plans']} plans")
+    check(count("twin.display_lag") == counted["/twin/joint_states"],
+          f"display stage: {count('twin.display_lag')}, shown poses {counted['/twin/joint_states']}")
+
+
+def main(summary_path, schemas_path, profile_path=None):
     summary = json.load(open(summary_path))
     official = json.load(open(schemas_path))
     validators = {name: jsonschema.Draft7Validator(official[name.split(".")[1]]) for name in FOXGLOVE}
@@ -74,10 +94,12 @@ def main(summary_path, schemas_path):
     check(tf_children["/arm/tf"] == urdf_links, f"arm frames {sorted(tf_children['/arm/tf'])} are not the "
                                                 f"robot description's links {sorted(urdf_links)}")
     check(tf_children["/twin/tf"] == {"twin/" + l for l in urdf_links}, "the twin's tree is not under twin/")
+    if profile_path:
+        check_profile(json.load(open(profile_path)), summary, counted, check)
     report = {"messages": dict(counted), "validated": dict(validated), "problems": problems}
     print(json.dumps(report, indent=1))
     return 1 if problems else 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(*sys.argv[1:4]))

@@ -7,6 +7,7 @@ pub mod demo;
 pub mod figures;
 pub mod impair;
 pub mod latency;
+pub mod profile;
 pub mod record;
 
 use std::path::PathBuf;

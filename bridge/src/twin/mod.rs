@@ -41,6 +41,8 @@ pub struct TwinSettings {
     pub session_timeout: Duration,
     /// Stop after this long (None: until stopped).
     pub duration: Option<Duration>,
+    /// Publish every accepted sample over iceoryx2 under this service prefix (None: don't).
+    pub arrivals_prefix: Option<String>,
 }
 
 /// Why the endpoint could not run.
@@ -172,6 +174,17 @@ impl<P: Predictor, F: FnMut() -> P> core::fmt::Debug for TwinEndpoint<P, F> {
 }
 
 impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
+    /// Hands every sample accepted since the last call to `f` (sessions that keep them).
+    pub fn drain_arrivals(&mut self, f: &mut dyn FnMut(&rt_core::link::SampleArrival)) {
+        for s in self.sessions.values_mut() {
+            if let Some(a) = s.arrivals.as_mut() {
+                for x in a.drain(..) {
+                    f(&x);
+                }
+            }
+        }
+    }
+
     /// Binds the socket; `make_predictor` gives each new session its predictor.
     pub fn bind(s: TwinSettings, psk: Psk, make_predictor: F) -> Result<Self, TwinError> {
         let socket = UdpSocket::bind(s.listen).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
@@ -256,7 +269,7 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
         let ack_body = Body::HelloAck(HelloAck { device_nonce: hello.device_nonce, twin_nonce, twin_time_ns: now });
         let ack_h = Header { kind: MsgType::HelloAck, session_id: h.session_id, seq: 0 };
         let ack = self.handshake.seal(&ack_h, &ack_body.encode());
-        let session = TwinSession::new(
+        let mut session = TwinSession::new(
             h.session_id,
             from,
             hello.device_nonce,
@@ -268,6 +281,9 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             (self.make_predictor)(),
             now,
         );
+        if self.s.arrivals_prefix.is_some() {
+            session.arrivals = Some(Vec::new());
+        }
         if let Some(old) = self.sessions.insert((from, h.session_id), session) {
             self.retire(old, "replaced");
         }
@@ -484,12 +500,33 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
     }
     let start = crate::device::link::now_ns();
     let mut known = 0usize;
+    // the accepted samples, for a recorder on this host (best effort: a missing iceoryx2 is said once)
+    let node = s.arrivals_prefix.as_ref().and_then(|_| rt_core::ipc::create_node("twinsync-twin").ok());
+    let arrivals = match (&s.arrivals_prefix, &node) {
+        (Some(prefix), Some(node)) => {
+            let names = rt_core::ipc::ServiceNames::new(prefix);
+            rt_core::ipc::sample_arrival_service(node, &names)
+                .and_then(|svc| rt_core::ipc::publisher(&svc, &names.sample_arrivals()))
+                .map_err(|e| log(&format!("warning: cannot publish the accepted samples: {e}")))
+                .ok()
+        }
+        (Some(_), None) => {
+            log("warning: cannot publish the accepted samples: no iceoryx2 node");
+            None
+        }
+        _ => None,
+    };
     while !stop.load(Relaxed) {
         let now = crate::device::link::now_ns();
         if s.duration.is_some_and(|d| now - start > d.as_nanos() as u64) {
             break;
         }
         ep.receive(4096);
+        if let Some(p) = &arrivals {
+            ep.drain_arrivals(&mut |a| {
+                let _ = rt_core::ipc::send_copy(p, *a);
+            });
+        }
         ep.tick(crate::device::link::now_ns(), log);
         if ep.session_count() > known {
             log(&format!("{} session(s) open", ep.session_count()));

@@ -104,6 +104,8 @@ pub struct TwinSession<P: Predictor> {
     /// The same without the offset: meaningful only with device and twin on one host and clock
     /// (benchmarks on loopback), ns.
     pub sample_age_one_clock: hdrhistogram::Histogram<u64>,
+    /// Samples accepted since the endpoint last drained them (`None`: not kept).
+    pub arrivals: Option<Vec<rt_core::link::SampleArrival>>,
 }
 
 impl<P: Predictor> core::fmt::Debug for TwinSession<P> {
@@ -162,6 +164,7 @@ impl<P: Predictor> TwinSession<P> {
             last_accepted_stamp_ns: None,
             sample_age: crate::twin::histogram(),
             sample_age_one_clock: crate::twin::histogram(),
+            arrivals: None,
         }
     }
 
@@ -289,6 +292,20 @@ impl<P: Predictor> TwinSession<P> {
                 let now = crate::device::link::now_ns() as i64;
                 let _ = self.sample_age.record((now - self.offset_ns - s.stamp_ns as i64).max(1) as u64);
                 let _ = self.sample_age_one_clock.record((now - s.stamp_ns as i64).max(1) as u64);
+                if let Some(a) = self.arrivals.as_mut().filter(|a| a.len() < 65_536) {
+                    a.push(rt_core::link::SampleArrival {
+                        session_id: self.id,
+                        slot: s.slot,
+                        stamp_ns: s.stamp_ns,
+                        accepted_ns: now as u64,
+                        offset_ns: self.offset_ns,
+                        segment_id: u64::from(s.segment_id),
+                        index: u32::from(s.index),
+                        samples_per_segment: u32::from(s.n),
+                        segment_len_slots: u32::from(s.w),
+                        reserved: 0,
+                    });
+                }
                 let d = self.delays.entry(meta.segment_id).or_default();
                 let us = (age_ns.max(0) / 1000) as u64;
                 d.sum_us += us;

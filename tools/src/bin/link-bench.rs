@@ -63,6 +63,7 @@ fn twin_settings(listen: SocketAddr) -> TwinSettings {
         max_sessions: 1024,
         session_timeout: Duration::from_secs(30),
         duration: None,
+        arrivals_prefix: None,
     }
 }
 

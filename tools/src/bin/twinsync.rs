@@ -114,6 +114,21 @@ enum Cmd {
         #[arg(long)]
         json: Option<std::path::PathBuf>,
     },
+    /// The latency of each stage of a recorded session: HDR histograms, CCDF and histogram plots
+    /// (PNG and SVG), a Markdown summary.
+    Profile {
+        /// The recording (MCAP).
+        recording: std::path::PathBuf,
+        /// Where the report goes (default: `profile/` beside the recording).
+        #[arg(long, short)]
+        out: Option<std::path::PathBuf>,
+        /// A TrueType font for the plots.
+        #[arg(long, default_value = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")]
+        font: std::path::PathBuf,
+        /// Write the JSON report here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
     /// Serve the simulated Panda as an FCI v5 robot (TCP 1337, UDP state stream at 1 kHz) until
     /// Ctrl-C or `--duration`.
     FciServer {
@@ -356,6 +371,16 @@ fn main() -> anyhow::Result<()> {
             record(config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json)
         }
         Cmd::Recover { input, out, json } => recover(input, out, json),
+        Cmd::Profile { recording, out, font, json } => {
+            let out = out.unwrap_or_else(|| recording.parent().unwrap_or(std::path::Path::new(".")).join("profile"));
+            let p = tools::profile::profile(&recording, &out, &font)?;
+            print!("{}", tools::profile::markdown(&p));
+            println!("report in {}", out.display());
+            if let Some(j) = json {
+                std::fs::write(j, serde_json::to_string_pretty(&p)?)?;
+            }
+            Ok(())
+        }
         Cmd::FciServer { address, version, seed, priority, duration } => {
             fci_server(address, version, seed, priority, duration)
         }

@@ -150,6 +150,7 @@ feedback = "{feedback}"
 [twin]
 listen = "{ip}:47100"
 viewers = ["{ip}:47200"]
+publish-arrivals = true
 [proxy]
 listen = "{ip}:47101"
 twin = "{ip}:47100"

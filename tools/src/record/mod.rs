@@ -192,6 +192,8 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     let link_stats = ipc::subscriber::<LinkStats>(&ls_service, &names.link_stats(), 16)?;
     let rt_service = ipc::rt_stats_service(&node, &names)?;
     let rt_stats = ipc::subscriber::<RtStats>(&rt_service, &names.rt_stats(), 4)?;
+    let arr_service = ipc::sample_arrival_service(&node, &names)?;
+    let arrivals = ipc::subscriber::<rt_core::link::SampleArrival>(&arr_service, &names.sample_arrivals(), 4096)?;
     let viewer = match &s.viewer {
         Some(a) => {
             let sock = UdpSocket::bind(a).with_context(|| format!("cannot listen for the twin's poses on {a}"))?;
@@ -295,6 +297,12 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
                 live.lateness_p99_us = Some(st.lateness_ns.p99 as f64 / 1e3);
             }
             rec.put(Topic::RtStats, rx, rx, &topics::rt_stats(&st))?;
+        }
+        while let Some(a) = arrivals.receive().ok().flatten() {
+            let a: rt_core::link::SampleArrival = *a.payload();
+            got += 1;
+            let t = clock.wall(a.stamp_ns);
+            rec.put(Topic::Arrivals, clock.wall(a.accepted_ns), t, &topics::arrival(&a))?;
         }
         if let Some(sock) = &viewer {
             while let Ok((n, _)) = sock.recv_from(&mut buf) {

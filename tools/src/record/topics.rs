@@ -30,6 +30,8 @@ pub enum Topic {
     TwinTf,
     /// The pose stream's datagrams as they came (slot shown, newest reading, samples accepted).
     TwinPose,
+    /// Samples the twin accepted (from the twin endpoint on this host).
+    Arrivals,
     /// The agent's plans.
     Plans,
     /// The link's feedback to the agent.
@@ -46,7 +48,7 @@ pub enum Topic {
 
 impl Topic {
     /// Every topic, in the order the recording declares them.
-    pub const ALL: [Topic; 13] = [
+    pub const ALL: [Topic; 14] = [
         Topic::RobotDescription,
         Topic::ArmJoints,
         Topic::ArmCommanded,
@@ -55,6 +57,7 @@ impl Topic {
         Topic::TwinJoints,
         Topic::TwinTf,
         Topic::TwinPose,
+        Topic::Arrivals,
         Topic::Plans,
         Topic::Feedback,
         Topic::LinkStats,
@@ -72,6 +75,7 @@ impl Topic {
             Topic::TwinJoints => "/twin/joint_states",
             Topic::TwinTf => "/twin/tf",
             Topic::TwinPose => "/twin/pose",
+            Topic::Arrivals => "/twin/arrivals",
             Topic::Plans => "/link/plans",
             Topic::Feedback => "/link/feedback",
             Topic::LinkStats => "/link/stats",
@@ -89,6 +93,7 @@ impl Topic {
             Topic::Log => "foxglove.Log",
             Topic::FrameTiming => "twinsync.FrameTiming",
             Topic::TwinPose => "twinsync.TwinPose",
+            Topic::Arrivals => "twinsync.SampleArrival",
             Topic::Plans => "twinsync.SamplingPlan",
             Topic::Feedback => "twinsync.LinkFeedback",
             Topic::LinkStats => "twinsync.LinkStats",
@@ -213,6 +218,25 @@ pub fn frame_transforms(t_ns: u64, q: &[f64; 7], prefix: &str) -> Vec<u8> {
     }
     s.push_str("]}");
     s.into_bytes()
+}
+
+/// A sample the twin accepted.
+pub fn arrival(a: &rt_core::link::SampleArrival) -> Vec<u8> {
+    format!(
+        "{{\"session_id\":{},\"slot\":{},\"stamp_ns\":{},\"accepted_ns\":{},\"offset_ns\":{},\"age_ns\":{},\
+         \"segment_id\":{},\"index\":{},\"n\":{},\"w\":{}}}",
+        a.session_id,
+        a.slot,
+        a.stamp_ns,
+        a.accepted_ns,
+        a.offset_ns,
+        a.age_ns(),
+        a.segment_id,
+        a.index,
+        a.samples_per_segment,
+        a.segment_len_slots
+    )
+    .into_bytes()
 }
 
 /// A plan.
