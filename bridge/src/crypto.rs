@@ -42,6 +42,13 @@ impl Psk {
         okm
     }
 
+    /// The cipher of one operator pose stream (`crate::operator`): its key is the pre-shared
+    /// key's, derived for that stream id, so streams never share a nonce.
+    pub fn operator_stream(&self, stream_id: u64) -> OperatorCipher {
+        let k = self.derive(b"twinsync/v1", &[b"operator", &stream_id.to_le_bytes()]);
+        OperatorCipher(ChaCha20Poly1305::new(Key::from_slice(&k[..])))
+    }
+
     /// The handshake cipher.
     pub fn handshake(&self) -> HandshakeCipher {
         let k = self.derive(b"twinsync/v1", &[b"handshake"]);
@@ -141,6 +148,51 @@ fn open_with(
     let mut body = body.to_vec();
     decrypt(h, nonce, &mut body, tag).map_err(|_| DropReason::BadTag)?;
     Ok(body)
+}
+
+/// An operator pose stream's AEAD (ChaCha20-Poly1305, the sequence number as nonce).
+pub struct OperatorCipher(ChaCha20Poly1305);
+
+impl core::fmt::Debug for OperatorCipher {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("OperatorCipher(<redacted>)")
+    }
+}
+
+impl OperatorCipher {
+    fn nonce(seq: u64) -> [u8; 12] {
+        let mut n = [0u8; 12];
+        n[..4].copy_from_slice(b"oper");
+        n[4..].copy_from_slice(&seq.to_le_bytes());
+        n
+    }
+
+    /// `header || sealed body || tag`, the header authenticated.
+    pub fn seal(&self, header: &[u8], seq: u64, plain: &[u8]) -> Vec<u8> {
+        let mut out = Vec::with_capacity(header.len() + plain.len() + TAG_LEN);
+        out.extend_from_slice(header);
+        out.extend_from_slice(plain);
+        if let Ok(tag) =
+            self.0.encrypt_in_place_detached(Nonce::from_slice(&Self::nonce(seq)), header, &mut out[header.len()..])
+        {
+            out.extend_from_slice(&tag);
+        }
+        out
+    }
+
+    /// The body of a datagram whose first `header_len` bytes are its header, or `BadTag`.
+    pub fn open(&self, datagram: &[u8], header_len: usize, seq: u64) -> Result<Vec<u8>, DropReason> {
+        if datagram.len() < header_len + TAG_LEN {
+            return Err(DropReason::Truncated);
+        }
+        let (h, rest) = datagram.split_at(header_len);
+        let (body, tag) = rest.split_at(rest.len() - TAG_LEN);
+        let mut body = body.to_vec();
+        self.0
+            .decrypt_in_place_detached(Nonce::from_slice(&Self::nonce(seq)), h, &mut body, Tag::from_slice(tag))
+            .map_err(|_| DropReason::BadTag)?;
+        Ok(body)
+    }
 }
 
 /// Direction byte of the session nonce.

@@ -14,6 +14,7 @@ pub mod crypto;
 pub mod device;
 pub mod drops;
 pub mod keyfile;
+pub mod operator;
 pub mod probe;
 pub mod replay;
 pub mod twin;

@@ -47,6 +47,66 @@ enum Cmd {
         #[arg(long)]
         json: Option<std::path::PathBuf>,
     },
+    /// The whole system of the demo driven by a person: the operator pose stream (UDP,
+    /// authenticated; `twinsync operator` sends one) becomes rt-core's targets, on the simulated
+    /// Panda (rehearsal) or on the arm (`--robot`).
+    Teleop {
+        /// Listen for the operator stream here.
+        #[arg(long, default_value = "127.0.0.1:47300")]
+        listen: String,
+        /// The pre-shared key file (mode 600) the operator's stream is sealed with.
+        #[arg(long)]
+        key: std::path::PathBuf,
+        /// The arm's FCI address (rt-core built with the franka feature); default: the simulated Panda.
+        #[arg(long)]
+        robot: Option<String>,
+        /// Length, e.g. 60s.
+        #[arg(long, default_value = "60s")]
+        duration: String,
+        /// kc-td3, fixed, deadband or baseline.
+        #[arg(long, default_value = "kc-td3")]
+        policy: String,
+        /// One-way delay each way of the impairment proxy, ms.
+        #[arg(long, default_value_t = 50.0)]
+        delay_ms: f64,
+        /// Loss device to twin.
+        #[arg(long, default_value_t = 0.01)]
+        loss: f64,
+        /// Seed of the world and the channel.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Where the session's files go.
+        #[arg(long)]
+        out_dir: Option<std::path::PathBuf>,
+        /// Write the JSON summary here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
+    /// Send an end-effector path as the operator pose stream: the synthetic star, or a recorded
+    /// path (CSV, as `rt-core --source ee-path` reads).
+    Operator {
+        /// The teleop endpoint.
+        #[arg(long, default_value = "127.0.0.1:47300")]
+        to: String,
+        /// The pre-shared key file (mode 600).
+        #[arg(long)]
+        key: std::path::PathBuf,
+        /// A recorded end-effector path instead of the star.
+        #[arg(long)]
+        path: Option<std::path::PathBuf>,
+        /// Seed of the star.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Poses per second.
+        #[arg(long, default_value_t = 120.0)]
+        rate_hz: f64,
+        /// How long, e.g. 20s.
+        #[arg(long, default_value = "20s")]
+        duration: String,
+        /// Write the JSON summary here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
     /// The impairment proxy between bridge device and twin (delay, loss, reordering, duplication,
     /// rate limit; every packet's fate seeded as the offline environment draws it).
     Proxy {
@@ -348,7 +408,18 @@ fn main() -> anyhow::Result<()> {
                 libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
                 libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
             }
-            let o = tools::demo::DemoOptions { duration, policy, delay_ms, loss, trajectory, seed, feedback, out_dir };
+            let o = tools::demo::DemoOptions {
+                duration,
+                policy,
+                delay_ms,
+                loss,
+                trajectory,
+                seed,
+                feedback,
+                out_dir,
+                operator: None,
+                robot: None,
+            };
             println!(
                 "twinsync demo: the simulated Panda, {} of the {}, {} ms each way and {:.0} % loss, the {} policy",
                 o.duration,
@@ -359,6 +430,68 @@ fn main() -> anyhow::Result<()> {
             );
             let s = tools::demo::run(&o, &STOP)?;
             println!("{s}");
+            if let Some(p) = json {
+                std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
+            }
+            Ok(())
+        }
+        Cmd::Teleop { listen, key, robot, duration, policy, delay_ms, loss, seed, out_dir, json } => {
+            anyhow::ensure!(delay_ms.is_finite() && delay_ms >= 0.0, "--delay-ms must be a non-negative number");
+            anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
+            rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+            // the key is checked before anything starts
+            bridge::keyfile::load(&key)?;
+            // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+            unsafe {
+                libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+                libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+            }
+            println!(
+                "twinsync teleop: {} driven by the operator stream on {listen}, {duration}, {delay_ms} ms each way and {:.0} % loss",
+                robot.as_deref().map_or("the simulated Panda".to_string(), |r| format!("the arm at {r}")),
+                100.0 * loss
+            );
+            let o = tools::demo::DemoOptions {
+                duration,
+                policy,
+                delay_ms,
+                loss,
+                trajectory: None,
+                seed,
+                feedback: "report".into(),
+                out_dir,
+                operator: Some((listen, key)),
+                robot,
+            };
+            let s = tools::demo::run(&o, &STOP)?;
+            println!("{s}");
+            if let Some(op) = &s.operator {
+                println!(
+                    "  operator stream: {} poses taken, {} dropped, stopped {} times",
+                    op.accepted,
+                    op.drops.values().sum::<u64>(),
+                    op.stops
+                );
+            }
+            if let Some(p) = json {
+                std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
+            }
+            Ok(())
+        }
+        Cmd::Operator { to, key, path, seed, rate_hz, duration, json } => {
+            let duration = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+            // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+            unsafe {
+                libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+                libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+            }
+            let o = tools::teleop::OperatorOptions { to, key, path, seed, rate_hz, duration };
+            println!("twinsync operator: sending to {} at {} Hz", o.to, o.rate_hz);
+            let s = tools::teleop::send(&o, &STOP)?;
+            println!(
+                "twinsync operator: {} poses sent on stream {} ({} send errors)",
+                s.sent, s.stream_id, s.send_errors
+            );
             if let Some(p) = json {
                 std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
             }

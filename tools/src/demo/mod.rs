@@ -35,6 +35,10 @@ pub struct DemoOptions {
     pub feedback: String,
     /// Where the session's files go (default `out/demo-<time>-<pid>`).
     pub out_dir: Option<PathBuf>,
+    /// Teleoperation: the operator stream's address and key file, instead of the star.
+    pub operator: Option<(String, PathBuf)>,
+    /// The real arm's FCI address (rt-core built with `franka`), instead of the simulated Panda.
+    pub robot: Option<String>,
 }
 
 /// The demo's summary (`--json`).
@@ -82,6 +86,8 @@ pub struct DemoSummary {
     pub frames_csv: PathBuf,
     /// Every line of every part.
     pub parts_log: PathBuf,
+    /// The teleop input (teleop sessions).
+    pub operator: Option<crate::teleop::InputSummary>,
     /// The session's folder (its file, the key, every part's JSON summary).
     pub dir: PathBuf,
 }
@@ -126,10 +132,16 @@ pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
     let model = Path::new("models/kc-td3-actor-star-bound-1_8.onnx")
         .canonicalize()
         .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/kc-td3-actor-star-bound-1_8.onnx"));
-    let source = match &o.trajectory {
-        Some(t) => format!("source = \"replay\"\ntrajectory = \"{}\"", t.canonicalize().unwrap_or(t.clone()).display()),
-        None => "source = \"star\"".to_string(),
+    let mut source = match (&o.operator, &o.trajectory) {
+        (Some(_), _) => "source = \"ipc\"".to_string(),
+        (None, Some(t)) => {
+            format!("source = \"replay\"\ntrajectory = \"{}\"", t.canonicalize().unwrap_or(t.clone()).display())
+        }
+        (None, None) => "source = \"star\"".to_string(),
     };
+    if let Some(addr) = &o.robot {
+        source.push_str(&format!("\n[robot]\nbackend = \"franka\"\naddress = \"{addr}\""));
+    }
     let file = dir.join("session.toml");
     std::fs::write(
         &file,
@@ -249,6 +261,17 @@ model = "{model}"
     let agent_args = ["run", "--config", &cfg, "--json", &j("agent.json")].map(String::from);
     parts.parts.push(Part::spawn("agent", &agent_bin, &agent_args, &tx, false)?);
     parts.wait_line("agent", "running")?;
+    let input_stop = std::sync::Arc::new(AtomicBool::new(false));
+    let input = match &o.operator {
+        Some((listen, key)) => Some(crate::teleop::spawn_input(
+            listen.clone(),
+            key.clone(),
+            format!("twinsync-demo-{pid}"),
+            input_stop.clone(),
+            tx.clone(),
+        )?),
+        None => None,
+    };
     let rt_args = ["--config", &cfg, "--json", &j("rt.json"), "--record", &j("frames.csv")].map(String::from);
     parts.parts.push(Part::spawn("rt-core", &rt_core, &rt_args, &tx, false)?);
     status.borrow_mut().start();
@@ -279,6 +302,8 @@ model = "{model}"
             }
         }
     }
+    input_stop.store(true, Relaxed);
+    let operator = input.and_then(|h| h.join().ok());
     // the agent and the device exit once the frames stop; then the twin, the proxy, the recorder
     for name in ["agent", "device"] {
         let end = Instant::now() + Duration::from_secs(10);
@@ -303,7 +328,7 @@ model = "{model}"
     }
     parts.pump(Duration::from_millis(100));
     drop(parts);
-    summarise(o, &dir)
+    summarise(o, &dir).map(|s| DemoSummary { operator, ..s })
 }
 
 fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
@@ -347,6 +372,7 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         recording_finished: rec["finished"].as_bool().unwrap_or(false),
         frames_csv,
         parts_log: dir.join("parts.log"),
+        operator: None,
         dir: dir.to_path_buf(),
     })
 }

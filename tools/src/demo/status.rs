@@ -99,9 +99,21 @@ impl Default for StatusLine {
 /// Whether a part's line is worth showing above the status line (the rest go to the log).
 pub fn notable(line: &str) -> bool {
     let l = line.to_ascii_lowercase();
-    ["error:", "warning:", "fell back", "falls back", "default plan", "panicked", "agent again", "is back"]
-        .iter()
-        .any(|w| l.contains(w))
+    [
+        "error:",
+        "warning:",
+        "fell back",
+        "falls back",
+        "default plan",
+        "panicked",
+        "agent again",
+        "is back",
+        "the arm holds",
+        "the arm follows",
+        "listening for the operator",
+    ]
+    .iter()
+    .any(|w| l.contains(w))
 }
 
 #[cfg(test)]
