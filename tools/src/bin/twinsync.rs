@@ -14,6 +14,58 @@ struct Cli {
     command: Cmd,
 }
 
+/// What the demo and a teleop session share.
+#[derive(Debug, clap::Args)]
+struct SessionArgs {
+    /// kc-td3 (the shipped actor), fixed, deadband or baseline.
+    #[arg(long, default_value = "kc-td3")]
+    policy: String,
+    /// One-way delay each way of the impairment proxy, ms.
+    #[arg(long, default_value_t = 50.0)]
+    delay_ms: f64,
+    /// Loss device to twin.
+    #[arg(long, default_value_t = 0.01)]
+    loss: f64,
+    /// Seed of the world, the operator and the channel.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Where the session's files go (default out/demo-<time>-<pid>).
+    #[arg(long)]
+    out_dir: Option<std::path::PathBuf>,
+    /// Write the JSON summary here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+}
+
+impl SessionArgs {
+    /// Checks the flags, installs the Ctrl-C handler and runs the system.
+    fn run(self, o: impl FnOnce(&Self) -> tools::demo::DemoOptions) -> anyhow::Result<tools::demo::DemoSummary> {
+        anyhow::ensure!(self.delay_ms.is_finite() && self.delay_ms >= 0.0, "--delay-ms must be a non-negative number");
+        anyhow::ensure!((0.0..1.0).contains(&self.loss), "--loss must be within [0, 1)");
+        let o = o(&self);
+        rt_core::config::parse_duration(&o.duration).map_err(anyhow::Error::msg)?;
+        // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+        unsafe {
+            libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+            libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+        }
+        let s = tools::demo::run(&o, &STOP)?;
+        println!("{s}");
+        if let Some(op) = &s.operator {
+            println!(
+                "  operator stream: {} poses taken, {} dropped, stopped {} times",
+                op.accepted,
+                op.drops.values().sum::<u64>(),
+                op.stops
+            );
+        }
+        if let Some(p) = &self.json {
+            std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
+        }
+        Ok(s)
+    }
+}
+
 #[derive(Debug, Subcommand)]
 enum Cmd {
     /// The whole system on the simulated Panda: rt-core, the agent, the bridge device, the
@@ -22,30 +74,14 @@ enum Cmd {
         /// Length, e.g. 20s.
         #[arg(long, default_value = "20s")]
         duration: String,
-        /// kc-td3 (the shipped actor), fixed, deadband or baseline.
-        #[arg(long, default_value = "kc-td3")]
-        policy: String,
-        /// One-way delay each way, ms.
-        #[arg(long, default_value_t = 50.0)]
-        delay_ms: f64,
-        /// Loss device to twin.
-        #[arg(long, default_value_t = 0.01)]
-        loss: f64,
         /// Replay this joint trajectory (CSV `t_s,q1..q7`) instead of the star operator.
         #[arg(long)]
         trajectory: Option<std::path::PathBuf>,
-        /// Seed of the world, the operator and the channel.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
         /// Feedback: report (default) or predictions (the paper's).
         #[arg(long, default_value = "report")]
         feedback: String,
-        /// Where the session's files go (default out/demo-<time>-<pid>).
-        #[arg(long)]
-        out_dir: Option<std::path::PathBuf>,
-        /// Write the JSON summary here.
-        #[arg(long)]
-        json: Option<std::path::PathBuf>,
+        #[command(flatten)]
+        session: SessionArgs,
     },
     /// The whole system of the demo driven by a person: the operator pose stream (UDP,
     /// authenticated; `twinsync operator` sends one) becomes rt-core's targets, on the simulated
@@ -63,24 +99,8 @@ enum Cmd {
         /// Length, e.g. 60s.
         #[arg(long, default_value = "60s")]
         duration: String,
-        /// kc-td3, fixed, deadband or baseline.
-        #[arg(long, default_value = "kc-td3")]
-        policy: String,
-        /// One-way delay each way of the impairment proxy, ms.
-        #[arg(long, default_value_t = 50.0)]
-        delay_ms: f64,
-        /// Loss device to twin.
-        #[arg(long, default_value_t = 0.01)]
-        loss: f64,
-        /// Seed of the world and the channel.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Where the session's files go.
-        #[arg(long)]
-        out_dir: Option<std::path::PathBuf>,
-        /// Write the JSON summary here.
-        #[arg(long)]
-        json: Option<std::path::PathBuf>,
+        #[command(flatten)]
+        session: SessionArgs,
     },
     /// Send an end-effector path as the operator pose stream: the synthetic star, or a recorded
     /// path (CSV, as `rt-core --source ee-path` reads).
@@ -399,84 +419,52 @@ fn recover(
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
-        Cmd::Demo { duration, policy, delay_ms, loss, trajectory, seed, feedback, out_dir, json } => {
-            anyhow::ensure!(delay_ms.is_finite() && delay_ms >= 0.0, "--delay-ms must be a non-negative number");
-            anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
-            rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
-            // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-            unsafe {
-                libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-                libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-            }
-            let o = tools::demo::DemoOptions {
-                duration,
-                policy,
-                delay_ms,
-                loss,
-                trajectory,
-                seed,
-                feedback,
-                out_dir,
-                operator: None,
-                robot: None,
-            };
+        Cmd::Demo { duration, trajectory, feedback, session } => {
             println!(
-                "twinsync demo: the simulated Panda, {} of the {}, {} ms each way and {:.0} % loss, the {} policy",
-                o.duration,
-                if o.trajectory.is_some() { "recorded trajectory" } else { "star operator" },
-                o.delay_ms,
-                100.0 * o.loss,
-                o.policy
+                "twinsync demo: the simulated Panda, {duration} of the {}, {} ms each way and {:.0} % loss, the {} policy",
+                if trajectory.is_some() { "recorded trajectory" } else { "star operator" },
+                session.delay_ms,
+                100.0 * session.loss,
+                session.policy
             );
-            let s = tools::demo::run(&o, &STOP)?;
-            println!("{s}");
-            if let Some(p) = json {
-                std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
-            }
-            Ok(())
+            session
+                .run(|a| tools::demo::DemoOptions {
+                    duration,
+                    policy: a.policy.clone(),
+                    delay_ms: a.delay_ms,
+                    loss: a.loss,
+                    trajectory,
+                    seed: a.seed,
+                    feedback,
+                    out_dir: a.out_dir.clone(),
+                    operator: None,
+                    robot: None,
+                })
+                .map(|_| ())
         }
-        Cmd::Teleop { listen, key, robot, duration, policy, delay_ms, loss, seed, out_dir, json } => {
-            anyhow::ensure!(delay_ms.is_finite() && delay_ms >= 0.0, "--delay-ms must be a non-negative number");
-            anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
-            rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+        Cmd::Teleop { listen, key, robot, duration, session } => {
             // the key is checked before anything starts
             bridge::keyfile::load(&key)?;
-            // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-            unsafe {
-                libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-                libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-            }
             println!(
-                "twinsync teleop: {} driven by the operator stream on {listen}, {duration}, {delay_ms} ms each way and {:.0} % loss",
+                "twinsync teleop: {} driven by the operator stream on {listen}, {duration}, {} ms each way and {:.0} % loss",
                 robot.as_deref().map_or("the simulated Panda".to_string(), |r| format!("the arm at {r}")),
-                100.0 * loss
+                session.delay_ms,
+                100.0 * session.loss
             );
-            let o = tools::demo::DemoOptions {
-                duration,
-                policy,
-                delay_ms,
-                loss,
-                trajectory: None,
-                seed,
-                feedback: "report".into(),
-                out_dir,
-                operator: Some((listen, key)),
-                robot,
-            };
-            let s = tools::demo::run(&o, &STOP)?;
-            println!("{s}");
-            if let Some(op) = &s.operator {
-                println!(
-                    "  operator stream: {} poses taken, {} dropped, stopped {} times",
-                    op.accepted,
-                    op.drops.values().sum::<u64>(),
-                    op.stops
-                );
-            }
-            if let Some(p) = json {
-                std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
-            }
-            Ok(())
+            session
+                .run(|a| tools::demo::DemoOptions {
+                    duration,
+                    policy: a.policy.clone(),
+                    delay_ms: a.delay_ms,
+                    loss: a.loss,
+                    trajectory: None,
+                    seed: a.seed,
+                    feedback: "report".into(),
+                    out_dir: a.out_dir.clone(),
+                    operator: Some((listen, key)),
+                    robot,
+                })
+                .map(|_| ())
         }
         Cmd::Operator { to, key, path, seed, rate_hz, duration, json } => {
             let duration = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
