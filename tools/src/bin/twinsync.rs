@@ -197,8 +197,21 @@ enum Cmd {
     /// The latency of each stage of a recorded session: HDR histograms, CCDF and histogram plots
     /// (PNG and SVG), a Markdown summary.
     Profile {
-        /// The recording (MCAP).
+        /// The recording (MCAP); with `--live`, where the live session's streams are kept.
         recording: std::path::PathBuf,
+        /// Profile a running session instead: record its streams (the session file's `[ipc]`
+        /// prefix) for `--duration`, then report.
+        #[arg(long)]
+        live: bool,
+        /// The running session's file (with `--live`).
+        #[arg(long)]
+        config: Option<std::path::PathBuf>,
+        /// How long to watch a live session, e.g. 10s.
+        #[arg(long, default_value = "10s")]
+        duration: String,
+        /// With `--live`: also listen for the twin's pose stream here (the display-lag stage).
+        #[arg(long)]
+        viewer: Option<String>,
         /// Where the report goes (default: `profile/` beside the recording).
         #[arg(long, short)]
         out: Option<std::path::PathBuf>,
@@ -492,8 +505,38 @@ fn main() -> anyhow::Result<()> {
             record(config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json)
         }
         Cmd::Recover { input, out, json } => recover(input, out, json),
-        Cmd::Profile { recording, out, font, json } => {
+        Cmd::Profile { recording, live, config, duration, viewer, out, font, json } => {
             let out = out.unwrap_or_else(|| recording.parent().unwrap_or(std::path::Path::new(".")).join("profile"));
+            if live {
+                let c = match &config {
+                    Some(p) => rt_core::config::FileConfig::load(p)?,
+                    None => rt_core::config::FileConfig::default(),
+                };
+                let d = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+                let s = tools::record::RecordSettings {
+                    service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
+                    out: recording.clone(),
+                    viewer,
+                    log_stdin: false,
+                    status_every: None,
+                    zstd_level: 3,
+                };
+                // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+                unsafe {
+                    libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+                    libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+                }
+                let timer = std::thread::spawn(move || {
+                    let end = std::time::Instant::now() + d;
+                    while std::time::Instant::now() < end && !STOP.load(std::sync::atomic::Ordering::Relaxed) {
+                        std::thread::sleep(std::time::Duration::from_millis(20));
+                    }
+                    STOP.store(true, std::sync::atomic::Ordering::Relaxed);
+                });
+                let r = tools::record::run(&s, &STOP)?;
+                let _ = timer.join();
+                println!("watched {} for {duration}: {} messages", s.service_prefix, r.total_messages);
+            }
             let p = tools::profile::profile(&recording, &out, &font)?;
             print!("{}", tools::profile::markdown(&p));
             println!("report in {}", out.display());

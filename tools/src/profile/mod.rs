@@ -1,4 +1,5 @@
-//! `twinsync profile`: the latency of each stage of a session, from its recording, as HDR
+//! `twinsync profile`: the latency of each stage of a session, from its recording (or, with
+//! `--live`, from a running session's streams recorded for a while), as HDR
 //! histograms; a report with CCDF and histogram plots (PNG and SVG), a Markdown summary and JSON.
 //!
 //! | stage | per | from |
