@@ -23,21 +23,22 @@ pub fn ccdf_points(s: &Stage) -> Vec<(f64, f64)> {
     out
 }
 
-/// Counts in log-spaced bins: (bin low µs, bin high µs, count).
-pub fn log_bins(s: &Stage, bins_per_decade: u32) -> Vec<(f64, f64, u64)> {
+/// Counts in `n` bins spaced evenly in log scale from the smallest value to the largest:
+/// (bin low µs, bin high µs, count). Fine for a narrow spread (50..53 ms) and a wide one alike.
+pub fn log_bins(s: &Stage, n: usize) -> Vec<(f64, f64, u64)> {
     if s.hist.is_empty() {
         return Vec::new();
     }
-    let lo = (s.hist.min().max(1) as f64 / 1e3).log10().floor();
-    let hi = (s.hist.max().max(1) as f64 / 1e3).log10().ceil().max(lo + 1.0);
-    let n = ((hi - lo) * f64::from(bins_per_decade)).round() as usize;
-    let edge = |i: usize| 10f64.powf(lo + i as f64 / f64::from(bins_per_decade));
-    let mut counts = vec![0u64; n.max(1)];
+    let n = n.max(1);
+    let lo = (s.hist.min().max(1) as f64 / 1e3).log10();
+    let hi = (s.hist.max().max(1) as f64 / 1e3).log10().max(lo + 1e-3) + 1e-9;
+    let width = (hi - lo) / n as f64;
+    let edge = |i: usize| 10f64.powf(lo + i as f64 * width);
+    let mut counts = vec![0u64; n];
     for v in s.hist.iter_recorded() {
-        let us = v.value_iterated_to() as f64 / 1e3;
-        let i = (((us.max(1e-3)).log10() - lo) * f64::from(bins_per_decade)).floor().max(0.0) as usize;
-        let last = counts.len() - 1;
-        counts[i.min(last)] += v.count_at_value();
+        let us = (v.value_iterated_to().max(1) as f64 / 1e3).log10();
+        let i = ((us - lo) / width).floor().max(0.0) as usize;
+        counts[i.min(n - 1)] += v.count_at_value();
     }
     counts.iter().enumerate().map(|(i, c)| (edge(i), edge(i + 1), *c)).collect()
 }
@@ -72,27 +73,74 @@ fn ccdf_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, stages: &[Stage
     root.present()
 }
 
+/// Counts in `n` bins of equal width from the smallest value to the largest.
+pub fn linear_bins(s: &Stage, n: usize) -> Vec<(f64, f64, u64)> {
+    if s.hist.is_empty() {
+        return Vec::new();
+    }
+    let n = n.max(1);
+    let (lo, hi) = (s.hist.min() as f64 / 1e3, (s.hist.max() as f64 / 1e3).max(s.hist.min() as f64 / 1e3 + 1e-3));
+    let width = (hi - lo) / n as f64 * (1.0 + 1e-9);
+    let mut counts = vec![0u64; n];
+    for v in s.hist.iter_recorded() {
+        let i = ((v.value_iterated_to() as f64 / 1e3 - lo) / width).floor().max(0.0) as usize;
+        counts[i.min(n - 1)] += v.count_at_value();
+    }
+    counts.iter().enumerate().map(|(i, c)| (lo + i as f64 * width, lo + (i + 1) as f64 * width, *c)).collect()
+}
+
+fn us_label(v: &f64) -> String {
+    if *v >= 100_000.0 {
+        format!("{:.0} ms", v / 1e3)
+    } else if *v >= 1_000.0 {
+        format!("{:.1} ms", v / 1e3)
+    } else {
+        format!("{v:.0} µs")
+    }
+}
+
 fn histograms<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, stages: &[Stage]) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let panels = root.split_evenly((stages.len().max(1), 1));
     for (i, (s, area)) in stages.iter().zip(panels.iter()).enumerate() {
-        let bins = log_bins(s, 10);
         let c = COLOURS[i % COLOURS.len()];
+        let caption = if s.hist.is_empty() {
+            format!("{}: no values in this recording", s.name)
+        } else {
+            format!("{}: {} ({} {}s)", s.name, s.what, s.hist.len(), s.per)
+        };
+        // a narrow spread reads best on a linear axis, a wide one on a log axis
+        let wide = !s.hist.is_empty() && s.hist.max() as f64 > 20.0 * s.hist.min().max(1) as f64;
+        let bins = if wide { log_bins(s, 40) } else { linear_bins(s, 40) };
         let (lo, hi) = match (bins.first(), bins.last()) {
             (Some(a), Some(b)) => (a.0, b.1),
             _ => (1.0, 10.0),
         };
-        let top = bins.iter().map(|b| b.2).max().unwrap_or(1).max(1) as f64;
-        let mut chart = ChartBuilder::on(area)
-            .caption(format!("{}: {} ({} {}s)", s.name, s.what, s.hist.len(), s.per), (FONT, 14))
-            .margin(6)
-            .x_label_area_size(28)
-            .y_label_area_size(55)
-            .build_cartesian_2d((lo..hi).log_scale(), 0.0..top * 1.1)?;
-        chart.configure_mesh().x_desc("µs").y_desc("count").label_style((FONT, 11)).draw()?;
-        chart.draw_series(
-            bins.iter().map(|(a, b, n)| Rectangle::new([(*a, 0.0), (*b, *n as f64)], c.mix(0.7).filled())),
-        )?;
+        let top = bins.iter().map(|b| b.2).max().unwrap_or(1).max(1) as f64 * 1.1;
+        let bars = bins.iter().map(|(a, b, n)| Rectangle::new([(*a, 0.0), (*b, *n as f64)], c.mix(0.7).filled()));
+        let mut builder = ChartBuilder::on(area);
+        builder.caption(caption, (FONT, 14)).margin(6).x_label_area_size(28).y_label_area_size(55);
+        if wide {
+            let mut chart = builder.build_cartesian_2d((lo..hi).log_scale(), 0.0..top)?;
+            chart
+                .configure_mesh()
+                .x_labels(8)
+                .x_label_formatter(&us_label)
+                .y_desc("count")
+                .label_style((FONT, 11))
+                .draw()?;
+            chart.draw_series(bars)?;
+        } else {
+            let mut chart = builder.build_cartesian_2d(lo..hi, 0.0..top)?;
+            chart
+                .configure_mesh()
+                .x_labels(8)
+                .x_label_formatter(&us_label)
+                .y_desc("count")
+                .label_style((FONT, 11))
+                .draw()?;
+            chart.draw_series(bars)?;
+        }
     }
     root.present()
 }
@@ -136,7 +184,7 @@ mod tests {
         let c = ccdf_points(&s);
         assert!((c[0].1 - 0.8).abs() < 1e-12, "{c:?}");
         assert!(c.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 > w[1].1));
-        let bins = log_bins(&s, 10);
+        let bins = log_bins(&s, 40);
         assert_eq!(bins.iter().map(|b| b.2).sum::<u64>(), 5);
         assert!(bins.iter().all(|b| b.0 < b.1));
         let sum = s.summary();
