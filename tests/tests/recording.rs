@@ -8,13 +8,6 @@ use std::time::Duration;
 use system_tests::live::{bin, read_json, root, scratch};
 use system_tests::ChildLines;
 
-fn monotonic_ns() -> u64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes into the timespec we own.
-    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
-
 /// (seq, stamp_ns) of every `/arm/frame_timing` message, in file order.
 fn frame_timing(mcap_bytes: &[u8]) -> Vec<(u64, u64)> {
     mcap::MessageStream::new(mcap_bytes)
@@ -58,7 +51,7 @@ fn a_killed_recording_is_recovered_losing_at_most_the_last_second() {
         .expect("rt-core starts");
     // mid-session: several chunks are closed, one is open
     std::thread::sleep(Duration::from_millis(4300));
-    let killed_at = monotonic_ns();
+    let killed_at = sim_backend::clock::monotonic_ns();
     recorder.kill();
     assert!(rt.wait().expect("rt-core ends").success(), "rt-core failed");
     let published = read_json(&dir.join("rt.json"))["frames_published"].as_u64().expect("frames_published");

@@ -19,11 +19,3 @@ pub fn sibling_binary(name: &str) -> Option<PathBuf> {
     let dir = exe.parent()?;
     [dir.join(name), dir.join("..").join(name)].into_iter().find(|p| p.is_file())
 }
-
-/// `CLOCK_MONOTONIC`, ns (the clock of the frames' stamps).
-pub fn monotonic_ns() -> u64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes into the timespec we own; CLOCK_MONOTONIC always exists.
-    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}

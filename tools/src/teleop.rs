@@ -99,7 +99,7 @@ pub fn send(o: &OperatorOptions, stop: &AtomicBool) -> anyhow::Result<OperatorSu
         }
         let q = pose.rotation.coords;
         let p = OperatorPose {
-            sent_ns: crate::monotonic_ns(),
+            sent_ns: sim_backend::clock::monotonic_ns(),
             position: [pose.translation.x, pose.translation.y, pose.translation.z],
             orientation: [q.x, q.y, q.z, q.w],
             enabled: true,
@@ -172,7 +172,7 @@ pub fn spawn_input(
                     let pose =
                         Pose::from_parts(nalgebra::Translation3::new(p.position[0], p.position[1], p.position[2]), rot);
                     seq += 1;
-                    let t = TeleopTarget::cartesian(seq, crate::monotonic_ns(), pose_to_array(&pose));
+                    let t = TeleopTarget::cartesian(seq, sim_backend::clock::monotonic_ns(), pose_to_array(&pose));
                     if rt_core::ipc::send_copy(&publisher, t).is_err() {
                         sum.publish_failures += 1;
                     }

@@ -214,7 +214,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     }
     let mut rec = Recording::create(&s.out, s.zstd_level)?;
     let clock = WallClock::now();
-    let now_mono = || self::clock(libc::CLOCK_MONOTONIC);
+    let now_mono = sim_backend::clock::monotonic_ns;
     let start = now_mono();
     rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &topics::robot_description(PANDA_URDF))?;
     println!("recording to {} (ipc {})", s.out.display(), s.service_prefix);
