@@ -6,7 +6,8 @@
 //! - [`device`]: the device endpoint (frames and plans in over iceoryx2, samples out, reports back
 //!   to the agent); [`probe`]: the path probe (clock offset, delay, loss, D_max, N_min);
 //! - [`twin`]: the twin endpoint (many sessions on one socket, rebuild and predict with the
-//!   co-design core, receive reports back); [`viewer`]: the pose stream to local viewers.
+//!   co-design core, receive reports back); [`viewer`]: the pose stream to local viewers;
+//!   [`web`]: the twin's page (three.js over a WebSocket) served on the twin's host.
 #![warn(missing_docs)]
 
 pub mod config;
@@ -19,4 +20,5 @@ pub mod probe;
 pub mod replay;
 pub mod twin;
 pub mod viewer;
+pub mod web;
 pub mod wire;

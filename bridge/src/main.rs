@@ -72,6 +72,9 @@ enum Cmd {
         /// The ONNX predictor for mlp.
         #[arg(long)]
         model: Option<PathBuf>,
+        /// Serve the twin's page on this address, e.g. 127.0.0.1:8080 (loopback is meant).
+        #[arg(long)]
+        http: Option<String>,
     },
     /// Write a fresh pre-shared key file (mode 600; never overwrites).
     Keygen {
@@ -167,8 +170,11 @@ fn run() -> anyhow::Result<()> {
             );
             write_json(&common.json, &summary)
         }
-        Cmd::Twin { common, listen, viewers, predictor, model } => {
+        Cmd::Twin { common, listen, viewers, predictor, model, http } => {
             let mut c = load(&common)?;
+            if http.is_some() {
+                c.twin.http = http;
+            }
             if listen.is_some() {
                 c.twin.listen = listen;
             }

@@ -137,6 +137,9 @@ pub struct TwinSection {
     pub viewer_rate_hz: Option<f64>,
     /// Sessions at once (default 256).
     pub max_sessions: Option<u32>,
+    /// Serve the twin's page (three.js, live over a WebSocket) on this address; loopback is
+    /// meant (the page and its stream are not authenticated). Absent: no page.
+    pub http: Option<String>,
     /// Publish every accepted sample over iceoryx2 on this host (`[ipc] service-prefix`), for a
     /// recorder and the profiler (default false).
     pub publish_arrivals: Option<bool>,

@@ -43,11 +43,16 @@ pub struct TwinSettings {
     pub duration: Option<Duration>,
     /// Publish every accepted sample over iceoryx2 under this service prefix (None: don't).
     pub arrivals_prefix: Option<String>,
+    /// Serve the twin's page here (None: don't).
+    pub http: Option<SocketAddr>,
 }
 
 /// Why the endpoint could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum TwinError {
+    /// The page server.
+    #[error(transparent)]
+    Web(#[from] crate::web::WebError),
     /// The socket.
     #[error("cannot listen on {addr}: {source}")]
     Socket {
@@ -165,6 +170,7 @@ pub struct TwinEndpoint<P: Predictor, F: FnMut() -> P> {
     latency: hdrhistogram::Histogram<u64>,
     stamp_latency: hdrhistogram::Histogram<u64>,
     out: Vec<Outgoing>,
+    web: Option<crate::web::PoseTap>,
 }
 
 impl<P: Predictor, F: FnMut() -> P> core::fmt::Debug for TwinEndpoint<P, F> {
@@ -218,7 +224,13 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             latency: histogram(),
             stamp_latency: histogram(),
             out: Vec::new(),
+            web: None,
         })
+    }
+
+    /// Every pose from now on also goes to the page server.
+    pub fn attach_web(&mut self, tap: crate::web::PoseTap) {
+        self.web = Some(tap);
     }
 
     /// The bound address.
@@ -356,6 +368,9 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
         let bytes = p.encode();
         for v in &self.s.viewers {
             let _ = self.viewer_socket.send_to(&bytes, v);
+        }
+        if let Some(w) = &self.web {
+            w.offer(p);
         }
     }
 
@@ -495,6 +510,17 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
     ready: &mut dyn FnMut(SocketAddr),
 ) -> Result<TwinSummary, TwinError> {
     let mut ep = TwinEndpoint::bind(s.clone(), psk, make_predictor)?;
+    if let Some(addr) = s.http {
+        let page_log: std::sync::Arc<dyn Fn(&str) + Send + Sync> = std::sync::Arc::new(|l: &str| {
+            use std::io::Write;
+            let mut out = std::io::stdout().lock();
+            let _ = writeln!(out, "bridge twin: {l}");
+            let _ = out.flush();
+        });
+        let web = crate::web::start(addr, page_log)?;
+        log(&format!("the twin's page: http://{}/", web.addr));
+        ep.attach_web(web.tap.clone());
+    }
     if let Ok(a) = ep.local_addr() {
         ready(a);
     }

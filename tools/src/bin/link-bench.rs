@@ -64,6 +64,7 @@ fn twin_settings(listen: SocketAddr) -> TwinSettings {
         session_timeout: Duration::from_secs(30),
         duration: None,
         arrivals_prefix: None,
+        http: None,
     }
 }
 

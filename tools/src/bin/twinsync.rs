@@ -35,6 +35,12 @@ struct SessionArgs {
     /// Write the JSON summary here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
+    /// Serve the twin's page (the Panda in three.js, live) here, e.g. 127.0.0.1:8080.
+    #[arg(long)]
+    http: Option<String>,
+    /// Serve the session to the Foxglove app live (its WebSocket protocol) here, e.g. 127.0.0.1:8765.
+    #[arg(long)]
+    foxglove: Option<String>,
 }
 
 impl SessionArgs {
@@ -182,6 +188,9 @@ enum Cmd {
         /// Write the JSON summary here.
         #[arg(long)]
         json: Option<std::path::PathBuf>,
+        /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port.
+        #[arg(long)]
+        foxglove: Option<String>,
     },
     /// Turn a recording whose recorder was killed into a valid indexed MCAP file.
     Recover {
@@ -371,6 +380,7 @@ fn record(
     status_ms: Option<u64>,
     zstd_level: u32,
     json: Option<std::path::PathBuf>,
+    foxglove: Option<String>,
 ) -> anyhow::Result<()> {
     let c = match &config {
         Some(p) => rt_core::config::FileConfig::load(p)?,
@@ -384,6 +394,7 @@ fn record(
         log_stdin,
         status_every: status_ms.map(std::time::Duration::from_millis),
         zstd_level,
+        foxglove,
     };
     // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
     unsafe {
@@ -452,6 +463,8 @@ fn main() -> anyhow::Result<()> {
                     out_dir: a.out_dir.clone(),
                     operator: None,
                     robot: None,
+                    http: a.http.clone(),
+                    foxglove: a.foxglove.clone(),
                 })
                 .map(|_| ())
         }
@@ -476,6 +489,8 @@ fn main() -> anyhow::Result<()> {
                     out_dir: a.out_dir.clone(),
                     operator: Some((listen, key)),
                     robot,
+                    http: a.http.clone(),
+                    foxglove: a.foxglove.clone(),
                 })
                 .map(|_| ())
         }
@@ -501,8 +516,8 @@ fn main() -> anyhow::Result<()> {
         Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
             proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
         }
-        Cmd::Record { config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json } => {
-            record(config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json)
+        Cmd::Record { config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json, foxglove } => {
+            record(config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json, foxglove)
         }
         Cmd::Recover { input, out, json } => recover(input, out, json),
         Cmd::Profile { recording, live, config, duration, viewer, out, font, json } => {
@@ -520,6 +535,7 @@ fn main() -> anyhow::Result<()> {
                     log_stdin: false,
                     status_every: None,
                     zstd_level: 3,
+                    foxglove: None,
                 };
                 // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
                 unsafe {

@@ -39,6 +39,10 @@ pub struct DemoOptions {
     pub operator: Option<(String, PathBuf)>,
     /// The real arm's FCI address (rt-core built with `franka`), instead of the simulated Panda.
     pub robot: Option<String>,
+    /// Serve the twin's page here.
+    pub http: Option<String>,
+    /// Serve the recorder's channels to Foxglove live here.
+    pub foxglove: Option<String>,
 }
 
 /// The demo's summary (`--json`).
@@ -163,7 +167,7 @@ feedback = "{feedback}"
 listen = "{ip}:47100"
 viewers = ["{ip}:47200"]
 publish-arrivals = true
-[proxy]
+{http}[proxy]
 listen = "{ip}:47101"
 twin = "{ip}:47100"
 seed = {seed}
@@ -181,6 +185,7 @@ model = "{model}"
             loss = o.loss,
             policy = o.policy,
             model = model.display(),
+            http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
         ),
     )?;
     let cfg = file.display().to_string();
@@ -218,7 +223,11 @@ model = "{model}"
             }
             if status::notable(line) {
                 // the parts name themselves already ("agent: ..."), most of them
-                let own = line.strip_prefix(name).and_then(|r| r.strip_prefix(": ")).unwrap_or(line);
+                let own = line
+                    .strip_prefix(name)
+                    .or_else(|| line.strip_prefix("bridge ").and_then(|r| r.strip_prefix(name)))
+                    .and_then(|r| r.strip_prefix(": "))
+                    .unwrap_or(line);
                 sink_status.borrow().println(&format!("{name}: {own}"));
             }
         }),
@@ -236,6 +245,10 @@ model = "{model}"
         &j("recording.json"),
     ]
     .map(String::from);
+    let mut rec_args = rec_args.to_vec();
+    if let Some(f) = &o.foxglove {
+        rec_args.extend(["--foxglove".to_string(), f.clone()]);
+    }
     parts.parts.push(Part::spawn("recorder", &me, &rec_args, &tx, true)?);
     parts.wait_line("recorder", "recording to")?;
     parts.parts.push(Part::spawn(

@@ -111,6 +111,8 @@ pub fn notable(line: &str) -> bool {
         "the arm holds",
         "the arm follows",
         "listening for the operator",
+        "the twin's page:",
+        "foxglove live:",
     ]
     .iter()
     .any(|w| l.contains(w))

@@ -8,6 +8,7 @@
 //! one); a normal stop (SIGINT/SIGTERM, or stdin closing with `--until-stdin-closes`) writes the
 //! summary and the index.
 
+pub mod live;
 pub mod recover;
 pub mod tf;
 pub mod topics;
@@ -27,7 +28,7 @@ use topics::Topic;
 
 /// The robot description written into every recording (our own URDF: the Panda's joint origins
 /// from Franka's DH parameters, links drawn as primitives; MIT OR Apache-2.0 like the rest).
-pub const PANDA_URDF: &str = include_str!("../../assets/panda.urdf");
+pub use bridge::web::assets::PANDA_URDF;
 
 /// The arm's transforms go in every this many slots (100 Hz): enough for a 3D view.
 pub const ARM_TF_EVERY_SLOTS: u64 = 10;
@@ -51,6 +52,8 @@ pub struct RecordSettings {
     pub status_every: Option<Duration>,
     /// zstd level.
     pub zstd_level: u32,
+    /// Also serve every message to Foxglove live on this host:port.
+    pub foxglove: Option<String>,
 }
 
 /// What a recording holds (`--json`).
@@ -102,6 +105,7 @@ struct Recording {
     channels: HashMap<Topic, u16>,
     seq: HashMap<Topic, u32>,
     sum: RecordSummary,
+    live: Option<live::FoxgloveLive>,
 }
 
 impl Recording {
@@ -135,6 +139,7 @@ impl Recording {
             channels,
             seq: HashMap::new(),
             sum: RecordSummary { path: path.to_path_buf(), ..Default::default() },
+            live: None,
         })
     }
 
@@ -148,6 +153,9 @@ impl Recording {
             publish_time: publish_ns,
         };
         self.w.write_to_known_channel(&header, data).context("cannot write to the recording")?;
+        if let Some(l) = &self.live {
+            l.log(topic, log_ns, data);
+        }
         *self.sum.messages.entry(topic.name().to_string()).or_insert(0) += 1;
         self.sum.total_messages += 1;
         Ok(())
@@ -216,7 +224,14 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     let clock = WallClock::now();
     let now_mono = sim_backend::clock::monotonic_ns;
     let start = now_mono();
-    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &topics::robot_description(PANDA_URDF))?;
+    let description = topics::robot_description(PANDA_URDF);
+    if let Some(addr) = &s.foxglove {
+        let l = live::FoxgloveLive::start(addr, &description)?;
+        let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
+        println!("foxglove live: ws://{host}:{} (open it in the Foxglove app: Open connection)", l.port());
+        rec.live = Some(l);
+    }
+    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &description)?;
     println!("recording to {} (ipc {})", s.out.display(), s.service_prefix);
 
     let mut live = LiveStatus::default();

@@ -1,6 +1,6 @@
 //! The arm's link frames for a recording: each link relative to its parent, from the simulated
 //! Panda's forward kinematics (Franka's modified DH parameters, which are also the joint origins
-//! of the robot description in `tools/assets/panda.urdf`).
+//! of the robot description in `bridge/assets/panda.urdf`).
 
 use sim_backend::kinematics::frames;
 

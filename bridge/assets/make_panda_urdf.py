@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Writes tools/assets/panda.urdf: the Panda's kinematic chain from Franka's published (modified,
+"""Writes bridge/assets/panda.urdf: the Panda's kinematic chain from Franka's published (modified,
 Craig) DH parameters -- the same table as sim-backend/src/kinematics.rs -- with every link drawn
 as primitives (a sphere at its joint, a cylinder to the next joint), so the robot description
-needs no mesh files. Run from the repository root: python3 tools/assets/make_panda_urdf.py"""
+needs no mesh files. Run from the repository root: python3 bridge/assets/make_panda_urdf.py"""
 import math
 
 # (a, d, alpha) for joints 1..7, then the flange (fixed)
@@ -41,7 +41,7 @@ def cylinder_to(p, radius, color):
 def main():
     out = ['<?xml version="1.0"?>',
            '<!-- twinsync: the Franka Emika Panda drawn with primitives, joint origins from Franka\'s DH',
-           '     parameters. Written by tools/assets/make_panda_urdf.py; MIT OR Apache-2.0. -->',
+           '     parameters. Written by bridge/assets/make_panda_urdf.py; MIT OR Apache-2.0. -->',
            '<robot name="panda">',
            '  <material name="arm"><color rgba="0.92 0.92 0.95 1"/></material>',
            '  <material name="joint"><color rgba="0.25 0.25 0.3 1"/></material>']
@@ -72,7 +72,7 @@ def main():
     out.append(f'  <joint name="panda_hand_tcp_joint" type="fixed"><parent link="panda_link8"/>'
                f'<child link="panda_hand_tcp"/><origin xyz="0 0 {HAND_TCP}" rpy="0 0 {f(-math.pi / 4)}"/></joint>')
     out.append('</robot>')
-    with open("tools/assets/panda.urdf", "w") as out_file:
+    with open("bridge/assets/panda.urdf", "w") as out_file:
         out_file.write("\n".join(out) + "\n")
 
 

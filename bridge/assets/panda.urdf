@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- twinsync: the Franka Emika Panda drawn with primitives, joint origins from Franka's DH
-     parameters. Written by tools/assets/make_panda_urdf.py; MIT OR Apache-2.0. -->
+     parameters. Written by bridge/assets/make_panda_urdf.py; MIT OR Apache-2.0. -->
 <robot name="panda">
   <material name="arm"><color rgba="0.92 0.92 0.95 1"/></material>
   <material name="joint"><color rgba="0.25 0.25 0.3 1"/></material>
