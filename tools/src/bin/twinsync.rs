@@ -41,6 +41,9 @@ struct SessionArgs {
     /// Serve the session to the Foxglove app live (its WebSocket protocol) here, e.g. 127.0.0.1:8765.
     #[arg(long)]
     foxglove: Option<String>,
+    /// Stream the twin's poses to this viewer too (Unity, repeatable), e.g. 127.0.0.1:47200.
+    #[arg(long = "viewer")]
+    viewers: Vec<String>,
 }
 
 impl SessionArgs {
@@ -465,6 +468,7 @@ fn main() -> anyhow::Result<()> {
                     robot: None,
                     http: a.http.clone(),
                     foxglove: a.foxglove.clone(),
+                    viewers: a.viewers.clone(),
                 })
                 .map(|_| ())
         }
@@ -491,6 +495,7 @@ fn main() -> anyhow::Result<()> {
                     robot,
                     http: a.http.clone(),
                     foxglove: a.foxglove.clone(),
+                    viewers: a.viewers.clone(),
                 })
                 .map(|_| ())
         }

@@ -43,6 +43,8 @@ pub struct DemoOptions {
     pub http: Option<String>,
     /// Serve the recorder's channels to Foxglove live here.
     pub foxglove: Option<String>,
+    /// More viewers of the twin's pose stream (the recorder is the first).
+    pub viewers: Vec<String>,
 }
 
 /// The demo's summary (`--json`).
@@ -165,7 +167,7 @@ key-file = "{key}"
 feedback = "{feedback}"
 [twin]
 listen = "{ip}:47100"
-viewers = ["{ip}:47200"]
+viewers = ["{ip}:47200"{more_viewers}]
 publish-arrivals = true
 {http}[proxy]
 listen = "{ip}:47101"
@@ -185,6 +187,7 @@ model = "{model}"
             loss = o.loss,
             policy = o.policy,
             model = model.display(),
+            more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
             http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
         ),
     )?;

@@ -11,6 +11,8 @@ use std::sync::{Arc, Mutex};
 
 /// The live server and one channel per topic.
 pub struct FoxgloveLive {
+    /// The server and the channels hold only weak references to their context: it lives here.
+    _ctx: Arc<Context>,
     server: Option<WebSocketServerHandle>,
     channels: HashMap<Topic, Arc<RawChannel>>,
     port: u16,
@@ -68,7 +70,7 @@ impl FoxgloveLive {
             .start_blocking()
             .map_err(|e| anyhow::anyhow!("cannot serve Foxglove live on {addr}: {e}"))?;
         let port = server.port();
-        Ok(Self { server: Some(server), channels, port })
+        Ok(Self { _ctx: ctx, server: Some(server), channels, port })
     }
 
     /// The port it listens on.
