@@ -57,7 +57,7 @@ let twin = null, ghost = null;
 function ghostly(robot) {
   robot.traverse((o) => {
     if (o.isMesh) {
-      o.material = new THREE.MeshStandardMaterial({ color: 0x7fb2ff, transparent: true, opacity: 0.3, depthWrite: false });
+      o.material = new THREE.MeshStandardMaterial({ color: 0xff9a3c, transparent: true, opacity: 0.35, depthWrite: false });
     }
   });
 }

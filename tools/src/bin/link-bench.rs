@@ -8,6 +8,9 @@
 //! 3. **Capacity**: N sessions each sending every slot (1000 samples a second) to one twin
 //!    endpoint; from the sample's sending to the feedback of the segment it completed, p50/p99,
 //!    and whether every sample was taken in — for growing N, to see where it bends.
+//! 4. **Viewers' cost**: 8 such sessions, the twin's read-to-feedback latency with three viewers
+//!    attached (two pose-stream listeners, as Unity and the recorder, and the twin's page with a
+//!    WebSocket client, as a browser) against none, alternated in rounds.
 
 use bridge::crypto::{Direction, Psk};
 use bridge::device::link::{now_ns, DMax, DeviceLink, LinkConfig, Phase};
@@ -36,6 +39,9 @@ struct Args {
     /// Seconds of each capacity step.
     #[arg(long, default_value_t = 4)]
     capacity_seconds: u64,
+    /// Rounds of the viewers' cost (none, then three viewers, alternated).
+    #[arg(long, default_value_t = 4)]
+    viewer_rounds: u32,
     /// Write the results here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
@@ -73,10 +79,23 @@ type TwinOutcome = (bridge::twin::TwinSummary, Vec<(Hist, Hist)>, Vec<i64>);
 
 /// Runs a twin endpoint on `cpu` until `stop`; returns its summary and its sessions' sample ages.
 fn spawn_twin(listen: SocketAddr, cpu: usize, stop: Arc<AtomicBool>) -> std::thread::JoinHandle<TwinOutcome> {
+    spawn_twin_with(twin_settings(listen), None, cpu, stop)
+}
+
+/// The same with these settings, and the twin's page attached when given.
+fn spawn_twin_with(
+    settings: TwinSettings,
+    page: Option<bridge::web::PoseTap>,
+    cpu: usize,
+    stop: Arc<AtomicBool>,
+) -> std::thread::JoinHandle<TwinOutcome> {
     std::thread::spawn(move || {
         pin(cpu);
-        let mut ep = TwinEndpoint::bind(twin_settings(listen), key(), agent::codesign::predict::KalmanCa::default)
+        let mut ep = TwinEndpoint::bind(settings, key(), agent::codesign::predict::KalmanCa::default)
             .unwrap_or_else(|e| panic!("{e}"));
+        if let Some(tap) = page {
+            ep.attach_web(tap);
+        }
         let start = now_ns();
         while !stop.load(Relaxed) {
             ep.receive(4096);
@@ -260,10 +279,61 @@ fn handshake(sock: &UdpSocket, twin: SocketAddr, id: u64) -> Option<bridge::cryp
     None
 }
 
+/// The viewers of the viewers' cost: two pose-stream listeners and a page client, each reading
+/// until `stop`; returns their threads (poses or messages received).
+fn attach_viewers(port: u16, stop: &Arc<AtomicBool>) -> (TwinSettings, bridge::web::PoseTap, Vec<std::thread::JoinHandle<u64>>) {
+    let listen: SocketAddr = ([127, 0, 0, 1], port).into();
+    let mut s = twin_settings(listen);
+    let mut threads = Vec::new();
+    for _ in 0..2 {
+        let sock = UdpSocket::bind("127.0.0.1:0").unwrap_or_else(|e| panic!("viewer socket: {e}"));
+        let _ = sock.set_read_timeout(Some(Duration::from_millis(100)));
+        s.viewers.push(sock.local_addr().unwrap_or_else(|e| panic!("{e}")));
+        let stop = stop.clone();
+        threads.push(std::thread::spawn(move || {
+            let (mut n, mut buf) = (0u64, [0u8; 256]);
+            while !stop.load(Relaxed) {
+                if sock.recv(&mut buf).is_ok() {
+                    n += 1;
+                }
+            }
+            n
+        }));
+    }
+    let web = bridge::web::start(([127, 0, 0, 1], 0).into(), Arc::new(|_: &str| {}))
+        .unwrap_or_else(|e| panic!("the twin's page: {e}"));
+    let url = format!("ws://{}/ws", web.addr);
+    let stop2 = stop.clone();
+    threads.push(std::thread::spawn(move || {
+        let Ok((mut ws, _)) = tungstenite::connect(url.as_str()) else { return 0 };
+        if let tungstenite::stream::MaybeTlsStream::Plain(t) = ws.get_mut() {
+            let _ = t.set_read_timeout(Some(Duration::from_millis(100)));
+        }
+        let mut n = 0u64;
+        while !stop2.load(Relaxed) {
+            if let Ok(tungstenite::Message::Text(_)) = ws.read() {
+                n += 1;
+            }
+        }
+        n
+    }));
+    (s, web.tap, threads)
+}
+
 fn capacity(sessions: usize, seconds: u64, port: u16) -> serde_json::Value {
+    capacity_with(sessions, seconds, port, false)
+}
+
+fn capacity_with(sessions: usize, seconds: u64, port: u16, viewers: bool) -> serde_json::Value {
     let listen: SocketAddr = ([127, 0, 0, 1], port).into();
     let stop = Arc::new(AtomicBool::new(false));
-    let twin = spawn_twin(listen, 1, stop.clone());
+    let viewer_stop = Arc::new(AtomicBool::new(false));
+    let (twin, viewer_threads) = if viewers {
+        let (s, tap, threads) = attach_viewers(port, &viewer_stop);
+        (spawn_twin_with(s, Some(tap), 1, stop.clone()), threads)
+    } else {
+        (spawn_twin(listen, 1, stop.clone()), Vec::new())
+    };
     std::thread::sleep(Duration::from_millis(100));
     pin(0);
     let mut gens: Vec<Gen> = (0..sessions)
@@ -314,6 +384,9 @@ fn capacity(sessions: usize, seconds: u64, port: u16) -> serde_json::Value {
     std::thread::sleep(Duration::from_millis(200));
     stop.store(true, Relaxed);
     let (sum, _, _) = twin.join().unwrap_or_else(|_| panic!("twin thread"));
+    std::thread::sleep(Duration::from_millis(200));
+    viewer_stop.store(true, Relaxed);
+    let viewer_counts: Vec<u64> = viewer_threads.into_iter().map(|t| t.join().unwrap_or(0)).collect();
     let accepted: u64 = sum.sessions.iter().map(|s| s.counters.samples_accepted).sum();
     let closed: u64 = sum.sessions.iter().map(|s| s.counters.segments_closed).sum();
     json!({
@@ -325,6 +398,7 @@ fn capacity(sessions: usize, seconds: u64, port: u16) -> serde_json::Value {
         "sample_to_feedback_us": sum.sample_to_feedback_us,
         "read_to_feedback_us": sum.arrival_to_feedback_us,
         "drops": sum.drops_total,
+        "viewers_received": viewer_counts,
     })
 }
 
@@ -369,6 +443,31 @@ fn main() -> anyhow::Result<()> {
         );
         cap.push(c);
     }
+    // 4. the viewers' cost, alternated
+    let viewer_sessions = 8;
+    let (mut none_rounds, mut three_rounds) = (Vec::new(), Vec::new());
+    for r in 0..a.viewer_rounds {
+        eprintln!("link-bench: viewers round {}/{}: none, then three", r + 1, a.viewer_rounds);
+        let port = base + 70 + 2 * r as u16;
+        none_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port, false));
+        three_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, true));
+    }
+    let pooled = |rounds: &[serde_json::Value], key: &str, q: &str| -> Vec<f64> {
+        rounds.iter().filter_map(|c| c[key][q].as_f64()).collect()
+    };
+    let median = |mut v: Vec<f64>| -> f64 {
+        v.sort_by(f64::total_cmp);
+        if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
+    };
+    let (p99_none, p99_three) =
+        (median(pooled(&none_rounds, "read_to_feedback_us", "p99")), median(pooled(&three_rounds, "read_to_feedback_us", "p99")));
+    let (p50_none, p50_three) =
+        (median(pooled(&none_rounds, "read_to_feedback_us", "p50")), median(pooled(&three_rounds, "read_to_feedback_us", "p50")));
+    println!(
+        "viewers' cost, {viewer_sessions} sessions: read -> feedback p50 {p50_none:.1} us vs {p50_three:.1} us, p99 {p99_none:.1} us vs {p99_three:.1} us (none vs three; median of {} rounds), p99 ratio {:.2}",
+        a.viewer_rounds,
+        p99_three / p99_none
+    );
     if let Some(p) = a.json {
         let out = json!({
             "sample_to_twin": {"bridge_one_clock_us": o, "bridge_offset_taken_out_us": b, "probed_offsets_ns": offsets,
@@ -376,6 +475,10 @@ fn main() -> anyhow::Result<()> {
                 "note": "bridge: seen by the device (stamped) to accepted by the twin, on one clock and with the device's probed offset taken out; bare UDP: one-way of a 94-byte datagram, the same sending and receiving threads"},
             "sealing_ns": {"seal": seal, "open": open},
             "capacity": cap,
+            "viewers_cost": {"sessions": viewer_sessions, "rounds_without": none_rounds, "rounds_with_three": three_rounds,
+                "read_to_feedback_p50_us": {"none": p50_none, "three": p50_three},
+                "read_to_feedback_p99_us": {"none": p99_none, "three": p99_three, "ratio": p99_three / p99_none},
+                "note": "the twin's datagram read to the feedback it sent, per round; medians over rounds; three viewers: two pose-stream UDP listeners and the twin's page with one WebSocket client; rounds alternate none / three"},
         });
         std::fs::write(p, serde_json::to_string_pretty(&out)?)?;
     }
