@@ -112,4 +112,30 @@ mod tests {
         let none = Pose { shown: None, ghost: None, ..p };
         assert_eq!(Pose::decode(&none.encode()), Some(none));
     }
+
+    /// Writes (`TWINSYNC_WRITE_FUZZ_SEEDS=1`) or checks a fuzzer's seed in `fuzz/seeds/`.
+    fn fuzz_seed(name: &str, bytes: &[u8]) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds").join(name);
+        if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
+            std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
+            std::fs::write(&path, bytes).expect("write a seed");
+        }
+        let committed =
+            std::fs::read(&path).unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
+        assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
+    }
+
+    /// The `pose_stream` fuzzer's seed: a real pose datagram.
+    #[test]
+    fn the_fuzz_seed_is_a_real_pose() {
+        let p = Pose {
+            session_id: 42,
+            slot: 1000,
+            twin_time_ns: 5,
+            shown: Some([0.1, 0.2, 0.3, -1.0, 0.0, 1.5, 0.7]),
+            ghost: Some((950, [0.3; 7])),
+            samples_accepted: 12,
+        };
+        fuzz_seed("pose_stream/pose", &p.encode());
+    }
 }

@@ -48,10 +48,15 @@ fn joints_of(data: &[u8]) -> Option<(u64, [f64; JOINTS])> {
 /// Reads the arm's joint states of the recording at `path` as a replay.
 pub fn load_recording(path: &Path) -> Result<(JointReplay, RecordingReport), String> {
     let data = std::fs::read(path).map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
+    recording_from_bytes(&data, path)
+}
+
+/// [`load_recording`] of a recording's bytes; `path` only names them in errors.
+pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, RecordingReport), String> {
     if !data.starts_with(mcap::MAGIC) {
         return Err(format!("{} is not an MCAP recording (no MCAP magic at its start)", path.display()));
     }
-    let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())
+    let stream = mcap::MessageStream::new_with_options(data, mcap::read::Options::IgnoreEndMagic.into())
         .map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
     let mut report = RecordingReport::default();
     let mut t_ns: Vec<u64> = Vec::new();

@@ -18,6 +18,7 @@
 //! listen = "127.0.0.1:47100"
 //! predictor = "kalman"
 //! viewers = ["127.0.0.1:47200"]
+//! http = "127.0.0.1:8080"   # the twin's page
 //!
 //! [proxy]
 //! listen = "127.0.0.1:47101"

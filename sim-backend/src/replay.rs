@@ -8,7 +8,7 @@
 
 use crate::kinematics::{forward, inverse, IkError, IkOptions, Pose};
 use crate::limits::{JOINTS, Q_HOME_RAD};
-use crate::series::{read_csv, resample, CsvSelection, CsvSeries, ResampleReport, TrajectoryError};
+use crate::series::{read_csv, read_csv_from, resample, CsvSelection, CsvSeries, ResampleReport, TrajectoryError};
 use crate::targets::{Target, TargetStream, TimedTarget};
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use std::path::Path;
@@ -59,6 +59,16 @@ pub struct JointReplay {
 
 /// Loads a joint trajectory CSV as a 1 kHz target stream.
 pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<JointReplay, TrajectoryError> {
+    let file = std::fs::File::open(path).map_err(|source| TrajectoryError::Io { path: path.to_path_buf(), source })?;
+    joint_replay_from_reader(std::io::BufReader::new(file), path, opts)
+}
+
+/// [`load_joint_replay`] of CSV bytes from `input`; `path` only names them.
+pub fn joint_replay_from_reader(
+    input: impl std::io::Read,
+    path: &Path,
+    opts: &JointReplayOptions,
+) -> Result<JointReplay, TrajectoryError> {
     let mut columns: Vec<&str> = Q_COLUMNS.to_vec();
     columns.extend_from_slice(&QC_COLUMNS);
     let sel = CsvSelection {
@@ -68,7 +78,7 @@ pub fn load_joint_replay(path: &Path, opts: &JointReplayOptions) -> Result<Joint
         group_columns: &["run", "rec"],
         group: opts.group,
     };
-    let series = read_csv(path, &sel)?;
+    let series = read_csv_from(input, path, &sel)?;
     if !series.present[0] {
         return Err(TrajectoryError::MissingColumn {
             path: path.to_path_buf(),

@@ -168,11 +168,20 @@ fn parse_cell(path: &Path, line: u64, column: &str, text: &str) -> Result<f64, T
 /// Reads the selected columns of `path`. Rows whose timestamp does not move forward are dropped
 /// and counted; any unparsable cell is an error naming its line and column.
 pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, TrajectoryError> {
+    let file = std::fs::File::open(path).map_err(|source| TrajectoryError::Io { path: path.to_path_buf(), source })?;
+    read_csv_from(std::io::BufReader::new(file), path, sel)
+}
+
+/// [`read_csv`] of bytes from `input`; `path` only names them in errors.
+pub fn read_csv_from(
+    input: impl std::io::Read,
+    path: &Path,
+    sel: &CsvSelection<'_>,
+) -> Result<CsvSeries, TrajectoryError> {
     if !(sel.time_scale.is_finite() && sel.time_scale > 0.0) {
         return Err(TrajectoryError::InvalidOption(format!("time scale must be positive, got {}", sel.time_scale)));
     }
-    let file = std::fs::File::open(path).map_err(|source| TrajectoryError::Io { path: path.to_path_buf(), source })?;
-    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(std::io::BufReader::new(file));
+    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(input);
     let malformed = |e: csv::Error| TrajectoryError::Malformed {
         path: path.to_path_buf(),
         line: e.position().map_or(0, |p| p.line()),

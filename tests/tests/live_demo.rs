@@ -1,6 +1,8 @@
 //! `twinsync demo` as a user runs it (the workspace's own binaries): the whole system on the sim
 //! backend, its JSON summary, its recording and the profile of that recording. CI also runs the
 //! README's release command and reads the recording with the Python `mcap` package.
+//! The demo here also serves the twin's page and Foxglove live, and none of what it writes or
+//! prints holds its key.
 
 use system_tests::live::{bin, read_json, scratch};
 
@@ -9,8 +11,10 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     let dir = scratch("demo");
     let out = dir.join("session");
     let summary = dir.join("demo.json");
+    let ip = system_tests::live::loopback("demo");
     let run = std::process::Command::new(bin("twinsync"))
         .args(["demo", "--duration", "8s", "--seed", "3"])
+        .args(["--http", &format!("{ip}:47110"), "--foxglove", &format!("{ip}:47111")])
         .args(["--out-dir", &out.display().to_string(), "--json", &summary.display().to_string()])
         .current_dir(system_tests::live::root())
         .output()
@@ -19,6 +23,9 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     assert!(run.status.success(), "the demo failed: {text}{}", String::from_utf8_lossy(&run.stderr));
     assert!(text.contains("every sample, no prediction"), "no summary table:\n{text}");
     assert!(text.contains("load") && text.contains("sent") && text.contains("lateness"), "no status line:\n{text}");
+    assert!(text.contains(&format!("the twin's page: http://{ip}:47110/")), "the page's address is not said:\n{text}");
+    assert!(text.contains(&format!("foxglove live: ws://{ip}:47111")), "Foxglove's address is not said:\n{text}");
+    the_key_is_in_none_of(&out, &[&run.stdout, &run.stderr]);
     let s = read_json(&summary);
     for key in [
         "load",
@@ -60,4 +67,37 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     for f in ["ccdf.svg", "ccdf.png", "histograms.svg", "histograms.png", "profile.md"] {
         assert!(dir.join("profile").join(f).is_file(), "{f} not written");
     }
+}
+
+/// The session's key (its key file) appears in none of the demo's outputs: every file it wrote
+/// (summaries, logs, the recording, the frames) and what it printed, as hex of either case or as
+/// its 32 bytes.
+fn the_key_is_in_none_of(out: &std::path::Path, printed: &[&[u8]]) {
+    let key_file = out.join("twinsync.key");
+    let hex = std::fs::read_to_string(&key_file).expect("the demo's key file").trim().to_string();
+    assert_eq!(hex.len(), 64, "a key of 64 hex digits");
+    let raw: Vec<u8> = (0..32).map(|i| u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).expect("hex")).collect();
+    let needles = [hex.to_lowercase().into_bytes(), hex.to_uppercase().into_bytes(), raw];
+    let leaks = |what: &str, bytes: &[u8]| {
+        for n in &needles {
+            assert!(!bytes.windows(n.len()).any(|w| w == n.as_slice()), "the key appears in {what}");
+        }
+    };
+    for (i, p) in printed.iter().enumerate() {
+        leaks(if i == 0 { "the demo's stdout" } else { "the demo's stderr" }, p);
+    }
+    let mut dirs = vec![out.to_path_buf()];
+    let mut files = 0;
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(&d).expect("the session's folder").flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p != key_file {
+                leaks(&p.display().to_string(), &std::fs::read(&p).expect("a file of the session"));
+                files += 1;
+            }
+        }
+    }
+    assert!(files >= 8, "only {files} files to look in");
 }

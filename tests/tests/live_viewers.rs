@@ -61,8 +61,11 @@ fn build_csharp(dir: &Path) -> PathBuf {
     exe
 }
 
+/// One pose as PoseDump writes it: session, slot, twin time, shown bits, ghost (slot, bits), samples.
+type DumpedPose = (u64, u64, u64, Option<[u64; 7]>, Option<(u64, [u64; 7])>, u64);
+
 /// One line of PoseDump: the pose, every angle as its bits.
-fn parse_dump_line(l: &str) -> Option<(u64, u64, u64, Option<[u64; 7]>, Option<(u64, [u64; 7])>, u64)> {
+fn parse_dump_line(l: &str) -> Option<DumpedPose> {
     let f: Vec<&str> = l.split(' ').collect();
     if f.len() != 7 {
         return None;
@@ -79,7 +82,14 @@ fn parse_dump_line(l: &str) -> Option<(u64, u64, u64, Option<[u64; 7]>, Option<(
         (slot, Some(q)) => Some((slot.parse().ok()?, q)),
         _ => return None,
     };
-    Some((u64::from_str_radix(f[0], 16).ok()?, f[1].parse().ok()?, f[2].parse().ok()?, angles(f[3])?, ghost, f[6].parse().ok()?))
+    Some((
+        u64::from_str_radix(f[0], 16).ok()?,
+        f[1].parse().ok()?,
+        f[2].parse().ok()?,
+        angles(f[3])?,
+        ghost,
+        f[6].parse().ok()?,
+    ))
 }
 
 #[test]
@@ -114,7 +124,8 @@ fn the_unity_packages_csharp_receiver_decodes_every_pose_the_twin_sent_bit_for_b
     }
     let got: Vec<_> = got.into_iter().filter_map(|(_, p)| p).collect();
     let sent = reference.poses();
-    let by_key: HashMap<(u64, u64, u64), &Pose> = sent.iter().map(|p| ((p.session_id, p.slot, p.twin_time_ns), p)).collect();
+    let by_key: HashMap<(u64, u64, u64), &Pose> =
+        sent.iter().map(|p| ((p.session_id, p.slot, p.twin_time_ns), p)).collect();
     assert!(got.len() >= 500, "the C# receiver decoded only {} poses in 10 s", got.len());
     let (mut with_shown, mut with_ghost) = (0, 0);
     for (session, slot, twin_ns, shown, ghost, samples) in &got {
@@ -131,7 +142,12 @@ fn the_unity_packages_csharp_receiver_decodes_every_pose_the_twin_sent_bit_for_b
     // and none of what the twin sent while it listened is missing
     let (t0, t1) = (got.iter().map(|g| g.2).min().unwrap_or(0), got.iter().map(|g| g.2).max().unwrap_or(0));
     let window = sent.iter().filter(|p| (t0..=t1).contains(&p.twin_time_ns)).count();
-    assert_eq!(got.len(), window, "the twin sent {window} poses while the C# receiver listened, it decoded {}", got.len());
+    assert_eq!(
+        got.len(),
+        window,
+        "the twin sent {window} poses while the C# receiver listened, it decoded {}",
+        got.len()
+    );
     println!("C# receiver: {} poses decoded bit for bit, {summary}", got.len());
 }
 
@@ -154,7 +170,8 @@ fn the_twins_page_follows_the_twins_stream_in_a_real_browser() {
     let reference = Viewer::listen(a.viewer);
     let mut s = Session::start(&file, &dir);
     let rt = {
-        let s2 = Session { twin: None, proxy: None, device: None, agent: None, file: s.file.clone(), dir: s.dir.clone() };
+        let s2 =
+            Session { twin: None, proxy: None, device: None, agent: None, file: s.file.clone(), dir: s.dir.clone() };
         std::thread::spawn(move || s2.run_rt_core())
     };
     // the page opens once the arm's session is under way
@@ -173,7 +190,8 @@ fn the_twins_page_follows_the_twins_stream_in_a_real_browser() {
     let _ = rt.join();
     s.stop();
 
-    let page: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).expect("page.json")).expect("json");
+    let page: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("page.json")).expect("json");
     assert_eq!(page["problems"], serde_json::json!([]), "the page reported errors");
     assert_eq!(page["webgl"], true, "the browser has no WebGL");
     let history = page["history"].as_array().expect("history");
@@ -312,7 +330,8 @@ fn a_foxglove_client_receives_every_channel_of_the_recording_live() {
 
     let s = Session::start(&file, &dir);
     let rt = {
-        let s2 = Session { twin: None, proxy: None, device: None, agent: None, file: s.file.clone(), dir: s.dir.clone() };
+        let s2 =
+            Session { twin: None, proxy: None, device: None, agent: None, file: s.file.clone(), dir: s.dir.clone() };
         std::thread::spawn(move || s2.run_rt_core())
     };
     let mut live: BTreeMap<String, Vec<Vec<u8>>> = BTreeMap::new();

@@ -519,6 +519,11 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
         });
         let web = crate::web::start(addr, page_log)?;
         log(&format!("the twin's page: http://{}/", web.addr));
+        if !addr.ip().is_loopback() {
+            log(&format!(
+                "warning: the twin's page is served on {addr}, not loopback: anyone who can reach it sees the twin (it is not authenticated)"
+            ));
+        }
         ep.attach_web(web.tap.clone());
     }
     if let Ok(a) = ep.local_addr() {

@@ -437,11 +437,11 @@ mod tests {
         }
     }
 
-    #[test]
-    fn every_body_round_trips() {
+    /// One real body of every type.
+    pub(crate) fn examples() -> Vec<Body> {
         let mut arrived = [0u64; 16];
         arrived[0] = 0b101;
-        let bodies = vec![
+        vec![
             Body::Hello(Hello {
                 device_nonce: [7; 32],
                 device_time_ns: 9,
@@ -493,8 +493,12 @@ mod tests {
             }),
             Body::ReportRequest(ReportRequest { from_segment_id: 3, count: 9 }),
             Body::Close(Close { reason: 1 }),
-        ];
-        for b in bodies {
+        ]
+    }
+
+    #[test]
+    fn every_body_round_trips() {
+        for b in examples() {
             let bytes = b.encode();
             assert_eq!(Body::decode(b.kind(), &bytes), Ok(b.clone()), "{:?}", b.kind());
             // every truncation is refused, never a panic
@@ -537,5 +541,47 @@ mod tests {
         assert!(super::super::HEADER_LEN + 9 + r.encoded_len() + super::super::TAG_LEN <= super::super::MAX_DATAGRAM);
         let f = Body::Feedback(Feedback { as_of_slot: 0, reports: vec![r] });
         assert_eq!(Body::decode(MsgType::Feedback, &f.encode()), Ok(f));
+    }
+
+    /// The fuzzers' seeds of the wire (`fuzz/seeds/`): one real body of every type, as the
+    /// `wire_datagram` target reads them (type byte, then the body), and a session of samples
+    /// as the `twin_endpoint` target reads them. `TWINSYNC_WRITE_FUZZ_SEEDS=1` writes them; without
+    /// it, the committed seeds must still be these messages.
+    #[test]
+    fn the_fuzz_seeds_are_real_messages() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds");
+        let mut seeds: Vec<(String, Vec<u8>)> = examples()
+            .iter()
+            .map(|b| {
+                let mut d = vec![b.kind() as u8];
+                d.extend(b.encode());
+                (format!("wire_datagram/{:?}", b.kind()).to_lowercase(), d)
+            })
+            .collect();
+        // a segment of W = 70, n = 2 at slots 1234 and 1269, then a report request and a close
+        let mut records = Vec::new();
+        for (index, dt) in [(0u16, 0u8), (1, 35)] {
+            let s = Body::Sample(Sample { index, slot: 1234 + u64::from(index) * 35, ..sample() }).encode();
+            records.extend([MsgType::Sample as u8, dt, s.len() as u8]);
+            records.extend(s);
+        }
+        for b in
+            [Body::ReportRequest(ReportRequest { from_segment_id: 17, count: 1 }), Body::Close(Close { reason: 1 })]
+        {
+            let e = b.encode();
+            records.extend([b.kind() as u8, 60, e.len() as u8]);
+            records.extend(e);
+        }
+        seeds.push(("twin_endpoint/segment".into(), records));
+        for (name, bytes) in seeds {
+            let path = root.join(&name);
+            if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
+                std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
+                std::fs::write(&path, &bytes).expect("write a seed");
+            }
+            let committed = std::fs::read(&path)
+                .unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
+            assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
+        }
     }
 }

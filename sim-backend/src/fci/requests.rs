@@ -96,6 +96,30 @@ fn set<const N: usize>(
     reply(kind, id, wire::setter_status::SUCCESS)
 }
 
+/// What the next request of a connection's byte stream is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Framed {
+    /// Not all of it has arrived.
+    Incomplete,
+    /// A size no request has: the connection is closed (a protocol error).
+    Bad,
+    /// One whole request (its header and all its bytes, header included), taken off the stream.
+    Request(Header, Vec<u8>),
+}
+
+/// Takes the next whole request off `inbox` (what a client sent on the TCP connection).
+pub fn next_request(inbox: &mut Vec<u8>) -> Framed {
+    let Some(h) = Header::parse(inbox) else { return Framed::Incomplete };
+    let size = h.size as usize;
+    if !(wire::HEADER_BYTES..=4096).contains(&size) {
+        return Framed::Bad;
+    }
+    if inbox.len() < size {
+        return Framed::Incomplete;
+    }
+    Framed::Request(h, inbox.drain(..size).collect())
+}
+
 /// Robot-side state the requests act on.
 #[derive(Debug)]
 pub struct Robot<'a> {
@@ -321,5 +345,46 @@ mod tests {
         );
         // a message whose size does not match its command closes the connection
         assert_eq!(f.send(CommandKind::SetCollisionBehavior, 4, &[0; 8]).effect, Effect::Close);
+    }
+
+    /// Writes (`TWINSYNC_WRITE_FUZZ_SEEDS=1`) or checks a fuzzer's seed in `fuzz/seeds/`.
+    fn fuzz_seed(name: &str, bytes: &[u8]) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds").join(name);
+        if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
+            std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
+            std::fs::write(&path, bytes).expect("write a seed");
+        }
+        let committed =
+            std::fs::read(&path).unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
+        assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
+    }
+
+    /// The `fci_requests` fuzzer's seed: what libfranka sends on connecting and starting a joint
+    /// motion (Connect, SetCollisionBehavior, SetJointImpedance, Move, StopMove), one TCP stream.
+    #[test]
+    fn the_fuzz_seed_is_a_real_client_stream() {
+        let joint_move = [0u32.to_le_bytes(), 0u32.to_le_bytes()].concat();
+        let stream: Vec<u8> = [
+            request(CommandKind::Connect, 1, &[5, 0, 0x39, 0x30]).1,
+            request(CommandKind::SetCollisionBehavior, 2, &f64_body(&[20.0; 52])).1,
+            request(CommandKind::SetJointImpedance, 3, &f64_body(&[3000.0; 7])).1,
+            request(CommandKind::Move, 4, &[joint_move, vec![0; 48]].concat()).1,
+            request(CommandKind::StopMove, 5, &[]).1,
+        ]
+        .concat();
+        let mut f = Fixture::new();
+        let mut inbox = stream.clone();
+        while let Framed::Request(h, m) = next_request(&mut inbox) {
+            let mut r = Robot {
+                arm: &mut f.arm,
+                motion: &mut f.motion,
+                settings: &mut f.settings,
+                version: wire::VERSION,
+                connected: &mut f.connected,
+            };
+            assert_ne!(handle(&mut r, &h, &m).effect, Effect::Close, "request {} of the seed", h.command_id);
+        }
+        assert!(inbox.is_empty());
+        fuzz_seed("fci_requests/connect-and-move", &stream);
     }
 }

@@ -8,7 +8,7 @@
 //! the host (the robot's clock slips instead): a real arm does not stall.
 
 use super::requests::{self, Effect, Generator, Motion, RobotSettings};
-use super::wire::{self, Header, RobotCommand, WireState};
+use super::wire::{self, RobotCommand, WireState};
 use crate::clock::{Pacer, Pacing};
 use crate::kinematics::{array_to_pose, forward, pose_to_array};
 use crate::world::{Command, SimConfig, SimPanda};
@@ -444,17 +444,15 @@ impl Robot {
             }
         }
         while let Some(c) = self.conn.as_mut() {
-            let Some(h) = Header::parse(&c.inbox) else { break };
-            let size = h.size as usize;
-            if !(wire::HEADER_BYTES..=4096).contains(&size) {
-                self.stats.protocol_errors += 1;
-                self.close();
-                return;
-            }
-            if c.inbox.len() < size {
-                break;
-            }
-            let msg: Vec<u8> = c.inbox.drain(..size).collect();
+            let (h, msg) = match requests::next_request(&mut c.inbox) {
+                requests::Framed::Incomplete => break,
+                requests::Framed::Bad => {
+                    self.stats.protocol_errors += 1;
+                    self.close();
+                    return;
+                }
+                requests::Framed::Request(h, msg) => (h, msg),
+            };
             let peer = c.peer;
             if self.ignore_requests {
                 continue;

@@ -281,7 +281,10 @@ fn handshake(sock: &UdpSocket, twin: SocketAddr, id: u64) -> Option<bridge::cryp
 
 /// The viewers of the viewers' cost: two pose-stream listeners and a page client, each reading
 /// until `stop`; returns their threads (poses or messages received).
-fn attach_viewers(port: u16, stop: &Arc<AtomicBool>) -> (TwinSettings, bridge::web::PoseTap, Vec<std::thread::JoinHandle<u64>>) {
+fn attach_viewers(
+    port: u16,
+    stop: &Arc<AtomicBool>,
+) -> (TwinSettings, bridge::web::PoseTap, Vec<std::thread::JoinHandle<u64>>) {
     let listen: SocketAddr = ([127, 0, 0, 1], port).into();
     let mut s = twin_settings(listen);
     let mut threads = Vec::new();
@@ -457,12 +460,20 @@ fn main() -> anyhow::Result<()> {
     };
     let median = |mut v: Vec<f64>| -> f64 {
         v.sort_by(f64::total_cmp);
-        if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
+        if v.is_empty() {
+            f64::NAN
+        } else {
+            v[v.len() / 2]
+        }
     };
-    let (p99_none, p99_three) =
-        (median(pooled(&none_rounds, "read_to_feedback_us", "p99")), median(pooled(&three_rounds, "read_to_feedback_us", "p99")));
-    let (p50_none, p50_three) =
-        (median(pooled(&none_rounds, "read_to_feedback_us", "p50")), median(pooled(&three_rounds, "read_to_feedback_us", "p50")));
+    let (p99_none, p99_three) = (
+        median(pooled(&none_rounds, "read_to_feedback_us", "p99")),
+        median(pooled(&three_rounds, "read_to_feedback_us", "p99")),
+    );
+    let (p50_none, p50_three) = (
+        median(pooled(&none_rounds, "read_to_feedback_us", "p50")),
+        median(pooled(&three_rounds, "read_to_feedback_us", "p50")),
+    );
     println!(
         "viewers' cost, {viewer_sessions} sessions: read -> feedback p50 {p50_none:.1} us vs {p50_three:.1} us, p99 {p99_none:.1} us vs {p99_three:.1} us (none vs three; median of {} rounds), p99 ratio {:.2}",
         a.viewer_rounds,

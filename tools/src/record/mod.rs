@@ -229,6 +229,13 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         let l = live::FoxgloveLive::start(addr, &description)?;
         let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
         println!("foxglove live: ws://{host}:{} (open it in the Foxglove app: Open connection)", l.port());
+        if !matches!(host.trim_start_matches('[').trim_end_matches(']').parse::<std::net::IpAddr>(), Ok(ip) if ip.is_loopback())
+            && host != "localhost"
+        {
+            println!(
+                "warning: Foxglove live is served on {addr}, not loopback: anyone who can reach it sees the session"
+            );
+        }
         rec.live = Some(l);
     }
     rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &description)?;
