@@ -51,11 +51,46 @@ pub fn load_recording(path: &Path) -> Result<(JointReplay, RecordingReport), Str
     recording_from_bytes(&data, path)
 }
 
+/// The largest record, or chunk once decompressed, a recording may hold: ours are a few MB at
+/// most (a chunk is half a second). A file claiming more is corrupt, and believing it would make
+/// the `mcap` reader reserve what it claims up front (a fuzzed file asked for 3.4e18 bytes).
+pub const MAX_RECORD_BYTES: usize = 256 << 20;
+
+/// Reads the whole file once with every record's and chunk's stated length held to
+/// [`MAX_RECORD_BYTES`] (inside chunks too), before a reader without that limit decompresses it:
+/// a corrupt or hostile file is refused with an error instead of aborting the process. A file
+/// cut short is not refused here (its readable part is still read).
+pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
+    use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
+    let mut r = LinearReader::new_with_options(
+        LinearReaderOptions::default().with_skip_end_magic(true).with_record_length_limit(MAX_RECORD_BYTES),
+    );
+    let mut pos = 0usize;
+    while let Some(event) = r.next_event() {
+        match event {
+            Ok(LinearReadEvent::ReadRequest(n)) => {
+                let take = n.min(data.len() - pos);
+                r.insert(take).copy_from_slice(&data[pos..pos + take]);
+                r.notify_read(take);
+                pos += take;
+            }
+            Ok(LinearReadEvent::Record { .. }) => {}
+            Err(e @ (mcap::McapError::RecordTooLarge { .. } | mcap::McapError::ChunkTooLarge(_))) => {
+                return Err(format!("{} is corrupt: {e} (at most {MAX_RECORD_BYTES} bytes)", path.display()));
+            }
+            // a cut, or damage a reader reports as it reaches it
+            Err(_) => break,
+        }
+    }
+    Ok(())
+}
+
 /// [`load_recording`] of a recording's bytes; `path` only names them in errors.
 pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, RecordingReport), String> {
     if !data.starts_with(mcap::MAGIC) {
         return Err(format!("{} is not an MCAP recording (no MCAP magic at its start)", path.display()));
     }
+    check_chunk_sizes(data, path)?;
     let stream = mcap::MessageStream::new_with_options(data, mcap::read::Options::IgnoreEndMagic.into())
         .map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
     let mut report = RecordingReport::default();

@@ -49,9 +49,17 @@ pub enum SampleVerdict {
     Duplicate,
     /// Its segment is already closed.
     AlreadyClosed,
-    /// It contradicts an earlier sample of its segment (another plan), or its index is not below n.
+    /// It contradicts an earlier sample of its segment (another plan), its index is not below n,
+    /// or its segment is more than [`MAX_SEGMENTS_AHEAD`] past the next one to close.
     Inconsistent,
 }
+
+/// How far past the next segment to close a sample's segment may be. Every segment in between
+/// is closed empty when it arrives, so a segment id from far ahead (a corrupt or hostile device:
+/// the fuzzer's 0x46000000) would mean billions of closes; a real device gets this far ahead only
+/// through an outage longer than a twin keeps a silent session (16 s at one segment per slot,
+/// against the 5 s time-out).
+pub const MAX_SEGMENTS_AHEAD: u64 = 16_384;
 
 /// A closed segment, for the twin.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,7 +93,7 @@ impl Pending {
             segment,
             samples: vec![None; segment.plan.samples_per_segment as usize],
             count: 0,
-            deadline: last + d_max,
+            deadline: last.saturating_add(d_max),
             complete_at: None,
         }
     }
@@ -128,7 +136,7 @@ impl SegmentAssembler {
 
     /// Makes a segment known before any of its samples (the offline environment).
     pub fn register(&mut self, segment: Segment) {
-        if segment.index >= self.next_id {
+        if segment.index >= self.next_id && segment.index - self.next_id <= MAX_SEGMENTS_AHEAD {
             let d = self.d_max_slots;
             self.pending.entry(segment.index).or_insert_with(|| Pending::new(segment, d));
         }
@@ -139,7 +147,7 @@ impl SegmentAssembler {
         if meta.segment_id < self.next_id {
             return SampleVerdict::AlreadyClosed;
         }
-        if meta.index >= meta.plan.samples_per_segment {
+        if meta.index >= meta.plan.samples_per_segment || meta.segment_id - self.next_id > MAX_SEGMENTS_AHEAD {
             return SampleVerdict::Inconsistent;
         }
         let d = self.d_max_slots;
@@ -261,5 +269,24 @@ mod tests {
         assert_eq!(a.on_sample(meta(0, 0, 20, 2, 1), [0.0; JOINTS], 2), SampleVerdict::Inconsistent);
         assert_eq!(a.on_sample(meta(0, 0, 10, 2, 2), [0.0; JOINTS], 2), SampleVerdict::Inconsistent);
         assert_eq!(a.on_sample(meta(0, 1, 10, 2, 1), [0.0; JOINTS], 2), SampleVerdict::Inconsistent);
+    }
+
+    /// The fuzzer's `twin_endpoint` find: a segment id far ahead used to close every segment in
+    /// between (billions) and run the twin out of memory.
+    #[test]
+    fn a_segment_from_far_ahead_is_refused_not_closed_up_to() {
+        let mut a = SegmentAssembler::new(50, 17);
+        let far = meta(17 + MAX_SEGMENTS_AHEAD + 1, 1000, 70, 2, 0);
+        assert_eq!(a.on_sample(far, [0.0; 7], 1000), SampleVerdict::Inconsistent);
+        assert_eq!(a.pending(), 0);
+        // as far as a long outage reaches is still taken, and closes what it skipped, in order
+        let near = meta(17 + MAX_SEGMENTS_AHEAD, 1000, 70, 2, 0);
+        assert_eq!(a.on_sample(near, [0.0; 7], 1000), SampleVerdict::Accepted);
+        let mut closes = 0u64;
+        while let Some(c) = a.due(2000, 0) {
+            closes += 1;
+            assert_eq!(c.known, c.segment.index == 17 + MAX_SEGMENTS_AHEAD);
+        }
+        assert_eq!(closes, MAX_SEGMENTS_AHEAD + 1);
     }
 }

@@ -190,6 +190,11 @@ pub struct Close {
     pub reason: u8,
 }
 
+/// The latest slot a sample may name: 2^62 ms of robot time (146 million years of a monotonic
+/// clock in milliseconds), so that every slot a segment plans, plus D_max, stays far from
+/// overflowing.
+pub const MAX_SLOT: u64 = 1 << 62;
+
 /// A message body.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Body {
@@ -323,6 +328,9 @@ impl Body {
                 let offset = u64::from(s.w / s.n) * u64::from(s.index);
                 if offset > s.slot {
                     return Err(Malformed("sample before slot 0"));
+                }
+                if s.slot > MAX_SLOT {
+                    return Err(Malformed("slot beyond any robot clock"));
                 }
                 Body::Sample(s)
             }
@@ -521,6 +529,8 @@ mod tests {
             (Sample { d_max_us: 0, ..sample() }, "D_max"),
             (Sample { q: [f32::NAN; JOINTS], ..sample() }, "finite"),
             (Sample { slot: 10, ..sample() }, "before slot 0"),
+            // the fuzzer's: a slot near u64::MAX overflowed the segment's deadline at the twin
+            (Sample { slot: u64::MAX - 3, ..sample() }, "beyond any robot clock"),
         ] {
             let e = Body::decode(MsgType::Sample, &Body::Sample(f).encode()).expect_err(why);
             assert!(e.0.contains(why), "{why}: {e:?}");

@@ -48,6 +48,7 @@ pub fn recover(input: &Path, output: &Path) -> anyhow::Result<Recovered> {
         .profile("")
         .library(concat!("twinsync-recover ", env!("CARGO_PKG_VERSION")))
         .create(std::io::BufWriter::new(file))?;
+    rt_core::recording_source::check_chunk_sizes(&data, input).map_err(anyhow::Error::msg)?;
     let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())
         .context("cannot start reading")?;
     for m in stream {

@@ -1,0 +1,31 @@
+//! The simulated arm's FCI server on what a client sends it: the TCP byte stream cut into
+//! requests (`next_request`) and handled one by one against a simulated Panda, as the server does;
+//! and the UDP command datagram (`RobotCommand::parse`). Nothing may panic.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+use sim_backend::fci::requests::{handle, next_request, Effect, Framed, Robot, RobotSettings};
+use sim_backend::fci::wire::{RobotCommand, VERSION};
+use sim_backend::world::{SimConfig, SimPanda};
+
+fuzz_target!(|data: &[u8]| {
+    let _ = RobotCommand::parse(data);
+    let mut arm = SimPanda::new(SimConfig::default());
+    let (mut motion, mut settings, mut connected) = (None, RobotSettings::default(), false);
+    let mut inbox = data.to_vec();
+    loop {
+        let (h, msg) = match next_request(&mut inbox) {
+            Framed::Request(h, m) => (h, m),
+            Framed::Incomplete | Framed::Bad => break,
+        };
+        let mut robot = Robot {
+            arm: &mut arm,
+            motion: &mut motion,
+            settings: &mut settings,
+            version: VERSION,
+            connected: &mut connected,
+        };
+        if handle(&mut robot, &h, &msg).effect == Effect::Close {
+            break;
+        }
+    }
+});

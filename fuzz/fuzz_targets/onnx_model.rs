@@ -1,0 +1,13 @@
+//! An ONNX file as the live agent (its actor) and the twin (its MLP predictor) load it: any
+//! bytes, written to a file in /dev/shm as the loaders read files. Nothing may panic.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let path = std::env::temp_dir().join(format!("twinsync-fuzz-{}.onnx", std::process::id()));
+    if std::fs::write(&path, data).is_err() {
+        return;
+    }
+    let _ = agent::policy::onnx_actor::OnnxActor::load(&path);
+    let _ = agent::codesign::onnx_predictor::OnnxPredictor::load(&path);
+});

@@ -1,0 +1,28 @@
+//! Inputs the fuzzers (fuzz/, tools/fuzz/run.sh) found that broke a decoder, each kept as the
+//! test named for what it found. The files are the fuzzer's own (minimised) inputs.
+
+use std::path::Path;
+
+fn data(name: &str) -> Vec<u8> {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name);
+    std::fs::read(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// `mcap_replay`: a chunk whose header claims 3.4e18 bytes uncompressed made the `mcap`
+/// reader reserve that much up front and the process abort (no panic to catch). `--source mcap`
+/// (and `twinsync profile` and `recover`) now refuse the file with an error.
+#[test]
+fn fuzz_mcap_chunk_claims_exabytes_is_refused_not_aborting() {
+    let bytes = data("fuzz-mcap-chunk-claims-exabytes.mcap");
+    let err = rt_core::recording_source::recording_from_bytes(&bytes, Path::new("fuzzed.mcap"))
+        .expect_err("a chunk claiming exabytes is refused");
+    assert!(err.contains("is corrupt") && err.contains("at most"), "{err}");
+}
+
+/// The same check passes every chunk of a real recording: the fuzzer's seed, a demo cut short.
+#[test]
+fn a_real_recording_passes_the_chunk_check() {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds/mcap_replay/demo-cut.mcap");
+    let bytes = std::fs::read(&p).expect("the seed recording");
+    rt_core::recording_source::check_chunk_sizes(&bytes, &p).expect("a real recording's chunks");
+}

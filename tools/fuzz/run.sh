@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing of every decoder of outside input: cargo-fuzz (libFuzzer) on the
+# machine's stable toolchain (RUSTC_BOOTSTRAP=1 lets it take the sanitizer flags).
+#
+#   tools/fuzz/run.sh smoke [SECONDS]     every target: replay its corpus, then SECONDS of fuzzing (CI)
+#   tools/fuzz/run.sh long TARGET RUNS    one target for RUNS executions; its figures to docs/data/fuzz/
+#
+# Corpora grow in fuzz/corpus/TARGET (not committed); seeds are in fuzz/seeds/TARGET; a crash
+# is written to fuzz/artifacts/TARGET and makes the run fail.
+set -euo pipefail
+cd "$(dirname "$0")/../../fuzz"
+export RUSTC_BOOTSTRAP=1
+TARGETS=(wire_datagram twin_endpoint operator_stream pose_stream fci_requests session_toml trajectory_csv mcap_replay onnx_model)
+max_len() {
+    case "$1" in
+        mcap_replay) echo 65536 ;;
+        onnx_model) echo 262144 ;;
+        *) echo 4096 ;;
+    esac
+}
+build() {
+    # address sanitizer off: the code fuzzed is safe Rust (the unsafe is in socket and clock calls
+    # the targets do not reach with their input); debug assertions on, so an overflow is a crash
+    cargo fuzz build --sanitizer none --debug-assertions "$@"
+}
+run_one() {
+    local t="$1"; shift
+    mkdir -p "corpus/$t" "artifacts/$t"
+    "target/x86_64-unknown-linux-gnu/release/$t" "corpus/$t" "seeds/$t" \
+        -artifact_prefix="artifacts/$t/" -max_len="$(max_len "$t")" -rss_limit_mb=2048 -timeout=10 "$@"
+}
+case "${1:-smoke}" in
+    smoke)
+        secs="${2:-10}"
+        build
+        for t in "${TARGETS[@]}"; do
+            echo "== fuzz $t: the corpus, then ${secs} s"
+            run_one "$t" -runs=0
+            run_one "$t" -max_total_time="$secs" -print_final_stats=1 2>&1 | grep -E "^#[0-9]+ +DONE|stat::|ERROR|panicked|SUMMARY" || true
+            found=$(find "artifacts/$t" -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' \) | head -1)
+            if [ -n "$found" ]; then
+                echo "fuzz $t found a crash: $found (reproduce: fuzz/target/x86_64-unknown-linux-gnu/release/$t $found)"; exit 1
+            fi
+        done
+        ;;
+    long)
+        t="$2"; runs="$3"
+        build "$t"
+        mkdir -p ../docs/data/fuzz
+        log="$(mktemp)"
+        start=$(date +%s)
+        set +e
+        run_one "$t" -runs="$runs" -print_final_stats=1 > "$log" 2>&1
+        rc=$?
+        set -e
+        secs=$(( $(date +%s) - start ))
+        python3 - "$t" "$runs" "$rc" "$secs" "$log" <<'PY' > "../docs/data/fuzz/$2.json"
+import json, re, sys
+t, runs, rc, secs, log = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+text = open(log, errors="replace").read()
+stats = dict(re.findall(r"stat::(\w+):\s+(\d+)", text))
+done = re.findall(r"#(\d+)\s+DONE\s+cov: (\d+) ft: (\d+) corp: (\d+)", text)
+last = done[-1] if done else (None, None, None, None)
+print(json.dumps({
+    "target": t, "engine": "libFuzzer via cargo-fuzz (RUSTC_BOOTSTRAP=1, sanitizer none, debug assertions)",
+    "runs_asked": runs, "executions": int(stats.get("number_of_executed_units", last[0] or 0)),
+    "coverage_edges": int(last[1]) if last[1] else None, "features": int(last[2]) if last[2] else None,
+    "corpus": int(last[3]) if last[3] else None, "seconds": secs,
+    "execs_per_s": int(stats.get("average_exec_per_sec", 0)), "peak_rss_mb": int(stats.get("peak_rss_mb", 0)),
+    "crashes": 0 if rc == 0 else 1, "exit": rc,
+}, indent=2))
+PY
+        cat "../docs/data/fuzz/$t.json"
+        [ "$rc" -eq 0 ] || { echo "fuzz $t: crash, see fuzz/artifacts/$t"; tail -40 "$log"; exit 1; }
+        ;;
+    *) echo "usage: tools/fuzz/run.sh smoke [SECONDS] | long TARGET RUNS"; exit 2 ;;
+esac
