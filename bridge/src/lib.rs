@@ -22,3 +22,20 @@ pub mod twin;
 pub mod viewer;
 pub mod web;
 pub mod wire;
+
+/// The fuzzers' seeds in `fuzz/seeds/` (tests): `TWINSYNC_WRITE_FUZZ_SEEDS=1` writes them, and
+/// without it the committed seed must still be the message it stands for.
+#[cfg(test)]
+pub(crate) mod fuzz_seeds {
+    /// Writes or checks the seed `name` (`target/file`).
+    pub(crate) fn check(name: &str, bytes: &[u8]) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds").join(name);
+        if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
+            std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
+            std::fs::write(&path, bytes).expect("write a seed");
+        }
+        let committed =
+            std::fs::read(&path).unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
+        assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
+    }
+}

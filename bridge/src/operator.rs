@@ -235,23 +235,11 @@ mod tests {
         assert_eq!(rx.drops.get(DropReason::BadTag), 2);
     }
 
-    /// Writes (`TWINSYNC_WRITE_FUZZ_SEEDS=1`) or checks a fuzzer's seed in `fuzz/seeds/`.
-    fn fuzz_seed(name: &str, bytes: &[u8]) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds").join(name);
-        if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
-            std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
-            std::fs::write(&path, bytes).expect("write a seed");
-        }
-        let committed =
-            std::fs::read(&path).unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
-        assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
-    }
-
     /// The `operator_stream` fuzzer's seed: a pose's plaintext (the target seals it).
     #[test]
     fn the_fuzz_seed_is_a_real_pose() {
         let p = pose().encode();
         assert_eq!(OperatorPose::decode(&p), Some(pose()));
-        fuzz_seed("operator_stream/pose", &p);
+        crate::fuzz_seeds::check("operator_stream/pose", &p);
     }
 }

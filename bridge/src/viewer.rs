@@ -113,18 +113,6 @@ mod tests {
         assert_eq!(Pose::decode(&none.encode()), Some(none));
     }
 
-    /// Writes (`TWINSYNC_WRITE_FUZZ_SEEDS=1`) or checks a fuzzer's seed in `fuzz/seeds/`.
-    fn fuzz_seed(name: &str, bytes: &[u8]) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds").join(name);
-        if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
-            std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
-            std::fs::write(&path, bytes).expect("write a seed");
-        }
-        let committed =
-            std::fs::read(&path).unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
-        assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
-    }
-
     /// The `pose_stream` fuzzer's seed: a real pose datagram.
     #[test]
     fn the_fuzz_seed_is_a_real_pose() {
@@ -136,6 +124,6 @@ mod tests {
             ghost: Some((950, [0.3; 7])),
             samples_accepted: 12,
         };
-        fuzz_seed("pose_stream/pose", &p.encode());
+        crate::fuzz_seeds::check("pose_stream/pose", &p.encode());
     }
 }

@@ -559,7 +559,6 @@ mod tests {
     /// it, the committed seeds must still be these messages.
     #[test]
     fn the_fuzz_seeds_are_real_messages() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/seeds");
         let mut seeds: Vec<(String, Vec<u8>)> = examples()
             .iter()
             .map(|b| {
@@ -584,14 +583,7 @@ mod tests {
         }
         seeds.push(("twin_endpoint/segment".into(), records));
         for (name, bytes) in seeds {
-            let path = root.join(&name);
-            if std::env::var_os("TWINSYNC_WRITE_FUZZ_SEEDS").is_some() {
-                std::fs::create_dir_all(path.parent().expect("a folder")).expect("seed folder");
-                std::fs::write(&path, &bytes).expect("write a seed");
-            }
-            let committed = std::fs::read(&path)
-                .unwrap_or_else(|e| panic!("seed {name}: {e} (TWINSYNC_WRITE_FUZZ_SEEDS=1 writes it)"));
-            assert_eq!(committed, bytes, "seed {name} is not the message it stands for");
+            crate::fuzz_seeds::check(&name, &bytes);
         }
     }
 }

@@ -1,0 +1,18 @@
+#!/usr/bin/env python3
+"""The long fuzz runs' table of docs/reliability.md, from docs/data/fuzz/*.json (written by
+`tools/fuzz/run.sh long TARGET RUNS`). Run from the repository root."""
+import glob
+import json
+
+ORDER = ["wire_datagram", "twin_endpoint", "operator_stream", "pose_stream", "fci_requests",
+         "session_toml", "trajectory_csv", "mcap_replay", "onnx_model"]
+rows = {json.load(open(p))["target"]: json.load(open(p)) for p in glob.glob("docs/data/fuzz/*.json")}
+print("| target | executions | asked | edges covered | features | corpus | exec/s | seconds | crashes |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+for t in ORDER:
+    r = rows.get(t)
+    if r is None:
+        print(f"| `{t}` | not run long | | | | | | | |")
+        continue
+    print(f"| `{t}` | {r['executions']:,} | {r['runs_asked']:,} | {r['coverage_edges'] or '–'} | {r['features'] or '–'} "
+          f"| {r['corpus'] or '–'} | {r['execs_per_s']:,} | {r['seconds']} | {r['crashes']} |")
