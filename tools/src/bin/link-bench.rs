@@ -11,6 +11,9 @@
 //! 4. **Viewers' cost**: 8 such sessions, the twin's read-to-feedback latency with three viewers
 //!    attached (two pose-stream listeners, as Unity and the recorder, and the twin's page with a
 //!    WebSocket client, as a browser) against none, alternated in rounds.
+//! 5. **A flood**: the same 8 sessions while a sender without the key floods the twin with junk,
+//!    well-formed but unauthenticated samples and forged handshakes (50,000 datagrams a second by
+//!    default), against no flood, alternated; the sessions' p99 and the process's memory.
 
 use bridge::crypto::{Direction, Psk};
 use bridge::device::link::{now_ns, DMax, DeviceLink, LinkConfig, Phase};
@@ -42,6 +45,15 @@ struct Args {
     /// Rounds of the viewers' cost (none, then three viewers, alternated).
     #[arg(long, default_value_t = 4)]
     viewer_rounds: u32,
+    /// Rounds of the flood (none, then the flood, alternated).
+    #[arg(long, default_value_t = 4)]
+    flood_rounds: u32,
+    /// Datagrams a second of the flood.
+    #[arg(long, default_value_t = 50_000)]
+    flood_rate: u64,
+    /// Run only the flood (5.) and write only it to --json.
+    #[arg(long)]
+    flood_only: bool,
     /// Write the results here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
@@ -324,14 +336,92 @@ fn attach_viewers(
 }
 
 fn capacity(sessions: usize, seconds: u64, port: u16) -> serde_json::Value {
-    capacity_with(sessions, seconds, port, false)
+    capacity_with(sessions, seconds, port, Beside::Nothing)
 }
 
-fn capacity_with(sessions: usize, seconds: u64, port: u16, viewers: bool) -> serde_json::Value {
+/// What runs beside the sessions of a capacity round.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Beside {
+    Nothing,
+    /// Three viewers.
+    Viewers,
+    /// A flood of this many datagrams a second from a sender without the key.
+    Flood(u64),
+}
+
+/// The process's resident memory, kB.
+fn rss_kb() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
+        })
+        .unwrap_or(0)
+}
+
+/// Floods `twin` until `stop`, `rate` datagrams a second in 1 ms batches, cycling through junk
+/// of any length, well-formed samples under no key (a session id of a real session among them)
+/// and handshakes sealed under another key; returns how many it sent.
+fn flood(twin: SocketAddr, rate: u64, real_ids: Vec<u64>, stop: Arc<AtomicBool>) -> std::thread::JoinHandle<u64> {
+    std::thread::spawn(move || {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0xf100d);
+        let socks: Vec<UdpSocket> = (0..16).filter_map(|_| UdpSocket::bind("127.0.0.1:0").ok()).collect();
+        let wrong = Psk::from_bytes([0xa5; 32]).handshake();
+        let per_ms = (rate / 1000).max(1);
+        let (mut sent, mut k) = (0u64, 0u64);
+        let t0 = now_ns();
+        let mut buf = vec![0u8; 1200];
+        while !stop.load(Relaxed) {
+            for _ in 0..per_ms {
+                let d: Vec<u8> = match k % 3 {
+                    0 => {
+                        let len = rng.gen_range(1..1200);
+                        rng.fill(&mut buf[..len]);
+                        buf[..len].to_vec()
+                    }
+                    1 => {
+                        let id = if k % 2 == 0 {
+                            real_ids.get(k as usize % real_ids.len().max(1)).copied().unwrap_or(1)
+                        } else {
+                            rng.gen()
+                        };
+                        let mut d = Header { kind: MsgType::Sample, session_id: id, seq: k }.encode().to_vec();
+                        let mut body = [0u8; 74];
+                        rng.fill(&mut body[..]);
+                        d.extend_from_slice(&body);
+                        d
+                    }
+                    _ => {
+                        let hello = Body::Hello(Hello {
+                            device_nonce: rng.gen(),
+                            device_time_ns: now_ns(),
+                            feedback: FeedbackMode::Report,
+                            redundancy: 4,
+                        });
+                        wrong.seal(&Header { kind: MsgType::Hello, session_id: rng.gen(), seq: 0 }, &hello.encode())
+                    }
+                };
+                if socks[(k % socks.len() as u64) as usize].send_to(&d, twin).is_ok() {
+                    sent += 1;
+                }
+                k += 1;
+            }
+            let due = t0 + (sent / per_ms + 1) * 1_000_000;
+            while now_ns() < due && !stop.load(Relaxed) {
+                std::thread::sleep(Duration::from_micros(100));
+            }
+        }
+        sent
+    })
+}
+
+fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside) -> serde_json::Value {
     let listen: SocketAddr = ([127, 0, 0, 1], port).into();
     let stop = Arc::new(AtomicBool::new(false));
     let viewer_stop = Arc::new(AtomicBool::new(false));
-    let (twin, viewer_threads) = if viewers {
+    let rss_before = rss_kb();
+    let (twin, viewer_threads) = if beside == Beside::Viewers {
         let (s, tap, threads) = attach_viewers(port, &viewer_stop);
         (spawn_twin_with(s, Some(tap), 1, stop.clone()), threads)
     } else {
@@ -348,6 +438,11 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, viewers: bool) -> ser
             Some(Gen { sock, id, keys, seq: 0 })
         })
         .collect();
+    let flood_stop = Arc::new(AtomicBool::new(false));
+    let flooder = match beside {
+        Beside::Flood(rate) => Some(flood(listen, rate, gens.iter().map(|g| g.id).collect(), flood_stop.clone())),
+        _ => None,
+    };
     let n = seconds * 1000;
     let t0 = now_ns();
     let (mut sent, mut behind) = (0u64, 0u64);
@@ -384,7 +479,10 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, viewers: bool) -> ser
             while g.sock.recv(&mut buf).is_ok() {} // the twin's feedback
         }
     }
+    flood_stop.store(true, Relaxed);
+    let flooded = flooder.map(|f| f.join().unwrap_or(0));
     std::thread::sleep(Duration::from_millis(200));
+    let rss_during = rss_kb();
     stop.store(true, Relaxed);
     let (sum, _, _) = twin.join().unwrap_or_else(|_| panic!("twin thread"));
     std::thread::sleep(Duration::from_millis(200));
@@ -402,12 +500,73 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, viewers: bool) -> ser
         "read_to_feedback_us": sum.arrival_to_feedback_us,
         "drops": sum.drops_total,
         "viewers_received": viewer_counts,
+        "flood_sent": flooded,
+        "drops_unattributed": sum.drops_unattributed,
+        "rss_kb": {"before": rss_before, "at_end": rss_during},
     })
+}
+
+/// One quantile of one latency of every round.
+fn pooled(rounds: &[serde_json::Value], key: &str, q: &str) -> Vec<f64> {
+    rounds.iter().filter_map(|c| c[key][q].as_f64()).collect()
+}
+
+/// The median (NaN of none).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v[v.len() / 2]
+    }
+}
+
+/// 5. the flood, alternated with calm rounds.
+fn flood_section(a: &Args, base: u16) -> serde_json::Value {
+    let viewer_sessions = 8;
+    let (mut calm, mut flooded) = (Vec::new(), Vec::new());
+    for r in 0..a.flood_rounds {
+        eprintln!(
+            "link-bench: flood round {}/{}: none, then {} datagrams a second",
+            r + 1,
+            a.flood_rounds,
+            a.flood_rate
+        );
+        let port = base + 80 + 2 * r as u16;
+        calm.push(capacity_with(viewer_sessions, a.capacity_seconds, port, Beside::Nothing));
+        flooded.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, Beside::Flood(a.flood_rate)));
+    }
+    let (s99_calm, s99_flood) = (
+        median(pooled(&calm, "sample_to_feedback_us", "p99")),
+        median(pooled(&flooded, "sample_to_feedback_us", "p99")),
+    );
+    let taken_all = flooded.iter().all(|c| c["samples_accepted"] == c["samples_sent"]);
+    let rss_growth_kb: Vec<i64> = flooded
+        .iter()
+        .map(|c| c["rss_kb"]["at_end"].as_i64().unwrap_or(0) - c["rss_kb"]["before"].as_i64().unwrap_or(0))
+        .collect();
+    println!(
+        "flood of {} datagrams a second, {viewer_sessions} sessions: sample -> feedback p99 {s99_calm:.1} us calm vs {s99_flood:.1} us flooded (ratio {:.2}; median of {} rounds), every sample taken: {taken_all}, memory growth per flooded round {rss_growth_kb:?} kB",
+        a.flood_rate,
+        s99_flood / s99_calm,
+        a.flood_rounds
+    );
+    json!({"sessions": viewer_sessions, "rate_per_s": a.flood_rate, "rounds_calm": calm, "rounds_flooded": flooded,
+        "sample_to_feedback_p99_us": {"calm": s99_calm, "flooded": s99_flood, "ratio": s99_flood / s99_calm},
+        "every_sample_taken": taken_all, "rss_growth_kb": rss_growth_kb,
+        "note": "real sessions' sample sending to its feedback (the socket's queue included) with and without a flood from 16 sockets without the key: a third random junk, a third well-formed samples under no key (real session ids among them), a third handshakes sealed under another key; medians over rounds; memory: the bench process's VmRSS before the round and at its end"})
 }
 
 fn main() -> anyhow::Result<()> {
     let a = Args::parse();
     let base = 47_800 + (std::process::id() % 100) as u16 * 10;
+    if a.flood_only {
+        let f = flood_section(&a, base);
+        if let Some(p) = &a.json {
+            std::fs::write(p, serde_json::to_string_pretty(&json!({"flood": f}))?)?;
+        }
+        return Ok(());
+    }
     // 1. latency, alternated
     let (mut bridge_h, mut one_h, mut raw_h) = (histogram(), histogram(), histogram());
     let (mut accepted, mut offsets) = (0, Vec::new());
@@ -452,20 +611,9 @@ fn main() -> anyhow::Result<()> {
     for r in 0..a.viewer_rounds {
         eprintln!("link-bench: viewers round {}/{}: none, then three", r + 1, a.viewer_rounds);
         let port = base + 70 + 2 * r as u16;
-        none_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port, false));
-        three_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, true));
+        none_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port, Beside::Nothing));
+        three_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, Beside::Viewers));
     }
-    let pooled = |rounds: &[serde_json::Value], key: &str, q: &str| -> Vec<f64> {
-        rounds.iter().filter_map(|c| c[key][q].as_f64()).collect()
-    };
-    let median = |mut v: Vec<f64>| -> f64 {
-        v.sort_by(f64::total_cmp);
-        if v.is_empty() {
-            f64::NAN
-        } else {
-            v[v.len() / 2]
-        }
-    };
     let (p99_none, p99_three) = (
         median(pooled(&none_rounds, "read_to_feedback_us", "p99")),
         median(pooled(&three_rounds, "read_to_feedback_us", "p99")),
@@ -479,6 +627,7 @@ fn main() -> anyhow::Result<()> {
         a.viewer_rounds,
         p99_three / p99_none
     );
+    let flood_json = flood_section(&a, base);
     if let Some(p) = a.json {
         let out = json!({
             "sample_to_twin": {"bridge_one_clock_us": o, "bridge_offset_taken_out_us": b, "probed_offsets_ns": offsets,
@@ -490,6 +639,7 @@ fn main() -> anyhow::Result<()> {
                 "read_to_feedback_p50_us": {"none": p50_none, "three": p50_three},
                 "read_to_feedback_p99_us": {"none": p99_none, "three": p99_three, "ratio": p99_three / p99_none},
                 "note": "the twin's datagram read to the feedback it sent, per round; medians over rounds; three viewers: two pose-stream UDP listeners and the twin's page with one WebSocket client; rounds alternate none / three"},
+            "flood": flood_json,
         });
         std::fs::write(p, serde_json::to_string_pretty(&out)?)?;
     }
