@@ -364,6 +364,9 @@ fn rss_kb() -> u64 {
 /// and handshakes sealed under another key; returns how many it sent.
 fn flood(twin: SocketAddr, rate: u64, real_ids: Vec<u64>, stop: Arc<AtomicBool>) -> std::thread::JoinHandle<u64> {
     std::thread::spawn(move || {
+        // beside the sessions' sender, off the twin's CPU: an attacker elsewhere does not take
+        // the twin's core (on this 2-core machine it has to take the senders')
+        pin(0);
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0xf100d);
         let socks: Vec<UdpSocket> = (0..16).filter_map(|_| UdpSocket::bind("127.0.0.1:0").ok()).collect();
