@@ -35,18 +35,33 @@ fn the_summary_json_has_the_documented_fields() {
 fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
     let out = common::temp_dir("cli-rt").join("s.json");
     let prefix = format!("test-cli-{}", std::process::id());
+    // at the normal scheduler, beside a parallel test run, a VM stall can lose enough commands
+    // for the arm's communication reflex; the session then recovers as deployed sessions do
+    // (`[control] auto-recover`) and still has to publish every frame
     let o = rt_core(&[
         "--duration",
         "1s",
         "--priority",
         "0",
         "--no-mlock",
+        "--auto-recover",
+        "5",
         "--service-prefix",
         &prefix,
         "--json",
         out.to_str().expect("utf8"),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // how it ended, if not well (a CI run once saw it exit 1 with nothing on stderr after 0.9 s)
+    let ended = std::fs::read_to_string(&out).ok().and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
+    assert!(
+        o.status.success(),
+        "{} ({}); stdout: {}; stderr: {}; summary: {:?}",
+        "rt-core failed",
+        o.status,
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr),
+        ended.as_ref().map(|v| (&v["end"], &v["states_lost"], &v["lateness_us"]["max"]))
+    );
     let v = json(&out);
     assert_eq!(v["clock"], "real-time");
     // a VM stall longer than a period drops those cycles' states, as the robot's stream would;
