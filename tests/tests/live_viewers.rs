@@ -174,8 +174,12 @@ fn the_twins_page_follows_the_twins_stream_in_a_real_browser() {
             Session { twin: None, proxy: None, device: None, agent: None, file: s.file.clone(), dir: s.dir.clone() };
         std::thread::spawn(move || s2.run_rt_core())
     };
-    // the page opens once the arm's session is under way
-    std::thread::sleep(std::time::Duration::from_secs(3));
+    // the page opens once the twin shows a pose (the arm's session is under way)
+    let deadline = std::time::Instant::now() + system_tests::DEADLINE;
+    while !reference.poses().iter().any(|p| p.shown.is_some()) {
+        assert!(std::time::Instant::now() < deadline, "the twin showed no pose within {:?}", system_tests::DEADLINE);
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
     let (out, shot) = (dir.join("page.json"), dir.join("twin-page.png"));
     run(
         Command::new("node")

@@ -215,9 +215,10 @@ fn serve(mut s: TcpStream, local: SocketAddr, join: &Sender<Sender<Arc<str>>>, c
     let _ = s.set_read_timeout(Some(Duration::from_secs(5)));
     let _ = s.set_write_timeout(Some(Duration::from_secs(5)));
     let _ = s.set_nodelay(true);
-    // peek until the head is complete, so the WebSocket handshake can read it again
+    // peek until the head is complete, so the WebSocket handshake can read it again; a head
+    // that arrives in pieces gets the read time-out (5 s) to come whole
     let mut head = vec![0u8; MAX_HEAD];
-    let mut seen = 0;
+    let deadline = std::time::Instant::now() + Duration::from_secs(5);
     let end = loop {
         match s.peek(&mut head) {
             Ok(0) | Err(_) => return,
@@ -225,12 +226,12 @@ fn serve(mut s: TcpStream, local: SocketAddr, join: &Sender<Sender<Arc<str>>>, c
                 if let Some(i) = head[..n].windows(4).position(|w| w == b"\r\n\r\n") {
                     break i + 4;
                 }
-                if n == MAX_HEAD || n == seen {
+                if n == MAX_HEAD || std::time::Instant::now() > deadline {
                     // too long, or the client stopped sending part-way
                     c.requests_refused.fetch_add(1, Relaxed);
                     return respond(&mut s, "431 Request Header Fields Too Large", "text/plain", b"");
                 }
-                seen = n;
+                // peek returns at once while the same partial head waits: poll for the rest
                 std::thread::sleep(Duration::from_millis(5));
             }
         }
