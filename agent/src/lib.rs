@@ -15,6 +15,7 @@ pub mod env;
 #[cfg(feature = "train")]
 pub mod eval;
 pub mod live;
+pub mod more_data;
 pub mod onnx;
 pub mod policy;
 #[cfg(feature = "train")]
@@ -23,4 +24,5 @@ pub mod predictor_training;
 pub mod rl;
 #[cfg(feature = "train")]
 pub mod runs;
+pub mod stats;
 pub mod trajectory;
