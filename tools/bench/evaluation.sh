@@ -28,3 +28,5 @@ done
 $A train-predictor --out out/mlp-predictor.onnx --json out/predictors.json > out/predictors.txt
 ./target/release/figures --runs out/full --ablations out/ablations --tradeoff out/full --tradeoff out/tradeoff-l0.01 \
     --tradeoff out/tradeoff-l0.1 --predictors out/predictors.json --out docs/figures
+# does the twin gain from more data (docs/results.md, "The twin and more data")
+tools/bench/n-sweep.sh
