@@ -8,18 +8,24 @@ use crate::codesign::error::tracking_error_deg2;
 use crate::codesign::predict::Predictor;
 use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
-use crate::env::{run_fixed, EnvConfig};
+use crate::env::EnvConfig;
 use crate::policy::deadband::DeadbandSender;
 use std::collections::VecDeque;
 use std::sync::Arc;
 
-/// What a policy achieved over a session.
+/// What a policy achieved over a session. One definition of each metric for every policy: the
+/// load is packets sent over the session's slots, whatever the policy.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Outcome {
-    /// Mean of n/W over segments (deadband: samples sent per slot).
+    /// Packets sent per slot over the session (time-weighted: sum of n over sum of W).
     pub load: f64,
-    /// Mean per-segment error, deg^2 (the paper's (1/N) sum e(k)).
+    /// Mean per-segment error, deg^2 (the paper's (1/N) sum e(k): the constraint's average).
     pub avg_error_deg2: f64,
+    /// Time-weighted error, deg^2: the mean over slots (segments weighted by their length).
+    pub time_avg_error_deg2: f64,
+    /// Bytes a second on the wire, both directions, headers, feedback and heartbeat included
+    /// ([`crate::codesign::wire_cost`]).
+    pub wire_bytes_per_s: f64,
     /// Per-segment errors, deg^2 (deadband: per 100 ms window).
     pub segment_errors_deg2: Vec<f64>,
     /// The plan, for static policies.
@@ -29,9 +35,49 @@ pub struct Outcome {
     /// The deadband sender: every window's error in order, NaN where the twin showed nothing yet.
     #[serde(skip)]
     pub window_errors_deg2: Option<Vec<f64>>,
+    /// The error over consecutive windows of [`TAIL_WINDOW_SLOTS`] slots, wherever the twin
+    /// showed something: the same unit for every policy, so tails compare (segments differ in
+    /// length between policies, and the deadband has none). Empty when not known.
+    #[serde(skip)]
+    pub tail_windows_deg2: Vec<f64>,
+}
+
+/// Slots of the windows tails are taken over (100 ms).
+pub const TAIL_WINDOW_SLOTS: usize = 100;
+
+/// The error over consecutive [`TAIL_WINDOW_SLOTS`]-slot windows of `shown` against `truth`
+/// (windows where the twin showed nothing yet, NaN, are left out).
+pub fn tail_windows(truth: &[[f64; JOINTS]], shown: &[[f64; JOINTS]]) -> Vec<f64> {
+    truth
+        .chunks(TAIL_WINDOW_SLOTS)
+        .zip(shown.chunks(TAIL_WINDOW_SLOTS))
+        .map(|(t, s)| tracking_error_deg2(t, s).overall_deg2)
+        .filter(|e| e.is_finite())
+        .collect()
 }
 
 impl Outcome {
+    /// The outcome of a segment policy from its trace: (W, n, error deg^2; NaN where unknown)
+    /// per segment, in order.
+    pub fn of_segments(trace: &[(u32, u32, f64)], plan: Option<(u32, u32)>) -> Self {
+        let slots: u64 = trace.iter().map(|t| u64::from(t.0)).sum();
+        let samples: u64 = trace.iter().map(|t| u64::from(t.1)).sum();
+        let known: Vec<&(u32, u32, f64)> = trace.iter().filter(|t| t.2.is_finite()).collect();
+        let known_slots: f64 = known.iter().map(|t| f64::from(t.0)).sum();
+        let errors: Vec<f64> = known.iter().map(|t| t.2).collect();
+        Outcome {
+            load: samples as f64 / slots.max(1) as f64,
+            avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
+            time_avg_error_deg2: known.iter().map(|t| f64::from(t.0) * t.2).sum::<f64>() / known_slots.max(1.0),
+            wire_bytes_per_s: crate::codesign::wire_cost::bytes_per_s(samples, trace.len() as u64, slots),
+            segment_errors_deg2: errors,
+            plan,
+            threshold_deg: None,
+            window_errors_deg2: None,
+            tail_windows_deg2: Vec::new(),
+        }
+    }
+
     /// The q-quantile of the per-segment error (nearest rank).
     pub fn error_quantile(&self, q: f64) -> f64 {
         let mut v = self.segment_errors_deg2.clone();
@@ -47,17 +93,15 @@ impl Outcome {
 /// Runs one static plan. The load is over every segment; the error over the segments whose error
 /// is known (all of them unless the twin starts knowing nothing: `cfg.start_known`).
 pub fn fixed<P: Predictor>(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, predictor: P, plan: SegmentPlan) -> Outcome {
-    let steps = run_fixed(traj.clone(), *cfg, predictor, plan);
-    let n = steps.len().max(1) as f64;
-    let errors: Vec<f64> = steps.iter().map(|s| s.cost).filter(|c| c.is_finite()).collect();
-    Outcome {
-        load: steps.iter().map(|s| -s.reward).sum::<f64>() / n,
-        avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
-        segment_errors_deg2: errors,
-        plan: Some((plan.segment_len_slots, plan.samples_per_segment)),
-        threshold_deg: None,
-        window_errors_deg2: None,
+    let mut env = crate::env::CodesignEnv::new(traj.clone(), *cfg, predictor);
+    let mut trace = Vec::new();
+    while !env.done() {
+        let s = env.step(plan);
+        trace.push((s.segment.plan.segment_len_slots, s.segment.plan.samples_per_segment, s.cost));
     }
+    let mut o = Outcome::of_segments(&trace, Some((plan.segment_len_slots, plan.samples_per_segment)));
+    o.tail_windows_deg2 = tail_windows(traj, env.shown());
+    o
 }
 
 /// The paper's Baseline: every reading sent, the twin shows each on arrival (no prediction).
@@ -171,14 +215,22 @@ pub fn deadband_with_missing<P: Predictor + Clone>(
     }
     let windows: Vec<f64> =
         traj.chunks(window).zip(shown.chunks(window)).map(|(t, s)| tracking_error_deg2(t, s).overall_deg2).collect();
-    let errors: Vec<f64> = windows.iter().copied().filter(|e| e.is_finite()).collect();
+    let lens: Vec<f64> = traj.chunks(window).map(|c| c.len() as f64).collect();
+    let known: Vec<(f64, f64)> =
+        windows.iter().zip(&lens).filter(|(e, _)| e.is_finite()).map(|(e, l)| (*e, *l)).collect();
+    let errors: Vec<f64> = known.iter().map(|k| k.0).collect();
     Outcome {
         window_errors_deg2: Some(windows),
         load: sent as f64 / traj.len() as f64,
         avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
+        time_avg_error_deg2: known.iter().map(|(e, l)| e * l).sum::<f64>()
+            / known.iter().map(|k| k.1).sum::<f64>().max(1.0),
+        // every reading sent is a one-slot segment: the twin answers each close with feedback
+        wire_bytes_per_s: crate::codesign::wire_cost::bytes_per_s(sent, sent, traj.len() as u64),
         segment_errors_deg2: errors,
         plan: None,
         threshold_deg: Some(threshold_deg),
+        tail_windows_deg2: tail_windows(traj, &shown),
     }
 }
 

@@ -9,6 +9,7 @@ pub use crate::codesign::predict::PredictorKind;
 use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
 use crate::codesign::twin::TwinConfig;
 use crate::env::EnvConfig;
+use crate::policy::onnx_actor::OnnxActor;
 use crate::rl::kctd3::Variant;
 use crate::trajectory::Trajectory;
 
@@ -77,10 +78,14 @@ pub struct Row {
     pub policy: String,
     /// Constraint as a fraction of the Baseline's error.
     pub constraint_ratio: f64,
-    /// Normalised load.
+    /// Load: packets sent per slot of the session (time-weighted), the same for every policy.
     pub load: f64,
-    /// Average per-segment error, deg^2.
+    /// Bytes a second on the wire, both directions, with headers, feedback and heartbeat.
+    pub wire_bytes_per_s: f64,
+    /// Average per-segment error, deg^2: what the bound applies to.
     pub avg_error_deg2: f64,
+    /// Time-weighted error (the mean over slots), deg^2, beside it.
+    pub time_avg_error_deg2: f64,
     /// 99th percentile of the per-segment error, deg^2.
     pub p99_error_deg2: f64,
     /// 99.9th percentile, deg^2.
@@ -93,6 +98,19 @@ pub struct Row {
     pub threshold_deg: Option<f64>,
     /// The Baseline's average error on this session, deg^2 (the bound is ratio times this).
     pub baseline_error_deg2: f64,
+    /// `train`: tuned or trained on this session; `held-out`: tuned on `tuned_on`, scored here.
+    pub split: &'static str,
+    /// The session the policy was tuned or trained on (held-out rows).
+    pub tuned_on: Option<String>,
+    /// Per-segment errors, deg^2 (not written with the row).
+    #[serde(skip)]
+    pub segment_errors_deg2: Vec<f64>,
+    /// Errors over 100 ms windows, the pooled tails' unit (empty when not known).
+    #[serde(skip)]
+    pub tail_windows_deg2: Vec<f64>,
+    /// The motion scored on: `training` (the session's own) or a held-out class such as
+    /// `star` or `star at 2x speed`.
+    pub motion: String,
 }
 
 fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row {
@@ -101,13 +119,20 @@ fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row 
         policy: policy.to_string(),
         constraint_ratio: ratio,
         load: o.load,
+        wire_bytes_per_s: o.wire_bytes_per_s,
         avg_error_deg2: o.avg_error_deg2,
+        time_avg_error_deg2: o.time_avg_error_deg2,
         p99_error_deg2: o.error_quantile(0.99),
         p999_error_deg2: o.error_quantile(0.999),
         constraint_met: o.avg_error_deg2 <= bound,
         plan: o.plan,
         threshold_deg: o.threshold_deg,
         baseline_error_deg2: bound / ratio,
+        split: "train",
+        tuned_on: None,
+        segment_errors_deg2: o.segment_errors_deg2.clone(),
+        tail_windows_deg2: o.tail_windows_deg2.clone(),
+        motion: "training".to_string(),
     }
 }
 
@@ -130,9 +155,29 @@ trait PredictorFactory {
     fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
+    fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome;
+    fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
+    fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome {
+        baselines::fixed(&t.q, &cfg.env(), self.clone(), plan)
+    }
+    fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome {
+        // the state as in training: the device's delayed e(k) over this session's own bound
+        let mut env = crate::env::CodesignEnv::new(t.q.clone(), cfg.env(), self.clone());
+        let mut trace = Vec::new();
+        let mut obs = 0.0;
+        while !env.done() {
+            let plan = actor.plan_for_state(&[crate::policy::action::normalise_state(obs, bound)]);
+            let step = env.step(plan);
+            trace.push((step.segment.plan.segment_len_slots, step.segment.plan.samples_per_segment, step.cost));
+            obs = step.observation;
+        }
+        let mut o = Outcome::of_segments(&trace, trace.first().map(|(w, n, _)| (*w, *n)));
+        o.tail_windows_deg2 = baselines::tail_windows(&t.q, env.shown());
+        o
+    }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
         baselines::sweep(&t.q, &cfg.env(), self, &plans)
@@ -170,7 +215,19 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
                 );
             }
         });
-        run.map_err(|e| eprintln!("agent: {label}: training failed: {e:#}")).ok().map(|r| r.outcome())
+        let record = run.map_err(|e| eprintln!("agent: {label}: training failed: {e:#}")).ok()?;
+        // the row is the deployed actor's: the ONNX file training wrote, run by tract over the
+        // session (as on held-out sessions, so both splits are scored by one path); without an
+        // out-dir there is none, and the training run's own record stands
+        let onnx = files.checkpoint.as_ref().map(|c| c.with_extension("onnx"));
+        match onnx.as_deref().map(OnnxActor::load) {
+            Some(Ok(mut actor)) => Some(self.actor(t, cfg, &mut actor, ratio * base)),
+            Some(Err(e)) => {
+                eprintln!("agent: {label}: the trained actor does not load ({e}); its training record is used");
+                Some(record.outcome())
+            }
+            None => Some(record.outcome()),
+        }
     }
 }
 
@@ -245,6 +302,59 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         }
     }
     (base.avg_error_deg2, rows)
+}
+
+/// The policies tuned or trained on `trained` (its rows from [`table`]) scored on `held`, a
+/// session none of them saw: the search's plan, the deadband's threshold and each learner's
+/// final actor (read from `cfg.out_dir`, where training wrote it) run unchanged, against the
+/// bound at the same ratio of `held`'s own Baseline. Rows carry `split: "held-out"`.
+pub fn score_held_out(
+    trained: &[Row],
+    trained_cfg: &EvalConfig,
+    held: &Trajectory,
+    motion: &str,
+    held_cfg: &EvalConfig,
+) -> Vec<Row> {
+    let base = baselines::baseline(&held.q, &held_cfg.env(), held_cfg.w_range.0);
+    let mut rows = Vec::new();
+    let mut push = |r: &Row, o: &Outcome| {
+        let bound = r.constraint_ratio * base.avg_error_deg2;
+        let mut row = row(&held.name, &r.policy, r.constraint_ratio, bound, o);
+        row.split = "held-out";
+        row.tuned_on = Some(r.session.clone());
+        row.motion = motion.to_string();
+        rows.push(row);
+    };
+    for r in trained.iter().filter(|r| r.split == "train" && r.policy != "baseline") {
+        let bound = r.constraint_ratio * base.avg_error_deg2;
+        if r.policy == "exhaustive-search" {
+            if let Some(plan) = r.plan.and_then(|(w, n)| crate::codesign::sampling::SegmentPlan::new(w, n).ok()) {
+                let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
+                push(r, &o);
+            }
+        } else if r.policy == "deadband" {
+            if let Some(th) = r.threshold_deg {
+                let o =
+                    with_predictor(held_cfg, &mut |p| p.deadband_at(held, held_cfg, th, held_cfg.w_range.0 as usize));
+                push(r, &o);
+            }
+        } else if let Some(&(variant, _)) = trained_cfg.learners.iter().find(|(_, name)| *name == r.policy) {
+            if variant == Variant::FullState {
+                continue; // its state is not the scalar error: not scored off its session
+            }
+            let Some(dir) = &trained_cfg.out_dir else { continue };
+            let stem = crate::runs::stem(&r.session, variant, r.constraint_ratio, trained_cfg.seed);
+            let path = dir.join(format!("{stem}.actor.onnx"));
+            match OnnxActor::load(&path) {
+                Ok(mut actor) => {
+                    let o = with_predictor(held_cfg, &mut |p| p.actor(held, held_cfg, &mut actor, bound));
+                    push(r, &o);
+                }
+                Err(e) => eprintln!("agent: {}: cannot score {} on held-out sessions: {e}", r.session, r.policy),
+            }
+        }
+    }
+    rows
 }
 
 /// Thresholds of the deadband sender's trade-off curve, deg.

@@ -38,7 +38,7 @@ pub struct RunRecord {
     pub env_steps: usize,
     /// Learning updates (critic updates; the actor every second one).
     pub updates: usize,
-    /// Load of the trained policy (mean n/W).
+    /// Load of the trained policy: packets per slot (sum of n over sum of W).
     pub load: f64,
     /// Its average segment error, deg^2.
     pub avg_error_deg2: f64,
@@ -49,14 +49,9 @@ pub struct RunRecord {
 impl RunRecord {
     /// As an [`Outcome`] (for tables and tails).
     pub fn outcome(&self) -> Outcome {
-        Outcome {
-            load: self.load,
-            avg_error_deg2: self.avg_error_deg2,
-            segment_errors_deg2: self.trace.iter().map(|t| t.2).collect(),
-            plan: self.trace.first().map(|(w, n, _)| (*w, *n)),
-            threshold_deg: None,
-            window_errors_deg2: None,
-        }
+        // from the trace, so a record written before the load was time-weighted reads back by
+        // today's definitions
+        Outcome::of_segments(&self.trace, self.trace.first().map(|(w, n, _)| (*w, *n)))
     }
 
     /// Whether the average error is within the bound.

@@ -38,6 +38,96 @@ impl Paired {
 /// mean), so that a sweep of a few dozen comparisons does not flag noise.
 pub const GROWTH_Z: f64 = 3.0;
 
+/// The q-quantile of `v` by nearest rank (`v` need not be sorted; NaNs are left out).
+pub fn quantile(v: &[f64], q: f64) -> f64 {
+    let mut v: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    v[((q * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1]
+}
+
+/// A quantile with its 95 % bootstrap interval.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Estimate {
+    /// The quantile of the pooled values.
+    pub value: f64,
+    /// 2.5th percentile of the bootstrap replicates.
+    pub lo: f64,
+    /// 97.5th percentile of the bootstrap replicates.
+    pub hi: f64,
+}
+
+/// The tail of values pooled over sessions (seeds): p99 and p99.9 with 95 % intervals, and the
+/// maximum. p99.9 is given only from at least [`MIN_FOR_P999`] values; below that the largest
+/// values are all there is, and the maximum is what to quote.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PooledTail {
+    /// Values pooled.
+    pub count: usize,
+    /// Sessions (groups) pooled.
+    pub groups: usize,
+    /// 99th percentile.
+    pub p99: Estimate,
+    /// 99.9th percentile, when there are enough values.
+    pub p999: Option<Estimate>,
+    /// The largest value.
+    pub max: f64,
+    /// How the intervals were drawn.
+    pub bootstrap: &'static str,
+}
+
+/// Values needed before a p99.9 is quoted: with fewer, the top rank is within the few largest.
+pub const MIN_FOR_P999: usize = 1000;
+
+/// Bootstrap replicates.
+pub const BOOTSTRAP_REPLICATES: usize = 1000;
+
+/// The pooled tail of `groups` (one group per session). With several groups the bootstrap
+/// resamples whole groups (sessions are the independent units; segments of one session are
+/// not); with one, it resamples values. Seeded: the same input and seed give the same interval.
+pub fn pooled_tail(groups: &[Vec<f64>], seed: u64) -> PooledTail {
+    use rand::{Rng, SeedableRng};
+    let groups: Vec<Vec<f64>> = groups
+        .iter()
+        .map(|g| g.iter().copied().filter(|x| x.is_finite()).collect::<Vec<_>>())
+        .filter(|g: &Vec<f64>| !g.is_empty())
+        .collect();
+    let pooled: Vec<f64> = groups.iter().flatten().copied().collect();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut reps99 = Vec::with_capacity(BOOTSTRAP_REPLICATES);
+    let mut reps999 = Vec::with_capacity(BOOTSTRAP_REPLICATES);
+    let mut sample = Vec::with_capacity(pooled.len());
+    if !pooled.is_empty() {
+        for _ in 0..BOOTSTRAP_REPLICATES {
+            sample.clear();
+            if groups.len() > 1 {
+                for _ in 0..groups.len() {
+                    sample.extend_from_slice(&groups[rng.gen_range(0..groups.len())]);
+                }
+            } else {
+                sample.extend((0..pooled.len()).map(|_| pooled[rng.gen_range(0..pooled.len())]));
+            }
+            reps99.push(quantile(&sample, 0.99));
+            reps999.push(quantile(&sample, 0.999));
+        }
+    }
+    let estimate = |q: f64, reps: &[f64]| Estimate {
+        value: quantile(&pooled, q),
+        lo: quantile(reps, 0.025),
+        hi: quantile(reps, 0.975),
+    };
+    PooledTail {
+        count: pooled.len(),
+        groups: groups.len(),
+        p99: estimate(0.99, &reps99),
+        p999: (pooled.len() >= MIN_FOR_P999).then(|| estimate(0.999, &reps999)),
+        max: pooled.iter().copied().fold(f64::NAN, f64::max),
+        bootstrap: if groups.len() > 1 { "sessions resampled" } else { "values resampled" },
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -55,5 +145,25 @@ mod tests {
         assert!(q.mean.abs() < 1e-12, "{q:?}");
         assert!(!q.grows(GROWTH_Z));
         assert_eq!(Paired::of(&[], &[]).pairs, 0);
+    }
+
+    #[test]
+    fn the_pooled_tail_brackets_its_quantile_and_calls_a_short_tail_a_maximum() {
+        // 10 sessions of 150 values 0..1 in even steps, one session with a spike
+        let mut groups: Vec<Vec<f64>> =
+            (0..10).map(|g| (0..150).map(|i| (i * 10 + g) as f64 / 1500.0).collect()).collect();
+        groups[3][7] = 50.0;
+        let t = pooled_tail(&groups, 7);
+        assert_eq!((t.count, t.groups), (1500, 10));
+        assert_eq!(t.max, 50.0);
+        let p999 = t.p999.expect("1500 values");
+        assert!(p999.lo <= p999.value && p999.value <= p999.hi, "{p999:?}");
+        assert!(t.p99.lo <= t.p99.value && t.p99.value <= t.p99.hi && t.p99.hi < 1.0, "{:?}", t.p99);
+        // the spike's session is drawn in some replicates and not in others
+        assert!(p999.hi == 50.0 && p999.lo < 1.0, "{p999:?}");
+        assert_eq!(pooled_tail(&groups, 7), t, "seeded");
+        // 150 values: no p99.9
+        assert!(pooled_tail(&groups[..1], 7).p999.is_none());
+        assert_eq!(quantile(&[3.0, f64::NAN, 1.0, 2.0], 0.5), 2.0);
     }
 }

@@ -26,7 +26,7 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = 1)]
     pub first_seed: u64,
     /// Constraint as a fraction of the Baseline's error (repeat for several).
-    #[arg(long = "constraint-ratio", default_values_t = [0.125, 0.4375])]
+    #[arg(long = "constraint-ratio", default_values_t = [0.0625, 0.125, 0.4375])]
     pub constraint_ratios: Vec<f64>,
     /// One-way delay, ms (D_max equals it).
     #[arg(long, default_value_t = 50.0)]
@@ -65,6 +65,17 @@ pub struct EvalArgs {
     /// Seeds evaluated at once (each learner trains on one thread).
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
+    /// Also score every tuned or trained policy on this many star sessions none of them saw
+    /// (seeds from --held-out-first-seed on); rows with `"split": "held-out"`.
+    #[arg(long, default_value_t = 0)]
+    pub held_out_seeds: u64,
+    /// The first held-out star seed.
+    #[arg(long, default_value_t = 1001)]
+    pub held_out_first_seed: u64,
+    /// Speeds of the held-out star operator (1: the training motion; 2: strokes and pauses
+    /// twice as fast); repeat or comma-separate for several.
+    #[arg(long, value_delimiter = ',', default_values_t = [1.0])]
+    pub held_out_speed: Vec<f64>,
 }
 
 /// Arguments of `agent train-predictor`.
@@ -322,7 +333,29 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         json,
         out_dir,
         jobs,
+        held_out_seeds,
+        held_out_first_seed,
+        held_out_speed,
     } = a;
+    anyhow::ensure!(held_out_speed.iter().all(|s| *s > 0.0 && s.is_finite()), "--held-out-speed must be positive");
+    let mut held_out = Vec::new();
+    for seed in held_out_first_seed..held_out_first_seed + held_out_seeds {
+        for &speed in &held_out_speed {
+            let base = sim_backend::operator::StarConfig::default();
+            let star = sim_backend::operator::StarConfig {
+                duration_s,
+                stroke_s: base.stroke_s / speed,
+                pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),
+                ..base
+            };
+            let mut t = agent::trajectory::star_with(seed, &star)?;
+            let motion = if speed == 1.0 { "star".to_string() } else { format!("star at {speed}x speed") };
+            if speed != 1.0 {
+                t.name = format!("{} at {speed}x speed", t.name);
+            }
+            held_out.push((seed, t, motion));
+        }
+    }
     let onnx_model = match predictor {
         PredictorKind::Mlp => Some(agent::codesign::onnx_predictor::OnnxPredictor::load(&model)?),
         _ => None,
@@ -372,7 +405,12 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             model: onnx_model.clone(),
             out_dir: out_dir.clone(),
         };
-        let (base, rows) = table(&t, &cfg);
+        let (base, mut rows) = table(&t, &cfg);
+        for (held_seed, held, motion) in &held_out {
+            let held_cfg = EvalConfig { seed: *held_seed, out_dir: None, ..cfg.clone() };
+            let scored = agent::eval::score_held_out(&rows, &cfg, held, motion, &held_cfg);
+            rows.extend(scored);
+        }
         Ok((t.name, base, rows))
     };
     // seeds are independent: `jobs` workers take them in turn; printed in seed order
@@ -402,16 +440,78 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         println!("over {seeds} seeds (mean; met = seeds meeting their own bound)");
         print_summary(&all);
     }
+    let pooled = pooled_tails(&all);
+    if seeds > 1 {
+        print_pooled(&pooled);
+    }
     if let Some(path) = json {
-        std::fs::write(&path, serde_json::to_string_pretty(&serde_json::json!({ "rows": all }))?)?;
+        let doc = serde_json::json!({ "rows": all, "pooled_tails": pooled });
+        std::fs::write(&path, serde_json::to_string_pretty(&doc)?)?;
     }
     Ok(())
 }
 
+/// Per-segment errors of each (policy, bound, split) pooled over sessions, with bootstrap
+/// intervals (`agent::stats::pooled_tail`; sessions are resampled whole).
+fn pooled_tails(rows: &[agent::eval::Row]) -> Vec<serde_json::Value> {
+    let mut keys: Vec<(String, f64, &'static str, String)> = Vec::new();
+    for r in rows {
+        let k = (r.policy.clone(), r.constraint_ratio, r.split, r.motion.clone());
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.into_iter()
+        .map(|(policy, ratio, split, motion)| {
+            let group: Vec<&agent::eval::Row> = rows
+                .iter()
+                .filter(|r| r.policy == policy && r.constraint_ratio == ratio && r.split == split && r.motion == motion)
+                .collect();
+            // a row without windows (a learner's record read back without its actor) is named
+            let missing: Vec<&str> =
+                group.iter().filter(|r| r.tail_windows_deg2.is_empty()).map(|r| r.session.as_str()).collect();
+            let groups: Vec<Vec<f64>> = group.iter().map(|r| r.tail_windows_deg2.clone()).collect();
+            let tail = agent::stats::pooled_tail(&groups, 1);
+            serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "split": split, "motion": motion,
+                "unit": "error over 100 ms windows", "tail_deg2": tail, "sessions_without_windows": missing })
+        })
+        .collect()
+}
+
+fn print_pooled(pooled: &[serde_json::Value]) {
+    println!("pooled error over 100 ms windows, deg^2 (95 % bootstrap intervals, sessions resampled)");
+    for p in pooled {
+        let t = &p["tail_deg2"];
+        let est = |e: &serde_json::Value| {
+            if e.is_null() {
+                "—".to_string()
+            } else {
+                format!(
+                    "{:.3e} [{:.3e}, {:.3e}]",
+                    e["value"].as_f64().unwrap_or(f64::NAN),
+                    e["lo"].as_f64().unwrap_or(f64::NAN),
+                    e["hi"].as_f64().unwrap_or(f64::NAN)
+                )
+            }
+        };
+        println!(
+            "  {:<22} {:>6} {:<8} {:<18} n={:<5} p99 {}  p99.9 {}  max {:.3e}",
+            p["policy"].as_str().unwrap_or_default(),
+            p["constraint_ratio"],
+            p["split"].as_str().unwrap_or_default(),
+            p["motion"].as_str().unwrap_or_default(),
+            t["count"],
+            est(&t["p99"]),
+            est(&t["p999"]),
+            t["max"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
+}
+
 fn print_rows(rows: &[agent::eval::Row]) {
     println!(
-        "  {:<36} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
-        "policy", "bound", "load", "avg deg^2", "p99", "p99.9", "met"
+        "  {:<36} {:<8} {:>6} {:>7} {:>11} {:>11} {:>11} {:>5}  plan",
+        "policy", "split", "bound", "load", "avg deg^2", "p99", "max", "met"
     );
     for r in rows {
         let plan = match (r.plan, r.threshold_deg) {
@@ -420,38 +520,48 @@ fn print_rows(rows: &[agent::eval::Row]) {
             _ => String::new(),
         };
         println!(
-            "  {:<36} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}",
+            "  {:<36} {:<8} {:>6.4} {:>6.1}% {:>11.3e} {:>11.3e} {:>11.3e} {:>5}  {plan}{}",
             r.policy,
+            r.split,
             r.constraint_ratio,
             100.0 * r.load,
             r.avg_error_deg2,
             r.p99_error_deg2,
-            r.p999_error_deg2,
-            if r.constraint_met { "yes" } else { "NO" }
+            r.segment_errors_deg2.iter().copied().fold(f64::NAN, f64::max),
+            if r.constraint_met { "yes" } else { "NO" },
+            r.tuned_on.as_ref().map(|s| format!(" (tuned on {s}, scored on {})", r.session)).unwrap_or_default()
         );
     }
 }
 
 fn print_summary(rows: &[agent::eval::Row]) {
-    let mut keys: Vec<(String, f64)> = Vec::new();
+    let mut keys: Vec<(String, f64, &str, &str)> = Vec::new();
     for r in rows {
-        if !keys.iter().any(|(p, c)| *p == r.policy && *c == r.constraint_ratio) {
-            keys.push((r.policy.clone(), r.constraint_ratio));
+        let k = (r.policy.clone(), r.constraint_ratio, r.split, r.motion.as_str());
+        if !keys.contains(&k) {
+            keys.push(k);
         }
     }
-    println!("  {:<36} {:>6} {:>7} {:>11} {:>11} {:>8}", "policy", "bound", "load", "avg/bound", "p99.9", "met");
-    for (policy, ratio) in keys {
-        let group: Vec<_> = rows.iter().filter(|r| r.policy == policy && r.constraint_ratio == ratio).collect();
+    println!(
+        "  {:<36} {:<8} {:<18} {:>6} {:>7} {:>11} {:>8}",
+        "policy", "split", "motion", "bound", "load", "avg/bound", "met"
+    );
+    for (policy, ratio, split, motion) in keys {
+        let group: Vec<_> = rows
+            .iter()
+            .filter(|r| r.policy == policy && r.constraint_ratio == ratio && r.split == split && r.motion == motion)
+            .collect();
         let n = group.len() as f64;
         let mean = |f: &dyn Fn(&agent::eval::Row) -> f64| group.iter().map(|r| f(r)).sum::<f64>() / n;
         let met = group.iter().filter(|r| r.constraint_met).count();
         println!(
-            "  {:<36} {:>6.4} {:>6.2}% {:>11.3} {:>11.3e} {:>5}/{}",
+            "  {:<36} {:<8} {:<18} {:>6.4} {:>6.2}% {:>11.3} {:>5}/{}",
             policy,
+            split,
+            motion,
             ratio,
             100.0 * mean(&|r| r.load),
             mean(&|r| r.avg_error_deg2 / (r.constraint_ratio * r.baseline_error_deg2)),
-            mean(&|r| r.p999_error_deg2),
             met,
             group.len()
         );

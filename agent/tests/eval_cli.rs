@@ -28,8 +28,8 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).expect("json written")).expect("valid JSON");
     let rows = v["rows"].as_array().expect("rows");
-    // baseline, then exhaustive search and deadband at each of the two default constraints
-    assert_eq!(rows.len(), 5);
+    // baseline, then exhaustive search and deadband at each of the three default constraints
+    assert_eq!(rows.len(), 7);
     for r in rows {
         for k in [
             "session",
@@ -40,6 +40,10 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
             "p99_error_deg2",
             "p999_error_deg2",
             "constraint_met",
+            "wire_bytes_per_s",
+            "time_avg_error_deg2",
+            "split",
+            "motion",
         ] {
             assert!(!r[k].is_null(), "row lacks {k}: {r}");
         }
@@ -47,7 +51,18 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     assert_eq!(rows[0]["policy"], "baseline");
     assert!((rows[0]["load"].as_f64().expect("load") - 1.0).abs() < 1e-12);
     let search: Vec<_> = rows.iter().filter(|r| r["policy"] == "exhaustive-search").collect();
-    assert_eq!(search.len(), 2);
+    assert_eq!(search.len(), 3);
+    // every row was tuned and scored on this session
+    assert!(rows.iter().all(|r| r["split"] == "train"));
+    // one load for every policy (packets per slot) and the bytes it costs on the wire: every
+    // sample 122 bytes with IP and UDP headers, a feedback datagram (133) per closed segment,
+    // the heartbeat 11,100 bytes a second
+    let bytes = |r: &serde_json::Value| r["wire_bytes_per_s"].as_f64().expect("bytes");
+    assert!((bytes(&rows[0]) - 266_100.0).abs() < 1.0, "the Baseline: {}", rows[0]);
+    for r in &rows[1..] {
+        let samples = r["load"].as_f64().expect("load") * 122_000.0;
+        assert!(bytes(r) > samples + 11_100.0 && bytes(r) < 266_100.0, "{r}");
+    }
     for r in search {
         assert_eq!(r["constraint_met"], true, "{r}");
         assert!(r["load"].as_f64().expect("load") < 1.0);
@@ -138,4 +153,52 @@ fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
     };
     assert_eq!(rows("first.json"), rows("second.json"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn tuned_policies_are_also_scored_on_sessions_they_never_saw() {
+    let dir = std::env::temp_dir().join(format!("agent-eval-held-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let out = dir.join("t.json");
+    let o = Command::new(env!("CARGO_BIN_EXE_agent"))
+        .args(["eval", "--duration-s", "3", "--w-step", "25", "--constraint-ratio", "0.125"])
+        .args(["--held-out-seeds", "1", "--held-out-first-seed", "500", "--held-out-speed", "1,2"])
+        .args(["--json", out.to_str().expect("utf8")])
+        .output()
+        .expect("agent runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("json written")).expect("valid JSON");
+    let rows = v["rows"].as_array().expect("rows");
+    let of = |policy: &str, split: &str| -> Vec<&serde_json::Value> {
+        rows.iter().filter(|r| r["policy"] == policy && r["split"] == split).collect()
+    };
+    for policy in ["exhaustive-search", "deadband"] {
+        let train = of(policy, "train");
+        let held = of(policy, "held-out");
+        assert_eq!((train.len(), held.len()), (1, 2), "{policy}: one training row, two held-out sessions");
+        for h in &held {
+            // the same plan or threshold, unchanged, on another session with its own bound
+            assert_eq!(h["plan"], train[0]["plan"], "{h}");
+            assert_eq!(h["threshold_deg"], train[0]["threshold_deg"], "{h}");
+            assert_eq!(h["tuned_on"], train[0]["session"]);
+            assert_ne!(h["session"], train[0]["session"]);
+            assert_ne!(h["baseline_error_deg2"], train[0]["baseline_error_deg2"]);
+        }
+        let motions: Vec<&str> = held.iter().map(|h| h["motion"].as_str().expect("motion")).collect();
+        assert_eq!(motions, ["star", "star at 2x speed"]);
+    }
+    // the faster operator is harder for the twin: the same plan misses by more
+    let held = of("exhaustive-search", "held-out");
+    assert!(held[1]["avg_error_deg2"].as_f64() > held[0]["avg_error_deg2"].as_f64(), "{held:?}");
+    // tails pooled per policy, bound, split and motion
+    let pooled = v["pooled_tails"].as_array().expect("pooled tails");
+    let fast = pooled
+        .iter()
+        .find(|p| p["policy"] == "deadband" && p["motion"] == "star at 2x speed")
+        .expect("the fast held-out deadband's tail");
+    let t = &fast["tail_deg2"];
+    assert_eq!(t["count"], 30, "3 s in 100 ms windows");
+    assert!(t["p999"].is_null(), "30 windows give a maximum, not a p99.9");
+    assert!(t["p99"]["lo"].as_f64() <= t["p99"]["value"].as_f64() && t["max"].as_f64() >= t["p99"]["value"].as_f64());
 }

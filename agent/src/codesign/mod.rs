@@ -16,6 +16,7 @@ pub mod reconstruct;
 pub mod sampling;
 pub mod settings;
 pub mod twin;
+pub mod wire_cost;
 
 /// Joints of the Panda (the paper used joint 1 only; twinsync tracks all seven).
 pub const JOINTS: usize = 7;

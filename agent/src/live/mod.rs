@@ -174,8 +174,8 @@ pub struct AgentSummary {
     pub slots: (u64, u64),
     /// The first slot of the first segment the agent planned (where the measured span starts).
     pub first_planned_slot: Option<u64>,
-    /// Load over the agent's segments: mean of n/W over segments (the paper's; the deadband:
-    /// readings sent per slot).
+    /// Load over the agent's segments: packets per slot (sum of n over sum of W; the deadband:
+    /// readings sent per slot), the offline evaluation's definition.
     pub load: f64,
     /// Readings sent per slot over the measured span (one load for every policy).
     pub packets_per_slot: f64,
@@ -517,7 +517,9 @@ fn finish(
     sum.load = if event_triggered {
         sum.packets_per_slot
     } else {
-        counted.iter().map(|t| t.plan.load()).sum::<f64>() / counted.len().max(1) as f64
+        // packets over the counted segments' slots: the offline evaluation's definition
+        let slots: u64 = counted.iter().map(|t| u64::from(t.plan.segment_len_slots)).sum();
+        sent as f64 / slots.max(1) as f64
     };
     sum.errors_known = errors.len();
     if !errors.is_empty() {

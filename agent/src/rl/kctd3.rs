@@ -368,7 +368,7 @@ pub struct EpisodeLog {
 /// A policy run without exploration: per-segment plans and errors.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PolicyRun {
-    /// Mean n/W.
+    /// Packets per slot (sum of n over sum of W).
     pub load: f64,
     /// Mean segment error, deg^2.
     pub avg_error_deg2: f64,
@@ -458,7 +458,9 @@ pub fn run_policy<P: Predictor>(
     }
     let n = trace.len().max(1) as f64;
     Ok(PolicyRun {
-        load: trace.iter().map(|(w, k, _)| f64::from(*k) / f64::from(*w)).sum::<f64>() / n,
+        // packets per slot, as for every policy (crate::baselines::Outcome)
+        load: trace.iter().map(|t| f64::from(t.1)).sum::<f64>()
+            / trace.iter().map(|t| f64::from(t.0)).sum::<f64>().max(1.0),
         avg_error_deg2: trace.iter().map(|t| t.2).sum::<f64>() / n,
         trace,
     })

@@ -91,4 +91,38 @@ mod tests {
         let plain = keys.open(Direction::DeviceToTwin, &h, &bytes).expect("opens");
         assert!(matches!(Body::decode(h.kind, &plain), Ok(Body::Sample(s)) if s.segment_id == 42));
     }
+
+    /// The sizes the evaluation prices a session with (`agent::codesign::wire_cost`) are the
+    /// real encoder's.
+    #[test]
+    fn the_evaluations_datagram_sizes_are_the_encoders() {
+        use crate::wire::{Probe, ProbeReply};
+        use agent::codesign::wire_cost as cost;
+        let keys = key().session(SESSION, &[0x11; 32], &[0x22; 32]);
+        let sealed = |dir: Direction, kind: MsgType, body: &Body| {
+            keys.seal(dir, &Header { kind, session_id: SESSION, seq: 9 }, &body.encode()).len() as u64
+        };
+        let d = datagrams();
+        let sample_len = d[1].2.split_whitespace().count() as u64;
+        assert_eq!(sample_len, cost::SAMPLE_DATAGRAM_BYTES);
+        let report =
+            Report { segment_id: 1, effective_delta: 1, n: 2, arrived: [0; 16], mean_delay_10us: 1, max_delay_10us: 1 };
+        let four = Body::Feedback(Feedback { as_of_slot: 9, reports: vec![report; 4] });
+        assert_eq!(sealed(Direction::TwinToDevice, MsgType::Feedback, &four), cost::FEEDBACK_DATAGRAM_BYTES);
+        let probe =
+            Body::Probe(Probe { probe_id: 1, t1_ns: 2, offset_ns: 3, slot_ref: 4, stamp_ref_ns: 5, d_max_us: 6 });
+        assert_eq!(sealed(Direction::DeviceToTwin, MsgType::Probe, &probe), cost::PROBE_DATAGRAM_BYTES);
+        let reply = Body::ProbeReply(ProbeReply {
+            probe_id: 1,
+            t1_ns: 2,
+            t2_ns: 3,
+            t3_ns: 4,
+            as_of_slot: 5,
+            accepted: 6,
+            stale: 7,
+            duplicates: 8,
+            next_report_id: 9,
+        });
+        assert_eq!(sealed(Direction::TwinToDevice, MsgType::ProbeReply, &reply), cost::PROBE_REPLY_DATAGRAM_BYTES);
+    }
 }
