@@ -56,12 +56,12 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     assert!(rows.iter().all(|r| r["split"] == "train"));
     // one load for every policy (packets per slot) and the bytes it costs on the wire: every
     // sample 122 bytes with IP and UDP headers, a feedback datagram (133) per closed segment,
-    // the heartbeat 11,100 bytes a second
+    // the heartbeat 11,400 bytes a second
     let bytes = |r: &serde_json::Value| r["wire_bytes_per_s"].as_f64().expect("bytes");
-    assert!((bytes(&rows[0]) - 266_100.0).abs() < 1.0, "the Baseline: {}", rows[0]);
+    assert!((bytes(&rows[0]) - 266_400.0).abs() < 1.0, "the Baseline: {}", rows[0]);
     for r in &rows[1..] {
         let samples = r["load"].as_f64().expect("load") * 122_000.0;
-        assert!(bytes(r) > samples + 11_100.0 && bytes(r) < 266_100.0, "{r}");
+        assert!(bytes(r) > samples + 11_400.0 && bytes(r) < 266_400.0, "{r}");
     }
     for r in search {
         assert_eq!(r["constraint_met"], true, "{r}");

@@ -7,7 +7,7 @@ pub const SAMPLE_DATAGRAM_BYTES: u64 = 94;
 /// A sealed feedback datagram with the default four receive reports (one per closed segment).
 pub const FEEDBACK_DATAGRAM_BYTES: u64 = 105;
 /// A sealed heartbeat probe.
-pub const PROBE_DATAGRAM_BYTES: u64 = 70;
+pub const PROBE_DATAGRAM_BYTES: u64 = 76;
 /// The answer to a probe.
 pub const PROBE_REPLY_DATAGRAM_BYTES: u64 = 96;
 /// Heartbeat probes a second (one every 20 ms).
@@ -33,9 +33,9 @@ mod tests {
 
     #[test]
     fn every_sample_at_1_khz_with_a_close_each_costs_what_the_datagrams_add_up_to() {
-        // 1,000 samples and 1,000 closes a second: 122 + 133 bytes each, plus 50 x 222 bytes
-        assert_eq!(bytes_per_s(10_000, 10_000, 10_000), 255_000.0 + 11_100.0);
+        // 1,000 samples and 1,000 closes a second: 122 + 133 bytes each, plus 50 x 228 bytes
+        assert_eq!(bytes_per_s(10_000, 10_000, 10_000), 255_000.0 + 11_400.0);
         // silence still costs the heartbeat
-        assert_eq!(bytes_per_s(0, 0, 5_000), 11_100.0);
+        assert_eq!(bytes_per_s(0, 0, 5_000), 11_400.0);
     }
 }
