@@ -76,6 +76,10 @@ pub struct EvalArgs {
     /// twice as fast); repeat or comma-separate for several.
     #[arg(long, value_delimiter = ',', default_values_t = [1.0])]
     pub held_out_speed: Vec<f64>,
+    /// Track one joint (1-7) as the paper did (it tracked joint 1): every average over joints
+    /// is then that joint's, so ratios set beside the paper's Table II directly.
+    #[arg(long)]
+    pub joint: Option<usize>,
 }
 
 /// Arguments of `agent train-predictor`.
@@ -336,7 +340,13 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         held_out_seeds,
         held_out_first_seed,
         held_out_speed,
+        joint,
     } = a;
+    anyhow::ensure!(joint.is_none_or(|j| (1..=7).contains(&j)), "--joint must be within 1..=7");
+    let only = |t: agent::trajectory::Trajectory| match joint {
+        Some(j) => t.joint_only(j - 1),
+        None => t,
+    };
     anyhow::ensure!(held_out_speed.iter().all(|s| *s > 0.0 && s.is_finite()), "--held-out-speed must be positive");
     let mut held_out = Vec::new();
     for seed in held_out_first_seed..held_out_first_seed + held_out_seeds {
@@ -348,7 +358,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
                 pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),
                 ..base
             };
-            let mut t = agent::trajectory::star_with(seed, &star)?;
+            let mut t = only(agent::trajectory::star_with(seed, &star)?);
             let motion = if speed == 1.0 { "star".to_string() } else { format!("star at {speed}x speed") };
             if speed != 1.0 {
                 t.name = format!("{} at {speed}x speed", t.name);
@@ -384,10 +394,10 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
     }
     anyhow::ensure!(jobs >= 1, "--jobs must be at least 1");
     let evaluate = |seed: u64| -> anyhow::Result<(String, f64, Vec<agent::eval::Row>)> {
-        let t = match &trajectory {
+        let t = only(match &trajectory {
             Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
             None => agent::trajectory::star(seed, duration_s)?,
-        };
+        });
         if let Some(n) = &t.note {
             eprintln!("agent: {}: {n}", t.name);
         }
@@ -470,7 +480,16 @@ fn pooled_tails(rows: &[agent::eval::Row]) -> Vec<serde_json::Value> {
             // a row without windows (a learner's record read back without its actor) is named
             let missing: Vec<&str> =
                 group.iter().filter(|r| r.tail_windows_deg2.is_empty()).map(|r| r.session.as_str()).collect();
-            let groups: Vec<Vec<f64>> = group.iter().map(|r| r.tail_windows_deg2.clone()).collect();
+            // one group per session scored: a held-out session scored by the policies of several
+            // training sessions is still one session, and sessions are the independent units
+            let mut sessions: Vec<(&str, Vec<f64>)> = Vec::new();
+            for r in &group {
+                match sessions.iter_mut().find(|(s, _)| *s == r.session) {
+                    Some((_, w)) => w.extend_from_slice(&r.tail_windows_deg2),
+                    None => sessions.push((&r.session, r.tail_windows_deg2.clone())),
+                }
+            }
+            let groups: Vec<Vec<f64>> = sessions.into_iter().map(|(_, w)| w).collect();
             let tail = agent::stats::pooled_tail(&groups, 1);
             serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "split": split, "motion": motion,
                 "unit": "error over 100 ms windows", "tail_deg2": tail, "sessions_without_windows": missing })

@@ -25,6 +25,20 @@ pub struct Trajectory {
     pub note: Option<String>,
 }
 
+impl Trajectory {
+    /// The paper's setting: one joint tracked. Every joint of the result carries joint `j`'s
+    /// readings (0-based), so every average over joints — the error, the bound, the Baseline —
+    /// is that joint's, and the twin and the predictors run unchanged.
+    pub fn joint_only(&self, j: usize) -> Trajectory {
+        let j = j.min(JOINTS - 1);
+        Trajectory {
+            name: format!("{} (joint {} only)", self.name, j + 1),
+            q: self.q.iter().map(|q| [q[j]; JOINTS]).collect(),
+            note: self.note.clone(),
+        }
+    }
+}
+
 /// Why a trajectory could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum TrajectoryLoadError {
@@ -120,5 +134,28 @@ pub fn from_csv(
         ee_path_csv(path, group, time_scale, seed)
     } else {
         joint_csv(path, group)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codesign::error::tracking_error_deg2;
+
+    #[test]
+    fn one_joint_only_makes_every_average_that_joints() {
+        let t = Trajectory {
+            name: "ramp".into(),
+            q: (0..50).map(|i| core::array::from_fn(|j| (i * (j + 1)) as f64 * 1e-3)).collect(),
+            note: None,
+        };
+        let shown: Vec<[f64; JOINTS]> = t.q.iter().map(|q| core::array::from_fn(|j| q[j] + 0.01)).collect();
+        let one = t.joint_only(0);
+        assert_eq!(one.name, "ramp (joint 1 only)");
+        let shown_one: Vec<[f64; JOINTS]> = one.q.iter().map(|q| [q[0] + 0.01; JOINTS]).collect();
+        let all = tracking_error_deg2(&t.q, &shown);
+        let first = tracking_error_deg2(&one.q, &shown_one);
+        assert!((first.overall_deg2 - all.per_joint_deg2[0]).abs() < 1e-12, "{first:?} {all:?}");
+        assert!(one.q.iter().zip(t.q.iter()).all(|(a, b)| a.iter().all(|v| *v == b[0])));
     }
 }

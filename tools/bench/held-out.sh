@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Train and held-out split of the static policies (docs/results.md, "Held-out sessions, one load,
+# pooled tails"): exhaustive search (every W from 50 to 100, every n) and the deadband sender
+# tuned on star seeds 1-10 at 1/16, 1/8 and 7/16, each scored unchanged on 10 star sessions
+# none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
+# and with the MLP twin; then with the MLP twin on joint 1 only. About 10 minutes on 2 cores. Usage: tools/bench/held-out.sh
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cargo build --release -q -p agent --bin agent
+mkdir -p out/held-out
+for p in kalman mlp; do
+    ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor "$p" \
+        --held-out-seeds 10 --held-out-speed 1,2 --json "docs/data/held-out-$p.json" > "out/held-out/$p.txt"
+done
+# the paper's own setting: joint 1 only, so the ratios set beside its Table II
+./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor mlp --joint 1 \
+    --held-out-seeds 10 --held-out-speed 1,2 --json docs/data/held-out-mlp-joint1.json > out/held-out/mlp-joint1.txt
