@@ -3,7 +3,8 @@
 # pooled tails"): exhaustive search (every W from 50 to 100, every n) and the deadband sender
 # tuned on star seeds 1-10 at 1/16, 1/8 and 7/16, each scored unchanged on 10 star sessions
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
-# and with the MLP twin; then with the MLP twin on joint 1 only. About 10 minutes on 2 cores. Usage: tools/bench/held-out.sh
+# and with the MLP twin; then with the MLP twin on joint 1 only; then KC-TD3 (3 seeds). About
+# 25 minutes on 2 cores. Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p agent --bin agent
@@ -15,3 +16,8 @@ done
 # the paper's own setting: joint 1 only, so the ratios set beside its Table II
 ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor mlp --joint 1 \
     --held-out-seeds 10 --held-out-speed 1,2 --json docs/data/held-out-mlp-joint1.json > out/held-out/mlp-joint1.txt
+# KC-TD3 on the delayed state with the MLP twin, 3 seeds at 1/8 (800 episodes each, two at a
+# time), its final actors scored on the same held-out sessions
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 3 --jobs 2 --w-step 1 --predictor mlp \
+    --constraint-ratio 0.125 --held-out-seeds 10 --held-out-speed 1,2 --out-dir out/held-out/kctd3 \
+    --json docs/data/held-out-kctd3-mlp.json > out/held-out/kctd3-mlp.txt
