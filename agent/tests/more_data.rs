@@ -4,7 +4,7 @@
 //! segment-by-segment change). `n-sweep` shows the same for every predictor; the constant-
 //! acceleration Kalman fails it (docs/results.md, "The twin and more data").
 
-use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use agent::codesign::channel::ChannelConfig;
 use agent::codesign::onnx_predictor::OnnxPredictor;
 use agent::codesign::twin::TwinConfig;
 use agent::env::EnvConfig;
@@ -16,13 +16,7 @@ fn the_mlp_twin_does_not_get_worse_with_more_samples_per_segment() {
     let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/mlp-predictor.onnx");
     let mlp = OnnxPredictor::load(&model).expect("the shipped predictor loads");
     let session = agent::trajectory::star(1, 10.0).expect("star session").q;
-    let channel = ChannelConfig {
-        forward: DelayModel::Constant { ms: 50.0 },
-        feedback: DelayModel::Constant { ms: 50.0 },
-        d_max_slots: 50,
-        loss: LossModel::None,
-        feedback_loss: LossModel::None,
-    };
+    let channel = ChannelConfig::table2();
     let env = EnvConfig::new(channel, TwinConfig::default(), 1);
     for w in [50, 75, 100] {
         let points = sweep_n(std::slice::from_ref(&session), &env, &mlp, w, &[2, 3, 5, 10, 25, w]);

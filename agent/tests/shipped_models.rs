@@ -4,7 +4,7 @@
 //! model, environment or runtime shows here. To re-record after a deliberate change:
 //! `TWINSYNC_RECORD_MODELS=1 cargo test -p agent --test shipped_models`.
 
-use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use agent::codesign::channel::ChannelConfig;
 use agent::codesign::onnx_predictor::OnnxPredictor;
 use agent::codesign::predict::{KalmanCa, Predictor};
 use agent::codesign::twin::TwinConfig;
@@ -18,13 +18,7 @@ fn models() -> PathBuf {
 }
 
 fn config(seed: u64) -> EnvConfig {
-    let channel = ChannelConfig {
-        forward: DelayModel::Constant { ms: 50.0 },
-        feedback: DelayModel::Constant { ms: 50.0 },
-        d_max_slots: 50,
-        loss: LossModel::None,
-        feedback_loss: LossModel::None,
-    };
+    let channel = ChannelConfig::table2();
     EnvConfig::new(channel, TwinConfig::default(), seed)
 }
 
