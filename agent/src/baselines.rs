@@ -93,13 +93,28 @@ impl Outcome {
 /// Runs one static plan. The load is over every segment; the error over the segments whose error
 /// is known (all of them unless the twin starts knowing nothing: `cfg.start_known`).
 pub fn fixed<P: Predictor>(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, predictor: P, plan: SegmentPlan) -> Outcome {
+    let mut o = run_segments(traj, cfg, predictor, |_| plan);
+    o.plan = Some((plan.segment_len_slots, plan.samples_per_segment));
+    o
+}
+
+/// Runs a segment policy over the session: `policy` gets the device's e(k) as it knows it when
+/// the next plan is due (the environment's observation; 0 before the first) and gives the plan.
+pub fn run_segments<P: Predictor>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: P,
+    mut policy: impl FnMut(f64) -> SegmentPlan,
+) -> Outcome {
     let mut env = crate::env::CodesignEnv::new(traj.clone(), *cfg, predictor);
     let mut trace = Vec::new();
+    let mut observation = 0.0;
     while !env.done() {
-        let s = env.step(plan);
+        let s = env.step(policy(observation));
         trace.push((s.segment.plan.segment_len_slots, s.segment.plan.samples_per_segment, s.cost));
+        observation = s.observation;
     }
-    let mut o = Outcome::of_segments(&trace, Some((plan.segment_len_slots, plan.samples_per_segment)));
+    let mut o = Outcome::of_segments(&trace, trace.first().map(|(w, n, _)| (*w, *n)));
     o.tail_windows_deg2 = tail_windows(traj, env.shown());
     o
 }

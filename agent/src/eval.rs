@@ -165,18 +165,9 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     }
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome {
         // the state as in training: the device's delayed e(k) over this session's own bound
-        let mut env = crate::env::CodesignEnv::new(t.q.clone(), cfg.env(), self.clone());
-        let mut trace = Vec::new();
-        let mut obs = 0.0;
-        while !env.done() {
-            let plan = actor.plan_for_state(&[crate::policy::action::normalise_state(obs, bound)]);
-            let step = env.step(plan);
-            trace.push((step.segment.plan.segment_len_slots, step.segment.plan.samples_per_segment, step.cost));
-            obs = step.observation;
-        }
-        let mut o = Outcome::of_segments(&trace, trace.first().map(|(w, n, _)| (*w, *n)));
-        o.tail_windows_deg2 = baselines::tail_windows(&t.q, env.shown());
-        o
+        baselines::run_segments(&t.q, &cfg.env(), self.clone(), |e| {
+            actor.plan_for_state(&[crate::policy::action::normalise_state(e, bound)])
+        })
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
@@ -326,7 +317,6 @@ pub fn score_held_out(
         rows.push(row);
     };
     for r in trained.iter().filter(|r| r.split == "train" && r.policy != "baseline") {
-        let bound = r.constraint_ratio * base.avg_error_deg2;
         if r.policy == "exhaustive-search" {
             if let Some(plan) = r.plan.and_then(|(w, n)| crate::codesign::sampling::SegmentPlan::new(w, n).ok()) {
                 let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
@@ -347,6 +337,7 @@ pub fn score_held_out(
             let path = dir.join(format!("{stem}.actor.onnx"));
             match OnnxActor::load(&path) {
                 Ok(mut actor) => {
+                    let bound = r.constraint_ratio * base.avg_error_deg2;
                     let o = with_predictor(held_cfg, &mut |p| p.actor(held, held_cfg, &mut actor, bound));
                     push(r, &o);
                 }
