@@ -1,6 +1,7 @@
 //! Helpers of twinsync's multi-process system tests: child processes whose stdout lines are
 //! awaited as events (with a generous deadline, never a sleep).
 
+pub mod campaign;
 pub mod conformance;
 #[cfg(feature = "franka")]
 pub mod fci;
@@ -63,6 +64,20 @@ impl ChildLines {
             l.strip_prefix("seq ").and_then(|s| s.parse::<u64>().ok()).is_some_and(|s| s > above)
         });
         line.trim_start_matches("seq ").parse().unwrap_or_default()
+    }
+
+    /// Keeps a copy of every line from now on in `store` (printed to stderr under `name`, so a
+    /// failing test shows what each part said); `wait_for` still sees every line.
+    pub fn keep_lines(&mut self, name: &'static str, store: std::sync::Arc<std::sync::Mutex<Vec<String>>>) {
+        let (tx, rx) = channel();
+        let old = std::mem::replace(&mut self.lines, rx);
+        std::thread::spawn(move || {
+            for l in old.iter() {
+                eprintln!("{name}| {l}");
+                store.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push(l.clone());
+                let _ = tx.send(l);
+            }
+        });
     }
 
     /// SIGKILL and reap.

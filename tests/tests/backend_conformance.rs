@@ -62,6 +62,12 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     assert_eq!(stats.motions_finished, 1, "the motion ended as the tick asked: {stats:?}");
 }
 
+/// Runs on the FCI path are real time: a stall of this VM loses commands, and the catch-up after
+/// each is left out of the comparison. When a run lost so many that fewer than half its frames
+/// are comparable it cannot be judged, and the session is run again (at most `RUNS` times, each
+/// said); the bound on the comparable frames is the same for every run.
+const RUNS: usize = 3;
+
 /// A recorded end-effector path (a person guiding a Panda) through the Cartesian-pose generator,
 /// on both paths.
 #[test]
@@ -77,16 +83,26 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
     let start = stream().start_q_rad;
     let sim = stream_run(&mut SimRig::at(start), stream(), 4.0);
     let sim_worst = follows_the_path(&sim, 0, 0.01);
-    let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
-    let fci = stream_run(&mut rig, stream(), 4.0);
-    let fci_worst = follows_the_path(&fci, 0, 0.01);
-    let (apart, compared) = largest_difference(&sim, &fci, &rig.server.lost_commands_ms());
-    eprintln!(
-        "worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m; joints {apart:.4} rad apart over \
-         {compared} frames"
-    );
-    assert!(compared >= fci.frames.len() / 2, "only {compared} frames compared");
-    assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
-    let stats = rig.server.stats();
-    assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
+    for attempt in 1..=RUNS {
+        let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
+        let fci = stream_run(&mut rig, stream(), 4.0);
+        let lost = rig.server.lost_commands_ms();
+        let (apart, compared) = largest_difference(&sim, &fci, &lost);
+        eprintln!(
+            "run {attempt}: joints {apart:.4} rad apart over {compared} of {} frames ({} commands lost)",
+            fci.frames.len(),
+            lost.len()
+        );
+        if compared < fci.frames.len() / 2 && attempt < RUNS {
+            eprintln!("run {attempt} lost too many commands to be judged (a stall of the machine): running again");
+            continue;
+        }
+        let fci_worst = follows_the_path(&fci, 0, 0.01);
+        eprintln!("worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m");
+        assert!(compared >= fci.frames.len() / 2, "only {compared} frames compared in each of {RUNS} runs");
+        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+        let stats = rig.server.stats();
+        assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
+        return;
+    }
 }

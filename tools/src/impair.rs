@@ -1,7 +1,8 @@
 //! The impairment proxy: a UDP relay between the bridge device and the bridge twin that does in
 //! user space what netem would (this kernel has none). Per direction: a delay (constant, uniform
 //! jitter or an exponential queueing tail), Bernoulli or Gilbert–Elliott loss, reordering,
-//! duplication and a rate limit.
+//! duplication and a rate limit; and, on demand, a partition (every datagram both ways dropped
+//! until it ends: `twinsync proxy` starts one on SIGUSR1 and ends it on SIGUSR2).
 //!
 //! Each packet's delay and loss come from `agent::codesign::channel`, seeded: samples from the
 //! session's forward stream and feedback datagrams from its feedback stream, in the order they
@@ -185,6 +186,12 @@ pub struct DirectionCounts {
     pub data: u64,
     /// Lost by the channel.
     pub lost: u64,
+    /// Of the data (samples or feedback): lost by the channel.
+    pub data_lost: u64,
+    /// Of the data: dropped by a partition.
+    pub data_partitioned: u64,
+    /// Of the data: delivered (duplicates included).
+    pub data_delivered: u64,
     /// Delivered (duplicates included).
     pub delivered: u64,
     /// Sent twice.
@@ -198,6 +205,8 @@ pub struct DirectionCounts {
     pub rate_dropped: u64,
     /// Dropped because too many were held.
     pub overflow_dropped: u64,
+    /// Dropped by a partition.
+    pub partitioned: u64,
 }
 
 /// The summary at exit.
@@ -213,6 +222,10 @@ pub struct ProxySummary {
     pub seconds: f64,
     /// The seed.
     pub seed: u64,
+    /// Partitions started.
+    pub partitions: u64,
+    /// Their total length, s.
+    pub partitioned_s: f64,
 }
 
 #[derive(Debug, PartialEq, Eq)]
@@ -220,6 +233,7 @@ struct Held {
     at_ns: u64,
     order: u64,
     forward: bool,
+    is_data: bool,
     device: SocketAddr,
     bytes: Vec<u8>,
 }
@@ -282,9 +296,17 @@ fn now_ns() -> u64 {
     bridge::device::link::now_ns()
 }
 
-/// Runs the proxy until `stop`, the duration or the packet limit. `ready` gets the listening
-/// address.
-pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAddr)) -> std::io::Result<ProxySummary> {
+/// Runs the proxy until `stop`, the duration or the packet limit. While `partition` is set, every
+/// datagram either way is dropped (counted as `partitioned`; none is held for later), as a cut
+/// cable or a dead route does. `ready` gets the listening address, `say` a line for each start
+/// and end of a partition.
+pub fn run(
+    s: &ProxySettings,
+    stop: &AtomicBool,
+    partition: &AtomicBool,
+    ready: &mut dyn FnMut(SocketAddr),
+    say: &mut dyn FnMut(String),
+) -> std::io::Result<ProxySummary> {
     let front = UdpSocket::bind(s.listen)?;
     front.set_nonblocking(true)?;
     ready(front.local_addr()?);
@@ -308,6 +330,9 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
     let mut order = 0u64;
     let mut packets = 0u64;
     let mut buf = vec![0u8; 65_536];
+    // (when the partition started, datagrams dropped by it before), while one is on
+    let mut cut: Option<(u64, u64)> = None;
+    let (mut partitions, mut partitioned_ns) = (0u64, 0u64);
     let schedule = |dir: &mut Direction,
                     held: &mut BinaryHeap<Held>,
                     order: &mut u64,
@@ -328,6 +353,7 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
         let fate = dir.fate(forward, is_data);
         if fate.lost {
             dir.counts.lost += 1;
+            dir.counts.data_lost += u64::from(is_data);
             return;
         }
         if !dir.rate_ok(now) {
@@ -355,7 +381,7 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
                 return;
             }
             *order += 1;
-            held.push(Held { at_ns: now + delay_ns, order: *order, forward, device, bytes: bytes.to_vec() });
+            held.push(Held { at_ns: now + delay_ns, order: *order, forward, is_data, device, bytes: bytes.to_vec() });
         }
     };
     while !stop.load(Relaxed) {
@@ -364,6 +390,24 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
         {
             break;
         }
+        match (partition.load(Relaxed), cut) {
+            (true, None) => {
+                partitions += 1;
+                cut = Some((now, fwd.counts.partitioned + back.counts.partitioned));
+                say("partition: the link between the device and the twin is cut both ways".into());
+            }
+            (false, Some((from, before))) => {
+                partitioned_ns += now - from;
+                let dropped = fwd.counts.partitioned + back.counts.partitioned - before;
+                say(format!(
+                    "partition over after {:.1} s: {dropped} datagrams were dropped by it; relaying again",
+                    (now - from) as f64 / 1e9
+                ));
+                cut = None;
+            }
+            _ => {}
+        }
+        let cut_now = cut.is_some();
         // device side
         while let Ok((len, from)) = front.recv_from(&mut buf) {
             packets += 1;
@@ -373,6 +417,15 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
                 up.set_nonblocking(true)?;
                 by_fd.push((up.as_raw_fd(), from));
                 v.insert(up);
+            }
+            if cut_now {
+                fwd.counts.received += 1;
+                fwd.counts.partitioned += 1;
+                if msg_type(&buf[..len]) == Some(bridge::wire::MsgType::Sample as u8) {
+                    fwd.counts.data += 1;
+                    fwd.counts.data_partitioned += 1;
+                }
+                continue;
             }
             schedule(&mut fwd, &mut held, &mut order, true, from, &buf[..len], now_ns());
         }
@@ -384,6 +437,15 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
                     continue;
                 }
                 packets += 1;
+                if cut_now {
+                    back.counts.received += 1;
+                    back.counts.partitioned += 1;
+                    if msg_type(&buf[..len]) == Some(bridge::wire::MsgType::Feedback as u8) {
+                        back.counts.data += 1;
+                        back.counts.data_partitioned += 1;
+                    }
+                    continue;
+                }
                 schedule(&mut back, &mut held, &mut order, false, *device, &buf[..len], now_ns());
             }
         }
@@ -391,14 +453,21 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
         let now = now_ns();
         while held.peek().is_some_and(|h| h.at_ns <= now) {
             let Some(h) = held.pop() else { break };
-            if h.forward {
-                if let Some(up) = upstream.get(&h.device) {
-                    if up.send_to(&h.bytes, s.twin).is_ok() {
-                        fwd.counts.delivered += 1;
-                    }
-                }
-            } else if front.send_to(&h.bytes, h.device).is_ok() {
-                back.counts.delivered += 1;
+            let dir = if h.forward { &mut fwd } else { &mut back };
+            if cut_now {
+                // in flight when the link was cut: lost with it
+                dir.counts.partitioned += 1;
+                dir.counts.data_partitioned += u64::from(h.is_data);
+                continue;
+            }
+            let sent = if h.forward {
+                upstream.get(&h.device).is_some_and(|up| up.send_to(&h.bytes, s.twin).is_ok())
+            } else {
+                front.send_to(&h.bytes, h.device).is_ok()
+            };
+            if sent {
+                dir.counts.delivered += 1;
+                dir.counts.data_delivered += u64::from(h.is_data);
             }
         }
         // sleep until the next release or a packet, at most 1 ms
@@ -411,12 +480,17 @@ pub fn run(s: &ProxySettings, stop: &AtomicBool, ready: &mut dyn FnMut(SocketAdd
         // SAFETY: the pollfds and the timespec are ours for the duration of the call.
         unsafe { libc::ppoll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, &ts, std::ptr::null()) };
     }
+    if let Some((from, _)) = cut {
+        partitioned_ns += now_ns() - from;
+    }
     Ok(ProxySummary {
         forward: fwd.counts,
         backward: back.counts,
         devices: upstream.len(),
         seconds: (now_ns() - start) as f64 / 1e9,
         seed: s.seed,
+        partitions,
+        partitioned_s: partitioned_ns as f64 / 1e9,
     })
 }
 

@@ -368,10 +368,10 @@ impl DeviceLink {
         true
     }
 
-    /// Ends the session (best effort).
-    pub fn close(&mut self) {
+    /// Ends the session (best effort), saying why ([`Close`]'s reasons).
+    pub fn close(&mut self, reason: u8) {
         if self.keys.is_some() {
-            self.send_session(&Body::Close(Close { reason: 1 }));
+            self.send_session(&Body::Close(Close { reason }));
         }
     }
 

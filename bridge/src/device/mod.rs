@@ -12,7 +12,7 @@ pub mod timeline;
 use crate::crypto::Psk;
 use crate::drops::DropCounts;
 use crate::probe::PathEstimate;
-use crate::wire::Sample;
+use crate::wire::{Close, Sample};
 use link::{DeviceLink, LinkConfig, LinkCounters, LinkEvent, Phase};
 use rt_core::frames::JointFrame;
 use rt_core::ipc::{self, ServiceNames};
@@ -201,6 +201,7 @@ pub fn run(
     let start = link::now_ns();
     let mut last_plan_ns = 0u64;
     let mut last_frame_ns = 0u64;
+    let mut frames_stopped = false;
     let mut on_default = false;
     let mut feedback_seq = 0u64;
     let mut stats_seq = 0u64;
@@ -223,7 +224,8 @@ pub fn run(
         }
         if let Some(idle) = s.idle_exit {
             if last_frame_ns > 0 && now - last_frame_ns > idle.as_nanos() as u64 {
-                log("the frames stopped: exiting");
+                log("the arm's frames stopped (rt-core ended or died): closing the session and exiting");
+                frames_stopped = true;
                 break;
             }
         }
@@ -372,7 +374,7 @@ pub fn run(
     }
     // goodbye, then take in what is still on the way (answers to the last probes), so every
     // datagram the twin sent is counted
-    link.close();
+    link.close(if frames_stopped { Close::FRAMES_STOPPED } else { Close::SHUTTING_DOWN });
     let drain_until = link::now_ns() + 250_000_000;
     while link::now_ns() < drain_until {
         link.drain(&mut events);

@@ -402,10 +402,10 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             .collect();
         for k in expired {
             if let Some(s) = self.sessions.remove(&k) {
-                let (why, end) = if s.closed_at_ns.is_some() {
-                    ("the device closed it", "closed")
-                } else {
-                    ("nothing from the device", "timed out")
+                let (why, end) = match (s.closed_at_ns, s.close_reason) {
+                    (Some(_), Some(r)) => (crate::wire::Close::why(r), "closed"),
+                    (Some(_), None) => ("the device closed it", "closed"),
+                    _ => ("nothing from the device (the link or the device is down)", "timed out"),
                 };
                 log(&format!(
                     "session {:016x} from {} ended: {why} ({} samples accepted, {} segments closed)",

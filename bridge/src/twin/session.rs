@@ -91,6 +91,8 @@ pub struct TwinSession<P: Predictor> {
     pub used: bool,
     /// When the device closed it (it lingers a moment, so late copies still count as replays).
     pub closed_at_ns: Option<u64>,
+    /// Why, as the device said ([`crate::wire::Close`]'s reasons).
+    pub close_reason: Option<u8>,
     /// Counters.
     pub counters: SessionCounters,
     /// Drops attributed to this session.
@@ -158,6 +160,7 @@ impl<P: Predictor> TwinSession<P> {
             last_rx_ns: now_ns,
             used: false,
             closed_at_ns: None,
+            close_reason: None,
             counters: SessionCounters::default(),
             drops: DropCounts::default(),
             next_pose_ns: 0,
@@ -232,7 +235,11 @@ impl<P: Predictor> TwinSession<P> {
                     }
                 }
             }
-            Body::Close(_) => self.closed_at_ns = Some(now_ns), // the endpoint evicts it soon
+            Body::Close(c) => {
+                // the endpoint evicts it soon
+                self.closed_at_ns = Some(now_ns);
+                self.close_reason = Some(c.reason);
+            }
             _ => return Err(DropReason::Malformed),
         }
         Ok(())

@@ -186,8 +186,29 @@ pub struct ReportRequest {
 /// Either way: the session ends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Close {
-    /// 0: normal end; 1: shutting down; 2: replaced by a new session.
+    /// 0: normal end; 1: shutting down; 2: replaced by a new session; 3: the arm's frames
+    /// stopped (rt-core ended or died): see [`Close::FRAMES_STOPPED`].
     pub reason: u8,
+}
+
+impl Close {
+    /// The device is shutting down.
+    pub const SHUTTING_DOWN: u8 = 1;
+    /// The device ends the session because the arm's frames stopped coming.
+    pub const FRAMES_STOPPED: u8 = 3;
+
+    /// The reason in words, for the twin's log.
+    pub fn why(reason: u8) -> &'static str {
+        match reason {
+            0 => "the device ended it",
+            Self::SHUTTING_DOWN => "the device is shutting down",
+            2 => "the device replaced it with a new session",
+            Self::FRAMES_STOPPED => {
+                "the arm's frames stopped at the device (rt-core ended or died): the arm is not moving"
+            }
+            _ => "the device closed it",
+        }
+    }
 }
 
 /// The latest slot a sample may name: 2^62 ms of robot time (146 million years of a monotonic

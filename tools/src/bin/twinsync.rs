@@ -137,7 +137,8 @@ enum Cmd {
         json: Option<std::path::PathBuf>,
     },
     /// The impairment proxy between bridge device and twin (delay, loss, reordering, duplication,
-    /// rate limit; every packet's fate seeded as the offline environment draws it).
+    /// rate limit; every packet's fate seeded as the offline environment draws it). SIGUSR1 cuts
+    /// the link both ways (a partition) until SIGUSR2.
     Proxy {
         /// The session file (its `[proxy]`).
         #[arg(long)]
@@ -194,6 +195,9 @@ enum Cmd {
         /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port.
         #[arg(long)]
         foxglove: Option<String>,
+        /// Replace OUT if it exists (by default an existing recording is never overwritten).
+        #[arg(long)]
+        overwrite: bool,
     },
     /// Turn a recording whose recorder was killed into a valid indexed MCAP file.
     Recover {
@@ -259,6 +263,13 @@ static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(
 
 extern "C" fn on_signal(_: libc::c_int) {
     STOP.store(true, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// The proxy's partition: SIGUSR1 cuts the link, SIGUSR2 restores it.
+static PARTITION: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+extern "C" fn on_partition(sig: libc::c_int) {
+    PARTITION.store(sig == libc::SIGUSR1, std::sync::atomic::Ordering::Relaxed);
 }
 
 fn fci_server(
@@ -351,13 +362,27 @@ fn proxy(
     unsafe {
         libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
         libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGUSR1, on_partition as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGUSR2, on_partition as *const () as libc::sighandler_t);
     }
-    let sum = tools::impair::run(&s, &STOP, &mut |a| {
+    let line = |l: &str| {
         use std::io::Write;
         let mut o = std::io::stdout().lock();
-        let _ = writeln!(o, "twinsync proxy: listening on {a}, relaying to {} (seed {})", s.twin, s.seed);
+        let _ = writeln!(o, "twinsync proxy: {l}");
         let _ = o.flush();
-    })?;
+    };
+    let sum = tools::impair::run(
+        &s,
+        &STOP,
+        &PARTITION,
+        &mut |a| {
+            line(&format!(
+                "listening on {a}, relaying to {} (seed {}); SIGUSR1 cuts the link, SIGUSR2 restores it",
+                s.twin, s.seed
+            ))
+        },
+        &mut |l| line(&l),
+    )?;
     println!(
         "twinsync proxy: forward {} in, {} lost, {} delivered; backward {} in, {} lost, {} delivered",
         sum.forward.received,
@@ -374,30 +399,33 @@ fn proxy(
 }
 
 #[allow(clippy::too_many_arguments)]
-fn record(
-    config: Option<std::path::PathBuf>,
+/// `twinsync record`'s flags (besides the session file and the summary).
+struct RecordArgs {
     service_prefix: Option<String>,
     viewer: Option<String>,
     out: std::path::PathBuf,
     log_stdin: bool,
     status_ms: Option<u64>,
     zstd_level: u32,
-    json: Option<std::path::PathBuf>,
     foxglove: Option<String>,
-) -> anyhow::Result<()> {
+    overwrite: bool,
+}
+
+fn record(config: Option<std::path::PathBuf>, a: RecordArgs, json: Option<std::path::PathBuf>) -> anyhow::Result<()> {
     let c = match &config {
         Some(p) => rt_core::config::FileConfig::load(p)?,
         None => rt_core::config::FileConfig::default(),
     };
-    anyhow::ensure!((1..=19).contains(&zstd_level), "--zstd-level must be within 1..=19");
+    anyhow::ensure!((1..=19).contains(&a.zstd_level), "--zstd-level must be within 1..=19");
     let s = tools::record::RecordSettings {
-        service_prefix: service_prefix.or(c.ipc.service_prefix.clone()).unwrap_or_else(|| "twinsync".into()),
-        out,
-        viewer: viewer.or_else(|| c.twin.viewers.as_ref().and_then(|v| v.first().cloned())),
-        log_stdin,
-        status_every: status_ms.map(std::time::Duration::from_millis),
-        zstd_level,
-        foxglove,
+        service_prefix: a.service_prefix.or(c.ipc.service_prefix.clone()).unwrap_or_else(|| "twinsync".into()),
+        out: a.out,
+        viewer: a.viewer.or_else(|| c.twin.viewers.as_ref().and_then(|v| v.first().cloned())),
+        log_stdin: a.log_stdin,
+        status_every: a.status_ms.map(std::time::Duration::from_millis),
+        zstd_level: a.zstd_level,
+        foxglove: a.foxglove,
+        overwrite: a.overwrite,
     };
     // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
     unsafe {
@@ -415,6 +443,13 @@ fn record(
     );
     if let Some(p) = json {
         std::fs::write(p, serde_json::to_string_pretty(&sum)?)?;
+    }
+    if let Some(e) = &sum.write_error {
+        anyhow::bail!(
+            "the recording is incomplete: {e}; {} frames after frame {} were counted, not recorded",
+            sum.frames_unrecorded,
+            sum.last_frame_seq.map_or("none".to_string(), |s| s.to_string())
+        );
     }
     Ok(())
 }
@@ -521,8 +556,20 @@ fn main() -> anyhow::Result<()> {
         Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
             proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
         }
-        Cmd::Record { config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json, foxglove } => {
-            record(config, service_prefix, viewer, out, log_stdin, status_ms, zstd_level, json, foxglove)
+        Cmd::Record {
+            config,
+            service_prefix,
+            viewer,
+            out,
+            log_stdin,
+            status_ms,
+            zstd_level,
+            json,
+            foxglove,
+            overwrite,
+        } => {
+            let s = RecordArgs { service_prefix, viewer, out, log_stdin, status_ms, zstd_level, foxglove, overwrite };
+            record(config, s, json)
         }
         Cmd::Recover { input, out, json } => recover(input, out, json),
         Cmd::Profile { recording, live, config, duration, viewer, out, font, json } => {
@@ -541,6 +588,7 @@ fn main() -> anyhow::Result<()> {
                     status_every: None,
                     zstd_level: 3,
                     foxglove: None,
+                    overwrite: false,
                 };
                 // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
                 unsafe {

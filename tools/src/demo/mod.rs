@@ -246,6 +246,8 @@ model = "{model}"
         "250",
         "--json",
         &j("recording.json"),
+        // the demo owns its folder: a re-run into the same --out-dir replaces its recording
+        "--overwrite",
     ]
     .map(String::from);
     let mut rec_args = rec_args.to_vec();

@@ -7,6 +7,12 @@
 //! SIGKILL loses at most the last second (`twinsync recover` turns such a file into an indexed
 //! one); a normal stop (SIGINT/SIGTERM, or stdin closing with `--until-stdin-closes`) writes the
 //! summary and the index.
+//!
+//! Faults it states in words and counts: joining a session late (the frames before its first
+//! are not in the file), frames that stop coming (rt-core ended or died) and come back, and a
+//! recording that cannot be written (a full disk): then it stops writing, keeps what the file
+//! holds up to its last closed chunk (`twinsync recover` indexes it), and counts every frame it
+//! could not record until the end. It never overwrites an earlier recording unless told to.
 
 pub mod live;
 pub mod recover;
@@ -54,7 +60,12 @@ pub struct RecordSettings {
     pub zstd_level: u32,
     /// Also serve every message to Foxglove live on this host:port.
     pub foxglove: Option<String>,
+    /// Replace `out` if it exists (by default an existing recording is never overwritten).
+    pub overwrite: bool,
 }
+
+/// Frames stopped coming when none came for this long after the last one.
+pub const FRAMES_STOPPED_AFTER: Duration = Duration::from_secs(1);
 
 /// What a recording holds (`--json`).
 #[derive(Debug, Clone, Default, serde::Serialize)]
@@ -77,6 +88,19 @@ pub struct RecordSummary {
     pub bytes: u64,
     /// Whether the summary and index were written.
     pub finished: bool,
+    /// The sequence number of the first frame recorded (frames before it were published before
+    /// the recorder joined, and are not in this file).
+    pub first_frame_seq: Option<u64>,
+    /// The last frame recorded.
+    pub last_frame_seq: Option<u64>,
+    /// Times the frames stopped coming for [`FRAMES_STOPPED_AFTER`] or more.
+    pub frame_silences: u64,
+    /// Why the file could not be written, if it could not (e.g. the disk is full).
+    pub write_error: Option<String>,
+    /// Frames received after the file could not be written (counted, not recorded).
+    pub frames_unrecorded: u64,
+    /// Other messages received after that.
+    pub messages_unrecorded: u64,
 }
 
 /// The recorder's live view, printed as a `status` line (the demo's status line).
@@ -114,6 +138,10 @@ impl Recording {
             std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         }
         let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+        Self::start(path, file, level)
+    }
+
+    fn start(path: &std::path::Path, file: std::fs::File, level: u32) -> anyhow::Result<Self> {
         let mut w = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
             .compression_level(level)
@@ -143,7 +171,33 @@ impl Recording {
         })
     }
 
+    /// Writes one message; after the file failed, counts it instead. The first failure is said.
     fn put(&mut self, topic: Topic, log_ns: u64, publish_ns: u64, data: &[u8]) -> anyhow::Result<()> {
+        if self.sum.write_error.is_some() {
+            self.sum.messages_unrecorded += 1;
+            return Ok(());
+        }
+        if let Err(e) = self.write(topic, log_ns, publish_ns, data) {
+            self.failed(&e);
+        }
+        Ok(())
+    }
+
+    fn failed(&mut self, e: &anyhow::Error) {
+        let why = format!("{e:#}");
+        println!(
+            "recorder: cannot write {} ({why}): recording stopped after frame {}; the file keeps what was \
+             written up to its last closed chunk (`twinsync recover {}` indexes it); frames from here on are \
+             counted, not recorded",
+            self.sum.path.display(),
+            self.sum.last_frame_seq.map_or("none".to_string(), |s| s.to_string()),
+            self.sum.path.display(),
+        );
+        self.sum.write_error = Some(why);
+        self.sum.messages_unrecorded += 1;
+    }
+
+    fn write(&mut self, topic: Topic, log_ns: u64, publish_ns: u64, data: &[u8]) -> anyhow::Result<()> {
         let seq = self.seq.entry(topic).or_insert(0);
         *seq += 1;
         let header = mcap::records::MessageHeader {
@@ -220,6 +274,14 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             }
         });
     }
+    if !s.overwrite && std::fs::metadata(&s.out).is_ok_and(|m| m.len() > 0) {
+        anyhow::bail!(
+            "{} exists: an earlier recording is never overwritten (if its recorder was killed, `twinsync recover {}` \
+             indexes it); give another --out, or --overwrite",
+            s.out.display(),
+            s.out.display()
+        );
+    }
     let mut rec = Recording::create(&s.out, s.zstd_level)?;
     let clock = WallClock::now();
     let now_mono = sim_backend::clock::monotonic_ns;
@@ -244,6 +306,8 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     let mut live = LiveStatus::default();
     let (mut load_sum, mut load_n, mut err_sum, mut err_n) = (0.0, 0u64, 0.0, 0u64);
     let mut last_seq: Option<u64> = None;
+    let mut last_frame_at = Instant::now();
+    let mut frames_stopped = false;
     let mut last_flush = Instant::now();
     let mut last_status = Instant::now();
     let mut buf = [0u8; 2048];
@@ -254,10 +318,37 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             let f: JointFrame = *f.payload();
             let rx = now_mono();
             got += 1;
+            match last_seq {
+                Some(l) if frames_stopped => {
+                    println!(
+                        "recorder: frames from rt-core again at frame {} after {:.1} s without ({} frames missed)",
+                        f.seq,
+                        last_frame_at.elapsed().as_secs_f64(),
+                        f.seq.saturating_sub(l + 1)
+                    );
+                    frames_stopped = false;
+                }
+                None if f.seq > 0 => println!(
+                    "recorder: joined the session at frame {} (robot time {:.3} s): the {} frames before it are not in \
+                     this recording",
+                    f.seq,
+                    f.stamp_ns as f64 / 1e9,
+                    f.seq
+                ),
+                _ => {}
+            }
             if let Some(l) = last_seq {
                 rec.sum.frames_missed += f.seq.saturating_sub(l + 1);
             }
             last_seq = Some(f.seq);
+            last_frame_at = Instant::now();
+            if rec.sum.write_error.is_some() {
+                rec.sum.frames_unrecorded += 1;
+                rec.sum.messages_unrecorded += 1;
+                continue;
+            }
+            rec.sum.first_frame_seq.get_or_insert(f.seq);
+            rec.sum.last_frame_seq = Some(f.seq);
             if !(f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).all(|v| v.is_finite())) {
                 rec.sum.frames_not_finite += 1;
             }
@@ -349,9 +440,21 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             let (name, msg) = l.split_once(": ").unwrap_or(("demo", l.as_str()));
             rec.put(Topic::Log, t, t, &topics::log(t, name, msg))?;
         }
+        if let Some(l) = last_seq.filter(|_| !frames_stopped && last_frame_at.elapsed() >= FRAMES_STOPPED_AFTER) {
+            println!(
+                "recorder: no frame from rt-core for {:.1} s after frame {l}: the arm's loop has stopped (ended or died)",
+                FRAMES_STOPPED_AFTER.as_secs_f64()
+            );
+            frames_stopped = true;
+            rec.sum.frame_silences += 1;
+        }
         if last_flush.elapsed() >= CHUNK_PERIOD {
-            rec.w.flush().context("cannot close a chunk of the recording")?;
-            rec.sum.chunks_flushed += 1;
+            if rec.sum.write_error.is_none() {
+                match rec.w.flush().context("cannot close a chunk of the recording") {
+                    Ok(()) => rec.sum.chunks_flushed += 1,
+                    Err(e) => rec.failed(&e),
+                }
+            }
             last_flush = Instant::now();
         }
         if let Some(every) = s.status_every {
@@ -370,10 +473,16 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             std::thread::sleep(Duration::from_micros(250));
         }
     }
-    rec.w.finish().context("cannot write the recording's summary and index")?;
-    let mut sum = rec.sum;
-    drop(rec.w);
-    sum.finished = true;
+    if rec.sum.write_error.is_none() {
+        if let Err(e) = rec.w.finish().context("cannot write the recording's summary and index") {
+            rec.failed(&e);
+        }
+    }
+    let mut sum = std::mem::take(&mut rec.sum);
+    sum.finished = sum.write_error.is_none();
+    // a writer that failed is not finished (its index would point into a chunk cut short): the
+    // file stays as the last write left it, for `twinsync recover`, and is closed at exit
+    std::mem::forget(rec.w);
     sum.bytes = std::fs::metadata(&s.out).map_or(0, |m| m.len());
     Ok(sum)
 }

@@ -1,0 +1,332 @@
+//! The fault campaign: each fault during a live session on the sim backend with the recorder
+//! running (twin, impairment proxy, bridge device, agent, rt-core and `twinsync record` as their
+//! own processes). For each: rt-core keeps its 1 kHz tick, every frame is in the recording (or the
+//! recorder's own gap is counted and said), the session recovers on its own, and the parts say
+//! what happened in words an operator understands. (A killed twin and a killed agent are in
+//! `live_faults.rs`.)
+
+use std::time::Duration;
+use system_tests::campaign::{
+    assert_recording_complete, assert_tick_kept, recorded_frames, recorded_pose_slots, signal, slot_now, Campaign,
+};
+use system_tests::live::read_json;
+
+const CHANNEL: &str = "forward = { delay-ms = 20 }\nbackward = { delay-ms = 20 }";
+const LINK: &str = "d-max-margin-ms = 10";
+const SOON: Duration = Duration::from_secs(5);
+
+fn sleep_ms(ms: u64) {
+    std::thread::sleep(Duration::from_millis(ms));
+}
+
+/// The agent's fallbacks (slot, why).
+fn fallbacks(agent: &serde_json::Value) -> Vec<(u64, String)> {
+    agent["fallback_log"]
+        .as_array()
+        .map(|a| a.iter().map(|e| (e[0].as_u64().unwrap_or(0), e[1].as_str().unwrap_or("").to_string())).collect())
+        .unwrap_or_default()
+}
+
+/// The twin showed the arm again after `from`: at least `min` poses of later slots.
+fn twin_shows_the_arm_after(rec: &std::path::Path, from: u64, min: usize) {
+    let poses = recorded_pose_slots(rec);
+    let after = poses.iter().filter(|&&s| s > from).count();
+    eprintln!("{after} poses of the twin after slot {from} ({} in all)", poses.len());
+    assert!(after >= min, "{after} poses after slot {from}, expected {min} or more");
+}
+
+#[test]
+fn a_five_second_partition_is_said_ridden_out_and_recovered_from() {
+    let mut c = Campaign::start("partition", "16s", CHANNEL, LINK, None);
+    let proxy = c.s.proxy.as_ref().expect("proxy");
+    sleep_ms(4000);
+    let cut_at = slot_now();
+    signal(proxy, libc::SIGUSR1);
+    c.proxy_said.expect(&["partition:", "cut both ways"], SOON);
+    c.device_said.expect(&["the twin has been silent"], SOON);
+    sleep_ms(5000);
+    let restored_at = slot_now();
+    signal(proxy, libc::SIGUSR2);
+    c.proxy_said.expect(&["partition over after 5."], SOON);
+    let rt = c.wait_rt_core();
+    c.finish();
+    let (ag, px) = (read_json(&c.dir.join("agent.json")), read_json(&c.dir.join("proxy.json")));
+
+    assert_tick_kept(&rt, &c.dir, Some((cut_at, restored_at + 1000)));
+    assert_recording_complete(&c.dir.join("recording.mcap"), rt["frames_published"].as_u64().unwrap_or(0));
+    assert_eq!(px["partitions"], 1, "{px}");
+    assert!(px["forward"]["data_partitioned"].as_u64() > Some(0), "{px}");
+    // the agent fell back during the cut, saying why, and took the session back after it
+    let log = fallbacks(&ag);
+    eprintln!("the agent: {log:?}");
+    let (fell, why) = log.iter().find(|(s, _)| (cut_at..restored_at).contains(s)).cloned().expect("a fallback");
+    assert!(why.contains("silent") || why.contains("behind") || why.contains("session"), "{why}");
+    assert!(fell - cut_at < 1000, "fell back {} ms after the cut", fell - cut_at);
+    let back = log.iter().find(|(s, r)| *s > restored_at && r == "resumed").map(|(s, _)| *s).expect("resumed");
+    eprintln!(
+        "cut at {cut_at}, fell back {} ms later, restored at {restored_at}, resumed {} ms later",
+        fell - cut_at,
+        back - restored_at
+    );
+    twin_shows_the_arm_after(&c.dir.join("recording.mcap"), restored_at + 2000, 100);
+}
+
+#[test]
+fn thirty_percent_bursty_loss_is_ridden_out_and_every_sample_accounted_for() {
+    let channel =
+        "forward = { delay-ms = 20, loss = 0.3, burst = 4 }\nbackward = { delay-ms = 20, loss = 0.3, burst = 4 }";
+    let mut c = Campaign::start("bursty30", "12s", channel, LINK, None);
+    let rt = c.wait_rt_core();
+    c.finish();
+    let (dev, px, twin) = (
+        read_json(&c.dir.join("device.json")),
+        read_json(&c.dir.join("proxy.json")),
+        read_json(&c.dir.join("twin.json")),
+    );
+    // the loss is on for the whole session: the tick's late wake-ups are held to 1 % of ticks
+    // (a tick that waited on the link would be late at every lost packet)
+    assert_tick_kept(&rt, &c.dir, None);
+    let published = rt["frames_published"].as_u64().unwrap_or(0);
+    assert_recording_complete(&c.dir.join("recording.mcap"), published);
+    // every sample sent is delivered or lost by the channel; every one delivered is accepted by
+    // the twin or dropped by it for a reason
+    let (fwd, sent) = (&px["forward"], dev["link"]["samples_sent"].as_u64().unwrap_or(0));
+    let loss = fwd["data_lost"].as_f64().unwrap_or(0.0) / fwd["data"].as_f64().unwrap_or(1.0);
+    eprintln!(
+        "samples sent {sent}, lost by the channel {} ({loss:.3}), delivered {}",
+        fwd["data_lost"], fwd["data_delivered"]
+    );
+    assert_eq!(fwd["data"].as_u64(), Some(sent), "the proxy saw every sample the device sent");
+    assert_eq!(
+        fwd["data"].as_u64(),
+        Some(fwd["data_lost"].as_u64().unwrap_or(0) + fwd["data_delivered"].as_u64().unwrap_or(0))
+    );
+    assert!((0.2..0.4).contains(&loss), "the channel lost {loss} of the samples");
+    let accepted: u64 = twin["sessions"]
+        .as_array()
+        .expect("sessions")
+        .iter()
+        .filter_map(|s| s["counters"]["samples_accepted"].as_u64())
+        .sum();
+    let dropped: u64 =
+        twin["drops_total"].as_object().expect("drops").values().filter_map(serde_json::Value::as_u64).sum();
+    let dup: u64 = twin["sessions"]
+        .as_array()
+        .expect("sessions")
+        .iter()
+        .filter_map(|s| s["counters"]["samples_duplicate"].as_u64())
+        .sum();
+    eprintln!("the twin accepted {accepted}, dropped {dropped} datagrams by reason, {dup} duplicates");
+    assert!(accepted + dup <= fwd["data_delivered"].as_u64().unwrap_or(0));
+    assert!(
+        accepted + dup + dropped >= fwd["data_delivered"].as_u64().unwrap_or(0),
+        "a delivered sample is unaccounted for"
+    );
+    // the device measured the loss and raised its samples per segment over it
+    let n_min = dev["n_min"].as_u64().unwrap_or(0);
+    eprintln!("the device's N_min {n_min}, measured loss {}", dev["path"]["loss"]);
+    assert!(n_min >= 5, "N_min {n_min} at 30 % loss");
+    // the twin went on showing the arm to the end
+    let frames = recorded_frames(&c.dir.join("recording.mcap"));
+    let end = frames.last().map_or(0, |f| f.1 / 1_000_000);
+    twin_shows_the_arm_after(&c.dir.join("recording.mcap"), end.saturating_sub(3000), 100);
+}
+
+#[test]
+fn a_twin_that_stops_answering_is_said_and_taken_back_when_it_answers_again() {
+    let mut c = Campaign::start("silenttwin", "14s", CHANNEL, LINK, None);
+    sleep_ms(4000);
+    let stopped_at = slot_now();
+    signal(c.s.twin.as_ref().expect("twin"), libc::SIGSTOP);
+    c.device_said.expect(&["the twin has been silent"], SOON);
+    sleep_ms(3000);
+    let resumed_at = slot_now();
+    signal(c.s.twin.as_ref().expect("twin"), libc::SIGCONT);
+    let rt = c.wait_rt_core();
+    c.finish();
+    let ag = read_json(&c.dir.join("agent.json"));
+    assert_tick_kept(&rt, &c.dir, Some((stopped_at, resumed_at + 1000)));
+    assert_recording_complete(&c.dir.join("recording.mcap"), rt["frames_published"].as_u64().unwrap_or(0));
+    let log = fallbacks(&ag);
+    eprintln!("the agent: {log:?}");
+    assert!(log.iter().any(|(s, _)| (stopped_at..resumed_at).contains(s)), "no fallback while the twin was silent");
+    let back = log.iter().find(|(s, r)| *s > resumed_at && r == "resumed").map(|(s, _)| *s).expect("resumed");
+    eprintln!("stopped at {stopped_at}, continued at {resumed_at}, the agent resumed {} ms later", back - resumed_at);
+    twin_shows_the_arm_after(&c.dir.join("recording.mcap"), resumed_at + 2000, 100);
+}
+
+#[test]
+fn a_killed_device_is_said_by_the_twin_and_a_restarted_one_opens_a_new_session() {
+    let mut c = Campaign::start("devicekill", "16s", CHANNEL, LINK, None);
+    sleep_ms(4000);
+    let killed_at = slot_now();
+    if let Some(d) = c.s.device.take() {
+        d.kill();
+    }
+    // the twin ends the dead device's session after its time-out (5 s), in words
+    let ended = c.twin_said.expect(&["ended: nothing from the device"], Duration::from_secs(10));
+    eprintln!("the twin said: {ended}");
+    let mut device = system_tests::live::Session::spawn_device(&c.file, &c.dir, "device2.json");
+    device.wait_for("a new session", |l| l.contains("is up"));
+    let restarted_at = slot_now();
+    let said = system_tests::campaign::Said::keep(&mut device, "device2");
+    c.s.device = Some(device);
+    let rt = c.wait_rt_core();
+    c.finish();
+    let (ag, twin) = (read_json(&c.dir.join("agent.json")), read_json(&c.dir.join("twin.json")));
+    assert_tick_kept(&rt, &c.dir, Some((killed_at, restarted_at + 1000)));
+    assert_recording_complete(&c.dir.join("recording.mcap"), rt["frames_published"].as_u64().unwrap_or(0));
+    assert_eq!(twin["sessions_opened"], 2, "{}", twin["sessions_opened"]);
+    let log = fallbacks(&ag);
+    eprintln!("the agent: {log:?}; the device said {:?}", said.lines());
+    assert!(log.iter().any(|(s, _)| (killed_at..restarted_at).contains(s)), "no fallback while the device was down");
+    let back = log.iter().find(|(s, r)| *s > restarted_at && r == "resumed").map(|(s, _)| *s).expect("resumed");
+    eprintln!(
+        "killed at {killed_at}, the new session up at {restarted_at}, the agent resumed {} ms later",
+        back - restarted_at
+    );
+    twin_shows_the_arm_after(&c.dir.join("recording.mcap"), restarted_at + 2000, 100);
+}
+
+#[test]
+fn a_killed_recorder_refuses_to_overwrite_and_its_restart_states_the_gap_it_left() {
+    let mut c = Campaign::start("recorderkill", "12s", CHANNEL, LINK, None);
+    let first = c.dir.join("recording.mcap");
+    sleep_ms(4000);
+    let killed_at = slot_now();
+    if let Some(r) = c.recorder.take() {
+        r.kill();
+    }
+    // restarted with the same file: refused, the cut recording kept
+    let before = std::fs::metadata(&first).map(|m| m.len()).unwrap_or(0);
+    let mut again = c.spawn_recorder(&first, "refused.json");
+    let status = again.child.wait().expect("the recorder exits");
+    assert!(!status.success(), "a recorder overwrote an earlier recording");
+    assert_eq!(std::fs::metadata(&first).map(|m| m.len()).unwrap_or(0), before, "the cut recording was touched");
+    sleep_ms(1500);
+    let second = c.dir.join("recording-2.mcap");
+    c.start_recorder(&second, "recording-2.json");
+    let joined = c.recorder_said.expect(&["joined the session at frame"], SOON);
+    let rt = c.wait_rt_core();
+    c.finish();
+    let published = rt["frames_published"].as_u64().unwrap_or(0);
+    assert_tick_kept(&rt, &c.dir, Some((killed_at, killed_at + 2000)));
+
+    // the cut file recovers; with the second it holds every frame but the gap, which is stated
+    let fixed = c.dir.join("recovered.mcap");
+    let out = std::process::Command::new(system_tests::live::bin("twinsync"))
+        .args(["recover", &first.display().to_string(), "--out", &fixed.display().to_string()])
+        .output()
+        .expect("recover runs");
+    assert!(out.status.success(), "recover failed: {}", String::from_utf8_lossy(&out.stderr));
+    let (a, b) = (recorded_frames(&fixed), recorded_frames(&second));
+    let sum2 = read_json(&c.dir.join("recording-2.json"));
+    let first_of_b = sum2["first_frame_seq"].as_u64().expect("first_frame_seq");
+    assert_eq!(b.first().map(|f| f.0), Some(first_of_b));
+    assert!(joined.contains(&format!("at frame {first_of_b} ")), "{joined}");
+    assert!(a.iter().enumerate().all(|(i, f)| f.0 == i as u64), "the recovered file holds frames from 0 in order");
+    assert!(b.iter().zip(first_of_b..).all(|(f, s)| f.0 == s), "the second file holds frames in order");
+    assert_eq!(b.last().map(|f| f.0 + 1), Some(published), "the second file holds every frame to the end");
+    let gap = first_of_b - a.len() as u64;
+    eprintln!(
+        "first file: frames 0..{} (recovered); gap {gap} frames; second file: {first_of_b}..{published}; said: {joined}",
+        a.len()
+    );
+    // the gap is the recorder's down time (1.5 s and its start) plus at most the last second the
+    // killed recorder had not yet written out
+    assert!((1500..4500).contains(&gap), "a gap of {gap} frames for a recorder down 1.5 s");
+    assert_eq!(sum2["frames_missed"], 0, "{sum2}");
+}
+
+#[test]
+fn a_killed_rt_core_is_said_by_the_recorder_the_device_and_the_twin() {
+    let mut c = Campaign::start("rtkill", "30s", CHANNEL, LINK, None);
+    sleep_ms(4000);
+    let mut rt = c.rt.take().expect("rt-core");
+    let _ = rt.kill();
+    let _ = rt.wait();
+    let said = c.recorder_said.expect(&["no frame from rt-core for", "the arm's loop has stopped"], SOON);
+    c.device_said.expect(&["the arm's frames stopped"], SOON);
+    c.twin_said.expect(&["ended: the arm's frames stopped at the device", "the arm is not moving"], SOON);
+    c.finish();
+    let sum = read_json(&c.dir.join("recording.json"));
+    assert_eq!(sum["finished"], true, "{sum}");
+    assert_eq!(sum["frame_silences"], 1, "{sum}");
+    // every frame rt-core published before it died is in the recording
+    let frames = recorded_frames(&c.dir.join("recording.mcap"));
+    let last = sum["last_frame_seq"].as_u64().expect("last_frame_seq");
+    assert!(said.contains(&format!("after frame {last}:")), "{said}");
+    assert_eq!(frames.len() as u64, last + 1);
+    assert!(frames.iter().enumerate().all(|(i, f)| f.0 == i as u64));
+    assert!(last > 3000, "rt-core ran 4 s: {last} frames");
+}
+
+/// A tmpfs of `kib` KiB at `dir` (this test runs as root, as the CI does), unmounted on drop.
+struct SmallDisk(std::path::PathBuf);
+
+impl SmallDisk {
+    fn mount(dir: &std::path::Path, kib: u64) -> Self {
+        std::fs::create_dir_all(dir).expect("mount point");
+        let out = std::process::Command::new("mount")
+            .args(["-t", "tmpfs", "-o", &format!("size={kib}k"), "tmpfs", &dir.display().to_string()])
+            .output()
+            .expect("mount runs");
+        assert!(
+            out.status.success(),
+            "cannot mount a small tmpfs (root is needed): {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        Self(dir.to_path_buf())
+    }
+}
+
+impl Drop for SmallDisk {
+    fn drop(&mut self) {
+        let _ = std::process::Command::new("umount").arg("-l").arg(&self.0).status();
+    }
+}
+
+#[test]
+fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_after() {
+    let dir = system_tests::live::scratch("diskfull-disk");
+    let disk = SmallDisk::mount(&dir.join("disk"), 512);
+    let out = disk.0.join("recording.mcap");
+    let mut c = Campaign::start("diskfull", "12s", CHANNEL, LINK, Some(&out));
+    let full = c
+        .recorder_said
+        .expect(&["cannot write", "No space left on device", "counted, not recorded"], Duration::from_secs(30));
+    let full_at = slot_now();
+    let rt = c.wait_rt_core();
+    // stop the recorder: it says the recording is incomplete and exits with an error
+    let mut r = c.recorder.take().expect("recorder");
+    signal(&r, libc::SIGINT);
+    let status = r.child.wait().expect("the recorder exits");
+    c.finish();
+    assert!(!status.success(), "an incomplete recording was reported as a success");
+    let published = rt["frames_published"].as_u64().unwrap_or(0);
+    assert_tick_kept(&rt, &c.dir, Some((full_at.saturating_sub(1000), full_at + 1000)));
+    let sum = read_json(&c.dir.join("recording.json"));
+    eprintln!("the recorder said: {full}\nits summary: {sum}");
+    assert_eq!(sum["finished"], false);
+    assert!(sum["write_error"].as_str().unwrap_or_default().contains("No space left"), "{sum}");
+    let last = sum["last_frame_seq"].as_u64().expect("last_frame_seq");
+    let unrecorded = sum["frames_unrecorded"].as_u64().unwrap_or(0);
+    assert_eq!(sum["frames_missed"], 0, "{sum}");
+    // every frame published is either recorded (up to `last`) or counted after it
+    assert_eq!(last + 1 + unrecorded, published, "frames recorded and counted against published");
+    assert!(full.contains(&format!("after frame {last};")), "{full}");
+    // what the full disk holds recovers, from frame 0 in order, to within a second of the failure
+    let fixed = c.dir.join("recovered.mcap");
+    let rec = std::process::Command::new(system_tests::live::bin("twinsync"))
+        .args(["recover", &out.display().to_string(), "--out", &fixed.display().to_string()])
+        .output()
+        .expect("recover runs");
+    assert!(rec.status.success(), "recover failed: {}", String::from_utf8_lossy(&rec.stderr));
+    let frames = recorded_frames(&fixed);
+    assert!(frames.iter().enumerate().all(|(i, f)| f.0 == i as u64));
+    let kept = frames.len() as u64;
+    eprintln!("{kept} frames recovered of {} written before the disk filled; {unrecorded} counted after", last + 1);
+    let written = last + 1;
+    assert!(kept <= written && written - kept <= 1000, "recovered {kept} frames, {written} were written");
+    drop(disk);
+}
