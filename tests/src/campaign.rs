@@ -247,6 +247,22 @@ pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64,
     );
 }
 
+/// Prints one `campaign {json}` line of a fault's figures (`tools/bench/fault-campaign.sh`
+/// collects them into `docs/data/fault-campaign.json`).
+pub fn report(fault: &str, rt: &serde_json::Value, window: Option<(u64, u64)>, dir: &Path, more: serde_json::Value) {
+    let (inside, outside) = window.map_or((f64::NAN, f64::NAN), |(a, b)| late_per_s(dir, a, b));
+    let mut v = serde_json::json!({
+        "fault": fault,
+        "ticks": rt["ticks"], "frames_published": rt["frames_published"], "overruns": rt["overruns"],
+        "late_per_s_during": (inside.is_finite()).then_some(inside),
+        "late_per_s_outside": (outside.is_finite()).then_some(outside),
+    });
+    if let (Some(o), Some(m)) = (v.as_object_mut(), more.as_object()) {
+        o.extend(m.clone());
+    }
+    eprintln!("campaign {v}");
+}
+
 /// Every frame rt-core published is in the recording, once, in order.
 pub fn assert_recording_complete(path: &Path, published: u64) {
     let frames = recorded_frames(path);

@@ -5,9 +5,11 @@
 //! what happened in words an operator understands. (A killed twin and a killed agent are in
 //! `live_faults.rs`.)
 
+use serde_json::json;
 use std::time::Duration;
 use system_tests::campaign::{
-    assert_recording_complete, assert_tick_kept, recorded_frames, recorded_pose_slots, signal, slot_now, Campaign,
+    assert_recording_complete, assert_tick_kept, recorded_frames, recorded_pose_slots, report, signal, slot_now,
+    Campaign,
 };
 use system_tests::live::read_json;
 
@@ -69,6 +71,18 @@ fn a_five_second_partition_is_said_ridden_out_and_recovered_from() {
         back - restored_at
     );
     twin_shows_the_arm_after(&c.dir.join("recording.mcap"), restored_at + 2000, 100);
+    let w = Some((cut_at, restored_at + 1000));
+    report(
+        "partition 5 s",
+        &rt,
+        w,
+        &c.dir,
+        json!({
+            "fell_back_after_ms": fell - cut_at, "why": why, "resumed_after_restore_ms": back - restored_at,
+            "datagrams_partitioned": px["forward"]["partitioned"].as_u64().unwrap_or(0) + px["backward"]["partitioned"].as_u64().unwrap_or(0),
+            "frames_recorded_of_published": "all",
+        }),
+    );
 }
 
 #[test]
@@ -125,6 +139,17 @@ fn thirty_percent_bursty_loss_is_ridden_out_and_every_sample_accounted_for() {
     // the device measured the loss and raised its samples per segment over it
     let n_min = dev["n_min"].as_u64().unwrap_or(0);
     eprintln!("the device's N_min {n_min}, measured loss {}", dev["path"]["loss"]);
+    report(
+        "30 % bursty loss both ways (mean burst 4)",
+        &rt,
+        None,
+        &c.dir,
+        json!({
+            "late_wakeups": rt["late_wakeups"], "samples_sent": sent, "samples_lost_by_channel": fwd["data_lost"],
+            "samples_delivered": fwd["data_delivered"], "samples_accepted": accepted, "twin_drops": dropped,
+            "n_min": n_min, "probed_loss": dev["path"]["loss"], "frames_recorded_of_published": "all",
+        }),
+    );
     assert!(n_min >= 5, "N_min {n_min} at 30 % loss");
     // the twin went on showing the arm to the end
     let frames = recorded_frames(&c.dir.join("recording.mcap"));
@@ -152,6 +177,15 @@ fn a_twin_that_stops_answering_is_said_and_taken_back_when_it_answers_again() {
     assert!(log.iter().any(|(s, _)| (stopped_at..resumed_at).contains(s)), "no fallback while the twin was silent");
     let back = log.iter().find(|(s, r)| *s > resumed_at && r == "resumed").map(|(s, _)| *s).expect("resumed");
     eprintln!("stopped at {stopped_at}, continued at {resumed_at}, the agent resumed {} ms later", back - resumed_at);
+    report(
+        "twin stops answering 3 s (SIGSTOP)",
+        &rt,
+        Some((stopped_at, resumed_at + 1000)),
+        &c.dir,
+        json!({
+            "fallbacks": log, "resumed_after_continue_ms": back - resumed_at, "frames_recorded_of_published": "all",
+        }),
+    );
     twin_shows_the_arm_after(&c.dir.join("recording.mcap"), resumed_at + 2000, 100);
 }
 
@@ -186,6 +220,16 @@ fn a_killed_device_is_said_by_the_twin_and_a_restarted_one_opens_a_new_session()
         back - restarted_at
     );
     twin_shows_the_arm_after(&c.dir.join("recording.mcap"), restarted_at + 2000, 100);
+    report(
+        "bridge device SIGKILL, restarted after the twin timed it out",
+        &rt,
+        Some((killed_at, restarted_at + 1000)),
+        &c.dir,
+        json!({
+            "twin_said": ended, "fallbacks": log, "resumed_after_new_session_ms": back - restarted_at,
+            "sessions_opened": twin["sessions_opened"], "frames_recorded_of_published": "all",
+        }),
+    );
 }
 
 #[test]
@@ -236,6 +280,16 @@ fn a_killed_recorder_refuses_to_overwrite_and_its_restart_states_the_gap_it_left
     // killed recorder had not yet written out
     assert!((1500..4500).contains(&gap), "a gap of {gap} frames for a recorder down 1.5 s");
     assert_eq!(sum2["frames_missed"], 0, "{sum2}");
+    report(
+        "recorder SIGKILL, restarted 1.5 s later",
+        &rt,
+        Some((killed_at, killed_at + 2000)),
+        &c.dir,
+        json!({
+            "first_file_frames_recovered": a.len(), "gap_frames": gap, "second_file_from": first_of_b,
+            "published": published, "recorder_said": joined, "restart_with_same_file": "refused, file untouched",
+        }),
+    );
 }
 
 #[test]
@@ -259,6 +313,13 @@ fn a_killed_rt_core_is_said_by_the_recorder_the_device_and_the_twin() {
     assert_eq!(frames.len() as u64, last + 1);
     assert!(frames.iter().enumerate().all(|(i, f)| f.0 == i as u64));
     assert!(last > 3000, "rt-core ran 4 s: {last} frames");
+    eprintln!(
+        "campaign {}",
+        json!({
+            "fault": "rt-core SIGKILL", "frames_published_before": last + 1, "frames_recorded": frames.len(),
+            "recorder_said": said,
+        })
+    );
 }
 
 /// A tmpfs of `kib` KiB at `dir` (this test runs as root, as the CI does), unmounted on drop.
@@ -328,5 +389,82 @@ fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_afte
     eprintln!("{kept} frames recovered of {} written before the disk filled; {unrecorded} counted after", last + 1);
     let written = last + 1;
     assert!(kept <= written && written - kept <= 1000, "recovered {kept} frames, {written} were written");
+    report(
+        "recorder's disk full (512 KiB tmpfs)",
+        &rt,
+        Some((full_at.saturating_sub(1000), full_at + 1000)),
+        &c.dir,
+        json!({
+            "frames_written": written, "frames_recovered": kept, "frames_counted_after": unrecorded,
+            "published": published, "recorder_said": full,
+        }),
+    );
     drop(disk);
+}
+
+/// Steps this host's wall clock (`CLOCK_REALTIME`) by `s` seconds (root only, as the CI runs).
+fn step_wall_clock(s: i64) {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime and clock_settime read and write the timespec we own.
+    let rc = unsafe {
+        libc::clock_gettime(libc::CLOCK_REALTIME, &mut ts);
+        ts.tv_sec += s as libc::time_t;
+        libc::clock_settime(libc::CLOCK_REALTIME, &ts)
+    };
+    assert_eq!(rc, 0, "cannot step the wall clock (root is needed): {}", std::io::Error::last_os_error());
+}
+
+/// Steps the wall clock back on drop, so a failing test leaves the host's clock as it found it.
+struct Stepped(i64);
+
+impl Drop for Stepped {
+    fn drop(&mut self) {
+        step_wall_clock(-self.0);
+    }
+}
+
+/// NTP (or an operator) steps a host's wall clock: every part keeps time on `CLOCK_MONOTONIC`
+/// (the robot's clock, which is never stepped), so the session goes on untouched, and the
+/// recording's times, mapped to wall time once at its start, stay continuous.
+#[test]
+fn a_step_of_the_hosts_wall_clock_changes_nothing_in_the_session_or_its_recording() {
+    let mut c = Campaign::start("clockstep", "12s", CHANNEL, LINK, None);
+    sleep_ms(4000);
+    let stepped_at = slot_now();
+    let step = Stepped(3600);
+    step_wall_clock(step.0);
+    sleep_ms(3000);
+    drop(step);
+    let back_at = slot_now();
+    let rt = c.wait_rt_core();
+    c.finish();
+    let ag = read_json(&c.dir.join("agent.json"));
+    assert_tick_kept(&rt, &c.dir, Some((stepped_at, back_at + 1000)));
+    let rec = c.dir.join("recording.mcap");
+    assert_recording_complete(&rec, rt["frames_published"].as_u64().unwrap_or(0));
+    // no fallback, no new session: nothing noticed
+    assert!(fallbacks(&ag).is_empty(), "{:?}", fallbacks(&ag));
+    assert_eq!(read_json(&c.dir.join("twin.json"))["sessions_opened"], 1);
+    // the frames' log times in the recording advance by 1 ms a frame through the steps
+    let bytes = std::fs::read(&rec).expect("the recording");
+    let times: Vec<u64> = mcap::MessageStream::new(&bytes)
+        .expect("readable")
+        .map_while(Result::ok)
+        .filter(|m| m.channel.topic == "/arm/frame_timing")
+        .map(|m| m.log_time)
+        .collect();
+    let worst = times.windows(2).map(|w| w[1].abs_diff(w[0])).max().unwrap_or(0);
+    eprintln!("the wall clock stepped +1 h at slot {stepped_at} and back at {back_at}; largest step between frames' log times {} ms", worst as f64 / 1e6);
+    assert!(worst < 1_000_000_000, "the recording's times jumped {} s", worst as f64 / 1e9);
+    report(
+        "wall clock stepped +1 h for 3 s",
+        &rt,
+        Some((stepped_at, back_at + 1000)),
+        &c.dir,
+        json!({
+            "largest_log_time_step_ms": worst as f64 / 1e6, "fallbacks": 0, "sessions_opened": 1,
+            "frames_recorded_of_published": "all",
+        }),
+    );
+    twin_shows_the_arm_after(&rec, back_at + 1000, 100);
 }

@@ -1,0 +1,225 @@
+#!/usr/bin/env python3
+"""The soak: one long demo session (rt-core on the simulated Panda at 1 kHz, the agent, the
+bridge device, the impairment proxy, the twin and the recorder), with every part's resident
+memory and open file descriptors sampled every 10 s from /proc, then the session's counters
+checked end to end from each part's own JSON summary:
+
+  frames:  rt-core's ticks = frames published = frames recorded + frames the recorder missed
+  samples: sent by the device = seen by the proxy = lost by the channel + delivered;
+           delivered = accepted by the twin + dropped by the twin (by reason)
+
+Writes docs/data/soak.json and docs/figures/soak.svg (memory and descriptors over time).
+Usage: tools/bench/soak.py [--duration 30m] [--every 10] [--loss 0.05] [--delay-ms 20]
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PARTS = {"rt-core": "rt-core", "agent": "agent", "twinsync": None, "bridge": None}
+
+
+def descendants(pid):
+    """(pid, name) of every process under pid, named by its role."""
+    kids = {}
+    for p in os.listdir("/proc"):
+        if not p.isdigit():
+            continue
+        try:
+            with open(f"/proc/{p}/stat") as f:
+                stat = f.read()
+            ppid = int(stat.rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{p}/cmdline", "rb") as f:
+                argv = [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
+        except (OSError, ValueError, IndexError):
+            continue
+        kids.setdefault(ppid, []).append((int(p), argv))
+    out, todo = [], [pid]
+    while todo:
+        for child, argv in kids.get(todo.pop(), []):
+            todo.append(child)
+            if not argv:
+                continue
+            exe = os.path.basename(argv[0])
+            sub = argv[1] if len(argv) > 1 else ""
+            name = {"twinsync": f"twinsync {sub}", "bridge": f"bridge {sub}"}.get(exe, exe)
+            out.append((child, name))
+    return out
+
+
+def sample(pid):
+    """VmRSS in KiB and the number of open descriptors of pid (None when it is gone)."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            rss = next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
+        fds = len(os.listdir(f"/proc/{pid}/fd"))
+        return rss, fds
+    except (OSError, StopIteration, ValueError):
+        return None
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def check_counters(d):
+    rt, rec = load(f"{d}/rt.json"), load(f"{d}/recording.json")
+    dev, px, twin = load(f"{d}/device.json"), load(f"{d}/proxy.json"), load(f"{d}/twin.json")
+    frames_recorded = rec["messages"].get("/arm/joint_states", 0)
+    fwd = px["forward"]
+    accepted = sum(s["counters"]["samples_accepted"] for s in twin["sessions"])
+    duplicates = sum(s["counters"]["samples_duplicate"] for s in twin["sessions"])
+    inconsistent = sum(s["counters"]["samples_inconsistent"] for s in twin["sessions"])
+    twin_drops = {k: v for k, v in twin["drops_total"].items() if v}
+    c = {
+        "ticks": rt["ticks"],
+        "frames_published": rt["frames_published"],
+        "frames_recorded": frames_recorded,
+        "frames_missed_by_recorder": rec["frames_missed"],
+        "recording_finished": rec["finished"],
+        "states_lost_by_the_arm": rt["states_lost"],
+        "overruns": rt["overruns"],
+        "samples_sent": dev["link"]["samples_sent"],
+        "samples_seen_by_proxy": fwd["data"],
+        "samples_lost_by_channel": fwd["data_lost"],
+        "samples_delivered": fwd["data_delivered"],
+        "samples_accepted_by_twin": accepted,
+        "samples_duplicate_at_twin": duplicates,
+        "samples_inconsistent_at_twin": inconsistent,
+        "twin_drops_by_reason": twin_drops,
+        "samples_reported_arrived": dev["samples_arrived"],
+        "sessions_opened": twin["sessions_opened"],
+    }
+    c["frames_consistent"] = rt["ticks"] == rt["frames_published"] == frames_recorded + rec["frames_missed"]
+    c["samples_consistent"] = (
+        c["samples_sent"] == c["samples_seen_by_proxy"] == c["samples_lost_by_channel"] + c["samples_delivered"]
+        and c["samples_delivered"] == accepted + duplicates + inconsistent + sum(twin_drops.values())
+    )
+    c["nothing_lost"] = (
+        c["frames_consistent"] and c["samples_consistent"] and rec["frames_missed"] == 0 and rec["finished"]
+    )
+    return c
+
+
+def flatness(series, warmup_s):
+    """Growth of each part's memory and descriptors after the warm-up: first, last, max, min and
+    the least-squares slope (KiB per minute)."""
+    out = {}
+    for name, pts in series.items():
+        pts = [p for p in pts if p[0] >= warmup_s]
+        if len(pts) < 3:
+            continue
+        t = [p[0] / 60 for p in pts]
+        r = [p[1] for p in pts]
+        mt, mr = sum(t) / len(t), sum(r) / len(r)
+        var = sum((x - mt) ** 2 for x in t)
+        slope = sum((x - mt) * (y - mr) for x, y in zip(t, r)) / var if var else 0.0
+        fds = [p[2] for p in pts]
+        out[name] = {
+            "rss_kib_first": r[0], "rss_kib_last": r[-1], "rss_kib_min": min(r), "rss_kib_max": max(r),
+            "rss_kib_per_min": round(slope, 2),
+            "fds_min": min(fds), "fds_max": max(fds),
+        }
+    return out
+
+
+def svg(series, path, title):
+    """Two panels: resident memory (MiB) and open descriptors over minutes, one line per part."""
+    colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"]
+    W, H, L, R, T, B = 900, 620, 70, 210, 40, 50
+    ph = (H - T - B - 40) / 2
+    tmax = max((p[0] for pts in series.values() for p in pts), default=1) / 60 or 1
+    parts = []
+
+    def panel(top, idx, label, scale):
+        vmax = max((p[idx] * scale for pts in series.values() for p in pts), default=1) * 1.1 or 1
+        x = lambda t: L + (W - L - R) * t / tmax
+        y = lambda v: top + ph - ph * v / vmax
+        parts.append(f'<rect x="{L}" y="{top}" width="{W-L-R}" height="{ph}" fill="none" stroke="#444"/>')
+        for k in range(5):
+            v = vmax * k / 4
+            parts.append(f'<text x="{L-6}" y="{y(v)+4:.1f}" text-anchor="end" font-size="11">{v:.0f}</text>')
+            parts.append(f'<line x1="{L}" x2="{W-R}" y1="{y(v):.1f}" y2="{y(v):.1f}" stroke="#ddd"/>')
+        parts.append(f'<text x="16" y="{top+ph/2}" font-size="12" transform="rotate(-90 16 {top+ph/2})" '
+                     f'text-anchor="middle">{label}</text>')
+        for i, (name, pts) in enumerate(sorted(series.items())):
+            d = " ".join(f"{x(p[0]/60):.1f},{y(p[idx]*scale):.1f}" for p in pts)
+            parts.append(f'<polyline points="{d}" fill="none" stroke="{colours[i % len(colours)]}" stroke-width="1.6"/>')
+        return x
+
+    x = panel(T, 1, "resident memory, MiB", 1 / 1024)
+    panel(T + ph + 40, 2, "open file descriptors", 1)
+    for k in range(7):
+        t = tmax * k / 6
+        parts.append(f'<text x="{x(t):.1f}" y="{H-B+18}" text-anchor="middle" font-size="11">{t:.0f}</text>')
+    parts.append(f'<text x="{L+(W-L-R)/2}" y="{H-12}" text-anchor="middle" font-size="12">minutes into the session</text>')
+    for i, name in enumerate(sorted(series)):
+        yy = T + 16 + 18 * i
+        c = colours[i % len(colours)]
+        parts.append(f'<line x1="{W-R+14}" x2="{W-R+40}" y1="{yy}" y2="{yy}" stroke="{c}" stroke-width="2"/>')
+        parts.append(f'<text x="{W-R+46}" y="{yy+4}" font-size="12">{name}</text>')
+    parts.append(f'<text x="{W/2}" y="22" text-anchor="middle" font-size="14">{title}</text>')
+    with open(path, "w") as f:
+        f.write(f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="DejaVu Sans, sans-serif">'
+                f'<rect width="100%" height="100%" fill="white"/>{"".join(parts)}</svg>\n')
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--duration", default="30m")
+    ap.add_argument("--every", type=float, default=10.0)
+    ap.add_argument("--loss", default="0.05")
+    ap.add_argument("--delay-ms", default="20")
+    ap.add_argument("--seed", default="1")
+    ap.add_argument("--out-dir", default=os.path.join(ROOT, "out", "soak"))
+    ap.add_argument("--json", default=os.path.join(ROOT, "docs", "data", "soak.json"))
+    ap.add_argument("--svg", default=os.path.join(ROOT, "docs", "figures", "soak.svg"))
+    a = ap.parse_args()
+    twinsync = os.path.join(ROOT, "target", "release", "twinsync")
+    if not os.path.exists(twinsync):
+        sys.exit("build first: cargo build --release -p rt-core -p agent -p bridge -p tools")
+    os.makedirs(a.out_dir, exist_ok=True)
+    cmd = [twinsync, "demo", "--duration", a.duration, "--loss", a.loss, "--delay-ms", a.delay_ms,
+           "--seed", a.seed, "--out-dir", a.out_dir, "--json", os.path.join(a.out_dir, "demo.json")]
+    print("soak:", " ".join(cmd), flush=True)
+    log = open(os.path.join(a.out_dir, "demo.out"), "w")
+    demo = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
+    start = time.monotonic()
+    series = {}
+    while demo.poll() is None:
+        t = time.monotonic() - start
+        for pid, name in descendants(demo.pid) + [(demo.pid, "twinsync demo")]:
+            s = sample(pid)
+            if s:
+                series.setdefault(name, []).append([round(t, 1), s[0], s[1]])
+        time.sleep(a.every)
+    elapsed = time.monotonic() - start
+    print(f"soak: the demo ended ({demo.returncode}) after {elapsed:.0f} s", flush=True)
+    counters = check_counters(a.out_dir)
+    warmup = 60.0
+    result = {
+        "command": "tools/bench/soak.py " + " ".join(sys.argv[1:]),
+        "demo": cmd[1:],
+        "demo_exit": demo.returncode,
+        "seconds": round(elapsed, 1),
+        "sample_every_s": a.every,
+        "warmup_s": warmup,
+        "counters": counters,
+        "growth_after_warmup": flatness(series, warmup),
+        "series": {k: v for k, v in series.items()},
+        "series_columns": ["seconds", "rss_kib", "open_fds"],
+    }
+    os.makedirs(os.path.dirname(a.json), exist_ok=True)
+    with open(a.json, "w") as f:
+        json.dump(result, f, indent=1)
+    os.makedirs(os.path.dirname(a.svg), exist_ok=True)
+    svg(series, a.svg, f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on")
+    print(json.dumps({"counters": counters, "growth_after_warmup": result["growth_after_warmup"]}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
