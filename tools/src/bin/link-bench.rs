@@ -51,6 +51,10 @@ struct Args {
     /// Datagrams a second of the flood.
     #[arg(long, default_value_t = 50_000)]
     flood_rate: u64,
+    /// The flood's senders (calm and flooded rounds alike) under the normal scheduler, as before
+    /// (default: SCHED_FIFO 50, so the flood on their CPU never holds a stamped sample).
+    #[arg(long = "flood-senders-normal", action = clap::ArgAction::SetFalse)]
+    fifo_senders: bool,
     /// Run only the flood (5.) and write only it to --json.
     #[arg(long)]
     flood_only: bool,
@@ -66,6 +70,14 @@ fn pin(cpu: usize) {
         libc::CPU_SET(cpu, &mut set);
         libc::sched_setaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &set);
     }
+}
+
+/// The calling thread's scheduler: SCHED_FIFO at `priority`, or the normal one (None).
+fn sched(priority: Option<i32>) {
+    let (policy, p) = priority.map_or((libc::SCHED_OTHER, 0), |p| (libc::SCHED_FIFO, p));
+    let param = libc::sched_param { sched_priority: p };
+    // SAFETY: this thread's own scheduling parameters; a failure (not root) leaves them as they were.
+    unsafe { libc::pthread_setschedparam(libc::pthread_self(), policy, &param) };
 }
 
 fn key() -> Psk {
@@ -336,7 +348,7 @@ fn attach_viewers(
 }
 
 fn capacity(sessions: usize, seconds: u64, port: u16) -> serde_json::Value {
-    capacity_with(sessions, seconds, port, Beside::Nothing)
+    capacity_with(sessions, seconds, port, Beside::Nothing, false)
 }
 
 /// What runs beside the sessions of a capacity round.
@@ -365,7 +377,9 @@ fn rss_kb() -> u64 {
 fn flood(twin: SocketAddr, rate: u64, real_ids: Vec<u64>, stop: Arc<AtomicBool>) -> std::thread::JoinHandle<u64> {
     std::thread::spawn(move || {
         // beside the sessions' sender, off the twin's CPU: an attacker elsewhere does not take
-        // the twin's core (on this 2-core machine it has to take the senders')
+        // the twin's core (on this 2-core machine it has to take the senders'); under the normal
+        // scheduler even when spawned from a SCHED_FIFO sender (threads inherit the policy)
+        sched(None);
         pin(0);
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0xf100d);
@@ -419,7 +433,12 @@ fn flood(twin: SocketAddr, rate: u64, real_ids: Vec<u64>, stop: Arc<AtomicBool>)
     })
 }
 
-fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside) -> serde_json::Value {
+/// One capacity round: `sessions` senders at 1 kHz each on CPU 0 for `seconds`, the twin on its
+/// own thread, `beside` them. With `fifo_senders` the senders run at SCHED_FIFO 50, so that what
+/// else runs on their CPU (the flood) only gets it while they sleep — as an attacker on another
+/// host would take none of the device's CPU — and a sample is not held between its stamp and its
+/// `sendto` by a time slice of the flood's.
+fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside, fifo_senders: bool) -> serde_json::Value {
     let listen: SocketAddr = ([127, 0, 0, 1], port).into();
     let stop = Arc::new(AtomicBool::new(false));
     let viewer_stop = Arc::new(AtomicBool::new(false));
@@ -432,6 +451,9 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside) -> se
     };
     std::thread::sleep(Duration::from_millis(100));
     pin(0);
+    if fifo_senders {
+        sched(Some(50));
+    }
     let mut gens: Vec<Gen> = (0..sessions)
         .filter_map(|i| {
             let sock = UdpSocket::bind("127.0.0.1:0").ok()?;
@@ -483,6 +505,7 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside) -> se
         }
     }
     flood_stop.store(true, Relaxed);
+    sched(None);
     let flooded = flooder.map(|f| f.join().unwrap_or(0));
     std::thread::sleep(Duration::from_millis(200));
     let rss_during = rss_kb();
@@ -536,8 +559,14 @@ fn flood_section(a: &Args, base: u16) -> serde_json::Value {
             a.flood_rate
         );
         let port = base + 80 + 2 * r as u16;
-        calm.push(capacity_with(viewer_sessions, a.capacity_seconds, port, Beside::Nothing));
-        flooded.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, Beside::Flood(a.flood_rate)));
+        calm.push(capacity_with(viewer_sessions, a.capacity_seconds, port, Beside::Nothing, a.fifo_senders));
+        flooded.push(capacity_with(
+            viewer_sessions,
+            a.capacity_seconds,
+            port + 1,
+            Beside::Flood(a.flood_rate),
+            a.fifo_senders,
+        ));
     }
     let (s99_calm, s99_flood) = (
         median(pooled(&calm, "sample_to_feedback_us", "p99")),
@@ -554,7 +583,7 @@ fn flood_section(a: &Args, base: u16) -> serde_json::Value {
         s99_flood / s99_calm,
         a.flood_rounds
     );
-    json!({"sessions": viewer_sessions, "rate_per_s": a.flood_rate, "rounds_calm": calm, "rounds_flooded": flooded,
+    json!({"sessions": viewer_sessions, "rate_per_s": a.flood_rate, "senders_fifo": a.fifo_senders, "rounds_calm": calm, "rounds_flooded": flooded,
         "sample_to_feedback_p99_us": {"calm": s99_calm, "flooded": s99_flood, "ratio": s99_flood / s99_calm},
         "every_sample_taken": taken_all, "rss_growth_kb": rss_growth_kb,
         "note": "real sessions' sample sending to its feedback (the socket's queue included) with and without a flood from 16 sockets without the key: a third random junk, a third well-formed samples under no key (real session ids among them), a third handshakes sealed under another key; medians over rounds; memory: the bench process's VmRSS before the round and at its end"})
@@ -614,8 +643,8 @@ fn main() -> anyhow::Result<()> {
     for r in 0..a.viewer_rounds {
         eprintln!("link-bench: viewers round {}/{}: none, then three", r + 1, a.viewer_rounds);
         let port = base + 70 + 2 * r as u16;
-        none_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port, Beside::Nothing));
-        three_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, Beside::Viewers));
+        none_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port, Beside::Nothing, false));
+        three_rounds.push(capacity_with(viewer_sessions, a.capacity_seconds, port + 1, Beside::Viewers, false));
     }
     let (p99_none, p99_three) = (
         median(pooled(&none_rounds, "read_to_feedback_us", "p99")),

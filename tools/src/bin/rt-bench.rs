@@ -35,9 +35,21 @@ struct Args {
     /// cyclictest binary.
     #[arg(long, default_value = "cyclictest")]
     cyclictest: String,
+    /// Run the loop without the subscriber process (a busy-polling probe that takes a CPU).
+    #[arg(long)]
+    no_probe: bool,
     /// Write the results here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
+}
+
+/// The bare publisher's run: its publish cost, and its own wake-up lateness and overruns (the
+/// loop's pacing and IPC with the tick's work and rt-core's other threads removed).
+#[derive(Debug, serde::Serialize)]
+struct Bare {
+    publish_us: Summary,
+    lateness_us: Summary,
+    overruns: u64,
 }
 
 #[derive(Debug, serde::Deserialize, serde::Serialize)]
@@ -70,9 +82,9 @@ fn finish_probe(mut child: Child, mut out: BufReader<std::process::ChildStdout>)
 }
 
 /// A bare 1 kHz iceoryx2 publisher with the same RT setup: no simulator, no tick.
-fn reference_publisher(prefix: &str, seconds: u64, priority: u8, cpu: Option<usize>) -> anyhow::Result<Summary> {
+fn reference_publisher(prefix: &str, seconds: u64, priority: u8, cpu: Option<usize>) -> anyhow::Result<Bare> {
     let prefix = prefix.to_string();
-    let h = std::thread::spawn(move || -> anyhow::Result<Summary> {
+    let h = std::thread::spawn(move || -> anyhow::Result<Bare> {
         let names = rt_core::ipc::ServiceNames::new(&prefix);
         let node = rt_core::ipc::create_node("rt-bench-reference")?;
         let service = rt_core::ipc::joint_frame_service(&node, &names)?;
@@ -83,9 +95,15 @@ fn reference_publisher(prefix: &str, seconds: u64, priority: u8, cpu: Option<usi
             .map_err(|e| anyhow::anyhow!("{e:?}"))?;
         rt_core::rt::apply(&rt_core::rt::RtSettings { priority: Some(priority), cpu, ..Default::default() })?;
         let mut pacer = sim_backend::clock::Pacer::new(sim_backend::clock::Pacing::RealTime, 1_000_000);
-        let mut cost = histogram();
+        let (mut cost, mut late, mut overruns) = (histogram(), histogram(), 0u64);
         for seq in 0..seconds * 1000 {
-            pacer.wait_next();
+            let wake = pacer.wait_next();
+            let lateness = wake.lateness_ns.unwrap_or(0);
+            late.saturating_record(lateness.max(1));
+            // as the loop and cyclictest do: a wake-up a period late drops the deadlines past
+            if pacer.drop_missed(lateness) > 0 {
+                overruns += 1;
+            }
             let t0 = sim_backend::clock::monotonic_ns();
             let frame = rt_core::frames::JointFrame { seq, sent_ns: t0, ..rt_core::frames::JointFrame::ZERO };
             if let Ok(s) = publisher.loan_uninit() {
@@ -93,7 +111,7 @@ fn reference_publisher(prefix: &str, seconds: u64, priority: u8, cpu: Option<usi
             }
             cost.saturating_record((sim_backend::clock::monotonic_ns() - t0).max(1));
         }
-        Ok(summarise_ns(&cost))
+        Ok(Bare { publish_us: summarise_ns(&cost), lateness_us: summarise_ns(&late), overruns })
     });
     h.join().map_err(|_| anyhow::anyhow!("reference publisher panicked"))?
 }
@@ -105,7 +123,7 @@ fn main() -> anyhow::Result<()> {
     let other_cpu = args.cpu.map(|c| if c == 0 { 1 } else { 0 });
 
     // 1. The loop and cyclictest, concurrently, with a subscriber process attached.
-    let (probe, probe_out) = start_probe(&prefix)?;
+    let probe = if args.no_probe { None } else { Some(start_probe(&prefix)?) };
     let cyc = cyclictest::start(&args.cyclictest, args.priority, 1000, args.seconds * 1000, other_cpu)?;
     let toml = format!(
         "[session]\nduration = \"{}s\"\nclock = \"real-time\"\nsource = \"star\"\nseed = 1\n[control]\nauto-recover = 1000\n[rt]\npriority = {}\n{}[ipc]\nservice-prefix = \"{prefix}\"\n",
@@ -117,7 +135,7 @@ fn main() -> anyhow::Result<()> {
     eprintln!("rt-bench: {} s of the 1 kHz loop (SCHED_FIFO {}) beside cyclictest ...", args.seconds, args.priority);
     let summary = rt_core::session::run_session(&settings, Arc::new(AtomicBool::new(false)))?;
     let cyc = cyclictest::finish(cyc, 1000)?;
-    let frames = finish_probe(probe, probe_out)?;
+    let frames = probe.map(|(p, out)| finish_probe(p, out)).transpose()?;
 
     // 2. The IPC reference: a bare publisher, same subscriber process.
     eprintln!("rt-bench: {} s of a bare iceoryx2 publisher ...", args.reference_seconds);
@@ -125,8 +143,9 @@ fn main() -> anyhow::Result<()> {
     let (probe, probe_out) = start_probe(&ref_prefix)?;
     // cyclictest runs beside the bare publisher too, so both IPC runs share the same conditions
     let cyc_ref = cyclictest::start(&args.cyclictest, args.priority, 1000, args.reference_seconds * 1000, other_cpu)?;
-    let ref_publish = reference_publisher(&ref_prefix, args.reference_seconds, args.priority, args.cpu)?;
-    let _ = cyclictest::finish(cyc_ref, 1000)?;
+    let bare = reference_publisher(&ref_prefix, args.reference_seconds, args.priority, args.cpu)?;
+    let cyc_ref = cyclictest::finish(cyc_ref, 1000)?;
+    let ref_publish = bare.publish_us;
     let raw = finish_probe(probe, probe_out)?;
 
     println!(
@@ -163,11 +182,21 @@ fn main() -> anyhow::Result<()> {
         "publish per frame, us     {:>9.2} {:>9.2} {:>9.2} {:>9.2}   (bare publisher: {:.2} {:.2} {:.2} {:.2})",
         p.p50, p.p99, p.p999, p.max, ref_publish.p50, ref_publish.p99, ref_publish.p999, ref_publish.max
     );
-    let (f, r) = (frames.latency_us, raw.latency_us);
+    let (bl, bc) = (bare.lateness_us, cyc_ref.latency_us);
     println!(
-        "one-way iceoryx2, us      {:>9.1} {:>9.1} {:>9.1} {:>9.1}   ({} frames, {} missed)",
-        f.p50, f.p99, f.p999, f.max, frames.frames, frames.missed
+        "  bare publisher lateness {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9}   (its cyclictest: {:.1} {:.1} {:.1} {:.1} {}; ratio p99.9 {:.2}, overruns {:.2})",
+        bl.p50, bl.p99, bl.p999, bl.max, bare.overruns, bc.p50, bc.p99, bc.p999, bc.max, cyc_ref.overruns,
+        ratio(bl.p999, bc.p999),
+        ratio(bare.overruns as f64, cyc_ref.overruns as f64)
     );
+    let r = raw.latency_us;
+    if let Some(frames) = &frames {
+        let f = frames.latency_us;
+        println!(
+            "one-way iceoryx2, us      {:>9.1} {:>9.1} {:>9.1} {:>9.1}   ({} frames, {} missed)",
+            f.p50, f.p99, f.p999, f.max, frames.frames, frames.missed
+        );
+    }
     println!(
         "  bare publisher          {:>9.1} {:>9.1} {:>9.1} {:>9.1}   ({} frames, {} missed)",
         r.p50, r.p99, r.p999, r.max, raw.frames, raw.missed
@@ -188,8 +217,13 @@ fn main() -> anyhow::Result<()> {
                       "frames_published": summary.frames_published, "publish_failures": summary.publish_failures, "rt": summary.rt },
             "cyclictest": cyc,
             "ratio_loop_to_cyclictest": { "p50": ratio(l.p50, c.p50), "p99": ratio(l.p99, c.p99), "p999": ratio(l.p999, c.p999), "max": ratio(l.max, c.max) },
-            "ipc_one_way_us": { "twinsync_frames": frames, "bare_publisher": raw, "ratio_p50": ratio(f.p50, r.p50), "ratio_p99": ratio(f.p99, r.p99) },
+            "probe": !args.no_probe,
+            "ratio_overruns_loop_to_cyclictest": ratio(summary.overruns as f64, cyc.overruns as f64),
+            "ipc_one_way_us": { "twinsync_frames": frames, "bare_publisher": raw,
+                "ratio_p50": frames.as_ref().map(|f| ratio(f.latency_us.p50, r.p50)), "ratio_p99": frames.as_ref().map(|f| ratio(f.latency_us.p99, r.p99)) },
             "bare_publish_us": ref_publish,
+            "bare_publisher": { "lateness_us": bl, "overruns": bare.overruns, "cyclictest": cyc_ref,
+                "ratio_to_its_cyclictest": { "p50": ratio(bl.p50, bc.p50), "p99": ratio(bl.p99, bc.p99), "p999": ratio(bl.p999, bc.p999), "overruns": ratio(bare.overruns as f64, cyc_ref.overruns as f64) } },
             "targets": { "p99_within_1_2x_cyclictest": p99_ok, "overruns_not_above_cyclictest": overruns_ok },
         });
         std::fs::write(path, serde_json::to_string_pretty(&v)?)
