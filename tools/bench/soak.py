@@ -10,6 +10,7 @@ checked end to end from each part's own JSON summary:
 
 Writes docs/data/soak.json and docs/figures/soak.svg (memory and descriptors over time).
 Usage: tools/bench/soak.py [--duration 30m] [--every 10] [--loss 0.05] [--delay-ms 20]
+       tools/bench/soak.py --plot-only        (redraw the SVG from docs/data/soak.json)
 """
 import argparse
 import json
@@ -128,30 +129,37 @@ def flatness(series, warmup_s):
 
 
 def svg(series, path, title):
-    """Two panels: resident memory (MiB) and open descriptors over minutes, one line per part."""
+    """Two panels: each part's resident memory growth since its first sample (MiB) and its open
+    descriptors, over minutes, one line per part (the absolute values are in the JSON)."""
     colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"]
     W, H, L, R, T, B = 900, 620, 70, 210, 40, 50
     ph = (H - T - B - 40) / 2
     tmax = max((p[0] for pts in series.values() for p in pts), default=1) / 60 or 1
     parts = []
 
-    def panel(top, idx, label, scale):
-        vmax = max((p[idx] * scale for pts in series.values() for p in pts), default=1) * 1.1 or 1
+    def panel(top, idx, label, scale, relative=False):
+        # relative: each part's value minus its first sample (growth), so parts of very different
+        # sizes (rt-core's frame buffer is locked in whole at its start) share one axis
+        val = lambda pts, p: (p[idx] - pts[0][idx]) * scale if relative else p[idx] * scale
+        vals = [val(pts, p) for pts in series.values() for p in pts] or [0, 1]
+        vmin = min(0.0, min(vals))
+        vmax = max(max(vals), vmin + 1e-9)
+        vmax, vmin = vmax + 0.1 * (vmax - vmin) + (1 if vmax == vmin else 0), vmin - (0.1 * (vmax - vmin) if vmin < 0 else 0)
         x = lambda t: L + (W - L - R) * t / tmax
-        y = lambda v: top + ph - ph * v / vmax
+        y = lambda v: top + ph - ph * (v - vmin) / (vmax - vmin)
         parts.append(f'<rect x="{L}" y="{top}" width="{W-L-R}" height="{ph}" fill="none" stroke="#444"/>')
         for k in range(5):
-            v = vmax * k / 4
-            parts.append(f'<text x="{L-6}" y="{y(v)+4:.1f}" text-anchor="end" font-size="11">{v:.0f}</text>')
+            v = vmin + (vmax - vmin) * k / 4
+            parts.append(f'<text x="{L-6}" y="{y(v)+4:.1f}" text-anchor="end" font-size="11">{v:.1f}</text>')
             parts.append(f'<line x1="{L}" x2="{W-R}" y1="{y(v):.1f}" y2="{y(v):.1f}" stroke="#ddd"/>')
         parts.append(f'<text x="16" y="{top+ph/2}" font-size="12" transform="rotate(-90 16 {top+ph/2})" '
                      f'text-anchor="middle">{label}</text>')
         for i, (name, pts) in enumerate(sorted(series.items())):
-            d = " ".join(f"{x(p[0]/60):.1f},{y(p[idx]*scale):.1f}" for p in pts)
+            d = " ".join(f"{x(p[0]/60):.1f},{y(val(pts, p)):.1f}" for p in pts)
             parts.append(f'<polyline points="{d}" fill="none" stroke="{colours[i % len(colours)]}" stroke-width="1.6"/>')
         return x
 
-    x = panel(T, 1, "resident memory, MiB", 1 / 1024)
+    x = panel(T, 1, "resident memory growth, MiB", 1 / 1024, relative=True)
     panel(T + ph + 40, 2, "open file descriptors", 1)
     for k in range(7):
         t = tmax * k / 6
@@ -178,7 +186,12 @@ def main():
     ap.add_argument("--out-dir", default=os.path.join(ROOT, "out", "soak"))
     ap.add_argument("--json", default=os.path.join(ROOT, "docs", "data", "soak.json"))
     ap.add_argument("--svg", default=os.path.join(ROOT, "docs", "figures", "soak.svg"))
+    ap.add_argument("--plot-only", action="store_true", help="redraw the SVG from the JSON of an earlier run")
     a = ap.parse_args()
+    if a.plot_only:
+        r = load(a.json)
+        svg(r["series"], a.svg, r.get("title", "soak"))
+        return
     twinsync = os.path.join(ROOT, "target", "release", "twinsync")
     if not os.path.exists(twinsync):
         sys.exit("build first: cargo build --release -p rt-core -p agent -p bridge -p tools")
@@ -212,12 +225,13 @@ def main():
         "growth_after_warmup": flatness(series, warmup),
         "series": {k: v for k, v in series.items()},
         "series_columns": ["seconds", "rss_kib", "open_fds"],
+        "title": f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on",
     }
     os.makedirs(os.path.dirname(a.json), exist_ok=True)
     with open(a.json, "w") as f:
         json.dump(result, f, indent=1)
     os.makedirs(os.path.dirname(a.svg), exist_ok=True)
-    svg(series, a.svg, f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on")
+    svg(series, a.svg, result["title"])
     print(json.dumps({"counters": counters, "growth_after_warmup": result["growth_after_warmup"]}, indent=1))
 
 

@@ -4,6 +4,7 @@
 use super::data::{ccdf, frontier, mean_std, smooth, PredictorCurve, Run, Table};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// A drawing error of backend `DB`.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
@@ -210,6 +211,19 @@ fn line_key(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
     move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
 }
 
+/// A legend key for a dashed line: two dashes in `c`, as the series is drawn (a macro: the
+/// composed element's type is plotters' to name).
+macro_rules! dashed_key {
+    ($c:expr) => {{
+        let c: RGBColor = $c;
+        move |(x, y): (i32, i32)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (7, 0)], c.stroke_width(2))
+                + PathElement::new(vec![(11, 0), (18, 0)], c.stroke_width(2))
+        }
+    }};
+}
+
 /// A log-axis label: 1e-3, 0.02, 0.5, 3.
 fn sci(v: f64) -> String {
     if v == 0.0 || (0.01..100.0).contains(&v.abs()) {
@@ -241,6 +255,25 @@ pub fn fixed_policies<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Tab
     let logs = plans.iter().map(|p| (p.3 / base).max(1e-12).log10());
     let (lo, hi) = logs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     let (lo, hi) = if hi > lo { (lo, hi) } else { (lo - 1.0, lo + 1.0) };
+    // the map, and its colour bar at its right (the bar on the left third of its area, its
+    // labels beside it: plotters' own axis labels are clipped by a bar this narrow)
+    let (left, bar) = left.split_horizontally(left.dim_in_pixel().0.saturating_sub(110));
+    let mut scale = ChartBuilder::on(&bar)
+        .margin_top(40)
+        .margin_bottom(40)
+        .margin_left(10)
+        .caption("error / baseline", (FONT, 12))
+        .build_cartesian_2d(0f64..1f64, lo..hi)?;
+    let bands = 64;
+    scale.draw_series((0..bands).map(|i| {
+        let (a, b) = (f64::from(i) / f64::from(bands), f64::from(i + 1) / f64::from(bands));
+        Rectangle::new([(0.0, lo + a * (hi - lo)), (0.3, lo + b * (hi - lo))], heat((a + b) / 2.0).filled())
+    }))?;
+    let label = TextStyle::from((FONT, 12).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    scale.draw_series((0..=4).map(|k| {
+        let v = lo + (hi - lo) * f64::from(k) / 4.0;
+        Text::new(sci(10f64.powf(v)), (0.38, v), label.clone())
+    }))?;
     let mut chart = ChartBuilder::on(&left)
         .caption(
             format!(
@@ -298,7 +331,7 @@ pub fn fixed_policies<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Tab
         chart
             .draw_series(DashedLineSeries::new(vec![(0.01, *r), (1.05, *r)], 6, 4, c.stroke_width(2)))?
             .label(format!("bound {} x baseline", ratio_label(*r)))
-            .legend(line_key(c));
+            .legend(dashed_key!(c));
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
     root.present()
@@ -318,6 +351,8 @@ pub fn action_traces<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[
             t += f64::from(w);
         }
         let y_hi = w_pts.iter().map(|p| p.1).fold(10.0f64, f64::max) * 1.1;
+        // n on an axis of its own (right): on the W axis its 2..10 would be a line along the floor
+        let n_hi = n_pts.iter().map(|p| p.1).fold(4.0f64, f64::max) * 1.25;
         let mut chart = ChartBuilder::on(panel)
             .caption(
                 format!(
@@ -332,15 +367,27 @@ pub fn action_traces<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, runs: &[
             .margin(8)
             .x_label_area_size(32)
             .y_label_area_size(45)
-            .build_cartesian_2d(0f64..(t / 1000.0).max(0.1), 0f64..y_hi)?;
-        chart.configure_mesh().x_desc("session time (s)").y_desc("slots").label_style((FONT, 13)).draw()?;
-        for (pts, label, c) in [(w_pts, "segment length W", COLOURS[0]), (n_pts, "samples sent n", COLOURS[5])] {
-            chart
-                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?
-                .label(label)
-                .legend(line_key(c));
-            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, c.filled())))?;
-        }
+            .right_y_label_area_size(45)
+            .build_cartesian_2d(0f64..(t / 1000.0).max(0.1), 0f64..y_hi)?
+            .set_secondary_coord(0f64..(t / 1000.0).max(0.1), 0f64..n_hi);
+        chart
+            .configure_mesh()
+            .x_desc("session time (s)")
+            .y_desc("segment length W, slots")
+            .label_style((FONT, 13))
+            .draw()?;
+        chart.configure_secondary_axes().y_desc("samples sent n").label_style((FONT, 13)).draw()?;
+        let (wc, nc) = (COLOURS[0], COLOURS[5]);
+        chart
+            .draw_series(LineSeries::new(w_pts.iter().copied(), wc.stroke_width(2)))?
+            .label("segment length W (left axis)")
+            .legend(line_key(wc));
+        chart.draw_series(w_pts.iter().map(|p| Circle::new(*p, 2, wc.filled())))?;
+        chart
+            .draw_secondary_series(LineSeries::new(n_pts.iter().copied(), nc.stroke_width(2)))?
+            .label("samples sent n (right axis)")
+            .legend(line_key(nc));
+        chart.draw_secondary_series(n_pts.iter().map(|p| Circle::new(*p, 2, nc.filled())))?;
         legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
     }
     root.present()
@@ -398,12 +445,10 @@ pub fn ccdf_chart<DB: DrawingBackend>(
         }
         let style = c.stroke_width(2);
         if s.dashed {
-            chart.draw_series(DashedLineSeries::new(step, 7, 4, style))?
+            chart.draw_series(DashedLineSeries::new(step, 7, 4, style))?.label(s.label.clone()).legend(dashed_key!(c));
         } else {
-            chart.draw_series(LineSeries::new(step, style))?
+            chart.draw_series(LineSeries::new(step, style))?.label(s.label.clone()).legend(line_key(c));
         }
-        .label(s.label.clone())
-        .legend(line_key(c));
     }
     legend(&mut chart, SeriesLabelPosition::LowerLeft, 13)?;
     root.present()
@@ -457,7 +502,7 @@ pub fn tradeoff<DB: DrawingBackend>(
         chart
             .draw_series(DashedLineSeries::new(db.clone(), 6, 4, c.stroke_width(2)))?
             .label(format!("deadband sender, loss {} %", 100.0 * s.loss))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 6, y)], c.stroke_width(2)));
+            .legend(dashed_key!(c));
         chart.draw_series(db.iter().map(|p| TriangleMarker::new(*p, 4, c.filled())))?;
     }
     for (i, (label, pts)) in learned.iter().enumerate() {
