@@ -31,7 +31,8 @@ def recovery(r):
     if "samples_sent" in r:
         return f"{r['samples_sent']:,} samples sent = {r['samples_lost_by_channel']:,} lost by the channel + {r['samples_delivered']:,} delivered = {r['samples_accepted']:,} accepted; N_min {r['n_min']} (probed loss {r['probed_loss']:.2f})"
     if "largest_log_time_step_ms" in r:
-        return f"no fallback, one session; largest step between the recording's frame times {r['largest_log_time_step_ms']:.0f} ms"
+        fb = "no fallback" if not r["fallbacks"] else f"{r['fallbacks']} fallbacks in the session"
+        return f"{fb}, one session; largest step between the recording's frame times {r['largest_log_time_step_ms']:.0f} ms"
     if f.startswith("rt-core"):
         return f"all {r['frames_recorded']:,} frames published before the kill are recorded"
     return ""

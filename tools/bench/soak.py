@@ -183,6 +183,10 @@ def main():
     ap.add_argument("--loss", default="0.05")
     ap.add_argument("--delay-ms", default="20")
     ap.add_argument("--seed", default="1")
+    # this VM stalls every 120 s for 6-48 ms (docs/reliability.md): a stall of 20 ms or more
+    # stops the arm (communication_constraints_violation) and rt-core recovers; the demo's
+    # default of 5 recoveries would end a 30-minute session after about 20 minutes
+    ap.add_argument("--auto-recover", default="100")
     ap.add_argument("--out-dir", default=os.path.join(ROOT, "out", "soak"))
     ap.add_argument("--json", default=os.path.join(ROOT, "docs", "data", "soak.json"))
     ap.add_argument("--svg", default=os.path.join(ROOT, "docs", "figures", "soak.svg"))
@@ -197,7 +201,7 @@ def main():
         sys.exit("build first: cargo build --release -p rt-core -p agent -p bridge -p tools")
     os.makedirs(a.out_dir, exist_ok=True)
     cmd = [twinsync, "demo", "--duration", a.duration, "--loss", a.loss, "--delay-ms", a.delay_ms,
-           "--seed", a.seed, "--out-dir", a.out_dir, "--json", os.path.join(a.out_dir, "demo.json")]
+           "--seed", a.seed, "--auto-recover", a.auto_recover, "--out-dir", a.out_dir, "--json", os.path.join(a.out_dir, "demo.json")]
     print("soak:", " ".join(cmd), flush=True)
     log = open(os.path.join(a.out_dir, "demo.out"), "w")
     demo = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)

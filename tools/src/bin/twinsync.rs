@@ -29,6 +29,10 @@ struct SessionArgs {
     /// Seed of the world, the operator and the channel.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Reflexes rt-core recovers from before it ends the session (a stall of 20 ms or more stops
+    /// the arm, as the Panda does; the operator's recovery is automatic up to this many times).
+    #[arg(long, default_value_t = 5)]
+    auto_recover: u32,
     /// Where the session's files go (default out/demo-<time>-<pid>).
     #[arg(long)]
     out_dir: Option<std::path::PathBuf>,
@@ -497,6 +501,7 @@ fn main() -> anyhow::Result<()> {
                     loss: a.loss,
                     trajectory,
                     seed: a.seed,
+                    auto_recover: a.auto_recover,
                     feedback,
                     out_dir: a.out_dir.clone(),
                     operator: None,
@@ -524,6 +529,7 @@ fn main() -> anyhow::Result<()> {
                     loss: a.loss,
                     trajectory: None,
                     seed: a.seed,
+                    auto_recover: a.auto_recover,
                     feedback: "report".into(),
                     out_dir: a.out_dir.clone(),
                     operator: Some((listen, key)),

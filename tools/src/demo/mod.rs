@@ -31,6 +31,8 @@ pub struct DemoOptions {
     pub trajectory: Option<PathBuf>,
     /// Seed of the world, the operator and the channel.
     pub seed: u64,
+    /// Reflexes recovered from before the session ends.
+    pub auto_recover: u32,
     /// `report` or `predictions`.
     pub feedback: String,
     /// Where the session's files go (default `out/demo-<time>-<pid>`).
@@ -158,7 +160,7 @@ duration = "{duration}"
 seed = {seed}
 {source}
 [control]
-auto-recover = 5
+auto-recover = {auto_recover}
 [ipc]
 service-prefix = "twinsync-demo-{pid}"
 [link]
@@ -181,6 +183,7 @@ model = "{model}"
 "#,
             duration = o.duration,
             seed = o.seed,
+            auto_recover = o.auto_recover,
             key = key.display(),
             feedback = o.feedback,
             delay = o.delay_ms,
@@ -316,6 +319,14 @@ model = "{model}"
         if !stop.load(Relaxed) {
             if let Err(e) = parts.check_alive(&["rt-core"]) {
                 status.borrow().finish();
+                // keep what was recorded: rt-core ends its session and writes its frames, the
+                // recorder its summary and index, before the rest is stopped
+                for (name, limit) in [("rt-core", 120), ("recorder", 20)] {
+                    if let Some(p) = parts.get(name) {
+                        p.stdin = None;
+                        p.stop(Duration::from_secs(limit));
+                    }
+                }
                 return Err(e);
             }
         }

@@ -173,6 +173,11 @@ impl Parts {
                 std::thread::sleep(Duration::from_millis(100));
                 self.pump(Duration::ZERO);
                 let p = &self.parts[i];
+                // the agent and the device end on their own once the arm's frames stop (rt-core
+                // may still be writing its own recording): that is the session's end, not a fault
+                if status.success() && p.tail.iter().any(|l| l.contains("frames stopped")) {
+                    continue;
+                }
                 bail!("{} exited early ({status}){}", p.name, p.last_words());
             }
         }
