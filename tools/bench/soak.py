@@ -62,6 +62,14 @@ def sample(pid):
         return None
 
 
+def parse_duration(t):
+    """Seconds of a duration like 30m, 90s or 1500ms."""
+    for unit, k in (("ms", 1e-3), ("min", 60.0), ("m", 60.0), ("s", 1.0)):
+        if t.endswith(unit):
+            return float(t[: -len(unit)]) * k
+    return float(t)
+
+
 def load(path):
     with open(path) as f:
         return json.load(f)
@@ -106,12 +114,13 @@ def check_counters(d):
     return c
 
 
-def flatness(series, warmup_s):
-    """Growth of each part's memory and descriptors after the warm-up: first, last, max, min and
-    the least-squares slope (KiB per minute)."""
+def flatness(series, warmup_s, until_s=float("inf")):
+    """Growth of each part's memory and descriptors after the warm-up and up to the session's end
+    (the demo's summary afterwards reads rt-core's whole recording): first, last, max, min and the
+    least-squares slope (KiB per minute)."""
     out = {}
     for name, pts in series.items():
-        pts = [p for p in pts if p[0] >= warmup_s]
+        pts = [p for p in pts if warmup_s <= p[0] <= until_s]
         if len(pts) < 3:
             continue
         t = [p[0] / 60 for p in pts]
@@ -128,9 +137,12 @@ def flatness(series, warmup_s):
     return out
 
 
-def svg(series, path, title):
+def svg(series, path, title, warmup_s=60.0, until_s=float("inf")):
     """Two panels: each part's resident memory growth since its first sample (MiB) and its open
     descriptors, over minutes, one line per part (the absolute values are in the JSON)."""
+    # the session only: after it, the demo's summary reads rt-core's whole recording
+    series = {k: [p for p in v if p[0] <= until_s] for k, v in series.items()}
+    series = {k: v for k, v in series.items() if v}
     colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"]
     W, H, L, R, T, B = 900, 620, 70, 210, 40, 50
     ph = (H - T - B - 40) / 2
@@ -140,7 +152,11 @@ def svg(series, path, title):
     def panel(top, idx, label, scale, relative=False):
         # relative: each part's value minus its first sample (growth), so parts of very different
         # sizes (rt-core's frame buffer is locked in whole at its start) share one axis
-        val = lambda pts, p: (p[idx] - pts[0][idx]) * scale if relative else p[idx] * scale
+        def base(pts):
+            after = [p for p in pts if p[0] >= warmup_s]
+            return (after or pts)[0][idx]
+
+        val = lambda pts, p: (p[idx] - base(pts)) * scale if relative else p[idx] * scale
         vals = [val(pts, p) for pts in series.values() for p in pts] or [0, 1]
         vmin = min(0.0, min(vals))
         vmax = max(max(vals), vmin + 1e-9)
@@ -159,7 +175,7 @@ def svg(series, path, title):
             parts.append(f'<polyline points="{d}" fill="none" stroke="{colours[i % len(colours)]}" stroke-width="1.6"/>')
         return x
 
-    x = panel(T, 1, "resident memory growth, MiB", 1 / 1024, relative=True)
+    x = panel(T, 1, "memory growth since minute 1, MiB", 1 / 1024, relative=True)
     panel(T + ph + 40, 2, "open file descriptors", 1)
     for k in range(7):
         t = tmax * k / 6
@@ -194,7 +210,10 @@ def main():
     a = ap.parse_args()
     if a.plot_only:
         r = load(a.json)
-        svg(r["series"], a.svg, r.get("title", "soak"))
+        r["growth_after_warmup"] = flatness(r["series"], r["warmup_s"], r.get("session_s", float("inf")))
+        with open(a.json, "w") as f:
+            json.dump(r, f, indent=1)
+        svg(r["series"], a.svg, r.get("title", "soak"), r["warmup_s"], r.get("session_s", float("inf")))
         return
     twinsync = os.path.join(ROOT, "target", "release", "twinsync")
     if not os.path.exists(twinsync):
@@ -218,6 +237,7 @@ def main():
     print(f"soak: the demo ended ({demo.returncode}) after {elapsed:.0f} s", flush=True)
     counters = check_counters(a.out_dir)
     warmup = 60.0
+    session_s = parse_duration(a.duration)
     result = {
         "command": "tools/bench/soak.py " + " ".join(sys.argv[1:]),
         "demo": cmd[1:],
@@ -225,8 +245,9 @@ def main():
         "seconds": round(elapsed, 1),
         "sample_every_s": a.every,
         "warmup_s": warmup,
+        "session_s": session_s,
         "counters": counters,
-        "growth_after_warmup": flatness(series, warmup),
+        "growth_after_warmup": flatness(series, warmup, session_s),
         "series": {k: v for k, v in series.items()},
         "series_columns": ["seconds", "rss_kib", "open_fds"],
         "title": f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on",
@@ -235,7 +256,7 @@ def main():
     with open(a.json, "w") as f:
         json.dump(result, f, indent=1)
     os.makedirs(os.path.dirname(a.svg), exist_ok=True)
-    svg(series, a.svg, result["title"])
+    svg(series, a.svg, result["title"], warmup, session_s)
     print(json.dumps({"counters": counters, "growth_after_warmup": result["growth_after_warmup"]}, indent=1))
 
 
