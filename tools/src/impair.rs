@@ -339,7 +339,8 @@ pub fn run(
                     forward: bool,
                     device: SocketAddr,
                     bytes: &[u8],
-                    now: u64| {
+                    now: u64,
+                    cut: bool| {
         dir.counts.received += 1;
         let kind = msg_type(bytes);
         let is_data = if forward {
@@ -349,6 +350,12 @@ pub fn run(
         };
         if is_data {
             dir.counts.data += 1;
+        }
+        if cut {
+            // a partition: dropped, none held for later
+            dir.counts.partitioned += 1;
+            dir.counts.data_partitioned += u64::from(is_data);
+            return;
         }
         let fate = dir.fate(forward, is_data);
         if fate.lost {
@@ -418,16 +425,7 @@ pub fn run(
                 by_fd.push((up.as_raw_fd(), from));
                 v.insert(up);
             }
-            if cut_now {
-                fwd.counts.received += 1;
-                fwd.counts.partitioned += 1;
-                if msg_type(&buf[..len]) == Some(bridge::wire::MsgType::Sample as u8) {
-                    fwd.counts.data += 1;
-                    fwd.counts.data_partitioned += 1;
-                }
-                continue;
-            }
-            schedule(&mut fwd, &mut held, &mut order, true, from, &buf[..len], now_ns());
+            schedule(&mut fwd, &mut held, &mut order, true, from, &buf[..len], now_ns(), cut_now);
         }
         // twin side
         for (_, device) in &by_fd {
@@ -437,16 +435,7 @@ pub fn run(
                     continue;
                 }
                 packets += 1;
-                if cut_now {
-                    back.counts.received += 1;
-                    back.counts.partitioned += 1;
-                    if msg_type(&buf[..len]) == Some(bridge::wire::MsgType::Feedback as u8) {
-                        back.counts.data += 1;
-                        back.counts.data_partitioned += 1;
-                    }
-                    continue;
-                }
-                schedule(&mut back, &mut held, &mut order, false, *device, &buf[..len], now_ns());
+                schedule(&mut back, &mut held, &mut order, false, *device, &buf[..len], now_ns(), cut_now);
             }
         }
         // release what is due

@@ -395,17 +395,16 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             .sessions
             .iter()
             .filter(|(_, s)| {
-                s.closed_at_ns.is_some_and(|c| now.saturating_sub(c) > CLOSED_LINGER_NS)
+                s.closed.is_some_and(|(c, _)| now.saturating_sub(c) > CLOSED_LINGER_NS)
                     || now.saturating_sub(s.last_rx_ns) > timeout
             })
             .map(|(k, _)| *k)
             .collect();
         for k in expired {
             if let Some(s) = self.sessions.remove(&k) {
-                let (why, end) = match (s.closed_at_ns, s.close_reason) {
-                    (Some(_), Some(r)) => (crate::wire::Close::why(r), "closed"),
-                    (Some(_), None) => ("the device closed it", "closed"),
-                    _ => ("nothing from the device (the link or the device is down)", "timed out"),
+                let (why, end) = match s.closed {
+                    Some((_, reason)) => (crate::wire::Close::why(reason), "closed"),
+                    None => ("nothing from the device (the link or the device is down)", "timed out"),
                 };
                 log(&format!(
                     "session {:016x} from {} ended: {why} ({} samples accepted, {} segments closed)",

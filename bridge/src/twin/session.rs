@@ -89,10 +89,9 @@ pub struct TwinSession<P: Predictor> {
     pub last_rx_ns: u64,
     /// Whether any session datagram was accepted.
     pub used: bool,
-    /// When the device closed it (it lingers a moment, so late copies still count as replays).
-    pub closed_at_ns: Option<u64>,
-    /// Why, as the device said ([`crate::wire::Close`]'s reasons).
-    pub close_reason: Option<u8>,
+    /// When the device closed it (it lingers a moment, so late copies still count as replays),
+    /// and why, as the device said ([`crate::wire::Close`]'s reasons).
+    pub closed: Option<(u64, u8)>,
     /// Counters.
     pub counters: SessionCounters,
     /// Drops attributed to this session.
@@ -159,8 +158,7 @@ impl<P: Predictor> TwinSession<P> {
             ghost: None,
             last_rx_ns: now_ns,
             used: false,
-            closed_at_ns: None,
-            close_reason: None,
+            closed: None,
             counters: SessionCounters::default(),
             drops: DropCounts::default(),
             next_pose_ns: 0,
@@ -235,11 +233,7 @@ impl<P: Predictor> TwinSession<P> {
                     }
                 }
             }
-            Body::Close(c) => {
-                // the endpoint evicts it soon
-                self.closed_at_ns = Some(now_ns);
-                self.close_reason = Some(c.reason);
-            }
+            Body::Close(c) => self.closed = Some((now_ns, c.reason)), // the endpoint evicts it soon
             _ => return Err(DropReason::Malformed),
         }
         Ok(())
