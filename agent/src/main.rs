@@ -70,6 +70,10 @@ struct RunArgs {
     /// Write what the twin showed, slot by slot, here (binary records of 128 bytes).
     #[arg(long)]
     display_log: Option<std::path::PathBuf>,
+    /// Write every counted segment here as it becomes final (CSV; the JSON summary keeps the
+    /// first 10,000).
+    #[arg(long)]
+    segments_csv: Option<std::path::PathBuf>,
     /// Write the JSON summary here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
@@ -91,7 +95,7 @@ fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
     macro_rules! over {
         ($($f:ident),*) => { $(if a.$f.is_some() { g.$f = a.$f.clone(); })* };
     }
-    over!(policy, model, w, n, threshold_deg, bound_deg2, display_log, json);
+    over!(policy, model, w, n, threshold_deg, bound_deg2, display_log, segments_csv, json);
     if a.service_prefix.is_some() {
         c.ipc.service_prefix = a.service_prefix.clone();
     }
@@ -125,6 +129,9 @@ fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
         s.constraint_met.map_or(String::new(), |m| if m { ", within the bound".into() } else { ", ABOVE the bound".into() }),
         s.fallbacks
     ));
+    if let Some(e) = &s.segments_csv_error {
+        say(&format!("the segments file is incomplete, the counts above are whole: {e}"));
+    }
     if let Some(p) = json {
         std::fs::write(&p, serde_json::to_string_pretty(&s)?)
             .with_context(|| format!("cannot write {}", p.display()))?;

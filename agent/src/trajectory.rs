@@ -126,9 +126,16 @@ pub fn from_csv(
     time_scale: f64,
     seed: u64,
 ) -> Result<Trajectory, TrajectoryLoadError> {
-    let header = std::fs::read_to_string(path)
-        .map_err(|e| TrajectoryLoadError::File(format!("cannot read {}: {e}", path.display())))?;
-    let first = header.lines().next().unwrap_or_default();
+    // the header line only: a session's recording can be a million rows
+    let mut first = String::new();
+    std::io::BufRead::read_line(
+        &mut std::io::BufReader::new(
+            std::fs::File::open(path)
+                .map_err(|e| TrajectoryLoadError::File(format!("cannot read {}: {e}", path.display())))?,
+        ),
+        &mut first,
+    )
+    .map_err(|e| TrajectoryLoadError::File(format!("cannot read {}: {e}", path.display())))?;
     let cols: Vec<&str> = first.split(',').map(str::trim).collect();
     if ["x", "y", "z"].iter().all(|c| cols.contains(c)) && !cols.contains(&"q1") {
         ee_path_csv(path, group, time_scale, seed)

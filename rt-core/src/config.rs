@@ -252,7 +252,8 @@ pub fn parse_duration(text: &str) -> Result<Duration, String> {
     if !(seconds.is_finite() && seconds > 0.0) {
         return Err(format!("`{text}` must be positive"));
     }
-    Ok(Duration::from_secs_f64(seconds))
+    // beyond u64 seconds there is no Duration (and `from_secs_f64` would panic)
+    Duration::try_from_secs_f64(seconds).map_err(|_| format!("`{text}` is too long for a duration"))
 }
 
 /// Where the session's targets come from, validated.
@@ -503,5 +504,22 @@ mod tests {
         assert_eq!(parse_duration("2m"), Ok(Duration::from_secs(120)));
         assert!(parse_duration("5 parsecs").is_err());
         assert!(parse_duration("0s").is_err());
+    }
+
+    /// Fuzz find (`session_toml`, 2026-12-18): a duration of 70 digits panicked in
+    /// `Duration::from_secs_f64` instead of being refused; the input is
+    /// `fuzz/seeds/session_toml/regression-duration-of-70-digits`.
+    #[test]
+    fn regression_a_duration_too_long_for_a_duration_is_refused_not_a_panic() {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../fuzz/seeds/session_toml/regression-duration-of-70-digits"
+        ))
+        .expect("the fuzz find");
+        let c = FileConfig::parse(&text, Path::new("find.toml")).expect("valid TOML");
+        let e = Settings::from_file_config(&c).unwrap_err().to_string();
+        assert!(e.contains("session.duration") && e.contains("too long for a duration"), "{e}");
+        assert!(parse_duration("20000000000000000000s").is_err_and(|m| m.contains("too long")), "past u64 seconds");
+        assert!(parse_duration("10000000000000000000s").is_ok(), "inside");
     }
 }

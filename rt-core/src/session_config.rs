@@ -114,6 +114,9 @@ pub struct AgentSection {
     pub idle_exit_ms: Option<f64>,
     /// Write the reconstructed display (what the twin showed, slot by slot) here (binary).
     pub display_log: Option<PathBuf>,
+    /// Write every counted segment here as it becomes final (CSV: first_slot, w, n, policy,
+    /// error_deg2, state_deg2); the JSON summary keeps the first 10,000.
+    pub segments_csv: Option<PathBuf>,
     /// Write the JSON summary here.
     pub json: Option<PathBuf>,
 }

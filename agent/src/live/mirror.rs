@@ -82,8 +82,10 @@ pub struct Mirror {
     windows: BTreeMap<u64, Window>,
     window_slots: u64,
     window_origin: Option<u64>,
-    /// Finished window errors, deg^2 (NaN: unknowable), in order.
-    pub window_errors: Vec<f64>,
+    /// Finished window errors, deg^2 (NaN: unknowable), in order, not yet taken.
+    window_errors: Vec<f64>,
+    /// Every segment below this id has been retired (handed to the agent's tally).
+    retired_below: u64,
     log: Option<std::io::BufWriter<std::fs::File>>,
     /// Slots whose display was computed (and logged).
     pub slots_shown: u64,
@@ -135,6 +137,7 @@ impl Mirror {
             window_slots: u64::from(window_slots.max(1)),
             window_origin: None,
             window_errors: Vec::new(),
+            retired_below: 0,
             log: log.map(std::io::BufWriter::new),
             slots_shown: 0,
             reports_unknown: 0,
@@ -250,7 +253,10 @@ impl Mirror {
             self.reset(fb.epoch);
         }
         let Some(t) = self.segments.get_mut(&fb.segment_id) else {
-            self.reports_unknown += 1;
+            // a report for a segment retired (over a minute old) says nothing the tally lacks
+            if fb.segment_id >= self.retired_below {
+                self.reports_unknown += 1;
+            }
             return;
         };
         t.reported_at = Some(now_slot);
@@ -313,6 +319,32 @@ impl Mirror {
         std::mem::take(&mut self.new_errors)
     }
 
+    /// The window errors finished since the last call, oldest first, deg^2 (NaN: unknowable).
+    pub fn take_window_errors(&mut self, mut f: impl FnMut(f64)) {
+        for e in self.window_errors.drain(..) {
+            f(e);
+        }
+    }
+
+    /// Hands every segment that ended [`TRUTH`] slots or more before `newest_slot` to `f`, oldest
+    /// first, and forgets it: its frames have left the truth kept, so nothing can change its
+    /// error any more (a segment not final by then is unknown). What the mirror holds stays
+    /// bounded however long the session.
+    pub fn retire(&mut self, newest_slot: u64, mut f: impl FnMut(Tracked)) {
+        while let Some(entry) = self.segments.first_entry() {
+            if entry.get().end_slot() + TRUTH as u64 > newest_slot {
+                break;
+            }
+            self.retired_below = *entry.key() + 1;
+            f(entry.remove());
+        }
+    }
+
+    /// Every segment still held, oldest first (the session's end).
+    pub fn drain(&mut self, f: impl FnMut(Tracked)) {
+        std::mem::take(&mut self.segments).into_values().for_each(f);
+    }
+
     /// How far the final display is behind the frame of `slot`, slots (`None` before the first
     /// report of the session).
     pub fn display_lag(&self, slot: u64) -> Option<u64> {
@@ -360,7 +392,7 @@ impl Mirror {
             _ => None,
         };
         // the segment holding s (segments are in slot order)
-        let mut id = self.cursor.unwrap_or(0);
+        let mut id = self.cursor.unwrap_or(0).max(self.retired_below);
         while let Some(t) = self.segments.get(&id) {
             if s < t.end_slot() {
                 break;
@@ -452,4 +484,65 @@ pub fn read_display_log(bytes: &[u8]) -> Vec<DisplayRecord> {
             (u64::from_le_bytes(s), (r[8] & 1 != 0).then(|| f(16)), (r[8] & 2 != 0).then(|| f(72)))
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rt_core::link::FeedbackKind;
+    use rt_core::session_config::TwinSection;
+
+    /// A session of `slots` slots in segments of W = 50, n = 2, every sample arriving and each
+    /// report 20 slots after its segment ends; `retire` says whether the mirror retires as the
+    /// agent has it do. Returns every segment's (first slot, error) and the most held at once.
+    fn session(slots: u64, retire: bool) -> (Vec<(u64, Option<f64>)>, usize) {
+        let model = TwinModel::from_section(&TwinSection::default()).unwrap();
+        let mut m = Mirror::new(model, 100, None);
+        let (w, n) = (50u32, 2u32);
+        let mut out = Vec::new();
+        let mut held = 0;
+        let mut closes = std::collections::VecDeque::new();
+        for slot in 0..slots {
+            if slot % u64::from(w) == 0 {
+                let mut fb = LinkFeedback::new(FeedbackKind::SegmentStarted);
+                (fb.epoch, fb.segment_id, fb.first_slot) = (1, slot / u64::from(w), slot);
+                (fb.segment_len_slots, fb.samples_per_segment) = (w, n);
+                m.on_started(&fb);
+                fb.kind = FeedbackKind::SegmentClosed as u32;
+                fb.effective_slot = slot + u64::from(w);
+                (0..n).for_each(|i| fb.set_arrived(i));
+                closes.push_back((slot + u64::from(w) + 20, fb));
+            }
+            let t = slot as f64 * 1e-3;
+            m.on_frame(slot, core::array::from_fn(|j| (t * (1.0 + j as f64)).sin()));
+            while closes.front().is_some_and(|(at, _)| *at == slot) {
+                let (_, fb) = closes.pop_front().unwrap();
+                m.on_closed(&fb, slot);
+            }
+            m.advance(slot);
+            held = held.max(m.segments.len());
+            if retire {
+                m.retire(slot, |t| out.push((t.first_slot, t.error_deg2)));
+            }
+        }
+        m.drain(|t| out.push((t.first_slot, t.error_deg2)));
+        (out, held)
+    }
+
+    #[test]
+    fn retiring_old_segments_bounds_the_mirror_and_changes_no_error() {
+        let slots = 3 * TRUTH as u64;
+        let (kept, held_all) = session(slots, false);
+        let (retired, held) = session(slots, true);
+        assert_eq!(held_all as u64, slots.div_ceil(50), "without retiring every segment stays");
+        // a segment goes once it ended TRUTH slots ago: about TRUTH / W held, never more
+        assert!(held <= TRUTH / 50 + 2, "held {held}");
+        assert_eq!(retired.len(), kept.len(), "every segment handed over once");
+        for (a, b) in retired.iter().zip(&kept) {
+            assert_eq!(a.0, b.0, "in order");
+            assert_eq!(a.1.map(f64::to_bits), b.1.map(f64::to_bits), "segment at {}", a.0);
+        }
+        let known = retired.iter().filter(|(_, e)| e.is_some_and(f64::is_finite)).count();
+        assert!(known as u64 >= slots / 50 - 3, "errors known: {known} of {}", slots / 50);
+    }
 }

@@ -9,11 +9,12 @@
 
 pub mod mirror;
 pub mod policy;
+pub mod tally;
 
 use crate::codesign::settings::TwinModel;
 use crate::policy::deadband::DeadbandSender;
 use crate::policy::onnx_actor::OnnxActor;
-use mirror::Mirror;
+use mirror::{Mirror, Tracked};
 use policy::LivePolicy;
 use rt_core::config::{ConfigError, FileConfig};
 use rt_core::ipc::{self, ServiceNames};
@@ -49,6 +50,8 @@ pub struct AgentSettings {
     pub idle_exit: Option<Duration>,
     /// The display log.
     pub display_log: Option<PathBuf>,
+    /// Every counted segment, as it is final (CSV).
+    pub segments_csv: Option<PathBuf>,
     /// The link's feedback is the twin's predictions (`[link] feedback = "predictions"`).
     pub predictions_feedback: bool,
     /// iceoryx2 service prefix.
@@ -98,8 +101,8 @@ impl AgentSettings {
             return Err(invalid("agent.feedback-slack-ms", format!("must be within 0..=10000, got {slack}")));
         }
         let idle = a.idle_exit_ms.unwrap_or(2000.0);
-        if !(idle.is_finite() && idle >= 0.0) {
-            return Err(invalid("agent.idle-exit-ms", format!("must be non-negative, got {idle}")));
+        if !(idle.is_finite() && (0.0..=1e12).contains(&idle)) {
+            return Err(invalid("agent.idle-exit-ms", format!("must be within 0..=1e12 (ms), got {idle}")));
         }
         let guard = match (&policy, bound_deg2, a.guard.unwrap_or(true)) {
             (LivePolicy::KcTd3(actor), Some(b), true) => {
@@ -119,6 +122,7 @@ impl AgentSettings {
             max_slots: a.max_slots,
             idle_exit: (idle > 0.0).then(|| Duration::from_secs_f64(idle / 1e3)),
             display_log: a.display_log.clone(),
+            segments_csv: a.segments_csv.clone(),
             predictions_feedback: match c.link.feedback.as_deref() {
                 None | Some("report") => false,
                 Some("predictions") => true,
@@ -135,6 +139,9 @@ pub enum AgentError {
     /// iceoryx2.
     #[error(transparent)]
     Ipc(#[from] ipc::IpcError),
+    /// The segments file.
+    #[error(transparent)]
+    Segments(#[from] tally::CsvError),
     /// The display log.
     #[error("cannot write the display log {path}: {source}")]
     Log {
@@ -207,10 +214,17 @@ pub struct AgentSummary {
     pub slots_lost: u64,
     /// Feedback mode `predictions`: closes whose prediction never came.
     pub predictions_missing: u64,
-    /// Every segment counted.
+    /// The segments counted, the first [`tally::ROWS_KEPT`] of them (every one is in the
+    /// segments file, if one was asked for).
     pub segments: Vec<SegmentRow>,
-    /// Window errors (deadband), deg^2.
+    /// Segments counted but not in `segments`.
+    pub segments_omitted: u64,
+    /// Window errors (deadband), deg^2, the first [`tally::ROWS_KEPT`].
     pub window_errors_deg2: Vec<f64>,
+    /// Windows counted but not in `window_errors_deg2`.
+    pub windows_omitted: u64,
+    /// Why the segments file is incomplete, if it is.
+    pub segments_csv_error: Option<String>,
     /// (slot, reason) of each fallback, and the slot each ended.
     pub fallback_log: Vec<(u64, String)>,
 }
@@ -278,9 +292,13 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         slots_lost: 0,
         predictions_missing: 0,
         segments: Vec::new(),
+        segments_omitted: 0,
         window_errors_deg2: Vec::new(),
+        windows_omitted: 0,
+        segments_csv_error: None,
         fallback_log: Vec::new(),
     };
+    let mut tally = tally::Tally::new(s.segments_csv.as_deref())?;
     let mut newest: Option<u64> = None;
     let mut next_first: Option<u64> = None;
     let mut last_frame_ns = 0u64;
@@ -458,6 +476,11 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         }
         if let Some(n) = newest {
             mirror.advance(n);
+            mirror.take_window_errors(|e| tally.window(e));
+            // segments out of the truth kept are final: counted, and forgotten (bounded memory)
+            if let Some(start) = sum.first_planned_slot {
+                mirror.retire(n, |t| count(&mut tally, &mut states, start, u64::MAX, &t));
+            }
             for e in mirror.take_new_errors() {
                 if let Some(g) = guard.as_mut() {
                     if g.on_error(e) {
@@ -475,57 +498,68 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
     }
     mirror.flush();
     sum.guard = guard.as_ref().map(|g| (g.engagements, g.capped_segments));
-    finish(&mut sum, &mirror, policy.is_event_triggered(), s.bound_deg2, &states);
+    let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
+    let end = sum.slots.1 + 1;
+    mirror.take_window_errors(|e| tally.window(e));
+    mirror.drain(|t| count(&mut tally, &mut states, start, end, &t));
+    finish(&mut sum, &mirror, tally, policy.is_event_triggered(), s.bound_deg2);
     Ok(sum)
 }
 
-fn finish(
-    sum: &mut AgentSummary,
-    mirror: &Mirror,
-    event_triggered: bool,
-    bound: Option<f64>,
-    states: &std::collections::HashMap<u64, f64>,
+/// Counts segment `t` if it lies in the measured span `[start, end)`.
+fn count(
+    tally: &mut tally::Tally,
+    states: &mut std::collections::HashMap<u64, f64>,
+    start: u64,
+    end: u64,
+    t: &Tracked,
 ) {
-    sum.slots_shown = mirror.slots_shown;
-    sum.slots_lost = mirror.slots_filled;
-    sum.predictions_missing = mirror.predictions_missing;
-    let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
-    let end = sum.slots.1 + 1;
-    let counted: Vec<_> =
-        mirror.segments.values().filter(|t| t.first_slot >= start && t.end_slot() <= end).copied().collect();
-    sum.segments = counted
-        .iter()
-        .map(|t| SegmentRow {
+    let state = states.remove(&t.first_slot);
+    if t.first_slot >= start && t.end_slot() <= end {
+        tally.segment(SegmentRow {
             first_slot: t.first_slot,
             w: t.plan.segment_len_slots,
             n: t.plan.samples_per_segment,
             policy: t.policy.name(),
             error_deg2: t.error_deg2.filter(|e| e.is_finite()),
-            state_deg2: states.get(&t.first_slot).copied(),
-        })
-        .collect();
-    let sent: u64 = counted.iter().map(|t| u64::from(t.plan.samples_per_segment)).sum();
-    sum.packets_per_slot = sent as f64 / (end.saturating_sub(start)).max(1) as f64;
-    let errors: Vec<f64> = if event_triggered {
-        sum.window_errors_deg2 = mirror.window_errors.clone();
-        sum.errors_counted = mirror.window_errors.len();
-        mirror.window_errors.iter().copied().filter(|e| e.is_finite()).collect()
+            state_deg2: state,
+        });
+    }
+}
+
+fn finish(sum: &mut AgentSummary, mirror: &Mirror, tally: tally::Tally, event_triggered: bool, bound: Option<f64>) {
+    sum.slots_shown = mirror.slots_shown;
+    sum.slots_lost = mirror.slots_filled;
+    sum.predictions_missing = mirror.predictions_missing;
+    let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
+    let end = sum.slots.1 + 1;
+    sum.packets_per_slot = tally.sent as f64 / (end.saturating_sub(start)).max(1) as f64;
+    let (errors_known, error_sum) = if event_triggered {
+        sum.errors_counted = tally.windows_counted;
+        tally.window_errors
     } else {
-        sum.errors_counted = sum.segments.len();
-        sum.segments.iter().filter_map(|r| r.error_deg2).collect()
+        sum.errors_counted = tally.segments;
+        tally.segment_errors
     };
     sum.load = if event_triggered {
         sum.packets_per_slot
     } else {
         // packets over the counted segments' slots: the offline evaluation's definition
-        let slots: u64 = counted.iter().map(|t| u64::from(t.plan.segment_len_slots)).sum();
-        sent as f64 / slots.max(1) as f64
+        tally.sent as f64 / tally.slots.max(1) as f64
     };
-    sum.errors_known = errors.len();
-    if !errors.is_empty() {
-        sum.avg_error_deg2 = errors.iter().sum::<f64>() / errors.len() as f64;
+    sum.errors_known = errors_known;
+    if errors_known > 0 {
+        sum.avg_error_deg2 = error_sum / errors_known as f64;
     }
-    sum.constraint_met = bound.filter(|_| !errors.is_empty()).map(|b| sum.avg_error_deg2 <= b);
+    sum.constraint_met = bound.filter(|_| errors_known > 0).map(|b| sum.avg_error_deg2 <= b);
+    let (rows, rows_omitted, windows, windows_omitted, csv_error) = tally.finish();
+    sum.segments = rows;
+    sum.segments_omitted = rows_omitted;
+    if event_triggered {
+        sum.window_errors_deg2 = windows;
+        sum.windows_omitted = windows_omitted;
+    }
+    sum.segments_csv_error = csv_error;
 }
 
 /// `CLOCK_MONOTONIC`, ns (the clock of the frames' stamps and of the bridge's statistics).
@@ -534,4 +568,33 @@ pub fn now_ns() -> u64 {
     // SAFETY: clock_gettime writes into the timespec we own; CLOCK_MONOTONIC always exists.
     unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
     ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings(text: &str) -> Result<AgentSettings, ConfigError> {
+        AgentSettings::from_file_config(&FileConfig::parse(text, std::path::Path::new("t.toml")).expect("toml"))
+    }
+
+    #[test]
+    fn out_of_range_settings_name_their_key_and_never_panic() {
+        assert!(settings("[agent]\npolicy = \"fixed\"\n").is_ok());
+        for (text, key) in [
+            // 1e300 ms once panicked in Duration::from_secs_f64 (the session_toml fuzz target's
+            // agent half found the same in parse_duration)
+            ("[agent]\npolicy = \"fixed\"\nidle-exit-ms = 1e300\n", "agent.idle-exit-ms"),
+            ("[agent]\npolicy = \"fixed\"\nidle-exit-ms = -1\n", "agent.idle-exit-ms"),
+            ("[agent]\npolicy = \"fixed\"\nfeedback-slack-ms = 1e300\n", "agent.feedback-slack-ms"),
+            ("[agent]\npolicy = \"deadband\"\nthreshold-deg = 0\n", "agent.threshold-deg"),
+            ("[agent]\npolicy = \"fixed\"\nbound-deg2 = -1\n", "agent.bound-deg2"),
+            ("[agent]\npolicy = \"dice\"\n", "agent.policy"),
+        ] {
+            match settings(text) {
+                Err(ConfigError::Invalid { key: k, .. }) => assert_eq!(k, key, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+    }
 }
