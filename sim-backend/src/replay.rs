@@ -248,6 +248,34 @@ mod tests {
         p
     }
 
+    /// Fuzz find (`trajectory_csv`, 2026-12-18): a row 6.7e28 s after the first saturated to
+    /// u64::MAX ns and the 1 kHz resampling asked for 4.4e14 bytes (an abort, not a panic); the
+    /// input is `fuzz/seeds/trajectory_csv/regression-time-of-7e28-s`.
+    #[test]
+    fn regression_a_time_far_past_the_first_row_is_refused_not_resampled() {
+        let find = std::fs::read(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../fuzz/seeds/trajectory_csv/regression-time-of-7e28-s"
+        ))
+        .expect("the fuzz find");
+        let e = joint_replay_from_reader(&find[..], Path::new("find.csv"), &JointReplayOptions::default()).unwrap_err();
+        assert!(matches!(e, TrajectoryError::TooLong { line: 3, .. }), "{e}");
+        assert!(e.to_string().contains("may span at most 12 h"), "{e}");
+        // just inside the limit is read (not resampled here: 12 h of slots is gigabytes)
+        let ok = format!("t_s,q1\n0,0\n{},1\n", crate::series::MAX_SPAN_S);
+        let sel = crate::series::CsvSelection {
+            time_columns: &["t_s"],
+            time_scale: 1.0,
+            columns: &["q1"],
+            group_columns: &[],
+            group: None,
+        };
+        let series = crate::series::read_csv_from(ok.as_bytes(), Path::new("ok.csv"), &sel).expect("inside the limit");
+        assert_eq!(series.t_ns.last().copied(), Some(43_200_000_000_000));
+        let over = format!("t_s,q1\n0,0\n{},1\n", crate::series::MAX_SPAN_S + 1.0);
+        assert!(crate::series::read_csv_from(over.as_bytes(), Path::new("over.csv"), &sel).is_err());
+    }
+
     #[test]
     fn six_joint_data_fills_the_seventh_joint_and_says_so() {
         let p = write("six.csv", "run,t_s,q1,q2,q3,q4,q5,q6\n1,0,0.1,0.2,0.3,-1,0.5,1\n1,0.004,0.1,0.2,0.3,-1,0.5,1\n");

@@ -50,6 +50,19 @@ pub enum TrajectoryError {
         /// Cell text.
         text: String,
     },
+    /// A row's time is further from the first row's than a replay may span.
+    #[error(
+        "{path}: line {line}: {seconds:.3e} s after the first row; a replay is held in memory at 1 kHz and may span at most {} h",
+        MAX_SPAN_S / 3600.0
+    )]
+    TooLong {
+        /// File.
+        path: PathBuf,
+        /// 1-based line.
+        line: u64,
+        /// Its time after the first row's, s.
+        seconds: f64,
+    },
     /// Too few usable rows.
     #[error("{path}: {rows} usable row(s){group}; at least 2 are needed")]
     TooShort {
@@ -165,6 +178,10 @@ fn parse_cell(path: &Path, line: u64, column: &str, text: &str) -> Result<f64, T
     Ok(v)
 }
 
+/// The longest a series may span, s: every consumer resamples it to 1 kHz in memory (about
+/// 150 bytes a slot, so 12 h is some 6 GiB); beyond it a time is refused, not saturated.
+pub const MAX_SPAN_S: f64 = 12.0 * 3600.0;
+
 /// Reads the selected columns of `path`. Rows whose timestamp does not move forward are dropped
 /// and counted; any unparsable cell is an error naming its line and column.
 pub fn read_csv(path: &Path, sel: &CsvSelection<'_>) -> Result<CsvSeries, TrajectoryError> {
@@ -232,6 +249,9 @@ pub fn read_csv_from(
         if rel < 0.0 {
             out.report.backward_timestamps += 1;
             continue;
+        }
+        if rel > MAX_SPAN_S {
+            return Err(TrajectoryError::TooLong { path: path.to_path_buf(), line, seconds: rel });
         }
         let t_ns = (rel * 1e9).round() as u64;
         if let Some(&last) = out.t_ns.last() {
