@@ -258,13 +258,64 @@ pub fn load(path: &Path, batch: usize, input_width: usize) -> Result<Plan, OnnxE
     Ok(model)
 }
 
-/// Runs a loaded plan on `[batch, width]` row-major input; returns the first output, row-major.
+/// A plan with its run state and its input tensor kept between calls: tract's per-run state (one
+/// entry per node) is built once, not at every call as `SimplePlan::run` does, and the input is
+/// filled in place instead of moved in from a new `Vec`. A clone is an independent runner of the
+/// same plan (each twin session has its own). The state sits in a mutex only so that a runner
+/// can be shared read-only between the evaluation's threads (tract's op states are not `Sync`);
+/// a run takes `&mut self` and reaches it without locking (`Mutex::get_mut`).
+pub struct Runner {
+    state: std::sync::Mutex<(tract_onnx::prelude::TypedSimpleState, std::sync::Arc<tract_onnx::prelude::Tensor>)>,
+    len: usize,
+}
+
+impl Clone for Runner {
+    fn clone(&self) -> Self {
+        let guard = self.state.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let (state, input) = &*guard;
+        // a new input tensor: the clone must not share the buffer it fills
+        Self { state: std::sync::Mutex::new((state.clone(), std::sync::Arc::new((**input).clone()))), len: self.len }
+    }
+}
+
+impl core::fmt::Debug for Runner {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Runner").field("input_len", &self.len).finish()
+    }
+}
+
+impl Runner {
+    /// A runner of `plan` for `[batch, width]` input.
+    pub fn new(plan: &Plan, batch: usize, width: usize) -> Result<Self, String> {
+        use tract_onnx::prelude::*;
+        let state = plan.spawn().map_err(|e| format!("{e:#}"))?;
+        let input = std::sync::Arc::new(Tensor::zero::<f32>(&[batch, width]).map_err(|e| format!("{e:#}"))?);
+        Ok(Self { state: std::sync::Mutex::new((state, input)), len: batch * width })
+    }
+
+    /// Fills the input (row-major, `batch * width` values) with `fill`, runs the plan and hands
+    /// the first output (row-major) to `read`.
+    pub fn run<R>(&mut self, fill: impl FnOnce(&mut [f32]), read: impl FnOnce(&[f32]) -> R) -> Result<R, String> {
+        use tract_onnx::prelude::*;
+        let (state, input) = self.state.get_mut().unwrap_or_else(std::sync::PoisonError::into_inner);
+        // tract has let go of the last run's input, so this is the same buffer, not a copy
+        let mut view =
+            std::sync::Arc::make_mut(input).to_plain_array_view_mut::<f32>().map_err(|e| format!("{e:#}"))?;
+        fill(view.as_slice_mut().ok_or("the input tensor is not contiguous")?);
+        let out = state.run(tvec!(input.clone().into_tvalue())).map_err(|e| format!("{e:#}"))?;
+        let y = out.first().ok_or("the model gave no output")?;
+        let y = y.to_plain_array_view::<f32>().map_err(|e| format!("{e:#}"))?;
+        Ok(read(y.as_slice().ok_or("the output tensor is not contiguous")?))
+    }
+}
+
+/// Runs a loaded plan once on `[batch, width]` row-major input; returns the first output,
+/// row-major (a [`Runner`] for repeated calls).
 pub fn run(plan: &Plan, input: Vec<f32>, batch: usize, width: usize) -> Result<Vec<f32>, String> {
-    use tract_onnx::prelude::*;
-    let x: Tensor = tract_ndarray::Array2::from_shape_vec((batch, width), input).map_err(|e| e.to_string())?.into();
-    let out = plan.run(tvec!(x.into())).map_err(|e| format!("{e:#}"))?;
-    let view = out[0].to_plain_array_view::<f32>().map_err(|e| format!("{e:#}"))?;
-    Ok(view.iter().copied().collect())
+    if input.len() != batch * width {
+        return Err(format!("{} inputs for [{batch}, {width}]", input.len()));
+    }
+    Runner::new(plan, batch, width)?.run(|x| x.copy_from_slice(&input), <[f32]>::to_vec)
 }
 
 #[cfg(test)]
@@ -310,6 +361,31 @@ mod tests {
         for (a, b) in y.iter().zip(&expect) {
             assert!((a - b).abs() < 1e-6, "{y:?} vs {expect:?}");
         }
+    }
+
+    #[test]
+    fn a_runner_kept_across_calls_and_its_clones_give_each_input_its_own_outputs() {
+        let path = temp("runner.onnx");
+        write_dense(&path, &layers(), "x", "y", &[]).expect("write");
+        let plan = load(&path, 2, 4).expect("tract loads it");
+        let inputs: Vec<Vec<f32>> =
+            (0..5).map(|k| (0..8).map(|i| (i as f32 - 3.0) * (k as f32 + 1.0) * 0.25).collect()).collect();
+        let expect = |x: &[f32]| -> Vec<f32> { x.chunks(4).flat_map(|r| forward(&layers(), r)).collect() };
+        let close = |a: &[f32], b: &[f32]| a.len() == b.len() && a.iter().zip(b).all(|(a, b)| (a - b).abs() < 1e-6);
+        let mut r = Runner::new(&plan, 2, 4).expect("runner");
+        for x in &inputs[..3] {
+            let y = r.run(|b| b.copy_from_slice(x), <[f32]>::to_vec).expect("runs");
+            assert!(close(&y, &expect(x)), "{y:?}");
+        }
+        // a clone has its own input: running it does not change what the original computes
+        let mut c = r.clone();
+        let yc = c.run(|b| b.copy_from_slice(&inputs[3]), <[f32]>::to_vec).expect("clone runs");
+        let y = r.run(|b| b.copy_from_slice(&inputs[4]), <[f32]>::to_vec).expect("runs");
+        assert!(close(&yc, &expect(&inputs[3])) && close(&y, &expect(&inputs[4])), "{yc:?} {y:?}");
+        // the input is filled whole each time: a fill that writes nothing leaves the last input
+        let again = r.run(|_| {}, <[f32]>::to_vec).expect("runs");
+        assert!(close(&again, &expect(&inputs[4])));
+        assert!(run(&plan, vec![0.0; 7], 2, 4).is_err(), "a wrong-sized input is an error, not a panic");
     }
 
     /// The shape of graph `torch.onnx.export` writes for `nn.Linear` when it does not fuse to Gemm:

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Predictor inference latency: tract (predictor-bench) against onnxruntime from PyPI on the same
 # ONNX file, alternating two rounds of each in one run so both see the same machine.
-# Usage: tools/bench/predictor-latency.sh [MODEL] [OUT_DIR]
+# Usage: tools/bench/predictor-latency.sh [MODEL] [OUT_DIR]   (both rounds also to docs/data/predictor-latency.json)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 model=${1:-models/mlp-predictor.onnx}
@@ -24,9 +24,15 @@ for r in (1, 2):
         i = x["inference"]
         ratio = t["inference"]["p50_us"] / o["inference"]["p50_us"]
         print(f"| {r} | {x['runtime']} | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | {ratio:.2f} |")
+    if "inference_new_state_per_call" in t:
+        i = t["inference_new_state_per_call"]
+        print(f"| {r} | tract, a new state and input per call (before) | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | {i['p50_us'] / o['inference']['p50_us']:.2f} |")
     dev = max(abs(a - b) for a, b in zip(t["first_outputs"], o["first_outputs"]))
     print(f"|   | same outputs (max abs difference on the first row) | {dev:.2e} | | | | |")
     for k in ("predict_call_mlp", "predict_call_kalman"):
         i = t[k]
         print(f"| {r} | tract: whole {k[13:]} predict() call | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | |")
+json.dump({"command": "tools/bench/predictor-latency.sh", "rounds": [
+    {"round": r, "tract": json.load(open(f"{d}/tract-{r}.json")), "onnxruntime": json.load(open(f"{d}/ort-{r}.json"))}
+    for r in (1, 2)]}, open("docs/data/predictor-latency.json", "w"), indent=1)
 PY

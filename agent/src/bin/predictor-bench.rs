@@ -71,7 +71,14 @@ fn main() -> anyhow::Result<()> {
         .take(4)
         .collect();
     let mut sink = 0f32;
+    // as the twin runs it: one runner per session, its state and input tensor kept
+    let mut runner = agent::onnx::Runner::new(&plan, JOINTS, l_in).map_err(|e| anyhow::anyhow!(e))?;
     let tract_run = time(c.calls, c.warmup, |i| {
+        let x = &inputs[i % inputs.len()];
+        sink += runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
+    });
+    // the reference: tract's own SimplePlan::run, a new state and input tensor per call
+    let tract_fresh = time(c.calls, c.warmup, |i| {
         let y = agent::onnx::run(&plan, inputs[i % inputs.len()].clone(), JOINTS, l_in).unwrap_or_default();
         sink += y.first().copied().unwrap_or(0.0);
     });
@@ -89,6 +96,7 @@ fn main() -> anyhow::Result<()> {
         "input": [JOINTS, l_in],
         "output": [JOINTS, h],
         "inference": percentiles(tract_run),
+        "inference_new_state_per_call": percentiles(tract_fresh),
         "predict_call_mlp": percentiles(predict_mlp),
         "predict_call_kalman": percentiles(predict_kalman),
         "first_outputs": first,

@@ -8,7 +8,7 @@
 
 use crate::codesign::predict::Predictor;
 use crate::codesign::JOINTS;
-use crate::onnx::{self, OnnxError, Plan};
+use crate::onnx::{self, OnnxError, Runner};
 use std::path::Path;
 
 /// Scale when the model's metadata does not say.
@@ -17,7 +17,7 @@ pub const DEFAULT_SCALE: f64 = 10.0;
 /// An ONNX predictor.
 #[derive(Clone)]
 pub struct OnnxPredictor {
-    plan: Plan,
+    runner: Runner,
     input_len: usize,
     horizon: usize,
     scale: f64,
@@ -48,7 +48,9 @@ impl OnnxPredictor {
             None => DEFAULT_SCALE,
         };
         let plan = onnx::load(path, JOINTS, iface.input_width)?;
-        Ok(Self { plan, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0 })
+        let runner = Runner::new(&plan, JOINTS, iface.input_width)
+            .map_err(|message| OnnxError::Tract { path: path.display().to_string(), message })?;
+        Ok(Self { runner, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0 })
     }
 
     /// Slots the model predicts.
@@ -72,22 +74,28 @@ impl Predictor for OnnxPredictor {
     fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
         out.clear();
         let last = history[history.len() - 1];
-        let l = self.input_len;
-        let mut input = Vec::with_capacity(JOINTS * l);
-        for j in 0..JOINTS {
-            for i in 0..l {
-                // pad on the left with the oldest sample when the history is short
-                let k = (history.len() + i).saturating_sub(l);
-                input.push(((history[k.min(history.len() - 1)][j] - last[j]) * self.scale) as f32);
-            }
-        }
-        match onnx::run(&self.plan, input, JOINTS, l) {
-            Ok(y) if y.len() == JOINTS * self.horizon => {
-                for s in 0..horizon {
-                    let s = s.min(self.horizon - 1);
-                    out.push(core::array::from_fn(|j| last[j] + f64::from(y[j * self.horizon + s]) / self.scale));
+        let (l, h, scale) = (self.input_len, self.horizon, self.scale);
+        let fill = |x: &mut [f32]| {
+            for j in 0..JOINTS {
+                for i in 0..l {
+                    // pad on the left with the oldest sample when the history is short
+                    let k = (history.len() + i).saturating_sub(l);
+                    x[j * l + i] = ((history[k.min(history.len() - 1)][j] - last[j]) * scale) as f32;
                 }
             }
+        };
+        let read = |y: &[f32]| {
+            if y.len() != JOINTS * h {
+                return false;
+            }
+            for s in 0..horizon {
+                let s = s.min(h - 1);
+                out.push(core::array::from_fn(|j| last[j] + f64::from(y[j * h + s]) / scale));
+            }
+            true
+        };
+        match self.runner.run(fill, read) {
+            Ok(true) => {}
             _ => {
                 self.failures += 1;
                 out.extend(std::iter::repeat_n(last, horizon));

@@ -4,7 +4,7 @@
 //! `agent::rl::actor_export` (feature `train`).
 
 use crate::codesign::sampling::SegmentPlan;
-use crate::onnx::{self, OnnxError, Plan};
+use crate::onnx::{self, OnnxError};
 use crate::policy::action::{normalise_state, ActionSpace};
 use std::path::Path;
 
@@ -14,7 +14,7 @@ const KEY: &str = "twinsync.actor.";
 /// An exported actor loaded into tract.
 #[derive(Debug, Clone)]
 pub struct OnnxActor {
-    plan: Plan,
+    runner: onnx::Runner,
     space: ActionSpace,
     bound_deg2: f64,
     state_dim: usize,
@@ -44,7 +44,9 @@ impl OnnxActor {
             return Err(OnnxError::Convention { path: p, message: "not a 2-output actor with a valid space".into() });
         }
         let plan = onnx::load(path, 1, iface.input_width)?;
-        Ok(Self { plan, space, bound_deg2, state_dim: iface.input_width, failures: 0 })
+        let runner = onnx::Runner::new(&plan, 1, iface.input_width)
+            .map_err(|message| OnnxError::Tract { path: p.clone(), message })?;
+        Ok(Self { runner, space, bound_deg2, state_dim: iface.input_width, failures: 0 })
     }
 
     /// The plan after a segment error of `error_deg2` (scalar-state actors).
@@ -60,8 +62,8 @@ impl OnnxActor {
             self.failures += 1;
             return safe;
         }
-        match onnx::run(&self.plan, state.to_vec(), 1, self.state_dim) {
-            Ok(a) if a.len() == 2 => self.space.decode([a[0], a[1]]),
+        match self.runner.run(|x| x.copy_from_slice(state), |a| (a.len() == 2).then(|| [a[0], a[1]])) {
+            Ok(Some(a)) => self.space.decode(a),
             _ => {
                 self.failures += 1;
                 safe
