@@ -71,7 +71,7 @@ struct RunArgs {
     #[arg(long)]
     display_log: Option<std::path::PathBuf>,
     /// Write every counted segment here as it becomes final (CSV; the JSON summary keeps the
-    /// first 10,000).
+    /// first 2,000).
     #[arg(long)]
     segments_csv: Option<std::path::PathBuf>,
     /// Write the JSON summary here.

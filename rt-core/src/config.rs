@@ -517,7 +517,7 @@ mod tests {
         ))
         .expect("the fuzz find");
         let c = FileConfig::parse(&text, Path::new("find.toml")).expect("valid TOML");
-        let e = Settings::from_file_config(&c).unwrap_err().to_string();
+        let e = Settings::from_file_config(&c).expect_err("refused").to_string();
         assert!(e.contains("session.duration") && e.contains("too long for a duration"), "{e}");
         assert!(parse_duration("20000000000000000000s").is_err_and(|m| m.contains("too long")), "past u64 seconds");
         assert!(parse_duration("10000000000000000000s").is_ok(), "inside");

@@ -115,7 +115,7 @@ pub struct AgentSection {
     /// Write the reconstructed display (what the twin showed, slot by slot) here (binary).
     pub display_log: Option<PathBuf>,
     /// Write every counted segment here as it becomes final (CSV: first_slot, w, n, policy,
-    /// error_deg2, state_deg2); the JSON summary keeps the first 10,000.
+    /// error_deg2, state_deg2); the JSON summary keeps the first 2,000.
     pub segments_csv: Option<PathBuf>,
     /// Write the JSON summary here.
     pub json: Option<PathBuf>,

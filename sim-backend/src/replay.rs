@@ -258,7 +258,8 @@ mod tests {
             "/../fuzz/seeds/trajectory_csv/regression-time-of-7e28-s"
         ))
         .expect("the fuzz find");
-        let e = joint_replay_from_reader(&find[..], Path::new("find.csv"), &JointReplayOptions::default()).unwrap_err();
+        let e = joint_replay_from_reader(&find[..], Path::new("find.csv"), &JointReplayOptions::default())
+            .expect_err("refused");
         assert!(matches!(e, TrajectoryError::TooLong { line: 3, .. }), "{e}");
         assert!(e.to_string().contains("may span at most 12 h"), "{e}");
         // just inside the limit is read (not resampled here: 12 h of slots is gigabytes)

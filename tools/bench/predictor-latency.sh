@@ -8,7 +8,8 @@ model=${1:-models/mlp-predictor.onnx}
 out=${2:-out/predictor-latency}
 mkdir -p "$out"
 python3 -c "import onnxruntime" 2>/dev/null || pip install --quiet onnxruntime numpy
-cargo build --release -p agent --bin predictor-bench
+# the same package set as every other release build here (one feature set, one set of artefacts)
+cargo build --release -p rt-core -p agent -p bridge -p tools
 for round in 1 2; do
     ./target/release/predictor-bench --model "$model" --json "$out/tract-$round.json" > /dev/null
     python3 tools/bench/onnxruntime_latency.py --model "$model" --json "$out/ort-$round.json" > /dev/null

@@ -248,6 +248,8 @@ def main():
         "session_s": session_s,
         "counters": counters,
         "growth_after_warmup": flatness(series, warmup, session_s),
+        # the agent fills its mirror (65 s of segments) and its summary's 2,000 rows (~3 min) first
+        "growth_after_3min": flatness(series, 180.0, session_s),
         "series": {k: v for k, v in series.items()},
         "series_columns": ["seconds", "rss_kib", "open_fds"],
         "title": f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on",

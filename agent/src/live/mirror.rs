@@ -496,7 +496,7 @@ mod tests {
     /// report 20 slots after its segment ends; `retire` says whether the mirror retires as the
     /// agent has it do. Returns every segment's (first slot, error) and the most held at once.
     fn session(slots: u64, retire: bool) -> (Vec<(u64, Option<f64>)>, usize) {
-        let model = TwinModel::from_section(&TwinSection::default()).unwrap();
+        let model = TwinModel::from_section(&TwinSection::default()).expect("the default twin");
         let mut m = Mirror::new(model, 100, None);
         let (w, n) = (50u32, 2u32);
         let mut out = Vec::new();
@@ -516,7 +516,7 @@ mod tests {
             let t = slot as f64 * 1e-3;
             m.on_frame(slot, core::array::from_fn(|j| (t * (1.0 + j as f64)).sin()));
             while closes.front().is_some_and(|(at, _)| *at == slot) {
-                let (_, fb) = closes.pop_front().unwrap();
+                let (_, fb) = closes.pop_front().expect("a close due");
                 m.on_closed(&fb, slot);
             }
             m.advance(slot);

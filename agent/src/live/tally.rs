@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 /// Segment rows (and window errors) the summary keeps; later ones are counted, and written to
 /// the CSV file if there is one.
-pub const ROWS_KEPT: usize = 10_000;
+pub const ROWS_KEPT: usize = 2_000;
 
 /// Running counts of the segments (and the deadband's windows) counted in the session.
 #[derive(Debug)]
@@ -142,9 +142,9 @@ mod tests {
     #[test]
     fn the_summary_keeps_the_first_rows_and_counts_every_one_and_the_csv_has_them_all() {
         let dir = std::env::temp_dir().join(format!("twinsync-tally-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::create_dir_all(&dir).expect("temp dir");
         let path = dir.join("segments.csv");
-        let mut t = Tally::new(Some(&path)).unwrap();
+        let mut t = Tally::new(Some(&path)).expect("creates the file");
         let total = ROWS_KEPT as u64 + 25;
         for i in 0..total {
             // every tenth error unknown, one NaN (unknowable)
@@ -170,19 +170,19 @@ mod tests {
         assert_eq!((rows.len(), omitted), (ROWS_KEPT, 25));
         assert_eq!(rows[3].first_slot, 210, "the first rows, in order");
         assert_eq!((windows.len(), w_omitted, err), (3, 0, None));
-        let text = std::fs::read_to_string(&path).unwrap();
+        let text = std::fs::read_to_string(&path).expect("written");
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len() as u64, total + 1, "a header and every row");
         assert_eq!(lines[0], "first_slot,w,n,policy,error_deg2,state_deg2");
         assert_eq!(lines[1], "0,70,2,kc-td3,,", "an unknown error is an empty field");
         assert_eq!(lines[2], "70,70,2,kc-td3,1e-3,");
         assert_eq!(lines[8], "490,70,2,kc-td3,,", "NaN is unknown too");
-        std::fs::remove_dir_all(&dir).unwrap();
+        std::fs::remove_dir_all(&dir).expect("removed");
     }
 
     #[test]
     fn a_segments_file_that_cannot_be_created_is_a_clear_error() {
-        let e = Tally::new(Some(Path::new("/nonexistent-dir/segments.csv"))).unwrap_err();
+        let e = Tally::new(Some(Path::new("/nonexistent-dir/segments.csv"))).expect_err("no such folder");
         assert!(e.to_string().starts_with("cannot write the segments file /nonexistent-dir/segments.csv"), "{e}");
     }
 }
