@@ -12,9 +12,10 @@ use crate::codesign::JOINTS;
 use crate::env::{CodesignEnv, EnvConfig};
 pub use crate::policy::action::{normalise_state, ActionSpace};
 use crate::rl::nets::{init_rng, Ensemble, Mlp};
+use crate::rl::optim::{Adam, AdamParams};
 use crate::rl::replay::{ReplayBuffer, Transition};
 use candle_core::{Device, Result, Tensor};
-use candle_nn::{AdamW, Module, Optimizer, ParamsAdamW};
+use candle_nn::Module;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
@@ -146,8 +147,8 @@ pub struct KcTd3 {
     /// `k..2k` cost, k = 2 with the double-Q extension).
     critics: Ensemble,
     critic_targets: Ensemble,
-    opt_actor: AdamW,
-    opt_critics: AdamW,
+    opt_actor: Adam,
+    opt_critics: Adam,
     /// The dual variable.
     pub lambda: f64,
     rng: ChaCha8Rng,
@@ -161,9 +162,9 @@ impl core::fmt::Debug for KcTd3 {
     }
 }
 
-fn adam(vars: Vec<candle_core::Var>, lr: f64) -> Result<AdamW> {
-    // plain Adam: no weight decay (candle's default is 0.01)
-    AdamW::new(vars, ParamsAdamW { lr, weight_decay: 0.0, ..ParamsAdamW::default() })
+fn adam(vars: Vec<candle_core::Var>, lr: f64) -> Adam {
+    // plain Adam, no weight decay
+    Adam::new(vars, AdamParams::with_lr(lr))
 }
 
 impl KcTd3 {
@@ -177,10 +178,10 @@ impl KcTd3 {
         let per_kind = if cfg.double_q() { 2 } else { 1 };
         let critics = Ensemble::new(2 * per_kind, &[dim + 2, h, h, 1], &mut init, &device)?;
         Ok(Self {
-            opt_actor: adam(actor.vars(), cfg.lr_actor)?,
+            opt_actor: adam(actor.vars(), cfg.lr_actor),
             // one optimiser over all critics: Adam is per parameter, and the members share no
             // parameters, so this is the same as one optimiser per critic with the same rate
-            opt_critics: adam(critics.vars(), cfg.lr_critic)?,
+            opt_critics: adam(critics.vars(), cfg.lr_critic),
             actor_target: actor.duplicate()?,
             critic_targets: critics.duplicate()?,
             actor,
@@ -228,7 +229,7 @@ impl KcTd3 {
         let batch = self.replay.sample(self.cfg.batch, &mut self.rng);
         let n = batch.len();
         let col = |f: &dyn Fn(&Transition) -> f32| {
-            Tensor::from_vec(batch.iter().map(f).collect::<Vec<f32>>(), (n, 1), &self.device)
+            Tensor::from_vec(batch.iter().map(|t| f(t)).collect::<Vec<f32>>(), (n, 1), &self.device)
         };
         let dim = self.cfg.state_dim();
         let states = |f: &dyn Fn(&Transition) -> &Vec<f32>| {
@@ -268,10 +269,11 @@ impl KcTd3 {
 
         let delay = if self.cfg.td3_tricks() { self.cfg.policy_delay } else { 1 };
         if self.iterations.is_multiple_of(delay) {
+            // the first reward and the first cost critic, as constants: the actor's step
             let pa = Self::policy(&self.actor, &s)?;
-            let q = Self::q_all(&self.critics, &s, &pa)?;
+            let q = self.critics.forward_frozen(&Tensor::cat(&[&s, &pa], 1)?, &[0, k as u32])?;
             let qr = q.get(0)?.mean_all()?;
-            let qc = q.get(k)?.mean_all()?;
+            let qc = q.get(1)?.mean_all()?;
             let actor_loss = (qc.affine(self.lambda, 0.0)? - qr)?;
             self.opt_actor.backward_step(&actor_loss)?;
             let tau = self.cfg.tau;
@@ -280,8 +282,9 @@ impl KcTd3 {
         }
         if self.cfg.td3_tricks() && self.iterations.is_multiple_of(self.cfg.lambda_every) {
             // APDO: lambda <- max(0, lambda + beta ((1 - gamma) Q_C(s, mu(s)) - 1)), on replay states
-            let pa = Self::policy(&self.actor, &s)?;
-            let qc = Self::q_all(&self.critics, &s, &pa)?.get(k)?.mean_all()?.to_scalar::<f32>()?;
+            let pa = Self::policy(&self.actor, &s)?.detach();
+            let sa = Tensor::cat(&[&s, &pa], 1)?;
+            let qc = self.critics.forward_frozen(&sa, &[k as u32])?.mean_all()?.to_scalar::<f32>()?;
             self.lambda = dual_step(self.lambda, self.cfg.lambda_lr, gamma, f64::from(qc));
         }
         Ok(())

@@ -4,4 +4,6 @@ pub mod actor_export;
 pub mod checkpoint;
 pub mod kctd3;
 pub mod nets;
+pub mod optim;
+pub mod relu;
 pub mod replay;

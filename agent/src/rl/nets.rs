@@ -2,7 +2,7 @@
 //! training run is reproducible), with Polyak-averaged target copies.
 
 use candle_core::{DType, Device, Result, Tensor, Var};
-use candle_nn::{Linear, Module};
+use candle_nn::Module;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -12,7 +12,6 @@ pub use crate::onnx::DenseLayer;
 #[derive(Debug)]
 pub struct Mlp {
     vars: Vec<Var>,
-    layers: Vec<Linear>,
     sizes: Vec<usize>,
 }
 
@@ -21,7 +20,6 @@ impl Mlp {
     pub fn new(sizes: &[usize], rng: &mut ChaCha8Rng, device: &Device) -> Result<Self> {
         use rand::Rng;
         let mut vars = Vec::new();
-        let mut layers = Vec::new();
         for w in sizes.windows(2) {
             let (fan_in, fan_out) = (w[0], w[1]);
             let bound = 1.0 / (fan_in as f32).sqrt();
@@ -29,25 +27,16 @@ impl Mlp {
             let bias: Vec<f32> = (0..fan_out).map(|_| rng.gen_range(-bound..bound)).collect();
             let wv = Var::from_tensor(&Tensor::from_vec(weights, (fan_out, fan_in), device)?)?;
             let bv = Var::from_tensor(&Tensor::from_vec(bias, fan_out, device)?)?;
-            layers.push(Linear::new(wv.as_tensor().clone(), Some(bv.as_tensor().clone())));
             vars.push(wv);
             vars.push(bv);
         }
-        Ok(Self { vars, layers, sizes: sizes.to_vec() })
+        Ok(Self { vars, sizes: sizes.to_vec() })
     }
 
     /// A copy with its own variables (a target network).
     pub fn duplicate(&self) -> Result<Self> {
-        let mut vars = Vec::new();
-        let mut layers = Vec::new();
-        for pair in self.vars.chunks(2) {
-            let wv = Var::from_tensor(&pair[0].as_tensor().copy()?)?;
-            let bv = Var::from_tensor(&pair[1].as_tensor().copy()?)?;
-            layers.push(Linear::new(wv.as_tensor().clone(), Some(bv.as_tensor().clone())));
-            vars.push(wv);
-            vars.push(bv);
-        }
-        Ok(Self { vars, layers, sizes: self.sizes.clone() })
+        let vars = self.vars.iter().map(|v| Var::from_tensor(&v.as_tensor().copy()?)).collect::<Result<_>>()?;
+        Ok(Self { vars, sizes: self.sizes.clone() })
     }
 
     /// The trainable variables.
@@ -63,8 +52,7 @@ impl Mlp {
     /// `self <- (1 - tau) self + tau source` (Polyak averaging of a target network).
     pub fn soft_update(&self, source: &Mlp, tau: f64) -> Result<()> {
         for (t, s) in self.vars.iter().zip(source.vars.iter()) {
-            let mixed = ((t.as_tensor() * (1.0 - tau))? + (s.as_tensor() * tau)?)?;
-            t.set(&mixed)?;
+            crate::rl::optim::polyak(t, s, tau)?;
         }
         Ok(())
     }
@@ -81,14 +69,31 @@ impl Mlp {
 impl Module for Mlp {
     fn forward(&self, xs: &Tensor) -> Result<Tensor> {
         let mut x = xs.clone();
-        for (i, l) in self.layers.iter().enumerate() {
-            x = l.forward(&x)?;
-            if i + 1 < self.layers.len() {
-                x = x.relu()?;
+        let layers = self.vars.len() / 2;
+        for (i, pair) in self.vars.chunks(2).enumerate() {
+            let (w, b) = (pair[0].as_tensor(), pair[1].as_tensor());
+            x = affine_layer(&x, &w.t()?, &b.unsqueeze(0)?)?;
+            if i + 1 < layers {
+                x = crate::rl::relu::relu(&x)?;
             }
         }
         Ok(x)
     }
+}
+
+/// `x w + b` for `x` `[.., batch, in]`, `w` `[.., in, out]` and `b` `[.., 1, out]`, with the bias
+/// added as the product of a column of ones and `b` rather than by broadcasting. The forward values
+/// are the same to the bit (each bias term is `1 * b`); the point is the backward pass: a broadcast
+/// add's gradient is a sum over the batch axis, which candle's CPU backend reduces element by
+/// element through a strided index (13 % of a KC-TD3 run in a profile), while the product's is a
+/// matrix product (gemm).
+fn affine_layer(x: &Tensor, w: &Tensor, b: &Tensor) -> Result<Tensor> {
+    let mut ones_shape = x.dims().to_vec();
+    if let Some(last) = ones_shape.last_mut() {
+        *last = 1;
+    }
+    let ones = Tensor::ones(ones_shape, x.dtype(), x.device())?;
+    x.matmul(w)? + ones.matmul(b)?
 }
 
 /// A seeded generator for network initialisation.
@@ -163,9 +168,28 @@ impl Ensemble {
         let mut x = xs.unsqueeze(0)?.broadcast_as((self.members, batch, width))?.contiguous()?;
         let layers = self.vars.len() / 2;
         for (l, pair) in self.vars.chunks(2).enumerate() {
-            x = x.matmul(pair[0].as_tensor())?.broadcast_add(pair[1].as_tensor())?;
+            x = affine_layer(&x, pair[0].as_tensor(), pair[1].as_tensor())?;
             if l + 1 < layers {
-                x = x.relu()?;
+                x = crate::rl::relu::relu(&x)?;
+            }
+        }
+        Ok(x)
+    }
+
+    /// The chosen members on the same input `[batch, in]`, `[members.len(), batch, out]`, as
+    /// constants: gradients flow to the input (the actor's loss), not to the members' weights, and
+    /// the members not chosen cost nothing.
+    pub fn forward_frozen(&self, xs: &Tensor, members: &[u32]) -> Result<Tensor> {
+        let (batch, width) = xs.dims2()?;
+        let chosen = Tensor::new(members, xs.device())?;
+        let mut x = xs.unsqueeze(0)?.broadcast_as((members.len(), batch, width))?.contiguous()?;
+        let layers = self.vars.len() / 2;
+        for (l, pair) in self.vars.chunks(2).enumerate() {
+            let w = pair[0].as_tensor().detach().index_select(&chosen, 0)?;
+            let b = pair[1].as_tensor().detach().index_select(&chosen, 0)?;
+            x = affine_layer(&x, &w, &b)?;
+            if l + 1 < layers {
+                x = crate::rl::relu::relu(&x)?;
             }
         }
         Ok(x)
@@ -174,7 +198,7 @@ impl Ensemble {
     /// `self <- (1 - tau) self + tau source`.
     pub fn soft_update(&self, source: &Ensemble, tau: f64) -> Result<()> {
         for (t, s) in self.vars.iter().zip(source.vars.iter()) {
-            t.set(&((t.as_tensor() * (1.0 - tau))? + (s.as_tensor() * tau)?)?)?;
+            crate::rl::optim::polyak(t, s, tau)?;
         }
         Ok(())
     }
@@ -183,6 +207,21 @@ impl Ensemble {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn frozen_members_give_their_values_and_pass_gradients_to_the_input_only() {
+        let device = Device::Cpu;
+        let ens = Ensemble::new(4, &[3, 5, 4, 1], &mut init_rng(9), &device).expect("ensemble");
+        let x = Var::new(&[[0.1f32, -0.4, 0.7], [1.2, 0.0, -0.3]], &device).expect("input");
+        let all = ens.forward(x.as_tensor()).expect("forward").to_vec3::<f32>().expect("values");
+        let frozen = ens.forward_frozen(x.as_tensor(), &[0, 2]).expect("forward");
+        let some = frozen.to_vec3::<f32>().expect("values");
+        assert_eq!(some[0], all[0]);
+        assert_eq!(some[1], all[2]);
+        let grads = frozen.sum_all().expect("sum").backward().expect("backward");
+        assert!(grads.get(x.as_tensor()).is_some(), "the input gets a gradient");
+        assert!(ens.vars().iter().all(|v| grads.get(v.as_tensor()).is_none()), "the members' weights do not");
+    }
 
     #[test]
     fn an_ensemble_member_is_the_mlp_built_from_the_same_draws() {

@@ -54,9 +54,10 @@ impl ReplayBuffer {
         self.items.is_empty()
     }
 
-    /// `n` transitions drawn uniformly with replacement.
-    pub fn sample(&self, n: usize, rng: &mut ChaCha8Rng) -> Vec<Transition> {
-        (0..n).map(|_| self.items[rng.gen_range(0..self.items.len())].clone()).collect()
+    /// `n` transitions drawn uniformly with replacement (borrowed: a mini-batch is read once, into
+    /// tensors, and copying each transition's states would cost two allocations apiece).
+    pub fn sample(&self, n: usize, rng: &mut ChaCha8Rng) -> Vec<&Transition> {
+        (0..n).map(|_| &self.items[rng.gen_range(0..self.items.len())]).collect()
     }
 }
 
