@@ -381,6 +381,10 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
                 Variant::NoActionNorm => "kc-td3 without action normalisation",
                 Variant::DdpgLag => "ddpg-lag",
                 Variant::FullState => "kc-td3 without state reduction",
+                Variant::MeanCostTarget => "kc-td3 with a mean cost target",
+                Variant::NoCostSmoothing => "kc-td3 without cost target smoothing",
+                Variant::RolloutLambda => "kc-td3 with lambda from rollouts",
+                Variant::ForgetWarmup => "kc-td3 forgetting the warm-up",
             },
         ));
     }

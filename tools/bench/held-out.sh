@@ -7,7 +7,7 @@
 # 25 minutes on 2 cores. Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cargo build --release -q -p agent --bin agent
+cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
 mkdir -p out/held-out
 for p in kalman mlp; do
     ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor "$p" \

@@ -37,6 +37,19 @@ pub enum Variant {
     /// Without state-space reduction: the state is the last two segments' true and shown joint
     /// angles ([`FULL_STATE_DIM`] numbers) instead of the scalar error.
     FullState,
+    /// KC-TD3 with the cost critics' target the mean of the two instead of their maximum (an
+    /// isolating experiment: is the max target what makes it over-cautious?).
+    MeanCostTarget,
+    /// KC-TD3 with no target policy smoothing on the cost critics' target (the reward critics keep
+    /// it): Q_C then estimates the deterministic policy's cost, not a noisier policy's.
+    NoCostSmoothing,
+    /// KC-TD3 whose dual variable reads the deterministic policy's own average cost, measured by
+    /// running it over the session after every episode, instead of (1 - gamma) Q_C on replay
+    /// states; the same step size and schedule as APDO.
+    RolloutLambda,
+    /// KC-TD3 whose replay buffer forgets the random warm-up once the policy's own transitions
+    /// are as many.
+    ForgetWarmup,
 }
 
 /// Points per segment in the full state (each segment resampled to this many slots).
@@ -53,9 +66,14 @@ impl std::str::FromStr for Variant {
             "no-action-norm" => Ok(Self::NoActionNorm),
             "ddpg-lag" => Ok(Self::DdpgLag),
             "full-state" => Ok(Self::FullState),
-            other => {
-                Err(format!("unknown variant `{other}` (kc-td3, no-double-q, no-action-norm, full-state, ddpg-lag)"))
-            }
+            "mean-cost-target" => Ok(Self::MeanCostTarget),
+            "no-cost-smoothing" => Ok(Self::NoCostSmoothing),
+            "rollout-lambda" => Ok(Self::RolloutLambda),
+            "forget-warmup" => Ok(Self::ForgetWarmup),
+            other => Err(format!(
+                "unknown variant `{other}` (kc-td3, no-double-q, no-action-norm, full-state, ddpg-lag, \
+                 mean-cost-target, no-cost-smoothing, rollout-lambda, forget-warmup)"
+            )),
         }
     }
 }
@@ -99,7 +117,7 @@ pub struct KcTd3Config {
 
 impl KcTd3Config {
     fn double_q(&self) -> bool {
-        matches!(self.variant, Variant::KcTd3 | Variant::NoActionNorm | Variant::FullState)
+        !matches!(self.variant, Variant::NoDoubleQ | Variant::DdpgLag)
     }
     /// Inputs of the actor.
     pub fn state_dim(&self) -> usize {
@@ -154,6 +172,9 @@ pub struct KcTd3 {
     rng: ChaCha8Rng,
     replay: ReplayBuffer,
     iterations: usize,
+    /// The deterministic policy's average cost over its last rollout (bound 1), for
+    /// [`Variant::RolloutLambda`].
+    rollout_cost: Option<f64>,
 }
 
 impl core::fmt::Debug for KcTd3 {
@@ -190,6 +211,7 @@ impl KcTd3 {
             rng: rand::SeedableRng::seed_from_u64(cfg.seed),
             replay: ReplayBuffer::new(cfg.buffer),
             iterations: 0,
+            rollout_cost: None,
             device,
             cfg,
         })
@@ -250,14 +272,24 @@ impl KcTd3 {
         let (sd, clip) = if self.cfg.td3_tricks() { self.cfg.target_noise } else { (0.0, 0.0) };
         let noise: Vec<f32> =
             (0..2 * n).map(|_| (gaussian(&mut self.rng) * sd as f32).clamp(-clip as f32, clip as f32)).collect();
-        let a2 = (Self::policy(&self.actor_target, &s2)? + Tensor::from_vec(noise, (n, 2), &self.device)?)?;
+        let mu2 = Self::policy(&self.actor_target, &s2)?;
+        let a2 = (&mu2 + Tensor::from_vec(noise, (n, 2), &self.device)?)?;
         let a2 = Tensor::cat(&[&a2.narrow(1, 0, 1)?.clamp(-1f32, 1f32)?, &a2.narrow(1, 1, 1)?.clamp(0f32, 1f32)?], 1)?;
         let gamma = self.cfg.gamma;
         let k = self.critics.members() / 2;
         // min over the reward targets, max over the cost targets (pessimistic on both)
         let next = Self::q_all(&self.critic_targets, &s2, &a2)?;
         let r_next = next.narrow(0, 0, k)?.min_keepdim(0)?.squeeze(0)?;
-        let c_next = next.narrow(0, k, k)?.max_keepdim(0)?.squeeze(0)?;
+        let cost_next = if self.cfg.variant == Variant::NoCostSmoothing {
+            Self::q_all(&self.critic_targets, &s2, &mu2)?.narrow(0, k, k)?
+        } else {
+            next.narrow(0, k, k)?
+        };
+        let c_next = if self.cfg.variant == Variant::MeanCostTarget {
+            cost_next.mean_keepdim(0)?.squeeze(0)?
+        } else {
+            cost_next.max_keepdim(0)?.squeeze(0)?
+        };
         let y_r = (&r + (r_next * &not_done)?.affine(gamma, 0.0)?)?.detach();
         let y_c = (&c + (c_next * &not_done)?.affine(gamma, 0.0)?)?.detach();
         let ys: Vec<&Tensor> = (0..2 * k).map(|m| if m < k { &y_r } else { &y_c }).collect();
@@ -281,11 +313,18 @@ impl KcTd3 {
             self.critic_targets.soft_update(&self.critics, tau)?;
         }
         if self.cfg.td3_tricks() && self.iterations.is_multiple_of(self.cfg.lambda_every) {
-            // APDO: lambda <- max(0, lambda + beta ((1 - gamma) Q_C(s, mu(s)) - 1)), on replay states
-            let pa = Self::policy(&self.actor, &s)?.detach();
-            let sa = Tensor::cat(&[&s, &pa], 1)?;
-            let qc = self.critics.forward_frozen(&sa, &[k as u32])?.mean_all()?.to_scalar::<f32>()?;
-            self.lambda = dual_step(self.lambda, self.cfg.lambda_lr, gamma, f64::from(qc));
+            if self.cfg.variant == Variant::RolloutLambda {
+                // the same step on the deterministic policy's measured average cost (bound 1)
+                if let Some(cost) = self.rollout_cost {
+                    self.lambda = (self.lambda + self.cfg.lambda_lr * (cost - 1.0)).max(0.0);
+                }
+            } else {
+                // APDO: lambda <- max(0, lambda + beta ((1 - gamma) Q_C(s, mu(s)) - 1)), on replay states
+                let pa = Self::policy(&self.actor, &s)?.detach();
+                let sa = Tensor::cat(&[&s, &pa], 1)?;
+                let qc = self.critics.forward_frozen(&sa, &[k as u32])?.mean_all()?.to_scalar::<f32>()?;
+                self.lambda = dual_step(self.lambda, self.cfg.lambda_lr, gamma, f64::from(qc));
+            }
         }
         Ok(())
     }
@@ -419,9 +458,16 @@ pub fn train<P: Predictor + Clone>(
             load += -step.reward;
             err += step.cost;
             segments += 1;
+            if agent.cfg.variant == Variant::ForgetWarmup && steps == 2 * agent.cfg.warmup_steps {
+                agent.replay.drop_oldest(agent.cfg.warmup_steps);
+            }
             if steps >= agent.cfg.warmup_steps && agent.replay.len() >= agent.cfg.batch {
                 agent.update()?;
             }
+        }
+        if agent.cfg.variant == Variant::RolloutLambda && steps >= agent.cfg.warmup_steps {
+            let run = run_policy(&agent, traj, env_cfg, predictor.clone(), space, bound_deg2)?;
+            agent.rollout_cost = Some(run.avg_error_deg2 / bound_deg2);
         }
         if !agent.cfg.td3_tricks() && steps >= agent.cfg.warmup_steps {
             // plain primal-dual: the episode's average normalised cost against the bound of 1
@@ -511,6 +557,40 @@ mod training_tests {
         assert_eq!(log_a, log_b, "same seed, same training log");
         let (c, _) = run(4);
         assert_ne!(a, c);
+    }
+
+    #[test]
+    fn each_isolating_variant_changes_the_run_it_isolates() {
+        let (traj, env, space) = setup();
+        let run = |variant, bound| {
+            let cfg = KcTd3Config { seed: 3, variant, ..short() };
+            let (agent, log) =
+                train(&traj, &env, &LinearExtrapolation::default(), space, bound, cfg, |_, _| {}).expect("trains");
+            (agent.actor_layers().expect("weights"), log, agent.lambda)
+        };
+        // a bound well below the policies' error, so that lambda leaves 0 and the cost critics,
+        // which the first three variants change, reach the actor
+        let bound = 1e-5;
+        let (paper, _, lambda) = run(Variant::KcTd3, bound);
+        assert!(lambda > 0.0, "the bound binds");
+        // the cost critics' variants show in lambda (which APDO reads off Q_C) before the actor,
+        // which lambda weights, has had time to move; the other two move the actor
+        for v in [Variant::MeanCostTarget, Variant::NoCostSmoothing] {
+            let (actor, log, l) = run(v, bound);
+            assert_ne!(l.to_bits(), lambda.to_bits(), "{v:?} changes Q_C and so lambda");
+            assert_eq!(log.len(), short().episodes);
+            assert_eq!(run(v, bound), (actor, log, l), "{v:?} is deterministic");
+        }
+        for v in [Variant::RolloutLambda, Variant::ForgetWarmup] {
+            let (actor, log, l) = run(v, bound);
+            assert_ne!(actor, paper, "{v:?} trains another actor than the paper's KC-TD3");
+            assert_eq!(run(v, bound), (actor, log, l), "{v:?} is deterministic");
+        }
+        // a bound far below any policy's error: the measured cost is far above 1 after every
+        // episode, so lambda from rollouts only rises
+        let (_, log, lambda) = run(Variant::RolloutLambda, 1e-6);
+        assert!(lambda > 0.0);
+        assert!(log.windows(2).all(|w| w[1].lambda >= w[0].lambda), "{log:?}");
     }
 
     #[test]

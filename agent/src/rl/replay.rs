@@ -44,6 +44,16 @@ impl ReplayBuffer {
         self.next = (self.next + 1) % self.capacity;
     }
 
+    /// Forgets the `n` oldest transitions (all of them if it holds fewer).
+    pub fn drop_oldest(&mut self, n: usize) {
+        if self.items.len() == self.capacity {
+            // full: the oldest is where the next one would go
+            self.items.rotate_left(self.next);
+        }
+        self.items.drain(..n.min(self.items.len()));
+        self.next = self.items.len() % self.capacity;
+    }
+
     /// Transitions held.
     pub fn len(&self) -> usize {
         self.items.len()
@@ -87,5 +97,28 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let s = b.sample(100, &mut rng);
         assert!(s.iter().all(|x| x.state[0] >= 2.0));
+    }
+
+    #[test]
+    fn dropping_the_oldest_keeps_the_newest_in_order_full_or_not() {
+        let states = |b: &ReplayBuffer| b.items.iter().map(|t| t.state[0]).collect::<Vec<_>>();
+        let mut b = ReplayBuffer::new(5);
+        for i in 0..4 {
+            b.push(t(i as f32));
+        }
+        b.drop_oldest(2);
+        assert_eq!(states(&b), vec![2.0, 3.0]);
+        for i in 4..9 {
+            b.push(t(i as f32));
+        }
+        // full and wrapped: 4..=8 held, oldest (4) at the write position
+        b.drop_oldest(3);
+        assert_eq!(states(&b), vec![7.0, 8.0]);
+        b.push(t(9.0));
+        assert_eq!(states(&b), vec![7.0, 8.0, 9.0]);
+        b.drop_oldest(10);
+        assert!(b.is_empty());
+        b.push(t(10.0));
+        assert_eq!(states(&b), vec![10.0]);
     }
 }
