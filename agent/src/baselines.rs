@@ -9,7 +9,7 @@ use crate::codesign::predict::Predictor;
 use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
-use crate::policy::deadband::DeadbandSender;
+use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use std::collections::VecDeque;
 use std::sync::Arc;
 
@@ -182,7 +182,7 @@ pub fn deadband<P: Predictor + Clone>(
     threshold_deg: f64,
     window: usize,
 ) -> Outcome {
-    deadband_with_missing(traj, cfg, predictor, threshold_deg, window, &[])
+    deadband_guarded(traj, cfg, predictor, threshold_deg, DeadbandGuard::NONE, window, &[])
 }
 
 /// [`deadband`] where the readings of the `missing` slots do not exist (a live session's lost
@@ -195,7 +195,20 @@ pub fn deadband_with_missing<P: Predictor + Clone>(
     window: usize,
     missing: &[bool],
 ) -> Outcome {
-    let mut sender = DeadbandSender::new(cfg.twin, predictor.clone(), threshold_deg, 0, traj[0]);
+    deadband_guarded(traj, cfg, predictor, threshold_deg, DeadbandGuard::NONE, window, missing)
+}
+
+/// [`deadband_with_missing`] with a heartbeat and redundancy ([`DeadbandGuard`]).
+pub fn deadband_guarded<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    threshold_deg: f64,
+    guard: DeadbandGuard,
+    window: usize,
+    missing: &[bool],
+) -> Outcome {
+    let mut sender = DeadbandSender::new(cfg.twin, predictor.clone(), threshold_deg, 0, traj[0]).with_guard(guard);
     let mut display = if cfg.start_known {
         Display::with_start(cfg.twin, predictor.clone(), 0, traj[0])
     } else {
@@ -258,6 +271,20 @@ pub fn tune_deadband<P: Predictor + Clone>(
     bound: f64,
     window: usize,
 ) -> Option<Outcome> {
+    tune_deadband_guarded(traj, cfg, predictor, bound, DeadbandGuard::NONE, window)
+}
+
+/// [`tune_deadband`] for the sender with `guard`.
+pub fn tune_deadband_guarded<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    bound: f64,
+    guard: DeadbandGuard,
+    window: usize,
+) -> Option<Outcome> {
+    let deadband =
+        |traj, cfg, predictor, threshold, window| deadband_guarded(traj, cfg, predictor, threshold, guard, window, &[]);
     let (mut lo, mut hi) = (1e-4f64, 30.0f64);
     let mut best = None;
     let at_lo = deadband(traj, cfg, predictor, lo, window);
@@ -318,6 +345,32 @@ mod tests {
         let best = best_static(&outs, base.avg_error_deg2 / 8.0).expect("a plan meets 1/8 of the baseline");
         assert!(best.load < 0.5, "load {}", best.load);
         assert!(best.avg_error_deg2 <= base.avg_error_deg2 / 8.0);
+    }
+
+    #[test]
+    fn under_loss_a_guarded_deadband_recovers_what_the_bare_one_loses() {
+        use crate::codesign::channel::LossModel;
+        let t = traj();
+        let mut lossy = cfg();
+        lossy.channel.loss = LossModel::Bernoulli { p: 0.1 };
+        let p = LinearExtrapolation::default();
+        let worst = |o: &Outcome| o.tail_windows_deg2.iter().copied().fold(0.0, f64::max);
+        let bare = deadband(&t, &lossy, &p, 0.3, 100);
+        let guard = DeadbandGuard::for_loss(0.1, 1e-3, 100);
+        assert_eq!(guard.copies, 3);
+        let guarded = deadband_guarded(&t, &lossy, &p, 0.3, guard, 100, &[]);
+        assert!(guarded.load > bare.load, "copies and heartbeats cost readings");
+        assert!(
+            worst(&guarded) < worst(&bare) && guarded.avg_error_deg2 < bare.avg_error_deg2,
+            "worst window {} against {}, average {} against {}",
+            worst(&guarded),
+            worst(&bare),
+            guarded.avg_error_deg2,
+            bare.avg_error_deg2
+        );
+        // without loss and without a heartbeat, one copy is the bare sender exactly
+        let same = deadband_guarded(&t, &cfg(), &p, 0.3, DeadbandGuard::NONE, 100, &[]);
+        assert_eq!(same.segment_errors_deg2, deadband(&t, &cfg(), &p, 0.3, 100).segment_errors_deg2);
     }
 
     #[test]

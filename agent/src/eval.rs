@@ -18,8 +18,12 @@ use crate::trajectory::Trajectory;
 pub struct EvalConfig {
     /// One-way delay each way, ms (D_max is the same: the paper's W >= D_max >= delay).
     pub delay_ms: f64,
-    /// Bernoulli loss probability.
+    /// Loss probability (Bernoulli, or the long-run rate of bursty loss with `burst`).
     pub loss: f64,
+    /// Mean length of a loss burst, packets: Gilbert's two-state chain (every packet of the bad
+    /// state lost, none of the good) with the long-run rate `loss`. `None`: Bernoulli.
+    #[serde(default)]
+    pub burst: Option<f64>,
     /// Outage target for N_min.
     pub outage: f64,
     /// Constraints, as fractions of the Baseline's average error.
@@ -48,7 +52,20 @@ impl EvalConfig {
     /// The environment settings.
     pub fn env(&self) -> EnvConfig {
         let d_max = self.delay_ms.ceil().max(1.0) as u32;
-        let loss = if self.loss > 0.0 { LossModel::Bernoulli { p: self.loss } } else { LossModel::None };
+        let loss = match self.burst {
+            _ if self.loss <= 0.0 => LossModel::None,
+            Some(b) if b > 1.0 => {
+                // pi_bad = g / (g + r) = loss with r = 1 / burst
+                let r = 1.0 / b;
+                LossModel::GilbertElliott {
+                    p_good_to_bad: self.loss * r / (1.0 - self.loss),
+                    p_bad_to_good: r,
+                    loss_good: 0.0,
+                    loss_bad: 1.0,
+                }
+            }
+            _ => LossModel::Bernoulli { p: self.loss },
+        };
         let channel = ChannelConfig {
             forward: DelayModel::Constant { ms: self.delay_ms },
             feedback: DelayModel::Constant { ms: self.delay_ms },
@@ -57,6 +74,13 @@ impl EvalConfig {
             feedback_loss: LossModel::None,
         };
         EnvConfig::new(channel, TwinConfig::default(), self.seed)
+    }
+
+    /// The guarded deadband sender's heartbeat and redundancy: a reading at least every W_max
+    /// slots (the co-design's longest segment), and copies from the long-run loss rate so that
+    /// all of a trigger's copies are lost with probability at most 1e-3 if losses were independent.
+    pub fn deadband_guard(&self) -> crate::policy::deadband::DeadbandGuard {
+        crate::policy::deadband::DeadbandGuard::for_loss(self.loss, 1e-3, u64::from(self.w_range.1))
     }
 
     /// The smallest n allowed: N_min from the outage target (2 without loss).
@@ -154,6 +178,8 @@ trait PredictorFactory {
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome>;
     fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
+    fn guarded(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
+    fn guarded_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
     fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome;
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
@@ -178,6 +204,12 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     }
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
         baselines::deadband(&t.q, &cfg.env(), self, threshold_deg, window)
+    }
+    fn guarded(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome> {
+        baselines::tune_deadband_guarded(&t.q, &cfg.env(), self, bound, cfg.deadband_guard(), window)
+    }
+    fn guarded_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
+        baselines::deadband_guarded(&t.q, &cfg.env(), self, threshold_deg, cfg.deadband_guard(), window, &[])
     }
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome> {
         use crate::rl::kctd3::{ActionSpace, KcTd3Config};
@@ -260,6 +292,15 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
                 push("deadband", ratio, bound, &o);
             }
         }
+        // the same sender with a heartbeat and loss-aware redundancy, tuned the same way
+        let window = cfg.w_range.0 as usize;
+        match with_predictor(cfg, &mut |p| p.guarded(t, cfg, bound, window)) {
+            Some(o) => push(GUARDED, ratio, bound, &o),
+            None => {
+                let o = with_predictor(cfg, &mut |p| p.guarded_at(t, cfg, 1e-4, window));
+                push(GUARDED, ratio, bound, &o);
+            }
+        }
     }
     if let Some(dir) = &cfg.out_dir {
         let deadband: Vec<_> = DEADBAND_CURVE_DEG
@@ -322,10 +363,14 @@ pub fn score_held_out(
                 let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
                 push(r, &o);
             }
-        } else if r.policy == "deadband" {
+        } else if r.policy == "deadband" || r.policy == GUARDED {
             if let Some(th) = r.threshold_deg {
-                let o =
-                    with_predictor(held_cfg, &mut |p| p.deadband_at(held, held_cfg, th, held_cfg.w_range.0 as usize));
+                let window = held_cfg.w_range.0 as usize;
+                let o = if r.policy == GUARDED {
+                    with_predictor(held_cfg, &mut |p| p.guarded_at(held, held_cfg, th, window))
+                } else {
+                    with_predictor(held_cfg, &mut |p| p.deadband_at(held, held_cfg, th, window))
+                };
                 push(r, &o);
             }
         } else if let Some(&(variant, _)) = trained_cfg.learners.iter().find(|(_, name)| *name == r.policy) {
@@ -347,6 +392,9 @@ pub fn score_held_out(
     }
     rows
 }
+
+/// The row name of the deadband sender with a heartbeat and loss-aware redundancy.
+pub const GUARDED: &str = "deadband-guarded";
 
 /// Thresholds of the deadband sender's trade-off curve, deg.
 pub const DEADBAND_CURVE_DEG: [f64; 12] = [0.03, 0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.5, 2.0];

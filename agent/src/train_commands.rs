@@ -34,6 +34,10 @@ pub struct EvalArgs {
     /// Packet loss probability.
     #[arg(long, default_value_t = 0.0)]
     pub loss: f64,
+    /// Make the loss bursty: the mean length of a burst of lost packets (Gilbert's two-state
+    /// chain with the long-run rate of --loss); without it the loss is Bernoulli.
+    #[arg(long)]
+    pub burst: Option<f64>,
     /// Twin predictor: hold, linear, kalman, mlp (the ONNX model of --model).
     #[arg(long, default_value = "kalman")]
     pub predictor: PredictorKind,
@@ -248,6 +252,7 @@ pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
     let cfg = EvalConfig {
         delay_ms: a.delay_ms,
         loss: a.loss,
+        burst: None,
         outage: 1e-5,
         constraint_ratios: vec![a.constraint_ratio],
         w_range: (w_min, 100.max(w_min)),
@@ -327,6 +332,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         constraint_ratios,
         delay_ms,
         loss,
+        burst,
         predictor,
         model,
         w_max,
@@ -343,6 +349,10 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         joint,
     } = a;
     anyhow::ensure!(joint.is_none_or(|j| (1..=7).contains(&j)), "--joint must be within 1..=7");
+    anyhow::ensure!(
+        burst.is_none_or(|b| b.is_finite() && b > 1.0),
+        "--burst is a mean burst length in packets, above 1 (without it the loss is Bernoulli)"
+    );
     let only = |t: agent::trajectory::Trajectory| match joint {
         Some(j) => t.joint_only(j - 1),
         None => t,
@@ -408,6 +418,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         let cfg = EvalConfig {
             delay_ms,
             loss,
+            burst,
             outage: 1e-5,
             constraint_ratios: constraint_ratios.clone(),
             w_range: (w_min, w_max),

@@ -28,8 +28,9 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).expect("json written")).expect("valid JSON");
     let rows = v["rows"].as_array().expect("rows");
-    // baseline, then exhaustive search and deadband at each of the three default constraints
-    assert_eq!(rows.len(), 7);
+    // baseline, then exhaustive search, deadband and the guarded deadband at each of the three
+    // default constraints
+    assert_eq!(rows.len(), 10);
     for r in rows {
         for k in [
             "session",
@@ -67,6 +68,14 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
         assert_eq!(r["constraint_met"], true, "{r}");
         assert!(r["load"].as_f64().expect("load") < 1.0);
     }
+    // the guarded deadband: tuned like the bare one, and its heartbeat (a reading at least every
+    // W_max = 60 slots) is a floor under its load
+    let guarded: Vec<_> = rows.iter().filter(|r| r["policy"] == "deadband-guarded").collect();
+    assert_eq!(guarded.len(), 3);
+    for r in guarded {
+        assert!(r["threshold_deg"].as_f64().is_some(), "{r}");
+        assert!(r["load"].as_f64().expect("load") >= 0.9 / 60.0, "{r}");
+    }
 }
 
 #[test]
@@ -74,6 +83,12 @@ fn bad_arguments_are_clear_errors() {
     let o = Command::new(env!("CARGO_BIN_EXE_agent")).args(["eval", "--loss", "1.5"]).output().expect("agent runs");
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--loss"));
+    let o = Command::new(env!("CARGO_BIN_EXE_agent"))
+        .args(["eval", "--loss", "0.1", "--burst", "0.5"])
+        .output()
+        .expect("agent runs");
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--burst"));
     let o = Command::new(env!("CARGO_BIN_EXE_agent"))
         .args(["eval", "--trajectory", "/nonexistent.csv"])
         .output()

@@ -37,6 +37,7 @@ fn main() -> anyhow::Result<()> {
     let cfg = EvalConfig {
         delay_ms: 50.0,
         loss: 0.0,
+        burst: None,
         outage: 1e-5,
         constraint_ratios: vec![0.125],
         w_range: (50, 100),
