@@ -444,6 +444,39 @@ mod tests {
     }
 
     #[test]
+    fn a_residual_model_corrects_the_kalman_filter_it_names() {
+        use crate::codesign::predict::{KalmanCa, Predictor};
+        // L_in = 8, H = 4: output slot s = 0.5 * input slot 7 - 0.5 * input slot 0 (scaled)
+        let mut w = vec![vec![0.0f32; 8]; 4];
+        for row in &mut w {
+            row[7] = 0.5;
+            row[0] = -0.5;
+        }
+        let layers = vec![(w, vec![0.0f32; 4])];
+        let path = temp("residual.onnx");
+        let meta = [("twinsync.residual_over", "kalman-ca".to_string())];
+        write_dense(&path, &layers, "history", "prediction", &meta).expect("written");
+        let mut p = OnnxPredictor::load(&path).expect("loads");
+        assert!(p.is_residual());
+        let history: Vec<[f64; JOINTS]> = (0..8).map(|i| [(i as f64 * 0.02).powi(2) + 0.1; JOINTS]).collect();
+        let (mut out, mut base) = (Vec::new(), Vec::new());
+        p.predict(&history, 4, &mut out);
+        KalmanCa::default().predict(&history, 4, &mut base);
+        // the correction, unscaled: 0.5 (h7 - h0)
+        let correction = 0.5 * (history[7][0] - history[0][0]);
+        for s in 0..4 {
+            assert!((out[s][2] - (base[s][2] + correction)).abs() < 1e-6, "slot {s}: {} vs {}", out[s][2], base[s][2]);
+        }
+        // an unknown base is refused with its value, not run as a plain model
+        let meta = [("twinsync.residual_over", "oracle".to_string())];
+        write_dense(&path, &layers, "history", "prediction", &meta).expect("written");
+        match OnnxPredictor::load(&path) {
+            Err(OnnxError::Convention { message, .. }) => assert!(message.contains("oracle"), "{message}"),
+            other => panic!("expected a convention error, got {other:?}"),
+        }
+    }
+
+    #[test]
     fn files_that_break_the_convention_are_refused_clearly() {
         let path = temp("junk.onnx");
         std::fs::write(&path, b"\x08\x01garbage that is not protobuf \xff\xff").expect("write");

@@ -30,12 +30,38 @@ pub struct MlpTrainConfig {
     pub spacing: (usize, usize),
     /// Seed.
     pub seed: u64,
+    /// Learn the correction to the constant-acceleration Kalman filter's extrapolation of the same
+    /// history instead of the future itself (the model then runs beside the filter:
+    /// [`crate::codesign::onnx_predictor`]'s `twinsync.residual_over`).
+    pub residual: bool,
 }
 
 impl Default for MlpTrainConfig {
     fn default() -> Self {
-        Self { input_len: 64, horizon: 250, hidden: 128, steps: 3000, batch: 256, lr: 1e-3, spacing: (5, 50), seed: 1 }
+        Self {
+            input_len: 64,
+            horizon: 250,
+            hidden: 128,
+            steps: 3000,
+            batch: 256,
+            lr: 1e-3,
+            spacing: (5, 50),
+            seed: 1,
+            residual: false,
+        }
     }
+}
+
+/// `target` (scaled, relative to the newest sample) less what the Kalman filter extrapolates from
+/// `input` (the same history, scaled and relative): the residual a residual model learns. The
+/// filter is per joint and moves with a constant offset, so one joint's relative history is
+/// enough.
+pub fn residual_target(input: &[f32], target: &[f32]) -> Vec<f32> {
+    use crate::codesign::predict::{KalmanCa, Predictor};
+    let history: Vec<[f64; JOINTS]> = input.iter().map(|v| [f64::from(*v) / DEFAULT_SCALE; JOINTS]).collect();
+    let mut base = Vec::with_capacity(target.len());
+    KalmanCa::default().predict(&history, target.len(), &mut base);
+    target.iter().zip(&base).map(|(y, b)| y - (b[0] * DEFAULT_SCALE) as f32).collect()
 }
 
 /// One example: the input row and the target row, both scaled relative to the newest sample.
@@ -91,6 +117,7 @@ pub fn train_mlp(trajs: &[Arc<[[f64; JOINTS]]>], cfg: &MlpTrainConfig) -> Result
                 cfg.input_len,
                 cfg.horizon,
             );
+            let y = if cfg.residual { residual_target(&x, &y) } else { y };
             xs.extend(x);
             ys.extend(y);
         }
@@ -118,6 +145,22 @@ mod tests {
             |s: f64| ((traj[96][0] + (traj[100][0] - traj[96][0]) * (s - 96.0) / 4.0) - traj[100][0]) * DEFAULT_SCALE;
         assert!((f64::from(x[6]) - chord(98.0)).abs() < 1e-6, "{} vs {}", x[6], chord(98.0));
         assert!((f64::from(y[0]) - (traj[101][0] - traj[100][0]) * DEFAULT_SCALE).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_residual_is_what_the_kalman_filter_misses() {
+        // on a straight line the filter extrapolates the line: nothing is left to learn
+        let line: Vec<[f64; JOINTS]> = (0..400).map(|i| [i as f64 * 1e-3; JOINTS]).collect();
+        let (x, y) = example(&line, 0, 200, 10, 64, 50);
+        let r = residual_target(&x, &y);
+        assert_eq!(r.len(), 50);
+        assert!(r.iter().all(|v| v.abs() < 1e-3 * y[49].abs()), "{r:?}");
+        // on a parabola sampled 10 slots apart the rebuilt history is a chord line, and the residual
+        // is the curvature the filter did not see: it grows with the horizon
+        let curve: Vec<[f64; JOINTS]> = (0..400).map(|i| [(i as f64 * 1e-2).powi(2); JOINTS]).collect();
+        let (x, y) = example(&curve, 0, 200, 10, 64, 50);
+        let r = residual_target(&x, &y);
+        assert!(r[49].abs() > r[9].abs() && r[9].abs() > 0.0, "{} {}", r[9], r[49]);
     }
 }
 

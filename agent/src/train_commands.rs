@@ -108,13 +108,30 @@ pub struct TrainPredictorArgs {
     /// Write the held-out comparison as JSON here.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Spacing of the samples training histories are rebuilt from, ms: MIN,MAX (uniform).
+    #[arg(long, value_delimiter = ',', default_values_t = [5, 50])]
+    pub spacing_ms: Vec<usize>,
+    /// Train the correction to the Kalman filter's extrapolation instead of the future itself
+    /// (the model is then run beside the filter; metadata `twinsync.residual_over = kalman-ca`).
+    #[arg(long)]
+    pub residual: bool,
 }
 
 pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     use agent::codesign::onnx_predictor::{OnnxPredictor, DEFAULT_SCALE};
     use agent::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
     use agent::predictor_training::{held_out_cases, horizon_errors, train_mlp, MlpTrainConfig};
-    let cfg = MlpTrainConfig { steps: a.steps, seed: a.seed, ..MlpTrainConfig::default() };
+    anyhow::ensure!(
+        a.spacing_ms.len() == 2 && a.spacing_ms[0] >= 1 && a.spacing_ms[0] <= a.spacing_ms[1],
+        "--spacing-ms is MIN,MAX in milliseconds, 1 <= MIN <= MAX"
+    );
+    let cfg = MlpTrainConfig {
+        steps: a.steps,
+        seed: a.seed,
+        residual: a.residual,
+        spacing: (a.spacing_ms[0], a.spacing_ms[1]),
+        ..MlpTrainConfig::default()
+    };
     eprintln!("agent: simulating {} star sessions for training ...", a.sessions);
     anyhow::ensure!(matches!(a.operators.as_str(), "varied" | "default"), "--operators is `varied` or `default`");
     let operator = |k: u64| {
@@ -141,11 +158,14 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)?;
     }
-    let meta = [
+    let mut meta = vec![
         ("twinsync.scale", DEFAULT_SCALE.to_string()),
         ("twinsync.convention", "input [batch, L_in]: last L_in rebuilt angles of one joint minus the newest, times scale; output [batch, H]: next H angles minus the newest, times scale".to_string()),
         ("twinsync.trained_on", format!("star sessions ({} operators), seeds 101..={}, histories rebuilt from samples {}..={} ms apart", a.operators, 100 + a.sessions, cfg.spacing.0, cfg.spacing.1)),
     ];
+    if a.residual {
+        meta.push(("twinsync.residual_over", "kalman-ca".to_string()));
+    }
     agent::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
     let mlp = OnnxPredictor::load(&a.out)?;
     let held_out = vec![

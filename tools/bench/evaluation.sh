@@ -30,3 +30,7 @@ $A train-predictor --out out/mlp-predictor.onnx --json out/predictors.json > out
     --tradeoff out/tradeoff-l0.1 --predictors out/predictors.json --out docs/figures
 # does the twin gain from more data (docs/results.md, "The twin and more data")
 tools/bench/n-sweep.sh
+# issue 12: held-out splits, one load, pooled tails, the learners re-trained on the delayed state
+# (docs/results.md, "Held-out sessions ..." on), then the deadband against the co-design under loss
+tools/bench/held-out.sh
+tools/bench/loss-tradeoff.sh

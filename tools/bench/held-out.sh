@@ -3,12 +3,12 @@
 # pooled tails"): exhaustive search (every W from 50 to 100, every n) and the deadband sender
 # tuned on star seeds 1-10 at 1/16, 1/8 and 7/16, each scored unchanged on 10 star sessions
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
-# and with the MLP twin; then with the MLP twin on joint 1 only; then KC-TD3 (3 seeds). About
-# 25 minutes on 2 cores. Usage: tools/bench/held-out.sh
+# and with the MLP twin; then with the MLP twin on joint 1 only; then the learners (KC-TD3 on
+# 10 seeds at three bounds, its variants and DDPG-Lag). About 3 hours on one core. Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
-mkdir -p out/held-out
+mkdir -p out/held-out out/eval12
 for p in kalman mlp; do
     ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor "$p" \
         --held-out-seeds 10 --held-out-speed 1,2 --json "docs/data/held-out-$p.json" > "out/held-out/$p.txt"
@@ -16,8 +16,17 @@ done
 # the paper's own setting: joint 1 only, so the ratios set beside its Table II
 ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor mlp --joint 1 \
     --held-out-seeds 10 --held-out-speed 1,2 --json docs/data/held-out-mlp-joint1.json > out/held-out/mlp-joint1.txt
-# KC-TD3 on the delayed state with the MLP twin, 3 seeds at 1/8 (800 episodes each, two at a
-# time), its final actors scored on the same held-out sessions
-./target/release/agent eval --duration-s 10 --episodes 800 --seeds 3 --jobs 2 --w-step 1 --predictor mlp \
-    --constraint-ratio 0.125 --held-out-seeds 10 --held-out-speed 1,2 --out-dir out/held-out/kctd3 \
-    --json docs/data/held-out-kctd3-mlp.json > out/held-out/kctd3-mlp.txt
+# KC-TD3 (the paper's) on the delayed state with the MLP twin: 10 seeds at 1/16, 1/8 and 7/16
+# (800 episodes each), its final actors scored on the same held-out sessions (about 75 minutes)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 1 --predictor mlp \
+    --held-out-seeds 10 --held-out-speed 1,2 --out-dir out/eval12/kctd3 \
+    --json docs/data/table2-held-out-kctd3.json > out/eval12/kctd3.txt
+# its isolating variants and DDPG-Lag, 3 seeds at 1/8 (about 40 minutes)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 3 --w-step 1 --predictor mlp \
+    --constraint-ratio 0.125 --no-kc-td3 --also mean-cost-target --also no-cost-smoothing \
+    --also rollout-lambda --also forget-warmup --also ddpg-lag --held-out-seeds 10 --held-out-speed 1,2 \
+    --out-dir out/eval12/variants --json docs/data/table2-held-out-variants.json > out/eval12/variants.txt
+# DDPG-Lag on 10 seeds at 1/8 (seeds 1-3 are read back from the run above)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 1 --predictor mlp \
+    --constraint-ratio 0.125 --no-kc-td3 --also ddpg-lag --held-out-seeds 10 --held-out-speed 1,2 \
+    --out-dir out/eval12/variants --json docs/data/table2-held-out-ddpg-lag.json > out/eval12/ddpg.txt

@@ -5,8 +5,12 @@
 //! the joint, oldest first, minus the newest one, times `scale`; output row: the next `H` angles
 //! minus the newest one, times `scale`. `scale` is the metadata property `twinsync.scale`
 //! (default 10: units of 0.1 rad). The twin runs all seven joints as one batch.
+//!
+//! A model whose metadata says `twinsync.residual_over = kalman-ca` predicts the correction to
+//! the constant-acceleration Kalman filter's extrapolation of the same history: the predictor runs
+//! the filter and adds the model's output to it.
 
-use crate::codesign::predict::Predictor;
+use crate::codesign::predict::{KalmanCa, Predictor};
 use crate::codesign::JOINTS;
 use crate::onnx::{self, OnnxError, Runner};
 use std::path::Path;
@@ -22,6 +26,8 @@ pub struct OnnxPredictor {
     horizon: usize,
     scale: f64,
     failures: u64,
+    /// The filter a residual model corrects, and its scratch extrapolation.
+    base: Option<(KalmanCa, Vec<[f64; JOINTS]>)>,
 }
 
 impl core::fmt::Debug for OnnxPredictor {
@@ -47,10 +53,25 @@ impl OnnxPredictor {
             }
             None => DEFAULT_SCALE,
         };
+        let base = match iface.metadata.iter().find(|(k, _)| k == "twinsync.residual_over") {
+            None => None,
+            Some((_, v)) if v == "kalman-ca" => Some((KalmanCa::default(), Vec::new())),
+            Some((_, v)) => {
+                return Err(OnnxError::Convention {
+                    path: path.display().to_string(),
+                    message: format!("twinsync.residual_over `{v}` is not a predictor this twin has (kalman-ca)"),
+                })
+            }
+        };
         let plan = onnx::load(path, JOINTS, iface.input_width)?;
         let runner = Runner::new(&plan, JOINTS, iface.input_width)
             .map_err(|message| OnnxError::Tract { path: path.display().to_string(), message })?;
-        Ok(Self { runner, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0 })
+        Ok(Self { runner, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0, base })
+    }
+
+    /// Whether the model corrects the Kalman filter rather than predicting on its own.
+    pub fn is_residual(&self) -> bool {
+        self.base.is_some()
     }
 
     /// Slots the model predicts.
@@ -66,7 +87,11 @@ impl OnnxPredictor {
 
 impl Predictor for OnnxPredictor {
     fn name(&self) -> &'static str {
-        "mlp-onnx"
+        if self.base.is_some() {
+            "kalman+mlp-residual"
+        } else {
+            "mlp-onnx"
+        }
     }
     fn input_len(&self) -> usize {
         self.input_len
@@ -75,6 +100,15 @@ impl Predictor for OnnxPredictor {
         out.clear();
         let last = history[history.len() - 1];
         let (l, h, scale) = (self.input_len, self.horizon, self.scale);
+        // a residual model's prediction starts from the filter's; a plain one's from the newest sample
+        let mut base = self.base.take();
+        if let Some((filter, extrapolated)) = base.as_mut() {
+            filter.predict(history, h, extrapolated);
+        }
+        let start = |s: usize, j: usize| match &base {
+            Some((_, e)) => e.get(s).map_or(last[j], |q| q[j]),
+            None => last[j],
+        };
         let fill = |x: &mut [f32]| {
             for j in 0..JOINTS {
                 for i in 0..l {
@@ -90,7 +124,7 @@ impl Predictor for OnnxPredictor {
             }
             for s in 0..horizon {
                 let s = s.min(h - 1);
-                out.push(core::array::from_fn(|j| last[j] + f64::from(y[j * h + s]) / scale));
+                out.push(core::array::from_fn(|j| start(s, j) + f64::from(y[j * h + s]) / scale));
             }
             true
         };
@@ -98,8 +132,10 @@ impl Predictor for OnnxPredictor {
             Ok(true) => {}
             _ => {
                 self.failures += 1;
+                out.clear();
                 out.extend(std::iter::repeat_n(last, horizon));
             }
         }
+        self.base = base;
     }
 }

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The deadband sender against the co-design under loss, fairly (docs/results.md, "Loss, fairly"):
+# exhaustive search (N_min from the outage equation), the bare deadband and the deadband with a
+# heartbeat and loss-aware redundancy, each tuned on star seeds 1-10 (MLP twin, 10 s) at 1/16,
+# 1/8 and 7/16 of the Baseline and scored unchanged on held-out seeds 1001-1010, under no loss,
+# 1 % and 10 % Bernoulli loss and 1 % and 10 % bursty loss (Gilbert's chain, bursts of 5 packets
+# on average). JSON: docs/data/loss-*.json. About 25 minutes on one core.
+# Usage: tools/bench/loss-tradeoff.sh
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cargo build --release -q -p rt-core -p agent -p bridge -p tools
+mkdir -p out/loss
+run() {
+    local name=$1
+    shift
+    ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 5 --predictor mlp \
+        --held-out-seeds 10 "$@" --json "docs/data/loss-$name.json" > "out/loss/$name.txt"
+}
+run none
+run bernoulli-1pct --loss 0.01
+run bernoulli-10pct --loss 0.1
+run burst5-1pct --loss 0.01 --burst 5
+run burst5-10pct --loss 0.1 --burst 5
