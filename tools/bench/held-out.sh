@@ -4,7 +4,8 @@
 # tuned on star seeds 1-10 at 1/16, 1/8 and 7/16, each scored unchanged on 10 star sessions
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
 # and with the MLP twin; then with the MLP twin on joint 1 only; then the learners (KC-TD3 on
-# 10 seeds at three bounds, its variants and DDPG-Lag). About 3 hours on one core. Usage: tools/bench/held-out.sh
+# 10 seeds at three bounds, its variants and DDPG-Lag at 1/8 and the variants at 1/16). About
+# 4 hours on one core. Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
@@ -30,3 +31,9 @@ done
 ./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 1 --predictor mlp \
     --constraint-ratio 0.125 --no-kc-td3 --also ddpg-lag --held-out-seeds 10 --held-out-speed 1,2 \
     --out-dir out/eval12/variants --json docs/data/table2-held-out-ddpg-lag.json > out/eval12/ddpg.txt
+# the isolating variants again at 1/16, where the bound binds inside the action space (one seed:
+# what 2026-12-18's session had the time for; --seeds 3 is the intended run)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 1 --w-step 1 --predictor mlp \
+    --constraint-ratio 0.0625 --no-kc-td3 --also mean-cost-target --also no-cost-smoothing \
+    --also rollout-lambda --also forget-warmup --held-out-seeds 10 --held-out-speed 1,2 \
+    --out-dir out/eval12/variants --json docs/data/table2-held-out-variants-1_16.json > out/eval12/variants-1_16.txt
