@@ -62,6 +62,7 @@ pub const MAX_RECORD_BYTES: usize = 256 << 20;
 /// cut short is not refused here (its readable part is still read).
 pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
     use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
+    check_uncompressed_chunks(data).map_err(|e| format!("{} is corrupt: {e}", path.display()))?;
     let mut r = LinearReader::new_with_options(
         LinearReaderOptions::default().with_skip_end_magic(true).with_record_length_limit(MAX_RECORD_BYTES),
     );
@@ -81,6 +82,54 @@ pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
             // a cut, or damage a reader reports as it reaches it
             Err(_) => break,
         }
+    }
+    Ok(())
+}
+
+/// Every record inside an uncompressed chunk fits in the chunk's records. mcap 0.26's linear
+/// reader subtracts a record's length from the chunk's remainder unchecked
+/// (sans_io/linear_reader.rs:745): a record that runs past its chunk panics with overflow checks
+/// on (a fuzz find). Walks the top-level records by their length prefixes, a cut one included as
+/// far as its bytes go (the reader streams a chunk before it has all of it).
+fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
+    const CHUNK: u8 = 0x06;
+    let u64_at = |b: &[u8], at: usize| b.get(at..at + 8).and_then(|x| x.try_into().ok()).map(u64::from_le_bytes);
+    let u32_at = |b: &[u8], at: usize| b.get(at..at + 4).and_then(|x| x.try_into().ok()).map(u32::from_le_bytes);
+    let mut pos = mcap::MAGIC.len();
+    while let (Some(&op), Some(len)) = (data.get(pos), u64_at(data, pos + 1)) {
+        let start = pos + 9;
+        let full_end = usize::try_from(len).ok().and_then(|l| start.checked_add(l));
+        let end = full_end.map_or(data.len(), |e| e.min(data.len()));
+        let Some(body) = data.get(start..end) else { return Ok(()) };
+        let cut = full_end != Some(end);
+        if op == CHUNK {
+            // start time, end time, uncompressed size (8 each), crc (4), compression (string)
+            if let Some(clen) = u32_at(body, 28) {
+                let after = 32usize.saturating_add(clen as usize);
+                if let (Some(b""), Some(records_len)) = (body.get(32..after), u64_at(body, after)) {
+                    let from = after + 8;
+                    let to = usize::try_from(records_len).ok().and_then(|l| from.checked_add(l));
+                    if let Some(records) = to.and_then(|t| body.get(from..t)) {
+                        let mut at = 0usize;
+                        while at < records.len() {
+                            let Some(rlen) = u64_at(records, at + 1) else {
+                                return Err("a record header runs past its chunk".to_string());
+                            };
+                            if rlen > (records.len() - at).saturating_sub(9) as u64 {
+                                return Err(format!("a record of {rlen} bytes runs past its chunk"));
+                            }
+                            at += 9 + rlen as usize;
+                        }
+                    } else if !cut {
+                        return Err("a chunk's records run past the chunk".to_string());
+                    }
+                }
+            }
+        }
+        if cut {
+            return Ok(()); // the reader reports the cut
+        }
+        pos = end;
     }
     Ok(())
 }

@@ -30,8 +30,7 @@ fn a_real_recording_passes_the_chunk_check() {
 /// Fuzz find (`mcap_replay`, CI smoke, 2026-12-18): a record inside an uncompressed chunk longer
 /// than what is left of the chunk. mcap 0.26's linear reader subtracts the two unchecked
 /// (sans_io/linear_reader.rs:745), which panicked wherever overflow checks were on (debug, test
-/// and fuzz builds). Every build now runs that crate without them, as release builds always did:
-/// the reader wraps, and the recording is refused or read up to the damage, never a panic.
+/// and fuzz builds). The chunk check now walks uncompressed chunks first and refuses the file.
 #[test]
 fn fuzz_mcap_uncompressed_chunk_record_overruns_is_not_a_panic() {
     let bytes = data("fuzz-mcap-uncompressed-chunk-record-overruns.mcap");
@@ -39,8 +38,6 @@ fn fuzz_mcap_uncompressed_chunk_record_overruns_is_not_a_panic() {
         rt_core::recording_source::recording_from_bytes(&bytes, Path::new("fuzzed.mcap")).map(|(_, report)| report.cut)
     });
     let outcome = outcome.expect("reading the damaged recording does not panic");
-    match outcome {
-        Err(e) => assert!(e.contains("fuzzed.mcap"), "the error names the file: {e}"),
-        Ok(cut) => assert!(cut, "read up to the damage and said so"),
-    }
+    let err = outcome.expect_err("the damaged recording is refused");
+    assert!(err.contains("fuzzed.mcap is corrupt") && err.contains("past its chunk"), "{err}");
 }
