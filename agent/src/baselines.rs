@@ -1,16 +1,13 @@
 //! Policies without learning: the paper's Baseline (every sample, no prediction), a fixed (W, n),
 //! exhaustive search over all static (W, n), and a predictive deadband sender.
 
-use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
-use crate::codesign::channel::{Channel, Delivery};
-use crate::codesign::display::Display;
 use crate::codesign::error::tracking_error_deg2;
 use crate::codesign::predict::Predictor;
 use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
-use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
-use std::collections::VecDeque;
+use crate::policy::deadband::DeadbandGuard;
+use crate::sender_sim::SenderSim;
 use std::sync::Arc;
 
 /// What a policy achieved over a session. One definition of each metric for every policy: the
@@ -170,7 +167,7 @@ pub fn best_static(outcomes: &[Outcome], bound: f64) -> Option<&Outcome> {
         .min_by(|a, b| a.load.total_cmp(&b.load).then(a.avg_error_deg2.total_cmp(&b.avg_error_deg2)))
 }
 
-/// The predictive deadband (dead-reckoning) sender ([`DeadbandSender`]): each reading it sends
+/// The predictive deadband (dead-reckoning) sender ([`crate::policy::deadband::DeadbandSender`]): each reading it sends
 /// is a one-slot segment; the twin receives them through the channel and closes them by the
 /// live twin's rule. Errors are over windows of `window` slots (with `cfg.start_known` off, the
 /// windows before the twin's first close are left out, and the start reading is sent so the twin
@@ -208,39 +205,20 @@ pub fn deadband_guarded<P: Predictor + Clone>(
     window: usize,
     missing: &[bool],
 ) -> Outcome {
-    let mut sender = DeadbandSender::new(cfg.twin, predictor.clone(), threshold_deg, 0, traj[0]).with_guard(guard);
-    let mut display = if cfg.start_known {
-        Display::with_start(cfg.twin, predictor.clone(), 0, traj[0])
-    } else {
-        Display::new(cfg.twin, predictor.clone())
-    };
-    let mut assembler = SegmentAssembler::new(cfg.channel.d_max_slots, 0);
-    let mut channel = Channel::new(cfg.channel, cfg.seed);
-    let mut in_flight: VecDeque<(u64, SampleMeta, [f64; JOINTS])> = VecDeque::new();
-    let mut sent = 0u64;
-    let mut shown = Vec::with_capacity(traj.len());
-    for (slot, q) in traj.iter().enumerate() {
-        let slot = slot as u64;
-        let announce = slot == 0 && !cfg.start_known;
-        let seen = !missing.get(slot as usize).copied().unwrap_or(false);
-        if seen && (announce || sender.on_reading(slot, q)) {
-            let meta = SampleMeta { segment_id: sent, first_slot: slot, plan: SegmentPlan::ONE, index: 0 };
-            if let Delivery::Arrives(at) = channel.forward(slot) {
-                let i = in_flight.partition_point(|(a, _, _)| *a <= at);
-                in_flight.insert(i, (at, meta, *q));
-            }
-            sent += 1;
-        }
-        while in_flight.front().is_some_and(|(at, _, _)| *at <= slot) {
-            if let Some((_, meta, q)) = in_flight.pop_front() {
-                assembler.on_sample(meta, q, slot);
-            }
-        }
-        while let Some(c) = assembler.due(slot, 0) {
-            display.push(c);
-        }
-        shown.push(display.show(slot).unwrap_or([f64::NAN; JOINTS]));
-    }
+    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing);
+    sim.walk_to(sim.len_slots());
+    window_outcome(traj, sim.shown(), sim.sent(), window, Some(threshold_deg))
+}
+
+/// The outcome of an event-triggered sender that sent `sent` readings over `traj` while the twin
+/// showed `shown`: errors over windows of `window` slots (the constraint's unit), load per slot.
+pub fn window_outcome(
+    traj: &[[f64; JOINTS]],
+    shown: &[[f64; JOINTS]],
+    sent: u64,
+    window: usize,
+    threshold_deg: Option<f64>,
+) -> Outcome {
     let windows: Vec<f64> =
         traj.chunks(window).zip(shown.chunks(window)).map(|(t, s)| tracking_error_deg2(t, s).overall_deg2).collect();
     let lens: Vec<f64> = traj.chunks(window).map(|c| c.len() as f64).collect();
@@ -257,8 +235,8 @@ pub fn deadband_guarded<P: Predictor + Clone>(
         wire_bytes_per_s: crate::codesign::wire_cost::bytes_per_s(sent, sent, traj.len() as u64),
         segment_errors_deg2: errors,
         plan: None,
-        threshold_deg: Some(threshold_deg),
-        tail_windows_deg2: tail_windows(traj, &shown),
+        threshold_deg,
+        tail_windows_deg2: tail_windows(traj, shown),
     }
 }
 

@@ -277,7 +277,7 @@ impl<P: Predictor> CodesignEnv<P> {
 }
 
 /// A delay model's typical value, slots (the mean; for the feedback model's round trip).
-fn typical_delay_slots(m: &crate::codesign::channel::DelayModel) -> u64 {
+pub(crate) fn typical_delay_slots(m: &crate::codesign::channel::DelayModel) -> u64 {
     use crate::codesign::channel::DelayModel;
     let ms = match *m {
         DelayModel::Constant { ms } => ms,

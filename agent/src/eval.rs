@@ -9,6 +9,7 @@ pub use crate::codesign::predict::PredictorKind;
 use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
 use crate::codesign::twin::TwinConfig;
 use crate::env::EnvConfig;
+use crate::policy::event_trigger::EventSpace;
 use crate::policy::onnx_actor::OnnxActor;
 use crate::rl::kctd3::Variant;
 use crate::trajectory::Trajectory;
@@ -40,6 +41,10 @@ pub struct EvalConfig {
     pub episodes: usize,
     /// Learners to train, with their row names.
     pub learners: Vec<(Variant, &'static str)>,
+    /// Also train the learned event-triggered sender (rows [`EVENT_TRIGGERED`]; `episodes` of
+    /// KC-TD3's machinery per bound).
+    #[serde(default)]
+    pub event_triggered: bool,
     /// The loaded ONNX predictor, for [`PredictorKind::Mlp`].
     #[serde(skip)]
     pub model: Option<crate::codesign::onnx_predictor::OnnxPredictor>,
@@ -183,6 +188,8 @@ trait PredictorFactory {
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
     fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome;
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
+    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Option<Outcome>;
+    fn event_actor(&self, t: &Trajectory, cfg: &EvalConfig, path: &std::path::Path, bound: f64) -> Option<Outcome>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -194,6 +201,35 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         baselines::run_segments(&t.q, &cfg.env(), self.clone(), |e| {
             actor.plan_for_state(&[crate::policy::action::normalise_state(e, bound)])
         })
+    }
+    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Option<Outcome> {
+        use crate::rl::event_learning::{event_stem, train_event_recorded, EventRunFiles, EventTask};
+        let dir = cfg.out_dir.as_ref()?;
+        let files = EventRunFiles::in_dir(dir, &event_stem(&t.name, ratio, cfg.seed));
+        let kc = crate::rl::kctd3::KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, ..Default::default() };
+        let label = format!("{} event-triggered bound {ratio}", t.name);
+        let window = cfg.w_range.0 as usize;
+        let space = EventSpace { heartbeat_slots: u64::from(cfg.w_range.1), ..EventSpace::default() };
+        let task = EventTask { space, bound_deg2: ratio * base, window };
+        let run = train_event_recorded(&t.q, &cfg.env(), self, (&t.name, ratio), task, &kc, &files, |e| {
+            if e.episode % 50 == 49 {
+                eprintln!(
+                    "agent: {label} episode {:>4}: load {:.4} error {:.3e} lambda {:.3}",
+                    e.episode + 1,
+                    e.load,
+                    e.avg_error_deg2,
+                    e.lambda
+                );
+            }
+        });
+        run.map_err(|e| eprintln!("agent: {label}: training failed: {e:#}")).ok()?;
+        // the row is the exported actor's, run by tract (as on held-out sessions)
+        self.event_actor(t, cfg, &files.actor, ratio * base)
+    }
+    fn event_actor(&self, t: &Trajectory, cfg: &EvalConfig, path: &std::path::Path, bound: f64) -> Option<Outcome> {
+        crate::rl::event_learning::score_actor(path, &t.q, &cfg.env(), self, bound, cfg.w_range.0 as usize)
+            .map_err(|e| eprintln!("agent: {}: cannot run the event-triggered actor: {e}", t.name))
+            .ok()
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
@@ -282,6 +318,11 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
                 if let Some(o) = with_predictor(cfg, &mut |p| p.kctd3(t, cfg, base.avg_error_deg2, ratio, variant)) {
                     push(name, ratio, bound, &o);
                 }
+            }
+        }
+        if cfg.episodes > 0 && cfg.event_triggered {
+            if let Some(o) = with_predictor(cfg, &mut |p| p.event(t, cfg, base.avg_error_deg2, ratio)) {
+                push(EVENT_TRIGGERED, ratio, bound, &o);
             }
         }
         match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
@@ -373,6 +414,14 @@ pub fn score_held_out(
                 };
                 push(r, &o);
             }
+        } else if r.policy == EVENT_TRIGGERED {
+            let Some(dir) = &trained_cfg.out_dir else { continue };
+            let stem = crate::rl::event_learning::event_stem(&r.session, r.constraint_ratio, trained_cfg.seed);
+            let path = dir.join(format!("{stem}.actor.onnx"));
+            let bound = r.constraint_ratio * base.avg_error_deg2;
+            if let Some(o) = with_predictor(held_cfg, &mut |p| p.event_actor(held, held_cfg, &path, bound)) {
+                push(r, &o);
+            }
         } else if let Some(&(variant, _)) = trained_cfg.learners.iter().find(|(_, name)| *name == r.policy) {
             if variant == Variant::FullState {
                 continue; // its state is not the scalar error: not scored off its session
@@ -392,6 +441,9 @@ pub fn score_held_out(
     }
     rows
 }
+
+/// The row name of the learned event-triggered sender.
+pub const EVENT_TRIGGERED: &str = "event-triggered";
 
 /// The row name of the deadband sender with a heartbeat and loss-aware redundancy.
 pub const GUARDED: &str = "deadband-guarded";

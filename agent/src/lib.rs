@@ -14,6 +14,7 @@ pub mod codesign;
 pub mod env;
 #[cfg(feature = "train")]
 pub mod eval;
+pub mod event_env;
 pub mod live;
 pub mod more_data;
 pub mod onnx;
@@ -24,5 +25,6 @@ pub mod predictor_training;
 pub mod rl;
 #[cfg(feature = "train")]
 pub mod runs;
+pub mod sender_sim;
 pub mod stats;
 pub mod trajectory;

@@ -59,6 +59,11 @@ pub struct EvalArgs {
     /// Train only the learners of --also, not KC-TD3 itself (to split learners over processes).
     #[arg(long)]
     pub no_kc_td3: bool,
+    /// Also train the learned event-triggered sender (KC-TD3's machinery setting the deadband
+    /// sender's threshold and redundancy once a period; --episodes per bound; needs --out-dir,
+    /// where its actor is written as ONNX).
+    #[arg(long)]
+    pub event_triggered: bool,
     /// Write `{"rows": [...]}` here.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -281,6 +286,7 @@ pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         seed: a.seed,
         episodes: a.episodes,
         learners: Vec::new(),
+        event_triggered: false,
         model: None,
         out_dir: None,
     };
@@ -360,6 +366,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         episodes,
         also,
         no_kc_td3,
+        event_triggered,
         json,
         out_dir,
         jobs,
@@ -427,6 +434,10 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         std::fs::create_dir_all(d)?;
     }
     anyhow::ensure!(jobs >= 1, "--jobs must be at least 1");
+    anyhow::ensure!(
+        !event_triggered || (out_dir.is_some() && episodes > 0),
+        "--event-triggered needs --out-dir (its actor is written there) and --episodes"
+    );
     let evaluate = |seed: u64| -> anyhow::Result<(String, f64, Vec<agent::eval::Row>)> {
         let t = only(match &trajectory {
             Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
@@ -447,6 +458,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             seed,
             episodes,
             learners: learners.clone(),
+            event_triggered,
             model: onnx_model.clone(),
             out_dir: out_dir.clone(),
         };

@@ -46,6 +46,7 @@ fn main() -> anyhow::Result<()> {
         seed: c.seed,
         episodes: c.episodes,
         learners: Vec::new(),
+        event_triggered: false,
         model: None,
         out_dir: None,
     };

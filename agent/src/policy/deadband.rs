@@ -74,6 +74,21 @@ impl<P: Predictor> DeadbandSender<P> {
         self
     }
 
+    /// A new threshold from the next reading on (a learned sender sets one per period).
+    pub fn set_threshold_deg(&mut self, threshold_deg: f64) {
+        self.threshold_rad = threshold_deg.to_radians();
+    }
+
+    /// A new heartbeat and redundancy from the next trigger on (copies already due are sent).
+    pub fn set_guard(&mut self, guard: DeadbandGuard) {
+        self.guard = DeadbandGuard { copies: guard.copies.max(1), ..guard };
+    }
+
+    /// What the sender's mirror of the twin shows for `slot` before the reading is taken in.
+    pub fn mirror_shown(&self, slot: u64) -> [f64; JOINTS] {
+        self.mirror.shown(slot)
+    }
+
     /// The reading of `slot`: whether it is sent (the mirror then takes it in).
     pub fn on_reading(&mut self, slot: u64, q: &[f64; JOINTS]) -> bool {
         if slot <= self.start_slot {

@@ -3,4 +3,6 @@
 
 pub mod action;
 pub mod deadband;
+pub mod event_actor;
+pub mod event_trigger;
 pub mod onnx_actor;

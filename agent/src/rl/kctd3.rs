@@ -175,6 +175,8 @@ pub struct KcTd3 {
     /// The deterministic policy's average cost over its last rollout (bound 1), for
     /// [`Variant::RolloutLambda`].
     rollout_cost: Option<f64>,
+    /// Inputs of the actor.
+    dim: usize,
 }
 
 impl core::fmt::Debug for KcTd3 {
@@ -189,12 +191,17 @@ fn adam(vars: Vec<candle_core::Var>, lr: f64) -> Adam {
 }
 
 impl KcTd3 {
-    /// Fresh networks from `cfg.seed`.
+    /// Fresh networks from `cfg.seed`, for the segment policy's state.
     pub fn new(cfg: KcTd3Config) -> Result<Self> {
+        let dim = cfg.state_dim();
+        Self::with_state_dim(cfg, dim)
+    }
+
+    /// Fresh networks from `cfg.seed` for a state of `dim` numbers (another environment's).
+    pub fn with_state_dim(cfg: KcTd3Config, dim: usize) -> Result<Self> {
         let device = Device::Cpu;
         let mut init = init_rng(cfg.seed);
         let h = cfg.hidden;
-        let dim = cfg.state_dim();
         let actor = Mlp::new(&[dim, h, h, 2], &mut init, &device)?;
         let per_kind = if cfg.double_q() { 2 } else { 1 };
         let critics = Ensemble::new(2 * per_kind, &[dim + 2, h, h, 1], &mut init, &device)?;
@@ -212,6 +219,7 @@ impl KcTd3 {
             replay: ReplayBuffer::new(cfg.buffer),
             iterations: 0,
             rollout_cost: None,
+            dim,
             device,
             cfg,
         })
@@ -253,7 +261,7 @@ impl KcTd3 {
         let col = |f: &dyn Fn(&Transition) -> f32| {
             Tensor::from_vec(batch.iter().map(|t| f(t)).collect::<Vec<f32>>(), (n, 1), &self.device)
         };
-        let dim = self.cfg.state_dim();
+        let dim = self.dim;
         let states = |f: &dyn Fn(&Transition) -> &Vec<f32>| {
             Tensor::from_vec(
                 batch.iter().flat_map(|t| f(t).iter().copied()).collect::<Vec<f32>>(),
@@ -327,6 +335,11 @@ impl KcTd3 {
             }
         }
         Ok(())
+    }
+
+    /// Inputs of the actor.
+    pub fn state_dim(&self) -> usize {
+        self.dim
     }
 
     /// Learning updates so far (critic updates; the actor is updated every `policy_delay`).
@@ -418,6 +431,52 @@ pub struct PolicyRun {
     pub trace: Vec<(u32, u32, f64)>,
 }
 
+/// One decision's result in an environment KC-TD3 learns in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnStep {
+    /// The state for the next decision.
+    pub state: Vec<f32>,
+    /// Reward (minus the load the decision caused).
+    pub reward: f64,
+    /// Cost, deg^2 (the constraint's error; divided by the bound in training).
+    pub cost_deg2: f64,
+    /// Whether the episode ended here.
+    pub done: bool,
+}
+
+/// An episode KC-TD3 learns in: the actor's normalised output (`[-1, 1]`, `[0, 1]`) in, the next
+/// state, reward and cost out. The segment co-design ([`CodesignEnv`]) is one; the learned
+/// event-triggered sender's ([`crate::event_env::EventEnv`]) another.
+pub trait LearningEnv {
+    /// Whether the episode is over.
+    fn done(&self) -> bool;
+    /// Runs one decision.
+    fn step(&mut self, action: [f32; 2]) -> LearnStep;
+}
+
+/// The segment co-design as a learning environment: the action decodes to (W, n).
+struct SegmentEpisode<P: Predictor> {
+    env: CodesignEnv<P>,
+    space: ActionSpace,
+    bound_deg2: f64,
+    variant: Variant,
+}
+
+impl<P: Predictor> LearningEnv for SegmentEpisode<P> {
+    fn done(&self) -> bool {
+        self.env.done()
+    }
+    fn step(&mut self, action: [f32; 2]) -> LearnStep {
+        let step = self.env.step(self.space.decode(action));
+        LearnStep {
+            state: observe(&self.env, step.observation, self.bound_deg2, self.variant),
+            reward: step.reward,
+            cost_deg2: step.cost,
+            done: step.done,
+        }
+    }
+}
+
 /// Trains KC-TD3 on `traj` under `bound_deg2`; returns the learner and the training log.
 /// `progress` sees every episode's log row and the learner as it stands (for checkpoints).
 pub fn train<P: Predictor + Clone>(
@@ -427,15 +486,42 @@ pub fn train<P: Predictor + Clone>(
     space: ActionSpace,
     bound_deg2: f64,
     cfg: KcTd3Config,
+    progress: impl FnMut(&EpisodeLog, &KcTd3),
+) -> Result<(KcTd3, Vec<EpisodeLog>)> {
+    let (dim, variant) = (cfg.state_dim(), cfg.variant);
+    train_on(
+        cfg,
+        dim,
+        bound_deg2,
+        || SegmentEpisode {
+            env: CodesignEnv::new(traj.clone(), *env_cfg, predictor.clone()),
+            space,
+            bound_deg2,
+            variant,
+        },
+        |agent| Ok(run_policy(agent, traj, env_cfg, predictor.clone(), space, bound_deg2)?.avg_error_deg2),
+        progress,
+    )
+}
+
+/// Trains KC-TD3 (or a variant) in the episodes `episode` makes, for a state of `state_dim`
+/// numbers, under `bound_deg2`. `rollout` runs the deterministic policy over the session and
+/// gives its average cost, deg^2 (read only by [`Variant::RolloutLambda`]).
+pub fn train_on<E: LearningEnv>(
+    cfg: KcTd3Config,
+    state_dim: usize,
+    bound_deg2: f64,
+    mut episode: impl FnMut() -> E,
+    mut rollout: impl FnMut(&KcTd3) -> Result<f64>,
     mut progress: impl FnMut(&EpisodeLog, &KcTd3),
 ) -> Result<(KcTd3, Vec<EpisodeLog>)> {
     single_threaded_kernels();
-    let mut agent = KcTd3::new(cfg)?;
+    let mut agent = KcTd3::with_state_dim(cfg, state_dim)?;
     let mut log = Vec::with_capacity(agent.cfg.episodes);
     let mut steps = 0usize;
-    for episode in 0..agent.cfg.episodes {
-        let mut env = CodesignEnv::new(traj.clone(), *env_cfg, predictor.clone());
-        let mut state = vec![0f32; agent.cfg.state_dim()];
+    for episode_index in 0..agent.cfg.episodes {
+        let mut env = episode();
+        let mut state = vec![0f32; agent.dim];
         let (mut load, mut err, mut segments) = (0.0, 0.0, 0usize);
         while !env.done() {
             let action = if steps < agent.cfg.warmup_steps {
@@ -443,20 +529,19 @@ pub fn train<P: Predictor + Clone>(
             } else {
                 agent.explore(&state)?
             };
-            let step = env.step(space.decode(action));
-            let next = observe(&env, step.observation, bound_deg2, agent.cfg.variant);
+            let step = env.step(action);
             agent.replay.push(Transition {
                 state: std::mem::take(&mut state),
                 action,
                 reward: step.reward as f32,
-                cost: (step.cost / bound_deg2) as f32,
-                next_state: next.clone(),
+                cost: (step.cost_deg2 / bound_deg2) as f32,
+                next_state: step.state.clone(),
                 done: step.done,
             });
-            state = next;
+            state = step.state;
             steps += 1;
             load += -step.reward;
-            err += step.cost;
+            err += step.cost_deg2;
             segments += 1;
             if agent.cfg.variant == Variant::ForgetWarmup && steps == 2 * agent.cfg.warmup_steps {
                 agent.replay.drop_oldest(agent.cfg.warmup_steps);
@@ -466,8 +551,7 @@ pub fn train<P: Predictor + Clone>(
             }
         }
         if agent.cfg.variant == Variant::RolloutLambda && steps >= agent.cfg.warmup_steps {
-            let run = run_policy(&agent, traj, env_cfg, predictor.clone(), space, bound_deg2)?;
-            agent.rollout_cost = Some(run.avg_error_deg2 / bound_deg2);
+            agent.rollout_cost = Some(rollout(&agent)? / bound_deg2);
         }
         if !agent.cfg.td3_tricks() && steps >= agent.cfg.warmup_steps {
             // plain primal-dual: the episode's average normalised cost against the bound of 1
@@ -475,7 +559,7 @@ pub fn train<P: Predictor + Clone>(
             agent.lambda = (agent.lambda + agent.cfg.lambda_lr * (avg_cost - 1.0)).max(0.0);
         }
         let entry = EpisodeLog {
-            episode,
+            episode: episode_index,
             load: load / segments as f64,
             avg_error_deg2: err / segments as f64,
             lambda: agent.lambda,

@@ -2,6 +2,7 @@
 
 pub mod actor_export;
 pub mod checkpoint;
+pub mod event_learning;
 pub mod kctd3;
 pub mod nets;
 pub mod optim;

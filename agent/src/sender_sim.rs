@@ -1,0 +1,182 @@
+//! An event-triggered sender over a recorded trajectory, walked slot by slot: the device's
+//! [`DeadbandSender`] decides per reading, each reading it sends is a one-slot segment through the
+//! channel, and the twin closes and shows them by the live twin's rule ([`SegmentAssembler`],
+//! [`Display`]). The tuned deadband ([`crate::baselines::deadband_guarded`]) walks a whole session
+//! with one threshold; the learned event-triggered sender ([`crate::event_env`]) walks it a
+//! period at a time and changes the threshold and redundancy between periods.
+//!
+//! Beside what the twin shows, it keeps what the device can know: the error of its own mirror
+//! of the twin against the readings, and the share of its samples lost, learnt one round trip
+//! after each was sent (the twin's receive reports).
+
+use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
+use crate::codesign::channel::{Channel, Delivery};
+use crate::codesign::display::Display;
+use crate::codesign::predict::Predictor;
+use crate::codesign::sampling::SegmentPlan;
+use crate::codesign::JOINTS;
+use crate::env::EnvConfig;
+use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+/// Weight of each new receive report in the measured loss (about the last 32 samples).
+const LOSS_EWMA: f64 = 1.0 / 32.0;
+
+/// The sender, its channel and the twin over one trajectory.
+pub struct SenderSim<P: Predictor> {
+    traj: Arc<[[f64; JOINTS]]>,
+    cfg: EnvConfig,
+    sender: DeadbandSender<P>,
+    display: Display<P>,
+    assembler: SegmentAssembler,
+    channel: Channel,
+    in_flight: VecDeque<(u64, SampleMeta, [f64; JOINTS])>,
+    missing: Vec<bool>,
+    sent: u64,
+    shown: Vec<[f64; JOINTS]>,
+    next_slot: u64,
+    round_trip_slots: u64,
+    /// (slot the device learns the fate, lost): receive reports on their way back.
+    reports: VecDeque<(u64, bool)>,
+    measured_loss: f64,
+    /// The mirror's squared error against the reading, summed over slots and joints (rad^2).
+    mirror_sq_err: f64,
+}
+
+impl<P: Predictor> core::fmt::Debug for SenderSim<P> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("SenderSim").field("slot", &self.next_slot).field("sent", &self.sent).finish()
+    }
+}
+
+impl<P: Predictor + Clone> SenderSim<P> {
+    /// A session over `traj` with a sender at `threshold_deg` and `guard`; the readings of the
+    /// `missing` slots do not exist (a live session's lost states), so they are never sent.
+    pub fn new(
+        traj: Arc<[[f64; JOINTS]]>,
+        cfg: &EnvConfig,
+        predictor: &P,
+        threshold_deg: f64,
+        guard: DeadbandGuard,
+        missing: &[bool],
+    ) -> Self {
+        let sender = DeadbandSender::new(cfg.twin, predictor.clone(), threshold_deg, 0, traj[0]).with_guard(guard);
+        let display = if cfg.start_known {
+            Display::with_start(cfg.twin, predictor.clone(), 0, traj[0])
+        } else {
+            Display::new(cfg.twin, predictor.clone())
+        };
+        let ch = &cfg.channel;
+        let round_trip_slots = [ch.forward, ch.feedback].iter().map(crate::env::typical_delay_slots).sum();
+        Self {
+            sender,
+            display,
+            assembler: SegmentAssembler::new(cfg.channel.d_max_slots, 0),
+            channel: Channel::new(cfg.channel, cfg.seed),
+            in_flight: VecDeque::new(),
+            missing: missing.to_vec(),
+            sent: 0,
+            shown: Vec::with_capacity(traj.len()),
+            next_slot: 0,
+            round_trip_slots,
+            reports: VecDeque::new(),
+            measured_loss: 0.0,
+            mirror_sq_err: 0.0,
+            traj,
+            cfg: *cfg,
+        }
+    }
+}
+
+impl<P: Predictor> SenderSim<P> {
+    /// Slots in the trajectory.
+    pub fn len_slots(&self) -> u64 {
+        self.traj.len() as u64
+    }
+
+    /// The next slot to walk.
+    pub fn next_slot(&self) -> u64 {
+        self.next_slot
+    }
+
+    /// Whether every slot has been walked.
+    pub fn done(&self) -> bool {
+        self.next_slot >= self.len_slots()
+    }
+
+    /// The sender (to change its threshold or guard between slots).
+    pub fn sender_mut(&mut self) -> &mut DeadbandSender<P> {
+        &mut self.sender
+    }
+
+    /// Readings sent so far.
+    pub fn sent(&self) -> u64 {
+        self.sent
+    }
+
+    /// The share of samples lost as the device knows it (receive reports back so far, recent
+    /// ones weighted most; late samples count as lost, as the twin drops them).
+    pub fn measured_loss(&self) -> f64 {
+        self.measured_loss
+    }
+
+    /// The mirror's squared error against the readings so far, summed over slots and joints, rad^2.
+    pub fn mirror_sq_err(&self) -> f64 {
+        self.mirror_sq_err
+    }
+
+    /// The trajectory.
+    pub fn truth(&self) -> &[[f64; JOINTS]] {
+        &self.traj
+    }
+
+    /// What the twin showed in each slot walked so far (NaN before it showed anything).
+    pub fn shown(&self) -> &[[f64; JOINTS]] {
+        &self.shown
+    }
+
+    /// Walks the slots up to `end` (exclusive, clipped to the trajectory).
+    pub fn walk_to(&mut self, end: u64) {
+        let end = end.min(self.len_slots());
+        while self.next_slot < end {
+            self.walk_one();
+        }
+    }
+
+    fn walk_one(&mut self) {
+        let slot = self.next_slot;
+        let q = self.traj[slot as usize];
+        let announce = slot == 0 && !self.cfg.start_known;
+        let seen = !self.missing.get(slot as usize).copied().unwrap_or(false);
+        if seen {
+            let mirror = self.sender.mirror_shown(slot);
+            self.mirror_sq_err += mirror.iter().zip(q.iter()).map(|(m, a)| (m - a) * (m - a)).sum::<f64>();
+        }
+        if seen && (announce || self.sender.on_reading(slot, &q)) {
+            let meta = SampleMeta { segment_id: self.sent, first_slot: slot, plan: SegmentPlan::ONE, index: 0 };
+            let delivery = self.channel.forward(slot);
+            if let Delivery::Arrives(at) = delivery {
+                let i = self.in_flight.partition_point(|(a, _, _)| *a <= at);
+                self.in_flight.insert(i, (at, meta, q));
+            }
+            self.reports.push_back((slot + self.round_trip_slots, !matches!(delivery, Delivery::Arrives(_))));
+            self.sent += 1;
+        }
+        while self.reports.front().is_some_and(|(known, _)| *known <= slot) {
+            if let Some((_, lost)) = self.reports.pop_front() {
+                self.measured_loss += LOSS_EWMA * (f64::from(u8::from(lost)) - self.measured_loss);
+            }
+        }
+        while self.in_flight.front().is_some_and(|(at, _, _)| *at <= slot) {
+            if let Some((_, meta, q)) = self.in_flight.pop_front() {
+                self.assembler.on_sample(meta, q, slot);
+            }
+        }
+        while let Some(c) = self.assembler.due(slot, 0) {
+            self.display.push(c);
+        }
+        self.shown.push(self.display.show(slot).unwrap_or([f64::NAN; JOINTS]));
+        self.next_slot = slot + 1;
+    }
+}
