@@ -214,7 +214,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         let run = train_event_recorded(&t.q, &cfg.env(), self, (&t.name, ratio), task, &kc, &files, |e| {
             if e.episode % 50 == 49 {
                 eprintln!(
-                    "agent: {label} episode {:>4}: load {:.4} error {:.3e} lambda {:.3}",
+                    "agent: {label} episode {:>4}: {:.2} readings a period, error {:.3e}, lambda {:.3}",
                     e.episode + 1,
                     e.load,
                     e.avg_error_deg2,

@@ -11,7 +11,7 @@ use crate::codesign::predict::Predictor;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::DeadbandGuard;
-use crate::policy::event_trigger::{event_state, EventAction, EventSpace, PeriodView, EVENT_STATE_DIM};
+use crate::policy::event_trigger::{event_state, EventAction, EventSpace, EVENT_STATE_DIM};
 use crate::sender_sim::SenderSim;
 use std::sync::Arc;
 
@@ -58,6 +58,11 @@ impl<P: Predictor> EventEnv<P> {
         self.sim.done()
     }
 
+    /// How the policy's outputs map to the sender's knobs.
+    pub fn space(&self) -> EventSpace {
+        self.space
+    }
+
     /// The simulation (what the twin showed, what was sent).
     pub fn sim(&self) -> &SenderSim<P> {
         &self.sim
@@ -71,34 +76,15 @@ impl<P: Predictor> EventEnv<P> {
         sender.set_threshold_deg(action.threshold_deg);
         sender.set_guard(guard);
         let start = self.sim.next_slot();
-        let (sent0, sq0) = (self.sim.sent(), self.sim.mirror_sq_err());
         self.sim.walk_to(start + u64::from(self.space.period_slots.max(1)));
         let end = self.sim.next_slot();
-        let slots = (end - start).max(1) as f64;
+        let view = self.sim.take_period(end - start);
         let (a_, b_) = (start as usize, end as usize);
-        let truth = &self.sim.truth()[a_..b_];
-        let cost = tracking_error_deg2(truth, &self.sim.shown()[a_..b_]).overall_deg2;
-        let speed = if b_ - a_ >= 2 {
-            let sq: f64 = truth
-                .windows(2)
-                .map(|w| w[1].iter().zip(w[0].iter()).map(|(x, y)| (x - y) * (x - y)).sum::<f64>())
-                .sum();
-            (sq / ((b_ - a_ - 1) as f64 * JOINTS as f64)).sqrt().to_degrees() * 1000.0
-        } else {
-            0.0
-        };
-        let sent = (self.sim.sent() - sent0) as f64;
-        let view = PeriodView {
-            mirror_error_deg2: (self.sim.mirror_sq_err() - sq0) / (slots * JOINTS as f64)
-                * (180.0 / core::f64::consts::PI).powi(2),
-            measured_loss: self.sim.measured_loss(),
-            speed_deg_s: speed,
-            load: sent / slots,
-        };
+        let cost = tracking_error_deg2(&self.sim.truth()[a_..b_], &self.sim.shown()[a_..b_]).overall_deg2;
         EventStep {
             action,
             state: event_state(&view, self.bound_deg2),
-            reward: -sent / slots,
+            reward: -view.load,
             cost_deg2: if cost.is_finite() { cost } else { 0.0 },
             done: self.done(),
         }

@@ -5,9 +5,9 @@
 //! with one threshold; the learned event-triggered sender ([`crate::event_env`]) walks it a
 //! period at a time and changes the threshold and redundancy between periods.
 //!
-//! Beside what the twin shows, it keeps what the device can know: the error of its own mirror
-//! of the twin against the readings, and the share of its samples lost, learnt one round trip
-//! after each was sent (the twin's receive reports).
+//! Beside what the twin shows, it keeps what the device can know ([`PeriodMeter`]): the error of
+//! its own mirror of the twin against the readings, the arm's speed, what it sent, and the share
+//! of its samples lost, learnt one round trip after each was sent (the twin's receive reports).
 
 use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
 use crate::codesign::channel::{Channel, Delivery};
@@ -17,6 +17,7 @@ use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
+use crate::policy::event_trigger::{PeriodMeter, PeriodView};
 use std::collections::VecDeque;
 use std::sync::Arc;
 
@@ -40,8 +41,7 @@ pub struct SenderSim<P: Predictor> {
     /// (slot the device learns the fate, lost): receive reports on their way back.
     reports: VecDeque<(u64, bool)>,
     measured_loss: f64,
-    /// The mirror's squared error against the reading, summed over slots and joints (rad^2).
-    mirror_sq_err: f64,
+    meter: PeriodMeter,
 }
 
 impl<P: Predictor> core::fmt::Debug for SenderSim<P> {
@@ -82,7 +82,7 @@ impl<P: Predictor + Clone> SenderSim<P> {
             round_trip_slots,
             reports: VecDeque::new(),
             measured_loss: 0.0,
-            mirror_sq_err: 0.0,
+            meter: PeriodMeter::default(),
             traj,
             cfg: *cfg,
         }
@@ -121,9 +121,9 @@ impl<P: Predictor> SenderSim<P> {
         self.measured_loss
     }
 
-    /// The mirror's squared error against the readings so far, summed over slots and joints, rad^2.
-    pub fn mirror_sq_err(&self) -> f64 {
-        self.mirror_sq_err
+    /// What the device saw since the last call, over `slots` slots (a learned sender's period).
+    pub fn take_period(&mut self, slots: u64) -> PeriodView {
+        self.meter.take(slots, self.measured_loss)
     }
 
     /// The trajectory.
@@ -149,11 +149,12 @@ impl<P: Predictor> SenderSim<P> {
         let q = self.traj[slot as usize];
         let announce = slot == 0 && !self.cfg.start_known;
         let seen = !self.missing.get(slot as usize).copied().unwrap_or(false);
+        let mirror = self.sender.mirror_shown(slot);
+        let send = seen && (announce || self.sender.on_reading(slot, &q));
         if seen {
-            let mirror = self.sender.mirror_shown(slot);
-            self.mirror_sq_err += mirror.iter().zip(q.iter()).map(|(m, a)| (m - a) * (m - a)).sum::<f64>();
+            self.meter.on_reading(slot, &q, &mirror, send);
         }
-        if seen && (announce || self.sender.on_reading(slot, &q)) {
+        if send {
             let meta = SampleMeta { segment_id: self.sent, first_slot: slot, plan: SegmentPlan::ONE, index: 0 };
             let delivery = self.channel.forward(slot);
             if let Delivery::Arrives(at) = delivery {

@@ -60,6 +60,9 @@ int_enum! {
         KcTd3 = 4,
         /// The agent's safe plan while the twin's feedback is missing.
         Fallback = 5,
+        /// The learned event-triggered sender (a deadband sender whose threshold and redundancy a
+        /// trained policy sets once a period).
+        EventTriggered = 6,
     }
 }
 
@@ -73,6 +76,7 @@ impl PolicyId {
             PolicyId::Deadband => "deadband",
             PolicyId::KcTd3 => "kc-td3",
             PolicyId::Fallback => "agent-fallback",
+            PolicyId::EventTriggered => "event-triggered",
         }
     }
 }

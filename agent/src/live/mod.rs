@@ -7,6 +7,7 @@
 //! When the twin's feedback stops (a report overdue, the twin silent, no session), the agent
 //! falls back to a safe plan and says so; when feedback returns, the policy resumes.
 
+pub mod learned_sender;
 pub mod mirror;
 pub mod policy;
 pub mod tally;
@@ -84,8 +85,19 @@ impl AgentSettings {
                 }
                 LivePolicy::Deadband { threshold_deg: t, sender: None }
             }
+            "event-triggered" => {
+                let path = a.model.clone().ok_or_else(|| {
+                    invalid("agent.model", "the event-triggered policy needs its actor (agent eval --event-triggered writes it)")
+                })?;
+                let actor = crate::policy::event_actor::EventActor::load(&path)
+                    .map_err(|e| invalid("agent.model", e.to_string()))?;
+                LivePolicy::EventTriggered(Box::new(learned_sender::LearnedSender::new(actor)))
+            }
             other => {
-                return Err(invalid("agent.policy", format!("`{other}`: use kc-td3, fixed, deadband or baseline")))
+                return Err(invalid(
+                    "agent.policy",
+                    format!("`{other}`: use kc-td3, fixed, deadband, event-triggered or baseline"),
+                ))
             }
         };
         let bound_deg2 = a.bound_deg2.or(policy.trained_bound_deg2());
@@ -403,9 +415,11 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
             match (mode, reason) {
                 (Mode::Policy, Some(r)) => {
                     mode = Mode::Fallback;
-                    if let LivePolicy::Deadband { sender, .. } = &mut policy {
-                        // its model of the twin is void once the twin gets something else
-                        *sender = None;
+                    // an event sender's model of the twin is void once the twin gets something else
+                    match &mut policy {
+                        LivePolicy::Deadband { sender, .. } => *sender = None,
+                        LivePolicy::EventTriggered(l) => l.stop(),
+                        _ => {}
                     }
                     sum.fallbacks += 1;
                     log(&format!(
@@ -424,27 +438,43 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
 
             if policy.is_event_triggered() && mode == Mode::Policy {
                 next_first = None;
-                let LivePolicy::Deadband { threshold_deg, sender } = &mut policy else { unreachable!() };
-                match sender {
+                let id = policy.id();
+                // None: the sender starts here; Some(sent): its decision on this reading
+                let decision = match &mut policy {
+                    LivePolicy::Deadband { threshold_deg, sender } => match sender {
+                        None => {
+                            let predictor = s.twin.predictor();
+                            *sender = Some(DeadbandSender::new(s.twin.cfg, predictor, *threshold_deg, slot, f.q_rad));
+                            None
+                        }
+                        Some(d) => Some(d.on_reading(slot, &f.q_rad)),
+                    },
+                    LivePolicy::EventTriggered(l) if !l.started() => {
+                        let d = DeadbandSender::new(s.twin.cfg, s.twin.predictor(), 1.0, slot, f.q_rad);
+                        l.start(d, slot, &f.q_rad, link.loss);
+                        None
+                    }
+                    LivePolicy::EventTriggered(l) => Some(l.on_reading(slot, &f.q_rad, link.loss)),
+                    _ => Some(false),
+                };
+                match decision {
                     None => {
-                        *sender =
-                            Some(DeadbandSender::new(s.twin.cfg, s.twin.predictor(), *threshold_deg, slot, f.q_rad));
                         // the start reading, so the twin can anchor
-                        publish(SamplingPlan::event(0, slot, PolicyId::Deadband));
+                        publish(SamplingPlan::event(0, slot, id));
                         sum.plans_published += 1;
                         sum.first_planned_slot.get_or_insert(slot);
                         last_keepalive_slot = slot;
                     }
-                    Some(d) => {
-                        if d.on_reading(slot, &f.q_rad) {
-                            publish(SamplingPlan::event(0, slot, PolicyId::Deadband));
-                            sum.plans_published += 1;
-                            last_keepalive_slot = slot;
-                        } else if slot >= last_keepalive_slot + 20 {
-                            publish(SamplingPlan::keepalive(0, PolicyId::Deadband));
-                            last_keepalive_slot = slot;
-                        }
+                    Some(true) => {
+                        publish(SamplingPlan::event(0, slot, id));
+                        sum.plans_published += 1;
+                        last_keepalive_slot = slot;
                     }
+                    Some(false) if slot >= last_keepalive_slot + 20 => {
+                        publish(SamplingPlan::keepalive(0, id));
+                        last_keepalive_slot = slot;
+                    }
+                    Some(false) => {}
                 }
                 continue;
             }

@@ -1,6 +1,6 @@
 //! The policies the live agent runs: the trained KC-TD3 actor (ONNX, tract), a fixed plan, the
-//! Baseline (every reading) and the deadband sender. Segment policies choose (W, n) from the
-//! state; the deadband sender decides per reading.
+//! Baseline (every reading), the deadband sender and the learned event-triggered sender. Segment
+//! policies choose (W, n) from the state; the event-triggered senders decide per reading.
 
 use crate::codesign::predict::Predictor;
 use crate::codesign::sampling::SegmentPlan;
@@ -16,6 +16,8 @@ pub enum LivePolicy {
     Fixed(SegmentPlan),
     /// Every reading.
     Baseline,
+    /// The learned event-triggered sender (its deadband sender is built at the first frame).
+    EventTriggered(Box<super::learned_sender::LearnedSender>),
     /// The deadband sender (its decision needs the twin's predictor; built at the first frame).
     Deadband {
         /// Threshold, deg.
@@ -44,12 +46,13 @@ impl LivePolicy {
             LivePolicy::Fixed(_) => PolicyId::Fixed,
             LivePolicy::Baseline => PolicyId::Baseline,
             LivePolicy::Deadband { .. } => PolicyId::Deadband,
+            LivePolicy::EventTriggered(_) => PolicyId::EventTriggered,
         }
     }
 
     /// Whether it decides per reading rather than per segment.
     pub fn is_event_triggered(&self) -> bool {
-        matches!(self, LivePolicy::Deadband { .. })
+        matches!(self, LivePolicy::Deadband { .. } | LivePolicy::EventTriggered(_))
     }
 
     /// The next segment's plan from the state `error_deg2` (e(k) as the device knows it) and the
@@ -63,7 +66,7 @@ impl LivePolicy {
             }
             LivePolicy::Fixed(p) => *p,
             LivePolicy::Baseline => SegmentPlan::ONE,
-            LivePolicy::Deadband { .. } => SegmentPlan::ONE,
+            LivePolicy::Deadband { .. } | LivePolicy::EventTriggered(_) => SegmentPlan::ONE,
         }
     }
 
@@ -71,6 +74,7 @@ impl LivePolicy {
     pub fn trained_bound_deg2(&self) -> Option<f64> {
         match self {
             LivePolicy::KcTd3(a) => Some(a.bound_deg2()),
+            LivePolicy::EventTriggered(l) => Some(l.bound_deg2()),
             _ => None,
         }
     }

@@ -7,6 +7,7 @@
 //! policy only sets the sender's knobs, so every reading that leaves is still one the twin's
 //! prediction was wrong about (or a copy of one, or a heartbeat).
 
+use crate::codesign::JOINTS;
 use crate::policy::action::normalise_state;
 use crate::policy::deadband::DeadbandGuard;
 
@@ -85,6 +86,48 @@ pub struct PeriodView {
     pub load: f64,
 }
 
+/// What the device sees of a period as it goes, reading by reading: the offline environment and
+/// the live agent both keep one, so the policy gets the same state in both.
+#[derive(Debug, Clone, Default)]
+pub struct PeriodMeter {
+    readings: u64,
+    sent: u64,
+    mirror_sq_rad2: f64,
+    speed_sq: f64,
+    diffs: u64,
+    last: Option<(u64, [f64; JOINTS])>,
+}
+
+impl PeriodMeter {
+    /// The reading `q` of `slot`, what the mirror showed for it before taking it in, and whether
+    /// it was sent.
+    pub fn on_reading(&mut self, slot: u64, q: &[f64; JOINTS], mirror: &[f64; JOINTS], sent: bool) {
+        self.readings += 1;
+        self.sent += u64::from(sent);
+        self.mirror_sq_rad2 += mirror.iter().zip(q.iter()).map(|(m, a)| (m - a) * (m - a)).sum::<f64>();
+        if let Some((s0, q0)) = self.last.filter(|(s0, _)| slot > *s0) {
+            let dt = (slot - s0) as f64 * 1e-3;
+            self.speed_sq += q.iter().zip(q0.iter()).map(|(a, b)| ((a - b) / dt).powi(2)).sum::<f64>();
+            self.diffs += 1;
+        }
+        self.last = Some((slot, *q));
+    }
+
+    /// The period that ended over `slots` slots, with the loss the device measures now; starts
+    /// the next (the last reading is kept, so the speed spans the boundary).
+    pub fn take(&mut self, slots: u64, measured_loss: f64) -> PeriodView {
+        let per_joint = |x: f64, n: u64| x / (n.max(1) * JOINTS as u64) as f64;
+        let view = PeriodView {
+            mirror_error_deg2: per_joint(self.mirror_sq_rad2, self.readings) * (180.0 / core::f64::consts::PI).powi(2),
+            measured_loss,
+            speed_deg_s: per_joint(self.speed_sq, self.diffs).sqrt().to_degrees(),
+            load: self.sent as f64 / slots.max(1) as f64,
+        };
+        *self = Self { last: self.last, ..Self::default() };
+        view
+    }
+}
+
 /// The policy's state from what the device saw, the mirror's error over the bound it was
 /// trained for.
 pub fn event_state(v: &PeriodView, bound_deg2: f64) -> [f32; EVENT_STATE_DIM] {
@@ -124,6 +167,27 @@ mod tests {
         let a = EventAction { threshold_deg: 0.3, copies: 2 };
         assert_eq!(s.guard(a, 0.0), DeadbandGuard { max_silence_slots: None, copies: 2 });
         assert_eq!(s.guard(a, 0.05), DeadbandGuard { max_silence_slots: Some(100), copies: 2 });
+    }
+
+    #[test]
+    fn a_meter_sees_speed_mirror_error_and_load() {
+        let mut m = PeriodMeter::default();
+        // joint 0 moves 1 mrad a slot (57.3 deg/s on one of 7 joints), the mirror is 0.01 rad off
+        for slot in 0..100u64 {
+            let q: [f64; JOINTS] = core::array::from_fn(|j| if j == 0 { slot as f64 * 1e-3 } else { 0.0 });
+            let mut mirror = q;
+            mirror[1] += 0.01;
+            m.on_reading(slot, &q, &mirror, slot % 10 == 0);
+        }
+        let v = m.take(100, 0.2);
+        assert!((v.speed_deg_s - 1f64.to_degrees() / 7f64.sqrt()).abs() < 1e-9, "{v:?}");
+        assert!((v.mirror_error_deg2 - 0.01f64.to_degrees().powi(2) / 7.0).abs() < 1e-9, "{v:?}");
+        assert_eq!((v.load, v.measured_loss), (0.1, 0.2));
+        // the next period starts empty but keeps the last reading for the speed
+        let next: [f64; JOINTS] = core::array::from_fn(|j| if j == 0 { 0.101 } else { 0.0 });
+        m.on_reading(101, &next, &next, false);
+        let v = m.take(1, 0.0);
+        assert!(v.speed_deg_s > 0.0 && v.mirror_error_deg2 == 0.0 && v.load == 0.0, "{v:?}");
     }
 
     #[test]

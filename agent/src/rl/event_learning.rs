@@ -16,13 +16,16 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+/// The reward in training is minus the readings sent in the period (not per slot): of the
+/// order of 1, as the cost over the bound is, so that neither drowns the other in the critics.
 impl<P: Predictor> LearningEnv for EventEnv<P> {
     fn done(&self) -> bool {
         EventEnv::done(self)
     }
     fn step(&mut self, action: [f32; 2]) -> LearnStep {
+        let period = f64::from(self.space().period_slots.max(1));
         let s = EventEnv::step(self, action);
-        LearnStep { state: s.state.to_vec(), reward: s.reward, cost_deg2: s.cost_deg2, done: s.done }
+        LearnStep { state: s.state.to_vec(), reward: s.reward * period, cost_deg2: s.cost_deg2, done: s.done }
     }
 }
 
@@ -135,7 +138,7 @@ pub fn train_event_recorded<P: Predictor + Clone>(
     }
     let create = std::fs::File::create(&files.log).with_context(|| format!("cannot create {}", files.log.display()));
     let mut log = std::io::BufWriter::new(create?);
-    writeln!(log, "episode,load,avg_error_deg2,lambda,periods")?;
+    writeln!(log, "episode,readings_per_period,avg_error_deg2,lambda,periods")?;
     let mut failure = None;
     let start = std::time::Instant::now();
     let EventTask { space, bound_deg2, window } = task;
