@@ -203,7 +203,8 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         })
     }
     fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Option<Outcome> {
-        use crate::rl::event_learning::{event_stem, train_event_recorded, EventRunFiles, EventTask};
+        use crate::event_env::EventTask;
+        use crate::rl::event_learning::{event_stem, train_event_recorded, EventRunFiles};
         let dir = cfg.out_dir.as_ref()?;
         let files = EventRunFiles::in_dir(dir, &event_stem(&t.name, ratio, cfg.seed));
         let kc = crate::rl::kctd3::KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, ..Default::default() };

@@ -15,6 +15,18 @@ use crate::policy::event_trigger::{event_state, EventAction, EventSpace, EVENT_S
 use crate::sender_sim::SenderSim;
 use std::sync::Arc;
 
+/// What the sender learns or is scored on: its action space, the bound, and the windows errors
+/// are taken over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EventTask {
+    /// How the actor's outputs map to threshold and copies.
+    pub space: EventSpace,
+    /// The constraint, deg^2 (the state's error is normalised by it too).
+    pub bound_deg2: f64,
+    /// Slots of the windows the error is averaged over (the deadband's).
+    pub window: usize,
+}
+
 /// One period's result.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EventStep {
@@ -46,8 +58,21 @@ impl<P: Predictor> core::fmt::Debug for EventEnv<P> {
 impl<P: Predictor + Clone> EventEnv<P> {
     /// A session over `traj`; the state's error is normalised by `bound_deg2`.
     pub fn new(traj: Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, predictor: &P, space: EventSpace, bound_deg2: f64) -> Self {
+        Self::with_missing(traj, cfg, predictor, space, bound_deg2, &[])
+    }
+
+    /// [`EventEnv::new`] where the readings of the `missing` slots do not exist (a live session's
+    /// lost states): the sender never sees them.
+    pub fn with_missing(
+        traj: Arc<[[f64; JOINTS]]>,
+        cfg: &EnvConfig,
+        predictor: &P,
+        space: EventSpace,
+        bound_deg2: f64,
+        missing: &[bool],
+    ) -> Self {
         let start = space.decode([-1.0, 0.0]);
-        let sim = SenderSim::new(traj, cfg, predictor, start.threshold_deg, DeadbandGuard::NONE, &[]);
+        let sim = SenderSim::new(traj, cfg, predictor, start.threshold_deg, DeadbandGuard::NONE, missing);
         Self { sim, space, bound_deg2 }
     }
 }
@@ -98,18 +123,18 @@ impl<P: Predictor> EventEnv<P> {
     }
 }
 
-/// Runs a policy (state in, normalised output out) over a whole session; returns the outcome
-/// and the knobs of every period.
+/// Runs a policy (state in, normalised output out) over a whole session for `task`, the
+/// readings of the `missing` slots absent; returns the outcome and the knobs of every period.
 pub fn run_event_policy<P: Predictor + Clone>(
     traj: &Arc<[[f64; JOINTS]]>,
     cfg: &EnvConfig,
     predictor: &P,
-    space: EventSpace,
-    bound_deg2: f64,
-    window: usize,
+    task: EventTask,
+    missing: &[bool],
     mut policy: impl FnMut(&[f32; EVENT_STATE_DIM]) -> [f32; 2],
 ) -> (Outcome, Vec<EventAction>) {
-    let mut env = EventEnv::new(traj.clone(), cfg, predictor, space, bound_deg2);
+    let EventTask { space, bound_deg2, window } = task;
+    let mut env = EventEnv::with_missing(traj.clone(), cfg, predictor, space, bound_deg2, missing);
     let mut state = [0f32; EVENT_STATE_DIM];
     let mut actions = Vec::new();
     while !env.done() {
@@ -144,6 +169,10 @@ mod tests {
         EnvConfig::new(ch, TwinConfig::default(), 7)
     }
 
+    fn task(space: EventSpace) -> EventTask {
+        EventTask { space, bound_deg2: 0.01, window: 50 }
+    }
+
     /// The output that decodes to `threshold_deg` and one copy.
     fn output_for(space: &EventSpace, threshold_deg: f64) -> [f32; 2] {
         let (lo, hi) = (space.threshold_min_deg.ln(), space.threshold_max_deg.ln());
@@ -156,7 +185,7 @@ mod tests {
         let space = EventSpace::default();
         let a = output_for(&space, 0.3);
         let th = space.decode(a).threshold_deg;
-        let (learned, actions) = run_event_policy(&t, &c, &p, space, 0.01, 50, |_| a);
+        let (learned, actions) = run_event_policy(&t, &c, &p, task(space), &[], |_| a);
         let fixed = deadband_guarded(&t, &c, &p, th, DeadbandGuard::NONE, 50, &[]);
         assert_eq!(actions.len(), 40);
         assert_eq!(learned.load, fixed.load);
@@ -191,7 +220,7 @@ mod tests {
     fn a_finer_threshold_costs_load_and_buys_accuracy() {
         let (t, c, p) = (traj(), cfg(LossModel::None), LinearExtrapolation::default());
         let space = EventSpace::default();
-        let run = |th| run_event_policy(&t, &c, &p, space, 0.01, 50, |_| output_for(&space, th)).0;
+        let run = |th| run_event_policy(&t, &c, &p, task(space), &[], |_| output_for(&space, th)).0;
         let (fine, coarse) = (run(0.05), run(1.0));
         assert!(fine.load > coarse.load);
         assert!(fine.avg_error_deg2 < coarse.avg_error_deg2);

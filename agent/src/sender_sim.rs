@@ -17,12 +17,9 @@ use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
-use crate::policy::event_trigger::{PeriodMeter, PeriodView};
+use crate::policy::event_trigger::{LossMeter, PeriodMeter, PeriodView};
 use std::collections::VecDeque;
 use std::sync::Arc;
-
-/// Weight of each new receive report in the measured loss (about the last 32 samples).
-const LOSS_EWMA: f64 = 1.0 / 32.0;
 
 /// The sender, its channel and the twin over one trajectory.
 pub struct SenderSim<P: Predictor> {
@@ -40,7 +37,7 @@ pub struct SenderSim<P: Predictor> {
     round_trip_slots: u64,
     /// (slot the device learns the fate, lost): receive reports on their way back.
     reports: VecDeque<(u64, bool)>,
-    measured_loss: f64,
+    loss: LossMeter,
     meter: PeriodMeter,
 }
 
@@ -81,7 +78,7 @@ impl<P: Predictor + Clone> SenderSim<P> {
             next_slot: 0,
             round_trip_slots,
             reports: VecDeque::new(),
-            measured_loss: 0.0,
+            loss: LossMeter::default(),
             meter: PeriodMeter::default(),
             traj,
             cfg: *cfg,
@@ -118,12 +115,12 @@ impl<P: Predictor> SenderSim<P> {
     /// The share of samples lost as the device knows it (receive reports back so far, recent
     /// ones weighted most; late samples count as lost, as the twin drops them).
     pub fn measured_loss(&self) -> f64 {
-        self.measured_loss
+        self.loss.loss()
     }
 
     /// What the device saw since the last call, over `slots` slots (a learned sender's period).
     pub fn take_period(&mut self, slots: u64) -> PeriodView {
-        self.meter.take(slots, self.measured_loss)
+        self.meter.take(slots, self.loss.loss())
     }
 
     /// The trajectory.
@@ -166,7 +163,7 @@ impl<P: Predictor> SenderSim<P> {
         }
         while self.reports.front().is_some_and(|(known, _)| *known <= slot) {
             if let Some((_, lost)) = self.reports.pop_front() {
-                self.measured_loss += LOSS_EWMA * (f64::from(u8::from(lost)) - self.measured_loss);
+                self.loss.on_report(1, u32::from(!lost));
             }
         }
         while self.in_flight.front().is_some_and(|(at, _, _)| *at <= slot) {

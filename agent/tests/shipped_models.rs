@@ -1,6 +1,7 @@
 //! Every model shipped in `models/` still does what `models/provenance.json` records of it: each
 //! loads in tract, and run in the offline environment on the session it names (the star, its
-//! seed, 50 ms each way, D_max 50 ms) it gives the recorded load and average error. A changed
+//! seed, 50 ms each way, D_max 50 ms) it gives the recorded load and average error (the event
+//! actor: over its 100 ms periods, errors over 50 ms windows as the deadband's). A changed
 //! model, environment or runtime shows here. To re-record after a deliberate change:
 //! `TWINSYNC_RECORD_MODELS=1 cargo test -p agent --test shipped_models`.
 
@@ -9,6 +10,8 @@ use agent::codesign::onnx_predictor::OnnxPredictor;
 use agent::codesign::predict::{KalmanCa, Predictor};
 use agent::codesign::twin::TwinConfig;
 use agent::env::{CodesignEnv, EnvConfig};
+use agent::event_env::{run_event_policy, EventTask};
+use agent::policy::event_actor::EventActor;
 use agent::policy::onnx_actor::OnnxActor;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -56,6 +59,17 @@ fn figures() -> Value {
                    "load": load, "avg_error_deg2": err, "segments": segments}),
         );
     }
+    let name = "event-triggered-actor-star-bound-1_8.onnx";
+    let mut actor = EventActor::load(&models().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let bound = actor.bound_deg2();
+    let traj = agent::trajectory::star(1, 10.0).expect("the star session");
+    let task = EventTask { space: actor.space(), bound_deg2: bound, window: 50 };
+    let (o, periods) = run_event_policy(&traj.q, &config(1), &KalmanCa::default(), task, &[], |s| actor.output(s));
+    out.insert(
+        name.into(),
+        json!({"session": "star, seed 1, 10 s, 50 ms each way, no loss, Kalman twin, 50-slot windows",
+               "bound_deg2": bound, "load": o.load, "avg_error_deg2": o.avg_error_deg2, "segments": periods.len()}),
+    );
     let mlp = OnnxPredictor::load(&models().join("mlp-predictor.onnx")).expect("the MLP predictor");
     let (load, err, segments) = run(2, 10.0, mlp, &mut |_| agent::codesign::sampling::SegmentPlan {
         segment_len_slots: 100,

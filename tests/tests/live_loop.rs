@@ -271,6 +271,50 @@ fn the_deadband_sender_live_agrees_with_offline() {
 }
 
 #[test]
+fn the_learned_event_triggered_sender_live_agrees_with_offline() {
+    let model = root().join("models/event-triggered-actor-star-bound-1_8.onnx");
+    let section = format!("[agent]\npolicy = \"event-triggered\"\nmodel = \"{}\"\n", model.display());
+    let l = live("event", &section, CHANNEL);
+    assert_healthy("event-triggered", &l);
+    assert_eq!(l.agent["policy"].as_str(), Some("event-triggered"));
+    let first = l.agent["slots"][0].as_u64().expect("first slot");
+    let last = l.agent["slots"][1].as_u64().expect("last slot");
+    let (traj, missing) = truth(&l, first, last + 1);
+    // the same actor offline on the same readings; its state is the device's own view, so the
+    // two differ only where the loss is measured (the bridge's estimate live, the receive
+    // reports offline) and where the channel's losses fall
+    let mut actor = agent::policy::event_actor::EventActor::load(&model).expect("actor");
+    let task = agent::event_env::EventTask { space: actor.space(), bound_deg2: actor.bound_deg2(), window: 100 };
+    let (o, periods) =
+        agent::event_env::run_event_policy(&traj, &env_config(&l, 0.01), &KalmanCa::default(), task, &missing, |s| {
+            actor.output(s)
+        });
+    let thresholds: std::collections::BTreeSet<u64> = periods.iter().map(|p| p.threshold_deg.to_bits()).collect();
+    assert!(thresholds.len() > 5, "the actor sets the threshold by the period: {} distinct", thresholds.len());
+    let windows = |errors: &[f64]| -> Vec<SegmentOutcome> {
+        errors.iter().enumerate().map(|(i, e)| (first + 100 * i as u64, 0.0, *e)).collect()
+    };
+    let live: Vec<f64> = l.agent["window_errors_deg2"]
+        .as_array()
+        .expect("windows")
+        .iter()
+        .map(|e| e.as_f64().unwrap_or(f64::NAN))
+        .collect();
+    let (_, err, left_out) = means(&l.disturbed, &windows(&live), 100);
+    let (_, oerr, _) = means(&l.disturbed, &windows(o.window_errors_deg2.as_deref().unwrap_or(&[])), 100);
+    let load = l.agent["load"].as_f64().expect("load");
+    eprintln!(
+        "event-triggered: live load {load:.5} error {err:.5e}; offline load {:.5} error {oerr:.5e} ({left_out} windows left out, {} periods, {} thresholds)",
+        o.load,
+        periods.len(),
+        thresholds.len()
+    );
+    assert!((load - o.load).abs() <= 0.02 * o.load, "event-triggered: live load {load} vs offline {}", o.load);
+    assert!((err - oerr).abs() <= 0.10 * oerr, "event-triggered: live error {err} vs offline {oerr}");
+    assert!(left_out * 5 < live.len(), "{left_out} windows left out");
+}
+
+#[test]
 fn with_the_predictions_fed_back_the_device_knows_what_the_twin_showed_to_f32_precision() {
     let link = format!("{CALM_LINK}\nfeedback = \"predictions\"");
     let l = live_with("predictions", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL, &link);

@@ -1,13 +1,13 @@
 //! The learned event-triggered sender as the live agent runs it: the deadband sender's decision
 //! per reading, with the threshold and redundancy the trained actor ([`EventActor`], tract) sets
 //! once a period from what the device saw ([`PeriodMeter`], the same bookkeeping as the offline
-//! environment's) and the loss the bridge measures.
+//! environment's) and the loss the twin's receive reports show ([`LossMeter`], as offline).
 
 use crate::codesign::predict::Predictor;
 use crate::codesign::JOINTS;
 use crate::policy::deadband::DeadbandSender;
 use crate::policy::event_actor::EventActor;
-use crate::policy::event_trigger::{event_state, EventAction, PeriodMeter, EVENT_STATE_DIM};
+use crate::policy::event_trigger::{event_state, EventAction, LossMeter, PeriodMeter, EVENT_STATE_DIM};
 
 /// The sender and its policy.
 #[derive(Debug)]
@@ -15,6 +15,7 @@ pub struct LearnedSender {
     actor: EventActor,
     sender: Option<DeadbandSender<Box<dyn Predictor>>>,
     meter: PeriodMeter,
+    loss: LossMeter,
     period_start: u64,
     /// Periods decided.
     pub periods: u64,
@@ -25,7 +26,15 @@ pub struct LearnedSender {
 impl LearnedSender {
     /// A sender for `actor`, not started.
     pub fn new(actor: EventActor) -> Self {
-        Self { actor, sender: None, meter: PeriodMeter::default(), period_start: 0, periods: 0, current: None }
+        Self {
+            actor,
+            sender: None,
+            meter: PeriodMeter::default(),
+            loss: LossMeter::default(),
+            period_start: 0,
+            periods: 0,
+            current: None,
+        }
     }
 
     /// The bound the actor was trained for, deg^2.
@@ -40,12 +49,22 @@ impl LearnedSender {
 
     /// Starts with `sender`, whose mirror knows the reading `q` of `slot` (the twin gets it as
     /// its anchor), deciding the first period from an empty state, as in training.
-    pub fn start(&mut self, sender: DeadbandSender<Box<dyn Predictor>>, slot: u64, q: &[f64; JOINTS], loss: f64) {
+    pub fn start(&mut self, sender: DeadbandSender<Box<dyn Predictor>>, slot: u64, q: &[f64; JOINTS]) {
         self.meter = PeriodMeter::default();
         self.meter.on_reading(slot, q, &sender.mirror_shown(slot), false);
         self.sender = Some(sender);
         self.period_start = slot;
-        self.decide(&[0.0; EVENT_STATE_DIM], loss);
+        self.decide(&[0.0; EVENT_STATE_DIM]);
+    }
+
+    /// The twin's receive report on one of its segments: of `sent` samples, `arrived` arrived.
+    pub fn on_report(&mut self, sent: u32, arrived: u32) {
+        self.loss.on_report(sent, arrived);
+    }
+
+    /// The share of samples lost, as the reports show it.
+    pub fn measured_loss(&self) -> f64 {
+        self.loss.loss()
     }
 
     /// Its model of the twin is void (the twin got something else): stopped until started again.
@@ -53,9 +72,9 @@ impl LearnedSender {
         self.sender = None;
     }
 
-    fn decide(&mut self, state: &[f32; EVENT_STATE_DIM], measured_loss: f64) {
+    fn decide(&mut self, state: &[f32; EVENT_STATE_DIM]) {
         let action = self.actor.act(state);
-        let guard = self.actor.space().guard(action, measured_loss);
+        let guard = self.actor.space().guard(action, self.loss.loss());
         if let Some(s) = self.sender.as_mut() {
             s.set_threshold_deg(action.threshold_deg);
             s.set_guard(guard);
@@ -65,16 +84,16 @@ impl LearnedSender {
     }
 
     /// The reading of `slot`: whether it is sent. A new period's knobs are set first when one is
-    /// due, from the last period and `measured_loss` (the bridge's estimate, device to twin).
-    pub fn on_reading(&mut self, slot: u64, q: &[f64; JOINTS], measured_loss: f64) -> bool {
+    /// due, from the last period and the measured loss.
+    pub fn on_reading(&mut self, slot: u64, q: &[f64; JOINTS]) -> bool {
         if self.sender.is_none() {
             return false;
         }
         let period = u64::from(self.actor.space().period_slots.max(1));
         if slot >= self.period_start + period {
-            let view = self.meter.take(slot - self.period_start, measured_loss);
+            let view = self.meter.take(slot - self.period_start, self.loss.loss());
             let state = event_state(&view, self.actor.bound_deg2());
-            self.decide(&state, measured_loss);
+            self.decide(&state);
             self.period_start = slot;
         }
         let Some(sender) = self.sender.as_mut() else { return false };
@@ -96,7 +115,7 @@ mod tests {
     use crate::codesign::predict::LinearExtrapolation;
     use crate::codesign::twin::TwinConfig;
     use crate::env::EnvConfig;
-    use crate::event_env::run_event_policy;
+    use crate::event_env::{run_event_policy, EventTask};
     use crate::policy::event_trigger::EventSpace;
 
     /// The live sender sends exactly the readings the offline environment sends with the same
@@ -120,14 +139,15 @@ mod tests {
         let cfg = EnvConfig::new(crate::codesign::channel::ChannelConfig::table2(), TwinConfig::default(), 3);
         let p = LinearExtrapolation::default();
         let mut offline_actor = EventActor::load(&path).expect("loads");
-        let (o, actions) = run_event_policy(&traj, &cfg, &p, space, 0.02, 50, |s| offline_actor.output(s));
+        let task = EventTask { space, bound_deg2: 0.02, window: 50 };
+        let (o, actions) = run_event_policy(&traj, &cfg, &p, task, &[], |s| offline_actor.output(s));
         let distinct: std::collections::BTreeSet<u64> = actions.iter().map(|a| a.threshold_deg.to_bits()).collect();
         assert!(distinct.len() > 3, "the actor changes the threshold: {actions:?}");
 
         let mut live = LearnedSender::new(EventActor::load(&path).expect("loads"));
         let predictor: Box<dyn Predictor> = Box::new(p);
-        live.start(DeadbandSender::new(cfg.twin, predictor, 1.0, 0, traj[0]), 0, &traj[0], 0.0);
-        let sent: Vec<u64> = (1..traj.len() as u64).filter(|&k| live.on_reading(k, &traj[k as usize], 0.0)).collect();
+        live.start(DeadbandSender::new(cfg.twin, predictor, 1.0, 0, traj[0]), 0, &traj[0]);
+        let sent: Vec<u64> = (1..traj.len() as u64).filter(|&k| live.on_reading(k, &traj[k as usize])).collect();
         assert_eq!(sent.len() as f64 / traj.len() as f64, o.load, "the same number of readings");
         assert_eq!(live.periods as usize, actions.len());
         assert!(!sent.is_empty());

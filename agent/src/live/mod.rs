@@ -87,7 +87,10 @@ impl AgentSettings {
             }
             "event-triggered" => {
                 let path = a.model.clone().ok_or_else(|| {
-                    invalid("agent.model", "the event-triggered policy needs its actor (agent eval --event-triggered writes it)")
+                    invalid(
+                        "agent.model",
+                        "the event-triggered policy needs its actor (agent eval --event-triggered writes it)",
+                    )
                 })?;
                 let actor = crate::policy::event_actor::EventActor::load(&path)
                     .map_err(|e| invalid("agent.model", e.to_string()))?;
@@ -365,6 +368,13 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                     }
                     mirror.on_closed(&fb, now_slot);
                     twin_silent = false;
+                    if let LivePolicy::EventTriggered(l) = &mut policy {
+                        if fb.policy == PolicyId::EventTriggered as u32 {
+                            let n = fb.samples_per_segment.min(1024);
+                            let arrived = (0..n).filter(|&i| fb.sample_arrived(i)).count();
+                            l.on_report(n, arrived as u32);
+                        }
+                    }
                 }
                 Ok(FeedbackKind::AsOf) => mirror.on_as_of(&fb),
                 Ok(FeedbackKind::TwinSilent) => twin_silent = true,
@@ -451,10 +461,10 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                     },
                     LivePolicy::EventTriggered(l) if !l.started() => {
                         let d = DeadbandSender::new(s.twin.cfg, s.twin.predictor(), 1.0, slot, f.q_rad);
-                        l.start(d, slot, &f.q_rad, link.loss);
+                        l.start(d, slot, &f.q_rad);
                         None
                     }
-                    LivePolicy::EventTriggered(l) => Some(l.on_reading(slot, &f.q_rad, link.loss)),
+                    LivePolicy::EventTriggered(l) => Some(l.on_reading(slot, &f.q_rad)),
                     _ => Some(false),
                 };
                 match decision {

@@ -86,6 +86,33 @@ pub struct PeriodView {
     pub load: f64,
 }
 
+/// Weight of each newly reported sample in the measured loss (about the last 32 samples).
+const LOSS_EWMA: f64 = 1.0 / 32.0;
+
+/// The share of its samples lost, as the device learns it from the twin's receive reports (late
+/// samples count as lost: the twin drops them): a mean over about the last 32 samples reported,
+/// recent ones weighted most. The offline environment feeds it each sample's fate one round
+/// trip after sending; the live agent the twin's reports as they come back.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LossMeter {
+    loss: f64,
+}
+
+impl LossMeter {
+    /// A report: of `sent` samples, `arrived` arrived in time.
+    pub fn on_report(&mut self, sent: u32, arrived: u32) {
+        for i in 0..sent {
+            let lost = if i < arrived { 0.0 } else { 1.0 };
+            self.loss += LOSS_EWMA * (lost - self.loss);
+        }
+    }
+
+    /// The measured share lost.
+    pub fn loss(&self) -> f64 {
+        self.loss
+    }
+}
+
 /// What the device sees of a period as it goes, reading by reading: the offline environment and
 /// the live agent both keep one, so the policy gets the same state in both.
 #[derive(Debug, Clone, Default)]
@@ -188,6 +215,24 @@ mod tests {
         m.on_reading(101, &next, &next, false);
         let v = m.take(1, 0.0);
         assert!(v.speed_deg_s > 0.0 && v.mirror_error_deg2 == 0.0 && v.load == 0.0, "{v:?}");
+    }
+
+    #[test]
+    fn the_loss_meter_follows_the_reports_and_forgets() {
+        let mut m = LossMeter::default();
+        m.on_report(1, 1);
+        assert_eq!(m.loss(), 0.0);
+        m.on_report(1, 0);
+        assert!((m.loss() - 1.0 / 32.0).abs() < 1e-12);
+        // one lost in ten, for long: about a tenth
+        for k in 0..3000 {
+            m.on_report(1, u32::from(k % 10 != 0));
+        }
+        assert!((0.05..0.15).contains(&m.loss()), "{}", m.loss());
+        for _ in 0..300 {
+            m.on_report(2, 2);
+        }
+        assert!(m.loss() < 1e-3, "forgotten: {}", m.loss());
     }
 
     #[test]

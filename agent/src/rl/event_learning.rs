@@ -8,8 +8,8 @@ use crate::baselines::Outcome;
 use crate::codesign::predict::Predictor;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
-use crate::event_env::{run_event_policy, EventEnv};
-use crate::policy::event_trigger::{EventSpace, EVENT_STATE_DIM};
+use crate::event_env::{run_event_policy, EventEnv, EventTask};
+use crate::policy::event_trigger::EVENT_STATE_DIM;
 use crate::rl::kctd3::{train_on, EpisodeLog, KcTd3, KcTd3Config, LearnStep, LearningEnv};
 use anyhow::Context;
 use std::io::Write;
@@ -35,17 +35,6 @@ fn act(agent: &KcTd3) -> impl FnMut(&[f32; EVENT_STATE_DIM]) -> [f32; 2] + '_ {
     |s| agent.act(s).unwrap_or([f32::NAN, f32::NAN])
 }
 
-/// What the sender learns: its action space, the bound, and the windows errors are taken over.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EventTask {
-    /// How the actor's outputs map to threshold and copies.
-    pub space: EventSpace,
-    /// The constraint, deg^2 (the state's error is normalised by it too).
-    pub bound_deg2: f64,
-    /// Slots of the windows the error is averaged over (the deadband's).
-    pub window: usize,
-}
-
 /// Trains the sender on `traj` for `task`.
 pub fn train_event<P: Predictor + Clone>(
     traj: &Arc<[[f64; JOINTS]]>,
@@ -55,13 +44,13 @@ pub fn train_event<P: Predictor + Clone>(
     cfg: KcTd3Config,
     progress: impl FnMut(&EpisodeLog, &KcTd3),
 ) -> candle_core::Result<(KcTd3, Vec<EpisodeLog>)> {
-    let EventTask { space, bound_deg2, window } = task;
+    let EventTask { space, bound_deg2, .. } = task;
     train_on(
         cfg,
         EVENT_STATE_DIM,
         bound_deg2,
         || EventEnv::new(traj.clone(), env_cfg, predictor, space, bound_deg2),
-        |agent| Ok(run_event_policy(traj, env_cfg, predictor, space, bound_deg2, window, act(agent)).0.avg_error_deg2),
+        |agent| Ok(run_event_policy(traj, env_cfg, predictor, task, &[], act(agent)).0.avg_error_deg2),
         progress,
     )
 }
@@ -141,7 +130,6 @@ pub fn train_event_recorded<P: Predictor + Clone>(
     writeln!(log, "episode,readings_per_period,avg_error_deg2,lambda,periods")?;
     let mut failure = None;
     let start = std::time::Instant::now();
-    let EventTask { space, bound_deg2, window } = task;
     let (agent, _) = train_event(traj, env_cfg, predictor, task, cfg.clone(), |e, _| {
         if let Err(err) = writeln!(log, "{},{},{},{},{}", e.episode, e.load, e.avg_error_deg2, e.lambda, e.segments)
             .and_then(|_| log.flush())
@@ -154,13 +142,13 @@ pub fn train_event_recorded<P: Predictor + Clone>(
         return Err(anyhow::anyhow!("cannot write the training log {}: {e}", files.log.display()));
     }
     let secs = start.elapsed().as_secs_f64();
-    crate::policy::event_actor::export(&agent.actor_layers()?, &space, bound_deg2, &files.actor)?;
-    let (o, _) = run_event_policy(traj, env_cfg, predictor, space, bound_deg2, window, act(&agent));
+    crate::policy::event_actor::export(&agent.actor_layers()?, &task.space, task.bound_deg2, &files.actor)?;
+    let (o, _) = run_event_policy(traj, env_cfg, predictor, task, &[], act(&agent));
     let record = EventRunRecord {
         session: session.to_string(),
         seed: cfg.seed,
         constraint_ratio: ratio,
-        bound_deg2,
+        bound_deg2: task.bound_deg2,
         episodes: cfg.episodes,
         train_seconds: secs,
         updates: agent.updates(),
@@ -182,8 +170,8 @@ pub fn score_actor<P: Predictor + Clone>(
     window: usize,
 ) -> Result<Outcome, crate::onnx::OnnxError> {
     let mut actor = crate::policy::event_actor::EventActor::load(path)?;
-    let space = actor.space();
-    let (o, _) = run_event_policy(traj, env_cfg, predictor, space, bound_deg2, window, |s| actor.output(s));
+    let task = EventTask { space: actor.space(), bound_deg2, window };
+    let (o, _) = run_event_policy(traj, env_cfg, predictor, task, &[], |s| actor.output(s));
     Ok(o)
 }
 
@@ -193,6 +181,7 @@ mod tests {
     use crate::codesign::channel::ChannelConfig;
     use crate::codesign::predict::LinearExtrapolation;
     use crate::codesign::twin::TwinConfig;
+    use crate::policy::event_trigger::EventSpace;
 
     #[test]
     fn a_recorded_run_trains_deterministically_and_its_actor_scores_as_trained() {

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The learned event-triggered sender (docs/results.md, "A learned event-triggered sender"):
+# KC-TD3's machinery setting the deadband sender's threshold and copies once every 100 ms,
+# trained on star seeds 1-10 with the MLP twin (800 episodes a run), scored beside the tuned
+# deadband, the guarded deadband and the exhaustive search's plan on the held-out star sessions
+# (seeds 1001-1010, at the training speed and at twice it). First without loss at the three
+# bounds, then at 1/8 under 1 % and 10 % Bernoulli loss and 10 % loss in bursts of 5 (5 seeds
+# each). Runs already finished in out/eval12/event* are read back. Usage:
+# tools/bench/event-triggered.sh [JOBS]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+jobs="${1:-2}"
+cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
+mkdir -p out/eval12
+common=(--duration-s 10 --episodes 800 --w-step 1 --predictor mlp --no-kc-td3 --event-triggered
+    --held-out-seeds 10 --held-out-speed 1,2 --jobs "$jobs")
+./target/release/agent eval "${common[@]}" --seeds 10 --out-dir out/eval12/event \
+    --json docs/data/table2-held-out-event-triggered.json > out/eval12/event.txt
+for setting in "0.01" "0.1" "0.1 5"; do
+    read -r loss burst <<< "$setting"
+    name="loss${loss}${burst:+-burst$burst}"
+    ./target/release/agent eval "${common[@]}" --seeds 5 --constraint-ratio 0.125 --loss "$loss" \
+        ${burst:+--burst "$burst"} --out-dir "out/eval12/event-$name" \
+        --json "docs/data/event-triggered-$name.json" > "out/eval12/event-$name.txt"
+done
