@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 pub struct DemoOptions {
     /// Session length, e.g. "20s".
     pub duration: String,
-    /// kc-td3, fixed, deadband or baseline.
+    /// kc-td3, fixed, deadband, event-triggered or baseline.
     pub policy: String,
     /// One-way delay each way, ms.
     pub delay_ms: f64,
@@ -137,9 +137,16 @@ pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
         bridge::keyfile::generate(&key)?;
     }
     let ip = std::net::Ipv4Addr::new(127, 77, (1 + pid % 250) as u8, (1 + (pid / 250) % 250) as u8);
-    let model = Path::new("models/kc-td3-actor-star-bound-1_8.onnx")
+    // the shipped actor of the policy (the event-triggered sender has its own)
+    let shipped = if o.policy == "event-triggered" {
+        "event-triggered-actor-star-bound-1_8.onnx"
+    } else {
+        "kc-td3-actor-star-bound-1_8.onnx"
+    };
+    let model = Path::new("models")
+        .join(shipped)
         .canonicalize()
-        .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/kc-td3-actor-star-bound-1_8.onnx"));
+        .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("../models").join(shipped));
     let mut source = match (&o.operator, &o.trajectory) {
         (Some(_), _) => "source = \"ipc\"".to_string(),
         (None, Some(t)) => {
