@@ -108,7 +108,7 @@ pub struct RecordSummary {
 pub struct LiveStatus {
     /// Frames recorded.
     pub frames: u64,
-    /// Mean n/W of the plans so far.
+    /// Mean n/W of the plans so far (an event-triggered sender: readings asked for per frame).
     pub load: Option<f64>,
     /// Mean of the errors the agent's plans were chosen on, deg^2 (the e(k) known to the device).
     pub error_deg2: Option<f64>,
@@ -305,6 +305,8 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
 
     let mut live = LiveStatus::default();
     let (mut load_sum, mut load_n, mut err_sum, mut err_n) = (0.0, 0u64, 0.0, 0u64);
+    // readings an event-triggered sender asked for, and the frames since its first
+    let (mut events, mut frames_at_first_event) = (0u64, None);
     let mut last_seq: Option<u64> = None;
     let mut last_frame_at = Instant::now();
     let mut frames_stopped = false;
@@ -373,6 +375,10 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
                     err_sum += p.state_error_deg2;
                     err_n += 1;
                 }
+            }
+            if p.kind == rt_core::link::PlanKind::Event as u32 {
+                events += 1;
+                frames_at_first_event.get_or_insert(live.frames);
             }
             rec.put(Topic::Plans, rx, rx, &topics::plan(&p))?;
         }
@@ -459,7 +465,12 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         }
         if let Some(every) = s.status_every {
             if last_status.elapsed() >= every {
-                live.load = (load_n > 0).then(|| load_sum / load_n as f64);
+                // segment plans: their mean n/W; an event-triggered sender: readings per frame
+                live.load = match frames_at_first_event {
+                    _ if load_n > 0 => Some(load_sum / load_n as f64),
+                    Some(f0) if live.frames > f0 => Some(events as f64 / (live.frames - f0) as f64),
+                    _ => None,
+                };
                 live.error_deg2 = (err_n > 0).then(|| err_sum / err_n as f64);
                 println!("status {}", serde_json::to_string(&live).unwrap_or_default());
                 last_status = Instant::now();
