@@ -63,7 +63,7 @@ fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Live
 
 /// The arm's joint angles (rt-core's recording), slot by slot from `from`, up to `to`
 /// (exclusive), and which slots have no reading (states the robot lost).
-fn truth(l: &Live, from: u64, to: u64) -> (Arc<[[f64; 7]]>, Vec<bool>) {
+fn truth(l: &Live, from: u64, to: u64) -> Readings {
     let span: Vec<_> = l.frames.iter().filter(|(s, _, _)| (from..to).contains(s)).collect();
     assert_eq!(span.len() as u64, to - from, "every slot of the span");
     (span.iter().map(|(_, q, _)| *q).collect::<Vec<_>>().into(), span.iter().map(|(_, _, rec)| !rec).collect())
@@ -239,15 +239,20 @@ fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
     assert!((err - em).abs() <= (3.0 * es).max(0.10 * em), "live error {err} vs offline {em} sd {es}");
 }
 
-#[test]
-fn the_deadband_sender_live_agrees_with_offline() {
-    let l = live("deadband", "[agent]\npolicy = \"deadband\"\nthreshold-deg = 0.3\n", CHANNEL);
-    assert_healthy("deadband", &l);
+/// Joint angles slot by slot, and which slots have no reading.
+type Readings = (Arc<[[f64; 7]]>, Vec<bool>);
+
+/// The first slot of the event-triggered sender's live session and its readings (from its
+/// first frame to its last).
+fn event_truth(l: &Live) -> (u64, Readings) {
     let first = l.agent["slots"][0].as_u64().expect("first slot");
     let last = l.agent["slots"][1].as_u64().expect("last slot");
-    let (traj, missing) = truth(&l, first, last + 1);
-    let o =
-        agent::baselines::deadband_with_missing(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100, &missing);
+    (first, truth(l, first, last + 1))
+}
+
+/// An event-triggered sender's live load and 100-slot window errors against the offline run
+/// `o` of the same sender on the same readings: within 2 % (load) and 10 % (error).
+fn assert_windows_agree(what: &str, l: &Live, first: u64, o: &agent::baselines::Outcome) {
     // windows of 100 slots from the first frame, on both sides; the load is readings per slot
     let windows = |errors: &[f64]| -> Vec<SegmentOutcome> {
         errors.iter().enumerate().map(|(i, e)| (first + 100 * i as u64, 0.0, *e)).collect()
@@ -262,12 +267,22 @@ fn the_deadband_sender_live_agrees_with_offline() {
     let (_, oerr, _) = means(&l.disturbed, &windows(o.window_errors_deg2.as_deref().unwrap_or(&[])), 100);
     let load = l.agent["load"].as_f64().expect("load");
     eprintln!(
-        "deadband: live load {load:.5} error {err:.5e}; offline load {:.5} error {oerr:.5e} ({left_out} windows left out)",
+        "{what}: live load {load:.5} error {err:.5e}; offline load {:.5} error {oerr:.5e} ({left_out} windows left out)",
         o.load
     );
-    assert!((load - o.load).abs() <= 0.02 * o.load, "deadband: live load {load} vs offline {}", o.load);
-    assert!((err - oerr).abs() <= 0.10 * oerr, "deadband: live error {err} vs offline {oerr}");
-    assert!(left_out * 5 < live.len(), "{left_out} windows left out");
+    assert!((load - o.load).abs() <= 0.02 * o.load, "{what}: live load {load} vs offline {}", o.load);
+    assert!((err - oerr).abs() <= 0.10 * oerr, "{what}: live error {err} vs offline {oerr}");
+    assert!(left_out * 5 < live.len(), "{what}: {left_out} windows left out");
+}
+
+#[test]
+fn the_deadband_sender_live_agrees_with_offline() {
+    let l = live("deadband", "[agent]\npolicy = \"deadband\"\nthreshold-deg = 0.3\n", CHANNEL);
+    assert_healthy("deadband", &l);
+    let (first, (traj, missing)) = event_truth(&l);
+    let o =
+        agent::baselines::deadband_with_missing(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100, &missing);
+    assert_windows_agree("deadband", &l, first, &o);
 }
 
 #[test]
@@ -277,40 +292,57 @@ fn the_learned_event_triggered_sender_live_agrees_with_offline() {
     let l = live("event", &section, CHANNEL);
     assert_healthy("event-triggered", &l);
     assert_eq!(l.agent["policy"].as_str(), Some("event-triggered"));
-    let first = l.agent["slots"][0].as_u64().expect("first slot");
-    let last = l.agent["slots"][1].as_u64().expect("last slot");
-    let (traj, missing) = truth(&l, first, last + 1);
-    // the same actor offline on the same readings; its state is the device's own view, so the
-    // two differ only where the loss is measured (the bridge's estimate live, the receive
-    // reports offline) and where the channel's losses fall
+    let (first, (traj, missing)) = event_truth(&l);
+    // the same actor offline on the same readings. Its state is the device's own view and the
+    // loss its receive reports show, so which samples the channel loses moves its knobs (the
+    // heartbeat, the loss it sees): the live session must fall where offline sessions on other
+    // channel seeds do, within 2 % (load) and 10 % (error) of the mean of 8, or three of their
+    // standard deviations where those are wider (as the KC-TD3 actor's test)
     let mut actor = agent::policy::event_actor::EventActor::load(&model).expect("actor");
     let task = agent::event_env::EventTask { space: actor.space(), bound_deg2: actor.bound_deg2(), window: 100 };
-    let (o, periods) =
-        agent::event_env::run_event_policy(&traj, &env_config(&l, 0.01), &KalmanCa::default(), task, &missing, |s| {
-            actor.output(s)
-        });
-    let thresholds: std::collections::BTreeSet<u64> = periods.iter().map(|p| p.threshold_deg.to_bits()).collect();
+    let cfg = env_config(&l, 0.01);
+    let mut thresholds = std::collections::BTreeSet::new();
+    let runs: Vec<(f64, f64)> = (0..8u64)
+        .map(|i| {
+            let c = EnvConfig { seed: SEED + i, ..cfg };
+            let (o, periods) =
+                agent::event_env::run_event_policy(&traj, &c, &KalmanCa::default(), task, &missing, |s| {
+                    actor.output(s)
+                });
+            thresholds.extend(periods.iter().map(|p| p.threshold_deg.to_bits()));
+            let windows: Vec<SegmentOutcome> = o
+                .window_errors_deg2
+                .as_deref()
+                .unwrap_or(&[])
+                .iter()
+                .enumerate()
+                .map(|(k, e)| (first + 100 * k as u64, 0.0, *e))
+                .collect();
+            (o.load, means(&l.disturbed, &windows, 100).1)
+        })
+        .collect();
     assert!(thresholds.len() > 5, "the actor sets the threshold by the period: {} distinct", thresholds.len());
-    let windows = |errors: &[f64]| -> Vec<SegmentOutcome> {
-        errors.iter().enumerate().map(|(i, e)| (first + 100 * i as u64, 0.0, *e)).collect()
+    let stats = |f: fn(&(f64, f64)) -> f64| {
+        let v: Vec<f64> = runs.iter().map(f).collect();
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        (m, (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt())
     };
-    let live: Vec<f64> = l.agent["window_errors_deg2"]
+    let ((lm, ls), (em, es)) = (stats(|r| r.0), stats(|r| r.1));
+    let live: Vec<SegmentOutcome> = l.agent["window_errors_deg2"]
         .as_array()
         .expect("windows")
         .iter()
-        .map(|e| e.as_f64().unwrap_or(f64::NAN))
+        .enumerate()
+        .map(|(k, e)| (first + 100 * k as u64, 0.0, e.as_f64().unwrap_or(f64::NAN)))
         .collect();
-    let (_, err, left_out) = means(&l.disturbed, &windows(&live), 100);
-    let (_, oerr, _) = means(&l.disturbed, &windows(o.window_errors_deg2.as_deref().unwrap_or(&[])), 100);
+    let (_, err, left_out) = means(&l.disturbed, &live, 100);
     let load = l.agent["load"].as_f64().expect("load");
     eprintln!(
-        "event-triggered: live load {load:.5} error {err:.5e}; offline load {:.5} error {oerr:.5e} ({left_out} windows left out, {} periods, {} thresholds)",
-        o.load,
-        periods.len(),
-        thresholds.len()
+        "event-triggered: live load {load:.5} error {err:.4e}; offline, same seed: load {:.5} error {:.4e}; 8 seeds: load {lm:.5} sd {ls:.5}, error {em:.4e} sd {es:.4e}",
+        runs[0].0, runs[0].1
     );
-    assert!((load - o.load).abs() <= 0.02 * o.load, "event-triggered: live load {load} vs offline {}", o.load);
-    assert!((err - oerr).abs() <= 0.10 * oerr, "event-triggered: live error {err} vs offline {oerr}");
+    assert!((load - lm).abs() <= (3.0 * ls).max(0.02 * lm), "live load {load} vs offline {lm} sd {ls}");
+    assert!((err - em).abs() <= (3.0 * es).max(0.10 * em), "live error {err} vs offline {em} sd {es}");
     assert!(left_out * 5 < live.len(), "{left_out} windows left out");
 }
 
