@@ -45,6 +45,8 @@ pub struct EvalConfig {
     /// KC-TD3's machinery per bound).
     #[serde(default)]
     pub event_triggered: bool,
+    /// The KC-TD3 variant the event-triggered sender learns with (the paper's by default).
+    pub event_variant: Variant,
     /// The loaded ONNX predictor, for [`PredictorKind::Mlp`].
     #[serde(skip)]
     pub model: Option<crate::codesign::onnx_predictor::OnnxPredictor>,
@@ -206,8 +208,10 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         use crate::event_env::EventTask;
         use crate::rl::event_learning::{event_stem, train_event_recorded, EventRunFiles};
         let dir = cfg.out_dir.as_ref()?;
-        let files = EventRunFiles::in_dir(dir, &event_stem(&t.name, ratio, cfg.seed));
-        let kc = crate::rl::kctd3::KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, ..Default::default() };
+        let files = EventRunFiles::in_dir(dir, &event_stem(&t.name, ratio, cfg.seed, cfg.event_variant));
+        let variant = cfg.event_variant;
+        let kc =
+            crate::rl::kctd3::KcTd3Config { episodes: cfg.episodes, seed: cfg.seed, variant, ..Default::default() };
         let label = format!("{} event-triggered bound {ratio}", t.name);
         let window = cfg.w_range.0 as usize;
         let space = EventSpace { heartbeat_slots: u64::from(cfg.w_range.1), ..EventSpace::default() };
@@ -417,7 +421,12 @@ pub fn score_held_out(
             }
         } else if r.policy == EVENT_TRIGGERED {
             let Some(dir) = &trained_cfg.out_dir else { continue };
-            let stem = crate::rl::event_learning::event_stem(&r.session, r.constraint_ratio, trained_cfg.seed);
+            let stem = crate::rl::event_learning::event_stem(
+                &r.session,
+                r.constraint_ratio,
+                trained_cfg.seed,
+                trained_cfg.event_variant,
+            );
             let path = dir.join(format!("{stem}.actor.onnx"));
             let bound = r.constraint_ratio * base.avg_error_deg2;
             if let Some(o) = with_predictor(held_cfg, &mut |p| p.event_actor(held, held_cfg, &path, bound)) {

@@ -64,6 +64,9 @@ pub struct EvalArgs {
     /// where its actor is written as ONNX).
     #[arg(long)]
     pub event_triggered: bool,
+    /// The KC-TD3 variant the event-triggered sender learns with (kc-td3, rollout-lambda, ...).
+    #[arg(long, default_value = "kc-td3")]
+    pub event_variant: agent::rl::kctd3::Variant,
     /// Write `{"rows": [...]}` here.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -287,6 +290,7 @@ pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         episodes: a.episodes,
         learners: Vec::new(),
         event_triggered: false,
+        event_variant: agent::rl::kctd3::Variant::KcTd3,
         model: None,
         out_dir: None,
     };
@@ -367,6 +371,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         also,
         no_kc_td3,
         event_triggered,
+        event_variant,
         json,
         out_dir,
         jobs,
@@ -459,6 +464,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             episodes,
             learners: learners.clone(),
             event_triggered,
+            event_variant,
             model: onnx_model.clone(),
             out_dir: out_dir.clone(),
         };

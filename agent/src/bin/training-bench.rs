@@ -47,6 +47,7 @@ fn main() -> anyhow::Result<()> {
         episodes: c.episodes,
         learners: Vec::new(),
         event_triggered: false,
+        event_variant: agent::rl::kctd3::Variant::KcTd3,
         model: None,
         out_dir: None,
     };

@@ -10,7 +10,7 @@ use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::event_env::{run_event_policy, EventEnv, EventTask};
 use crate::policy::event_trigger::EVENT_STATE_DIM;
-use crate::rl::kctd3::{train_on, EpisodeLog, KcTd3, KcTd3Config, LearnStep, LearningEnv};
+use crate::rl::kctd3::{train_on, EpisodeLog, KcTd3, KcTd3Config, LearnStep, LearningEnv, Variant};
 use anyhow::Context;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -100,9 +100,17 @@ impl EventRunFiles {
     }
 }
 
-/// The stem of an event-triggered run: session, bound ratio and seed.
-pub fn event_stem(session: &str, ratio: f64, seed: u64) -> String {
-    format!("{}_event-triggered_c{ratio}_s{seed}", crate::runs::slug(session))
+/// The stem of an event-triggered run: session, bound ratio, seed and (when not the paper's
+/// KC-TD3) the learner's variant.
+pub fn event_stem(session: &str, ratio: f64, seed: u64, variant: Variant) -> String {
+    let v = match variant {
+        Variant::KcTd3 => String::new(),
+        v => format!(
+            "-{}",
+            serde_json::to_value(v).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default()
+        ),
+    };
+    format!("{}_event-triggered{v}_c{ratio}_s{seed}", crate::runs::slug(session))
 }
 
 /// Trains (or reads back) one run on the session `session` at `ratio` times its Baseline's
