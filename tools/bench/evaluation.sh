@@ -34,3 +34,5 @@ tools/bench/n-sweep.sh
 # (docs/results.md, "Held-out sessions ..." on), then the deadband against the co-design under loss
 tools/bench/held-out.sh
 tools/bench/loss-tradeoff.sh
+# the learned event-triggered sender beside the deadband, without loss and under loss
+tools/bench/event-triggered.sh
