@@ -1,4 +1,5 @@
-//! An ONNX file as the live agent (its actor) and the twin (its MLP predictor) load it: any
+//! An ONNX file as the live agent (its actor, the segment policy's or the learned
+//! event-triggered sender's) and the twin (its MLP predictor) load it: any
 //! bytes, written to a file in /dev/shm as the loaders read files. Nothing may panic.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
@@ -9,5 +10,8 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let _ = agent::policy::onnx_actor::OnnxActor::load(&path);
+    if let Ok(mut actor) = agent::policy::event_actor::EventActor::load(&path) {
+        let _ = actor.act(&[0.5; agent::policy::event_trigger::EVENT_STATE_DIM]);
+    }
     let _ = agent::codesign::onnx_predictor::OnnxPredictor::load(&path);
 });

@@ -19,4 +19,5 @@ printf 't_s,q1,q2,q3,q4,q5,q6,q7\n0,0,-0.785,0,-2.356,0,1.571,0.785\n0.5,0.1,-0.
 # the shipped models
 cp models/kc-td3-actor-star-bound-1_8.onnx $s/onnx_model/actor.onnx
 cp models/mlp-predictor.onnx $s/onnx_model/mlp-predictor.onnx
+cp models/event-triggered-actor-star-bound-1_8.onnx $s/onnx_model/event-actor.onnx
 ls -R $s | head -40
