@@ -292,6 +292,9 @@ fn the_learned_event_triggered_sender_live_agrees_with_offline() {
     let l = live("event", &section, CHANNEL);
     assert_healthy("event-triggered", &l);
     assert_eq!(l.agent["policy"].as_str(), Some("event-triggered"));
+    assert_eq!(l.agent["actor_failures"].as_u64(), Some(0));
+    let periods = l.agent["event_periods"][0].as_u64().expect("periods");
+    assert!(periods >= 150, "a period every 100 ms of a 20 s session: {periods}");
     let (first, (traj, missing)) = event_truth(&l);
     // the same actor offline on the same readings. Its state is the device's own view and the
     // loss its receive reports show, so which samples the channel loses moves its knobs (the

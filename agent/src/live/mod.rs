@@ -215,6 +215,11 @@ pub struct AgentSummary {
     pub plans_published: u64,
     /// Times the constraint guard engaged, and segments it capped.
     pub guard: Option<(u64, u64)>,
+    /// Runs of the trained actor that failed (each gave the safe plan or knobs).
+    pub actor_failures: u64,
+    /// The learned event-triggered sender: periods it set its knobs for, and the share of its
+    /// samples lost as the twin's reports showed it at the end.
+    pub event_periods: Option<(u64, f64)>,
     /// Times the agent fell back to the safe plan.
     pub fallbacks: u64,
     /// Slots planned on the safe plan.
@@ -298,6 +303,8 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         bound_deg2: s.bound_deg2,
         constraint_met: None,
         guard: None,
+        actor_failures: 0,
+        event_periods: None,
         plans_published: 0,
         fallbacks: 0,
         fallback_slots: 0,
@@ -538,6 +545,14 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
     }
     mirror.flush();
     sum.guard = guard.as_ref().map(|g| (g.engagements, g.capped_segments));
+    match &policy {
+        LivePolicy::KcTd3(actor) => sum.actor_failures = actor.failures(),
+        LivePolicy::EventTriggered(l) => {
+            sum.actor_failures = l.failures();
+            sum.event_periods = Some((l.periods, l.measured_loss()));
+        }
+        _ => {}
+    }
     let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
     let end = sum.slots.1 + 1;
     mirror.take_window_errors(|e| tally.window(e));
