@@ -23,3 +23,9 @@ for setting in "0.01" "0.1" "0.1 5"; do
         ${burst:+--burst "$burst"} --out-dir "out/eval12/event-$name" \
         --json "docs/data/event-triggered-$name.json" > "out/eval12/event-$name.txt"
 done
+# the runaway dual variable at 7/16: the sender trained with lambda from its own rollouts, on
+# seeds 2-4 (2 and 3 collapsed into caution above)
+./target/release/agent eval --duration-s 10 --episodes 800 --w-step 5 --predictor mlp --no-kc-td3 --event-triggered \
+    --event-variant rollout-lambda --seeds 3 --first-seed 2 --constraint-ratio 0.4375 --held-out-seeds 10 \
+    --jobs "$jobs" --out-dir out/eval12/event-rollout --json docs/data/event-triggered-rollout-lambda-7_16.json \
+    > out/eval12/event-rollout.txt
