@@ -93,8 +93,6 @@ pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
 /// far as its bytes go (the reader streams a chunk before it has all of it).
 fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
     const CHUNK: u8 = 0x06;
-    let u64_at = |b: &[u8], at: usize| b.get(at..at + 8).and_then(|x| x.try_into().ok()).map(u64::from_le_bytes);
-    let u32_at = |b: &[u8], at: usize| b.get(at..at + 4).and_then(|x| x.try_into().ok()).map(u32::from_le_bytes);
     let mut pos = mcap::MAGIC.len();
     while let (Some(&op), Some(len)) = (data.get(pos), u64_at(data, pos + 1)) {
         let start = pos + 9;
@@ -103,33 +101,54 @@ fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
         let Some(body) = data.get(start..end) else { return Ok(()) };
         let cut = full_end != Some(end);
         if op == CHUNK {
-            // start time, end time, uncompressed size (8 each), crc (4), compression (string)
-            if let Some(clen) = u32_at(body, 28) {
-                let after = 32usize.saturating_add(clen as usize);
-                if let (Some(b""), Some(records_len)) = (body.get(32..after), u64_at(body, after)) {
-                    let from = after + 8;
-                    let to = usize::try_from(records_len).ok().and_then(|l| from.checked_add(l));
-                    if let Some(records) = to.and_then(|t| body.get(from..t)) {
-                        let mut at = 0usize;
-                        while at < records.len() {
-                            let Some(rlen) = u64_at(records, at + 1) else {
-                                return Err("a record header runs past its chunk".to_string());
-                            };
-                            if rlen > (records.len() - at).saturating_sub(9) as u64 {
-                                return Err(format!("a record of {rlen} bytes runs past its chunk"));
-                            }
-                            at += 9 + rlen as usize;
-                        }
-                    } else if !cut {
-                        return Err("a chunk's records run past the chunk".to_string());
-                    }
-                }
+            match uncompressed_records(body) {
+                Some(Some(records)) => check_records(records)?,
+                Some(None) if !cut => return Err("a chunk's records run past the chunk".to_string()),
+                _ => {}
             }
         }
         if cut {
             return Ok(()); // the reader reports the cut
         }
         pos = end;
+    }
+    Ok(())
+}
+
+fn u64_at(b: &[u8], at: usize) -> Option<u64> {
+    b.get(at..at.checked_add(8)?).and_then(|x| x.try_into().ok()).map(u64::from_le_bytes)
+}
+
+fn u32_at(b: &[u8], at: usize) -> Option<u32> {
+    b.get(at..at.checked_add(4)?).and_then(|x| x.try_into().ok()).map(u32::from_le_bytes)
+}
+
+/// The records of a chunk's body when it is uncompressed: `None` for a compressed chunk (or one
+/// too short to say), `Some(None)` when its records run past the body.
+fn uncompressed_records(body: &[u8]) -> Option<Option<&[u8]>> {
+    // start time, end time, uncompressed size (8 each), crc (4), compression (string)
+    let compression_len = u32_at(body, 28)?;
+    let after = 32usize.saturating_add(compression_len as usize);
+    if !body.get(32..after)?.is_empty() {
+        return None;
+    }
+    let records_len = u64_at(body, after)?;
+    let from = after + 8;
+    let to = usize::try_from(records_len).ok().and_then(|l| from.checked_add(l));
+    Some(to.and_then(|t| body.get(from..t)))
+}
+
+/// Walks a chunk's records by their length prefixes; one that runs past the chunk is an error.
+fn check_records(records: &[u8]) -> Result<(), String> {
+    let mut at = 0usize;
+    while at < records.len() {
+        let Some(rlen) = u64_at(records, at + 1) else {
+            return Err("a record header runs past its chunk".to_string());
+        };
+        if rlen > (records.len() - at).saturating_sub(9) as u64 {
+            return Err(format!("a record of {rlen} bytes runs past its chunk"));
+        }
+        at += 9 + rlen as usize;
     }
     Ok(())
 }
