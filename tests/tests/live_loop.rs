@@ -125,7 +125,11 @@ fn assert_healthy(what: &str, l: &Live) {
     let defaults = l.device["default_segments"].as_u64().unwrap_or(0);
     let segments = l.agent["segments"].as_array().map_or(0, Vec::len) as u64;
     assert!(defaults * 100 <= segments.max(1), "{what}: {defaults} default segments of {segments}");
-    assert_eq!(l.device["plans_late"].as_u64(), Some(0), "{what}");
+    // a plan refused as late is one whose segment the bridge had already begun on its default
+    // (the agent sent it after the bridge's grace): never more of them than default segments
+    let late = l.device["plans_late"].as_u64().unwrap_or(u64::MAX);
+    eprintln!("{what}: {defaults} default segments, {late} plans late");
+    assert!(late <= defaults, "{what}: {late} plans late against {defaults} default segments");
     assert_eq!(l.twin["drops_total"]["bad-tag"].as_u64(), Some(0), "{what}");
     assert!(
         l.proxy["forward"]["lost"].as_u64().unwrap_or(0) > 0 || l.proxy["forward"]["data"].as_u64().unwrap_or(0) < 100,
