@@ -102,8 +102,12 @@ pub struct LatencyUs {
 }
 
 impl LatencyUs {
-    /// From a histogram of ns.
+    /// From a histogram of ns; all zero for an empty one (as its quantiles are), without the walk
+    /// over every bucket a quantile of an empty histogram takes.
     pub fn of(h: &hdrhistogram::Histogram<u64>) -> Self {
+        if h.is_empty() {
+            return Self::default();
+        }
         let us = |q: f64| h.value_at_quantile(q) as f64 / 1e3;
         Self { count: h.len(), p50: us(0.5), p99: us(0.99), p999: us(0.999), max: h.max() as f64 / 1e3 }
     }
@@ -567,4 +571,24 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
         ep.wait(Duration::from_nanos(1_000_000 - into_ms));
     }
     Ok(ep.summary((crate::device::link::now_ns() - start) as f64 / 1e9))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn latency_percentiles_of_an_empty_histogram_are_zero_and_of_a_filled_one_in_microseconds() {
+        let mut h = histogram();
+        let empty = LatencyUs::of(&h);
+        assert_eq!((empty.count, empty.p50, empty.p99, empty.p999, empty.max), (0, 0.0, 0.0, 0.0, 0.0));
+        assert_eq!(h.value_at_quantile(0.5), 0, "what the shortcut stands for");
+        for us in 1..=1000u64 {
+            let _ = h.record(us * 1000);
+        }
+        let l = LatencyUs::of(&h);
+        assert_eq!(l.count, 1000);
+        assert!((l.p50 - 500.0).abs() <= 1.0 && (l.p99 - 990.0).abs() <= 1.0, "{l:?}");
+        assert!((l.max - 1000.0).abs() <= 1.0, "{l:?}");
+    }
 }
