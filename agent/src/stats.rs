@@ -84,35 +84,57 @@ pub const MIN_FOR_P999: usize = 1000;
 /// Bootstrap replicates.
 pub const BOOTSTRAP_REPLICATES: usize = 1000;
 
-/// The pooled tail of `groups` (one group per session). With several groups the bootstrap
-/// resamples whole groups (sessions are the independent units; segments of one session are
-/// not); with one, it resamples values. Seeded: the same input and seed give the same interval.
-pub fn pooled_tail(groups: &[Vec<f64>], seed: u64) -> PooledTail {
-    use rand::{Rng, SeedableRng};
-    let groups: Vec<Vec<f64>> = groups
+/// Groups with their non-finite values dropped, and empty groups left out.
+fn finite_groups(groups: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    groups
         .iter()
         .map(|g| g.iter().copied().filter(|x| x.is_finite()).collect::<Vec<_>>())
         .filter(|g: &Vec<f64>| !g.is_empty())
-        .collect();
+        .collect()
+}
+
+/// Calls `each` with [`BOOTSTRAP_REPLICATES`] resamples of `groups` (finite, non-empty): with
+/// several groups whole groups are drawn (sessions are the independent units; segments of one
+/// session are not), with one, values. Seeded: the same groups and seed give the same resamples.
+fn resamples(groups: &[Vec<f64>], seed: u64, mut each: impl FnMut(&[f64])) {
+    use rand::{Rng, SeedableRng};
     let pooled: Vec<f64> = groups.iter().flatten().copied().collect();
+    if pooled.is_empty() {
+        return;
+    }
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut sample = Vec::with_capacity(pooled.len());
+    for _ in 0..BOOTSTRAP_REPLICATES {
+        sample.clear();
+        if groups.len() > 1 {
+            for _ in 0..groups.len() {
+                sample.extend_from_slice(&groups[rng.gen_range(0..groups.len())]);
+            }
+        } else {
+            sample.extend((0..pooled.len()).map(|_| pooled[rng.gen_range(0..pooled.len())]));
+        }
+        each(&sample);
+    }
+}
+
+fn bootstrap_name(groups: &[Vec<f64>]) -> &'static str {
+    if groups.len() > 1 {
+        "sessions resampled"
+    } else {
+        "values resampled"
+    }
+}
+
+/// The pooled tail of `groups` (one group per session), with intervals from [`resamples`].
+pub fn pooled_tail(groups: &[Vec<f64>], seed: u64) -> PooledTail {
+    let groups = finite_groups(groups);
+    let pooled: Vec<f64> = groups.iter().flatten().copied().collect();
     let mut reps99 = Vec::with_capacity(BOOTSTRAP_REPLICATES);
     let mut reps999 = Vec::with_capacity(BOOTSTRAP_REPLICATES);
-    let mut sample = Vec::with_capacity(pooled.len());
-    if !pooled.is_empty() {
-        for _ in 0..BOOTSTRAP_REPLICATES {
-            sample.clear();
-            if groups.len() > 1 {
-                for _ in 0..groups.len() {
-                    sample.extend_from_slice(&groups[rng.gen_range(0..groups.len())]);
-                }
-            } else {
-                sample.extend((0..pooled.len()).map(|_| pooled[rng.gen_range(0..pooled.len())]));
-            }
-            reps99.push(quantile(&sample, 0.99));
-            reps999.push(quantile(&sample, 0.999));
-        }
-    }
+    resamples(&groups, seed, |sample| {
+        reps99.push(quantile(sample, 0.99));
+        reps999.push(quantile(sample, 0.999));
+    });
     let estimate = |q: f64, reps: &[f64]| Estimate {
         value: quantile(&pooled, q),
         lo: quantile(reps, 0.025),
@@ -124,7 +146,88 @@ pub fn pooled_tail(groups: &[Vec<f64>], seed: u64) -> PooledTail {
         p99: estimate(0.99, &reps99),
         p999: (pooled.len() >= MIN_FOR_P999).then(|| estimate(0.999, &reps999)),
         max: pooled.iter().copied().fold(f64::NAN, f64::max),
-        bootstrap: if groups.len() > 1 { "sessions resampled" } else { "values resampled" },
+        bootstrap: bootstrap_name(&groups),
+    }
+}
+
+/// The complementary distribution of values pooled over sessions: P(value > x) at `x`, with the
+/// 95 % band of the same resamples as [`pooled_tail`]'s intervals (the same seed draws the same
+/// sessions), so a figure of it and the table's p99.9 agree.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PooledCcdf {
+    /// Values pooled.
+    pub count: usize,
+    /// Where the distribution is given, from the smallest positive value to the largest (see
+    /// `ccdf_grid`).
+    pub x: Vec<f64>,
+    /// P(value > x) of the pooled values.
+    pub p: Vec<f64>,
+    /// 2.5th percentile of the resamples' P(value > x).
+    pub lo: Vec<f64>,
+    /// 97.5th percentile of the resamples' P(value > x).
+    pub hi: Vec<f64>,
+    /// How the band was drawn.
+    pub bootstrap: &'static str,
+}
+
+/// Points of [`PooledCcdf`]'s grid, at most.
+pub const CCDF_POINTS: usize = 64;
+
+/// The share of `sorted` (ascending) above `x`.
+fn share_above(sorted: &[f64], x: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    (sorted.len() - sorted.partition_point(|v| *v <= x)) as f64 / sorted.len() as f64
+}
+
+/// Where a CCDF of `sorted` (ascending; its positive values from `lo` to `hi`) is given: half the
+/// points log-spaced in x, half at the values where P falls through a log grid from 1 to
+/// 1/count, so that a light tail, which drops steeply over a small range of x, is resolved too.
+fn ccdf_grid(sorted: &[f64], lo: Option<f64>, hi: Option<f64>) -> Vec<f64> {
+    let (Some(a), Some(b)) = (lo, hi) else { return Vec::new() };
+    if b <= a {
+        return vec![a];
+    }
+    let half = CCDF_POINTS / 2;
+    let (la, lb) = (a.ln(), b.ln());
+    let mut x: Vec<f64> = (1..half - 1).map(|i| (la + (lb - la) * i as f64 / (half - 1) as f64).exp()).collect();
+    let n = sorted.len() as f64;
+    x.extend(
+        (0..half).map(|i| quantile(sorted, 1.0 - n.powf(-(i as f64) / (half - 1) as f64))).filter(|v| *v > a && *v < b),
+    );
+    x.push(a); // the ends exactly, not through ln and exp
+    x.push(b);
+    x.sort_by(f64::total_cmp);
+    x.dedup();
+    x
+}
+
+/// [`PooledCcdf`] of `groups` (one group per session) at up to [`CCDF_POINTS`] values.
+pub fn pooled_ccdf(groups: &[Vec<f64>], seed: u64) -> PooledCcdf {
+    let groups = finite_groups(groups);
+    let mut pooled: Vec<f64> = groups.iter().flatten().copied().collect();
+    pooled.sort_by(f64::total_cmp);
+    let lo_x = pooled.iter().copied().find(|v| *v > 0.0);
+    let hi_x = pooled.last().copied().filter(|v| *v > 0.0);
+    let x = ccdf_grid(&pooled, lo_x, hi_x);
+    let mut reps: Vec<Vec<f64>> = vec![Vec::with_capacity(BOOTSTRAP_REPLICATES); x.len()];
+    let mut sorted = Vec::with_capacity(pooled.len());
+    resamples(&groups, seed, |sample| {
+        sorted.clear();
+        sorted.extend_from_slice(sample);
+        sorted.sort_by(f64::total_cmp);
+        for (r, xi) in reps.iter_mut().zip(&x) {
+            r.push(share_above(&sorted, *xi));
+        }
+    });
+    PooledCcdf {
+        count: pooled.len(),
+        p: x.iter().map(|xi| share_above(&pooled, *xi)).collect(),
+        lo: reps.iter().map(|r| quantile(r, 0.025)).collect(),
+        hi: reps.iter().map(|r| quantile(r, 0.975)).collect(),
+        x,
+        bootstrap: bootstrap_name(&groups),
     }
 }
 
@@ -165,5 +268,45 @@ mod tests {
         // 150 values: no p99.9
         assert!(pooled_tail(&groups[..1], 7).p999.is_none());
         assert_eq!(quantile(&[3.0, f64::NAN, 1.0, 2.0], 0.5), 2.0);
+    }
+
+    #[test]
+    fn the_pooled_ccdf_falls_from_near_one_to_its_top_value_and_its_band_holds_it() {
+        let mut groups: Vec<Vec<f64>> =
+            (0..10).map(|g| (0..150).map(|i| (i * 10 + g + 1) as f64 / 1500.0).collect()).collect();
+        groups[3][7] = 50.0;
+        let c = pooled_ccdf(&groups, 7);
+        let last = c.x.len() - 1;
+        assert_eq!((c.count, c.bootstrap), (1500, "sessions resampled"));
+        assert!(c.x.len() > CCDF_POINTS / 2 && c.x.len() <= CCDF_POINTS, "{} points", c.x.len());
+        assert_eq!((c.x[0], c.x[last]), (1.0 / 1500.0, 50.0));
+        assert!(c.x.windows(2).all(|w| w[0] < w[1]), "ascending");
+        assert!((c.p[0] - 1499.0 / 1500.0).abs() < 1e-12, "all but the smallest value lie above it");
+        assert_eq!(c.p[last], 0.0, "nothing above the largest");
+        assert!(c.p.windows(2).all(|w| w[1] <= w[0]), "falls");
+        // the tail is resolved: points where P is between 1 % and 0.1 %, though the values there
+        // span less than 1 % of the log range of x
+        assert!(c.p.iter().filter(|p| (0.001..0.01).contains(*p)).count() >= 3, "{:?}", c.p);
+        for i in 0..=last {
+            assert!(c.lo[i] <= c.p[i] && c.p[i] <= c.hi[i], "band at {}: {} {} {}", c.x[i], c.lo[i], c.p[i], c.hi[i]);
+        }
+        // just below the spike only its session lies above: drawn in some resamples, not others
+        let i = last - 1;
+        assert!(c.x[i] >= 1.0 && c.p[i] == 1.0 / 1500.0 && c.lo[i] == 0.0 && c.hi[i] > 0.0, "{:?}", (c.lo[i], c.hi[i]));
+        // the same resamples as the tail's: where the p99 interval lies, P(e > x) crosses 1 %
+        let t = pooled_tail(&groups, 7);
+        let at = |x: f64| {
+            share_above(
+                &{
+                    let mut v: Vec<f64> = groups.concat();
+                    v.sort_by(f64::total_cmp);
+                    v
+                },
+                x,
+            )
+        };
+        assert!(at(t.p99.value) <= 0.01 && at(t.p99.value - 1e-9) > 0.01);
+        assert_eq!(pooled_ccdf(&groups, 7), c, "seeded");
+        assert!(pooled_ccdf(&[], 7).x.is_empty());
     }
 }

@@ -544,8 +544,10 @@ fn pooled_tails(rows: &[agent::eval::Row]) -> Vec<serde_json::Value> {
             }
             let groups: Vec<Vec<f64>> = sessions.into_iter().map(|(_, w)| w).collect();
             let tail = agent::stats::pooled_tail(&groups, 1);
+            let ccdf = agent::stats::pooled_ccdf(&groups, 1);
             serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "split": split, "motion": motion,
-                "unit": "error over 100 ms windows", "tail_deg2": tail, "sessions_without_windows": missing })
+                "unit": "error over 100 ms windows", "tail_deg2": tail, "ccdf_deg2": ccdf,
+                "sessions_without_windows": missing })
         })
         .collect()
 }

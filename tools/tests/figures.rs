@@ -74,12 +74,15 @@ fn every_figure_is_written_as_svg_and_png() {
     let predictors = runs.join("predictors.json");
     let curve = r#"{"rows":[{"session":"s","spacing_ms":35,"predictor":"hold","mse_deg2_by_horizon_ms":[[10,0.01],[100,1.0]]}]}"#;
     std::fs::write(&predictors, curve).expect("predictors");
+    let held_out = runs.join("held-out.json");
+    write_held_out(&held_out);
     let out = scratch("out");
     let written = render_all(&Inputs {
-        runs: runs.clone(),
+        runs: Some(runs.clone()),
         ablations: Some(ablations),
         tradeoff: vec![runs.clone(), lossy],
         predictors: Some(predictors),
+        held_out: vec![held_out],
         font: FONT.into(),
         smooth: 5,
         out: out.clone(),
@@ -87,7 +90,16 @@ fn every_figure_is_written_as_svg_and_png() {
     .expect("figures render");
     let names: Vec<String> =
         written.iter().map(|p| p.file_name().expect("name").to_string_lossy().into_owned()).collect();
-    for fig in ["training-curves", "action-trace", "fixed-policies", "ccdf", "tradeoff", "ablations", "predictors"] {
+    for fig in [
+        "training-curves",
+        "action-trace",
+        "fixed-policies",
+        "ccdf",
+        "tradeoff",
+        "ablations",
+        "predictors",
+        "ccdf-held-out",
+    ] {
         for ext in ["svg", "png"] {
             assert!(names.contains(&format!("{fig}.{ext}")), "{fig}.{ext} missing from {names:?}");
         }
@@ -101,16 +113,55 @@ fn every_figure_is_written_as_svg_and_png() {
     assert!(training.contains("episode") && training.contains("bound 1/8 x baseline (2 seeds)"));
     let ablation = std::fs::read_to_string(out.join("ablations.svg")).expect("svg");
     assert!(ablation.contains("DDPG-Lag") && ablation.contains("without state reduction"));
+    // one panel per bound, the learner beside the static sender, each with its windows counted;
+    // the Baseline's row and the training split are not drawn, nor a motion no row has
+    let ccdf = std::fs::read_to_string(out.join("ccdf-held-out.svg")).expect("svg");
+    assert!(ccdf.contains("bound 1/16 x Baseline") && ccdf.contains("bound 1/8 x Baseline"), "panels");
+    assert!(ccdf.contains("deadband (1500 windows)") && ccdf.contains("learned event-triggered (1500 windows)"));
+    assert_eq!(ccdf.matches(" x Baseline").count(), 2, "no panel for the Baseline's own row");
+    assert!(!ccdf.contains("(150 windows)"), "only held-out rows");
+    assert!(!names.iter().any(|n| n.starts_with("ccdf-held-out-2x")), "no 2x rows, no 2x figure");
+}
+
+/// A `pooled_tails` list as `agent eval --json` writes it, from agent's own statistics: two
+/// policies at two bounds on 10 held-out sessions, and a training row of one session.
+fn write_held_out(path: &Path) {
+    let session =
+        |g: usize, scale: f64| -> Vec<f64> { (0..150).map(|i| scale * (1 + i * 10 + g) as f64 / 1500.0).collect() };
+    let mut tails = Vec::new();
+    for ratio in [0.0625, 0.125] {
+        for (policy, scale) in [("deadband", 0.1), ("event-triggered", 0.2)] {
+            let groups: Vec<Vec<f64>> = (0..10).map(|g| session(g, scale * ratio)).collect();
+            tails.push(serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "split": "held-out",
+                "motion": "star", "ccdf_deg2": agent::stats::pooled_ccdf(&groups, 1) }));
+        }
+        tails.push(serde_json::json!({ "policy": "deadband", "constraint_ratio": ratio, "split": "train",
+            "motion": "training", "ccdf_deg2": agent::stats::pooled_ccdf(&[session(0, 1.0)], 1) }));
+    }
+    tails.push(serde_json::json!({ "policy": "baseline", "constraint_ratio": 1.0, "split": "held-out",
+        "motion": "star", "ccdf_deg2": agent::stats::pooled_ccdf(&[session(0, 1.0)], 1) }));
+    std::fs::write(path, serde_json::json!({ "rows": [], "pooled_tails": tails }).to_string()).expect("held-out");
+}
+
+#[test]
+fn a_held_out_file_written_before_its_distributions_is_a_clear_error() {
+    let dir = scratch("old-held-out");
+    let path = dir.join("old.json");
+    let old = r#"{"rows":[],"pooled_tails":[{"policy":"deadband","constraint_ratio":0.125,"split":"held-out","motion":"star"}]}"#;
+    std::fs::write(&path, old).expect("old");
+    let err = tools::figures::held_out::pooled_ccdfs(&[path]).expect_err("no distributions");
+    assert!(format!("{err:#}").contains("re-run"), "{err:#}");
 }
 
 #[test]
 fn a_missing_font_is_a_clear_error() {
     let out = scratch("nofont");
     let err = render_all(&Inputs {
-        runs: out.clone(),
+        runs: Some(out.clone()),
         ablations: None,
         tradeoff: Vec::new(),
         predictors: None,
+        held_out: Vec::new(),
         font: out.join("no-such-font.ttf"),
         smooth: 1,
         out: out.join("figs"),

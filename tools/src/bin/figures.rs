@@ -9,8 +9,8 @@ use std::path::PathBuf;
 #[command(name = "figures", version, about)]
 struct Cli {
     /// The main evaluation's --out-dir (KC-TD3 runs and per-session tables).
-    #[arg(long, default_value = "out/full")]
-    runs: PathBuf,
+    #[arg(long)]
+    runs: Option<PathBuf>,
     /// The ablations' --out-dir.
     #[arg(long)]
     ablations: Option<PathBuf>,
@@ -20,6 +20,10 @@ struct Cli {
     /// The predictor comparison of `agent train-predictor --json`.
     #[arg(long)]
     predictors: Option<PathBuf>,
+    /// A JSON file of `agent eval --json` with held-out rows, for the pooled CCDF with its bands
+    /// (repeat; where files share a row, the first file's is drawn).
+    #[arg(long)]
+    held_out: Vec<PathBuf>,
     /// TrueType font for labels.
     #[arg(long, default_value = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")]
     font: PathBuf,
@@ -38,6 +42,7 @@ fn main() -> anyhow::Result<()> {
         ablations: c.ablations,
         tradeoff: c.tradeoff,
         predictors: c.predictors,
+        held_out: c.held_out,
         font: c.font,
         smooth: c.smooth.max(1),
         out: c.out,

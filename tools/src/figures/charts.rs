@@ -20,7 +20,7 @@ pub const COLOURS: [RGBColor; 7] = [
     RGBColor(0, 0, 0),
 ];
 
-const FONT: &str = "sans-serif";
+pub(super) const FONT: &str = "sans-serif";
 
 /// A named series of (x, mean, std).
 #[derive(Debug, Clone)]
@@ -192,7 +192,7 @@ pub fn ratio_label(r: f64) -> String {
 }
 
 /// The legend box every chart uses.
-fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+pub(super) fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
     chart: &mut ChartContext<'a, DB, CT>,
     at: SeriesLabelPosition,
     font_size: u32,
@@ -207,7 +207,7 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
 }
 
 /// A legend key: a short thick line in `c`.
-fn line_key(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+pub(super) fn line_key(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
     move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
 }
 
@@ -223,9 +223,10 @@ macro_rules! dashed_key {
         }
     }};
 }
+pub(super) use dashed_key;
 
 /// A log-axis label: 1e-3, 0.02, 0.5, 3.
-fn sci(v: f64) -> String {
+pub(super) fn sci(v: f64) -> String {
     if v == 0.0 || (0.01..100.0).contains(&v.abs()) {
         let s = format!("{v:.2}");
         s.trim_end_matches('0').trim_end_matches('.').to_string()

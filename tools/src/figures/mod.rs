@@ -3,6 +3,7 @@
 
 pub mod charts;
 pub mod data;
+pub mod held_out;
 
 use anyhow::Context;
 use plotters::prelude::*;
@@ -11,14 +12,17 @@ use std::path::{Path, PathBuf};
 /// Where the inputs are and where the figures go.
 #[derive(Debug, Clone)]
 pub struct Inputs {
-    /// Runs and tables of the main evaluation (KC-TD3 at both constraints over the seeds).
-    pub runs: PathBuf,
+    /// Runs and tables of the main evaluation (KC-TD3 at both constraints over the seeds; absent:
+    /// none of the figures drawn from them).
+    pub runs: Option<PathBuf>,
     /// Runs of the ablations (absent: no ablation figure).
     pub ablations: Option<PathBuf>,
     /// Folders with the tables of the trade-off figure, one per loss setting.
     pub tradeoff: Vec<PathBuf>,
     /// The predictor comparison (absent: no predictor figure).
     pub predictors: Option<PathBuf>,
+    /// JSON files of `agent eval --json` with held-out rows (none: no held-out CCDF figure).
+    pub held_out: Vec<PathBuf>,
     /// A TrueType font for the labels.
     pub font: PathBuf,
     /// Episodes in the moving average of the training curves.
@@ -61,7 +65,10 @@ pub fn render_all(inp: &Inputs) -> anyhow::Result<Vec<PathBuf>> {
     std::fs::create_dir_all(&inp.out).with_context(|| format!("cannot create {}", inp.out.display()))?;
     let out = &inp.out;
     let mut written = Vec::new();
-    let runs = data::runs(&inp.runs)?;
+    let runs = match &inp.runs {
+        Some(dir) => data::runs(dir)?,
+        None => Vec::new(),
+    };
     let main: Vec<data::Run> = runs.iter().filter(|r| r.variant == "kc-td3").cloned().collect();
     if !main.is_empty() {
         render!(out, written, "training-curves", (900, 1000), |root| charts::training_curves(&root, &main, inp.smooth));
@@ -77,7 +84,10 @@ pub fn render_all(inp: &Inputs) -> anyhow::Result<Vec<PathBuf>> {
             &root, &traces
         ));
     }
-    let tables = data::tables(&inp.runs)?;
+    let tables = match &inp.runs {
+        Some(dir) => data::tables(dir)?,
+        None => Vec::new(),
+    };
     if let Some(t) = tables.first() {
         let mut ratios: Vec<f64> = t.segment_errors.iter().map(|s| s.constraint_ratio).filter(|r| *r < 1.0).collect();
         ratios.sort_by(f64::total_cmp);
@@ -136,6 +146,14 @@ pub fn render_all(inp: &Inputs) -> anyhow::Result<Vec<PathBuf>> {
         let ab = data::runs(dir)?;
         if !ab.is_empty() {
             render!(out, written, "ablations", (900, 760), |root| charts::ablations(&root, &ab, inp.smooth));
+        }
+    }
+    if !inp.held_out.is_empty() {
+        let pooled = held_out::pooled_ccdfs(&inp.held_out)?;
+        for (name, motion) in [("ccdf-held-out", "star"), ("ccdf-held-out-2x", "star at 2x speed")] {
+            if pooled.iter().any(|p| p.split == "held-out" && p.motion == motion) {
+                render!(out, written, name, (1500, 520), |root| held_out::held_out_ccdf(&root, &pooled, motion));
+            }
         }
     }
     if let Some(p) = &inp.predictors {
