@@ -576,6 +576,88 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::crypto::{Direction, SessionKeys};
+    use crate::wire::{FeedbackMode, Hello, Probe, Sample};
+
+    fn settings() -> TwinSettings {
+        TwinSettings {
+            listen: ([127, 0, 0, 1], 0).into(),
+            twin: TwinConfig::default(),
+            viewers: Vec::new(),
+            pose_period: Duration::from_millis(10),
+            max_sessions: 4,
+            session_timeout: Duration::from_millis(500),
+            duration: None,
+            arrivals_prefix: None,
+            http: None,
+        }
+    }
+
+    /// A session opened with the key, as a device opens it: its keys and the device's socket.
+    fn open_session<P: Predictor, F: Fn() -> P>(
+        ep: &mut TwinEndpoint<P, F>,
+        psk: &Psk,
+        now: u64,
+    ) -> (SessionKeys, UdpSocket) {
+        let device = UdpSocket::bind("127.0.0.1:0").expect("device socket");
+        device.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
+        let nonce = [3u8; 32];
+        let hello = Body::Hello(Hello {
+            device_nonce: nonce,
+            device_time_ns: now,
+            feedback: FeedbackMode::Report,
+            redundancy: 1,
+        });
+        let d = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: 0x5eed, seq: 0 }, &hello.encode());
+        ep.on_datagram(&d, device.local_addr().expect("addr"), now);
+        let mut buf = [0u8; 2048];
+        let n = device.recv(&mut buf).expect("the twin answers the Hello");
+        let plain = psk.handshake().open(&buf[..n]).expect("a HelloAck under the key");
+        let Ok(Body::HelloAck(a)) = Body::decode(MsgType::HelloAck, &plain) else { panic!("a HelloAck") };
+        (psk.session(0x5eed, &nonce, &a.twin_nonce), device)
+    }
+
+    /// The twin_endpoint fuzz target's find (2026-12-18, in 15 s from its seeds): a probe from a
+    /// device with the key whose clock offset is near i64's limit overflowed the twin's slot
+    /// clock (`now - offset`) on its next tick. Every device-clock difference now saturates, and a
+    /// sample the offset makes older than D_max is dropped as stale and counted.
+    #[test]
+    fn regression_a_probe_with_a_wild_clock_offset_is_ridden_out_not_a_panic() {
+        let psk = Psk::from_bytes([7; 32]);
+        let mut ep =
+            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
+                .expect("bind");
+        let mut now: u64 = 1_000_000_000;
+        let (keys, device) = open_session(&mut ep, &psk, now);
+        let from = device.local_addr().expect("addr");
+        let mut log = |_: &str| {};
+        let mut seq = 0;
+        let mut send = |ep: &mut TwinEndpoint<_, _>, body: Body, now: u64| {
+            seq += 1;
+            let d = keys.seal(
+                Direction::DeviceToTwin,
+                &Header { kind: body.kind(), session_id: 0x5eed, seq },
+                &body.encode(),
+            );
+            ep.on_datagram(&d, from, now);
+        };
+        for offset_ns in [i64::MIN, i64::MAX, -1] {
+            let probe =
+                Probe { probe_id: 1, t1_ns: now, offset_ns, slot_ref: 5, stamp_ref_ns: u64::MAX, d_max_us: 50_000 };
+            send(&mut ep, Body::Probe(probe), now);
+            now += 10_000_000;
+            ep.tick(now, &mut log);
+            let sample =
+                Sample { slot: 40, stamp_ns: 1, segment_id: 0, w: 50, n: 2, index: 0, d_max_us: 50_000, q: [0.1; 7] };
+            send(&mut ep, Body::Sample(sample), now);
+            ep.tick(now + 1_000_000, &mut log);
+        }
+        let sum = ep.summary(1.0);
+        assert_eq!(sum.sessions_opened, 1);
+        // the offset is the device's word: i64::MIN puts the sample 2^63 ns in the past (stale),
+        // i64::MAX in the future (taken), -1 one second in the past (stale at a D_max of 50 ms)
+        assert_eq!(sum.drops_total.get(DropReason::Stale), 2, "{:?}", sum.drops_total);
+    }
 
     #[test]
     fn latency_percentiles_of_an_empty_histogram_are_zero_and_of_a_filled_one_in_microseconds() {

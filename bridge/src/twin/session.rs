@@ -188,14 +188,13 @@ impl<P: Predictor> TwinSession<P> {
     /// The device's slot at twin time `now_ns`, once known.
     pub fn slot_now(&self, now_ns: u64) -> Option<u64> {
         let (slot, stamp) = self.slot_ref?;
-        let device_now = now_ns as i64 - self.offset_ns;
-        let ahead = (device_now - stamp as i64).max(0) as u64 / 1_000_000;
-        Some(slot + ahead)
+        let ahead = device_ns_since(now_ns, self.offset_ns, stamp).max(0) as u64 / 1_000_000;
+        Some(slot.saturating_add(ahead))
     }
 
     /// Every close effective before this slot has been reported (the slot after the last shown).
     fn as_of(&self) -> u64 {
-        self.frontier.map_or(0, |f| f + 1)
+        self.frontier.map_or(0, |f| f.saturating_add(1))
     }
 
     /// A datagram of this session (header already parsed, address matched).
@@ -266,7 +265,7 @@ impl<P: Predictor> TwinSession<P> {
 
     fn on_sample(&mut self, s: &Sample, now_ns: u64) -> Result<(), DropReason> {
         self.d_max_us = u64::from(s.d_max_us);
-        let age_ns = now_ns as i64 - self.offset_ns - s.stamp_ns as i64;
+        let age_ns = device_ns_since(now_ns, self.offset_ns, s.stamp_ns);
         if age_ns > self.d_max_us as i64 * 1000 {
             return Err(DropReason::Stale);
         }
@@ -281,7 +280,7 @@ impl<P: Predictor> TwinSession<P> {
         let offset = u64::from(s.w / s.n) * u64::from(s.index);
         let meta = SampleMeta {
             segment_id: u64::from(s.segment_id),
-            first_slot: s.slot - offset,
+            first_slot: s.slot.checked_sub(offset).ok_or(DropReason::Malformed)?,
             plan,
             index: u32::from(s.index),
         };
@@ -290,15 +289,15 @@ impl<P: Predictor> TwinSession<P> {
             SampleVerdict::Accepted => {
                 self.counters.samples_accepted += 1;
                 self.last_accepted_stamp_ns = Some(s.stamp_ns);
-                let now = crate::device::link::now_ns() as i64;
-                let _ = self.sample_age.record((now - self.offset_ns - s.stamp_ns as i64).max(1) as u64);
-                let _ = self.sample_age_one_clock.record((now - s.stamp_ns as i64).max(1) as u64);
+                let now = crate::device::link::now_ns();
+                let _ = self.sample_age.record(device_ns_since(now, self.offset_ns, s.stamp_ns).max(1) as u64);
+                let _ = self.sample_age_one_clock.record(device_ns_since(now, 0, s.stamp_ns).max(1) as u64);
                 if let Some(a) = self.arrivals.as_mut().filter(|a| a.len() < 65_536) {
                     a.push(rt_core::link::SampleArrival {
                         session_id: self.id,
                         slot: s.slot,
                         stamp_ns: s.stamp_ns,
-                        accepted_ns: now as u64,
+                        accepted_ns: now,
                         offset_ns: self.offset_ns,
                         segment_id: u64::from(s.segment_id),
                         index: u32::from(s.index),
@@ -360,8 +359,8 @@ impl<P: Predictor> TwinSession<P> {
         // a slot is shown once it is over, so a sample that arrives in slot s shows from s on, as
         // in the offline environment; a close never changes a slot already shown
         let show_slot = now_slot.saturating_sub(1);
-        let floor = self.frontier.map_or(0, |f| f + 1);
-        let as_of = self.frontier.map_or(show_slot, |f| f.max(show_slot)) + 1;
+        let floor = self.frontier.map_or(0, |f| f.saturating_add(1));
+        let as_of = self.frontier.map_or(show_slot, |f| f.max(show_slot)).saturating_add(1);
         let mut closes = Vec::new();
         if let Some(asm) = self.assembler.as_mut() {
             while let Some(c) = asm.due(now_slot, floor) {
@@ -398,7 +397,7 @@ impl<P: Predictor> TwinSession<P> {
                 applied.push((c.segment, c.effective_slot, p));
             }
         });
-        let as_of = show_slot + 1;
+        let as_of = show_slot.saturating_add(1);
         for (segment, effective, p) in applied {
             self.send_feedback(segment.index, as_of, out);
             outcome.feedback_sent += 1;
@@ -466,6 +465,15 @@ impl<P: Predictor> TwinSession<P> {
 }
 
 /// Reports packed into feedback datagrams (the last chunk holds the newest).
+/// Nanoseconds of the device's clock from `stamp_ns` to twin time `now_ns`, the twin's clock
+/// being `offset_ns` ahead of the device's, saturated at i64's range: the offset and the stamps
+/// are the device's word, and a device with the key and a wild clock must not overflow the
+/// twin's arithmetic.
+fn device_ns_since(now_ns: u64, offset_ns: i64, stamp_ns: u64) -> i64 {
+    let d = i128::from(now_ns) - i128::from(offset_ns) - i128::from(stamp_ns);
+    d.clamp(i128::from(i64::MIN), i128::from(i64::MAX)) as i64
+}
+
 fn pack(reports: &[Report]) -> Vec<Vec<Report>> {
     let budget = MAX_DATAGRAM - HEADER_LEN - TAG_LEN - 9;
     let mut out: Vec<Vec<Report>> = Vec::new();
