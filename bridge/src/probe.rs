@@ -25,13 +25,26 @@ pub struct ProbeTimes {
 impl ProbeTimes {
     /// Round trip without the twin's own time, ns.
     pub fn rtt_ns(&self) -> i64 {
-        (self.t4 as i64 - self.t1 as i64) - (self.t3 as i64 - self.t2 as i64)
+        let [t1, t2, t3, t4] = self.wide();
+        saturated((t4 - t1) - (t3 - t2))
     }
 
     /// Twin clock minus device clock, ns, if both ways took as long.
     pub fn offset_ns(&self) -> i64 {
-        ((self.t2 as i64 - self.t1 as i64) + (self.t3 as i64 - self.t4 as i64)) / 2
+        let [t1, t2, t3, t4] = self.wide();
+        saturated(((t2 - t1) + (t3 - t4)) / 2)
     }
+
+    /// The four times in i128, where no difference of u64s overflows: t2 and t3 are the twin's
+    /// word, and a twin with a wild clock must not overflow the device's arithmetic.
+    fn wide(&self) -> [i128; 4] {
+        [self.t1, self.t2, self.t3, self.t4].map(i128::from)
+    }
+}
+
+/// `v` held to i64's range.
+fn saturated(v: i128) -> i64 {
+    v.clamp(i128::from(i64::MIN), i128::from(i64::MAX)) as i64
 }
 
 /// What the probes say about the path.
@@ -133,14 +146,14 @@ impl PathEstimator {
         let mut v: Vec<&ProbeTimes> = self.answered.iter().collect();
         v.sort_by_key(|p| p.rtt_ns());
         let k = (v.len() / 4).max(1);
-        Some(v[..k].iter().map(|p| p.offset_ns()).sum::<i64>() / k as i64)
+        Some(saturated(v[..k].iter().map(|p| i128::from(p.offset_ns())).sum::<i128>() / k as i128))
     }
 
     /// Drift of the offset since the first estimate, ppm.
     pub fn drift_ppm(&self) -> f64 {
         match (self.first_offset, self.offset_ns(), self.answered.back()) {
-            (Some((t0, o0)), Some(o), Some(last)) if last.t4 > t0 + 1_000_000_000 => {
-                (o - o0) as f64 / (last.t4 - t0) as f64 * 1e6
+            (Some((t0, o0)), Some(o), Some(last)) if last.t4 > t0.saturating_add(1_000_000_000) => {
+                (i128::from(o) - i128::from(o0)) as f64 / (last.t4 - t0) as f64 * 1e6
             }
             _ => 0.0,
         }
@@ -150,8 +163,11 @@ impl PathEstimator {
     pub fn estimate(&self, pct: f64) -> Option<PathEstimate> {
         let offset = self.offset_ns()?;
         let mut rtt: Vec<f64> = self.answered.iter().map(|p| p.rtt_ns() as f64 / 1e3).collect();
-        let mut fwd: Vec<f64> =
-            self.answered.iter().map(|p| (p.t2 as i64 - p.t1 as i64 - offset) as f64 / 1e3).collect();
+        let mut fwd: Vec<f64> = self
+            .answered
+            .iter()
+            .map(|p| (i128::from(p.t2) - i128::from(p.t1) - i128::from(offset)) as f64 / 1e3)
+            .collect();
         rtt.sort_by(f64::total_cmp);
         fwd.sort_by(f64::total_cmp);
         let answered = self.sent.iter().filter(|a| **a).count() as u64;
@@ -214,6 +230,29 @@ mod tests {
         assert_eq!(est.loss, 0.0);
         let d = d_max_us(&est, 2.0);
         assert!(d >= est.one_way_pct_us as u64 + 2_000 && d.is_multiple_of(1000), "{d}");
+    }
+
+    /// The class of the twin_endpoint fuzz find of 2026-12-18 on the device's side: a twin with
+    /// the key and a wild clock answers with t2 and t3 near the ends of u64. The device's
+    /// estimates saturate (they wrapped through `as i64` before, and overflowed where a
+    /// difference crossed i64's range), and an answer whose round trip is negative is left out.
+    #[test]
+    fn answers_from_a_twin_with_a_wild_clock_saturate_not_overflow() {
+        let mut e = PathEstimator::new(64);
+        for (i, (t2, t3)) in
+            [(u64::MAX, u64::MAX), (0, u64::MAX), (u64::MAX - 5, 0), (1 << 63, (1 << 63) + 1)].into_iter().enumerate()
+        {
+            let t1 = 1_000_000 * (i as u64 + 1);
+            e.sent(i as u32, t1);
+            let answer = e.answered(i as u32, t1, t2, t3, t1 + 100_000);
+            if let Some(p) = answer {
+                assert!(p.rtt_ns() >= 0, "kept only with a round trip of 0 or more: {p:?}");
+            }
+        }
+        assert_eq!(e.count(), 3, "the answer with t3 - t2 near 2^64 has a negative round trip and is left out");
+        let est = e.estimate(99.0).expect("an estimate from the answers kept");
+        assert!(est.clock_offset_ns > 0, "the twin's clock is far ahead: {}", est.clock_offset_ns);
+        assert!(est.one_way_pct_us.is_finite() && e.drift_ppm().is_finite());
     }
 
     #[test]
