@@ -576,7 +576,8 @@ mod tests {
 
     /// The fuzzers' seeds of the wire (`fuzz/seeds/`): one real body of every type, as the
     /// `wire_datagram` target reads them (type byte, then the body), and a session of samples
-    /// as the `twin_endpoint` target reads them. `TWINSYNC_WRITE_FUZZ_SEEDS=1` writes them; without
+    /// as the `twin_endpoint` target reads them, and a twin's as `device_link` reads them.
+    /// `TWINSYNC_WRITE_FUZZ_SEEDS=1` writes them; without
     /// it, the committed seeds must still be these messages.
     #[test]
     fn the_fuzz_seeds_are_real_messages() {
@@ -603,6 +604,19 @@ mod tests {
             records.extend(e);
         }
         seeds.push(("twin_endpoint/segment".into(), records));
+        // what a twin sends a device, as the `device_link` target reads it (a u16 length: a
+        // prediction chunk is longer than 255 bytes): a probe answer, reports, a prediction
+        // chunk and a close
+        let mut records = Vec::new();
+        for b in examples().into_iter().filter(|b| {
+            matches!(b.kind(), MsgType::ProbeReply | MsgType::Feedback | MsgType::Prediction | MsgType::Close)
+        }) {
+            let e = b.encode();
+            records.push(b.kind() as u8);
+            records.extend((e.len() as u16).to_le_bytes());
+            records.extend(e);
+        }
+        seeds.push(("device_link/twin-session".into(), records));
         for (name, bytes) in seeds {
             crate::fuzz_seeds::check(&name, &bytes);
         }
