@@ -88,6 +88,12 @@ pub struct EvalArgs {
     /// twice as fast); repeat or comma-separate for several.
     #[arg(long, value_delimiter = ',', default_values_t = [1.0])]
     pub held_out_speed: Vec<f64>,
+    /// Also score every tuned or trained policy on this recording (a trajectory CSV, as
+    /// --trajectory reads it; `PATH@SCALE` plays it SCALE times slower), its noise and channel
+    /// seeded by --held-out-first-seed; rows with `"split": "held-out"` and `"motion":
+    /// "recording NAME"`. Repeat for several.
+    #[arg(long)]
+    pub held_out_trajectory: Vec<String>,
     /// Track one joint (1-7) as the paper did (it tracked joint 1): every average over joints
     /// is then that joint's, so ratios set beside the paper's Table II directly.
     #[arg(long)]
@@ -378,6 +384,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         held_out_seeds,
         held_out_first_seed,
         held_out_speed,
+        held_out_trajectory,
         joint,
     } = a;
     anyhow::ensure!(joint.is_none_or(|j| (1..=7).contains(&j)), "--joint must be within 1..=7");
@@ -407,6 +414,21 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             }
             held_out.push((seed, t, motion));
         }
+    }
+    for spec in &held_out_trajectory {
+        let (path, scale) = match spec.rsplit_once('@') {
+            Some((p, s)) => (
+                p,
+                s.parse::<f64>().ok().filter(|s| *s > 0.0 && s.is_finite()).ok_or_else(|| {
+                    anyhow::anyhow!("--held-out-trajectory {spec}: the time scale after @ must be a positive number")
+                })?,
+            ),
+            None => (spec.as_str(), 1.0),
+        };
+        let path = std::path::Path::new(path);
+        let t = only(agent::trajectory::from_csv(path, None, scale, held_out_first_seed)?);
+        let stem = path.file_stem().map_or_else(|| spec.clone(), |s| s.to_string_lossy().into_owned());
+        held_out.push((held_out_first_seed, t, format!("recording {stem}")));
     }
     let onnx_model = match predictor {
         PredictorKind::Mlp => Some(agent::codesign::onnx_predictor::OnnxPredictor::load(&model)?),

@@ -178,6 +178,7 @@ fn tuned_policies_are_also_scored_on_sessions_they_never_saw() {
     let o = Command::new(env!("CARGO_BIN_EXE_agent"))
         .args(["eval", "--duration-s", "3", "--w-step", "25", "--constraint-ratio", "0.125"])
         .args(["--held-out-seeds", "1", "--held-out-first-seed", "500", "--held-out-speed", "1,2"])
+        .args(["--held-out-trajectory", &format!("{}/../testdata/schunk-run1.csv", env!("CARGO_MANIFEST_DIR"))])
         .args(["--json", out.to_str().expect("utf8")])
         .output()
         .expect("agent runs");
@@ -191,7 +192,7 @@ fn tuned_policies_are_also_scored_on_sessions_they_never_saw() {
     for policy in ["exhaustive-search", "deadband"] {
         let train = of(policy, "train");
         let held = of(policy, "held-out");
-        assert_eq!((train.len(), held.len()), (1, 2), "{policy}: one training row, two held-out sessions");
+        assert_eq!((train.len(), held.len()), (1, 3), "{policy}: one training row, three held-out sessions");
         for h in &held {
             // the same plan or threshold, unchanged, on another session with its own bound
             assert_eq!(h["plan"], train[0]["plan"], "{h}");
@@ -201,7 +202,8 @@ fn tuned_policies_are_also_scored_on_sessions_they_never_saw() {
             assert_ne!(h["baseline_error_deg2"], train[0]["baseline_error_deg2"]);
         }
         let motions: Vec<&str> = held.iter().map(|h| h["motion"].as_str().expect("motion")).collect();
-        assert_eq!(motions, ["star", "star at 2x speed"]);
+        assert_eq!(motions, ["star", "star at 2x speed", "recording schunk-run1"]);
+        assert!(held[2]["session"].as_str().is_some_and(|s| s.contains("schunk")), "{}", held[2]);
     }
     // the faster operator is harder for the twin: the same plan misses by more
     let held = of("exhaustive-search", "held-out");
@@ -216,4 +218,22 @@ fn tuned_policies_are_also_scored_on_sessions_they_never_saw() {
     assert_eq!(t["count"], 30, "3 s in 100 ms windows");
     assert!(t["p999"].is_null(), "30 windows give a maximum, not a p99.9");
     assert!(t["p99"]["lo"].as_f64() <= t["p99"]["value"].as_f64() && t["max"].as_f64() >= t["p99"]["value"].as_f64());
+    // beside the tail, its distribution from the same windows: ending at the largest
+    let c = &fast["ccdf_deg2"];
+    assert_eq!(c["count"], 30);
+    let x = c["x"].as_array().expect("x");
+    assert_eq!(x.last().and_then(|v| v.as_f64()), t["max"].as_f64());
+    assert_eq!(c["p"].as_array().map(Vec::len), Some(x.len()));
+    // the recording: its 3.74 s in windows of its own (the last 40 ms one too)
+    let rec = pooled
+        .iter()
+        .find(|p| p["policy"] == "deadband" && p["motion"] == "recording schunk-run1")
+        .expect("the recording's tail");
+    assert_eq!(rec["tail_deg2"]["count"], 38, "{rec}");
+    // a time scale that is not a number is named
+    let o = Command::new(env!("CARGO_BIN_EXE_agent"))
+        .args(["eval", "--duration-s", "3", "--held-out-trajectory", "x.csv@fast"])
+        .output()
+        .expect("agent runs");
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("time scale after @"));
 }
