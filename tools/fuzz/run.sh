@@ -54,22 +54,7 @@ case "${1:-smoke}" in
         rc=$?
         set -e
         secs=$(( $(date +%s) - start ))
-        python3 - "$t" "$runs" "$rc" "$secs" "$log" <<'PY' > "../docs/data/fuzz/$2.json"
-import json, re, sys
-t, runs, rc, secs, log = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
-text = open(log, errors="replace").read()
-stats = dict(re.findall(r"stat::(\w+):\s+(\d+)", text))
-done = re.findall(r"#(\d+)\s+DONE\s+cov: (\d+) ft: (\d+) corp: (\d+)", text)
-last = done[-1] if done else (None, None, None, None)
-print(json.dumps({
-    "target": t, "engine": "libFuzzer via cargo-fuzz (RUSTC_BOOTSTRAP=1, sanitizer none, debug assertions)",
-    "runs_asked": runs, "executions": int(stats.get("number_of_executed_units", last[0] or 0)),
-    "coverage_edges": int(last[1]) if last[1] else None, "features": int(last[2]) if last[2] else None,
-    "corpus": int(last[3]) if last[3] else None, "seconds": secs,
-    "execs_per_s": int(stats.get("average_exec_per_sec", 0)), "peak_rss_mb": int(stats.get("peak_rss_mb", 0)),
-    "crashes": 0 if rc == 0 else 1, "exit": rc,
-}, indent=2))
-PY
+        python3 ../tools/fuzz/summary.py "$t" "$runs" "$rc" "$secs" "$log" > "../docs/data/fuzz/$t.json"
         cat "../docs/data/fuzz/$t.json"
         [ "$rc" -eq 0 ] || { echo "fuzz $t: crash, see fuzz/artifacts/$t"; tail -40 "$log"; exit 1; }
         ;;

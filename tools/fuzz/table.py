@@ -4,7 +4,7 @@
 import glob
 import json
 
-ORDER = ["wire_datagram", "twin_endpoint", "operator_stream", "pose_stream", "fci_requests",
+ORDER = ["wire_datagram", "twin_endpoint", "device_link", "operator_stream", "pose_stream", "fci_requests",
          "session_toml", "trajectory_csv", "mcap_replay", "onnx_model"]
 rows = {json.load(open(p))["target"]: json.load(open(p)) for p in glob.glob("docs/data/fuzz/*.json")}
 print("| target | executions | asked | edges covered | features | corpus | exec/s | seconds | crashes |")
@@ -14,5 +14,6 @@ for t in ORDER:
     if r is None:
         print(f"| `{t}` | not run long | | | | | | | |")
         continue
-    print(f"| `{t}` | {r['executions']:,} | {r['runs_asked']:,} | {r['coverage_edges'] or '–'} | {r['features'] or '–'} "
+    stopped = " (stopped)" if r.get("stopped_early") else ""
+    print(f"| `{t}` | {r['executions']:,}{stopped} | {r['runs_asked']:,} | {r['coverage_edges'] or '–'} | {r['features'] or '–'} "
           f"| {r['corpus'] or '–'} | {r['execs_per_s']:,} | {r['seconds']} | {r['crashes']} |")
