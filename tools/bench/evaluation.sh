@@ -36,3 +36,6 @@ tools/bench/held-out.sh
 tools/bench/loss-tradeoff.sh
 # the learned event-triggered sender beside the deadband, without loss and under loss
 tools/bench/event-triggered.sh
+# the pooled CCDF with its bands, from the committed JSON of the three runs above
+./target/release/figures --held-out docs/data/table2-held-out-event-triggered.json \
+    --held-out docs/data/table2-held-out-kctd3.json --held-out docs/data/table2-held-out-ddpg-lag.json --out docs/figures

@@ -14,7 +14,9 @@ cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set
 mkdir -p out/eval12
 common=(--duration-s 10 --episodes 800 --w-step 1 --predictor mlp --no-kc-td3 --event-triggered
     --held-out-seeds 10 --held-out-speed 1,2 --jobs "$jobs")
-./target/release/agent eval "${common[@]}" --seeds 10 --out-dir out/eval12/event \
+# the two shared recordings as held-out sessions too (the sessions without loss only)
+rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testdata/unimore-symbol17-rec0-6s.csv@1.43)
+./target/release/agent eval "${common[@]}" "${rec[@]}" --seeds 10 --out-dir out/eval12/event \
     --json docs/data/table2-held-out-event-triggered.json > out/eval12/event.txt
 for setting in "0.01" "0.1" "0.1 5"; do
     read -r loss burst <<< "$setting"

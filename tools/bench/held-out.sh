@@ -18,18 +18,20 @@ done
 ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor mlp --joint 1 \
     --held-out-seeds 10 --held-out-speed 1,2 --json docs/data/held-out-mlp-joint1.json > out/held-out/mlp-joint1.txt
 # KC-TD3 (the paper's) on the delayed state with the MLP twin: 10 seeds at 1/16, 1/8 and 7/16
-# (800 episodes each), its final actors scored on the same held-out sessions (about 75 minutes)
+# (800 episodes each), its final actors scored on the same held-out sessions and on the two
+# shared recordings (about 75 minutes)
+rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testdata/unimore-symbol17-rec0-6s.csv@1.43)
 ./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 1 --predictor mlp \
-    --held-out-seeds 10 --held-out-speed 1,2 --out-dir out/eval12/kctd3 \
+    --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" --out-dir out/eval12/kctd3 \
     --json docs/data/table2-held-out-kctd3.json > out/eval12/kctd3.txt
 # its isolating variants and DDPG-Lag, 3 seeds at 1/8 (about 40 minutes)
 ./target/release/agent eval --duration-s 10 --episodes 800 --seeds 3 --w-step 1 --predictor mlp \
     --constraint-ratio 0.125 --no-kc-td3 --also mean-cost-target --also no-cost-smoothing \
     --also rollout-lambda --also forget-warmup --also ddpg-lag --held-out-seeds 10 --held-out-speed 1,2 \
     --out-dir out/eval12/variants --json docs/data/table2-held-out-variants.json > out/eval12/variants.txt
-# DDPG-Lag on 10 seeds at 1/8 (seeds 1-3 are read back from the run above)
+# DDPG-Lag on 10 seeds at 1/8 (seeds 1-3 are read back from the run above), the recordings too
 ./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 1 --predictor mlp \
-    --constraint-ratio 0.125 --no-kc-td3 --also ddpg-lag --held-out-seeds 10 --held-out-speed 1,2 \
+    --constraint-ratio 0.125 --no-kc-td3 --also ddpg-lag --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
     --out-dir out/eval12/variants --json docs/data/table2-held-out-ddpg-lag.json > out/eval12/ddpg.txt
 # the isolating variants again at 1/16, where the bound binds inside the action space (one seed:
 # what 2026-12-18's session had the time for; --seeds 3 is the intended run)

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Renders the held-out tables of docs/results.md from docs/data/held-out-*.json (written by
-tools/bench/held-out.sh). Usage: tools/bench/held_out_table.py docs/data/held-out-kalman.json ..."""
+tools/bench/held-out.sh). Usage: tools/bench/held_out_table.py [--motion PREFIX] FILE.json ...
+(--motion: only the held-out rows whose motion starts with PREFIX, e.g. "recording")."""
 import json
 import sys
 
@@ -15,7 +16,12 @@ def ratio_name(r):
     return {0.0625: "1/16", 0.125: "1/8", 0.4375: "7/16", 1.0: "—"}.get(r, str(r))
 
 
-for path in sys.argv[1:]:
+args = sys.argv[1:]
+motion = None
+if args[:1] == ["--motion"]:
+    motion, args = args[1], args[2:]
+
+for path in args:
     doc = json.load(open(path))
     rows = doc["rows"]
     tails = {(p["policy"], p["constraint_ratio"], p["split"], p["motion"]): p["tail_deg2"] for p in doc["pooled_tails"]}
@@ -28,7 +34,9 @@ for path in sys.argv[1:]:
     print("| policy | bound | scored on | load | kB/s on the wire | error / bound, mean (max) | time-weighted / per-segment error | met | p99 deg² [95 %] | p99.9 deg² [95 %] |")
     print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
     order = {"training": 0, "star": 1}
-    keys.sort(key=lambda k: (k[0] != "baseline", k[1], order.get(k[3], 2), k[0]))
+    if motion is not None:
+        keys = [k for k in keys if k[2] == "held-out" and k[3].startswith(motion)]
+    keys.sort(key=lambda k: (k[0] != "baseline", k[1], order.get(k[3], 2), k[3], k[0]))
     for k in keys:
         g = [r for r in rows if (r["policy"], r["constraint_ratio"], r["split"], r["motion"]) == k]
         n = len(g)

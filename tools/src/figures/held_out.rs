@@ -105,7 +105,12 @@ pub fn held_out_ccdf<DB: DrawingBackend>(
             })
             .collect();
         let xs = || curves.iter().flat_map(|c| c.3.x.iter().copied()).filter(|v| *v > 0.0);
-        let x_lo = xs().fold(f64::INFINITY, f64::min);
+        // from where the first curve falls below 0.95: the body of the distribution is the
+        // table's, the figure is for the tail
+        let x_lo = curves
+            .iter()
+            .filter_map(|c| c.3.x.iter().zip(&c.3.p).find(|(_, p)| **p < 0.95).map(|(x, _)| *x / 2.0))
+            .fold(f64::INFINITY, f64::min);
         let x_hi = xs().fold(0.0f64, f64::max);
         let (x_lo, x_hi) = if x_lo.is_finite() && x_hi > x_lo { (x_lo, x_hi) } else { (1e-3, 1.0) };
         let mut chart = ChartBuilder::on(area)
