@@ -56,6 +56,7 @@ case "${1:-smoke}" in
         secs=$(( $(date +%s) - start ))
         python3 ../tools/fuzz/summary.py "$t" "$runs" "$rc" "$secs" "$log" > "../docs/data/fuzz/$t.json"
         cat "../docs/data/fuzz/$t.json"
+        if grep -q "libFuzzer: run interrupted" "$log"; then echo "fuzz $t: stopped by hand (recorded as stopped early)"; exit 0; fi
         [ "$rc" -eq 0 ] || { echo "fuzz $t: crash, see fuzz/artifacts/$t"; tail -40 "$log"; exit 1; }
         ;;
     *) echo "usage: tools/fuzz/run.sh smoke [SECONDS] | long TARGET RUNS"; exit 2 ;;
