@@ -33,6 +33,12 @@ pub enum Closed {
     Outage(usize),
 }
 
+/// The longest gap between the known stream and a segment's first fresh sample that is rebuilt
+/// slot by slot: 16 s at 1 kHz, past any silence a session survives (the twin's time-out is
+/// 5 s). Beyond it the stream starts again at the sample: filling 2^40 slots would take the
+/// twin's memory (the `twin_endpoint` fuzz target's find of 2026-12-18).
+pub const MAX_REBUILD_GAP_SLOTS: u64 = 16_384;
+
 /// The twin: what it knows of the arm (rebuilt up to the last received sample), its newest
 /// prediction, and counters.
 pub struct Twin<P: Predictor> {
@@ -131,6 +137,14 @@ impl<P: Predictor> Twin<P> {
             // nothing new: keep showing the prediction
             return outcome;
         }
+        if fresh[0].slot - known_until > MAX_REBUILD_GAP_SLOTS {
+            // a gap too long to rebuild across (slots that jumped): the known stream starts again
+            // at the first fresh sample instead of being filled slot by slot across the gap
+            self.history.clear();
+            self.history.push(fresh[0].q);
+            self.history_start = fresh[0].slot;
+            self.points.clear();
+        }
         self.points.extend_from_slice(&fresh);
         let before = self.history.len().checked_sub(2).map(|i| self.history[i]);
         rebuild(self.cfg.reconstruction, &self.points, before.as_ref(), &mut self.scratch);
@@ -164,6 +178,31 @@ mod tests {
 
     fn samples(segment: &Segment, f: impl Fn(u64) -> f64) -> Vec<Point> {
         segment.sample_slots().map(|s| Point { slot: s, q: [f(s); JOINTS] }).collect()
+    }
+
+    /// The `twin_endpoint` fuzz target's find: a sample 2^40 slots past the known stream made the
+    /// twin rebuild every slot between (8 GB in 90 s). A gap up to MAX_REBUILD_GAP_SLOTS is still
+    /// rebuilt across; beyond it the stream starts again at the sample.
+    #[test]
+    fn regression_a_sample_far_past_the_known_stream_restarts_it_instead_of_filling_the_gap() {
+        let ramp = |s: u64| (s % 1000) as f64 * 1e-3;
+        let mut twin = Twin::new(TwinConfig::default(), LinearExtrapolation { fit_len: 10 }, 0, [0.0; JOINTS]);
+        let s0 = seg(0, 0, 20, 2);
+        twin.close_segment(&s0, &samples(&s0, ramp));
+        // within the limit: rebuilt slot by slot, as before
+        let near = 10 + MAX_REBUILD_GAP_SLOTS;
+        let s1 = seg(1, near, 20, 2);
+        twin.close_segment(&s1, &samples(&s1, ramp));
+        assert_eq!(twin.history_end(), near + 11, "every slot up to the last sample is known");
+        assert!(twin.shown(near / 2)[0].is_finite());
+        // far beyond it: the stream starts again at the sample, at once
+        let far = 1u64 << 40;
+        let s2 = seg(2, far, 20, 2);
+        assert_eq!(twin.close_segment(&s2, &samples(&s2, ramp)), Closed::Rebuilt(2));
+        assert_eq!(twin.history_end(), far + 11);
+        for s in [far, far + 5, far + 10] {
+            assert!((twin.shown(s)[0] - ramp(s)).abs() < 1e-12, "slot {s}: {}", twin.shown(s)[0]);
+        }
     }
 
     #[test]

@@ -355,7 +355,8 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             let _ = self.latency.record(sent.saturating_sub(now).max(1));
             if h.kind == MsgType::Sample {
                 if let Some(stamp) = s.last_accepted_stamp_ns {
-                    let _ = self.stamp_latency.record((sent as i64 - s.offset_ns() - stamp as i64).max(1) as u64);
+                    let age = session::device_ns_since(sent, s.offset_ns(), stamp);
+                    let _ = self.stamp_latency.record(age.max(1) as u64);
                 }
             }
         }
@@ -657,6 +658,66 @@ mod tests {
         // the offset is the device's word: i64::MIN puts the sample 2^63 ns in the past (stale),
         // i64::MAX in the future (taken), -1 one second in the past (stale at a D_max of 50 ms)
         assert_eq!(sum.drops_total.get(DropReason::Stale), 2, "{:?}", sum.drops_total);
+    }
+
+    /// The same class, found by CI's 10 s smoke of `twin_endpoint` after the fix above: the
+    /// endpoint times a segment closed by a sample from the sample's device stamp to the
+    /// feedback sent (`sent - offset - stamp`), and that difference overflowed under a wild
+    /// offset and stamp. It now goes through the same saturating `device_ns_since`.
+    #[test]
+    fn regression_a_segment_closed_under_a_wild_clock_offset_is_timed_not_a_panic() {
+        let psk = Psk::from_bytes([7; 32]);
+        let mut ep =
+            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
+                .expect("bind");
+        let now: u64 = 1_000_000_000;
+        let (keys, device) = open_session(&mut ep, &psk, now);
+        let from = device.local_addr().expect("addr");
+        let mut log = |_: &str| {};
+        let bodies = [
+            Body::Probe(Probe {
+                probe_id: 1,
+                t1_ns: now,
+                offset_ns: i64::MAX,
+                slot_ref: 0,
+                stamp_ref_ns: 0,
+                d_max_us: 50_000,
+            }),
+            // both samples of a segment, stamped 2^62 ns: "from the future" under that offset,
+            // so taken, and the second closes the segment in its own pass
+            Body::Sample(Sample {
+                slot: 40,
+                stamp_ns: 1 << 62,
+                segment_id: 0,
+                w: 50,
+                n: 2,
+                index: 0,
+                d_max_us: 50_000,
+                q: [0.1; 7],
+            }),
+            Body::Sample(Sample {
+                slot: 65,
+                stamp_ns: 1 << 62,
+                segment_id: 0,
+                w: 50,
+                n: 2,
+                index: 1,
+                d_max_us: 50_000,
+                q: [0.1; 7],
+            }),
+        ];
+        for (seq, body) in bodies.into_iter().enumerate() {
+            let h = Header { kind: body.kind(), session_id: 0x5eed, seq: seq as u64 + 1 };
+            ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()), from, now);
+            ep.tick(now, &mut log);
+        }
+        let sum = ep.summary(1.0);
+        assert_eq!(sum.drops_total.get(DropReason::Stale), 0, "{:?}", sum.drops_total);
+        assert_eq!(
+            sum.sample_to_feedback_us.count, 1,
+            "the close was timed once, saturated: {:?}",
+            sum.sample_to_feedback_us
+        );
     }
 
     #[test]

@@ -469,7 +469,7 @@ impl<P: Predictor> TwinSession<P> {
 /// being `offset_ns` ahead of the device's, saturated at i64's range: the offset and the stamps
 /// are the device's word, and a device with the key and a wild clock must not overflow the
 /// twin's arithmetic.
-fn device_ns_since(now_ns: u64, offset_ns: i64, stamp_ns: u64) -> i64 {
+pub(super) fn device_ns_since(now_ns: u64, offset_ns: i64, stamp_ns: u64) -> i64 {
     let d = i128::from(now_ns) - i128::from(offset_ns) - i128::from(stamp_ns);
     d.clamp(i128::from(i64::MIN), i128::from(i64::MAX)) as i64
 }
