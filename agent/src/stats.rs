@@ -181,10 +181,12 @@ fn share_above(sorted: &[f64], x: f64) -> f64 {
     (sorted.len() - sorted.partition_point(|v| *v <= x)) as f64 / sorted.len() as f64
 }
 
-/// Where a CCDF of `sorted` (ascending; its positive values from `lo` to `hi`) is given: half the
-/// points log-spaced in x, half at the values where P falls through a log grid from 1 to
+/// Where a CCDF of `sorted` (ascending) is given, from its smallest positive value to its largest:
+/// half the points log-spaced in x, half at the values where P falls through a log grid from 1 to
 /// 1/count, so that a light tail, which drops steeply over a small range of x, is resolved too.
-fn ccdf_grid(sorted: &[f64], lo: Option<f64>, hi: Option<f64>) -> Vec<f64> {
+fn ccdf_grid(sorted: &[f64]) -> Vec<f64> {
+    let lo = sorted.iter().copied().find(|v| *v > 0.0);
+    let hi = sorted.last().copied().filter(|v| *v > 0.0);
     let (Some(a), Some(b)) = (lo, hi) else { return Vec::new() };
     if b <= a {
         return vec![a];
@@ -208,9 +210,7 @@ pub fn pooled_ccdf(groups: &[Vec<f64>], seed: u64) -> PooledCcdf {
     let groups = finite_groups(groups);
     let mut pooled: Vec<f64> = groups.iter().flatten().copied().collect();
     pooled.sort_by(f64::total_cmp);
-    let lo_x = pooled.iter().copied().find(|v| *v > 0.0);
-    let hi_x = pooled.last().copied().filter(|v| *v > 0.0);
-    let x = ccdf_grid(&pooled, lo_x, hi_x);
+    let x = ccdf_grid(&pooled);
     let mut reps: Vec<Vec<f64>> = vec![Vec::with_capacity(BOOTSTRAP_REPLICATES); x.len()];
     let mut sorted = Vec::with_capacity(pooled.len());
     resamples(&groups, seed, |sample| {
