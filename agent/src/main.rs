@@ -129,6 +129,19 @@ fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
         s.constraint_met.map_or(String::new(), |m| if m { ", within the bound".into() } else { ", ABOVE the bound".into() }),
         s.fallbacks
     ));
+    if s.machine_stalls.0 > 0 || s.errors_disturbed > 0 {
+        say(&format!(
+            "the machine stalled rt-core {} times ({} states lost); {} of {} segments were disturbed, the other {} with a known error average {:.3e} deg^2{}",
+            s.machine_stalls.0,
+            s.machine_stalls.1,
+            s.errors_disturbed,
+            s.errors_counted,
+            s.undisturbed_errors_known,
+            s.undisturbed_avg_error_deg2,
+            s.undisturbed_constraint_met
+                .map_or(String::new(), |m| if m { ", within the bound".into() } else { ", ABOVE the bound".into() }),
+        ));
+    }
     if let Some(e) = &s.segments_csv_error {
         say(&format!("the segments file is incomplete, the counts above are whole: {e}"));
     }

@@ -224,6 +224,17 @@ pub fn interface(path: &Path) -> Result<Interface, OnnxError> {
     let inputs: Vec<&pb::ValueInfoProto> =
         graph.input.iter().filter(|i| !initialisers.contains(&i.name.as_str())).collect();
     let bad = |m: &str| OnnxError::Convention { path: p.clone(), message: m.to_string() };
+    // every output must be something the graph has (an input, an initialiser, a node's input or
+    // output): tract-onnx 0.23 indexes its name map with the output's name and panics otherwise
+    // (fuzz find 10, onnx_model)
+    let known = |name: &str| {
+        graph.input.iter().any(|i| i.name == name)
+            || initialisers.contains(&name)
+            || graph.node.iter().any(|n| n.output.iter().chain(&n.input).any(|o| o == name))
+    };
+    if let Some(o) = graph.output.iter().find(|o| !known(&o.name)) {
+        return Err(bad(&format!("the graph's output `{}` is made by no node", o.name)));
+    }
     let [input] = inputs.as_slice() else { return Err(bad("expected exactly one input")) };
     let input_width = width_of(input).ok_or_else(|| bad("the input must be float [batch, n] with n fixed"))?;
     let output_width = graph
@@ -473,6 +484,29 @@ mod tests {
         match OnnxPredictor::load(&path) {
             Err(OnnxError::Convention { message, .. }) => assert!(message.contains("oracle"), "{message}"),
             other => panic!("expected a convention error, got {other:?}"),
+        }
+    }
+
+    /// Fuzz find 10 (onnx_model, CI's smoke on 2026-12-20): a graph output that no node, input
+    /// or initialiser makes panicked inside tract-onnx's loader (an index into its name map).
+    #[test]
+    fn an_output_no_node_makes_is_refused_not_a_panic() {
+        let path = temp("dangling-output.onnx");
+        let (nodes, inits) = dense_nodes(&layers(), "x", "y");
+        let (in_w, out_w) = widths(&layers());
+        std::fs::write(&path, model_bytes(nodes, inits, ("x", in_w), ("nowhere", out_w), &[])).expect("write");
+        match interface(&path) {
+            Err(OnnxError::Convention { message, .. }) => {
+                assert!(message.contains("`nowhere` is made by no node"), "{message}")
+            }
+            other => panic!("{other:?}"),
+        }
+        for load in [
+            |p: &Path| crate::policy::onnx_actor::OnnxActor::load(p).map(|_| ()),
+            |p: &Path| crate::codesign::onnx_predictor::OnnxPredictor::load(p).map(|_| ()),
+            |p: &Path| crate::policy::event_actor::EventActor::load(p).map(|_| ()),
+        ] {
+            assert!(load(&path).is_err());
         }
     }
 

@@ -20,17 +20,9 @@ use libfuzzer_sys::fuzz_target;
 use std::net::UdpSocket;
 use std::time::Duration;
 
-fn records(data: &[u8]) -> Vec<(u8, &[u8])> {
-    let mut out = Vec::new();
-    let mut rest = data;
-    while rest.len() >= 3 {
-        let (kind, len) = (rest[0], usize::from(u16::from_le_bytes([rest[1], rest[2]])));
-        let body = &rest[3..(3 + len).min(rest.len())];
-        out.push((kind, body));
-        rest = &rest[3 + body.len()..];
-    }
-    out
-}
+#[path = "../common/records.rs"]
+mod records;
+use records::records;
 
 /// Everything the device sent since the last call, read as the twin reads it: the Hello's
 /// session id and nonce, and (with the session's keys) the latest probe's id and send time.

@@ -65,6 +65,13 @@ pub struct TickTiming {
     /// Wake-up lateness against the cycle's absolute deadline, ns; `None` when unknown (virtual
     /// clock, or a backend that only sees arrival times).
     pub lateness_ns: Option<u64>,
+    /// The previous cycle's work ran past this cycle's deadline, so the wake-up's lateness is the
+    /// loop's own rather than the timer's, the scheduler's or the host's (false when unknown).
+    pub overdue: bool,
+    /// The backend's own work on the real-time thread since the previous tick ended, ns: the
+    /// simulated arm's step on the previous command, the steps of lost cycles, the state's
+    /// assembly (not the sleep). `None` when the backend cannot see it (libfranka's loop).
+    pub backend_ns: Option<u64>,
 }
 
 /// The per-cycle callback.

@@ -11,6 +11,7 @@
 //! [rt]
 //! priority = 80
 //! cpu = 1
+//! idle-poll = true         # hold a CPU wake-up latency of 0 us while it runs (default)
 //!
 //! [[faults]]
 //! kind = "stall"
@@ -127,6 +128,8 @@ pub struct RtSection {
     pub lock_memory: Option<bool>,
     /// Fail when real time is not permitted.
     pub require_rt: Option<bool>,
+    /// Hold a CPU wake-up latency of 0 µs while the session runs (idle CPUs poll; default true).
+    pub idle_poll: Option<bool>,
 }
 
 /// `[control]`.
@@ -420,6 +423,8 @@ impl Settings {
                 lock_memory: c.rt.lock_memory.unwrap_or(true),
                 prefault_stack_kib: 256,
                 require: c.rt.require_rt.unwrap_or(false),
+                // a virtual clock has no wake-ups to speed up
+                idle_poll: clock == ClockKind::RealTime && c.rt.idle_poll.unwrap_or(true),
             },
             max_target_age_ns: (age_ms * 1e6) as u64,
             limit_scale,

@@ -1,5 +1,10 @@
 //! Real-time setup of the thread that runs the loop, done once before the loop starts:
-//! SCHED_FIFO priority (thread-priority), CPU affinity, `mlockall`, and a prefaulted stack.
+//! SCHED_FIFO priority (thread-priority), CPU affinity, `mlockall`, a prefaulted stack, and a
+//! CPU wake-up latency request of 0 µs (`/dev/cpu_dma_latency`, as cyclictest makes by default):
+//! idle CPUs then poll instead of entering a sleep state. In a VM a sleeping vCPU is halted and
+//! its next timer wake-up waits for the host to run it again; on this project's 2-vCPU VM the
+//! FCI path lost ~1,000 states and commands in 4 s that way while the host was busy (35 % of
+//! the time stolen), and 30 with the request held (steal 2 %). The cost is idle CPUs kept busy.
 //! Where a step is not permitted the session runs soft real-time with a clear warning, or fails
 //! with [`RtSetupError`] when real time is required.
 
@@ -22,11 +27,20 @@ pub struct RtSettings {
     pub prefault_stack_kib: usize,
     /// Fail instead of warning when a step is not permitted.
     pub require: bool,
+    /// Ask for a CPU wake-up latency of 0 µs for the life of the process (idle CPUs poll).
+    pub idle_poll: bool,
 }
 
 impl Default for RtSettings {
     fn default() -> Self {
-        Self { priority: Some(80), cpu: None, lock_memory: true, prefault_stack_kib: 256, require: false }
+        Self {
+            priority: Some(80),
+            cpu: None,
+            lock_memory: true,
+            prefault_stack_kib: 256,
+            require: false,
+            idle_poll: true,
+        }
     }
 }
 
@@ -39,6 +53,8 @@ pub struct RtReport {
     pub cpu: Option<usize>,
     /// Whether memory is locked.
     pub memory_locked: bool,
+    /// Whether the CPU wake-up latency request of 0 µs is held (idle CPUs poll).
+    pub idle_poll: bool,
     /// Steps that were not permitted (the session runs soft real-time).
     pub warnings: Vec<String>,
 }
@@ -103,8 +119,34 @@ pub fn apply(s: &RtSettings) -> Result<RtReport, RtSetupError> {
             Err(e) => fail(&mut report, "SCHED_FIFO", format!("{e:?}"))?,
         }
     }
+    if s.idle_poll {
+        match hold_idle_poll() {
+            Ok(()) => report.idle_poll = true,
+            // not a real-time step of the thread: a warning even where real time is required
+            Err(e) => report.warnings.push(format!(
+                "the CPU wake-up latency request (/dev/cpu_dma_latency) failed ({e}): idle CPUs may sleep, and wake late"
+            )),
+        }
+    }
     prefault_stack(s.prefault_stack_kib);
     Ok(report)
+}
+
+/// The open request: the kernel keeps it while the file is open, so it is held until the
+/// process exits (a second call finds it held).
+static IDLE_POLL: std::sync::OnceLock<std::fs::File> = std::sync::OnceLock::new();
+
+/// Holds a PM QoS CPU latency request of 0 µs (`/dev/cpu_dma_latency`, the value as a native
+/// 32-bit integer) for the rest of the process.
+pub fn hold_idle_poll() -> std::io::Result<()> {
+    use std::io::Write;
+    if IDLE_POLL.get().is_some() {
+        return Ok(());
+    }
+    let mut f = std::fs::OpenOptions::new().write(true).open("/dev/cpu_dma_latency")?;
+    f.write_all(&0i32.to_ne_bytes())?;
+    let _ = IDLE_POLL.set(f);
+    Ok(())
 }
 
 #[inline(never)]
@@ -130,21 +172,39 @@ mod tests {
 
     #[test]
     fn nothing_requested_is_hard_failure_free() {
-        let r =
-            apply(&RtSettings { priority: None, cpu: None, lock_memory: false, prefault_stack_kib: 64, require: true })
-                .expect("no-op setup");
+        let r = apply(&RtSettings {
+            priority: None,
+            cpu: None,
+            lock_memory: false,
+            prefault_stack_kib: 64,
+            require: true,
+            idle_poll: false,
+        })
+        .expect("no-op setup");
         assert!(r.warnings.is_empty());
         assert!(!r.is_hard_real_time(), "no FIFO priority was asked for");
     }
 
     #[test]
     fn an_impossible_cpu_warns_or_fails_as_asked() {
-        let s =
-            RtSettings { priority: None, cpu: Some(1023), lock_memory: false, prefault_stack_kib: 0, require: false };
+        let s = RtSettings {
+            priority: None,
+            cpu: Some(1023),
+            lock_memory: false,
+            prefault_stack_kib: 0,
+            require: false,
+            idle_poll: false,
+        };
         let r = std::thread::spawn(move || apply(&s)).join().expect("thread").expect("soft fallback");
         assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
-        let s =
-            RtSettings { priority: None, cpu: Some(1023), lock_memory: false, prefault_stack_kib: 0, require: true };
+        let s = RtSettings {
+            priority: None,
+            cpu: Some(1023),
+            lock_memory: false,
+            prefault_stack_kib: 0,
+            require: true,
+            idle_poll: false,
+        };
         let e = std::thread::spawn(move || apply(&s)).join().expect("thread").expect_err("required");
         assert_eq!(e.step, "CPU affinity");
     }

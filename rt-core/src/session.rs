@@ -77,8 +77,10 @@ pub struct SessionSummary {
     pub publish_failures: u64,
     /// Ticks that ended after the next deadline.
     pub overruns: u64,
-    /// Wake-ups more than a period late.
+    /// Wake-ups more than a period late (cyclictest's overrun, for comparison with it).
     pub late_wakeups: u64,
+    /// Of those, the ones late because the previous cycle's work ran past their deadline.
+    pub late_wakeups_overdue: u64,
     /// States lost on the link.
     pub states_lost: u64,
     /// Wake-up lateness (empty on the virtual clock), µs.
@@ -87,6 +89,9 @@ pub struct SessionSummary {
     pub tick_us: PercentilesUs,
     /// Publish cost per frame, µs.
     pub publish_us: PercentilesUs,
+    /// The backend's own work per cycle on the real-time thread (the simulated arm's steps and
+    /// the state's assembly), µs; empty when the backend cannot time it.
+    pub backend_us: PercentilesUs,
     /// Most subscribers attached at once.
     pub subscribers_max: u64,
     /// Ticks holding.
@@ -347,10 +352,12 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         publish_failures: s.publish_failures,
         overruns: s.overruns,
         late_wakeups: s.late_wakeups,
+        late_wakeups_overdue: outcome.late_overdue,
         states_lost,
         lateness_us: s.lateness_ns.into(),
         tick_us: s.tick_ns.into(),
         publish_us: s.publish_ns.into(),
+        backend_us: outcome.backend_ns.into(),
         subscribers_max: outcome.subscribers_max,
         holding_ticks: s.holding_ticks,
         watchdog_trips: s.watchdog_trips,
@@ -387,7 +394,14 @@ impl core::fmt::Display for SessionSummary {
         }
         writeln!(f, "  tick        {}", p(&s.tick_us))?;
         writeln!(f, "  publish     {}", p(&s.publish_us))?;
-        writeln!(f, "  overruns    {} (late wake-ups {})", s.overruns, s.late_wakeups)?;
+        if s.backend_us.count > 0 {
+            writeln!(f, "  backend     {}", p(&s.backend_us))?;
+        }
+        writeln!(
+            f,
+            "  overruns    {} (late wake-ups {}, {} of them behind the loop's own work)",
+            s.overruns, s.late_wakeups, s.late_wakeups_overdue
+        )?;
         writeln!(
             f,
             "  targets     {} taken, {} refused, {} clamped; holding {} ticks, watchdog trips {}",
@@ -400,10 +414,11 @@ impl core::fmt::Display for SessionSummary {
         let rt = &s.rt;
         writeln!(
             f,
-            "  real time   SCHED_FIFO {}, cpu {}, memory {}",
+            "  real time   SCHED_FIFO {}, cpu {}, memory {}, idle CPUs {}",
             rt.fifo_priority.map_or("off".into(), |p| p.to_string()),
             rt.cpu.map_or("any".into(), |c| c.to_string()),
-            if rt.memory_locked { "locked" } else { "not locked" }
+            if rt.memory_locked { "locked" } else { "not locked" },
+            if rt.idle_poll { "poll (wake-up latency 0 us)" } else { "may sleep" }
         )?;
         Ok(())
     }

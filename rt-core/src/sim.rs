@@ -2,7 +2,7 @@
 //! virtual clock or real time, with a [`FaultPlan`] applied to the link between arm and host.
 
 use crate::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming};
-use sim_backend::clock::{Pacer, Pacing};
+use sim_backend::clock::{monotonic_ns, Pacer, Pacing};
 use sim_backend::faults::{Fault, FaultPlan};
 use sim_backend::world::{self, SimConfig, SimPanda};
 use sim_backend::Reflex;
@@ -113,12 +113,19 @@ impl SimBackend {
         let mut report = RunReport { cycles: 0, states_delivered: 0, states_lost: 0, final_state: self.robot_state(0) };
         let (mut drop_left, mut nan_left, mut dead) = (0u32, 0u32, false);
         let mut silent_ms = 0u64;
+        // when the previous tick returned: the backend's work is timed from there (real time only)
+        let mut tick_ended_ns: Option<u64> = None;
+        let real_time = pacer.pacing() == Pacing::RealTime;
         let time_of = |pacer: &Pacer, deadline_ns: u64| match pacer.pacing() {
             Pacing::Virtual => pacer.cycles() * PERIOD_NS,
             Pacing::RealTime => deadline_ns,
         };
         loop {
             let wake = pacer.wait_next();
+            let woke_ns = wake.deadline_ns + wake.lateness_ns.unwrap_or(0);
+            // the previous command's step ran between the tick's return and the wait
+            let stepped_ns = tick_ended_ns.take().map_or(0, |t| wake.waited_from_ns.saturating_sub(t));
+            let backend_ns = |at: u64| real_time.then(|| stepped_ns + at.saturating_sub(woke_ns));
             report.cycles += 1;
             // Woke a period or more late: the robot's states of the cycles in between are gone
             // (libfranka keeps only the newest datagram) and the arm ran them on the last command.
@@ -165,6 +172,8 @@ impl SimBackend {
                 let timing = TickTiming {
                     period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
                     lateness_ns: wake.lateness_ns,
+                    overdue: wake.overdue(),
+                    backend_ns: backend_ns(monotonic_ns()),
                 };
                 tick.on_state(&state, &timing);
                 self.last_delivery_cycle = pacer.cycles();
@@ -182,9 +191,14 @@ impl SimBackend {
             let timing = TickTiming {
                 period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
                 lateness_ns: wake.lateness_ns,
+                overdue: wake.overdue(),
+                backend_ns: backend_ns(monotonic_ns()),
             };
             self.last_delivery_cycle = pacer.cycles();
             let out = tick.on_state(&state, &timing);
+            if real_time {
+                tick_ended_ns = Some(monotonic_ns());
+            }
             report.states_delivered += 1;
             report.final_state = state;
             self.arm.step(Some(&to_world(&out.command)));
@@ -228,6 +242,40 @@ mod tests {
         let times: Vec<u64> = t.seen.iter().map(|(s, _)| s.time_ns).collect();
         assert_eq!(times, (1..=10).map(|k| k * 1_000_000).collect::<Vec<_>>());
         assert!(t.seen.iter().all(|(_, tm)| tm.period_ns == 1_000_000 && tm.lateness_ns.is_none()));
+    }
+
+    /// A tick that works `busy_ns` on its `slow_at`-th call.
+    struct Slow {
+        seen: Vec<TickTiming>,
+        slow_at: usize,
+        busy_ns: u64,
+    }
+
+    impl Tick for Slow {
+        fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
+            self.seen.push(*timing);
+            if self.seen.len() == self.slow_at {
+                let until = monotonic_ns() + self.busy_ns;
+                while monotonic_ns() < until {}
+            }
+            TickOutput { command: Command::JointPositions(state.q_d_rad), finished: self.seen.len() >= 8 }
+        }
+    }
+
+    #[test]
+    fn on_the_real_clock_the_backend_times_its_own_work_and_tells_an_overdue_cycle() {
+        let mut b = SimBackend::new(SimBackendConfig { pacing: Pacing::RealTime, ..SimBackendConfig::default() });
+        let mut t = Slow { seen: Vec::new(), slow_at: 3, busy_ns: 2_500_000 };
+        b.run(&mut t).expect("clean run");
+        assert!(t.seen.iter().all(|tm| tm.backend_ns.is_some() && tm.lateness_ns.is_some()), "{:?}", t.seen);
+        // the 3rd tick ran 2.5 ms: the 4th cycle's deadline had passed before its wait began
+        assert!(t.seen[3].overdue, "{:?}", t.seen[3]);
+        assert!(t.seen[3].lateness_ns.is_some_and(|l| l >= 1_000_000), "{:?}", t.seen[3]);
+        // on the virtual clock there is nothing to time
+        let mut v = backend(vec![]);
+        let mut h = Hold { seen: Vec::new(), stop_after: 3 };
+        v.run(&mut h).expect("clean run");
+        assert!(h.seen.iter().all(|(_, tm)| tm.backend_ns.is_none() && !tm.overdue));
     }
 
     #[test]

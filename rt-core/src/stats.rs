@@ -24,6 +24,8 @@ pub struct TickSample {
     pub tick_ns: u64,
     /// Publish duration, ns.
     pub publish_ns: u64,
+    /// The backend's own work on the thread before this tick, ns; `u64::MAX` when unknown.
+    pub backend_ns: u64,
 }
 
 /// Counters the tick bumps (relaxed atomics: no locks, no fences needed).
@@ -39,6 +41,9 @@ pub struct TickCounters {
     pub overruns: AtomicU64,
     /// Wake-ups more than a period late.
     pub late_wakeups: AtomicU64,
+    /// Of those, the ones whose deadline had passed before the wait began (the previous cycle's
+    /// work ran into this one): late through the loop's own work, not a late wake-up.
+    pub late_overdue: AtomicU64,
     /// Ticks holding.
     pub holding_ticks: AtomicU64,
     /// Holds started because targets went stale.
@@ -101,6 +106,7 @@ pub struct Collector {
     lateness: Histogram<u64>,
     tick: Histogram<u64>,
     publish: Histogram<u64>,
+    backend: Histogram<u64>,
 }
 
 fn histogram() -> Histogram<u64> {
@@ -134,7 +140,7 @@ fn percentiles(h: &Histogram<u64>) -> Percentiles {
 
 impl Default for Collector {
     fn default() -> Self {
-        Self { lateness: histogram(), tick: histogram(), publish: histogram() }
+        Self { lateness: histogram(), tick: histogram(), publish: histogram(), backend: histogram() }
     }
 }
 
@@ -147,7 +153,15 @@ impl Collector {
             }
             self.tick.saturating_record(s.tick_ns.max(1));
             self.publish.saturating_record(s.publish_ns.max(1));
+            if s.backend_ns != u64::MAX {
+                self.backend.saturating_record(s.backend_ns.max(1));
+            }
         }
+    }
+
+    /// The backend's own work per cycle (empty when the backend cannot time it).
+    pub fn backend(&self) -> Percentiles {
+        percentiles(&self.backend)
     }
 
     /// The current statistics.
@@ -187,6 +201,10 @@ pub struct StatsOutcome {
     pub subscribers_max: u64,
     /// Whether publishing `RtStats` over iceoryx2 worked.
     pub published: bool,
+    /// The backend's own work per cycle (not in [`RtStats`], whose layout is a contract).
+    pub backend_ns: Percentiles,
+    /// Late wake-ups whose deadline passed while the loop was still working.
+    pub late_overdue: u64,
 }
 
 /// Runs the stats thread until `done` is set. With `names`, publishes [`RtStats`] every
@@ -232,7 +250,13 @@ fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, int
             seq += 1;
             last_publish = Instant::now();
             if finishing {
-                return StatsOutcome { stats: snap, subscribers_max, published: ports.is_some() };
+                return StatsOutcome {
+                    stats: snap,
+                    subscribers_max,
+                    published: ports.is_some(),
+                    backend_ns: collector.backend(),
+                    late_overdue: shared.counters.late_overdue.load(Relaxed),
+                };
             }
         }
         std::thread::sleep(Duration::from_millis(20));

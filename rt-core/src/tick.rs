@@ -285,12 +285,16 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         }
         if late {
             self.shared.counters.late_wakeups.fetch_add(1, Relaxed);
+            if timing.overdue {
+                self.shared.counters.late_overdue.fetch_add(1, Relaxed);
+            }
         }
         self.shared.counters.reflex.store(state.reflex, Relaxed);
         let sample = TickSample {
             lateness_ns: timing.lateness_ns.unwrap_or(u64::MAX),
             tick_ns,
             publish_ns: t1.saturating_sub(p0),
+            backend_ns: timing.backend_ns.unwrap_or(u64::MAX),
         };
         if self.shared.samples.push(sample).is_err() {
             self.shared.counters.samples_dropped.fetch_add(1, Relaxed);

@@ -41,6 +41,18 @@ pub struct Wake {
     pub deadline_ns: u64,
     /// How late the wake-up was, ns; `None` on the virtual clock.
     pub lateness_ns: Option<u64>,
+    /// When the wait began, ns (`CLOCK_MONOTONIC`; the deadline on the virtual clock): the end of
+    /// the previous cycle's work.
+    pub waited_from_ns: u64,
+}
+
+impl Wake {
+    /// The deadline had already passed when the wait began: the previous cycle's work ran into
+    /// this one and there was no sleep, so any lateness is the loop's own, not a late wake-up
+    /// from the timer, the scheduler or the host (always false on the virtual clock).
+    pub fn overdue(&self) -> bool {
+        self.lateness_ns.is_some() && self.waited_from_ns >= self.deadline_ns
+    }
 }
 
 /// Paces cycles of a fixed period.
@@ -77,11 +89,14 @@ impl Pacer {
         self.cycle += 1;
         let deadline_ns = self.origin_ns + self.cycle * self.period_ns;
         match self.pacing {
-            Pacing::Virtual => Wake { deadline_ns, lateness_ns: None },
+            Pacing::Virtual => Wake { deadline_ns, lateness_ns: None, waited_from_ns: deadline_ns },
             Pacing::RealTime => {
-                sleep_until_ns(deadline_ns);
+                let before = monotonic_ns();
+                if before < deadline_ns {
+                    sleep_until_ns(deadline_ns);
+                }
                 let now = monotonic_ns();
-                Wake { deadline_ns, lateness_ns: Some(now.saturating_sub(deadline_ns)) }
+                Wake { deadline_ns, lateness_ns: Some(now.saturating_sub(deadline_ns)), waited_from_ns: before }
             }
         }
     }
@@ -111,7 +126,7 @@ mod tests {
     #[test]
     fn virtual_clock_counts_periods_and_never_reports_lateness() {
         let mut p = Pacer::new(Pacing::Virtual, 1_000_000);
-        assert_eq!(p.wait_next(), Wake { deadline_ns: 1_000_000, lateness_ns: None });
+        assert_eq!(p.wait_next(), Wake { deadline_ns: 1_000_000, lateness_ns: None, waited_from_ns: 1_000_000 });
         p.skip(3);
         assert_eq!(p.wait_next().deadline_ns, 5_000_000);
     }
@@ -133,5 +148,18 @@ mod tests {
             assert!(monotonic_ns() >= w.deadline_ns);
             assert!(w.lateness_ns.is_some());
         }
+    }
+
+    #[test]
+    fn work_past_the_deadline_is_told_apart_from_a_late_wake_up() {
+        let mut p = Pacer::new(Pacing::RealTime, 1_000_000);
+        p.wait_next();
+        // the cycle's work runs 3 ms: the next deadline has passed before the wait begins
+        let busy_until = monotonic_ns() + 3_000_000;
+        while monotonic_ns() < busy_until {}
+        let w = p.wait_next();
+        assert!(w.overdue());
+        assert!(w.lateness_ns.is_some_and(|l| l >= 1_000_000), "{w:?}");
+        assert!(w.waited_from_ns >= w.deadline_ns);
     }
 }

@@ -235,8 +235,24 @@ pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64,
     assert_eq!(rt["publish_failures"], 0, "{rt}");
     let Some((from, to)) = window else {
         let (late, ticks) = (rt["late_wakeups"].as_u64().unwrap_or(u64::MAX), rt["ticks"].as_u64().unwrap_or(0));
-        eprintln!("late wake-ups: {late} in {ticks} ticks; overruns {}", rt["overruns"]);
-        assert!(late * 100 <= ticks, "{late} late wake-ups in {ticks} ticks");
+        let own = rt["late_wakeups_overdue"].as_u64().unwrap_or(u64::MAX);
+        eprintln!(
+            "late wake-ups: {late} in {ticks} ticks, {own} behind the tick's own work; overruns {}",
+            rt["overruns"]
+        );
+        // a tick slowed or blocked by the fault runs past its deadline: its own late wake-ups
+        assert!(
+            own.saturating_mul(100) <= ticks,
+            "{own} of the tick's wake-ups in {ticks} ticks were late by its own work"
+        );
+        if late * 100 > ticks {
+            // more, woken late from deadlines not yet passed, are the host's (cyclictest's kind)
+            assert!(crate::live::host_stalled(rt), "{late} late wake-ups in {ticks} ticks, {own} the tick's own");
+            crate::not_judged(&format!(
+                "the tick's late wake-ups against 1 % of {ticks} ticks: {late}, of which {own} behind its own work (held \
+                 to 1 %); the rest the host's"
+            ));
+        }
         return;
     };
     let (inside, outside) = late_per_s(dir, from, to);

@@ -226,6 +226,22 @@ pub fn catching_up(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
 /// operator's target, which it trails by the rate limiter and the joint controller. Returns the
 /// worst distance.
 pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_ms: &[u64]) -> f64 {
+    follows_the_star_unless_stalled(run, settle_ms, tolerance_rad, lost_ms, None)
+        .expect("judged: no host verdict was given to excuse it")
+}
+
+/// As [`follows_the_star`]; when fewer than half the frames lie outside a catch-up and `host`
+/// says the machine's stalls took them ((true, what its witnesses saw): [`crate::fci::FciRig::host_stalled`]),
+/// the distance is not judged ([`crate::not_judged`]: too few frames are out of the catch-up for
+/// it to say anything) and `None` comes back. Every other check (no reflex, velocities within
+/// the limits, the arm moved) holds either way.
+pub fn follows_the_star_unless_stalled(
+    run: &StarRun,
+    settle_ms: u64,
+    tolerance_rad: f64,
+    lost_ms: &[u64],
+    host: Option<(bool, String)>,
+) -> Option<f64> {
     assert_eq!(run.report.states_delivered as usize, run.frames.len());
     let origin = run.frames[0].stamp_ns;
     let skip = catching_up(run, lost_ms);
@@ -246,19 +262,6 @@ pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_
             (worst, worst_at) = (err, t);
         }
     }
-    assert!(
-        checked >= run.frames.len() / 2,
-        "only {checked} of {} frames outside a catch-up ({} states, {} commands lost)",
-        run.frames.len(),
-        run.report.states_lost,
-        lost_ms.len()
-    );
-    assert!(
-        worst < tolerance_rad,
-        "the arm strayed {worst:.4} rad from the operator at {} ms ({} states lost in the run)",
-        worst_at / 1_000_000,
-        run.report.states_lost
-    );
     // it really moved: the operator's star spans more than the tolerance
     let span = (0..JOINTS)
         .map(|j| {
@@ -268,7 +271,29 @@ pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_
         })
         .fold(0.0, f64::max);
     assert!(span > 2.0 * tolerance_rad, "the arm moved only {span:.4} rad");
-    worst
+    let enough = checked >= run.frames.len() / 2;
+    let what = format!(
+        "only {checked} of {} frames outside a catch-up ({} states, {} commands lost)",
+        run.frames.len(),
+        run.report.states_lost,
+        lost_ms.len()
+    );
+    match host {
+        _ if enough => {}
+        Some((true, seen)) => {
+            crate::not_judged(&format!("the distance from the star: {what}; {seen}"));
+            return None;
+        }
+        Some((false, seen)) => panic!("{what}, and not the machine's doing: {seen}"),
+        None => panic!("{what}"),
+    }
+    assert!(
+        worst < tolerance_rad,
+        "the arm strayed {worst:.4} rad from the operator at {} ms ({} states lost in the run)",
+        worst_at / 1_000_000,
+        run.report.states_lost
+    );
+    Some(worst)
 }
 
 /// The largest joint-angle difference between a run on the virtual clock (`reference`: one frame

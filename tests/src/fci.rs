@@ -72,6 +72,8 @@ pub struct FciRig {
     pub backend: FrankaBackend,
     /// Hangs reported by the backend's watchdog.
     pub hangs: Hangs,
+    /// The machine's stalls beside the run.
+    pub witness: crate::witness::Witness,
 }
 
 /// The address of test number `n`: 127.0.0.(10 + n). Taken: 1-3, 14, 15 (backend_conformance),
@@ -107,7 +109,9 @@ pub fn backend_config(n: u8, hangs: &Hangs) -> FrankaConfig {
 }
 
 /// The calling thread runs SCHED_FIFO with memory locked where permitted, as rt-core's loop does,
-/// so that other tests on the machine do not starve it and page faults do not stall it.
+/// so that other tests on the machine do not starve it and page faults do not stall it; and, as
+/// rt-core does, the process holds a CPU wake-up latency of 0 µs (idle CPUs poll: a halted vCPU
+/// waits for the host to wake it, and the server and the client both wake every millisecond).
 pub fn real_time_thread() {
     let _ = rt_core::rt::apply(&RtSettings {
         priority: Some(70),
@@ -115,6 +119,7 @@ pub fn real_time_thread() {
         lock_memory: true,
         prefault_stack_kib: 256,
         require: false,
+        idle_poll: true,
     });
 }
 
@@ -127,12 +132,26 @@ impl FciRig {
     /// As [`FciRig::start`], with the arm standing at `q`.
     pub fn start_at(n: u8, q: [f64; 7], tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
         real_time_thread();
+        let witness = crate::witness::Witness::start();
         let server = server_at(n, sim_backend::fci::wire::VERSION, q);
         let hangs = Hangs::default();
         let mut cfg = backend_config(n, &hangs);
         tweak(&mut cfg);
         let backend = FrankaBackend::connect(cfg).unwrap_or_else(|e| panic!("cannot connect: {e}"));
-        Self { server, backend, hangs }
+        Self { server, backend, hangs, witness }
+    }
+
+    /// Whether the machine's stalls account for the path's losses so far (`states_lost` states
+    /// and the commands the server lost): its witnesses woke late at least once per loss. Says
+    /// what they saw either way.
+    pub fn host_stalled(&self, states_lost: u64) -> (bool, String) {
+        let (wakeups, late) = self.witness.counts();
+        let losses = states_lost + self.server.lost_commands_ms().len() as u64;
+        let words = format!(
+            "{losses} states and commands lost on the FCI path; its witnesses woke {late} of {wakeups} times {} µs late or more",
+            crate::witness::LATE_NS / 1000
+        );
+        (late >= losses.max(1), words)
     }
 
     /// The server's fault injector.

@@ -6,11 +6,25 @@ pub mod conformance;
 #[cfg(feature = "franka")]
 pub mod fci;
 pub mod live;
+pub mod witness;
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
+
+/// A judgement this machine's stalls kept a test from making (an independent witness saw them:
+/// [`witness`] for the FCI path, rt-core's own split of its late wake-ups for live sessions):
+/// said on stderr and appended to `target/not-judged.log`, which `.ci/run` prints after the
+/// tests. The test passes without that judgement; every other assertion of it still holds.
+pub fn not_judged(what: &str) {
+    use std::io::Write;
+    eprintln!("NOT JUDGED: {what}");
+    let path = live::root().join("target").join("not-judged.log");
+    if let Ok(mut f) = std::fs::OpenOptions::new().create(true).append(true).open(path) {
+        let _ = writeln!(f, "{what}");
+    }
+}
 
 /// How long to wait for a line before calling the child stuck.
 pub const DEADLINE: Duration = Duration::from_secs(60);

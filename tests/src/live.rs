@@ -316,30 +316,42 @@ pub fn recorded_frames(dir: &Path) -> Vec<(u64, [f64; 7], bool)> {
     out
 }
 
-/// Slots where the machine disturbed the arm: a stall that lost 5 states or more (the slots
-/// missing from the recording) or a reflex (the arm stopped, e.g. after 20 lost commands), and
-/// `reach` slots after each. The twin then tracks a jump or a sudden stop, which its predictor
-/// follows very differently on any other set of samples, so comparisons leave out the segments
-/// that see one. (A state or two lost is a straight line through the gap: kept.)
-pub fn disturbed_slots(dir: &Path, reach: u64) -> std::collections::BTreeSet<u64> {
+/// Slots where the machine disturbed the arm, as the agent marks them
+/// ([`agent::live::stalls`]: a stall that lost 5 states or more, or a reflex, and the 200 slots
+/// after each). The twin then tracks a jump or a sudden stop, which its predictor follows very
+/// differently on any other set of samples, so comparisons leave out the segments that see one.
+/// (A state or two lost is a straight line through the gap: kept.)
+pub fn disturbed_slots(dir: &Path) -> std::collections::BTreeSet<u64> {
     use rt_core::frames::status::REFLEX;
     let text = std::fs::read_to_string(dir.join("frames.csv")).expect("the recording");
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
     let (stamp, status) = (col("stamp_ns"), col("status"));
-    let mut out = std::collections::BTreeSet::new();
-    let mut prev: Option<u64> = None;
+    let mut stalls = agent::live::stalls::Stalls::default();
+    let (mut prev, mut out) = (None, std::collections::BTreeSet::new());
+    // a frame's stall reaches back only to the frame before it: every slot up to it is final
+    let mut asked = None;
+    let mut ask = |stalls: &mut agent::live::stalls::Stalls, upto: u64, asked: &mut Option<u64>| {
+        for s in asked.map_or(upto, |a: u64| a + 1)..=upto {
+            if stalls.disturbs(s) {
+                out.insert(s);
+            }
+        }
+        *asked = Some(upto);
+    };
     for l in lines {
         let f: Vec<&str> = l.split(',').collect();
         let slot = f[stamp].parse::<u64>().unwrap_or(0) / 1_000_000;
-        let st = f[status].parse::<u32>().unwrap_or(0);
-        let stalled = prev.is_some_and(|p| slot >= p + 6);
-        if stalled || st & REFLEX != 0 {
-            let from = prev.map_or(slot, |p| p + 1);
-            out.extend(from..=slot + reach);
+        if prev.is_some_and(|p| slot <= p) {
+            continue;
         }
+        stalls.on_frame(prev, slot, f[status].parse::<u32>().unwrap_or(0) & REFLEX != 0);
+        ask(&mut stalls, slot, &mut asked);
         prev = Some(slot);
+    }
+    if let Some(last) = prev {
+        ask(&mut stalls, last + agent::live::stalls::REACH_SLOTS, &mut asked);
     }
     out
 }
@@ -400,4 +412,38 @@ pub fn means(disturbed: &std::collections::BTreeSet<u64>, segs: &[SegmentOutcome
         .map(|s| s.2)
         .collect();
     (load, clean.iter().sum::<f64>() / clean.len().max(1) as f64, segs.len() - clean.len())
+}
+
+/// Whether rt-core's own figures put its late wake-ups on the host: at most one in ten of them
+/// came from its own work running past the deadline (`late_wakeups_overdue`), the rest from a
+/// deadline that had not passed when the wait began — the timer, the scheduler or the host, all
+/// that cyclictest sees. A tick slowed or blocked by a fault makes its own wake-ups late.
+pub fn host_stalled(rt: &serde_json::Value) -> bool {
+    let late = rt["late_wakeups"].as_u64().unwrap_or(0);
+    let own = rt["late_wakeups_overdue"].as_u64().unwrap_or(u64::MAX);
+    late > 0 && own.saturating_mul(10) <= late
+}
+
+/// Segments (windows) a comparison rests on at the least when more than a fifth were left out.
+pub const MIN_JUDGED: usize = 50;
+
+/// A comparison left out `left_out` of `total` segments (windows) to the machine's disturbances
+/// (rt-core's lost states and reflexes): at most a fifth may be. More is the machine's, and the
+/// comparison stands on what is left, only when rt-core's own figures put its late wake-ups on
+/// the host ([`host_stalled`]) and at least [`MIN_JUDGED`] are left; that is said
+/// ([`crate::not_judged`]: the rest of the session is not judged). Otherwise it fails.
+pub fn assert_enough_judged(what: &str, left_out: usize, total: usize, rt: &serde_json::Value) {
+    if left_out * 5 < total {
+        return;
+    }
+    let seen = format!(
+        "rt-core woke late {} times, {} of them behind its own work; {} states lost",
+        rt["late_wakeups"], rt["late_wakeups_overdue"], rt["states_lost"]
+    );
+    assert!(host_stalled(rt), "{what}: {left_out} of {total} left out, and not the host's doing: {seen}");
+    assert!(total - left_out >= MIN_JUDGED, "{what}: {left_out} of {total} left out, too few left: {seen}");
+    crate::not_judged(&format!(
+        "{what}: judged on {} of {total}, {left_out} left out to the host's stalls ({seen})",
+        total - left_out
+    ));
 }

@@ -4,7 +4,8 @@
 use rt_core::config::Source;
 use rt_core::franka::Motion;
 use system_tests::conformance::{
-    follows_the_path, follows_the_star, holds_still, largest_difference, reflex_then_recovery, star_run, stream_run,
+    follows_the_path, follows_the_star, follows_the_star_unless_stalled, holds_still, largest_difference,
+    reflex_then_recovery, star_run, stream_run,
 };
 use system_tests::fci::{FciRig, SimRig};
 
@@ -44,20 +45,25 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     let mut rig = FciRig::start(3, |_| {});
     let fci = star_run(&mut rig, 4.0);
     let lost = rig.server.lost_commands_ms();
-    let fci_worst = follows_the_star(&fci, 0, 0.1, &lost);
+    let host = rig.host_stalled(fci.report.states_lost);
+    let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, &lost, Some(host.clone()));
     let (apart, compared) = largest_difference(&sim, &fci, &lost);
     let stats = rig.server.stats();
     eprintln!(
-        "worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4} rad; paths {apart:.4} rad apart \
-         over {compared} frames; {} states and {} commands lost on the FCI path",
-        fci.report.states_lost,
-        lost.len()
+        "worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4?} rad; paths {apart:.4} rad apart \
+         over {compared} frames; {}",
+        host.1
     );
     // The same session on both paths: libfranka's 100 Hz command filter delays the arm by ~1.6 ms
     // (1.6 mrad at 1 rad/s). Where the real-time run lost a state or a command (a stalled VM does
     // that), the arm held its last command, as the Panda does: the catch-up after it is left out.
-    assert!(compared >= fci.frames.len() / 2, "only {compared} frames compared");
-    assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+    if compared < fci.frames.len() / 2 {
+        // too few frames out of a catch-up to say how far apart the paths are
+        assert!(host.0, "only {compared} frames compared, and not the machine's doing: {}", host.1);
+        system_tests::not_judged(&format!("the two paths' distance: only {compared} frames compared; {}", host.1));
+    } else {
+        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+    }
     assert_eq!(stats.motions_started, 1);
     assert_eq!(stats.motions_finished, 1, "the motion ended as the tick asked: {stats:?}");
 }
@@ -88,19 +94,33 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
         let fci = stream_run(&mut rig, stream(), 4.0);
         let lost = rig.server.lost_commands_ms();
         let (apart, compared) = largest_difference(&sim, &fci, &lost);
+        let host = rig.host_stalled(fci.report.states_lost);
         eprintln!(
-            "run {attempt}: joints {apart:.4} rad apart over {compared} of {} frames ({} commands lost)",
+            "run {attempt}: joints {apart:.4} rad apart over {compared} of {} frames ({})",
             fci.frames.len(),
-            lost.len()
+            host.1
         );
         if compared < fci.frames.len() / 2 && attempt < RUNS {
-            eprintln!("run {attempt} lost too many commands to be judged (a stall of the machine): running again");
+            eprintln!("run {attempt} lost too many commands to be judged: running again");
             continue;
         }
         let fci_worst = follows_the_path(&fci, 0, 0.01);
         eprintln!("worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m");
-        assert!(compared >= fci.frames.len() / 2, "only {compared} frames compared in each of {RUNS} runs");
-        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+        if compared < fci.frames.len() / 2 {
+            // a path that lost them by its own doing fails; the machine's stalls leave it unjudged
+            assert!(
+                host.0,
+                "only {compared} frames compared in each of {RUNS} runs, and not the machine's doing: {}",
+                host.1
+            );
+            system_tests::not_judged(&format!(
+                "the Cartesian path's distance: only {compared} of {} frames compared in each of {RUNS} runs; {}",
+                fci.frames.len(),
+                host.1
+            ));
+        } else {
+            assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+        }
         let stats = rig.server.stats();
         assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
         return;

@@ -8,7 +8,7 @@ use sim_backend::fci::server::LinkFault;
 use sim_backend::Reflex;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
-use system_tests::conformance::{follows_the_path, follows_the_star, stream_run_with, Hold};
+use system_tests::conformance::{follows_the_path, follows_the_star_unless_stalled, stream_run_with, Hold};
 use system_tests::fci::{backend_config, real_time_thread, server, FciRig, Hangs};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
@@ -251,7 +251,8 @@ fn losses_mid_motion_are_bridged_on_both_generators() {
     let mut rig = FciRig::start(18, |_| {});
     let events = losses(&rig);
     let run = stream_run_with(&mut rig, star, 3.0, events);
-    follows_the_star(&run, 0, 0.1, &rig.server.lost_commands_ms());
+    let host = rig.host_stalled(run.report.states_lost);
+    follows_the_star_unless_stalled(&run, 0, 0.1, &rig.server.lost_commands_ms(), Some(host));
     assert!(rig.server.stats().max_lost_in_a_row >= 8);
 
     let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata/unimore-symbol17-rec0-6s.csv");

@@ -186,7 +186,7 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
         let st = env.step(SegmentPlan::new(70, 2).expect("plan"));
         offline.push((from + st.segment.start_slot, st.segment.plan.load(), st.cost));
     }
-    let disturbed = disturbed_slots(&dir, 200);
+    let disturbed = disturbed_slots(&dir);
     let (_, live, _) = means(&disturbed, &live_segments(&ag), 100);
     let (_, offline, _) = means(&disturbed, &offline, 100);
     eprintln!("the real session: live error {live:.5e}, offline {offline:.5e}; load {}", ag["load"]);

@@ -33,6 +33,9 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
         "baseline_avg_error_deg2",
         "bound_deg2",
         "constraint_met",
+        "machine_stalls",
+        "segments_disturbed",
+        "undisturbed_avg_error_deg2",
         "frames_published",
         "packets_sent",
         "packets_lost",
@@ -41,6 +44,13 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
         assert!(!s[key].is_null(), "{key} missing from the demo's JSON: {s}");
     }
     assert!(s["load"].as_f64().unwrap_or(1.0) < 0.5, "the co-design sends far less than every sample: {}", s["load"]);
+    // the segments the host disturbed are a part of those counted; the rest have their own mean
+    let (counted, disturbed) = (s["segments_disturbed"][0].as_u64(), s["segments_disturbed"][1].as_u64());
+    assert!(counted.is_some_and(|c| c > 0) && disturbed <= counted, "segments disturbed: {}", s["segments_disturbed"]);
+    assert!(
+        s["undisturbed_errors_known"].as_u64() <= counted.map(|c| c - disturbed.unwrap_or(0)),
+        "more undisturbed errors known than undisturbed segments: {s}"
+    );
     assert_eq!(s["recording_finished"], true);
     assert_eq!(s["frames_recorded"], s["frames_published"], "the recording holds every frame");
 

@@ -68,7 +68,7 @@ fn at_ten_percent_loss_the_constraint_still_holds_live() {
         .is_some_and(|v| v.iter().all(|s| s["n"].as_u64() >= Some(n_min) || s["policy"] != "kc-td3")));
     // the constraint is on the average error; a stall of this VM long enough to stop the arm (a
     // reflex) or to lose five states is the machine's, not the link's: those segments are left out
-    let (_, mean, left_out) = means(&disturbed_slots(&dir, 200), &live_segments(&ag), 100);
+    let (_, mean, left_out) = means(&disturbed_slots(&dir), &live_segments(&ag), 100);
     let bound = ag["bound_deg2"].as_f64().expect("bound");
     eprintln!("10 % loss: error {mean:.4e} over the segments the machine did not disturb ({left_out} left out), bound {bound:.4e}");
     assert!(mean <= bound, "error {mean} against the bound {bound}");
@@ -126,7 +126,7 @@ fn a_killed_twin_is_noticed_at_once_and_a_restarted_one_takes_the_session_back()
     let bound = ag["bound_deg2"].as_f64().expect("bound");
     let after: Vec<_> = live_segments(&ag).into_iter().filter(|s| s.0 > resumed + 1000).collect();
     assert!(after.len() > 60, "{} segments after the twin came back", after.len());
-    let (_, mean, left_out) = means(&disturbed_slots(&dir, 200), &after, 100);
+    let (_, mean, left_out) = means(&disturbed_slots(&dir), &after, 100);
     eprintln!(
         "after the restart: {} segments ({left_out} left out: disturbed by the machine), error {mean:.4e} against the bound {bound:.4e}",
         after.len()

@@ -10,8 +10,8 @@ use agent::env::{CodesignEnv, EnvConfig};
 use agent::live::mirror::read_display_log;
 use std::sync::Arc;
 use system_tests::live::{
-    disturbed_slots, live_segments, means, read_json, recorded_frames, root, scratch, session_file, Addresses,
-    SegmentOutcome, Session, Viewer, CALM_LINK,
+    assert_enough_judged, disturbed_slots, live_segments, means, read_json, recorded_frames, root, scratch,
+    session_file, Addresses, SegmentOutcome, Session, Viewer, CALM_LINK,
 };
 
 const CHANNEL: &str = "forward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 50 }";
@@ -49,7 +49,7 @@ fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Live
     s.stop();
     let display = read_display_log(&std::fs::read(dir.join("agent.json.display")).expect("display log"));
     Live {
-        disturbed: disturbed_slots(&dir, 200),
+        disturbed: disturbed_slots(&dir),
         agent: read_json(&dir.join("agent.json")),
         device: read_json(&dir.join("device.json")),
         twin: read_json(&dir.join("twin.json")),
@@ -114,7 +114,7 @@ fn assert_agrees(what: &str, l: &Live, offline: &[SegmentOutcome]) {
     );
     assert!((load - oload).abs() <= 0.02 * oload, "{what}: live load {load} vs offline {oload}");
     assert!((err - oerr).abs() <= 0.10 * oerr, "{what}: live error {err} vs offline {oerr}");
-    assert!(left_out * 5 < live_segments(&l.agent).len(), "{what}: {left_out} segments left out");
+    assert_enough_judged(&format!("{what}: segments"), left_out, live_segments(&l.agent).len(), &l.rt);
 }
 
 fn assert_healthy(what: &str, l: &Live) {
@@ -276,7 +276,7 @@ fn assert_windows_agree(what: &str, l: &Live, first: u64, o: &agent::baselines::
     );
     assert!((load - o.load).abs() <= 0.02 * o.load, "{what}: live load {load} vs offline {}", o.load);
     assert!((err - oerr).abs() <= 0.10 * oerr, "{what}: live error {err} vs offline {oerr}");
-    assert!(left_out * 5 < live.len(), "{what}: {left_out} windows left out");
+    assert_enough_judged(&format!("{what}: windows"), left_out, live.len(), &l.rt);
 }
 
 #[test]
@@ -350,7 +350,7 @@ fn the_learned_event_triggered_sender_live_agrees_with_offline() {
     );
     assert!((load - lm).abs() <= (3.0 * ls).max(0.02 * lm), "live load {load} vs offline {lm} sd {ls}");
     assert!((err - em).abs() <= (3.0 * es).max(0.10 * em), "live error {err} vs offline {em} sd {es}");
-    assert!(left_out * 5 < live.len(), "{left_out} windows left out");
+    assert_enough_judged("event-triggered: windows", left_out, live.len(), &l.rt);
 }
 
 #[test]

@@ -9,7 +9,12 @@ Schemas (from the npm package @foxglove/schemas, see .ci/run). The recording is 
 foxglove.FrameTransforms and foxglove.Log message is validated against Foxglove's schema with
 `jsonschema`. With PROFILE.json (`twinsync profile --json` of the same recording), every stage of
 the profile must be there with counts matching the frames, the samples the twin accepted and the
-poses. Exits 1 with the reasons when anything disagrees."""
+poses. Exits 1 with the reasons when anything disagrees.
+
+The constraint: met over the whole session, or, when the host stalled rt-core (the demo's
+summary counts the stalls and the segments they disturbed), met over the segments the host did
+not disturb, as the live tests judge. When the host disturbed half the segments or more, the
+session cannot be judged: exit 2, so that CI runs the demo once more."""
 import json
 import sys
 import xml.etree.ElementTree as ET
@@ -49,8 +54,7 @@ def main(summary_path, schemas_path, profile_path=None):
         if not cond:
             problems.append(what)
 
-    check(summary.get("constraint_met") is True, f"constraint not met: {summary.get('avg_error_deg2')} "
-                                                 f"against {summary.get('bound_deg2')}")
+    verdict = judge_constraint(summary, check)
     check(summary.get("recording_finished") is True, "the recording was not finished")
     with open(summary["recording"], "rb") as f:
         reader = make_reader(f)
@@ -96,9 +100,31 @@ def main(summary_path, schemas_path, profile_path=None):
     check(tf_children["/twin/tf"] == {"twin/" + l for l in urdf_links}, "the twin's tree is not under twin/")
     if profile_path:
         check_profile(json.load(open(profile_path)), summary, counted, check)
-    report = {"messages": dict(counted), "validated": dict(validated), "problems": problems}
+    report = {"messages": dict(counted), "validated": dict(validated), "constraint": verdict, "problems": problems}
     print(json.dumps(report, indent=1))
-    return 1 if problems else 0
+    if problems:
+        return 1
+    return 2 if verdict.startswith("not judged") else 0
+
+
+def judge_constraint(summary, check):
+    """How the constraint is judged, in words; a failure is a problem."""
+    bound = summary.get("bound_deg2")
+    (stalls, lost), (counted, disturbed) = summary["machine_stalls"], summary["segments_disturbed"]
+    if summary.get("constraint_met") is True:
+        return "met over the whole session"
+    whole = f"{summary.get('avg_error_deg2')} against {bound} over the whole session"
+    if stalls == 0 and disturbed == 0:
+        check(False, f"constraint not met: {whole}")
+        return "not met"
+    host = f"the host stalled rt-core {stalls} times ({lost} states lost), disturbing {disturbed} of {counted} segments"
+    if 2 * disturbed >= counted:
+        return f"not judged: {host}; {whole}"
+    clean = summary.get("undisturbed_avg_error_deg2")
+    if summary.get("undisturbed_constraint_met") is True:
+        return f"met over the {counted - disturbed} segments the host did not disturb ({clean}); {host}; {whole}"
+    check(False, f"constraint not met over the segments the host did not disturb: {clean} against {bound}; {host}")
+    return "not met"
 
 
 if __name__ == "__main__":

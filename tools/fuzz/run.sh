@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../../fuzz"
 export RUSTC_BOOTSTRAP=1
-TARGETS=(wire_datagram twin_endpoint device_link operator_stream pose_stream fci_requests session_toml trajectory_csv mcap_replay onnx_model)
+TARGETS=(wire_datagram twin_endpoint device_link device_feedback operator_stream pose_stream fci_requests session_toml trajectory_csv mcap_replay onnx_model)
 max_len() {
     case "$1" in
         mcap_replay) echo 65536 ;;

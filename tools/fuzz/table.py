@@ -4,7 +4,7 @@
 import glob
 import json
 
-ORDER = ["wire_datagram", "twin_endpoint", "device_link", "operator_stream", "pose_stream", "fci_requests",
+ORDER = ["wire_datagram", "twin_endpoint", "device_link", "device_feedback", "operator_stream", "pose_stream", "fci_requests",
          "session_toml", "trajectory_csv", "mcap_replay", "onnx_model"]
 rows = {json.load(open(p))["target"]: json.load(open(p)) for p in glob.glob("docs/data/fuzz/*.json")}
 print("| target | executions | asked | edges covered | features | corpus | exec/s | seconds | crashes |")

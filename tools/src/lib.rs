@@ -9,6 +9,7 @@ pub mod impair;
 pub mod latency;
 pub mod profile;
 pub mod record;
+pub mod steal;
 pub mod teleop;
 
 use std::path::PathBuf;

@@ -38,6 +38,9 @@ pub struct Tracked {
     pub reported_at: Option<u64>,
     /// e(k), once the display over it is final (`Some(NaN)`: unknowable).
     pub error_deg2: Option<f64>,
+    /// A slot of it was disturbed by the machine (a stall of rt-core or a reflex, or within
+    /// [`super::stalls::REACH_SLOTS`] after one).
+    pub disturbed: bool,
     sum: [f64; JOINTS],
     count: u32,
     unknown: bool,
@@ -62,6 +65,7 @@ struct Window {
     sum: [f64; JOINTS],
     count: u32,
     unknown: bool,
+    disturbed: bool,
 }
 
 /// The mirror.
@@ -82,8 +86,9 @@ pub struct Mirror {
     windows: BTreeMap<u64, Window>,
     window_slots: u64,
     window_origin: Option<u64>,
-    /// Finished window errors, deg^2 (NaN: unknowable), in order, not yet taken.
-    window_errors: Vec<f64>,
+    /// Finished window errors, deg^2 (NaN: unknowable), and whether the machine disturbed
+    /// them, in order, not yet taken.
+    window_errors: Vec<(f64, bool)>,
     /// Every segment below this id has been retired (handed to the agent's tally).
     retired_below: u64,
     log: Option<std::io::BufWriter<std::fs::File>>,
@@ -96,12 +101,16 @@ pub struct Mirror {
     last_frame: Option<(u64, [f64; JOINTS])>,
     /// Slots without a frame (states the robot lost), filled in.
     pub slots_filled: u64,
+    /// The machine's stalls and reflexes, as the frames show them.
+    pub stalls: super::stalls::Stalls,
     /// Feedback mode `predictions`: the display is the twin's own predictions, not a re-run.
     predictions_mode: bool,
     predictions: std::collections::VecDeque<(u64, u64, Vec<[f64; JOINTS]>)>,
     current_prediction: Option<(u64, Vec<[f64; JOINTS]>)>,
-    /// A reported close whose prediction has not come yet: (segment, effective slot).
-    awaiting: Option<(u64, u64)>,
+    /// Reported closes whose prediction has not come yet, oldest first: (segment, effective
+    /// slot). A queue, not one: the agent reads the link's feedback before the predictions, so
+    /// after a stall several closes may come before the first of their predictions.
+    awaiting: std::collections::VecDeque<(u64, u64)>,
     /// Reported closes with samples whose prediction never came (lost on the way).
     pub predictions_missing: u64,
 }
@@ -144,10 +153,11 @@ impl Mirror {
             new_errors: Vec::new(),
             last_frame: None,
             slots_filled: 0,
+            stalls: super::stalls::Stalls::default(),
             predictions_mode: false,
             predictions: std::collections::VecDeque::new(),
             current_prediction: None,
-            awaiting: None,
+            awaiting: std::collections::VecDeque::new(),
             predictions_missing: 0,
         }
     }
@@ -163,8 +173,13 @@ impl Mirror {
         if p.epoch != self.epoch || !self.predictions_mode {
             return;
         }
-        if self.awaiting.is_some_and(|(id, _)| id == p.segment_id) {
-            self.awaiting = None;
+        // predictions come in segment order: an older close still waiting never got its own
+        while self.awaiting.front().is_some_and(|(id, _)| *id < p.segment_id) {
+            self.awaiting.pop_front();
+            self.predictions_missing += 1;
+        }
+        if self.awaiting.front().is_some_and(|(id, _)| *id == p.segment_id) {
+            self.awaiting.pop_front();
         }
         let n = (p.len as usize).min(p.q.len());
         let q = p.q[..n].iter().map(|r| r.map(f64::from)).collect();
@@ -187,9 +202,11 @@ impl Mirror {
         self.epoch
     }
 
-    /// A frame: the truth of `slot`. Slots the robot lost since the previous frame are filled
-    /// by a straight line between the two (the arm moved through them), and counted.
-    pub fn on_frame(&mut self, slot: u64, q: [f64; JOINTS]) {
+    /// A frame: the truth of `slot` (`reflex`: the arm stopped with a reflex in it). Slots the
+    /// robot lost since the previous frame are filled by a straight line between the two (the
+    /// arm moved through them), and counted.
+    pub fn on_frame(&mut self, slot: u64, q: [f64; JOINTS], reflex: bool) {
+        self.stalls.on_frame(self.last_frame.map(|(p, _)| p), slot, reflex);
         if let Some((prev, pq)) = self.last_frame {
             let gap = slot.saturating_sub(prev);
             if (2..=1000).contains(&gap) {
@@ -218,7 +235,7 @@ impl Mirror {
         self.as_of = 0;
         self.predictions.clear();
         self.current_prediction = None;
-        self.awaiting = None;
+        self.awaiting.clear();
     }
 
     /// A segment started (feedback `SegmentStarted`).
@@ -233,6 +250,7 @@ impl Mirror {
                 epoch: fb.epoch,
                 reported_at: None,
                 error_deg2: None,
+                disturbed: false,
                 sum: [0.0; JOINTS],
                 count: 0,
                 unknown: false,
@@ -290,11 +308,13 @@ impl Mirror {
         }
         let known = !points.is_empty();
         if self.predictions_mode {
-            if self.awaiting.take().is_some() {
-                self.predictions_missing += 1;
-            }
             if known {
-                self.awaiting = Some((fb.segment_id, fb.effective_slot));
+                self.awaiting.push_back((fb.segment_id, fb.effective_slot));
+            }
+            // the device gives a prediction up once 16 newer ones are being put together
+            while self.awaiting.len() > MAX_AWAITING {
+                self.awaiting.pop_front();
+                self.predictions_missing += 1;
             }
             return;
         }
@@ -319,10 +339,11 @@ impl Mirror {
         std::mem::take(&mut self.new_errors)
     }
 
-    /// The window errors finished since the last call, oldest first, deg^2 (NaN: unknowable).
-    pub fn take_window_errors(&mut self, mut f: impl FnMut(f64)) {
-        for e in self.window_errors.drain(..) {
-            f(e);
+    /// The window errors finished since the last call, oldest first, deg^2 (NaN: unknowable),
+    /// and whether the machine disturbed each.
+    pub fn take_window_errors(&mut self, mut f: impl FnMut(f64, bool)) {
+        for (e, disturbed) in self.window_errors.drain(..) {
+            f(e, disturbed);
         }
     }
 
@@ -356,7 +377,7 @@ impl Mirror {
         let Some(mut s) = self.shown_until else { return };
         let blocked = self.oldest_unreported().map_or(newest_slot + 1, |(_, t)| t.first_slot.min(newest_slot + 1));
         let mut until = blocked.max(self.as_of).min(newest_slot + 1);
-        if let Some((_, effective)) = self.awaiting {
+        if let Some(&(_, effective)) = self.awaiting.front() {
             until = until.min(effective); // its prediction shows from there on
         }
         while s < until {
@@ -391,6 +412,7 @@ impl Mirror {
             (Some(a), Some(b)) => Some(core::array::from_fn::<f64, JOINTS, _>(|j| (a[j] - b[j]).to_degrees().powi(2))),
             _ => None,
         };
+        let disturbed = self.stalls.disturbs(s);
         // the segment holding s (segments are in slot order)
         let mut id = self.cursor.unwrap_or(0).max(self.retired_below);
         while let Some(t) = self.segments.get(&id) {
@@ -401,6 +423,7 @@ impl Mirror {
         }
         self.cursor = Some(id);
         let finished = if let Some(t) = self.segments.get_mut(&id).filter(|t| s >= t.first_slot) {
+            t.disturbed |= disturbed;
             match sq {
                 Some(e) => {
                     for j in 0..JOINTS {
@@ -433,6 +456,7 @@ impl Mirror {
         if s >= origin {
             let k = (s - origin) / self.window_slots;
             let w = self.windows.entry(k).or_default();
+            w.disturbed |= disturbed;
             match sq {
                 Some(e) => {
                     for j in 0..JOINTS {
@@ -449,7 +473,7 @@ impl Mirror {
                     } else {
                         w.sum.iter().sum::<f64>() / (JOINTS as f64 * f64::from(w.count))
                     };
-                    self.window_errors.push(e);
+                    self.window_errors.push((e, w.disturbed));
                 }
             }
         }
@@ -486,6 +510,9 @@ pub fn read_display_log(bytes: &[u8]) -> Vec<DisplayRecord> {
         .collect()
 }
 
+/// Closes waiting for their prediction at most; an older one is counted missing.
+const MAX_AWAITING: usize = 16;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -493,9 +520,10 @@ mod tests {
     use rt_core::session_config::TwinSection;
 
     /// A session of `slots` slots in segments of W = 50, n = 2, every sample arriving and each
-    /// report 20 slots after its segment ends; `retire` says whether the mirror retires as the
-    /// agent has it do. Returns every segment's (first slot, error) and the most held at once.
-    fn session(slots: u64, retire: bool) -> (Vec<(u64, Option<f64>)>, usize) {
+    /// report 20 slots after its segment ends, the frames of `lost` never coming (states lost);
+    /// `retire` says whether the mirror retires as the agent has it do. Returns every segment's
+    /// (first slot, error, disturbed) and the most held at once.
+    fn session(slots: u64, retire: bool, lost: &[std::ops::Range<u64>]) -> (Vec<(u64, Option<f64>, bool)>, usize) {
         let model = TwinModel::from_section(&TwinSection::default()).expect("the default twin");
         let mut m = Mirror::new(model, 100, None);
         let (w, n) = (50u32, 2u32);
@@ -514,7 +542,9 @@ mod tests {
                 closes.push_back((slot + u64::from(w) + 20, fb));
             }
             let t = slot as f64 * 1e-3;
-            m.on_frame(slot, core::array::from_fn(|j| (t * (1.0 + j as f64)).sin()));
+            if !lost.iter().any(|r| r.contains(&slot)) {
+                m.on_frame(slot, core::array::from_fn(|j| (t * (1.0 + j as f64)).sin()), false);
+            }
             while closes.front().is_some_and(|(at, _)| *at == slot) {
                 let (_, fb) = closes.pop_front().expect("a close due");
                 m.on_closed(&fb, slot);
@@ -522,18 +552,18 @@ mod tests {
             m.advance(slot);
             held = held.max(m.segments.len());
             if retire {
-                m.retire(slot, |t| out.push((t.first_slot, t.error_deg2)));
+                m.retire(slot, |t| out.push((t.first_slot, t.error_deg2, t.disturbed)));
             }
         }
-        m.drain(|t| out.push((t.first_slot, t.error_deg2)));
+        m.drain(|t| out.push((t.first_slot, t.error_deg2, t.disturbed)));
         (out, held)
     }
 
     #[test]
     fn retiring_old_segments_bounds_the_mirror_and_changes_no_error() {
         let slots = 3 * TRUTH as u64;
-        let (kept, held_all) = session(slots, false);
-        let (retired, held) = session(slots, true);
+        let (kept, held_all) = session(slots, false, &[]);
+        let (retired, held) = session(slots, true, &[]);
         assert_eq!(held_all as u64, slots.div_ceil(50), "without retiring every segment stays");
         // a segment goes once it ended TRUTH slots ago: about TRUTH / W held, never more
         assert!(held <= TRUTH / 50 + 2, "held {held}");
@@ -542,7 +572,68 @@ mod tests {
             assert_eq!(a.0, b.0, "in order");
             assert_eq!(a.1.map(f64::to_bits), b.1.map(f64::to_bits), "segment at {}", a.0);
         }
-        let known = retired.iter().filter(|(_, e)| e.is_some_and(f64::is_finite)).count();
+        let known = retired.iter().filter(|(_, e, _)| e.is_some_and(f64::is_finite)).count();
         assert!(known as u64 >= slots / 50 - 3, "errors known: {known} of {}", slots / 50);
+        assert!(retired.iter().all(|s| !s.2), "no stall, nothing disturbed");
+    }
+
+    #[test]
+    fn a_stall_of_rt_core_marks_the_segments_it_and_its_reach_touch_and_no_others() {
+        // 10 states lost at 1000 (a stall), 3 at 3000 (a straight line through: not one)
+        let (segs, _) = session(5000, true, &[1000..1010, 3000..3003]);
+        let disturbed: Vec<u64> = segs.iter().filter(|s| s.2).map(|s| s.0).collect();
+        // slots 1000 to 1009 + 200 = 1209: the segments from 1000 to the one holding 1209
+        assert_eq!(disturbed, vec![1000, 1050, 1100, 1150, 1200]);
+        // (the last ones are reported after the session ends)
+        // (the first is before the first report, the last is never reported)
+        let unknown: Vec<_> =
+            segs.iter().filter(|s| !s.2 && (50..4900).contains(&s.0) && !s.1.is_some_and(f64::is_finite)).collect();
+        assert!(unknown.is_empty(), "the rest are known: {unknown:?}");
+    }
+
+    fn prediction(segment_id: u64, effective_slot: u64) -> rt_core::link::TwinPrediction {
+        rt_core::link::TwinPrediction {
+            seq: segment_id,
+            epoch: 1,
+            segment_id,
+            effective_slot,
+            start_slot: effective_slot,
+            len: 1,
+            reserved: 0,
+            q: [[0.0; 7]; rt_core::link::MAX_PREDICTION_SLOTS],
+        }
+    }
+
+    /// Regression: the agent reads the link's feedback before the predictions, so after a stall
+    /// of the agent two closes came before the first one's prediction, and the first was
+    /// counted missing though it came right after (a CI run of 2026-12-19 failed on it).
+    #[test]
+    fn closes_read_before_their_predictions_are_not_counted_missing() {
+        let model = TwinModel::from_section(&TwinSection::default()).expect("the default twin");
+        let mut m = Mirror::new(model, 100, None).with_predictions();
+        let closed = |m: &mut Mirror, id: u64| {
+            let mut fb = LinkFeedback::new(FeedbackKind::SegmentStarted);
+            (fb.epoch, fb.segment_id, fb.first_slot) = (1, id, id * 50);
+            (fb.segment_len_slots, fb.samples_per_segment) = (50, 2);
+            m.on_started(&fb);
+            fb.kind = FeedbackKind::SegmentClosed as u32;
+            fb.effective_slot = id * 50 + 60;
+            (0..2).for_each(|i| fb.set_arrived(i));
+            m.on_closed(&fb, id * 50 + 60);
+        };
+        for slot in 0..400 {
+            m.on_frame(slot, [0.1; 7], false);
+        }
+        closed(&mut m, 0);
+        closed(&mut m, 1);
+        m.on_prediction(&prediction(0, 60));
+        m.on_prediction(&prediction(1, 110));
+        assert_eq!(m.predictions_missing, 0);
+        // a close whose prediction never comes is counted once a later one's does
+        closed(&mut m, 2);
+        closed(&mut m, 3);
+        m.on_prediction(&prediction(3, 210));
+        assert_eq!(m.predictions_missing, 1);
+        assert!(m.awaiting.is_empty());
     }
 }

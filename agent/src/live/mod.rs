@@ -10,6 +10,7 @@
 pub mod learned_sender;
 pub mod mirror;
 pub mod policy;
+pub mod stalls;
 pub mod tally;
 
 use crate::codesign::settings::TwinModel;
@@ -183,6 +184,9 @@ pub struct SegmentRow {
     /// The state the plan was chosen on (e(j) as the device knew it), deg^2 (null: the bridge's
     /// default, or no state yet).
     pub state_deg2: Option<f64>,
+    /// The machine disturbed it: a stall of rt-core that lost states, or a reflex, in it or
+    /// shortly before it ([`stalls`]).
+    pub disturbed: bool,
 }
 
 /// The summary at exit (`--json`).
@@ -211,6 +215,19 @@ pub struct AgentSummary {
     pub bound_deg2: Option<f64>,
     /// Whether the average error is at most the bound.
     pub constraint_met: Option<bool>,
+    /// Stalls of rt-core the frames showed (gaps of [`stalls::STALL_STATES`] states or more),
+    /// and the states lost in them.
+    pub machine_stalls: (u64, u64),
+    /// Segments (windows) counted that the machine disturbed: a stall or a reflex in them or
+    /// up to [`stalls::REACH_SLOTS`] before them.
+    pub errors_disturbed: usize,
+    /// Mean of the known errors of the segments (windows) the machine did not disturb, deg^2:
+    /// what the policy achieved where the host let the arm run (NaN: none).
+    pub undisturbed_avg_error_deg2: f64,
+    /// Those segments (windows) whose error is known.
+    pub undisturbed_errors_known: usize,
+    /// Whether that mean is at most the bound.
+    pub undisturbed_constraint_met: Option<bool>,
     /// Plans published.
     pub plans_published: u64,
     /// Times the constraint guard engaged, and segments it capped.
@@ -302,6 +319,11 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         errors_counted: 0,
         bound_deg2: s.bound_deg2,
         constraint_met: None,
+        machine_stalls: (0, 0),
+        errors_disturbed: 0,
+        undisturbed_avg_error_deg2: f64::NAN,
+        undisturbed_errors_known: 0,
+        undisturbed_constraint_met: None,
         guard: None,
         actor_failures: 0,
         event_periods: None,
@@ -408,7 +430,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
             }
             newest = Some(slot);
             sum.slots.1 = slot;
-            mirror.on_frame(slot, f.q_rad);
+            mirror.on_frame(slot, f.q_rad, f.status & rt_core::frames::status::REFLEX != 0);
 
             // feedback missing?
             let stats_age = now.saturating_sub(link.stamp_ns);
@@ -523,7 +545,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         }
         if let Some(n) = newest {
             mirror.advance(n);
-            mirror.take_window_errors(|e| tally.window(e));
+            mirror.take_window_errors(|e, d| tally.window(e, d));
             // segments out of the truth kept are final: counted, and forgotten (bounded memory)
             if let Some(start) = sum.first_planned_slot {
                 mirror.retire(n, |t| count(&mut tally, &mut states, start, u64::MAX, &t));
@@ -555,7 +577,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
     }
     let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
     let end = sum.slots.1 + 1;
-    mirror.take_window_errors(|e| tally.window(e));
+    mirror.take_window_errors(|e, d| tally.window(e, d));
     mirror.drain(|t| count(&mut tally, &mut states, start, end, &t));
     finish(&mut sum, &mirror, tally, policy.is_event_triggered(), s.bound_deg2);
     Ok(sum)
@@ -578,6 +600,7 @@ fn count(
             policy: t.policy.name(),
             error_deg2: t.error_deg2.filter(|e| e.is_finite()),
             state_deg2: state,
+            disturbed: t.disturbed,
         });
     }
 }
@@ -589,12 +612,15 @@ fn finish(sum: &mut AgentSummary, mirror: &Mirror, tally: tally::Tally, event_tr
     let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
     let end = sum.slots.1 + 1;
     sum.packets_per_slot = tally.sent as f64 / (end.saturating_sub(start)).max(1) as f64;
-    let (errors_known, error_sum) = if event_triggered {
+    sum.machine_stalls = (mirror.stalls.stalls, mirror.stalls.states_lost);
+    let ((errors_known, error_sum), (clean_known, clean_sum)) = if event_triggered {
         sum.errors_counted = tally.windows_counted;
-        tally.window_errors
+        sum.errors_disturbed = tally.windows_disturbed;
+        (tally.window_errors, tally.undisturbed_window_errors)
     } else {
         sum.errors_counted = tally.segments;
-        tally.segment_errors
+        sum.errors_disturbed = tally.segments_disturbed;
+        (tally.segment_errors, tally.undisturbed_segment_errors)
     };
     sum.load = if event_triggered {
         sum.packets_per_slot
@@ -607,6 +633,11 @@ fn finish(sum: &mut AgentSummary, mirror: &Mirror, tally: tally::Tally, event_tr
         sum.avg_error_deg2 = error_sum / errors_known as f64;
     }
     sum.constraint_met = bound.filter(|_| errors_known > 0).map(|b| sum.avg_error_deg2 <= b);
+    sum.undisturbed_errors_known = clean_known;
+    if clean_known > 0 {
+        sum.undisturbed_avg_error_deg2 = clean_sum / clean_known as f64;
+    }
+    sum.undisturbed_constraint_met = bound.filter(|_| clean_known > 0).map(|b| sum.undisturbed_avg_error_deg2 <= b);
     let (rows, rows_omitted, windows, windows_omitted, csv_error) = tally.finish();
     sum.segments = rows;
     sum.segments_omitted = rows_omitted;

@@ -27,10 +27,18 @@ pub struct Tally {
     pub slots: u64,
     /// Segments whose error is known, and the sum of those errors, deg^2.
     pub segment_errors: (usize, f64),
+    /// Segments the machine disturbed (a stall of rt-core or a reflex in or before them).
+    pub segments_disturbed: usize,
+    /// Segments not disturbed whose error is known, and the sum of those errors, deg^2.
+    pub undisturbed_segment_errors: (usize, f64),
     /// Windows counted.
     pub windows_counted: usize,
     /// Windows whose error is known, and the sum of those errors, deg^2.
     pub window_errors: (usize, f64),
+    /// Windows the machine disturbed.
+    pub windows_disturbed: usize,
+    /// Windows not disturbed whose error is known, and the sum of those errors, deg^2.
+    pub undisturbed_window_errors: (usize, f64),
 }
 
 /// Why the segments file could not be written.
@@ -50,7 +58,7 @@ impl Tally {
             Some(p) => {
                 let err = |source| CsvError { path: p.to_path_buf(), source };
                 let mut w = std::io::BufWriter::new(std::fs::File::create(p).map_err(err)?);
-                writeln!(w, "first_slot,w,n,policy,error_deg2,state_deg2").map_err(err)?;
+                writeln!(w, "first_slot,w,n,policy,error_deg2,state_deg2,disturbed").map_err(err)?;
                 Some((p.to_path_buf(), w))
             }
             None => None,
@@ -66,8 +74,12 @@ impl Tally {
             sent: 0,
             slots: 0,
             segment_errors: (0, 0.0),
+            segments_disturbed: 0,
+            undisturbed_segment_errors: (0, 0.0),
             windows_counted: 0,
             window_errors: (0, 0.0),
+            windows_disturbed: 0,
+            undisturbed_window_errors: (0, 0.0),
         })
     }
 
@@ -79,18 +91,24 @@ impl Tally {
         if let Some(e) = row.error_deg2.filter(|e| e.is_finite()) {
             self.segment_errors.0 += 1;
             self.segment_errors.1 += e;
+            if !row.disturbed {
+                self.undisturbed_segment_errors.0 += 1;
+                self.undisturbed_segment_errors.1 += e;
+            }
         }
+        self.segments_disturbed += usize::from(row.disturbed);
         if let Some((path, w)) = self.csv.as_mut() {
             let opt = |v: Option<f64>| v.filter(|e| e.is_finite()).map_or(String::new(), |e| format!("{e:e}"));
             let line = writeln!(
                 w,
-                "{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{}",
                 row.first_slot,
                 row.w,
                 row.n,
                 row.policy,
                 opt(row.error_deg2),
-                opt(row.state_deg2)
+                opt(row.state_deg2),
+                u8::from(row.disturbed)
             );
             if let Err(e) = line {
                 // the counts go on; the summary says the file is incomplete
@@ -105,13 +123,18 @@ impl Tally {
         }
     }
 
-    /// A finished window's error, deg^2 (NaN: unknowable).
-    pub fn window(&mut self, e: f64) {
+    /// A finished window's error, deg^2 (NaN: unknowable), and whether the machine disturbed it.
+    pub fn window(&mut self, e: f64, disturbed: bool) {
         self.windows_counted += 1;
         if e.is_finite() {
             self.window_errors.0 += 1;
             self.window_errors.1 += e;
+            if !disturbed {
+                self.undisturbed_window_errors.0 += 1;
+                self.undisturbed_window_errors.1 += e;
+            }
         }
+        self.windows_disturbed += usize::from(disturbed);
         if self.windows.len() < ROWS_KEPT {
             self.windows.push(e);
         } else {
@@ -136,7 +159,9 @@ mod tests {
     use super::*;
 
     fn row(i: u64, e: Option<f64>) -> SegmentRow {
-        SegmentRow { first_slot: 70 * i, w: 70, n: 2, policy: "kc-td3", error_deg2: e, state_deg2: None }
+        // every 13th disturbed by the machine
+        let disturbed = i % 13 == 5;
+        SegmentRow { first_slot: 70 * i, w: 70, n: 2, policy: "kc-td3", error_deg2: e, state_deg2: None, disturbed }
     }
 
     #[test]
@@ -157,15 +182,21 @@ mod tests {
             };
             t.segment(row(i, e));
         }
-        for e in [1e-2, f64::NAN, 3e-2] {
-            t.window(e);
+        for (e, d) in [(1e-2, false), (f64::NAN, false), (3e-2, true)] {
+            t.window(e, d);
         }
         assert_eq!(t.segments as u64, total);
         assert_eq!((t.sent, t.slots), (2 * total, 70 * total));
         let known = (0..total).filter(|i| i % 10 != 0 && *i != 7).count();
         assert_eq!(t.segment_errors.0, known);
         assert!((t.segment_errors.1 - known as f64 * 1e-3).abs() < 1e-9);
+        let disturbed = (0..total).filter(|i| i % 13 == 5).count();
+        let known_clean = (0..total).filter(|i| i % 10 != 0 && *i != 7 && i % 13 != 5).count();
+        assert_eq!(t.segments_disturbed, disturbed);
+        assert_eq!(t.undisturbed_segment_errors.0, known_clean, "the disturbed are left out of the clean mean");
+        assert!((t.undisturbed_segment_errors.1 - known_clean as f64 * 1e-3).abs() < 1e-9);
         assert_eq!((t.windows_counted, t.window_errors.0), (3, 2));
+        assert_eq!((t.windows_disturbed, t.undisturbed_window_errors), (1, (1, 1e-2)));
         let (rows, omitted, windows, w_omitted, err) = t.finish();
         assert_eq!((rows.len(), omitted), (ROWS_KEPT, 25));
         assert_eq!(rows[3].first_slot, 210, "the first rows, in order");
@@ -173,10 +204,11 @@ mod tests {
         let text = std::fs::read_to_string(&path).expect("written");
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len() as u64, total + 1, "a header and every row");
-        assert_eq!(lines[0], "first_slot,w,n,policy,error_deg2,state_deg2");
-        assert_eq!(lines[1], "0,70,2,kc-td3,,", "an unknown error is an empty field");
-        assert_eq!(lines[2], "70,70,2,kc-td3,1e-3,");
-        assert_eq!(lines[8], "490,70,2,kc-td3,,", "NaN is unknown too");
+        assert_eq!(lines[0], "first_slot,w,n,policy,error_deg2,state_deg2,disturbed");
+        assert_eq!(lines[1], "0,70,2,kc-td3,,,0", "an unknown error is an empty field");
+        assert_eq!(lines[2], "70,70,2,kc-td3,1e-3,,0");
+        assert_eq!(lines[6], "350,70,2,kc-td3,1e-3,,1", "a segment the machine disturbed");
+        assert_eq!(lines[8], "490,70,2,kc-td3,,,0", "NaN is unknown too");
         std::fs::remove_dir_all(&dir).expect("removed");
     }
 

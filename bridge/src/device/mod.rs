@@ -6,6 +6,7 @@
 //! so; plans resume when the agent does. The link's health goes out 20 times a second. One thread: iceoryx2's ports are single-threaded, and
 //! nothing here waits on anything but a short sleep.
 
+pub mod feedback;
 pub mod link;
 pub mod timeline;
 
@@ -13,13 +14,14 @@ use crate::crypto::Psk;
 use crate::drops::DropCounts;
 use crate::probe::PathEstimate;
 use crate::wire::{Close, Sample};
+use feedback::{ChunkOutcome, Predictions, SentLog};
 use link::{DeviceLink, LinkConfig, LinkCounters, LinkEvent, Phase};
 use rt_core::frames::JointFrame;
 use rt_core::ipc::{self, ServiceNames};
-use rt_core::link::{FeedbackKind, LinkFeedback, LinkState, LinkStats, PolicyId, TwinPrediction, MAX_PREDICTION_SLOTS};
+use rt_core::link::{FeedbackKind, LinkFeedback, LinkState, LinkStats, PolicyId};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::time::Duration;
-use timeline::{Action, Started, Timeline, TimelineConfig};
+use timeline::{Action, Timeline, TimelineConfig};
 
 /// Validated settings of the bridge device.
 #[derive(Debug, Clone)]
@@ -105,45 +107,6 @@ pub struct DeviceSummary {
 
 const RING: usize = 8192;
 
-/// A prediction being put together from its chunks.
-struct Assembly {
-    rows: Vec<Option<[f32; 7]>>,
-    filled: usize,
-}
-
-impl Assembly {
-    fn new(c: &crate::wire::PredictionChunk) -> Self {
-        Self { rows: vec![None; usize::from(c.total)], filled: 0 }
-    }
-
-    /// Adds a chunk; the whole prediction once every row is in.
-    fn add(&mut self, c: &crate::wire::PredictionChunk) -> Option<Vec<[f32; 7]>> {
-        for (i, q) in c.q.iter().enumerate() {
-            if let Some(slot) = self.rows.get_mut(usize::from(c.first) + i) {
-                if slot.is_none() {
-                    self.filled += 1;
-                }
-                *slot = Some(*q);
-            }
-        }
-        (self.filled == self.rows.len()).then(|| self.rows.iter().flatten().copied().collect())
-    }
-}
-
-struct SentLog {
-    slots: Vec<Option<Started>>,
-}
-
-impl SentLog {
-    fn insert(&mut self, s: Started) {
-        let i = s.id as usize % self.slots.len();
-        self.slots[i] = Some(s);
-    }
-    fn get(&self, id: u32) -> Option<Started> {
-        self.slots[id as usize % self.slots.len()].filter(|s| s.id == id)
-    }
-}
-
 /// Runs the bridge device until `stop`, the duration, or frames stop for `idle_exit`. `log`
 /// gets one line per thing an operator should know.
 pub fn run(
@@ -161,8 +124,7 @@ pub fn run(
     let feedback = ipc::publisher(&feedback_service, &names.link_feedback())?;
     let prediction_service = ipc::twin_prediction_service(&node, &names)?;
     let predictions = ipc::publisher(&prediction_service, &names.twin_predictions())?;
-    let mut assembling: std::collections::BTreeMap<u32, Assembly> = std::collections::BTreeMap::new();
-    let mut prediction_seq = 0u64;
+    let mut assembly = Predictions::default();
     let stats_service = ipc::link_stats_service(&node, &names)?;
     let stats = ipc::publisher(&stats_service, &names.link_stats())?;
     let mut link =
@@ -173,7 +135,7 @@ pub fn run(
 
     let mut ring = vec![JointFrame::ZERO; RING];
     let mut ring_valid = vec![false; RING];
-    let mut sent = SentLog { slots: vec![None; RING] };
+    let mut sent = SentLog::new(RING);
     let mut timeline = Timeline::new(s.timeline, 0);
     let mut sum = DeviceSummary {
         frames_seen: 0,
@@ -296,18 +258,7 @@ pub fn run(
                             sum.reports_unmatched += 1;
                             continue;
                         };
-                        let mut fb = LinkFeedback::new(FeedbackKind::SegmentClosed);
-                        fb.epoch = link.epoch();
-                        fb.policy = seg.policy as u32;
-                        fb.segment_id = u64::from(seg.id);
-                        fb.first_slot = seg.first_slot;
-                        fb.segment_len_slots = seg.plan.segment_len_slots;
-                        fb.samples_per_segment = seg.plan.samples_per_segment;
-                        fb.effective_slot = seg.first_slot + u64::from(r.effective_delta);
-                        fb.as_of_slot = as_of_slot;
-                        fb.arrived = r.arrived;
-                        fb.mean_delay_us = u32::from(r.mean_delay_10us) * 10;
-                        fb.max_delay_us = u32::from(r.max_delay_10us) * 10;
+                        let mut fb = feedback::segment_closed(&seg, &r, as_of_slot, link.epoch());
                         sum.samples_arrived += u64::from(fb.arrived_count());
                         sum.segments_closed += 1;
                         publish(&mut fb, &mut feedback_seq);
@@ -324,34 +275,12 @@ pub fn run(
                     }
                 }
                 LinkEvent::Prediction(chunk) => {
-                    let Some(seg) = sent.get(chunk.segment_id) else {
-                        sum.reports_unmatched += 1;
-                        continue;
-                    };
-                    let a = assembling.entry(chunk.segment_id).or_insert_with(|| Assembly::new(&chunk));
-                    if let Some(done) = a.add(&chunk) {
-                        assembling.remove(&chunk.segment_id);
-                        prediction_seq += 1;
-                        let mut p = TwinPrediction {
-                            seq: prediction_seq,
-                            epoch: link.epoch(),
-                            segment_id: u64::from(chunk.segment_id),
-                            effective_slot: seg.first_slot + u64::from(chunk.effective_delta),
-                            start_slot: chunk.start_slot,
-                            len: done.len().min(MAX_PREDICTION_SLOTS) as u32,
-                            reserved: 0,
-                            q: [[0.0; 7]; MAX_PREDICTION_SLOTS],
-                        };
-                        for (row, q) in p.q.iter_mut().zip(&done) {
-                            *row = *q;
+                    match assembly.on_chunk(&chunk, sent.get(chunk.segment_id), link.epoch()) {
+                        ChunkOutcome::Unmatched => sum.reports_unmatched += 1,
+                        ChunkOutcome::Partial => {}
+                        ChunkOutcome::Whole(p) => {
+                            let _ = ipc::send_copy(&predictions, *p);
                         }
-                        sum.predictions += 1;
-                        let _ = ipc::send_copy(&predictions, p);
-                    }
-                    // an unfinished one (a chunk lost) is given up once newer ones complete
-                    while assembling.len() > 16 {
-                        assembling.pop_first();
-                        sum.predictions_incomplete += 1;
                     }
                 }
                 LinkEvent::TwinSilent { silent_us } => {
@@ -383,6 +312,7 @@ pub fn run(
     }
     let end = link::now_ns();
     sum.link = link.counters();
+    (sum.predictions, sum.predictions_incomplete) = (assembly.whole, assembly.incomplete);
     sum.drops = link.drops();
     sum.d_max_us = link.d_max_us();
     sum.n_min = link.n_min();

@@ -576,7 +576,8 @@ mod tests {
 
     /// The fuzzers' seeds of the wire (`fuzz/seeds/`): one real body of every type, as the
     /// `wire_datagram` target reads them (type byte, then the body), and a session of samples
-    /// as the `twin_endpoint` target reads them, and a twin's as `device_link` reads them.
+    /// as the `twin_endpoint` target reads them, and a twin's as `device_link` and
+    /// `device_feedback` read them.
     /// `TWINSYNC_WRITE_FUZZ_SEEDS=1` writes them; without
     /// it, the committed seeds must still be these messages.
     #[test]
@@ -616,7 +617,22 @@ mod tests {
             records.extend((e.len() as u16).to_le_bytes());
             records.extend(e);
         }
-        seeds.push(("device_link/twin-session".into(), records));
+        seeds.push(("device_link/twin-session".into(), records.clone()));
+        // the same as the device's feedback handling reads it (`device_feedback`): the segments
+        // the reports and the chunk are of, started first (kind 0: id, first slot, W, n, policy)
+        let mut started = Vec::new();
+        for id in [3u32, 4, 5] {
+            let mut b = id.to_le_bytes().to_vec();
+            b.extend((1000 + u64::from(id) * 100).to_le_bytes());
+            b.extend(100u32.to_le_bytes());
+            b.extend(3u32.to_le_bytes());
+            b.push(1);
+            started.push(0u8);
+            started.extend((b.len() as u16).to_le_bytes());
+            started.extend(b);
+        }
+        started.extend(records);
+        seeds.push(("device_feedback/twin-feedback".into(), started));
         for (name, bytes) in seeds {
             crate::fuzz_seeds::check(&name, &bytes);
         }

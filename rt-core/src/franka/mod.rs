@@ -351,7 +351,10 @@ impl RunState {
         self.report.states_lost += period_ms - 1;
         self.report.cycles = ms - first + 1;
         self.last_ms = ms;
-        let out = tick.on_state(&state, &TickTiming { period_ns: period_ms * PERIOD_NS, lateness_ns: None });
+        let out = tick.on_state(
+            &state,
+            &TickTiming { period_ns: period_ms * PERIOD_NS, lateness_ns: None, overdue: false, backend_ns: None },
+        );
         self.report.states_delivered += 1;
         self.report.final_state = state;
         out
@@ -498,7 +501,15 @@ impl FrankaBackend {
                 let mut state = convert(&s);
                 state.reflex = code;
                 let period_ms = (state.time_ns / PERIOD_NS).saturating_sub(run.last_ms).max(1);
-                tick.on_state(&state, &TickTiming { period_ns: period_ms * PERIOD_NS, lateness_ns: None });
+                tick.on_state(
+                    &state,
+                    &TickTiming {
+                        period_ns: period_ms * PERIOD_NS,
+                        lateness_ns: None,
+                        overdue: false,
+                        backend_ns: None,
+                    },
+                );
                 report.states_delivered += 1;
                 report.states_lost += period_ms - 1;
                 report.final_state = state;

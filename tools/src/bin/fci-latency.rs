@@ -43,6 +43,10 @@ struct Args {
     /// Write the results here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
+    /// Hold a CPU wake-up latency of 0 us (idle CPUs poll), as rt-core does; `false` lets idle
+    /// CPUs sleep (the reference of tools/bench/idle-poll-ab.sh).
+    #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
+    idle_poll: bool,
 }
 
 fn request(kind: CommandKind, id: u32, body: &[u8]) -> Vec<u8> {
@@ -141,6 +145,7 @@ fn main() -> anyhow::Result<()> {
         lock_memory: true,
         prefault_stack_kib: 256,
         require: false,
+        idle_poll: a.idle_poll,
     })?;
     for w in &rt.warnings {
         eprintln!("fci-latency: warning: {w}");
@@ -148,13 +153,15 @@ fn main() -> anyhow::Result<()> {
     let mut rows = Vec::new();
     for k in 0..a.rounds {
         for libfranka in [false, true] {
+            let before = tools::steal::steal_ms();
             let s = round(&a, libfranka)?;
+            let steal = tools::steal::steal_during(&before, &tools::steal::steal_ms());
             let name = if libfranka { "libfranka-rs" } else { "bare UDP" };
-            println!("round {}: {}", k + 1, line(name, &s.round_trip_us, &s));
-            rows.push((libfranka, s));
+            println!("round {}: {}; steal {steal:?} ms per CPU", k + 1, line(name, &s.round_trip_us, &s));
+            rows.push((libfranka, s, steal));
         }
     }
-    let pick = |lf: bool| rows.iter().filter(move |(l, _)| *l == lf).map(|(_, s)| s.round_trip_us);
+    let pick = |lf: bool| rows.iter().filter(move |(l, _, _)| *l == lf).map(|(_, s, _)| s.round_trip_us);
     let median = |lf: bool, f: fn(&RoundTrips) -> u32| {
         let mut v: Vec<u32> = pick(lf).map(|r| f(&r)).collect();
         v.sort_unstable();
@@ -164,12 +171,13 @@ fn main() -> anyhow::Result<()> {
     let (r50, r99) = (ratio(|r| r.p50), ratio(|r| r.p99));
     println!("libfranka-rs / bare UDP (median over rounds): p50 {r50:.2}x, p99 {r99:.2}x");
     if let Some(path) = &a.json {
-        let round_json = |(lf, s): &(bool, ServerStats)| {
+        let round_json = |(lf, s, steal): &(bool, ServerStats, Vec<f64>)| {
             let r = s.round_trip_us;
             serde_json::json!({
                 "client": if *lf { "libfranka-rs" } else { "bare-udp" },
                 "round_trips": r.count, "p50_us": r.p50, "p99_us": r.p99, "p999_us": r.p999, "max_us": r.max,
                 "commands_lost": s.commands_lost, "max_lost_in_a_row": s.max_lost_in_a_row,
+                "steal_ms_per_cpu": steal,
             })
         };
         let v = serde_json::json!({
@@ -178,6 +186,7 @@ fn main() -> anyhow::Result<()> {
             "ratio_p50": r50,
             "ratio_p99": r99,
             "fifo": rt.fifo_priority,
+            "idle_poll": rt.idle_poll,
         });
         std::fs::write(path, serde_json::to_string_pretty(&v)?)?;
     }

@@ -133,7 +133,9 @@ fn main() -> anyhow::Result<()> {
     );
     let settings = Settings::from_file_config(&FileConfig::parse(&toml, std::path::Path::new("rt-bench"))?)?;
     eprintln!("rt-bench: {} s of the 1 kHz loop (SCHED_FIFO {}) beside cyclictest ...", args.seconds, args.priority);
+    let steal_before = tools::steal::steal_ms();
     let summary = rt_core::session::run_session(&settings, Arc::new(AtomicBool::new(false)))?;
+    let steal = tools::steal::steal_during(&steal_before, &tools::steal::steal_ms());
     let cyc = cyclictest::finish(cyc, 1000)?;
     let frames = probe.map(|(p, out)| finish_probe(p, out)).transpose()?;
 
@@ -175,8 +177,21 @@ fn main() -> anyhow::Result<()> {
         ratio(l.p999, c.p999),
         ratio(l.max, c.max)
     );
+    println!(
+        "  late wake-ups (> 1 period; cyclictest's overrun): loop {} ({} behind its own work, {} woken late), cyclictest {}",
+        summary.late_wakeups,
+        summary.late_wakeups_overdue,
+        summary.late_wakeups - summary.late_wakeups_overdue,
+        cyc.overruns
+    );
     let t = summary.tick_us;
     println!("tick duration, us         {:>9.1} {:>9.1} {:>9.1} {:>9.1}", t.p50, t.p99, t.p999, t.max);
+    let b = summary.backend_us;
+    println!("sim arm's work per cycle  {:>9.1} {:>9.1} {:>9.1} {:>9.1}", b.p50, b.p99, b.p999, b.max);
+    println!(
+        "host steal during the loop run, ms per CPU: {}",
+        steal.iter().map(|v| format!("{v:.0}")).collect::<Vec<_>>().join(" ")
+    );
     let p = summary.publish_us;
     println!(
         "publish per frame, us     {:>9.2} {:>9.2} {:>9.2} {:>9.2}   (bare publisher: {:.2} {:.2} {:.2} {:.2})",
@@ -213,12 +228,16 @@ fn main() -> anyhow::Result<()> {
         let v = json!({
             "seconds": args.seconds,
             "priority": args.priority,
-            "loop": { "end": summary.end, "error": summary.error, "ticks": summary.ticks, "states_lost": summary.states_lost, "reflexes_recovered": summary.reflexes_recovered, "lateness_us": l, "overruns": summary.overruns, "late_wakeups": summary.late_wakeups, "tick_us": t, "publish_us": p,
+            "loop": { "end": summary.end, "error": summary.error, "ticks": summary.ticks, "states_lost": summary.states_lost, "reflexes_recovered": summary.reflexes_recovered, "lateness_us": l, "overruns": summary.overruns, "late_wakeups": summary.late_wakeups, "late_wakeups_overdue": summary.late_wakeups_overdue, "tick_us": t, "backend_us": b, "publish_us": p,
                       "frames_published": summary.frames_published, "publish_failures": summary.publish_failures, "rt": summary.rt },
             "cyclictest": cyc,
             "ratio_loop_to_cyclictest": { "p50": ratio(l.p50, c.p50), "p99": ratio(l.p99, c.p99), "p999": ratio(l.p999, c.p999), "max": ratio(l.max, c.max) },
             "probe": !args.no_probe,
             "ratio_overruns_loop_to_cyclictest": ratio(summary.overruns as f64, cyc.overruns as f64),
+            // like for like: wake-ups more than a period late, by both
+            "ratio_late_wakeups_loop_to_cyclictest": ratio(summary.late_wakeups as f64, cyc.overruns as f64),
+            "ratio_woken_late_loop_to_cyclictest": ratio((summary.late_wakeups - summary.late_wakeups_overdue) as f64, cyc.overruns as f64),
+            "steal_ms_per_cpu": steal,
             "ipc_one_way_us": { "twinsync_frames": frames, "bare_publisher": raw,
                 "ratio_p50": frames.as_ref().map(|f| ratio(f.latency_us.p50, r.p50)), "ratio_p99": frames.as_ref().map(|f| ratio(f.latency_us.p99, r.p99)) },
             "bare_publish_us": ref_publish,

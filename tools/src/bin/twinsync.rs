@@ -285,6 +285,14 @@ fn fci_server(
 ) -> anyhow::Result<()> {
     use sim_backend::fci::server::{FciServer, FciServerConfig};
     let limit = duration.map(|d| rt_core::config::parse_duration(&d).map_err(anyhow::Error::msg)).transpose()?;
+    // the simulated robot wakes every millisecond as rt-core does: its idle CPUs poll too
+    if priority > 0 {
+        if let Err(e) = rt_core::rt::hold_idle_poll() {
+            eprintln!(
+                "fci-server: warning: the CPU wake-up latency request failed ({e}): idle CPUs may sleep, and wake late"
+            );
+        }
+    }
     let server = FciServer::start(FciServerConfig {
         address,
         version,

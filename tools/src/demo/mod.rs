@@ -66,6 +66,18 @@ pub struct DemoSummary {
     pub bound_deg2: Option<f64>,
     /// Whether the average error is within it.
     pub constraint_met: Option<bool>,
+    /// Stalls of rt-core the agent saw in the frames (5 states lost or more in one gap), and
+    /// the states lost in them: the host, not the product.
+    pub machine_stalls: (u64, u64),
+    /// Segments (the deadband's windows) counted, and those the machine disturbed (a stall or
+    /// a reflex in them or up to 200 slots before).
+    pub segments_disturbed: (u64, u64),
+    /// The average error over the segments the machine did not disturb, deg^2.
+    pub undisturbed_avg_error_deg2: f64,
+    /// Those segments whose error is known.
+    pub undisturbed_errors_known: u64,
+    /// Whether that average is within the bound.
+    pub undisturbed_constraint_met: Option<bool>,
     /// Frames rt-core published.
     pub frames_published: u64,
     /// Samples the bridge device sent.
@@ -394,6 +406,11 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         baseline_avg_error_deg2: baseline,
         bound_deg2: ag["bound_deg2"].as_f64(),
         constraint_met: ag["constraint_met"].as_bool(),
+        machine_stalls: (ag["machine_stalls"][0].as_u64().unwrap_or(0), ag["machine_stalls"][1].as_u64().unwrap_or(0)),
+        segments_disturbed: (ag["errors_counted"].as_u64().unwrap_or(0), ag["errors_disturbed"].as_u64().unwrap_or(0)),
+        undisturbed_avg_error_deg2: ag["undisturbed_avg_error_deg2"].as_f64().unwrap_or(f64::NAN),
+        undisturbed_errors_known: ag["undisturbed_errors_known"].as_u64().unwrap_or(0),
+        undisturbed_constraint_met: ag["undisturbed_constraint_met"].as_bool(),
         frames_published: rt["frames_published"].as_u64().unwrap_or(0),
         packets_sent: sent,
         packets_lost: sent.saturating_sub(accepted),
@@ -441,6 +458,17 @@ impl core::fmt::Display for DemoSummary {
         writeln!(f, "  {:<34} {:>8.2}% {:>14.4e}", format!("{} (live)", s.policy), 100.0 * s.load, s.avg_error_deg2)?;
         if let (Some(b), Some(m)) = (s.bound_deg2, s.constraint_met) {
             writeln!(f, "  bound {b:.4e} deg^2: {}", if m { "met" } else { "NOT met" })?;
+        }
+        let ((counted, disturbed), (stalls, lost)) = (s.segments_disturbed, s.machine_stalls);
+        if stalls > 0 || disturbed > 0 {
+            writeln!(
+                f,
+                "  the machine stalled rt-core {stalls} times ({lost} states lost): {disturbed} of {counted} segments \
+                 disturbed; the other {} average {:.4e} deg^2{}",
+                s.undisturbed_errors_known,
+                s.undisturbed_avg_error_deg2,
+                s.undisturbed_constraint_met.map_or("", |m| if m { ", bound met" } else { ", bound NOT met" })
+            )?;
         }
         writeln!(
             f,
