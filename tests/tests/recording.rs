@@ -21,11 +21,16 @@ fn frame_timing(mcap_bytes: &[u8]) -> Vec<(u64, u64)> {
         .collect()
 }
 
+/// The session: the star at SCHED_FIFO 80. A stall of this VM's host of 20 ms or more mid-motion
+/// stops the simulated arm with the reflex a real Panda raises for 20 lost commands in a row
+/// (the likeliest cause of the exit 1 a CI run of 2026-12-20 saw here; the failure now says how
+/// the session ended). It is recovered from, as on the bench and in the live tests, so the
+/// session runs its length and the recording is what is judged.
 fn session(dir: &Path, test: &str, duration: &str) -> std::path::PathBuf {
     let p = dir.join("session.toml");
     let text = format!(
         "[session]\nduration = \"{duration}\"\nsource = \"star\"\n[rt]\npriority = 80\nlock-memory = false\n\
-         [ipc]\nservice-prefix = \"{}\"\n",
+         [control]\nauto-recover = 5\n[ipc]\nservice-prefix = \"{}\"\n",
         system_tests::prefix(test)
     );
     std::fs::write(&p, text).expect("session file");
@@ -53,8 +58,18 @@ fn a_killed_recording_is_recovered_losing_at_most_the_last_second() {
     std::thread::sleep(Duration::from_millis(4300));
     let killed_at = sim_backend::clock::monotonic_ns();
     recorder.kill();
-    assert!(rt.wait().expect("rt-core ends").success(), "rt-core failed");
-    let published = read_json(&dir.join("rt.json"))["frames_published"].as_u64().expect("frames_published");
+    let status = rt.wait().expect("rt-core ends");
+    let rt_json = read_json(&dir.join("rt.json"));
+    assert!(
+        status.success(),
+        "rt-core failed ({status}): ended {}, error {}, reflexes recovered {}, late wake-ups {} ({} behind its own work)",
+        rt_json["end"],
+        rt_json["error"],
+        rt_json["reflexes_recovered"],
+        rt_json["late_wakeups"],
+        rt_json["late_wakeups_overdue"]
+    );
+    let published = rt_json["frames_published"].as_u64().expect("frames_published");
 
     let cut_bytes = std::fs::read(&cut).expect("the cut recording");
     assert!(!cut_bytes.ends_with(mcap::MAGIC), "the killed recorder cannot have finished its file");
