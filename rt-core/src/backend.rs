@@ -167,6 +167,25 @@ impl BackendError {
             | BackendError::Aborted { report, .. } => report,
         }
     }
+
+    /// The run so far, to add earlier runs' counts to.
+    pub fn report_mut(&mut self) -> &mut RunReport {
+        match self {
+            BackendError::Reflex { report, .. }
+            | BackendError::LinkLost { report, .. }
+            | BackendError::Aborted { report, .. } => report,
+        }
+    }
+}
+
+impl RunReport {
+    /// Adds the counts of an earlier run of the same session (one that ended in a reflex the
+    /// session recovered from) to this one's; the last state stays this run's.
+    pub fn add_earlier(&mut self, earlier: &RunReport) {
+        self.cycles += earlier.cycles;
+        self.states_delivered += earlier.states_delivered;
+        self.states_lost += earlier.states_lost;
+    }
 }
 
 /// libfranka's name for a reflex code.

@@ -198,7 +198,8 @@ struct LoopResult {
     detail: Option<String>,
 }
 
-/// Runs the backend, recovering from up to `auto_recover` reflexes.
+/// Runs the backend, recovering from up to `auto_recover` reflexes. The report it returns (or
+/// the error's) counts the cycles and states of every run of the session, the recovered ones too.
 #[allow(clippy::result_large_err)]
 fn drive<B: RobotBackend, T: crate::backend::Tick>(
     backend: &mut B,
@@ -207,12 +208,21 @@ fn drive<B: RobotBackend, T: crate::backend::Tick>(
     stop: &AtomicBool,
     recovered: &mut Vec<(u32, u64)>,
 ) -> Result<crate::backend::RunReport, BackendError> {
+    let mut earlier: Option<crate::backend::RunReport> = None;
     loop {
-        match backend.run(tick) {
-            Err(BackendError::Reflex { code, at_ns, .. })
+        let mut run = backend.run(tick);
+        if let Some(e) = &earlier {
+            match &mut run {
+                Ok(r) => r.add_earlier(e),
+                Err(err) => err.report_mut().add_earlier(e),
+            }
+        }
+        match run {
+            Err(BackendError::Reflex { code, at_ns, report })
                 if (recovered.len() as u32) < auto_recover && !stop.load(Relaxed) && backend.recover() =>
             {
                 recovered.push((code, at_ns));
+                earlier = Some(report);
             }
             other => return other,
         }

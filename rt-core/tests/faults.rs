@@ -197,6 +197,20 @@ fn after_recovering_from_a_long_stall_the_motion_restarts_cleanly() {
     assert_eq!(summary.end, "finished", "{:?}", summary.error);
 }
 
+#[test]
+fn states_lost_before_a_recovered_reflex_are_still_counted() {
+    // regression: the session's summary took the counts of its last run only, so a stall that
+    // ended in a recovered reflex vanished from states_lost (found by
+    // tools/bench/demo_under_stalls.py: the agent saw 410 states lost, rt-core said 42)
+    let toml = "[session]\nduration = \"4s\"\nclock = \"virtual\"\nseed = 8\n[control]\nauto-recover = 5\n[ipc]\nenabled = false\n\
+                [[faults]]\nkind = \"stall\"\nat-ms = 1000\ncycles = 30\n[[faults]]\nkind = \"stall\"\nat-ms = 2500\ncycles = 25\n\
+                [[faults]]\nkind = \"drop-states\"\nat-ms = 3500\ncount = 3\n";
+    let summary = session(toml);
+    assert_eq!(summary.reflexes_recovered.len(), 2, "{:?}", summary.reflexes_recovered);
+    assert_eq!(summary.end, "finished", "{:?}", summary.error);
+    assert_eq!(summary.states_lost, 30 + 25 + 3, "both stalls and the dropped states");
+}
+
 /// One far joint target from 500 ms on.
 struct LateTarget;
 
