@@ -73,7 +73,16 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     assert_eq!(stage("ipc.handoff_to_recorder"), frames);
     assert_eq!(stage("link.reading_to_twin"), accepted, "one value per sample the twin accepted");
     assert!(stage("link.feedback_return") > 0);
-    assert_eq!(stage("twin.display_lag"), s["recorded_messages"]["/twin/joint_states"].as_u64().unwrap_or(0));
+    // every pose the twin showed is either a value or counted as shown after the arm's last frame
+    let after_arm = p["stages"]
+        .as_array()
+        .and_then(|a| a.iter().find(|st| st["name"] == "twin.display_lag"))
+        .and_then(|st| st["after_arm"].as_u64())
+        .expect("display_lag's after_arm");
+    assert_eq!(
+        stage("twin.display_lag") + after_arm,
+        s["recorded_messages"]["/twin/joint_states"].as_u64().unwrap_or(0)
+    );
     for f in ["ccdf.svg", "ccdf.png", "histograms.svg", "histograms.png", "profile.md"] {
         assert!(dir.join("profile").join(f).is_file(), "{f} not written");
     }

@@ -40,8 +40,10 @@ def check_profile(profile, summary, counted, check):
           f"one-way stage: {count('link.reading_to_twin')}, accepted {accepted}, arrivals {counted['/twin/arrivals']}")
     check(0 < count("link.feedback_return") <= counted["/link/plans"] + 1,
           f"feedback stage: {count('link.feedback_return')} segments, {counted['/link/plans']} plans")
-    check(count("twin.display_lag") == counted["/twin/joint_states"],
-          f"display stage: {count('twin.display_lag')}, shown poses {counted['/twin/joint_states']}")
+    # poses shown after the arm's last frame are counted apart, not as values of the stage
+    after_arm = stages.get("twin.display_lag", {}).get("after_arm", 0)
+    check(count("twin.display_lag") + after_arm == counted["/twin/joint_states"],
+          f"display stage: {count('twin.display_lag')} + {after_arm} after the arm's end, shown poses {counted['/twin/joint_states']}")
 
 
 def main(summary_path, schemas_path, profile_path=None):

@@ -33,13 +33,16 @@ pub struct Stage {
     pub hist: Histogram<u64>,
     /// Values that were negative (an offset estimate off by more than the path): counted, not kept.
     pub negative: u64,
+    /// Values from after the arm's last frame (the twin showing on once the session has ended, a
+    /// reading ever older): counted, not kept.
+    pub after_arm: u64,
 }
 
 impl Stage {
     fn new(name: &'static str, per: &'static str, what: &'static str) -> Self {
         let hist = Histogram::new_with_bounds(1, 600_000_000_000, 3)
             .unwrap_or_else(|_| Histogram::new(3).unwrap_or_else(|_| unreachable!("3 significant digits are valid")));
-        Self { name, what, per, hist, negative: 0 }
+        Self { name, what, per, hist, negative: 0, after_arm: 0 }
     }
 
     fn record(&mut self, ns: i64) {
@@ -60,6 +63,7 @@ impl Stage {
             what: self.what.to_string(),
             count: h.len(),
             negative: self.negative,
+            after_arm: self.after_arm,
             min_us: if h.is_empty() { 0.0 } else { h.min() as f64 / 1e3 },
             p50_us: us(0.5),
             p90_us: us(0.9),
@@ -83,6 +87,8 @@ pub struct StageSummary {
     pub count: u64,
     /// Negative values, not counted.
     pub negative: u64,
+    /// Values from after the arm's last frame, not counted.
+    pub after_arm: u64,
     /// Smallest, µs.
     pub min_us: f64,
     /// Median, µs.
@@ -125,6 +131,8 @@ pub fn stages(path: &Path) -> anyhow::Result<(Vec<Stage>, Option<Value>, bool)> 
     let mut rt_core = None;
     let mut cut = false;
     let mut closed = std::collections::HashSet::new();
+    // the twin's shown poses (slot, lag): judged against the arm's last frame once it is known
+    let (mut poses, mut last_frame_slot) = (Vec::new(), i64::MIN);
     let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())?;
     for m in stream {
         let Ok(m) = m else {
@@ -142,6 +150,7 @@ pub fn stages(path: &Path) -> anyhow::Result<(Vec<Stage>, Option<Value>, bool)> 
                 if let (Some(stamp), Some(sent), Some(rx)) = (i("stamp_ns"), i("sent_ns"), i("received_ns")) {
                     rt.record(sent - stamp);
                     ipc.record(rx - sent);
+                    last_frame_slot = last_frame_slot.max(stamp / 1_000_000);
                 }
             }
             "/twin/arrivals" => {
@@ -161,11 +170,18 @@ pub fn stages(path: &Path) -> anyhow::Result<(Vec<Stage>, Option<Value>, bool)> 
             "/twin/pose" => {
                 if let (Some(slot), Some(ghost)) = (i("slot"), i("ghost_slot")) {
                     if v["shown"].is_array() {
-                        lag.record((slot - ghost) * 1_000_000);
+                        poses.push((slot, (slot - ghost) * 1_000_000));
                     }
                 }
             }
             _ => rt_core = Some(v),
+        }
+    }
+    for (slot, ns) in poses {
+        if slot > last_frame_slot {
+            lag.after_arm += 1;
+        } else {
+            lag.record(ns);
         }
     }
     Ok((vec![rt, ipc, link, back, lag], rt_core, cut))
@@ -201,6 +217,12 @@ pub fn markdown(p: &Profile) -> String {
             st.name, st.what, st.per, st.count, st.p50_us, st.p90_us, st.p99_us, st.max_us
         ));
     }
+    for st in p.stages.iter().filter(|st| st.after_arm > 0) {
+        s.push_str(&format!(
+            "\n`{}`: {} values from after the arm's last frame (the twin showing on after the session's end) are not counted.\n",
+            st.name, st.after_arm
+        ));
+    }
     if let Some(rt) = &p.rt_core {
         let pc = |k: &str| {
             let h = &rt[k];
@@ -224,4 +246,50 @@ pub fn markdown(p: &Profile) -> String {
     }
     s.push_str("\nPlots: `ccdf.svg`/`ccdf.png` (every stage, log-log), `histograms.svg`/`histograms.png`.\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A recording of frames at slots 1000..=1010 and twin poses at `pose_slots` (each showing a
+    /// reading 50 slots old).
+    fn recording(path: &Path, pose_slots: &[i64]) {
+        let file = std::fs::File::create(path).expect("file");
+        let mut w = mcap::WriteOptions::new().create(std::io::BufWriter::new(file)).expect("writer");
+        let frames = w.add_channel(0, "/arm/frame_timing", "json", &std::collections::BTreeMap::new()).expect("ch");
+        let poses = w.add_channel(0, "/twin/pose", "json", &std::collections::BTreeMap::new()).expect("ch");
+        let mut put = |channel_id: u16, sequence: u32, t: u64, v: serde_json::Value| {
+            let h = mcap::records::MessageHeader { channel_id, sequence, log_time: t, publish_time: t };
+            w.write_to_known_channel(&h, v.to_string().as_bytes()).expect("message");
+        };
+        for (k, slot) in (1000u64..=1010).enumerate() {
+            let ns = slot * 1_000_000;
+            put(
+                frames,
+                k as u32,
+                ns,
+                serde_json::json!({"seq": k, "stamp_ns": ns, "sent_ns": ns + 20_000, "received_ns": ns + 90_000}),
+            );
+        }
+        for (k, slot) in pose_slots.iter().enumerate() {
+            let v = serde_json::json!({"slot": slot, "ghost_slot": slot - 50, "shown": vec![0.0; 7]});
+            put(poses, k as u32, *slot as u64 * 1_000_000, v);
+        }
+        w.finish().expect("finish");
+    }
+
+    #[test]
+    fn poses_the_twin_shows_after_the_arms_last_frame_are_counted_apart() {
+        let dir = std::env::temp_dir().join(format!("twinsync-profile-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("dir");
+        let path = dir.join("r.mcap");
+        recording(&path, &[1004, 1010, 1011, 1500]);
+        let (stages, _, cut) = stages(&path).expect("profiled");
+        assert!(!cut);
+        let lag = stages.iter().find(|s| s.name == "twin.display_lag").expect("the stage").summary();
+        assert_eq!((lag.count, lag.after_arm), (2, 2), "1004 and 1010 while the arm ran; 1011 and 1500 after");
+        assert!((lag.max_us - 50_000.0).abs() < 100.0, "{lag:?}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
