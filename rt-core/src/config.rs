@@ -175,6 +175,14 @@ pub enum FaultSpec {
         /// How many.
         count: u32,
     },
+    /// Commands are lost on the way to the arm (the tick is not told).
+    #[serde(rename_all = "kebab-case")]
+    DropCommands {
+        /// When, ms.
+        at_ms: u64,
+        /// How many.
+        count: u32,
+    },
     /// The link dies.
     #[serde(rename_all = "kebab-case")]
     DeadLink {
@@ -389,6 +397,7 @@ impl Settings {
             let (at_ms, fault) = match f {
                 FaultSpec::Stall { at_ms, cycles } => (*at_ms, Fault::Stall { cycles: *cycles }),
                 FaultSpec::DropStates { at_ms, count } => (*at_ms, Fault::DropStates { count: *count }),
+                FaultSpec::DropCommands { at_ms, count } => (*at_ms, Fault::DropCommands { count: *count }),
                 FaultSpec::DeadLink { at_ms } => (*at_ms, Fault::DeadLink),
                 FaultSpec::NanState { at_ms, count } => (*at_ms, Fault::NanState { count: *count }),
                 FaultSpec::Reflex { at_ms, reflex } => {
@@ -494,12 +503,14 @@ mod tests {
     fn faults_and_sources_are_read() {
         let s = parse(
             "[session]\nsource = \"ee-path\"\ntrajectory = \"p.csv\"\ntime-scale = 1.43\nclock = \"virtual\"\n\
-             [[faults]]\nkind = \"nan-state\"\nat-ms = 10\ncount = 2\n[[faults]]\nkind = \"reflex\"\nat-ms = 5\nreflex = \"cartesian_reflex\"\n",
+             [[faults]]\nkind = \"nan-state\"\nat-ms = 10\ncount = 2\n[[faults]]\nkind = \"reflex\"\nat-ms = 5\nreflex = \"cartesian_reflex\"\n\
+             [[faults]]\nkind = \"drop-commands\"\nat-ms = 20\ncount = 3\n",
         )
         .expect("valid");
         assert_eq!(s.source, Source::EePath { path: "p.csv".into(), group: None, time_scale: 1.43 });
-        assert_eq!(s.faults.events().len(), 2);
+        assert_eq!(s.faults.events().len(), 3);
         assert_eq!(s.faults.events()[0].fault, Fault::Reflex(Reflex::CartesianReflex));
+        assert_eq!(s.faults.events()[2].fault, Fault::DropCommands { count: 3 });
     }
 
     #[test]

@@ -112,6 +112,7 @@ impl SimBackend {
     fn run_with<T: Tick>(&mut self, pacer: &mut Pacer, tick: &mut T) -> Result<RunReport, BackendError> {
         let mut report = RunReport { cycles: 0, states_delivered: 0, states_lost: 0, final_state: self.robot_state(0) };
         let (mut drop_left, mut nan_left, mut dead) = (0u32, 0u32, false);
+        let mut commands_to_drop = 0u32;
         let mut silent_ms = 0u64;
         // when the previous tick returned: the backend's work is timed from there (real time only)
         let mut tick_ended_ns: Option<u64> = None;
@@ -150,6 +151,7 @@ impl SimBackend {
                         pacer.skip(u64::from(cycles));
                     }
                     Fault::DropStates { count } => drop_left += count,
+                    Fault::DropCommands { count } => commands_to_drop += count,
                     Fault::DeadLink => dead = true,
                     Fault::Reflex(r) => self.arm.inject_reflex(r),
                     Fault::NanState { count } => nan_left += count,
@@ -201,7 +203,13 @@ impl SimBackend {
             }
             report.states_delivered += 1;
             report.final_state = state;
-            self.arm.step(Some(&to_world(&out.command)));
+            if commands_to_drop > 0 {
+                // lost on the way: the arm runs the cycle on its last command
+                commands_to_drop -= 1;
+                self.arm.step(None);
+            } else {
+                self.arm.step(Some(&to_world(&out.command)));
+            }
             if out.finished {
                 return Ok(report);
             }
@@ -287,6 +295,38 @@ mod tests {
         assert_eq!(r.states_lost, 2);
         assert_eq!(t.seen[2].1.period_ns, 3_000_000);
         assert_eq!(t.seen[2].0.time_ns, 5_000_000);
+    }
+
+    #[test]
+    fn a_dropped_command_is_not_told_to_the_tick_and_the_arm_runs_on() {
+        use sim_backend::faults::{Fault, FaultEvent};
+        let mut b = backend(vec![FaultEvent { at_ms: 3, fault: Fault::DropCommands { count: 2 } }]);
+        let mut t = Moving { seen: Vec::new(), sent: Vec::new(), stop_after: 8 };
+        let r = b.run(&mut t).expect("clean run");
+        assert_eq!((r.states_lost, r.states_delivered), (0, 8));
+        assert!(t.seen.iter().all(|(_, timing)| timing.period_ns == 1_000_000), "every state reached the tick");
+        // the arm's desired position is the command it took; the commands answering the states
+        // at 3 and 4 ms never arrived, and it extrapolated instead
+        let took = |i: usize| t.seen[i + 1].0.q_d_rad[0] == t.sent[i];
+        assert_eq!((0..7).map(took).collect::<Vec<_>>(), [true, true, false, false, true, true, true]);
+    }
+
+    /// Commands joint 0 along a cubic from where the arm stands (which extrapolating at constant
+    /// acceleration does not follow).
+    struct Moving {
+        seen: Vec<(RobotState, TickTiming)>,
+        sent: Vec<f64>,
+        stop_after: usize,
+    }
+
+    impl Tick for Moving {
+        fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
+            self.seen.push((*state, *timing));
+            let mut q = self.seen[0].0.q_d_rad;
+            q[0] += 1e-9 * (self.seen.len() as f64).powi(3);
+            self.sent.push(q[0]);
+            TickOutput { command: Command::JointPositions(q), finished: self.seen.len() >= self.stop_after }
+        }
     }
 
     #[test]

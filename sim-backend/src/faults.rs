@@ -15,6 +15,13 @@ pub enum Fault {
         /// States lost.
         count: u32,
     },
+    /// The host's answers to this many consecutive states are lost on the way to the arm: the
+    /// host sees each state and sends its command, and the arm runs that cycle on its last
+    /// command instead (as FCI does with a late or lost command), without the host being told.
+    DropCommands {
+        /// Commands lost.
+        count: u32,
+    },
     /// The link dies for good: no state arrives again.
     DeadLink,
     /// The arm raises a reflex (an external collision, say).

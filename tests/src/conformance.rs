@@ -220,6 +220,32 @@ pub fn catching_up(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
         .collect()
 }
 
+/// After lost states the tick takes its plan up again from where the robot says its command
+/// went (the robot's desired position, velocity and acceleration): on the FCI path that is
+/// libfranka's filtered command, ~2 ms behind the plan, so the plan steps back and the rate
+/// limiter brings it onto the direct path's again over hundreds of ms. Measured on this machine
+/// (one lost state mid-stroke, the star at ~0.8 rad/s): the paths 3.4-3.9 mrad apart in the first
+/// 100 ms, 1.8-2.3 mrad in the next, back to the filter's 1.4 mrad within 500 ms; longer gaps
+/// take longer. The paths' comparison leaves this long out after lost states.
+pub const RESYNC_MS: u64 = 1000;
+
+/// For each frame, whether the paths' comparison leaves it out: within [`CATCH_UP_MS`] after a
+/// lost command (`lost_ms`, as [`catching_up`]) or [`RESYNC_MS`] after lost states (a `GAP` frame).
+pub fn resyncing(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
+    let mut last_gap: Option<u64> = None;
+    run.frames
+        .iter()
+        .zip(catching_up(run, lost_ms))
+        .map(|(f, catching_up)| {
+            let ms = f.stamp_ns / 1_000_000;
+            if f.status & rt_core::frames::status::GAP != 0 {
+                last_gap = Some(ms);
+            }
+            catching_up || last_gap.is_some_and(|g| ms - g < RESYNC_MS)
+        })
+        .collect()
+}
+
 /// The star session follows the operator within the Panda's limits: no reflex, measured joint
 /// velocities under the limits, and, once the arm has reached the star (after `settle_ms`) and
 /// outside the catch-up after lost cycles ([`catching_up`]), within `tolerance_rad` of the
@@ -298,13 +324,14 @@ pub fn follows_the_star_unless_stalled(
 
 /// The largest joint-angle difference between a run on the virtual clock (`reference`: one frame
 /// per cycle) and a real-time run of the same session, at the same robot time since their starts,
-/// over the frames of `run` outside a catch-up ([`catching_up`]): the tick's commands are the same
-/// on both, so away from lost cycles the arms are too. Returns it and the frames compared.
+/// over the frames of `run` outside a catch-up or a resync ([`resyncing`]): the tick's commands
+/// are the same on both, so away from lost cycles the arms are too. Returns it and the frames
+/// compared.
 pub fn largest_difference(reference: &StarRun, run: &StarRun, lost_ms: &[u64]) -> (f64, usize) {
     let (r0, o0) = (reference.frames[0].stamp_ns, run.frames[0].stamp_ns);
     let mut n = 0;
     let mut worst: f64 = 0.0;
-    for (f, skip) in run.frames.iter().zip(catching_up(run, lost_ms)) {
+    for (f, skip) in run.frames.iter().zip(resyncing(run, lost_ms)) {
         let Some(r) = reference.frames.get(((f.stamp_ns - o0) / 1_000_000) as usize) else { continue };
         assert_eq!(r.stamp_ns - r0, f.stamp_ns - o0, "the reference has one frame per cycle");
         if !skip {

@@ -42,30 +42,27 @@ fn fci_reflex_then_recovery() {
 fn both_paths_follow_the_star_operator_within_the_limits() {
     let sim = star_run(&mut SimRig::new(), 4.0);
     let sim_worst = follows_the_star(&sim, 0, 0.1, &[]);
-    let mut rig = FciRig::start(3, |_| {});
-    let fci = star_run(&mut rig, 4.0);
-    let lost = rig.server.lost_commands_ms();
-    let host = rig.host_stalled(fci.report.states_lost);
-    let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, &lost, Some(host.clone()));
-    let (apart, compared) = largest_difference(&sim, &fci, &lost);
-    let stats = rig.server.stats();
-    eprintln!(
-        "worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4?} rad; paths {apart:.4} rad apart \
-         over {compared} frames; {}",
-        host.1
-    );
-    // The same session on both paths: libfranka's 100 Hz command filter delays the arm by ~1.6 ms
-    // (1.6 mrad at 1 rad/s). Where the real-time run lost a state or a command (a stalled VM does
-    // that), the arm held its last command, as the Panda does: the catch-up after it is left out.
-    if compared < fci.frames.len() / 2 {
-        // too few frames out of a catch-up to say how far apart the paths are
-        assert!(host.0, "only {compared} frames compared, and not the machine's doing: {}", host.1);
-        system_tests::not_judged(&format!("the two paths' distance: only {compared} frames compared; {}", host.1));
-    } else {
-        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+    for attempt in 1..=RUNS {
+        let mut rig = FciRig::start(3, |_| {});
+        let fci = star_run(&mut rig, 4.0);
+        let lost = rig.server.lost_commands_ms();
+        let host = rig.host_stalled(fci.report.states_lost);
+        let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, &lost, Some(host.clone()));
+        let (apart, compared) = largest_difference(&sim, &fci, &lost);
+        eprintln!("run {attempt}: worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4?} rad");
+        let stats = rig.server.stats();
+        assert_eq!(
+            (stats.motions_started, stats.motions_finished),
+            (1, 1),
+            "the motion ended as the tick asked: {stats:?}"
+        );
+        // The same session on both paths: libfranka's 100 Hz command filter delays the arm by ~1.6 ms
+        // (1.6 mrad at 1 rad/s). Where the real-time run lost a state or a command (a stalled VM does
+        // that), the arm held its last command, as the Panda does: the catch-up after it is left out.
+        if judged("the star's", attempt, apart, (compared, fci.frames.len()), &host) {
+            return;
+        }
     }
-    assert_eq!(stats.motions_started, 1);
-    assert_eq!(stats.motions_finished, 1, "the motion ended as the tick asked: {stats:?}");
 }
 
 /// Runs on the FCI path are real time: a stall of this VM loses commands, and the catch-up after
@@ -73,6 +70,29 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
 /// are comparable it cannot be judged, and the session is run again (at most `RUNS` times, each
 /// said); the bound on the comparable frames is the same for every run.
 const RUNS: usize = 3;
+
+/// Judges run `attempt`'s distance from the direct path (`apart` over `compared` of `frames`):
+/// within 5 mrad; false when too few frames were comparable and another run may be made; when
+/// the last run has too few, the machine's stalls (`host`) must account for it, and it is said
+/// not judged.
+fn judged(what: &str, attempt: usize, apart: f64, (compared, frames): (usize, usize), host: &(bool, String)) -> bool {
+    eprintln!("run {attempt}: {what} joints {apart:.4} rad apart over {compared} of {frames} frames ({})", host.1);
+    if compared >= frames / 2 {
+        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+        return true;
+    }
+    if attempt < RUNS {
+        eprintln!("run {attempt} lost too many commands to be judged: running again");
+        return false;
+    }
+    // a path that lost them by its own doing fails; the machine's stalls leave it unjudged
+    assert!(host.0, "only {compared} frames compared in each of {RUNS} runs, and not the machine's doing: {}", host.1);
+    system_tests::not_judged(&format!(
+        "{what} distance from the direct path: only {compared} of {frames} frames compared in each of {RUNS} runs; {}",
+        host.1
+    ));
+    true
+}
 
 /// A recorded end-effector path (a person guiding a Panda) through the Cartesian-pose generator,
 /// on both paths.
@@ -95,34 +115,12 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
         let lost = rig.server.lost_commands_ms();
         let (apart, compared) = largest_difference(&sim, &fci, &lost);
         let host = rig.host_stalled(fci.report.states_lost);
-        eprintln!(
-            "run {attempt}: joints {apart:.4} rad apart over {compared} of {} frames ({})",
-            fci.frames.len(),
-            host.1
-        );
-        if compared < fci.frames.len() / 2 && attempt < RUNS {
-            eprintln!("run {attempt} lost too many commands to be judged: running again");
-            continue;
-        }
-        let fci_worst = follows_the_path(&fci, 0, 0.01);
-        eprintln!("worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m");
-        if compared < fci.frames.len() / 2 {
-            // a path that lost them by its own doing fails; the machine's stalls leave it unjudged
-            assert!(
-                host.0,
-                "only {compared} frames compared in each of {RUNS} runs, and not the machine's doing: {}",
-                host.1
-            );
-            system_tests::not_judged(&format!(
-                "the Cartesian path's distance: only {compared} of {} frames compared in each of {RUNS} runs; {}",
-                fci.frames.len(),
-                host.1
-            ));
-        } else {
-            assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
-        }
         let stats = rig.server.stats();
         assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
-        return;
+        if judged("the Cartesian path's", attempt, apart, (compared, fci.frames.len()), &host) {
+            let fci_worst = follows_the_path(&fci, 0, 0.01);
+            eprintln!("worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m");
+            return;
+        }
     }
 }
