@@ -4,8 +4,8 @@
 # tuned on star seeds 1-10 at 1/16, 1/8 and 7/16, each scored unchanged on 10 star sessions
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
 # and with the MLP twin; then with the MLP twin on joint 1 only; then the learners (KC-TD3 on
-# 10 seeds at three bounds, its variants and DDPG-Lag at 1/8 and the variants at 1/16). About
-# 4 hours on one core. Usage: tools/bench/held-out.sh
+# 10 seeds at three bounds, its variants and DDPG-Lag at 1/8, the variants at 1/16, DDPG-Lag at
+# 1/16 and 7/16). About 5 hours on one core. Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
@@ -39,3 +39,9 @@ rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testda
     --constraint-ratio 0.0625 --no-kc-td3 --also mean-cost-target --also no-cost-smoothing \
     --also rollout-lambda --also forget-warmup --held-out-seeds 10 --held-out-speed 1,2 \
     --out-dir out/eval12/variants --json docs/data/table2-held-out-variants-1_16.json > out/eval12/variants-1_16.txt
+# DDPG-Lag on 10 seeds at 1/16 and 7/16, the recordings too, two seeds at a time (about 35
+# minutes on two cores; the static rows beside them on the W grid in steps of 5)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor mlp \
+    --constraint-ratio 0.0625 --constraint-ratio 0.4375 --no-kc-td3 --also ddpg-lag --jobs 2 \
+    --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
+    --out-dir out/eval12/ddpg-1_16-7_16 --json docs/data/table2-held-out-ddpg-lag-1_16-7_16.json > out/eval12/ddpg-1_16-7_16.txt
