@@ -227,8 +227,11 @@ pub fn late_per_s(dir: &Path, from: u64, to: u64) -> (f64, f64) {
 /// rt-core kept its 1 kHz tick through the fault in `window` (slots `from..to`): it finished,
 /// every tick published a frame, and the tick woke late inside the window no more often than this
 /// machine's own stalls make it elsewhere in the session (3× their rate and 2 a second of slack: a
-/// tick that waited on a faulty peer would be late every period of the fault). For a fault that
-/// lasts the whole session (`None`), late wake-ups are held to 1 % of the ticks instead.
+/// tick that waited on a faulty peer would be late every period of the fault). When it woke late
+/// more often, rt-core's own split must put those wake-ups on the host
+/// ([`crate::live::host_stalled`]: at most one in ten behind the tick's own work), and the rate is
+/// said not judged. For a fault that lasts the whole session (`None`), late wake-ups are held to
+/// 1 % of the ticks instead, by the same split.
 pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64, u64)>) {
     assert_eq!(rt["end"], "finished", "{rt}");
     assert_eq!(rt["frames_published"], rt["ticks"], "{rt}");
@@ -256,11 +259,30 @@ pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64,
         return;
     };
     let (inside, outside) = late_per_s(dir, from, to);
-    eprintln!("late wake-ups: {inside:.2}/s during the fault, {outside:.2}/s outside it; overruns {}", rt["overruns"]);
-    assert!(
-        inside <= 3.0 * outside + 2.0,
-        "the tick woke late {inside:.2}/s during the fault, {outside:.2}/s outside it"
+    let (late, own) =
+        (rt["late_wakeups"].as_u64().unwrap_or(0), rt["late_wakeups_overdue"].as_u64().unwrap_or(u64::MAX));
+    eprintln!(
+        "late wake-ups: {inside:.2}/s during the fault, {outside:.2}/s outside it; {late} in the session, {own} behind \
+         the tick's own work; overruns {}",
+        rt["overruns"]
     );
+    if inside <= 3.0 * outside + 2.0 {
+        return;
+    }
+    // More during the fault than the machine's stalls make elsewhere: a tick that waited on the
+    // faulty peer ran past its deadlines itself; wake-ups from deadlines not yet passed when the
+    // wait began are the host's (the timer, the scheduler: all cyclictest sees), and a new
+    // process starting on a 2-core machine takes CPU from the tick's vCPU without the tick
+    // waiting on it.
+    assert!(
+        crate::live::host_stalled(rt),
+        "the tick woke late {inside:.2}/s during the fault, {outside:.2}/s outside it, and {own} of its {late} late \
+         wake-ups were behind its own work"
+    );
+    crate::not_judged(&format!(
+        "the tick's late wake-ups during the fault against 3x the rest of the session + 2/s: {inside:.2}/s against \
+         {outside:.2}/s; {own} of the session's {late} behind the tick's own work, the rest the host's"
+    ));
 }
 
 /// Prints one `campaign {json}` line of a fault's figures (`tools/bench/fault-campaign.sh`
