@@ -39,9 +39,16 @@ rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testda
     --constraint-ratio 0.0625 --no-kc-td3 --also mean-cost-target --also no-cost-smoothing \
     --also rollout-lambda --also forget-warmup --held-out-seeds 10 --held-out-speed 1,2 \
     --out-dir out/eval12/variants --json docs/data/table2-held-out-variants-1_16.json > out/eval12/variants-1_16.txt
-# DDPG-Lag on 10 seeds at 1/16 and 7/16, the recordings too, two seeds at a time (about 35
+# DDPG-Lag on 10 seeds at 1/16 and 7/16, the recordings too, two seeds at a time (about 11
 # minutes on two cores; the static rows beside them on the W grid in steps of 5)
 ./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor mlp \
     --constraint-ratio 0.0625 --constraint-ratio 0.4375 --no-kc-td3 --also ddpg-lag --jobs 2 \
     --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
     --out-dir out/eval12/ddpg-1_16-7_16 --json docs/data/table2-held-out-ddpg-lag-1_16-7_16.json > out/eval12/ddpg-1_16-7_16.txt
+# the isolating variants on 10 seeds at 1/16, the recordings too, two seeds at a time (the
+# static rows on the W grid in steps of 5)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor mlp \
+    --constraint-ratio 0.0625 --no-kc-td3 --also mean-cost-target --also no-cost-smoothing \
+    --also rollout-lambda --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
+    --out-dir out/eval12/variants-1_16-10 --json docs/data/table2-held-out-variants-1_16-10-seeds.json \
+    > out/eval12/variants-1_16-10.txt
