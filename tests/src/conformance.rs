@@ -207,15 +207,24 @@ pub const CATCH_UP_MS: u64 = 100;
 /// For each frame, whether it is within [`CATCH_UP_MS`] after lost states (a `GAP` frame) or a
 /// lost command (`lost_ms`: robot times, ms, from the FCI server's log).
 pub fn catching_up(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
-    let mut last: Option<u64> = None;
+    left_out(run, lost_ms, CATCH_UP_MS)
+}
+
+/// For each frame, whether it is within [`CATCH_UP_MS`] after a lost command (`lost_ms`) or
+/// `after_gap_ms` (at least that) after lost states (a `GAP` frame).
+fn left_out(run: &StarRun, lost_ms: &[u64], after_gap_ms: u64) -> Vec<bool> {
+    let (mut lost, mut gap): (Option<u64>, Option<u64>) = (None, None);
     run.frames
         .iter()
         .map(|f| {
             let ms = f.stamp_ns / 1_000_000;
-            if f.status & rt_core::frames::status::GAP != 0 || lost_ms.binary_search(&ms).is_ok() {
-                last = Some(ms);
+            if f.status & rt_core::frames::status::GAP != 0 {
+                gap = Some(ms);
             }
-            last.is_some_and(|g| ms - g < CATCH_UP_MS)
+            if lost_ms.binary_search(&ms).is_ok() {
+                lost = Some(ms);
+            }
+            lost.is_some_and(|l| ms - l < CATCH_UP_MS) || gap.is_some_and(|g| ms - g < after_gap_ms.max(CATCH_UP_MS))
         })
         .collect()
 }
@@ -232,18 +241,7 @@ pub const RESYNC_MS: u64 = 1000;
 /// For each frame, whether the paths' comparison leaves it out: within [`CATCH_UP_MS`] after a
 /// lost command (`lost_ms`, as [`catching_up`]) or [`RESYNC_MS`] after lost states (a `GAP` frame).
 pub fn resyncing(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
-    let mut last_gap: Option<u64> = None;
-    run.frames
-        .iter()
-        .zip(catching_up(run, lost_ms))
-        .map(|(f, catching_up)| {
-            let ms = f.stamp_ns / 1_000_000;
-            if f.status & rt_core::frames::status::GAP != 0 {
-                last_gap = Some(ms);
-            }
-            catching_up || last_gap.is_some_and(|g| ms - g < RESYNC_MS)
-        })
-        .collect()
+    left_out(run, lost_ms, RESYNC_MS)
 }
 
 /// The star session follows the operator within the Panda's limits: no reflex, measured joint

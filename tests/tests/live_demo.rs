@@ -62,9 +62,12 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
         .expect("the profiler runs");
     assert!(p.status.success(), "profile failed: {}", String::from_utf8_lossy(&p.stderr));
     let p = read_json(&profile);
-    let stage = |name: &str| {
+    let stage_json = |name: &str| {
         let st = p["stages"].as_array().and_then(|v| v.iter().find(|x| x["name"] == name)).cloned();
-        let st = st.unwrap_or_else(|| panic!("no stage {name} in {p}"));
+        st.unwrap_or_else(|| panic!("no stage {name} in {p}"))
+    };
+    let stage = |name: &str| {
+        let st = stage_json(name);
         st["count"].as_u64().unwrap_or(0) + st["negative"].as_u64().unwrap_or(0)
     };
     let frames = s["frames_published"].as_u64().unwrap_or(0);
@@ -74,11 +77,7 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     assert_eq!(stage("link.reading_to_twin"), accepted, "one value per sample the twin accepted");
     assert!(stage("link.feedback_return") > 0);
     // every pose the twin showed is either a value or counted as shown after the arm's last frame
-    let after_arm = p["stages"]
-        .as_array()
-        .and_then(|a| a.iter().find(|st| st["name"] == "twin.display_lag"))
-        .and_then(|st| st["after_arm"].as_u64())
-        .expect("display_lag's after_arm");
+    let after_arm = stage_json("twin.display_lag")["after_arm"].as_u64().expect("display_lag's after_arm");
     assert_eq!(
         stage("twin.display_lag") + after_arm,
         s["recorded_messages"]["/twin/joint_states"].as_u64().unwrap_or(0)
