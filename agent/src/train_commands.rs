@@ -416,17 +416,11 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         }
     }
     for spec in &held_out_trajectory {
-        let (path, scale) = match spec.rsplit_once('@') {
-            Some((p, s)) => (
-                p,
-                s.parse::<f64>().ok().filter(|s| *s > 0.0 && s.is_finite()).ok_or_else(|| {
-                    anyhow::anyhow!("--held-out-trajectory {spec}: the time scale after @ must be a positive number")
-                })?,
-            ),
-            None => (spec.as_str(), 1.0),
-        };
-        let path = std::path::Path::new(path);
-        let t = only(agent::trajectory::from_csv(path, None, scale, held_out_first_seed)?);
+        let t = only(
+            agent::trajectory::from_spec(spec, held_out_first_seed)
+                .map_err(|e| anyhow::anyhow!("--held-out-trajectory {e}"))?,
+        );
+        let path = std::path::Path::new(spec.rsplit_once('@').map_or(spec.as_str(), |(p, _)| p));
         let stem = path.file_stem().map_or_else(|| spec.clone(), |s| s.to_string_lossy().into_owned());
         held_out.push((held_out_first_seed, t, format!("recording {stem}")));
     }

@@ -119,6 +119,21 @@ pub fn ee_path_csv(
     })
 }
 
+/// Loads `PATH` or `PATH@SCALE` (a recording with its time stretched by SCALE, as
+/// `--held-out-trajectory` takes it) through [`from_csv`].
+pub fn from_spec(spec: &str, seed: u64) -> Result<Trajectory, TrajectoryLoadError> {
+    let (path, scale) = match spec.rsplit_once('@') {
+        Some((p, s)) => (
+            p,
+            s.parse::<f64>().ok().filter(|s| *s > 0.0 && s.is_finite()).ok_or_else(|| {
+                TrajectoryLoadError::File(format!("{spec}: the time scale after @ must be a positive number"))
+            })?,
+        ),
+        None => (spec, 1.0),
+    };
+    from_csv(Path::new(path), None, scale, seed)
+}
+
 /// Loads a CSV by its columns: `x,y,z` means an end-effector path, otherwise joints.
 pub fn from_csv(
     path: &Path,

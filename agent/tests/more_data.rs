@@ -1,32 +1,34 @@
 //! The twin never loses from more data: with the shipped MLP predictor, on a star session it was
 //! not trained on (seed 1; it was trained on seeds 101 and up), at each fixed W the error at any
 //! n is not larger than at a smaller n beyond noise (3 standard errors of the paired,
-//! segment-by-segment change). `n-sweep` shows the same for every predictor; the constant-
-//! acceleration Kalman fails it (docs/results.md, "The twin and more data").
+//! segment-by-segment change). The same holds for the twin's default, the constant-acceleration
+//! Kalman filter, on star seeds 1-3 (its parameters were tuned on seeds 101-110); before its fix
+//! it failed (docs/results.md, "The twin and more data"). `n-sweep` shows every predictor.
 
 use agent::codesign::channel::ChannelConfig;
 use agent::codesign::onnx_predictor::OnnxPredictor;
+use agent::codesign::predict::{KalmanCa, Predictor};
 use agent::codesign::twin::TwinConfig;
 use agent::env::EnvConfig;
 use agent::more_data::sweep_n;
+use agent::more_data::NPoint;
 use std::path::Path;
 
-#[test]
-fn the_mlp_twin_does_not_get_worse_with_more_samples_per_segment() {
-    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/mlp-predictor.onnx");
-    let mlp = OnnxPredictor::load(&model).expect("the shipped predictor loads");
-    let session = agent::trajectory::star(1, 10.0).expect("star session").q;
+/// At W = 50, 75 and 100, no n is worse than a smaller one beyond noise on `seeds`.
+fn assert_no_loss_from_more_data<P: Predictor + Clone>(predictor: &P, seeds: &[u64]) {
+    let sessions: Vec<_> = seeds.iter().map(|&s| agent::trajectory::star(s, 10.0).expect("star session").q).collect();
     let channel = ChannelConfig::table2();
-    let env = EnvConfig::new(channel, TwinConfig::default(), 1);
+    let env = EnvConfig::new(channel, TwinConfig::default(), seeds[0]);
     for w in [50, 75, 100] {
-        let points = sweep_n(std::slice::from_ref(&session), &env, &mlp, w, &[2, 3, 5, 10, 25, w]);
+        let points: Vec<NPoint> = sweep_n(&sessions, &env, predictor, w, &[2, 3, 5, 10, 25, w]);
         assert!(points.iter().all(|p| p.segments >= 100), "W = {w}: {} segments", points[0].segments);
         for p in &points {
             for (smaller, change) in &p.against_smaller {
                 assert!(
                     !change.grows(agent::stats::GROWTH_Z),
-                    "W = {w}: n = {} is worse than n = {smaller} by {:.3e} deg² (standard error {:.3e}); \
+                    "{}, W = {w}: n = {} is worse than n = {smaller} by {:.3e} deg² (standard error {:.3e}); \
                      errors {:?}",
+                    predictor.name(),
                     p.n,
                     change.mean,
                     change.se,
@@ -35,4 +37,25 @@ fn the_mlp_twin_does_not_get_worse_with_more_samples_per_segment() {
             }
         }
     }
+}
+
+#[test]
+fn the_mlp_twin_does_not_get_worse_with_more_samples_per_segment() {
+    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/mlp-predictor.onnx");
+    let mlp = OnnxPredictor::load(&model).expect("the shipped predictor loads");
+    assert_no_loss_from_more_data(&mlp, &[1]);
+}
+
+#[test]
+fn the_default_kalman_twin_does_not_get_worse_with_more_samples_per_segment() {
+    assert_no_loss_from_more_data(&KalmanCa::default(), &[1, 2, 3]);
+}
+
+/// The check can fail: the filter as it was before its fix (every rebuilt slot a measurement,
+/// 60 slots, the acceleration fading at 10/s) gets worse with more data on the same sessions.
+#[test]
+#[should_panic(expected = "is worse than")]
+fn the_kalman_twin_before_its_fix_gets_worse_with_more_samples() {
+    let before = KalmanCa { window: 60, accel_fade_per_s: 10.0, readings_only: false, ..KalmanCa::default() };
+    assert_no_loss_from_more_data(&before, &[1, 2, 3]);
 }

@@ -1,14 +1,26 @@
 #!/usr/bin/env bash
 # Does the twin gain from more data? Every predictor's per-segment error against n at W = 50, 75
-# and 100, on star seeds 1-3 (no predictor was tuned or trained on them), paired over segments.
-# Writes docs/data/n-sweep.json, then the same for a residual model (about a minute to train). Usage: tools/bench/n-sweep.sh
+# and 100 (n = 2, 3, 5, 10, 25 and W), paired over segments (docs/results.md, "The twin and more
+# data"). First the Kalman filter's tuning on star seeds 101-110 (docs/data/kalman-tuning.json,
+# about 5 minutes), then every predictor on star seeds 1-3 (no predictor was tuned or trained on
+# them), the filter as it was before its fix on the same, the filter and the MLP on seeds 4-10 and
+# on the two shared recordings, then the same for a residual model (about a minute to train).
+# Usage: tools/bench/n-sweep.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
-./target/release/n-sweep --seeds 1,2,3 --json docs/data/n-sweep.json
+S=./target/release/n-sweep
+python3 tools/bench/kalman_tuning.py --sweep "$S" --out docs/data/kalman-tuning.json > /dev/null
+$S --seeds 1,2,3 --json docs/data/n-sweep.json
+$S --seeds 1,2,3 --only kalman --kalman-window 60 --kalman-fade 10 --kalman-readings-only false \
+    --json docs/data/n-sweep-kalman-before-fix.json
+$S --seeds 4,5,6,7,8,9,10 --only kalman,mlp --json docs/data/n-sweep-seeds-4-10.json
+$S --seeds none --trajectory testdata/unimore-symbol17-rec0-6s.csv@1.43 --only hold,kalman,mlp \
+    --json docs/data/n-sweep-unimore.json
+$S --seeds none --trajectory testdata/schunk-run1.csv --only hold,kalman,mlp --json docs/data/n-sweep-schunk.json
 # the same with a residual model (an MLP trained to correct the Kalman filter's extrapolation,
 # default operator, seeded) as the `mlp` rows; its horizon errors: docs/data/residual-predictor.json
 mkdir -p out
 ./target/release/agent train-predictor --residual --out out/residual-predictor.onnx \
     --json docs/data/residual-predictor.json > out/residual-predictor.txt
-./target/release/n-sweep --seeds 1,2,3 --model out/residual-predictor.onnx --json docs/data/n-sweep-residual.json
+$S --seeds 1,2,3 --model out/residual-predictor.onnx --json docs/data/n-sweep-residual.json

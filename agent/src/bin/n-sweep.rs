@@ -18,24 +18,46 @@ use std::sync::Arc;
 #[derive(Debug, Parser)]
 #[command(name = "n-sweep", version, about)]
 struct Cli {
-    /// Star sessions (seeds), comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "1,2,3")]
-    seeds: Vec<u64>,
+    /// Star sessions (seeds), comma-separated; `none` for the recordings alone.
+    #[arg(long, default_value = "1,2,3")]
+    seeds: String,
+    /// Recordings too (`PATH` or `PATH@SCALE`, as `agent eval --held-out-trajectory`).
+    #[arg(long)]
+    trajectory: Vec<String>,
     /// Length of each session, s.
     #[arg(long, default_value_t = 10.0)]
     duration_s: f64,
     /// Segment lengths, slots.
     #[arg(long, value_delimiter = ',', default_value = "50,75,100")]
     w: Vec<u32>,
-    /// Samples per segment (those above W are left out).
-    #[arg(long, value_delimiter = ',', default_value = "2,3,5,10,25,50,75,100")]
-    n: Vec<u32>,
+    /// Samples per segment, `w` for W itself (every reading); those above W are left out.
+    #[arg(long, value_delimiter = ',', default_value = "2,3,5,10,25,w")]
+    n: Vec<String>,
     /// One-way delay each way, ms (D_max equals it).
     #[arg(long, default_value_t = 50.0)]
     delay_ms: f64,
     /// The ONNX predictor (the `mlp` rows).
     #[arg(long, default_value = "models/mlp-predictor.onnx")]
     model: PathBuf,
+    /// The Kalman filter's white-jerk spectral density, rad^2/s^5 (default: the twin's).
+    #[arg(long)]
+    kalman_jerk_psd: Option<f64>,
+    /// The Kalman filter's measurement noise, rad (default: the twin's).
+    #[arg(long)]
+    kalman_r_rad: Option<f64>,
+    /// The Kalman filter's extrapolated acceleration fade, 1/s (default: the twin's).
+    #[arg(long)]
+    kalman_fade: Option<f64>,
+    /// The Kalman filter's window, slots (default: the twin's).
+    #[arg(long)]
+    kalman_window: Option<usize>,
+    /// The Kalman filter takes only the received readings as measurements (true) or every
+    /// rebuilt slot (false) (default: the twin's).
+    #[arg(long)]
+    kalman_readings_only: Option<bool>,
+    /// Only these predictors (hold, linear, kalman, mlp), comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "hold,linear,kalman,mlp")]
+    only: Vec<String>,
     /// Write the sweep as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -43,8 +65,20 @@ struct Cli {
 
 fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
-    let sessions: Vec<Arc<[[f64; JOINTS]]>> =
-        cli.seeds.iter().map(|&s| agent::trajectory::star(s, cli.duration_s).map(|t| t.q)).collect::<Result<_, _>>()?;
+    let seeds: Vec<u64> = if cli.seeds == "none" {
+        Vec::new()
+    } else {
+        cli.seeds
+            .split(',')
+            .map(|s| s.trim().parse().map_err(|_| anyhow::anyhow!("--seeds: {s:?} is not a seed")))
+            .collect::<Result<_, _>>()?
+    };
+    anyhow::ensure!(!seeds.is_empty() || !cli.trajectory.is_empty(), "no sessions: give --seeds or --trajectory");
+    let mut sessions: Vec<Arc<[[f64; JOINTS]]>> =
+        seeds.iter().map(|&s| agent::trajectory::star(s, cli.duration_s).map(|t| t.q)).collect::<Result<_, _>>()?;
+    for spec in &cli.trajectory {
+        sessions.push(agent::trajectory::from_spec(spec, 1)?.q);
+    }
     let d_max = cli.delay_ms.ceil().max(1.0) as u32;
     let channel = ChannelConfig {
         forward: DelayModel::Constant { ms: cli.delay_ms },
@@ -53,7 +87,7 @@ fn main() -> anyhow::Result<()> {
         loss: LossModel::None,
         feedback_loss: LossModel::None,
     };
-    let env = EnvConfig::new(channel, TwinConfig::default(), cli.seeds.first().copied().unwrap_or(1));
+    let env = EnvConfig::new(channel, TwinConfig::default(), seeds.first().copied().unwrap_or(1));
     let mlp = OnnxPredictor::load(&cli.model)?;
     let mut rows = Vec::new();
     let mut run = |name: &str, f: &dyn Fn(u32) -> Vec<NPoint>| {
@@ -67,20 +101,44 @@ fn main() -> anyhow::Result<()> {
             rows.push(serde_json::json!({ "predictor": name, "w": w, "points": points }));
         }
     };
-    run("hold", &|w| sweep_n(&sessions, &env, &Hold, w, &cli.n));
-    run("linear", &|w| sweep_n(&sessions, &env, &LinearExtrapolation::default(), w, &cli.n));
-    run("kalman", &|w| sweep_n(&sessions, &env, &KalmanCa::default(), w, &cli.n));
-    run("mlp", &|w| sweep_n(&sessions, &env, &mlp, w, &cli.n));
+    let d = KalmanCa::default();
+    let kalman = KalmanCa {
+        window: cli.kalman_window.unwrap_or(d.window),
+        jerk_psd: cli.kalman_jerk_psd.unwrap_or(d.jerk_psd),
+        r_rad: cli.kalman_r_rad.unwrap_or(d.r_rad),
+        accel_fade_per_s: cli.kalman_fade.unwrap_or(d.accel_fade_per_s),
+        readings_only: cli.kalman_readings_only.unwrap_or(d.readings_only),
+    };
+    for n in &cli.n {
+        anyhow::ensure!(n == "w" || n.parse::<u32>().is_ok(), "--n: {n:?} is neither a count nor w");
+    }
+    let ns = |w: u32| -> Vec<u32> { cli.n.iter().map(|n| if n == "w" { w } else { n.parse().unwrap_or(w) }).collect() };
+    let wanted = |name: &str| cli.only.iter().any(|o| o == name);
+    if wanted("hold") {
+        run("hold", &|w| sweep_n(&sessions, &env, &Hold, w, &ns(w)));
+    }
+    if wanted("linear") {
+        run("linear", &|w| sweep_n(&sessions, &env, &LinearExtrapolation::default(), w, &ns(w)));
+    }
+    if wanted("kalman") {
+        run("kalman", &|w| sweep_n(&sessions, &env, &kalman, w, &ns(w)));
+    }
+    if wanted("mlp") {
+        run("mlp", &|w| sweep_n(&sessions, &env, &mlp, w, &ns(w)));
+    }
     println!(
         "(↑: larger than at a smaller n by more than {} standard errors, paired over segments)",
         agent::stats::GROWTH_Z
     );
     if let Some(path) = &cli.json {
         let doc = serde_json::json!({
-            "seeds": cli.seeds,
+            "seeds": seeds,
+            "trajectories": cli.trajectory,
             "duration_s": cli.duration_s,
             "delay_ms": cli.delay_ms,
             "model": cli.model,
+            "kalman": { "window": kalman.window, "jerk_psd": kalman.jerk_psd, "r_rad": kalman.r_rad,
+                        "accel_fade_per_s": kalman.accel_fade_per_s, "readings_only": kalman.readings_only },
             "growth_z": agent::stats::GROWTH_Z,
             "sweeps": rows,
         });

@@ -16,6 +16,19 @@ pub trait Predictor: Send {
     /// Writes `horizon` predicted slots into `out` (cleared first). `history` holds at least one
     /// sample and at most `input_len()`, oldest first.
     fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>);
+    /// The same, told which slots of `history` are received readings (`measured[i]`) and which
+    /// were rebuilt between them. A predictor that weighs evidence (the Kalman filter) takes
+    /// only the readings as measurements; the default reads the rebuilt history as it is.
+    fn predict_measured(
+        &mut self,
+        history: &[[f64; JOINTS]],
+        measured: &[bool],
+        horizon: usize,
+        out: &mut Vec<[f64; JOINTS]>,
+    ) {
+        let _ = measured;
+        self.predict(history, horizon, out)
+    }
 }
 
 impl<P: Predictor + ?Sized> Predictor for Box<P> {
@@ -27,6 +40,15 @@ impl<P: Predictor + ?Sized> Predictor for Box<P> {
     }
     fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
         (**self).predict(history, horizon, out)
+    }
+    fn predict_measured(
+        &mut self,
+        history: &[[f64; JOINTS]],
+        measured: &[bool],
+        horizon: usize,
+        out: &mut Vec<[f64; JOINTS]>,
+    ) {
+        (**self).predict_measured(history, measured, horizon, out)
     }
 }
 
@@ -135,35 +157,41 @@ impl Predictor for LinearExtrapolation {
 
 /// A constant-acceleration Kalman filter per joint, run over the history, then extrapolated.
 /// State (q, dq, ddq), white jerk of spectral density `jerk_psd`, measurement noise `r_rad`.
+///
+/// The defaults were tuned on star sessions 101-110 (`n-sweep --kalman-*`, docs/results.md, "The
+/// twin and more data"): the filter takes only the received readings as measurements, over 250
+/// slots, and lets the extrapolated acceleration fade at 40/s. Fed every rebuilt slot as a
+/// measurement (as it was before, over 60 slots, fading at 10/s), it counted the straight lines
+/// drawn between sparse readings as evidence of no acceleration and the arm's real acceleration
+/// between dense ones as a trend to extrapolate 50-150 ms, so it did worse the more it was sent.
+/// `r_rad` stands for the motion model's error at a reading, not the encoders' (2e-6 rad).
 #[derive(Debug, Clone, Copy)]
 pub struct KalmanCa {
     /// Slots of history filtered.
     pub window: usize,
     /// Process noise: white jerk power spectral density, rad^2/s^5.
     pub jerk_psd: f64,
-    /// Measurement noise of the rebuilt samples, rad.
+    /// Measurement noise of a reading, rad.
     pub r_rad: f64,
     /// Extrapolate with the acceleration fading by this factor per second (1/s; 0 keeps it).
     pub accel_fade_per_s: f64,
+    /// Take only the received readings as measurements (the slots rebuilt between them are
+    /// stepped over), when the caller says which they are.
+    pub readings_only: bool,
 }
 
 impl Default for KalmanCa {
     fn default() -> Self {
-        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0 }
+        Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
     }
 }
 
-impl Predictor for KalmanCa {
-    fn name(&self) -> &'static str {
-        "kalman-ca"
-    }
-    fn input_len(&self) -> usize {
-        self.window
-    }
-    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+impl KalmanCa {
+    /// Filters `h` (measurements where `measured` says so, or everywhere without it), then
+    /// extrapolates `horizon` slots.
+    fn run(&self, h: &[[f64; JOINTS]], measured: Option<&[bool]>, horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
         out.clear();
         let dt: f64 = 1e-3;
-        let h = &history[history.len().saturating_sub(self.window)..];
         let q = self.jerk_psd;
         // discrete white-jerk process noise for (p, v, a)
         let qm = [
@@ -172,11 +200,14 @@ impl Predictor for KalmanCa {
             [q * dt.powi(3) / 6.0, q * dt.powi(2) / 2.0, q * dt],
         ];
         let r = self.r_rad * self.r_rad;
+        let is_reading = |i: usize| measured.is_none_or(|m| m.get(i).copied().unwrap_or(true));
+        // a first slot rebuilt between readings is known to about a millirad, not to r
+        let p0 = if is_reading(0) { r } else { r.max(1e-6) };
         let mut states = [[0.0f64; 3]; JOINTS];
         for j in 0..JOINTS {
             let mut x = [h[0][j], 0.0, 0.0];
-            let mut p = [[r, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 100.0]];
-            for z in h.iter().skip(1).map(|s| s[j]) {
+            let mut p = [[p0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 100.0]];
+            for (i, z) in h.iter().map(|s| s[j]).enumerate().skip(1) {
                 // predict: F = [[1, dt, dt^2/2], [0, 1, dt], [0, 0, 1]]
                 x = [x[0] + dt * x[1] + 0.5 * dt * dt * x[2], x[1] + dt * x[2], x[2]];
                 let f = [[1.0, dt, 0.5 * dt * dt], [0.0, 1.0, dt], [0.0, 0.0, 1.0]];
@@ -190,6 +221,9 @@ impl Predictor for KalmanCa {
                     for b in 0..3 {
                         p[a][b] = (0..3).map(|c| fp[a][c] * f[b][c]).sum::<f64>() + qm[a][b];
                     }
+                }
+                if !is_reading(i) {
+                    continue;
                 }
                 // update with H = [1, 0, 0]
                 let s = p[0][0] + r;
@@ -218,6 +252,30 @@ impl Predictor for KalmanCa {
                 p0 + v0 * t + a0 * iia
             })
         }));
+    }
+}
+
+impl Predictor for KalmanCa {
+    fn name(&self) -> &'static str {
+        "kalman-ca"
+    }
+    fn input_len(&self) -> usize {
+        self.window
+    }
+    fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+        let h = &history[history.len().saturating_sub(self.window)..];
+        self.run(h, None, horizon, out);
+    }
+    fn predict_measured(
+        &mut self,
+        history: &[[f64; JOINTS]],
+        measured: &[bool],
+        horizon: usize,
+        out: &mut Vec<[f64; JOINTS]>,
+    ) {
+        let from = history.len().saturating_sub(self.window);
+        let mask = (self.readings_only && measured.len() == history.len()).then(|| &measured[from..]);
+        self.run(&history[from..], mask, horizon, out);
     }
 }
 
@@ -260,5 +318,33 @@ mod tests {
         Hold.predict(&sine, 50, &mut out);
         let hold_err = (out[49][0] - truth).abs();
         assert!(kalman_err < 0.5 * hold_err, "kalman {kalman_err} vs hold {hold_err}");
+    }
+
+    #[test]
+    fn the_kalman_filter_takes_only_the_readings_when_told_which_they_are() {
+        // readings every 20 slots of a curve, the slots between them rebuilt two ways
+        let curve = |i: usize| 0.2 * (i as f64 * 4e-3).sin();
+        let measured: Vec<bool> = (0..241).map(|i| i % 20 == 0).collect();
+        let lerped: Vec<[f64; JOINTS]> = (0..241)
+            .map(|i| {
+                let (a, t) = (i / 20 * 20, (i % 20) as f64 / 20.0);
+                [curve(a) + (curve((a + 20).min(240)) - curve(a)) * t; JOINTS]
+            })
+            .collect();
+        let garbled: Vec<[f64; JOINTS]> =
+            lerped.iter().zip(&measured).map(|(q, &m)| if m { *q } else { [q[0] + 0.1; JOINTS] }).collect();
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        let mut k = KalmanCa::default();
+        k.predict_measured(&lerped, &measured, 80, &mut a);
+        k.predict_measured(&garbled, &measured, 80, &mut b);
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x[0] - y[0]).abs() < 1e-12, "{} vs {}", x[0], y[0]);
+        }
+        // the prediction follows the curve (80 ms ahead of the last reading)
+        assert!((a[79][0] - curve(320)).abs() < 0.01, "{} vs {}", a[79][0], curve(320));
+        // fed every slot as a measurement, the garbage moves it
+        let mut every = KalmanCa { readings_only: false, ..KalmanCa::default() };
+        every.predict_measured(&garbled, &measured, 80, &mut b);
+        assert!((a[79][0] - b[79][0]).abs() > 1e-3, "{} vs {}", a[79][0], b[79][0]);
     }
 }

@@ -46,6 +46,8 @@ pub struct Twin<P: Predictor> {
     predictor: P,
     /// Known slots, oldest first: slot `history_start + i`.
     history: Vec<[f64; JOINTS]>,
+    /// Per known slot: whether it is a received reading (true) or rebuilt between readings.
+    measured: Vec<bool>,
     history_start: u64,
     /// The newest prediction: slot `prediction_start + i`.
     prediction: Vec<[f64; JOINTS]>,
@@ -73,6 +75,7 @@ impl<P: Predictor> Twin<P> {
             cfg,
             predictor,
             history: vec![start],
+            measured: vec![true],
             history_start: start_slot,
             prediction: Vec::new(),
             prediction_start: start_slot + 1,
@@ -142,6 +145,8 @@ impl<P: Predictor> Twin<P> {
             // at the first fresh sample instead of being filled slot by slot across the gap
             self.history.clear();
             self.history.push(fresh[0].q);
+            self.measured.clear();
+            self.measured.push(true);
             self.history_start = fresh[0].slot;
             self.points.clear();
         }
@@ -149,17 +154,28 @@ impl<P: Predictor> Twin<P> {
         let before = self.history.len().checked_sub(2).map(|i| self.history[i]);
         rebuild(self.cfg.reconstruction, &self.points, before.as_ref(), &mut self.scratch);
         self.history.extend_from_slice(&self.scratch);
+        // the rebuilt slots run from the first point's next slot to the last point's; the
+        // points are sorted, so one pass marks the readings among them
+        let first_rebuilt = self.points[0].slot + 1;
+        let mut next = self.points.iter().skip(1).map(|p| p.slot).peekable();
+        self.measured.extend((0..self.scratch.len() as u64).map(|i| {
+            let slot = first_rebuilt + i;
+            while next.next_if(|&s| s < slot).is_some() {}
+            next.next_if_eq(&slot).is_some()
+        }));
         // bound memory: keep what the predictor reads, plus slack
         let keep = self.predictor.input_len().max(2) + 512;
         if self.history.len() > 2 * keep {
             let drop = self.history.len() - keep;
             self.history.drain(..drop);
+            self.measured.drain(..drop);
             self.history_start += drop as u64;
         }
         let n = self.predictor.input_len().max(1).min(self.history.len());
         let input = &self.history[self.history.len() - n..];
+        let measured = &self.measured[self.measured.len() - n..];
         let mut out = std::mem::take(&mut self.prediction);
-        self.predictor.predict(input, self.cfg.horizon_slots, &mut out);
+        self.predictor.predict_measured(input, measured, self.cfg.horizon_slots, &mut out);
         self.prediction = out;
         self.prediction_start = self.history_end();
         outcome
@@ -235,5 +251,54 @@ mod tests {
         assert_eq!(twin.close_segment(&s1, &[Point { slot: 13, q: [1.5; JOINTS] }]), Closed::Outage(1));
         assert_eq!(twin.shown(13), [1.5; JOINTS]);
         assert_eq!(twin.counts(), (2, 2));
+    }
+
+    /// Records the readings mask it is given.
+    #[derive(Clone, Default)]
+    struct MaskProbe(std::sync::Arc<std::sync::Mutex<Vec<bool>>>);
+    impl Predictor for MaskProbe {
+        fn name(&self) -> &'static str {
+            "mask-probe"
+        }
+        fn input_len(&self) -> usize {
+            40
+        }
+        fn predict(&mut self, history: &[[f64; JOINTS]], horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
+            Hold.predict(history, horizon, out)
+        }
+        fn predict_measured(
+            &mut self,
+            history: &[[f64; JOINTS]],
+            measured: &[bool],
+            horizon: usize,
+            out: &mut Vec<[f64; JOINTS]>,
+        ) {
+            assert_eq!(history.len(), measured.len());
+            *self.0.lock().expect("probe") = measured.to_vec();
+            Hold.predict(history, horizon, out)
+        }
+    }
+
+    #[test]
+    fn the_predictor_is_told_which_known_slots_are_readings() {
+        let probe = MaskProbe::default();
+        let mut twin = Twin::new(TwinConfig::default(), probe.clone(), 0, [0.0; JOINTS]);
+        let ramp = |s: u64| s as f64 * 1e-3;
+        for k in 0..3 {
+            let s = seg(k, 20 * k, 20, 4);
+            twin.close_segment(&s, &samples(&s, ramp));
+        }
+        // readings at offsets 0, 5, 10, 15 of segments at 0, 20 and 40; the known stream ends
+        // at slot 55 and the probe sees its last 40 slots, 16..=55
+        let seen = probe.0.lock().expect("probe").clone();
+        let expected: Vec<bool> = (16..=55u64).map(|s| s % 5 == 0).collect();
+        assert_eq!(seen, expected);
+        // a lost reading is rebuilt, not a reading
+        let s = seg(3, 60, 20, 4);
+        let arrived: Vec<Point> = samples(&s, ramp).into_iter().filter(|p| p.slot != 65).collect();
+        twin.close_segment(&s, &arrived);
+        let seen = probe.0.lock().expect("probe").clone();
+        let expected: Vec<bool> = (36..=75u64).map(|s| s % 5 == 0 && s != 65).collect();
+        assert_eq!(seen, expected);
     }
 }
