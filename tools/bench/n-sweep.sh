@@ -2,7 +2,7 @@
 # Does the twin gain from more data? Every predictor's per-segment error against n at W = 50, 75
 # and 100 (n = 2, 3, 5, 10, 25 and W), paired over segments (docs/results.md, "The twin and more
 # data"). First the Kalman filter's tuning on star seeds 101-110 (docs/data/kalman-tuning.json,
-# about 5 minutes), then every predictor on star seeds 1-3 (no predictor was tuned or trained on
+# under a minute), then every predictor on star seeds 1-3 (no predictor was tuned or trained on
 # them), the filter as it was before its fix on the same, the filter and the MLP on seeds 4-10 and
 # on the two shared recordings, then the same for a residual model (about a minute to train).
 # Usage: tools/bench/n-sweep.sh
