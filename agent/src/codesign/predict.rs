@@ -158,12 +158,11 @@ impl Predictor for LinearExtrapolation {
 /// A constant-acceleration Kalman filter per joint, run over the history, then extrapolated.
 /// State (q, dq, ddq), white jerk of spectral density `jerk_psd`, measurement noise `r_rad`.
 ///
-/// The defaults were tuned on star sessions 101-110 (`n-sweep --kalman-*`, docs/results.md, "The
-/// twin and more data"): the filter takes only the received readings as measurements, over 250
-/// slots, and lets the extrapolated acceleration fade at 40/s. Fed every rebuilt slot as a
-/// measurement (as it was before, over 60 slots, fading at 10/s), it counted the straight lines
-/// drawn between sparse readings as evidence of no acceleration and the arm's real acceleration
-/// between dense ones as a trend to extrapolate 50-150 ms, so it did worse the more it was sent.
+/// The default feeds it every rebuilt slot as a measurement, over 60 slots, fading the
+/// extrapolated acceleration at 10/s. So fed, it counts the straight lines drawn between sparse
+/// readings as evidence of no acceleration and the arm's real acceleration between dense ones as
+/// a trend to extrapolate 50-150 ms, and does worse the more it is sent;
+/// [`KalmanCa::readings_only_tuned`] does not (docs/results.md, "The twin and more data").
 /// `r_rad` stands for the motion model's error at a reading, not the encoders' (2e-6 rad).
 #[derive(Debug, Clone, Copy)]
 pub struct KalmanCa {
@@ -180,9 +179,20 @@ pub struct KalmanCa {
     pub readings_only: bool,
 }
 
+impl KalmanCa {
+    /// The settings that do not lose from more data (tuned on star seeds 101-110 by
+    /// `tools/bench/kalman_tuning.py`): only the readings taken as measurements, over 250 slots,
+    /// the extrapolated acceleration fading at 40/s. Not yet the twin's default: live, beside
+    /// this machine's stalls, the shipped KC-TD3 actor sends 4-7 % more over it than offline
+    /// (docs/results.md, "The twin and more data").
+    pub fn readings_only_tuned() -> Self {
+        Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
+    }
+}
+
 impl Default for KalmanCa {
     fn default() -> Self {
-        Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
+        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0, readings_only: false }
     }
 }
 
@@ -334,7 +344,7 @@ mod tests {
         let garbled: Vec<[f64; JOINTS]> =
             lerped.iter().zip(&measured).map(|(q, &m)| if m { *q } else { [q[0] + 0.1; JOINTS] }).collect();
         let (mut a, mut b) = (Vec::new(), Vec::new());
-        let mut k = KalmanCa::default();
+        let mut k = KalmanCa::readings_only_tuned();
         k.predict_measured(&lerped, &measured, 80, &mut a);
         k.predict_measured(&garbled, &measured, 80, &mut b);
         for (x, y) in a.iter().zip(&b) {
@@ -343,7 +353,7 @@ mod tests {
         // the prediction follows the curve (80 ms ahead of the last reading)
         assert!((a[79][0] - curve(320)).abs() < 0.01, "{} vs {}", a[79][0], curve(320));
         // fed every slot as a measurement, the garbage moves it
-        let mut every = KalmanCa { readings_only: false, ..KalmanCa::default() };
+        let mut every = KalmanCa { readings_only: false, ..KalmanCa::readings_only_tuned() };
         every.predict_measured(&garbled, &measured, 80, &mut b);
         assert!((a[79][0] - b[79][0]).abs() > 1e-3, "{} vs {}", a[79][0], b[79][0]);
     }
