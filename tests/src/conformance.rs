@@ -238,12 +238,6 @@ fn left_out(run: &StarRun, lost_ms: &[u64], after_gap_ms: u64) -> Vec<bool> {
 /// take longer. The paths' comparison leaves this long out after lost states.
 pub const RESYNC_MS: u64 = 1000;
 
-/// For each frame, whether the paths' comparison leaves it out: within [`CATCH_UP_MS`] after a
-/// lost command (`lost_ms`, as [`catching_up`]) or [`RESYNC_MS`] after lost states (a `GAP` frame).
-pub fn resyncing(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
-    left_out(run, lost_ms, RESYNC_MS)
-}
-
 /// The star session follows the operator within the Panda's limits: no reflex, measured joint
 /// velocities under the limits, and, once the arm has reached the star (after `settle_ms`) and
 /// outside the catch-up after lost cycles ([`catching_up`]), within `tolerance_rad` of the
@@ -322,14 +316,17 @@ pub fn follows_the_star_unless_stalled(
 
 /// The largest joint-angle difference between a run on the virtual clock (`reference`: one frame
 /// per cycle) and a real-time run of the same session, at the same robot time since their starts,
-/// over the frames of `run` outside a catch-up or a resync ([`resyncing`]): the tick's commands
-/// are the same on both, so away from lost cycles the arms are too. Returns it and the frames
-/// compared.
-pub fn largest_difference(reference: &StarRun, run: &StarRun, lost_ms: &[u64]) -> (f64, usize) {
+/// over the frames of `run` outside a catch-up after a lost command and `after_gap_ms` after lost
+/// states (the tick's plan resyncs onto the robot's command then, a step of ~1.5 ms of motion):
+/// [`RESYNC_MS`] for the star, measured; [`CATCH_UP_MS`] for the recorded end-effector path,
+/// slow enough that its paths stay 0.2 mrad apart (a 25th of the bound) with only the catch-up
+/// left out. The tick's commands are the same on both, so away from lost cycles the arms are too.
+/// Returns it and the frames compared.
+pub fn largest_difference(reference: &StarRun, run: &StarRun, lost_ms: &[u64], after_gap_ms: u64) -> (f64, usize) {
     let (r0, o0) = (reference.frames[0].stamp_ns, run.frames[0].stamp_ns);
     let mut n = 0;
     let mut worst: f64 = 0.0;
-    for (f, skip) in run.frames.iter().zip(resyncing(run, lost_ms)) {
+    for (f, skip) in run.frames.iter().zip(left_out(run, lost_ms, after_gap_ms)) {
         let Some(r) = reference.frames.get(((f.stamp_ns - o0) / 1_000_000) as usize) else { continue };
         assert_eq!(r.stamp_ns - r0, f.stamp_ns - o0, "the reference has one frame per cycle");
         if !skip {

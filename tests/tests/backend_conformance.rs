@@ -5,7 +5,7 @@ use rt_core::config::Source;
 use rt_core::franka::Motion;
 use system_tests::conformance::{
     follows_the_path, follows_the_star, follows_the_star_unless_stalled, holds_still, largest_difference,
-    reflex_then_recovery, star_run, stream_run,
+    reflex_then_recovery, star_run, stream_run, CATCH_UP_MS, RESYNC_MS,
 };
 use system_tests::fci::{FciRig, SimRig};
 
@@ -48,7 +48,7 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
         let lost = rig.server.lost_commands_ms();
         let host = rig.host_stalled(fci.report.states_lost);
         let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, &lost, Some(host.clone()));
-        let (apart, compared) = largest_difference(&sim, &fci, &lost);
+        let (apart, compared) = largest_difference(&sim, &fci, &lost, RESYNC_MS);
         eprintln!("run {attempt}: worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4?} rad");
         let stats = rig.server.stats();
         assert_eq!(
@@ -113,7 +113,7 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
         let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
         let fci = stream_run(&mut rig, stream(), 4.0);
         let lost = rig.server.lost_commands_ms();
-        let (apart, compared) = largest_difference(&sim, &fci, &lost);
+        let (apart, compared) = largest_difference(&sim, &fci, &lost, CATCH_UP_MS);
         let host = rig.host_stalled(fci.report.states_lost);
         let stats = rig.server.stats();
         assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
