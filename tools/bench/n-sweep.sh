@@ -12,7 +12,7 @@ cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set
 S=./target/release/n-sweep
 # the filter fed only the readings, as tuned (KalmanCa::readings_only_tuned); the twin's default is
 # the filter fed every rebuilt slot (the "before the fix" rows)
-T=(--kalman-window 250 --kalman-fade 40 --kalman-readings-only true)
+T=(--kalman-tuned)
 python3 tools/bench/kalman_tuning.py --sweep "$S" --out docs/data/kalman-tuning.json > /dev/null
 $S --seeds 1,2,3 "${T[@]}" --json docs/data/n-sweep.json
 $S --seeds 1,2,3 --only kalman --kalman-window 60 --kalman-fade 10 --kalman-readings-only false \

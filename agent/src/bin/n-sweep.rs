@@ -39,6 +39,10 @@ struct Cli {
     /// The ONNX predictor (the `mlp` rows).
     #[arg(long, default_value = "models/mlp-predictor.onnx")]
     model: PathBuf,
+    /// Start the Kalman filter from `KalmanCa::readings_only_tuned` instead of the twin's default
+    /// (the `--kalman-*` settings below override either).
+    #[arg(long)]
+    kalman_tuned: bool,
     /// The Kalman filter's white-jerk spectral density, rad^2/s^5 (default: the twin's).
     #[arg(long)]
     kalman_jerk_psd: Option<f64>,
@@ -101,7 +105,7 @@ fn main() -> anyhow::Result<()> {
             rows.push(serde_json::json!({ "predictor": name, "w": w, "points": points }));
         }
     };
-    let d = KalmanCa::default();
+    let d = if cli.kalman_tuned { KalmanCa::readings_only_tuned() } else { KalmanCa::default() };
     let kalman = KalmanCa {
         window: cli.kalman_window.unwrap_or(d.window),
         jerk_psd: cli.kalman_jerk_psd.unwrap_or(d.jerk_psd),
@@ -109,10 +113,16 @@ fn main() -> anyhow::Result<()> {
         accel_fade_per_s: cli.kalman_fade.unwrap_or(d.accel_fade_per_s),
         readings_only: cli.kalman_readings_only.unwrap_or(d.readings_only),
     };
-    for n in &cli.n {
-        anyhow::ensure!(n == "w" || n.parse::<u32>().is_ok(), "--n: {n:?} is neither a count nor w");
-    }
-    let ns = |w: u32| -> Vec<u32> { cli.n.iter().map(|n| if n == "w" { w } else { n.parse().unwrap_or(w) }).collect() };
+    // each n a count, or None for W itself
+    let n_or_w: Vec<Option<u32>> = cli
+        .n
+        .iter()
+        .map(|n| match n.as_str() {
+            "w" => Ok(None),
+            _ => n.parse().map(Some).map_err(|_| anyhow::anyhow!("--n: {n:?} is neither a count nor w")),
+        })
+        .collect::<Result<_, _>>()?;
+    let ns = |w: u32| -> Vec<u32> { n_or_w.iter().map(|n| n.unwrap_or(w)).collect() };
     let wanted = |name: &str| cli.only.iter().any(|o| o == name);
     if wanted("hold") {
         run("hold", &|w| sweep_n(&sessions, &env, &Hold, w, &ns(w)));

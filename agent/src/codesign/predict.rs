@@ -188,15 +188,7 @@ impl KalmanCa {
     pub fn readings_only_tuned() -> Self {
         Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
     }
-}
 
-impl Default for KalmanCa {
-    fn default() -> Self {
-        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0, readings_only: false }
-    }
-}
-
-impl KalmanCa {
     /// Filters `h` (measurements where `measured` says so, or everywhere without it), then
     /// extrapolates `horizon` slots.
     fn run(&self, h: &[[f64; JOINTS]], measured: Option<&[bool]>, horizon: usize, out: &mut Vec<[f64; JOINTS]>) {
@@ -262,6 +254,12 @@ impl KalmanCa {
                 p0 + v0 * t + a0 * iia
             })
         }));
+    }
+}
+
+impl Default for KalmanCa {
+    fn default() -> Self {
+        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0, readings_only: false }
     }
 }
 
