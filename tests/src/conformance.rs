@@ -122,8 +122,12 @@ pub struct StarRun {
 
 /// The star operator for `seconds`, through the control tick.
 pub fn star_run(rig: &mut impl Rig, seconds: f64) -> StarRun {
-    let stream = star_session(1, &StarConfig { duration_s: seconds, ..StarConfig::default() }).expect("star");
-    stream_run(rig, stream, seconds)
+    stream_run(rig, star(seconds), seconds)
+}
+
+/// The star operator's session of `seconds`.
+pub fn star(seconds: f64) -> TargetStream {
+    star_session(1, &StarConfig { duration_s: seconds, ..StarConfig::default() }).expect("star")
 }
 
 /// Any target stream for `seconds`, through the control tick (the arm must stand at the stream's
@@ -158,6 +162,19 @@ pub fn stream_run_with(
     seconds: f64,
     events: Vec<(usize, Box<dyn FnMut()>)>,
 ) -> StarRun {
+    try_stream_run_with(rig, stream, seconds, events).expect("the session runs to its end")
+}
+
+/// As [`stream_run_with`], with how the run ended when it did not reach its end: a real-time run
+/// the host stalls for 20 cycles is stopped by the robot's communication reflex, as the Panda
+/// stops it ([`crate::fci::cut_by_the_host`] judges whose doing that was).
+#[allow(clippy::result_large_err)] // the backend's own error, as its run returns it
+pub fn try_stream_run_with(
+    rig: &mut impl Rig,
+    stream: TargetStream,
+    seconds: f64,
+    events: Vec<(usize, Box<dyn FnMut()>)>,
+) -> Result<StarRun, BackendError> {
     let ticks = (seconds * 1000.0) as u64;
     let cfg = TickConfig { duration_ns: ticks * 1_000_000, clock: rig.frame_clock(), ..TickConfig::default() };
     let inner = ControlTick::new(
@@ -168,8 +185,8 @@ pub fn stream_run_with(
         Arc::new(AtomicBool::new(false)),
     );
     let mut tick = WithEvents { inner, ticks: 0, events };
-    let report = rig.backend().run(&mut tick).expect("the session runs to its end");
-    StarRun { frames: tick.inner.into_sink().into_frames(), report, stream }
+    let report = rig.backend().run(&mut tick)?;
+    Ok(StarRun { frames: tick.inner.into_sink().into_frames(), report, stream })
 }
 
 /// The end-effector path a Cartesian stream asks for at `elapsed_ns`, against where the arm's end

@@ -142,22 +142,64 @@ impl FciRig {
     }
 
     /// Whether the machine's stalls account for the path's losses so far (`states_lost` states
-    /// and the commands the server lost): its witnesses woke late at least once per loss. Says
-    /// what they saw either way.
+    /// and the commands the server lost): its witnesses missed at least one deadline per loss
+    /// (a stall is counted in cycles, as the losses are: [`crate::witness`]). Says what they saw
+    /// either way.
     pub fn host_stalled(&self, states_lost: u64) -> (bool, String) {
-        let (wakeups, late) = self.witness.counts();
-        let losses = states_lost + self.server.lost_commands_ms().len() as u64;
+        self.host_stalled_besides(states_lost, 0)
+    }
+
+    /// As [`FciRig::host_stalled`], leaving out `injected` states and commands the test itself
+    /// took from the link.
+    pub fn host_stalled_besides(&self, states_lost: u64, injected: u64) -> (bool, String) {
+        let (wakeups, late, missed) = self.witness.counts();
+        let losses = (states_lost + self.server.lost_commands_ms().len() as u64).saturating_sub(injected);
         let words = format!(
-            "{losses} states and commands lost on the FCI path; its witnesses woke {late} of {wakeups} times {} µs late or more",
+            "{losses} states and commands lost on the FCI path; its witnesses woke {late} of {wakeups} times {} µs late or more, missing {missed} 1 ms deadlines",
             crate::witness::LATE_NS / 1000
         );
-        (late >= losses.max(1), words)
+        (missed >= losses.max(1), words)
     }
 
     /// The server's fault injector.
     pub fn faults(&self) -> FaultInjector {
         self.server.injector()
     }
+}
+
+/// Runs on the FCI path the host's stalls may cut are made at most this many times.
+pub const RUNS: usize = 3;
+
+/// Judges a run on `rig` that ended in `error` (attempt `attempt` of [`RUNS`]): when the robot
+/// stopped it for 20 lost commands in a row (`communication_constraints_violation`, as the Panda
+/// does) and the witnesses put the losses on the host, true while another run may be made (said),
+/// and false after the last (said not judged); any other end, or losses the host does not account
+/// for (besides `injected`, those the test took), fails the test.
+pub fn cut_by_the_host(
+    what: &str,
+    attempt: usize,
+    rig: &FciRig,
+    error: rt_core::backend::BackendError,
+    injected: u64,
+) -> bool {
+    let rt_core::backend::BackendError::Reflex { code, report, .. } = &error else {
+        panic!("{what}: the session did not run to its end: {error}")
+    };
+    assert_eq!(
+        *code,
+        Reflex::CommunicationConstraintsViolation.code(),
+        "{what}: the session did not run to its end: {error}"
+    );
+    let (host, seen) = rig.host_stalled_besides(report.states_lost, injected);
+    let said =
+        format!("{what}: the robot stopped run {attempt} after {} cycles for lost commands; {seen}", report.cycles);
+    assert!(host, "{said}, and not the machine's doing");
+    if attempt < RUNS {
+        eprintln!("{said}: running again");
+        return true;
+    }
+    crate::not_judged(&format!("{said}, the last of {RUNS} runs"));
+    false
 }
 
 impl Rig for FciRig {

@@ -4,6 +4,10 @@
 //! lost commands while its witnesses woke on time lost them by its own doing; one that lost them
 //! while the witnesses were woken late beside it met the host's stalls, which nothing in the
 //! guest runs through. The witnesses' own work is a clock read per millisecond.
+//!
+//! A stall is counted in the path's unit, cycles: one of d ms wakes each witness late once but
+//! takes up to d states and d commands from the path, so the witnesses also count the deadlines
+//! they missed (the late one and those it dropped).
 
 use sim_backend::clock::{Pacer, Pacing};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering::Relaxed};
@@ -19,17 +23,20 @@ pub struct Witness {
     stop: Arc<AtomicBool>,
     late: Arc<AtomicU64>,
     wakeups: Arc<AtomicU64>,
+    missed: Arc<AtomicU64>,
     threads: Vec<std::thread::JoinHandle<()>>,
 }
 
 impl Witness {
     /// One witness per CPU of the machine.
     pub fn start() -> Self {
-        let (stop, late, wakeups) = (Arc::default(), Arc::new(AtomicU64::new(0)), Arc::new(AtomicU64::new(0)));
+        let (stop, late, wakeups, missed) =
+            (Arc::default(), Arc::new(AtomicU64::new(0)), Arc::new(AtomicU64::new(0)), Arc::new(AtomicU64::new(0)));
         let cpus = std::thread::available_parallelism().map_or(1, usize::from);
         let threads = (0..cpus)
             .map(|cpu| {
-                let (stop, late, wakeups): (Arc<AtomicBool>, _, _) = (Arc::clone(&stop), late.clone(), wakeups.clone());
+                let (stop, late, wakeups, missed): (Arc<AtomicBool>, _, _, _) =
+                    (Arc::clone(&stop), late.clone(), wakeups.clone(), missed.clone());
                 std::thread::spawn(move || {
                     let _ = rt_core::rt::apply(&rt_core::rt::RtSettings {
                         priority: Some(90),
@@ -45,20 +52,22 @@ impl Witness {
                         let w = pacer.wait_next();
                         let l = w.lateness_ns.unwrap_or(0);
                         wakeups.fetch_add(1, Relaxed);
+                        let dropped = pacer.drop_missed(l);
                         if l >= LATE_NS {
                             late.fetch_add(1, Relaxed);
+                            missed.fetch_add(1 + dropped, Relaxed);
                         }
-                        pacer.drop_missed(l);
                     }
                 })
             })
             .collect();
-        Self { stop, late, wakeups, threads }
+        Self { stop, late, wakeups, missed, threads }
     }
 
-    /// Wake-ups so far, and those [`LATE_NS`] late or more.
-    pub fn counts(&self) -> (u64, u64) {
-        (self.wakeups.load(Relaxed), self.late.load(Relaxed))
+    /// Wake-ups so far, those [`LATE_NS`] late or more, and the deadlines those late wake-ups
+    /// missed (each late one, and the 1 ms deadlines that passed before it woke).
+    pub fn counts(&self) -> (u64, u64, u64) {
+        (self.wakeups.load(Relaxed), self.late.load(Relaxed), self.missed.load(Relaxed))
     }
 }
 

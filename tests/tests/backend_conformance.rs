@@ -5,9 +5,9 @@ use rt_core::config::Source;
 use rt_core::franka::Motion;
 use system_tests::conformance::{
     follows_the_path, follows_the_star, follows_the_star_unless_stalled, holds_still, largest_difference,
-    reflex_then_recovery, star_run, stream_run, CATCH_UP_MS, RESYNC_MS,
+    reflex_then_recovery, star, star_run, stream_run, try_stream_run_with, CATCH_UP_MS, RESYNC_MS,
 };
-use system_tests::fci::{FciRig, SimRig};
+use system_tests::fci::{cut_by_the_host, FciRig, SimRig, RUNS};
 
 #[test]
 fn sim_holds_still() {
@@ -44,7 +44,11 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     let sim_worst = follows_the_star(&sim, 0, 0.1, &[]);
     for attempt in 1..=RUNS {
         let mut rig = FciRig::start(3, |_| {});
-        let fci = star_run(&mut rig, 4.0);
+        let fci = match try_stream_run_with(&mut rig, star(4.0), 4.0, Vec::new()) {
+            Ok(run) => run,
+            Err(e) if cut_by_the_host("the star", attempt, &rig, e, 0) => continue,
+            Err(_) => return,
+        };
         let lost = rig.server.lost_commands_ms();
         let host = rig.host_stalled(fci.report.states_lost);
         let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, &lost, Some(host.clone()));
@@ -65,11 +69,10 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     }
 }
 
-/// Runs on the FCI path are real time: a stall of this VM loses commands, and the catch-up after
-/// each is left out of the comparison. When a run lost so many that fewer than half its frames
-/// are comparable it cannot be judged, and the session is run again (at most `RUNS` times, each
-/// said); the bound on the comparable frames is the same for every run.
-const RUNS: usize = 3;
+// Runs on the FCI path are real time: a stall of this VM loses commands, and the catch-up after
+// each is left out of the comparison. When a run lost so many that fewer than half its frames
+// are comparable it cannot be judged, and the session is run again (at most `RUNS` times, each
+// said); the bound on the comparable frames is the same for every run.
 
 /// Judges run `attempt`'s distance from the direct path (`apart` over `compared` of `frames`):
 /// within 5 mrad; false when too few frames were comparable and another run may be made; when
@@ -111,7 +114,11 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
     let sim_worst = follows_the_path(&sim, 0, 0.01);
     for attempt in 1..=RUNS {
         let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
-        let fci = stream_run(&mut rig, stream(), 4.0);
+        let fci = match try_stream_run_with(&mut rig, stream(), 4.0, Vec::new()) {
+            Ok(run) => run,
+            Err(e) if cut_by_the_host("the Cartesian path", attempt, &rig, e, 0) => continue,
+            Err(_) => return,
+        };
         let lost = rig.server.lost_commands_ms();
         let (apart, compared) = largest_difference(&sim, &fci, &lost, CATCH_UP_MS);
         let host = rig.host_stalled(fci.report.states_lost);

@@ -8,8 +8,8 @@ use sim_backend::fci::server::LinkFault;
 use sim_backend::Reflex;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
-use system_tests::conformance::{follows_the_path, follows_the_star_unless_stalled, stream_run_with, Hold};
-use system_tests::fci::{backend_config, real_time_thread, server, FciRig, Hangs};
+use system_tests::conformance::{follows_the_path, follows_the_star_unless_stalled, star, try_stream_run_with, Hold};
+use system_tests::fci::{backend_config, cut_by_the_host, real_time_thread, server, FciRig, Hangs, RUNS};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
     let f = rig.faults();
@@ -36,6 +36,18 @@ fn fewer_than_twenty_lost_commands_are_bridged_and_twenty_stop_the_arm() {
     let e = rig.backend.run(&mut tick).expect_err("20 lost commands stop the arm");
     assert_eq!(reflex_code(&e), Some(Reflex::CommunicationConstraintsViolation.code()), "{e}");
     assert!(e.to_string().contains("communication_constraints_violation"), "{e}");
+    // the conformance runs excuse such a stop only when the host's stalls account for it
+    let excused = |e: BackendError| {
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| cut_by_the_host("the drop", 1, &rig, e, 0))).is_ok()
+    };
+    let (stalled, seen) = rig.host_stalled(e.report().states_lost);
+    if stalled {
+        system_tests::not_judged(&format!("20 dropped commands not excused on a quiet machine: {seen}"));
+    } else {
+        assert!(!excused(e), "20 commands the test dropped were put on the host: {seen}");
+    }
+    let other = BackendError::Reflex { code: Reflex::CartesianReflex.code(), at_ns: 0, report: *e.report() };
+    assert!(!excused(other), "only the communication reflex is put on the host");
     assert!(rig.backend.recover(), "the arm recovers");
     rig.backend.run(&mut Hold::new(100)).expect("and moves again");
 }
@@ -236,6 +248,7 @@ fn enforced_real_time_without_a_real_time_kernel_says_what_to_do() {
 /// robot's reported command state, and the session runs to its end.
 #[test]
 fn losses_mid_motion_are_bridged_on_both_generators() {
+    const INJECTED: u64 = 8 + 6;
     let losses = |rig: &FciRig| -> Vec<(usize, Box<dyn FnMut()>)> {
         let (a, b) = (rig.faults(), rig.faults());
         vec![
@@ -243,26 +256,39 @@ fn losses_mid_motion_are_bridged_on_both_generators() {
             (2200, Box::new(move || b.inject(LinkFault::DropStates(6)))),
         ]
     };
-    let star = sim_backend::operator::star_session(
-        1,
-        &sim_backend::operator::StarConfig { duration_s: 3.0, ..Default::default() },
-    )
-    .expect("star");
-    let mut rig = FciRig::start(18, |_| {});
-    let events = losses(&rig);
-    let run = stream_run_with(&mut rig, star, 3.0, events);
-    let host = rig.host_stalled(run.report.states_lost);
-    follows_the_star_unless_stalled(&run, 0, 0.1, &rig.server.lost_commands_ms(), Some(host));
-    assert!(rig.server.stats().max_lost_in_a_row >= 8);
+    for attempt in 1..=RUNS {
+        let mut rig = FciRig::start(18, |_| {});
+        let events = losses(&rig);
+        let run = match try_stream_run_with(&mut rig, star(3.0), 3.0, events) {
+            Ok(run) => run,
+            Err(e) if cut_by_the_host("the star with losses", attempt, &rig, e, INJECTED) => continue,
+            Err(_) => break,
+        };
+        let host = rig.host_stalled_besides(run.report.states_lost, INJECTED);
+        follows_the_star_unless_stalled(&run, 0, 0.1, &rig.server.lost_commands_ms(), Some(host));
+        assert!(rig.server.stats().max_lost_in_a_row >= 8);
+        break;
+    }
 
     let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata/unimore-symbol17-rec0-6s.csv");
     let source = rt_core::config::Source::EePath { path, group: None, time_scale: 1.43 };
-    let (stream, _) = rt_core::session::build_stream(&source, 0, Duration::from_secs(3))
-        .expect("the recording loads")
-        .expect("a stream");
-    let mut rig = FciRig::start_at(19, stream.start_q_rad, |c| c.motion = rt_core::franka::Motion::CartesianPose);
-    let events = losses(&rig);
-    let run = stream_run_with(&mut rig, stream, 3.0, events);
-    follows_the_path(&run, 0, 0.01);
-    assert!(rig.server.stats().max_lost_in_a_row >= 8);
+    let stream = || {
+        rt_core::session::build_stream(&source, 0, Duration::from_secs(3))
+            .expect("the recording loads")
+            .expect("a stream")
+            .0
+    };
+    for attempt in 1..=RUNS {
+        let start = stream().start_q_rad;
+        let mut rig = FciRig::start_at(19, start, |c| c.motion = rt_core::franka::Motion::CartesianPose);
+        let events = losses(&rig);
+        let run = match try_stream_run_with(&mut rig, stream(), 3.0, events) {
+            Ok(run) => run,
+            Err(e) if cut_by_the_host("the Cartesian path with losses", attempt, &rig, e, INJECTED) => continue,
+            Err(_) => return,
+        };
+        follows_the_path(&run, 0, 0.01);
+        assert!(rig.server.stats().max_lost_in_a_row >= 8);
+        return;
+    }
 }
