@@ -38,7 +38,7 @@ pub struct EvalArgs {
     /// chain with the long-run rate of --loss); without it the loss is Bernoulli.
     #[arg(long)]
     pub burst: Option<f64>,
-    /// Twin predictor: hold, linear, kalman, mlp (the ONNX model of --model).
+    /// Twin predictor: hold, linear, kalman, kalman-readings, mlp (the ONNX model of --model).
     #[arg(long, default_value = "kalman")]
     pub predictor: PredictorKind,
     /// The ONNX predictor for --predictor mlp.

@@ -186,6 +186,17 @@ fn replay(l: &Live) -> impl FnMut(f64) -> SegmentPlan {
     }
 }
 
+/// The segments the agent's policy planned, without those the bridge ran on its default plan.
+fn planned_segments(agent: &serde_json::Value) -> Vec<SegmentOutcome> {
+    let segs = agent["segments"].as_array().expect("segments");
+    live_segments(agent)
+        .into_iter()
+        .zip(segs)
+        .filter(|(_, s)| s["policy"].as_str() != Some("bridge-default"))
+        .map(|(o, _)| o)
+        .collect()
+}
+
 /// The trained actor's plan for a state, n kept at N_min or above (as the live agent does).
 fn actor_plan(actor: &mut agent::policy::onnx_actor::OnnxActor, state: f64, n_min: u32) -> SegmentPlan {
     let p = actor.plan(state);
@@ -234,10 +245,18 @@ fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
         (m, (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt())
     };
     let ((lm, ls), (em, es)) = (stats(|r| r.0), stats(|r| r.1));
-    let (load, err, _) = means(&l.disturbed, &live_segments(&l.agent), 100);
+    // the actor's own segments: those the bridge ran on its default plan (n = W, when the agent
+    // stalled past a plan's lead and the grace; at most 1 %, assert_healthy) are not the actor's,
+    // and the offline runs have none. Each such segment weighs 1.0 in a mean load of ~0.075:
+    // one or two of them were the whole of the 4-9 % the live load ran above offline.
+    let planned = planned_segments(&l.agent);
+    let (load, err, _) = means(&l.disturbed, &planned, 100);
     eprintln!(
-        "kc-td3 in the loop: live load {load:.5} error {err:.4e}; offline, same seed: load {:.5} error {:.4e}; 8 seeds: load {lm:.5} sd {ls:.5}, error {em:.4e} sd {es:.4e}",
-        same_seed.0, same_seed.1
+        "kc-td3 in the loop: live load {load:.5} error {err:.4e} over the {} segments it planned ({} the bridge's); offline, same seed: load {:.5} error {:.4e}; 8 seeds: load {lm:.5} sd {ls:.5}, error {em:.4e} sd {es:.4e}",
+        planned.len(),
+        live_segments(&l.agent).len() - planned.len(),
+        same_seed.0,
+        same_seed.1
     );
     assert!((load - lm).abs() <= (3.0 * ls).max(0.02 * lm), "live load {load} vs offline {lm} sd {ls}");
     assert!((err - em).abs() <= (3.0 * es).max(0.10 * em), "live error {err} vs offline {em} sd {es}");

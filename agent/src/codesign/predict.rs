@@ -60,8 +60,11 @@ pub enum PredictorKind {
     Hold,
     /// Least-squares line.
     Linear,
-    /// Constant-acceleration Kalman filter.
+    /// Constant-acceleration Kalman filter fed every rebuilt slot (the default).
     KalmanCa,
+    /// Constant-acceleration Kalman filter fed only the received readings, tuned
+    /// ([`KalmanCa::readings_only_tuned`]).
+    KalmanReadings,
     /// The MLP, an ONNX model run by tract.
     Mlp,
 }
@@ -73,8 +76,9 @@ impl std::str::FromStr for PredictorKind {
             "hold" => Ok(Self::Hold),
             "linear" => Ok(Self::Linear),
             "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
+            "kalman-readings" => Ok(Self::KalmanReadings),
             "mlp" => Ok(Self::Mlp),
-            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, mlp)")),
+            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, kalman-readings, mlp)")),
         }
     }
 }
@@ -90,6 +94,7 @@ impl PredictorKind {
             PredictorKind::Hold => Box::new(Hold),
             PredictorKind::Linear => Box::new(LinearExtrapolation::default()),
             PredictorKind::KalmanCa => Box::new(KalmanCa::default()),
+            PredictorKind::KalmanReadings => Box::new(KalmanCa::readings_only_tuned()),
             PredictorKind::Mlp => Box::new(model.cloned().ok_or("the mlp predictor needs an ONNX model")?),
         })
     }
@@ -354,5 +359,12 @@ mod tests {
         let mut every = KalmanCa { readings_only: false, ..KalmanCa::readings_only_tuned() };
         every.predict_measured(&garbled, &measured, 80, &mut b);
         assert!((a[79][0] - b[79][0]).abs() > 1e-3, "{} vs {}", a[79][0], b[79][0]);
+        // a session file's `predictor = "kalman-readings"` is this filter
+        let kind: PredictorKind = "kalman-readings".parse().expect("a predictor");
+        let mut chosen = kind.build(None).expect("needs no model");
+        chosen.predict_measured(&garbled, &measured, 80, &mut b);
+        assert_eq!(a, b, "the twin's kalman-readings predictor is KalmanCa::readings_only_tuned");
+        let unknown = "kalman-tuned".parse::<PredictorKind>().expect_err("not a predictor");
+        assert!(unknown.contains("kalman-readings"), "{unknown}");
     }
 }
