@@ -192,6 +192,13 @@ pub fn try_stream_run_with(
 /// The end-effector path a Cartesian stream asks for at `elapsed_ns`, against where the arm's end
 /// effector was: the largest distance, m, after `settle_ms`.
 pub fn follows_the_path(run: &StarRun, settle_ms: u64, tolerance_m: f64) -> f64 {
+    let worst = distance_from_the_path(run, settle_ms);
+    assert!(worst < tolerance_m, "the end effector strayed {worst:.4} m from the path");
+    worst
+}
+
+/// As [`follows_the_path`], the largest distance without judging it (no reflex is still asserted).
+pub fn distance_from_the_path(run: &StarRun, settle_ms: u64) -> f64 {
     assert_eq!(run.report.states_delivered as usize, run.frames.len());
     let origin = run.frames[0].stamp_ns;
     let mut worst: f64 = 0.0;
@@ -202,7 +209,6 @@ pub fn follows_the_path(run: &StarRun, settle_ms: u64, tolerance_m: f64) -> f64 
         let at = sim_backend::kinematics::forward(&f.q_rad);
         worst = worst.max((at.translation.vector - goal.translation.vector).norm());
     }
-    assert!(worst < tolerance_m, "the end effector strayed {worst:.4} m from the path");
     worst
 }
 
@@ -261,7 +267,7 @@ pub const RESYNC_MS: u64 = 1000;
 /// operator's target, which it trails by the rate limiter and the joint controller. Returns the
 /// worst distance.
 pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_ms: &[u64]) -> f64 {
-    follows_the_star_unless_stalled(run, settle_ms, tolerance_rad, lost_ms, None)
+    follows_the_star_unless_stalled(run, settle_ms, tolerance_rad, (lost_ms, CATCH_UP_MS), None)
         .expect("judged: no host verdict was given to excuse it")
 }
 
@@ -269,17 +275,20 @@ pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_
 /// says the machine's stalls took them ((true, what its witnesses saw): [`crate::fci::FciRig::host_stalled`]),
 /// the distance is not judged ([`crate::not_judged`]: too few frames are out of the catch-up for
 /// it to say anything) and `None` comes back. Every other check (no reflex, velocities within
-/// the limits, the arm moved) holds either way.
+/// the limits, the arm moved) holds either way. `(lost_ms, after_gap_ms)`: the lost commands,
+/// and how long after lost states frames are left out (at least [`CATCH_UP_MS`]; [`RESYNC_MS`]
+/// where the host's stalls lose states, since after a gap of several cycles the tick's plan
+/// takes hundreds of ms to come back onto the operator's).
 pub fn follows_the_star_unless_stalled(
     run: &StarRun,
     settle_ms: u64,
     tolerance_rad: f64,
-    lost_ms: &[u64],
+    (lost_ms, after_gap_ms): (&[u64], u64),
     host: Option<(bool, String)>,
 ) -> Option<f64> {
     assert_eq!(run.report.states_delivered as usize, run.frames.len());
     let origin = run.frames[0].stamp_ns;
-    let skip = catching_up(run, lost_ms);
+    let skip = left_out(run, lost_ms, after_gap_ms);
     let (mut worst, mut worst_at, mut checked) = (0.0f64, 0, 0usize);
     for (f, catching_up) in run.frames.iter().zip(skip) {
         assert_eq!(f.reflex, 0, "no reflex");

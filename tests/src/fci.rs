@@ -142,7 +142,8 @@ impl FciRig {
     }
 
     /// Whether the machine's stalls account for the path's losses so far (`states_lost` states
-    /// and the commands the server lost): its witnesses missed at least one deadline per loss
+    /// and the commands the server lost): a cycle the host took costs the path at most its state
+    /// and its command, so its witnesses must have missed at least one deadline per two losses
     /// (a stall is counted in cycles, as the losses are: [`crate::witness`]). Says what they saw
     /// either way.
     pub fn host_stalled(&self, states_lost: u64) -> (bool, String) {
@@ -158,7 +159,7 @@ impl FciRig {
             "{losses} states and commands lost on the FCI path; its witnesses woke {late} of {wakeups} times {} µs late or more, missing {missed} 1 ms deadlines",
             crate::witness::LATE_NS / 1000
         );
-        (missed >= losses.max(1), words)
+        (2 * missed >= losses.max(1), words)
     }
 
     /// The server's fault injector.

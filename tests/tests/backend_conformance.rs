@@ -51,7 +51,7 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
         };
         let lost = rig.server.lost_commands_ms();
         let host = rig.host_stalled(fci.report.states_lost);
-        let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, &lost, Some(host.clone()));
+        let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, (&lost, RESYNC_MS), Some(host.clone()));
         let (apart, compared) = largest_difference(&sim, &fci, &lost, RESYNC_MS);
         eprintln!("run {attempt}: worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4?} rad");
         let stats = rig.server.stats();

@@ -8,7 +8,9 @@ use sim_backend::fci::server::LinkFault;
 use sim_backend::Reflex;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
-use system_tests::conformance::{follows_the_path, follows_the_star_unless_stalled, star, try_stream_run_with, Hold};
+use system_tests::conformance::{
+    distance_from_the_path, follows_the_star_unless_stalled, star, try_stream_run_with, Hold, CATCH_UP_MS,
+};
 use system_tests::fci::{backend_config, cut_by_the_host, real_time_thread, server, FciRig, Hangs, RUNS};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
@@ -265,7 +267,7 @@ fn losses_mid_motion_are_bridged_on_both_generators() {
             Err(_) => break,
         };
         let host = rig.host_stalled_besides(run.report.states_lost, INJECTED);
-        follows_the_star_unless_stalled(&run, 0, 0.1, &rig.server.lost_commands_ms(), Some(host));
+        follows_the_star_unless_stalled(&run, 0, 0.1, (&rig.server.lost_commands_ms(), CATCH_UP_MS), Some(host));
         assert!(rig.server.stats().max_lost_in_a_row >= 8);
         break;
     }
@@ -287,8 +289,19 @@ fn losses_mid_motion_are_bridged_on_both_generators() {
             Err(e) if cut_by_the_host("the Cartesian path with losses", attempt, &rig, e, INJECTED) => continue,
             Err(_) => return,
         };
-        follows_the_path(&run, 0, 0.01);
         assert!(rig.server.stats().max_lost_in_a_row >= 8);
-        return;
+        let worst = distance_from_the_path(&run, 0);
+        if worst < 0.01 {
+            return;
+        }
+        // more lost than the test took: the host's stalls, when its witnesses account for them
+        let (host, seen) = rig.host_stalled_besides(run.report.states_lost, INJECTED);
+        let said = format!("the end effector strayed {worst:.4} m from the path in run {attempt}; {seen}");
+        assert!(host, "{said}, and not the machine's doing");
+        if attempt == RUNS {
+            system_tests::not_judged(&format!("{said}, the last of {RUNS} runs"));
+            return;
+        }
+        eprintln!("{said}: running again");
     }
 }

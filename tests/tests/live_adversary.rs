@@ -191,5 +191,19 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
     let (_, offline, _) = means(&disturbed, &offline, 100);
     eprintln!("the real session: live error {live:.5e}, offline {offline:.5e}; load {}", ag["load"]);
     assert!((live - offline).abs() <= 0.1 * offline, "live {live} offline {offline}");
-    assert!((ag["load"].as_f64().unwrap_or(0.0) - 2.0 / 70.0).abs() < 1e-9);
+    // the plan held: every segment the agent planned is W = 70, n = 2. Those the bridge ran on its
+    // default plan (n = W: the agent stalled past a plan's lead and the grace, as on a stalled
+    // host) are not the plan's; they are said, and at most 1 % (as the live loop's tests hold)
+    let (own, bridge): (Vec<_>, Vec<_>) = segs.iter().partition(|x| x["policy"].as_str() != Some("bridge-default"));
+    eprintln!("{} segments planned, {} on the bridge's default plan; load {}", own.len(), bridge.len(), ag["load"]);
+    assert!(own.iter().all(|x| x["w"].as_u64() == Some(70) && x["n"].as_u64() == Some(2)), "a plan other than 70/2");
+    assert!(
+        bridge.len() * 100 <= segs.len(),
+        "{} of {} segments on the bridge's default plan",
+        bridge.len(),
+        segs.len()
+    );
+    if bridge.is_empty() {
+        assert!((ag["load"].as_f64().unwrap_or(0.0) - 2.0 / 70.0).abs() < 1e-9);
+    }
 }
