@@ -227,14 +227,9 @@ pub fn target_at(stream: &TargetStream, elapsed_ns: u64) -> [f64; JOINTS] {
 /// controller settles in ~40 ms, the filter in ~8 ms).
 pub const CATCH_UP_MS: u64 = 100;
 
-/// For each frame, whether it is within [`CATCH_UP_MS`] after lost states (a `GAP` frame) or a
-/// lost command (`lost_ms`: robot times, ms, from the FCI server's log).
-pub fn catching_up(run: &StarRun, lost_ms: &[u64]) -> Vec<bool> {
-    left_out(run, lost_ms, CATCH_UP_MS)
-}
-
-/// For each frame, whether it is within [`CATCH_UP_MS`] after a lost command (`lost_ms`) or
-/// `after_gap_ms` (at least that) after lost states (a `GAP` frame).
+/// For each frame, whether it is within [`CATCH_UP_MS`] after a lost command (`lost_ms`: robot
+/// times, ms, from the FCI server's log) or `after_gap_ms` (at least that) after lost states (a
+/// `GAP` frame).
 fn left_out(run: &StarRun, lost_ms: &[u64], after_gap_ms: u64) -> Vec<bool> {
     let (mut lost, mut gap): (Option<u64>, Option<u64>) = (None, None);
     run.frames
@@ -263,7 +258,7 @@ pub const RESYNC_MS: u64 = 1000;
 
 /// The star session follows the operator within the Panda's limits: no reflex, measured joint
 /// velocities under the limits, and, once the arm has reached the star (after `settle_ms`) and
-/// outside the catch-up after lost cycles ([`catching_up`]), within `tolerance_rad` of the
+/// outside the catch-up after lost cycles ([`CATCH_UP_MS`]), within `tolerance_rad` of the
 /// operator's target, which it trails by the rate limiter and the joint controller. Returns the
 /// worst distance.
 pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_ms: &[u64]) -> f64 {

@@ -69,11 +69,6 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     }
 }
 
-// Runs on the FCI path are real time: a stall of this VM loses commands, and the catch-up after
-// each is left out of the comparison. When a run lost so many that fewer than half its frames
-// are comparable it cannot be judged, and the session is run again (at most `RUNS` times, each
-// said); the bound on the comparable frames is the same for every run.
-
 /// Judges run `attempt`'s distance from the direct path (`apart` over `compared` of `frames`):
 /// within 5 mrad; false when too few frames were comparable and another run may be made; when
 /// the last run has too few, the machine's stalls (`host`) must account for it, and it is said

@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 use system_tests::conformance::{
     distance_from_the_path, follows_the_star_unless_stalled, star, try_stream_run_with, Hold, CATCH_UP_MS,
 };
-use system_tests::fci::{backend_config, cut_by_the_host, real_time_thread, server, FciRig, Hangs, RUNS};
+use system_tests::fci::{backend_config, cut_by_the_host, real_time_thread, run_again, server, FciRig, Hangs, RUNS};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
     let f = rig.faults();
@@ -297,11 +297,8 @@ fn losses_mid_motion_are_bridged_on_both_generators() {
         // more lost than the test took: the host's stalls, when its witnesses account for them
         let (host, seen) = rig.host_stalled_besides(run.report.states_lost, INJECTED);
         let said = format!("the end effector strayed {worst:.4} m from the path in run {attempt}; {seen}");
-        assert!(host, "{said}, and not the machine's doing");
-        if attempt == RUNS {
-            system_tests::not_judged(&format!("{said}, the last of {RUNS} runs"));
+        if !run_again(&said, host, attempt) {
             return;
         }
-        eprintln!("{said}: running again");
     }
 }

@@ -187,9 +187,9 @@ pub struct KalmanCa {
 impl KalmanCa {
     /// The settings that do not lose from more data (tuned on star seeds 101-110 by
     /// `tools/bench/kalman_tuning.py`): only the readings taken as measurements, over 250 slots,
-    /// the extrapolated acceleration fading at 40/s. Not yet the twin's default: live, beside
-    /// this machine's stalls, the shipped KC-TD3 actor sends 4-7 % more over it than offline
-    /// (docs/results.md, "The twin and more data").
+    /// the extrapolated acceleration fading at 40/s; a session file's `predictor =
+    /// "kalman-readings"`. Not yet the twin's default: the shipped actors and the evaluation's
+    /// tables were made over the default (docs/results.md, "The twin and more data").
     pub fn readings_only_tuned() -> Self {
         Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
     }
