@@ -38,8 +38,12 @@ def check_profile(profile, summary, counted, check):
     check(count("ipc.handoff_to_recorder") == frames, f"ipc stage: {count('ipc.handoff_to_recorder')} of {frames}")
     check(count("link.reading_to_twin") == accepted == counted["/twin/arrivals"],
           f"one-way stage: {count('link.reading_to_twin')}, accepted {accepted}, arrivals {counted['/twin/arrivals']}")
-    check(0 < count("link.feedback_return") <= counted["/link/plans"] + 1,
-          f"feedback stage: {count('link.feedback_return')} segments, {counted['/link/plans']} plans")
+    # a segment the device ran on its default plan (the agent's plan came too late) is reported
+    # like a planned one but has no plan in the recording
+    defaults = summary.get("default_segments", 0)
+    check(0 < count("link.feedback_return") <= counted["/link/plans"] + defaults + 1,
+          f"feedback stage: {count('link.feedback_return')} segments, {counted['/link/plans']} plans, "
+          f"{defaults} on the device's default plan")
     # poses shown after the arm's last frame are counted apart, not as values of the stage
     after_arm = stages.get("twin.display_lag", {}).get("after_arm", 0)
     check(count("twin.display_lag") + after_arm == counted["/twin/joint_states"],

@@ -92,6 +92,9 @@ pub struct DemoSummary {
     pub n_min: u64,
     /// Times the agent fell back.
     pub fallbacks: u64,
+    /// Segments the bridge device ran on its default plan (n = W) because no plan of the
+    /// agent's came in time: each is closed and reported like a planned one, without a plan.
+    pub default_segments: u64,
     /// The recording of every stream (MCAP).
     pub recording: PathBuf,
     /// Messages in the recording, per topic.
@@ -418,6 +421,7 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         d_max_ms: dev["d_max_us"].as_u64().unwrap_or(0) as f64 / 1e3,
         n_min: dev["n_min"].as_u64().unwrap_or(0),
         fallbacks: ag["fallbacks"].as_u64().unwrap_or(0),
+        default_segments: dev["default_segments"].as_u64().unwrap_or(0),
         recording: dir.join("recording.mcap"),
         frames_recorded: recorded_messages.get(crate::record::topics::Topic::ArmJoints.name()).copied().unwrap_or(0),
         recorded_messages,
@@ -472,8 +476,9 @@ impl core::fmt::Display for DemoSummary {
         }
         writeln!(
             f,
-            "  {} frames; {} samples sent, {} lost; feedback {:.0} B/s; {} fallbacks",
-            s.frames_published, s.packets_sent, s.packets_lost, s.feedback_bytes_per_s, s.fallbacks
+            "  {} frames; {} samples sent, {} lost; feedback {:.0} B/s; {} fallbacks; {} segments on the device's \
+             default plan",
+            s.frames_published, s.packets_sent, s.packets_lost, s.feedback_bytes_per_s, s.fallbacks, s.default_segments
         )?;
         writeln!(
             f,
