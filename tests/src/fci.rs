@@ -168,11 +168,7 @@ impl FciRig {
     }
 }
 
-/// Runs on the FCI path are real time: a stall of this VM loses states and commands. A run the
-/// host's stalls left unjudgeable (too few frames outside the catch-up after losses, the robot's
-/// communication reflex, a path strayed with the host accounting for the losses) is made again,
-/// at most this many times, each said; the bounds are the same for every run.
-pub const RUNS: usize = 3;
+pub use crate::{run_again, RUNS};
 
 /// Judges a run on `rig` that ended in `error` (attempt `attempt` of [`RUNS`]): when the robot
 /// stopped it for 20 lost commands in a row (`communication_constraints_violation`, as the Panda
@@ -198,19 +194,6 @@ pub fn cut_by_the_host(
     let said =
         format!("{what}: the robot stopped run {attempt} after {} cycles for lost commands; {seen}", report.cycles);
     run_again(&said, host, attempt)
-}
-
-/// What run `attempt` of [`RUNS`] could not be judged for (`said`): it fails the test unless the
-/// witnesses put it on the host (`host`); then true while another run may be made (said), false
-/// after the last (said not judged).
-pub fn run_again(said: &str, host: bool, attempt: usize) -> bool {
-    assert!(host, "{said}, and not the machine's doing");
-    if attempt < RUNS {
-        eprintln!("{said}: running again");
-        return true;
-    }
-    crate::not_judged(&format!("{said}, the last of {RUNS} runs"));
-    false
 }
 
 impl Rig for FciRig {

@@ -26,6 +26,26 @@ pub fn not_judged(what: &str) {
     }
 }
 
+/// Runs on the real-time paths (the FCI client, a live session's rt-core) are real time: a
+/// stall of this VM loses states and commands. A run the host's stalls left unjudgeable (too few
+/// frames outside the catch-up after losses, the robot's communication reflex, a path strayed
+/// with the host accounting for the losses) is made again, at most this many times, each said;
+/// the bounds are the same for every run.
+pub const RUNS: usize = 3;
+
+/// What run `attempt` of [`RUNS`] could not be judged for (`said`): it fails the test unless the
+/// witnesses put it on the host (`host`); then true while another run may be made (said), false
+/// after the last (said not judged).
+pub fn run_again(said: &str, host: bool, attempt: usize) -> bool {
+    assert!(host, "{said}, and not the machine's doing");
+    if attempt < RUNS {
+        eprintln!("{said}: running again");
+        return true;
+    }
+    not_judged(&format!("{said}, the last of {RUNS} runs"));
+    false
+}
+
 /// How long to wait for a line before calling the child stuck.
 pub const DEADLINE: Duration = Duration::from_secs(60);
 

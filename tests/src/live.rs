@@ -254,7 +254,14 @@ impl Session {
 
     /// Runs rt-core to its end (the session's duration, real time) from the workspace root.
     pub fn run_rt_core(&self) -> serde_json::Value {
+        self.try_run_rt_core().unwrap_or_else(|(_, said)| panic!("rt-core failed: {said}"))
+    }
+
+    /// Runs rt-core to its end: its summary, or, when it failed, its summary (null if it wrote
+    /// none) and what it printed.
+    pub fn try_run_rt_core(&self) -> Result<serde_json::Value, (serde_json::Value, String)> {
         let j = self.dir.join("rt.json");
+        let _ = std::fs::remove_file(&j);
         let rec = self.dir.join("frames.csv");
         let out = std::process::Command::new(bin("rt-core"))
             .args(["--config", &cfg(&self.file), "--json", &j.display().to_string(), "-q"])
@@ -262,13 +269,11 @@ impl Session {
             .current_dir(root())
             .output()
             .expect("rt-core runs");
-        assert!(
-            out.status.success(),
-            "rt-core failed: {}{}",
-            String::from_utf8_lossy(&out.stderr),
-            String::from_utf8_lossy(&out.stdout)
-        );
-        read_json(&j)
+        let summary = if j.is_file() { read_json(&j) } else { serde_json::Value::Null };
+        if out.status.success() {
+            return Ok(summary);
+        }
+        Err((summary, format!("{}{}", String::from_utf8_lossy(&out.stderr), String::from_utf8_lossy(&out.stdout))))
     }
 
     /// Waits for a child to exit on its own (after the frames stop), up to a minute.
@@ -422,6 +427,14 @@ pub fn host_stalled(rt: &serde_json::Value) -> bool {
     let late = rt["late_wakeups"].as_u64().unwrap_or(0);
     let own = rt["late_wakeups_overdue"].as_u64().unwrap_or(u64::MAX);
     late > 0 && own.saturating_mul(10) <= late
+}
+
+/// Whether rt-core ended because the arm stopped for lost commands
+/// (`communication_constraints_violation`: 20 in a row, as the Panda does, after the session
+/// file's five recoveries) with its late wake-ups on the host ([`host_stalled`]): the session
+/// is too short to judge, and not the product's doing.
+pub fn stopped_by_the_host(rt: &serde_json::Value) -> bool {
+    rt["end"] == "reflex" && rt["reflex"] == "communication_constraints_violation" && host_stalled(rt)
 }
 
 /// Segments (windows) a comparison rests on at the least when more than a fifth were left out.

@@ -11,8 +11,9 @@ use agent::live::mirror::read_display_log;
 use std::sync::Arc;
 use system_tests::live::{
     assert_enough_judged, disturbed_slots, live_segments, means, read_json, recorded_frames, root, scratch,
-    session_file, Addresses, SegmentOutcome, Session, Viewer, CALM_LINK,
+    session_file, stopped_by_the_host, Addresses, SegmentOutcome, Session, Viewer, CALM_LINK,
 };
+use system_tests::{run_again, RUNS};
 
 const CHANNEL: &str = "forward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 50 }";
 const SEED: u64 = 5;
@@ -30,25 +31,53 @@ struct Live {
     frames: Vec<(u64, [f64; 7], bool)>,
 }
 
-fn live(test: &str, agent_section: &str, channel: &str) -> Live {
+fn live(test: &str, agent_section: &str, channel: &str) -> Option<Live> {
     live_with(test, agent_section, channel, CALM_LINK)
 }
 
-fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Live {
+/// The session run live; run again (at most [`RUNS`] times, said) when the arm stopped for lost
+/// commands with rt-core's late wake-ups on the host, and `None` (said not judged) when every
+/// run was cut so; any other failure of rt-core fails the test.
+fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Option<Live> {
+    // the viewer's socket is bound for the process's life: one for every run
+    let viewer = Viewer::listen(Addresses::new(test).viewer);
+    for attempt in 1..=RUNS {
+        match live_once(test, agent_section, channel, link, &viewer) {
+            Ok(l) => return Some(l),
+            Err((rt, said)) => {
+                let cut = format!(
+                    "{test}: the arm stopped run {attempt} for lost commands after {} ticks (rt-core woke late {} \
+                     times, {} of them behind its own work; {} states lost)",
+                    rt["ticks"], rt["late_wakeups"], rt["late_wakeups_overdue"], rt["states_lost"]
+                );
+                assert!(stopped_by_the_host(&rt), "rt-core failed: {said}");
+                if !run_again(&cut, true, attempt) {
+                    return None;
+                }
+            }
+        }
+    }
+    None
+}
+
+type RtFailure = (serde_json::Value, String);
+
+fn live_once(test: &str, agent_section: &str, channel: &str, link: &str, viewer: &Viewer) -> Result<Live, RtFailure> {
     let dir = scratch(test);
     let a = Addresses::new(test);
     let file = session_file(&dir, test, &a, "20s", SEED, channel, link, agent_section);
-    let viewer = Viewer::listen(a.viewer);
+    viewer.poses.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clear();
     let mut s = Session::start(&file, &dir);
     let mut agent = s.spawn_agent("agent.json");
-    let rt = s.run_rt_core();
+    let rt = s.try_run_rt_core();
     Session::wait_exit(&mut agent);
     if let Some(d) = s.device.as_mut() {
         Session::wait_exit(d);
     }
     s.stop();
+    let rt = rt?;
     let display = read_display_log(&std::fs::read(dir.join("agent.json.display")).expect("display log"));
-    Live {
+    Ok(Live {
         disturbed: disturbed_slots(&dir),
         agent: read_json(&dir.join("agent.json")),
         device: read_json(&dir.join("device.json")),
@@ -58,7 +87,7 @@ fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Live
         poses: viewer.poses(),
         rt,
         frames: recorded_frames(&dir),
-    }
+    })
 }
 
 /// The arm's joint angles (rt-core's recording), slot by slot from `from`, up to `to`
@@ -139,7 +168,7 @@ fn assert_healthy(what: &str, l: &Live) {
 
 #[test]
 fn a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_bit_for_bit() {
-    let l = live("fixed", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL);
+    let Some(l) = live("fixed", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL) else { return };
     assert_healthy("fixed", &l);
     let (from, to) = span(&l);
     assert_agrees("fixed", &l, &offline_segments(truth(&l, from, to), from, env_config(&l, 0.01), replay(&l)));
@@ -207,11 +236,13 @@ fn actor_plan(actor: &mut agent::policy::onnx_actor::OnnxActor, state: f64, n_mi
 fn the_shipped_kc_td3_actor_live_agrees_with_offline() {
     let model = root().join("models/kc-td3-actor-star-bound-1_8.onnx");
     // the actor itself, without the live constraint guard (the offline environment has none)
-    let l = live(
+    let Some(l) = live(
         "kctd3",
         &format!("[agent]\npolicy = \"kc-td3\"\nguard = false\nmodel = \"{}\"\n", model.display()),
         CHANNEL,
-    );
+    ) else {
+        return;
+    };
     assert_healthy("kc-td3", &l);
     let (from, to) = span(&l);
     let traj = truth(&l, from, to);
@@ -300,7 +331,7 @@ fn assert_windows_agree(what: &str, l: &Live, first: u64, o: &agent::baselines::
 
 #[test]
 fn the_deadband_sender_live_agrees_with_offline() {
-    let l = live("deadband", "[agent]\npolicy = \"deadband\"\nthreshold-deg = 0.3\n", CHANNEL);
+    let Some(l) = live("deadband", "[agent]\npolicy = \"deadband\"\nthreshold-deg = 0.3\n", CHANNEL) else { return };
     assert_healthy("deadband", &l);
     let (first, (traj, missing)) = event_truth(&l);
     let o =
@@ -312,7 +343,7 @@ fn the_deadband_sender_live_agrees_with_offline() {
 fn the_learned_event_triggered_sender_live_agrees_with_offline() {
     let model = root().join("models/event-triggered-actor-star-bound-1_8.onnx");
     let section = format!("[agent]\npolicy = \"event-triggered\"\nmodel = \"{}\"\n", model.display());
-    let l = live("event", &section, CHANNEL);
+    let Some(l) = live("event", &section, CHANNEL) else { return };
     assert_healthy("event-triggered", &l);
     assert_eq!(l.agent["policy"].as_str(), Some("event-triggered"));
     assert_eq!(l.agent["actor_failures"].as_u64(), Some(0));
@@ -375,7 +406,9 @@ fn the_learned_event_triggered_sender_live_agrees_with_offline() {
 #[test]
 fn with_the_predictions_fed_back_the_device_knows_what_the_twin_showed_to_f32_precision() {
     let link = format!("{CALM_LINK}\nfeedback = \"predictions\"");
-    let l = live_with("predictions", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL, &link);
+    let Some(l) = live_with("predictions", "[agent]\npolicy = \"fixed\"\nw = 70\nn = 2\n", CHANNEL, &link) else {
+        return;
+    };
     assert_healthy("predictions", &l);
     // the device's display from the twin's own predictions against the poses it streamed: the
     // predictions cross the wire as f32

@@ -83,6 +83,11 @@ pub enum LinkEvent {
         n_min: u32,
         /// The probe's estimate.
         estimate: Option<PathEstimate>,
+        /// The longest stall of the device by this host during the measurement taken when it
+        /// was longer than D_max's margin (every attempt was stalled), µs; else 0.
+        host_stall_us: u64,
+        /// Measurements of the path made for this session.
+        attempts: u32,
     },
     /// Segment reports, in order without gaps (repeats already removed), and the twin's as-of.
     Reports {
@@ -102,6 +107,14 @@ pub enum LinkEvent {
     },
     /// The twin was gone and a new session is being opened.
     Reconnecting,
+    /// This host stalled the device while it measured the path (longer than D_max's margin):
+    /// the delays it measured are the host's, so it measures again.
+    ProbeDisturbed {
+        /// The longest stall, µs.
+        stalled_us: u64,
+        /// The measurement now starting (2 is the first made again).
+        attempt: u32,
+    },
 }
 
 /// Counters of the link.
@@ -129,6 +142,8 @@ pub struct LinkCounters {
     pub sessions: u64,
     /// Send calls that failed.
     pub send_errors: u64,
+    /// Measurements of the path made again because this host stalled the device during them.
+    pub probings_disturbed: u64,
 }
 
 /// The device's link.
@@ -163,6 +178,12 @@ pub struct DeviceLink {
     /// Newest (slot, robot time) of the frames, for the twin's slot clock.
     slot_ref: (u64, u64),
     reconnect_probes: bool,
+    /// When `poll` was last called, and the longest time between two calls while probing: a
+    /// stall of this host, which would be measured as the path's delay.
+    last_poll_ns: u64,
+    probe_stall_ns: u64,
+    /// Measurements of this session's path begun.
+    probe_attempts: u32,
 }
 
 impl core::fmt::Debug for DeviceLink {
@@ -181,6 +202,9 @@ pub fn now_ns() -> u64 {
 
 const HELLO_RETRY_NS: u64 = 200_000_000;
 const PROBE_TIMEOUT_NS: u64 = 2_000_000_000;
+/// A session's path is measured at most this many times when this host stalls the device
+/// during the measurement; the last is taken as it is (and said).
+pub const PROBE_ATTEMPTS: u32 = 3;
 const REHANDSHAKE_AFTER_NS: u64 = 500_000_000;
 
 impl DeviceLink {
@@ -222,6 +246,9 @@ impl DeviceLink {
             counters: LinkCounters::default(),
             slot_ref: (0, 0),
             reconnect_probes: false,
+            last_poll_ns: 0,
+            probe_stall_ns: 0,
+            probe_attempts: 0,
         })
     }
 
@@ -382,6 +409,10 @@ impl DeviceLink {
 
     /// Timers and everything received since the last call.
     pub fn poll(&mut self, now: u64, events: &mut Vec<LinkEvent>) {
+        if self.phase == Phase::Probing && self.last_poll_ns != 0 {
+            self.probe_stall_ns = self.probe_stall_ns.max(now.saturating_sub(self.last_poll_ns));
+        }
+        self.last_poll_ns = now;
         self.receive(events);
         match self.phase {
             Phase::Connecting => {
@@ -402,7 +433,9 @@ impl DeviceLink {
                 let all_sent = self.probes_sent_in_phase >= wanted;
                 let waited = now.saturating_sub(self.probing_since_ns) > PROBE_TIMEOUT_NS;
                 if (all_sent && enough && now >= self.next_probe_ns) || (waited && self.estimator.count() > 0) {
-                    self.finish_probing(events);
+                    if !self.probe_again_after_a_stall(now, events) {
+                        self.finish_probing(events);
+                    }
                 } else if waited {
                     // no answer to any probe: start over
                     self.start_session(now);
@@ -427,6 +460,33 @@ impl DeviceLink {
         }
     }
 
+    /// Whether the measurement just ended is made again: this host stalled the device in it for
+    /// longer than D_max's margin (a delay the path did not add, which would be in D_max for
+    /// the whole session), and it may be measured again.
+    fn probe_again_after_a_stall(&mut self, now: u64, events: &mut Vec<LinkEvent>) -> bool {
+        if !self.stalled_past_the_margin() || self.probe_attempts >= PROBE_ATTEMPTS {
+            return false;
+        }
+        self.probe_attempts += 1;
+        self.counters.probings_disturbed += 1;
+        events.push(LinkEvent::ProbeDisturbed { stalled_us: self.probe_stall_ns / 1000, attempt: self.probe_attempts });
+        self.begin_probing(now);
+        true
+    }
+
+    fn stalled_past_the_margin(&self) -> bool {
+        matches!(self.cfg.d_max, DMax::Probe { margin_ms, .. } if self.probe_stall_ns as f64 > margin_ms * 1e6)
+    }
+
+    fn begin_probing(&mut self, now: u64) {
+        self.phase = Phase::Probing;
+        self.probes_sent_in_phase = 0;
+        self.probing_since_ns = now;
+        self.next_probe_ns = now;
+        self.estimator = PathEstimator::new(256);
+        self.probe_stall_ns = 0;
+    }
+
     fn finish_probing(&mut self, events: &mut Vec<LinkEvent>) {
         let estimate = self.estimate();
         if let (DMax::Probe { margin_ms, .. }, Some(e)) = (self.cfg.d_max, estimate.as_ref()) {
@@ -443,6 +503,8 @@ impl DeviceLink {
             d_max_us: self.d_max_us,
             n_min: self.n_min,
             estimate,
+            host_stall_us: if self.stalled_past_the_margin() { self.probe_stall_ns / 1000 } else { 0 },
+            attempts: self.probe_attempts,
         });
     }
 
@@ -480,11 +542,8 @@ impl DeviceLink {
                 return Err(DropReason::Replayed);
             }
             self.keys = Some(self.psk.session(self.session_id, &self.device_nonce, &ack.twin_nonce));
-            self.phase = Phase::Probing;
-            self.probes_sent_in_phase = 0;
-            self.probing_since_ns = t4;
-            self.next_probe_ns = t4;
-            self.estimator = PathEstimator::new(256);
+            self.probe_attempts = 1;
+            self.begin_probing(t4);
             self.last_rx_ns = t4;
             self.counters.datagrams_accepted += 1;
             return Ok(());
@@ -576,3 +635,7 @@ impl DeviceLink {
         }
     }
 }
+
+#[cfg(test)]
+#[path = "link_probing_tests.rs"]
+mod probing_tests;

@@ -242,12 +242,19 @@ pub fn run(
         link.poll(now, &mut events);
         for e in events.drain(..) {
             match e {
-                LinkEvent::SessionUp { epoch, d_max_us, n_min, estimate } => {
+                LinkEvent::SessionUp { epoch, d_max_us, n_min, estimate, host_stall_us, attempts } => {
                     session_up_ns = session_up_ns.max(link::now_ns());
                     if sum.initial_path.is_none() {
                         sum.initial_path = estimate;
                     }
                     log(&session_line(epoch, d_max_us, n_min, estimate.as_ref()));
+                    if host_stall_us > 0 {
+                        log(&format!(
+                            "this host stalled the device in each of {attempts} measurements of the path ({} ms in \
+                             the last): D_max may hold the host's delay besides the path's",
+                            host_stall_us / 1000
+                        ));
+                    }
                     let mut fb = LinkFeedback::new(FeedbackKind::TwinSession);
                     fb.epoch = epoch;
                     publish(&mut fb, &mut feedback_seq);
@@ -290,6 +297,12 @@ pub fn run(
                     publish(&mut fb, &mut feedback_seq);
                 }
                 LinkEvent::Reconnecting => log("the twin is gone or ended the session: opening a new session"),
+                LinkEvent::ProbeDisturbed { stalled_us, attempt } => log(&format!(
+                    "this host stalled the device for {} ms while it measured the path (a delay the path did not \
+                     add): measuring again ({attempt} of {})",
+                    stalled_us / 1000,
+                    link::PROBE_ATTEMPTS
+                )),
             }
         }
 
