@@ -107,7 +107,8 @@ pub enum LinkEvent {
     },
     /// The twin was gone and a new session is being opened.
     Reconnecting,
-    /// This host stalled the device while it measured the path (longer than D_max's margin):
+    /// This host stalled the device while it measured the path (longer than D_max's margin and
+    /// [`PROBE_STALL_FLOOR_NS`]):
     /// the delays it measured are the host's, so it measures again.
     ProbeDisturbed {
         /// The longest stall, µs.
@@ -205,6 +206,11 @@ const PROBE_TIMEOUT_NS: u64 = 2_000_000_000;
 /// A session's path is measured at most this many times when this host stalls the device
 /// during the measurement; the last is taken as it is (and said).
 pub const PROBE_ATTEMPTS: u32 = 3;
+/// Stalls of the device shorter than this while it probes are not measured again, whatever the
+/// margin: a process of the normal scheduler on a busy host is kept from running for a few ms
+/// often enough that a smaller limit would measure most sessions three times; what such a stall
+/// adds to D_max is at most this.
+pub const PROBE_STALL_FLOOR_NS: u64 = 10_000_000;
 const REHANDSHAKE_AFTER_NS: u64 = 500_000_000;
 
 impl DeviceLink {
@@ -474,8 +480,10 @@ impl DeviceLink {
         true
     }
 
+    /// A stall of the measurement longer than D_max's margin and than [`PROBE_STALL_FLOOR_NS`].
     fn stalled_past_the_margin(&self) -> bool {
-        matches!(self.cfg.d_max, DMax::Probe { margin_ms, .. } if self.probe_stall_ns as f64 > margin_ms * 1e6)
+        matches!(self.cfg.d_max, DMax::Probe { margin_ms, .. }
+            if self.probe_stall_ns as f64 > (margin_ms * 1e6).max(PROBE_STALL_FLOOR_NS as f64))
     }
 
     fn begin_probing(&mut self, now: u64) {

@@ -21,15 +21,16 @@ fn twin(psk: Psk) -> TwinEndpoint<agent::codesign::predict::KalmanCa, fn() -> ag
     TwinEndpoint::bind(s, psk, agent::codesign::predict::KalmanCa::default as fn() -> _).expect("bind the twin")
 }
 
-/// Opens a session with `stalls` stalls of `stall` of the device while it probes (one in each
-/// of the first `stalls` measurements, after its fourth probe); the events the device gave.
-fn open_with_stalls(stalls: u32, stall: Duration) -> Vec<LinkEvent> {
+/// Opens a session, D_max's margin `margin_ms`, with `stalls` stalls of `stall` of the device
+/// while it probes (one in each of the first `stalls` measurements, after its fourth probe);
+/// the events the device gave.
+fn open_with_stalls(stalls: u32, stall: Duration, margin_ms: f64) -> Vec<LinkEvent> {
     let key = [9u8; 32];
     let mut tw = twin(Psk::from_bytes(key));
     let cfg = LinkConfig {
         twin: tw.local_addr().expect("twin address"),
         bind: ([127, 0, 0, 1], 0).into(),
-        d_max: DMax::Probe { percentile: 99.0, margin_ms: 10.0 },
+        d_max: DMax::Probe { percentile: 99.0, margin_ms },
         outage: 1e-3,
         n_min: Some(2),
         probes: 32,
@@ -78,8 +79,8 @@ fn session_up(events: &[LinkEvent]) -> (u64, u64, u32) {
         .expect("the session is up")
 }
 
-/// The measurements made again, (stall µs, attempt); each for a stall past the margin (this
-/// VM's own stalls may add to the test's).
+/// The measurements made again, (stall µs, attempt); each for a stall past 10 ms (the floor, and
+/// the margin where it is 10 ms; this VM's own stalls may add to the test's).
 fn redone(events: &[LinkEvent]) -> Vec<(u64, u32)> {
     let r: Vec<_> = events
         .iter()
@@ -88,13 +89,13 @@ fn redone(events: &[LinkEvent]) -> Vec<(u64, u32)> {
             _ => None,
         })
         .collect();
-    assert!(r.iter().all(|(us, _)| *us > 10_000), "made again only for stalls past the 10 ms margin: {r:?}");
+    assert!(r.iter().all(|(us, _)| *us > 10_000), "made again only for stalls past 10 ms: {r:?}");
     r
 }
 
 #[test]
 fn a_stall_of_this_host_while_the_path_is_measured_is_measured_again_and_kept_out_of_d_max() {
-    let ev = open_with_stalls(1, Duration::from_millis(40));
+    let ev = open_with_stalls(1, Duration::from_millis(40), 10.0);
     let r = redone(&ev);
     assert!(!r.is_empty() && r[0].0 >= 40_000 && r[0].1 == 2, "{ev:?}");
     let (d_max_us, host_stall_us, attempts) = session_up(&ev);
@@ -107,7 +108,7 @@ fn a_stall_of_this_host_while_the_path_is_measured_is_measured_again_and_kept_ou
 
 #[test]
 fn a_host_that_stalls_every_measurement_gets_the_last_taken_as_it_is_and_said() {
-    let ev = open_with_stalls(PROBE_ATTEMPTS, Duration::from_millis(40));
+    let ev = open_with_stalls(PROBE_ATTEMPTS, Duration::from_millis(40), 10.0);
     assert_eq!(redone(&ev).len() as u32, PROBE_ATTEMPTS - 1, "{ev:?}");
     let (d_max_us, host_stall_us, attempts) = session_up(&ev);
     assert_eq!(attempts, PROBE_ATTEMPTS);
@@ -117,8 +118,9 @@ fn a_host_that_stalls_every_measurement_gets_the_last_taken_as_it_is_and_said() 
 }
 
 #[test]
-fn a_stall_shorter_than_the_margin_is_not_measured_again() {
-    let ev = open_with_stalls(1, Duration::from_millis(3));
+fn a_stall_shorter_than_the_floor_is_not_measured_again_even_past_the_margin() {
+    // 5 ms: past the default 2 ms margin, short of the 10 ms floor
+    let ev = open_with_stalls(1, Duration::from_millis(5), 2.0);
     let r = redone(&ev);
     assert_eq!(session_up(&ev).2 as usize, 1 + r.len());
 }
