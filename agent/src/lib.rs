@@ -18,6 +18,7 @@ pub mod event_env;
 pub mod live;
 pub mod more_data;
 pub mod onnx;
+pub mod pipe;
 pub mod policy;
 #[cfg(feature = "train")]
 pub mod predictor_training;

@@ -153,6 +153,7 @@ fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
 }
 
 fn main() -> anyhow::Result<()> {
+    agent::pipe::end_quietly_when_the_reader_goes();
     // candle asks for its thread count on every kernel and, without this variable, counts physical
     // cores by reading /proc/cpuinfo each time (a seventh of a training run, profiled); the
     // learners run single-threaded kernels anyway (see `single_threaded_kernels`). Set here, before

@@ -68,6 +68,7 @@ struct Cli {
 }
 
 fn main() -> anyhow::Result<()> {
+    agent::pipe::end_quietly_when_the_reader_goes();
     let cli = Cli::parse();
     let seeds: Vec<u64> = if cli.seeds == "none" {
         Vec::new()

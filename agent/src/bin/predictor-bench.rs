@@ -51,6 +51,7 @@ fn time(calls: usize, warmup: usize, mut f: impl FnMut(usize)) -> Vec<u64> {
 }
 
 fn main() -> anyhow::Result<()> {
+    agent::pipe::end_quietly_when_the_reader_goes();
     let c = Cli::parse();
     anyhow::ensure!(c.calls > 0, "--calls must be positive");
     let iface = agent::onnx::interface(&c.model)?;

@@ -28,6 +28,7 @@ struct Cli {
 }
 
 fn main() -> anyhow::Result<()> {
+    agent::pipe::end_quietly_when_the_reader_goes();
     if std::env::var_os("RAYON_NUM_THREADS").is_none() {
         // as the agent binary does: candle otherwise reads /proc/cpuinfo on every kernel
         std::env::set_var("RAYON_NUM_THREADS", "1");
