@@ -83,6 +83,7 @@ def one(name, setting, seed, root):
     problems = []
     verdict = judge_constraint(s, lambda ok, what: ok or problems.append(what))
     rt = json.load(open(os.path.join(out_dir, "rt.json")))
+    device = json.load(open(os.path.join(out_dir, "device.json")))
     return {
         "setting": name,
         "freeze": None if not setting else {"mean_gap_s": setting[0], "length_s": [setting[1], setting[2]]},
@@ -99,6 +100,9 @@ def one(name, setting, seed, root):
         "bound_deg2": s["bound_deg2"],
         "constraint_met": s["constraint_met"],
         "undisturbed_constraint_met": s["undisturbed_constraint_met"],
+        "d_max_ms": s["d_max_ms"],
+        "probings_disturbed": device["link"].get("probings_disturbed"),
+        "default_segments": s.get("default_segments"),
         "packets_sent": s["packets_sent"],
         "packets_lost": s["packets_lost"],
         "verdict": verdict,
