@@ -276,6 +276,21 @@ impl Session {
         Err((summary, format!("{}{}", String::from_utf8_lossy(&out.stderr), String::from_utf8_lossy(&out.stdout))))
     }
 
+    /// Every part of the session in `file` with an agent, to the session's end: rt-core's
+    /// summary or its failure ([`Session::try_run_rt_core`]), the others left to end on their
+    /// own (the agent and the device) or stopped (the twin and the proxy).
+    pub fn run_with_agent(file: &Path, dir: &Path) -> Result<serde_json::Value, (serde_json::Value, String)> {
+        let mut s = Self::start(file, dir);
+        let mut agent = s.spawn_agent("agent.json");
+        let rt = s.try_run_rt_core();
+        Self::wait_exit(&mut agent);
+        if let Some(d) = s.device.as_mut() {
+            Self::wait_exit(d);
+        }
+        s.stop();
+        rt
+    }
+
     /// Waits for a child to exit on its own (after the frames stop), up to a minute.
     pub fn wait_exit(child: &mut ChildLines) {
         let end = Instant::now() + Duration::from_secs(60);

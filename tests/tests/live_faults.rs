@@ -51,15 +51,7 @@ fn at_ten_percent_loss_the_constraint_still_holds_live() {
         attempt += 1;
         let dir = scratch(test);
         let file = session_file(&dir, test, &a, "20s", SEED, channel, "d-max-margin-ms = 10", &actor());
-        let mut s = Session::start(&file, &dir);
-        let mut agent = s.spawn_agent("agent.json");
-        let rt = s.try_run_rt_core();
-        Session::wait_exit(&mut agent);
-        if let Some(d) = s.device.as_mut() {
-            Session::wait_exit(d);
-        }
-        s.stop();
-        match rt {
+        match Session::run_with_agent(&file, &dir) {
             Ok(rt) => break (rt, dir),
             Err((rt, said)) => {
                 assert!(stopped_by_the_host(&rt), "rt-core failed: {said}");

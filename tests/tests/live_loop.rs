@@ -67,15 +67,7 @@ fn live_once(test: &str, agent_section: &str, channel: &str, link: &str, viewer:
     let a = Addresses::new(test);
     let file = session_file(&dir, test, &a, "20s", SEED, channel, link, agent_section);
     viewer.poses.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clear();
-    let mut s = Session::start(&file, &dir);
-    let mut agent = s.spawn_agent("agent.json");
-    let rt = s.try_run_rt_core();
-    Session::wait_exit(&mut agent);
-    if let Some(d) = s.device.as_mut() {
-        Session::wait_exit(d);
-    }
-    s.stop();
-    let rt = rt?;
+    let rt = Session::run_with_agent(&file, &dir)?;
     let display = read_display_log(&std::fs::read(dir.join("agent.json.display")).expect("display log"));
     Ok(Live {
         disturbed: disturbed_slots(&dir),
