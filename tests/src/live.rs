@@ -259,7 +259,7 @@ impl Session {
 
     /// Runs rt-core to its end: its summary, or, when it failed, its summary (null if it wrote
     /// none) and what it printed.
-    pub fn try_run_rt_core(&self) -> Result<serde_json::Value, (serde_json::Value, String)> {
+    pub fn try_run_rt_core(&self) -> Result<serde_json::Value, RtFailure> {
         let j = self.dir.join("rt.json");
         let _ = std::fs::remove_file(&j);
         let rec = self.dir.join("frames.csv");
@@ -279,7 +279,7 @@ impl Session {
     /// Every part of the session in `file` with an agent, to the session's end: rt-core's
     /// summary or its failure ([`Session::try_run_rt_core`]), the others left to end on their
     /// own (the agent and the device) or stopped (the twin and the proxy).
-    pub fn run_with_agent(file: &Path, dir: &Path) -> Result<serde_json::Value, (serde_json::Value, String)> {
+    pub fn run_with_agent(file: &Path, dir: &Path) -> Result<serde_json::Value, RtFailure> {
         let mut s = Self::start(file, dir);
         let mut agent = s.spawn_agent("agent.json");
         let rt = s.try_run_rt_core();
@@ -450,6 +450,32 @@ pub fn host_stalled(rt: &serde_json::Value) -> bool {
 /// is too short to judge, and not the product's doing.
 pub fn stopped_by_the_host(rt: &serde_json::Value) -> bool {
     rt["end"] == "reflex" && rt["reflex"] == "communication_constraints_violation" && host_stalled(rt)
+}
+
+/// What a failed rt-core left: its summary (null if it wrote none) and what it printed.
+pub type RtFailure = (serde_json::Value, String);
+
+/// Runs a live session (`once`) until one is not cut short by the host: run
+/// again (at most [`crate::RUNS`] times, said) when the arm stopped for lost commands with
+/// rt-core's late wake-ups on the host ([`stopped_by_the_host`]), `None` (said not judged) when
+/// every run was cut so; any other failure of rt-core fails the test.
+pub fn unless_cut_by_the_host<T>(what: &str, mut once: impl FnMut() -> Result<T, RtFailure>) -> Option<T> {
+    for attempt in 1..=crate::RUNS {
+        let (rt, said) = match once() {
+            Ok(t) => return Some(t),
+            Err(e) => e,
+        };
+        assert!(stopped_by_the_host(&rt), "rt-core failed: {said}");
+        let cut = format!(
+            "{what}: the arm stopped run {attempt} for lost commands after {} ticks (rt-core woke late {} times, {} of \
+             them behind its own work; {} states lost)",
+            rt["ticks"], rt["late_wakeups"], rt["late_wakeups_overdue"], rt["states_lost"]
+        );
+        if !crate::run_again(&cut, true, attempt) {
+            break;
+        }
+    }
+    None
 }
 
 /// Segments (windows) a comparison rests on at the least when more than a fifth were left out.

@@ -5,10 +5,10 @@
 
 use std::time::Duration;
 use system_tests::live::{
-    disturbed_slots, live_segments, means, read_json, root, scratch, session_file, stopped_by_the_host, Addresses,
+    disturbed_slots, live_segments, means, read_json, root, scratch, session_file, unless_cut_by_the_host, Addresses,
     Session, Viewer,
 };
-use system_tests::{run_again, ChildLines};
+use system_tests::ChildLines;
 
 // the session the shipped actor was trained on (star seed 1), so its bound is this session's
 const SEED: u64 = 1;
@@ -46,26 +46,12 @@ fn at_ten_percent_loss_the_constraint_still_holds_live() {
     let test = "loss10";
     let a = Addresses::new(test);
     let channel = "forward = { delay-ms = 50, loss = 0.1 }\nbackward = { delay-ms = 50 }";
-    let mut attempt = 0;
-    let (rt, dir) = loop {
-        attempt += 1;
+    let run = unless_cut_by_the_host("10 % loss", || {
         let dir = scratch(test);
         let file = session_file(&dir, test, &a, "20s", SEED, channel, "d-max-margin-ms = 10", &actor());
-        match Session::run_with_agent(&file, &dir) {
-            Ok(rt) => break (rt, dir),
-            Err((rt, said)) => {
-                assert!(stopped_by_the_host(&rt), "rt-core failed: {said}");
-                let cut = format!(
-                    "10 % loss: the arm stopped run {attempt} for lost commands after {} ticks ({} late wake-ups, \
-                     {} states lost)",
-                    rt["ticks"], rt["late_wakeups"], rt["states_lost"]
-                );
-                if !run_again(&cut, true, attempt) {
-                    return;
-                }
-            }
-        }
-    };
+        Session::run_with_agent(&file, &dir).map(|rt| (rt, dir))
+    });
+    let Some((rt, dir)) = run else { return };
     let (ag, dev) = (read_json(&dir.join("agent.json")), read_json(&dir.join("device.json")));
     eprintln!(
         "10 % loss: N_min {}, load {}, error {} against the bound {}, {} fallbacks",

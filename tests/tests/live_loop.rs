@@ -11,9 +11,8 @@ use agent::live::mirror::read_display_log;
 use std::sync::Arc;
 use system_tests::live::{
     assert_enough_judged, disturbed_slots, live_segments, means, read_json, recorded_frames, root, scratch,
-    session_file, stopped_by_the_host, Addresses, SegmentOutcome, Session, Viewer, CALM_LINK,
+    session_file, unless_cut_by_the_host, Addresses, RtFailure, SegmentOutcome, Session, Viewer, CALM_LINK,
 };
-use system_tests::{run_again, RUNS};
 
 const CHANNEL: &str = "forward = { delay-ms = 50, loss = 0.01 }\nbackward = { delay-ms = 50 }";
 const SEED: u64 = 5;
@@ -35,32 +34,12 @@ fn live(test: &str, agent_section: &str, channel: &str) -> Option<Live> {
     live_with(test, agent_section, channel, CALM_LINK)
 }
 
-/// The session run live; run again (at most [`RUNS`] times, said) when the arm stopped for lost
-/// commands with rt-core's late wake-ups on the host, and `None` (said not judged) when every
-/// run was cut so; any other failure of rt-core fails the test.
+/// The session run live, again when the host cut it short ([`unless_cut_by_the_host`]).
 fn live_with(test: &str, agent_section: &str, channel: &str, link: &str) -> Option<Live> {
     // the viewer's socket is bound for the process's life: one for every run
     let viewer = Viewer::listen(Addresses::new(test).viewer);
-    for attempt in 1..=RUNS {
-        match live_once(test, agent_section, channel, link, &viewer) {
-            Ok(l) => return Some(l),
-            Err((rt, said)) => {
-                let cut = format!(
-                    "{test}: the arm stopped run {attempt} for lost commands after {} ticks (rt-core woke late {} \
-                     times, {} of them behind its own work; {} states lost)",
-                    rt["ticks"], rt["late_wakeups"], rt["late_wakeups_overdue"], rt["states_lost"]
-                );
-                assert!(stopped_by_the_host(&rt), "rt-core failed: {said}");
-                if !run_again(&cut, true, attempt) {
-                    return None;
-                }
-            }
-        }
-    }
-    None
+    unless_cut_by_the_host(test, || live_once(test, agent_section, channel, link, &viewer))
 }
-
-type RtFailure = (serde_json::Value, String);
 
 fn live_once(test: &str, agent_section: &str, channel: &str, link: &str, viewer: &Viewer) -> Result<Live, RtFailure> {
     let dir = scratch(test);
