@@ -177,7 +177,7 @@ fn with_predictor<R>(cfg: &EvalConfig, f: &mut dyn FnMut(&dyn PredictorFactory) 
         PredictorKind::Hold => f(&Hold),
         PredictorKind::Linear => f(&LinearExtrapolation::default()),
         PredictorKind::KalmanCa => f(&KalmanCa::default()),
-        PredictorKind::KalmanReadings => f(&KalmanCa::readings_only_tuned()),
+        PredictorKind::KalmanEverySlot => f(&KalmanCa::every_slot()),
     }
 }
 

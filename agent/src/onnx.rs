@@ -472,7 +472,7 @@ mod tests {
         let history: Vec<[f64; JOINTS]> = (0..8).map(|i| [(i as f64 * 0.02).powi(2) + 0.1; JOINTS]).collect();
         let (mut out, mut base) = (Vec::new(), Vec::new());
         p.predict(&history, 4, &mut out);
-        KalmanCa::default().predict(&history, 4, &mut base);
+        KalmanCa::every_slot().predict(&history, 4, &mut base);
         // the correction, unscaled: 0.5 (h7 - h0)
         let correction = 0.5 * (history[7][0] - history[0][0]);
         for s in 0..4 {

@@ -53,14 +53,15 @@ impl Default for MlpTrainConfig {
 }
 
 /// `target` (scaled, relative to the newest sample) less what the Kalman filter extrapolates from
-/// `input` (the same history, scaled and relative): the residual a residual model learns. The
+/// `input` (the same history, scaled and relative): the residual a residual model learns (over
+/// the filter fed every slot, [`crate::codesign::predict::KalmanCa::every_slot`], as the committed residual models were). The
 /// filter is per joint and moves with a constant offset, so one joint's relative history is
 /// enough.
 pub fn residual_target(input: &[f32], target: &[f32]) -> Vec<f32> {
     use crate::codesign::predict::{KalmanCa, Predictor};
     let history: Vec<[f64; JOINTS]> = input.iter().map(|v| [f64::from(*v) / DEFAULT_SCALE; JOINTS]).collect();
     let mut base = Vec::with_capacity(target.len());
-    KalmanCa::default().predict(&history, target.len(), &mut base);
+    KalmanCa::every_slot().predict(&history, target.len(), &mut base);
     target.iter().zip(&base).map(|(y, b)| y - (b[0] * DEFAULT_SCALE) as f32).collect()
 }
 

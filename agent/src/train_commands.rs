@@ -38,7 +38,8 @@ pub struct EvalArgs {
     /// chain with the long-run rate of --loss); without it the loss is Bernoulli.
     #[arg(long)]
     pub burst: Option<f64>,
-    /// Twin predictor: hold, linear, kalman, kalman-readings, mlp (the ONNX model of --model).
+    /// Twin predictor: hold, linear, kalman (fed the readings only), kalman-every-slot (the default
+    /// before 2026-12-21), mlp (the ONNX model of --model).
     #[arg(long, default_value = "kalman")]
     pub predictor: PredictorKind,
     /// The ONNX predictor for --predictor mlp.
@@ -205,7 +206,9 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
             let mut preds: Vec<Box<dyn Predictor>> = vec![
                 Box::new(Hold),
                 Box::new(LinearExtrapolation::default()),
-                Box::new(KalmanCa::default()),
+                // these cases carry no mask of which slots are readings, so the filter is the one
+                // fed every slot (the committed horizon figures were made with it)
+                Box::new(KalmanCa::every_slot()),
                 Box::new(mlp.clone()),
             ];
             for p in preds.iter_mut() {

@@ -1,10 +1,11 @@
 //! The twin never loses from more data: with the shipped MLP predictor, on a star session it was
 //! not trained on (seed 1; it was trained on seeds 101 and up), at each fixed W the error at any
 //! n is not larger than at a smaller n beyond noise (3 standard errors of the paired,
-//! segment-by-segment change). The same holds for the constant-acceleration Kalman filter fed
-//! only the readings (`KalmanCa::readings_only_tuned`, tuned on seeds 101-110) on star seeds 1-3;
-//! the twin's default filter, fed every rebuilt slot, fails it (docs/results.md, "The twin and
-//! more data"). `n-sweep` shows every predictor.
+//! segment-by-segment change). The same holds for the twin's default, the constant-acceleration
+//! Kalman filter fed only the readings (`KalmanCa::default`, tuned on seeds 101-110), on star
+//! seeds 1-3; the filter fed every rebuilt slot (`KalmanCa::every_slot`, the default before
+//! 2026-12-21) fails it (docs/results.md, "The twin and more data"). `n-sweep` shows every
+//! predictor.
 
 use agent::codesign::channel::ChannelConfig;
 use agent::codesign::onnx_predictor::OnnxPredictor;
@@ -48,14 +49,14 @@ fn the_mlp_twin_does_not_get_worse_with_more_samples_per_segment() {
 }
 
 #[test]
-fn the_readings_only_kalman_twin_does_not_get_worse_with_more_samples_per_segment() {
-    assert_no_loss_from_more_data(&KalmanCa::readings_only_tuned(), &[1, 2, 3]);
+fn the_default_kalman_twin_does_not_get_worse_with_more_samples_per_segment() {
+    assert_no_loss_from_more_data(&KalmanCa::default(), &[1, 2, 3]);
 }
 
-/// The check can fail: the default filter (every rebuilt slot a measurement, 60 slots, the
-/// acceleration fading at 10/s) gets worse with more data on the same sessions.
+/// The check can fail: the filter fed every rebuilt slot (60 slots, the acceleration fading at
+/// 10/s; the twin's default before 2026-12-21) gets worse with more data on the same sessions.
 #[test]
 #[should_panic(expected = "is worse than")]
-fn the_default_kalman_twin_gets_worse_with_more_samples() {
-    assert_no_loss_from_more_data(&KalmanCa::default(), &[1, 2, 3]);
+fn the_every_slot_kalman_twin_gets_worse_with_more_samples() {
+    assert_no_loss_from_more_data(&KalmanCa::every_slot(), &[1, 2, 3]);
 }

@@ -55,7 +55,7 @@ fn figures() -> Value {
         let (load, err, segments) = run(1, 10.0, KalmanCa::default(), &mut |e| actor.plan(e));
         out.insert(
             name.into(),
-            json!({"session": "star, seed 1, 10 s, 50 ms each way, no loss, Kalman twin", "bound_deg2": bound,
+            json!({"session": "star, seed 1, 10 s, 50 ms each way, no loss, Kalman twin (the default, fed the readings only)", "bound_deg2": bound,
                    "load": load, "avg_error_deg2": err, "segments": segments}),
         );
     }
@@ -67,7 +67,7 @@ fn figures() -> Value {
     let (o, periods) = run_event_policy(&traj.q, &config(1), &KalmanCa::default(), task, &[], |s| actor.output(s));
     out.insert(
         name.into(),
-        json!({"session": "star, seed 1, 10 s, 50 ms each way, no loss, Kalman twin, 50-slot windows",
+        json!({"session": "star, seed 1, 10 s, 50 ms each way, no loss, Kalman twin (the default, fed the readings only), 50-slot windows",
                "bound_deg2": bound, "load": o.load, "avg_error_deg2": o.avg_error_deg2, "segments": periods.len()}),
     );
     let mlp = OnnxPredictor::load(&models().join("mlp-predictor.onnx")).expect("the MLP predictor");

@@ -127,7 +127,9 @@ pub struct AgentSection {
 pub struct TwinSection {
     /// UDP address the twin listens on (default 127.0.0.1:47100).
     pub listen: Option<String>,
-    /// `kalman` (default), `linear`, `hold` or `mlp` (the ONNX model of `model`).
+    /// `kalman` (default: the filter fed the received readings only), `kalman-every-slot` (the
+    /// default before 2026-12-21, fed every rebuilt slot), `linear`, `hold` or `mlp` (the ONNX
+    /// model of `model`).
     pub predictor: Option<String>,
     /// The ONNX predictor for `mlp`.
     pub model: Option<PathBuf>,

@@ -10,8 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
 mkdir -p out/held-out out/eval12
-for p in kalman mlp; do
-    ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor "$p" \
+# the Kalman twin (the default, fed the readings only; re-run 2026-12-21 with two jobs), the filter
+# fed every rebuilt slot (the default before; its file is the run of 2026-12-16, which predates the
+# guarded deadband), the MLP twin
+for p in kalman kalman-every-slot mlp; do
+    ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor "$p" --jobs 2 \
         --held-out-seeds 10 --held-out-speed 1,2 --json "docs/data/held-out-$p.json" > "out/held-out/$p.txt"
 done
 # the paper's own setting: joint 1 only, so the ratios set beside its Table II

@@ -5,14 +5,15 @@
 # under a minute), then every predictor on star seeds 1-3 (no predictor was tuned or trained on
 # them), the filter as it was before its fix on the same, the filter and the MLP on seeds 4-10 and
 # on the two shared recordings, then the same for a residual model (about a minute to train).
-# The residual model corrects the default filter. Usage: tools/bench/n-sweep.sh
+# The residual model corrects the filter fed every slot (KalmanCa::every_slot). Usage: tools/bench/n-sweep.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
 S=./target/release/n-sweep
-# the filter fed only the readings, as tuned (KalmanCa::readings_only_tuned); the twin's default is
-# the filter fed every rebuilt slot (the "before the fix" rows)
-T=(--kalman-tuned)
+# the twin's default filter, fed only the readings as tuned (KalmanCa::default); the "before the
+# fix" rows are the filter fed every rebuilt slot (KalmanCa::every_slot, the default before
+# 2026-12-21)
+T=()
 python3 tools/bench/kalman_tuning.py --sweep "$S" --out docs/data/kalman-tuning.json > /dev/null
 $S --seeds 1,2,3 "${T[@]}" --json docs/data/n-sweep.json
 $S --seeds 1,2,3 --only kalman --kalman-window 60 --kalman-fade 10 --kalman-readings-only false \

@@ -39,10 +39,10 @@ struct Cli {
     /// The ONNX predictor (the `mlp` rows).
     #[arg(long, default_value = "models/mlp-predictor.onnx")]
     model: PathBuf,
-    /// Start the Kalman filter from `KalmanCa::readings_only_tuned` instead of the twin's default
-    /// (the `--kalman-*` settings below override either).
+    /// Start the Kalman filter from `KalmanCa::every_slot` (the twin's default before 2026-12-21)
+    /// instead of the twin's default (the `--kalman-*` settings below override either).
     #[arg(long)]
-    kalman_tuned: bool,
+    kalman_every_slot: bool,
     /// The Kalman filter's white-jerk spectral density, rad^2/s^5 (default: the twin's).
     #[arg(long)]
     kalman_jerk_psd: Option<f64>,
@@ -106,7 +106,7 @@ fn main() -> anyhow::Result<()> {
             rows.push(serde_json::json!({ "predictor": name, "w": w, "points": points }));
         }
     };
-    let d = if cli.kalman_tuned { KalmanCa::readings_only_tuned() } else { KalmanCa::default() };
+    let d = if cli.kalman_every_slot { KalmanCa::every_slot() } else { KalmanCa::default() };
     let kalman = KalmanCa {
         window: cli.kalman_window.unwrap_or(d.window),
         jerk_psd: cli.kalman_jerk_psd.unwrap_or(d.jerk_psd),

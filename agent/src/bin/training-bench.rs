@@ -43,7 +43,9 @@ fn main() -> anyhow::Result<()> {
         constraint_ratios: vec![0.125],
         w_range: (50, 100),
         w_step: 5,
-        predictor: PredictorKind::KalmanCa,
+        // the predictor the reference build (tools/bench/training-speed.sh) trains over, so the
+        // two learn on the same environment
+        predictor: PredictorKind::KalmanEverySlot,
         seed: c.seed,
         episodes: c.episodes,
         learners: Vec::new(),
@@ -61,7 +63,7 @@ fn main() -> anyhow::Result<()> {
     let start = Instant::now();
     let mut env_steps = 0usize;
     while start.elapsed().as_secs_f64() < 3.0 {
-        let mut env = CodesignEnv::new(t.q.clone(), env_cfg, KalmanCa::default());
+        let mut env = CodesignEnv::new(t.q.clone(), env_cfg, KalmanCa::every_slot());
         while !env.done() {
             env.step(space.decode([rng.gen_range(-1.0..=1.0), rng.gen_range(0.0..=1.0)]));
             env_steps += 1;
@@ -72,7 +74,7 @@ fn main() -> anyhow::Result<()> {
     let kc = KcTd3Config { episodes: c.episodes, seed: c.seed, ..KcTd3Config::default() };
     let warmup = kc.warmup_steps;
     let start = Instant::now();
-    let (learner, log) = train(&t.q, &env_cfg, &KalmanCa::default(), space, bound, kc, |_, _| {})?;
+    let (learner, log) = train(&t.q, &env_cfg, &KalmanCa::every_slot(), space, bound, kc, |_, _| {})?;
     let secs = start.elapsed().as_secs_f64();
     let steps: usize = log.iter().map(|e| e.segments).sum();
     let per_episode = steps as f64 / c.episodes.max(1) as f64;

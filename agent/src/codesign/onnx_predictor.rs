@@ -55,7 +55,7 @@ impl OnnxPredictor {
         };
         let base = match iface.metadata.iter().find(|(k, _)| k == "twinsync.residual_over") {
             None => None,
-            Some((_, v)) if v == "kalman-ca" => Some((KalmanCa::default(), Vec::new())),
+            Some((_, v)) if v == "kalman-ca" => Some((KalmanCa::every_slot(), Vec::new())),
             Some((_, v)) => {
                 return Err(OnnxError::Convention {
                     path: path.display().to_string(),

@@ -60,11 +60,12 @@ pub enum PredictorKind {
     Hold,
     /// Least-squares line.
     Linear,
-    /// Constant-acceleration Kalman filter fed every rebuilt slot (the default).
+    /// Constant-acceleration Kalman filter fed only the received readings, tuned (the default,
+    /// [`KalmanCa::default`]; `kalman`, also `kalman-readings`).
     KalmanCa,
-    /// Constant-acceleration Kalman filter fed only the received readings, tuned
-    /// ([`KalmanCa::readings_only_tuned`]).
-    KalmanReadings,
+    /// The same filter fed every rebuilt slot as a measurement, as the twin's default was before
+    /// 2026-12-21 ([`KalmanCa::every_slot`]; `kalman-every-slot`): it loses from more data.
+    KalmanEverySlot,
     /// The MLP, an ONNX model run by tract.
     Mlp,
 }
@@ -75,10 +76,10 @@ impl std::str::FromStr for PredictorKind {
         match s {
             "hold" => Ok(Self::Hold),
             "linear" => Ok(Self::Linear),
-            "kalman" | "kalman-ca" => Ok(Self::KalmanCa),
-            "kalman-readings" => Ok(Self::KalmanReadings),
+            "kalman" | "kalman-ca" | "kalman-readings" => Ok(Self::KalmanCa),
+            "kalman-every-slot" => Ok(Self::KalmanEverySlot),
             "mlp" => Ok(Self::Mlp),
-            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, kalman-readings, mlp)")),
+            other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, kalman-every-slot, mlp)")),
         }
     }
 }
@@ -94,7 +95,7 @@ impl PredictorKind {
             PredictorKind::Hold => Box::new(Hold),
             PredictorKind::Linear => Box::new(LinearExtrapolation::default()),
             PredictorKind::KalmanCa => Box::new(KalmanCa::default()),
-            PredictorKind::KalmanReadings => Box::new(KalmanCa::readings_only_tuned()),
+            PredictorKind::KalmanEverySlot => Box::new(KalmanCa::every_slot()),
             PredictorKind::Mlp => Box::new(model.cloned().ok_or("the mlp predictor needs an ONNX model")?),
         })
     }
@@ -163,11 +164,13 @@ impl Predictor for LinearExtrapolation {
 /// A constant-acceleration Kalman filter per joint, run over the history, then extrapolated.
 /// State (q, dq, ddq), white jerk of spectral density `jerk_psd`, measurement noise `r_rad`.
 ///
-/// The default feeds it every rebuilt slot as a measurement, over 60 slots, fading the
-/// extrapolated acceleration at 10/s. So fed, it counts the straight lines drawn between sparse
-/// readings as evidence of no acceleration and the arm's real acceleration between dense ones as
-/// a trend to extrapolate 50-150 ms, and does worse the more it is sent;
-/// [`KalmanCa::readings_only_tuned`] does not (docs/results.md, "The twin and more data").
+/// The default takes only the received readings as measurements (the slots rebuilt between them
+/// are stepped over), over 250 slots, fading the extrapolated acceleration at 40/s; it does not
+/// lose from more data. [`KalmanCa::every_slot`], the twin's default before 2026-12-21, feeds it
+/// every rebuilt slot over 60 slots, fading at 10/s: it counts the straight lines drawn between
+/// sparse readings as evidence of no acceleration and the arm's real acceleration between dense
+/// ones as a trend to extrapolate 50-150 ms, and does worse the more it is sent (docs/results.md,
+/// "The twin and more data").
 /// `r_rad` stands for the motion model's error at a reading, not the encoders' (2e-6 rad).
 #[derive(Debug, Clone, Copy)]
 pub struct KalmanCa {
@@ -185,13 +188,11 @@ pub struct KalmanCa {
 }
 
 impl KalmanCa {
-    /// The settings that do not lose from more data (tuned on star seeds 101-110 by
-    /// `tools/bench/kalman_tuning.py`): only the readings taken as measurements, over 250 slots,
-    /// the extrapolated acceleration fading at 40/s; a session file's `predictor =
-    /// "kalman-readings"`. Not yet the twin's default: the shipped actors and the evaluation's
-    /// tables were made over the default (docs/results.md, "The twin and more data").
-    pub fn readings_only_tuned() -> Self {
-        Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
+    /// The filter fed every rebuilt slot, over 60 slots, fading at 10/s: the twin's default before
+    /// 2026-12-21, kept for the tables made over it and as the base the residual predictor
+    /// corrects (`twinsync.residual_over = kalman-ca` in its model).
+    pub fn every_slot() -> Self {
+        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0, readings_only: false }
     }
 
     /// Filters `h` (measurements where `measured` says so, or everywhere without it), then
@@ -263,14 +264,21 @@ impl KalmanCa {
 }
 
 impl Default for KalmanCa {
+    /// The settings that do not lose from more data, tuned on star seeds 101-110 by
+    /// `tools/bench/kalman_tuning.py`: only the readings taken as measurements, over 250 slots,
+    /// the extrapolated acceleration fading at 40/s.
     fn default() -> Self {
-        Self { window: 60, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 10.0, readings_only: false }
+        Self { window: 250, jerk_psd: 50.0, r_rad: 1e-4, accel_fade_per_s: 40.0, readings_only: true }
     }
 }
 
 impl Predictor for KalmanCa {
     fn name(&self) -> &'static str {
-        "kalman-ca"
+        if self.readings_only {
+            "kalman-ca"
+        } else {
+            "kalman-every-slot"
+        }
     }
     fn input_len(&self) -> usize {
         self.window
@@ -347,7 +355,7 @@ mod tests {
         let garbled: Vec<[f64; JOINTS]> =
             lerped.iter().zip(&measured).map(|(q, &m)| if m { *q } else { [q[0] + 0.1; JOINTS] }).collect();
         let (mut a, mut b) = (Vec::new(), Vec::new());
-        let mut k = KalmanCa::readings_only_tuned();
+        let mut k = KalmanCa::default();
         k.predict_measured(&lerped, &measured, 80, &mut a);
         k.predict_measured(&garbled, &measured, 80, &mut b);
         for (x, y) in a.iter().zip(&b) {
@@ -356,15 +364,26 @@ mod tests {
         // the prediction follows the curve (80 ms ahead of the last reading)
         assert!((a[79][0] - curve(320)).abs() < 0.01, "{} vs {}", a[79][0], curve(320));
         // fed every slot as a measurement, the garbage moves it
-        let mut every = KalmanCa { readings_only: false, ..KalmanCa::readings_only_tuned() };
+        let mut every = KalmanCa { readings_only: false, ..KalmanCa::default() };
         every.predict_measured(&garbled, &measured, 80, &mut b);
         assert!((a[79][0] - b[79][0]).abs() > 1e-3, "{} vs {}", a[79][0], b[79][0]);
-        // a session file's `predictor = "kalman-readings"` is this filter
-        let kind: PredictorKind = "kalman-readings".parse().expect("a predictor");
+        // a session file's `predictor = "kalman"` (or "kalman-readings", its name before it was
+        // the default) is this filter; "kalman-every-slot" is the one fed every slot
+        for name in ["kalman", "kalman-readings"] {
+            let kind: PredictorKind = name.parse().expect("a predictor");
+            let mut chosen = kind.build(None).expect("needs no model");
+            chosen.predict_measured(&garbled, &measured, 80, &mut b);
+            assert_eq!(a, b, "the twin's {name} predictor is KalmanCa::default");
+        }
+        let kind: PredictorKind = "kalman-every-slot".parse().expect("a predictor");
         let mut chosen = kind.build(None).expect("needs no model");
         chosen.predict_measured(&garbled, &measured, 80, &mut b);
-        assert_eq!(a, b, "the twin's kalman-readings predictor is KalmanCa::readings_only_tuned");
+        let mut old = KalmanCa::every_slot();
+        let mut c = Vec::new();
+        old.predict_measured(&garbled, &measured, 80, &mut c);
+        assert_eq!(b, c, "kalman-every-slot is KalmanCa::every_slot");
+        assert_ne!(a, c, "the every-slot filter is moved by the slots rebuilt between readings");
         let unknown = "kalman-tuned".parse::<PredictorKind>().expect_err("not a predictor");
-        assert!(unknown.contains("kalman-readings"), "{unknown}");
+        assert!(unknown.contains("kalman-every-slot"), "{unknown}");
     }
 }
