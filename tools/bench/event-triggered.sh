@@ -6,7 +6,7 @@
 # (seeds 1001-1010, at the training speed and at twice it). First without loss at the three
 # bounds, then at 1/8 under 1 % and 10 % Bernoulli loss and 10 % loss in bursts of 5 (5 seeds
 # each). Runs already finished in out/eval12/event* are read back. Usage:
-# tools/bench/event-triggered.sh [JOBS]
+# tools/bench/event-triggered.sh [JOBS]. Last, the same sender over the Kalman twin.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 jobs="${1:-2}"
@@ -31,3 +31,8 @@ done
     --event-variant rollout-lambda --seeds 3 --first-seed 2 --constraint-ratio 0.4375 --held-out-seeds 10 \
     --jobs "$jobs" --out-dir out/eval12/event-rollout --json docs/data/event-triggered-rollout-lambda-7_16.json \
     > out/eval12/event-rollout.txt
+# the sender over the Kalman twin (the default since 2026-12-21, fed the readings only): 10 seeds
+# at the three bounds, held out as above (the static rows on the W grid in steps of 5)
+./target/release/agent eval --duration-s 10 --episodes 800 --w-step 5 --predictor kalman --no-kc-td3 --event-triggered \
+    --held-out-seeds 10 --held-out-speed 1,2 --jobs "$jobs" "${rec[@]}" --seeds 10 --out-dir out/eval12/event-kalman \
+    --json docs/data/table2-held-out-event-triggered-kalman.json > out/eval12/event-kalman.txt
