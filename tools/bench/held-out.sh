@@ -5,7 +5,8 @@
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
 # and with the MLP twin; then with the MLP twin on joint 1 only; then the learners (KC-TD3 on
 # 10 seeds at three bounds, its variants and DDPG-Lag at 1/8, the variants at 1/16, DDPG-Lag at
-# 1/16 and 7/16). About 5 hours on one core. Usage: tools/bench/held-out.sh
+# 1/16 and 7/16, the winning variant on 10 seeds at 1/8). About 5 hours on one core.
+# Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
@@ -55,3 +56,9 @@ rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testda
     --also rollout-lambda --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
     --out-dir out/eval12/variants-1_16-10 --json docs/data/table2-held-out-variants-1_16-10-seeds.json \
     > out/eval12/variants-1_16-10.txt
+# the variant that won at 1/16 (forgetting the warm-up) on 10 seeds at 1/8 too, the recordings too,
+# two seeds at a time (the static rows on the W grid in steps of 5)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor mlp \
+    --constraint-ratio 0.125 --no-kc-td3 --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 \
+    "${rec[@]}" --out-dir out/eval12/forget-warmup-1_8 --json docs/data/table2-held-out-forget-warmup-1_8.json \
+    > out/eval12/forget-warmup-1_8.txt
