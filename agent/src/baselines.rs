@@ -352,6 +352,40 @@ mod tests {
     }
 
     #[test]
+    fn under_bursty_loss_a_resynchronised_deadband_errs_less_for_about_the_same_load() {
+        use crate::codesign::channel::LossModel;
+        let t = traj();
+        let mut bursty = cfg();
+        // Gilbert's chain: 10 % of packets lost in bursts of 5 on average
+        bursty.channel.loss = LossModel::GilbertElliott {
+            p_good_to_bad: 0.1 * 0.2 / 0.9,
+            p_bad_to_good: 0.2,
+            loss_good: 0.0,
+            loss_bad: 1.0,
+        };
+        let p = LinearExtrapolation::default();
+        let beat = DeadbandGuard { resync: false, ..DeadbandGuard::resynced(100) };
+        for th in [0.3, 1.0] {
+            let alone = deadband_guarded(&t, &bursty, &p, th, beat, 100, &[]);
+            let resync = deadband_guarded(&t, &bursty, &p, th, DeadbandGuard::resynced(100), 100, &[]);
+            assert!(
+                resync.avg_error_deg2 < 0.9 * alone.avg_error_deg2 && resync.load <= 1.1 * alone.load,
+                "threshold {th}: resynchronised {} deg2 at {}; the heartbeat alone {} deg2 at {}",
+                resync.avg_error_deg2,
+                resync.load,
+                alone.avg_error_deg2,
+                alone.load
+            );
+        }
+        // without loss no report says lost: the same sender as the heartbeat alone
+        let clean = deadband_guarded(&t, &cfg(), &p, 0.3, DeadbandGuard::resynced(100), 100, &[]);
+        assert_eq!(
+            clean.segment_errors_deg2,
+            deadband_guarded(&t, &cfg(), &p, 0.3, beat, 100, &[]).segment_errors_deg2
+        );
+    }
+
+    #[test]
     fn deadband_trades_load_for_error_and_tunes_to_the_bound() {
         let t = traj();
         let p = LinearExtrapolation::default();

@@ -9,6 +9,7 @@ pub use crate::codesign::predict::PredictorKind;
 use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
 use crate::codesign::twin::TwinConfig;
 use crate::env::EnvConfig;
+use crate::policy::deadband::DeadbandGuard;
 use crate::policy::event_trigger::EventSpace;
 use crate::policy::onnx_actor::OnnxActor;
 use crate::rl::kctd3::Variant;
@@ -86,8 +87,14 @@ impl EvalConfig {
     /// The guarded deadband sender's heartbeat and redundancy: a reading at least every W_max
     /// slots (the co-design's longest segment), and copies from the long-run loss rate so that
     /// all of a trigger's copies are lost with probability at most 1e-3 if losses were independent.
-    pub fn deadband_guard(&self) -> crate::policy::deadband::DeadbandGuard {
-        crate::policy::deadband::DeadbandGuard::for_loss(self.loss, 1e-3, u64::from(self.w_range.1))
+    pub fn deadband_guard(&self) -> DeadbandGuard {
+        DeadbandGuard::for_loss(self.loss, 1e-3, u64::from(self.w_range.1))
+    }
+
+    /// The resynchronising deadband sender's guard: the same heartbeat, one reading per trigger,
+    /// the mirror rebuilt without each reading the twin reports lost.
+    pub fn deadband_resync(&self) -> DeadbandGuard {
+        DeadbandGuard::resynced(u64::from(self.w_range.1))
     }
 
     /// The smallest n allowed: N_min from the outage target (2 without loss).
@@ -186,8 +193,22 @@ trait PredictorFactory {
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome>;
     fn deadband(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
-    fn guarded(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome>;
-    fn guarded_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome;
+    fn guarded(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        guard: DeadbandGuard,
+        bound: f64,
+        window: usize,
+    ) -> Option<Outcome>;
+    fn guarded_at(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        guard: DeadbandGuard,
+        threshold_deg: f64,
+        window: usize,
+    ) -> Outcome;
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
     fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome;
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
@@ -247,11 +268,25 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     fn deadband_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
         baselines::deadband(&t.q, &cfg.env(), self, threshold_deg, window)
     }
-    fn guarded(&self, t: &Trajectory, cfg: &EvalConfig, bound: f64, window: usize) -> Option<Outcome> {
-        baselines::tune_deadband_guarded(&t.q, &cfg.env(), self, bound, cfg.deadband_guard(), window)
+    fn guarded(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        guard: DeadbandGuard,
+        bound: f64,
+        window: usize,
+    ) -> Option<Outcome> {
+        baselines::tune_deadband_guarded(&t.q, &cfg.env(), self, bound, guard, window)
     }
-    fn guarded_at(&self, t: &Trajectory, cfg: &EvalConfig, threshold_deg: f64, window: usize) -> Outcome {
-        baselines::deadband_guarded(&t.q, &cfg.env(), self, threshold_deg, cfg.deadband_guard(), window, &[])
+    fn guarded_at(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        guard: DeadbandGuard,
+        threshold_deg: f64,
+        window: usize,
+    ) -> Outcome {
+        baselines::deadband_guarded(&t.q, &cfg.env(), self, threshold_deg, guard, window, &[])
     }
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome> {
         use crate::rl::kctd3::{ActionSpace, KcTd3Config};
@@ -339,13 +374,16 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
                 push("deadband", ratio, bound, &o);
             }
         }
-        // the same sender with a heartbeat and loss-aware redundancy, tuned the same way
+        // the same sender with a heartbeat and loss-aware redundancy, and with a heartbeat and a
+        // mirror resynchronised from the receive reports, each tuned the same way
         let window = cfg.w_range.0 as usize;
-        match with_predictor(cfg, &mut |p| p.guarded(t, cfg, bound, window)) {
-            Some(o) => push(GUARDED, ratio, bound, &o),
-            None => {
-                let o = with_predictor(cfg, &mut |p| p.guarded_at(t, cfg, 1e-4, window));
-                push(GUARDED, ratio, bound, &o);
+        for (name, guard) in [(GUARDED, cfg.deadband_guard()), (RESYNCED, cfg.deadband_resync())] {
+            match with_predictor(cfg, &mut |p| p.guarded(t, cfg, guard, bound, window)) {
+                Some(o) => push(name, ratio, bound, &o),
+                None => {
+                    let o = with_predictor(cfg, &mut |p| p.guarded_at(t, cfg, guard, 1e-4, window));
+                    push(name, ratio, bound, &o);
+                }
             }
         }
     }
@@ -410,11 +448,15 @@ pub fn score_held_out(
                 let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
                 push(r, &o);
             }
-        } else if r.policy == "deadband" || r.policy == GUARDED {
+        } else if r.policy == "deadband" || r.policy == GUARDED || r.policy == RESYNCED {
             if let Some(th) = r.threshold_deg {
                 let window = held_cfg.w_range.0 as usize;
                 let o = if r.policy == GUARDED {
-                    with_predictor(held_cfg, &mut |p| p.guarded_at(held, held_cfg, th, window))
+                    let guard = held_cfg.deadband_guard();
+                    with_predictor(held_cfg, &mut |p| p.guarded_at(held, held_cfg, guard, th, window))
+                } else if r.policy == RESYNCED {
+                    let guard = held_cfg.deadband_resync();
+                    with_predictor(held_cfg, &mut |p| p.guarded_at(held, held_cfg, guard, th, window))
                 } else {
                     with_predictor(held_cfg, &mut |p| p.deadband_at(held, held_cfg, th, window))
                 };
@@ -458,6 +500,10 @@ pub const EVENT_TRIGGERED: &str = "event-triggered";
 
 /// The row name of the deadband sender with a heartbeat and loss-aware redundancy.
 pub const GUARDED: &str = "deadband-guarded";
+
+/// The row name of the deadband sender with a heartbeat and a mirror resynchronised from the
+/// twin's receive reports ([`crate::policy::deadband::DeadbandGuard::resynced`]).
+pub const RESYNCED: &str = "deadband-resynced";
 
 /// Thresholds of the deadband sender's trade-off curve, deg.
 pub const DEADBAND_CURVE_DEG: [f64; 12] = [0.03, 0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.5, 2.0];

@@ -35,8 +35,8 @@ pub struct SenderSim<P: Predictor> {
     shown: Vec<[f64; JOINTS]>,
     next_slot: u64,
     round_trip_slots: u64,
-    /// (slot the device learns the fate, lost): receive reports on their way back.
-    reports: VecDeque<(u64, bool)>,
+    /// (slot the device learns the fate, slot of the reading, lost): receive reports on their way back.
+    reports: VecDeque<(u64, u64, bool)>,
     loss: LossMeter,
     meter: PeriodMeter,
 }
@@ -158,12 +158,15 @@ impl<P: Predictor> SenderSim<P> {
                 let i = self.in_flight.partition_point(|(a, _, _)| *a <= at);
                 self.in_flight.insert(i, (at, meta, q));
             }
-            self.reports.push_back((slot + self.round_trip_slots, !matches!(delivery, Delivery::Arrives(_))));
+            self.reports.push_back((slot + self.round_trip_slots, slot, !matches!(delivery, Delivery::Arrives(_))));
             self.sent += 1;
         }
-        while self.reports.front().is_some_and(|(known, _)| *known <= slot) {
-            if let Some((_, lost)) = self.reports.pop_front() {
+        while self.reports.front().is_some_and(|(known, _, _)| *known <= slot) {
+            if let Some((_, sent_slot, lost)) = self.reports.pop_front() {
                 self.loss.on_report(1, u32::from(!lost));
+                if lost {
+                    self.sender.on_lost(sent_slot);
+                }
             }
         }
         while self.in_flight.front().is_some_and(|(at, _, _)| *at <= slot) {

@@ -28,9 +28,10 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).expect("json written")).expect("valid JSON");
     let rows = v["rows"].as_array().expect("rows");
-    // baseline, then exhaustive search, deadband and the guarded deadband at each of the three
-    // default constraints
-    assert_eq!(rows.len(), 10);
+    // baseline, then exhaustive search, deadband, the guarded deadband and the resynchronised
+    // deadband at each of the three default constraints
+    assert_eq!(rows.len(), 13);
+    assert_eq!(rows.iter().filter(|r| r["policy"] == "deadband-resynced").count(), 3);
     for r in rows {
         for k in [
             "session",

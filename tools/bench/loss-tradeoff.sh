@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The deadband sender against the co-design under loss, fairly (docs/results.md, "Loss, fairly"):
-# exhaustive search (N_min from the outage equation), the bare deadband and the deadband with a
-# heartbeat and loss-aware redundancy, each tuned on star seeds 1-10 (MLP twin, 10 s) at 1/16,
+# exhaustive search (N_min from the outage equation), the bare deadband, the deadband with a
+# heartbeat and loss-aware redundancy and the deadband with a heartbeat and a mirror rebuilt from
+# the twin's receive reports (resynchronised; added 2026-12-21), each tuned on star seeds 1-10 (MLP twin, 10 s) at 1/16,
 # 1/8 and 7/16 of the Baseline and scored unchanged on held-out seeds 1001-1010, under no loss,
 # 1 % and 10 % Bernoulli loss and 1 % and 10 % bursty loss (Gilbert's chain, bursts of 5 packets
-# on average). JSON: docs/data/loss-*.json. About 25 minutes on one core.
+# on average). JSON: docs/data/loss-*.json. About 30 minutes on one core.
 # Usage: tools/bench/loss-tradeoff.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."

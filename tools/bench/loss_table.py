@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The loss table of docs/results.md ("Loss, fairly") from docs/data/loss-*.json (written by
 tools/bench/loss-tradeoff.sh): per loss setting and bound, the held-out rows of exhaustive search,
-the bare deadband and the guarded deadband (heartbeat and loss-aware redundancy), with the pooled
+the bare deadband, the guarded deadband (heartbeat and loss-aware redundancy) and the resynchronised
+deadband (heartbeat and a mirror rebuilt from the receive reports), with the pooled
 p99.9 over 100 ms windows and its 95 % bootstrap interval.
 Usage: tools/bench/loss_table.py [BOUND ...]   (default 0.0625 0.125)"""
 import json
@@ -16,7 +17,7 @@ SETTINGS = [
     ("burst5-1pct", "1 %, bursts of 5"),
     ("burst5-10pct", "10 %, bursts of 5"),
 ]
-POLICIES = [("exhaustive-search", "exhaustive search"), ("deadband", "deadband"), ("deadband-guarded", "deadband, guarded")]
+POLICIES = [("exhaustive-search", "exhaustive search"), ("deadband", "deadband"), ("deadband-guarded", "deadband, guarded"), ("deadband-resynced", "deadband, resynced")]
 NAMES = {0.0625: "1/16", 0.125: "1/8", 0.4375: "7/16"}
 bounds = [float(b) for b in sys.argv[1:]] or [0.0625, 0.125]
 

@@ -86,6 +86,19 @@ impl<P: Predictor> Twin<P> {
         }
     }
 
+    /// Forgets what it was told since it was made and knows only `start` at `start_slot`, as if
+    /// new (its predictor and counts are kept): a sender rebuilding its mirror of the twin from
+    /// the readings the twin really has starts here.
+    pub fn restart(&mut self, start_slot: u64, start: [f64; JOINTS]) {
+        self.history.clear();
+        self.history.push(start);
+        self.measured.clear();
+        self.measured.push(true);
+        self.history_start = start_slot;
+        self.prediction.clear();
+        self.prediction_start = start_slot + 1;
+    }
+
     /// One past the last known slot.
     pub fn history_end(&self) -> u64 {
         self.history_start + self.history.len() as u64

@@ -7,22 +7,37 @@ use crate::codesign::reconstruct::Point;
 use crate::codesign::sampling::{Segment, SegmentPlan};
 use crate::codesign::twin::{Twin, TwinConfig};
 use crate::codesign::JOINTS;
+use std::collections::VecDeque;
+
+/// Slots held beyond what the predictor reads, for a resynchronising sender's rebuild.
+const RESYNC_MARGIN_SLOTS: u64 = 256;
 
 /// What a real event-triggered sender adds to the bare threshold, so that a lost update is not
-/// lost for good: a heartbeat (a reading at the latest `max_silence_slots` after the last one) and
+/// lost for good: a heartbeat (a reading at the latest `max_silence_slots` after the last one),
 /// redundancy (each triggered reading followed by `copies - 1` more, the fresh reading of each
-/// following slot).
+/// following slot) and resynchronisation (a reading the twin's receive report says was lost is
+/// taken out of the sender's mirror, so the mirror shows what the twin shows and the next reading
+/// off it by more than the threshold is sent).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct DeadbandGuard {
     /// Longest silence, slots (`None`: no heartbeat).
     pub max_silence_slots: Option<u64>,
     /// Readings sent per trigger, at least 1.
     pub copies: u32,
+    /// Rebuild the mirror without the readings reported lost ([`DeadbandSender::on_lost`]).
+    pub resync: bool,
 }
 
 impl DeadbandGuard {
     /// The bare threshold sender: no heartbeat, one reading per trigger.
-    pub const NONE: Self = Self { max_silence_slots: None, copies: 1 };
+    pub const NONE: Self = Self { max_silence_slots: None, copies: 1, resync: false };
+
+    /// A heartbeat every `max_silence_slots` and a mirror resynchronised from the receive
+    /// reports, one reading per trigger: recovery from a loss one round trip after it, instead of
+    /// copies sent in advance against it.
+    pub fn resynced(max_silence_slots: u64) -> Self {
+        Self { max_silence_slots: Some(max_silence_slots.max(1)), copies: 1, resync: true }
+    }
 
     /// Redundancy from the measured loss: the fewest copies for which all of them are lost with
     /// probability at most `residual` when each is lost with probability `loss`, and a heartbeat
@@ -33,13 +48,19 @@ impl DeadbandGuard {
         } else {
             (residual.ln() / loss.ln()).ceil().clamp(1.0, 16.0) as u32
         };
-        Self { max_silence_slots: Some(max_silence_slots.max(1)), copies }
+        Self { max_silence_slots: Some(max_silence_slots.max(1)), copies, resync: false }
     }
 }
 
-/// The sender's model of the twin (as if every reading it sent arrived at once) and its threshold.
+/// The sender's model of the twin (as if every reading it sent arrived at once, less those
+/// reported lost when it resynchronises) and its threshold.
 pub struct DeadbandSender<P: Predictor> {
     mirror: Twin<P>,
+    /// With `guard.resync`: the readings the mirror holds, oldest first, spanning at least what
+    /// the predictor reads, and the reading before them (the twin has it: its fate was known
+    /// long before it left the span).
+    held: VecDeque<Point>,
+    anchor: Point,
     threshold_rad: f64,
     start_slot: u64,
     sent: u64,
@@ -59,6 +80,8 @@ impl<P: Predictor> DeadbandSender<P> {
     pub fn new(cfg: TwinConfig, predictor: P, threshold_deg: f64, start_slot: u64, start_q: [f64; JOINTS]) -> Self {
         Self {
             mirror: Twin::new(cfg, predictor, start_slot, start_q),
+            held: VecDeque::new(),
+            anchor: Point { slot: start_slot, q: start_q },
             threshold_rad: threshold_deg.to_radians(),
             start_slot,
             sent: 0,
@@ -108,8 +131,40 @@ impl<P: Predictor> DeadbandSender<P> {
             self.mirror.close_segment(&seg, &[Point { slot, q: *q }]);
             self.sent += 1;
             self.last_sent_slot = slot;
+            if self.guard.resync {
+                self.hold(Point { slot, q: *q });
+            }
         }
         send
+    }
+
+    /// The twin's receive report says the reading of `slot` never arrived: with
+    /// `guard.resync`, the mirror is rebuilt from the readings it still holds, so it shows the
+    /// twin's prediction without it (a reading older than the held span is not looked for).
+    pub fn on_lost(&mut self, slot: u64) {
+        if !self.guard.resync {
+            return;
+        }
+        let Ok(i) = self.held.binary_search_by_key(&slot, |p| p.slot) else { return };
+        self.held.remove(i);
+        self.mirror.restart(self.anchor.slot, self.anchor.q);
+        let (Some(first), Some(last)) = (self.held.front(), self.held.back()) else { return };
+        let (n, span) = (self.held.len() as u32, (last.slot - first.slot + 1) as u32);
+        let plan = SegmentPlan::new(span, n).unwrap_or(SegmentPlan::ONE);
+        let points: Vec<Point> = self.held.iter().copied().collect();
+        self.mirror.close_segment(&Segment { index: self.sent, start_slot: first.slot, plan }, &points);
+    }
+
+    /// Keeps a reading sent, and lets go of the oldest while the rest still span what the
+    /// predictor reads (and more, so a rebuild starts from the same slots the twin's does).
+    fn hold(&mut self, p: Point) {
+        self.held.push_back(p);
+        let span = self.mirror.predictor().input_len() as u64 + RESYNC_MARGIN_SLOTS;
+        while self.held.len() > 2 && self.held[1].slot + span <= p.slot {
+            if let Some(old) = self.held.pop_front() {
+                self.anchor = old;
+            }
+        }
     }
 
     /// Readings sent.
@@ -136,18 +191,55 @@ mod tests {
     #[test]
     fn a_still_arm_is_sent_only_by_the_heartbeat() {
         assert!(sends(sender(DeadbandGuard::NONE), u64::MAX, 500).is_empty());
-        let beat = DeadbandGuard { max_silence_slots: Some(100), copies: 1 };
+        let beat = DeadbandGuard { max_silence_slots: Some(100), copies: 1, resync: false };
         assert_eq!(sends(sender(beat), u64::MAX, 500), vec![100, 200, 300, 400]);
     }
 
     #[test]
     fn a_trigger_sends_its_copies_in_the_following_slots() {
         assert_eq!(sends(sender(DeadbandGuard::NONE), 50, 200), vec![50]);
-        let three = DeadbandGuard { max_silence_slots: None, copies: 3 };
+        let three = DeadbandGuard { max_silence_slots: None, copies: 3, resync: false };
         assert_eq!(sends(sender(three), 50, 200), vec![50, 51, 52]);
         // the heartbeat counts from the last copy
-        let both = DeadbandGuard { max_silence_slots: Some(100), copies: 2 };
+        let both = DeadbandGuard { max_silence_slots: Some(100), copies: 2, resync: false };
         assert_eq!(sends(sender(both), 50, 300), vec![50, 51, 151, 251]);
+    }
+
+    #[test]
+    fn a_reading_reported_lost_leaves_the_mirror_and_the_next_one_off_it_is_sent() {
+        // the arm steps to 0.1 rad at slot 50 and stays: the bare sender sends once, and if that
+        // reading is lost it never sends again (its mirror believes the twin has it)
+        let arm = |k: u64| [if k >= 50 { 0.1 } else { 0.0 }; JOINTS];
+        let mut bare = sender(DeadbandGuard::NONE);
+        let mut resync = sender(DeadbandGuard { max_silence_slots: None, copies: 1, resync: true });
+        for s in [&mut bare, &mut resync] {
+            assert!((1..50).all(|k| !s.on_reading(k, &arm(k))));
+            assert!(s.on_reading(50, &arm(50)));
+            assert!((51..150).all(|k| !s.on_reading(k, &arm(k))));
+            // the report of slot 50's reading comes back: lost
+            s.on_lost(50);
+        }
+        assert!((bare.mirror_shown(150)[0] - 0.1).abs() < 1e-12, "the bare sender's mirror keeps the lost reading");
+        assert!((150..300).all(|k| !bare.on_reading(k, &arm(k))));
+        assert_eq!(resync.mirror_shown(150)[0], 0.0, "the resynchronised mirror shows what the twin has");
+        assert!(resync.on_reading(150, &arm(150)), "the next reading is off the twin: sent");
+        assert!((151..300).all(|k| !resync.on_reading(k, &arm(k))), "and once it arrived, nothing more");
+        // a report of a reading never sent (or long gone) changes nothing
+        resync.on_lost(7);
+        assert!((resync.mirror_shown(300)[0] - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_resynchronising_sender_holds_a_bounded_span_of_readings() {
+        let mut s = sender(DeadbandGuard { max_silence_slots: Some(1), copies: 1, resync: true });
+        for k in 1..20_000 {
+            assert!(s.on_reading(k, &[k as f64 * 1e-6; JOINTS]), "the heartbeat of 1 sends every slot");
+        }
+        let span = Hold.input_len() as u64 + RESYNC_MARGIN_SLOTS;
+        assert!(s.held.len() as u64 <= span + 2, "held {}", s.held.len());
+        // losing the newest reading rebuilds the mirror from the rest: it shows the one before
+        s.on_lost(19_999);
+        assert!((s.mirror_shown(20_000)[0] - 19_998.0 * 1e-6).abs() < 1e-12);
     }
 
     #[test]

@@ -68,6 +68,7 @@ impl EventSpace {
         DeadbandGuard {
             max_silence_slots: (measured_loss > LOSS_SEEN).then_some(self.heartbeat_slots.max(1)),
             copies: action.copies,
+            resync: false,
         }
     }
 }
@@ -192,8 +193,8 @@ mod tests {
     fn the_heartbeat_comes_with_measured_loss() {
         let s = EventSpace::default();
         let a = EventAction { threshold_deg: 0.3, copies: 2 };
-        assert_eq!(s.guard(a, 0.0), DeadbandGuard { max_silence_slots: None, copies: 2 });
-        assert_eq!(s.guard(a, 0.05), DeadbandGuard { max_silence_slots: Some(100), copies: 2 });
+        assert_eq!(s.guard(a, 0.0), DeadbandGuard { max_silence_slots: None, copies: 2, resync: false });
+        assert_eq!(s.guard(a, 0.05), DeadbandGuard { max_silence_slots: Some(100), copies: 2, resync: false });
     }
 
     #[test]
