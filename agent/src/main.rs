@@ -46,7 +46,7 @@ struct RunArgs {
     /// The session file (TOML).
     #[arg(long)]
     config: Option<std::path::PathBuf>,
-    /// kc-td3, fixed, deadband or baseline.
+    /// kc-td3, fixed, deadband, deadband-resynced, event-triggered or baseline.
     #[arg(long)]
     policy: Option<String>,
     /// The actor (ONNX) for kc-td3.

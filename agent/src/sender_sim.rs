@@ -165,7 +165,7 @@ impl<P: Predictor> SenderSim<P> {
             if let Some((_, sent_slot, lost)) = self.reports.pop_front() {
                 self.loss.on_report(1, u32::from(!lost));
                 if lost {
-                    self.sender.on_lost(sent_slot);
+                    let _ = self.sender.on_lost(sent_slot);
                 }
             }
         }

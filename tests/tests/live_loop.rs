@@ -311,6 +311,29 @@ fn the_deadband_sender_live_agrees_with_offline() {
 }
 
 #[test]
+fn the_resynchronised_deadband_sender_live_agrees_with_offline() {
+    // its mirror drops the readings the twin's reports say were lost: live, those reports come
+    // over the real link; offline, one round trip after the send
+    let section = "[agent]\npolicy = \"deadband-resynced\"\nthreshold-deg = 0.3\n";
+    let Some(l) = live("resynced", section, CHANNEL) else { return };
+    assert_healthy("deadband-resynced", &l);
+    let (first, (traj, missing)) = event_truth(&l);
+    let guard = agent::policy::deadband::DeadbandGuard::resynced(100);
+    let o = agent::baselines::deadband_guarded(
+        &traj,
+        &env_config(&l, 0.01),
+        &KalmanCa::default(),
+        0.3,
+        guard,
+        100,
+        &missing,
+    );
+    eprintln!("deadband-resynced: {} readings reported lost let go of", l.agent["deadband_resyncs"]);
+    assert!(l.agent["deadband_resyncs"].as_u64().is_some(), "the summary counts the resyncs");
+    assert_windows_agree("deadband-resynced", &l, first, &o);
+}
+
+#[test]
 fn the_learned_event_triggered_sender_live_agrees_with_offline() {
     let model = root().join("models/event-triggered-actor-star-bound-1_8.onnx");
     let section = format!("[agent]\npolicy = \"event-triggered\"\nmodel = \"{}\"\n", model.display());

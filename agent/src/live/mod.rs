@@ -14,7 +14,7 @@ pub mod stalls;
 pub mod tally;
 
 use crate::codesign::settings::TwinModel;
-use crate::policy::deadband::DeadbandSender;
+use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::onnx_actor::OnnxActor;
 use mirror::{Mirror, Tracked};
 use policy::LivePolicy;
@@ -79,12 +79,15 @@ impl AgentSettings {
                 LivePolicy::Fixed(SegmentPlan::new(w, n).map_err(|e| invalid("agent.n", e.to_string()))?)
             }
             "baseline" => LivePolicy::Baseline,
-            "deadband" => {
+            name @ ("deadband" | "deadband-resynced") => {
                 let t = a.threshold_deg.unwrap_or(0.3);
                 if !(t.is_finite() && t > 0.0) {
                     return Err(invalid("agent.threshold-deg", format!("must be positive, got {t}")));
                 }
-                LivePolicy::Deadband { threshold_deg: t, sender: None }
+                // resynchronised: a reading at least every W_max = 100 slots, and a reading the
+                // twin's report says was lost taken out of the sender's mirror
+                let guard = if name == "deadband" { DeadbandGuard::NONE } else { DeadbandGuard::resynced(100) };
+                LivePolicy::Deadband { threshold_deg: t, guard, sender: None }
             }
             "event-triggered" => {
                 let path = a.model.clone().ok_or_else(|| {
@@ -100,7 +103,7 @@ impl AgentSettings {
             other => {
                 return Err(invalid(
                     "agent.policy",
-                    format!("`{other}`: use kc-td3, fixed, deadband, event-triggered or baseline"),
+                    format!("`{other}`: use kc-td3, fixed, deadband, deadband-resynced, event-triggered or baseline"),
                 ))
             }
         };
@@ -237,6 +240,9 @@ pub struct AgentSummary {
     /// The learned event-triggered sender: periods it set its knobs for, and the share of its
     /// samples lost as the twin's reports showed it at the end.
     pub event_periods: Option<(u64, f64)>,
+    /// The resynchronised deadband sender: readings the twin's reports said were lost that its
+    /// mirror let go of (each rebuilt the mirror).
+    pub deadband_resyncs: u64,
     /// Times the agent fell back to the safe plan.
     pub fallbacks: u64,
     /// Slots planned on the safe plan.
@@ -327,6 +333,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         guard: None,
         actor_failures: 0,
         event_periods: None,
+        deadband_resyncs: 0,
         plans_published: 0,
         fallbacks: 0,
         fallback_slots: 0,
@@ -397,12 +404,21 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                     }
                     mirror.on_closed(&fb, now_slot);
                     twin_silent = false;
-                    if let LivePolicy::EventTriggered(l) = &mut policy {
-                        if fb.policy == PolicyId::EventTriggered as u32 {
+                    match &mut policy {
+                        LivePolicy::EventTriggered(l) if fb.policy == PolicyId::EventTriggered as u32 => {
                             let n = fb.samples_per_segment.min(1024);
                             let arrived = (0..n).filter(|&i| fb.sample_arrived(i)).count();
                             l.on_report(n, arrived as u32);
                         }
+                        // a reading of the deadband sender's the twin never had: out of its mirror
+                        LivePolicy::Deadband { sender: Some(d), .. }
+                            if fb.policy == PolicyId::Deadband as u32 && !fb.sample_arrived(0) =>
+                        {
+                            if d.on_lost(fb.first_slot) {
+                                sum.deadband_resyncs += 1;
+                            }
+                        }
+                        _ => {}
                     }
                 }
                 Ok(FeedbackKind::AsOf) => mirror.on_as_of(&fb),
@@ -480,10 +496,11 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                 let id = policy.id();
                 // None: the sender starts here; Some(sent): its decision on this reading
                 let decision = match &mut policy {
-                    LivePolicy::Deadband { threshold_deg, sender } => match sender {
+                    LivePolicy::Deadband { threshold_deg, guard, sender } => match sender {
                         None => {
                             let predictor = s.twin.predictor();
-                            *sender = Some(DeadbandSender::new(s.twin.cfg, predictor, *threshold_deg, slot, f.q_rad));
+                            let d = DeadbandSender::new(s.twin.cfg, predictor, *threshold_deg, slot, f.q_rad);
+                            *sender = Some(d.with_guard(*guard));
                             None
                         }
                         Some(d) => Some(d.on_reading(slot, &f.q_rad)),

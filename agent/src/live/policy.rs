@@ -4,7 +4,7 @@
 
 use crate::codesign::predict::Predictor;
 use crate::codesign::sampling::SegmentPlan;
-use crate::policy::deadband::DeadbandSender;
+use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::onnx_actor::OnnxActor;
 use rt_core::link::PolicyId;
 
@@ -22,6 +22,9 @@ pub enum LivePolicy {
     Deadband {
         /// Threshold, deg.
         threshold_deg: f64,
+        /// Its heartbeat, redundancy and resynchronisation (`deadband`: none;
+        /// `deadband-resynced`: [`DeadbandGuard::resynced`]).
+        guard: DeadbandGuard,
         /// The sender, once started.
         sender: Option<DeadbandSender<Box<dyn Predictor>>>,
     },

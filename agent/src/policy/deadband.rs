@@ -141,18 +141,20 @@ impl<P: Predictor> DeadbandSender<P> {
     /// The twin's receive report says the reading of `slot` never arrived: with
     /// `guard.resync`, the mirror is rebuilt from the readings it still holds, so it shows the
     /// twin's prediction without it (a reading older than the held span is not looked for).
-    pub fn on_lost(&mut self, slot: u64) {
+    /// Whether it was rebuilt.
+    pub fn on_lost(&mut self, slot: u64) -> bool {
         if !self.guard.resync {
-            return;
+            return false;
         }
-        let Ok(i) = self.held.binary_search_by_key(&slot, |p| p.slot) else { return };
+        let Ok(i) = self.held.binary_search_by_key(&slot, |p| p.slot) else { return false };
         self.held.remove(i);
         self.mirror.restart(self.anchor.slot, self.anchor.q);
-        let (Some(first), Some(last)) = (self.held.front(), self.held.back()) else { return };
+        let (Some(first), Some(last)) = (self.held.front(), self.held.back()) else { return true };
         let (n, span) = (self.held.len() as u32, (last.slot - first.slot + 1) as u32);
         let plan = SegmentPlan::new(span, n).unwrap_or(SegmentPlan::ONE);
         let points: Vec<Point> = self.held.iter().copied().collect();
         self.mirror.close_segment(&Segment { index: self.sent, start_slot: first.slot, plan }, &points);
+        true
     }
 
     /// Keeps a reading sent, and lets go of the oldest while the rest still span what the
@@ -219,13 +221,14 @@ mod tests {
             // the report of slot 50's reading comes back: lost
             s.on_lost(50);
         }
+        assert!(!bare.on_lost(50) && !resync.on_lost(50), "a reading is let go of once");
         assert!((bare.mirror_shown(150)[0] - 0.1).abs() < 1e-12, "the bare sender's mirror keeps the lost reading");
         assert!((150..300).all(|k| !bare.on_reading(k, &arm(k))));
         assert_eq!(resync.mirror_shown(150)[0], 0.0, "the resynchronised mirror shows what the twin has");
         assert!(resync.on_reading(150, &arm(150)), "the next reading is off the twin: sent");
         assert!((151..300).all(|k| !resync.on_reading(k, &arm(k))), "and once it arrived, nothing more");
         // a report of a reading never sent (or long gone) changes nothing
-        resync.on_lost(7);
+        assert!(!resync.on_lost(7));
         assert!((resync.mirror_shown(300)[0] - 0.1).abs() < 1e-12);
     }
 

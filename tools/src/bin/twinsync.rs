@@ -17,7 +17,8 @@ struct Cli {
 /// What the demo and a teleop session share.
 #[derive(Debug, clap::Args)]
 struct SessionArgs {
-    /// kc-td3 (the shipped actor), fixed, deadband, event-triggered (its shipped actor) or baseline.
+    /// kc-td3 (the shipped actor), fixed, deadband, deadband-resynced (a heartbeat and a mirror
+    /// rebuilt from the receive reports), event-triggered (its shipped actor) or baseline.
     #[arg(long, default_value = "kc-td3")]
     policy: String,
     /// One-way delay each way of the impairment proxy, ms.

@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 pub struct DemoOptions {
     /// Session length, e.g. "20s".
     pub duration: String,
-    /// kc-td3, fixed, deadband, event-triggered or baseline.
+    /// kc-td3, fixed, deadband, deadband-resynced, event-triggered or baseline.
     pub policy: String,
     /// One-way delay each way, ms.
     pub delay_ms: f64,
