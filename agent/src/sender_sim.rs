@@ -39,6 +39,11 @@ pub struct SenderSim<P: Predictor> {
     reports: VecDeque<(u64, u64, bool)>,
     loss: LossMeter,
     meter: PeriodMeter,
+    /// Readings the channel lost (or delivered too late), the slot of the last that arrived,
+    /// and the longest run of slots between two that arrived.
+    lost: u64,
+    last_arrived: u64,
+    longest_gap: u64,
 }
 
 impl<P: Predictor> core::fmt::Debug for SenderSim<P> {
@@ -80,6 +85,9 @@ impl<P: Predictor + Clone> SenderSim<P> {
             reports: VecDeque::new(),
             loss: LossMeter::default(),
             meter: PeriodMeter::default(),
+            lost: 0,
+            last_arrived: 0,
+            longest_gap: 0,
             traj,
             cfg: *cfg,
         }
@@ -110,6 +118,17 @@ impl<P: Predictor> SenderSim<P> {
     /// Readings sent so far.
     pub fn sent(&self) -> u64 {
         self.sent
+    }
+
+    /// Readings sent that never reached the twin in time.
+    pub fn lost(&self) -> u64 {
+        self.lost
+    }
+
+    /// The longest run of slots between two readings that reached the twin (from slot 0, and
+    /// up to the last slot walked): how long the twin went without news.
+    pub fn longest_gap_slots(&self) -> u64 {
+        self.longest_gap.max(self.next_slot.saturating_sub(self.last_arrived))
     }
 
     /// The share of samples lost as the device knows it (receive reports back so far, recent
@@ -157,6 +176,10 @@ impl<P: Predictor> SenderSim<P> {
             if let Delivery::Arrives(at) = delivery {
                 let i = self.in_flight.partition_point(|(a, _, _)| *a <= at);
                 self.in_flight.insert(i, (at, meta, q));
+                self.longest_gap = self.longest_gap.max(slot - self.last_arrived);
+                self.last_arrived = slot;
+            } else {
+                self.lost += 1;
             }
             self.reports.push_back((slot + self.round_trip_slots, slot, !matches!(delivery, Delivery::Arrives(_))));
             self.sent += 1;

@@ -22,3 +22,7 @@ run bernoulli-1pct --loss 0.01
 run bernoulli-10pct --loss 0.1
 run burst5-1pct --loss 0.01 --burst 5
 run burst5-10pct --loss 0.1 --burst 5
+# what a burst does, window by window: held-out session 1005 at 1 %, bursts of 5 (the worst of the
+# resynchronised sender's at 1/8), each sender at the threshold it was tuned to on star seed 1
+./target/release/burst-outage --seed 1005 --loss 0.01 --burst 5 \
+    --threshold-deg 0.4002984885056371,0.39297129081168186 --json docs/data/burst-outage-1005.json
