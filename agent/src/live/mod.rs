@@ -404,21 +404,19 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                     }
                     mirror.on_closed(&fb, now_slot);
                     twin_silent = false;
-                    match &mut policy {
-                        LivePolicy::EventTriggered(l) if fb.policy == PolicyId::EventTriggered as u32 => {
+                    if let LivePolicy::EventTriggered(l) = &mut policy {
+                        if fb.policy == PolicyId::EventTriggered as u32 {
                             let n = fb.samples_per_segment.min(1024);
                             let arrived = (0..n).filter(|&i| fb.sample_arrived(i)).count();
                             l.on_report(n, arrived as u32);
                         }
-                        // a reading of the deadband sender's the twin never had: out of its mirror
-                        LivePolicy::Deadband { sender: Some(d), .. }
-                            if fb.policy == PolicyId::Deadband as u32 && !fb.sample_arrived(0) =>
-                        {
-                            if d.on_lost(fb.first_slot) {
-                                sum.deadband_resyncs += 1;
-                            }
+                    }
+                    // a reading of the deadband sender's the twin never had: out of its mirror
+                    if let LivePolicy::Deadband { sender: Some(d), .. } = &mut policy {
+                        let lost = fb.policy == PolicyId::Deadband as u32 && !fb.sample_arrived(0);
+                        if lost && d.on_lost(fb.first_slot) {
+                            sum.deadband_resyncs += 1;
                         }
-                        _ => {}
                     }
                 }
                 Ok(FeedbackKind::AsOf) => mirror.on_as_of(&fb),
