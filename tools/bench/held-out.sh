@@ -5,7 +5,8 @@
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
 # and with the MLP twin; then with the MLP twin on joint 1 only; then the learners (KC-TD3 on
 # 10 seeds at three bounds, its variants and DDPG-Lag at 1/8, the variants at 1/16, DDPG-Lag at
-# 1/16 and 7/16, the winning variant on 10 seeds at 1/8). About 5 hours on one core.
+# 1/16 and 7/16, the winning variant on 10 seeds at 1/8, KC-TD3 and DDPG-Lag under loss). About 6
+# hours on one core.
 # Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -62,3 +63,12 @@ rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testda
     --constraint-ratio 0.125 --no-kc-td3 --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 \
     "${rec[@]}" --out-dir out/eval12/forget-warmup-1_8 --json docs/data/table2-held-out-forget-warmup-1_8.json \
     > out/eval12/forget-warmup-1_8.txt
+# the learners under loss: KC-TD3 and DDPG-Lag trained under 1 % and 10 % Bernoulli loss on 5 seeds
+# at 1/8 (N_min 4 and 7), scored held out beside the static senders tuned on the same sessions
+# (about 35 and 40 minutes on one core beside other work)
+for l in 0.01 0.1; do
+    ./target/release/agent eval --duration-s 10 --episodes 800 --seeds 5 --w-step 5 --predictor mlp \
+        --constraint-ratio 0.125 --also ddpg-lag --loss "$l" --held-out-seeds 10 \
+        --out-dir "out/eval12/learners-loss$l" --json "docs/data/table2-held-out-learners-loss$l.json" \
+        > "out/eval12/learners-loss$l.txt"
+done
