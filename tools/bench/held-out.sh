@@ -72,3 +72,8 @@ for l in 0.01 0.1; do
         --out-dir "out/eval12/learners-loss$l" --json "docs/data/table2-held-out-learners-loss$l.json" \
         > "out/eval12/learners-loss$l.txt"
 done
+# and at 1/16 under 10 % loss, where the bound binds inside the action space (two seeds at a time)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 5 --w-step 5 --predictor mlp \
+    --constraint-ratio 0.0625 --also ddpg-lag --loss 0.1 --jobs 2 --held-out-seeds 10 \
+    --out-dir out/eval12/learners-loss0.1-1_16 --json docs/data/table2-held-out-learners-loss0.1-1_16.json \
+    > out/eval12/learners-loss0.1-1_16.txt
