@@ -357,12 +357,7 @@ mod tests {
         let t = traj();
         let mut bursty = cfg();
         // Gilbert's chain: 10 % of packets lost in bursts of 5 on average
-        bursty.channel.loss = LossModel::GilbertElliott {
-            p_good_to_bad: 0.1 * 0.2 / 0.9,
-            p_bad_to_good: 0.2,
-            loss_good: 0.0,
-            loss_bad: 1.0,
-        };
+        bursty.channel.loss = LossModel::gilbert(0.1, 5.0);
         let p = LinearExtrapolation::default();
         let beat = DeadbandGuard { resync: false, ..DeadbandGuard::resynced(100) };
         for th in [0.3, 1.0] {

@@ -62,16 +62,7 @@ impl EvalConfig {
         let d_max = self.delay_ms.ceil().max(1.0) as u32;
         let loss = match self.burst {
             _ if self.loss <= 0.0 => LossModel::None,
-            Some(b) if b > 1.0 => {
-                // pi_bad = g / (g + r) = loss with r = 1 / burst
-                let r = 1.0 / b;
-                LossModel::GilbertElliott {
-                    p_good_to_bad: self.loss * r / (1.0 - self.loss),
-                    p_bad_to_good: r,
-                    loss_good: 0.0,
-                    loss_bad: 1.0,
-                }
-            }
+            Some(b) if b > 1.0 => LossModel::gilbert(self.loss, b),
             _ => LossModel::Bernoulli { p: self.loss },
         };
         let channel = ChannelConfig {
@@ -95,6 +86,15 @@ impl EvalConfig {
     /// the mirror rebuilt without each reading the twin reports lost.
     pub fn deadband_resync(&self) -> DeadbandGuard {
         DeadbandGuard::resynced(u64::from(self.w_range.1))
+    }
+
+    /// The guard of a guarded deadband row (`None`: not one).
+    fn guard_named(&self, policy: &str) -> Option<DeadbandGuard> {
+        match policy {
+            GUARDED => Some(self.deadband_guard()),
+            RESYNCED => Some(self.deadband_resync()),
+            _ => None,
+        }
     }
 
     /// The smallest n allowed: N_min from the outage target (2 without loss).
@@ -377,7 +377,8 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         // the same sender with a heartbeat and loss-aware redundancy, and with a heartbeat and a
         // mirror resynchronised from the receive reports, each tuned the same way
         let window = cfg.w_range.0 as usize;
-        for (name, guard) in [(GUARDED, cfg.deadband_guard()), (RESYNCED, cfg.deadband_resync())] {
+        for name in [GUARDED, RESYNCED] {
+            let Some(guard) = cfg.guard_named(name) else { continue };
             match with_predictor(cfg, &mut |p| p.guarded(t, cfg, guard, bound, window)) {
                 Some(o) => push(name, ratio, bound, &o),
                 None => {
@@ -448,14 +449,10 @@ pub fn score_held_out(
                 let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
                 push(r, &o);
             }
-        } else if r.policy == "deadband" || r.policy == GUARDED || r.policy == RESYNCED {
+        } else if r.policy == "deadband" || held_cfg.guard_named(&r.policy).is_some() {
             if let Some(th) = r.threshold_deg {
                 let window = held_cfg.w_range.0 as usize;
-                let o = if r.policy == GUARDED {
-                    let guard = held_cfg.deadband_guard();
-                    with_predictor(held_cfg, &mut |p| p.guarded_at(held, held_cfg, guard, th, window))
-                } else if r.policy == RESYNCED {
-                    let guard = held_cfg.deadband_resync();
+                let o = if let Some(guard) = held_cfg.guard_named(&r.policy) {
                     with_predictor(held_cfg, &mut |p| p.guarded_at(held, held_cfg, guard, th, window))
                 } else {
                     with_predictor(held_cfg, &mut |p| p.deadband_at(held, held_cfg, th, window))

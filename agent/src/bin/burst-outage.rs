@@ -47,14 +47,8 @@ fn main() -> anyhow::Result<()> {
     anyhow::ensure!(cli.threshold_deg.len() == 2, "--threshold-deg takes two thresholds");
     let t = agent::trajectory::star(cli.seed, cli.duration_s)?;
     let predictor = OnnxPredictor::load(&cli.model)?;
-    let r = 1.0 / cli.burst;
     let mut env = EnvConfig::new(ChannelConfig::table2(), TwinConfig::default(), cli.seed);
-    env.channel.loss = LossModel::GilbertElliott {
-        p_good_to_bad: cli.loss * r / (1.0 - cli.loss),
-        p_bad_to_good: r,
-        loss_good: 0.0,
-        loss_bad: 1.0,
-    };
+    env.channel.loss = LossModel::gilbert(cli.loss, cli.burst);
     let senders = [
         ("deadband-guarded", DeadbandGuard::for_loss(cli.loss, 1e-3, 100), cli.threshold_deg[0]),
         ("deadband-resynced", DeadbandGuard::resynced(100), cli.threshold_deg[1]),

@@ -54,6 +54,19 @@ pub enum LossModel {
 }
 
 impl LossModel {
+    /// Gilbert's two-state chain with long-run loss rate `loss` and bursts of `burst` packets on
+    /// average: every packet of the bad state lost, none of the good (pi_bad = g / (g + r) = loss
+    /// with r = 1 / burst).
+    pub fn gilbert(loss: f64, burst: f64) -> Self {
+        let r = 1.0 / burst;
+        LossModel::GilbertElliott {
+            p_good_to_bad: loss * r / (1.0 - loss),
+            p_bad_to_good: r,
+            loss_good: 0.0,
+            loss_bad: 1.0,
+        }
+    }
+
     /// Long-run loss rate.
     pub fn mean_loss(&self) -> f64 {
         match *self {
