@@ -30,16 +30,37 @@ pub struct RecordingReport {
     pub cut: bool,
 }
 
+/// `foxglove.JointStates` as the recorder writes it, read straight into the fields used (a
+/// joint's velocity and effort are skipped): a generic JSON tree first made replay (and its
+/// fuzz target) spend half its time building maps it threw away.
+#[derive(serde::Deserialize)]
+struct JointStatesMsg<'a> {
+    timestamp: Stamp,
+    #[serde(borrow)]
+    joints: Vec<JointMsg<'a>>,
+}
+
+#[derive(serde::Deserialize)]
+struct Stamp {
+    sec: u64,
+    nsec: u64,
+}
+
+#[derive(serde::Deserialize)]
+struct JointMsg<'a> {
+    #[serde(borrow)]
+    name: std::borrow::Cow<'a, str>,
+    position: f64,
+}
+
 fn joints_of(data: &[u8]) -> Option<(u64, [f64; JOINTS])> {
-    let v: serde_json::Value = serde_json::from_slice(data).ok()?;
-    let t = v.get("timestamp")?;
-    let ns = t.get("sec")?.as_u64()?.checked_mul(1_000_000_000)?.checked_add(t.get("nsec")?.as_u64()?)?;
+    let v: JointStatesMsg = serde_json::from_slice(data).ok()?;
+    let ns = v.timestamp.sec.checked_mul(1_000_000_000)?.checked_add(v.timestamp.nsec)?;
     let mut q = [f64::NAN; JOINTS];
-    for j in v.get("joints")?.as_array()? {
-        let name = j.get("name")?.as_str()?;
-        let i: usize = name.strip_prefix("panda_joint")?.parse().ok()?;
+    for j in &v.joints {
+        let i: usize = j.name.strip_prefix("panda_joint")?.parse().ok()?;
         if (1..=JOINTS).contains(&i) {
-            q[i - 1] = j.get("position")?.as_f64()?;
+            q[i - 1] = j.position;
         }
     }
     q.iter().all(|v| v.is_finite()).then_some((ns, q))
@@ -250,6 +271,23 @@ mod tests {
         );
         assert!(joints_of(b"not json").is_none());
         assert!(joints_of(br#"{"joints":[]}"#).is_none());
+        // a joint not of the arm, a position that is not a number, a negative time
+        let named = |name: &str, pos: &str, sec: &str| {
+            let mut s = format!(r#"{{"timestamp":{{"sec":{sec},"nsec":0}},"joints":["#);
+            for i in 1..=7 {
+                let n = if i == 7 { name.to_string() } else { format!("panda_joint{i}") };
+                let p = if i == 7 { pos } else { "0.5" };
+                s += &format!(r#"{{"name":"{n}","position":{p},"velocity":1e3}}"#);
+                s += if i < 7 { "," } else { "]}" };
+            }
+            joints_of(s.as_bytes())
+        };
+        assert_eq!(named("panda_joint7", "1", "3"), Some((3_000_000_000, [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 1.0])));
+        assert!(named("gripper", "1", "3").is_none());
+        assert!(named("panda_joint7", "null", "3").is_none());
+        assert!(named("panda_joint7", "1", "-3").is_none());
+        // an escaped name is still a name
+        assert!(named("panda_joint\\u0037", "1", "3").is_some());
     }
 
     #[test]
