@@ -342,6 +342,10 @@ pub struct LinkStats {
     pub samples_sent: u64,
     /// Samples the twin reported as arrived.
     pub samples_arrived: u64,
+    /// Samples sent in the segments the twin has reported on (arrived or not): `samples_sent`
+    /// minus this is what is still in flight or was never reported (a session lost); this
+    /// minus `samples_arrived` is what was lost.
+    pub samples_reported: u64,
     /// Segments the twin reported closed.
     pub segments_closed: u64,
     /// Datagrams sent, all kinds.
@@ -378,6 +382,7 @@ impl Default for LinkStats {
             loss: 0.0,
             samples_sent: 0,
             samples_arrived: 0,
+            samples_reported: 0,
             segments_closed: 0,
             datagrams_sent: 0,
             bytes_sent: 0,

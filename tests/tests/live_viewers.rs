@@ -374,6 +374,21 @@ fn a_foxglove_client_receives_every_channel_of_the_recording_live() {
         let m = m.expect("a message");
         recorded.entry(m.channel.topic.clone()).or_default().insert(m.data.to_vec());
     }
+    // the link's counters as recorded: what arrived was reported, what was reported was sent;
+    // between the last two is what was in flight, which is not lost
+    let stats: Vec<serde_json::Value> = mcap::MessageStream::new(&bytes)
+        .expect("a valid MCAP file")
+        .filter_map(|m| m.ok().filter(|m| m.channel.topic == "/link/stats"))
+        .map(|m| serde_json::from_slice(&m.data).expect("link stats json"))
+        .collect();
+    let mut in_flight = 0;
+    for st in &stats {
+        let n = |k: &str| st[k].as_u64().unwrap_or_else(|| panic!("{k} in {st}"));
+        let (sent, reported, arrived) = (n("samples_sent"), n("samples_reported"), n("samples_arrived"));
+        assert!(arrived <= reported && reported <= sent, "arrived {arrived}, reported {reported}, sent {sent}");
+        in_flight += usize::from(sent > reported);
+    }
+    assert!(in_flight > 0, "no /link/stats of {} had a sample in flight", stats.len());
     let mut counts = Vec::new();
     for (t, msgs) in &live {
         let rec = recorded.get(t).unwrap_or_else(|| panic!("{t} is live but not in the recording"));

@@ -13,7 +13,7 @@ use std::collections::BTreeMap;
 /// remember is unmatched, not an error.
 #[derive(Debug, Clone)]
 pub struct SentLog {
-    slots: Vec<Option<Started>>,
+    slots: Vec<Option<(Started, u32)>>,
 }
 
 impl SentLog {
@@ -25,12 +25,31 @@ impl SentLog {
     /// Remembers a segment, forgetting the one `len` ids before it.
     pub fn insert(&mut self, s: Started) {
         let i = s.id as usize % self.slots.len();
-        self.slots[i] = Some(s);
+        self.slots[i] = Some((s, 0));
     }
 
     /// The segment of this id, if still remembered.
     pub fn get(&self, id: u32) -> Option<Started> {
-        self.slots[id as usize % self.slots.len()].filter(|s| s.id == id)
+        self.entry(id).map(|e| e.0)
+    }
+
+    /// Counts a sample of segment `id` sent (nothing if the segment is forgotten).
+    pub fn count_sent(&mut self, id: u32) {
+        let i = id as usize % self.slots.len();
+        if let Some((s, n)) = self.slots[i].as_mut() {
+            if s.id == id {
+                *n += 1;
+            }
+        }
+    }
+
+    /// Samples of segment `id` sent, if the segment is still remembered.
+    pub fn sent_count(&self, id: u32) -> Option<u32> {
+        self.entry(id).map(|e| e.1)
+    }
+
+    fn entry(&self, id: u32) -> Option<(Started, u32)> {
+        self.slots[id as usize % self.slots.len()].filter(|e| e.0.id == id)
     }
 }
 
@@ -223,8 +242,16 @@ mod tests {
         let mut s = SentLog::new(8);
         s.insert(seg(3));
         assert_eq!(s.get(3), Some(seg(3)));
+        s.count_sent(3);
+        assert_eq!(s.sent_count(3), Some(1));
         s.insert(seg(11));
         assert_eq!((s.get(3), s.get(11)), (None, Some(seg(11))));
+        // a new segment in the slot starts its own count; a forgotten one counts nothing
+        s.count_sent(3);
+        assert_eq!((s.sent_count(3), s.sent_count(11)), (None, Some(0)));
+        s.count_sent(11);
+        s.count_sent(11);
+        assert_eq!(s.sent_count(11), Some(2));
         let fb = segment_closed(
             &seg(11),
             &crate::wire::Report {

@@ -79,6 +79,9 @@ pub struct DeviceSummary {
     pub reports_unmatched: u64,
     /// Samples the twin reported as arrived.
     pub samples_arrived: u64,
+    /// Samples sent in the segments the twin reported on, arrived or not (the rest of those
+    /// sent were in flight at the end or in a session that ended before its reports came).
+    pub samples_reported: u64,
     /// The twin's predictions received whole (feedback mode `predictions`).
     pub predictions: u64,
     /// Predictions given up with a chunk missing.
@@ -147,6 +150,7 @@ pub fn run(
         frames_missing: 0,
         reports_unmatched: 0,
         samples_arrived: 0,
+        samples_reported: 0,
         predictions: 0,
         predictions_incomplete: 0,
         segments_closed: 0,
@@ -266,7 +270,11 @@ pub fn run(
                             continue;
                         };
                         let mut fb = feedback::segment_closed(&seg, &r, as_of_slot, link.epoch());
-                        sum.samples_arrived += u64::from(fb.arrived_count());
+                        let arrived = fb.arrived_count();
+                        sum.samples_arrived += u64::from(arrived);
+                        // a report says arrived what was sent; a count that says less (the
+                        // segment's log entry reused) is held to what arrived
+                        sum.samples_reported += u64::from(sent.sent_count(r.segment_id).unwrap_or(0).max(arrived));
                         sum.segments_closed += 1;
                         publish(&mut fb, &mut feedback_seq);
                     }
@@ -384,6 +392,7 @@ fn link_stats(
         loss: e.map_or(0.0, |e| e.loss),
         samples_sent: c.samples_sent,
         samples_arrived: sum.samples_arrived,
+        samples_reported: sum.samples_reported,
         segments_closed: sum.segments_closed,
         datagrams_sent: c.datagrams_sent,
         bytes_sent: c.bytes_sent,
@@ -430,7 +439,7 @@ fn handle_actions(
                     continue;
                 }
                 let f = &ring[i];
-                link.send_sample(Sample {
+                let sent_now = link.send_sample(Sample {
                     slot: due.slot,
                     stamp_ns: f.stamp_ns,
                     segment_id: due.segment.id,
@@ -440,6 +449,9 @@ fn handle_actions(
                     d_max_us: 0,
                     q: f.q_rad.map(|v| v as f32),
                 });
+                if sent_now {
+                    sent.count_sent(due.segment.id);
+                }
             }
         }
     }

@@ -116,12 +116,24 @@ pub struct LiveStatus {
     pub lateness_p99_us: Option<f64>,
     /// Samples the device sent.
     pub sent: u64,
-    /// Samples sent that the twin's reports do not have.
+    /// Samples sent that the twin's reports say did not arrive (not those still in flight).
     pub lost: u64,
     /// Datagrams the endpoints dropped (every reason).
     pub dropped: u64,
     /// The device is on its default plan.
     pub default_plan: bool,
+}
+
+impl LiveStatus {
+    /// Takes the link's newest counters in.
+    pub fn take_link_stats(&mut self, st: &LinkStats) {
+        self.sent = st.samples_sent;
+        // only what the twin's reports say did not arrive: a sample whose report is still on
+        // its way is in flight, not lost
+        self.lost = st.samples_reported.saturating_sub(st.samples_arrived);
+        self.dropped = st.drops.iter().sum();
+        self.default_plan = st.on_default_plan != 0;
+    }
 }
 
 struct Recording {
@@ -397,10 +409,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             let st: LinkStats = *st.payload();
             let rx = clock.wall(now_mono());
             got += 1;
-            live.sent = st.samples_sent;
-            live.lost = st.samples_sent.saturating_sub(st.samples_arrived);
-            live.dropped = st.drops.iter().sum();
-            live.default_plan = st.on_default_plan != 0;
+            live.take_link_stats(&st);
             rec.put(
                 Topic::LinkStats,
                 rx,
@@ -501,6 +510,18 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_sample_whose_report_has_not_come_is_not_lost() {
+        let mut live = LiveStatus::default();
+        // 12 sent, 10 of them in segments the twin reported on, 9 of those arrived
+        let st = LinkStats { samples_sent: 12, samples_reported: 10, samples_arrived: 9, ..LinkStats::default() };
+        live.take_link_stats(&st);
+        assert_eq!((live.sent, live.lost), (12, 1));
+        // everything reported, everything arrived: nothing lost, however much is in flight
+        live.take_link_stats(&LinkStats { samples_sent: 40, samples_reported: 31, samples_arrived: 31, ..st });
+        assert_eq!((live.sent, live.lost), (40, 0));
+    }
 
     #[test]
     fn the_robot_description_names_the_links_the_transforms_name() {
