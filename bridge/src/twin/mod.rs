@@ -600,15 +600,20 @@ mod tests {
         psk: &Psk,
         now: u64,
     ) -> (SessionKeys, UdpSocket) {
+        open_session_with(ep, psk, now, 1)
+    }
+
+    fn open_session_with<P: Predictor, F: Fn() -> P>(
+        ep: &mut TwinEndpoint<P, F>,
+        psk: &Psk,
+        now: u64,
+        redundancy: u8,
+    ) -> (SessionKeys, UdpSocket) {
         let device = UdpSocket::bind("127.0.0.1:0").expect("device socket");
         device.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
         let nonce = [3u8; 32];
-        let hello = Body::Hello(Hello {
-            device_nonce: nonce,
-            device_time_ns: now,
-            feedback: FeedbackMode::Report,
-            redundancy: 1,
-        });
+        let hello =
+            Body::Hello(Hello { device_nonce: nonce, device_time_ns: now, feedback: FeedbackMode::Report, redundancy });
         let d = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: 0x5eed, seq: 0 }, &hello.encode());
         ep.on_datagram(&d, device.local_addr().expect("addr"), now);
         let mut buf = [0u8; 2048];
@@ -718,6 +723,72 @@ mod tests {
             "the close was timed once, saturated: {:?}",
             sum.sample_to_feedback_us
         );
+    }
+
+    /// Every report a device is sent, as (datagrams, the segment ids of each).
+    fn feedback_received(device: &UdpSocket, keys: &SessionKeys) -> Vec<Vec<u32>> {
+        device.set_nonblocking(true).expect("nonblocking");
+        let mut buf = [0u8; 2048];
+        let mut got = Vec::new();
+        while let Ok(n) = device.recv(&mut buf) {
+            let h = Header::parse(&buf[..n]).expect("a header");
+            let plain = keys.open(Direction::TwinToDevice, &h, &buf[..n]).expect("sealed under the session");
+            if let Ok(Body::Feedback(f)) = Body::decode(h.kind, &plain) {
+                got.push(f.reports.iter().map(|r| r.segment_id).collect());
+            }
+        }
+        got
+    }
+
+    /// Many segments closing in one pass (here a sample 200 segments ahead: a partition's end
+    /// looks the same) are reported in as few datagrams as hold them, not one each; a single
+    /// close is one datagram repeating the reports before it, as always.
+    #[test]
+    fn many_closes_in_one_pass_are_reported_in_few_datagrams_and_every_one_is_reported() {
+        let psk = Psk::from_bytes([7; 32]);
+        let s = TwinSettings { session_timeout: Duration::from_secs(60), ..settings() };
+        let mut ep =
+            TwinEndpoint::bind(s, Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default).expect("bind");
+        let t0: u64 = 1_000_000_000;
+        let (keys, device) = open_session_with(&mut ep, &psk, t0, 4);
+        let from = device.local_addr().expect("addr");
+        let mut seq = 0;
+        let mut send = |ep: &mut TwinEndpoint<_, _>, body: Body, now: u64| {
+            seq += 1;
+            let h = Header { kind: body.kind(), session_id: 0x5eed, seq };
+            ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()), from, now);
+        };
+        // slot 0 is t0 on both clocks; segments of W = 50, n = 2 from slot 40 on
+        let probe = Probe { probe_id: 1, t1_ns: t0, offset_ns: 0, slot_ref: 0, stamp_ref_ns: t0, d_max_us: 50_000 };
+        send(&mut ep, Body::Probe(probe), t0);
+        let sample = |segment_id: u32, index: u16| {
+            let slot = 40 + 50 * u64::from(segment_id) + 25 * u64::from(index);
+            let stamp_ns = t0 + slot * 1_000_000;
+            (Sample { slot, stamp_ns, segment_id, w: 50, n: 2, index, d_max_us: 50_000, q: [0.1; 7] }, stamp_ns)
+        };
+        let (s0, at) = sample(0, 0);
+        send(&mut ep, Body::Sample(s0), at);
+        // segment 200's first sample: segment 0 closes (its deadline is past), the ones between
+        // wait for 200 to close
+        let (s200, at) = sample(200, 0);
+        send(&mut ep, Body::Sample(s200), at + 1_000_000);
+        assert_eq!(feedback_received(&device, &keys), vec![vec![0]]);
+        // its second sample completes it: segments 1 to 200 close in this one pass
+        let (s200b, at) = sample(200, 1);
+        send(&mut ep, Body::Sample(s200b), at + 1_000_000);
+        let got = feedback_received(&device, &keys);
+        let mut ids: Vec<u32> = got.iter().flatten().copied().collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids, (0..=200).collect::<Vec<u32>>(), "every closed segment is reported");
+        // 201 reports (the 200 new and the one before them) of 15 bytes, at most 64 a datagram
+        assert_eq!(got.iter().map(Vec::len).collect::<Vec<_>>(), vec![64, 64, 64, 9], "{got:?}");
+        // segment 201 alone: one datagram, the last four reports
+        for i in 0..2 {
+            let (s, at) = sample(201, i);
+            send(&mut ep, Body::Sample(s), at + 1_000_000);
+        }
+        assert_eq!(feedback_received(&device, &keys), vec![vec![198, 199, 200, 201]]);
     }
 
     #[test]

@@ -367,6 +367,7 @@ impl<P: Predictor> TwinSession<P> {
                 closes.push(c);
             }
         }
+        let mut new_reports = 0usize;
         for c in closes {
             let r = self.report(&c);
             if c.known && c.points.len() < usize::from(c.segment.plan.samples_per_segment.min(2) as u16) {
@@ -377,14 +378,15 @@ impl<P: Predictor> TwinSession<P> {
             while self.reports.len() > REPORTS_KEPT {
                 self.reports.pop_front();
             }
-            let id = c.segment.index;
             self.display.push(c);
-            // one feedback datagram per close, repeating the last few reports (with predictions,
-            // when the close is shown, its prediction right behind it)
-            if self.feedback == FeedbackMode::Report {
-                self.send_feedback(id, as_of, out);
-                outcome.feedback_sent += 1;
-            }
+            new_reports += 1;
+        }
+        // the closes of this pass in as few feedback datagrams as hold them, each repeating the
+        // few reports before it: one close, one datagram with the last `redundancy` reports; many
+        // at once (a segment far ahead, a partition's end, a stall of this process) do not become
+        // a datagram each (a device answers a gap with a request)
+        if self.feedback == FeedbackMode::Report && new_reports > 0 {
+            outcome.feedback_sent += self.send_new_reports(new_reports, as_of, out);
         }
         if self.frontier.is_some_and(|f| show_slot <= f) {
             return (outcome, None);
@@ -434,6 +436,22 @@ impl<P: Predictor> TwinSession<P> {
         self.counters.feedback_datagrams += 1;
         self.counters.feedback_bytes += o.bytes.len() as u64;
         out.push(o);
+    }
+
+    /// The `new` newest reports, with the `redundancy - 1` before them, in the fewest feedback
+    /// datagrams that hold them; how many were sent.
+    fn send_new_reports(&mut self, new: usize, as_of: u64, out: &mut Vec<Outgoing>) -> u32 {
+        let take = (new + self.redundancy.saturating_sub(1)).min(self.reports.len());
+        let recent: Vec<Report> = self.reports.iter().skip(self.reports.len() - take).copied().collect();
+        let mut sent = 0;
+        for chunk in pack(&recent) {
+            let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
+            self.counters.feedback_datagrams += 1;
+            self.counters.feedback_bytes += o.bytes.len() as u64;
+            out.push(o);
+            sent += 1;
+        }
+        sent
     }
 
     /// The prediction a close made, in chunks that fit a datagram (feedback mode `predictions`).
