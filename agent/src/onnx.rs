@@ -249,6 +249,14 @@ pub fn interface(path: &Path) -> Result<Interface, OnnxError> {
     })
 }
 
+/// The rows a plan for `batch` rows is best made for: a multiple of 8, the width of the matrix
+/// tiles tract's x86-64 kernels compute (16 x 8 on this machine's AVX-512). The twin's 7 joints
+/// as 7 rows leave every tile a border tile, stored through a slower path; padded to 8 the same
+/// call took 12.0-12.8 us against 14.6-15.6 (predictor-bench, 2026-12-21, both in one run).
+pub fn padded_rows(batch: usize) -> usize {
+    batch.next_multiple_of(8)
+}
+
 /// A loaded model, optimised by tract for a fixed batch.
 pub type Plan = std::sync::Arc<tract_onnx::prelude::TypedRunnableModel>;
 
@@ -278,6 +286,8 @@ pub fn load(path: &Path, batch: usize, input_width: usize) -> Result<Plan, OnnxE
 pub struct Runner {
     state: std::sync::Mutex<(tract_onnx::prelude::TypedSimpleState, std::sync::Arc<tract_onnx::prelude::Tensor>)>,
     len: usize,
+    rows: usize,
+    plan_rows: usize,
 }
 
 impl Clone for Runner {
@@ -285,7 +295,12 @@ impl Clone for Runner {
         let guard = self.state.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         let (state, input) = &*guard;
         // a new input tensor: the clone must not share the buffer it fills
-        Self { state: std::sync::Mutex::new((state.clone(), std::sync::Arc::new((**input).clone()))), len: self.len }
+        Self {
+            state: std::sync::Mutex::new((state.clone(), std::sync::Arc::new((**input).clone()))),
+            len: self.len,
+            rows: self.rows,
+            plan_rows: self.plan_rows,
+        }
     }
 }
 
@@ -298,10 +313,19 @@ impl core::fmt::Debug for Runner {
 impl Runner {
     /// A runner of `plan` for `[batch, width]` input.
     pub fn new(plan: &Plan, batch: usize, width: usize) -> Result<Self, String> {
+        Self::padded(plan, batch, batch, width)
+    }
+
+    /// A runner of `batch` rows on a plan made for `plan_rows` (at least `batch`): the rows past
+    /// `batch` stay zero and their outputs are not read. See [`padded_rows`].
+    pub fn padded(plan: &Plan, batch: usize, plan_rows: usize, width: usize) -> Result<Self, String> {
         use tract_onnx::prelude::*;
+        if plan_rows < batch {
+            return Err(format!("a plan of {plan_rows} rows cannot run {batch}"));
+        }
         let state = plan.spawn().map_err(|e| format!("{e:#}"))?;
-        let input = std::sync::Arc::new(Tensor::zero::<f32>(&[batch, width]).map_err(|e| format!("{e:#}"))?);
-        Ok(Self { state: std::sync::Mutex::new((state, input)), len: batch * width })
+        let input = std::sync::Arc::new(Tensor::zero::<f32>(&[plan_rows, width]).map_err(|e| format!("{e:#}"))?);
+        Ok(Self { state: std::sync::Mutex::new((state, input)), len: batch * width, rows: batch, plan_rows })
     }
 
     /// Fills the input (row-major, `batch * width` values) with `fill`, runs the plan and hands
@@ -312,11 +336,15 @@ impl Runner {
         // tract has let go of the last run's input, so this is the same buffer, not a copy
         let mut view =
             std::sync::Arc::make_mut(input).to_plain_array_view_mut::<f32>().map_err(|e| format!("{e:#}"))?;
-        fill(view.as_slice_mut().ok_or("the input tensor is not contiguous")?);
+        let x = view.as_slice_mut().ok_or("the input tensor is not contiguous")?;
+        fill(x.get_mut(..self.len).ok_or("the input tensor is short")?);
         let out = state.run(tvec!(input.clone().into_tvalue())).map_err(|e| format!("{e:#}"))?;
         let y = out.first().ok_or("the model gave no output")?;
         let y = y.to_plain_array_view::<f32>().map_err(|e| format!("{e:#}"))?;
-        Ok(read(y.as_slice().ok_or("the output tensor is not contiguous")?))
+        let y = y.as_slice().ok_or("the output tensor is not contiguous")?;
+        // the batch's rows only, not the padding's
+        let keep = y.len() / self.plan_rows.max(1) * self.rows;
+        Ok(read(&y[..keep.min(y.len())]))
     }
 }
 
@@ -397,6 +425,27 @@ mod tests {
         let again = r.run(|_| {}, <[f32]>::to_vec).expect("runs");
         assert!(close(&again, &expect(&inputs[4])));
         assert!(run(&plan, vec![0.0; 7], 2, 4).is_err(), "a wrong-sized input is an error, not a panic");
+    }
+
+    #[test]
+    fn a_padded_runner_gives_its_rows_what_an_exact_one_does_and_no_more() {
+        let path = temp("padded.onnx");
+        write_dense(&path, &layers(), "x", "y", &[]).expect("write");
+        let rows = 3;
+        let padded = padded_rows(rows);
+        assert_eq!((padded_rows(1), padded_rows(7), padded_rows(8), padded_rows(9)), (8, 8, 8, 16));
+        let exact = load(&path, rows, 4).expect("tract loads it");
+        let wide = load(&path, padded, 4).expect("tract loads it");
+        let mut a = Runner::new(&exact, rows, 4).expect("runner");
+        let mut b = Runner::padded(&wide, rows, padded, 4).expect("runner");
+        for k in 0..4 {
+            let x: Vec<f32> = (0..rows * 4).map(|i| (i as f32 - 5.0) * (k as f32 + 1.0) * 0.2).collect();
+            let ya = a.run(|v| v.copy_from_slice(&x), <[f32]>::to_vec).expect("runs");
+            let yb = b.run(|v| v.copy_from_slice(&x), <[f32]>::to_vec).expect("runs");
+            assert_eq!(ya.len(), yb.len(), "the padding's outputs are not handed out");
+            assert!(ya.iter().zip(&yb).all(|(p, q)| (p - q).abs() < 1e-6), "{ya:?} vs {yb:?}");
+        }
+        assert!(Runner::padded(&wide, padded + 1, padded, 4).is_err(), "more rows than the plan is an error");
     }
 
     /// The shape of graph `torch.onnx.export` writes for `nn.Linear` when it does not fuse to Gemm:

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Inference latency of an ONNX predictor through onnxruntime (PyPI), timed as predictor-bench
-times tract: [7, L_in] float32 in, one thread, the same inputs, perf_counter_ns around each run."""
+times tract: [7, L_in] float32 in, one thread, the same inputs, perf_counter_ns around each run;
+also with the rows padded to 8 (as tract's plan is), and the faster of the two is its figure."""
 import argparse
 import json
 import math
@@ -34,17 +35,28 @@ def main():
     i = np.arange(joints * l_in) % l_in
     inputs = [(0.3 * np.sin(i * 0.05 + k) - 0.3 * math.sin(k)).astype(np.float32).reshape(joints, l_in) for k in range(64)]
     name = inp.name
-    for k in range(a.warmup):
-        sess.run(None, {name: inputs[k % 64]})
-    ns = []
     sink = 0.0
-    for k in range(a.calls):
-        t = time.perf_counter_ns()
-        y = sess.run(None, {name: inputs[k % 64]})
-        ns.append(time.perf_counter_ns() - t)
-        sink += float(y[0][0, 0])
+
+    def timed(batches):
+        nonlocal sink
+        for k in range(a.warmup):
+            sess.run(None, {name: batches[k % 64]})
+        ns = []
+        for k in range(a.calls):
+            t = time.perf_counter_ns()
+            y = sess.run(None, {name: batches[k % 64]})
+            ns.append(time.perf_counter_ns() - t)
+            sink += float(y[0][0, 0])
+        return percentiles(ns)
+
+    exact = timed(inputs)
+    # the same rows padded with zero rows to 8, as tract's plan is (whichever is faster is the
+    # reference: each runtime as it is best used)
+    padded = timed([np.vstack([x, np.zeros((8 - joints, l_in), np.float32)]) for x in inputs])
     report = {"runtime": f"onnxruntime {ort.__version__}", "model": a.model, "input": [joints, l_in],
-              "inference": percentiles(ns), "first_outputs": [float(v) for v in sess.run(None, {name: inputs[0]})[0][0, :4]],
+              "inference": min(exact, padded, key=lambda p: p["p50_us"]),
+              "inference_exact_rows": exact, "inference_padded_to_8": padded,
+              "first_outputs": [float(v) for v in sess.run(None, {name: inputs[0]})[0][0, :4]],
               "checksum": sink}
     print(json.dumps(report, indent=2))
     if a.json:

@@ -25,6 +25,13 @@ for r in (1, 2):
         i = x["inference"]
         ratio = t["inference"]["p50_us"] / o["inference"]["p50_us"]
         print(f"| {r} | {x['runtime']} | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | {ratio:.2f} |")
+    if "inference_exact_rows" in t:
+        i = t["inference_exact_rows"]
+        print(f"| {r} | tract, the plan for exactly 7 rows (before) | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | {i['p50_us'] / o['inference']['p50_us']:.2f} |")
+    for k, what in (("inference_exact_rows", "7 rows"), ("inference_padded_to_8", "padded to 8 rows")):
+        if k in o:
+            i = o[k]
+            print(f"| {r} | onnxruntime, {what} | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | |")
     if "inference_new_state_per_call" in t:
         i = t["inference_new_state_per_call"]
         print(f"| {r} | tract, a new state and input per call (before) | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | {i['p50_us'] / o['inference']['p50_us']:.2f} |")

@@ -72,11 +72,20 @@ fn main() -> anyhow::Result<()> {
         .take(4)
         .collect();
     let mut sink = 0f32;
-    // as the twin runs it: one runner per session, its state and input tensor kept
-    let mut runner = agent::onnx::Runner::new(&plan, JOINTS, l_in).map_err(|e| anyhow::anyhow!(e))?;
+    // as the twin runs it: one runner per session, its state and input tensor kept, the plan made
+    // for the joints' rows padded to tract's tile
+    let rows = agent::onnx::padded_rows(JOINTS);
+    let padded_plan = agent::onnx::load(&c.model, rows, l_in)?;
+    let mut runner = agent::onnx::Runner::padded(&padded_plan, JOINTS, rows, l_in).map_err(|e| anyhow::anyhow!(e))?;
     let tract_run = time(c.calls, c.warmup, |i| {
         let x = &inputs[i % inputs.len()];
         sink += runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
+    });
+    // the same with the plan made for exactly the joints' rows (the twin's way until 2026-12-21)
+    let mut exact = agent::onnx::Runner::new(&plan, JOINTS, l_in).map_err(|e| anyhow::anyhow!(e))?;
+    let tract_exact = time(c.calls, c.warmup, |i| {
+        let x = &inputs[i % inputs.len()];
+        sink += exact.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
     });
     // the reference: tract's own SimplePlan::run, a new state and input tensor per call
     let tract_fresh = time(c.calls, c.warmup, |i| {
@@ -97,6 +106,8 @@ fn main() -> anyhow::Result<()> {
         "input": [JOINTS, l_in],
         "output": [JOINTS, h],
         "inference": percentiles(tract_run),
+        "plan_rows": rows,
+        "inference_exact_rows": percentiles(tract_exact),
         "inference_new_state_per_call": percentiles(tract_fresh),
         "predict_call_mlp": percentiles(predict_mlp),
         "predict_call_kalman": percentiles(predict_kalman),

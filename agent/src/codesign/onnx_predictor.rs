@@ -63,8 +63,9 @@ impl OnnxPredictor {
                 })
             }
         };
-        let plan = onnx::load(path, JOINTS, iface.input_width)?;
-        let runner = Runner::new(&plan, JOINTS, iface.input_width)
+        let rows = onnx::padded_rows(JOINTS);
+        let plan = onnx::load(path, rows, iface.input_width)?;
+        let runner = Runner::padded(&plan, JOINTS, rows, iface.input_width)
             .map_err(|message| OnnxError::Tract { path: path.display().to_string(), message })?;
         Ok(Self { runner, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0, base })
     }
