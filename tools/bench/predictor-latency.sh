@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Predictor inference latency: tract (predictor-bench) against onnxruntime from PyPI on the same
-# ONNX file, alternating two rounds of each in one run so both see the same machine.
-# Usage: tools/bench/predictor-latency.sh [MODEL] [OUT_DIR]   (both rounds also to docs/data/predictor-latency.json)
+# ONNX file, alternating rounds of each in one run so both see the same machine (ROUNDS, default
+# 6: on this shared VM one round's ratio moves by tens of per cent; the median over rounds is the figure).
+# Usage: [ROUNDS=N] tools/bench/predictor-latency.sh [MODEL] [OUT_DIR]   (every round also to docs/data/predictor-latency.json)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 model=${1:-models/mlp-predictor.onnx}
@@ -10,16 +11,18 @@ mkdir -p "$out"
 python3 -c "import onnxruntime" 2>/dev/null || pip install --quiet onnxruntime numpy
 # the same package set as every other release build here (one feature set, one set of artefacts)
 cargo build --release -p rt-core -p agent -p bridge -p tools
-for round in 1 2; do
+rounds=${ROUNDS:-6}
+for round in $(seq 1 "$rounds"); do
     ./target/release/predictor-bench --model "$model" --json "$out/tract-$round.json" > /dev/null
     python3 tools/bench/onnxruntime_latency.py --model "$model" --json "$out/ort-$round.json" > /dev/null
 done
-python3 - "$out" <<'PY'
-import json, sys
+python3 - "$out" "$rounds" <<'PY'
+import json, statistics, sys
 d = sys.argv[1]
+R = range(1, int(sys.argv[2]) + 1)
 print("| round | runtime | p50 us | p90 us | p99 us | p99.9 us | p50 ratio tract/ort |")
 print("|---|---|---:|---:|---:|---:|---:|")
-for r in (1, 2):
+for r in R:
     t = json.load(open(f"{d}/tract-{r}.json")); o = json.load(open(f"{d}/ort-{r}.json"))
     for x in (t, o):
         i = x["inference"]
@@ -42,5 +45,14 @@ for r in (1, 2):
         print(f"| {r} | tract: whole {k[13:]} predict() call | {i['p50_us']:.1f} | {i['p90_us']:.1f} | {i['p99_us']:.1f} | {i['p999_us']:.1f} | |")
 json.dump({"command": "tools/bench/predictor-latency.sh", "rounds": [
     {"round": r, "tract": json.load(open(f"{d}/tract-{r}.json")), "onnxruntime": json.load(open(f"{d}/ort-{r}.json"))}
-    for r in (1, 2)]}, open("docs/data/predictor-latency.json", "w"), indent=1)
+    for r in R]}, open("docs/data/predictor-latency.json", "w"), indent=1)
+ratios = {k: [] for k in ("padded", "exact")}
+for r in R:
+    t = json.load(open(f"{d}/tract-{r}.json")); o = json.load(open(f"{d}/ort-{r}.json"))
+    ratios["padded"].append(t["inference"]["p50_us"] / o["inference"]["p50_us"])
+    if "inference_exact_rows" in t:
+        ratios["exact"].append(t["inference_exact_rows"]["p50_us"] / o["inference"]["p50_us"])
+for k, v in ratios.items():
+    if v:
+        print(f"median over {len(v)} rounds of the p50 ratio tract ({k}) / onnxruntime: {statistics.median(v):.2f} (range {min(v):.2f}-{max(v):.2f})")
 PY
