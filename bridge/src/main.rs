@@ -159,11 +159,12 @@ fn run() -> anyhow::Result<()> {
             say(
                 "device",
                 &format!(
-                    "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived; {} default segments; feedback {:.0} B/s",
+                    "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s",
                     summary.frames_seen,
                     summary.link.samples_sent,
                     summary.link.samples_unsent,
                     summary.samples_arrived,
+                    summary.samples_reported.saturating_sub(summary.samples_arrived),
                     summary.default_segments,
                     summary.feedback_bytes_per_s
                 ),
