@@ -781,14 +781,26 @@ mod tests {
         ids.sort_unstable();
         ids.dedup();
         assert_eq!(ids, (0..=200).collect::<Vec<u32>>(), "every closed segment is reported");
-        // 201 reports (the 200 new and the one before them) of 15 bytes, at most 64 a datagram
-        assert_eq!(got.iter().map(Vec::len).collect::<Vec<_>>(), vec![64, 64, 64, 9], "{got:?}");
+        // sent 61 new at a time with the 3 before them (the first time there is 1 before), the
+        // last 17 with their 3
+        assert_eq!(got.iter().map(Vec::len).collect::<Vec<_>>(), vec![62, 64, 64, 20], "{got:?}");
         // segment 201 alone: one datagram, the last four reports
         for i in 0..2 {
             let (s, at) = sample(201, i);
             send(&mut ep, Body::Sample(s), at + 1_000_000);
         }
         assert_eq!(feedback_received(&device, &keys), vec![vec![198, 199, 200, 201]]);
+        // more closes in one pass than the twin keeps reports for (4096): each still reported
+        for i in 0..2 {
+            let (s, at) = sample(5201, i);
+            send(&mut ep, Body::Sample(s), at + 1_000_000);
+        }
+        let got = feedback_received(&device, &keys);
+        let mut ids: Vec<u32> = got.iter().flatten().copied().collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids, (199..=5201).collect::<Vec<u32>>(), "every closed segment is reported");
+        assert!(got.len() <= 5000usize.div_ceil(61), "{} datagrams for 5000 closes", got.len());
     }
 
     #[test]

@@ -380,11 +380,18 @@ impl<P: Predictor> TwinSession<P> {
             }
             self.display.push(c);
             new_reports += 1;
+            // a datagram's worth is sent at once: the reports kept are bounded, the closes of a
+            // pass are not
+            if self.feedback == FeedbackMode::Report && new_reports + self.redundancy > crate::wire::MAX_REPORTS {
+                outcome.feedback_sent += self.send_new_reports(new_reports, as_of, out);
+                new_reports = 0;
+            }
         }
         // the closes of this pass in as few feedback datagrams as hold them, each repeating the
         // few reports before it: one close, one datagram with the last `redundancy` reports; many
         // at once (a segment far ahead, a partition's end, a stall of this process) do not become
-        // a datagram each (a device answers a gap with a request)
+        // a datagram each (a device answers a gap with a request); the rest of a pass's closes
+        // after the full datagrams sent above
         if self.feedback == FeedbackMode::Report && new_reports > 0 {
             outcome.feedback_sent += self.send_new_reports(new_reports, as_of, out);
         }
