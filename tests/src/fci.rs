@@ -172,7 +172,8 @@ pub use crate::{run_again, RUNS};
 
 /// Judges a run on `rig` that ended in `error` (attempt `attempt` of [`RUNS`]): when the robot
 /// stopped it for 20 lost commands in a row (`communication_constraints_violation`, as the Panda
-/// does) and the witnesses put the losses on the host, true while another run may be made (said),
+/// does), or for the joint velocity of the Cartesian pose that followed lost commands, and the
+/// witnesses put the losses on the host, true while another run may be made (said),
 /// and false after the last (said not judged); any other end, or losses the host does not account
 /// for (besides `injected`, those the test took), fails the test.
 pub fn cut_by_the_host(
@@ -185,10 +186,15 @@ pub fn cut_by_the_host(
     let rt_core::backend::BackendError::Reflex { code, report, .. } = &error else {
         panic!("{what}: the session did not run to its end: {error}")
     };
-    assert_eq!(
-        *code,
-        Reflex::CommunicationConstraintsViolation.code(),
-        "{what}: the session did not run to its end: {error}"
+    // commands lost short of 20 in a row make the Cartesian generator's next pose a jump, which
+    // the Panda (and the simulated one) stops for its joint velocity: the host's doing too when
+    // commands were lost and the witnesses put them on the host (a CI run of 2026-12-21 saw it)
+    let lost = rig.server.lost_commands_ms().len() as u64;
+    let jump_after_loss = *code == Reflex::CartesianMotionGeneratorJointVelocityLimitsViolation.code()
+        && (report.states_lost + lost).saturating_sub(injected) > 0;
+    assert!(
+        *code == Reflex::CommunicationConstraintsViolation.code() || jump_after_loss,
+        "{what}: the session did not run to its end: {error} ({lost} commands lost)"
     );
     let (host, seen) = rig.host_stalled_besides(report.states_lost, injected);
     let said =
