@@ -740,6 +740,14 @@ mod tests {
         got
     }
 
+    /// The segment ids the datagrams reported, each once, in order.
+    fn reported_ids(got: &[Vec<u32>]) -> Vec<u32> {
+        let mut ids: Vec<u32> = got.iter().flatten().copied().collect();
+        ids.sort_unstable();
+        ids.dedup();
+        ids
+    }
+
     /// Many segments closing in one pass (here a sample 200 segments ahead: a partition's end
     /// looks the same) are reported in as few datagrams as hold them, not one each; a single
     /// close is one datagram repeating the reports before it, as always.
@@ -777,9 +785,7 @@ mod tests {
         let (s200b, at) = sample(200, 1);
         send(&mut ep, Body::Sample(s200b), at + 1_000_000);
         let got = feedback_received(&device, &keys);
-        let mut ids: Vec<u32> = got.iter().flatten().copied().collect();
-        ids.sort_unstable();
-        ids.dedup();
+        let ids = reported_ids(&got);
         assert_eq!(ids, (0..=200).collect::<Vec<u32>>(), "every closed segment is reported");
         // sent 61 new at a time with the 3 before them (the first time there is 1 before), the
         // last 17 with their 3
@@ -796,9 +802,7 @@ mod tests {
             send(&mut ep, Body::Sample(s), at + 1_000_000);
         }
         let got = feedback_received(&device, &keys);
-        let mut ids: Vec<u32> = got.iter().flatten().copied().collect();
-        ids.sort_unstable();
-        ids.dedup();
+        let ids = reported_ids(&got);
         assert_eq!(ids, (199..=5201).collect::<Vec<u32>>(), "every closed segment is reported");
         assert!(got.len() <= 5000usize.div_ceil(61), "{} datagrams for 5000 closes", got.len());
     }

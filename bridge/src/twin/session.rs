@@ -439,7 +439,12 @@ impl<P: Predictor> TwinSession<P> {
             self.reports.iter().rposition(|r| u64::from(r.segment_id) == id).map_or(self.reports.len(), |i| i + 1);
         let recent: Vec<Report> = self.reports.iter().take(end).rev().take(self.redundancy).rev().copied().collect();
         let chunk = pack(&recent).pop().unwrap_or_default();
-        let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
+        self.push_feedback(chunk, as_of, out);
+    }
+
+    /// One feedback datagram of `reports`, sealed and counted.
+    fn push_feedback(&mut self, reports: Vec<Report>, as_of: u64, out: &mut Vec<Outgoing>) {
+        let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports }));
         self.counters.feedback_datagrams += 1;
         self.counters.feedback_bytes += o.bytes.len() as u64;
         out.push(o);
@@ -450,13 +455,10 @@ impl<P: Predictor> TwinSession<P> {
     fn send_new_reports(&mut self, new: usize, as_of: u64, out: &mut Vec<Outgoing>) -> u32 {
         let take = (new + self.redundancy.saturating_sub(1)).min(self.reports.len());
         let recent: Vec<Report> = self.reports.iter().skip(self.reports.len() - take).copied().collect();
-        let mut sent = 0;
-        for chunk in pack(&recent) {
-            let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
-            self.counters.feedback_datagrams += 1;
-            self.counters.feedback_bytes += o.bytes.len() as u64;
-            out.push(o);
-            sent += 1;
+        let chunks = pack(&recent);
+        let sent = chunks.len() as u32;
+        for chunk in chunks {
+            self.push_feedback(chunk, as_of, out);
         }
         sent
     }
