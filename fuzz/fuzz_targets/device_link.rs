@@ -5,9 +5,10 @@
 //! answers, reports in order, predictions, closes) sees arbitrary authenticated content. A probe
 //! answer takes the id and send time of the device's latest probe (opened with the session's
 //! keys, as the twin opens it), so that it is matched and its twin-side times reach the clock
-//! estimate. The link is polled after each record, at the machine's time: the link stamps
-//! what it receives with its own clock, so a time of the harness's making would put every
-//! answer before its probe. Its timers (the twin's silence, a new handshake) are left to the
+//! estimate. Each record is handed to the link as its socket would (`DeviceLink::on_datagram`,
+//! from the twin's address, stamped with the machine's clock as `poll` stamps what it receives:
+//! a time of the harness's making would put every answer before its probe), then the link is
+//! polled. What the link sends goes out of its real socket to the harness's twin socket. Its timers (the twin's silence, a new handshake) are left to the
 //! fault campaign's tests. Nothing may panic.
 //!
 //! Input: records of [kind u8][len u16 LE][body ...] (a u16 length: a prediction chunk is
@@ -68,14 +69,13 @@ fuzz_target!(|data: &[u8]| {
         redundancy: 4,
     };
     let Ok(mut link) = DeviceLink::new(cfg, Psk::from_bytes([7; 32])) else { return };
-    let Ok(device) = link.local_addr() else { return };
     let mut events = Vec::new();
     link.poll(now_ns(), &mut events); // the Hello
     let (mut probe, mut hello) = (None, None);
     heard(&twin, &psk, None, &mut probe, &mut hello);
     // 1. the bytes as they are, from the twin's address
     for (_, body) in records(data) {
-        let _ = twin.send_to(body, device);
+        link.on_datagram(body, twin_addr, now_ns(), &mut events);
         link.poll(now_ns(), &mut events);
         events.clear();
     }
@@ -85,7 +85,7 @@ fuzz_target!(|data: &[u8]| {
     let twin_nonce = [9u8; 32];
     let ack = Body::HelloAck(HelloAck { device_nonce, twin_nonce, twin_time_ns: now_ns() });
     let d = psk.handshake().seal(&Header { kind: MsgType::HelloAck, session_id: id, seq: 0 }, &ack.encode());
-    let _ = twin.send_to(&d, device);
+    link.on_datagram(&d, twin_addr, now_ns(), &mut events);
     link.poll(now_ns(), &mut events);
     let keys = psk.session(id, &device_nonce, &twin_nonce);
     for (seq, (kind, body)) in records(data).into_iter().enumerate() {
@@ -100,7 +100,7 @@ fuzz_target!(|data: &[u8]| {
             }
         }
         let d = keys.seal(Direction::TwinToDevice, &Header { kind, session_id: id, seq: seq as u64 + 1 }, &body);
-        let _ = twin.send_to(&d, device);
+        link.on_datagram(&d, twin_addr, now_ns(), &mut events);
         link.poll(now_ns(), &mut events);
         events.clear();
     }

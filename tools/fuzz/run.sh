@@ -4,6 +4,8 @@
 #
 #   tools/fuzz/run.sh smoke [SECONDS]     every target: replay its corpus, then SECONDS of fuzzing (CI)
 #   tools/fuzz/run.sh long TARGET RUNS    one target for RUNS executions; its figures to docs/data/fuzz/
+#   tools/fuzz/run.sh resume TARGET RUNS  RUNS more from the kept corpus, added to the recorded run(s)
+#                                         (each run's commit, executions and time kept in the JSON)
 #
 # Corpora grow in fuzz/corpus/TARGET (not committed); seeds are in fuzz/seeds/TARGET; a crash
 # is written to fuzz/artifacts/TARGET and makes the run fail.
@@ -43,8 +45,15 @@ case "${1:-smoke}" in
             fi
         done
         ;;
-    long)
-        t="$2"; runs="$3"
+    long|resume)
+        mode="$1"; t="$2"; runs="$3"
+        before=()
+        if [ "$mode" = resume ]; then
+            [ -f "../docs/data/fuzz/$t.json" ] || { echo "fuzz $t: no recorded run to resume (docs/data/fuzz/$t.json)"; exit 2; }
+            [ -n "$(ls -A "corpus/$t" 2>/dev/null)" ] || { echo "fuzz $t: no kept corpus in fuzz/corpus/$t to resume from"; exit 2; }
+            cp "../docs/data/fuzz/$t.json" "${TMPDIR:-/tmp}/fuzz-$t-before.json"
+            before=(--before "${TMPDIR:-/tmp}/fuzz-$t-before.json")
+        fi
         build "$t"
         mkdir -p ../docs/data/fuzz
         log="$(mktemp)"
@@ -54,10 +63,11 @@ case "${1:-smoke}" in
         rc=$?
         set -e
         secs=$(( $(date +%s) - start ))
-        python3 ../tools/fuzz/summary.py "$t" "$runs" "$rc" "$secs" "$log" > "../docs/data/fuzz/$t.json"
+        commit="$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- .. || echo -dirty)"
+        python3 ../tools/fuzz/summary.py "$t" "$runs" "$rc" "$secs" "$log" --commit "$commit" "${before[@]}" > "../docs/data/fuzz/$t.json"
         cat "../docs/data/fuzz/$t.json"
         if grep -q "libFuzzer: run interrupted" "$log"; then echo "fuzz $t: stopped by hand (recorded as stopped early)"; exit 0; fi
         [ "$rc" -eq 0 ] || { echo "fuzz $t: crash, see fuzz/artifacts/$t"; tail -40 "$log"; exit 1; }
         ;;
-    *) echo "usage: tools/fuzz/run.sh smoke [SECONDS] | long TARGET RUNS"; exit 2 ;;
+    *) echo "usage: tools/fuzz/run.sh smoke [SECONDS] | long TARGET RUNS | resume TARGET RUNS"; exit 2 ;;
 esac

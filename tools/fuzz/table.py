@@ -15,5 +15,7 @@ for t in ORDER:
         print(f"| `{t}` | not run long | | | | | | | |")
         continue
     stopped = " (stopped)" if r.get("stopped_early") else ""
+    if len(r.get("runs", [])) > 1:
+        stopped += f" in {len(r['runs'])} runs"
     print(f"| `{t}` | {r['executions']:,}{stopped} | {r['runs_asked']:,} | {r['coverage_edges'] or '–'} | {r['features'] or '–'} "
           f"| {r['corpus'] or '–'} | {r['execs_per_s']:,} | {r['seconds']} | {r['crashes']} |")

@@ -523,11 +523,17 @@ impl DeviceLink {
                 Ok(x) => x,
                 Err(_) => return,
             };
-            self.counters.bytes_received += len as u64;
-            let t4 = now_ns();
-            if let Err(r) = self.accept(&buf[..len], from, t4, events) {
-                self.drops.add(r);
-            }
+            self.on_datagram(&buf[..len], from, now_ns(), events);
+        }
+    }
+
+    /// Takes in one datagram received at `t4` (this host's clock) from `from`: what `poll` does
+    /// with each datagram its socket has, for a caller that has the bytes without the socket
+    /// (the fuzz target). A datagram refused is dropped and counted by reason.
+    pub fn on_datagram(&mut self, d: &[u8], from: SocketAddr, t4: u64, events: &mut Vec<LinkEvent>) {
+        self.counters.bytes_received += d.len() as u64;
+        if let Err(r) = self.accept(d, from, t4, events) {
+            self.drops.add(r);
         }
     }
 
@@ -647,3 +653,7 @@ impl DeviceLink {
 #[cfg(test)]
 #[path = "link_probing_tests.rs"]
 mod probing_tests;
+
+#[cfg(test)]
+#[path = "link_datagram_tests.rs"]
+mod datagram_tests;
