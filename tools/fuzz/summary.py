@@ -50,6 +50,6 @@ print(json.dumps({
     "coverage_edges": int(last[1]) if last[1] else None, "features": int(last[2]) if last[2] else None,
     "corpus": int(last[3]) if last[3] else None, "seconds": sum(r["seconds"] for r in runs),
     "execs_per_s": this["execs_per_s"], "peak_rss_mb": int(stats.get("peak_rss_mb", 0)),
-    "stopped_early": stopped and total < asked, "crashes": this["crashes"], "exit": a.rc,
+    "stopped_early": (stopped or a.before is not None) and total < asked, "crashes": this["crashes"], "exit": a.rc,
     "runs": runs,
 }, indent=2))
