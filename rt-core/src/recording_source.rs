@@ -96,7 +96,9 @@ pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
                 r.notify_read(take);
                 pos += take;
             }
-            Ok(LinearReadEvent::Record { .. }) => {}
+            Ok(LinearReadEvent::Record { opcode, data: body }) => {
+                check_attachment(opcode, body).map_err(|e| format!("{} is corrupt: {e}", path.display()))?;
+            }
             Err(e @ (mcap::McapError::RecordTooLarge { .. } | mcap::McapError::ChunkTooLarge(_))) => {
                 return Err(format!("{} is corrupt: {e} (at most {MAX_RECORD_BYTES} bytes)", path.display()));
             }
@@ -132,6 +134,37 @@ fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
             return Ok(()); // the reader reports the cut
         }
         pos = end;
+    }
+    Ok(())
+}
+
+/// An attachment record holds its header and its checksum. mcap 0.26's record parser slices the
+/// body from the header's end to 4 bytes before the body's end without checking that the header
+/// ends there first (read.rs:176): an attachment whose body stops inside those 4 bytes panicked
+/// (a fuzz find). Checked for every record the reader gives, top-level or inside a chunk,
+/// compressed or not. A header cut shorter than its fields is left to the parser, which says so.
+fn check_attachment(opcode: u8, body: &[u8]) -> Result<(), String> {
+    const ATTACHMENT: u8 = 0x09;
+    if opcode != ATTACHMENT {
+        return Ok(());
+    }
+    // log time and create time, then the name and the media type (u32 length and bytes each),
+    // then the data's length
+    let mut at = 16usize;
+    for _ in 0..2 {
+        let Some(n) = u32_at(body, at) else { return Ok(()) };
+        let Some(next) = (at + 4).checked_add(n as usize) else { return Ok(()) };
+        at = next;
+    }
+    let header_end = at + 8;
+    if header_end > body.len() {
+        return Ok(());
+    }
+    if header_end + 4 > body.len() {
+        return Err(format!(
+            "an attachment of {} bytes ends inside its checksum (its header alone is {header_end} bytes)",
+            body.len()
+        ));
     }
     Ok(())
 }

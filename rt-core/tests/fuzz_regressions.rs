@@ -41,3 +41,46 @@ fn fuzz_mcap_uncompressed_chunk_record_overruns_is_not_a_panic() {
     let err = outcome.expect_err("the damaged recording is refused");
     assert!(err.contains("fuzzed.mcap is corrupt") && err.contains("past its chunk"), "{err}");
 }
+
+/// Fuzz find (`mcap_replay`, its 10^7 run, 2026-12-21, after 5.0 million executions): an
+/// attachment record whose body ends inside its 4-byte checksum. mcap 0.26's record parser slices
+/// the body from the header's end to 4 bytes before its end unchecked (read.rs:176), a panic in
+/// every build. The chunk check now looks at every attachment the reader gives and refuses the file.
+#[test]
+fn fuzz_mcap_attachment_ends_inside_its_checksum_is_refused_not_a_panic() {
+    let bytes = data("fuzz-mcap-attachment-ends-inside-its-checksum.mcap");
+    let outcome = std::panic::catch_unwind(|| {
+        rt_core::recording_source::recording_from_bytes(&bytes, Path::new("fuzzed.mcap")).map(|(_, report)| report.cut)
+    });
+    let err = outcome.expect("no panic").expect_err("the damaged recording is refused");
+    assert!(err.contains("fuzzed.mcap is corrupt") && err.contains("inside its checksum"), "{err}");
+}
+
+/// The same attachment inside a chunk (uncompressed here; a zstd chunk's records reach the same
+/// parser after decompression) is refused too: the check sees the records the reader gives, not
+/// only the file's top level.
+#[test]
+fn an_attachment_that_ends_inside_its_checksum_inside_a_chunk_is_refused_not_a_panic() {
+    let found = data("fuzz-mcap-attachment-ends-inside-its-checksum.mcap");
+    let magic = &found[..8];
+    let len = u64::from_le_bytes(found[9..17].try_into().expect("a record length")) as usize;
+    assert_eq!(found[8], 0x09, "the find is an attachment");
+    let record = &found[8..17 + len];
+    let mut chunk = Vec::new();
+    chunk.extend_from_slice(&0u64.to_le_bytes()); // message start time
+    chunk.extend_from_slice(&0u64.to_le_bytes()); // message end time
+    chunk.extend_from_slice(&(record.len() as u64).to_le_bytes()); // uncompressed size
+    chunk.extend_from_slice(&0u32.to_le_bytes()); // uncompressed CRC: none
+    chunk.extend_from_slice(&0u32.to_le_bytes()); // compression: "" (none)
+    chunk.extend_from_slice(&(record.len() as u64).to_le_bytes()); // compressed size
+    chunk.extend_from_slice(record);
+    let mut file = magic.to_vec();
+    file.push(0x06);
+    file.extend_from_slice(&(chunk.len() as u64).to_le_bytes());
+    file.extend_from_slice(&chunk);
+    let outcome = std::panic::catch_unwind(|| {
+        rt_core::recording_source::recording_from_bytes(&file, Path::new("chunked.mcap")).map(|(_, report)| report.cut)
+    });
+    let err = outcome.expect("no panic").expect_err("the damaged recording is refused");
+    assert!(err.contains("chunked.mcap is corrupt") && err.contains("inside its checksum"), "{err}");
+}
