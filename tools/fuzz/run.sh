@@ -7,6 +7,10 @@
 #   tools/fuzz/run.sh resume TARGET RUNS  RUNS more from the kept corpus, added to the recorded run(s)
 #                                         (each run's commit, executions and time kept in the JSON)
 #
+# For long and resume: FUZZ_FORKS=N fuzzes in N processes (libFuzzer's -fork=N: one corpus, the
+# executions counted over all of them), FUZZ_MAX_SECONDS=S stops the run after S seconds (recorded
+# as stopped early while its executions are short of RUNS).
+#
 # Corpora grow in fuzz/corpus/TARGET (not committed); seeds are in fuzz/seeds/TARGET; a crash
 # is written to fuzz/artifacts/TARGET and makes the run fail.
 set -euo pipefail
@@ -30,6 +34,11 @@ run_one() {
     mkdir -p "corpus/$t" "artifacts/$t"
     "target/x86_64-unknown-linux-gnu/release/$t" "corpus/$t" "seeds/$t" \
         -artifact_prefix="artifacts/$t/" -max_len="$(max_len "$t")" -rss_limit_mb=2048 -timeout=10 "$@"
+}
+# the commit the run fuzzes, taken before it starts; "-dirty" only when code differs from it
+# (an edit of docs/ during a long run is not a change of what is fuzzed)
+fuzzed_commit() {
+    echo "$(git rev-parse --short HEAD)$(git -C .. diff --quiet HEAD -- . ':(exclude)docs' || echo -dirty)"
 }
 case "${1:-smoke}" in
     smoke)
@@ -56,17 +65,22 @@ case "${1:-smoke}" in
         fi
         build "$t"
         mkdir -p ../docs/data/fuzz
+        commit="$(fuzzed_commit)"
+        forks="${FUZZ_FORKS:-1}"
+        extra=()
+        [ "$forks" -gt 1 ] && extra+=(-fork="$forks")
+        [ -n "${FUZZ_MAX_SECONDS:-}" ] && extra+=(-max_total_time="$FUZZ_MAX_SECONDS")
         log="$(mktemp)"
+        echo "fuzz $t: $runs executions in $forks process(es), log $log"
         start=$(date +%s)
         set +e
-        run_one "$t" -runs="$runs" -print_final_stats=1 > "$log" 2>&1
+        run_one "$t" -runs="$runs" -print_final_stats=1 "${extra[@]}" > "$log" 2>&1
         rc=$?
         set -e
         secs=$(( $(date +%s) - start ))
-        commit="$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- .. || echo -dirty)"
-        python3 ../tools/fuzz/summary.py "$t" "$runs" "$rc" "$secs" "$log" --commit "$commit" "${before[@]}" > "../docs/data/fuzz/$t.json"
+        python3 ../tools/fuzz/summary.py "$t" "$runs" "$rc" "$secs" "$log" --commit "$commit" --forks "$forks" "${before[@]}" > "../docs/data/fuzz/$t.json"
         cat "../docs/data/fuzz/$t.json"
-        if grep -q "libFuzzer: run interrupted" "$log"; then echo "fuzz $t: stopped by hand (recorded as stopped early)"; exit 0; fi
+        if grep -qE "libFuzzer: (run|a child was) interrupted" "$log"; then echo "fuzz $t: stopped by hand (recorded as stopped early)"; exit 0; fi
         [ "$rc" -eq 0 ] || { echo "fuzz $t: crash, see fuzz/artifacts/$t"; tail -40 "$log"; exit 1; }
         ;;
     *) echo "usage: tools/fuzz/run.sh smoke [SECONDS] | long TARGET RUNS | resume TARGET RUNS"; exit 2 ;;

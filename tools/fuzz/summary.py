@@ -7,7 +7,11 @@ interrupted" and its final stats) is recorded as stopped early, not as a crash.
 With --before (tools/fuzz/run.sh resume), the run continued from the corpus the recorded run(s)
 left: the record's executions and seconds are the sum over its runs, its coverage and corpus
 the last run's (libFuzzer loads the whole kept corpus first), and `runs` lists each run with the
-commit it fuzzed, so a total made over changed code says so."""
+commit it fuzzed, so a total made over changed code says so.
+
+With --forks N above 1 (libFuzzer's -fork=N) the parent's log has no final stats: executions,
+coverage and corpus come from its per-job status lines ("#N: cov: ..."), the executions from the
+last of them or from its "fuzzed for N iterations" when it stops at RUNS, whichever is larger."""
 import argparse
 import json
 import re
@@ -20,17 +24,24 @@ ap.add_argument("secs", type=int)
 ap.add_argument("log")
 ap.add_argument("--commit")
 ap.add_argument("--before")
+ap.add_argument("--forks", type=int, default=1)
 a = ap.parse_args()
 
 text = open(a.log, errors="replace").read()
 stats = dict(re.findall(r"stat::(\w+):\s+(\d+)", text))
 status = re.findall(r"#(\d+)\s+(?:DONE|REDUCE|NEW|pulse)\s+cov: (\d+) ft: (\d+) corp: (\d+)", text)
+if a.forks > 1:
+    status = re.findall(r"#(\d+): cov: (\d+) ft: (\d+) corp: (\d+) exec/s:? (\d+)", text)
+    done = [int(n) for n in re.findall(r"INFO: fuzzed for (\d+) iterations", text)]
+    n = max([int(s[0]) for s in status] + done + [0])
+    stats = {"number_of_executed_units": n, "average_exec_per_sec": round(n / a.secs) if a.secs else 0}
 last = status[-1] if status else (None, None, None, None)
-stopped = "libFuzzer: run interrupted" in text
+stopped = "libFuzzer: run interrupted" in text or "libFuzzer: a child was interrupted" in text
 crashed = a.rc != 0 and not stopped
 this = {
     "commit": a.commit, "runs_asked": a.runs, "executions": int(stats.get("number_of_executed_units", last[0] or 0)),
-    "seconds": a.secs, "execs_per_s": int(stats.get("average_exec_per_sec", 0)), "stopped_early": stopped,
+    "seconds": a.secs, "execs_per_s": int(stats.get("average_exec_per_sec", 0)), "forks": a.forks,
+    "stopped_early": stopped or int(stats.get("number_of_executed_units", 0)) < a.runs,
     "crashes": 1 if crashed else 0,
 }
 runs = [this]
@@ -49,7 +60,7 @@ print(json.dumps({
     "runs_asked": asked, "executions": total,
     "coverage_edges": int(last[1]) if last[1] else None, "features": int(last[2]) if last[2] else None,
     "corpus": int(last[3]) if last[3] else None, "seconds": sum(r["seconds"] for r in runs),
-    "execs_per_s": this["execs_per_s"], "peak_rss_mb": int(stats.get("peak_rss_mb", 0)),
-    "stopped_early": (stopped or a.before is not None) and total < asked, "crashes": this["crashes"], "exit": a.rc,
+    "execs_per_s": this["execs_per_s"], "peak_rss_mb": int(stats["peak_rss_mb"]) if "peak_rss_mb" in stats else None,
+    "stopped_early": (this["stopped_early"] or a.before is not None) and total < asked, "crashes": this["crashes"], "exit": a.rc,
     "runs": runs,
 }, indent=2))
