@@ -17,5 +17,8 @@ for t in ORDER:
     stopped = " (stopped)" if r.get("stopped_early") else ""
     if len(r.get("runs", [])) > 1:
         stopped += f" in {len(r['runs'])} runs"
+    # a run in N processes (libFuzzer -fork): its rate is theirs together
+    forks = (r.get("runs") or [{}])[-1].get("forks", 1)
+    rate = f"{r['execs_per_s']:,}" + (f" in {forks} processes" if forks > 1 else "")
     print(f"| `{t}` | {r['executions']:,}{stopped} | {r['runs_asked']:,} | {r['coverage_edges'] or '–'} | {r['features'] or '–'} "
-          f"| {r['corpus'] or '–'} | {r['execs_per_s']:,} | {r['seconds']} | {r['crashes']} |")
+          f"| {r['corpus'] or '–'} | {rate} | {r['seconds']} | {r['crashes']} |")
