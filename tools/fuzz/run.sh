@@ -35,10 +35,10 @@ run_one() {
     "target/x86_64-unknown-linux-gnu/release/$t" "corpus/$t" "seeds/$t" \
         -artifact_prefix="artifacts/$t/" -max_len="$(max_len "$t")" -rss_limit_mb=2048 -timeout=10 "$@"
 }
-# the commit the run fuzzes, taken before it starts; "-dirty" only when code differs from it
-# (an edit of docs/ during a long run is not a change of what is fuzzed)
+# the commit the run fuzzes, taken before it starts; "-dirty" only when what is built into the
+# targets differs from it (an edit of docs/ or of these scripts is not a change of what is fuzzed)
 fuzzed_commit() {
-    echo "$(git rev-parse --short HEAD)$(git -C .. diff --quiet HEAD -- . ':(exclude)docs' || echo -dirty)"
+    echo "$(git rev-parse --short HEAD)$(git -C .. diff --quiet HEAD -- . ':(exclude)docs' ':(exclude)tools' || echo -dirty)"
 }
 case "${1:-smoke}" in
     smoke)
