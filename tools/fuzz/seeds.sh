@@ -20,4 +20,9 @@ printf 't_s,q1,q2,q3,q4,q5,q6,q7\n0,0,-0.785,0,-2.356,0,1.571,0.785\n0.5,0.1,-0.
 cp models/kc-td3-actor-star-bound-1_8.onnx $s/onnx_model/actor.onnx
 cp models/mlp-predictor.onnx $s/onnx_model/mlp-predictor.onnx
 cp models/event-triggered-actor-star-bound-1_8.onnx $s/onnx_model/event-actor.onnx
+# and each with its hidden layers cut to 4 units, so that mutations land on the graph rather than
+# on weights (needs Python's onnx and numpy: python3 -m pip install onnx)
+for m in actor event-actor mlp-predictor; do
+    python3 tools/fuzz/shrink_onnx_seed.py $s/onnx_model/$m.onnx $s/onnx_model/small-$m.onnx --hidden 4 --seed 1
+done
 ls -R $s | head -40
