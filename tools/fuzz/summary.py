@@ -38,11 +38,11 @@ if a.forks > 1:
 last = status[-1] if status else (None, None, None, None)
 stopped = "libFuzzer: run interrupted" in text or "libFuzzer: a child was interrupted" in text
 crashed = a.rc != 0 and not stopped
+executions = int(stats.get("number_of_executed_units", last[0] or 0))
 this = {
-    "commit": a.commit, "runs_asked": a.runs, "executions": int(stats.get("number_of_executed_units", last[0] or 0)),
+    "commit": a.commit, "runs_asked": a.runs, "executions": executions,
     "seconds": a.secs, "execs_per_s": int(stats.get("average_exec_per_sec", 0)), "forks": a.forks,
-    "stopped_early": stopped or int(stats.get("number_of_executed_units", 0)) < a.runs,
-    "crashes": 1 if crashed else 0,
+    "stopped_early": stopped or executions < a.runs, "crashes": 1 if crashed else 0,
 }
 runs = [this]
 asked = a.runs
@@ -61,6 +61,6 @@ print(json.dumps({
     "coverage_edges": int(last[1]) if last[1] else None, "features": int(last[2]) if last[2] else None,
     "corpus": int(last[3]) if last[3] else None, "seconds": sum(r["seconds"] for r in runs),
     "execs_per_s": this["execs_per_s"], "peak_rss_mb": int(stats["peak_rss_mb"]) if "peak_rss_mb" in stats else None,
-    "stopped_early": (this["stopped_early"] or a.before is not None) and total < asked, "crashes": this["crashes"], "exit": a.rc,
+    "stopped_early": total < asked, "crashes": this["crashes"], "exit": a.rc,
     "runs": runs,
 }, indent=2))
