@@ -19,6 +19,9 @@ for t in ORDER:
         stopped += f" in {len(r['runs'])} runs"
     # a run in N processes (libFuzzer -fork): its rate is theirs together
     forks = (r.get("runs") or [{}])[-1].get("forks", 1)
-    rate = f"{r['execs_per_s']:,}" + (f" in {forks} processes" if forks > 1 else "")
+    # over several runs, the mean of them all (each run's own rate is in the JSON)
+    runs = len(r.get("runs", []))
+    per_s = round(r["executions"] / r["seconds"]) if runs > 1 and r["seconds"] else r["execs_per_s"]
+    rate = f"{per_s:,}" + (" mean" if runs > 1 else "") + (f" in {forks} processes" if forks > 1 else "")
     print(f"| `{t}` | {r['executions']:,}{stopped} | {r['runs_asked']:,} | {r['coverage_edges'] or '–'} | {r['features'] or '–'} "
           f"| {r['corpus'] or '–'} | {rate} | {r['seconds']} | {r['crashes']} |")
