@@ -253,12 +253,13 @@ pub fn parse_duration(text: &str) -> Result<Duration, String> {
     let t = text.trim();
     let split = t.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(t.len());
     let (num, unit) = t.split_at(split);
-    let value: f64 = num.parse().map_err(|_| format!("`{text}` is not a duration like 500ms, 5s or 2m"))?;
+    let value: f64 = num.parse().map_err(|_| format!("`{text}` is not a duration like 500ms, 5s, 2m or 1h"))?;
     let seconds = match unit.trim() {
         "ms" => value / 1e3,
         "s" | "" => value,
         "m" | "min" => value * 60.0,
-        other => return Err(format!("unknown unit `{other}` in `{text}` (use ms, s or m)")),
+        "h" => value * 3600.0,
+        other => return Err(format!("unknown unit `{other}` in `{text}` (use ms, s, m or h)")),
     };
     if !(seconds.is_finite() && seconds > 0.0) {
         return Err(format!("`{text}` must be positive"));
@@ -518,6 +519,7 @@ mod tests {
         assert_eq!(parse_duration("250ms"), Ok(Duration::from_millis(250)));
         assert_eq!(parse_duration("1.5s"), Ok(Duration::from_millis(1500)));
         assert_eq!(parse_duration("2m"), Ok(Duration::from_secs(120)));
+        assert_eq!(parse_duration("1h"), Ok(Duration::from_secs(3600)));
         assert!(parse_duration("5 parsecs").is_err());
         assert!(parse_duration("0s").is_err());
     }

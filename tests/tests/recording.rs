@@ -152,3 +152,68 @@ fn a_recording_drives_the_arm_again_as_its_csv_does() {
         "the MCAP recording and rt-core's CSV of the same frames replay differently"
     );
 }
+
+/// A recording split into parts (`--split-every`): each part a whole indexed file that starts
+/// with the robot description, the frames contiguous across the parts (none missing, none twice),
+/// the summary's parts as the files say, and each close said in words. A second recorder of the
+/// same name is refused: the parts are never overwritten.
+#[test]
+fn a_split_recording_keeps_every_frame_across_whole_parts() {
+    let dir = scratch("recording-split");
+    let file = session(&dir, "recording-split", "5s");
+    let (f, out, json) = (file.display().to_string(), dir.join("long.mcap"), dir.join("record.json"));
+    let (o, j) = (out.display().to_string(), json.display().to_string());
+    let twinsync = bin("twinsync");
+    let split = ["record", "--config", &f, "--out", &o, "--split-every", "1500ms", "--json", &j];
+    let mut recorder = ChildLines::spawn(twinsync.to_str().unwrap_or_default(), &split);
+    let store = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+    recorder.keep_lines("recorder", store.clone());
+    recorder.wait_for("recording", |l| l.contains("recording to") && l.contains("a new part every 1.5 s"));
+    let live = rt_core(&["--config", &f, "-q"]);
+    // SAFETY: kill(2) on our own child's pid.
+    unsafe { libc::kill(recorder.child.id() as libc::pid_t, libc::SIGINT) };
+    recorder.wait_for("the recorder's summary", |l| l.starts_with("recorded ") && l.contains("parts"));
+    let _ = recorder.child.wait();
+
+    let published = live["frames_published"].as_u64().expect("frames_published");
+    let sum = read_json(&json);
+    let parts = sum["parts"].as_array().expect("the summary lists the parts").clone();
+    assert!(parts.len() >= 3, "a session of 5 s split every 1.5 s made {} parts", parts.len());
+    let mut seqs = Vec::new();
+    let mut bytes_total = 0;
+    for (i, p) in parts.iter().enumerate() {
+        let path = dir.join(format!("long-{i:03}.mcap"));
+        assert_eq!(p["path"].as_str(), Some(path.to_str().unwrap_or_default()), "part {i}");
+        assert_eq!(p["finished"], true, "part {i} was not finished");
+        let bytes = std::fs::read(&path).expect("the part's file");
+        bytes_total += bytes.len() as u64;
+        assert_eq!(p["bytes"].as_u64(), Some(bytes.len() as u64), "part {i}'s size");
+        let summary = mcap::Summary::read(&bytes).expect("a summary section").expect("a summary");
+        assert!(!summary.chunk_indexes.is_empty(), "part {i} is not indexed");
+        let stats = summary.stats.as_ref().expect("statistics");
+        assert_eq!(Some(stats.message_count), p["messages"].as_u64(), "part {i}'s message count");
+        let descriptions = mcap::MessageStream::new(&bytes)
+            .expect("a readable MCAP file")
+            .filter(|m| m.as_ref().is_ok_and(|m| m.channel.topic == "/robot_description"))
+            .count();
+        assert_eq!(descriptions, 1, "part {i} holds {descriptions} robot descriptions");
+        let frames: Vec<u64> = frame_timing(&bytes).into_iter().map(|(s, _)| s).collect();
+        assert_eq!(p["first_frame_seq"].as_u64(), frames.first().copied(), "part {i}'s first frame");
+        assert_eq!(p["last_frame_seq"].as_u64(), frames.last().copied(), "part {i}'s last frame");
+        seqs.extend(frames);
+    }
+    assert_eq!(
+        seqs,
+        (0..published).collect::<Vec<_>>(),
+        "the parts' frames, in order, are not every frame published once"
+    );
+    assert_eq!(sum["bytes"].as_u64(), Some(bytes_total));
+    assert_eq!(sum["finished"], true);
+    let said = store.lock().map(|l| l.iter().filter(|l| l.contains("closed after frame")).count()).unwrap_or(0);
+    assert_eq!(said, parts.len() - 1, "each part's close is said");
+
+    let again = std::process::Command::new(&twinsync).args(split).output().expect("record runs");
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(!again.status.success(), "a second recorder overwrote the parts");
+    assert!(err.contains("long-000.mcap exists") && err.contains("never overwritten"), "{err}");
+}

@@ -10,6 +10,7 @@ checked end to end from each part's own JSON summary:
 
 Writes docs/data/soak.json and docs/figures/soak.svg (memory and descriptors over time).
 Usage: tools/bench/soak.py [--duration 30m] [--every 10] [--loss 0.05] [--delay-ms 20]
+                          [--record-split-every 2m]   (the recording in parts: frames checked across them)
        tools/bench/soak.py --plot-only        (redraw the SVG from docs/data/soak.json)
 """
 import argparse
@@ -64,7 +65,7 @@ def sample(pid):
 
 def parse_duration(t):
     """Seconds of a duration like 30m, 90s or 1500ms."""
-    for unit, k in (("ms", 1e-3), ("min", 60.0), ("m", 60.0), ("s", 1.0)):
+    for unit, k in (("ms", 1e-3), ("min", 60.0), ("m", 60.0), ("h", 3600.0), ("s", 1.0)):
         if t.endswith(unit):
             return float(t[: -len(unit)]) * k
     return float(t)
@@ -103,13 +104,21 @@ def check_counters(d):
         "samples_reported_arrived": dev["samples_arrived"],
         "sessions_opened": twin["sessions_opened"],
     }
-    c["frames_consistent"] = rt["ticks"] == rt["frames_published"] == frames_recorded + rec["frames_missed"]
+    # a split recording: each part whole, and each part's first frame the one after the last part's
+    parts = [p for p in rec.get("parts", []) if p.get("first_frame_seq") is not None]
+    c["recording_parts"] = len(rec.get("parts", []))
+    c["parts_finished"] = all(p["finished"] for p in rec.get("parts", []))
+    c["parts_contiguous"] = all(b["first_frame_seq"] == a["last_frame_seq"] + 1 for a, b in zip(parts, parts[1:]))
+    c["frames_consistent"] = (
+        rt["ticks"] == rt["frames_published"] == frames_recorded + rec["frames_missed"] and c["parts_contiguous"]
+    )
     c["samples_consistent"] = (
         c["samples_sent"] == c["samples_seen_by_proxy"] == c["samples_lost_by_channel"] + c["samples_delivered"]
         and c["samples_delivered"] == accepted + duplicates + inconsistent + sum(twin_drops.values())
     )
     c["nothing_lost"] = (
         c["frames_consistent"] and c["samples_consistent"] and rec["frames_missed"] == 0 and rec["finished"]
+        and c["parts_finished"]
     )
     return c
 
@@ -199,6 +208,7 @@ def main():
     ap.add_argument("--loss", default="0.05")
     ap.add_argument("--delay-ms", default="20")
     ap.add_argument("--seed", default="1")
+    ap.add_argument("--record-split-every", help="split the recording into parts this long (e.g. 2m)")
     # this VM stalls every 120 s for 6-48 ms (docs/reliability.md): a stall of 20 ms or more
     # stops the arm (communication_constraints_violation) and rt-core recovers; the demo's
     # default of 5 recoveries would end a 30-minute session after about 20 minutes
@@ -207,6 +217,8 @@ def main():
     ap.add_argument("--json", default=os.path.join(ROOT, "docs", "data", "soak.json"))
     ap.add_argument("--svg", default=os.path.join(ROOT, "docs", "figures", "soak.svg"))
     ap.add_argument("--plot-only", action="store_true", help="redraw the SVG from the JSON of an earlier run")
+    ap.add_argument("--bin-dir", default=os.path.join(ROOT, "target", "release"),
+                    help="where twinsync, rt-core, agent and bridge are (default target/release)")
     a = ap.parse_args()
     if a.plot_only:
         r = load(a.json)
@@ -215,12 +227,14 @@ def main():
             json.dump(r, f, indent=1)
         svg(r["series"], a.svg, r.get("title", "soak"), r["warmup_s"], r.get("session_s", float("inf")))
         return
-    twinsync = os.path.join(ROOT, "target", "release", "twinsync")
+    twinsync = os.path.join(a.bin_dir, "twinsync")
     if not os.path.exists(twinsync):
         sys.exit("build first: cargo build --release -p rt-core -p agent -p bridge -p tools")
     os.makedirs(a.out_dir, exist_ok=True)
     cmd = [twinsync, "demo", "--duration", a.duration, "--loss", a.loss, "--delay-ms", a.delay_ms,
            "--seed", a.seed, "--auto-recover", a.auto_recover, "--out-dir", a.out_dir, "--json", os.path.join(a.out_dir, "demo.json")]
+    if a.record_split_every:
+        cmd += ["--record-split-every", a.record_split_every]
     print("soak:", " ".join(cmd), flush=True)
     log = open(os.path.join(a.out_dir, "demo.out"), "w")
     demo = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
@@ -241,6 +255,7 @@ def main():
     result = {
         "command": "tools/bench/soak.py " + " ".join(sys.argv[1:]),
         "demo": cmd[1:],
+        "binaries": os.path.relpath(a.bin_dir, ROOT),
         "demo_exit": demo.returncode,
         "seconds": round(elapsed, 1),
         "sample_every_s": a.every,
@@ -252,7 +267,8 @@ def main():
         "growth_after_3min": flatness(series, 180.0, session_s),
         "series": {k: v for k, v in series.items()},
         "series_columns": ["seconds", "rss_kib", "open_fds"],
-        "title": f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on",
+        "title": f"soak: {a.duration} at 1 kHz, {a.delay_ms} ms each way, {float(a.loss)*100:.0f} % loss, recorder on"
+        + (f", split every {a.record_split_every}" if a.record_split_every else ""),
     }
     os.makedirs(os.path.dirname(a.json), exist_ok=True)
     with open(a.json, "w") as f:

@@ -49,6 +49,10 @@ struct SessionArgs {
     /// Stream the twin's poses to this viewer too (Unity, repeatable), e.g. 127.0.0.1:47200.
     #[arg(long = "viewer")]
     viewers: Vec<String>,
+    /// Split the recording into parts, a new one every this long (e.g. 1h; `twinsync record
+    /// --split-every`): the recorder's memory stays bounded however long the session.
+    #[arg(long)]
+    record_split_every: Option<String>,
 }
 
 impl SessionArgs {
@@ -58,6 +62,9 @@ impl SessionArgs {
         anyhow::ensure!((0.0..1.0).contains(&self.loss), "--loss must be within [0, 1)");
         let o = o(&self);
         rt_core::config::parse_duration(&o.duration).map_err(anyhow::Error::msg)?;
+        if let Some(d) = &o.record_split_every {
+            rt_core::config::parse_duration(d).map_err(|e| anyhow::anyhow!("--record-split-every: {e}"))?;
+        }
         // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
         unsafe {
             libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
@@ -200,9 +207,17 @@ enum Cmd {
         /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port.
         #[arg(long)]
         foxglove: Option<String>,
-        /// Replace OUT if it exists (by default an existing recording is never overwritten).
+        /// Replace OUT if it exists (by default an existing recording is never overwritten); with
+        /// a split recording, the parts of an earlier one of that name are removed first.
         #[arg(long)]
         overwrite: bool,
+        /// Split the recording into parts OUT_STEM-000.mcap, -001, …, a new one every this long
+        /// (e.g. 10m, 1h): each a whole indexed file, so memory stays bounded in long sessions.
+        #[arg(long)]
+        split_every: Option<String>,
+        /// Split the recording into parts, a new one once a part reaches this many MiB.
+        #[arg(long)]
+        split_mib: Option<u64>,
     },
     /// Turn a recording whose recorder was killed into a valid indexed MCAP file.
     Recover {
@@ -422,6 +437,8 @@ struct RecordArgs {
     zstd_level: u32,
     foxglove: Option<String>,
     overwrite: bool,
+    split_every: Option<String>,
+    split_mib: Option<u64>,
 }
 
 fn record(config: Option<std::path::PathBuf>, a: RecordArgs, json: Option<std::path::PathBuf>) -> anyhow::Result<()> {
@@ -439,6 +456,16 @@ fn record(config: Option<std::path::PathBuf>, a: RecordArgs, json: Option<std::p
         zstd_level: a.zstd_level,
         foxglove: a.foxglove,
         overwrite: a.overwrite,
+        split: tools::record::Split {
+            every: a
+                .split_every
+                .map(|d| rt_core::config::parse_duration(&d).map_err(anyhow::Error::msg))
+                .transpose()?,
+            bytes: match a.split_mib {
+                Some(0) => anyhow::bail!("--split-mib must be at least 1"),
+                m => m.map(|m| m.saturating_mul(1 << 20)),
+            },
+        },
     };
     // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
     unsafe {
@@ -446,12 +473,16 @@ fn record(config: Option<std::path::PathBuf>, a: RecordArgs, json: Option<std::p
         libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
     }
     let sum = tools::record::run(&s, &STOP)?;
+    let files = match sum.parts.as_slice() {
+        [_, .., last] => format!("{} … {} ({} parts", sum.path.display(), last.path.display(), sum.parts.len()),
+        _ => format!("{} (", sum.path.display()),
+    };
     println!(
-        "recorded {} messages ({} frames, {} missed) to {} ({} bytes)",
+        "recorded {} messages ({} frames, {} missed) to {files}{}{} bytes)",
         sum.total_messages,
         sum.messages.get(tools::record::topics::Topic::ArmJoints.name()).copied().unwrap_or(0),
         sum.frames_missed,
-        sum.path.display(),
+        if sum.parts.len() > 1 { ", " } else { "" },
         sum.bytes
     );
     if let Some(p) = json {
@@ -518,6 +549,7 @@ fn main() -> anyhow::Result<()> {
                     http: a.http.clone(),
                     foxglove: a.foxglove.clone(),
                     viewers: a.viewers.clone(),
+                    record_split_every: a.record_split_every.clone(),
                 })
                 .map(|_| ())
         }
@@ -546,6 +578,7 @@ fn main() -> anyhow::Result<()> {
                     http: a.http.clone(),
                     foxglove: a.foxglove.clone(),
                     viewers: a.viewers.clone(),
+                    record_split_every: a.record_split_every.clone(),
                 })
                 .map(|_| ())
         }
@@ -582,8 +615,21 @@ fn main() -> anyhow::Result<()> {
             json,
             foxglove,
             overwrite,
+            split_every,
+            split_mib,
         } => {
-            let s = RecordArgs { service_prefix, viewer, out, log_stdin, status_ms, zstd_level, foxglove, overwrite };
+            let s = RecordArgs {
+                service_prefix,
+                viewer,
+                out,
+                log_stdin,
+                status_ms,
+                zstd_level,
+                foxglove,
+                overwrite,
+                split_every,
+                split_mib,
+            };
             record(config, s, json)
         }
         Cmd::Recover { input, out, json } => recover(input, out, json),
@@ -604,6 +650,7 @@ fn main() -> anyhow::Result<()> {
                     zstd_level: 3,
                     foxglove: None,
                     overwrite: false,
+                    split: tools::record::Split::default(),
                 };
                 // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
                 unsafe {

@@ -47,6 +47,8 @@ pub struct DemoOptions {
     pub foxglove: Option<String>,
     /// More viewers of the twin's pose stream (the recorder is the first).
     pub viewers: Vec<String>,
+    /// Split the recording into parts, a new one every this long (`twinsync record --split-every`).
+    pub record_split_every: Option<String>,
 }
 
 /// The demo's summary (`--json`).
@@ -95,8 +97,10 @@ pub struct DemoSummary {
     /// Segments the bridge device ran on its default plan (n = W) because no plan of the
     /// agent's came in time: each is closed and reported like a planned one, without a plan.
     pub default_segments: u64,
-    /// The recording of every stream (MCAP).
+    /// The recording of every stream (MCAP; its first part when it was split).
     pub recording: PathBuf,
+    /// The files of the recording (more than one when it was split).
+    pub recording_parts: u64,
     /// Messages in the recording, per topic.
     pub recorded_messages: std::collections::BTreeMap<String, u64>,
     /// Frames in the recording.
@@ -279,6 +283,9 @@ model = "{model}"
     if let Some(f) = &o.foxglove {
         rec_args.extend(["--foxglove".to_string(), f.clone()]);
     }
+    if let Some(d) = &o.record_split_every {
+        rec_args.extend(["--split-every".to_string(), d.clone()]);
+    }
     parts.parts.push(Part::spawn("recorder", &me, &rec_args, &tx, true)?);
     parts.wait_line("recorder", "recording to")?;
     parts.parts.push(Part::spawn(
@@ -422,7 +429,8 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         n_min: dev["n_min"].as_u64().unwrap_or(0),
         fallbacks: ag["fallbacks"].as_u64().unwrap_or(0),
         default_segments: dev["default_segments"].as_u64().unwrap_or(0),
-        recording: dir.join("recording.mcap"),
+        recording: rec["path"].as_str().map_or_else(|| dir.join("recording.mcap"), PathBuf::from),
+        recording_parts: rec["parts"].as_array().map_or(1, |p| p.len() as u64),
         frames_recorded: recorded_messages.get(crate::record::topics::Topic::ArmJoints.name()).copied().unwrap_or(0),
         recorded_messages,
         frames_missed_by_recorder: rec["frames_missed"].as_u64().unwrap_or(0),
@@ -482,8 +490,9 @@ impl core::fmt::Display for DemoSummary {
         )?;
         writeln!(
             f,
-            "  recording {} ({} messages, {} frames{})",
+            "  recording {}{} ({} messages, {} frames{})",
             s.recording.display(),
+            if s.recording_parts > 1 { format!(" and {} more parts", s.recording_parts - 1) } else { String::new() },
             s.recorded_messages.values().sum::<u64>(),
             s.frames_recorded,
             if s.recording_finished { "" } else { "; NOT finished: twinsync recover mends it" }

@@ -13,6 +13,11 @@
 //! recording that cannot be written (a full disk): then it stops writing, keeps what the file
 //! holds up to its last closed chunk (`twinsync recover` indexes it), and counts every frame it
 //! could not record until the end. It never overwrites an earlier recording unless told to.
+//!
+//! A long session can be split into parts (`--split-every`, `--split-mib`): each part is a whole
+//! indexed MCAP file of its own (the robot description first), closed at a chunk boundary, so the
+//! recorder's memory (the MCAP writer keeps every chunk's index entry for the file's summary) is
+//! bounded by one part's, and a crash costs at most the open part's last second.
 
 pub mod live;
 pub mod recover;
@@ -26,7 +31,7 @@ use rt_core::link::{LinkFeedback, LinkStats, SamplingPlan};
 use std::collections::{BTreeMap, HashMap};
 use std::io::{BufRead, BufWriter};
 use std::net::UdpSocket;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -62,6 +67,63 @@ pub struct RecordSettings {
     pub foxglove: Option<String>,
     /// Replace `out` if it exists (by default an existing recording is never overwritten).
     pub overwrite: bool,
+    /// Split the recording into parts.
+    pub split: Split,
+}
+
+/// When a recording is split into parts (off by default: one file). With either limit set, the
+/// parts are `STEM-000.EXT`, `STEM-001.EXT`, … beside `out` (`STEM.EXT`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Split {
+    /// A part is closed once it has been open this long.
+    pub every: Option<Duration>,
+    /// A part is closed once its file has grown to this many bytes (at the next chunk boundary:
+    /// a part overshoots by at most half a second of the session).
+    pub bytes: Option<u64>,
+}
+
+impl Split {
+    /// Whether the recording is split at all.
+    pub fn is_on(&self) -> bool {
+        self.every.is_some() || self.bytes.is_some()
+    }
+
+    /// The file of part `i` of a recording asked for at `out` (`out` itself when not split).
+    pub fn part_path(&self, out: &Path, i: usize) -> PathBuf {
+        if !self.is_on() {
+            return out.to_path_buf();
+        }
+        let stem = out.file_stem().map_or("recording".into(), |s| s.to_string_lossy());
+        let ext = out.extension().map_or("mcap".into(), |e| e.to_string_lossy());
+        out.with_file_name(format!("{stem}-{i:03}.{ext}"))
+    }
+
+    /// The parts of an earlier recording of that name in `out`'s folder.
+    fn existing_parts(&self, out: &Path) -> Vec<PathBuf> {
+        let dir = out.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let stem = out.file_stem().map_or("recording".into(), |s| s.to_string_lossy());
+        let ext = out.extension().map_or("mcap".into(), |e| e.to_string_lossy());
+        let (head, tail) = (format!("{stem}-"), format!(".{ext}"));
+        let Ok(entries) = std::fs::read_dir(dir) else { return Vec::new() };
+        let mut found: Vec<PathBuf> = entries
+            .filter_map(Result::ok)
+            .filter(|e| {
+                let n = e.file_name().to_string_lossy().into_owned();
+                n.strip_prefix(head.as_str())
+                    .and_then(|r| r.strip_suffix(tail.as_str()))
+                    .is_some_and(|digits| digits.len() >= 3 && digits.bytes().all(|b| b.is_ascii_digit()))
+            })
+            .map(|e| out.with_file_name(e.file_name()))
+            .collect();
+        found.sort();
+        found
+    }
+
+    /// Whether the part open since `opened`, at `path`, is due to close.
+    fn due(&self, opened: Instant, path: &Path) -> bool {
+        self.every.is_some_and(|d| opened.elapsed() >= d)
+            || self.bytes.is_some_and(|b| std::fs::metadata(path).is_ok_and(|m| m.len() >= b))
+    }
 }
 
 /// Frames stopped coming when none came for this long after the last one.
@@ -101,6 +163,31 @@ pub struct RecordSummary {
     pub frames_unrecorded: u64,
     /// Other messages received after that.
     pub messages_unrecorded: u64,
+    /// The files of the recording in order (one unless it was split), each with its frames.
+    pub parts: Vec<RecordPart>,
+}
+
+/// One file of a recording.
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct RecordPart {
+    /// The file.
+    pub path: PathBuf,
+    /// The first frame in it (`None` if no frame went into it).
+    pub first_frame_seq: Option<u64>,
+    /// The last frame in it.
+    pub last_frame_seq: Option<u64>,
+    /// Messages in it.
+    pub messages: u64,
+    /// Its size.
+    pub bytes: u64,
+    /// Whether its summary and index were written.
+    pub finished: bool,
+}
+
+impl RecordPart {
+    fn new(path: &Path) -> Self {
+        Self { path: path.to_path_buf(), ..Default::default() }
+    }
 }
 
 /// The recorder's live view, printed as a `status` line (the demo's status line).
@@ -136,53 +223,121 @@ impl LiveStatus {
     }
 }
 
+type McapWriter = mcap::Writer<BufWriter<std::fs::File>>;
+
 struct Recording {
-    w: mcap::Writer<BufWriter<std::fs::File>>,
+    w: McapWriter,
     channels: HashMap<Topic, u16>,
     seq: HashMap<Topic, u32>,
     sum: RecordSummary,
     live: Option<live::FoxgloveLive>,
+    /// The part being written, since when, and whether it is still open (not yet in the summary).
+    part: RecordPart,
+    part_opened: Instant,
+    part_open: bool,
 }
 
 impl Recording {
-    fn create(path: &std::path::Path, level: u32) -> anyhow::Result<Self> {
+    fn create(path: &Path, level: u32) -> anyhow::Result<Self> {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         }
-        let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        Self::start(path, file, level)
-    }
-
-    fn start(path: &std::path::Path, file: std::fs::File, level: u32) -> anyhow::Result<Self> {
-        let mut w = mcap::WriteOptions::new()
-            .compression(Some(mcap::Compression::Zstd))
-            .compression_level(level)
-            .profile("")
-            .library(concat!("twinsync-record ", env!("CARGO_PKG_VERSION")))
-            .create(BufWriter::with_capacity(1 << 20, file))
-            .context("cannot start the MCAP file")?;
-        let mut channels = HashMap::new();
-        let mut schemas: HashMap<&str, u16> = HashMap::new();
-        for t in Topic::ALL {
-            let sid = match schemas.get(t.schema_name()) {
-                Some(id) => *id,
-                None => {
-                    let id = w.add_schema(t.schema_name(), "jsonschema", t.schema().to_string().as_bytes())?;
-                    schemas.insert(t.schema_name(), id);
-                    id
-                }
-            };
-            channels.insert(t, w.add_channel(sid, t.name(), "json", &BTreeMap::new())?);
-        }
+        let (w, channels) = open_part(path, level)?;
         Ok(Self {
             w,
             channels,
             seq: HashMap::new(),
             sum: RecordSummary { path: path.to_path_buf(), ..Default::default() },
             live: None,
+            part: RecordPart::new(path),
+            part_opened: Instant::now(),
+            part_open: true,
         })
     }
 
+    /// A frame went into the recording.
+    fn took_frame(&mut self, seq: u64) {
+        self.sum.first_frame_seq.get_or_insert(seq);
+        self.sum.last_frame_seq = Some(seq);
+        self.part.first_frame_seq.get_or_insert(seq);
+        self.part.last_frame_seq = Some(seq);
+    }
+
+    /// Ends the part being written: its summary and index (unless the recording already failed),
+    /// and its entry in the summary.
+    fn close_part(&mut self) {
+        if !std::mem::replace(&mut self.part_open, false) {
+            return;
+        }
+        if self.sum.write_error.is_none() {
+            match self.w.finish().context("cannot write the recording's summary and index") {
+                Ok(_) => self.part.finished = true,
+                Err(e) => self.failed(&e),
+            }
+        }
+        self.part.bytes = std::fs::metadata(&self.part.path).map_or(0, |m| m.len());
+        self.sum.parts.push(self.part.clone());
+    }
+
+    /// Closes the part being written and goes on in `next`, which starts with the robot
+    /// description as the first part did.
+    fn next_part(&mut self, next: &Path, level: u32, description: &[u8], t: u64) {
+        self.close_part();
+        if self.sum.write_error.is_some() {
+            return;
+        }
+        self.part = RecordPart::new(next);
+        self.part_opened = Instant::now();
+        self.part_open = true;
+        match open_part(next, level) {
+            Ok((w, channels)) => {
+                // the finished writer is dropped here (its drop writes nothing more)
+                self.w = w;
+                self.channels = channels;
+                let closed = &self.sum.parts[self.sum.parts.len() - 1];
+                println!(
+                    "recorder: part {} closed after frame {} ({} messages, {:.1} MiB); recording on in {}",
+                    closed.path.display(),
+                    closed.last_frame_seq.map_or("none".to_string(), |s| s.to_string()),
+                    closed.messages,
+                    closed.bytes as f64 / 1048576.0,
+                    next.display()
+                );
+                // a write error here is the recording's (said and counted by `put`)
+                let _ = self.put(Topic::RobotDescription, t, t, description);
+            }
+            Err(e) => self.failed(&e),
+        }
+    }
+}
+
+/// Creates a part's file and starts it as an MCAP file with every topic's schema and channel.
+fn open_part(path: &Path, level: u32) -> anyhow::Result<(McapWriter, HashMap<Topic, u16>)> {
+    let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut w = mcap::WriteOptions::new()
+        .compression(Some(mcap::Compression::Zstd))
+        .compression_level(level)
+        .profile("")
+        .library(concat!("twinsync-record ", env!("CARGO_PKG_VERSION")))
+        .create(BufWriter::with_capacity(1 << 20, file))
+        .context("cannot start the MCAP file")?;
+    let mut channels = HashMap::new();
+    let mut schemas: HashMap<&str, u16> = HashMap::new();
+    for t in Topic::ALL {
+        let sid = match schemas.get(t.schema_name()) {
+            Some(id) => *id,
+            None => {
+                let id = w.add_schema(t.schema_name(), "jsonschema", t.schema().to_string().as_bytes())?;
+                schemas.insert(t.schema_name(), id);
+                id
+            }
+        };
+        channels.insert(t, w.add_channel(sid, t.name(), "json", &BTreeMap::new())?);
+    }
+    Ok((w, channels))
+}
+
+impl Recording {
     /// Writes one message; after the file failed, counts it instead. The first failure is said.
     fn put(&mut self, topic: Topic, log_ns: u64, publish_ns: u64, data: &[u8]) -> anyhow::Result<()> {
         if self.sum.write_error.is_some() {
@@ -197,14 +352,22 @@ impl Recording {
 
     fn failed(&mut self, e: &anyhow::Error) {
         let why = format!("{e:#}");
-        println!(
-            "recorder: cannot write {} ({why}): recording stopped after frame {}; the file keeps what was \
-             written up to its last closed chunk (`twinsync recover {}` indexes it); frames from here on are \
-             counted, not recorded",
-            self.sum.path.display(),
-            self.sum.last_frame_seq.map_or("none".to_string(), |s| s.to_string()),
-            self.sum.path.display(),
-        );
+        let (path, after) =
+            (self.part.path.display(), self.sum.last_frame_seq.map_or("none".to_string(), |s| s.to_string()));
+        if self.part.path.exists() {
+            println!(
+                "recorder: cannot write {path} ({why}): recording stopped after frame {after}; the file keeps what \
+                 was written up to its last closed chunk (`twinsync recover {path}` indexes it); frames from here on \
+                 are counted, not recorded"
+            );
+        } else {
+            // the next part could not even be created: the parts before it are whole
+            println!(
+                "recorder: cannot create {path} ({why}): recording stopped after frame {after}; the {} parts before \
+                 it are whole; frames from here on are counted, not recorded",
+                self.sum.parts.len()
+            );
+        }
         self.sum.write_error = Some(why);
         self.sum.messages_unrecorded += 1;
     }
@@ -224,6 +387,7 @@ impl Recording {
         }
         *self.sum.messages.entry(topic.name().to_string()).or_insert(0) += 1;
         self.sum.total_messages += 1;
+        self.part.messages += 1;
         Ok(())
     }
 }
@@ -286,7 +450,27 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             }
         });
     }
-    if !s.overwrite && std::fs::metadata(&s.out).is_ok_and(|m| m.len() > 0) {
+    if s.split.is_on() {
+        let earlier = s.split.existing_parts(&s.out);
+        if let Some(first) = earlier.first() {
+            anyhow::ensure!(
+                s.overwrite,
+                "{} exists: an earlier recording split into {} parts of this name is never overwritten (if its \
+                 recorder was killed, `twinsync recover` indexes its last part); give another --out, or --overwrite \
+                 (which removes those parts)",
+                first.display(),
+                earlier.len()
+            );
+            for p in &earlier {
+                std::fs::remove_file(p).with_context(|| format!("cannot remove {} to overwrite it", p.display()))?;
+            }
+            println!(
+                "recorder: removed the {} parts of an earlier recording named {} (--overwrite)",
+                earlier.len(),
+                first.display()
+            );
+        }
+    } else if !s.overwrite && std::fs::metadata(&s.out).is_ok_and(|m| m.len() > 0) {
         anyhow::bail!(
             "{} exists: an earlier recording is never overwritten (if its recorder was killed, `twinsync recover {}` \
              indexes it); give another --out, or --overwrite",
@@ -294,7 +478,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             s.out.display()
         );
     }
-    let mut rec = Recording::create(&s.out, s.zstd_level)?;
+    let mut rec = Recording::create(&s.split.part_path(&s.out, 0), s.zstd_level)?;
     let clock = WallClock::now();
     let now_mono = sim_backend::clock::monotonic_ns;
     let start = now_mono();
@@ -313,7 +497,22 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         rec.live = Some(l);
     }
     rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &description)?;
-    println!("recording to {} (ipc {})", s.out.display(), s.service_prefix);
+    match (s.split.every, s.split.bytes) {
+        (None, None) => println!("recording to {} (ipc {})", s.out.display(), s.service_prefix),
+        (every, bytes) => println!(
+            "recording to {} (ipc {}), a new part every {}",
+            rec.part.path.display(),
+            s.service_prefix,
+            [
+                every.map(|d| format!("{} s", d.as_secs_f64())),
+                bytes.map(|b| format!("{:.1} MiB", b as f64 / 1048576.0))
+            ]
+            .into_iter()
+            .flatten()
+            .collect::<Vec<_>>()
+            .join(" or ")
+        ),
+    }
 
     let mut live = LiveStatus::default();
     let (mut load_sum, mut load_n, mut err_sum, mut err_n) = (0.0, 0u64, 0.0, 0u64);
@@ -361,8 +560,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
                 rec.sum.messages_unrecorded += 1;
                 continue;
             }
-            rec.sum.first_frame_seq.get_or_insert(f.seq);
-            rec.sum.last_frame_seq = Some(f.seq);
+            rec.took_frame(f.seq);
             if !(f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).all(|v| v.is_finite())) {
                 rec.sum.frames_not_finite += 1;
             }
@@ -469,6 +667,11 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
                     Ok(()) => rec.sum.chunks_flushed += 1,
                     Err(e) => rec.failed(&e),
                 }
+                if rec.sum.write_error.is_none() && s.split.due(rec.part_opened, &rec.part.path) {
+                    let next = s.split.part_path(&s.out, rec.sum.parts.len() + 1);
+                    let t = clock.wall(now_mono());
+                    rec.next_part(&next, s.zstd_level, &description, t);
+                }
             }
             last_flush = Instant::now();
         }
@@ -493,17 +696,13 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             std::thread::sleep(Duration::from_micros(250));
         }
     }
-    if rec.sum.write_error.is_none() {
-        if let Err(e) = rec.w.finish().context("cannot write the recording's summary and index") {
-            rec.failed(&e);
-        }
-    }
+    rec.close_part();
     let mut sum = std::mem::take(&mut rec.sum);
     sum.finished = sum.write_error.is_none();
     // a writer that failed is not finished (its index would point into a chunk cut short): the
     // file stays as the last write left it, for `twinsync recover`, and is closed at exit
     std::mem::forget(rec.w);
-    sum.bytes = std::fs::metadata(&s.out).map_or(0, |m| m.len());
+    sum.bytes = sum.parts.iter().map(|p| p.bytes).sum();
     Ok(sum)
 }
 
