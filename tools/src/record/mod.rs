@@ -723,6 +723,25 @@ mod tests {
     }
 
     #[test]
+    fn a_split_recording_names_its_parts_and_finds_an_earlier_ones() {
+        let one = Split::default();
+        assert_eq!(one.part_path(Path::new("d/run.mcap"), 0), Path::new("d/run.mcap"), "not split: the file asked for");
+        let split = Split { every: Some(Duration::from_secs(60)), bytes: None };
+        assert_eq!(split.part_path(Path::new("d/run.mcap"), 0), Path::new("d/run-000.mcap"));
+        assert_eq!(split.part_path(Path::new("d/run.mcap"), 1234), Path::new("d/run-1234.mcap"));
+        assert_eq!(split.part_path(Path::new("d/run"), 7), Path::new("d/run-007.mcap"), "no extension: .mcap");
+        let dir = std::env::temp_dir().join(format!("twinsync-split-parts-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("scratch dir");
+        for n in ["run-000.mcap", "run-1000.mcap", "run-12.mcap", "run-001.mcap.partial", "runx-000.mcap", "run.mcap"] {
+            std::fs::write(dir.join(n), b"x").expect("file");
+        }
+        let found = split.existing_parts(&dir.join("run.mcap"));
+        let names: Vec<_> = found.iter().filter_map(|p| p.file_name()?.to_str()).collect();
+        assert_eq!(names, ["run-000.mcap", "run-1000.mcap"], "only STEM-NNN.EXT are parts of it");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn the_robot_description_names_the_links_the_transforms_name() {
         let links: std::collections::BTreeSet<&str> =
             PANDA_URDF.split("<link name=\"").skip(1).filter_map(|r| r.split('"').next()).collect();
