@@ -39,7 +39,8 @@ pub struct Args {
     /// Write the JSON summary here.
     #[arg(long)]
     pub json: Option<PathBuf>,
-    /// Write every frame to this CSV at exit (replayable with `--source replay`).
+    /// Write every frame to this CSV (replayable with `--source replay`): as the session runs on
+    /// the real-time clock (in FILE.partial until it ends), at exit on the virtual clock.
     #[arg(long)]
     pub record: Option<PathBuf>,
     /// Recording to use from a file holding several (`run`/`rec` column).

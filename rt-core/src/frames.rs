@@ -202,6 +202,37 @@ pub struct RtStats {
     pub reserved: u32,
 }
 
+/// 64-bit FNV-1a over frames' bytes, a frame at a time ([`crate::session::frames_digest`] of a
+/// slice): equal digests mean identical streams.
+#[derive(Debug, Clone, Copy)]
+pub struct FramesDigest(u64);
+
+impl FramesDigest {
+    /// The digest of no frames.
+    pub fn new() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+
+    /// Adds the next frame.
+    pub fn add(&mut self, f: &JointFrame) {
+        for b in f.to_bytes() {
+            self.0 ^= u64::from(b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+
+    /// The digest so far.
+    pub fn value(&self) -> u64 {
+        self.0
+    }
+}
+
+impl Default for FramesDigest {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

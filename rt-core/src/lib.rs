@@ -7,7 +7,8 @@
 //! - [`tick`]: the control tick; [`limiter`]: rate limiting to the Panda limits;
 //! - [`link`]: the agent's plans and the link's feedback and health, beside the frames;
 //! - [`ipc`]: iceoryx2 services and ports; [`stats`]: loop statistics off the RT thread;
-//! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run.
+//! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run;
+//! - [`record`] and [`frame_log`]: `--record`'s frames CSV (written as the session runs).
 //!
 //! # Examples
 //! A two-second star session on the virtual clock, frames kept in memory:
@@ -30,6 +31,7 @@
 pub mod backend;
 pub mod cli;
 pub mod config;
+pub mod frame_log;
 pub mod frames;
 #[cfg(feature = "franka")]
 pub mod franka;

@@ -1,7 +1,7 @@
 //! Where frames go and where targets come from, as seen by the tick: small traits so the same
 //! tick runs against iceoryx2 in production and against memory in tests.
 
-use crate::frames::{JointFrame, TeleopTarget};
+use crate::frames::{FramesDigest, JointFrame, TeleopTarget};
 use crate::sim::pose_to_array;
 use sim_backend::targets::{Target, TargetCursor};
 
@@ -68,6 +68,28 @@ impl FrameSink for MemorySink {
             return Err(PublishError::Full);
         }
         self.frames.push(*frame);
+        Ok(())
+    }
+}
+
+/// Keeps only the digest of the frames (the virtual clock's: its sessions are compared by it).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DigestSink {
+    digest: FramesDigest,
+    frames: u64,
+}
+
+impl DigestSink {
+    /// The digest of the frames so far, and how many there were.
+    pub fn digest(&self) -> (u64, u64) {
+        (self.digest.value(), self.frames)
+    }
+}
+
+impl FrameSink for DigestSink {
+    fn publish(&mut self, frame: &JointFrame) -> Result<(), PublishError> {
+        self.digest.add(frame);
+        self.frames += 1;
         Ok(())
     }
 }

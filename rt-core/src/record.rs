@@ -20,19 +20,25 @@ pub fn write_frames<W: Write>(out: &mut W, frames: &[JointFrame]) -> std::io::Re
     writeln!(out, "{}", header())?;
     let t0 = frames.first().map_or(0, |f| f.stamp_ns);
     for f in frames {
-        write!(out, "{}", (f.stamp_ns - t0) as f64 / 1e9)?;
-        for v in f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).chain(&f.q_cmd_rad) {
-            write!(out, ",{v}")?;
-        }
-        writeln!(out, ",{},{},{},{}", f.seq, f.status, f.reflex, f.stamp_ns)?;
+        write_row(out, t0, f)?;
     }
     out.flush()
 }
 
+/// Writes one frame's row, its time relative to `t0_ns` (the first frame's stamp).
+pub fn write_row<W: Write>(out: &mut W, t0_ns: u64, f: &JointFrame) -> std::io::Result<()> {
+    write!(out, "{}", f.stamp_ns.saturating_sub(t0_ns) as f64 / 1e9)?;
+    for v in f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).chain(&f.q_cmd_rad) {
+        write!(out, ",{v}")?;
+    }
+    writeln!(out, ",{},{},{},{}", f.seq, f.status, f.reflex, f.stamp_ns)
+}
+
 /// Writes `frames` to a file, replacing it; the data goes to `path.partial` first and is renamed
 /// into place, so an interrupted write never leaves a truncated recording under the real name.
+/// (The virtual clock's way; on the real-time clock [`crate::frame_log`] writes as frames come.)
 pub fn write_frames_file(path: &Path, frames: &[JointFrame]) -> std::io::Result<()> {
-    let partial = path.with_extension("csv.partial");
+    let partial = crate::frame_log::partial_path(path);
     {
         let mut w = std::io::BufWriter::new(std::fs::File::create(&partial)?);
         write_frames(&mut w, frames)?;

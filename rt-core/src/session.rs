@@ -3,9 +3,10 @@
 
 use crate::backend::{BackendError, RobotBackend};
 use crate::config::{Settings, Source};
+use crate::frame_log::{FrameLog, WhenFull};
 use crate::frames::JointFrame;
 use crate::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
-use crate::ports::{MemorySink, NoTargets, StreamTargets, TargetInput};
+use crate::ports::{DigestSink, NoTargets, StreamTargets, TargetInput};
 use crate::robot_config::BackendSettings;
 use crate::rt::{self, RtReport};
 use crate::sim::{SimBackend, SimBackendConfig};
@@ -38,14 +39,9 @@ pub enum SessionError {
     /// The robot could not be reached or set up.
     #[error("robot: {0}")]
     Robot(String),
-    /// The recording could not be written.
-    #[error("cannot write recording {path}: {source}")]
-    Record {
-        /// File.
-        path: std::path::PathBuf,
-        /// Cause.
-        source: std::io::Error,
-    },
+    /// The recording could not be written (what was written before is kept).
+    #[error(transparent)]
+    Record(#[from] crate::frame_log::LogError),
 }
 
 /// The summary of a session, written as JSON at exit.
@@ -112,6 +108,9 @@ pub struct SessionSummary {
     pub frames_digest: Option<String>,
     /// Frames written to the recording.
     pub recorded_frames: Option<usize>,
+    /// Frames the recording's writer had no room for (it fell [`crate::frame_log::FRAME_QUEUE_LEN`]
+    /// frames behind); they were still published.
+    pub recording_dropped: u64,
     /// Reflexes the session recovered from automatically (`auto-recover`), by libfranka name.
     pub reflexes_recovered: Vec<&'static str>,
     /// Real-time setup.
@@ -120,14 +119,9 @@ pub struct SessionSummary {
 
 /// 64-bit FNV-1a over the frames' bytes.
 pub fn frames_digest(frames: &[JointFrame]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for f in frames {
-        for b in f.to_bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
-    h
+    let mut d = crate::frames::FramesDigest::new();
+    frames.iter().for_each(|f| d.add(f));
+    d.value()
 }
 
 /// Builds the target stream of a source (non-RT: IK and resampling happen here).
@@ -193,7 +187,8 @@ struct LoopResult {
     /// Reflexes recovered from: code and robot time.
     recovered: Vec<(u32, u64)>,
     rt: RtReport,
-    frames: Option<Vec<JointFrame>>,
+    /// The virtual clock's digest of every frame, and how many.
+    digest: Option<(u64, u64)>,
     /// The robot library's own message about the failure, if any.
     detail: Option<String>,
 }
@@ -265,8 +260,18 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
     let stats_done = Arc::new(AtomicBool::new(false));
     let stats_thread =
         stats::spawn(shared.clone(), stats_done.clone(), settings.ipc.then(|| names.clone()), Duration::from_secs(1));
-    let keep_frames = settings.record.is_some() || settings.pacing == Pacing::Virtual;
-    let ticks = settings.ticks();
+    // The recording is written as frames come, so rt-core's memory does not grow with the
+    // session; the virtual clock waits for its writer (it waits for no deadline), the real-time
+    // clock never does. Virtual sessions are compared by their frames' digest.
+    let virtual_clock = settings.pacing == Pacing::Virtual;
+    let when_full = if virtual_clock { WhenFull::Wait } else { WhenFull::Count };
+    let (log, log_sink) = match &settings.record {
+        Some(path) => {
+            let (log, sink) = FrameLog::start(path, crate::frame_log::FRAME_QUEUE_LEN, when_full)?;
+            (Some(log), Some(sink))
+        }
+        None => (None, None),
+    };
 
     let result = std::thread::scope(|scope| {
         let handle = std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(
@@ -281,14 +286,14 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                     (_, Some((s, _)), _) => Input::Stream(StreamTargets::new(s.cursor())),
                     _ => Input::None(NoTargets),
                 };
-                let memory = keep_frames.then(|| MemorySink::with_capacity(ticks as usize + 1));
+                let digest = virtual_clock.then(DigestSink::default);
                 let cfg = TickConfig {
                     limit_scale: settings.limit_scale,
                     max_target_age_ns: settings.max_target_age_ns,
                     duration_ns: settings.duration.as_nanos() as u64,
                     clock: if settings.pacing == Pacing::Virtual { FrameClock::Virtual } else { FrameClock::Monotonic },
                 };
-                let mut tick = ControlTick::new(cfg, (sink, memory), input, shared.clone(), stop.clone());
+                let mut tick = ControlTick::new(cfg, (sink, (digest, log_sink)), input, shared.clone(), stop.clone());
                 let rt = rt::apply(&settings.rt)?;
                 let mut recovered = Vec::new();
                 let mut detail = None;
@@ -308,8 +313,8 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                         run
                     }
                 };
-                let (_, memory) = tick.into_sink();
-                Ok(LoopResult { run, recovered, rt, frames: memory.map(MemorySink::into_frames), detail })
+                let (_, (digest, _)) = tick.into_sink();
+                Ok(LoopResult { run, recovered, rt, digest: digest.map(|d| d.digest()), detail })
             },
         );
         match handle {
@@ -318,15 +323,13 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         }
     });
     stats_done.store(true, Relaxed);
+    // the recording is closed whatever ended the loop: what it holds is kept
+    let logged = log.map(FrameLog::finish).transpose();
     let outcome: StatsOutcome = stats_thread.join().map_err(|_| SessionError::LoopPanicked)?;
     let result = result?;
-
-    let mut recorded_frames = None;
-    if let (Some(path), Some(frames)) = (&settings.record, &result.frames) {
-        crate::record::write_frames_file(path, frames)
-            .map_err(|source| SessionError::Record { path: path.clone(), source })?;
-        recorded_frames = Some(frames.len());
-    }
+    let logged = logged?;
+    let recorded_frames = logged.map(|l| l.written as usize);
+    let digest = result.digest.map(|(d, _)| d).or(logged.map(|l| l.digest));
     let s = outcome.stats;
     let (end, error, states_lost) = match &result.run {
         Ok(r) => ("finished", None, r.states_lost),
@@ -376,8 +379,9 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         targets_clamped: s.targets_clamped,
         invalid_states: s.invalid_states,
         samples_dropped: s.samples_dropped,
-        frames_digest: result.frames.as_ref().map(|f| format!("{:016x}", frames_digest(f))),
+        frames_digest: digest.map(|d| format!("{d:016x}")),
         recorded_frames,
+        recording_dropped: logged.map_or(0, |l| l.dropped),
         reflexes_recovered: result.recovered.iter().map(|(code, _)| crate::backend::reflex_name(*code)).collect(),
         rt: result.rt,
     })
@@ -418,6 +422,15 @@ impl core::fmt::Display for SessionSummary {
             s.targets_received, s.targets_rejected, s.targets_clamped, s.holding_ticks, s.watchdog_trips
         )?;
         writeln!(f, "  subscribers {} at most", s.subscribers_max)?;
+        if s.recording_dropped > 0 {
+            writeln!(
+                f,
+                "  recording   {} frames written, {} NOT: the disk fell more than {} s behind (they were published)",
+                s.recorded_frames.unwrap_or(0),
+                s.recording_dropped,
+                crate::frame_log::FRAME_QUEUE_LEN / 1000
+            )?;
+        }
         if !s.reflexes_recovered.is_empty() {
             writeln!(f, "  recovered   {} reflexes: {}", s.reflexes_recovered.len(), s.reflexes_recovered.join(", "))?;
         }

@@ -7,6 +7,7 @@
 
 mod common;
 use rt_core::backend::{RobotBackend, RobotState, Tick, TickOutput, TickTiming};
+use rt_core::frame_log::{QueueSink, WhenFull};
 use rt_core::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
 use rt_core::ports::{FrameSink, MemorySink, NullSink, StreamTargets, TargetInput};
 use rt_core::sim::{SimBackend, SimBackendConfig};
@@ -108,6 +109,23 @@ fn the_loop_never_allocates_in_joint_mode() {
         stream.start_q_rad,
     );
     assert_eq!((n, bytes), (0, 0), "the joint-mode loop allocated {n} times ({bytes} bytes) in {MEASURED} ticks");
+}
+
+#[test]
+fn the_loop_never_allocates_into_the_recordings_queue_even_when_it_is_full() {
+    // `--record` on the real-time clock: the frames go to the writer's queue. Nobody drains it
+    // here, so after 4,096 frames every push finds it full and is counted.
+    let stream = sim_backend::operator::star_session(
+        3,
+        &sim_backend::operator::StarConfig { duration_s: 12.0, ..Default::default() },
+    )
+    .expect("star");
+    let (sink, queue) = QueueSink::new(4096, WhenFull::Count);
+    let probe = sink.clone();
+    let (n, bytes) = count(sink, StreamTargets::new(stream.cursor()), stream.start_q_rad);
+    assert_eq!((n, bytes), (0, 0), "the loop with the recording's queue allocated {n} times ({bytes} bytes)");
+    assert_eq!(queue.len(), 4096);
+    assert_eq!(probe.dropped(), WARMUP + MEASURED - 4096);
 }
 
 #[test]

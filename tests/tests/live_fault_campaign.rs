@@ -313,11 +313,24 @@ fn a_killed_rt_core_is_said_by_the_recorder_the_device_and_the_twin() {
     assert_eq!(frames.len() as u64, last + 1);
     assert!(frames.iter().enumerate().all(|(i, f)| f.0 == i as u64));
     assert!(last > 3000, "rt-core ran 4 s: {last} frames");
+    // rt-core's own recording (`--record`, the demo's Baseline) is written as the session runs:
+    // the killed process leaves its rows so far in frames.csv.partial, frames 0.. in order, the
+    // last of them within half a second of the last frame published (its writer drains every 10 ms)
+    let text = std::fs::read_to_string(c.dir.join("frames.csv.partial")).expect("rt-core's partial recording");
+    let mut lines: Vec<&str> = text.split_inclusive('\n').filter(|l| l.ends_with('\n')).collect();
+    let header: Vec<&str> = lines.remove(0).trim_end().split(',').collect();
+    let seq_col = header.iter().position(|h| *h == "seq").expect("a seq column");
+    let seqs: Vec<u64> =
+        lines.iter().map(|l| l.split(',').nth(seq_col).and_then(|v| v.parse().ok()).expect("a seq")).collect();
+    assert!(seqs.iter().enumerate().all(|(i, s)| *s == i as u64), "rows out of order");
+    let kept = seqs.len() as u64;
+    assert!(kept <= last + 1 && kept + 500 > last, "{kept} rows kept of {} frames published", last + 1);
+    assert!(!c.dir.join("frames.csv").exists(), "a killed session's rows stay under .partial");
     eprintln!(
         "campaign {}",
         json!({
             "fault": "rt-core SIGKILL", "frames_published_before": last + 1, "frames_recorded": frames.len(),
-            "recorder_said": said,
+            "rt_core_csv_rows_kept": kept, "recorder_said": said,
         })
     );
 }

@@ -143,6 +143,9 @@ fn a_recording_drives_the_arm_again_as_its_csv_does() {
     let (r, c) = (rec.display().to_string(), csv.display().to_string());
     let from_mcap = rt_core(&["--source", "mcap", &r, "--clock", "virtual", "--duration", "3s", "-q"]);
     let from_csv = rt_core(&["--source", "replay", &c, "--clock", "virtual", "--duration", "3s", "-q"]);
+    // on the real-time clock the CSV is written as the session runs: every frame, none dropped
+    assert_eq!(live["recorded_frames"], live["frames_published"], "{live}");
+    assert_eq!(live["recording_dropped"], 0, "{live}");
     let report = from_mcap["source_report"].as_str().unwrap_or_default().to_string();
     assert!(report.contains(&format!("{} joint states", live["frames_published"])), "{report}");
     assert!(from_mcap["source"].as_str().unwrap_or_default().contains("commanded"), "{}", from_mcap["source"]);
