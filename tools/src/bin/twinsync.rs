@@ -183,41 +183,11 @@ enum Cmd {
         /// The session file (its `[ipc]` prefix and the first of `[twin] viewers`).
         #[arg(long)]
         config: Option<std::path::PathBuf>,
-        /// The iceoryx2 service prefix (over the file's).
-        #[arg(long)]
-        service_prefix: Option<String>,
-        /// Listen for the twin's pose stream here (over the file's first viewer).
-        #[arg(long)]
-        viewer: Option<String>,
-        /// The MCAP file to write.
-        #[arg(long, short)]
-        out: std::path::PathBuf,
-        /// Take log lines (`name: message`) on stdin.
-        #[arg(long)]
-        log_stdin: bool,
-        /// Print a `status {json}` line every this many ms.
-        #[arg(long)]
-        status_ms: Option<u64>,
-        /// zstd level (1 fastest .. 19).
-        #[arg(long, default_value_t = 3)]
-        zstd_level: u32,
+        #[command(flatten)]
+        args: RecordArgs,
         /// Write the JSON summary here.
         #[arg(long)]
         json: Option<std::path::PathBuf>,
-        /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port.
-        #[arg(long)]
-        foxglove: Option<String>,
-        /// Replace OUT if it exists (by default an existing recording is never overwritten); with
-        /// a split recording, the parts of an earlier one of that name are removed first.
-        #[arg(long)]
-        overwrite: bool,
-        /// Split the recording into parts OUT_STEM-000.mcap, -001, …, a new one every this long
-        /// (e.g. 10m, 1h): each a whole indexed file, so memory stays bounded in long sessions.
-        #[arg(long)]
-        split_every: Option<String>,
-        /// Split the recording into parts, a new one once a part reaches this many MiB.
-        #[arg(long)]
-        split_mib: Option<u64>,
     },
     /// Turn a recording whose recorder was killed into a valid indexed MCAP file.
     Recover {
@@ -426,18 +396,40 @@ fn proxy(
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
 /// `twinsync record`'s flags (besides the session file and the summary).
+#[derive(Debug, clap::Args)]
 struct RecordArgs {
+    /// The iceoryx2 service prefix (over the file's).
+    #[arg(long)]
     service_prefix: Option<String>,
+    /// Listen for the twin's pose stream here (over the file's first viewer).
+    #[arg(long)]
     viewer: Option<String>,
+    /// The MCAP file to write.
+    #[arg(long, short)]
     out: std::path::PathBuf,
+    /// Take log lines (`name: message`) on stdin.
+    #[arg(long)]
     log_stdin: bool,
+    /// Print a `status {json}` line every this many ms.
+    #[arg(long)]
     status_ms: Option<u64>,
+    /// zstd level (1 fastest .. 19).
+    #[arg(long, default_value_t = 3)]
     zstd_level: u32,
+    /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port.
+    #[arg(long)]
     foxglove: Option<String>,
+    /// Replace OUT if it exists (by default an existing recording is never overwritten); with
+    /// a split recording, the parts of an earlier one of that name are removed first.
+    #[arg(long)]
     overwrite: bool,
+    /// Split the recording into parts OUT_STEM-000.mcap, -001, …, a new one every this long
+    /// (e.g. 10m, 1h): each a whole indexed file, so memory stays bounded in long sessions.
+    #[arg(long)]
     split_every: Option<String>,
+    /// Split the recording into parts, a new one once a part reaches this many MiB.
+    #[arg(long)]
     split_mib: Option<u64>,
 }
 
@@ -604,34 +596,7 @@ fn main() -> anyhow::Result<()> {
         Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
             proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
         }
-        Cmd::Record {
-            config,
-            service_prefix,
-            viewer,
-            out,
-            log_stdin,
-            status_ms,
-            zstd_level,
-            json,
-            foxglove,
-            overwrite,
-            split_every,
-            split_mib,
-        } => {
-            let s = RecordArgs {
-                service_prefix,
-                viewer,
-                out,
-                log_stdin,
-                status_ms,
-                zstd_level,
-                foxglove,
-                overwrite,
-                split_every,
-                split_mib,
-            };
-            record(config, s, json)
-        }
+        Cmd::Record { config, json, args } => record(config, args, json),
         Cmd::Recover { input, out, json } => recover(input, out, json),
         Cmd::Profile { recording, live, config, duration, viewer, out, font, json } => {
             let out = out.unwrap_or_else(|| recording.parent().unwrap_or(std::path::Path::new(".")).join("profile"));
