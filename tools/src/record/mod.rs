@@ -93,30 +93,30 @@ impl Split {
         if !self.is_on() {
             return out.to_path_buf();
         }
-        let stem = out.file_stem().map_or("recording".into(), |s| s.to_string_lossy());
-        let ext = out.extension().map_or("mcap".into(), |e| e.to_string_lossy());
+        let (stem, ext) = stem_and_ext(out);
         out.with_file_name(format!("{stem}-{i:03}.{ext}"))
     }
 
-    /// The parts of an earlier recording of that name in `out`'s folder.
+    /// The parts of an earlier recording of that name in `out`'s folder, in part order.
     fn existing_parts(&self, out: &Path) -> Vec<PathBuf> {
         let dir = out.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-        let stem = out.file_stem().map_or("recording".into(), |s| s.to_string_lossy());
-        let ext = out.extension().map_or("mcap".into(), |e| e.to_string_lossy());
+        let (stem, ext) = stem_and_ext(out);
         let (head, tail) = (format!("{stem}-"), format!(".{ext}"));
         let Ok(entries) = std::fs::read_dir(dir) else { return Vec::new() };
-        let mut found: Vec<PathBuf> = entries
+        let mut found: Vec<(u64, PathBuf)> = entries
             .filter_map(Result::ok)
-            .filter(|e| {
+            .filter_map(|e| {
                 let n = e.file_name().to_string_lossy().into_owned();
-                n.strip_prefix(head.as_str())
-                    .and_then(|r| r.strip_suffix(tail.as_str()))
-                    .is_some_and(|digits| digits.len() >= 3 && digits.bytes().all(|b| b.is_ascii_digit()))
+                let digits = n.strip_prefix(head.as_str())?.strip_suffix(tail.as_str())?;
+                let index = (digits.len() >= 3 && digits.bytes().all(|b| b.is_ascii_digit()))
+                    .then(|| digits.parse().ok())
+                    .flatten()?;
+                Some((index, out.with_file_name(e.file_name())))
             })
-            .map(|e| out.with_file_name(e.file_name()))
             .collect();
+        // by number: part 1000 comes after part 999
         found.sort();
-        found
+        found.into_iter().map(|(_, p)| p).collect()
     }
 
     /// Whether the part open since `opened`, at `path`, is due to close.
@@ -124,6 +124,13 @@ impl Split {
         self.every.is_some_and(|d| opened.elapsed() >= d)
             || self.bytes.is_some_and(|b| std::fs::metadata(path).is_ok_and(|m| m.len() >= b))
     }
+}
+
+/// A recording's name without its extension, and the extension (`mcap` when it has none).
+fn stem_and_ext(out: &Path) -> (String, String) {
+    let stem = out.file_stem().map_or("recording".into(), |s| s.to_string_lossy().into_owned());
+    let ext = out.extension().map_or("mcap".into(), |e| e.to_string_lossy().into_owned());
+    (stem, ext)
 }
 
 /// Frames stopped coming when none came for this long after the last one.
@@ -732,12 +739,24 @@ mod tests {
         assert_eq!(split.part_path(Path::new("d/run"), 7), Path::new("d/run-007.mcap"), "no extension: .mcap");
         let dir = std::env::temp_dir().join(format!("twinsync-split-parts-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("scratch dir");
-        for n in ["run-000.mcap", "run-1000.mcap", "run-12.mcap", "run-001.mcap.partial", "runx-000.mcap", "run.mcap"] {
+        for n in [
+            "run-000.mcap",
+            "run-1000.mcap",
+            "run-999.mcap",
+            "run-12.mcap",
+            "run-001.mcap.partial",
+            "runx-000.mcap",
+            "run.mcap",
+        ] {
             std::fs::write(dir.join(n), b"x").expect("file");
         }
         let found = split.existing_parts(&dir.join("run.mcap"));
         let names: Vec<_> = found.iter().filter_map(|p| p.file_name()?.to_str()).collect();
-        assert_eq!(names, ["run-000.mcap", "run-1000.mcap"], "only STEM-NNN.EXT are parts of it");
+        assert_eq!(
+            names,
+            ["run-000.mcap", "run-999.mcap", "run-1000.mcap"],
+            "only STEM-NNN.EXT are parts of it, by number"
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 
