@@ -16,8 +16,18 @@ use agent::codesign::twin::TwinConfig;
 use std::collections::{HashMap, VecDeque};
 use std::net::SocketAddr;
 
-/// Reports kept for repeats and requests.
+/// Reports kept for repeats and requests (a power of two: the deque's capacity stops there,
+/// 4,096 × 144 bytes = 576 KiB a session, reached after 4,096 segments and flat from then on).
 const REPORTS_KEPT: usize = 4096;
+
+/// Keeps `r` as the newest of at most `REPORTS_KEPT`: the oldest goes first, so the deque never
+/// holds one more and never doubles past the bound.
+fn keep_report(reports: &mut VecDeque<Report>, r: Report) {
+    while reports.len() >= REPORTS_KEPT {
+        reports.pop_front();
+    }
+    reports.push_back(r);
+}
 
 /// Counters of one session.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
@@ -374,10 +384,7 @@ impl<P: Predictor> TwinSession<P> {
                 self.counters.outages += 1;
             }
             self.counters.segments_closed += 1;
-            self.reports.push_back(r);
-            while self.reports.len() > REPORTS_KEPT {
-                self.reports.pop_front();
-            }
+            keep_report(&mut self.reports, r);
             self.display.push(c);
             new_reports += 1;
             // a datagram's worth is sent at once: the reports kept are bounded, the closes of a
@@ -517,4 +524,31 @@ fn pack(reports: &[Report]) -> Vec<Vec<Report>> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_reports_kept_stop_at_their_bound_and_so_does_their_memory() {
+        // pushed then trimmed, the deque held 4,097 for a moment and doubled to 8,192 (the
+        // twin's +1.2 MiB over a soak's first minutes, heaptrack: session.rs push_back)
+        let mut reports = VecDeque::new();
+        for id in 0..3 * REPORTS_KEPT as u32 {
+            let r = Report {
+                segment_id: id,
+                effective_delta: 0,
+                n: 0,
+                arrived: [0; 16],
+                mean_delay_10us: 0,
+                max_delay_10us: 0,
+            };
+            keep_report(&mut reports, r);
+        }
+        assert_eq!(reports.len(), REPORTS_KEPT);
+        assert_eq!(reports.capacity(), REPORTS_KEPT);
+        assert_eq!(reports.front().map(|r| r.segment_id), Some(2 * REPORTS_KEPT as u32));
+        assert_eq!(reports.back().map(|r| r.segment_id), Some(3 * REPORTS_KEPT as u32 - 1));
+    }
 }
