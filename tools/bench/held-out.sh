@@ -63,6 +63,12 @@ rec=(--held-out-trajectory testdata/schunk-run1.csv --held-out-trajectory testda
     --constraint-ratio 0.125 --no-kc-td3 --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 \
     "${rec[@]}" --out-dir out/eval12/forget-warmup-1_8 --json docs/data/table2-held-out-forget-warmup-1_8.json \
     > out/eval12/forget-warmup-1_8.txt
+# and at 7/16, where the corner (W = 100, n = 2) already meets the bound: the variant on the same
+# 10 seeds, so that it has a row at every bound (the recordings too)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor mlp \
+    --constraint-ratio 0.4375 --no-kc-td3 --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 \
+    "${rec[@]}" --out-dir out/eval12/forget-warmup-7_16 --json docs/data/table2-held-out-forget-warmup-7_16.json \
+    > out/eval12/forget-warmup-7_16.txt
 # the learners under loss: KC-TD3 and DDPG-Lag trained under 1 % and 10 % Bernoulli loss on 5 seeds
 # at 1/8 (N_min 4 and 7), scored held out beside the static senders tuned on the same sessions
 # (about 35 and 40 minutes on one core beside other work)
