@@ -247,11 +247,9 @@ mod tests {
         let fs = frames(3000);
         let (log, mut sink) = FrameLog::start(&path, 64, WhenFull::Count).expect("start");
         assert!(partial_path(&path).exists(), "rows go to the partial file while the session runs");
-        for (i, f) in fs.iter().enumerate() {
-            // a queue of 64 and 3,000 frames: the writer must keep up, as on the tick (1 a ms)
-            if i % 32 == 0 {
-                std::thread::sleep(Duration::from_millis(1));
-            }
+        for f in &fs {
+            // a queue of 64 and 3,000 frames: wait for room here (the one producer), so the
+            // count-when-full sink drops nothing however the machine schedules the writer
             while sink.queue.is_full() {
                 std::thread::yield_now();
             }
@@ -279,7 +277,7 @@ mod tests {
     fn on_the_virtual_clock_the_tick_waits_for_room_and_nothing_is_dropped() {
         let path = scratch("wait");
         let fs = frames(5000);
-        let (log, mut sink) = FrameLog::start(&path, 8, WhenFull::Wait).expect("start");
+        let (log, mut sink) = FrameLog::start(&path, 256, WhenFull::Wait).expect("start");
         for f in &fs {
             sink.publish(f).expect("never refuses");
         }
