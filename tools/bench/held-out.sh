@@ -83,3 +83,15 @@ done
     --constraint-ratio 0.0625 --also ddpg-lag --loss 0.1 --jobs 2 --held-out-seeds 10 \
     --out-dir out/eval12/learners-loss0.1-1_16 --json docs/data/table2-held-out-learners-loss0.1-1_16.json \
     > out/eval12/learners-loss0.1-1_16.txt
+# the learners over the Kalman twin (the default since 2026-12-21, fed the readings only): KC-TD3
+# (the paper's) and the variant that won (forgetting the warm-up) on 10 seeds at 1/16, 1/8 and
+# 7/16, then DDPG-Lag the same way, the recordings too, two seeds at a time (the static rows on the
+# W grid in steps of 5)
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor kalman \
+    --also forget-warmup --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
+    --out-dir out/eval12/learners-kalman --json docs/data/table2-held-out-learners-kalman.json \
+    > out/eval12/learners-kalman.txt
+./target/release/agent eval --duration-s 10 --episodes 800 --seeds 10 --w-step 5 --predictor kalman \
+    --no-kc-td3 --also ddpg-lag --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
+    --out-dir out/eval12/ddpg-kalman --json docs/data/table2-held-out-ddpg-lag-kalman.json \
+    > out/eval12/ddpg-kalman.txt

@@ -12,16 +12,22 @@ cd "$(dirname "$0")/../.."
 cargo build --release -q -p rt-core -p agent -p bridge -p tools
 mkdir -p out/loss
 run() {
-    local name=$1
-    shift
-    ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 5 --predictor mlp \
+    local predictor=$1 name=$2
+    shift 2
+    ./target/release/agent eval --duration-s 10 --seeds 10 --w-step 5 --predictor "$predictor" \
         --held-out-seeds 10 "$@" --json "docs/data/loss-$name.json" > "out/loss/$name.txt"
 }
-run none
-run bernoulli-1pct --loss 0.01
-run bernoulli-10pct --loss 0.1
-run burst5-1pct --loss 0.01 --burst 5
-run burst5-10pct --loss 0.1 --burst 5
+# the MLP twin (2026-12-19), then the Kalman twin (the default since 2026-12-21, fed the readings
+# only; its files loss-kalman-*.json)
+for p in mlp kalman; do
+    prefix=""
+    [ "$p" = kalman ] && prefix="kalman-"
+    run "$p" "${prefix}none"
+    run "$p" "${prefix}bernoulli-1pct" --loss 0.01
+    run "$p" "${prefix}bernoulli-10pct" --loss 0.1
+    run "$p" "${prefix}burst5-1pct" --loss 0.01 --burst 5
+    run "$p" "${prefix}burst5-10pct" --loss 0.1 --burst 5
+done
 # what a burst does, window by window: held-out session 1005 at 1 %, bursts of 5 (the worst of the
 # resynchronised sender's at 1/8), each sender at the threshold it was tuned to on star seed 1
 ./target/release/burst-outage --seed 1005 --loss 0.01 --burst 5 \

@@ -118,6 +118,7 @@ fn every_figure_is_written_as_svg_and_png() {
     let ccdf = std::fs::read_to_string(out.join("ccdf-held-out.svg")).expect("svg");
     assert!(ccdf.contains("bound 1/16 x Baseline") && ccdf.contains("bound 1/8 x Baseline"), "panels");
     assert!(ccdf.contains("deadband (1500 windows)") && ccdf.contains("learned event-triggered (1500 windows)"));
+    assert!(ccdf.contains("KC-TD3 forgetting the warm-up (1500 windows)"), "the winning variant drawn");
     assert_eq!(ccdf.matches(" x Baseline").count(), 2, "no panel for the Baseline's own row");
     assert!(!ccdf.contains("(150 windows)"), "only held-out rows");
     assert!(!names.iter().any(|n| n.starts_with("ccdf-held-out-2x")), "no 2x rows, no 2x figure");
@@ -130,7 +131,7 @@ fn write_held_out(path: &Path) {
         |g: usize, scale: f64| -> Vec<f64> { (0..150).map(|i| scale * (1 + i * 10 + g) as f64 / 1500.0).collect() };
     let mut tails = Vec::new();
     for ratio in [0.0625, 0.125] {
-        for (policy, scale) in [("deadband", 0.1), ("event-triggered", 0.2)] {
+        for (policy, scale) in [("deadband", 0.1), ("event-triggered", 0.2), ("kc-td3 forgetting the warm-up", 0.15)] {
             let groups: Vec<Vec<f64>> = (0..10).map(|g| session(g, scale * ratio)).collect();
             tails.push(serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "split": "held-out",
                 "motion": "star", "ccdf_deg2": agent::stats::pooled_ccdf(&groups, 1) }));

@@ -70,11 +70,12 @@ pub fn pooled_ccdfs(paths: &[PathBuf]) -> anyhow::Result<Vec<Pooled>> {
 
 /// The order, name, line and colour (of [`COLOURS`]) of each policy in the figure: tuned static
 /// senders dashed, learners solid.
-const POLICIES: [(&str, &str, bool, usize); 6] = [
+const POLICIES: [(&str, &str, bool, usize); 7] = [
     ("exhaustive-search", "exhaustive search", true, 0),
     ("deadband", "deadband", true, 1),
     ("deadband-guarded", "guarded deadband", true, 2),
     ("kc-td3", "KC-TD3", false, 3),
+    ("kc-td3 forgetting the warm-up", "KC-TD3 forgetting the warm-up", false, 5),
     ("ddpg-lag", "DDPG-Lag", false, 4),
     ("event-triggered", "learned event-triggered", false, 6),
 ];
