@@ -1,7 +1,19 @@
 #!/usr/bin/env python3
-"""Renders the held-out tables of docs/results.md from docs/data/held-out-*.json (written by
-tools/bench/held-out.sh). Usage: tools/bench/held_out_table.py [--motion PREFIX] FILE.json ...
-(--motion: only the held-out rows whose motion starts with PREFIX, e.g. "recording")."""
+"""Renders the held-out tables of docs/results.md from the JSON of `agent eval --json`
+(docs/data/held-out-*.json, docs/data/table2-held-out-*.json).
+
+Usage: tools/bench/held_out_table.py [--motion PREFIX] [--scored-on LIST] [--drop LIST] [--merge] FILE.json ...
+  --motion PREFIX   only the held-out rows whose motion starts with PREFIX, e.g. "recording"
+  --scored-on LIST  only these motions, comma-separated ("training" is a policy's own session),
+                    e.g. "training,star"
+  --drop LIST       leave out these policies, comma-separated (e.g. "deadband-resynced", which
+                    without loss is the guarded deadband's rows again)
+  --merge           one table from every file: each (policy, bound, split, motion) from the first
+                    file that has it. The static senders are in every file of one evaluation; a
+                    static row that differs between two files is an error (the runs did not
+                    score the same thing), not a choice.
+"""
+import argparse
 import json
 import sys
 
@@ -16,31 +28,51 @@ def ratio_name(r):
     return {0.0625: "1/16", 0.125: "1/8", 0.4375: "7/16", 1.0: "—"}.get(r, str(r))
 
 
-args = sys.argv[1:]
-motion = None
-if args[:1] == ["--motion"]:
-    motion, args = args[1], args[2:]
+def key(r):
+    return (r["policy"], r["constraint_ratio"], r["split"], r["motion"])
 
-for path in args:
+
+def load(path):
     doc = json.load(open(path))
-    rows = doc["rows"]
-    tails = {(p["policy"], p["constraint_ratio"], p["split"], p["motion"]): p["tail_deg2"] for p in doc["pooled_tails"]}
-    keys = []
-    for r in rows:
-        k = (r["policy"], r["constraint_ratio"], r["split"], r["motion"])
-        if k not in keys:
-            keys.append(k)
-    print(f"\n{path}\n")
-    print("| policy | bound | scored on | load | kB/s on the wire | error / bound, mean (max) | time-weighted / per-segment error | met | p99 deg² [95 %] | p99.9 deg² [95 %] |")
-    print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    groups = {}
+    for r in doc["rows"]:
+        groups.setdefault(key(r), []).append(r)
+    tails = {key(p): p["tail_deg2"] for p in doc["pooled_tails"]}
+    return groups, tails
+
+
+def same_rows(a, b):
+    """Two runs' rows of one static sender agree on what was scored (plan, load, error)."""
+    fields = ("session", "tuned_on", "plan", "threshold_deg", "load", "avg_error_deg2", "constraint_met")
+    return len(a) == len(b) and all(all(x.get(f) == y.get(f) for f in fields) for x, y in zip(a, b))
+
+
+def merged(paths):
+    groups, tails, origin = {}, {}, {}
+    for path in paths:
+        g, t = load(path)
+        for k, rows in g.items():
+            if k not in groups:
+                groups[k], tails[k], origin[k] = rows, t[k], path
+            elif not same_rows(groups[k], rows):
+                sys.exit(f"{k} differs between {origin[k]} and {path}: not the same evaluation")
+    return groups, tails
+
+
+def table(groups, tails, motion=None, scored_on=None, drop=()):
+    keys = [k for k in groups if k[0] not in drop]
     order = {"training": 0, "star": 1}
     if motion is not None:
         keys = [k for k in keys if k[2] == "held-out" and k[3].startswith(motion)]
+    if scored_on is not None:
+        keys = [k for k in keys if k[3] in scored_on]
     keys.sort(key=lambda k: (k[0] != "baseline", k[1], order.get(k[3], 2), k[3], k[0]))
+    print("| policy | bound | scored on | load | kB/s on the wire | error / bound, mean (max) | time-weighted / per-segment error | met | p99 deg² [95 %] | p99.9 deg² [95 %] |")
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for k in keys:
-        g = [r for r in rows if (r["policy"], r["constraint_ratio"], r["split"], r["motion"]) == k]
+        g = groups[k]
         n = len(g)
-        load = sum(r["load"] for r in g) / n
+        load_ = sum(r["load"] for r in g) / n
         kbs = sum(r["wire_bytes_per_s"] for r in g) / n / 1000
         ob = [r["avg_error_deg2"] / (r["constraint_ratio"] * r["baseline_error_deg2"]) for r in g]
         tw = sum(r["time_avg_error_deg2"] / r["avg_error_deg2"] for r in g) / n
@@ -48,6 +80,27 @@ for path in args:
         t = tails[k]
         scored = "its own session" if k[2] == "train" else f"held-out {k[3]}"
         if k[0] == "baseline":
-            print(f"| Baseline | — | its own session | {100*load:.0f} % | {kbs:.1f} | — | {tw:.3f} | — | {fmt_est(t['p99'])} | {fmt_est(t['p999'])} |")
+            print(f"| Baseline | — | its own session | {100*load_:.0f} % | {kbs:.1f} | — | {tw:.3f} | — | {fmt_est(t['p99'])} | {fmt_est(t['p999'])} |")
             continue
-        print(f"| {k[0]} | {ratio_name(k[1])} | {scored} | {100*load:.2f} % | {kbs:.1f} | {sum(ob)/n:.3f} ({max(ob):.2f}) | {tw:.3f} | {met}/{n} | {fmt_est(t['p99'])} | {fmt_est(t['p999'])} |")
+        print(f"| {k[0]} | {ratio_name(k[1])} | {scored} | {100*load_:.2f} % | {kbs:.1f} | {sum(ob)/n:.3f} ({max(ob):.2f}) | {tw:.3f} | {met}/{n} | {fmt_est(t['p99'])} | {fmt_est(t['p999'])} |")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--motion")
+    ap.add_argument("--scored-on", type=lambda s: set(s.split(",")))
+    ap.add_argument("--drop", type=lambda s: set(s.split(",")), default=set())
+    ap.add_argument("--merge", action="store_true")
+    ap.add_argument("files", nargs="+")
+    a = ap.parse_args()
+    if a.merge:
+        print(f"\n{' + '.join(a.files)}\n")
+        table(*merged(a.files), a.motion, a.scored_on, a.drop)
+        return
+    for path in a.files:
+        print(f"\n{path}\n")
+        table(*load(path), a.motion, a.scored_on, a.drop)
+
+
+if __name__ == "__main__":
+    main()

@@ -4,7 +4,8 @@ tools/bench/loss-tradeoff.sh): per loss setting and bound, the held-out rows of 
 the bare deadband, the guarded deadband (heartbeat and loss-aware redundancy) and the resynchronised
 deadband (heartbeat and a mirror rebuilt from the receive reports), with the pooled
 p99.9 over 100 ms windows and its 95 % bootstrap interval.
-Usage: tools/bench/loss_table.py [BOUND ...]   (default 0.0625 0.125)"""
+Usage: tools/bench/loss_table.py [--prefix PREFIX] [BOUND ...]   (default 0.0625 0.125; --prefix kalman-
+reads docs/data/loss-kalman-*.json, the runs over the Kalman twin)"""
 import json
 import os
 import sys
@@ -19,12 +20,16 @@ SETTINGS = [
 ]
 POLICIES = [("exhaustive-search", "exhaustive search"), ("deadband", "deadband"), ("deadband-guarded", "deadband, guarded"), ("deadband-resynced", "deadband, resynced")]
 NAMES = {0.0625: "1/16", 0.125: "1/8", 0.4375: "7/16"}
-bounds = [float(b) for b in sys.argv[1:]] or [0.0625, 0.125]
+args = sys.argv[1:]
+prefix = ""
+if args[:1] == ["--prefix"]:
+    prefix, args = args[1], args[2:]
+bounds = [float(b) for b in args] or [0.0625, 0.125]
 
 print("| loss | bound | policy | load | kB/s | error / bound, mean (max) | met | p99.9 deg² [95 %] |")
 print("|---|---|---|---:|---:|---:|---:|---:|")
 for name, label in SETTINGS:
-    path = os.path.join(ROOT, "docs", "data", f"loss-{name}.json")
+    path = os.path.join(ROOT, "docs", "data", f"loss-{prefix}{name}.json")
     if not os.path.exists(path):
         continue
     doc = json.load(open(path))
