@@ -47,11 +47,13 @@ def same_rows(a, b):
     return len(a) == len(b) and all(all(x.get(f) == y.get(f) for f in fields) for x, y in zip(a, b))
 
 
-def merged(paths):
+def merged(paths, drop=()):
     groups, tails, origin = {}, {}, {}
     for path in paths:
         g, t = load(path)
         for k, rows in g.items():
+            if k[0] in drop:
+                continue
             if k not in groups:
                 groups[k], tails[k], origin[k] = rows, t[k], path
             elif not same_rows(groups[k], rows):
@@ -95,7 +97,7 @@ def main():
     a = ap.parse_args()
     if a.merge:
         print(f"\n{' + '.join(a.files)}\n")
-        table(*merged(a.files), a.motion, a.scored_on, a.drop)
+        table(*merged(a.files, a.drop), a.motion, a.scored_on, a.drop)
         return
     for path in a.files:
         print(f"\n{path}\n")
