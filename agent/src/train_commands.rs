@@ -54,7 +54,9 @@ pub struct EvalArgs {
     /// KC-TD3 training episodes per constraint (0 skips KC-TD3; the paper: 800).
     #[arg(long, default_value_t = 0)]
     pub episodes: usize,
-    /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm, full-state.
+    /// Also train these (repeatable): ddpg-lag, no-double-q, no-action-norm, full-state, the
+    /// isolating variants mean-cost-target, no-cost-smoothing, rollout-lambda, forget-warmup, and
+    /// best-feasible (the paper's training, the best actor on the training session kept).
     #[arg(long = "also")]
     pub also: Vec<agent::rl::kctd3::Variant>,
     /// Train only the learners of --also, not KC-TD3 itself (to split learners over processes).
@@ -446,6 +448,7 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
                 Variant::NoCostSmoothing => "kc-td3 without cost target smoothing",
                 Variant::RolloutLambda => "kc-td3 with lambda from rollouts",
                 Variant::ForgetWarmup => "kc-td3 forgetting the warm-up",
+                Variant::BestFeasible => "kc-td3 keeping its best feasible actor",
             },
         ));
     }

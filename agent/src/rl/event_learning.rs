@@ -50,7 +50,10 @@ pub fn train_event<P: Predictor + Clone>(
         EVENT_STATE_DIM,
         bound_deg2,
         || EventEnv::new(traj.clone(), env_cfg, predictor, space, bound_deg2),
-        |agent| Ok(run_event_policy(traj, env_cfg, predictor, task, &[], act(agent)).0.avg_error_deg2),
+        |agent| {
+            let (o, _) = run_event_policy(traj, env_cfg, predictor, task, &[], act(agent));
+            Ok((o.load, o.avg_error_deg2))
+        },
         progress,
     )
 }

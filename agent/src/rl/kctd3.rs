@@ -50,7 +50,15 @@ pub enum Variant {
     /// KC-TD3 whose replay buffer forgets the random warm-up once the policy's own transitions
     /// are as many.
     ForgetWarmup,
+    /// The paper's KC-TD3, trained the same (the same updates, seed for seed), but the actor it
+    /// reports is not the last one: every [`SELECT_EVERY`] episodes after the warm-up (and at the
+    /// end) the deterministic actor is run over the training session, and the one kept is the
+    /// least load among those that met the bound there, or the least error if none did.
+    BestFeasible,
 }
+
+/// Episodes between the rollouts of [`Variant::BestFeasible`].
+pub const SELECT_EVERY: usize = 10;
 
 /// Points per segment in the full state (each segment resampled to this many slots).
 pub const FULL_STATE_POINTS: usize = 10;
@@ -70,9 +78,10 @@ impl std::str::FromStr for Variant {
             "no-cost-smoothing" => Ok(Self::NoCostSmoothing),
             "rollout-lambda" => Ok(Self::RolloutLambda),
             "forget-warmup" => Ok(Self::ForgetWarmup),
+            "best-feasible" => Ok(Self::BestFeasible),
             other => Err(format!(
                 "unknown variant `{other}` (kc-td3, no-double-q, no-action-norm, full-state, ddpg-lag, \
-                 mean-cost-target, no-cost-smoothing, rollout-lambda, forget-warmup)"
+                 mean-cost-target, no-cost-smoothing, rollout-lambda, forget-warmup, best-feasible)"
             )),
         }
     }
@@ -499,26 +508,31 @@ pub fn train<P: Predictor + Clone>(
             bound_deg2,
             variant,
         },
-        |agent| Ok(run_policy(agent, traj, env_cfg, predictor.clone(), space, bound_deg2)?.avg_error_deg2),
+        |agent| {
+            let run = run_policy(agent, traj, env_cfg, predictor.clone(), space, bound_deg2)?;
+            Ok((run.load, run.avg_error_deg2))
+        },
         progress,
     )
 }
 
 /// Trains KC-TD3 (or a variant) in the episodes `episode` makes, for a state of `state_dim`
 /// numbers, under `bound_deg2`. `rollout` runs the deterministic policy over the session and
-/// gives its average cost, deg^2 (read only by [`Variant::RolloutLambda`]).
+/// gives its load and average cost, deg^2 (read only by [`Variant::RolloutLambda`] and
+/// [`Variant::BestFeasible`]).
 pub fn train_on<E: LearningEnv>(
     cfg: KcTd3Config,
     state_dim: usize,
     bound_deg2: f64,
     mut episode: impl FnMut() -> E,
-    mut rollout: impl FnMut(&KcTd3) -> Result<f64>,
+    mut rollout: impl FnMut(&KcTd3) -> Result<(f64, f64)>,
     mut progress: impl FnMut(&EpisodeLog, &KcTd3),
 ) -> Result<(KcTd3, Vec<EpisodeLog>)> {
     single_threaded_kernels();
     let mut agent = KcTd3::with_state_dim(cfg, state_dim)?;
     let mut log = Vec::with_capacity(agent.cfg.episodes);
     let mut steps = 0usize;
+    let mut kept = Kept::default();
     for episode_index in 0..agent.cfg.episodes {
         let mut env = episode();
         let mut state = vec![0f32; agent.dim];
@@ -551,7 +565,15 @@ pub fn train_on<E: LearningEnv>(
             }
         }
         if agent.cfg.variant == Variant::RolloutLambda && steps >= agent.cfg.warmup_steps {
-            agent.rollout_cost = Some(rollout(&agent)? / bound_deg2);
+            agent.rollout_cost = Some(rollout(&agent)?.1 / bound_deg2);
+        }
+        let last = episode_index + 1 == agent.cfg.episodes;
+        if agent.cfg.variant == Variant::BestFeasible
+            && steps >= agent.cfg.warmup_steps
+            && ((episode_index + 1) % SELECT_EVERY == 0 || last)
+        {
+            let (load, cost) = rollout(&agent)?;
+            kept.offer(load, cost / bound_deg2, &agent.actor)?;
         }
         if !agent.cfg.td3_tricks() && steps >= agent.cfg.warmup_steps {
             // plain primal-dual: the episode's average normalised cost against the bound of 1
@@ -565,10 +587,47 @@ pub fn train_on<E: LearningEnv>(
             lambda: agent.lambda,
             segments,
         };
+        if last {
+            if let Some(actor) = kept.actor.take() {
+                agent.actor = actor;
+            }
+        }
         progress(&entry, &agent);
         log.push(entry);
     }
     Ok((agent, log))
+}
+
+/// The actor [`Variant::BestFeasible`] keeps: its load and cost (bound 1) over the training
+/// session as measured when it was offered.
+#[derive(Default)]
+struct Kept {
+    actor: Option<Mlp>,
+    load: f64,
+    cost: f64,
+}
+
+impl Kept {
+    /// Keeps `actor` (a copy) if it is better: feasible (cost <= 1) before infeasible, then the
+    /// least load among the feasible and the least cost among the infeasible. A NaN is never kept.
+    fn offer(&mut self, load: f64, cost: f64, actor: &Mlp) -> Result<()> {
+        if !(load.is_finite() && cost.is_finite()) {
+            return Ok(());
+        }
+        let better = match self.actor {
+            None => true,
+            Some(_) => match (cost <= 1.0, self.cost <= 1.0) {
+                (true, false) => true,
+                (false, true) => false,
+                (true, true) => load < self.load,
+                (false, false) => cost < self.cost,
+            },
+        };
+        if better {
+            *self = Self { actor: Some(actor.duplicate()?), load, cost };
+        }
+        Ok(())
+    }
 }
 
 /// Runs the deterministic policy over `traj`.
@@ -675,6 +734,56 @@ mod training_tests {
         let (_, log, lambda) = run(Variant::RolloutLambda, 1e-6);
         assert!(lambda > 0.0);
         assert!(log.windows(2).all(|w| w[1].lambda >= w[0].lambda), "{log:?}");
+    }
+
+    #[test]
+    fn keeping_the_best_feasible_actor_trains_as_the_paper_and_reports_a_better_actor() {
+        let (traj, env, space) = setup();
+        let lin = LinearExtrapolation::default();
+        let cfg = |variant| KcTd3Config { seed: 3, variant, episodes: 2 * SELECT_EVERY + 3, ..short() };
+        // a bound near what these short runs reach, so that feasibility is in question (here, on
+        // this machine, the last actor misses it at 1.11 of it and an earlier one meets it at
+        // 0.99, for more load)
+        let bound = 0.13;
+        let (paper, paper_log) =
+            train(&traj, &env, &lin, space, bound, cfg(Variant::KcTd3), |_, _| {}).expect("trains");
+        let (kept, kept_log) =
+            train(&traj, &env, &lin, space, bound, cfg(Variant::BestFeasible), |_, _| {}).expect("trains");
+        assert_eq!(paper_log, kept_log, "the same training, update for update");
+        let score = |a: &KcTd3| {
+            let r = run_policy(a, &traj, &env, lin, space, bound).expect("runs");
+            (r.load, r.avg_error_deg2 / bound)
+        };
+        let (last, best) = (score(&paper), score(&kept));
+        // the last actor is one of those offered, so the kept one is at least as good by the order
+        match (best.1 <= 1.0, last.1 <= 1.0) {
+            (true, true) => assert!(best.0 <= last.0, "kept {best:?}, last {last:?}"),
+            (false, true) => panic!("the last actor met the bound and the kept one does not: {best:?}, {last:?}"),
+            (true, false) => {}
+            (false, false) => assert!(best.1 <= last.1, "kept {best:?}, last {last:?}"),
+        }
+        let again = train(&traj, &env, &lin, space, bound, cfg(Variant::BestFeasible), |_, _| {}).expect("trains");
+        assert_eq!(again.0.actor_layers().expect("w"), kept.actor_layers().expect("w"), "deterministic");
+    }
+
+    #[test]
+    fn the_kept_actor_is_the_least_load_that_met_the_bound_else_the_least_error() {
+        let net = |seed| Mlp::new(&[1, 2, 2], &mut init_rng(seed), &Device::Cpu).expect("net");
+        let weights = |m: &Mlp| {
+            m.vars().iter().map(|v| v.as_tensor().flatten_all()?.to_vec1::<f32>()).collect::<Result<Vec<_>>>()
+        };
+        let mut k = Kept::default();
+        for (seed, load, cost) in [(1, 0.05, 1.2), (2, 0.04, 0.9), (3, 0.03, 1.01), (4, 0.06, 0.8), (5, f64::NAN, 0.1)]
+        {
+            k.offer(load, cost, &net(seed)).expect("offer");
+        }
+        assert_eq!((k.load, k.cost), (0.04, 0.9));
+        assert_eq!(weights(k.actor.as_ref().expect("kept")).expect("w"), weights(&net(2)).expect("w"), "a copy of it");
+        let mut none_met = Kept::default();
+        for (seed, load, cost) in [(1, 0.02, 1.3), (2, 0.05, 1.1), (3, 0.01, 1.4)] {
+            none_met.offer(load, cost, &net(seed)).expect("offer");
+        }
+        assert_eq!((none_met.load, none_met.cost), (0.05, 1.1));
     }
 
     #[test]
