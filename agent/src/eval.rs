@@ -363,7 +363,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         }
         if cfg.episodes > 0 && cfg.event_triggered {
             if let Some(o) = with_predictor(cfg, &mut |p| p.event(t, cfg, base.avg_error_deg2, ratio)) {
-                push(EVENT_TRIGGERED, ratio, bound, &o);
+                push(&event_triggered_name(cfg.event_variant), ratio, bound, &o);
             }
         }
         match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
@@ -459,7 +459,7 @@ pub fn score_held_out(
                 };
                 push(r, &o);
             }
-        } else if r.policy == EVENT_TRIGGERED {
+        } else if r.policy == event_triggered_name(trained_cfg.event_variant) {
             let Some(dir) = &trained_cfg.out_dir else { continue };
             let stem = crate::rl::event_learning::event_stem(
                 &r.session,
@@ -492,8 +492,21 @@ pub fn score_held_out(
     rows
 }
 
-/// The row name of the learned event-triggered sender.
+/// The row name of the learned event-triggered sender (trained with the paper's KC-TD3).
 pub const EVENT_TRIGGERED: &str = "event-triggered";
+
+/// The row name of the learned event-triggered sender trained with `variant`: [`EVENT_TRIGGERED`]
+/// for the paper's KC-TD3, else with the variant's name after it ("event-triggered,
+/// best-feasible"), so that two variants' rows never share a name.
+pub fn event_triggered_name(variant: Variant) -> String {
+    match variant {
+        Variant::KcTd3 => EVENT_TRIGGERED.to_string(),
+        v => format!(
+            "{EVENT_TRIGGERED}, {}",
+            serde_json::to_value(v).ok().and_then(|j| j.as_str().map(String::from)).unwrap_or_default()
+        ),
+    }
+}
 
 /// The row name of the deadband sender with a heartbeat and loss-aware redundancy.
 pub const GUARDED: &str = "deadband-guarded";
@@ -504,3 +517,15 @@ pub const RESYNCED: &str = "deadband-resynced";
 
 /// Thresholds of the deadband sender's trade-off curve, deg.
 pub const DEADBAND_CURVE_DEG: [f64; 12] = [0.03, 0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.5, 2.0];
+
+#[cfg(test)]
+mod naming_tests {
+    use super::*;
+
+    #[test]
+    fn each_event_variant_has_its_own_row_name() {
+        assert_eq!(event_triggered_name(Variant::KcTd3), EVENT_TRIGGERED, "the paper's keeps the name rows had");
+        assert_eq!(event_triggered_name(Variant::BestFeasible), "event-triggered, best-feasible");
+        assert_eq!(event_triggered_name(Variant::RolloutLambda), "event-triggered, rollout-lambda");
+    }
+}
