@@ -38,8 +38,8 @@ done
     --json docs/data/table2-held-out-event-triggered-kalman.json > out/eval12/event-kalman.txt
 # the same sender keeping its best feasible actor (the same training seed for seed, the actor
 # reported the least load that met the bound on its training session of those rolled out every
-# 10 episodes): 10 seeds at 1/8 over the Kalman twin, held out as above
+# 10 episodes): 10 seeds at the three bounds over the Kalman twin, held out as above
 ./target/release/agent eval --duration-s 10 --episodes 800 --w-step 5 --predictor kalman --no-kc-td3 --event-triggered \
-    --event-variant best-feasible --constraint-ratio 0.125 --held-out-seeds 10 --held-out-speed 1,2 --jobs "$jobs" \
+    --event-variant best-feasible --held-out-seeds 10 --held-out-speed 1,2 --jobs "$jobs" \
     "${rec[@]}" --seeds 10 --out-dir out/eval12/event-kalman-best-feasible \
-    --json docs/data/event-triggered-kalman-best-feasible-1_8.json > out/eval12/event-kalman-best-feasible.txt
+    --json docs/data/table2-held-out-event-triggered-kalman-best-feasible.json > out/eval12/event-kalman-best-feasible.txt
