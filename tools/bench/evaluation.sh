@@ -39,3 +39,12 @@ tools/bench/event-triggered.sh
 # the pooled CCDF with its bands, from the committed JSON of the three runs above
 ./target/release/figures --held-out docs/data/table2-held-out-event-triggered.json \
     --held-out docs/data/table2-held-out-kctd3.json --held-out docs/data/table2-held-out-ddpg-lag.json --out docs/figures
+# Table II re-run in full over the default (Kalman) twin (docs/results.md, "Table II, re-run in
+# full"): its runs are the last commands of held-out.sh and event-triggered.sh; its table, and the
+# pooled CCDF from the same files
+python3 tools/bench/held_out_table.py --merge --scored-on training,star --drop deadband-resynced \
+    docs/data/table2-held-out-learners-kalman.json docs/data/table2-held-out-ddpg-lag-kalman.json \
+    docs/data/table2-held-out-event-triggered-kalman.json docs/data/table2-held-out-event-triggered-kalman-best-feasible.json
+./target/release/figures --held-out docs/data/table2-held-out-learners-kalman.json \
+    --held-out docs/data/table2-held-out-ddpg-lag-kalman.json --held-out docs/data/table2-held-out-event-triggered-kalman.json \
+    --held-out docs/data/table2-held-out-event-triggered-kalman-best-feasible.json --out docs/figures/default-twin

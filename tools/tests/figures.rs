@@ -119,6 +119,7 @@ fn every_figure_is_written_as_svg_and_png() {
     assert!(ccdf.contains("bound 1/16 x Baseline") && ccdf.contains("bound 1/8 x Baseline"), "panels");
     assert!(ccdf.contains("deadband (1500 windows)") && ccdf.contains("learned event-triggered (1500 windows)"));
     assert!(ccdf.contains("KC-TD3 forgetting the warm-up (1500 windows)"), "the winning variant drawn");
+    assert!(ccdf.contains("learned event-triggered, best feasible (1500 windows)"));
     assert_eq!(ccdf.matches(" x Baseline").count(), 2, "no panel for the Baseline's own row");
     assert!(!ccdf.contains("(150 windows)"), "only held-out rows");
     assert!(!names.iter().any(|n| n.starts_with("ccdf-held-out-2x")), "no 2x rows, no 2x figure");

@@ -9,8 +9,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 /// A drawing error of backend `DB`.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
-/// Series colours (colour-blind safe, Okabe-Ito).
-pub const COLOURS: [RGBColor; 7] = [
+/// Series colours (colour-blind safe: Okabe-Ito, then a grey).
+pub const COLOURS: [RGBColor; 8] = [
     RGBColor(0, 114, 178),
     RGBColor(230, 159, 0),
     RGBColor(0, 158, 115),
@@ -18,6 +18,7 @@ pub const COLOURS: [RGBColor; 7] = [
     RGBColor(86, 180, 233),
     RGBColor(213, 94, 0),
     RGBColor(0, 0, 0),
+    RGBColor(140, 140, 140),
 ];
 
 pub(super) const FONT: &str = "sans-serif";

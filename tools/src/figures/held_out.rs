@@ -70,7 +70,7 @@ pub fn pooled_ccdfs(paths: &[PathBuf]) -> anyhow::Result<Vec<Pooled>> {
 
 /// The order, name, line and colour (of [`COLOURS`]) of each policy in the figure: tuned static
 /// senders dashed, learners solid.
-const POLICIES: [(&str, &str, bool, usize); 7] = [
+const POLICIES: [(&str, &str, bool, usize); 8] = [
     ("exhaustive-search", "exhaustive search", true, 0),
     ("deadband", "deadband", true, 1),
     ("deadband-guarded", "guarded deadband", true, 2),
@@ -78,6 +78,7 @@ const POLICIES: [(&str, &str, bool, usize); 7] = [
     ("kc-td3 forgetting the warm-up", "KC-TD3 forgetting the warm-up", false, 5),
     ("ddpg-lag", "DDPG-Lag", false, 4),
     ("event-triggered", "learned event-triggered", false, 6),
+    ("event-triggered, best-feasible", "learned event-triggered, best feasible", false, 7),
 ];
 
 /// The smallest probability drawn: below it a log axis says nothing the table does not.
