@@ -132,7 +132,12 @@ fn write_held_out(path: &Path) {
         |g: usize, scale: f64| -> Vec<f64> { (0..150).map(|i| scale * (1 + i * 10 + g) as f64 / 1500.0).collect() };
     let mut tails = Vec::new();
     for ratio in [0.0625, 0.125] {
-        for (policy, scale) in [("deadband", 0.1), ("event-triggered", 0.2), ("kc-td3 forgetting the warm-up", 0.15)] {
+        for (policy, scale) in [
+            ("deadband", 0.1),
+            ("event-triggered", 0.2),
+            ("kc-td3 forgetting the warm-up", 0.15),
+            ("event-triggered, best-feasible", 0.12),
+        ] {
             let groups: Vec<Vec<f64>> = (0..10).map(|g| session(g, scale * ratio)).collect();
             tails.push(serde_json::json!({ "policy": policy, "constraint_ratio": ratio, "split": "held-out",
                 "motion": "star", "ccdf_deg2": agent::stats::pooled_ccdf(&groups, 1) }));
