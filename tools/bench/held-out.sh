@@ -5,8 +5,10 @@
 # none of them saw (seeds 1001-1010) at the training speed and at twice it, with the Kalman twin
 # and with the MLP twin; then with the MLP twin on joint 1 only; then the learners (KC-TD3 on
 # 10 seeds at three bounds, its variants and DDPG-Lag at 1/8, the variants at 1/16, DDPG-Lag at
-# 1/16 and 7/16, the winning variant on 10 seeds at 1/8, KC-TD3 and DDPG-Lag under loss). About 6
-# hours on one core.
+# 1/16 and 7/16, the winning variant on 10 seeds at 1/8, KC-TD3 and DDPG-Lag under loss; all of
+# these over the MLP twin), about 6 hours on one core; last, the learners again over the Kalman
+# twin (KC-TD3 and the variant forgetting the warm-up: 83 minutes two at a time beside other runs;
+# DDPG-Lag: about 35 more).
 # Usage: tools/bench/held-out.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
