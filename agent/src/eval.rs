@@ -501,10 +501,7 @@ pub const EVENT_TRIGGERED: &str = "event-triggered";
 pub fn event_triggered_name(variant: Variant) -> String {
     match variant {
         Variant::KcTd3 => EVENT_TRIGGERED.to_string(),
-        v => format!(
-            "{EVENT_TRIGGERED}, {}",
-            serde_json::to_value(v).ok().and_then(|j| j.as_str().map(String::from)).unwrap_or_default()
-        ),
+        v => format!("{EVENT_TRIGGERED}, {}", v.name()),
     }
 }
 

@@ -98,8 +98,7 @@ pub fn slug(session: &str) -> String {
 
 /// A file-name stem for a run: the session's [`slug`], the learner, the bound ratio and the seed.
 pub fn stem(session: &str, variant: Variant, ratio: f64, seed: u64) -> String {
-    let v = serde_json::to_value(variant).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default();
-    format!("{}_{v}_c{ratio}_s{seed}", slug(session))
+    format!("{}_{}_c{ratio}_s{seed}", slug(session), variant.name())
 }
 
 /// What the run is: the session and the learner's settings.
@@ -178,7 +177,7 @@ pub fn train_recorded<P: Predictor + Clone>(
     let run = run_policy(&learner, traj, env, predictor.clone(), spec.space, bound)?;
     let record = RunRecord {
         session: spec.session.to_string(),
-        variant: serde_json::to_value(cfg.variant)?.as_str().unwrap_or_default().to_string(),
+        variant: cfg.variant.name(),
         seed: cfg.seed,
         constraint_ratio: spec.constraint_ratio,
         baseline_error_deg2: spec.baseline_error_deg2,

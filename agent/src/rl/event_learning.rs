@@ -108,10 +108,7 @@ impl EventRunFiles {
 pub fn event_stem(session: &str, ratio: f64, seed: u64, variant: Variant) -> String {
     let v = match variant {
         Variant::KcTd3 => String::new(),
-        v => format!(
-            "-{}",
-            serde_json::to_value(v).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default()
-        ),
+        v => format!("-{}", v.name()),
     };
     format!("{}_event-triggered{v}_c{ratio}_s{seed}", crate::runs::slug(session))
 }

@@ -57,6 +57,13 @@ pub enum Variant {
     BestFeasible,
 }
 
+impl Variant {
+    /// Its name as written in files and on the command line ("forget-warmup"): its serde name.
+    pub fn name(self) -> String {
+        serde_json::to_value(self).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default()
+    }
+}
+
 /// Episodes between the rollouts of [`Variant::BestFeasible`].
 pub const SELECT_EVERY: usize = 10;
 
