@@ -145,6 +145,55 @@ pub struct ControlSection {
     pub auto_recover: Option<u32>,
 }
 
+/// `[envelope]`: where targets may take the end effector and how fast (docs/teleop.md).
+#[derive(Debug, Clone, Default, serde::Deserialize)]
+#[serde(default, deny_unknown_fields, rename_all = "kebab-case")]
+pub struct EnvelopeSection {
+    /// Lower corner of the workspace box, base frame, m: `[x, y, z]`.
+    pub min_m: Option<[f64; 3]>,
+    /// Upper corner.
+    pub max_m: Option<[f64; 3]>,
+    /// The floor plane's height, m.
+    pub floor_z_m: Option<f64>,
+    /// Radius of the keep-out cylinder around the base, m (0: none).
+    pub keepout_radius_m: Option<f64>,
+    /// Its height, m.
+    pub keepout_height_m: Option<f64>,
+    /// Largest translation between consecutive targets, m.
+    pub max_jump_m: Option<f64>,
+    /// Largest rotation between consecutive targets, rad.
+    pub max_jump_rad: Option<f64>,
+    /// Teleop speed cap, m/s.
+    pub max_speed_m_s: Option<f64>,
+    /// Teleop rotation speed cap, rad/s.
+    pub max_rotation_rad_s: Option<f64>,
+}
+
+impl EnvelopeSection {
+    /// The envelope, defaults where unset, validated.
+    pub fn envelope(&self) -> Result<crate::envelope::Envelope, ConfigError> {
+        let d = crate::envelope::Envelope::default();
+        let e = crate::envelope::Envelope {
+            workspace: crate::envelope::Workspace {
+                min_m: self.min_m.unwrap_or(d.workspace.min_m),
+                max_m: self.max_m.unwrap_or(d.workspace.max_m),
+                floor_z_m: self.floor_z_m.unwrap_or(d.workspace.floor_z_m),
+                keepout_radius_m: self.keepout_radius_m.unwrap_or(d.workspace.keepout_radius_m),
+                keepout_height_m: self.keepout_height_m.unwrap_or(d.workspace.keepout_height_m),
+            },
+            max_jump_m: self.max_jump_m.unwrap_or(d.max_jump_m),
+            max_jump_rad: self.max_jump_rad.unwrap_or(d.max_jump_rad),
+            max_speed_m_s: self.max_speed_m_s.unwrap_or(d.max_speed_m_s),
+            max_rotation_rad_s: self.max_rotation_rad_s.unwrap_or(d.max_rotation_rad_s),
+        };
+        if e.max_speed_m_s > sim_backend::limits::P_DOT_MAX_M_S {
+            return Err(invalid("envelope.max-speed-m-s", "the teleop cap must be below the Panda's 1.7 m/s"));
+        }
+        e.validate().map_err(|m| invalid("envelope", m.to_string()))?;
+        Ok(e)
+    }
+}
+
 /// `[ipc]`.
 #[derive(Debug, Clone, Default, serde::Deserialize)]
 #[serde(default, deny_unknown_fields, rename_all = "kebab-case")]
@@ -219,6 +268,8 @@ pub struct FileConfig {
     pub control: ControlSection,
     /// `[ipc]`.
     pub ipc: IpcSection,
+    /// `[envelope]`.
+    pub envelope: EnvelopeSection,
     /// `[robot]`.
     pub robot: crate::robot_config::RobotSection,
     /// `[[faults]]`.
@@ -231,6 +282,8 @@ pub struct FileConfig {
     pub twin: crate::session_config::TwinSection,
     /// `[proxy]`.
     pub proxy: crate::session_config::ProxySection,
+    /// `[operator]`.
+    pub operator: crate::session_config::OperatorSection,
 }
 
 impl FileConfig {
@@ -331,6 +384,8 @@ pub struct Settings {
     pub json: Option<PathBuf>,
     /// The backend.
     pub backend: crate::robot_config::BackendSettings,
+    /// The envelope every target passes.
+    pub envelope: crate::envelope::Envelope,
 }
 
 impl Settings {
@@ -445,6 +500,7 @@ impl Settings {
             record: c.session.record.clone(),
             json: c.session.json.clone(),
             backend,
+            envelope: c.envelope.envelope()?,
         })
     }
 
@@ -491,6 +547,9 @@ mod tests {
             ("[session]\nduration = \"-3s\"\n", "session.duration"),
             ("[session]\nsource = \"replay\"\n", "session.trajectory"),
             ("[ipc]\nservice-prefix = \"a b\"\n", "ipc.service-prefix"),
+            ("[envelope]\nmax-speed-m-s = 2.0\n", "envelope.max-speed-m-s"),
+            ("[envelope]\nfloor-z-m = 5.0\n", "envelope"),
+            ("[envelope]\nmax-jump-m = -1\n", "envelope"),
             ("[[faults]]\nkind = \"reflex\"\nat-ms = 5\nreflex = \"sneeze\"\n", "faults.reflex"),
         ] {
             match parse(text) {

@@ -28,6 +28,15 @@ pub mod status {
     pub const CARTESIAN: u32 = 1 << 7;
     /// The tick's wake-up came after a gap (lost or stalled states): `period` > 1 ms.
     pub const GAP: u32 = 1 << 8;
+    /// The target in use was outside the workspace and was moved into it
+    /// ([`crate::envelope`]).
+    pub const ENVELOPE_CLAMPED: u32 = 1 << 9;
+    /// A target arrived in this tick already older than the watchdog age (its sender's time
+    /// against rt-core's clock), or refused by the envelope (a jump, a joint target outside the
+    /// workspace): not taken.
+    pub const TARGET_STALE_OR_REFUSED: u32 = 1 << 10;
+    /// The operator asked the arm to hold (its enable switch released): the motion stops.
+    pub const OPERATOR_HOLD: u32 = 1 << 11;
 }
 
 /// One reading of the arm, published every tick (1 kHz).
@@ -94,6 +103,9 @@ pub enum TargetMode {
     Joint = 0,
     /// End-effector pose in `o_t_ee`.
     Cartesian = 1,
+    /// Stop where the motion is, as fast as the limits allow (the operator released the enable
+    /// switch): neither `q_rad` nor `o_t_ee` is read.
+    Hold = 2,
 }
 
 impl TryFrom<u32> for TargetMode {
@@ -102,19 +114,25 @@ impl TryFrom<u32> for TargetMode {
         match v {
             0 => Ok(TargetMode::Joint),
             1 => Ok(TargetMode::Cartesian),
+            2 => Ok(TargetMode::Hold),
             other => Err(other),
         }
     }
 }
 
-/// Where an operator wants the arm; the tick takes the newest one and rate-limits it.
+/// Where an operator wants the arm; the tick takes the newest one, passes it through the
+/// envelope and rate-limits it.
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
 #[repr(C)]
-#[type_name("twinsync::TeleopTarget/v1")]
+#[type_name("twinsync::TeleopTarget/v2")]
 pub struct TeleopTarget {
     /// Sender's counter.
     pub seq: u64,
-    /// Sender's timestamp, ns (informational: the watchdog measures age from arrival).
+    /// When the operator's pose was made, ns, on rt-core's clock: `CLOCK_MONOTONIC` for a target
+    /// over IPC (the teleop input turns the operator's own clock into it with the offset its
+    /// handshake measured), robot time since the start for an in-process source. The watchdog
+    /// judges the target's age from it: a target already older than `max-target-age-ms` when it
+    /// arrives is refused as stale, and the arm holds once the newest is.
     pub stamp_ns: u64,
     /// [`TargetMode`] as integer.
     pub mode: u32,
@@ -135,6 +153,11 @@ impl TeleopTarget {
     /// A Cartesian target.
     pub fn cartesian(seq: u64, stamp_ns: u64, o_t_ee: [f64; 16]) -> Self {
         Self { seq, stamp_ns, mode: TargetMode::Cartesian as u32, reserved: 0, q_rad: [0.0; JOINTS], o_t_ee }
+    }
+
+    /// Hold: stop the motion where it is.
+    pub fn hold(seq: u64, stamp_ns: u64) -> Self {
+        Self { seq, stamp_ns, mode: TargetMode::Hold as u32, reserved: 0, q_rad: [0.0; JOINTS], o_t_ee: [0.0; 16] }
     }
 }
 
@@ -158,7 +181,7 @@ pub struct Percentiles {
 /// Health of the real-time loop, published about once a second by a non-RT thread.
 #[derive(Debug, Clone, Copy, PartialEq, Default, ZeroCopySend, serde::Serialize)]
 #[repr(C)]
-#[type_name("twinsync::RtStats/v1")]
+#[type_name("twinsync::RtStats/v2")]
 pub struct RtStats {
     /// Publication counter.
     pub seq: u64,
@@ -192,6 +215,14 @@ pub struct RtStats {
     pub targets_rejected: u64,
     /// Targets clamped into the joint limits.
     pub targets_clamped: u64,
+    /// Targets refused because they were already older than the watchdog age on arrival.
+    pub targets_stale: u64,
+    /// Targets moved into the workspace.
+    pub targets_outside_workspace: u64,
+    /// Targets the envelope refused (a jump, a joint target outside the workspace).
+    pub targets_refused_by_envelope: u64,
+    /// Holds the operator asked for (enable released).
+    pub operator_holds: u64,
     /// States that were not finite.
     pub invalid_states: u64,
     /// Timing samples the stats thread missed (its queue was full).

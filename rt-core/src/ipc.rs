@@ -325,6 +325,10 @@ impl IpcTargets {
 }
 
 impl TargetInput for IpcTargets {
+    fn stamp_clock(&self) -> crate::ports::StampClock {
+        crate::ports::StampClock::Monotonic
+    }
+
     fn poll(&mut self, _elapsed_ns: u64) -> Option<TeleopTarget> {
         let mut newest = None;
         loop {

@@ -4,7 +4,8 @@
 //! - [`backend`]: the contract (the backend owns the 1 kHz loop and calls the [`backend::Tick`]);
 //! - [`sim`]: the simulated Panda behind that contract; `franka` (feature `franka`): the real arm
 //!   through libfranka-rs;
-//! - [`tick`]: the control tick; [`limiter`]: rate limiting to the Panda limits;
+//! - [`tick`]: the control tick; [`envelope`]: the workspace, jump and speed limits every target
+//!   passes; [`limiter`]: rate limiting to the Panda limits;
 //! - [`link`]: the agent's plans and the link's feedback and health, beside the frames;
 //! - [`ipc`]: iceoryx2 services and ports; [`stats`]: loop statistics off the RT thread;
 //! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run;
@@ -31,6 +32,7 @@
 pub mod backend;
 pub mod cli;
 pub mod config;
+pub mod envelope;
 pub mod frame_log;
 pub mod frames;
 #[cfg(feature = "franka")]

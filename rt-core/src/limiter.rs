@@ -230,6 +230,13 @@ impl JointRateLimiter {
     }
 }
 
+/// `q` held inside the joint position limits (less [`JOINT_MARGIN_RAD`]), as the tracker holds a
+/// target.
+pub fn clamp_joint_target(q: &[f64; JOINTS]) -> [f64; JOINTS] {
+    let l = panda_joint_limits(1.0);
+    core::array::from_fn(|j| q[j].clamp(l[j].min, l[j].max))
+}
+
 /// Whether `q` is inside the joint position limits, for a target (clamping happens in the tracker).
 pub fn joint_target_clamped(q: &[f64; JOINTS]) -> bool {
     let l = panda_joint_limits(1.0);
@@ -245,28 +252,55 @@ pub struct CartesianRateLimiter {
 }
 
 impl CartesianRateLimiter {
-    /// At rest at `pose`, using `scale` of the Panda's Cartesian limits.
+    /// At rest at `pose`, using `scale` of the Panda's Cartesian limits, with translation
+    /// bounds of +-2 m and no speed cap below the limits.
     pub fn new(pose: &sim_backend::kinematics::Pose, scale: f64) -> Self {
+        Self::with_bounds(pose, scale, ([-2.0; 3], [2.0; 3]), f64::INFINITY, f64::INFINITY)
+    }
+
+    /// At rest at `pose` inside `envelope`: the translation never leaves the workspace's box
+    /// (each axis brakes before its wall, as before a joint limit), and its speed is capped at
+    /// the envelope's teleop caps where they are below `scale` of the Panda's limits.
+    pub fn in_envelope(pose: &sim_backend::kinematics::Pose, scale: f64, envelope: &crate::envelope::Envelope) -> Self {
+        let w = &envelope.workspace;
+        let lo = [w.min_m[0], w.min_m[1], w.min_m[2].max(w.floor_z_m)];
+        Self::with_bounds(pose, scale, (lo, w.max_m), envelope.max_speed_m_s, envelope.max_rotation_rad_s)
+    }
+
+    fn with_bounds(
+        pose: &sim_backend::kinematics::Pose,
+        scale: f64,
+        (lo, hi): ([f64; 3], [f64; 3]),
+        speed_cap_m_s: f64,
+        rotation_cap_rad_s: f64,
+    ) -> Self {
         let k = scale / 3f64.sqrt();
-        let lin = AxisLimits {
-            min: -2.0,
-            max: 2.0,
-            v: (P_DOT_MAX_M_S - LIMIT_EPS) * k,
+        let lin = |i: usize| AxisLimits {
+            min: lo[i],
+            max: hi[i],
+            v: ((P_DOT_MAX_M_S - LIMIT_EPS) * k).min(speed_cap_m_s / 3f64.sqrt()),
             a: (P_DDOT_MAX_M_S2 - LIMIT_EPS) * k,
             j: (P_DDDOT_MAX_M_S3 - LIMIT_EPS) * k,
         };
         let rot = AxisLimits {
             min: -core::f64::consts::PI,
             max: core::f64::consts::PI,
-            v: (W_MAX_RAD_S - LIMIT_EPS) * k,
+            v: ((W_MAX_RAD_S - LIMIT_EPS) * k).min(rotation_cap_rad_s / 3f64.sqrt()),
             a: (W_DOT_MAX_RAD_S2 - LIMIT_EPS) * k,
             j: (W_DDOT_MAX_RAD_S3 - LIMIT_EPS) * k,
         };
         let t = pose.translation.vector;
         Self {
-            tracker: JerkLimitedTracker::new([lin, lin, lin, rot, rot, rot], [t.x, t.y, t.z, 0.0, 0.0, 0.0]),
+            tracker: JerkLimitedTracker::new([lin(0), lin(1), lin(2), rot, rot, rot], [t.x, t.y, t.z, 0.0, 0.0, 0.0]),
             origin: pose.rotation,
         }
+    }
+
+    /// The last command.
+    pub fn pose(&self) -> sim_backend::kinematics::Pose {
+        let x = self.tracker.position();
+        let rot = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(x[3], x[4], x[5])) * self.origin;
+        sim_backend::kinematics::Pose::from_parts(nalgebra::Translation3::new(x[0], x[1], x[2]), rot)
     }
 
     /// Continues from the robot's Cartesian command state: pose, twist and its rate (translation
@@ -289,9 +323,8 @@ impl CartesianRateLimiter {
             }
             None => Goal::Stop,
         };
-        let x = self.tracker.step(&goal);
-        let rot = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(x[3], x[4], x[5])) * self.origin;
-        sim_backend::kinematics::Pose::from_parts(nalgebra::Translation3::new(x[0], x[1], x[2]), rot)
+        self.tracker.step(&goal);
+        self.pose()
     }
 }
 

@@ -119,11 +119,25 @@ impl<S: FrameSink + ?Sized> FrameSink for &mut S {
     }
 }
 
+/// The clock a [`TargetInput`]'s `stamp_ns` is on (the tick judges a target's age from it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StampClock {
+    /// Session time, ns since the first tick (in-process sources).
+    Elapsed,
+    /// The host's `CLOCK_MONOTONIC` (targets from another process).
+    Monotonic,
+}
+
 /// Supplies operator targets. Contract: RT-safe, never blocks.
 pub trait TargetInput {
     /// The newest target that arrived since the last call, if any. `elapsed_ns` is the session
     /// time (ns since the first tick).
     fn poll(&mut self, elapsed_ns: u64) -> Option<TeleopTarget>;
+
+    /// The clock of the targets' `stamp_ns`.
+    fn stamp_clock(&self) -> StampClock {
+        StampClock::Elapsed
+    }
 
     /// Whether this input will never produce another target (a finished recording).
     fn exhausted(&self) -> bool {

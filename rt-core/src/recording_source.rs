@@ -265,6 +265,16 @@ pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, Re
         ));
     }
     let t0 = t_ns[0];
+    let span_s = (t_ns[t_ns.len() - 1] - t0) as f64 / 1e9;
+    if span_s > sim_backend::series::MAX_SPAN_S {
+        // replayed at 1 kHz in memory: two states far apart would ask for gigabytes
+        return Err(format!(
+            "the recording {} spans {span_s:.3e} s from its first joint state to its last; a replay is held in \
+             memory at 1 kHz and may span at most {} h",
+            path.display(),
+            sim_backend::series::MAX_SPAN_S / 3600.0
+        ));
+    }
     let series = CsvSeries {
         t_ns: t_ns.iter().map(|t| t - t0).collect(),
         rows,
@@ -321,6 +331,37 @@ mod tests {
         assert!(named("panda_joint7", "1", "-3").is_none());
         // an escaped name is still a name
         assert!(named("panda_joint\\u0037", "1", "3").is_some());
+    }
+
+    /// Security review (2026-12-23): two joint states a year apart asked the 1 kHz replay for
+    /// 31 billion slots; the span is refused first, with a clear error.
+    #[test]
+    fn regression_a_recording_spanning_more_than_a_replay_may_is_refused_before_it_is_resampled() {
+        let state = |sec: u64| {
+            let joints: Vec<String> =
+                (1..=7).map(|i| format!(r#"{{"name":"panda_joint{i}","position":0.1}}"#)).collect();
+            format!(r#"{{"timestamp":{{"sec":{sec},"nsec":0}},"joints":[{}]}}"#, joints.join(","))
+        };
+        let file = |secs: &[u64]| {
+            let mut buf = std::io::Cursor::new(Vec::new());
+            {
+                let mut w = mcap::WriteOptions::new().create(&mut buf).expect("writer");
+                let ch = w.add_channel(0, JOINTS_TOPIC, "json", &std::collections::BTreeMap::new()).expect("channel");
+                for (k, sec) in secs.iter().enumerate() {
+                    let t = sec * 1_000_000_000;
+                    let h = mcap::records::MessageHeader { channel_id: ch, sequence: k as u32, log_time: t, publish_time: t };
+                    w.write_to_known_channel(&h, state(*sec).as_bytes()).expect("message");
+                }
+                w.finish().expect("finish");
+            }
+            buf.into_inner()
+        };
+        let far = file(&[1, 1 + 365 * 86_400]);
+        let e = recording_from_bytes(&far, Path::new("far.mcap")).expect_err("refused").to_string();
+        assert!(e.contains("may span at most 1 h") && e.contains("far.mcap"), "{e}");
+        let near = file(&[1, 2]);
+        let (r, rep) = recording_from_bytes(&near, Path::new("near.mcap")).expect("a second is replayed");
+        assert_eq!((rep.states, r.stream.targets.len()), (2, 1001));
     }
 
     #[test]

@@ -100,6 +100,15 @@ pub struct SessionSummary {
     pub targets_rejected: u64,
     /// Targets clamped.
     pub targets_clamped: u64,
+    /// Targets already older than the watchdog age when they arrived (not taken).
+    pub targets_stale: u64,
+    /// Targets moved into the workspace.
+    pub targets_outside_workspace: u64,
+    /// Targets the envelope refused (a jump between consecutive targets, a joint target
+    /// outside the workspace).
+    pub targets_refused_by_envelope: u64,
+    /// Holds the operator asked for (enable released).
+    pub operator_holds: u64,
     /// Non-finite states.
     pub invalid_states: u64,
     /// Timing samples missed.
@@ -178,6 +187,14 @@ impl TargetInput for Input<'_> {
             Input::Stream(s) => s.poll(elapsed_ns),
             Input::Ipc(s) => s.poll(elapsed_ns),
             Input::None(s) => s.poll(elapsed_ns),
+        }
+    }
+
+    fn stamp_clock(&self) -> crate::ports::StampClock {
+        match self {
+            Input::Stream(s) => s.stamp_clock(),
+            Input::Ipc(s) => s.stamp_clock(),
+            Input::None(s) => s.stamp_clock(),
         }
     }
 }
@@ -292,6 +309,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                     max_target_age_ns: settings.max_target_age_ns,
                     duration_ns: settings.duration.as_nanos() as u64,
                     clock: if settings.pacing == Pacing::Virtual { FrameClock::Virtual } else { FrameClock::Monotonic },
+                    envelope: settings.envelope,
                 };
                 let mut tick = ControlTick::new(cfg, (sink, (digest, log_sink)), input, shared.clone(), stop.clone());
                 let rt = rt::apply(&settings.rt)?;
@@ -377,6 +395,10 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         targets_received: s.targets_received,
         targets_rejected: s.targets_rejected,
         targets_clamped: s.targets_clamped,
+        targets_stale: s.targets_stale,
+        targets_outside_workspace: s.targets_outside_workspace,
+        targets_refused_by_envelope: s.targets_refused_by_envelope,
+        operator_holds: s.operator_holds,
         invalid_states: s.invalid_states,
         samples_dropped: s.samples_dropped,
         frames_digest: digest.map(|d| format!("{d:016x}")),
@@ -420,6 +442,11 @@ impl core::fmt::Display for SessionSummary {
             f,
             "  targets     {} taken, {} refused, {} clamped; holding {} ticks, watchdog trips {}",
             s.targets_received, s.targets_rejected, s.targets_clamped, s.holding_ticks, s.watchdog_trips
+        )?;
+        writeln!(
+            f,
+            "  envelope    {} moved into the workspace, {} refused (jump or outside), {} stale on arrival; {} operator holds",
+            s.targets_outside_workspace, s.targets_refused_by_envelope, s.targets_stale, s.operator_holds
         )?;
         writeln!(f, "  subscribers {} at most", s.subscribers_max)?;
         if s.recording_dropped > 0 {

@@ -146,6 +146,10 @@ pub struct TwinSection {
     /// Serve the twin's page (three.js, live over a WebSocket) on this address; loopback is
     /// meant (the page and its stream are not authenticated). Absent: no page.
     pub http: Option<String>,
+    /// Origins besides the page's own whose pages may open its WebSocket, e.g.
+    /// `["http://twin.lab:8080"]` (a browser refuses nothing by itself: every other website
+    /// open in it is refused by the server).
+    pub http_origins: Option<Vec<String>>,
     /// Publish every accepted sample over iceoryx2 on this host (`[ipc] service-prefix`), for a
     /// recorder and the profiler (default false).
     pub publish_arrivals: Option<bool>,
@@ -202,4 +206,16 @@ pub struct ProxySection {
     pub max_in_flight: Option<usize>,
     /// Write the JSON summary here.
     pub json: Option<PathBuf>,
+}
+
+/// `[operator]`: the teleop receiver of the operator pose stream (docs/teleop.md).
+#[derive(Debug, Clone, Default, serde::Deserialize)]
+#[serde(default, deny_unknown_fields, rename_all = "kebab-case")]
+pub struct OperatorSection {
+    /// A pose older than this when it arrives (the sender's time on the receiver's clock) is
+    /// refused as stale, ms (default 50).
+    pub max_age_ms: Option<f64>,
+    /// Another stream may take the arm only once its owner has sent nothing fresh for this
+    /// long, ms (default 500).
+    pub owner_timeout_ms: Option<f64>,
 }

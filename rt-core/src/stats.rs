@@ -54,6 +54,14 @@ pub struct TickCounters {
     pub targets_rejected: AtomicU64,
     /// Targets clamped.
     pub targets_clamped: AtomicU64,
+    /// Targets already stale on arrival.
+    pub targets_stale: AtomicU64,
+    /// Targets moved into the workspace.
+    pub targets_outside_workspace: AtomicU64,
+    /// Targets the envelope refused.
+    pub targets_refused_by_envelope: AtomicU64,
+    /// Holds the operator asked for.
+    pub operator_holds: AtomicU64,
     /// Non-finite states.
     pub invalid_states: AtomicU64,
     /// Samples lost to a full queue.
@@ -184,6 +192,10 @@ impl Collector {
             targets_received: c.targets_received.load(Relaxed),
             targets_rejected: c.targets_rejected.load(Relaxed),
             targets_clamped: c.targets_clamped.load(Relaxed),
+            targets_stale: c.targets_stale.load(Relaxed),
+            targets_outside_workspace: c.targets_outside_workspace.load(Relaxed),
+            targets_refused_by_envelope: c.targets_refused_by_envelope.load(Relaxed),
+            operator_holds: c.operator_holds.load(Relaxed),
             invalid_states: c.invalid_states.load(Relaxed),
             samples_dropped: c.samples_dropped.load(Relaxed),
             reflex: c.reflex.load(Relaxed),

@@ -5,9 +5,10 @@
 //! relaxed atomics.
 
 use crate::backend::{Command, RobotState, Tick, TickOutput, TickTiming};
+use crate::envelope::{Envelope, Refusal};
 use crate::frames::{status, JointFrame, TargetMode, TeleopTarget, JOINTS};
 use crate::limiter::{joint_target_clamped, CartesianRateLimiter, Goal, JointRateLimiter};
-use crate::ports::{FrameSink, TargetInput};
+use crate::ports::{FrameSink, StampClock, TargetInput};
 use crate::sim::{array_to_pose, pose_to_array};
 use crate::stats::{TickSample, TickShared};
 use sim_backend::clock::monotonic_ns;
@@ -38,6 +39,8 @@ pub struct TickConfig {
     pub duration_ns: u64,
     /// Clock of the frame timestamps.
     pub clock: FrameClock,
+    /// Where targets may take the end effector and how fast (every target passes it).
+    pub envelope: Envelope,
 }
 
 impl Default for TickConfig {
@@ -47,6 +50,7 @@ impl Default for TickConfig {
             max_target_age_ns: 50_000_000,
             duration_ns: u64::MAX,
             clock: FrameClock::Virtual,
+            envelope: Envelope::default(),
         }
     }
 }
@@ -55,6 +59,20 @@ impl Default for TickConfig {
 enum ActiveTarget {
     Joint([f64; JOINTS]),
     Cartesian(Pose),
+    /// The operator asked the arm to stop (enable released).
+    Hold,
+}
+
+/// The target in use.
+#[derive(Debug, Clone, Copy)]
+struct Taken {
+    target: ActiveTarget,
+    /// Its sender's time in session time, ns: the watchdog measures its age from here.
+    made_ns: u64,
+    /// Clamped into the joint limits.
+    joint_clamped: bool,
+    /// Moved into the workspace.
+    envelope_clamped: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -75,7 +93,12 @@ pub struct ControlTick<S: FrameSink, I: TargetInput> {
     seq: u64,
     origin_ns: Option<u64>,
     motion: Motion,
-    target: Option<(ActiveTarget, u64, bool)>,
+    target: Option<Taken>,
+    /// The end effector of the last target admitted in this run of fresh targets (a Cartesian
+    /// one as asked, before the workspace clamp), for the envelope's jump limit: a jump is
+    /// refused against it, so a glitch costs one target and a real jump makes the arm hold until
+    /// the watchdog clears it. Cleared by a hold and by the watchdog.
+    previous_ee: Option<Pose>,
     was_fresh: bool,
     /// Where a new motion starts: the robot's desired joint angles (noise-free, what its
     /// motion generator compares the first command with) and its end-effector pose.
@@ -95,6 +118,7 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             origin_ns: None,
             motion: Motion::None,
             target: None,
+            previous_ee: None,
             was_fresh: false,
             last_valid: None,
         }
@@ -115,34 +139,95 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         self.seq
     }
 
-    fn take_target(&mut self, t: &TeleopTarget, elapsed_ns: u64) -> u32 {
+    /// Takes a target that arrived: its age first (from its sender's time), then its mode, then
+    /// the envelope. Returns the status bits it earns this tick.
+    fn take_target(&mut self, t: &TeleopTarget, elapsed_ns: u64, monotonic_now_ns: u64) -> u32 {
         let c = &self.shared.counters;
         c.targets_received.fetch_add(1, Relaxed);
+        let now = match self.input.stamp_clock() {
+            StampClock::Elapsed => elapsed_ns,
+            StampClock::Monotonic => monotonic_now_ns,
+        };
+        let max_age = self.cfg.max_target_age_ns;
+        // a stamp ahead of rt-core's clock by more than the watchdog age is not on its clock
+        let age = match now.checked_sub(t.stamp_ns) {
+            Some(age) => age,
+            None if t.stamp_ns - now <= max_age => 0,
+            None => u64::MAX,
+        };
+        if age > max_age {
+            c.targets_stale.fetch_add(1, Relaxed);
+            return status::TARGET_STALE_OR_REFUSED;
+        }
+        let made_ns = elapsed_ns.saturating_sub(age);
         let candidate = match TargetMode::try_from(t.mode) {
             Ok(TargetMode::Joint) if t.q_rad.iter().all(|v| v.is_finite()) => Some(ActiveTarget::Joint(t.q_rad)),
             Ok(TargetMode::Cartesian) => array_to_pose(&t.o_t_ee).map(ActiveTarget::Cartesian),
+            Ok(TargetMode::Hold) => Some(ActiveTarget::Hold),
             _ => None,
         };
         let fits_motion = matches!(
             (&self.motion, &candidate),
-            (Motion::None, _)
+            (_, Some(ActiveTarget::Hold))
+                | (Motion::None, _)
                 | (Motion::Joint(_), Some(ActiveTarget::Joint(_)))
                 | (Motion::Cartesian(_), Some(ActiveTarget::Cartesian(_)))
         );
-        match candidate {
-            Some(a) if fits_motion => {
-                let clamped = matches!(a, ActiveTarget::Joint(q) if joint_target_clamped(&q));
-                if clamped {
-                    c.targets_clamped.fetch_add(1, Relaxed);
+        let Some(candidate) = candidate.filter(|_| fits_motion) else {
+            c.targets_rejected.fetch_add(1, Relaxed);
+            return status::TARGET_REJECTED;
+        };
+        let env = self.cfg.envelope;
+        let (target, joint_clamped, envelope_clamped) = match candidate {
+            ActiveTarget::Hold => {
+                c.operator_holds.fetch_add(1, Relaxed);
+                self.previous_ee = None;
+                (ActiveTarget::Hold, false, false)
+            }
+            ActiveTarget::Joint(q) => {
+                // judged where the arm will go: the target clamped into the joint limits
+                let ee = sim_backend::kinematics::forward(&crate::limiter::clamp_joint_target(&q));
+                if let Err(why) = env.admit_joint_ee(&ee, self.previous_ee.as_ref()) {
+                    return self.refused(why);
                 }
-                self.target = Some((a, elapsed_ns, clamped));
-                0
+                self.previous_ee = Some(ee);
+                (ActiveTarget::Joint(q), joint_target_clamped(&q), false)
             }
-            _ => {
-                c.targets_rejected.fetch_add(1, Relaxed);
-                status::TARGET_REJECTED
+            ActiveTarget::Cartesian(p) => {
+                let from = match &self.motion {
+                    Motion::Cartesian(l) => Some(l.pose()),
+                    _ => self.last_valid.and_then(|(_, o_t_ee)| array_to_pose(&o_t_ee)),
+                };
+                let verdict = match &from {
+                    Some(from) => env.admit_pose_from(&p, self.previous_ee.as_ref(), from),
+                    None => env.admit_pose(&p, self.previous_ee.as_ref()),
+                };
+                match verdict {
+                    Err(why) => return self.refused(why),
+                    Ok(a) => {
+                        self.previous_ee = Some(p);
+                        if a.clamped {
+                            c.targets_outside_workspace.fetch_add(1, Relaxed);
+                        }
+                        (ActiveTarget::Cartesian(a.pose), false, a.clamped)
+                    }
+                }
             }
+        };
+        if joint_clamped {
+            c.targets_clamped.fetch_add(1, Relaxed);
         }
+        self.target = Some(Taken { target, made_ns, joint_clamped, envelope_clamped });
+        0
+    }
+
+    fn refused(&self, why: Refusal) -> u32 {
+        let c = &self.shared.counters;
+        c.targets_refused_by_envelope.fetch_add(1, Relaxed);
+        if why == Refusal::OutsideWorkspace {
+            c.targets_outside_workspace.fetch_add(1, Relaxed);
+        }
+        status::TARGET_STALE_OR_REFUSED
     }
 
     /// The next command. After a gap (`cycles` > 1: lost or stalled states) the robot's motion
@@ -155,7 +240,7 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             self.motion = Motion::None;
             return Command::Idle;
         }
-        let target = self.target.filter(|_| fresh).map(|t| t.0);
+        let target = self.target.filter(|_| fresh).map(|t| t.target);
         let mut cycles = cycles;
         if let (Motion::None, Some(t), Some((q, pose))) = (&self.motion, target, self.last_valid) {
             // A new motion starts where the robot is: nothing to carry across a gap, and the
@@ -164,9 +249,14 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             self.motion = match t {
                 ActiveTarget::Joint(_) => Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale)),
                 ActiveTarget::Cartesian(_) => match array_to_pose(&pose) {
-                    Some(p) => Motion::Cartesian(CartesianRateLimiter::new(&p, self.cfg.limit_scale)),
+                    Some(p) => Motion::Cartesian(CartesianRateLimiter::in_envelope(
+                        &p,
+                        self.cfg.limit_scale,
+                        &self.cfg.envelope,
+                    )),
                     None => Motion::None,
                 },
+                ActiveTarget::Hold => Motion::None,
             };
         }
         match &mut self.motion {
@@ -226,19 +316,30 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         }
 
         if let Some(t) = self.input.poll(elapsed_ns) {
-            bits |= self.take_target(&t, elapsed_ns);
+            bits |= self.take_target(&t, elapsed_ns, t0);
         }
-        let fresh = self.target.is_some_and(|(_, seen, _)| elapsed_ns - seen <= self.cfg.max_target_age_ns);
-        if !fresh {
+        let fresh =
+            self.target.is_some_and(|t| elapsed_ns.saturating_sub(t.made_ns) <= self.cfg.max_target_age_ns);
+        let operator_hold = fresh && self.target.is_some_and(|t| matches!(t.target, ActiveTarget::Hold));
+        if !fresh || operator_hold {
             bits |= status::HOLDING;
             self.shared.counters.holding_ticks.fetch_add(1, Relaxed);
-            if self.was_fresh {
-                self.shared.counters.watchdog_trips.fetch_add(1, Relaxed);
-            }
+        }
+        if operator_hold {
+            bits |= status::OPERATOR_HOLD;
+        }
+        if !fresh && self.was_fresh {
+            self.shared.counters.watchdog_trips.fetch_add(1, Relaxed);
+            self.previous_ee = None;
         }
         self.was_fresh = fresh;
-        if self.target.is_some_and(|(_, _, clamped)| clamped) && fresh {
-            bits |= status::TARGET_CLAMPED;
+        if let Some(t) = self.target.filter(|_| fresh) {
+            if t.joint_clamped {
+                bits |= status::TARGET_CLAMPED;
+            }
+            if t.envelope_clamped {
+                bits |= status::ENVELOPE_CLAMPED;
+            }
         }
 
         // The robot stops after 20 lost cycles, so a longer gap is never bridged.

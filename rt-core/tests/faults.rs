@@ -98,7 +98,8 @@ impl TargetInput for BadTargets {
                 elapsed_ns,
                 rt_core::sim::pose_to_array(&sim_backend::kinematics::forward(&Q_HOME_RAD)),
             ),
-            303 => TeleopTarget::joint(self.n, elapsed_ns, [0.0, 5.0, 0.0, 1.0, 0.0, 9.0, 0.0]),
+            // past joint 1's limit (2.8973 rad): clamped to it
+            303 => TeleopTarget::joint(self.n, elapsed_ns, { q[0] = 3.2; q }),
             _ if self.n > 303 => return None,
             _ => TeleopTarget::joint(self.n, elapsed_ns, q),
         })
@@ -107,11 +108,18 @@ impl TargetInput for BadTargets {
 
 #[test]
 fn bad_targets_are_refused_and_counted_and_out_of_range_ones_clamped() {
-    let run = run_virtual(5, Q_HOME_RAD, 1500, BadTargets { n: 0 }, FaultPlan::none(), TickConfig::default());
+    // the joint limits here, not the envelope (its jump limit would refuse the 2.9 rad turn of
+    // the base; tests/envelope.rs has that)
+    let mut envelope = rt_core::envelope::Envelope::default();
+    envelope.max_jump_m = 10.0;
+    envelope.max_jump_rad = 10.0;
+    let cfg = TickConfig { envelope, ..TickConfig::default() };
+    let run = run_virtual(5, Q_HOME_RAD, 1500, BadTargets { n: 0 }, FaultPlan::none(), cfg);
     assert!(run.result.is_ok(), "{:?}", run.result);
     let c = &run.shared.counters;
     assert_eq!(c.targets_rejected.load(Relaxed), 3, "NaN, unknown mode, other generator");
     assert_eq!(c.targets_clamped.load(Relaxed), 1);
+    assert_eq!(c.targets_refused_by_envelope.load(Relaxed), 0);
     for k in 299..302 {
         assert_ne!(run.frames[k].status & status::TARGET_REJECTED, 0, "frame {k}");
     }

@@ -261,8 +261,8 @@ mod tests {
         let e = joint_replay_from_reader(&find[..], Path::new("find.csv"), &JointReplayOptions::default())
             .expect_err("refused");
         assert!(matches!(e, TrajectoryError::TooLong { line: 3, .. }), "{e}");
-        assert!(e.to_string().contains("may span at most 12 h"), "{e}");
-        // just inside the limit is read (not resampled here: 12 h of slots is gigabytes)
+        assert!(e.to_string().contains("may span at most 1 h"), "{e}");
+        // just inside the limit is read (not resampled here: an hour of slots is half a GB)
         let ok = format!("t_s,q1\n0,0\n{},1\n", crate::series::MAX_SPAN_S);
         let sel = crate::series::CsvSelection {
             time_columns: &["t_s"],
@@ -272,7 +272,7 @@ mod tests {
             group: None,
         };
         let series = crate::series::read_csv_from(ok.as_bytes(), Path::new("ok.csv"), &sel).expect("inside the limit");
-        assert_eq!(series.t_ns.last().copied(), Some(43_200_000_000_000));
+        assert_eq!(series.t_ns.last().copied(), Some(3_600_000_000_000));
         let over = format!("t_s,q1\n0,0\n{},1\n", crate::series::MAX_SPAN_S + 1.0);
         assert!(crate::series::read_csv_from(over.as_bytes(), Path::new("over.csv"), &sel).is_err());
     }

@@ -179,8 +179,10 @@ fn parse_cell(path: &Path, line: u64, column: &str, text: &str) -> Result<f64, T
 }
 
 /// The longest a series may span, s: every consumer resamples it to 1 kHz in memory (about
-/// 150 bytes a slot, so 12 h is some 6 GiB); beyond it a time is refused, not saturated.
-pub const MAX_SPAN_S: f64 = 12.0 * 3600.0;
+/// 150 bytes a slot, so 1 h is some 540 MB; the 12 h allowed before 2026-12-23 let a file of
+/// two rows ask for 6 GiB); beyond it a time is refused, not saturated. A longer motion is
+/// replayed in parts.
+pub const MAX_SPAN_S: f64 = 3600.0;
 
 /// Reads the selected columns of `path`. Rows whose timestamp does not move forward are dropped
 /// and counted; any unparsable cell is an error naming its line and column.
