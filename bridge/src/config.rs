@@ -145,6 +145,7 @@ pub fn twin(c: &FileConfig, duration: Option<Duration>) -> Result<(TwinSettings,
                 .unwrap_or(false)
                 .then(|| c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into())),
             http: t.http.as_deref().map(|a| addr("twin.http", a)).transpose()?,
+            http_origins: t.http_origins.clone().unwrap_or_default(),
         },
         model,
     ))

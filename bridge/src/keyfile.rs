@@ -1,6 +1,11 @@
 //! The pre-shared key file: 64 hexadecimal digits (32 bytes), a newline allowed, readable by its
 //! owner only. A key file others can read is refused with the command that fixes it; no error
 //! ever contains the key or any of the file's bytes.
+//!
+//! The file is opened once, without following a symbolic link (`O_NOFOLLOW`), and its type, mode
+//! and owner are checked on that open descriptor (`fstat`) before it is read: nothing can swap
+//! the file between the check and the read, and a link planted where the key should be is
+//! refused, not followed.
 
 use crate::crypto::Psk;
 use std::io::Write;
@@ -28,6 +33,22 @@ pub enum KeyFileError {
         /// Its permission bits.
         mode: u32,
     },
+    /// Owned by another user than the one running this.
+    #[error("key file {path} is owned by uid {owner}, not by the user running this (uid {me}): run `chown {me} {path}`")]
+    NotOwner {
+        /// File.
+        path: PathBuf,
+        /// Its owner.
+        owner: u32,
+        /// The effective uid of this process.
+        me: u32,
+    },
+    /// A symbolic link.
+    #[error("key file {path} is a symbolic link: a key file is read only where it is, never through a link")]
+    Link {
+        /// File.
+        path: PathBuf,
+    },
     /// Not 64 hexadecimal digits.
     #[error("key file {path} does not hold a key: expected 64 hexadecimal digits (32 bytes), e.g. from `bridge keygen --out {path}`")]
     Format {
@@ -44,10 +65,20 @@ pub enum KeyFileError {
     },
 }
 
-/// Reads the key in `path`, refusing a file others can read.
+/// Reads the key in `path`, refusing a link, a file others can read and one another user owns.
 pub fn load(path: &Path) -> Result<Psk, KeyFileError> {
+    use std::io::Read;
     let read_err = |e: std::io::Error| KeyFileError::Read { path: path.to_path_buf(), message: e.to_string() };
-    let meta = std::fs::metadata(path).map_err(read_err)?;
+    let mut f = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NOFOLLOW | libc::O_CLOEXEC | libc::O_NOCTTY)
+        .open(path)
+        .map_err(|e| match e.raw_os_error() {
+            Some(libc::ELOOP) => KeyFileError::Link { path: path.to_path_buf() },
+            _ => read_err(e),
+        })?;
+    // fstat of the descriptor just opened: the file that will be read
+    let meta = f.metadata().map_err(read_err)?;
     if !meta.is_file() {
         return Err(KeyFileError::Read { path: path.to_path_buf(), message: "not a regular file".into() });
     }
@@ -55,7 +86,14 @@ pub fn load(path: &Path) -> Result<Psk, KeyFileError> {
     if mode & 0o077 != 0 {
         return Err(KeyFileError::TooOpen { path: path.to_path_buf(), mode });
     }
-    let text = zeroize::Zeroizing::new(std::fs::read(path).map_err(read_err)?);
+    // SAFETY: geteuid has no preconditions and cannot fail.
+    let me = unsafe { libc::geteuid() };
+    if meta.uid() != me {
+        return Err(KeyFileError::NotOwner { path: path.to_path_buf(), owner: meta.uid(), me });
+    }
+    // a key is 65 bytes; a large file is not one (and is not read whole)
+    let mut text = zeroize::Zeroizing::new(Vec::with_capacity(128));
+    Read::take(&mut f, 4096).read_to_end(&mut text).map_err(read_err)?;
     let digits: zeroize::Zeroizing<Vec<u8>> =
         zeroize::Zeroizing::new(text.iter().copied().filter(|b| !b.is_ascii_whitespace()).collect());
     let format = || KeyFileError::Format { path: path.to_path_buf() };
@@ -83,7 +121,9 @@ fn hex_value(c: u8) -> Option<u8> {
 /// Writes a fresh random key to `path` (which must not exist), readable by its owner only.
 pub fn generate(path: &Path) -> Result<(), KeyFileError> {
     let err = |e: std::io::Error| KeyFileError::Write { path: path.to_path_buf(), message: e.to_string() };
-    let key: zeroize::Zeroizing<[u8; 32]> = zeroize::Zeroizing::new(crate::crypto::random_bytes());
+    let key: zeroize::Zeroizing<[u8; 32]> = zeroize::Zeroizing::new(
+        crate::crypto::random_bytes().map_err(|e| KeyFileError::Write { path: path.to_path_buf(), message: e.to_string() })?,
+    );
     let mut hex = zeroize::Zeroizing::new(String::with_capacity(65));
     for b in key.iter() {
         hex.push(char::from(b"0123456789abcdef"[usize::from(b >> 4)]));
@@ -116,6 +156,33 @@ mod tests {
         let e = load(&p).expect_err("others can read it").to_string();
         assert!(e.contains("chmod 600") && e.contains("644"), "{e}");
         let _ = std::fs::remove_file(&p);
+    }
+
+    /// Security review (2026-12-23): the key file was checked by path and then read by path
+    /// again (a link, or a file swapped in between, was read); it is now opened once, links
+    /// refused, and checked on the open descriptor.
+    #[test]
+    fn regression_a_key_file_behind_a_link_is_refused_and_the_checks_are_on_what_is_read() {
+        let real = tmp("real");
+        generate(&real).expect("generate");
+        let link = tmp("link");
+        std::os::unix::fs::symlink(&real, &link).expect("symlink");
+        let e = load(&link).expect_err("a link");
+        assert!(matches!(e, KeyFileError::Link { .. }), "{e}");
+        assert!(e.to_string().contains("symbolic link"), "{e}");
+        assert!(load(&real).is_ok());
+        // another owner (as root, chown works; otherwise the check is the same code path)
+        // SAFETY: geteuid has no preconditions.
+        if unsafe { libc::geteuid() } == 0 {
+            std::os::unix::fs::chown(&real, Some(4242), None).expect("chown");
+            let e = load(&real).expect_err("another owner");
+            assert!(matches!(e, KeyFileError::NotOwner { owner: 4242, me: 0, .. }), "{e}");
+            assert!(e.to_string().contains("chown 0"), "{e}");
+        }
+        let dir = std::env::temp_dir();
+        assert!(load(&dir).is_err(), "a directory is not a key file");
+        let _ = std::fs::remove_file(&link);
+        let _ = std::fs::remove_file(&real);
     }
 
     #[test]

@@ -2,7 +2,9 @@
 //!
 //! - [`wire`]: the protocol (clear header, sealed bodies, at most 1200 bytes a datagram);
 //!   [`crypto`]: the authenticated encryption and key derivation; [`replay`]: the replay window;
-//!   [`keyfile`]: the pre-shared key file; [`drops`]: why datagrams were dropped;
+//!   [`keyfile`]: the pre-shared key file; [`drops`]: why datagrams were dropped; [`cookie`]:
+//!   the stateless challenges both handshakes open with;
+//! - [`operator`]: the operator pose stream (handshake, freshness, one owner) for teleoperation;
 //! - [`device`]: the device endpoint (frames and plans in over iceoryx2, samples out, reports back
 //!   to the agent); [`probe`]: the path probe (clock offset, delay, loss, D_max, N_min);
 //! - [`twin`]: the twin endpoint (many sessions on one socket, rebuild and predict with the
@@ -11,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod config;
+pub mod cookie;
 pub mod crypto;
 pub mod device;
 pub mod drops;

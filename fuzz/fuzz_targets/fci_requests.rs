@@ -1,6 +1,8 @@
 //! The simulated arm's FCI server on what a client sends it: the TCP byte stream cut into
 //! requests (`next_request`) and handled one by one against a simulated Panda, as the server does;
-//! and the UDP command datagram (`RobotCommand::parse`). Nothing may panic.
+//! the server's own TCP path on the same bytes (`serve_request_bytes`: its framing, its requests
+//! and what it reads of them itself, its replies on a real loopback connection); and the UDP
+//! command datagram (`RobotCommand::parse`). Nothing may panic.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use sim_backend::fci::requests::{handle, next_request, Effect, Framed, Robot, RobotSettings};
@@ -9,6 +11,7 @@ use sim_backend::world::{SimConfig, SimPanda};
 
 fuzz_target!(|data: &[u8]| {
     let _ = RobotCommand::parse(data);
+    let _ = sim_backend::fci::server::serve_request_bytes(data);
     let mut arm = SimPanda::new(SimConfig::default());
     let (mut motion, mut settings, mut connected) = (None, RobotSettings::default(), false);
     let mut inbox = data.to_vec();

@@ -24,6 +24,7 @@ fn settings() -> TwinSettings {
         duration: None,
         arrivals_prefix: None,
         http: None,
+        http_origins: Vec::new(),
     }
 }
 

@@ -1,7 +1,8 @@
 //! The device's side of the link: handshake, probing, heartbeats, sealing samples, and taking in
 //! what the twin sends (every datagram that is not accepted is dropped and counted by reason).
 //!
-//! Phases: `Connecting` (Hello every 200 ms until a HelloAck), `Probing` (the path is measured:
+//! Phases: `Connecting` (Hello every 200 ms until a HelloAck; the twin answers the first with a
+//! stateless challenge, and the Hello carrying its cookie back opens the session), `Probing` (the path is measured:
 //! clock offset, one-way delay, loss; D_max and N_min follow), `Up` (samples go out; a probe every
 //! heartbeat keeps the estimates current). A twin silent for `twin_silence` is reported; silent
 //! for `rehandshake_after` it is taken as gone (a restarted twin has forgotten the session), and
@@ -145,6 +146,11 @@ pub struct LinkCounters {
     pub send_errors: u64,
     /// Measurements of the path made again because this host stalled the device during them.
     pub probings_disturbed: u64,
+    /// Challenges of the twin answered with their cookie.
+    pub challenges: u64,
+    /// Sessions that could not be started or datagrams not sealed (the operating system's random
+    /// source or the AEAD failed): nothing is sent without fresh nonces and a tag.
+    pub crypto_failures: u64,
 }
 
 /// The device's link.
@@ -156,6 +162,10 @@ pub struct DeviceLink {
     phase: Phase,
     session_id: u64,
     device_nonce: [u8; 32],
+    /// The twin's cookie for this session's Hello, and when it came.
+    cookie: Option<(crate::cookie::Cookie, u64)>,
+    /// The first and the last Hello of this session (a challenge answers one of them).
+    hellos_ns: (u64, u64),
     keys: Option<SessionKeys>,
     tx_seq: u64,
     rx_window: ReplayWindow,
@@ -233,6 +243,8 @@ impl DeviceLink {
             phase: Phase::Connecting,
             session_id: 0,
             device_nonce: [0; 32],
+            cookie: None,
+            hellos_ns: (0, 0),
             keys: None,
             tx_seq: 0,
             rx_window: ReplayWindow::default(),
@@ -343,14 +355,27 @@ impl DeviceLink {
         let Some(keys) = self.keys.as_ref() else { return };
         self.tx_seq += 1;
         let h = Header { kind: body.kind(), session_id: self.session_id, seq: self.tx_seq };
-        let d = keys.seal(Direction::DeviceToTwin, &h, &body.encode());
-        debug_assert!(d.len() <= MAX_DATAGRAM);
-        self.send_raw(&d);
+        match keys.seal(Direction::DeviceToTwin, &h, &body.encode()) {
+            Ok(d) => {
+                debug_assert!(d.len() <= MAX_DATAGRAM);
+                self.send_raw(&d);
+            }
+            Err(_) => self.counters.crypto_failures += 1,
+        }
     }
 
     fn start_session(&mut self, now: u64) {
-        self.session_id = u64::from_le_bytes(crate::crypto::random_bytes());
-        self.device_nonce = crate::crypto::random_bytes();
+        let fresh = crate::crypto::random_bytes::<8>().and_then(|id| Ok((id, crate::crypto::random_bytes()?)));
+        let Ok((id, nonce)) = fresh else {
+            // no fresh nonce, no session: tried again at the next poll
+            self.counters.crypto_failures += 1;
+            self.session_id = 0;
+            return;
+        };
+        self.session_id = u64::from_le_bytes(id);
+        self.device_nonce = nonce;
+        self.cookie = None;
+        self.hellos_ns = (now, now);
         self.keys = None;
         self.tx_seq = 0;
         self.rx_window = ReplayWindow::default();
@@ -362,15 +387,25 @@ impl DeviceLink {
     }
 
     fn send_hello(&mut self, now: u64) {
+        // a cookie near the end of the twin's lifetime for it is not sent back: a new challenge
+        let lifetime = crate::twin::COOKIE_LIFETIME_NS;
+        let cookie = self.cookie.filter(|(_, at)| now.saturating_sub(*at) < lifetime / 2).map(|(c, _)| c);
+        if cookie.is_none() {
+            self.cookie = None;
+        }
         let body = Body::Hello(Hello {
             device_nonce: self.device_nonce,
             device_time_ns: now,
             feedback: self.cfg.feedback,
             redundancy: self.cfg.redundancy,
+            cookie: cookie.unwrap_or([0; crate::cookie::COOKIE_LEN]),
         });
         let h = Header { kind: MsgType::Hello, session_id: self.session_id, seq: 0 };
-        let d = self.handshake.seal(&h, &body.encode());
-        self.send_raw(&d);
+        match self.handshake.seal(&h, &body.encode()) {
+            Ok(d) => self.send_raw(&d),
+            Err(_) => self.counters.crypto_failures += 1,
+        }
+        self.hellos_ns.1 = now;
         self.next_hello_ns = now + HELLO_RETRY_NS;
     }
 
@@ -546,6 +581,22 @@ impl DeviceLink {
         }
         if from != self.cfg.twin || h.session_id != self.session_id || self.session_id == 0 {
             return Err(DropReason::UnknownSession);
+        }
+        if h.kind == MsgType::Challenge {
+            let plain = self.handshake.open(d)?;
+            let Ok(Body::Challenge(c)) = Body::decode(MsgType::Challenge, &plain) else {
+                return Err(DropReason::Malformed);
+            };
+            let (first, last) = self.hellos_ns;
+            if self.phase != Phase::Connecting || !(first..=last).contains(&c.device_time_ns) {
+                return Err(DropReason::Replayed);
+            }
+            self.cookie = Some((c.cookie, t4));
+            self.counters.challenges += 1;
+            self.counters.datagrams_accepted += 1;
+            // the Hello with its cookie at once: the twin allocates the session on it
+            self.send_hello(t4);
+            return Ok(());
         }
         if h.kind == MsgType::HelloAck {
             let plain = self.handshake.open(d)?;

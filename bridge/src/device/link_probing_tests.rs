@@ -17,6 +17,7 @@ fn twin(psk: Psk) -> TwinEndpoint<agent::codesign::predict::KalmanCa, fn() -> ag
         duration: None,
         arrivals_prefix: None,
         http: None,
+        http_origins: Vec::new(),
     };
     TwinEndpoint::bind(s, psk, agent::codesign::predict::KalmanCa::default as fn() -> _).expect("bind the twin")
 }

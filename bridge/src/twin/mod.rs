@@ -11,7 +11,7 @@ pub mod session;
 
 use crate::crypto::Psk;
 use crate::drops::{DropCounts, DropReason};
-use crate::wire::{Body, Header, HelloAck, MsgType, MAX_DATAGRAM};
+use crate::wire::{Body, Challenge, Header, HelloAck, MsgType, MAX_DATAGRAM};
 use agent::codesign::predict::Predictor;
 use agent::codesign::twin::TwinConfig;
 use session::{Outgoing, SessionCounters, TwinSession};
@@ -45,6 +45,8 @@ pub struct TwinSettings {
     pub arrivals_prefix: Option<String>,
     /// Serve the twin's page here (None: don't).
     pub http: Option<SocketAddr>,
+    /// Other origins whose pages may open the page's WebSocket (besides its own).
+    pub http_origins: Vec<String>,
 }
 
 /// Why the endpoint could not run.
@@ -61,6 +63,9 @@ pub enum TwinError {
         /// Cause.
         source: std::io::Error,
     },
+    /// No cookie secret.
+    #[error(transparent)]
+    Random(crate::crypto::RandomError),
 }
 
 /// A latency histogram, ns (1 ns to a minute, 3 significant digits).
@@ -128,6 +133,10 @@ pub struct TwinSummary {
     pub sessions_opened: u64,
     /// Hellos refused because the endpoint was full.
     pub sessions_refused: u64,
+    /// Hellos answered with a stateless challenge (nothing kept for them).
+    pub challenges: u64,
+    /// Lines of ended sessions dropped from `sessions` (more than [`MAX_SESSIONS_SUMMARISED`]).
+    pub sessions_forgotten: u64,
     /// Every session.
     pub sessions: Vec<SessionSummary>,
     /// Reading a datagram to sending the feedback it caused, µs.
@@ -139,26 +148,51 @@ pub struct TwinSummary {
     pub seconds: f64,
 }
 
-/// The nonces of Hellos seen, bounded (a replayed Hello is refused).
+/// The nonces of the Hellos that opened sessions, while their cookies could still be good (a
+/// Hello replayed within its cookie's lifetime is refused; after it, the cookie is): bounded by
+/// time, and by count against a flood.
 struct SeenNonces {
     set: HashSet<[u8; 32]>,
-    order: VecDeque<[u8; 32]>,
+    order: VecDeque<([u8; 32], u64)>,
+    keep_ns: u64,
 }
 
 impl SeenNonces {
-    fn insert(&mut self, n: [u8; 32]) -> bool {
+    fn insert(&mut self, n: [u8; 32], now: u64) -> bool {
+        while let Some((old, at)) = self.order.front().copied() {
+            if now.saturating_sub(at) <= self.keep_ns && self.order.len() < 65_536 {
+                break;
+            }
+            self.order.pop_front();
+            self.set.remove(&old);
+        }
         if !self.set.insert(n) {
             return false;
         }
-        self.order.push_back(n);
-        if self.order.len() > 65_536 {
-            if let Some(old) = self.order.pop_front() {
-                self.set.remove(&old);
-            }
-        }
+        self.order.push_back((n, now));
         true
     }
 }
+
+/// What a twin's cookie is bound to: the device's address, the session and its nonce.
+fn cookie_binding(from: &SocketAddr, session_id: u64, nonce: &[u8; 32]) -> [u8; 18 + 8 + 32] {
+    let mut b = [0u8; 18 + 8 + 32];
+    match from {
+        SocketAddr::V4(a) => b[..4].copy_from_slice(&a.ip().octets()),
+        SocketAddr::V6(a) => b[..16].copy_from_slice(&a.ip().octets()),
+    }
+    b[16..18].copy_from_slice(&from.port().to_le_bytes());
+    b[18..26].copy_from_slice(&session_id.to_le_bytes());
+    b[26..].copy_from_slice(nonce);
+    b
+}
+
+/// Lines of ended sessions the summary keeps (the oldest go first; counted in
+/// `sessions_forgotten`, their drops still in the totals).
+pub const MAX_SESSIONS_SUMMARISED: usize = 1024;
+
+/// A twin's challenge cookie is good for this long.
+pub const COOKIE_LIFETIME_NS: u64 = 1_000_000_000;
 
 /// The endpoint.
 pub struct TwinEndpoint<P: Predictor, F: FnMut() -> P> {
@@ -170,6 +204,7 @@ pub struct TwinEndpoint<P: Predictor, F: FnMut() -> P> {
     sessions: HashMap<(SocketAddr, u64), TwinSession<P>>,
     make_predictor: F,
     seen: SeenNonces,
+    cookies: crate::cookie::CookieJar,
     sum: TwinSummary,
     latency: hdrhistogram::Histogram<u64>,
     stamp_latency: hdrhistogram::Histogram<u64>,
@@ -198,11 +233,11 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
     /// Binds the socket; `make_predictor` gives each new session its predictor.
     pub fn bind(s: TwinSettings, psk: Psk, make_predictor: F) -> Result<Self, TwinError> {
         let socket = UdpSocket::bind(s.listen).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
-        let _ = socket.set_nonblocking(true);
+        socket.set_nonblocking(true).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
         grow_receive_buffer(&socket, RECEIVE_BUFFER_BYTES);
         let local = if s.listen.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
         let viewer_socket = UdpSocket::bind(local).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
-        let _ = viewer_socket.set_nonblocking(true);
+        viewer_socket.set_nonblocking(true).map_err(|source| TwinError::Socket { addr: s.listen, source })?;
         let handshake = psk.handshake();
         Ok(Self {
             s,
@@ -212,7 +247,8 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             viewer_socket,
             sessions: HashMap::new(),
             make_predictor,
-            seen: SeenNonces { set: HashSet::new(), order: VecDeque::new() },
+            seen: SeenNonces { set: HashSet::new(), order: VecDeque::new(), keep_ns: 2 * COOKIE_LIFETIME_NS },
+            cookies: crate::cookie::CookieJar::new(COOKIE_LIFETIME_NS).map_err(TwinError::Random)?,
             sum: TwinSummary {
                 datagrams: 0,
                 bytes: 0,
@@ -220,6 +256,8 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
                 drops_total: DropCounts::default(),
                 sessions_opened: 0,
                 sessions_refused: 0,
+                challenges: 0,
+                sessions_forgotten: 0,
                 sessions: Vec::new(),
                 arrival_to_feedback_us: LatencyUs::default(),
                 sample_to_feedback_us: LatencyUs::default(),
@@ -251,20 +289,35 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
         self.sum.drops_unattributed.add(r);
     }
 
+    /// A Hello: without the cookie of a challenge this twin made for this address, session and
+    /// nonce in the last second, it is answered with one (`crate::cookie`) and nothing is kept
+    /// — a Hello captured and replayed after a restart, or sprayed from forged addresses, costs
+    /// a MAC and a datagram no larger than itself. With the cookie, the session is allocated.
     fn on_hello(&mut self, h: &Header, d: &[u8], from: SocketAddr, now: u64) -> Result<(), DropReason> {
         let plain = self.handshake.open(d)?;
         let Ok(Body::Hello(hello)) = Body::decode(MsgType::Hello, &plain) else {
             return Err(DropReason::Malformed);
         };
+        let binding = cookie_binding(&from, h.session_id, &hello.device_nonce);
+        if self.cookies.check(&hello.cookie, &[&binding], now).is_err() {
+            let cookie = self.cookies.issue(now, &[&binding]).map_err(|_| DropReason::Malformed)?;
+            let body = Body::Challenge(Challenge { device_time_ns: hello.device_time_ns, cookie });
+            let reply = Header { kind: MsgType::Challenge, session_id: h.session_id, seq: 0 };
+            let reply = self.handshake.seal(&reply, &body.encode()).map_err(|_| DropReason::Malformed)?;
+            debug_assert!(reply.len() <= d.len(), "a challenge is never larger than its Hello");
+            self.sum.challenges += 1;
+            self.send(&Outgoing { to: from, bytes: reply });
+            return Ok(());
+        }
         if let Some(s) = self.sessions.get(&(from, h.session_id)) {
             if s.device_nonce == hello.device_nonce && !s.used {
-                // our HelloAck was lost: the same answer again
+                // our HelloAck was lost: the same answer again (never larger than the Hello)
                 let ack = s.ack.clone();
                 self.send(&Outgoing { to: from, bytes: ack });
                 return Ok(());
             }
         }
-        if !self.seen.insert(hello.device_nonce) {
+        if !self.seen.insert(hello.device_nonce, now) {
             return Err(DropReason::Replayed);
         }
         if self.sessions.len() >= self.s.max_sessions && !self.sessions.contains_key(&(from, h.session_id)) {
@@ -280,11 +333,12 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
                 }
             }
         }
-        let twin_nonce: [u8; 32] = crate::crypto::random_bytes();
+        let twin_nonce: [u8; 32] = crate::crypto::random_bytes().map_err(|_| DropReason::Malformed)?;
         let keys = self.psk.session(h.session_id, &hello.device_nonce, &twin_nonce);
         let ack_body = Body::HelloAck(HelloAck { device_nonce: hello.device_nonce, twin_nonce, twin_time_ns: now });
         let ack_h = Header { kind: MsgType::HelloAck, session_id: h.session_id, seq: 0 };
-        let ack = self.handshake.seal(&ack_h, &ack_body.encode());
+        let ack = self.handshake.seal(&ack_h, &ack_body.encode()).map_err(|_| DropReason::Malformed)?;
+        debug_assert!(ack.len() <= d.len(), "a HelloAck is never larger than its Hello");
         let mut session = TwinSession::new(
             h.session_id,
             from,
@@ -310,6 +364,11 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
 
     fn retire(&mut self, s: TwinSession<P>, end: &'static str) {
         self.sum.drops_total.merge(&s.drops);
+        if self.sum.sessions.len() >= MAX_SESSIONS_SUMMARISED {
+            // the oldest ended session's line goes (its drops stay in the totals)
+            self.sum.sessions.remove(0);
+            self.sum.sessions_forgotten += 1;
+        }
         self.sum.sessions.push(SessionSummary {
             session: format!("{:016x}", s.id),
             peer: s.peer.to_string(),
@@ -521,7 +580,7 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
             let _ = writeln!(out, "bridge twin: {l}");
             let _ = out.flush();
         });
-        let web = crate::web::start(addr, page_log)?;
+        let web = crate::web::start(addr, s.http_origins.clone(), page_log)?;
         log(&format!("the twin's page: http://{}/", web.addr));
         if !addr.ip().is_loopback() {
             log(&format!(
@@ -591,6 +650,7 @@ mod tests {
             duration: None,
             arrivals_prefix: None,
             http: None,
+        http_origins: Vec::new(),
         }
     }
 
@@ -612,15 +672,94 @@ mod tests {
         let device = UdpSocket::bind("127.0.0.1:0").expect("device socket");
         device.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
         let nonce = [3u8; 32];
-        let hello =
-            Body::Hello(Hello { device_nonce: nonce, device_time_ns: now, feedback: FeedbackMode::Report, redundancy });
-        let d = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: 0x5eed, seq: 0 }, &hello.encode());
-        ep.on_datagram(&d, device.local_addr().expect("addr"), now);
         let mut buf = [0u8; 2048];
-        let n = device.recv(&mut buf).expect("the twin answers the Hello");
-        let plain = psk.handshake().open(&buf[..n]).expect("a HelloAck under the key");
-        let Ok(Body::HelloAck(a)) = Body::decode(MsgType::HelloAck, &plain) else { panic!("a HelloAck") };
-        (psk.session(0x5eed, &nonce, &a.twin_nonce), device)
+        let mut cookie = [0u8; crate::cookie::COOKIE_LEN];
+        let from = device.local_addr().expect("addr");
+        // the first Hello earns a challenge, the second (its cookie back) the session
+        for round in 0..2 {
+            let hello = Body::Hello(Hello {
+                device_nonce: nonce,
+                device_time_ns: now,
+                feedback: FeedbackMode::Report,
+                redundancy,
+                cookie,
+            });
+            let d = psk
+                .handshake()
+                .seal(&Header { kind: MsgType::Hello, session_id: 0x5eed, seq: 0 }, &hello.encode())
+                .expect("seal");
+            ep.on_datagram(&d, from, now);
+            let n = device.recv(&mut buf).expect("the twin answers the Hello");
+            assert!(n <= d.len(), "answered with more than was asked");
+            let plain = psk.handshake().open(&buf[..n]).expect("sealed under the key");
+            let kind = Header::parse(&buf[..n]).expect("a header").kind;
+            match (round, Body::decode(kind, &plain)) {
+                (0, Ok(Body::Challenge(c))) => cookie = c.cookie,
+                (1, Ok(Body::HelloAck(a))) => return (psk.session(0x5eed, &nonce, &a.twin_nonce), device),
+                (r, other) => panic!("round {r}: {other:?}"),
+            }
+        }
+        unreachable!("the second round returns")
+    }
+
+    /// Security review (2026-12-23): a Hello captured and replayed after the twin restarted
+    /// opened a full session (about 0.45 MB, up to 256 of them) and was answered with a reply
+    /// 1.3 times its size. Now a Hello without a cookie of this twin's keeps nothing and is
+    /// answered with less than it is.
+    #[test]
+    fn regression_replayed_hellos_after_a_restart_allocate_nothing_and_get_less_than_they_are() {
+        let psk = Psk::from_bytes([7; 32]);
+        let mk = || {
+            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
+                .expect("bind")
+        };
+        let mut first = mk();
+        let (device, now) = (UdpSocket::bind("127.0.0.1:0").expect("socket"), 1_000_000_000);
+        device.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
+        let from = device.local_addr().expect("addr");
+        // a real handshake, captured: both Hellos
+        let mut captured = Vec::new();
+        let mut cookie = [0u8; crate::cookie::COOKIE_LEN];
+        let mut buf = [0u8; 2048];
+        for _ in 0..2 {
+            let hello = Body::Hello(Hello {
+                device_nonce: [4; 32],
+                device_time_ns: now,
+                feedback: FeedbackMode::Report,
+                redundancy: 1,
+                cookie,
+            });
+            let d = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: 9, seq: 0 }, &hello.encode());
+            let d = d.expect("seal");
+            first.on_datagram(&d, from, now);
+            captured.push(d);
+            let n = device.recv(&mut buf).expect("answer");
+            if let Ok(Body::Challenge(c)) =
+                Body::decode(MsgType::Challenge, &psk.handshake().open(&buf[..n]).expect("sealed"))
+            {
+                cookie = c.cookie;
+            }
+        }
+        assert_eq!(first.session_count(), 1);
+        // the twin restarts; the capture is replayed, many times, from the device's address
+        let mut restarted = mk();
+        let (mut bytes_in, mut bytes_out) = (0usize, 0usize);
+        for k in 0..200 {
+            let d = &captured[k % 2];
+            bytes_in += d.len();
+            restarted.on_datagram(d, from, now + k as u64 * 1_000_000);
+            while let Ok(n) = device.recv(&mut buf) {
+                bytes_out += n;
+                if bytes_out >= bytes_in {
+                    break;
+                }
+            }
+        }
+        assert_eq!(restarted.session_count(), 0, "no session for a replay");
+        let sum = restarted.summary(1.0);
+        assert_eq!(sum.sessions_opened, 0);
+        assert_eq!(sum.challenges, 200, "each answered statelessly");
+        assert!(bytes_out < bytes_in, "{bytes_out} bytes out for {bytes_in} in");
     }
 
     /// The twin_endpoint fuzz target's find (2026-12-18, in 15 s from its seeds): a probe from a
@@ -640,11 +779,9 @@ mod tests {
         let mut seq = 0;
         let mut send = |ep: &mut TwinEndpoint<_, _>, body: Body, now: u64| {
             seq += 1;
-            let d = keys.seal(
-                Direction::DeviceToTwin,
-                &Header { kind: body.kind(), session_id: 0x5eed, seq },
-                &body.encode(),
-            );
+            let d = keys
+                .seal(Direction::DeviceToTwin, &Header { kind: body.kind(), session_id: 0x5eed, seq }, &body.encode())
+                .expect("seal");
             ep.on_datagram(&d, from, now);
         };
         for offset_ns in [i64::MIN, i64::MAX, -1] {
@@ -713,7 +850,7 @@ mod tests {
         ];
         for (seq, body) in bodies.into_iter().enumerate() {
             let h = Header { kind: body.kind(), session_id: 0x5eed, seq: seq as u64 + 1 };
-            ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()), from, now);
+            ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()).expect("seal"), from, now);
             ep.tick(now, &mut log);
         }
         let sum = ep.summary(1.0);
@@ -764,7 +901,7 @@ mod tests {
         let mut send = |ep: &mut TwinEndpoint<_, _>, body: Body, now: u64| {
             seq += 1;
             let h = Header { kind: body.kind(), session_id: 0x5eed, seq };
-            ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()), from, now);
+            ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()).expect("seal"), from, now);
         };
         // slot 0 is t0 on both clocks; segments of W = 50, n = 2 from slot 40 on
         let probe = Probe { probe_id: 1, t1_ns: t0, offset_ns: 0, slot_ref: 0, stamp_ref_ns: t0, d_max_us: 50_000 };

@@ -52,6 +52,8 @@ pub struct SessionCounters {
     pub probes: u64,
     /// Poses sent to viewers.
     pub poses: u64,
+    /// Datagrams the AEAD could not seal (none is ever sent without its tag).
+    pub seal_failures: u64,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -184,10 +186,17 @@ impl<P: Predictor> TwinSession<P> {
         self.feedback
     }
 
-    fn seal(&mut self, body: &Body) -> Outgoing {
+    /// `body` sealed for the device; `None` (counted) if it cannot be.
+    fn seal(&mut self, body: &Body) -> Option<Outgoing> {
         self.tx_seq += 1;
         let h = Header { kind: body.kind(), session_id: self.id, seq: self.tx_seq };
-        Outgoing { to: self.peer, bytes: self.keys.seal(Direction::TwinToDevice, &h, &body.encode()) }
+        match self.keys.seal(Direction::TwinToDevice, &h, &body.encode()) {
+            Ok(bytes) => Some(Outgoing { to: self.peer, bytes }),
+            Err(_) => {
+                self.counters.seal_failures += 1;
+                None
+            }
+        }
     }
 
     /// Twin clock minus device clock, ns (the device's estimate).
@@ -237,8 +246,7 @@ impl<P: Predictor> TwinSession<P> {
                     for chunk in pack(&wanted) {
                         self.counters.reports_resent += chunk.len() as u64;
                         let as_of = self.as_of();
-                        let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk }));
-                        out.push(o);
+                        out.extend(self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk })));
                     }
                 }
             }
@@ -269,8 +277,7 @@ impl<P: Predictor> TwinSession<P> {
             duplicates: self.counters.samples_duplicate as u32,
             next_report_id: self.reports.back().map_or(0, |r| u64::from(r.segment_id) + 1),
         };
-        let o = self.seal(&Body::ProbeReply(reply));
-        out.push(o);
+        out.extend(self.seal(&Body::ProbeReply(reply)));
     }
 
     fn on_sample(&mut self, s: &Sample, now_ns: u64) -> Result<(), DropReason> {
@@ -451,10 +458,11 @@ impl<P: Predictor> TwinSession<P> {
 
     /// One feedback datagram of `reports`, sealed and counted.
     fn push_feedback(&mut self, reports: Vec<Report>, as_of: u64, out: &mut Vec<Outgoing>) {
-        let o = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports }));
-        self.counters.feedback_datagrams += 1;
-        self.counters.feedback_bytes += o.bytes.len() as u64;
-        out.push(o);
+        if let Some(o) = self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports })) {
+            self.counters.feedback_datagrams += 1;
+            self.counters.feedback_bytes += o.bytes.len() as u64;
+            out.push(o);
+        }
     }
 
     /// The `new` newest reports, with the `redundancy - 1` before them, in the fewest feedback
@@ -490,10 +498,11 @@ impl<P: Predictor> TwinSession<P> {
                 first: first as u16,
                 q: q[first..end].iter().map(|r| r.map(|v| v as f32)).collect(),
             };
-            let o = self.seal(&Body::Prediction(chunk));
-            self.counters.feedback_datagrams += 1;
-            self.counters.feedback_bytes += o.bytes.len() as u64;
-            out.push(o);
+            if let Some(o) = self.seal(&Body::Prediction(chunk)) {
+                self.counters.feedback_datagrams += 1;
+                self.counters.feedback_bytes += o.bytes.len() as u64;
+                out.push(o);
+            }
         }
     }
 }

@@ -5,6 +5,15 @@
 //! turns poses into the page's messages ([`view`]) and hands each client its own bounded queue.
 //! The twin only offers poses to a bounded channel: a slow or stuck page loses poses (counted),
 //! never delays the twin.
+//!
+//! What a browser on the twin's host may do with it: only a page of this server's own origin
+//! (or of an origin configured in `[twin] http-origins`) may open `/ws` — a browser sends the
+//! page's `Origin` with every WebSocket handshake, so any other website open in it is refused
+//! (403) and cannot read the poses; requests must name the server by a loopback name or its
+//! own address (no DNS rebinding). One client (an address) holds at most
+//! [`MAX_CONNECTIONS_PER_CLIENT`] of the [`MAX_CONNECTIONS`] connections, so a page that opens
+//! many cannot lock another out; a request head has [`HEAD_TIMEOUT`] to arrive, and a page that
+//! stops reading is dropped after [`WRITE_TIMEOUT`].
 
 pub mod assets;
 pub mod view;
@@ -19,6 +28,12 @@ use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 /// Connections at once (pages and plain downloads).
 pub const MAX_CONNECTIONS: usize = 16;
+/// Connections at once from one address.
+pub const MAX_CONNECTIONS_PER_CLIENT: usize = 4;
+/// A request head must be whole within this long.
+pub const HEAD_TIMEOUT: Duration = Duration::from_secs(5);
+/// A page that takes nothing for this long is dropped.
+pub const WRITE_TIMEOUT: Duration = Duration::from_secs(5);
 /// Poses waiting for the hub.
 const POSE_QUEUE: usize = 4096;
 /// Messages waiting for one page.
@@ -37,9 +52,38 @@ pub struct WebCounters {
     pub messages_dropped: AtomicU64,
     /// Requests refused (bad head, unknown path, wrong host, too many connections).
     pub requests_refused: AtomicU64,
+    /// WebSocket handshakes refused because their `Origin` is another site's.
+    pub origins_refused: AtomicU64,
+    /// Connections refused because their client already held its share.
+    pub client_limit_refused: AtomicU64,
     /// Pages connected now.
     pub pages: AtomicUsize,
     connections: AtomicUsize,
+    per_client: std::sync::Mutex<std::collections::HashMap<std::net::IpAddr, usize>>,
+}
+
+impl WebCounters {
+    /// Takes one of `ip`'s connection slots, if it has one left.
+    fn take_slot(&self, ip: std::net::IpAddr) -> bool {
+        let Ok(mut m) = self.per_client.lock() else { return false };
+        let n = m.entry(ip).or_insert(0);
+        if *n >= MAX_CONNECTIONS_PER_CLIENT {
+            return false;
+        }
+        *n += 1;
+        true
+    }
+
+    fn give_slot(&self, ip: std::net::IpAddr) {
+        if let Ok(mut m) = self.per_client.lock() {
+            if let Some(n) = m.get_mut(&ip) {
+                *n = n.saturating_sub(1);
+                if *n == 0 {
+                    m.remove(&ip);
+                }
+            }
+        }
+    }
 }
 
 /// The twin's side of the page server: offer it every pose.
@@ -90,8 +134,14 @@ fn unix_ms() -> f64 {
     SystemTime::now().duration_since(UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64() * 1e3)
 }
 
-/// Starts the server on `addr`; `log` gets one line per event an operator should know.
-pub fn start(addr: SocketAddr, log: Arc<dyn Fn(&str) + Send + Sync>) -> Result<WebServer, WebError> {
+/// Starts the server on `addr`; pages of `origins` (e.g. `http://twin.lab:8080`) may open the
+/// WebSocket besides the server's own; `log` gets one line per event an operator should know.
+pub fn start(
+    addr: SocketAddr,
+    origins: Vec<String>,
+    log: Arc<dyn Fn(&str) + Send + Sync>,
+) -> Result<WebServer, WebError> {
+    let origins: Arc<[String]> = origins.into();
     let listener = TcpListener::bind(addr).map_err(|source| WebError::Listen { addr, source })?;
     let local = listener.local_addr().map_err(|source| WebError::Listen { addr, source })?;
     let counters = Arc::new(WebCounters::default());
@@ -107,22 +157,35 @@ pub fn start(addr: SocketAddr, log: Arc<dyn Fn(&str) + Send + Sync>) -> Result<W
         .name("twin-web-accept".into())
         .spawn(move || {
             for stream in listener.incoming().flatten() {
-                if c.connections.fetch_add(1, Relaxed) >= MAX_CONNECTIONS {
-                    c.connections.fetch_sub(1, Relaxed);
+                let busy = |mut s: TcpStream| {
                     c.requests_refused.fetch_add(1, Relaxed);
-                    let mut s = stream;
+                    // refused at once: what the client does with the answer cannot hold a slot
+                    let _ = s.set_write_timeout(Some(Duration::from_millis(100)));
                     let _ = s.write_all(
                         b"HTTP/1.1 503 Service Unavailable\r\nContent-Length: 0\r\nConnection: close\r\n\r\n",
                     );
+                };
+                let Ok(peer) = stream.peer_addr() else { continue };
+                if !c.take_slot(peer.ip()) {
+                    c.client_limit_refused.fetch_add(1, Relaxed);
+                    busy(stream);
                     continue;
                 }
-                let (c2, join, log) = (c.clone(), join_tx.clone(), log.clone());
+                if c.connections.fetch_add(1, Relaxed) >= MAX_CONNECTIONS {
+                    c.connections.fetch_sub(1, Relaxed);
+                    c.give_slot(peer.ip());
+                    busy(stream);
+                    continue;
+                }
+                let (c2, join, log, origins) = (c.clone(), join_tx.clone(), log.clone(), origins.clone());
                 let spawned = std::thread::Builder::new().name("twin-web-conn".into()).spawn(move || {
-                    serve(stream, local, &join, &c2, &*log);
+                    serve(stream, local, &origins, &join, &c2, &*log);
                     c2.connections.fetch_sub(1, Relaxed);
+                    c2.give_slot(peer.ip());
                 });
                 if spawned.is_err() {
                     c.connections.fetch_sub(1, Relaxed);
+                    c.give_slot(peer.ip());
                 }
             }
         })
@@ -174,8 +237,16 @@ fn hub(poses: &Receiver<Pose>, joins: &Receiver<Sender<Arc<str>>>, c: &WebCounte
     }
 }
 
-/// The request line's path, if the head is a complete GET.
-fn parse_head(head: &[u8]) -> Result<(String, Option<String>), &'static str> {
+/// What the server reads of a request head.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Head {
+    path: String,
+    host: Option<String>,
+    origin: Option<String>,
+}
+
+/// The request line's path and the `Host` and `Origin` headers, if the head is a GET.
+fn parse_head(head: &[u8]) -> Result<Head, &'static str> {
     let text = std::str::from_utf8(head).map_err(|_| "not text")?;
     let mut lines = text.split("\r\n");
     let mut first = lines.next().ok_or("empty")?.split(' ');
@@ -183,10 +254,29 @@ fn parse_head(head: &[u8]) -> Result<(String, Option<String>), &'static str> {
     if method != "GET" {
         return Err("only GET");
     }
-    let host = lines.find_map(|l| {
-        l.split_once(':').filter(|(k, _)| k.eq_ignore_ascii_case("host")).map(|(_, v)| v.trim().to_string())
-    });
-    Ok((path.to_string(), host))
+    let (mut host, mut origin) = (None, None);
+    for l in lines {
+        if let Some((k, v)) = l.split_once(':') {
+            if k.eq_ignore_ascii_case("host") {
+                host = Some(v.trim().to_string());
+            } else if k.eq_ignore_ascii_case("origin") {
+                origin = Some(v.trim().to_string());
+            }
+        }
+    }
+    Ok(Head { path: path.to_string(), host, origin })
+}
+
+/// Whether a WebSocket handshake's `Origin` may read the poses: absent (not a browser: a
+/// program that could send any header anyway), this server's own origin, or one configured.
+fn origin_allowed(origin: Option<&str>, host: Option<&str>, configured: &[String]) -> bool {
+    match origin {
+        None => true,
+        Some(o) => {
+            host.is_some_and(|h| o.eq_ignore_ascii_case(&format!("http://{h}")))
+                || configured.iter().any(|c| c.trim_end_matches('/').eq_ignore_ascii_case(o))
+        }
+    }
 }
 
 /// A page may only be asked for by the name it is served under (or a loopback name): a page
@@ -211,14 +301,25 @@ fn respond(s: &mut TcpStream, status: &str, content_type: &str, body: &[u8]) {
 }
 
 /// One connection: a file, or the page's WebSocket.
-fn serve(mut s: TcpStream, local: SocketAddr, join: &Sender<Sender<Arc<str>>>, c: &WebCounters, log: &dyn Fn(&str)) {
-    let _ = s.set_read_timeout(Some(Duration::from_secs(5)));
-    let _ = s.set_write_timeout(Some(Duration::from_secs(5)));
+fn serve(
+    mut s: TcpStream,
+    local: SocketAddr,
+    origins: &[String],
+    join: &Sender<Sender<Arc<str>>>,
+    c: &WebCounters,
+    log: &dyn Fn(&str),
+) {
+    // a socket whose time-outs cannot be set could hold its slot for ever: refused
+    if s.set_read_timeout(Some(HEAD_TIMEOUT)).and_then(|()| s.set_write_timeout(Some(WRITE_TIMEOUT))).is_err() {
+        c.requests_refused.fetch_add(1, Relaxed);
+        return;
+    }
+    // only latency: without it the page's messages wait for Nagle's timer
     let _ = s.set_nodelay(true);
     // peek until the head is complete, so the WebSocket handshake can read it again; a head
     // that arrives in pieces gets the read time-out (5 s) to come whole
     let mut head = vec![0u8; MAX_HEAD];
-    let deadline = std::time::Instant::now() + Duration::from_secs(5);
+    let deadline = std::time::Instant::now() + HEAD_TIMEOUT;
     let end = loop {
         match s.peek(&mut head) {
             Ok(0) | Err(_) => return,
@@ -236,7 +337,7 @@ fn serve(mut s: TcpStream, local: SocketAddr, join: &Sender<Sender<Arc<str>>>, c
             }
         }
     };
-    let (path, host) = match parse_head(&head[..end]) {
+    let Head { path, host, origin } = match parse_head(&head[..end]) {
         Ok(x) => x,
         Err(why) => {
             c.requests_refused.fetch_add(1, Relaxed);
@@ -258,6 +359,16 @@ fn serve(mut s: TcpStream, local: SocketAddr, join: &Sender<Sender<Arc<str>>>, c
                 respond(&mut s, "404 Not Found", "text/plain", b"not found")
             }
         };
+    }
+    if !origin_allowed(origin.as_deref(), host.as_deref(), origins) {
+        c.origins_refused.fetch_add(1, Relaxed);
+        c.requests_refused.fetch_add(1, Relaxed);
+        let _ = s.read(&mut head[..end]);
+        log(&format!(
+            "warning: a WebSocket from the page of {} refused: only this server's own pages may read the twin",
+            origin.as_deref().unwrap_or("?")
+        ));
+        return respond(&mut s, "403 Forbidden", "text/plain", b"this origin may not read the twin");
     }
     let Ok(mut ws) = tungstenite::accept(s) else {
         c.requests_refused.fetch_add(1, Relaxed);
@@ -288,8 +399,11 @@ mod tests {
     #[test]
     fn requests_are_parsed_and_foreign_hosts_refused() {
         let local: SocketAddr = "127.0.0.5:8080".parse().expect("addr");
-        let (p, h) = parse_head(b"GET /ws HTTP/1.1\r\nHost: 127.0.0.5:8080\r\n\r\n").expect("head");
-        assert_eq!((p.as_str(), h.as_deref()), ("/ws", Some("127.0.0.5:8080")));
+        let head = parse_head(b"GET /ws HTTP/1.1\r\nHost: 127.0.0.5:8080\r\nOrigin: http://127.0.0.5:8080\r\n\r\n")
+            .expect("head");
+        assert_eq!((head.path.as_str(), head.host.as_deref()), ("/ws", Some("127.0.0.5:8080")));
+        assert_eq!(head.origin.as_deref(), Some("http://127.0.0.5:8080"));
+        let h = head.host;
         assert!(host_allowed(h.as_deref(), local));
         assert!(host_allowed(Some("localhost:8080"), local));
         assert!(host_allowed(Some("[::1]:8080"), local));
@@ -299,5 +413,31 @@ mod tests {
         assert!(parse_head(&[0xff, 0xfe]).is_err());
         assert_eq!(assets::find("/?session=1").map(|a| a.path), Some("/"));
         assert!(assets::find("/../etc/passwd").is_none());
+    }
+
+    #[test]
+    fn only_the_servers_own_pages_and_configured_origins_may_open_the_websocket() {
+        let host = Some("127.0.0.5:8080");
+        let mine = ["http://lab-twin:8080".to_string()];
+        assert!(origin_allowed(Some("http://127.0.0.5:8080"), host, &[]));
+        assert!(origin_allowed(None, host, &[]), "not a browser");
+        assert!(!origin_allowed(Some("https://evil.example"), host, &[]));
+        assert!(!origin_allowed(Some("http://127.0.0.5:8081"), host, &[]), "another port is another origin");
+        assert!(!origin_allowed(Some("null"), host, &[]));
+        assert!(origin_allowed(Some("http://lab-twin:8080"), host, &mine));
+        assert!(!origin_allowed(Some("http://lab-twin:8080"), host, &[]));
+    }
+
+    #[test]
+    fn one_client_holds_at_most_its_share_of_the_connections() {
+        let c = WebCounters::default();
+        let (a, b) = ("127.0.0.1".parse().expect("ip"), "127.0.0.2".parse().expect("ip"));
+        for _ in 0..MAX_CONNECTIONS_PER_CLIENT {
+            assert!(c.take_slot(a));
+        }
+        assert!(!c.take_slot(a), "its share is taken");
+        assert!(c.take_slot(b), "another client still gets in");
+        c.give_slot(a);
+        assert!(c.take_slot(a), "a slot given back");
     }
 }

@@ -29,9 +29,11 @@ pub fn datagrams() -> Vec<(&'static str, String, String)> {
         device_time_ns: 1_000_000_000,
         feedback: FeedbackMode::Report,
         redundancy: 4,
+        cookie: [0; crate::cookie::COOKIE_LEN],
     });
     let hello_h = Header { kind: MsgType::Hello, session_id: SESSION, seq: 0 };
-    let hello_d = psk.handshake().seal_with_nonce(&hello_h, &hello.encode(), [0x33; 24]);
+    let hello_d = psk.handshake().seal_with_nonce(&hello_h, &hello.encode(), [0x33; 24])
+        .expect("sealed");
     let keys = psk.session(SESSION, &[0x11; 32], &[0x22; 32]);
     let sample = Body::Sample(Sample {
         slot: 5_000_123,
@@ -44,7 +46,7 @@ pub fn datagrams() -> Vec<(&'static str, String, String)> {
         q: [0.0, -FRAC_PI_4, 0.0, -3.0 * FRAC_PI_4, 0.0, FRAC_PI_2, FRAC_PI_4],
     });
     let sample_h = Header { kind: MsgType::Sample, session_id: SESSION, seq: 1 };
-    let sample_d = keys.seal(Direction::DeviceToTwin, &sample_h, &sample.encode());
+    let sample_d = keys.seal(Direction::DeviceToTwin, &sample_h, &sample.encode()).expect("sealed");
     let mut arrived = [0u64; 16];
     arrived[0] = 0b11;
     let feedback = Body::Feedback(Feedback {
@@ -59,7 +61,7 @@ pub fn datagrams() -> Vec<(&'static str, String, String)> {
         }],
     });
     let feedback_h = Header { kind: MsgType::Feedback, session_id: SESSION, seq: 1 };
-    let feedback_d = keys.seal(Direction::TwinToDevice, &feedback_h, &feedback.encode());
+    let feedback_d = keys.seal(Direction::TwinToDevice, &feedback_h, &feedback.encode()).expect("sealed");
     vec![
         ("hello", hex(&hello.encode()), hex(&hello_d)),
         ("sample", hex(&sample.encode()), hex(&sample_d)),
@@ -100,7 +102,7 @@ mod tests {
         use agent::codesign::wire_cost as cost;
         let keys = key().session(SESSION, &[0x11; 32], &[0x22; 32]);
         let sealed = |dir: Direction, kind: MsgType, body: &Body| {
-            keys.seal(dir, &Header { kind, session_id: SESSION, seq: 9 }, &body.encode()).len() as u64
+            keys.seal(dir, &Header { kind, session_id: SESSION, seq: 9 }, &body.encode()).map_or(0, |d| d.len() as u64)
         };
         let d = datagrams();
         let sample_len = d[1].2.split_whitespace().count() as u64;

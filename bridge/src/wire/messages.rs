@@ -37,7 +37,8 @@ pub enum FeedbackMode {
     Predictions = 1,
 }
 
-/// Device to twin: opens a session.
+/// Device to twin: opens a session. The first is answered with a [`Challenge`] and nothing is
+/// kept; the second carries the challenge's cookie back, and only then is a session allocated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Hello {
     /// Fresh random bytes of the device (half of the session keys' salt).
@@ -48,6 +49,18 @@ pub struct Hello {
     pub feedback: FeedbackMode,
     /// Reports repeated per feedback datagram.
     pub redundancy: u8,
+    /// The twin's cookie from its [`Challenge`] (all zero in the first Hello).
+    pub cookie: crate::cookie::Cookie,
+}
+
+/// Twin to device: the stateless challenge (`crate::cookie`). No larger than the Hello it
+/// answers; nothing is kept for it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Challenge {
+    /// The Hello's `device_time_ns`, echoed (which Hello this answers).
+    pub device_time_ns: u64,
+    /// The cookie, bound to the device's address, session id and nonce.
+    pub cookie: crate::cookie::Cookie,
 }
 
 /// Twin to device: accepts a session.
@@ -223,6 +236,8 @@ pub enum Body {
     Hello(Hello),
     /// [`HelloAck`].
     HelloAck(HelloAck),
+    /// [`Challenge`].
+    Challenge(Challenge),
     /// [`Sample`].
     Sample(Sample),
     /// [`Feedback`].
@@ -245,6 +260,7 @@ impl Body {
         match self {
             Body::Hello(_) => MsgType::Hello,
             Body::HelloAck(_) => MsgType::HelloAck,
+            Body::Challenge(_) => MsgType::Challenge,
             Body::Sample(_) => MsgType::Sample,
             Body::Feedback(_) => MsgType::Feedback,
             Body::Prediction(_) => MsgType::Prediction,
@@ -260,7 +276,10 @@ impl Body {
         let mut w = Writer::with_capacity(128);
         match self {
             Body::Hello(h) => {
-                w.bytes(&h.device_nonce).u64(h.device_time_ns).u8(h.feedback as u8).u8(h.redundancy);
+                w.bytes(&h.device_nonce).u64(h.device_time_ns).u8(h.feedback as u8).u8(h.redundancy).bytes(&h.cookie);
+            }
+            Body::Challenge(c) => {
+                w.u64(c.device_time_ns).bytes(&c.cookie);
             }
             Body::HelloAck(a) => {
                 w.bytes(&a.device_nonce).bytes(&a.twin_nonce).u64(a.twin_time_ns);
@@ -321,7 +340,9 @@ impl Body {
                     _ => return Err(Malformed("unknown feedback mode")),
                 },
                 redundancy: r.u8()?,
+                cookie: r.bytes()?,
             }),
+            MsgType::Challenge => Body::Challenge(Challenge { device_time_ns: r.u64()?, cookie: r.bytes()? }),
             MsgType::HelloAck => {
                 Body::HelloAck(HelloAck { device_nonce: r.bytes()?, twin_nonce: r.bytes()?, twin_time_ns: r.u64()? })
             }
@@ -476,7 +497,9 @@ mod tests {
                 device_time_ns: 9,
                 feedback: FeedbackMode::Predictions,
                 redundancy: 4,
+                cookie: [5; crate::cookie::COOKIE_LEN],
             }),
+            Body::Challenge(Challenge { device_time_ns: 9, cookie: [5; crate::cookie::COOKIE_LEN] }),
             Body::HelloAck(HelloAck { device_nonce: [7; 32], twin_nonce: [8; 32], twin_time_ns: 10 }),
             Body::Sample(sample()),
             Body::Feedback(Feedback {

@@ -18,8 +18,8 @@ use bytes::{Reader, Writer};
 
 /// The first two bytes of every datagram.
 pub const MAGIC: [u8; 2] = *b"TS";
-/// The protocol version this bridge speaks.
-pub const VERSION: u8 = 1;
+/// The protocol version this bridge speaks (2: the stateless challenge before a session).
+pub const VERSION: u8 = 2;
 /// Bytes of the clear header.
 pub const HEADER_LEN: usize = 20;
 /// Bytes of the Poly1305 tag.
@@ -51,6 +51,8 @@ pub enum MsgType {
     ReportRequest = 8,
     /// Either way: the session ends.
     Close = 9,
+    /// Twin to device: the stateless challenge a first Hello is answered with.
+    Challenge = 10,
 }
 
 impl TryFrom<u8> for MsgType {
@@ -66,6 +68,7 @@ impl TryFrom<u8> for MsgType {
             7 => MsgType::ProbeReply,
             8 => MsgType::ReportRequest,
             9 => MsgType::Close,
+            10 => MsgType::Challenge,
             other => return Err(other),
         })
     }
@@ -74,7 +77,7 @@ impl TryFrom<u8> for MsgType {
 impl MsgType {
     /// Whether it is sealed with the handshake key (and carries its own nonce).
     pub fn is_handshake(self) -> bool {
-        matches!(self, MsgType::Hello | MsgType::HelloAck)
+        matches!(self, MsgType::Hello | MsgType::HelloAck | MsgType::Challenge)
     }
 
     /// Which way it travels: true for device to twin.
@@ -135,15 +138,15 @@ mod tests {
     fn the_header_round_trips_and_bad_ones_are_classified() {
         let h = Header { kind: MsgType::Sample, session_id: 0x0102_0304_0506_0708, seq: 9 };
         let bytes = h.encode();
-        assert_eq!(&bytes[..4], &[b'T', b'S', 1, 3]);
+        assert_eq!(&bytes[..4], &[b'T', b'S', VERSION, 3]);
         let mut d = bytes.to_vec();
         d.extend_from_slice(&[0u8; TAG_LEN]);
         assert_eq!(Header::parse(&d), Ok(h));
         assert_eq!(Header::parse(&d[..HEADER_LEN + TAG_LEN - 1]), Err(DropReason::Truncated));
         assert_eq!(Header::parse(&vec![0u8; MAX_DATAGRAM + 1]), Err(DropReason::Oversized));
-        let mut v2 = d.clone();
-        v2[2] = 2;
-        assert_eq!(Header::parse(&v2), Err(DropReason::WrongVersion));
+        let mut v1 = d.clone();
+        v1[2] = 1;
+        assert_eq!(Header::parse(&v1), Err(DropReason::WrongVersion), "version 1 (no stateless challenge)");
         let mut junk = d.clone();
         junk[0] = b'X';
         assert_eq!(Header::parse(&junk), Err(DropReason::WrongVersion));

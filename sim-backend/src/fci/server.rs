@@ -443,6 +443,15 @@ impl Robot {
                 }
             }
         }
+        self.handle_inbox();
+        if gone {
+            self.close();
+        }
+    }
+
+    /// Handles every whole request in the connection's inbox, in order (its TCP path after the
+    /// read).
+    fn handle_inbox(&mut self) {
         while let Some(c) = self.conn.as_mut() {
             let (h, msg) = match requests::next_request(&mut c.inbox) {
                 requests::Framed::Incomplete => break,
@@ -474,10 +483,13 @@ impl Robot {
                 self.success = [true; 100];
                 self.pending = None;
             }
+            // the UDP port of a Connect the robot took (a second, short Connect on a connection
+            // already connected is answered by `handle` and carries no port to read)
             if h.command == wire::CommandKind::Connect as u32 && self.connected {
-                let port = u16::from_le_bytes([msg[14], msg[15]]);
-                if let Some(c) = self.conn.as_mut() {
-                    c.client_udp = Some(SocketAddr::new(peer, port));
+                if let Some(&[lo, hi]) = msg.get(14..16) {
+                    if let Some(c) = self.conn.as_mut() {
+                        c.client_udp = Some(SocketAddr::new(peer, u16::from_le_bytes([lo, hi])));
+                    }
                 }
             }
             if let Some(bytes) = handled.reply {
@@ -498,9 +510,6 @@ impl Robot {
                     self.send(wire::response(wire::CommandKind::Move, m.move_id, wire::move_status::PREEMPTED, &[]));
                 }
             }
-        }
-        if gone {
-            self.close();
         }
     }
 
@@ -681,6 +690,27 @@ impl Robot {
     }
 }
 
+/// The server's own handling of `bytes` arriving on a client's TCP connection, as its cycle
+/// does it (framing, every request against the simulated arm, the replies written to a real
+/// loopback connection): the fuzz target's and the regression tests' way into the TCP path.
+/// Returns what the server counted.
+#[doc(hidden)]
+pub fn serve_request_bytes(bytes: &[u8]) -> std::io::Result<ServerStats> {
+    let listener = TcpListener::bind((IpAddr::from([127, 0, 0, 1]), 0))?;
+    let udp = UdpSocket::bind((IpAddr::from([127, 0, 0, 1]), 0))?;
+    udp.set_nonblocking(true)?;
+    let client = TcpStream::connect(listener.local_addr()?)?;
+    client.set_nonblocking(true)?;
+    let (tcp, peer) = listener.accept()?;
+    tcp.set_nonblocking(true)?;
+    let (_faults, fault_rx) = mpsc::channel();
+    let mut robot = Robot::new(FciServerConfig::default(), listener, udp, fault_rx);
+    robot.conn = Some(Connection { tcp, peer: peer.ip(), client_udp: None, inbox: bytes.to_vec() });
+    robot.handle_inbox();
+    drop(client);
+    Ok(robot.stats)
+}
+
 fn write_fully(tcp: &mut TcpStream, mut bytes: &[u8]) -> bool {
     let mut spins = 0;
     while !bytes.is_empty() {
@@ -701,6 +731,28 @@ fn write_fully(tcp: &mut TcpStream, mut bytes: &[u8]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Security review (2026-12-23): a second Connect of 12 to 15 bytes on a connection already
+    /// connected read the UDP port past its end and panicked the server's thread.
+    #[test]
+    fn regression_a_second_short_connect_is_answered_not_a_panic() {
+        let connect = |len: u32, version: u16| {
+            let mut m = Vec::new();
+            m.extend_from_slice(&(wire::CommandKind::Connect as u32).to_le_bytes());
+            m.extend_from_slice(&1u32.to_le_bytes());
+            m.extend_from_slice(&len.to_le_bytes());
+            m.extend_from_slice(&version.to_le_bytes());
+            m.extend_from_slice(&4444u16.to_le_bytes());
+            m.truncate(len as usize);
+            m
+        };
+        for short in 12..16u32 {
+            let mut bytes = connect(16, wire::VERSION);
+            bytes.extend(connect(short, wire::VERSION));
+            let stats = serve_request_bytes(&bytes).expect("loopback sockets");
+            assert_eq!(stats.version_refusals + stats.protocol_errors, 1, "{short}: the second is refused: {stats:?}");
+        }
+    }
 
     #[test]
     fn round_trip_percentiles_come_from_the_histogram() {
