@@ -57,16 +57,21 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
     send_many(&evil, a.twin, &random, 50);
     send_many(&evil, a.twin, &[b'T', b'S', 1, 3, 0, 0, 0, 0, 0, 0], 50);
     send_many(&evil, a.twin, &datagram(MsgType::Sample, 1, 1, 1300 - HEADER_LEN), 50);
-    let mut v2 = datagram(MsgType::Sample, 1, 1, 60);
-    v2[2] = 2;
-    send_many(&evil, a.twin, &v2, 50);
+    let mut v1 = datagram(MsgType::Sample, 1, 1, 60);
+    v1[2] = 1; // the protocol before the stateless challenge
+    send_many(&evil, a.twin, &v1, 50);
     let wrong_key = Psk::from_bytes([0x42; 32]).handshake();
-    let hello =
-        Body::Hello(Hello { device_nonce: [9; 32], device_time_ns: 1, feedback: FeedbackMode::Report, redundancy: 4 });
+    let hello = Body::Hello(Hello {
+        device_nonce: [9; 32],
+        device_time_ns: 1,
+        feedback: FeedbackMode::Report,
+        redundancy: 4,
+        cookie: [0; bridge::cookie::COOKIE_LEN],
+    });
     send_many(
         &evil,
         a.twin,
-        &wrong_key.seal(&Header { kind: MsgType::Hello, session_id: 77, seq: 0 }, &hello.encode()),
+        &wrong_key.seal(&Header { kind: MsgType::Hello, session_id: 77, seq: 0 }, &hello.encode()).expect("seal"),
         50,
     );
     send_many(&evil, a.twin, &datagram(MsgType::Sample, real_session, 999_999, 74), 50);
@@ -77,31 +82,42 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
     let hs = psk.handshake();
     let my_session = 0x5eed_0000_0000_0001u64;
     let my_nonce = [7u8; 32];
-    let my_hello = hs.seal(
-        &Header { kind: MsgType::Hello, session_id: my_session, seq: 0 },
-        &Body::Hello(Hello {
-            device_nonce: my_nonce,
-            device_time_ns: 1,
-            feedback: FeedbackMode::Report,
-            redundancy: 4,
-        })
-        .encode(),
-    );
-    evil.send_to(&my_hello, a.twin).expect("send");
+    let hello_with = |cookie| {
+        hs.seal(
+            &Header { kind: MsgType::Hello, session_id: my_session, seq: 0 },
+            &Body::Hello(Hello {
+                device_nonce: my_nonce,
+                device_time_ns: 1,
+                feedback: FeedbackMode::Report,
+                redundancy: 4,
+                cookie,
+            })
+            .encode(),
+        )
+        .expect("seal")
+    };
+    evil.send_to(&hello_with([0; bridge::cookie::COOKIE_LEN]), a.twin).expect("send");
     evil.set_read_timeout(Some(Duration::from_secs(5))).expect("timeout");
     let mut buf = [0u8; 2048];
+    let (n, _) = evil.recv_from(&mut buf).expect("a challenge");
+    let Ok(Body::Challenge(c)) = Body::decode(MsgType::Challenge, &hs.open(&buf[..n]).expect("the challenge opens"))
+    else {
+        panic!("not a challenge")
+    };
+    let my_hello = hello_with(c.cookie);
+    evil.send_to(&my_hello, a.twin).expect("send");
     let (n, _) = evil.recv_from(&mut buf).expect("a HelloAck");
     let ack = hs.open(&buf[..n]).expect("the ack opens");
     let Ok(Body::HelloAck(ack)) = Body::decode(MsgType::HelloAck, &ack) else { panic!("not an ack") };
     let keys = psk.session(my_session, &my_nonce, &ack.twin_nonce);
     let probe = Body::Probe(Probe { probe_id: 1, t1_ns: 1, offset_ns: 0, slot_ref: 0, stamp_ref_ns: 0, d_max_us: 0 });
     let h = Header { kind: MsgType::Probe, session_id: my_session, seq: 1 };
-    let sealed = keys.seal(Direction::DeviceToTwin, &h, &probe.encode());
+    let sealed = keys.seal(Direction::DeviceToTwin, &h, &probe.encode()).expect("seal");
     evil.send_to(&sealed, a.twin).expect("send");
     let _ = evil.recv_from(&mut buf); // its answer
     send_many(&evil, a.twin, &sealed, 10); // replayed
     evil.send_to(&my_hello, a.twin).expect("send"); // a handshake replayed once the session is in use
-    let mut bad_tag = keys.seal(Direction::DeviceToTwin, &Header { seq: 2, ..h }, &probe.encode());
+    let mut bad_tag = keys.seal(Direction::DeviceToTwin, &Header { seq: 2, ..h }, &probe.encode()).expect("seal");
     let last = bad_tag.len() - 1;
     bad_tag[last] ^= 1;
     send_many(&evil, a.twin, &bad_tag, 10);

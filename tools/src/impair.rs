@@ -218,6 +218,9 @@ pub struct ProxySummary {
     pub backward: DirectionCounts,
     /// Devices seen.
     pub devices: usize,
+    /// Datagrams dropped because they came from a new source when [`MAX_SOURCES`] had their
+    /// own upstream socket already.
+    pub sources_refused: u64,
     /// Seconds run.
     pub seconds: f64,
     /// The seed.
@@ -227,6 +230,10 @@ pub struct ProxySummary {
     /// Their total length, s.
     pub partitioned_s: f64,
 }
+
+/// Sources (devices) the proxy relays for at once, each with its own upstream socket: a flood of
+/// datagrams from forged addresses cannot make it open a socket for each.
+pub const MAX_SOURCES: usize = 64;
 
 #[derive(Debug, PartialEq, Eq)]
 struct Held {
@@ -333,6 +340,7 @@ pub fn run(
     // (when the partition started, datagrams dropped by it before), while one is on
     let mut cut: Option<(u64, u64)> = None;
     let (mut partitions, mut partitioned_ns) = (0u64, 0u64);
+    let mut sources_refused = 0u64;
     let schedule = |dir: &mut Direction,
                     held: &mut BinaryHeap<Held>,
                     order: &mut u64,
@@ -418,6 +426,10 @@ pub fn run(
         // device side
         while let Ok((len, from)) = front.recv_from(&mut buf) {
             packets += 1;
+            if upstream.len() >= MAX_SOURCES && !upstream.contains_key(&from) {
+                sources_refused += 1;
+                continue;
+            }
             if let std::collections::hash_map::Entry::Vacant(v) = upstream.entry(from) {
                 let local = if s.twin.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
                 let up = UdpSocket::bind(local)?;
@@ -476,6 +488,7 @@ pub fn run(
         forward: fwd.counts,
         backward: back.counts,
         devices: upstream.len(),
+        sources_refused,
         seconds: (now_ns() - start) as f64 / 1e9,
         seed: s.seed,
         partitions,
@@ -489,6 +502,35 @@ mod tests {
 
     fn parse(t: &str) -> Result<ProxySettings, ConfigError> {
         ProxySettings::from_file_config(&FileConfig::parse(t, std::path::Path::new("t.toml")).expect("toml"))
+    }
+
+    /// Security review (2026-12-23): every new source address got an upstream socket of its
+    /// own, without bound (a datagram flood from forged addresses ran the proxy out of files).
+    #[test]
+    fn regression_a_flood_of_sources_cannot_make_the_proxy_open_a_socket_for_each() {
+        let extra = 6;
+        let s = parse(&format!(
+            "[proxy]\nlisten = \"127.0.0.1:0\"\ntwin = \"127.0.0.1:9\"\nmax-packets = {}\n",
+            MAX_SOURCES + extra
+        ))
+        .expect("valid");
+        let (stop, partition) = (AtomicBool::new(false), AtomicBool::new(false));
+        let sum = std::thread::scope(|sc| {
+            let (tx, rx) = std::sync::mpsc::channel();
+            let (s, stop, partition) = (&s, &stop, &partition);
+            let proxy = sc.spawn(move || {
+                run(s, stop, partition, &mut |a| tx.send(a).expect("the test listens"), &mut |_| {})
+            });
+            let addr = rx.recv().expect("the proxy listens");
+            let socks: Vec<UdpSocket> =
+                (0..MAX_SOURCES + extra).map(|_| UdpSocket::bind("127.0.0.1:0").expect("bind")).collect();
+            for s in &socks {
+                s.send_to(b"TS\x02\x03 a datagram", addr).expect("send");
+            }
+            proxy.join().expect("no panic").expect("ran")
+        });
+        assert_eq!(sum.devices, MAX_SOURCES);
+        assert_eq!(sum.sources_refused, extra as u64);
     }
 
     #[test]

@@ -95,6 +95,7 @@ fn twin_settings(listen: SocketAddr) -> TwinSettings {
         duration: None,
         arrivals_prefix: None,
         http: None,
+        http_origins: Vec::new(),
     }
 }
 
@@ -255,7 +256,7 @@ fn sealing() -> (f64, f64) {
         let mut last = Vec::new();
         for i in 0..20_000u64 {
             let h = Header { kind: MsgType::Sample, session_id: 1, seq: b * 20_000 + i + 1 };
-            last = keys.seal(Direction::DeviceToTwin, &h, &body);
+            last = keys.seal(Direction::DeviceToTwin, &h, &body).unwrap_or_else(|e| panic!("{e}"));
         }
         seal.push((now_ns() - t) as f64 / 20_000.0);
         let h = Header::parse(&last).unwrap_or_else(|r| panic!("{r:?}"));
@@ -281,22 +282,28 @@ struct Gen {
 fn handshake(sock: &UdpSocket, twin: SocketAddr, id: u64) -> Option<bridge::crypto::SessionKeys> {
     let psk = key();
     let hs = psk.handshake();
-    let nonce: [u8; 32] = bridge::crypto::random_bytes();
-    let hello = Body::Hello(Hello {
-        device_nonce: nonce,
-        device_time_ns: now_ns(),
-        feedback: FeedbackMode::Report,
-        redundancy: 4,
-    });
-    let d = hs.seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode());
+    let nonce: [u8; 32] = bridge::crypto::random_bytes().ok()?;
+    let mut cookie = [0u8; bridge::cookie::COOKIE_LEN];
     let _ = sock.set_read_timeout(Some(Duration::from_millis(500)));
-    for _ in 0..5 {
+    for _ in 0..10 {
+        // the first Hello earns the twin's stateless challenge; the second carries its cookie back
+        let hello = Body::Hello(Hello {
+            device_nonce: nonce,
+            device_time_ns: now_ns(),
+            feedback: FeedbackMode::Report,
+            redundancy: 4,
+            cookie,
+        });
+        let d = hs.seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode()).ok()?;
         let _ = sock.send_to(&d, twin);
         let mut buf = [0u8; 2048];
         if let Ok(n) = sock.recv(&mut buf) {
+            let kind = Header::parse(&buf[..n]).ok()?.kind;
             let plain = hs.open(&buf[..n]).ok()?;
-            if let Ok(Body::HelloAck(a)) = Body::decode(MsgType::HelloAck, &plain) {
-                return Some(psk.session(id, &nonce, &a.twin_nonce));
+            match Body::decode(kind, &plain) {
+                Ok(Body::Challenge(c)) => cookie = c.cookie,
+                Ok(Body::HelloAck(a)) => return Some(psk.session(id, &nonce, &a.twin_nonce)),
+                _ => {}
             }
         }
     }
@@ -327,7 +334,7 @@ fn attach_viewers(
             n
         }));
     }
-    let web = bridge::web::start(([127, 0, 0, 1], 0).into(), Arc::new(|_: &str| {}))
+    let web = bridge::web::start(([127, 0, 0, 1], 0).into(), Vec::new(), Arc::new(|_: &str| {}))
         .unwrap_or_else(|e| panic!("the twin's page: {e}"));
     let url = format!("ws://{}/ws", web.addr);
     let stop2 = stop.clone();
@@ -415,8 +422,11 @@ fn flood(twin: SocketAddr, rate: u64, real_ids: Vec<u64>, stop: Arc<AtomicBool>)
                             device_time_ns: now_ns(),
                             feedback: FeedbackMode::Report,
                             redundancy: 4,
+                            cookie: [0; bridge::cookie::COOKIE_LEN],
                         });
-                        wrong.seal(&Header { kind: MsgType::Hello, session_id: rng.gen(), seq: 0 }, &hello.encode())
+                        wrong
+                            .seal(&Header { kind: MsgType::Hello, session_id: rng.gen(), seq: 0 }, &hello.encode())
+                            .unwrap_or_else(|e| panic!("{e}"))
                     }
                 };
                 if socks[(k % socks.len() as u64) as usize].send_to(&d, twin).is_ok() {
@@ -493,11 +503,10 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside, fifo_
                 d_max_us: 50_000,
                 q: [0.1 + i as f32 * 1e-4; 7],
             });
-            let d = g.keys.seal(
-                Direction::DeviceToTwin,
-                &Header { kind: MsgType::Sample, session_id: g.id, seq: g.seq },
-                &s.encode(),
-            );
+            let d = g
+                .keys
+                .seal(Direction::DeviceToTwin, &Header { kind: MsgType::Sample, session_id: g.id, seq: g.seq }, &s.encode())
+                .unwrap_or_else(|e| panic!("{e}"));
             if g.sock.send_to(&d, listen).is_ok() {
                 sent += 1;
             }

@@ -74,9 +74,13 @@ impl SessionArgs {
         println!("{s}");
         if let Some(op) = &s.operator {
             println!(
-                "  operator stream: {} poses taken, {} dropped, stopped {} times",
+                "  operator stream: {} poses taken ({} commands, {} holds), {} dropped ({} stale), {} refused (not the owner), stopped {} times",
                 op.accepted,
+                op.commands,
+                op.holds,
                 op.drops.values().sum::<u64>(),
+                op.stale,
+                op.refused_not_owner,
                 op.stops
             );
         }
@@ -120,6 +124,10 @@ enum Cmd {
         /// Length, e.g. 60s.
         #[arg(long, default_value = "60s")]
         duration: String,
+        /// A session file with the teleop limits: `[envelope]` (the workspace, the jump limit,
+        /// the speed caps) and `[operator]` (max-age-ms, owner-timeout-ms); defaults otherwise.
+        #[arg(long)]
+        config: Option<std::path::PathBuf>,
         #[command(flatten)]
         session: SessionArgs,
     },
@@ -144,6 +152,10 @@ enum Cmd {
         /// How long, e.g. 20s.
         #[arg(long, default_value = "20s")]
         duration: String,
+        /// When the enable (dead-man) switch is held, seconds from the first pose: `0-1.5,2-`
+        /// (default: throughout). Poses outside the windows are sent with it released.
+        #[arg(long)]
+        enable_windows: Option<String>,
         /// Write the JSON summary here.
         #[arg(long)]
         json: Option<std::path::PathBuf>,
@@ -417,9 +429,14 @@ struct RecordArgs {
     /// zstd level (1 fastest .. 19).
     #[arg(long, default_value_t = 3)]
     zstd_level: u32,
-    /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port.
+    /// Also serve every message to the Foxglove app live (its WebSocket protocol) on host:port
+    /// (a loopback address unless --foxglove-remote).
     #[arg(long)]
     foxglove: Option<String>,
+    /// Serve Foxglove live on an address other hosts can reach (it is not authenticated: anyone
+    /// who can reach it reads the session).
+    #[arg(long)]
+    foxglove_remote: bool,
     /// Replace OUT if it exists (by default an existing recording is never overwritten); with
     /// a split recording, the parts of an earlier one of that name are removed first.
     #[arg(long)]
@@ -447,6 +464,7 @@ fn record(config: Option<std::path::PathBuf>, a: RecordArgs, json: Option<std::p
         status_every: a.status_ms.map(std::time::Duration::from_millis),
         zstd_level: a.zstd_level,
         foxglove: a.foxglove,
+        foxglove_remote: a.foxglove_remote,
         overwrite: a.overwrite,
         split: tools::record::Split {
             every: a
@@ -537,6 +555,7 @@ fn main() -> anyhow::Result<()> {
                     feedback,
                     out_dir: a.out_dir.clone(),
                     operator: None,
+                    limits: None,
                     robot: None,
                     http: a.http.clone(),
                     foxglove: a.foxglove.clone(),
@@ -545,7 +564,7 @@ fn main() -> anyhow::Result<()> {
                 })
                 .map(|_| ())
         }
-        Cmd::Teleop { listen, key, robot, duration, session } => {
+        Cmd::Teleop { listen, key, robot, duration, config, session } => {
             // the key is checked before anything starts
             bridge::keyfile::load(&key)?;
             println!(
@@ -566,6 +585,7 @@ fn main() -> anyhow::Result<()> {
                     feedback: "report".into(),
                     out_dir: a.out_dir.clone(),
                     operator: Some((listen, key)),
+                    limits: config,
                     robot,
                     http: a.http.clone(),
                     foxglove: a.foxglove.clone(),
@@ -574,19 +594,20 @@ fn main() -> anyhow::Result<()> {
                 })
                 .map(|_| ())
         }
-        Cmd::Operator { to, key, path, seed, rate_hz, duration, json } => {
+        Cmd::Operator { to, key, path, seed, rate_hz, duration, enable_windows, json } => {
             let duration = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+            let enable_windows = enable_windows.as_deref().map(tools::teleop::operator::parse_enable_windows).transpose()?;
             // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
             unsafe {
                 libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
                 libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
             }
-            let o = tools::teleop::OperatorOptions { to, key, path, seed, rate_hz, duration };
+            let o = tools::teleop::OperatorOptions { to, key, path, seed, rate_hz, duration, enable_windows };
             println!("twinsync operator: sending to {} at {} Hz", o.to, o.rate_hz);
             let s = tools::teleop::send(&o, &STOP)?;
             println!(
-                "twinsync operator: {} poses sent on stream {} ({} send errors)",
-                s.sent, s.stream_id, s.send_errors
+                "twinsync operator: {} poses sent on stream {} ({} with the enable switch held, {} send errors, {} handshakes)",
+                s.sent, s.stream_id, s.sent_enabled, s.send_errors, s.handshakes
             );
             if let Some(p) = json {
                 std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
@@ -614,6 +635,7 @@ fn main() -> anyhow::Result<()> {
                     status_every: None,
                     zstd_level: 3,
                     foxglove: None,
+                    foxglove_remote: false,
                     overwrite: false,
                     split: tools::record::Split::default(),
                 };

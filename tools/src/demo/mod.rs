@@ -39,6 +39,9 @@ pub struct DemoOptions {
     pub out_dir: Option<PathBuf>,
     /// Teleoperation: the operator stream's address and key file, instead of the star.
     pub operator: Option<(String, PathBuf)>,
+    /// A session file whose `[envelope]` and `[operator]` sections this session takes (the
+    /// workspace and teleop limits, the stream's max-age and owner time-out).
+    pub limits: Option<PathBuf>,
     /// The real arm's FCI address (rt-core built with `franka`), instead of the simulated Panda.
     pub robot: Option<String>,
     /// Serve the twin's page here.
@@ -176,6 +179,11 @@ pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
     if let Some(addr) = &o.robot {
         source.push_str(&format!("\n[robot]\nbackend = \"franka\"\naddress = \"{addr}\""));
     }
+    // the envelope and the operator's limits: the user's, checked before anything starts
+    let (limits, limits_text) = match &o.limits {
+        None => (rt_core::config::FileConfig::default(), String::new()),
+        Some(p) => limit_sections(p)?,
+    };
     let file = dir.join("session.toml");
     std::fs::write(
         &file,
@@ -206,7 +214,7 @@ backward = {{ delay-ms = {delay} }}
 [agent]
 policy = "{policy}"
 model = "{model}"
-"#,
+{limits_text}"#,
             duration = o.duration,
             seed = o.seed,
             auto_recover = o.auto_recover,
@@ -220,6 +228,7 @@ model = "{model}"
             http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
         ),
     )?;
+    rt_core::config::FileConfig::load(&file)?;
     let cfg = file.display().to_string();
     let j = |n: &str| dir.join(n).display().to_string();
     let recording = dir.join("recording.mcap");
@@ -240,6 +249,11 @@ model = "{model}"
                         sink_status.borrow_mut().update(live);
                     }
                     return;
+                }
+            }
+            if name == "operator" {
+                if let Some(a) = line.strip_prefix("ALARM: ") {
+                    sink_status.borrow_mut().raise(&format!("ALARM: {}", a.split(':').next().unwrap_or(a)));
                 }
             }
             if name == "agent" {
@@ -316,6 +330,7 @@ model = "{model}"
         Some((listen, key)) => Some(crate::teleop::spawn_input(
             listen.clone(),
             key.clone(),
+            crate::teleop::receiver_settings(&limits.operator)?,
             format!("twinsync-demo-{pid}"),
             input_stop.clone(),
             tx.clone(),
@@ -387,6 +402,23 @@ model = "{model}"
     parts.pump(Duration::from_millis(100));
     drop(parts);
     summarise(o, &dir).map(|s| DemoSummary { operator, ..s })
+}
+
+/// The `[envelope]` and `[operator]` sections of the session file at `path` (any other section
+/// is refused: the demo writes the rest), validated, and their text for the session's file.
+fn limit_sections(path: &Path) -> anyhow::Result<(rt_core::config::FileConfig, String)> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let c = rt_core::config::FileConfig::parse(&text, path)?;
+    let table: toml::Table = text.parse().with_context(|| format!("{} is not TOML", path.display()))?;
+    if let Some(other) = table.keys().find(|k| !["envelope", "operator"].contains(&k.as_str())) {
+        bail!("{}: only [envelope] and [operator] are taken from it (the session writes the rest), not [{other}]", path.display());
+    }
+    rt_core::config::Settings::from_file_config(&rt_core::config::FileConfig {
+        envelope: c.envelope.clone(),
+        ..Default::default()
+    })?;
+    crate::teleop::receiver_settings(&c.operator)?;
+    Ok((c, format!("# from {}\n{text}\n", path.display())))
 }
 
 fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {

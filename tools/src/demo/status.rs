@@ -21,7 +21,13 @@ pub struct StatusLine {
     pub bound_deg2: Option<f64>,
     /// The recorder's newest view.
     pub live: LiveStatus,
+    /// The newest alarm (a refused operator stream) and when it was raised; shown on the line
+    /// for [`ALARM_SHOWN`] after the last time it was raised.
+    pub alarm: Option<(String, Instant)>,
 }
+
+/// How long an alarm stays on the status line after it was last raised.
+pub const ALARM_SHOWN: Duration = Duration::from_secs(3);
 
 impl StatusLine {
     /// A line on stdout (redrawn in place when stdout is a terminal).
@@ -31,7 +37,7 @@ impl StatusLine {
             b.set_style(ProgressStyle::with_template("{msg}").unwrap_or_else(|_| ProgressStyle::default_spinner()));
             b
         });
-        Self { bar, started: None, last_plain: Instant::now(), bound_deg2: None, live: LiveStatus::default() }
+        Self { bar, started: None, last_plain: Instant::now(), bound_deg2: None, live: LiveStatus::default(), alarm: None }
     }
 
     /// The arm's session started now.
@@ -56,7 +62,12 @@ impl StatusLine {
             l.lost,
             l.dropped,
             if l.default_plan { " | DEFAULT PLAN" } else { "" }
-        )
+        ) + &self.alarm.as_ref().filter(|(_, at)| at.elapsed() < ALARM_SHOWN).map_or(String::new(), |(a, _)| format!(" | {a}"))
+    }
+
+    /// Raises `alarm` on the line.
+    pub fn raise(&mut self, alarm: &str) {
+        self.alarm = Some((alarm.to_string(), Instant::now()));
     }
 
     /// Shows the newest view.
@@ -102,6 +113,7 @@ pub fn notable(line: &str) -> bool {
     [
         "error:",
         "warning:",
+        "alarm:",
         "fell back",
         "falls back",
         "default plan",
@@ -155,5 +167,8 @@ mod tests {
         ] {
             assert!(t.contains(want), "{want:?} missing from {t:?}");
         }
+        s.raise("ALARM: operator stream 1 refused");
+        assert!(s.text().ends_with("| ALARM: operator stream 1 refused"), "{}", s.text());
+        assert!(notable("ALARM: operator stream 1 refused: stream 2 owns the arm"));
     }
 }

@@ -65,6 +65,8 @@ pub struct RecordSettings {
     pub zstd_level: u32,
     /// Also serve every message to Foxglove live on this host:port.
     pub foxglove: Option<String>,
+    /// Serve Foxglove live on an address that is not loopback (it is not authenticated).
+    pub foxglove_remote: bool,
     /// Replace `out` if it exists (by default an existing recording is never overwritten).
     pub overwrite: bool,
     /// Split the recording into parts.
@@ -421,6 +423,18 @@ impl WallClock {
     fn wall(&self, mono_ns: u64) -> u64 {
         mono_ns + self.offset_ns
     }
+
+    /// The wall time of a slot's robot time (`slot` ms on the monotonic clock), if it has one: a
+    /// slot past any clock (from a twin gone wrong) has none.
+    fn wall_of_slot(&self, slot: u64) -> Option<u64> {
+        slot.checked_mul(1_000_000).and_then(|ns| ns.checked_add(self.offset_ns))
+    }
+}
+
+/// Whether `host` (of host:port) names this host's loopback.
+fn is_loopback_host(host: &str) -> bool {
+    host == "localhost"
+        || matches!(host.trim_start_matches('[').trim_end_matches(']').parse::<std::net::IpAddr>(), Ok(ip) if ip.is_loopback())
 }
 
 /// Runs the recorder until `stop` (or stdin closing, when log lines come on stdin and
@@ -491,12 +505,16 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     let start = now_mono();
     let description = topics::robot_description(PANDA_URDF);
     if let Some(addr) = &s.foxglove {
+        let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
+        anyhow::ensure!(
+            is_loopback_host(host) || s.foxglove_remote,
+            "--foxglove {addr} is not a loopback address: Foxglove live is not authenticated, and anyone who can \
+             reach it would read the whole session; add --foxglove-remote to serve it there anyway"
+        );
         let l = live::FoxgloveLive::start(addr, &description)?;
         let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
         println!("foxglove live: ws://{host}:{} (open it in the Foxglove app: Open connection)", l.port());
-        if !matches!(host.trim_start_matches('[').trim_end_matches(']').parse::<std::net::IpAddr>(), Ok(ip) if ip.is_loopback())
-            && host != "localhost"
-        {
+        if !is_loopback_host(host) {
             println!(
                 "warning: Foxglove live is served on {addr}, not loopback: anyone who can reach it sees the session"
             );
@@ -646,9 +664,13 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
                     continue;
                 };
                 rec.put(Topic::TwinPose, clock.wall(rx), clock.wall(rx), &topics::twin_pose(&p))?;
-                if let Some(q) = p.shown.filter(|q| q.iter().all(|v| v.is_finite())) {
-                    // the shown pose is the twin's picture of the arm at that slot's robot time
-                    let t = clock.wall(p.slot * 1_000_000);
+                // the shown pose is the twin's picture of the arm at that slot's robot time (a
+                // slot past any clock, from a twin gone wrong, is malformed: never an overflow)
+                let at = clock.wall_of_slot(p.slot);
+                if at.is_none() {
+                    rec.sum.poses_malformed += 1;
+                }
+                if let (Some(q), Some(t)) = (p.shown.filter(|q| q.iter().all(|v| v.is_finite())), at) {
                     rec.put(Topic::TwinJoints, t, clock.wall(rx), &topics::joint_states(t, &q, None, None))?;
                     rec.put(Topic::TwinTf, t, clock.wall(rx), &topics::frame_transforms(t, &q, "twin/"))?;
                 }
@@ -768,6 +790,17 @@ mod tests {
         assert_eq!(links, tree);
         // the URDF's joint 4 origin is the DH row (a = 0.0825, alpha = pi/2)
         assert!(PANDA_URDF.contains(r#"<origin xyz="0.082500 0.000000 0.000000" rpy="1.570796 0.000000 0.000000"/>"#));
+    }
+
+    /// Security review (2026-12-23): the pose listener multiplied the twin's slot number by a
+    /// million unchecked (a slot near u64::MAX overflowed: a panic in a debug build, a wrapped
+    /// time in a release one).
+    #[test]
+    fn regression_a_pose_slot_past_any_clock_has_no_time_not_an_overflow() {
+        let clock = WallClock { offset_ns: 1_700_000_000_000_000_000 };
+        assert_eq!(clock.wall_of_slot(5), Some(1_700_000_000_005_000_000));
+        assert_eq!(clock.wall_of_slot(u64::MAX / 1000), None);
+        assert_eq!(clock.wall_of_slot(u64::MAX), None);
     }
 
     #[test]
