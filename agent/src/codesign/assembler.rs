@@ -61,6 +61,13 @@ pub enum SampleVerdict {
 /// against the 5 s time-out).
 pub const MAX_SEGMENTS_AHEAD: u64 = 16_384;
 
+/// Most sample places the segments waiting may hold together (the sum of their n): 72 bytes
+/// each, 2.4 MB. Segments ahead are bounded in number, but each may plan up to 1024 samples: a
+/// device holding the key that opened one sample of every segment it may name would make the
+/// twin hold 1.2 GB for that session. A real device has a few segments in flight, a few hundred
+/// samples at Baseline's rate; a sample that would open a segment past this is inconsistent.
+pub const MAX_PENDING_SAMPLES: u64 = 32_768;
+
 /// A closed segment, for the twin.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ClosedSegment {
@@ -104,6 +111,8 @@ impl Pending {
 pub struct SegmentAssembler {
     d_max_slots: u64,
     pending: BTreeMap<u64, Pending>,
+    /// The sum of the waiting segments' n.
+    pending_samples: u64,
     next_id: u64,
     last_effective: u64,
 }
@@ -111,7 +120,13 @@ pub struct SegmentAssembler {
 impl SegmentAssembler {
     /// An assembler whose first segment is `first_id`.
     pub fn new(d_max_slots: u32, first_id: u64) -> Self {
-        Self { d_max_slots: u64::from(d_max_slots), pending: BTreeMap::new(), next_id: first_id, last_effective: 0 }
+        Self {
+            d_max_slots: u64::from(d_max_slots),
+            pending: BTreeMap::new(),
+            pending_samples: 0,
+            next_id: first_id,
+            last_effective: 0,
+        }
     }
 
     /// D_max, slots.
@@ -134,11 +149,29 @@ impl SegmentAssembler {
         self.pending.len()
     }
 
-    /// Makes a segment known before any of its samples (the offline environment).
+    /// Sample places the waiting segments hold (at most [`MAX_PENDING_SAMPLES`]).
+    pub fn pending_samples(&self) -> u64 {
+        self.pending_samples
+    }
+
+    /// Whether a segment of `n` samples not yet waiting fits the budget.
+    fn room_for(&self, id: u64, n: u32) -> bool {
+        self.pending.contains_key(&id) || self.pending_samples + u64::from(n) <= MAX_PENDING_SAMPLES
+    }
+
+    /// Makes a segment known before any of its samples (the offline environment; a segment
+    /// beyond [`MAX_SEGMENTS_AHEAD`] or the sample budget is not kept).
     pub fn register(&mut self, segment: Segment) {
-        if segment.index >= self.next_id && segment.index - self.next_id <= MAX_SEGMENTS_AHEAD {
+        let n = segment.plan.samples_per_segment;
+        if segment.index >= self.next_id
+            && segment.index - self.next_id <= MAX_SEGMENTS_AHEAD
+            && self.room_for(segment.index, n)
+        {
             let d = self.d_max_slots;
-            self.pending.entry(segment.index).or_insert_with(|| Pending::new(segment, d));
+            if let std::collections::btree_map::Entry::Vacant(e) = self.pending.entry(segment.index) {
+                e.insert(Pending::new(segment, d));
+                self.pending_samples += u64::from(n);
+            }
         }
     }
 
@@ -147,11 +180,18 @@ impl SegmentAssembler {
         if meta.segment_id < self.next_id {
             return SampleVerdict::AlreadyClosed;
         }
-        if meta.index >= meta.plan.samples_per_segment || meta.segment_id - self.next_id > MAX_SEGMENTS_AHEAD {
+        if meta.index >= meta.plan.samples_per_segment
+            || meta.segment_id - self.next_id > MAX_SEGMENTS_AHEAD
+            || !self.room_for(meta.segment_id, meta.plan.samples_per_segment)
+        {
             return SampleVerdict::Inconsistent;
         }
         let d = self.d_max_slots;
-        let p = self.pending.entry(meta.segment_id).or_insert_with(|| Pending::new(meta.segment(), d));
+        let budget = &mut self.pending_samples;
+        let p = self.pending.entry(meta.segment_id).or_insert_with(|| {
+            *budget += u64::from(meta.plan.samples_per_segment);
+            Pending::new(meta.segment(), d)
+        });
         if p.segment.start_slot != meta.first_slot || p.segment.plan != meta.plan {
             return SampleVerdict::Inconsistent;
         }
@@ -195,6 +235,7 @@ impl SegmentAssembler {
             });
         }
         let p = self.pending.remove(&id)?;
+        self.pending_samples -= u64::from(p.segment.plan.samples_per_segment);
         self.next_id = id + 1;
         self.last_effective = effective;
         let arrived = p.samples.iter().map(Option::is_some).collect();
@@ -212,6 +253,26 @@ impl SegmentAssembler {
 mod tests {
     use super::*;
     use crate::codesign::JOINTS;
+
+    /// Security review (2026-12-23): one 1024-sample segment opened per segment id ahead made
+    /// a session hold about 1.2 GB; the waiting segments' sample places are now budgeted.
+    #[test]
+    fn regression_a_device_cannot_make_the_assembler_hold_more_than_its_sample_budget() {
+        let mut a = SegmentAssembler::new(50, 0);
+        let mut accepted = 0u64;
+        for id in 0..=MAX_SEGMENTS_AHEAD {
+            if a.on_sample(meta(id, id * 1024, 1024, 1024, 0), [0.0; JOINTS], 0) == SampleVerdict::Accepted {
+                accepted += 1;
+            }
+        }
+        assert_eq!(accepted, MAX_PENDING_SAMPLES / 1024);
+        assert!(a.pending_samples() <= MAX_PENDING_SAMPLES);
+        // closing frees the budget: a new segment fits again
+        while a.due(u64::MAX / 2, 0).is_some() {}
+        assert_eq!(a.pending_samples(), 0);
+        let next = a.next_id();
+        assert_eq!(a.on_sample(meta(next, next * 1024, 1024, 1024, 0), [0.0; JOINTS], 0), SampleVerdict::Accepted);
+    }
 
     fn meta(id: u64, first: u64, w: u32, n: u32, index: u32) -> SampleMeta {
         SampleMeta { segment_id: id, first_slot: first, plan: SegmentPlan::new(w, n).expect("plan"), index }
