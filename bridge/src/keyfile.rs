@@ -34,7 +34,9 @@ pub enum KeyFileError {
         mode: u32,
     },
     /// Owned by another user than the one running this.
-    #[error("key file {path} is owned by uid {owner}, not by the user running this (uid {me}): run `chown {me} {path}`")]
+    #[error(
+        "key file {path} is owned by uid {owner}, not by the user running this (uid {me}): run `chown {me} {path}`"
+    )]
     NotOwner {
         /// File.
         path: PathBuf,
@@ -122,7 +124,8 @@ fn hex_value(c: u8) -> Option<u8> {
 pub fn generate(path: &Path) -> Result<(), KeyFileError> {
     let err = |e: std::io::Error| KeyFileError::Write { path: path.to_path_buf(), message: e.to_string() };
     let key: zeroize::Zeroizing<[u8; 32]> = zeroize::Zeroizing::new(
-        crate::crypto::random_bytes().map_err(|e| KeyFileError::Write { path: path.to_path_buf(), message: e.to_string() })?,
+        crate::crypto::random_bytes()
+            .map_err(|e| KeyFileError::Write { path: path.to_path_buf(), message: e.to_string() })?,
     );
     let mut hex = zeroize::Zeroizing::new(String::with_capacity(65));
     for b in key.iter() {

@@ -165,10 +165,8 @@ impl Envelope {
             return Err(EnvelopeError::EmptyBox);
         }
         let r = w.keepout_radius_m;
-        let corner_out = [w.min_m[0], w.max_m[0]]
-            .iter()
-            .flat_map(|x| [w.min_m[1], w.max_m[1]].map(|y| x.hypot(y)))
-            .any(|d| d > r);
+        let corner_out =
+            [w.min_m[0], w.max_m[0]].iter().flat_map(|x| [w.min_m[1], w.max_m[1]].map(|y| x.hypot(y))).any(|d| d > r);
         if !corner_out && lo[2] < w.keepout_height_m && w.max_m[2] <= w.keepout_height_m {
             return Err(EnvelopeError::NoRoom);
         }
@@ -189,9 +187,7 @@ impl Envelope {
 
     fn in_keepout(&self, p: &Vector3<f64>, grow_m: f64) -> bool {
         let w = &self.workspace;
-        w.keepout_radius_m > 0.0
-            && p.z < w.keepout_height_m + grow_m
-            && p.x.hypot(p.y) < w.keepout_radius_m + grow_m
+        w.keepout_radius_m > 0.0 && p.z < w.keepout_height_m + grow_m && p.x.hypot(p.y) < w.keepout_radius_m + grow_m
     }
 
     /// The nearest allowed point to `p`: into the box and above the floor, then out of the
@@ -199,7 +195,8 @@ impl Envelope {
     /// box corner tight against the cylinder is the one place the second clamp matters).
     pub fn clamp_point(&self, p: &Vector3<f64>) -> Vector3<f64> {
         let (lo, hi) = (self.lower(), self.workspace.max_m);
-        let into_box = |v: Vector3<f64>| Vector3::new(v.x.clamp(lo[0], hi[0]), v.y.clamp(lo[1], hi[1]), v.z.clamp(lo[2], hi[2]));
+        let into_box =
+            |v: Vector3<f64>| Vector3::new(v.x.clamp(lo[0], hi[0]), v.y.clamp(lo[1], hi[1]), v.z.clamp(lo[2], hi[2]));
         let mut q = into_box(*p);
         if self.in_keepout(&q, 0.0) {
             let w = &self.workspace;

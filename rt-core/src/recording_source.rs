@@ -349,7 +349,12 @@ mod tests {
                 let ch = w.add_channel(0, JOINTS_TOPIC, "json", &std::collections::BTreeMap::new()).expect("channel");
                 for (k, sec) in secs.iter().enumerate() {
                     let t = sec * 1_000_000_000;
-                    let h = mcap::records::MessageHeader { channel_id: ch, sequence: k as u32, log_time: t, publish_time: t };
+                    let h = mcap::records::MessageHeader {
+                        channel_id: ch,
+                        sequence: k as u32,
+                        log_time: t,
+                        publish_time: t,
+                    };
                     w.write_to_known_channel(&h, state(*sec).as_bytes()).expect("message");
                 }
                 w.finish().expect("finish");

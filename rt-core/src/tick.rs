@@ -318,8 +318,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         if let Some(t) = self.input.poll(elapsed_ns) {
             bits |= self.take_target(&t, elapsed_ns, t0);
         }
-        let fresh =
-            self.target.is_some_and(|t| elapsed_ns.saturating_sub(t.made_ns) <= self.cfg.max_target_age_ns);
+        let fresh = self.target.is_some_and(|t| elapsed_ns.saturating_sub(t.made_ns) <= self.cfg.max_target_age_ns);
         let operator_hold = fresh && self.target.is_some_and(|t| matches!(t.target, ActiveTarget::Hold));
         if !fresh || operator_hold {
             bits |= status::HOLDING;

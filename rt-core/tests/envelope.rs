@@ -61,7 +61,8 @@ fn a_path_that_leaves_the_workspace_is_clamped_and_the_arm_stays_inside() {
         },
         clock: StampClock::Elapsed,
     };
-    let run = run_virtual(1, Q_HOME_RAD, 4000, input, FaultPlan::none(), TickConfig { envelope, ..TickConfig::default() });
+    let run =
+        run_virtual(1, Q_HOME_RAD, 4000, input, FaultPlan::none(), TickConfig { envelope, ..TickConfig::default() });
     assert!(run.result.is_ok(), "{:?}", run.result);
     let wall = h.x + 0.05;
     let furthest = run.frames.iter().map(|f| ee(&f.q_rad).x).fold(f64::MIN, f64::max);
@@ -103,13 +104,15 @@ fn the_teleop_speed_cap_holds_on_a_far_target() {
         f: |t: u64| (t % 8_000_000 == 0).then(|| TeleopTarget::cartesian(t, t, pose_to_array(&shifted(0.0, 0.3, 0.0)))),
         clock: StampClock::Elapsed,
     };
-    let run = run_virtual(1, Q_HOME_RAD, 2000, input, FaultPlan::none(), TickConfig { envelope, ..TickConfig::default() });
-    let fastest = run
-        .frames
-        .windows(2)
-        .map(|w| (ee(&w[1].q_cmd_rad) - ee(&w[0].q_cmd_rad)).norm() / 1e-3)
-        .fold(0.0, f64::max);
-    assert!(fastest <= envelope.max_speed_m_s * (1.0 + 1e-3), "{fastest:.3} m/s against a cap of {}", envelope.max_speed_m_s);
+    let run =
+        run_virtual(1, Q_HOME_RAD, 2000, input, FaultPlan::none(), TickConfig { envelope, ..TickConfig::default() });
+    let fastest =
+        run.frames.windows(2).map(|w| (ee(&w[1].q_cmd_rad) - ee(&w[0].q_cmd_rad)).norm() / 1e-3).fold(0.0, f64::max);
+    assert!(
+        fastest <= envelope.max_speed_m_s * (1.0 + 1e-3),
+        "{fastest:.3} m/s against a cap of {}",
+        envelope.max_speed_m_s
+    );
     assert!(fastest > 0.5 * envelope.max_speed_m_s / 3f64.sqrt(), "it moved: {fastest:.3} m/s");
     let moved = ee(&run.frames[run.frames.len() - 1].q_rad).y - home().translation.vector.y;
     assert!((moved - 0.3).abs() < 2e-3, "and got there: {moved:.4} m");
@@ -150,7 +153,8 @@ fn the_operators_hold_stops_the_motion_in_the_cycle_it_arrives() {
         clock: StampClock::Elapsed,
     };
     let envelope = Envelope { max_jump_m: 1.0, ..Envelope::default() };
-    let run = run_virtual(1, Q_HOME_RAD, 1200, input, FaultPlan::none(), TickConfig { envelope, ..TickConfig::default() });
+    let run =
+        run_virtual(1, Q_HOME_RAD, 1200, input, FaultPlan::none(), TickConfig { envelope, ..TickConfig::default() });
     let speed = |k: usize| (ee(&run.frames[k + 1].q_cmd_rad) - ee(&run.frames[k].q_cmd_rad)).norm() / 1e-3;
     assert!(speed(598) > 0.2, "moving before the hold: {:.3} m/s", speed(598));
     assert_ne!(run.frames[600].status & status::OPERATOR_HOLD, 0, "held in the cycle the hold arrived");

@@ -99,7 +99,10 @@ impl TargetInput for BadTargets {
                 rt_core::sim::pose_to_array(&sim_backend::kinematics::forward(&Q_HOME_RAD)),
             ),
             // past joint 1's limit (2.8973 rad): clamped to it
-            303 => TeleopTarget::joint(self.n, elapsed_ns, { q[0] = 3.2; q }),
+            303 => TeleopTarget::joint(self.n, elapsed_ns, {
+                q[0] = 3.2;
+                q
+            }),
             _ if self.n > 303 => return None,
             _ => TeleopTarget::joint(self.n, elapsed_ns, q),
         })

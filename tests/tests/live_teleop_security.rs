@@ -220,9 +220,10 @@ fn of_two_operators_with_the_key_only_the_owner_commands_the_other_is_alarmed_un
     teleop.lines.wait_for("a stream owning the arm", |l| l.contains("owns the arm: the arm follows"));
     // b holds its switch from the start (refused: a owns the arm), lets go at 2 s and presses
     // again at 4 s, when a has been silent past the owner time-out (500 ms)
-    let b = operator_cmd(&dir, listen, &key, "b.json", &["--duration", "6s", "--enable-windows", "0-2,4-", "--seed", "2"])
-        .output()
-        .expect("operator b");
+    let b =
+        operator_cmd(&dir, listen, &key, "b.json", &["--duration", "6s", "--enable-windows", "0-2,4-", "--seed", "2"])
+            .output()
+            .expect("operator b");
     assert!(b.status.success(), "operator b failed: {}", String::from_utf8_lossy(&b.stderr));
     assert!(a.wait().expect("operator a").success());
     let (a, b) = (read_json(&dir.join("a.json")), read_json(&dir.join("b.json")));
@@ -273,7 +274,11 @@ fn releasing_the_enable_switch_mid_motion_is_a_hold_the_arm_stops_and_stays() {
         .map(|l| {
             let f: Vec<&str> = l.split(',').collect();
             let at = |i: usize| f[i].parse().unwrap_or(f64::NAN);
-            (f[status].parse().unwrap_or(0), core::array::from_fn(|j| at(q1 + j)), core::array::from_fn(|j| at(qc1 + j)))
+            (
+                f[status].parse().unwrap_or(0),
+                core::array::from_fn(|j| at(q1 + j)),
+                core::array::from_fn(|j| at(qc1 + j)),
+            )
         })
         .collect();
     let h = rows.iter().position(|r| r.0 & OPERATOR_HOLD != 0).expect("a frame holding");
@@ -288,7 +293,10 @@ fn releasing_the_enable_switch_mid_motion_is_a_hold_the_arm_stops_and_stays() {
     let moving = (h + 100..h + 300).map(step).fold(0.0, f64::max);
     assert!(moving < 1e-7, "at rest 100 ms into the hold ({moving:.2e} rad a cycle)");
     let stop_q = rows[h + 300].1;
-    let after = rows[h + 300..].iter().map(|r| (0..7).map(|j| (r.1[j] - stop_q[j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+    let after = rows[h + 300..]
+        .iter()
+        .map(|r| (0..7).map(|j| (r.1[j] - stop_q[j]).abs()).fold(0.0, f64::max))
+        .fold(0.0, f64::max);
     assert!(after < 1e-3, "and stays ({after:.2e} rad after)");
 }
 

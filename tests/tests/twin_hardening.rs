@@ -32,7 +32,8 @@ fn stop(mut t: ChildLines, json: &Path) -> serde_json::Value {
 /// The process's resident memory, bytes.
 fn rss(pid: u32) -> u64 {
     let s = std::fs::read_to_string(format!("/proc/{pid}/status")).expect("status");
-    let kb = s.lines().find_map(|l| l.strip_prefix("VmRSS:")).and_then(|v| v.split_whitespace().next()?.parse::<u64>().ok());
+    let kb =
+        s.lines().find_map(|l| l.strip_prefix("VmRSS:")).and_then(|v| v.split_whitespace().next()?.parse::<u64>().ok());
     kb.expect("VmRSS") * 1024
 }
 
@@ -103,9 +104,10 @@ fn hellos_captured_from_real_handshakes_and_replayed_after_a_twin_restart_keep_n
     let s = stop(second, &second_json);
     assert_eq!(s["sessions_opened"], 0, "no session for a replayed Hello: {s}");
     assert_eq!(s["sessions"].as_array().map(Vec::len), Some(0), "{s}");
-    let (challenges, dropped) = (s["challenges"].as_u64().unwrap_or(0), s["drops_total"].as_object().map_or(0, |m| {
-        m.values().filter_map(serde_json::Value::as_u64).sum::<u64>()
-    }));
+    let (challenges, dropped) = (
+        s["challenges"].as_u64().unwrap_or(0),
+        s["drops_total"].as_object().map_or(0, |m| m.values().filter_map(serde_json::Value::as_u64).sum::<u64>()),
+    );
     assert_eq!(challenges + dropped, sent, "each replayed Hello answered statelessly or dropped, and counted: {s}");
     assert!(bytes_out <= bytes_in, "{bytes_out} bytes out for {bytes_in} replayed in");
     // a session was about 0.45 MB: 64 of them would be some 29 MB

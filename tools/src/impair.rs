@@ -518,9 +518,8 @@ mod tests {
         let sum = std::thread::scope(|sc| {
             let (tx, rx) = std::sync::mpsc::channel();
             let (s, stop, partition) = (&s, &stop, &partition);
-            let proxy = sc.spawn(move || {
-                run(s, stop, partition, &mut |a| tx.send(a).expect("the test listens"), &mut |_| {})
-            });
+            let proxy =
+                sc.spawn(move || run(s, stop, partition, &mut |a| tx.send(a).expect("the test listens"), &mut |_| {}));
             let addr = rx.recv().expect("the proxy listens");
             let socks: Vec<UdpSocket> =
                 (0..MAX_SOURCES + extra).map(|_| UdpSocket::bind("127.0.0.1:0").expect("bind")).collect();

@@ -37,8 +37,10 @@ fn a_datagram_handed_over_takes_the_sockets_path_junk_and_strangers_counted_the_
         panic!("not a Hello")
     };
     let ack = Body::HelloAck(HelloAck { device_nonce, twin_nonce: [8; 32], twin_time_ns: now_ns() }).encode();
-    let answer =
-        psk.handshake().seal(&Header { kind: MsgType::HelloAck, session_id: h.session_id, seq: 0 }, &ack).expect("seal");
+    let answer = psk
+        .handshake()
+        .seal(&Header { kind: MsgType::HelloAck, session_id: h.session_id, seq: 0 }, &ack)
+        .expect("seal");
     let stranger: SocketAddr = ([127, 0, 0, 1], 9).into();
 
     link.on_datagram(&[1, 2, 3], twin_addr, now_ns(), &mut events);

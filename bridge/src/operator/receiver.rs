@@ -16,7 +16,9 @@
 //! - Streams followed at once are bounded ([`MAX_STREAMS`]); the one heard from longest ago
 //!   makes room (never the owner while it streams).
 
-use super::{encode_u64s, u64s, Challenge, Header, Hello, Kind, OperatorPose, CONFIRM_CLEAR_LEN, HEADER_LEN, NONCE_LEN};
+use super::{
+    encode_u64s, u64s, Challenge, Header, Hello, Kind, OperatorPose, CONFIRM_CLEAR_LEN, HEADER_LEN, NONCE_LEN,
+};
 use crate::cookie::{Cookie, CookieError, CookieJar, COOKIE_LEN};
 use crate::crypto::{HandshakeCipher, OperatorCipher, OperatorDirection, Psk, RandomError};
 use crate::drops::{DropCounts, DropReason};
@@ -431,9 +433,7 @@ impl Receiver {
     }
 
     fn silent(&self, stream_id: u64, now_ns: u64) -> bool {
-        self.streams
-            .get(&stream_id)
-            .is_none_or(|s| now_ns.saturating_sub(s.last_heard_ns) > self.s.owner_timeout_ns)
+        self.streams.get(&stream_id).is_none_or(|s| now_ns.saturating_sub(s.last_heard_ns) > self.s.owner_timeout_ns)
     }
 
     fn on_pose(&mut self, h: &Header, d: &[u8], now_ns: u64) -> Result<Option<Event>, DropReason> {
@@ -549,9 +549,12 @@ impl Receiver {
             };
             s.tx_seq += 1;
             let h = Header { kind: Kind::Sync, stream_id: *id, seq: s.tx_seq };
-            if let Ok(d) =
-                s.cipher.seal(OperatorDirection::ToSender, &h.encode(), s.tx_seq, &encode_u64s(&[now_ns], &[ownership as u8]))
-            {
+            if let Ok(d) = s.cipher.seal(
+                OperatorDirection::ToSender,
+                &h.encode(),
+                s.tx_seq,
+                &encode_u64s(&[now_ns], &[ownership as u8]),
+            ) {
                 s.sync_t1_ns = Some(now_ns);
                 out.push((s.peer, d));
             }

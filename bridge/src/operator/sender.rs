@@ -37,10 +37,23 @@ pub enum SenderEvent {
 }
 
 enum Phase {
-    Hello { first_t1: u64, last_t1: u64, since: u64 },
+    Hello {
+        first_t1: u64,
+        last_t1: u64,
+        since: u64,
+    },
     /// `t4`: when the challenge arrived.
-    Confirm { cookie: Cookie, cipher: OperatorCipher, since: u64, t4: u64 },
-    Streaming { cipher: OperatorCipher, rx_seq: u64, ownership: Ownership },
+    Confirm {
+        cookie: Cookie,
+        cipher: OperatorCipher,
+        since: u64,
+        t4: u64,
+    },
+    Streaming {
+        cipher: OperatorCipher,
+        rx_seq: u64,
+        ownership: Ownership,
+    },
 }
 
 /// The sending side.
@@ -203,7 +216,12 @@ impl Sender {
                 self.seq += 1;
                 let reply_h = Header { kind: Kind::SyncReply, stream_id: self.stream_id, seq: self.seq };
                 let reply = cipher
-                    .seal(OperatorDirection::ToReceiver, &reply_h.encode(), self.seq, &encode_u64s(&[t1, now_ns, now_ns], &[]))
+                    .seal(
+                        OperatorDirection::ToReceiver,
+                        &reply_h.encode(),
+                        self.seq,
+                        &encode_u64s(&[t1, now_ns, now_ns], &[]),
+                    )
                     .map_err(|_| DropReason::Malformed)?;
                 Ok((Some(reply), event))
             }

@@ -143,7 +143,8 @@ fn a_pose_held_back_past_max_age_is_stale_and_time_only_moves_forward() {
     p.connect(0);
     assert!(p.send(10 * MS, true).is_some());
     // a relay holds the next poses and releases them 2 s later: every one is stale
-    let held: Vec<_> = (2..=20).map(|k| p.tx.seal_pose(&pose(k * 8 * MS, true)).expect("seal").expect("pose")).collect();
+    let held: Vec<_> =
+        (2..=20).map(|k| p.tx.seal_pose(&pose(k * 8 * MS, true)).expect("seal").expect("pose")).collect();
     for (i, d) in held.iter().enumerate() {
         let (_, e) = p.rx.handle(d, p.from, 2_000 * MS + i as u64 * MS);
         assert_eq!(e, None, "held pose {i}");
@@ -223,7 +224,9 @@ fn one_stream_owns_the_arm_until_it_falls_silent_and_another_raises_its_switch()
         other => panic!("{other:?}"),
     }
     // a comes back: refused now
-    assert!(matches!(run(&mut a, &mut rx, 630 * MS, Some(true)), Some(Event::Refused { owner, .. }) if owner == Some(idb)));
+    assert!(
+        matches!(run(&mut a, &mut rx, 630 * MS, Some(true)), Some(Event::Refused { owner, .. }) if owner == Some(idb))
+    );
     let c = rx.counters();
     assert_eq!((c.ownership_changes, c.holds), (2, 1));
     assert_eq!((c.refused_not_owner, c.idle), (4, 1));

@@ -650,7 +650,7 @@ mod tests {
             duration: None,
             arrivals_prefix: None,
             http: None,
-        http_origins: Vec::new(),
+            http_origins: Vec::new(),
         }
     }
 

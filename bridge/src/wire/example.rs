@@ -32,8 +32,7 @@ pub fn datagrams() -> Vec<(&'static str, String, String)> {
         cookie: [0; crate::cookie::COOKIE_LEN],
     });
     let hello_h = Header { kind: MsgType::Hello, session_id: SESSION, seq: 0 };
-    let hello_d = psk.handshake().seal_with_nonce(&hello_h, &hello.encode(), [0x33; 24])
-        .expect("sealed");
+    let hello_d = psk.handshake().seal_with_nonce(&hello_h, &hello.encode(), [0x33; 24]).expect("sealed");
     let keys = psk.session(SESSION, &[0x11; 32], &[0x22; 32]);
     let sample = Body::Sample(Sample {
         slot: 5_000_123,

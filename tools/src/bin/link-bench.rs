@@ -505,7 +505,11 @@ fn capacity_with(sessions: usize, seconds: u64, port: u16, beside: Beside, fifo_
             });
             let d = g
                 .keys
-                .seal(Direction::DeviceToTwin, &Header { kind: MsgType::Sample, session_id: g.id, seq: g.seq }, &s.encode())
+                .seal(
+                    Direction::DeviceToTwin,
+                    &Header { kind: MsgType::Sample, session_id: g.id, seq: g.seq },
+                    &s.encode(),
+                )
                 .unwrap_or_else(|e| panic!("{e}"));
             if g.sock.send_to(&d, listen).is_ok() {
                 sent += 1;

@@ -596,7 +596,8 @@ fn main() -> anyhow::Result<()> {
         }
         Cmd::Operator { to, key, path, seed, rate_hz, duration, enable_windows, json } => {
             let duration = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
-            let enable_windows = enable_windows.as_deref().map(tools::teleop::operator::parse_enable_windows).transpose()?;
+            let enable_windows =
+                enable_windows.as_deref().map(tools::teleop::operator::parse_enable_windows).transpose()?;
             // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
             unsafe {
                 libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);

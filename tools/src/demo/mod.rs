@@ -411,7 +411,10 @@ fn limit_sections(path: &Path) -> anyhow::Result<(rt_core::config::FileConfig, S
     let c = rt_core::config::FileConfig::parse(&text, path)?;
     let table: toml::Table = text.parse().with_context(|| format!("{} is not TOML", path.display()))?;
     if let Some(other) = table.keys().find(|k| !["envelope", "operator"].contains(&k.as_str())) {
-        bail!("{}: only [envelope] and [operator] are taken from it (the session writes the rest), not [{other}]", path.display());
+        bail!(
+            "{}: only [envelope] and [operator] are taken from it (the session writes the rest), not [{other}]",
+            path.display()
+        );
     }
     rt_core::config::Settings::from_file_config(&rt_core::config::FileConfig {
         envelope: c.envelope.clone(),

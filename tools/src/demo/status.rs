@@ -37,7 +37,14 @@ impl StatusLine {
             b.set_style(ProgressStyle::with_template("{msg}").unwrap_or_else(|_| ProgressStyle::default_spinner()));
             b
         });
-        Self { bar, started: None, last_plain: Instant::now(), bound_deg2: None, live: LiveStatus::default(), alarm: None }
+        Self {
+            bar,
+            started: None,
+            last_plain: Instant::now(),
+            bound_deg2: None,
+            live: LiveStatus::default(),
+            alarm: None,
+        }
     }
 
     /// The arm's session started now.
@@ -62,7 +69,11 @@ impl StatusLine {
             l.lost,
             l.dropped,
             if l.default_plan { " | DEFAULT PLAN" } else { "" }
-        ) + &self.alarm.as_ref().filter(|(_, at)| at.elapsed() < ALARM_SHOWN).map_or(String::new(), |(a, _)| format!(" | {a}"))
+        ) + &self
+            .alarm
+            .as_ref()
+            .filter(|(_, at)| at.elapsed() < ALARM_SHOWN)
+            .map_or(String::new(), |(a, _)| format!(" | {a}"))
     }
 
     /// Raises `alarm` on the line.

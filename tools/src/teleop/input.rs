@@ -130,10 +130,8 @@ impl TeleopInput {
                 step.target = Some(TeleopTarget::hold(self.seq, made_ns));
                 if !self.holding {
                     self.holding = true;
-                    step.lines.push(format!(
-                        "operator stream {} released its enable switch: the arm holds",
-                        id(stream_id)
-                    ));
+                    step.lines
+                        .push(format!("operator stream {} released its enable switch: the arm holds", id(stream_id)));
                 }
                 self.live_until_ns = Some(now_ns + super::STOPPED_AFTER.as_nanos() as u64);
             }
@@ -227,7 +225,8 @@ pub fn spawn_input(
 ) -> anyhow::Result<std::thread::JoinHandle<InputSummary>> {
     let psk = bridge::keyfile::load(&key)?;
     let mut input = TeleopInput::new(psk, settings)?;
-    let sock = UdpSocket::bind(&listen).map_err(|e| anyhow::anyhow!("cannot listen for the operator on {listen}: {e}"))?;
+    let sock =
+        UdpSocket::bind(&listen).map_err(|e| anyhow::anyhow!("cannot listen for the operator on {listen}: {e}"))?;
     // short: the clock probes and the stop are looked at between datagrams
     sock.set_read_timeout(Some(Duration::from_millis(5)))?;
     let say = move |l: String| {

@@ -58,7 +58,8 @@ pub struct OperatorSummary {
 pub fn parse_enable_windows(text: &str) -> anyhow::Result<Vec<(Duration, Duration)>> {
     text.split(',')
         .map(|w| {
-            let (a, b) = w.split_once('-').with_context(|| format!("enable window `{w}`: want START-END in seconds"))?;
+            let (a, b) =
+                w.split_once('-').with_context(|| format!("enable window `{w}`: want START-END in seconds"))?;
             let secs = |s: &str, default: f64| -> anyhow::Result<Duration> {
                 let v = if s.trim().is_empty() { default } else { s.trim().parse::<f64>()? };
                 anyhow::ensure!(v.is_finite() && v >= 0.0, "enable window `{w}`: seconds must be non-negative");
@@ -121,7 +122,9 @@ fn drain(sock: &UdpSocket, tx: &mut Sender, sum: &mut OperatorSummary, buf: &mut
                             println!("twinsync operator: the receiver says another stream owns the arm");
                         }
                     }
-                    Some(SenderEvent::Restarted) => println!("twinsync operator: the receiver restarted: handshaking again"),
+                    Some(SenderEvent::Restarted) => {
+                        println!("twinsync operator: the receiver restarted: handshaking again")
+                    }
                     Some(SenderEvent::Accepted { offset_ns, rtt_ns, .. }) => println!(
                         "twinsync operator: stream {:016x} kept (clock offset {:+.3} ms, round trip {:.3} ms)",
                         tx.stream_id(),
