@@ -370,8 +370,7 @@ mod tests {
         let mut e = Envelope::default();
         e.workspace.floor_z_m = 2.0;
         assert_eq!(e.validate(), Err(EnvelopeError::EmptyBox));
-        let mut e = Envelope::default();
-        e.max_speed_m_s = 0.0;
+        let e = Envelope { max_speed_m_s: 0.0, ..Default::default() };
         assert_eq!(e.validate(), Err(EnvelopeError::NotPositive("max-speed-m-s")));
         let mut e = Envelope::default();
         e.workspace.keepout_radius_m = 5.0;

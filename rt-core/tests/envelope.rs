@@ -54,7 +54,7 @@ fn a_path_that_leaves_the_workspace_is_clamped_and_the_arm_stays_inside() {
     };
     let input = Path {
         f: |t: u64| {
-            (t % 8_000_000 == 0).then(|| {
+            (t.is_multiple_of(8_000_000)).then(|| {
                 let s = (t as f64 / 1e9 / 2.0).min(1.0); // 25 cm in 2 s
                 TeleopTarget::cartesian(t, t, pose_to_array(&shifted(0.25 * s, 0.0, 0.0)))
             })
@@ -80,7 +80,7 @@ fn a_jump_between_consecutive_targets_is_refused_and_the_arm_holds() {
     let input = Path {
         f: |t: u64| {
             let k = t / 8_000_000;
-            (t % 8_000_000 == 0 && k <= 100).then(|| {
+            (t.is_multiple_of(8_000_000) && k <= 100).then(|| {
                 // 1 mm a target, then one 20 cm away (a tracker's glitch), then on as before
                 let p = if k == 50 { shifted(0.2, 0.0, 0.0) } else { shifted(0.001 * k as f64, 0.0, 0.0) };
                 TeleopTarget::cartesian(k, t, pose_to_array(&p))
@@ -101,7 +101,9 @@ fn a_jump_between_consecutive_targets_is_refused_and_the_arm_holds() {
 fn the_teleop_speed_cap_holds_on_a_far_target() {
     let envelope = Envelope { max_jump_m: 1.0, ..Envelope::default() };
     let input = Path {
-        f: |t: u64| (t % 8_000_000 == 0).then(|| TeleopTarget::cartesian(t, t, pose_to_array(&shifted(0.0, 0.3, 0.0)))),
+        f: |t: u64| {
+            (t.is_multiple_of(8_000_000)).then(|| TeleopTarget::cartesian(t, t, pose_to_array(&shifted(0.0, 0.3, 0.0))))
+        },
         clock: StampClock::Elapsed,
     };
     let run =
@@ -123,7 +125,7 @@ fn a_target_already_older_than_the_watchdog_age_is_refused_as_stale() {
     // stamps on the monotonic clock, 80 ms old when they arrive (the watchdog's age is 50 ms)
     let input = Path {
         f: |t: u64| {
-            (t % 8_000_000 == 0).then(|| {
+            (t.is_multiple_of(8_000_000)).then(|| {
                 let now = sim_backend::clock::monotonic_ns();
                 TeleopTarget::cartesian(t, now - 80_000_000, pose_to_array(&shifted(0.05, 0.0, 0.0)))
             })
@@ -145,8 +147,10 @@ fn the_operators_hold_stops_the_motion_in_the_cycle_it_arrives() {
         f: |t: u64| {
             let ms = t / 1_000_000;
             match ms {
-                0..=599 if ms % 8 == 0 => Some(TeleopTarget::cartesian(ms, t, pose_to_array(&shifted(0.0, 0.3, 0.0)))),
-                600..=1199 if ms % 8 == 0 => Some(TeleopTarget::hold(ms, t)),
+                0..=599 if ms.is_multiple_of(8) => {
+                    Some(TeleopTarget::cartesian(ms, t, pose_to_array(&shifted(0.0, 0.3, 0.0))))
+                }
+                600..=1199 if ms.is_multiple_of(8) => Some(TeleopTarget::hold(ms, t)),
                 _ => None,
             }
         },

@@ -113,9 +113,7 @@ impl TargetInput for BadTargets {
 fn bad_targets_are_refused_and_counted_and_out_of_range_ones_clamped() {
     // the joint limits here, not the envelope (its jump limit would refuse the 2.9 rad turn of
     // the base; tests/envelope.rs has that)
-    let mut envelope = rt_core::envelope::Envelope::default();
-    envelope.max_jump_m = 10.0;
-    envelope.max_jump_rad = 10.0;
+    let envelope = rt_core::envelope::Envelope { max_jump_m: 10.0, max_jump_rad: 10.0, ..Default::default() };
     let cfg = TickConfig { envelope, ..TickConfig::default() };
     let run = run_virtual(5, Q_HOME_RAD, 1500, BadTargets { n: 0 }, FaultPlan::none(), cfg);
     assert!(run.result.is_ok(), "{:?}", run.result);

@@ -47,7 +47,7 @@ impl Teleop {
     }
 
     /// Waits for the session's end: (its summary, rt-core's, the arm's frames).
-    fn finish(mut self) -> (serde_json::Value, serde_json::Value, Vec<(u64, [f64; 7], bool)>) {
+    fn finish(mut self) -> (serde_json::Value, serde_json::Value, Frames) {
         self.lines.wait_for("the summary", |l| l.contains("operator stream:"));
         let _ = self.lines.child.wait();
         (read_json(&self.summary), read_json(&self.out.join("rt.json")), recorded_frames(&self.out))
@@ -86,10 +86,16 @@ fn drops_total(s: &serde_json::Value) -> u64 {
 
 /// A UDP relay on the path between the operator and the receiver (an on-path host): it keeps a
 /// copy of every datagram the operator sends, with its time, and can hold the poses back.
+/// Datagrams captured on the path, each with when it came.
+type Capture = Vec<(Duration, Vec<u8>)>;
+
+/// rt-core's recorded frames: (slot, joints, whether a real reading).
+type Frames = Vec<(u64, [f64; 7], bool)>;
+
 struct Relay {
     addr: SocketAddr,
     stop: Arc<AtomicBool>,
-    captured: Arc<Mutex<Vec<(Duration, Vec<u8>)>>>,
+    captured: Arc<Mutex<Capture>>,
     join: std::thread::JoinHandle<()>,
 }
 
@@ -133,7 +139,7 @@ impl Relay {
     }
 
     /// Stops the relay (after what it holds went on): its address and what it captured.
-    fn finish(self) -> (SocketAddr, Vec<(Duration, Vec<u8>)>) {
+    fn finish(self) -> (SocketAddr, Capture) {
         self.stop.store(true, Relaxed);
         let _ = self.join.join();
         let c = std::mem::take(&mut *self.captured.lock().expect("capture"));
@@ -238,7 +244,7 @@ fn of_two_operators_with_the_key_only_the_owner_commands_the_other_is_alarmed_un
     assert_eq!(u(&o["streams_opened"]), 2);
     // b's first 2 s at 120 Hz, less its handshake: refused, each one
     let refused = u(&o["refused_not_owner"]);
-    assert!(refused >= 150 && refused <= 2 * 121, "{refused} of b's poses refused: {s}");
+    assert!((150..=2 * 121).contains(&refused), "{refused} of b's poses refused: {s}");
     assert!(u(&o["commands"]) + refused <= u(&a["sent_enabled"]) + u(&b["sent_enabled"]), "{s}");
     assert!(u(&o["commands"]) > u(&a["sent_enabled"]), "b commanded once it owned the arm: {s}");
     assert_eq!(b["ownership"], "owner", "b was told it owns the arm: {b}");

@@ -3,7 +3,6 @@
 //! (its memory flat, no session, never more bytes out than in), and its page's `/ws` refuses a
 //! cross-origin WebSocket and shares its slots fairly between clients.
 
-use bridge::crypto::Psk;
 use bridge::wire::{Body, FeedbackMode, Header, Hello, MsgType};
 use std::net::{Ipv4Addr, SocketAddr, TcpStream, UdpSocket};
 use std::path::Path;

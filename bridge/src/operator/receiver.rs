@@ -8,7 +8,9 @@
 //!   sides' nonces.
 //! - **A pose must be fresh**: newer than the newest accepted (sequence number and sender's
 //!   time both strictly increasing), and no older than `max-age` on the receiver's clock (the
-//!   sender's time with the offset measured in the handshake and kept measured every second).
+//!   sender's time with the offset measured in the handshake and kept measured every second). A
+//!   sequence number seen before is a replay; an authentic datagram overtaken by a newer one of
+//!   its stream (held on the path, reordered) is stale.
 //! - **One stream owns the arm**: the first whose enable switch rises (the first enabled pose of
 //!   a stream, or enabled after released). Another stream's poses are refused and counted
 //!   ([`Event::Refused`]) until the owner has been silent longer than `owner-timeout` and the
@@ -439,11 +441,16 @@ impl Receiver {
     fn on_pose(&mut self, h: &Header, d: &[u8], now_ns: u64) -> Result<Option<Event>, DropReason> {
         let max_age = self.s.max_age_ns;
         let s = self.streams.get_mut(&h.stream_id).ok_or(DropReason::UnknownSession)?;
-        if !s.window.check(h.seq) || h.seq <= s.newest {
+        if !s.window.check(h.seq) {
             return Err(DropReason::Replayed);
         }
         let body = s.cipher.open(OperatorDirection::ToReceiver, d, HEADER_LEN, h.seq)?;
         s.window.accept(h.seq);
+        if h.seq <= s.newest {
+            // authentic and never seen, but overtaken by a newer datagram of the stream (a held
+            // or reordered one): late, not a replay
+            return Err(DropReason::Stale);
+        }
         s.newest = h.seq;
         let pose = OperatorPose::decode(&body).ok_or(DropReason::Malformed)?;
         if pose.sent_ns <= s.last_sent_ns {
@@ -513,11 +520,16 @@ impl Receiver {
     fn on_sync_reply(&mut self, h: &Header, d: &[u8], now_ns: u64) -> Result<(), DropReason> {
         let max_rtt = i128::from(self.s.max_rtt_ns);
         let s = self.streams.get_mut(&h.stream_id).ok_or(DropReason::UnknownSession)?;
-        if !s.window.check(h.seq) || h.seq <= s.newest {
+        if !s.window.check(h.seq) {
             return Err(DropReason::Replayed);
         }
         let body = s.cipher.open(OperatorDirection::ToReceiver, d, HEADER_LEN, h.seq)?;
         s.window.accept(h.seq);
+        if h.seq <= s.newest {
+            // authentic and never seen, but overtaken by a newer datagram of the stream (a held
+            // or reordered one): late, not a replay
+            return Err(DropReason::Stale);
+        }
         s.newest = h.seq;
         let [t1, t2, t3] = u64s::<3>(&body, 0).ok_or(DropReason::Malformed)?;
         if s.sync_t1_ns != Some(t1) {

@@ -138,6 +138,21 @@ fn a_replayed_confirm_keeps_nothing_new_and_expires_with_its_cookie() {
 }
 
 #[test]
+fn a_pose_overtaken_by_a_newer_datagram_is_stale_and_again_a_replay() {
+    // a relay holds some poses while the stream's later datagrams pass: the late ones are
+    // authentic and unseen, so stale (late), not replays; the same datagram again is a replay
+    let mut p = Pair::new(1, 0, 0);
+    p.connect(0);
+    let older = p.tx.seal_pose(&pose(10 * MS, true)).expect("seal").expect("pose");
+    let newer = p.tx.seal_pose(&pose(18 * MS, true)).expect("seal").expect("pose");
+    assert!(p.rx.handle(&newer, p.from, 20 * MS).1.is_some(), "the newer pose is taken");
+    assert_eq!(p.rx.handle(&older, p.from, 21 * MS).1, None);
+    assert_eq!(p.rx.counters().drops.get(DropReason::Stale), 1, "overtaken: stale");
+    assert_eq!(p.rx.handle(&older, p.from, 22 * MS).1, None);
+    assert_eq!(p.rx.counters().drops.get(DropReason::Replayed), 1, "seen before: a replay");
+}
+
+#[test]
 fn a_pose_held_back_past_max_age_is_stale_and_time_only_moves_forward() {
     let mut p = Pair::new(1, 0, 0);
     p.connect(0);
@@ -238,7 +253,7 @@ fn streams_are_evicted_by_the_time_last_heard_never_the_live_owner() {
     let mut owner = Pair::new(1, 0, 0);
     std::mem::swap(&mut owner.rx, &mut rx);
     owner.connect(0);
-    assert!(owner.send(1 * MS, true).is_some());
+    assert!(owner.send(MS, true).is_some());
     std::mem::swap(&mut owner.rx, &mut rx);
     let mut others: Vec<Pair> = Vec::new();
     for i in 0..MAX_STREAMS as u16 + 3 {

@@ -744,15 +744,14 @@ mod tests {
         // the twin restarts; the capture is replayed, many times, from the device's address
         let mut restarted = mk();
         let (mut bytes_in, mut bytes_out) = (0usize, 0usize);
+        // the twin answers (if at all) before on_datagram returns: what it sent is already queued
+        device.set_nonblocking(true).expect("non-blocking");
         for k in 0..200 {
             let d = &captured[k % 2];
             bytes_in += d.len();
             restarted.on_datagram(d, from, now + k as u64 * 1_000_000);
             while let Ok(n) = device.recv(&mut buf) {
                 bytes_out += n;
-                if bytes_out >= bytes_in {
-                    break;
-                }
             }
         }
         assert_eq!(restarted.session_count(), 0, "no session for a replay");

@@ -135,20 +135,22 @@ impl TeleopInput {
                 }
                 self.live_until_ns = Some(now_ns + super::STOPPED_AFTER.as_nanos() as u64);
             }
-            Some(Event::Refused { stream_id, owner }) => {
-                if self.alarm_said_ns.is_none_or(|t| now_ns.saturating_sub(t) >= ALARM_EVERY_NS) {
-                    self.alarm_said_ns = Some(now_ns);
-                    let why = match owner {
-                        Some(o) => format!("stream {} owns the arm", id(o)),
-                        None => "its enable switch must be released and pressed again to take the arm".into(),
-                    };
-                    step.lines.push(format!(
-                        "ALARM: operator stream {} refused: {why} ({} poses refused so far)",
-                        id(stream_id),
-                        self.rx.counters().refused_not_owner
-                    ));
-                }
+            // said at most once every ALARM_EVERY_NS (counted every time)
+            Some(Event::Refused { stream_id, owner })
+                if self.alarm_said_ns.is_none_or(|t| now_ns.saturating_sub(t) >= ALARM_EVERY_NS) =>
+            {
+                self.alarm_said_ns = Some(now_ns);
+                let why = match owner {
+                    Some(o) => format!("stream {} owns the arm", id(o)),
+                    None => "its enable switch must be released and pressed again to take the arm".into(),
+                };
+                step.lines.push(format!(
+                    "ALARM: operator stream {} refused: {why} ({} poses refused so far)",
+                    id(stream_id),
+                    self.rx.counters().refused_not_owner
+                ));
             }
+            Some(Event::Refused { .. }) => {}
         }
         step
     }

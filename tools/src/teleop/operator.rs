@@ -107,34 +107,32 @@ fn path_poses(o: &OperatorOptions) -> anyhow::Result<Vec<(u64, Pose)>> {
 /// Reads and answers whatever the receiver sent.
 fn drain(sock: &UdpSocket, tx: &mut Sender, sum: &mut OperatorSummary, buf: &mut [u8]) {
     while let Ok(n) = sock.recv(buf) {
-        match tx.handle(&buf[..n], sim_backend::clock::monotonic_ns()) {
-            Ok((reply, event)) => {
-                if let Some(r) = reply {
-                    if sock.send(&r).is_err() {
-                        sum.send_errors += 1;
-                    }
-                }
-                match event {
-                    Some(SenderEvent::Ownership(o)) => {
-                        sum.ownership = Some(o);
-                        if o == Ownership::Refused {
-                            sum.told_refused += 1;
-                            println!("twinsync operator: the receiver says another stream owns the arm");
-                        }
-                    }
-                    Some(SenderEvent::Restarted) => {
-                        println!("twinsync operator: the receiver restarted: handshaking again")
-                    }
-                    Some(SenderEvent::Accepted { offset_ns, rtt_ns, .. }) => println!(
-                        "twinsync operator: stream {:016x} kept (clock offset {:+.3} ms, round trip {:.3} ms)",
-                        tx.stream_id(),
-                        offset_ns as f64 / 1e6,
-                        rtt_ns as f64 / 1e6
-                    ),
-                    None => {}
+        // an error is a datagram not ours, or not genuine: nothing to answer
+        if let Ok((reply, event)) = tx.handle(&buf[..n], sim_backend::clock::monotonic_ns()) {
+            if let Some(r) = reply {
+                if sock.send(&r).is_err() {
+                    sum.send_errors += 1;
                 }
             }
-            Err(_) => {} // not ours, or not genuine: nothing to answer
+            match event {
+                Some(SenderEvent::Ownership(o)) => {
+                    sum.ownership = Some(o);
+                    if o == Ownership::Refused {
+                        sum.told_refused += 1;
+                        println!("twinsync operator: the receiver says another stream owns the arm");
+                    }
+                }
+                Some(SenderEvent::Restarted) => {
+                    println!("twinsync operator: the receiver restarted: handshaking again")
+                }
+                Some(SenderEvent::Accepted { offset_ns, rtt_ns, .. }) => println!(
+                    "twinsync operator: stream {:016x} kept (clock offset {:+.3} ms, round trip {:.3} ms)",
+                    tx.stream_id(),
+                    offset_ns as f64 / 1e6,
+                    rtt_ns as f64 / 1e6
+                ),
+                None => {}
+            }
         }
     }
 }
