@@ -124,6 +124,10 @@ pub struct SessionSummary {
     pub reflexes_recovered: Vec<&'static str>,
     /// Real-time setup.
     pub rt: RtReport,
+    /// `CLOCK_MONOTONIC` when the real-time thread was started and when it had ended, ns: the
+    /// host's clock every process shares, so a witness of the host's stalls in another process
+    /// can say what it saw over the loop's life or just before it ended.
+    pub loop_mono_ns: (u64, u64),
 }
 
 /// 64-bit FNV-1a over the frames' bytes.
@@ -290,6 +294,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         None => (None, None),
     };
 
+    let loop_started = sim_backend::clock::monotonic_ns();
     let result = std::thread::scope(|scope| {
         let handle = std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(
             scope,
@@ -340,6 +345,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             Err(e) => Err(SessionError::Source(format!("cannot start the real-time thread: {e}"))),
         }
     });
+    let loop_ended = sim_backend::clock::monotonic_ns();
     stats_done.store(true, Relaxed);
     // the recording is closed whatever ended the loop: what it holds is kept
     let logged = log.map(FrameLog::finish).transpose();
@@ -406,6 +412,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         recording_dropped: logged.map_or(0, |l| l.dropped),
         reflexes_recovered: result.recovered.iter().map(|(code, _)| crate::backend::reflex_name(*code)).collect(),
         rt: result.rt,
+        loop_mono_ns: (loop_started, loop_ended),
     })
 }
 

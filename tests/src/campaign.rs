@@ -91,6 +91,8 @@ impl Campaign {
     /// Starts the twin, proxy and device, the recorder (into `recording.mcap`, or `out`), the
     /// agent and rt-core for `duration` (the star, seed 1).
     pub fn start(test: &str, duration: &str, channel: &str, link: &str, out: Option<&Path>) -> Self {
+        // the witness of the host's stalls runs before the session does
+        crate::witness::global();
         let dir = scratch(test);
         let a = Addresses::new(test);
         let file = session_file(&dir, test, &a, duration, 1, channel, link, AGENT);
@@ -228,10 +230,11 @@ pub fn late_per_s(dir: &Path, from: u64, to: u64) -> (f64, f64) {
 /// every tick published a frame, and the tick woke late inside the window no more often than this
 /// machine's own stalls make it elsewhere in the session (3× their rate and 2 a second of slack: a
 /// tick that waited on a faulty peer would be late every period of the fault). When it woke late
-/// more often, rt-core's own split must put those wake-ups on the host
-/// ([`crate::live::host_stalled`]: at most one in ten behind the tick's own work), and the rate is
-/// said not judged. For a fault that lasts the whole session (`None`), late wake-ups are held to
-/// 1 % of the ticks instead, by the same split.
+/// more often, the independent witness ([`crate::witness`], a process of its own) must have missed
+/// at least one deadline per two of the excess late wake-ups *inside the fault's window*, and the
+/// rate is said not judged (so CI runs the test again later). For a fault that lasts the whole
+/// session (`None`), late wake-ups are held to 1 % of the ticks instead, the excess judged by the
+/// witness over the loop's life; at most 1 % may be behind the tick's own work (rt-core's split).
 pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64, u64)>) {
     assert_eq!(rt["end"], "finished", "{rt}");
     assert_eq!(rt["frames_published"], rt["ticks"], "{rt}");
@@ -249,11 +252,13 @@ pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64,
             "{own} of the tick's wake-ups in {ticks} ticks were late by its own work"
         );
         if late * 100 > ticks {
-            // more, woken late from deadlines not yet passed, are the host's (cyclictest's kind)
-            assert!(crate::live::host_stalled(rt), "{late} late wake-ups in {ticks} ticks, {own} the tick's own");
+            // more, woken late from deadlines not yet passed, are the host's only if the witness
+            // missed deadlines over the loop for them
+            let (host, seen) = crate::live::host_stalled_over_loop(rt, late - ticks / 100);
+            assert!(host, "{late} late wake-ups in {ticks} ticks, {own} the tick's own; {seen}");
             crate::not_judged(&format!(
                 "the tick's late wake-ups against 1 % of {ticks} ticks: {late}, of which {own} behind its own work (held \
-                 to 1 %); the rest the host's"
+                 to 1 %); {seen}"
             ));
         }
         return;
@@ -270,18 +275,21 @@ pub fn assert_tick_kept(rt: &serde_json::Value, dir: &Path, window: Option<(u64,
         return;
     }
     // More during the fault than the machine's stalls make elsewhere: a tick that waited on the
-    // faulty peer ran past its deadlines itself; wake-ups from deadlines not yet passed when the
-    // wait began are the host's (the timer, the scheduler: all cyclictest sees), and a new
-    // process starting on a 2-core machine takes CPU from the tick's vCPU without the tick
-    // waiting on it.
+    // faulty peer ran past its deadlines itself; the excess is the host's only if the witness,
+    // another process, missed deadlines inside the same window for it (a new process starting
+    // on a 2-core machine takes CPU from the tick's vCPU without the tick waiting on it, and
+    // from the witness's thread there too).
+    let excess = ((inside - (3.0 * outside + 2.0)) * (to - from) as f64 / 1000.0).ceil() as u64;
+    let seen = crate::witness::global().seen(from * 1_000_000, to * 1_000_000);
     assert!(
-        crate::live::host_stalled(rt),
-        "the tick woke late {inside:.2}/s during the fault, {outside:.2}/s outside it, and {own} of its {late} late \
-         wake-ups were behind its own work"
+        2 * seen.missed >= excess,
+        "the tick woke late {inside:.2}/s during the fault, {outside:.2}/s outside it ({excess} late wake-ups too \
+         many in the window), and {own} of its {late} late wake-ups were behind its own work; in the fault's window \
+         {seen}"
     );
     crate::not_judged(&format!(
         "the tick's late wake-ups during the fault against 3x the rest of the session + 2/s: {inside:.2}/s against \
-         {outside:.2}/s; {own} of the session's {late} behind the tick's own work, the rest the host's"
+         {outside:.2}/s ({excess} too many); in the fault's window {seen}"
     ));
 }
 

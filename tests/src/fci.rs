@@ -72,8 +72,8 @@ pub struct FciRig {
     pub backend: FrankaBackend,
     /// Hangs reported by the backend's watchdog.
     pub hangs: Hangs,
-    /// The machine's stalls beside the run.
-    pub witness: crate::witness::Witness,
+    /// When the rig started on `CLOCK_MONOTONIC` (ns): the witness's window opens here.
+    pub started_ns: u64,
 }
 
 /// The address of test number `n`: 127.0.0.(10 + n). Taken: 1-3, 14, 15 (backend_conformance),
@@ -132,13 +132,15 @@ impl FciRig {
     /// As [`FciRig::start`], with the arm standing at `q`.
     pub fn start_at(n: u8, q: [f64; 7], tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
         real_time_thread();
-        let witness = crate::witness::Witness::start();
+        // the witness process of the host's stalls, running before the rig is
+        crate::witness::global();
+        let started_ns = sim_backend::clock::monotonic_ns();
         let server = server_at(n, sim_backend::fci::wire::VERSION, q);
         let hangs = Hangs::default();
         let mut cfg = backend_config(n, &hangs);
         tweak(&mut cfg);
         let backend = FrankaBackend::connect(cfg).unwrap_or_else(|e| panic!("cannot connect: {e}"));
-        Self { server, backend, hangs, witness }
+        Self { server, backend, hangs, started_ns }
     }
 
     /// Whether the machine's stalls account for the path's losses so far (`states_lost` states
@@ -153,13 +155,10 @@ impl FciRig {
     /// As [`FciRig::host_stalled`], leaving out `injected` states and commands the test itself
     /// took from the link.
     pub fn host_stalled_besides(&self, states_lost: u64, injected: u64) -> (bool, String) {
-        let (wakeups, late, missed) = self.witness.counts();
+        let seen = crate::witness::global().seen_since(self.started_ns);
         let losses = (states_lost + self.server.lost_commands_ms().len() as u64).saturating_sub(injected);
-        let words = format!(
-            "{losses} states and commands lost on the FCI path; its witnesses woke {late} of {wakeups} times {} µs late or more, missing {missed} 1 ms deadlines",
-            crate::witness::LATE_NS / 1000
-        );
-        (2 * missed >= losses.max(1), words)
+        let words = format!("{losses} states and commands lost on the FCI path; {seen}");
+        (2 * seen.missed >= losses.max(1), words)
     }
 
     /// The server's fault injector.

@@ -13,17 +13,48 @@ use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
 
-/// A judgement this machine's stalls kept a test from making (an independent witness saw them:
-/// [`witness`] for the FCI path, rt-core's own split of its late wake-ups for live sessions):
-/// said on stderr and appended to `target/not-judged.log`, which `.ci/run` prints after the
-/// tests. The test passes without that judgement; every other assertion of it still holds.
+/// A judgement this machine's stalls kept a test from making (the independent witness,
+/// [`witness`], saw them over the failure's window): a test that calls this did not pass. It is
+/// said on stderr and appended to `target/not-judged.log` as one line, `binary<TAB>test<TAB>what`
+/// (the binary as nextest names it, the test's full name), and the test returns; `.ci/run` runs
+/// every test so named again after the rest of the suite, spaced from the first try, with
+/// [`RERUN`] set, where this panics: a test the host keeps from judging twice fails CI, named with
+/// the witness's evidence.
 pub fn not_judged(what: &str) {
     use std::io::Write;
+    let (binary, test) = test_identity();
+    if std::env::var_os(RERUN).is_some() {
+        panic!("NOT JUDGED on the rerun ({binary} {test}): {what}");
+    }
     eprintln!("NOT JUDGED: {what}");
     let path = live::root().join("target").join("not-judged.log");
     if let Ok(mut f) = std::fs::OpenOptions::new().create(true).append(true).open(path) {
-        let _ = writeln!(f, "{what}");
+        let _ = writeln!(f, "{binary}\t{test}\t{}", what.replace(['\t', '\n'], " "));
     }
+}
+
+/// Set (to anything) on `.ci/run`'s rerun of a test that was not judged: [`not_judged`] then fails
+/// the test instead of letting it pass.
+pub const RERUN: &str = "TWINSYNC_RERUN";
+
+/// The running test's binary (nextest's binary id, `crate::name`) and full name: nextest's
+/// `NEXTEST_BINARY_ID` and `NEXTEST_TEST_NAME` where it sets them; else the executable's name
+/// without cargo's hash and the name the test harness gave the test's thread.
+pub fn test_identity() -> (String, String) {
+    let binary = std::env::var("NEXTEST_BINARY_ID").unwrap_or_else(|_| {
+        let exe = std::env::current_exe().unwrap_or_default();
+        let stem = exe.file_stem().and_then(|s| s.to_str()).unwrap_or("unknown").to_string();
+        let name = stem
+            .rsplit_once('-')
+            .filter(|(_, h)| h.chars().all(|c| c.is_ascii_hexdigit()))
+            .map_or(stem.as_str(), |(n, _)| n);
+        format!("{}::{name}", env!("CARGO_PKG_NAME"))
+    });
+    let test = std::env::var("NEXTEST_TEST_NAME")
+        .ok()
+        .or_else(|| std::thread::current().name().filter(|n| *n != "main").map(str::to_string))
+        .unwrap_or_else(|| "unknown".into());
+    (binary, test)
 }
 
 /// Runs on the real-time paths (the FCI client, a live session's rt-core) are real time: a

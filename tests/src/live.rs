@@ -434,44 +434,65 @@ pub fn means(disturbed: &std::collections::BTreeSet<u64>, segs: &[SegmentOutcome
     (load, clean.iter().sum::<f64>() / clean.len().max(1) as f64, segs.len() - clean.len())
 }
 
-/// Whether rt-core's own figures put its late wake-ups on the host: at most one in ten of them
-/// came from its own work running past the deadline (`late_wakeups_overdue`), the rest from a
-/// deadline that had not passed when the wait began — the timer, the scheduler or the host, all
-/// that cyclictest sees. A tick slowed or blocked by a fault makes its own wake-ups late.
-pub fn host_stalled(rt: &serde_json::Value) -> bool {
-    let late = rt["late_wakeups"].as_u64().unwrap_or(0);
-    let own = rt["late_wakeups_overdue"].as_u64().unwrap_or(u64::MAX);
-    late > 0 && own.saturating_mul(10) <= late
+/// Whether the independent witness ([`crate::witness`], a process of its own) saw the host stall
+/// rt-core in the [`crate::witness::BEFORE_END_NS`] before its loop ended: at least
+/// [`crate::witness::MISSED_FOR_A_REFLEX`] missed deadlines, as a stall that takes 20 commands
+/// in a row would. Says what it saw either way. rt-core's own count of its late wake-ups is no
+/// witness: the component judged does not testify for itself.
+pub fn host_stalled_at_end(rt: &serde_json::Value) -> (bool, String) {
+    let Some((_, end)) = crate::witness::loop_window(rt) else {
+        return (false, "rt-core wrote no loop window: nothing to judge the host by".into());
+    };
+    let seen = crate::witness::global().seen(end.saturating_sub(crate::witness::BEFORE_END_NS), end);
+    let words = format!("in the {} ms before rt-core's loop ended, {seen}", crate::witness::BEFORE_END_NS / 1_000_000);
+    (seen.missed >= crate::witness::MISSED_FOR_A_REFLEX, words)
+}
+
+/// Whether the witness's missed deadlines over rt-core's whole loop account for `losses` cycles
+/// it lost (states, disturbed slots): at least one missed deadline per two losses, the FCI rig's
+/// rule ([`crate::fci`]). Says what it saw either way.
+pub fn host_stalled_over_loop(rt: &serde_json::Value, losses: u64) -> (bool, String) {
+    let Some((from, to)) = crate::witness::loop_window(rt) else {
+        return (false, "rt-core wrote no loop window: nothing to judge the host by".into());
+    };
+    let seen = crate::witness::global().seen(from, to);
+    (2 * seen.missed >= losses.max(1), format!("{losses} cycles lost over rt-core's loop; {seen}"))
 }
 
 /// Whether rt-core ended because the arm stopped for lost commands
 /// (`communication_constraints_violation`: 20 in a row, as the Panda does, after the session
-/// file's five recoveries) with its late wake-ups on the host ([`host_stalled`]): the session
-/// is too short to judge, and not the product's doing.
-pub fn stopped_by_the_host(rt: &serde_json::Value) -> bool {
-    rt["end"] == "reflex" && rt["reflex"] == "communication_constraints_violation" && host_stalled(rt)
+/// file's five recoveries) and the witness saw the host stall just before
+/// ([`host_stalled_at_end`]): the session is too short to judge, and not the product's doing.
+pub fn stopped_by_the_host(rt: &serde_json::Value) -> (bool, String) {
+    let (host, seen) = host_stalled_at_end(rt);
+    (rt["end"] == "reflex" && rt["reflex"] == "communication_constraints_violation" && host, seen)
 }
 
 /// What a failed rt-core left: its summary (null if it wrote none) and what it printed.
 pub type RtFailure = (serde_json::Value, String);
 
 /// Runs a live session (`once`) until one is not cut short by the host: run
-/// again (at most [`crate::RUNS`] times, said) when the arm stopped for lost commands with
-/// rt-core's late wake-ups on the host ([`stopped_by_the_host`]), `None` (said not judged) when
-/// every run was cut so; any other failure of rt-core fails the test.
+/// again (at most [`crate::RUNS`] times, said) when the arm stopped for lost commands and the
+/// witness saw the host stall just before ([`stopped_by_the_host`]), `None` (said not judged, so
+/// that CI runs the test again later and fails it if it is still not judged) when every run was
+/// cut so; any other failure of rt-core fails the test.
 pub fn unless_cut_by_the_host<T>(what: &str, mut once: impl FnMut() -> Result<T, RtFailure>) -> Option<T> {
+    crate::witness::global();
     for attempt in 1..=crate::RUNS {
         let (rt, said) = match once() {
             Ok(t) => return Some(t),
             Err(e) => e,
         };
-        assert!(stopped_by_the_host(&rt), "rt-core failed: {said}");
-        let cut = format!(
-            "{what}: the arm stopped run {attempt} for lost commands after {} ticks (rt-core woke late {} times, {} of \
-             them behind its own work; {} states lost)",
-            rt["ticks"], rt["late_wakeups"], rt["late_wakeups_overdue"], rt["states_lost"]
+        let (host, seen) = stopped_by_the_host(&rt);
+        assert!(
+            rt["end"] == "reflex" && rt["reflex"] == "communication_constraints_violation",
+            "rt-core failed: {said}"
         );
-        if !crate::run_again(&cut, true, attempt) {
+        let cut = format!(
+            "{what}: the arm stopped run {attempt} for lost commands after {} ticks ({} states lost); {seen}",
+            rt["ticks"], rt["states_lost"]
+        );
+        if !crate::run_again(&cut, host, attempt) {
             break;
         }
     }
@@ -483,18 +504,16 @@ pub const MIN_JUDGED: usize = 50;
 
 /// A comparison left out `left_out` of `total` segments (windows) to the machine's disturbances
 /// (rt-core's lost states and reflexes): at most a fifth may be. More is the machine's, and the
-/// comparison stands on what is left, only when rt-core's own figures put its late wake-ups on
-/// the host ([`host_stalled`]) and at least [`MIN_JUDGED`] are left; that is said
-/// ([`crate::not_judged`]: the rest of the session is not judged). Otherwise it fails.
+/// comparison stands on what is left, only when the witness's missed deadlines over the loop
+/// account for the states lost ([`host_stalled_over_loop`]) and at least [`MIN_JUDGED`] are
+/// left; that is said ([`crate::not_judged`]: CI runs the test again later, and fails it when the
+/// rerun leaves out as many). Otherwise it fails.
 pub fn assert_enough_judged(what: &str, left_out: usize, total: usize, rt: &serde_json::Value) {
     if left_out * 5 < total {
         return;
     }
-    let seen = format!(
-        "rt-core woke late {} times, {} of them behind its own work; {} states lost",
-        rt["late_wakeups"], rt["late_wakeups_overdue"], rt["states_lost"]
-    );
-    assert!(host_stalled(rt), "{what}: {left_out} of {total} left out, and not the host's doing: {seen}");
+    let (host, seen) = host_stalled_over_loop(rt, rt["states_lost"].as_u64().unwrap_or(u64::MAX));
+    assert!(host, "{what}: {left_out} of {total} left out, and not the host's doing: {seen}");
     assert!(total - left_out >= MIN_JUDGED, "{what}: {left_out} of {total} left out, too few left: {seen}");
     crate::not_judged(&format!(
         "{what}: judged on {} of {total}, {left_out} left out to the host's stalls ({seen})",

@@ -12,6 +12,8 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     let out = dir.join("session");
     let summary = dir.join("demo.json");
     let ip = system_tests::live::loopback("demo");
+    let witness = system_tests::witness::global();
+    let started = sim_backend::clock::monotonic_ns();
     let run = std::process::Command::new(bin("twinsync"))
         .args(["demo", "--duration", "8s", "--seed", "3"])
         .args(["--http", &format!("{ip}:47110"), "--foxglove", &format!("{ip}:47111")])
@@ -43,6 +45,7 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     ] {
         assert!(!s[key].is_null(), "{key} missing from the demo's JSON: {s}");
     }
+    let ended = sim_backend::clock::monotonic_ns();
     assert!(s["load"].as_f64().unwrap_or(1.0) < 0.5, "the co-design sends far less than every sample: {}", s["load"]);
     // the segments the host disturbed are a part of those counted; the rest have their own mean
     let (counted, disturbed) = (s["segments_disturbed"][0].as_u64(), s["segments_disturbed"][1].as_u64());
@@ -51,6 +54,26 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
         s["undisturbed_errors_known"].as_u64() <= counted.map(|c| c - disturbed.unwrap_or(0)),
         "more undisturbed errors known than undisturbed segments: {s}"
     );
+    // the bound, beside the load: over the whole session, or over the segments the host did not
+    // disturb when the independent witness saw the stalls that disturbed the rest
+    let (counted, disturbed) = (counted.unwrap_or(0), disturbed.unwrap_or(0));
+    let (bound, whole, clean) =
+        (s["bound_deg2"].as_f64(), s["avg_error_deg2"].as_f64(), s["undisturbed_avg_error_deg2"].as_f64());
+    let bound = bound.expect("the demo's bound");
+    if s["constraint_met"] != true {
+        let seen = witness.seen(started, ended);
+        let lost = s["machine_stalls"][1].as_u64().unwrap_or(0);
+        let said = format!(
+            "the demo's error {whole:?} deg² over the whole session against its bound {bound} deg²; {disturbed} of \
+             {counted} segments disturbed ({lost} states lost); over the demo, {seen}"
+        );
+        assert!(disturbed > 0 && 2 * seen.missed >= lost.max(1), "{said}: not the host's doing");
+        if 2 * disturbed >= counted {
+            system_tests::not_judged(&format!("the demo's bound: too few segments left to judge; {said}"));
+        } else {
+            assert!(clean.is_some_and(|c| c <= bound), "undisturbed error {clean:?} deg² over the bound; {said}");
+        }
+    }
     assert_eq!(s["recording_finished"], true);
     assert_eq!(s["frames_recorded"], s["frames_published"], "the recording holds every frame");
 
