@@ -27,5 +27,6 @@ pub mod rl;
 #[cfg(feature = "train")]
 pub mod runs;
 pub mod sender_sim;
+pub mod shipped_figures;
 pub mod stats;
 pub mod trajectory;

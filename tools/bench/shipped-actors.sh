@@ -24,4 +24,4 @@ $A export-actor --checkpoint "$O/$d/star-seed-$pick-10-s_kc-td3_c0.125_s$pick.ac
 $A export-actor --checkpoint "$O/kc/star-seed-1-10-s_kc-td3_c0.4375_s1.actor.json" \
     --out models/kc-td3-actor-star-bound-7_16.onnx
 cp "$O/et/star-seed-1-10-s_event-triggered_c0.125_s1.actor.onnx" models/event-triggered-actor-star-bound-1_8.onnx
-TWINSYNC_RECORD_MODELS=1 cargo test -q -p agent --test shipped_models
+cargo run -q --locked -p agent --example record_model_figures
