@@ -361,7 +361,7 @@ impl Drop for SmallDisk {
 }
 
 #[test]
-fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_after() {
+fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_it_lost() {
     let dir = system_tests::live::scratch("diskfull-disk");
     let disk = SmallDisk::mount(&dir.join("disk"), 512);
     let out = disk.0.join("recording.mcap");
@@ -388,8 +388,17 @@ fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_afte
     assert_eq!(sum["frames_missed"], 0, "{sum}");
     // every frame published is either recorded (up to `last`) or counted after it
     assert_eq!(last + 1 + unrecorded, published, "frames recorded and counted against published");
-    assert!(full.contains(&format!("after frame {last};")), "{full}");
-    // what the full disk holds recovers, from frame 0 in order, to within a second of the failure
+    // the failure is said with the frame the writer had taken last; the summary's last frame is
+    // what reached the disk, read back, and the difference is counted, not lost silently
+    let handed: u64 = full
+        .split("after frame ")
+        .nth(1)
+        .and_then(|r| r.split(';').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no frame in {full}"));
+    let lost_unwritten = sum["frames_lost_unwritten"].as_u64().expect("frames_lost_unwritten");
+    assert_eq!(handed, last + lost_unwritten, "the frames the writer had taken: kept and lost ({sum})");
+    // what the full disk holds recovers, from frame 0 in order: every frame reported written
     let fixed = c.dir.join("recovered.mcap");
     let rec = std::process::Command::new(system_tests::live::bin("twinsync"))
         .args(["recover", &out.display().to_string(), "--out", &fixed.display().to_string()])
@@ -399,9 +408,13 @@ fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_afte
     let frames = recorded_frames(&fixed);
     assert!(frames.iter().enumerate().all(|(i, f)| f.0 == i as u64));
     let kept = frames.len() as u64;
-    eprintln!("{kept} frames recovered of {} written before the disk filled; {unrecorded} counted after", last + 1);
+    eprintln!(
+        "{kept} frames recovered of {} reported written ({lost_unwritten} taken by the writer and lost with its last \
+         chunk); {unrecorded} counted in all",
+        last + 1
+    );
     let written = last + 1;
-    assert!(kept <= written && written - kept <= 1000, "recovered {kept} frames, {written} were written");
+    assert_eq!(kept, written, "every frame reported written is recovered, and no more");
     report(
         "recorder's disk full (512 KiB tmpfs)",
         &rt,
@@ -409,6 +422,7 @@ fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_afte
         &c.dir,
         json!({
             "frames_written": written, "frames_recovered": kept, "frames_counted_after": unrecorded,
+            "frames_lost_unwritten": lost_unwritten,
             "published": published, "recorder_said": full,
         }),
     );

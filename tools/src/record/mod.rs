@@ -168,8 +168,11 @@ pub struct RecordSummary {
     pub frame_silences: u64,
     /// Why the file could not be written, if it could not (e.g. the disk is full).
     pub write_error: Option<String>,
-    /// Frames received after the file could not be written (counted, not recorded).
+    /// Frames not in the recording after the file could not be written: those received after,
+    /// and those the writer had taken whose chunk never reached the disk (counted, not recorded).
     pub frames_unrecorded: u64,
+    /// Of those, the frames the writer had taken before the failure and lost with it.
+    pub frames_lost_unwritten: u64,
     /// Other messages received after that.
     pub messages_unrecorded: u64,
     /// The files of the recording in order (one unless it was split), each with its frames.
@@ -731,8 +734,42 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     // a writer that failed is not finished (its index would point into a chunk cut short): the
     // file stays as the last write left it, for `twinsync recover`, and is closed at exit
     std::mem::forget(rec.w);
+    if sum.write_error.is_some() {
+        count_what_reached_the_disk(&mut sum);
+    }
     sum.bytes = sum.parts.iter().map(|p| p.bytes).sum();
     Ok(sum)
+}
+
+/// After a write failed, the frames the writer took are not all in the file: those of the chunk
+/// it was building, and any it had not yet handed to the disk, are gone. The part that failed is
+/// read back as `twinsync recover` reads it; the frames it holds are the ones reported written
+/// (`last_frame_seq`), the rest are counted with those after the failure (`frames_unrecorded`),
+/// and how many the writer had taken and lost is said (`frames_lost_unwritten`).
+fn count_what_reached_the_disk(sum: &mut RecordSummary) {
+    let Some(part) = sum.parts.last_mut() else { return };
+    let Some(handed) = part.last_frame_seq else { return };
+    let kept = match recover::frames_kept(&part.path) {
+        Ok((_, kept)) => kept,
+        Err(e) => {
+            println!("recorder: cannot read back {} to count what reached the disk: {e:#}", part.path.display());
+            return;
+        }
+    };
+    // frames of this part before its first are in the parts before it, which were finished
+    let lost = kept.map_or(handed + 1 - part.first_frame_seq.unwrap_or(0), |k| handed.saturating_sub(k));
+    part.last_frame_seq = kept;
+    if part.first_frame_seq.is_some() && kept.is_none() {
+        part.first_frame_seq = None;
+    }
+    sum.last_frame_seq = kept.or_else(|| sum.parts.iter().rev().skip(1).find_map(|p| p.last_frame_seq));
+    sum.frames_unrecorded += lost;
+    sum.frames_lost_unwritten = lost;
+    println!(
+        "recorder: of the frames handed to the writer up to {handed}, the file holds up to {}; {lost} never reached \
+         the disk and are counted as not recorded",
+        sum.last_frame_seq.map_or("none".to_string(), |s| s.to_string())
+    );
 }
 
 #[cfg(test)]

@@ -69,3 +69,28 @@ pub fn recover(input: &Path, output: &Path) -> anyhow::Result<Recovered> {
     w.finish().context("cannot write the recovered file's summary and index")?;
     Ok(out)
 }
+
+/// The frames a recording cut short still holds, as `twinsync recover` would keep them: how many
+/// `/arm/frame_timing` messages its whole chunks hold, and the newest frame's sequence number.
+/// The recorder asks this of a part it could not finish, so that the frames it reports written
+/// are the frames a reader gets back, not those it handed to a writer whose last chunk never
+/// reached the disk.
+pub fn frames_kept(path: &Path) -> anyhow::Result<(u64, Option<u64>)> {
+    let data = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+    if data.len() < mcap::MAGIC.len() || &data[..mcap::MAGIC.len()] != mcap::MAGIC {
+        return Ok((0, None));
+    }
+    rt_core::recording_source::check_chunk_sizes(&data, path).map_err(anyhow::Error::msg)?;
+    let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())
+        .context("cannot start reading")?;
+    let topic = super::topics::Topic::FrameTiming.name();
+    let (mut n, mut last) = (0u64, None);
+    for m in stream.map_while(Result::ok) {
+        if m.channel.topic == topic {
+            n += 1;
+            let seq = serde_json::from_slice::<serde_json::Value>(&m.data).ok().and_then(|v| v["seq"].as_u64());
+            last = seq.or(last);
+        }
+    }
+    Ok((n, last))
+}
