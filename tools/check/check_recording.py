@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks a twinsync demo's recording with readers that are not ours.
 
-  check_recording.py DEMO_SUMMARY.json FOXGLOVE_SCHEMAS.json [PROFILE.json]
+  check_recording.py DEMO_SUMMARY.json FOXGLOVE_SCHEMAS.json [PROFILE.json [WITNESS.log]]
 
 DEMO_SUMMARY.json is `twinsync demo --json`; FOXGLOVE_SCHEMAS.json holds Foxglove's own JSON
 Schemas (from the npm package @foxglove/schemas, see .ci/run). The recording is read with the
@@ -11,11 +11,27 @@ foxglove.FrameTransforms and foxglove.Log message is validated against Foxglove'
 the profile must be there with counts matching the frames, the samples the twin accepted and the
 poses. Exits 1 with the reasons when anything disagrees.
 
-The constraint: met over the whole session, or, when the host stalled rt-core (the demo's
-summary counts the stalls and the segments they disturbed), met over the segments the host did
-not disturb, as the live tests judge. When the host disturbed half the segments or more, the
-session cannot be judged: exit 2, so that CI runs the demo once more."""
+The constraint is judged on figures this check recomputes from the recording itself, never on
+the demo's own: the arm's joint states (`/arm/joint_states`, slot by slot through
+`/arm/frame_timing`) against the twin's shown pose (`/twin/pose`, with its slot), squared in
+degrees, averaged over the joints and the slots of each 50-slot window and then over the windows
+(the offline environment's e(k), `agent::codesign::error`); the machine's disturbances found in
+the frames as the agent finds them (a gap of 5 states or more, or a reflex, and the 200 slots
+after: `agent::live::stalls`); and the Baseline (every reading, shown on arrival 50 ms later)
+recomputed on the same frames. The recomputed figures are printed beside the demo's, with their
+difference; a summary whose error or Baseline differs from the recording's by more than
+`AGREE` fails, naming both. The bound is met over the whole session, or, when the host disturbed
+it, over the windows it did not disturb. When the host disturbed half the windows or more, the
+session cannot be judged: exit 2, so that CI runs the demo once more; the summary's stall counts
+are checked against the recording's.
+
+A session that ended early (rt-core's end not "finished": a reflex it could not recover from)
+fails, unless WITNESS.log (what `stall-witness`, a process of its own, said beside the demo:
+`stall WOKE_NS LATE_NS MISSED` lines on CLOCK_MONOTONIC) shows the host stalled in the 250 ms
+before rt-core's loop ended (10 missed 1 ms deadlines or more, as 20 commands lost in a row
+need); then it is not judged (exit 2)."""
 import json
+import math
 import sys
 import xml.etree.ElementTree as ET
 from collections import Counter
@@ -24,6 +40,11 @@ import jsonschema
 from mcap.reader import make_reader
 
 FOXGLOVE = ("foxglove.JointStates", "foxglove.FrameTransforms", "foxglove.Log")
+WINDOW = 50          # slots per window of the error (the Baseline's reporting window)
+STALL_STATES = 5     # states lost in one gap that make it a stall (agent::live::stalls)
+REACH_SLOTS = 200    # slots after a stall or a reflex that still count as disturbed
+REFLEX = 1 << 4      # rt_core::frames::status::REFLEX
+AGREE = 0.10         # how far the demo's own figures may be from the recording's (relative)
 
 
 def check_profile(profile, summary, counted, check):
@@ -50,7 +71,55 @@ def check_profile(profile, summary, counted, check):
           f"display stage: {count('twin.display_lag')} + {after_arm} after the arm's end, shown poses {counted['/twin/joint_states']}")
 
 
-def main(summary_path, schemas_path, profile_path=None):
+def mse_deg2(a, b):
+    """The offline environment's e: mean over the joints of the squared difference, deg^2."""
+    return sum(math.degrees(x - y) ** 2 for x, y in zip(a, b)) / len(a)
+
+
+def disturbed_slots(frames):
+    """(first, last) spans of slots the machine disturbed, as agent::live::stalls marks them."""
+    spans, prev = [], None
+    for slot in sorted(frames):
+        status = frames[slot][1]
+        if prev is not None and slot - prev - 1 >= STALL_STATES:
+            spans.append((prev + 1, slot + REACH_SLOTS))
+        if status & REFLEX:
+            spans.append((slot, slot + REACH_SLOTS))
+        prev = slot
+    return spans
+
+
+def recompute(frames, shown, delay_slots):
+    """The error of the twin's shown poses against the arm's, per 50-slot window (windows with a
+    shown pose and the arm's state at the same slot), the windows the machine disturbed, and the
+    Baseline's error on the same frames (every reading shown `delay_slots` after it was read)."""
+    spans = disturbed_slots(frames)
+    hit = lambda a, b: any(f <= b and a <= l for f, l in spans)
+    windows = {}
+    for slot, q in shown.items():
+        if slot in frames:
+            windows.setdefault(slot // WINDOW, []).append(mse_deg2(frames[slot][0], q))
+    errors = [(k, sum(v) / len(v)) for k, v in sorted(windows.items())]
+    clean = [e for k, e in errors if not hit(k * WINDOW, k * WINDOW + WINDOW - 1)]
+    slots = sorted(frames)
+    base = {}
+    last = {}  # the newest reading that has arrived, by slot
+    held = None
+    for slot in range(slots[0], slots[-1] + 1):
+        src = slot - delay_slots
+        if src in frames:
+            held = frames[src][0]
+        if held is not None and slot in frames:
+            base.setdefault(slot // WINDOW, []).append(mse_deg2(frames[slot][0], held))
+    del last
+    base_errors = [sum(v) / len(v) for _, v in sorted(base.items())]
+    mean = lambda v: sum(v) / len(v) if v else float("nan")
+    return {"windows": len(errors), "windows_disturbed": len(errors) - len(clean),
+            "avg_error_deg2": mean([e for _, e in errors]), "undisturbed_avg_error_deg2": mean(clean),
+            "baseline_avg_error_deg2": mean(base_errors), "disturbances": len(spans)}
+
+
+def main(summary_path, schemas_path, profile_path=None, witness_path=None):
     summary = json.load(open(summary_path))
     official = json.load(open(schemas_path))
     validators = {name: jsonschema.Draft7Validator(official[name.split(".")[1]]) for name in FOXGLOVE}
@@ -60,7 +129,6 @@ def main(summary_path, schemas_path, profile_path=None):
         if not cond:
             problems.append(what)
 
-    verdict = judge_constraint(summary, check)
     check(summary.get("recording_finished") is True, "the recording was not finished")
     with open(summary["recording"], "rb") as f:
         reader = make_reader(f)
@@ -72,6 +140,7 @@ def main(summary_path, schemas_path, profile_path=None):
         schema_of = {}
         urdf_links = set()
         tf_children = {"/arm/tf": set(), "/twin/tf": set()}
+        timing, arm_q, shown = [], [], {}
         for schema, channel, message in reader.iter_messages():
             counted[channel.topic] += 1
             schema_of[channel.topic] = (schema.name if schema else None, schema.encoding if schema else None,
@@ -79,6 +148,12 @@ def main(summary_path, schemas_path, profile_path=None):
             if schema is None:
                 continue
             data = json.loads(message.data)
+            if channel.topic == "/arm/frame_timing":
+                timing.append((data["slot"], data["status"]))
+            elif channel.topic == "/arm/joint_states":
+                arm_q.append([j["position"] for j in data["joints"]])
+            elif channel.topic == "/twin/pose" and data.get("shown") is not None:
+                shown[data["slot"]] = data["shown"]
             if schema.name in validators:
                 errors = list(validators[schema.name].iter_errors(data))
                 if errors and validated[schema.name + " invalid"] < 3:
@@ -106,32 +181,89 @@ def main(summary_path, schemas_path, profile_path=None):
     check(tf_children["/twin/tf"] == {"twin/" + l for l in urdf_links}, "the twin's tree is not under twin/")
     if profile_path:
         check_profile(json.load(open(profile_path)), summary, counted, check)
-    report = {"messages": dict(counted), "validated": dict(validated), "constraint": verdict, "problems": problems}
+    check(len(timing) == len(arm_q), f"{len(timing)} frame timings against {len(arm_q)} arm states")
+    frames = {slot: (q, status) for (slot, status), q in zip(timing, arm_q)}
+    ours = recompute(frames, shown, round(summary["delay_ms"])) if frames else None
+    verdict = judge_end(summary, witness_path, check) or judge_constraint(summary, ours, check)
+    report = {"messages": dict(counted), "validated": dict(validated), "recomputed": ours, "constraint": verdict,
+              "problems": problems}
     print(json.dumps(report, indent=1))
     if problems:
         return 1
     return 2 if verdict.startswith("not judged") else 0
 
 
-def judge_constraint(summary, check):
-    """How the constraint is judged, in words; a failure is a problem."""
-    bound = summary.get("bound_deg2")
-    (stalls, lost), (counted, disturbed) = summary["machine_stalls"], summary["segments_disturbed"]
-    if summary.get("constraint_met") is True:
-        return "met over the whole session"
-    whole = f"{summary.get('avg_error_deg2')} against {bound} over the whole session"
-    if stalls == 0 and disturbed == 0:
-        check(False, f"constraint not met: {whole}")
+BEFORE_END_NS = 250_000_000
+MISSED_FOR_A_REFLEX = 10
+
+
+def judge_end(summary, witness_path, check):
+    """None when the session ran to its end; else why it is not judged, or a problem."""
+    end, reflex = summary.get("rt_end"), summary.get("rt_reflex")
+    if end == "finished":
+        return None
+    window = summary.get("rt_loop_mono_ns")
+    if not witness_path or not window:
+        check(False, f"the session ended early ({end}, {reflex}) and no witness of the host says why")
         return "not met"
-    host = f"the host stalled rt-core {stalls} times ({lost} states lost), disturbing {disturbed} of {counted} segments"
-    if 2 * disturbed >= counted:
+    stalls = []
+    for line in open(witness_path):
+        f = line.split()
+        if len(f) == 4 and f[0] == "stall":
+            stalls.append(tuple(int(x) for x in f[1:]))
+    lo, hi = window[1] - BEFORE_END_NS, window[1]
+    near = [(w, l, m) for w, l, m in stalls if w >= lo and w - l <= hi]
+    missed = sum(m for _, _, m in near)
+    seen = (f"the witness process saw {len(near)} stalls missing {missed} 1 ms deadlines in the "
+            f"{BEFORE_END_NS // 1_000_000} ms before rt-core's loop ended (longest "
+            f"{max((l for _, l, _ in near), default=0) / 1e6:.1f} ms; {len(stalls)} stalls in all)")
+    if missed >= MISSED_FOR_A_REFLEX:
+        return f"not judged: the session ended early ({end}, {reflex}); {seen}"
+    check(False, f"the session ended early ({end}, {reflex}), and not the host's doing: {seen}")
+    return "not met"
+
+
+def judge_constraint(summary, ours, check):
+    """How the constraint is judged on the recording's own figures, in words; a failure is a
+    problem. The demo's figures are printed beside them and must agree."""
+    if ours is None:
+        check(False, "the recording holds no frames: nothing to judge the constraint on")
+        return "not met"
+    bound = summary.get("bound_deg2")
+    print("the constraint, recomputed from the recording (the demo's own figure beside it):")
+    for key, label in [("avg_error_deg2", "average error"), ("undisturbed_avg_error_deg2", "undisturbed"),
+                       ("baseline_avg_error_deg2", "Baseline")]:
+        mine, theirs = ours[key], summary.get(key)
+        diff = (mine - theirs) / theirs if theirs else float("nan")
+        print(f"  {label:<14} {mine:.4e} deg^2 from the recording, {theirs:.4e} the demo's ({diff:+.1%})")
+        if key != "undisturbed_avg_error_deg2" or ours["windows_disturbed"]:
+            check(theirs is not None and math.isfinite(mine) and abs(mine - theirs) <= AGREE * abs(mine),
+                  f"the demo's {label} {theirs} deg^2 is not the recording's {mine:.4e} deg^2 "
+                  f"(more than {AGREE:.0%} apart)")
+    print(f"  bound          {bound} deg^2; windows {ours['windows']}, disturbed {ours['windows_disturbed']}")
+    if bound is None:
+        check(False, "the demo's summary gives no bound")
+        return "not met"
+    (stalls, lost), (counted, disturbed) = summary["machine_stalls"], summary["segments_disturbed"]
+    whole = f"{ours['avg_error_deg2']:.4e} deg^2 from the recording against {bound} over the whole session"
+    if ours["avg_error_deg2"] <= bound:
+        return f"met over the whole session: {whole}"
+    if ours["windows_disturbed"] == 0:
+        check(False, f"constraint not met: {whole} (the demo's own: {summary.get('avg_error_deg2')})")
+        return "not met"
+    host = (f"the recording shows {ours['disturbances']} disturbances of the machine, {ours['windows_disturbed']} "
+            f"of {ours['windows']} windows disturbed (the demo counted {stalls} stalls, {lost} states lost, "
+            f"{disturbed} of {counted} segments)")
+    if 2 * ours["windows_disturbed"] >= ours["windows"]:
         return f"not judged: {host}; {whole}"
-    clean = summary.get("undisturbed_avg_error_deg2")
-    if summary.get("undisturbed_constraint_met") is True:
-        return f"met over the {counted - disturbed} segments the host did not disturb ({clean}); {host}; {whole}"
-    check(False, f"constraint not met over the segments the host did not disturb: {clean} against {bound}; {host}")
+    clean = ours["undisturbed_avg_error_deg2"]
+    if clean <= bound:
+        return f"met over the {ours['windows'] - ours['windows_disturbed']} windows the host did not disturb " \
+               f"({clean:.4e} deg^2); {host}; {whole}"
+    check(False, f"constraint not met over the windows the host did not disturb: {clean:.4e} deg^2 from the "
+                 f"recording against {bound} (the demo's own: {summary.get('undisturbed_avg_error_deg2')}); {host}")
     return "not met"
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:4]))
+    sys.exit(main(*sys.argv[1:5]))

@@ -69,6 +69,17 @@ pub struct DemoSummary {
     pub baseline_avg_error_deg2: f64,
     /// The bound, deg^2.
     pub bound_deg2: Option<f64>,
+    /// The impairment proxy's one-way delay each way, ms (the Baseline's channel).
+    pub delay_ms: f64,
+    /// Its loss, device to twin.
+    pub loss: f64,
+    /// How rt-core's session ended ("finished", "reflex", …) and the reflex that ended it.
+    pub rt_end: Option<String>,
+    /// The reflex that ended it, if one did.
+    pub rt_reflex: Option<String>,
+    /// rt-core's loop on `CLOCK_MONOTONIC` (started, ended), ns: a witness of the host's stalls
+    /// beside the demo says what it saw over it.
+    pub rt_loop_mono_ns: Option<(u64, u64)>,
     /// Whether the average error is within it.
     pub constraint_met: Option<bool>,
     /// Stalls of rt-core the agent saw in the frames (5 states lost or more in one gap), and
@@ -450,6 +461,11 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         avg_error_deg2: ag["avg_error_deg2"].as_f64().unwrap_or(f64::NAN),
         baseline_avg_error_deg2: baseline,
         bound_deg2: ag["bound_deg2"].as_f64(),
+        delay_ms: o.delay_ms,
+        loss: o.loss,
+        rt_end: rt["end"].as_str().map(str::to_string),
+        rt_reflex: rt["reflex"].as_str().map(str::to_string),
+        rt_loop_mono_ns: rt["loop_mono_ns"][0].as_u64().zip(rt["loop_mono_ns"][1].as_u64()),
         constraint_met: ag["constraint_met"].as_bool(),
         machine_stalls: (ag["machine_stalls"][0].as_u64().unwrap_or(0), ag["machine_stalls"][1].as_u64().unwrap_or(0)),
         segments_disturbed: (ag["errors_counted"].as_u64().unwrap_or(0), ag["errors_disturbed"].as_u64().unwrap_or(0)),

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Shows that the demo's check judges the recording, not the demo's word for it.
+
+  check_recording_refuses_lies.py DEMO_SUMMARY.json FOXGLOVE_SCHEMAS.json [PROFILE.json [WITNESS.log]]
+
+Run after check_recording.py passed the same session: it hands the check two altered copies of
+the summary, one whose error was halved (a demo that claims to track better than it did) and one
+whose bound was set below the recording's own error, and requires each to fail (exit 1) naming
+both figures: the one recomputed from the recording and the summary's; and a third that says
+the session ended early in a reflex, which fails unless the witness saw a stall that ended it
+(the session was whole: it saw none). Exits 1 otherwise."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+CHECK = os.path.join(os.path.dirname(os.path.abspath(__file__)), "check_recording.py")
+
+
+def run_check(summary, rest):
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(summary, f)
+    try:
+        p = subprocess.run([sys.executable, CHECK, f.name, *rest], capture_output=True, text=True)
+    finally:
+        os.unlink(f.name)
+    return p.returncode, p.stdout + p.stderr
+
+
+def main(summary_path, *rest):
+    honest = json.load(open(summary_path))
+    code, out = run_check(honest, rest)
+    if code != 0:
+        print(f"the honest summary does not pass (exit {code}):\n{out}")
+        return 1
+    ours = json.loads(out[out.index("\n{") + 1:])["recomputed"]
+    failures = []
+
+    lied = dict(honest, avg_error_deg2=honest["avg_error_deg2"] / 2,
+                undisturbed_avg_error_deg2=honest["undisturbed_avg_error_deg2"] / 2)
+    code, out = run_check(lied, rest)
+    named = f"{lied['avg_error_deg2']}" in out and f"{ours['avg_error_deg2']:.4e}" in out
+    print(f"error halved in the summary ({lied['avg_error_deg2']:.4e} against the recording's "
+          f"{ours['avg_error_deg2']:.4e}): exit {code}, both figures named: {named}")
+    if code != 1 or not named:
+        failures.append(f"an altered error passed or was not named:\n{out}")
+
+    low = dict(honest, bound_deg2=ours["avg_error_deg2"] / 2)
+    code, out = run_check(low, rest)
+    named = f"{low['bound_deg2']}" in out and f"{ours['avg_error_deg2']:.4e}" in out
+    print(f"bound set below the recording's error ({low['bound_deg2']:.4e} against "
+          f"{ours['avg_error_deg2']:.4e}): exit {code}, both figures named: {named}")
+    if code != 1 or not named:
+        failures.append(f"a bound below the error passed or was not named:\n{out}")
+    early = dict(honest, rt_end="reflex", rt_reflex="communication_constraints_violation")
+    code, out = run_check(early, rest)
+    said = "ended early" in out
+    print(f"a session said to have ended early in a reflex the witness did not see: exit {code}, said: {said}")
+    if code != 1 or not said:
+        failures.append(f"a session that ended early passed:\n{out}")
+    for f in failures:
+        print(f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(*sys.argv[1:]))
