@@ -14,7 +14,7 @@ args=(--workspace --features system-tests/franka --locked)
 export TWINSYNC_HOST_HOG=40/300 TWINSYNC_RERUN_SPACING_S=5
 rm -f target/not-judged.log
 {
-    echo "# $(date -u +%FT%TZ) $(git rev-parse --short HEAD): TWINSYNC_HOST_HOG=$TWINSYNC_HOST_HOG"
+    echo "# $(date -u +%FT%TZ) $(git describe --always --dirty): TWINSYNC_HOST_HOG=$TWINSYNC_HOST_HOG"
     cargo nextest run "${args[@]}" --no-fail-fast -E "binary_id(=system-tests::live_loop) & test(=$test)" \
         2>&1 | tee target/nextest-hog.out | grep -E "NOT JUDGED|PASS|FAIL|Summary"
     echo "# .ci/judge-reruns:"
