@@ -156,7 +156,16 @@ impl Campaign {
     /// Waits for rt-core's end (its duration) and returns its summary.
     pub fn wait_rt_core(&mut self) -> serde_json::Value {
         let mut rt = self.rt.take().expect("rt-core is running");
-        assert!(rt.wait().expect("rt-core ends").success(), "rt-core failed");
+        let status = rt.wait().expect("rt-core ends");
+        if !status.success() {
+            // what it wrote (its summary says how it ended), and what the witness saw before
+            let sum = std::fs::read_to_string(self.dir.join("rt.json")).unwrap_or_default();
+            let seen = serde_json::from_str(&sum).map_or_else(
+                |_| "no summary to judge the host by".to_string(),
+                |v: serde_json::Value| crate::live::host_stalled_at_end(&v).1,
+            );
+            panic!("rt-core failed ({status}): {sum}; {seen}");
+        }
         read_json(&self.dir.join("rt.json"))
     }
 

@@ -435,9 +435,8 @@ pub fn means(disturbed: &std::collections::BTreeSet<u64>, segs: &[SegmentOutcome
 }
 
 /// Whether the independent witness ([`crate::witness`], a process of its own) saw the host stall
-/// rt-core in the [`crate::witness::BEFORE_END_NS`] before its loop ended: at least
-/// [`crate::witness::MISSED_FOR_A_REFLEX`] missed deadlines, as a stall that takes 20 commands
-/// in a row would. Says what it saw either way. rt-core's own count of its late wake-ups is no
+/// rt-core in the [`crate::witness::BEFORE_END_NS`] before its loop ended: one stall of at least
+/// [`crate::witness::LONGEST_FOR_A_REFLEX_NS`], as one that takes 20 commands in a row is. Says what it saw either way. rt-core's own count of its late wake-ups is no
 /// witness: the component judged does not testify for itself.
 pub fn host_stalled_at_end(rt: &serde_json::Value) -> (bool, String) {
     let Some((_, end)) = crate::witness::loop_window(rt) else {
@@ -445,7 +444,7 @@ pub fn host_stalled_at_end(rt: &serde_json::Value) -> (bool, String) {
     };
     let seen = crate::witness::global().seen(end.saturating_sub(crate::witness::BEFORE_END_NS), end);
     let words = format!("in the {} ms before rt-core's loop ended, {seen}", crate::witness::BEFORE_END_NS / 1_000_000);
-    (seen.missed >= crate::witness::MISSED_FOR_A_REFLEX, words)
+    (seen.longest_ns >= crate::witness::LONGEST_FOR_A_REFLEX_NS, words)
 }
 
 /// Whether the witness's missed deadlines over rt-core's whole loop account for `losses` cycles

@@ -153,9 +153,11 @@ impl Witness {
 /// at most a few cycles before the loop did; 250 ms leaves room for the cycles between.
 pub const BEFORE_END_NS: u64 = 250_000_000;
 
-/// A stall that takes 20 commands in a row misses at least 10 of the witness's deadlines on one
-/// of its threads (half, as a loss costs the path its state and its command).
-pub const MISSED_FOR_A_REFLEX: u64 = 10;
+/// A stall that takes 20 commands in a row is one of 20 ms; the witness sees it as one stall of
+/// at least half that (on another CPU it may see only part of it). Many short stalls do not add
+/// up to one that stops the arm (a CI run of 2026-12-23 saw 5 stalls of up to 4.4 ms, 10 missed
+/// deadlines, in the 250 ms before a session that ran to its end).
+pub const LONGEST_FOR_A_REFLEX_NS: u64 = 10_000_000;
 
 /// rt-core's loop's window from its summary (`loop_mono_ns`), if it wrote one.
 pub fn loop_window(rt: &serde_json::Value) -> Option<(u64, u64)> {

@@ -28,8 +28,9 @@ are checked against the recording's.
 A session that ended early (rt-core's end not "finished": a reflex it could not recover from)
 fails, unless WITNESS.log (what `stall-witness`, a process of its own, said beside the demo:
 `stall WOKE_NS LATE_NS MISSED` lines on CLOCK_MONOTONIC) shows the host stalled in the 250 ms
-before rt-core's loop ended (10 missed 1 ms deadlines or more, as 20 commands lost in a row
-need); then it is not judged (exit 2)."""
+before rt-core's loop ended, in one stall of 10 ms or more (20 commands lost in a row take a
+stall of 20 ms; the witness may see half of it on another CPU); then it is not judged (exit 2).
+Many short stalls do not add up to one that stops the arm."""
 import json
 import math
 import sys
@@ -194,7 +195,7 @@ def main(summary_path, schemas_path, profile_path=None, witness_path=None):
 
 
 BEFORE_END_NS = 250_000_000
-MISSED_FOR_A_REFLEX = 10
+LONGEST_FOR_A_REFLEX_NS = 10_000_000
 
 
 def judge_end(summary, witness_path, check):
@@ -217,7 +218,7 @@ def judge_end(summary, witness_path, check):
     seen = (f"the witness process saw {len(near)} stalls missing {missed} 1 ms deadlines in the "
             f"{BEFORE_END_NS // 1_000_000} ms before rt-core's loop ended (longest "
             f"{max((l for _, l, _ in near), default=0) / 1e6:.1f} ms; {len(stalls)} stalls in all)")
-    if missed >= MISSED_FOR_A_REFLEX:
+    if max((l for _, l, _ in near), default=0) >= LONGEST_FOR_A_REFLEX_NS:
         return f"not judged: the session ended early ({end}, {reflex}); {seen}"
     check(False, f"the session ended early ({end}, {reflex}), and not the host's doing: {seen}")
     return "not met"

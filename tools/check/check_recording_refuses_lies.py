@@ -7,8 +7,8 @@ Run after check_recording.py passed the same session: it hands the check two alt
 the summary, one whose error was halved (a demo that claims to track better than it did) and one
 whose bound was set below the recording's own error, and requires each to fail (exit 1) naming
 both figures: the one recomputed from the recording and the summary's; and a third that says
-the session ended early in a reflex, which fails unless the witness saw a stall that ended it
-(the session was whole: it saw none). Exits 1 otherwise."""
+the session ended early in a reflex, handed with a witness that saw no stall: it fails. Exits 1
+otherwise."""
 import json
 import os
 import subprocess
@@ -54,7 +54,13 @@ def main(summary_path, *rest):
     if code != 1 or not named:
         failures.append(f"a bound below the error passed or was not named:\n{out}")
     early = dict(honest, rt_end="reflex", rt_reflex="communication_constraints_violation")
-    code, out = run_check(early, rest)
+    # a witness that saw no stall at all: the false end is then the summary's alone
+    with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as quiet:
+        quiet.write("now 0 0\n")
+    try:
+        code, out = run_check(early, [*rest[:2], quiet.name])
+    finally:
+        os.unlink(quiet.name)
     said = "ended early" in out
     print(f"a session said to have ended early in a reflex the witness did not see: exit {code}, said: {said}")
     if code != 1 or not said:
