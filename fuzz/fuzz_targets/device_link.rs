@@ -84,7 +84,9 @@ fuzz_target!(|data: &[u8]| {
     let Some((id, device_nonce)) = hello else { return };
     let twin_nonce = [9u8; 32];
     let ack = Body::HelloAck(HelloAck { device_nonce, twin_nonce, twin_time_ns: now_ns() });
-    let d = psk.handshake().seal(&Header { kind: MsgType::HelloAck, session_id: id, seq: 0 }, &ack.encode());
+    let Ok(d) = psk.handshake().seal(&Header { kind: MsgType::HelloAck, session_id: id, seq: 0 }, &ack.encode()) else {
+        return;
+    };
     link.on_datagram(&d, twin_addr, now_ns(), &mut events);
     link.poll(now_ns(), &mut events);
     let keys = psk.session(id, &device_nonce, &twin_nonce);
@@ -99,7 +101,10 @@ fuzz_target!(|data: &[u8]| {
                 body = Body::ProbeReply(r).encode();
             }
         }
-        let d = keys.seal(Direction::TwinToDevice, &Header { kind, session_id: id, seq: seq as u64 + 1 }, &body);
+        let Ok(d) = keys.seal(Direction::TwinToDevice, &Header { kind, session_id: id, seq: seq as u64 + 1 }, &body)
+        else {
+            continue;
+        };
         link.on_datagram(&d, twin_addr, now_ns(), &mut events);
         link.poll(now_ns(), &mut events);
         events.clear();

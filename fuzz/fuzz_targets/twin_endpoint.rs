@@ -61,16 +61,29 @@ fuzz_target!(|data: &[u8]| {
     // 2. a real session, then the records sealed under it
     let id = 0x5eed;
     let nonce = [3u8; 32];
-    let hello =
-        Body::Hello(Hello { device_nonce: nonce, device_time_ns: now, feedback: FeedbackMode::Report, redundancy: 4 });
-    let d = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode());
-    ep.on_datagram(&d, from, now);
+    // the twin's stateless challenge first, then the Hello again with its cookie
     let mut buf = [0u8; 2048];
     let mut keys = None;
-    while let Ok(n) = device.recv(&mut buf) {
-        if let Ok(plain) = psk.handshake().open(&buf[..n]) {
-            if let Ok(Body::HelloAck(a)) = Body::decode(MsgType::HelloAck, &plain) {
-                keys = Some(psk.session(id, &nonce, &a.twin_nonce));
+    let mut cookie = [0u8; bridge::cookie::COOKIE_LEN];
+    for _ in 0..2 {
+        let hello = Body::Hello(Hello {
+            device_nonce: nonce,
+            device_time_ns: now,
+            feedback: FeedbackMode::Report,
+            redundancy: 4,
+            cookie,
+        });
+        let Ok(d) = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode())
+        else {
+            return;
+        };
+        ep.on_datagram(&d, from, now);
+        while let Ok(n) = device.recv(&mut buf) {
+            let (Ok(h), Ok(plain)) = (Header::parse(&buf[..n]), psk.handshake().open(&buf[..n])) else { continue };
+            match Body::decode(h.kind, &plain) {
+                Ok(Body::Challenge(c)) => cookie = c.cookie,
+                Ok(Body::HelloAck(a)) => keys = Some(psk.session(id, &nonce, &a.twin_nonce)),
+                _ => {}
             }
         }
     }
@@ -80,7 +93,10 @@ fuzz_target!(|data: &[u8]| {
     for (seq, (kind, dt, body)) in records(data).into_iter().enumerate() {
         let Ok(kind) = MsgType::try_from(kind) else { continue };
         now += dt * 1_000_000;
-        let d = keys.seal(Direction::DeviceToTwin, &Header { kind, session_id: id, seq: seq as u64 + 1 }, body);
+        let Ok(d) = keys.seal(Direction::DeviceToTwin, &Header { kind, session_id: id, seq: seq as u64 + 1 }, body)
+        else {
+            continue;
+        };
         ep.on_datagram(&d, from, now);
         ep.tick(now, &mut log);
         while device.recv(&mut buf).is_ok() {}
