@@ -13,8 +13,14 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     // the reader sees every input; the 1 kHz resampling only those spanning a minute or less
-    // (a 4 KiB file may claim up to the 12 h the reader allows: gigabytes of slots, by design)
-    let sel = CsvSelection { time_columns: &["t_s"], time_scale: 1.0, columns: &["q1"], group_columns: &["run", "rec"], group: None };
+    // (a 4 KiB file may claim up to the hour the reader allows: gigabytes of slots, by design)
+    let sel = CsvSelection {
+        time_columns: &["t_s"],
+        time_scale: 1.0,
+        columns: &["q1"],
+        group_columns: &["run", "rec"],
+        group: None,
+    };
     let Ok(series) = read_csv_from(data, Path::new("fuzz.csv"), &sel) else { return };
     if series.t_ns.last().is_some_and(|t| *t > 60_000_000_000) {
         return;
