@@ -13,8 +13,10 @@ test=a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_displa
 args=(--workspace --features system-tests/franka --locked)
 export TWINSYNC_HOST_HOG=40/300 TWINSYNC_RERUN_SPACING_S=5
 rm -f target/not-judged.log
+# the tree as it is before this writes its log (the log is tracked)
+rev=$(git describe --always --dirty)
 {
-    echo "# $(date -u +%FT%TZ) $(git describe --always --dirty): TWINSYNC_HOST_HOG=$TWINSYNC_HOST_HOG"
+    echo "# $(date -u +%FT%TZ) $rev: TWINSYNC_HOST_HOG=$TWINSYNC_HOST_HOG"
     cargo nextest run "${args[@]}" --no-fail-fast -E "binary_id(=system-tests::live_loop) & test(=$test)" \
         2>&1 | tee target/nextest-hog.out | grep -E "NOT JUDGED|PASS|FAIL|Summary"
     echo "# .ci/judge-reruns:"
