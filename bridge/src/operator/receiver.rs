@@ -191,6 +191,25 @@ struct Stream {
 }
 
 impl Stream {
+    /// The plaintext of the stream's next datagram `d` (header `h`): a sequence number seen
+    /// before is a replay; one never seen and authentic but overtaken by a newer datagram of the
+    /// stream (held on the path, reordered) is late, so stale. Only an authentic datagram moves
+    /// the window.
+    fn open_next(&mut self, h: &Header, d: &[u8]) -> Result<Vec<u8>, DropReason> {
+        if !self.window.check(h.seq) {
+            return Err(DropReason::Replayed);
+        }
+        let body = self.cipher.open(OperatorDirection::ToReceiver, d, HEADER_LEN, h.seq)?;
+        self.window.accept(h.seq);
+        if h.seq <= self.newest {
+            return Err(DropReason::Stale);
+        }
+        self.newest = h.seq;
+        Ok(body)
+    }
+}
+
+impl Stream {
     fn add_sample(&mut self, rtt_ns: u64, offset_ns: i64) {
         self.samples[self.sample_count % SYNC_SAMPLES] = (rtt_ns, offset_ns);
         self.sample_count += 1;
@@ -441,17 +460,7 @@ impl Receiver {
     fn on_pose(&mut self, h: &Header, d: &[u8], now_ns: u64) -> Result<Option<Event>, DropReason> {
         let max_age = self.s.max_age_ns;
         let s = self.streams.get_mut(&h.stream_id).ok_or(DropReason::UnknownSession)?;
-        if !s.window.check(h.seq) {
-            return Err(DropReason::Replayed);
-        }
-        let body = s.cipher.open(OperatorDirection::ToReceiver, d, HEADER_LEN, h.seq)?;
-        s.window.accept(h.seq);
-        if h.seq <= s.newest {
-            // authentic and never seen, but overtaken by a newer datagram of the stream (a held
-            // or reordered one): late, not a replay
-            return Err(DropReason::Stale);
-        }
-        s.newest = h.seq;
+        let body = s.open_next(h, d)?;
         let pose = OperatorPose::decode(&body).ok_or(DropReason::Malformed)?;
         if pose.sent_ns <= s.last_sent_ns {
             return Err(DropReason::Stale);
@@ -520,17 +529,7 @@ impl Receiver {
     fn on_sync_reply(&mut self, h: &Header, d: &[u8], now_ns: u64) -> Result<(), DropReason> {
         let max_rtt = i128::from(self.s.max_rtt_ns);
         let s = self.streams.get_mut(&h.stream_id).ok_or(DropReason::UnknownSession)?;
-        if !s.window.check(h.seq) {
-            return Err(DropReason::Replayed);
-        }
-        let body = s.cipher.open(OperatorDirection::ToReceiver, d, HEADER_LEN, h.seq)?;
-        s.window.accept(h.seq);
-        if h.seq <= s.newest {
-            // authentic and never seen, but overtaken by a newer datagram of the stream (a held
-            // or reordered one): late, not a replay
-            return Err(DropReason::Stale);
-        }
-        s.newest = h.seq;
+        let body = s.open_next(h, d)?;
         let [t1, t2, t3] = u64s::<3>(&body, 0).ok_or(DropReason::Malformed)?;
         if s.sync_t1_ns != Some(t1) {
             return Err(DropReason::Replayed);
