@@ -69,7 +69,15 @@ pub struct JerkLimitedTracker<const N: usize> {
     a: [f64; N],
     /// The previous cycle's (clamped) target, NaN when there was none.
     last_target: [f64; N],
+    /// How far the last command led the robot's command state that answered it (position,
+    /// velocity, acceleration): [`JerkLimitedTracker::observe`].
+    lead: [[f64; N]; 3],
 }
+
+/// The largest lead [`JerkLimitedTracker::observe`] keeps, as time at the axis's velocity limit:
+/// libfranka's filter lags ~1.6 ms; a larger gap between the tracker and the robot's command
+/// is not a filter's, and the tracker takes the robot's command as it is.
+const LEAD_MAX_S: f64 = 0.01;
 
 /// The largest acceleration `a > 0` from velocity `v` that can still be ramped down to zero by
 /// the jerk limit before `v` passes `v_max` (discrete: one more cycle at `a`, then the ramp).
@@ -86,7 +94,7 @@ fn accel_room(v: f64, v_max: f64, j_max: f64) -> f64 {
 impl<const N: usize> JerkLimitedTracker<N> {
     /// At rest at `x0`.
     pub fn new(limits: [AxisLimits; N], x0: [f64; N]) -> Self {
-        Self { limits, x: x0, v: [0.0; N], a: [0.0; N], last_target: [f64::NAN; N] }
+        Self { limits, x: x0, v: [0.0; N], a: [0.0; N], last_target: [f64::NAN; N], lead: [[0.0; N]; 3] }
     }
 
     /// The last command.
@@ -99,11 +107,44 @@ impl<const N: usize> JerkLimitedTracker<N> {
         &self.v
     }
 
+    /// Notes how far the last command leads the robot's command state that answered it (`x`,
+    /// `v`, `a`: the robot's command position, velocity and acceleration a cycle after the
+    /// command was sent). On the FCI path libfranka's low-pass filter puts the robot's command
+    /// ~1.6 ms of motion behind the tracker's; on the direct path the lead is nil. Called every
+    /// cycle whose state followed its predecessor's; [`JerkLimitedTracker::resync`] keeps the
+    /// lead across a gap. A lead larger than [`LEAD_MAX_S`] of the axis's velocity limit, or
+    /// non-finite input, sets it to nil.
+    pub fn observe(&mut self, x: &[f64; N], v: &[f64; N], a: &[f64; N]) {
+        let sane = (0..N).all(|i| {
+            let dx = self.x[i] - x[i];
+            dx.is_finite() && v[i].is_finite() && a[i].is_finite() && dx.abs() <= self.limits[i].v * LEAD_MAX_S
+        });
+        self.lead = if sane {
+            [
+                core::array::from_fn(|i| self.x[i] - x[i]),
+                core::array::from_fn(|i| self.v[i] - v[i]),
+                core::array::from_fn(|i| self.a[i] - a[i]),
+            ]
+        } else {
+            [[0.0; N]; 3]
+        };
+    }
+
     /// Continues from the robot's own command state (after lost cycles the robot extrapolated
-    /// its generator; the next command must follow on from there). Non-finite input is ignored.
+    /// its generator; the next command must follow on from there), ahead of it by the lead the
+    /// tracker had before the gap ([`JerkLimitedTracker::observe`]): the robot's filter, which
+    /// starts again from its own command, then takes the next command as it took those before
+    /// the gap, instead of the tracker stepping back by the filter's lag at each gap. Measured
+    /// on the star through libfranka-rs before this kept the lead: 3.4-3.9 mrad off the direct
+    /// path for 100 ms after one lost state, 26 mrad with 26-47 states lost in 4 s (the stall
+    /// witness's hog, 2 ms of every 11); with it, 1.5 mrad under 3 ms of every 10 (78 lost).
+    /// Non-finite input is ignored.
     pub fn resync(&mut self, x: &[f64; N], v: &[f64; N], a: &[f64; N]) {
         if x.iter().chain(v).chain(a).all(|e| e.is_finite()) {
-            (self.x, self.v, self.a) = (*x, *v, *a);
+            let [lx, lv, la] = self.lead;
+            self.x = core::array::from_fn(|i| x[i] + lx[i]);
+            self.v = core::array::from_fn(|i| v[i] + lv[i]);
+            self.a = core::array::from_fn(|i| a[i] + la[i]);
         }
     }
 
@@ -219,9 +260,16 @@ impl JointRateLimiter {
         self.tracker.step(goal)
     }
 
-    /// Continues from the robot's joint command state (`q_d`, `dq_d`, `ddq_d`).
+    /// Continues from the robot's joint command state (`q_d`, `dq_d`, `ddq_d`), ahead of it by
+    /// the lead before the gap ([`JerkLimitedTracker::resync`]).
     pub fn resync(&mut self, q: &[f64; JOINTS], dq: &[f64; JOINTS], ddq: &[f64; JOINTS]) {
         self.tracker.resync(q, dq, ddq);
+    }
+
+    /// Notes the lead of the last command over the robot's joint command state that answered it
+    /// ([`JerkLimitedTracker::observe`]).
+    pub fn observe(&mut self, q: &[f64; JOINTS], dq: &[f64; JOINTS], ddq: &[f64; JOINTS]) {
+        self.tracker.observe(q, dq, ddq);
     }
 
     /// The tracker.
@@ -308,9 +356,22 @@ impl CartesianRateLimiter {
     /// orientation, whose rate is taken as the angular velocity (exact for rotations about one
     /// axis, close for the small ones teleoperation makes).
     pub fn resync(&mut self, pose: &sim_backend::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
+        let x = self.coordinates(pose);
+        self.tracker.resync(&x, twist, rate);
+    }
+
+    /// Notes the lead of the last pose over the robot's Cartesian command state that answered it
+    /// ([`JerkLimitedTracker::observe`]), in the coordinates of [`CartesianRateLimiter::resync`].
+    pub fn observe(&mut self, pose: &sim_backend::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
+        let x = self.coordinates(pose);
+        self.tracker.observe(&x, twist, rate);
+    }
+
+    /// Translation and the rotation vector from the start orientation.
+    fn coordinates(&self, pose: &sim_backend::kinematics::Pose) -> [f64; 6] {
         let t = pose.translation.vector;
         let r = (pose.rotation * self.origin.inverse()).scaled_axis();
-        self.tracker.resync(&[t.x, t.y, t.z, r.x, r.y, r.z], twist, rate);
+        [t.x, t.y, t.z, r.x, r.y, r.z]
     }
 
     /// The next pose command.
@@ -331,6 +392,36 @@ impl CartesianRateLimiter {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// After a gap the tracker continues ahead of the robot's command by the lead it had over it
+    /// before (libfranka's filter lag on the FCI path), instead of stepping back onto it; a lead
+    /// no filter makes, or a non-finite command state, is not kept.
+    #[test]
+    fn a_resync_keeps_the_lead_the_commands_had_over_the_robots() {
+        let mut l = JointRateLimiter::new(Q_HOME_RAD, 1.0);
+        let goal = Goal::Track(core::array::from_fn(|j| Q_HOME_RAD[j] + 0.3));
+        for _ in 0..200 {
+            l.step(&goal);
+        }
+        let (x, v, a) = (*l.tracker().position(), *l.tracker().velocity(), l.tracker().a);
+        // the robot's command state a cycle later, 1.5 ms of motion behind (a filter's lag)
+        let behind: [f64; JOINTS] = core::array::from_fn(|j| x[j] - 1.5e-3 * v[j]);
+        l.observe(&behind, &v, &a);
+        // three cycles lost: the robot extrapolated its own command at constant velocity
+        let moved: [f64; JOINTS] = core::array::from_fn(|j| behind[j] + 3e-3 * v[j]);
+        l.resync(&moved, &v, &a);
+        for j in 0..JOINTS {
+            assert!((l.tracker().position()[j] - (moved[j] + 1.5e-3 * v[j])).abs() < 1e-12, "joint {j}");
+        }
+        // a gap of 50 ms of motion between them is no filter's: taken as the robot's
+        let far: [f64; JOINTS] = core::array::from_fn(|j| l.tracker().position()[j] - 0.05 * DQ_MAX_RAD_S[j]);
+        l.observe(&far, &v, &a);
+        l.resync(&moved, &v, &a);
+        assert_eq!(*l.tracker().position(), moved);
+        l.observe(&[f64::NAN; JOINTS], &v, &a);
+        l.resync(&behind, &v, &a);
+        assert_eq!(*l.tracker().position(), behind);
+    }
 
     /// Checks a command sequence as the robot does; returns the first broken limit.
     pub(crate) fn first_violation(q0: [f64; JOINTS], cmds: &[[f64; JOINTS]]) -> Option<String> {

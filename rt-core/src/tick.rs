@@ -233,7 +233,9 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
     /// The next command. After a gap (`cycles` > 1: lost or stalled states) the robot's motion
     /// generator went on at constant acceleration (FCI's model of a lost command), so the limiter
     /// continues from the robot's reported command state (`q_d`, `dq_d`, `ddq_d`, or `O_T_EE_c`,
-    /// `O_dP_EE_c`, `O_ddP_EE_c`), as libfranka's rate limiter does.
+    /// `O_dP_EE_c`, `O_ddP_EE_c`), as libfranka's rate limiter does, ahead of it by the lead
+    /// the limiter's commands had over it before the gap (libfranka's filter lag on the FCI
+    /// path), which every cycle without a gap notes.
     fn command(&mut self, fresh: bool, state: &RobotState, cycles: u64) -> Command {
         if state.reflex != 0 {
             // The arm stopped; a new motion must start from wherever it is.
@@ -242,7 +244,10 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
         }
         let target = self.target.filter(|_| fresh).map(|t| t.target);
         let mut cycles = cycles;
+        // a motion that began this cycle has no command the robot answered yet
+        let mut began = false;
         if let (Motion::None, Some(t), Some((q, pose))) = (&self.motion, target, self.last_valid) {
+            began = true;
             // A new motion starts where the robot is: nothing to carry across a gap, and the
             // generator refuses a first command away from its current pose.
             cycles = 1;
@@ -268,6 +273,8 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
                 };
                 if cycles > 1 {
                     l.resync(&state.q_d_rad, &state.dq_d_rad_s, &state.ddq_d_rad_s2);
+                } else if !began {
+                    l.observe(&state.q_d_rad, &state.dq_d_rad_s, &state.ddq_d_rad_s2);
                 }
                 Command::JointPositions(l.step(&goal))
             }
@@ -276,9 +283,11 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
                     Some(ActiveTarget::Cartesian(p)) => Some(p),
                     _ => None,
                 };
-                if cycles > 1 {
-                    if let Some(c) = array_to_pose(&state.o_t_ee_c) {
+                if let Some(c) = array_to_pose(&state.o_t_ee_c) {
+                    if cycles > 1 {
                         l.resync(&c, &state.o_dp_ee_c[0], &state.o_dp_ee_c[1]);
+                    } else if !began {
+                        l.observe(&c, &state.o_dp_ee_c[0], &state.o_dp_ee_c[1]);
                     }
                 }
                 Command::CartesianPose(pose_to_array(&l.step(goal)))

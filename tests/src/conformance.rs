@@ -221,80 +221,26 @@ pub fn target_at(stream: &TargetStream, elapsed_ns: u64) -> [f64; JOINTS] {
     }
 }
 
-/// Frames within this long after lost states or commands are not held to the tracking tolerance:
-/// the robot's generator went on at constant acceleration through the gap, as FCI's does, and the
-/// arm and libfranka's command filter settle back onto the tick's trajectory (the joint
-/// controller settles in ~40 ms, the filter in ~8 ms).
-pub const CATCH_UP_MS: u64 = 100;
-
-/// For each frame, whether it is within [`CATCH_UP_MS`] after a lost command (`lost_ms`: robot
-/// times, ms, from the FCI server's log) or `after_gap_ms` (at least that) after lost states (a
-/// `GAP` frame).
-fn left_out(run: &StarRun, lost_ms: &[u64], after_gap_ms: u64) -> Vec<bool> {
-    let (mut lost, mut gap): (Option<u64>, Option<u64>) = (None, None);
-    run.frames
-        .iter()
-        .map(|f| {
-            let ms = f.stamp_ns / 1_000_000;
-            if f.status & rt_core::frames::status::GAP != 0 {
-                gap = Some(ms);
-            }
-            if lost_ms.binary_search(&ms).is_ok() {
-                lost = Some(ms);
-            }
-            lost.is_some_and(|l| ms - l < CATCH_UP_MS) || gap.is_some_and(|g| ms - g < after_gap_ms.max(CATCH_UP_MS))
-        })
-        .collect()
-}
-
-/// After lost states the tick takes its plan up again from where the robot says its command
-/// went (the robot's desired position, velocity and acceleration): on the FCI path that is
-/// libfranka's filtered command, ~2 ms behind the plan, so the plan steps back and the rate
-/// limiter brings it onto the direct path's again over hundreds of ms. Measured on this machine
-/// (one lost state mid-stroke, the star at ~0.8 rad/s): the paths 3.4-3.9 mrad apart in the first
-/// 100 ms, 1.8-2.3 mrad in the next, back to the filter's 1.4 mrad within 500 ms; longer gaps
-/// take longer. The paths' comparison leaves this long out after lost states.
-pub const RESYNC_MS: u64 = 1000;
-
 /// The star session follows the operator within the Panda's limits: no reflex, measured joint
-/// velocities under the limits, and, once the arm has reached the star (after `settle_ms`) and
-/// outside the catch-up after lost cycles ([`CATCH_UP_MS`]), within `tolerance_rad` of the
-/// operator's target, which it trails by the rate limiter and the joint controller. Returns the
-/// worst distance.
-pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64, lost_ms: &[u64]) -> f64 {
-    follows_the_star_unless_stalled(run, settle_ms, tolerance_rad, (lost_ms, CATCH_UP_MS), None)
-        .expect("judged: no host verdict was given to excuse it")
-}
-
-/// As [`follows_the_star`]; when fewer than half the frames lie outside a catch-up and `host`
-/// says the machine's stalls took them ((true, what its witnesses saw): [`crate::fci::FciRig::host_stalled`]),
-/// the distance is not judged ([`crate::not_judged`]: too few frames are out of the catch-up for
-/// it to say anything) and `None` comes back. Every other check (no reflex, velocities within
-/// the limits, the arm moved) holds either way. `(lost_ms, after_gap_ms)`: the lost commands,
-/// and how long after lost states frames are left out (at least [`CATCH_UP_MS`]; [`RESYNC_MS`]
-/// where the host's stalls lose states, since after a gap of several cycles the tick's plan
-/// takes hundreds of ms to come back onto the operator's).
-pub fn follows_the_star_unless_stalled(
-    run: &StarRun,
-    settle_ms: u64,
-    tolerance_rad: f64,
-    (lost_ms, after_gap_ms): (&[u64], u64),
-    host: Option<(bool, String)>,
-) -> Option<f64> {
+/// velocities under the limits, and, once the arm has reached the star (after `settle_ms`),
+/// every frame within `tolerance_rad` of the operator's target, which it trails by the rate
+/// limiter and the joint controller. Lost states and commands are judged too: the arm runs those
+/// cycles on its last command, and the tick takes its plan up again from the robot's command,
+/// ahead of it by the lead it had ([`rt_core::limiter::JerkLimitedTracker::resync`]), so a
+/// stalled host delays the arm by the cycles it took and no more. Returns the worst distance.
+pub fn follows_the_star(run: &StarRun, settle_ms: u64, tolerance_rad: f64) -> f64 {
     assert_eq!(run.report.states_delivered as usize, run.frames.len());
     let origin = run.frames[0].stamp_ns;
-    let skip = left_out(run, lost_ms, after_gap_ms);
-    let (mut worst, mut worst_at, mut checked) = (0.0f64, 0, 0usize);
-    for (f, catching_up) in run.frames.iter().zip(skip) {
+    let (mut worst, mut worst_at) = (0.0f64, 0);
+    for f in &run.frames {
         assert_eq!(f.reflex, 0, "no reflex");
         for j in 0..JOINTS {
             assert!(f.dq_rad_s[j].abs() <= DQ_MAX_RAD_S[j], "joint {j} at {} rad/s", f.dq_rad_s[j]);
         }
         let t = f.stamp_ns - origin;
-        if t < settle_ms * 1_000_000 || catching_up {
+        if t < settle_ms * 1_000_000 {
             continue;
         }
-        checked += 1;
         let target = target_at(&run.stream, t);
         let err = (0..JOINTS).map(|j| (f.q_rad[j] - target[j]).abs()).fold(0.0, f64::max);
         if err > worst {
@@ -310,50 +256,33 @@ pub fn follows_the_star_unless_stalled(
         })
         .fold(0.0, f64::max);
     assert!(span > 2.0 * tolerance_rad, "the arm moved only {span:.4} rad");
-    let enough = checked >= run.frames.len() / 2;
-    let what = format!(
-        "only {checked} of {} frames outside a catch-up ({} states, {} commands lost)",
-        run.frames.len(),
-        run.report.states_lost,
-        lost_ms.len()
-    );
-    match host {
-        _ if enough => {}
-        Some((true, seen)) => {
-            crate::not_judged(&format!("the distance from the star: {what}; {seen}"));
-            return None;
-        }
-        Some((false, seen)) => panic!("{what}, and not the machine's doing: {seen}"),
-        None => panic!("{what}"),
-    }
     assert!(
         worst < tolerance_rad,
         "the arm strayed {worst:.4} rad from the operator at {} ms ({} states lost in the run)",
         worst_at / 1_000_000,
         run.report.states_lost
     );
-    Some(worst)
+    worst
 }
 
-/// The largest joint-angle difference between a run on the virtual clock (`reference`: one frame
-/// per cycle) and a real-time run of the same session, at the same robot time since their starts,
-/// over the frames of `run` outside a catch-up after a lost command and `after_gap_ms` after lost
-/// states (the tick's plan resyncs onto the robot's command then, a step of ~1.5 ms of motion):
-/// [`RESYNC_MS`] for the star, measured; [`CATCH_UP_MS`] for the recorded end-effector path,
-/// slow enough that its paths stay 0.2 mrad apart (a 25th of the bound) with only the catch-up
-/// left out. The tick's commands are the same on both, so away from lost cycles the arms are too.
-/// Returns it and the frames compared.
-pub fn largest_difference(reference: &StarRun, run: &StarRun, lost_ms: &[u64], after_gap_ms: u64) -> (f64, usize) {
+/// The largest joint-angle difference between a run on the virtual clock (`reference`) and a
+/// real-time run of the same session, over every frame of `run`, each against the reference's
+/// at the same robot time since their starts. The reference lost the states `run` lost
+/// ([`crate::replayed_losses::losses_of`]), so every frame of `run` has its counterpart; the
+/// commands `run` lost while their states reached the tick are not replayed (the arm ran those
+/// cycles on its last command; measured: within 1.5 mrad of the direct path after them). The
+/// tick's commands are the same on both paths, so the arms are too, but for libfranka's command
+/// filter's lag on the FCI path. Returns it and the frames compared.
+pub fn largest_difference(reference: &StarRun, run: &StarRun) -> (f64, usize) {
     let (r0, o0) = (reference.frames[0].stamp_ns, run.frames[0].stamp_ns);
+    let by_time: std::collections::HashMap<u64, &JointFrame> =
+        reference.frames.iter().map(|f| (f.stamp_ns - r0, f)).collect();
     let mut n = 0;
     let mut worst: f64 = 0.0;
-    for (f, skip) in run.frames.iter().zip(left_out(run, lost_ms, after_gap_ms)) {
-        let Some(r) = reference.frames.get(((f.stamp_ns - o0) / 1_000_000) as usize) else { continue };
-        assert_eq!(r.stamp_ns - r0, f.stamp_ns - o0, "the reference has one frame per cycle");
-        if !skip {
-            n += 1;
-            worst = (0..JOINTS).map(|j| (f.q_rad[j] - r.q_rad[j]).abs()).fold(worst, f64::max);
-        }
+    for f in &run.frames {
+        let Some(r) = by_time.get(&(f.stamp_ns - o0)) else { continue };
+        n += 1;
+        worst = (0..JOINTS).map(|j| (f.q_rad[j] - r.q_rad[j]).abs()).fold(worst, f64::max);
     }
     (worst, n)
 }

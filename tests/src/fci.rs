@@ -30,8 +30,14 @@ impl SimRig {
 
     /// A fresh arm standing at `q`.
     pub fn at(q: [f64; 7]) -> Self {
+        Self::losing(q, sim_backend::faults::FaultPlan::none())
+    }
+
+    /// A fresh arm standing at `q` whose link loses what `faults` says (a real-time run's losses
+    /// replayed: [`crate::replayed_losses::losses_of`]).
+    pub fn losing(q: [f64; 7], faults: sim_backend::faults::FaultPlan) -> Self {
         let world = SimConfig { start_q_rad: q, ..SimConfig::default() };
-        let mut backend = SimBackend::new(SimBackendConfig { world, ..SimBackendConfig::default() });
+        let mut backend = SimBackend::new(SimBackendConfig { world, faults, ..SimBackendConfig::default() });
         let faults = backend.fault_injector();
         Self { backend, faults }
     }
@@ -158,13 +164,20 @@ impl FciRig {
         let seen = crate::witness::global().seen_since(self.started_ns);
         let losses = (states_lost + self.server.lost_commands_ms().len() as u64).saturating_sub(injected);
         let words = format!("{losses} states and commands lost on the FCI path; {seen}");
-        (2 * seen.missed >= losses.max(1), words)
+        (stalls_account_for(seen.missed, losses), words)
     }
 
     /// The server's fault injector.
     pub fn faults(&self) -> FaultInjector {
         self.server.injector()
     }
+}
+
+/// Whether `missed` 1 ms deadlines the witnesses missed account for `losses` states and commands
+/// lost on a real-time path: a cycle the host took costs the path at most its state and its
+/// command, so at least one missed deadline per two losses (and one at least).
+pub fn stalls_account_for(missed: u64, losses: u64) -> bool {
+    2 * missed >= losses.max(1)
 }
 
 pub use crate::{run_again, RUNS};
@@ -212,5 +225,23 @@ impl Rig for FciRig {
     }
     fn frame_clock(&self) -> FrameClock {
         FrameClock::Monotonic
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::stalls_account_for;
+
+    /// The rule the conformance runs excuse losses by: 20 commands dropped in a row are the
+    /// host's doing only when its witnesses missed 10 deadlines or more; no loss at all is never
+    /// put on a stall-free host.
+    #[test]
+    fn the_host_is_excused_only_for_the_losses_its_stalls_account_for() {
+        assert!(!stalls_account_for(0, 20));
+        assert!(!stalls_account_for(9, 20));
+        assert!(stalls_account_for(10, 20));
+        assert!(stalls_account_for(1, 0));
+        assert!(!stalls_account_for(0, 0));
+        assert!(!stalls_account_for(17, 35), "the 35 commands fci_faults drops need 18 missed deadlines");
     }
 }

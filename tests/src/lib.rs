@@ -6,6 +6,8 @@ pub mod conformance;
 #[cfg(feature = "franka")]
 pub mod fci;
 pub mod live;
+#[cfg(feature = "franka")]
+pub mod replayed_losses;
 pub mod witness;
 
 use std::io::{BufRead, BufReader};

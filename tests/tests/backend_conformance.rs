@@ -4,10 +4,11 @@
 use rt_core::config::Source;
 use rt_core::franka::Motion;
 use system_tests::conformance::{
-    follows_the_path, follows_the_star, follows_the_star_unless_stalled, holds_still, largest_difference,
-    reflex_then_recovery, star, star_run, stream_run, try_stream_run_with, CATCH_UP_MS, RESYNC_MS,
+    follows_the_path, follows_the_star, holds_still, largest_difference, reflex_then_recovery, star, star_run,
+    stream_run, try_stream_run_with, StarRun,
 };
-use system_tests::fci::{cut_by_the_host, FciRig, SimRig, RUNS};
+use system_tests::fci::{cut_by_the_host, run_again, FciRig, SimRig, RUNS};
+use system_tests::replayed_losses::{commands_lost_unseen, losses_of};
 
 #[test]
 fn sim_holds_still() {
@@ -37,11 +38,11 @@ fn fci_reflex_then_recovery() {
     reflex_then_recovery(&mut FciRig::start(2, |_| {}));
 }
 
-/// Both paths follow the star within the same tolerance, and each other closely.
+/// Both paths follow the star within the same tolerance, and each other closely: the FCI run
+/// against the direct path's run on the virtual clock that lost the same states, every frame.
 #[test]
 fn both_paths_follow_the_star_operator_within_the_limits() {
-    let sim = star_run(&mut SimRig::new(), 4.0);
-    let sim_worst = follows_the_star(&sim, 0, 0.1, &[]);
+    let sim_worst = follows_the_star(&star_run(&mut SimRig::new(), 4.0), 0, 0.1);
     for attempt in 1..=RUNS {
         let mut rig = FciRig::start(3, |_| {});
         let fci = match try_stream_run_with(&mut rig, star(4.0), 4.0, Vec::new()) {
@@ -49,47 +50,41 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
             Err(e) if cut_by_the_host("the star", attempt, &rig, e, 0) => continue,
             Err(_) => return,
         };
-        let lost = rig.server.lost_commands_ms();
-        let host = rig.host_stalled(fci.report.states_lost);
-        let fci_worst = follows_the_star_unless_stalled(&fci, 0, 0.1, (&lost, RESYNC_MS), Some(host.clone()));
-        let (apart, compared) = largest_difference(&sim, &fci, &lost, RESYNC_MS);
-        eprintln!("run {attempt}: worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4?} rad");
+        let fci_worst = follows_the_star(&fci, 0, 0.1);
+        eprintln!("run {attempt}: worst distance from the operator: sim {sim_worst:.4} rad, FCI {fci_worst:.4} rad");
         let stats = rig.server.stats();
         assert_eq!(
             (stats.motions_started, stats.motions_finished),
             (1, 1),
             "the motion ended as the tick asked: {stats:?}"
         );
-        // The same session on both paths: libfranka's 100 Hz command filter delays the arm by ~1.6 ms
-        // (1.6 mrad at 1 rad/s). Where the real-time run lost a state or a command (a stalled VM does
-        // that), the arm held its last command, as the Panda does: the catch-up after it is left out.
-        if judged("the star's", attempt, apart, (compared, fci.frames.len()), &host) {
+        let reference = star_run(&mut SimRig::losing(sim_backend::limits::Q_HOME_RAD, losses_of(&fci)), 4.0);
+        if judged("the star's", attempt, &rig, &reference, &fci) {
             return;
         }
     }
 }
 
-/// Judges run `attempt`'s distance from the direct path (`apart` over `compared` of `frames`):
-/// within 5 mrad; false when too few frames were comparable and another run may be made; when
-/// the last run has too few, the machine's stalls (`host`) must account for it, and it is said
-/// not judged.
-fn judged(what: &str, attempt: usize, apart: f64, (compared, frames): (usize, usize), host: &(bool, String)) -> bool {
-    eprintln!("run {attempt}: {what} joints {apart:.4} rad apart over {compared} of {frames} frames ({})", host.1);
-    if compared >= frames / 2 {
-        assert!(apart < 5e-3, "the FCI path strayed {apart:.4} rad from the direct path");
+/// Judges run `attempt`'s distance from the direct path (`reference`: the same session on the
+/// virtual clock, losing the states `run` lost): within 5 mrad on every frame (libfranka's
+/// 100 Hz command filter delays the arm by ~1.6 ms, 1.6 mrad at 1 rad/s). Farther, with the
+/// host's stalls accounting for the losses, another run is made (the last said not judged:
+/// false then); else the test fails.
+fn judged(what: &str, attempt: usize, rig: &FciRig, reference: &StarRun, run: &StarRun) -> bool {
+    let (apart, compared) = largest_difference(reference, run);
+    let unseen = commands_lost_unseen(run, &rig.server.lost_commands_ms()).len();
+    let (host, seen) = rig.host_stalled(run.report.states_lost);
+    eprintln!(
+        "run {attempt}: {what} joints {apart:.4} rad apart over {compared} of {} frames ({} states lost and replayed, {unseen} commands lost unseen; {seen})",
+        run.frames.len(),
+        run.report.states_lost
+    );
+    assert_eq!(compared, run.frames.len(), "the reference lost the same states");
+    if apart < 5e-3 {
         return true;
     }
-    if attempt < RUNS {
-        eprintln!("run {attempt} lost too many commands to be judged: running again");
-        return false;
-    }
-    // a path that lost them by its own doing fails; the machine's stalls leave it unjudged
-    assert!(host.0, "only {compared} frames compared in each of {RUNS} runs, and not the machine's doing: {}", host.1);
-    system_tests::not_judged(&format!(
-        "{what} distance from the direct path: only {compared} of {frames} frames compared in each of {RUNS} runs; {}",
-        host.1
-    ));
-    true
+    let said = format!("{what} FCI path strayed {apart:.4} rad from the direct path in run {attempt}; {seen}");
+    !run_again(&said, host, attempt)
 }
 
 /// A recorded end-effector path (a person guiding a Panda) through the Cartesian-pose generator,
@@ -105,8 +100,7 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
             .0
     };
     let start = stream().start_q_rad;
-    let sim = stream_run(&mut SimRig::at(start), stream(), 4.0);
-    let sim_worst = follows_the_path(&sim, 0, 0.01);
+    let sim_worst = follows_the_path(&stream_run(&mut SimRig::at(start), stream(), 4.0), 0, 0.01);
     for attempt in 1..=RUNS {
         let mut rig = FciRig::start_at(14, start, |c| c.motion = Motion::CartesianPose);
         let fci = match try_stream_run_with(&mut rig, stream(), 4.0, Vec::new()) {
@@ -114,12 +108,10 @@ fn both_paths_follow_a_recorded_end_effector_path_through_the_cartesian_generato
             Err(e) if cut_by_the_host("the Cartesian path", attempt, &rig, e, 0) => continue,
             Err(_) => return,
         };
-        let lost = rig.server.lost_commands_ms();
-        let (apart, compared) = largest_difference(&sim, &fci, &lost, CATCH_UP_MS);
-        let host = rig.host_stalled(fci.report.states_lost);
         let stats = rig.server.stats();
         assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
-        if judged("the Cartesian path's", attempt, apart, (compared, fci.frames.len()), &host) {
+        let reference = stream_run(&mut SimRig::losing(start, losses_of(&fci)), stream(), 4.0);
+        if judged("the Cartesian path's", attempt, &rig, &reference, &fci) {
             let fci_worst = follows_the_path(&fci, 0, 0.01);
             eprintln!("worst distance from the path: sim {sim_worst:.4} m, FCI {fci_worst:.4} m");
             return;

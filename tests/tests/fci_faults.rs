@@ -8,9 +8,7 @@ use sim_backend::fci::server::LinkFault;
 use sim_backend::Reflex;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
-use system_tests::conformance::{
-    distance_from_the_path, follows_the_star_unless_stalled, star, try_stream_run_with, Hold, CATCH_UP_MS,
-};
+use system_tests::conformance::{distance_from_the_path, follows_the_star, star, try_stream_run_with, Hold};
 use system_tests::fci::{backend_config, cut_by_the_host, real_time_thread, run_again, server, FciRig, Hangs, RUNS};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
@@ -39,15 +37,14 @@ fn fewer_than_twenty_lost_commands_are_bridged_and_twenty_stop_the_arm() {
     assert_eq!(reflex_code(&e), Some(Reflex::CommunicationConstraintsViolation.code()), "{e}");
     assert!(e.to_string().contains("communication_constraints_violation"), "{e}");
     // the conformance runs excuse such a stop only when the host's stalls account for it
+    // (fci::stalls_account_for, whose unit test judges the rule on every machine); here the
+    // witnesses' count is the machine's, and the stop is excused exactly when the rule says so
     let excused = |e: BackendError| {
         std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| cut_by_the_host("the drop", 1, &rig, e, 0))).is_ok()
     };
     let (stalled, seen) = rig.host_stalled(e.report().states_lost);
-    if stalled {
-        system_tests::not_judged(&format!("20 dropped commands not excused on a quiet machine: {seen}"));
-    } else {
-        assert!(!excused(e), "20 commands the test dropped were put on the host: {seen}");
-    }
+    assert_eq!(excused(e), stalled, "the stop is put on the host exactly when its stalls account for it: {seen}");
+    eprintln!("the 20 dropped commands put on the host: {stalled} ({seen})");
     let other = BackendError::Reflex { code: Reflex::CartesianReflex.code(), at_ns: 0, report: *e.report() };
     assert!(!excused(other), "only the communication reflex is put on the host");
     assert!(rig.backend.recover(), "the arm recovers");
@@ -266,8 +263,7 @@ fn losses_mid_motion_are_bridged_on_both_generators() {
             Err(e) if cut_by_the_host("the star with losses", attempt, &rig, e, INJECTED) => continue,
             Err(_) => break,
         };
-        let host = rig.host_stalled_besides(run.report.states_lost, INJECTED);
-        follows_the_star_unless_stalled(&run, 0, 0.1, (&rig.server.lost_commands_ms(), CATCH_UP_MS), Some(host));
+        follows_the_star(&run, 0, 0.1);
         assert!(rig.server.stats().max_lost_in_a_row >= 8);
         break;
     }
