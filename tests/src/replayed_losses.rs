@@ -5,7 +5,7 @@
 //!
 //! On the FCI path a state the host did not take in time is gone (libfranka keeps the newest
 //! datagram), and the robot runs that cycle, and any whose command came late, on its last command
-//! (the FCI server logs those cycles: [`sim_backend::fci::FciServer::lost_commands_ms`]). The
+//! (the FCI server logs those cycles: [`sim_backend::fci::server::FciServer::lost_commands_ms`]). The
 //! simulated Panda's [`Fault::DropStates`] and [`Fault::DropCommands`] do the same at a cycle.
 
 use crate::conformance::StarRun;
