@@ -111,6 +111,10 @@ pub struct Mirror {
     /// slot). A queue, not one: the agent reads the link's feedback before the predictions, so
     /// after a stall several closes may come before the first of their predictions.
     awaiting: std::collections::VecDeque<(u64, u64)>,
+    /// Segments whose prediction came before their close was read (the agent drains the
+    /// feedback service before the predictions service, and the device may publish both
+    /// between the two): their close finds its prediction here.
+    predicted_early: std::collections::VecDeque<u64>,
     /// Reported closes with samples whose prediction never came (lost on the way).
     pub predictions_missing: u64,
 }
@@ -158,6 +162,7 @@ impl Mirror {
             predictions: std::collections::VecDeque::new(),
             current_prediction: None,
             awaiting: std::collections::VecDeque::new(),
+            predicted_early: std::collections::VecDeque::new(),
             predictions_missing: 0,
         }
     }
@@ -180,6 +185,11 @@ impl Mirror {
         }
         if self.awaiting.front().is_some_and(|(id, _)| *id == p.segment_id) {
             self.awaiting.pop_front();
+        } else if self.awaiting.is_empty() {
+            self.predicted_early.push_back(p.segment_id);
+            while self.predicted_early.len() > MAX_AWAITING {
+                self.predicted_early.pop_front();
+            }
         }
         let n = (p.len as usize).min(p.q.len());
         let q = p.q[..n].iter().map(|r| r.map(f64::from)).collect();
@@ -236,6 +246,7 @@ impl Mirror {
         self.predictions.clear();
         self.current_prediction = None;
         self.awaiting.clear();
+        self.predicted_early.clear();
     }
 
     /// A segment started (feedback `SegmentStarted`).
@@ -308,7 +319,14 @@ impl Mirror {
         }
         let known = !points.is_empty();
         if self.predictions_mode {
-            if known {
+            // a prediction read before this close was its own
+            while self.predicted_early.front().is_some_and(|id| *id < fb.segment_id) {
+                self.predicted_early.pop_front();
+            }
+            let predicted = self.predicted_early.front() == Some(&fb.segment_id);
+            if predicted {
+                self.predicted_early.pop_front();
+            } else if known {
                 self.awaiting.push_back((fb.segment_id, fb.effective_slot));
             }
             // the device gives a prediction up once 16 newer ones are being put together
@@ -635,5 +653,13 @@ mod tests {
         m.on_prediction(&prediction(3, 210));
         assert_eq!(m.predictions_missing, 1);
         assert!(m.awaiting.is_empty());
+        // a prediction read before its own close (the device published both between the
+        // agent's reads of the two services) is that close's: nothing missing
+        m.on_prediction(&prediction(4, 260));
+        closed(&mut m, 4);
+        closed(&mut m, 5);
+        m.on_prediction(&prediction(5, 310));
+        assert_eq!(m.predictions_missing, 1);
+        assert!(m.awaiting.is_empty() && m.predicted_early.is_empty());
     }
 }
