@@ -29,10 +29,14 @@ pub fn not_judged(what: &str) {
         panic!("NOT JUDGED on the rerun ({binary} {test}): {what}");
     }
     eprintln!("NOT JUDGED: {what}");
+    // a line that cannot be written would let the test pass unjudged: that fails it instead
     let path = live::root().join("target").join("not-judged.log");
-    if let Ok(mut f) = std::fs::OpenOptions::new().create(true).append(true).open(path) {
-        let _ = writeln!(f, "{binary}\t{test}\t{}", what.replace(['\t', '\n'], " "));
-    }
+    std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&path)
+        .and_then(|mut f| writeln!(f, "{binary}\t{test}\t{}", what.replace(['\t', '\n'], " ")))
+        .unwrap_or_else(|e| panic!("NOT JUDGED, and {} cannot say so ({e}): {what}", path.display()));
 }
 
 /// Set (to anything) on `.ci/run`'s rerun of a test that was not judged: [`not_judged`] then fails
@@ -44,6 +48,7 @@ pub const RERUN: &str = "TWINSYNC_RERUN";
 /// without cargo's hash and the name the test harness gave the test's thread.
 pub fn test_identity() -> (String, String) {
     let binary = std::env::var("NEXTEST_BINARY_ID").unwrap_or_else(|_| {
+        // a name for the log only: without the executable's path it is "unknown"
         let exe = std::env::current_exe().unwrap_or_default();
         let stem = exe.file_stem().and_then(|s| s.to_str()).unwrap_or("unknown").to_string();
         let name = stem

@@ -37,22 +37,21 @@ def main(summary_path, *rest):
     ours = json.loads(out[out.index("\n{") + 1:])["recomputed"]
     failures = []
 
+    def refused(what, summary, theirs, failure):
+        """The check fails `summary` (whose figure `theirs` is altered) naming both figures."""
+        code, out = run_check(summary, rest)
+        named = f"{theirs}" in out and f"{ours['avg_error_deg2']:.4e}" in out
+        print(f"{what} ({theirs:.4e} against the recording's {ours['avg_error_deg2']:.4e}): "
+              f"exit {code}, both figures named: {named}")
+        if code != 1 or not named:
+            failures.append(f"{failure}:\n{out}")
+
     lied = dict(honest, avg_error_deg2=honest["avg_error_deg2"] / 2,
                 undisturbed_avg_error_deg2=honest["undisturbed_avg_error_deg2"] / 2)
-    code, out = run_check(lied, rest)
-    named = f"{lied['avg_error_deg2']}" in out and f"{ours['avg_error_deg2']:.4e}" in out
-    print(f"error halved in the summary ({lied['avg_error_deg2']:.4e} against the recording's "
-          f"{ours['avg_error_deg2']:.4e}): exit {code}, both figures named: {named}")
-    if code != 1 or not named:
-        failures.append(f"an altered error passed or was not named:\n{out}")
-
+    refused("error halved in the summary", lied, lied["avg_error_deg2"], "an altered error passed or was not named")
     low = dict(honest, bound_deg2=ours["avg_error_deg2"] / 2)
-    code, out = run_check(low, rest)
-    named = f"{low['bound_deg2']}" in out and f"{ours['avg_error_deg2']:.4e}" in out
-    print(f"bound set below the recording's error ({low['bound_deg2']:.4e} against "
-          f"{ours['avg_error_deg2']:.4e}): exit {code}, both figures named: {named}")
-    if code != 1 or not named:
-        failures.append(f"a bound below the error passed or was not named:\n{out}")
+    refused("bound set below the recording's error", low, low["bound_deg2"],
+            "a bound below the error passed or was not named")
     early = dict(honest, rt_end="reflex", rt_reflex="communication_constraints_violation")
     # a witness that saw no stall at all: the false end is then the summary's alone
     with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as quiet:

@@ -33,12 +33,15 @@ fn hog(cpu: usize, ms: u64, period_ms: u64) {
         require: false,
         idle_poll: false,
     });
+    // periods on absolute times: a late wake-up shortens the next rest, it never shifts the rest
+    let mut start = monotonic_ns();
     loop {
-        let until = monotonic_ns() + ms * 1_000_000;
+        let until = start + ms * 1_000_000;
         while monotonic_ns() < until {
             std::hint::spin_loop();
         }
-        std::thread::sleep(Duration::from_millis(period_ms.saturating_sub(ms)));
+        start += period_ms * 1_000_000;
+        std::thread::sleep(Duration::from_nanos(start.saturating_sub(monotonic_ns())));
     }
 }
 
@@ -105,6 +108,7 @@ fn main() {
         if writeln!(out, "now {now} {}", wakeups.load(Relaxed)).and_then(|()| out.flush()).is_err() {
             return;
         }
+        // the cadence of the `now` lines only: each carries its own time, so drift is harmless
         std::thread::sleep(Duration::from_millis(20));
     }
 }
