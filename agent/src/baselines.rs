@@ -7,7 +7,7 @@ use crate::codesign::sampling::SegmentPlan;
 use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::DeadbandGuard;
-use crate::sender_sim::SenderSim;
+use crate::sender_sim::{ReportTiming, SenderSim};
 use std::sync::Arc;
 
 /// What a policy achieved over a session. One definition of each metric for every policy: the
@@ -206,6 +206,27 @@ pub fn deadband_guarded<P: Predictor + Clone>(
     missing: &[bool],
 ) -> Outcome {
     let mut sim = SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing);
+    sim.walk_to(sim.len_slots());
+    window_outcome(traj, sim.shown(), sim.sent(), window, Some(threshold_deg))
+}
+
+/// [`deadband_guarded`] as a live session ran it: the readings sent in the `lost_at` slots
+/// are lost, no other ([`SenderSim::losing_at`]), and the device learns of each when the live
+/// twin would report it ([`ReportTiming::TwinCloses`]).
+#[allow(clippy::too_many_arguments)]
+pub fn deadband_as_live<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    threshold_deg: f64,
+    guard: DeadbandGuard,
+    window: usize,
+    missing: &[bool],
+    lost_at: &[u64],
+) -> Outcome {
+    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing)
+        .losing_at(lost_at.iter().copied())
+        .reporting(ReportTiming::TwinCloses);
     sim.walk_to(sim.len_slots());
     window_outcome(traj, sim.shown(), sim.sent(), window, Some(threshold_deg))
 }

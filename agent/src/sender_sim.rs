@@ -21,6 +21,17 @@ use crate::policy::event_trigger::{LossMeter, PeriodMeter, PeriodView};
 use std::collections::VecDeque;
 use std::sync::Arc;
 
+/// When the device learns a reading's fate (the twin's receive report).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReportTiming {
+    /// One typical round trip after the send: the evaluation's, an idealisation (the live twin
+    /// cannot report a reading it never heard of before a later one closes it).
+    RoundTrip,
+    /// As the live twin reports: when it closes the reading's segment (on arrival; a lost one
+    /// when a later reading closes it empty), one typical feedback delay later.
+    TwinCloses,
+}
+
 /// The sender, its channel and the twin over one trajectory.
 pub struct SenderSim<P: Predictor> {
     traj: Arc<[[f64; JOINTS]]>,
@@ -31,6 +42,13 @@ pub struct SenderSim<P: Predictor> {
     channel: Channel,
     in_flight: VecDeque<(u64, SampleMeta, [f64; JOINTS])>,
     missing: Vec<bool>,
+    /// A live session's losses replayed ([`SenderSim::losing_at`]): the readings sent in these
+    /// slots are lost, every other one arrives (the channel still draws its delay).
+    lost_at: Option<std::collections::BTreeSet<u64>>,
+    timing: ReportTiming,
+    /// [`ReportTiming::TwinCloses`]: (segment id, slot) of the readings whose close is to come.
+    awaiting_close: VecDeque<(u64, u64)>,
+    feedback_slots: u64,
     sent: u64,
     shown: Vec<[f64; JOINTS]>,
     next_slot: u64,
@@ -78,6 +96,10 @@ impl<P: Predictor + Clone> SenderSim<P> {
             channel: Channel::new(cfg.channel, cfg.seed),
             in_flight: VecDeque::new(),
             missing: missing.to_vec(),
+            lost_at: None,
+            timing: ReportTiming::RoundTrip,
+            awaiting_close: VecDeque::new(),
+            feedback_slots: crate::env::typical_delay_slots(&ch.feedback),
             sent: 0,
             shown: Vec::with_capacity(traj.len()),
             next_slot: 0,
@@ -95,6 +117,21 @@ impl<P: Predictor + Clone> SenderSim<P> {
 }
 
 impl<P: Predictor> SenderSim<P> {
+    /// The channel's losses replaced by a live session's (slots from the trajectory's start):
+    /// the readings sent in `slots` are lost, no other (their delays are still drawn). A live
+    /// session held to this run then differs from it only by the loop, not by which readings
+    /// the dice took.
+    pub fn losing_at(mut self, slots: impl IntoIterator<Item = u64>) -> Self {
+        self.lost_at = Some(slots.into_iter().collect());
+        self
+    }
+
+    /// When the device learns each reading's fate (default [`ReportTiming::RoundTrip`]).
+    pub fn reporting(mut self, timing: ReportTiming) -> Self {
+        self.timing = timing;
+        self
+    }
+
     /// Slots in the trajectory.
     pub fn len_slots(&self) -> u64 {
         self.traj.len() as u64
@@ -172,7 +209,10 @@ impl<P: Predictor> SenderSim<P> {
         }
         if send {
             let meta = SampleMeta { segment_id: self.sent, first_slot: slot, plan: SegmentPlan::ONE, index: 0 };
-            let delivery = self.channel.forward(slot);
+            let delivery = match &self.lost_at {
+                Some(lost) => self.channel.forward_lost_as(slot, lost.contains(&slot)),
+                None => self.channel.forward(slot),
+            };
             if let Delivery::Arrives(at) = delivery {
                 let i = self.in_flight.partition_point(|(a, _, _)| *a <= at);
                 self.in_flight.insert(i, (at, meta, q));
@@ -181,7 +221,14 @@ impl<P: Predictor> SenderSim<P> {
             } else {
                 self.lost += 1;
             }
-            self.reports.push_back((slot + self.round_trip_slots, slot, !matches!(delivery, Delivery::Arrives(_))));
+            match self.timing {
+                ReportTiming::RoundTrip => self.reports.push_back((
+                    slot + self.round_trip_slots,
+                    slot,
+                    !matches!(delivery, Delivery::Arrives(_)),
+                )),
+                ReportTiming::TwinCloses => self.awaiting_close.push_back((self.sent, slot)),
+            }
             self.sent += 1;
         }
         while self.reports.front().is_some_and(|(known, _, _)| *known <= slot) {
@@ -198,9 +245,77 @@ impl<P: Predictor> SenderSim<P> {
             }
         }
         while let Some(c) = self.assembler.due(slot, 0) {
+            if self.timing == ReportTiming::TwinCloses {
+                self.report_close(&c, slot);
+            }
             self.display.push(c);
         }
         self.shown.push(self.display.show(slot).unwrap_or([f64::NAN; JOINTS]));
         self.next_slot = slot + 1;
+    }
+
+    /// The twin's report of the close `c` made in `slot`, on its way back to the device.
+    fn report_close(&mut self, c: &crate::codesign::assembler::ClosedSegment, slot: u64) {
+        while self.awaiting_close.front().is_some_and(|(id, _)| *id < c.segment.index) {
+            self.awaiting_close.pop_front();
+        }
+        if self.awaiting_close.front().is_some_and(|(id, _)| *id == c.segment.index) {
+            if let Some((_, sent_slot)) = self.awaiting_close.pop_front() {
+                let arrived = c.known && c.arrived.first() == Some(&true);
+                self.reports.push_back((slot + self.feedback_slots, sent_slot, !arrived));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codesign::channel::ChannelConfig;
+    use crate::codesign::predict::LinearExtrapolation;
+    use crate::codesign::twin::TwinConfig;
+
+    /// A swing of every joint: a deadband at 0.3 deg sends every few dozen slots.
+    fn swing() -> Arc<[[f64; JOINTS]]> {
+        (0..3000).map(|i| core::array::from_fn(|j| 0.4 * (i as f64 * 2e-3 * (1.0 + 0.2 * j as f64)).sin())).collect()
+    }
+
+    fn sim(traj: &Arc<[[f64; JOINTS]]>) -> SenderSim<LinearExtrapolation> {
+        let cfg = EnvConfig::new(ChannelConfig::table2(), TwinConfig::default(), 3);
+        SenderSim::new(traj.clone(), &cfg, &LinearExtrapolation::default(), 0.3, DeadbandGuard::NONE, &[])
+    }
+
+    /// The slots readings were sent in, and the first slot the device knew of a loss.
+    fn walk(mut s: SenderSim<LinearExtrapolation>) -> (Vec<u64>, Option<u64>) {
+        let (mut sends, mut learned) = (Vec::new(), None);
+        while !s.done() {
+            let (slot, before) = (s.next_slot(), s.sent());
+            s.walk_to(slot + 1);
+            if s.sent() > before {
+                sends.push(slot);
+            }
+            if learned.is_none() && s.measured_loss() > 0.0 {
+                learned = Some(slot);
+            }
+        }
+        (sends, learned)
+    }
+
+    #[test]
+    fn a_lost_reading_is_learned_of_one_round_trip_after_or_when_the_twin_closes_it() {
+        let traj = swing();
+        let (sends, none) = walk(sim(&traj));
+        assert_eq!(none, None, "nothing lost, nothing learned");
+        assert!(sends.len() > 20, "the swing makes the deadband send: {}", sends.len());
+        // the fifth reading lost; without a resync the sender sends the same readings after it
+        let (lost, next) = (sends[5], sends[6]);
+        let (same, round_trip) = walk(sim(&traj).losing_at([lost]));
+        assert_eq!(same, sends);
+        assert_eq!(round_trip, Some(lost + 100), "50 ms each way");
+        let (_, closes) = walk(sim(&traj).losing_at([lost]).reporting(ReportTiming::TwinCloses));
+        // the twin hears of the lost one when the next arrives (50 ms on), closes it empty then,
+        // and its report takes 50 ms back
+        assert_eq!(closes, Some(next + 100));
+        assert!(next > lost, "a later reading");
     }
 }

@@ -300,26 +300,71 @@ fn assert_windows_agree(what: &str, l: &Live, first: u64, o: &agent::baselines::
     assert_enough_judged(&format!("{what}: windows"), left_out, live.len(), &l.rt);
 }
 
+/// The slots (from `first`) of the deadband sender's readings the twin's reports said never
+/// arrived, checked against what the proxy dropped and the twin refused as older than D_max (a
+/// stall of a process on the way makes a reading late). A live session and its offline run
+/// are held together on the same losses: with a handful of readings lost in 20 s, which ones
+/// are lost moves the error by more than the 10 % the loop is held to (each lost trigger
+/// leaves the twin off until the next), so separate draws would compare the dice, not the loop.
+fn lost_readings(what: &str, l: &Live, first: u64) -> Vec<u64> {
+    let lost: Vec<u64> = l.agent["deadband_lost_slots"]
+        .as_array()
+        .expect("the summary's lost readings")
+        .iter()
+        .map(|s| s[0].as_u64().expect("a slot") - first)
+        .collect();
+    let lags: Vec<u64> = l.agent["deadband_lost_slots"]
+        .as_array()
+        .expect("the summary's lost readings")
+        .iter()
+        .map(|s| s[1].as_u64().expect("a slot") - s[0].as_u64().expect("a slot"))
+        .collect();
+    eprintln!("{what}: reported lost after {lags:?} slots");
+    let dropped = l.proxy["forward"]["data_lost"].as_u64().expect("the proxy's data lost");
+    let late = l.twin["drops_total"]["stale"].as_u64().expect("the twin's stale drops");
+    eprintln!(
+        "{what}: {} readings reported lost; {dropped} dropped by the proxy, {late} late at the twin: {lost:?}",
+        lost.len()
+    );
+    assert_eq!(
+        lost.len() as u64,
+        dropped + late,
+        "{what}: every reading the proxy dropped or the twin found late, and no other, reported lost"
+    );
+    lost
+}
+
 #[test]
 fn the_deadband_sender_live_agrees_with_offline() {
     let Some(l) = live("deadband", "[agent]\npolicy = \"deadband\"\nthreshold-deg = 0.3\n", CHANNEL) else { return };
     assert_healthy("deadband", &l);
     let (first, (traj, missing)) = event_truth(&l);
-    let o =
-        agent::baselines::deadband_with_missing(&traj, &env_config(&l, 0.01), &KalmanCa::default(), 0.3, 100, &missing);
+    let lost = lost_readings("deadband", &l, first);
+    let o = agent::baselines::deadband_as_live(
+        &traj,
+        &env_config(&l, 0.01),
+        &KalmanCa::default(),
+        0.3,
+        agent::policy::deadband::DeadbandGuard::NONE,
+        100,
+        &missing,
+        &lost,
+    );
     assert_windows_agree("deadband", &l, first, &o);
 }
 
 #[test]
 fn the_resynchronised_deadband_sender_live_agrees_with_offline() {
     // its mirror drops the readings the twin's reports say were lost: live, those reports come
-    // over the real link; offline, one round trip after the send
+    // over the real link; offline, when the twin's close rule makes them (a lost reading's
+    // when the next one arrives), one feedback delay later
     let section = "[agent]\npolicy = \"deadband-resynced\"\nthreshold-deg = 0.3\n";
     let Some(l) = live("resynced", section, CHANNEL) else { return };
     assert_healthy("deadband-resynced", &l);
     let (first, (traj, missing)) = event_truth(&l);
+    let lost = lost_readings("deadband-resynced", &l, first);
     let guard = agent::policy::deadband::DeadbandGuard::resynced(100);
-    let o = agent::baselines::deadband_guarded(
+    let o = agent::baselines::deadband_as_live(
         &traj,
         &env_config(&l, 0.01),
         &KalmanCa::default(),
@@ -327,6 +372,7 @@ fn the_resynchronised_deadband_sender_live_agrees_with_offline() {
         guard,
         100,
         &missing,
+        &lost,
     );
     eprintln!("deadband-resynced: {} readings reported lost let go of", l.agent["deadband_resyncs"]);
     assert!(l.agent["deadband_resyncs"].as_u64().is_some(), "the summary counts the resyncs");

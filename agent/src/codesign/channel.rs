@@ -214,6 +214,17 @@ impl Channel {
     /// Sends a device-to-twin packet in `slot`.
     pub fn forward(&mut self, slot: u64) -> Delivery {
         let f = self.forward_fate();
+        self.deliver(slot, f)
+    }
+
+    /// A device-to-twin packet of `slot` whose loss is known from elsewhere (a live session's
+    /// replayed): the channel draws its fate as ever, `lost` overrules the loss drawn.
+    pub fn forward_lost_as(&mut self, slot: u64, lost: bool) -> Delivery {
+        let f = self.forward_fate();
+        self.deliver(slot, Fate { lost, ..f })
+    }
+
+    fn deliver(&self, slot: u64, f: Fate) -> Delivery {
         if f.lost {
             return Delivery::Lost;
         }

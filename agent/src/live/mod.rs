@@ -243,6 +243,11 @@ pub struct AgentSummary {
     /// The resynchronised deadband sender: readings the twin's reports said were lost that its
     /// mirror let go of (each rebuilt the mirror).
     pub deadband_resyncs: u64,
+    /// The deadband senders: the readings the twin's reports said never arrived, as (the
+    /// reading's slot, the slot the agent read the report in), the first [`LOST_SLOTS_KEPT`]:
+    /// an offline run can be given the same losses, and the second less the first is how late
+    /// the sender learned of each.
+    pub deadband_lost_slots: Vec<(u64, u64)>,
     /// Times the agent fell back to the safe plan.
     pub fallbacks: u64,
     /// Slots planned on the safe plan.
@@ -274,6 +279,9 @@ pub struct AgentSummary {
 
 /// Frames the agent listens for the bridge's running segments before it plans its first.
 const STARTUP_LISTEN_SLOTS: u64 = 100;
+
+/// Lost readings' slots the summary keeps (a 20 s session at 1 % loss has a handful).
+pub const LOST_SLOTS_KEPT: usize = 2_000;
 
 /// The display may lag the frames by D_max, a round trip and the slack, plus this much (a
 /// long segment), before the feedback counts as missing.
@@ -334,6 +342,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         actor_failures: 0,
         event_periods: None,
         deadband_resyncs: 0,
+        deadband_lost_slots: Vec::new(),
         plans_published: 0,
         fallbacks: 0,
         fallback_slots: 0,
@@ -414,6 +423,9 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                     // a reading of the deadband sender's the twin never had: out of its mirror
                     if let LivePolicy::Deadband { sender: Some(d), .. } = &mut policy {
                         let lost = fb.policy == PolicyId::Deadband as u32 && !fb.sample_arrived(0);
+                        if lost && sum.deadband_lost_slots.len() < LOST_SLOTS_KEPT {
+                            sum.deadband_lost_slots.push((fb.first_slot, now_slot));
+                        }
                         if lost && d.on_lost(fb.first_slot) {
                             sum.deadband_resyncs += 1;
                         }
