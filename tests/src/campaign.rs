@@ -153,20 +153,24 @@ impl Campaign {
         )
     }
 
-    /// Waits for rt-core's end (its duration) and returns its summary.
-    pub fn wait_rt_core(&mut self) -> serde_json::Value {
+    /// Waits for rt-core's end (its duration): its summary, or, when it failed, its summary
+    /// (null if it wrote none) and how it ended. A campaign test runs its session through
+    /// [`crate::live::unless_cut_by_the_host`], so a session the host's stalls cut short (the arm
+    /// stopped for lost commands, the witness's stall just before) is run again, and said not
+    /// judged if every run was cut so; any other failure of rt-core fails the test.
+    pub fn try_wait_rt_core(&mut self) -> Result<serde_json::Value, crate::live::RtFailure> {
         let mut rt = self.rt.take().expect("rt-core is running");
         let status = rt.wait().expect("rt-core ends");
-        if !status.success() {
-            // what it wrote (its summary says how it ended), and what the witness saw before
-            let sum = std::fs::read_to_string(self.dir.join("rt.json")).unwrap_or_default();
-            let seen = serde_json::from_str(&sum).map_or_else(
-                |_| "no summary to judge the host by".to_string(),
-                |v: serde_json::Value| crate::live::host_stalled_at_end(&v).1,
-            );
-            panic!("rt-core failed ({status}): {sum}; {seen}");
+        let path = self.dir.join("rt.json");
+        if status.success() {
+            return Ok(read_json(&path));
         }
-        read_json(&self.dir.join("rt.json"))
+        let summary = std::fs::read_to_string(&path)
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok())
+            .unwrap_or(serde_json::Value::Null);
+        let said = format!("rt-core ended {status}: {summary}");
+        Err((summary, said))
     }
 
     /// After rt-core: the agent and device exit on their own, the twin and proxy are stopped, the

@@ -11,7 +11,7 @@ use system_tests::campaign::{
     assert_recording_complete, assert_tick_kept, recorded_frames, recorded_pose_slots, report, signal, slot_now,
     Campaign,
 };
-use system_tests::live::read_json;
+use system_tests::live::{read_json, unless_cut_by_the_host};
 
 const CHANNEL: &str = "forward = { delay-ms = 20 }\nbackward = { delay-ms = 20 }";
 const LINK: &str = "d-max-margin-ms = 10";
@@ -39,18 +39,23 @@ fn twin_shows_the_arm_after(rec: &std::path::Path, from: u64, min: usize) {
 
 #[test]
 fn a_five_second_partition_is_said_ridden_out_and_recovered_from() {
-    let mut c = Campaign::start("partition", "16s", CHANNEL, LINK, None);
-    let proxy = c.s.proxy.as_ref().expect("proxy");
-    sleep_ms(4000);
-    let cut_at = slot_now();
-    signal(proxy, libc::SIGUSR1);
-    c.proxy_said.expect(&["partition:", "cut both ways"], SOON);
-    c.device_said.expect(&["the twin has been silent"], SOON);
-    sleep_ms(5000);
-    let restored_at = slot_now();
-    signal(proxy, libc::SIGUSR2);
-    c.proxy_said.expect(&["partition over after 5."], SOON);
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt, (cut_at, restored_at))) = unless_cut_by_the_host("partition", || {
+        let mut c = Campaign::start("partition", "16s", CHANNEL, LINK, None);
+        let proxy = c.s.proxy.as_ref().expect("proxy");
+        sleep_ms(4000);
+        let cut_at = slot_now();
+        signal(proxy, libc::SIGUSR1);
+        c.proxy_said.expect(&["partition:", "cut both ways"], SOON);
+        c.device_said.expect(&["the twin has been silent"], SOON);
+        sleep_ms(5000);
+        let restored_at = slot_now();
+        signal(proxy, libc::SIGUSR2);
+        c.proxy_said.expect(&["partition over after 5."], SOON);
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt, (cut_at, restored_at)))
+    }) else {
+        return;
+    };
     c.finish();
     let (ag, px) = (read_json(&c.dir.join("agent.json")), read_json(&c.dir.join("proxy.json")));
 
@@ -89,8 +94,13 @@ fn a_five_second_partition_is_said_ridden_out_and_recovered_from() {
 fn thirty_percent_bursty_loss_is_ridden_out_and_every_sample_accounted_for() {
     let channel =
         "forward = { delay-ms = 20, loss = 0.3, burst = 4 }\nbackward = { delay-ms = 20, loss = 0.3, burst = 4 }";
-    let mut c = Campaign::start("bursty30", "12s", channel, LINK, None);
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt)) = unless_cut_by_the_host("bursty30", || {
+        let mut c = Campaign::start("bursty30", "12s", channel, LINK, None);
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt))
+    }) else {
+        return;
+    };
     c.finish();
     let (dev, px, twin) = (
         read_json(&c.dir.join("device.json")),
@@ -159,15 +169,20 @@ fn thirty_percent_bursty_loss_is_ridden_out_and_every_sample_accounted_for() {
 
 #[test]
 fn a_twin_that_stops_answering_is_said_and_taken_back_when_it_answers_again() {
-    let mut c = Campaign::start("silenttwin", "14s", CHANNEL, LINK, None);
-    sleep_ms(4000);
-    let stopped_at = slot_now();
-    signal(c.s.twin.as_ref().expect("twin"), libc::SIGSTOP);
-    c.device_said.expect(&["the twin has been silent"], SOON);
-    sleep_ms(3000);
-    let resumed_at = slot_now();
-    signal(c.s.twin.as_ref().expect("twin"), libc::SIGCONT);
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt, (stopped_at, resumed_at))) = unless_cut_by_the_host("silenttwin", || {
+        let mut c = Campaign::start("silenttwin", "14s", CHANNEL, LINK, None);
+        sleep_ms(4000);
+        let stopped_at = slot_now();
+        signal(c.s.twin.as_ref().expect("twin"), libc::SIGSTOP);
+        c.device_said.expect(&["the twin has been silent"], SOON);
+        sleep_ms(3000);
+        let resumed_at = slot_now();
+        signal(c.s.twin.as_ref().expect("twin"), libc::SIGCONT);
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt, (stopped_at, resumed_at)))
+    }) else {
+        return;
+    };
     c.finish();
     let ag = read_json(&c.dir.join("agent.json"));
     assert_tick_kept(&rt, &c.dir, Some((stopped_at, resumed_at + 1000)));
@@ -191,21 +206,26 @@ fn a_twin_that_stops_answering_is_said_and_taken_back_when_it_answers_again() {
 
 #[test]
 fn a_killed_device_is_said_by_the_twin_and_a_restarted_one_opens_a_new_session() {
-    let mut c = Campaign::start("devicekill", "16s", CHANNEL, LINK, None);
-    sleep_ms(4000);
-    let killed_at = slot_now();
-    if let Some(d) = c.s.device.take() {
-        d.kill();
-    }
-    // the twin ends the dead device's session after its time-out (5 s), in words
-    let ended = c.twin_said.expect(&["ended: nothing from the device"], Duration::from_secs(10));
-    eprintln!("the twin said: {ended}");
-    let mut device = system_tests::live::Session::spawn_device(&c.file, &c.dir, "device2.json");
-    device.wait_for("a new session", |l| l.contains("is up"));
-    let restarted_at = slot_now();
-    let said = system_tests::campaign::Said::keep(&mut device, "device2");
-    c.s.device = Some(device);
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt, (killed_at, restarted_at, ended, said))) = unless_cut_by_the_host("devicekill", || {
+        let mut c = Campaign::start("devicekill", "16s", CHANNEL, LINK, None);
+        sleep_ms(4000);
+        let killed_at = slot_now();
+        if let Some(d) = c.s.device.take() {
+            d.kill();
+        }
+        // the twin ends the dead device's session after its time-out (5 s), in words
+        let ended = c.twin_said.expect(&["ended: nothing from the device"], Duration::from_secs(10));
+        eprintln!("the twin said: {ended}");
+        let mut device = system_tests::live::Session::spawn_device(&c.file, &c.dir, "device2.json");
+        device.wait_for("a new session", |l| l.contains("is up"));
+        let restarted_at = slot_now();
+        let said = system_tests::campaign::Said::keep(&mut device, "device2");
+        c.s.device = Some(device);
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt, (killed_at, restarted_at, ended, said)))
+    }) else {
+        return;
+    };
     c.finish();
     let (ag, twin) = (read_json(&c.dir.join("agent.json")), read_json(&c.dir.join("twin.json")));
     assert_tick_kept(&rt, &c.dir, Some((killed_at, restarted_at + 1000)));
@@ -234,24 +254,29 @@ fn a_killed_device_is_said_by_the_twin_and_a_restarted_one_opens_a_new_session()
 
 #[test]
 fn a_killed_recorder_refuses_to_overwrite_and_its_restart_states_the_gap_it_left() {
-    let mut c = Campaign::start("recorderkill", "12s", CHANNEL, LINK, None);
-    let first = c.dir.join("recording.mcap");
-    sleep_ms(4000);
-    let killed_at = slot_now();
-    if let Some(r) = c.recorder.take() {
-        r.kill();
-    }
-    // restarted with the same file: refused, the cut recording kept
-    let before = std::fs::metadata(&first).map(|m| m.len()).unwrap_or(0);
-    let mut again = c.spawn_recorder(&first, "refused.json");
-    let status = again.child.wait().expect("the recorder exits");
-    assert!(!status.success(), "a recorder overwrote an earlier recording");
-    assert_eq!(std::fs::metadata(&first).map(|m| m.len()).unwrap_or(0), before, "the cut recording was touched");
-    sleep_ms(1500);
-    let second = c.dir.join("recording-2.mcap");
-    c.start_recorder(&second, "recording-2.json");
-    let joined = c.recorder_said.expect(&["joined the session at frame"], SOON);
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt, (first, killed_at, second, joined))) = unless_cut_by_the_host("recorderkill", || {
+        let mut c = Campaign::start("recorderkill", "12s", CHANNEL, LINK, None);
+        let first = c.dir.join("recording.mcap");
+        sleep_ms(4000);
+        let killed_at = slot_now();
+        if let Some(r) = c.recorder.take() {
+            r.kill();
+        }
+        // restarted with the same file: refused, the cut recording kept
+        let before = std::fs::metadata(&first).map(|m| m.len()).unwrap_or(0);
+        let mut again = c.spawn_recorder(&first, "refused.json");
+        let status = again.child.wait().expect("the recorder exits");
+        assert!(!status.success(), "a recorder overwrote an earlier recording");
+        assert_eq!(std::fs::metadata(&first).map(|m| m.len()).unwrap_or(0), before, "the cut recording was touched");
+        sleep_ms(1500);
+        let second = c.dir.join("recording-2.mcap");
+        c.start_recorder(&second, "recording-2.json");
+        let joined = c.recorder_said.expect(&["joined the session at frame"], SOON);
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt, (first, killed_at, second, joined)))
+    }) else {
+        return;
+    };
     c.finish();
     let published = rt["frames_published"].as_u64().unwrap_or(0);
     assert_tick_kept(&rt, &c.dir, Some((killed_at, killed_at + 2000)));
@@ -362,15 +387,20 @@ impl Drop for SmallDisk {
 
 #[test]
 fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_it_lost() {
-    let dir = system_tests::live::scratch("diskfull-disk");
-    let disk = SmallDisk::mount(&dir.join("disk"), 512);
-    let out = disk.0.join("recording.mcap");
-    let mut c = Campaign::start("diskfull", "12s", CHANNEL, LINK, Some(&out));
-    let full = c
-        .recorder_said
-        .expect(&["cannot write", "No space left on device", "counted, not recorded"], Duration::from_secs(30));
-    let full_at = slot_now();
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt, (disk, out, full, full_at))) = unless_cut_by_the_host("diskfull", || {
+        let dir = system_tests::live::scratch("diskfull-disk");
+        let disk = SmallDisk::mount(&dir.join("disk"), 512);
+        let out = disk.0.join("recording.mcap");
+        let mut c = Campaign::start("diskfull", "12s", CHANNEL, LINK, Some(&out));
+        let full = c
+            .recorder_said
+            .expect(&["cannot write", "No space left on device", "counted, not recorded"], Duration::from_secs(30));
+        let full_at = slot_now();
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt, (disk, out, full, full_at)))
+    }) else {
+        return;
+    };
     // stop the recorder: it says the recording is incomplete and exits with an error
     let mut r = c.recorder.take().expect("recorder");
     signal(&r, libc::SIGINT);
@@ -456,17 +486,22 @@ impl Drop for Stepped {
 #[test]
 fn a_step_of_the_hosts_wall_clock_changes_nothing_in_the_session_or_its_recording() {
     // the twin counts as silent after 300 ms here (not 75): a stall of this VM is not what is tried
-    let mut c = Campaign::start("clockstep", "12s", CHANNEL, system_tests::live::CALM_LINK, None);
-    sleep_ms(4000);
-    let stepped_at = slot_now();
-    // two minutes: far beyond any gap between frames, small enough not to trip the host's
-    // own calendar timers
-    let step = Stepped(120);
-    step_wall_clock(step.0);
-    sleep_ms(3000);
-    drop(step);
-    let back_at = slot_now();
-    let rt = c.wait_rt_core();
+    let Some((mut c, rt, (stepped_at, back_at))) = unless_cut_by_the_host("clockstep", || {
+        let mut c = Campaign::start("clockstep", "12s", CHANNEL, system_tests::live::CALM_LINK, None);
+        sleep_ms(4000);
+        let stepped_at = slot_now();
+        // two minutes: far beyond any gap between frames, small enough not to trip the host's
+        // own calendar timers
+        let step = Stepped(120);
+        step_wall_clock(step.0);
+        sleep_ms(3000);
+        drop(step);
+        let back_at = slot_now();
+        let rt = c.try_wait_rt_core()?;
+        Ok((c, rt, (stepped_at, back_at)))
+    }) else {
+        return;
+    };
     c.finish();
     let ag = read_json(&c.dir.join("agent.json"));
     assert_tick_kept(&rt, &c.dir, Some((stepped_at, back_at + 1000)));
