@@ -1,13 +1,13 @@
 //! Policies without learning: the paper's Baseline (every sample, no prediction), a fixed (W, n),
 //! exhaustive search over all static (W, n), and a predictive deadband sender.
 
-use crate::codesign::error::tracking_error_deg2;
-use crate::codesign::predict::Predictor;
-use crate::codesign::sampling::SegmentPlan;
-use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::DeadbandGuard;
 use crate::sender_sim::{ReportTiming, SenderSim};
+use codesign::error::tracking_error_deg2;
+use codesign::predict::Predictor;
+use codesign::sampling::SegmentPlan;
+use codesign::JOINTS;
 use std::sync::Arc;
 
 /// What a policy achieved over a session. One definition of each metric for every policy: the
@@ -21,7 +21,7 @@ pub struct Outcome {
     /// Time-weighted error, deg^2: the mean over slots (segments weighted by their length).
     pub time_avg_error_deg2: f64,
     /// Bytes a second on the wire, both directions, headers, feedback and heartbeat included
-    /// ([`crate::codesign::wire_cost`]).
+    /// ([`codesign::wire_cost`]).
     pub wire_bytes_per_s: f64,
     /// Per-segment errors, deg^2 (deadband: per 100 ms window).
     pub segment_errors_deg2: Vec<f64>,
@@ -66,7 +66,7 @@ impl Outcome {
             load: samples as f64 / slots.max(1) as f64,
             avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
             time_avg_error_deg2: known.iter().map(|t| f64::from(t.0) * t.2).sum::<f64>() / known_slots.max(1.0),
-            wire_bytes_per_s: crate::codesign::wire_cost::bytes_per_s(samples, trace.len() as u64, slots),
+            wire_bytes_per_s: codesign::wire_cost::bytes_per_s(samples, trace.len() as u64, slots),
             segment_errors_deg2: errors,
             plan,
             threshold_deg: None,
@@ -119,8 +119,7 @@ pub fn run_segments<P: Predictor>(
 /// The paper's Baseline: every reading sent, the twin shows each on arrival (no prediction).
 /// Its error is reported over segments of `w_report` slots so it compares with the others.
 pub fn baseline(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, w_report: u32) -> Outcome {
-    let mut o =
-        fixed(traj, cfg, crate::codesign::predict::Hold, SegmentPlan { segment_len_slots: 1, samples_per_segment: 1 });
+    let mut o = fixed(traj, cfg, codesign::predict::Hold, SegmentPlan { segment_len_slots: 1, samples_per_segment: 1 });
     o.segment_errors_deg2 =
         o.segment_errors_deg2.chunks(w_report as usize).map(|c| c.iter().sum::<f64>() / c.len() as f64).collect();
     o.avg_error_deg2 = o.segment_errors_deg2.iter().sum::<f64>() / o.segment_errors_deg2.len().max(1) as f64;
@@ -253,7 +252,7 @@ pub fn window_outcome(
         time_avg_error_deg2: known.iter().map(|(e, l)| e * l).sum::<f64>()
             / known.iter().map(|k| k.1).sum::<f64>().max(1.0),
         // every reading sent is a one-slot segment: the twin answers each close with feedback
-        wire_bytes_per_s: crate::codesign::wire_cost::bytes_per_s(sent, sent, traj.len() as u64),
+        wire_bytes_per_s: codesign::wire_cost::bytes_per_s(sent, sent, traj.len() as u64),
         segment_errors_deg2: errors,
         plan: None,
         threshold_deg,
@@ -312,9 +311,9 @@ pub fn tune_deadband_guarded<P: Predictor + Clone>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::channel::ChannelConfig;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::twin::TwinConfig;
+    use codesign::channel::ChannelConfig;
+    use codesign::predict::LinearExtrapolation;
+    use codesign::twin::TwinConfig;
 
     fn traj() -> Arc<[[f64; JOINTS]]> {
         (0..6000)
@@ -348,7 +347,7 @@ mod tests {
 
     #[test]
     fn under_loss_a_guarded_deadband_recovers_what_the_bare_one_loses() {
-        use crate::codesign::channel::LossModel;
+        use codesign::channel::LossModel;
         let t = traj();
         let mut lossy = cfg();
         lossy.channel.loss = LossModel::Bernoulli { p: 0.1 };
@@ -374,7 +373,7 @@ mod tests {
 
     #[test]
     fn under_bursty_loss_a_resynchronised_deadband_errs_less_for_about_the_same_load() {
-        use crate::codesign::channel::LossModel;
+        use codesign::channel::LossModel;
         let t = traj();
         let mut bursty = cfg();
         // Gilbert's chain: 10 % of packets lost in bursts of 5 on average

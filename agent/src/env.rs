@@ -10,15 +10,15 @@
 //! whose receive reports have come back over the feedback channel ([`FeedbackModel`]), not the
 //! instant truth.
 
-use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
-use crate::codesign::channel::{feedback_seed, Channel, ChannelConfig, Delivery};
-use crate::codesign::display::Display;
-use crate::codesign::error::{tracking_error_deg2, TrackingError};
-use crate::codesign::feedback::{ErrorLedger, FeedbackModel};
-use crate::codesign::predict::Predictor;
-use crate::codesign::sampling::{Segment, SegmentPlan};
-use crate::codesign::twin::TwinConfig;
-use crate::codesign::JOINTS;
+use codesign::assembler::{SampleMeta, SegmentAssembler};
+use codesign::channel::{feedback_seed, Channel, ChannelConfig, Delivery};
+use codesign::display::Display;
+use codesign::error::{tracking_error_deg2, TrackingError};
+use codesign::feedback::{ErrorLedger, FeedbackModel};
+use codesign::predict::Predictor;
+use codesign::sampling::{Segment, SegmentPlan};
+use codesign::twin::TwinConfig;
+use codesign::JOINTS;
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::Arc;
 
@@ -277,8 +277,8 @@ impl<P: Predictor> CodesignEnv<P> {
 }
 
 /// A delay model's typical value, slots (the mean; for the feedback model's round trip).
-pub(crate) fn typical_delay_slots(m: &crate::codesign::channel::DelayModel) -> u64 {
-    use crate::codesign::channel::DelayModel;
+pub(crate) fn typical_delay_slots(m: &codesign::channel::DelayModel) -> u64 {
+    use codesign::channel::DelayModel;
     let ms = match *m {
         DelayModel::Constant { ms } => ms,
         DelayModel::Uniform { min_ms, max_ms } => 0.5 * (min_ms + max_ms),
@@ -305,8 +305,8 @@ pub fn run_fixed<P: Predictor>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::channel::{DelayModel, LossModel};
-    use crate::codesign::predict::{Hold, LinearExtrapolation};
+    use codesign::channel::{DelayModel, LossModel};
+    use codesign::predict::{Hold, LinearExtrapolation};
 
     fn sine(len: usize) -> Arc<[[f64; JOINTS]]> {
         (0..len)

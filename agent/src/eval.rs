@@ -3,17 +3,18 @@
 //! per-segment error.
 
 use crate::baselines::{self, Outcome};
-use crate::codesign::channel::{ChannelConfig, DelayModel, LossModel};
-use crate::codesign::outage::min_samples;
-pub use crate::codesign::predict::PredictorKind;
-use crate::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
-use crate::codesign::twin::TwinConfig;
 use crate::env::EnvConfig;
 use crate::policy::deadband::DeadbandGuard;
 use crate::policy::event_trigger::EventSpace;
 use crate::policy::onnx_actor::OnnxActor;
 use crate::rl::kctd3::Variant;
 use crate::trajectory::Trajectory;
+use codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use codesign::choice::PredictorChoice;
+use codesign::outage::min_samples;
+pub use codesign::predict::PredictorKind;
+use codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
+use codesign::twin::TwinConfig;
 
 /// Settings of an evaluation.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -34,8 +35,8 @@ pub struct EvalConfig {
     pub w_range: (u32, u32),
     /// Step of the W grid, slots.
     pub w_step: u32,
-    /// The twin's predictor.
-    pub predictor: PredictorKind,
+    /// The twin's predictor (with its model for `mlp`).
+    pub predictor: PredictorChoice,
     /// Seed of the channel and of training.
     pub seed: u64,
     /// KC-TD3 training episodes per constraint (0: no learned rows).
@@ -48,9 +49,6 @@ pub struct EvalConfig {
     pub event_triggered: bool,
     /// The KC-TD3 variant the event-triggered sender learns with (the paper's by default).
     pub event_variant: Variant,
-    /// The loaded ONNX predictor, for [`PredictorKind::Mlp`].
-    #[serde(skip)]
-    pub model: Option<crate::codesign::onnx_predictor::OnnxPredictor>,
     /// Where learners keep their training logs, checkpoints and outcomes (and where finished
     /// runs are read back from instead of trained again).
     pub out_dir: Option<std::path::PathBuf>,
@@ -175,16 +173,13 @@ fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row 
 }
 
 fn with_predictor<R>(cfg: &EvalConfig, f: &mut dyn FnMut(&dyn PredictorFactory) -> R) -> R {
-    match cfg.predictor {
-        PredictorKind::Mlp => match &cfg.model {
-            Some(m) => f(m),
-            // validated by the caller; fall back to the default predictor rather than panic
-            None => f(&KalmanCa::default()),
-        },
-        PredictorKind::Hold => f(&Hold),
-        PredictorKind::Linear => f(&LinearExtrapolation::default()),
-        PredictorKind::KalmanCa => f(&KalmanCa::default()),
-        PredictorKind::KalmanEverySlot => f(&KalmanCa::every_slot()),
+    // the concrete type of each choice, so the sweeps run it unboxed
+    match &cfg.predictor {
+        PredictorChoice::Mlp(m) => f(m.as_ref()),
+        PredictorChoice::Hold => f(&Hold),
+        PredictorChoice::Linear => f(&LinearExtrapolation::default()),
+        PredictorChoice::KalmanCa => f(&KalmanCa::default()),
+        PredictorChoice::KalmanEverySlot => f(&KalmanCa::every_slot()),
     }
 }
 
@@ -210,14 +205,14 @@ trait PredictorFactory {
         window: usize,
     ) -> Outcome;
     fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
-    fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome;
+    fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: codesign::sampling::SegmentPlan) -> Outcome;
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
     fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Option<Outcome>;
     fn event_actor(&self, t: &Trajectory, cfg: &EvalConfig, path: &std::path::Path, bound: f64) -> Option<Outcome>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
-    fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: crate::codesign::sampling::SegmentPlan) -> Outcome {
+    fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: codesign::sampling::SegmentPlan) -> Outcome {
         baselines::fixed(&t.q, &cfg.env(), self.clone(), plan)
     }
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome {
@@ -445,7 +440,7 @@ pub fn score_held_out(
     };
     for r in trained.iter().filter(|r| r.split == "train" && r.policy != "baseline") {
         if r.policy == "exhaustive-search" {
-            if let Some(plan) = r.plan.and_then(|(w, n)| crate::codesign::sampling::SegmentPlan::new(w, n).ok()) {
+            if let Some(plan) = r.plan.and_then(|(w, n)| codesign::sampling::SegmentPlan::new(w, n).ok()) {
                 let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
                 push(r, &o);
             }

@@ -6,13 +6,13 @@
 //! ([`crate::baselines::window_outcome`]), so the two compare by one definition.
 
 use crate::baselines::{window_outcome, Outcome};
-use crate::codesign::error::tracking_error_deg2;
-use crate::codesign::predict::Predictor;
-use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::DeadbandGuard;
 use crate::policy::event_trigger::{event_state, EventAction, EventSpace, EVENT_STATE_DIM};
 use crate::sender_sim::SenderSim;
+use codesign::error::tracking_error_deg2;
+use codesign::predict::Predictor;
+use codesign::JOINTS;
 use std::sync::Arc;
 
 /// What the sender learns or is scored on: its action space, the bound, and the windows errors
@@ -149,9 +149,9 @@ pub fn run_event_policy<P: Predictor + Clone>(
 mod tests {
     use super::*;
     use crate::baselines::deadband_guarded;
-    use crate::codesign::channel::{ChannelConfig, LossModel};
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::twin::TwinConfig;
+    use codesign::channel::{ChannelConfig, LossModel};
+    use codesign::predict::LinearExtrapolation;
+    use codesign::twin::TwinConfig;
 
     fn traj() -> Arc<[[f64; JOINTS]]> {
         (0..4000)

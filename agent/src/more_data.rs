@@ -4,11 +4,11 @@
 //! readings is mis-tuned; `n-sweep` reports it and a test holds the shipped predictor to it.
 
 use crate::baselines::fixed;
-use crate::codesign::predict::Predictor;
-use crate::codesign::sampling::SegmentPlan;
-use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::stats::{Paired, GROWTH_Z};
+use codesign::predict::Predictor;
+use codesign::sampling::SegmentPlan;
+use codesign::JOINTS;
 use std::sync::Arc;
 
 /// One plan of the sweep.
@@ -75,9 +75,9 @@ pub fn sweep_n<P: Predictor + Clone>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::channel::{ChannelConfig, DelayModel, LossModel};
-    use crate::codesign::predict::Hold;
-    use crate::codesign::twin::TwinConfig;
+    use codesign::channel::{ChannelConfig, DelayModel, LossModel};
+    use codesign::predict::Hold;
+    use codesign::twin::TwinConfig;
 
     #[test]
     fn hold_neither_gains_nor_loses_from_more_samples() {

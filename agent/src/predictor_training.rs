@@ -1,12 +1,12 @@
 //! Training the MLP predictor in Rust (candle) on what the twin sees — histories rebuilt by linear
 //! interpolation from samples some milliseconds apart — against the true future; then writing it as
-//! ONNX in the convention of [`crate::codesign::onnx_predictor`].
+//! ONNX in the convention of [`codesign::onnx_predictor`].
 
-use crate::codesign::onnx_predictor::DEFAULT_SCALE;
-use crate::codesign::JOINTS;
 use crate::rl::nets::{init_rng, DenseLayer, Mlp};
 use candle_core::{Device, Result, Tensor};
 use candle_nn::{AdamW, Module, Optimizer, ParamsAdamW};
+use codesign::onnx_predictor::DEFAULT_SCALE;
+use codesign::JOINTS;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
@@ -32,7 +32,7 @@ pub struct MlpTrainConfig {
     pub seed: u64,
     /// Learn the correction to the constant-acceleration Kalman filter's extrapolation of the same
     /// history instead of the future itself (the model then runs beside the filter:
-    /// [`crate::codesign::onnx_predictor`]'s `twinsync.residual_over`).
+    /// [`codesign::onnx_predictor`]'s `twinsync.residual_over`).
     pub residual: bool,
 }
 
@@ -54,11 +54,11 @@ impl Default for MlpTrainConfig {
 
 /// `target` (scaled, relative to the newest sample) less what the Kalman filter extrapolates from
 /// `input` (the same history, scaled and relative): the residual a residual model learns (over
-/// the filter fed every slot, [`crate::codesign::predict::KalmanCa::every_slot`], as the committed residual models were). The
+/// the filter fed every slot, [`codesign::predict::KalmanCa::every_slot`], as the committed residual models were). The
 /// filter is per joint and moves with a constant offset, so one joint's relative history is
 /// enough.
 pub fn residual_target(input: &[f32], target: &[f32]) -> Vec<f32> {
-    use crate::codesign::predict::{KalmanCa, Predictor};
+    use codesign::predict::{KalmanCa, Predictor};
     let history: Vec<[f64; JOINTS]> = input.iter().map(|v| [f64::from(*v) / DEFAULT_SCALE; JOINTS]).collect();
     let mut base = Vec::with_capacity(target.len());
     KalmanCa::every_slot().predict(&history, target.len(), &mut base);
@@ -213,11 +213,7 @@ pub fn held_out_cases(
 }
 
 /// Mean squared prediction error of `p` over `cases` at `horizons` (slots ahead, 1-based), deg^2.
-pub fn horizon_errors(
-    p: &mut dyn crate::codesign::predict::Predictor,
-    cases: &[Case],
-    horizons: &[usize],
-) -> HorizonError {
+pub fn horizon_errors(p: &mut dyn codesign::predict::Predictor, cases: &[Case], horizons: &[usize]) -> HorizonError {
     let h_max = horizons.iter().copied().max().unwrap_or(1);
     let mut sums = vec![0.0; horizons.len()];
     let mut out = Vec::new();

@@ -5,12 +5,12 @@
 //! that was stopped picks up where it was.
 
 use crate::baselines::Outcome;
-use crate::codesign::predict::Predictor;
-use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::rl::checkpoint::Checkpoint;
 use crate::rl::kctd3::{run_policy, train, ActionSpace, EpisodeLog, KcTd3Config, Variant};
 use anyhow::Context;
+use codesign::predict::Predictor;
+use codesign::JOINTS;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -200,9 +200,9 @@ pub fn train_recorded<P: Predictor + Clone>(
 mod tests {
     use super::*;
 
-    use crate::codesign::channel::ChannelConfig;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::twin::TwinConfig;
+    use codesign::channel::ChannelConfig;
+    use codesign::predict::LinearExtrapolation;
+    use codesign::twin::TwinConfig;
 
     #[test]
     fn a_finished_run_is_read_back_and_a_different_one_trains() {

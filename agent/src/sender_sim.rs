@@ -9,15 +9,15 @@
 //! its own mirror of the twin against the readings, the arm's speed, what it sent, and the share
 //! of its samples lost, learnt one round trip after each was sent (the twin's receive reports).
 
-use crate::codesign::assembler::{SampleMeta, SegmentAssembler};
-use crate::codesign::channel::{Channel, Delivery};
-use crate::codesign::display::Display;
-use crate::codesign::predict::Predictor;
-use crate::codesign::sampling::SegmentPlan;
-use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::event_trigger::{LossMeter, PeriodMeter, PeriodView};
+use codesign::assembler::{SampleMeta, SegmentAssembler};
+use codesign::channel::{Channel, Delivery};
+use codesign::display::Display;
+use codesign::predict::Predictor;
+use codesign::sampling::SegmentPlan;
+use codesign::JOINTS;
 use std::collections::VecDeque;
 use std::sync::Arc;
 
@@ -255,7 +255,7 @@ impl<P: Predictor> SenderSim<P> {
     }
 
     /// The twin's report of the close `c` made in `slot`, on its way back to the device.
-    fn report_close(&mut self, c: &crate::codesign::assembler::ClosedSegment, slot: u64) {
+    fn report_close(&mut self, c: &codesign::assembler::ClosedSegment, slot: u64) {
         while self.awaiting_close.front().is_some_and(|(id, _)| *id < c.segment.index) {
             self.awaiting_close.pop_front();
         }
@@ -271,9 +271,9 @@ impl<P: Predictor> SenderSim<P> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::channel::ChannelConfig;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::twin::TwinConfig;
+    use codesign::channel::ChannelConfig;
+    use codesign::predict::LinearExtrapolation;
+    use codesign::twin::TwinConfig;
 
     /// A swing of every joint: a deadband at 0.3 deg sends every few dozen slots.
     fn swing() -> Arc<[[f64; JOINTS]]> {

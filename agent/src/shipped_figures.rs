@@ -5,14 +5,14 @@
 //! the models to the committed figures; only `cargo run -p agent --example record_model_figures`
 //! writes them, after a deliberate change (CI never runs it).
 
-use crate::codesign::channel::ChannelConfig;
-use crate::codesign::onnx_predictor::OnnxPredictor;
-use crate::codesign::predict::{KalmanCa, Predictor};
-use crate::codesign::twin::TwinConfig;
 use crate::env::{CodesignEnv, EnvConfig};
 use crate::event_env::{run_event_policy, EventTask};
 use crate::policy::event_actor::EventActor;
 use crate::policy::onnx_actor::OnnxActor;
+use codesign::channel::ChannelConfig;
+use codesign::onnx_predictor::OnnxPredictor;
+use codesign::predict::{KalmanCa, Predictor};
+use codesign::twin::TwinConfig;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -31,7 +31,7 @@ fn run<P: Predictor>(
     seed: u64,
     seconds: f64,
     predictor: P,
-    plan: &mut dyn FnMut(f64) -> crate::codesign::sampling::SegmentPlan,
+    plan: &mut dyn FnMut(f64) -> codesign::sampling::SegmentPlan,
 ) -> (f64, f64, usize) {
     let traj = crate::trajectory::star(seed, seconds).expect("the star session");
     let mut env = CodesignEnv::new(traj.q.clone(), config(seed), predictor);
@@ -73,10 +73,8 @@ pub fn figures() -> Value {
                "bound_deg2": bound, "load": o.load, "avg_error_deg2": o.avg_error_deg2, "segments": periods.len()}),
     );
     let mlp = OnnxPredictor::load(&models().join("mlp-predictor.onnx")).expect("the MLP predictor");
-    let (load, err, segments) = run(2, 10.0, mlp, &mut |_| crate::codesign::sampling::SegmentPlan {
-        segment_len_slots: 100,
-        samples_per_segment: 5,
-    });
+    let (load, err, segments) =
+        run(2, 10.0, mlp, &mut |_| codesign::sampling::SegmentPlan { segment_len_slots: 100, samples_per_segment: 5 });
     out.insert(
         "mlp-predictor.onnx".into(),
         json!({"session": "star, seed 2, 10 s, 50 ms each way, no loss, fixed W = 100, n = 5", "load": load,

@@ -135,9 +135,9 @@ pub struct TrainPredictorArgs {
 }
 
 pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
-    use agent::codesign::onnx_predictor::{OnnxPredictor, DEFAULT_SCALE};
-    use agent::codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
     use agent::predictor_training::{held_out_cases, horizon_errors, train_mlp, MlpTrainConfig};
+    use codesign::onnx_predictor::{OnnxPredictor, DEFAULT_SCALE};
+    use codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
     anyhow::ensure!(
         a.spacing_ms.len() == 2 && a.spacing_ms[0] >= 1 && a.spacing_ms[0] <= a.spacing_ms[1],
         "--spacing-ms is MIN,MAX in milliseconds, 1 <= MIN <= MAX"
@@ -183,7 +183,7 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     if a.residual {
         meta.push(("twinsync.residual_over", "kalman-ca".to_string()));
     }
-    agent::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
+    codesign::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
     let mlp = OnnxPredictor::load(&a.out)?;
     let held_out = vec![
         ("star seed 99 (held out)".to_string(), agent::trajectory::star(99, 20.0)?.q),
@@ -296,13 +296,12 @@ pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         constraint_ratios: vec![a.constraint_ratio],
         w_range: (w_min, 100.max(w_min)),
         w_step: 5,
-        predictor: PredictorKind::KalmanCa,
+        predictor: codesign::choice::PredictorChoice::KalmanCa,
         seed: a.seed,
         episodes: a.episodes,
         learners: Vec::new(),
         event_triggered: false,
         event_variant: agent::rl::kctd3::Variant::KcTd3,
-        model: None,
         out_dir: None,
     };
     let env = cfg.env();
@@ -322,7 +321,7 @@ pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
     let files =
         RunFiles { log: a.log, checkpoint: a.checkpoint, checkpoint_every: a.checkpoint_every, result: a.result };
     let spec = RunSpec { session: &t.name, constraint_ratio: a.constraint_ratio, baseline_error_deg2: base, space };
-    let predictor = agent::codesign::predict::KalmanCa::default();
+    let predictor = codesign::predict::KalmanCa::default();
     let r = train_recorded(&t.q, &env, &predictor, spec, &kc, &files, |e| {
         if e.episode % 10 == 9 {
             eprintln!(
@@ -430,9 +429,10 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         held_out.push((held_out_first_seed, t, format!("recording {stem}")));
     }
     let onnx_model = match predictor {
-        PredictorKind::Mlp => Some(agent::codesign::onnx_predictor::OnnxPredictor::load(&model)?),
+        PredictorKind::Mlp => Some(codesign::onnx_predictor::OnnxPredictor::load(&model)?),
         _ => None,
     };
+    let choice = codesign::choice::PredictorChoice::new(predictor, onnx_model)?;
     let mut learners = if no_kc_td3 { Vec::new() } else { vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")] };
     for v in also {
         use agent::rl::kctd3::Variant;
@@ -481,13 +481,12 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             constraint_ratios: constraint_ratios.clone(),
             w_range: (w_min, w_max),
             w_step,
-            predictor,
+            predictor: choice.clone(),
             seed,
             episodes,
             learners: learners.clone(),
             event_triggered,
             event_variant,
-            model: onnx_model.clone(),
             out_dir: out_dir.clone(),
         };
         let (base, mut rows) = table(&t, &cfg);

@@ -2,7 +2,7 @@
 //! Panda following the star-drawing operator), any joint CSV of DESIGN.md §4, or an end-effector
 //! path run through the simulated arm's Cartesian generator.
 
-use crate::codesign::JOINTS;
+use codesign::JOINTS;
 use rt_core::backend::RobotBackend;
 use rt_core::ports::{MemorySink, StreamTargets};
 use rt_core::sim::{SimBackend, SimBackendConfig};
@@ -162,7 +162,7 @@ pub fn from_csv(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::error::tracking_error_deg2;
+    use codesign::error::tracking_error_deg2;
 
     #[test]
     fn one_joint_only_makes_every_average_that_joints() {

@@ -9,14 +9,14 @@
 //! slot (`KalmanCa::every_slot`, the default before 2026-12-21) fails even the weaker claim:
 //! the check can fail. `n-sweep` shows every predictor.
 
-use agent::codesign::channel::ChannelConfig;
-use agent::codesign::onnx_predictor::OnnxPredictor;
-use agent::codesign::predict::{KalmanCa, Predictor};
-use agent::codesign::twin::TwinConfig;
 use agent::env::EnvConfig;
 use agent::more_data::sweep_n;
 use agent::more_data::NPoint;
 use agent::stats::GROWTH_Z;
+use codesign::channel::ChannelConfig;
+use codesign::onnx_predictor::OnnxPredictor;
+use codesign::predict::{KalmanCa, Predictor};
+use codesign::twin::TwinConfig;
 use std::path::Path;
 
 /// The growth more data may cost at most, as a fraction of the error at the smaller n.

@@ -6,8 +6,8 @@ use crate::device::timeline::TimelineConfig;
 use crate::device::DeviceSettings;
 use crate::twin::TwinSettings;
 use crate::wire::FeedbackMode;
-use agent::codesign::sampling::SegmentPlan;
-use agent::codesign::settings::TwinModel;
+use codesign::sampling::SegmentPlan;
+use codesign::settings::{ModelKeys, TwinModel};
 use rt_core::config::{parse_duration, ConfigError, FileConfig};
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -119,7 +119,13 @@ pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettin
 /// The twin endpoint's settings and its model.
 pub fn twin(c: &FileConfig, duration: Option<Duration>) -> Result<(TwinSettings, TwinModel), ConfigError> {
     let t = &c.twin;
-    let model = TwinModel::from_section(t)?;
+    let keys = ModelKeys {
+        predictor: t.predictor.as_deref(),
+        model: t.model.as_deref(),
+        horizon_slots: t.horizon_slots,
+        reconstruction: t.reconstruction.as_deref(),
+    };
+    let model = TwinModel::from_keys(&keys).map_err(|e| invalid(e.key, e.message))?;
     let listen = addr("twin.listen", t.listen.as_deref().unwrap_or("127.0.0.1:47100"))?;
     let viewers =
         t.viewers.clone().unwrap_or_default().iter().map(|v| addr("twin.viewers", v)).collect::<Result<_, _>>()?;

@@ -11,7 +11,7 @@
 //! slot and plan from the body); any other kind is a wire message type whose body is decoded
 //! as the link decodes it (Feedback and Prediction bodies are fed on, the rest ignored).
 #![no_main]
-use agent::codesign::sampling::SegmentPlan;
+use codesign::sampling::SegmentPlan;
 use bridge::device::feedback::{segment_closed, ChunkOutcome, Predictions, SentLog, MAX_ASSEMBLING};
 use bridge::device::timeline::Started;
 use bridge::wire::{Body, MsgType};

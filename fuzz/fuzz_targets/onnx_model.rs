@@ -13,5 +13,5 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(mut actor) = agent::policy::event_actor::EventActor::load(&path) {
         let _ = actor.act(&[0.5; agent::policy::event_trigger::EVENT_STATE_DIM]);
     }
-    let _ = agent::codesign::onnx_predictor::OnnxPredictor::load(&path);
+    let _ = codesign::onnx_predictor::OnnxPredictor::load(&path);
 });

@@ -16,7 +16,7 @@ use std::time::Duration;
 fn settings() -> TwinSettings {
     TwinSettings {
         listen: ([127, 0, 0, 1], 0).into(),
-        twin: agent::codesign::twin::TwinConfig::default(),
+        twin: codesign::twin::TwinConfig::default(),
         viewers: Vec::new(),
         pose_period: Duration::from_millis(10),
         max_sessions: 4,
@@ -43,7 +43,7 @@ fn records(data: &[u8]) -> Vec<(u8, u64, &[u8])> {
 fuzz_target!(|data: &[u8]| {
     let psk = Psk::from_bytes([7; 32]);
     let Ok(mut ep) =
-        TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
+        TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default)
     else {
         return;
     };

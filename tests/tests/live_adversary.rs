@@ -3,13 +3,13 @@
 //! load and error are what the offline environment gives without them. The proxy also sends
 //! 2 % of the real datagrams twice each way: the second copies are replays, and are counted so.
 
-use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
-use agent::codesign::predict::KalmanCa;
-use agent::codesign::sampling::SegmentPlan;
-use agent::codesign::twin::TwinConfig;
 use agent::env::{CodesignEnv, EnvConfig};
 use bridge::crypto::{Direction, Psk};
 use bridge::wire::{Body, FeedbackMode, Header, Hello, MsgType, Probe, HEADER_LEN};
+use codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use codesign::predict::KalmanCa;
+use codesign::sampling::SegmentPlan;
+use codesign::twin::TwinConfig;
 use std::net::{SocketAddr, UdpSocket};
 use std::time::Duration;
 use system_tests::live::{

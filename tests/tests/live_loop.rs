@@ -2,12 +2,12 @@
 //! (50 ms each way, 1 % loss device to twin), bridge twin and a reference viewer — against the
 //! offline environment on the same trajectory, seed and channel.
 
-use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
-use agent::codesign::predict::KalmanCa;
-use agent::codesign::sampling::SegmentPlan;
-use agent::codesign::twin::TwinConfig;
 use agent::env::{CodesignEnv, EnvConfig};
 use agent::live::mirror::read_display_log;
+use codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use codesign::predict::KalmanCa;
+use codesign::sampling::SegmentPlan;
+use codesign::twin::TwinConfig;
 use std::sync::Arc;
 use system_tests::live::{
     assert_enough_judged, disturbed_slots, live_segments, means, read_json, recorded_frames, root, scratch,

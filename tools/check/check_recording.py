@@ -15,7 +15,7 @@ The constraint is judged on figures this check recomputes from the recording its
 the demo's own: the arm's joint states (`/arm/joint_states`, slot by slot through
 `/arm/frame_timing`) against the twin's shown pose (`/twin/pose`, with its slot), squared in
 degrees, averaged over the joints and the slots of each 50-slot window and then over the windows
-(the offline environment's e(k), `agent::codesign::error`); the machine's disturbances found in
+(the offline environment's e(k), `codesign::error`); the machine's disturbances found in
 the frames as the agent finds them (a gap of 5 states or more, or a reflex, and the 200 slots
 after: `agent::live::stalls`); and the Baseline (every reading, shown on arrival 50 ms later)
 recomputed on the same frames. The recomputed figures are printed beside the demo's, with their

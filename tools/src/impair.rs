@@ -4,14 +4,14 @@
 //! duplication and a rate limit; and, on demand, a partition (every datagram both ways dropped
 //! until it ends: `twinsync proxy` starts one on SIGUSR1 and ends it on SIGUSR2).
 //!
-//! Each packet's delay and loss come from `agent::codesign::channel`, seeded: samples from the
+//! Each packet's delay and loss come from `codesign::channel`, seeded: samples from the
 //! session's forward stream and feedback datagrams from its feedback stream, in the order they
 //! pass, exactly as the offline environment draws them for the same seed — so a live session and
 //! the offline one see the same fate per packet. Other messages (handshake, probes) draw from
 //! streams of their own, and reordering, duplication and the rate limit from another, so they
 //! never shift those fates. Loopback addresses only; bounded in time, packets and memory.
 
-use agent::codesign::channel::{feedback_seed, Channel, ChannelConfig, DelayModel, Fate, LossModel};
+use codesign::channel::{feedback_seed, Channel, ChannelConfig, DelayModel, Fate, LossModel};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rt_core::config::{parse_duration, ConfigError, FileConfig};

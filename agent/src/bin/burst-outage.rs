@@ -5,13 +5,13 @@
 //! sent and lost, and the longest the twin went without a reading. `tools/bench/loss-tradeoff.sh`
 //! runs it for docs/results.md ("Loss, fairly").
 
-use agent::codesign::channel::{ChannelConfig, LossModel};
-use agent::codesign::onnx_predictor::OnnxPredictor;
-use agent::codesign::twin::TwinConfig;
 use agent::env::EnvConfig;
 use agent::policy::deadband::DeadbandGuard;
 use agent::sender_sim::SenderSim;
 use clap::Parser;
+use codesign::channel::{ChannelConfig, LossModel};
+use codesign::onnx_predictor::OnnxPredictor;
+use codesign::twin::TwinConfig;
 use std::path::PathBuf;
 
 /// A burst's effect on the deadband senders' twins.

@@ -3,14 +3,14 @@
 //! sessions that no predictor was tuned or trained on (the MLP was trained on seeds 101 and up).
 //! `tools/bench/n-sweep.sh` runs it for docs/results.md.
 
-use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
-use agent::codesign::onnx_predictor::OnnxPredictor;
-use agent::codesign::predict::{Hold, KalmanCa, LinearExtrapolation};
-use agent::codesign::twin::TwinConfig;
-use agent::codesign::JOINTS;
 use agent::env::EnvConfig;
 use agent::more_data::{sweep_n, NPoint};
 use clap::Parser;
+use codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use codesign::onnx_predictor::OnnxPredictor;
+use codesign::predict::{Hold, KalmanCa, LinearExtrapolation};
+use codesign::twin::TwinConfig;
+use codesign::JOINTS;
 use std::path::PathBuf;
 use std::sync::Arc;
 

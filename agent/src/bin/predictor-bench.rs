@@ -4,10 +4,10 @@
 //! a reference in the same run. `tools/bench/predictor-latency.sh` runs it beside onnxruntime on
 //! the same file.
 
-use agent::codesign::onnx_predictor::OnnxPredictor;
-use agent::codesign::predict::{KalmanCa, Predictor};
-use agent::codesign::JOINTS;
 use clap::Parser;
+use codesign::onnx_predictor::OnnxPredictor;
+use codesign::predict::{KalmanCa, Predictor};
+use codesign::JOINTS;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -54,9 +54,9 @@ fn main() -> anyhow::Result<()> {
     agent::pipe::end_quietly_when_the_reader_goes();
     let c = Cli::parse();
     anyhow::ensure!(c.calls > 0, "--calls must be positive");
-    let iface = agent::onnx::interface(&c.model)?;
+    let iface = codesign::onnx::interface(&c.model)?;
     let (l_in, h) = (iface.input_width, iface.output_width);
-    let plan = agent::onnx::load(&c.model, JOINTS, l_in)?;
+    let plan = codesign::onnx::load(&c.model, JOINTS, l_in)?;
     // inputs as the twin builds them: a smooth history relative to its newest sample, scaled
     let inputs: Vec<Vec<f32>> = (0..64)
         .map(|k| {
@@ -66,7 +66,7 @@ fn main() -> anyhow::Result<()> {
         })
         .collect();
     // the first outputs for the first input, to compare with the other runtime
-    let first: Vec<f32> = agent::onnx::run(&plan, inputs[0].clone(), JOINTS, l_in)
+    let first: Vec<f32> = codesign::onnx::run(&plan, inputs[0].clone(), JOINTS, l_in)
         .map_err(|e| anyhow::anyhow!(e))?
         .into_iter()
         .take(4)
@@ -74,22 +74,23 @@ fn main() -> anyhow::Result<()> {
     let mut sink = 0f32;
     // as the twin runs it: one runner per session, its state and input tensor kept, the plan made
     // for the joints' rows padded to tract's tile
-    let rows = agent::onnx::padded_rows(JOINTS);
-    let padded_plan = agent::onnx::load(&c.model, rows, l_in)?;
-    let mut runner = agent::onnx::Runner::padded(&padded_plan, JOINTS, rows, l_in).map_err(|e| anyhow::anyhow!(e))?;
+    let rows = codesign::onnx::padded_rows(JOINTS);
+    let padded_plan = codesign::onnx::load(&c.model, rows, l_in)?;
+    let mut runner =
+        codesign::onnx::Runner::padded(&padded_plan, JOINTS, rows, l_in).map_err(|e| anyhow::anyhow!(e))?;
     let tract_run = time(c.calls, c.warmup, |i| {
         let x = &inputs[i % inputs.len()];
         sink += runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
     });
     // the same with the plan made for exactly the joints' rows (the twin's way until 2026-12-21)
-    let mut exact = agent::onnx::Runner::new(&plan, JOINTS, l_in).map_err(|e| anyhow::anyhow!(e))?;
+    let mut exact = codesign::onnx::Runner::new(&plan, JOINTS, l_in).map_err(|e| anyhow::anyhow!(e))?;
     let tract_exact = time(c.calls, c.warmup, |i| {
         let x = &inputs[i % inputs.len()];
         sink += exact.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
     });
     // the reference: tract's own SimplePlan::run, a new state and input tensor per call
     let tract_fresh = time(c.calls, c.warmup, |i| {
-        let y = agent::onnx::run(&plan, inputs[i % inputs.len()].clone(), JOINTS, l_in).unwrap_or_default();
+        let y = codesign::onnx::run(&plan, inputs[i % inputs.len()].clone(), JOINTS, l_in).unwrap_or_default();
         sink += y.first().copied().unwrap_or(0.0);
     });
     let history: Vec<[f64; JOINTS]> =

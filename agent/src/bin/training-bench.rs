@@ -3,11 +3,11 @@
 //! a training run is learning. Then KC-TD3 for `--episodes` on the same session: environment
 //! steps and learning updates per second, and the wall time projected to 800 episodes.
 
-use agent::codesign::predict::KalmanCa;
 use agent::env::CodesignEnv;
-use agent::eval::{EvalConfig, PredictorKind};
+use agent::eval::EvalConfig;
 use agent::rl::kctd3::{train, ActionSpace, KcTd3Config};
 use clap::Parser;
+use codesign::predict::KalmanCa;
 use rand::{Rng, SeedableRng};
 use std::io::Write;
 use std::time::Instant;
@@ -45,13 +45,13 @@ fn main() -> anyhow::Result<()> {
         w_step: 5,
         // the predictor the reference build (tools/bench/training-speed.sh) trains over, so the
         // two learn on the same environment
-        predictor: PredictorKind::KalmanEverySlot,
+        predictor: codesign::choice::PredictorChoice::KalmanEverySlot,
         seed: c.seed,
         episodes: c.episodes,
         learners: Vec::new(),
         event_triggered: false,
         event_variant: agent::rl::kctd3::Variant::KcTd3,
-        model: None,
+
         out_dir: None,
     };
     let env_cfg = cfg.env();

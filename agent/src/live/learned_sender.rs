@@ -3,11 +3,11 @@
 //! once a period from what the device saw ([`PeriodMeter`], the same bookkeeping as the offline
 //! environment's) and the loss the twin's receive reports show ([`LossMeter`], as offline).
 
-use crate::codesign::predict::Predictor;
-use crate::codesign::JOINTS;
 use crate::policy::deadband::DeadbandSender;
 use crate::policy::event_actor::EventActor;
 use crate::policy::event_trigger::{event_state, EventAction, LossMeter, PeriodMeter, EVENT_STATE_DIM};
+use codesign::predict::Predictor;
+use codesign::JOINTS;
 
 /// The sender and its policy.
 #[derive(Debug)]
@@ -112,11 +112,11 @@ impl LearnedSender {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::twin::TwinConfig;
     use crate::env::EnvConfig;
     use crate::event_env::{run_event_policy, EventTask};
     use crate::policy::event_trigger::EventSpace;
+    use codesign::predict::LinearExtrapolation;
+    use codesign::twin::TwinConfig;
 
     /// The live sender sends exactly the readings the offline environment sends with the same
     /// actor (no loss: the device's view is the same in both).
@@ -136,7 +136,7 @@ mod tests {
                 core::array::from_fn(|j| 0.4 * (t * (0.7 + 0.4 * j as f64)).sin() * (t * 0.5).cos())
             })
             .collect();
-        let cfg = EnvConfig::new(crate::codesign::channel::ChannelConfig::table2(), TwinConfig::default(), 3);
+        let cfg = EnvConfig::new(codesign::channel::ChannelConfig::table2(), TwinConfig::default(), 3);
         let p = LinearExtrapolation::default();
         let mut offline_actor = EventActor::load(&path).expect("loads");
         let task = EventTask { space, bound_deg2: 0.02, window: 50 };

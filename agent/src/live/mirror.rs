@@ -8,14 +8,14 @@
 //! slot, so with the reports of every segment started before s in hand, s is final (and the
 //! twin's "as of" says the same directly).
 
-use crate::codesign::assembler::ClosedSegment;
-use crate::codesign::display::Display;
-use crate::codesign::feedback::ErrorLedger;
-use crate::codesign::predict::Predictor;
-use crate::codesign::reconstruct::Point;
-use crate::codesign::sampling::{Segment, SegmentPlan};
-use crate::codesign::settings::TwinModel;
-use crate::codesign::JOINTS;
+use codesign::assembler::ClosedSegment;
+use codesign::display::Display;
+use codesign::feedback::ErrorLedger;
+use codesign::predict::Predictor;
+use codesign::reconstruct::Point;
+use codesign::sampling::{Segment, SegmentPlan};
+use codesign::settings::TwinModel;
+use codesign::JOINTS;
 use rt_core::link::{LinkFeedback, PolicyId};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -535,14 +535,13 @@ const MAX_AWAITING: usize = 16;
 mod tests {
     use super::*;
     use rt_core::link::FeedbackKind;
-    use rt_core::session_config::TwinSection;
 
     /// A session of `slots` slots in segments of W = 50, n = 2, every sample arriving and each
     /// report 20 slots after its segment ends, the frames of `lost` never coming (states lost);
     /// `retire` says whether the mirror retires as the agent has it do. Returns every segment's
     /// (first slot, error, disturbed) and the most held at once.
     fn session(slots: u64, retire: bool, lost: &[std::ops::Range<u64>]) -> (Vec<(u64, Option<f64>, bool)>, usize) {
-        let model = TwinModel::from_section(&TwinSection::default()).expect("the default twin");
+        let model = TwinModel::default_twin();
         let mut m = Mirror::new(model, 100, None);
         let (w, n) = (50u32, 2u32);
         let mut out = Vec::new();
@@ -627,7 +626,7 @@ mod tests {
     /// counted missing though it came right after (a CI run of 2026-12-19 failed on it).
     #[test]
     fn closes_read_before_their_predictions_are_not_counted_missing() {
-        let model = TwinModel::from_section(&TwinSection::default()).expect("the default twin");
+        let model = TwinModel::default_twin();
         let mut m = Mirror::new(model, 100, None).with_predictions();
         let closed = |m: &mut Mirror, id: u64| {
             let mut fb = LinkFeedback::new(FeedbackKind::SegmentStarted);

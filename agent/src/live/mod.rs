@@ -1,7 +1,7 @@
 //! `agent run`: the co-design live. Follows the frames, publishes the plan of each next segment
 //! (or, for the deadband sender, each reading to send), and re-runs the twin from its receive
 //! reports to know e(k) exactly as the twin showed it ([`mirror`]). The policy's state is e(k)
-//! as the device knows it when the reports are in ([`crate::codesign::feedback::ErrorLedger`],
+//! as the device knows it when the reports are in ([`codesign::feedback::ErrorLedger`],
 //! the same rule as the offline environment's).
 //!
 //! When the twin's feedback stops (a report overdue, the twin silent, no session), the agent
@@ -13,9 +13,9 @@ pub mod policy;
 pub mod stalls;
 pub mod tally;
 
-use crate::codesign::settings::TwinModel;
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::onnx_actor::OnnxActor;
+use codesign::settings::{ModelKeys, TwinModel};
 use mirror::{Mirror, Tracked};
 use policy::LivePolicy;
 use rt_core::config::{ConfigError, FileConfig};
@@ -25,7 +25,7 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::time::Duration;
 
-use crate::codesign::sampling::SegmentPlan;
+use codesign::sampling::SegmentPlan;
 
 /// Validated settings of the live agent.
 #[derive(Debug)]
@@ -68,7 +68,15 @@ impl AgentSettings {
     /// From the session file's `[agent]` and `[twin]` (flags already merged).
     pub fn from_file_config(c: &FileConfig) -> Result<Self, ConfigError> {
         let a = &c.agent;
-        let twin = TwinModel::from_section(&c.twin)?;
+        // the device's re-run of the twin: the twin endpoint's keys (bridge::config::twin)
+        let t = &c.twin;
+        let keys = ModelKeys {
+            predictor: t.predictor.as_deref(),
+            model: t.model.as_deref(),
+            horizon_slots: t.horizon_slots,
+            reconstruction: t.reconstruction.as_deref(),
+        };
+        let twin = TwinModel::from_keys(&keys).map_err(|e| invalid(e.key, e.message))?;
         let policy = match a.policy.as_deref().unwrap_or("kc-td3") {
             "kc-td3" => {
                 let path = a.model.clone().unwrap_or_else(|| "models/kc-td3-actor-star-bound-1_8.onnx".into());

@@ -2,10 +2,10 @@
 //! Baseline (every reading), the deadband sender and the learned event-triggered sender. Segment
 //! policies choose (W, n) from the state; the event-triggered senders decide per reading.
 
-use crate::codesign::predict::Predictor;
-use crate::codesign::sampling::SegmentPlan;
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::onnx_actor::OnnxActor;
+use codesign::predict::Predictor;
+use codesign::sampling::SegmentPlan;
 use rt_core::link::PolicyId;
 
 /// A live policy.

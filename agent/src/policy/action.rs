@@ -1,7 +1,7 @@
 //! The learned policy's action and state conventions, shared by training and the live agent: the
 //! normalised action (W, n/W) decoded into a segment plan, and the scalar state e(k) / bound.
 
-use crate::codesign::sampling::SegmentPlan;
+use codesign::sampling::SegmentPlan;
 
 /// Decodes the normalised action into a segment plan.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

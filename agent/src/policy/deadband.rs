@@ -2,11 +2,11 @@
 //! and the live agent: the device runs the twin's predictor on what it has sent and sends a
 //! reading when that prediction is off by more than the threshold on any joint.
 
-use crate::codesign::predict::Predictor;
-use crate::codesign::reconstruct::Point;
-use crate::codesign::sampling::{Segment, SegmentPlan};
-use crate::codesign::twin::{Twin, TwinConfig};
-use crate::codesign::JOINTS;
+use codesign::predict::Predictor;
+use codesign::reconstruct::Point;
+use codesign::sampling::{Segment, SegmentPlan};
+use codesign::twin::{Twin, TwinConfig};
+use codesign::JOINTS;
 use std::collections::VecDeque;
 
 /// Slots held beyond what the predictor reads, for a resynchronising sender's rebuild.
@@ -178,7 +178,7 @@ impl<P: Predictor> DeadbandSender<P> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::predict::Hold;
+    use codesign::predict::Hold;
 
     /// A hold twin: what it shows is the last reading it has, so a step is sent once.
     fn sender(guard: DeadbandGuard) -> DeadbandSender<Hold> {

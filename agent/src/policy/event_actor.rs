@@ -1,11 +1,11 @@
 //! The learned event-triggered sender's actor as an ONNX file, run by tract: the same dense
-//! network and tanh/sigmoid head as the segment actor ([`crate::onnx::actor_to_onnx`]), with its
+//! network and tanh/sigmoid head as the segment actor ([`codesign::onnx::actor_to_onnx`]), with its
 //! own kind and, in the metadata, the [`EventSpace`] and bound that turn its output into a
 //! threshold and copies. A segment actor is refused here, and this one by the segment actor's
 //! loader, by their kinds.
 
-use crate::onnx::{self, DenseLayer, OnnxError};
 use crate::policy::event_trigger::{EventAction, EventSpace, EVENT_STATE_DIM};
+use codesign::onnx::{self, DenseLayer, OnnxError};
 use std::path::Path;
 
 /// The model kind in the metadata.

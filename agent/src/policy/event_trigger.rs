@@ -7,9 +7,9 @@
 //! policy only sets the sender's knobs, so every reading that leaves is still one the twin's
 //! prediction was wrong about (or a copy of one, or a heartbeat).
 
-use crate::codesign::JOINTS;
 use crate::policy::action::normalise_state;
 use crate::policy::deadband::DeadbandGuard;
+use codesign::JOINTS;
 
 /// Numbers in the policy's state.
 pub const EVENT_STATE_DIM: usize = 4;

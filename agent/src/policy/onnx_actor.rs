@@ -3,9 +3,9 @@
 //! a segment plan (action space, the bound the state is normalised by). Written by
 //! `agent::rl::actor_export` (feature `train`).
 
-use crate::codesign::sampling::SegmentPlan;
-use crate::onnx::{self, OnnxError};
 use crate::policy::action::{normalise_state, ActionSpace};
+use codesign::onnx::{self, OnnxError};
+use codesign::sampling::SegmentPlan;
 use std::path::Path;
 
 /// Metadata key prefix of the actor's settings.
@@ -98,6 +98,24 @@ mod tests {
         onnx::write_dense(&path, &layers, "x", "y", &[]).expect("write");
         let err = OnnxActor::load(&path).expect_err("refused");
         assert!(err.to_string().contains("not a twinsync actor"), "{err}");
+    }
+
+    /// Fuzz find 10 (onnx_model, CI's smoke on 2026-12-20), the actors' half (the predictor's
+    /// is in codesign::onnx): a graph output that no node makes panicked inside tract-onnx's
+    /// loader. The shipped actor with its output renamed is refused by both actor loaders.
+    #[test]
+    fn an_actor_whose_output_no_node_makes_is_refused_not_a_panic() {
+        use prost::Message;
+        let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/kc-td3-actor-star-bound-1_8.onnx");
+        let bytes = std::fs::read(&shipped).expect("the shipped actor");
+        let mut model = tract_onnx::pb::ModelProto::decode(bytes.as_slice()).expect("an ONNX model");
+        let graph = model.graph.as_mut().expect("a graph");
+        graph.output[0].name = "nowhere".into();
+        let path = std::env::temp_dir().join(format!("agent-dangling-output-{}.onnx", std::process::id()));
+        std::fs::write(&path, model.encode_to_vec()).expect("write");
+        let err = OnnxActor::load(&path).expect_err("refused");
+        assert!(err.to_string().contains("`nowhere` is made by no node"), "{err}");
+        assert!(crate::policy::event_actor::EventActor::load(&path).is_err());
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Writes a trained actor (a [`Checkpoint`]) as the ONNX file [`crate::policy::onnx_actor`] runs.
 
-use crate::onnx::{self, OnnxError};
 use crate::rl::checkpoint::Checkpoint;
+use codesign::onnx::{self, OnnxError};
 use std::path::Path;
 
 /// Writes `ck`'s actor to `path` as ONNX (input `state [batch, state_dim]`, output

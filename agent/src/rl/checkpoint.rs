@@ -2,10 +2,10 @@
 //! as JSON. Read back, the actor runs without candle (a plain dense forward pass), so a checkpoint
 //! can be inspected, compared and run anywhere.
 
-use crate::codesign::sampling::SegmentPlan;
 use crate::policy::action::{normalise_state, ActionSpace};
 use crate::rl::kctd3::{KcTd3, KcTd3Config};
 use crate::rl::nets::DenseLayer;
+use codesign::sampling::SegmentPlan;
 use std::path::Path;
 
 /// A saved actor.

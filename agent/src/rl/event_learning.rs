@@ -5,13 +5,13 @@
 //! the live agent run) and its outcome, and is read back instead of trained again.
 
 use crate::baselines::Outcome;
-use crate::codesign::predict::Predictor;
-use crate::codesign::JOINTS;
 use crate::env::EnvConfig;
 use crate::event_env::{run_event_policy, EventEnv, EventTask};
 use crate::policy::event_trigger::EVENT_STATE_DIM;
 use crate::rl::kctd3::{train_on, EpisodeLog, KcTd3, KcTd3Config, LearnStep, LearningEnv, Variant};
 use anyhow::Context;
+use codesign::predict::Predictor;
+use codesign::JOINTS;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -176,7 +176,7 @@ pub fn score_actor<P: Predictor + Clone>(
     predictor: &P,
     bound_deg2: f64,
     window: usize,
-) -> Result<Outcome, crate::onnx::OnnxError> {
+) -> Result<Outcome, codesign::onnx::OnnxError> {
     let mut actor = crate::policy::event_actor::EventActor::load(path)?;
     let task = EventTask { space: actor.space(), bound_deg2, window };
     let (o, _) = run_event_policy(traj, env_cfg, predictor, task, &[], |s| actor.output(s));
@@ -186,10 +186,10 @@ pub fn score_actor<P: Predictor + Clone>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::channel::ChannelConfig;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::twin::TwinConfig;
     use crate::policy::event_trigger::EventSpace;
+    use codesign::channel::ChannelConfig;
+    use codesign::predict::LinearExtrapolation;
+    use codesign::twin::TwinConfig;
 
     #[test]
     fn a_recorded_run_trains_deterministically_and_its_actor_scores_as_trained() {

@@ -7,8 +7,6 @@
 //! Costs are the segment error divided by the bound, so the constraint reads "average cost <= 1",
 //! and since Q_C estimates a discounted sum, the dual update compares (1 - gamma) Q_C with 1.
 
-use crate::codesign::predict::Predictor;
-use crate::codesign::JOINTS;
 use crate::env::{CodesignEnv, EnvConfig};
 pub use crate::policy::action::{normalise_state, ActionSpace};
 use crate::rl::nets::{init_rng, Ensemble, Mlp};
@@ -16,6 +14,8 @@ use crate::rl::optim::{Adam, AdamParams};
 use crate::rl::replay::{ReplayBuffer, Transition};
 use candle_core::{Device, Result, Tensor};
 use candle_nn::Module;
+use codesign::predict::Predictor;
+use codesign::JOINTS;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
@@ -668,10 +668,10 @@ pub fn run_policy<P: Predictor>(
 #[cfg(test)]
 mod training_tests {
     use super::*;
-    use crate::codesign::channel::ChannelConfig;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::sampling::SegmentPlan;
-    use crate::codesign::twin::TwinConfig;
+    use codesign::channel::ChannelConfig;
+    use codesign::predict::LinearExtrapolation;
+    use codesign::sampling::SegmentPlan;
+    use codesign::twin::TwinConfig;
 
     fn setup() -> (Arc<[[f64; JOINTS]]>, EnvConfig, ActionSpace) {
         let traj: Vec<[f64; JOINTS]> = (0..3000)

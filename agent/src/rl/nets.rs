@@ -6,7 +6,7 @@ use candle_nn::Module;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-pub use crate::onnx::DenseLayer;
+pub use codesign::onnx::DenseLayer;
 
 /// A multilayer perceptron with ReLU between layers; the last layer is linear.
 #[derive(Debug)]

@@ -178,7 +178,7 @@ impl Predictions {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use agent::codesign::sampling::SegmentPlan;
+    use codesign::sampling::SegmentPlan;
     use rt_core::link::PolicyId;
 
     fn seg(id: u32) -> Started {

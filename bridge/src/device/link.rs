@@ -537,7 +537,7 @@ impl DeviceLink {
         }
         if self.cfg.n_min.is_none() {
             let loss = estimate.as_ref().map_or(0.0, |e| e.loss);
-            self.n_min = agent::codesign::outage::min_samples(loss, self.cfg.outage, 1024).unwrap_or(1024);
+            self.n_min = codesign::outage::min_samples(loss, self.cfg.outage, 1024).unwrap_or(1024);
         }
         self.phase = Phase::Up;
         self.counters.sessions += 1;

@@ -4,9 +4,9 @@
 
 use super::*;
 use crate::twin::{TwinEndpoint, TwinSettings};
-use agent::codesign::twin::TwinConfig;
+use codesign::twin::TwinConfig;
 
-fn twin(psk: Psk) -> TwinEndpoint<agent::codesign::predict::KalmanCa, fn() -> agent::codesign::predict::KalmanCa> {
+fn twin(psk: Psk) -> TwinEndpoint<codesign::predict::KalmanCa, fn() -> codesign::predict::KalmanCa> {
     let s = TwinSettings {
         listen: ([127, 0, 0, 1], 0).into(),
         twin: TwinConfig::default(),
@@ -19,7 +19,7 @@ fn twin(psk: Psk) -> TwinEndpoint<agent::codesign::predict::KalmanCa, fn() -> ag
         http: None,
         http_origins: Vec::new(),
     };
-    TwinEndpoint::bind(s, psk, agent::codesign::predict::KalmanCa::default as fn() -> _).expect("bind the twin")
+    TwinEndpoint::bind(s, psk, codesign::predict::KalmanCa::default as fn() -> _).expect("bind the twin")
 }
 
 /// Opens a session, D_max's margin `margin_ms`, with `stalls` stalls of `stall` of the device

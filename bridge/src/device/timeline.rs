@@ -8,7 +8,7 @@
 //! gap until then; one for an earlier slot is late and dropped. Events (the deadband sender)
 //! send one reading each, outside the boundaries. Pure logic: no sockets, no IPC.
 
-use agent::codesign::sampling::SegmentPlan;
+use codesign::sampling::SegmentPlan;
 use rt_core::link::{PlanKind, PolicyId, SamplingPlan, MAX_SAMPLES_PER_SEGMENT, MAX_SEGMENT_LEN_SLOTS};
 use std::collections::VecDeque;
 

@@ -12,8 +12,8 @@ pub mod session;
 use crate::crypto::Psk;
 use crate::drops::{DropCounts, DropReason};
 use crate::wire::{Body, Challenge, Header, HelloAck, MsgType, MAX_DATAGRAM};
-use agent::codesign::predict::Predictor;
-use agent::codesign::twin::TwinConfig;
+use codesign::predict::Predictor;
+use codesign::twin::TwinConfig;
 use session::{Outgoing, SessionCounters, TwinSession};
 use std::collections::{HashMap, HashSet, VecDeque};
 use std::net::{SocketAddr, UdpSocket};
@@ -710,7 +710,7 @@ mod tests {
     fn regression_replayed_hellos_after_a_restart_allocate_nothing_and_get_less_than_they_are() {
         let psk = Psk::from_bytes([7; 32]);
         let mk = || {
-            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
+            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default)
                 .expect("bind")
         };
         let mut first = mk();
@@ -768,9 +768,8 @@ mod tests {
     #[test]
     fn regression_a_probe_with_a_wild_clock_offset_is_ridden_out_not_a_panic() {
         let psk = Psk::from_bytes([7; 32]);
-        let mut ep =
-            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
-                .expect("bind");
+        let mut ep = TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default)
+            .expect("bind");
         let mut now: u64 = 1_000_000_000;
         let (keys, device) = open_session(&mut ep, &psk, now);
         let from = device.local_addr().expect("addr");
@@ -808,9 +807,8 @@ mod tests {
     #[test]
     fn regression_a_segment_closed_under_a_wild_clock_offset_is_timed_not_a_panic() {
         let psk = Psk::from_bytes([7; 32]);
-        let mut ep =
-            TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default)
-                .expect("bind");
+        let mut ep = TwinEndpoint::bind(settings(), Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default)
+            .expect("bind");
         let now: u64 = 1_000_000_000;
         let (keys, device) = open_session(&mut ep, &psk, now);
         let from = device.local_addr().expect("addr");
@@ -892,7 +890,7 @@ mod tests {
         let psk = Psk::from_bytes([7; 32]);
         let s = TwinSettings { session_timeout: Duration::from_secs(60), ..settings() };
         let mut ep =
-            TwinEndpoint::bind(s, Psk::from_bytes([7; 32]), agent::codesign::predict::KalmanCa::default).expect("bind");
+            TwinEndpoint::bind(s, Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default).expect("bind");
         let t0: u64 = 1_000_000_000;
         let (keys, device) = open_session_with(&mut ep, &psk, t0, 4);
         let from = device.local_addr().expect("addr");

@@ -8,11 +8,11 @@ use crate::replay::ReplayWindow;
 use crate::wire::{
     Body, Feedback, FeedbackMode, Header, MsgType, Probe, ProbeReply, Report, Sample, HEADER_LEN, MAX_DATAGRAM, TAG_LEN,
 };
-use agent::codesign::assembler::{ClosedSegment, SampleMeta, SampleVerdict, SegmentAssembler};
-use agent::codesign::display::Display;
-use agent::codesign::predict::Predictor;
-use agent::codesign::sampling::SegmentPlan;
-use agent::codesign::twin::TwinConfig;
+use codesign::assembler::{ClosedSegment, SampleMeta, SampleVerdict, SegmentAssembler};
+use codesign::display::Display;
+use codesign::predict::Predictor;
+use codesign::sampling::SegmentPlan;
+use codesign::twin::TwinConfig;
 use std::collections::{HashMap, VecDeque};
 use std::net::SocketAddr;
 
@@ -481,7 +481,7 @@ impl<P: Predictor> TwinSession<P> {
     /// The prediction a close made, in chunks that fit a datagram (feedback mode `predictions`).
     fn send_prediction(
         &mut self,
-        segment: &agent::codesign::sampling::Segment,
+        segment: &codesign::sampling::Segment,
         effective: u64,
         start: u64,
         q: &[[f64; 7]],

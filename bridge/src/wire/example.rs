@@ -93,12 +93,12 @@ mod tests {
         assert!(matches!(Body::decode(h.kind, &plain), Ok(Body::Sample(s)) if s.segment_id == 42));
     }
 
-    /// The sizes the evaluation prices a session with (`agent::codesign::wire_cost`) are the
+    /// The sizes the evaluation prices a session with (`codesign::wire_cost`) are the
     /// real encoder's.
     #[test]
     fn the_evaluations_datagram_sizes_are_the_encoders() {
         use crate::wire::{Probe, ProbeReply};
-        use agent::codesign::wire_cost as cost;
+        use codesign::wire_cost as cost;
         let keys = key().session(SESSION, &[0x11; 32], &[0x22; 32]);
         let sealed = |dir: Direction, kind: MsgType, body: &Body| {
             keys.seal(dir, &Header { kind, session_id: SESSION, seq: 9 }, &body.encode()).map_or(0, |d| d.len() as u64)

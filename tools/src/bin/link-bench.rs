@@ -87,7 +87,7 @@ fn key() -> Psk {
 fn twin_settings(listen: SocketAddr) -> TwinSettings {
     TwinSettings {
         listen,
-        twin: agent::codesign::twin::TwinConfig::default(),
+        twin: codesign::twin::TwinConfig::default(),
         viewers: Vec::new(),
         pose_period: Duration::from_millis(10),
         max_sessions: 1024,
@@ -116,8 +116,8 @@ fn spawn_twin_with(
 ) -> std::thread::JoinHandle<TwinOutcome> {
     std::thread::spawn(move || {
         pin(cpu);
-        let mut ep = TwinEndpoint::bind(settings, key(), agent::codesign::predict::KalmanCa::default)
-            .unwrap_or_else(|e| panic!("{e}"));
+        let mut ep =
+            TwinEndpoint::bind(settings, key(), codesign::predict::KalmanCa::default).unwrap_or_else(|e| panic!("{e}"));
         if let Some(tap) = page {
             ep.attach_web(tap);
         }

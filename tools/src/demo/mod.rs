@@ -6,10 +6,10 @@
 //! gives on the same motion and channel.
 
 use crate::sibling_binary;
-use agent::codesign::channel::{ChannelConfig, DelayModel, LossModel};
-use agent::codesign::twin::TwinConfig;
 use agent::env::EnvConfig;
 use anyhow::{bail, Context};
+use codesign::channel::{ChannelConfig, DelayModel, LossModel};
+use codesign::twin::TwinConfig;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};

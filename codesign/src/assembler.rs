@@ -11,8 +11,8 @@
 //! environment knows every segment it sent). A segment of which nothing arrived is unknown to the
 //! live twin: it is closed empty, in order, when a later one closes.
 
-use crate::codesign::reconstruct::Point;
-use crate::codesign::sampling::{Segment, SegmentPlan};
+use crate::reconstruct::Point;
+use crate::sampling::{Segment, SegmentPlan};
 use std::collections::BTreeMap;
 
 /// What a sample says about its segment (on the wire: segment id, first slot, W, n, index).
@@ -176,7 +176,7 @@ impl SegmentAssembler {
     }
 
     /// A sample that arrived in `now_slot` (already checked for staleness by the caller).
-    pub fn on_sample(&mut self, meta: SampleMeta, q: [f64; crate::codesign::JOINTS], now_slot: u64) -> SampleVerdict {
+    pub fn on_sample(&mut self, meta: SampleMeta, q: [f64; crate::JOINTS], now_slot: u64) -> SampleVerdict {
         if meta.segment_id < self.next_id {
             return SampleVerdict::AlreadyClosed;
         }
@@ -252,7 +252,7 @@ impl SegmentAssembler {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::JOINTS;
+    use crate::JOINTS;
 
     /// Security review (2026-12-23): one 1024-sample segment opened per segment id ahead made
     /// a session hold about 1.2 GB; the waiting segments' sample places are now budgeted.

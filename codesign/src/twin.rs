@@ -1,12 +1,12 @@
 //! The twin's side of the co-design: collect a segment's samples, rebuild it, predict ahead, and
 //! say what the twin shows at any slot. The offline environment, the live twin (bridge) and the
-//! device's re-run of it all drive this one type (through [`crate::codesign::display`]), so an
+//! device's re-run of it all drive this one type (through [`crate::display`]), so an
 //! offline result predicts the live one.
 
-use crate::codesign::predict::Predictor;
-use crate::codesign::reconstruct::{rebuild, Point, Reconstruction};
-use crate::codesign::sampling::Segment;
-use crate::codesign::JOINTS;
+use crate::predict::Predictor;
+use crate::reconstruct::{rebuild, Point, Reconstruction};
+use crate::sampling::Segment;
+use crate::JOINTS;
 
 /// Settings of the twin.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -198,8 +198,8 @@ impl<P: Predictor> Twin<P> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::predict::{Hold, LinearExtrapolation};
-    use crate::codesign::sampling::SegmentPlan;
+    use crate::predict::{Hold, LinearExtrapolation};
+    use crate::sampling::SegmentPlan;
 
     fn seg(index: u64, start: u64, w: u32, n: u32) -> Segment {
         Segment { index, start_slot: start, plan: SegmentPlan::new(w, n).expect("valid") }

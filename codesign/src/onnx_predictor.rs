@@ -10,9 +10,9 @@
 //! the constant-acceleration Kalman filter's extrapolation of the same history: the predictor runs
 //! the filter and adds the model's output to it.
 
-use crate::codesign::predict::{KalmanCa, Predictor};
-use crate::codesign::JOINTS;
 use crate::onnx::{self, OnnxError, Runner};
+use crate::predict::{KalmanCa, Predictor};
+use crate::JOINTS;
 use std::path::Path;
 
 /// Scale when the model's metadata does not say.

@@ -1,7 +1,7 @@
 //! Tracking error of a segment: e(k) = MSE(T(k), T^(k)) between what the arm did and what the
 //! twin showed, per joint and over all joints, in deg^2 as in the paper.
 
-use crate::codesign::JOINTS;
+use crate::JOINTS;
 
 /// Per-joint and overall mean squared error, deg^2.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]

@@ -9,10 +9,10 @@
 //! A twin that knew nothing at the start (the live one) takes the earliest sample of its first
 //! close with samples as its anchor; before that it shows nothing.
 
-use crate::codesign::assembler::ClosedSegment;
-use crate::codesign::predict::Predictor;
-use crate::codesign::twin::{Closed, Twin, TwinConfig};
-use crate::codesign::JOINTS;
+use crate::assembler::ClosedSegment;
+use crate::predict::Predictor;
+use crate::twin::{Closed, Twin, TwinConfig};
+use crate::JOINTS;
 use std::collections::VecDeque;
 
 /// The display of one twin.
@@ -152,9 +152,9 @@ impl<P: Predictor> Display<P> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::predict::LinearExtrapolation;
-    use crate::codesign::reconstruct::Point;
-    use crate::codesign::sampling::{Segment, SegmentPlan};
+    use crate::predict::LinearExtrapolation;
+    use crate::reconstruct::Point;
+    use crate::sampling::{Segment, SegmentPlan};
 
     fn close(index: u64, start: u64, w: u32, n: u32, f: impl Fn(u64) -> f64, at: u64) -> ClosedSegment {
         let segment = Segment { index, start_slot: start, plan: SegmentPlan::new(w, n).expect("plan") };
@@ -178,7 +178,7 @@ mod tests {
     fn the_same_closes_give_the_same_display_bit_for_bit() {
         let wave = |s: u64| (s as f64 * 0.01).sin();
         let run = || {
-            let mut d = Display::new(TwinConfig::default(), crate::codesign::predict::KalmanCa::default());
+            let mut d = Display::new(TwinConfig::default(), crate::predict::KalmanCa::default());
             for k in 0..20u64 {
                 d.push(close(k, 50 * k, 50, 3, wave, 50 * k + 90));
             }

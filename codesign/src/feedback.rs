@@ -7,7 +7,7 @@
 //! deciding at slot t sees the newest e(k) known by t: the same rule offline (where the arrival
 //! slots are modelled with the channel) and live (where they are observed).
 
-use crate::codesign::channel::{Channel, Delivery};
+use crate::channel::{Channel, Delivery};
 use std::collections::VecDeque;
 
 #[derive(Debug, Clone, Copy)]
@@ -133,7 +133,7 @@ impl FeedbackModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::channel::{ChannelConfig, DelayModel, LossModel};
+    use crate::channel::{ChannelConfig, DelayModel, LossModel};
 
     #[test]
     fn the_state_is_the_newest_error_whose_segment_ended_and_whose_reports_are_in() {

@@ -6,7 +6,7 @@
 //! from the anchor and the new samples, so the tail of one segment (after its last sample) is
 //! interpolated towards the next segment's first sample, as a continuous stream would be.
 
-use crate::codesign::JOINTS;
+use crate::JOINTS;
 
 /// How the stream is rebuilt.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]

@@ -360,9 +360,9 @@ pub fn run(plan: &Plan, input: Vec<f32>, batch: usize, width: usize) -> Result<V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codesign::onnx_predictor::OnnxPredictor;
-    use crate::codesign::predict::Predictor;
-    use crate::codesign::JOINTS;
+    use crate::onnx_predictor::OnnxPredictor;
+    use crate::predict::Predictor;
+    use crate::JOINTS;
 
     fn layers() -> Vec<DenseLayer> {
         // 4 inputs -> 3 hidden (ReLU) -> 2 outputs, small exact numbers
@@ -505,7 +505,7 @@ mod tests {
 
     #[test]
     fn a_residual_model_corrects_the_kalman_filter_it_names() {
-        use crate::codesign::predict::{KalmanCa, Predictor};
+        use crate::predict::{KalmanCa, Predictor};
         // L_in = 8, H = 4: output slot s = 0.5 * input slot 7 - 0.5 * input slot 0 (scaled)
         let mut w = vec![vec![0.0f32; 8]; 4];
         for row in &mut w {
@@ -550,13 +550,8 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
-        for load in [
-            |p: &Path| crate::policy::onnx_actor::OnnxActor::load(p).map(|_| ()),
-            |p: &Path| crate::codesign::onnx_predictor::OnnxPredictor::load(p).map(|_| ()),
-            |p: &Path| crate::policy::event_actor::EventActor::load(p).map(|_| ()),
-        ] {
-            assert!(load(&path).is_err());
-        }
+        // the actors' loaders refuse it too (agent's policy tests)
+        assert!(crate::onnx_predictor::OnnxPredictor::load(&path).is_err());
     }
 
     #[test]

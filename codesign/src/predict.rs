@@ -5,7 +5,7 @@
 //! samples, oldest first; the output is the next `horizon` samples, the first one being the slot
 //! right after the input.
 
-use crate::codesign::JOINTS;
+use crate::JOINTS;
 
 /// Predicts the next slots from rebuilt history.
 pub trait Predictor: Send {
@@ -81,23 +81,6 @@ impl std::str::FromStr for PredictorKind {
             "mlp" => Ok(Self::Mlp),
             other => Err(format!("unknown predictor `{other}` (hold, linear, kalman, kalman-every-slot, mlp)")),
         }
-    }
-}
-
-impl PredictorKind {
-    /// The predictor with its default settings; `mlp` is the already loaded `model` (an error
-    /// without one).
-    pub fn build(
-        self,
-        model: Option<&crate::codesign::onnx_predictor::OnnxPredictor>,
-    ) -> Result<Box<dyn Predictor>, String> {
-        Ok(match self {
-            PredictorKind::Hold => Box::new(Hold),
-            PredictorKind::Linear => Box::new(LinearExtrapolation::default()),
-            PredictorKind::KalmanCa => Box::new(KalmanCa::default()),
-            PredictorKind::KalmanEverySlot => Box::new(KalmanCa::every_slot()),
-            PredictorKind::Mlp => Box::new(model.cloned().ok_or("the mlp predictor needs an ONNX model")?),
-        })
     }
 }
 
@@ -371,12 +354,12 @@ mod tests {
         // the default) is this filter; "kalman-every-slot" is the one fed every slot
         for name in ["kalman", "kalman-readings"] {
             let kind: PredictorKind = name.parse().expect("a predictor");
-            let mut chosen = kind.build(None).expect("needs no model");
+            let mut chosen = crate::choice::PredictorChoice::new(kind, None).expect("needs no model").build();
             chosen.predict_measured(&garbled, &measured, 80, &mut b);
             assert_eq!(a, b, "the twin's {name} predictor is KalmanCa::default");
         }
         let kind: PredictorKind = "kalman-every-slot".parse().expect("a predictor");
-        let mut chosen = kind.build(None).expect("needs no model");
+        let mut chosen = crate::choice::PredictorChoice::new(kind, None).expect("needs no model").build();
         chosen.predict_measured(&garbled, &measured, 80, &mut b);
         let mut old = KalmanCa::every_slot();
         let mut c = Vec::new();
