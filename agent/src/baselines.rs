@@ -154,7 +154,9 @@ pub fn sweep<P: Predictor + Clone + Sync>(
             .chunks(chunk)
             .map(|c| s.spawn(move || c.iter().map(|p| fixed(traj, cfg, predictor.clone(), *p)).collect::<Vec<_>>()))
             .collect();
-        handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect()
+        // a worker that panicked is a defect: its panic goes on, its plans are never dropped from
+        // the middle of the outcomes (which would shift every later one onto the wrong plan)
+        handles.into_iter().flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
     })
 }
 

@@ -131,6 +131,10 @@ fn assert_healthy(what: &str, l: &Live) {
     eprintln!("{what}: {defaults} default segments, {late} plans late");
     assert!(late <= defaults, "{what}: {late} plans late against {defaults} default segments");
     assert_eq!(l.twin["drops_total"]["bad-tag"].as_u64(), Some(0), "{what}");
+    // every plan the agent made was handed to the device, every hand-off to it was read
+    let ipc = &l.agent["ipc"];
+    let zero = serde_json::json!({ "plans_unpublished": 0, "receive_errors": 0, "feedback_unknown": 0 });
+    assert_eq!(ipc, &zero, "{what}: the agent's iceoryx2 hand-offs");
     assert!(
         l.proxy["forward"]["lost"].as_u64().unwrap_or(0) > 0 || l.proxy["forward"]["data"].as_u64().unwrap_or(0) < 100,
         "{what}: 1 % loss happened"

@@ -256,6 +256,8 @@ pub struct AgentSummary {
     /// an offline run can be given the same losses, and the second less the first is how late
     /// the sender learned of each.
     pub deadband_lost_slots: Vec<(u64, u64)>,
+    /// What the agent's iceoryx2 hand-offs failed to do, counted (none is retried).
+    pub ipc: IpcFaults,
     /// Times the agent fell back to the safe plan.
     pub fallbacks: u64,
     /// Slots planned on the safe plan.
@@ -287,6 +289,18 @@ pub struct AgentSummary {
 
 /// Frames the agent listens for the bridge's running segments before it plans its first.
 const STARTUP_LISTEN_SLOTS: u64 = 100;
+
+/// The agent's failed iceoryx2 hand-offs.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct IpcFaults {
+    /// Plans (and keep-alives) the agent could not publish: the bridge device never saw them.
+    pub plans_unpublished: u64,
+    /// Receives that failed (frames, link feedback, predictions, link statistics); each ended
+    /// that service's drain for the cycle.
+    pub receive_errors: u64,
+    /// Link feedback of a kind this agent does not know (dropped).
+    pub feedback_unknown: u64,
+}
 
 /// Lost readings' slots the summary keeps (a 20 s session at 1 % loss has a handful).
 pub const LOST_SLOTS_KEPT: usize = 2_000;
@@ -325,9 +339,12 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
     let predictions = ipc::subscriber(&prediction_service, &names.twin_predictions(), 256)?;
     let mut link = LinkStats::default();
     let mut seq = 0u64;
+    let mut plans_unpublished = 0u64;
     let mut publish = |p: SamplingPlan| {
         seq += 1;
-        let _ = ipc::send_copy(&plans, SamplingPlan { seq, issued_ns: now_ns(), ..p });
+        if ipc::send_copy(&plans, SamplingPlan { seq, issued_ns: now_ns(), ..p }).is_err() {
+            plans_unpublished += 1;
+        }
     };
     let mut sum = AgentSummary {
         policy: policy.name(),
@@ -351,6 +368,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         event_periods: None,
         deadband_resyncs: 0,
         deadband_lost_slots: Vec::new(),
+        ipc: IpcFaults::default(),
         plans_published: 0,
         fallbacks: 0,
         fallback_slots: 0,
@@ -389,13 +407,27 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         if s.max_slots.is_some_and(|m| sum.frames >= m) {
             break;
         }
-        while let Ok(Some(st)) = stats_sub.receive() {
-            link = *st.payload();
+        loop {
+            match stats_sub.receive() {
+                Ok(Some(st)) => link = *st.payload(),
+                Ok(None) => break,
+                Err(_) => {
+                    sum.ipc.receive_errors += 1;
+                    break;
+                }
+            }
         }
         // the link's feedback
         let now_slot = newest.unwrap_or(0);
         for _ in 0..8192 {
-            let Ok(Some(fb)) = feedback.receive() else { break };
+            let fb = match feedback.receive() {
+                Ok(Some(fb)) => fb,
+                Ok(None) => break,
+                Err(_) => {
+                    sum.ipc.receive_errors += 1;
+                    break;
+                }
+            };
             let fb = *fb.payload();
             match FeedbackKind::try_from(fb.kind) {
                 Ok(FeedbackKind::SegmentStarted) => {
@@ -442,15 +474,29 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                 Ok(FeedbackKind::AsOf) => mirror.on_as_of(&fb),
                 Ok(FeedbackKind::TwinSilent) => twin_silent = true,
                 Ok(FeedbackKind::TwinSession) => twin_silent = false,
-                Err(_) => {}
+                Err(_) => sum.ipc.feedback_unknown += 1,
             }
         }
-        while let Ok(Some(p)) = predictions.receive() {
-            mirror.on_prediction(p.payload());
+        loop {
+            match predictions.receive() {
+                Ok(Some(p)) => mirror.on_prediction(p.payload()),
+                Ok(None) => break,
+                Err(_) => {
+                    sum.ipc.receive_errors += 1;
+                    break;
+                }
+            }
         }
         // the frames
         for _ in 0..ipc::FRAME_BUFFER_MAX {
-            let Ok(Some(f)) = frames.receive() else { break };
+            let f = match frames.receive() {
+                Ok(Some(f)) => f,
+                Ok(None) => break,
+                Err(_) => {
+                    sum.ipc.receive_errors += 1;
+                    break;
+                }
+            };
             let f = *f.payload();
             last_frame_ns = now;
             sum.frames += 1;
@@ -615,6 +661,7 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
     mirror.take_window_errors(|e, d| tally.window(e, d));
     mirror.drain(|t| count(&mut tally, &mut states, start, end, &t));
     finish(&mut sum, &mirror, tally, policy.is_event_triggered(), s.bound_deg2);
+    sum.ipc.plans_unpublished = plans_unpublished;
     Ok(sum)
 }
 
