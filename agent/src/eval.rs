@@ -204,11 +204,25 @@ trait PredictorFactory {
         threshold_deg: f64,
         window: usize,
     ) -> Outcome;
-    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome>;
+    fn kctd3(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        base: f64,
+        ratio: f64,
+        variant: Variant,
+    ) -> Result<Outcome, String>;
     fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: codesign::sampling::SegmentPlan) -> Outcome;
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
-    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Option<Outcome>;
-    fn event_actor(&self, t: &Trajectory, cfg: &EvalConfig, path: &std::path::Path, bound: f64) -> Option<Outcome>;
+    /// `Ok(None)`: no row without an out-dir (the actor is scored from the file training wrote).
+    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Result<Option<Outcome>, String>;
+    fn event_actor(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        path: &std::path::Path,
+        bound: f64,
+    ) -> Result<Outcome, String>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -221,10 +235,10 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
             actor.plan_for_state(&[crate::policy::action::normalise_state(e, bound)])
         })
     }
-    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Option<Outcome> {
+    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Result<Option<Outcome>, String> {
         use crate::event_env::EventTask;
         use crate::rl::event_learning::{event_stem, train_event_recorded, EventRunFiles};
-        let dir = cfg.out_dir.as_ref()?;
+        let Some(dir) = cfg.out_dir.as_ref() else { return Ok(None) };
         let files = EventRunFiles::in_dir(dir, &event_stem(&t.name, ratio, cfg.seed, cfg.event_variant));
         let variant = cfg.event_variant;
         let kc =
@@ -244,14 +258,19 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
                 );
             }
         });
-        run.map_err(|e| eprintln!("agent: {label}: training failed: {e:#}")).ok()?;
+        run.map_err(|e| format!("training failed: {e:#}"))?;
         // the row is the exported actor's, run by tract (as on held-out sessions)
-        self.event_actor(t, cfg, &files.actor, ratio * base)
+        self.event_actor(t, cfg, &files.actor, ratio * base).map(Some)
     }
-    fn event_actor(&self, t: &Trajectory, cfg: &EvalConfig, path: &std::path::Path, bound: f64) -> Option<Outcome> {
+    fn event_actor(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        path: &std::path::Path,
+        bound: f64,
+    ) -> Result<Outcome, String> {
         crate::rl::event_learning::score_actor(path, &t.q, &cfg.env(), self, bound, cfg.w_range.0 as usize)
-            .map_err(|e| eprintln!("agent: {}: cannot run the event-triggered actor: {e}", t.name))
-            .ok()
+            .map_err(|e| format!("cannot run the event-triggered actor: {e}"))
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
@@ -283,7 +302,14 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     ) -> Outcome {
         baselines::deadband_guarded(&t.q, &cfg.env(), self, threshold_deg, guard, window, &[])
     }
-    fn kctd3(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64, variant: Variant) -> Option<Outcome> {
+    fn kctd3(
+        &self,
+        t: &Trajectory,
+        cfg: &EvalConfig,
+        base: f64,
+        ratio: f64,
+        variant: Variant,
+    ) -> Result<Outcome, String> {
         use crate::rl::kctd3::{ActionSpace, KcTd3Config};
         use crate::runs::{stem, train_recorded, RunFiles, RunSpec};
         let space = ActionSpace {
@@ -310,28 +336,51 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
                 );
             }
         });
-        let record = run.map_err(|e| eprintln!("agent: {label}: training failed: {e:#}")).ok()?;
+        let record = run.map_err(|e| format!("training failed: {e:#}"))?;
         // the row is the deployed actor's: the ONNX file training wrote, run by tract over the
         // session (as on held-out sessions, so both splits are scored by one path); without an
-        // out-dir there is none, and the training run's own record stands
+        // out-dir there is none, and the training run's own record stands. An actor that was
+        // written and does not load is a failure, not a row scored another way.
         let onnx = files.checkpoint.as_ref().map(|c| c.with_extension("onnx"));
         match onnx.as_deref().map(OnnxActor::load) {
-            Some(Ok(mut actor)) => Some(self.actor(t, cfg, &mut actor, ratio * base)),
-            Some(Err(e)) => {
-                eprintln!("agent: {label}: the trained actor does not load ({e}); its training record is used");
-                Some(record.outcome())
-            }
-            None => Some(record.outcome()),
+            Some(Ok(mut actor)) => Ok(self.actor(t, cfg, &mut actor, ratio * base)),
+            Some(Err(e)) => Err(format!("the trained actor does not load: {e}")),
+            None => Ok(record.outcome()),
         }
     }
+}
+
+/// A row the evaluation could not make (a learner whose training failed, an actor that does not
+/// load or run, a table file that cannot be written): which, and why. The evaluation goes on with
+/// the other rows, writes these beside them, and ends in an error.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RowFailure {
+    /// The session.
+    pub session: String,
+    /// The row's policy (or the file that was not written).
+    pub policy: String,
+    /// The bound's ratio (0 for a file).
+    pub constraint_ratio: f64,
+    /// Why.
+    pub why: String,
+}
+
+impl std::fmt::Display for RowFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {} at bound {}: {}", self.session, self.policy, self.constraint_ratio, self.why)
+    }
+}
+
+fn failure(session: &str, policy: &str, ratio: f64, why: String) -> RowFailure {
+    RowFailure { session: session.to_string(), policy: policy.to_string(), constraint_ratio: ratio, why }
 }
 
 /// The table for one trajectory: Baseline, then per constraint the best static plan found by
 /// exhaustive search, the learners and the tuned deadband sender. With `cfg.out_dir`, it also
 /// writes `<session>.table.json` there: every static plan's load and error (the fixed-policy map),
 /// each row's per-segment errors (for tails), and the deadband sender's load and error over a
-/// range of thresholds (its trade-off curve).
-pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
+/// range of thresholds (its trade-off curve). A row that cannot be made goes to `failures`.
+pub fn table(t: &Trajectory, cfg: &EvalConfig, failures: &mut Vec<RowFailure>) -> (f64, Vec<Row>) {
     let env = cfg.env();
     let base = baselines::baseline(&t.q, &env, cfg.w_range.0);
     let mut rows = Vec::new();
@@ -351,14 +400,18 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         }
         if cfg.episodes > 0 {
             for &(variant, name) in &cfg.learners {
-                if let Some(o) = with_predictor(cfg, &mut |p| p.kctd3(t, cfg, base.avg_error_deg2, ratio, variant)) {
-                    push(name, ratio, bound, &o);
+                match with_predictor(cfg, &mut |p| p.kctd3(t, cfg, base.avg_error_deg2, ratio, variant)) {
+                    Ok(o) => push(name, ratio, bound, &o),
+                    Err(why) => failures.push(failure(&t.name, name, ratio, why)),
                 }
             }
         }
         if cfg.episodes > 0 && cfg.event_triggered {
-            if let Some(o) = with_predictor(cfg, &mut |p| p.event(t, cfg, base.avg_error_deg2, ratio)) {
-                push(&event_triggered_name(cfg.event_variant), ratio, bound, &o);
+            let name = event_triggered_name(cfg.event_variant);
+            match with_predictor(cfg, &mut |p| p.event(t, cfg, base.avg_error_deg2, ratio)) {
+                Ok(Some(o)) => push(&name, ratio, bound, &o),
+                Ok(None) => {}
+                Err(why) => failures.push(failure(&t.name, &name, ratio, why)),
             }
         }
         match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
@@ -411,7 +464,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
         if let Err(e) =
             serde_json::to_string(&doc).map_err(std::io::Error::other).and_then(|j| std::fs::write(&path, j))
         {
-            eprintln!("agent: cannot write {}: {e}", path.display());
+            failures.push(failure(&t.name, &path.display().to_string(), 0.0, format!("cannot write it: {e}")));
         }
     }
     (base.avg_error_deg2, rows)
@@ -420,13 +473,15 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig) -> (f64, Vec<Row>) {
 /// The policies tuned or trained on `trained` (its rows from [`table`]) scored on `held`, a
 /// session none of them saw: the search's plan, the deadband's threshold and each learner's
 /// final actor (read from `cfg.out_dir`, where training wrote it) run unchanged, against the
-/// bound at the same ratio of `held`'s own Baseline. Rows carry `split: "held-out"`.
+/// bound at the same ratio of `held`'s own Baseline. Rows carry `split: "held-out"`. A row that
+/// cannot be scored goes to `failures`.
 pub fn score_held_out(
     trained: &[Row],
     trained_cfg: &EvalConfig,
     held: &Trajectory,
     motion: &str,
     held_cfg: &EvalConfig,
+    failures: &mut Vec<RowFailure>,
 ) -> Vec<Row> {
     let base = baselines::baseline(&held.q, &held_cfg.env(), held_cfg.w_range.0);
     let mut rows = Vec::new();
@@ -464,8 +519,9 @@ pub fn score_held_out(
             );
             let path = dir.join(format!("{stem}.actor.onnx"));
             let bound = r.constraint_ratio * base.avg_error_deg2;
-            if let Some(o) = with_predictor(held_cfg, &mut |p| p.event_actor(held, held_cfg, &path, bound)) {
-                push(r, &o);
+            match with_predictor(held_cfg, &mut |p| p.event_actor(held, held_cfg, &path, bound)) {
+                Ok(o) => push(r, &o),
+                Err(why) => failures.push(failure(&held.name, &r.policy, r.constraint_ratio, why)),
             }
         } else if let Some(&(variant, _)) = trained_cfg.learners.iter().find(|(_, name)| *name == r.policy) {
             if variant == Variant::FullState {
@@ -480,7 +536,12 @@ pub fn score_held_out(
                     let o = with_predictor(held_cfg, &mut |p| p.actor(held, held_cfg, &mut actor, bound));
                     push(r, &o);
                 }
-                Err(e) => eprintln!("agent: {}: cannot score {} on held-out sessions: {e}", r.session, r.policy),
+                Err(e) => failures.push(failure(
+                    &held.name,
+                    &r.policy,
+                    r.constraint_ratio,
+                    format!("its actor (tuned on {}) does not load: {e}", r.session),
+                )),
             }
         }
     }

@@ -465,7 +465,8 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         !event_triggered || (out_dir.is_some() && episodes > 0),
         "--event-triggered needs --out-dir (its actor is written there) and --episodes"
     );
-    let evaluate = |seed: u64| -> anyhow::Result<(String, f64, Vec<agent::eval::Row>)> {
+    type Evaluated = (String, f64, Vec<agent::eval::Row>, Vec<agent::eval::RowFailure>);
+    let evaluate = |seed: u64| -> anyhow::Result<Evaluated> {
         let t = only(match &trajectory {
             Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
             None => agent::trajectory::star(seed, duration_s)?,
@@ -489,13 +490,14 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             event_variant,
             out_dir: out_dir.clone(),
         };
-        let (base, mut rows) = table(&t, &cfg);
+        let mut failures = Vec::new();
+        let (base, mut rows) = table(&t, &cfg, &mut failures);
         for (held_seed, held, motion) in &held_out {
             let held_cfg = EvalConfig { seed: *held_seed, out_dir: None, ..cfg.clone() };
-            let scored = agent::eval::score_held_out(&rows, &cfg, held, motion, &held_cfg);
+            let scored = agent::eval::score_held_out(&rows, &cfg, held, motion, &held_cfg, &mut failures);
             rows.extend(scored);
         }
-        Ok((t.name, base, rows))
+        Ok((t.name, base, rows, failures))
     };
     // seeds are independent: `jobs` workers take them in turn; printed in seed order
     let seed_list: Vec<u64> = (first_seed..first_seed + seeds).collect();
@@ -513,9 +515,10 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
     });
     let mut results = results.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
     results.sort_by_key(|(i, _)| *i);
-    let mut all = Vec::new();
+    let (mut all, mut failed) = (Vec::new(), Vec::new());
     for (_, r) in results {
-        let (name, base, rows) = r?;
+        let (name, base, rows, failures) = r?;
+        failed.extend(failures);
         println!("{name} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2");
         print_rows(&rows);
         all.extend(rows);
@@ -529,9 +532,17 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
         print_pooled(&pooled);
     }
     if let Some(path) = json {
-        let doc = serde_json::json!({ "rows": all, "pooled_tails": pooled });
+        let mut doc = serde_json::json!({ "rows": all, "pooled_tails": pooled });
+        if !failed.is_empty() {
+            doc["failures"] = serde_json::to_value(&failed)?;
+        }
         std::fs::write(&path, serde_json::to_string_pretty(&doc)?)?;
     }
+    // every row that could be made is printed and written; those that could not end it in error
+    for f in &failed {
+        eprintln!("agent: no row: {f}");
+    }
+    anyhow::ensure!(failed.is_empty(), "{} row(s) of the evaluation could not be made (said above)", failed.len());
     Ok(())
 }
 

@@ -126,14 +126,17 @@ fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
     let dir = std::env::temp_dir().join(format!("agent-eval-out-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../testdata/schunk-run1.csv");
-    let run = |json: &str| {
-        let o = Command::new(env!("CARGO_BIN_EXE_agent"))
+    let eval = |json: &str| {
+        Command::new(env!("CARGO_BIN_EXE_agent"))
             .args(["eval", "--trajectory", data, "--delay-ms", "20", "--w-max", "60", "--w-step", "10"])
             .args(["--constraint-ratio", "0.5", "--episodes", "2", "--seeds", "2", "--jobs", "2"])
             .args(["--also", "ddpg-lag", "--out-dir", dir.to_str().expect("utf8"), "--json"])
             .arg(dir.join(json))
             .output()
-            .expect("agent runs");
+            .expect("agent runs")
+    };
+    let run = |json: &str| {
+        let o = eval(json);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         String::from_utf8_lossy(&o.stdout).into_owned()
     };
@@ -168,6 +171,32 @@ fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
             .clone()
     };
     assert_eq!(rows("first.json"), rows("second.json"));
+
+    // an actor that training wrote and that no longer loads: its row is not made (nor scored
+    // another way), every other row is, the failure is written beside them and said, and the
+    // evaluation ends in an error
+    let actor = names.iter().find(|n| n.ends_with(".actor.onnx")).expect("an actor");
+    std::fs::write(dir.join(actor), b"not an ONNX model").expect("spoil the actor");
+    let o = eval("third.json");
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "a row that could not be made passed: {said}");
+    assert!(said.contains("no row:") && said.contains("does not load"), "{said}");
+    let third: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("third.json")).expect("read")).expect("json");
+    let failures = third["failures"].as_array().expect("the failures written");
+    assert_eq!(failures.len(), 1, "{failures:?}");
+    let lost = &failures[0];
+    let kept = third["rows"].as_array().expect("rows").len();
+    assert_eq!(kept + 1, rows("first.json").as_array().expect("rows").len(), "every other row made");
+    let of_it = |rows: &serde_json::Value| {
+        let same = |r: &&serde_json::Value| r["policy"] == lost["policy"] && r["session"] == lost["session"];
+        rows.as_array().expect("rows").iter().filter(same).count()
+    };
+    assert_eq!(
+        of_it(&third["rows"]) + 1,
+        of_it(&rows("first.json")),
+        "the spoilt actor's row is the one missing: {lost}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
