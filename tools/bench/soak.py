@@ -229,7 +229,7 @@ def main():
         return
     twinsync = os.path.join(a.bin_dir, "twinsync")
     if not os.path.exists(twinsync):
-        sys.exit("build first: cargo build --release -p rt-core -p agent -p bridge -p tools")
+        sys.exit("build first: cargo build --release --no-default-features -p rt-core -p agent -p bridge -p tools")
     os.makedirs(a.out_dir, exist_ok=True)
     cmd = [twinsync, "demo", "--duration", a.duration, "--loss", a.loss, "--delay-ms", a.delay_ms,
            "--seed", a.seed, "--auto-recover", a.auto_recover, "--out-dir", a.out_dir, "--json", os.path.join(a.out_dir, "demo.json")]

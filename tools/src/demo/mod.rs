@@ -141,7 +141,7 @@ use status::StatusLine;
 
 fn need(name: &str) -> anyhow::Result<PathBuf> {
     sibling_binary(name).with_context(|| {
-        format!("{name} is not built beside twinsync: cargo build --release -p rt-core -p agent -p bridge -p tools")
+        format!("{name} is not built beside twinsync: cargo build --release --no-default-features -p rt-core -p agent -p bridge -p tools")
     })
 }
 
