@@ -206,9 +206,13 @@ pub fn deadband_guarded<P: Predictor + Clone>(
     window: usize,
     missing: &[bool],
 ) -> Outcome {
-    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing);
+    walked(SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing), window, threshold_deg)
+}
+
+/// `sim` walked to its end, scored over windows of `window` slots.
+fn walked<P: Predictor>(mut sim: SenderSim<P>, window: usize, threshold_deg: f64) -> Outcome {
     sim.walk_to(sim.len_slots());
-    window_outcome(traj, sim.shown(), sim.sent(), window, Some(threshold_deg))
+    window_outcome(sim.truth(), sim.shown(), sim.sent(), window, Some(threshold_deg))
 }
 
 /// [`deadband_guarded`] as a live session ran it: the readings sent in the `lost_at` slots
@@ -225,11 +229,10 @@ pub fn deadband_as_live<P: Predictor + Clone>(
     missing: &[bool],
     lost_at: &[u64],
 ) -> Outcome {
-    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing)
+    let sim = SenderSim::new(traj.clone(), cfg, predictor, threshold_deg, guard, missing)
         .losing_at(lost_at.iter().copied())
         .reporting(ReportTiming::TwinCloses);
-    sim.walk_to(sim.len_slots());
-    window_outcome(traj, sim.shown(), sim.sent(), window, Some(threshold_deg))
+    walked(sim, window, threshold_deg)
 }
 
 /// The outcome of an event-triggered sender that sent `sent` readings over `traj` while the twin

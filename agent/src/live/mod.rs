@@ -302,6 +302,14 @@ pub struct IpcFaults {
     pub feedback_unknown: u64,
 }
 
+/// A receive's sample, if one was waiting; a failed receive is counted and ends the drain.
+fn received<T, E>(r: Result<Option<T>, E>, faults: &mut IpcFaults) -> Option<T> {
+    r.unwrap_or_else(|_| {
+        faults.receive_errors += 1;
+        None
+    })
+}
+
 /// Lost readings' slots the summary keeps (a 20 s session at 1 % loss has a handful).
 pub const LOST_SLOTS_KEPT: usize = 2_000;
 
@@ -407,27 +415,13 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         if s.max_slots.is_some_and(|m| sum.frames >= m) {
             break;
         }
-        loop {
-            match stats_sub.receive() {
-                Ok(Some(st)) => link = *st.payload(),
-                Ok(None) => break,
-                Err(_) => {
-                    sum.ipc.receive_errors += 1;
-                    break;
-                }
-            }
+        while let Some(st) = received(stats_sub.receive(), &mut sum.ipc) {
+            link = *st.payload();
         }
         // the link's feedback
         let now_slot = newest.unwrap_or(0);
         for _ in 0..8192 {
-            let fb = match feedback.receive() {
-                Ok(Some(fb)) => fb,
-                Ok(None) => break,
-                Err(_) => {
-                    sum.ipc.receive_errors += 1;
-                    break;
-                }
-            };
+            let Some(fb) = received(feedback.receive(), &mut sum.ipc) else { break };
             let fb = *fb.payload();
             match FeedbackKind::try_from(fb.kind) {
                 Ok(FeedbackKind::SegmentStarted) => {
@@ -477,26 +471,12 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
                 Err(_) => sum.ipc.feedback_unknown += 1,
             }
         }
-        loop {
-            match predictions.receive() {
-                Ok(Some(p)) => mirror.on_prediction(p.payload()),
-                Ok(None) => break,
-                Err(_) => {
-                    sum.ipc.receive_errors += 1;
-                    break;
-                }
-            }
+        while let Some(p) = received(predictions.receive(), &mut sum.ipc) {
+            mirror.on_prediction(p.payload());
         }
         // the frames
         for _ in 0..ipc::FRAME_BUFFER_MAX {
-            let f = match frames.receive() {
-                Ok(Some(f)) => f,
-                Ok(None) => break,
-                Err(_) => {
-                    sum.ipc.receive_errors += 1;
-                    break;
-                }
-            };
+            let Some(f) = received(frames.receive(), &mut sum.ipc) else { break };
             let f = *f.payload();
             last_frame_ns = now;
             sum.frames += 1;
