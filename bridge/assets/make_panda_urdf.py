@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes bridge/assets/panda.urdf: the Panda's kinematic chain from Franka's published (modified,
-Craig) DH parameters -- the same table as sim-backend/src/kinematics.rs -- with every link drawn
+Craig) DH parameters -- the same table as franka-facts/src/kinematics.rs -- with every link drawn
 as primitives (a sphere at its joint, a cylinder to the next joint), so the robot description
 needs no mesh files. Run from the repository root: python3 bridge/assets/make_panda_urdf.py"""
 import math

@@ -6,7 +6,7 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use sim_backend::fci::requests::{handle, next_request, Effect, Framed, Robot, RobotSettings};
-use sim_backend::fci::wire::{RobotCommand, VERSION};
+use franka_facts::fci_wire::{RobotCommand, VERSION};
 use sim_backend::world::{SimConfig, SimPanda};
 
 fuzz_target!(|data: &[u8]| {

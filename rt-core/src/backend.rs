@@ -33,7 +33,7 @@ pub struct RobotState {
     pub o_t_ee_c: [f64; 16],
     /// Its twist (`O_dP_EE_c`: m/s, then rad/s, base frame) and the twist's rate (`O_ddP_EE_c`).
     pub o_dp_ee_c: [[f64; 6]; 2],
-    /// Reflex code (`sim_backend::Reflex` as integer), 0 when none.
+    /// Reflex code (`franka_facts::Reflex` as integer), 0 when none.
     pub reflex: u32,
 }
 
@@ -190,7 +190,7 @@ impl RunReport {
 
 /// libfranka's name for a reflex code.
 pub fn reflex_name(code: u32) -> &'static str {
-    sim_backend::Reflex::try_from(code).map_or("unknown_reflex", |r| r.name())
+    franka_facts::Reflex::try_from(code).map_or("unknown_reflex", |r| r.name())
 }
 
 /// A robot that owns the loop.

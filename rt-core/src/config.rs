@@ -24,9 +24,9 @@
 //! `[agent]`, `[twin]`, `[proxy]`): see [`crate::session_config`].
 
 use crate::rt::RtSettings;
+use franka_facts::Reflex;
 use sim_backend::clock::Pacing;
 use sim_backend::faults::{Fault, FaultEvent, FaultPlan};
-use sim_backend::Reflex;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -186,7 +186,7 @@ impl EnvelopeSection {
             max_speed_m_s: self.max_speed_m_s.unwrap_or(d.max_speed_m_s),
             max_rotation_rad_s: self.max_rotation_rad_s.unwrap_or(d.max_rotation_rad_s),
         };
-        if e.max_speed_m_s > sim_backend::limits::P_DOT_MAX_M_S {
+        if e.max_speed_m_s > franka_facts::limits::P_DOT_MAX_M_S {
             return Err(invalid("envelope.max-speed-m-s", "the teleop cap must be below the Panda's 1.7 m/s"));
         }
         e.validate().map_err(|m| invalid("envelope", m.to_string()))?;

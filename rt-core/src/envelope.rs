@@ -21,7 +21,7 @@
 //! # Examples
 //! ```
 //! use rt_core::envelope::{Admit, Envelope};
-//! use sim_backend::kinematics::Pose;
+//! use franka_facts::kinematics::Pose;
 //! let env = Envelope::default();
 //! let mut far = Pose::translation(0.5, 0.0, 0.4);
 //! let here = far;
@@ -34,8 +34,8 @@
 //! assert!(clamped && (pose.translation.vector.z - env.workspace.max_m[2]).abs() < 1e-12);
 //! ```
 
+use franka_facts::kinematics::Pose;
 use nalgebra::{Translation3, Vector3};
-use sim_backend::kinematics::Pose;
 
 /// Where the end effector may be, base frame, m.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,7 +5,7 @@
 use iceoryx2::prelude::ZeroCopySend;
 
 /// Joints of the Panda.
-pub const JOINTS: usize = sim_backend::limits::JOINTS;
+pub const JOINTS: usize = franka_facts::limits::JOINTS;
 
 /// Bits of [`JointFrame::status`].
 pub mod status {
@@ -61,7 +61,7 @@ pub struct JointFrame {
     pub q_cmd_rad: [f64; JOINTS],
     /// [`status`] bits.
     pub status: u32,
-    /// Reflex code (`sim_backend::Reflex` as integer), 0 when none.
+    /// Reflex code (`franka_facts::Reflex` as integer), 0 when none.
     pub reflex: u32,
 }
 

@@ -12,7 +12,7 @@
 //! # Examples
 //! ```
 //! use rt_core::limiter::{Goal, JointRateLimiter};
-//! use sim_backend::limits::{Q_HOME_RAD, DQ_MAX_RAD_S};
+//! use franka_facts::limits::{Q_HOME_RAD, DQ_MAX_RAD_S};
 //! let mut lim = JointRateLimiter::new(Q_HOME_RAD, 1.0);
 //! let mut target = Q_HOME_RAD;
 //! target[0] += 1.0; // a 1 rad step
@@ -25,7 +25,7 @@
 //! assert!((last[0] - target[0]).abs() < 1e-9);
 //! ```
 
-use sim_backend::limits::*;
+use franka_facts::limits::*;
 
 /// Cycle time, s.
 const DT: f64 = PERIOD_S;
@@ -302,21 +302,25 @@ pub struct CartesianRateLimiter {
 impl CartesianRateLimiter {
     /// At rest at `pose`, using `scale` of the Panda's Cartesian limits, with translation
     /// bounds of +-2 m and no speed cap below the limits.
-    pub fn new(pose: &sim_backend::kinematics::Pose, scale: f64) -> Self {
+    pub fn new(pose: &franka_facts::kinematics::Pose, scale: f64) -> Self {
         Self::with_bounds(pose, scale, ([-2.0; 3], [2.0; 3]), f64::INFINITY, f64::INFINITY)
     }
 
     /// At rest at `pose` inside `envelope`: the translation never leaves the workspace's box
     /// (each axis brakes before its wall, as before a joint limit), and its speed is capped at
     /// the envelope's teleop caps where they are below `scale` of the Panda's limits.
-    pub fn in_envelope(pose: &sim_backend::kinematics::Pose, scale: f64, envelope: &crate::envelope::Envelope) -> Self {
+    pub fn in_envelope(
+        pose: &franka_facts::kinematics::Pose,
+        scale: f64,
+        envelope: &crate::envelope::Envelope,
+    ) -> Self {
         let w = &envelope.workspace;
         let lo = [w.min_m[0], w.min_m[1], w.min_m[2].max(w.floor_z_m)];
         Self::with_bounds(pose, scale, (lo, w.max_m), envelope.max_speed_m_s, envelope.max_rotation_rad_s)
     }
 
     fn with_bounds(
-        pose: &sim_backend::kinematics::Pose,
+        pose: &franka_facts::kinematics::Pose,
         scale: f64,
         (lo, hi): ([f64; 3], [f64; 3]),
         speed_cap_m_s: f64,
@@ -345,37 +349,37 @@ impl CartesianRateLimiter {
     }
 
     /// The last command.
-    pub fn pose(&self) -> sim_backend::kinematics::Pose {
+    pub fn pose(&self) -> franka_facts::kinematics::Pose {
         let x = self.tracker.position();
         let rot = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(x[3], x[4], x[5])) * self.origin;
-        sim_backend::kinematics::Pose::from_parts(nalgebra::Translation3::new(x[0], x[1], x[2]), rot)
+        franka_facts::kinematics::Pose::from_parts(nalgebra::Translation3::new(x[0], x[1], x[2]), rot)
     }
 
     /// Continues from the robot's Cartesian command state: pose, twist and its rate (translation
     /// first, base frame). The rotation is tracked as a rotation vector from the start
     /// orientation, whose rate is taken as the angular velocity (exact for rotations about one
     /// axis, close for the small ones teleoperation makes).
-    pub fn resync(&mut self, pose: &sim_backend::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
+    pub fn resync(&mut self, pose: &franka_facts::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
         let x = self.coordinates(pose);
         self.tracker.resync(&x, twist, rate);
     }
 
     /// Notes the lead of the last pose over the robot's Cartesian command state that answered it
     /// ([`JerkLimitedTracker::observe`]), in the coordinates of [`CartesianRateLimiter::resync`].
-    pub fn observe(&mut self, pose: &sim_backend::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
+    pub fn observe(&mut self, pose: &franka_facts::kinematics::Pose, twist: &[f64; 6], rate: &[f64; 6]) {
         let x = self.coordinates(pose);
         self.tracker.observe(&x, twist, rate);
     }
 
     /// Translation and the rotation vector from the start orientation.
-    fn coordinates(&self, pose: &sim_backend::kinematics::Pose) -> [f64; 6] {
+    fn coordinates(&self, pose: &franka_facts::kinematics::Pose) -> [f64; 6] {
         let t = pose.translation.vector;
         let r = (pose.rotation * self.origin.inverse()).scaled_axis();
         [t.x, t.y, t.z, r.x, r.y, r.z]
     }
 
     /// The next pose command.
-    pub fn step(&mut self, target: Option<&sim_backend::kinematics::Pose>) -> sim_backend::kinematics::Pose {
+    pub fn step(&mut self, target: Option<&franka_facts::kinematics::Pose>) -> franka_facts::kinematics::Pose {
         let goal = match target {
             Some(p) => {
                 let t = p.translation.vector;
@@ -490,7 +494,7 @@ mod tests {
 
     #[test]
     fn cartesian_steps_stay_inside_the_cartesian_limits() {
-        let start = sim_backend::kinematics::forward(&Q_HOME_RAD);
+        let start = franka_facts::kinematics::forward(&Q_HOME_RAD);
         let mut lim = CartesianRateLimiter::new(&start, 1.0);
         let mut target = start;
         target.translation.vector.y += 0.2;

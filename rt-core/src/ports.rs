@@ -2,7 +2,7 @@
 //! tick runs against iceoryx2 in production and against memory in tests.
 
 use crate::frames::{FramesDigest, JointFrame, TeleopTarget};
-use crate::sim::pose_to_array;
+use franka_facts::kinematics::pose_to_array;
 use sim_backend::targets::{Target, TargetCursor};
 
 /// Why a frame was not published. `Copy`, no strings: produced on the real-time path.

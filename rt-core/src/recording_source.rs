@@ -5,7 +5,7 @@
 //! measured `/arm/joint_states`. A recording whose recorder was killed replays up to its last
 //! whole chunk.
 
-use sim_backend::limits::JOINTS;
+use franka_facts::limits::JOINTS;
 use sim_backend::replay::{joint_replay_from_series, JointReplay, JointReplayOptions};
 use sim_backend::series::{CsvSeries, ResampleReport};
 use std::path::Path;

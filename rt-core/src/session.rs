@@ -275,7 +275,7 @@ fn franka_run<T: crate::backend::Tick>(
 /// Runs a session to its end. `stop` ends it early (e.g. on Ctrl-C).
 pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<SessionSummary, SessionError> {
     let stream = build_stream(&settings.source, settings.seed, settings.duration)?;
-    let start_q = stream.as_ref().map_or(sim_backend::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
+    let start_q = stream.as_ref().map_or(franka_facts::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
     let names = ServiceNames::new(&settings.service_prefix);
     let shared = TickShared::new();
     let stats_done = Arc::new(AtomicBool::new(false));
@@ -294,7 +294,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         None => (None, None),
     };
 
-    let loop_started = sim_backend::clock::monotonic_ns();
+    let loop_started = franka_facts::clock::monotonic_ns();
     let result = std::thread::scope(|scope| {
         let handle = std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(
             scope,
@@ -345,7 +345,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             Err(e) => Err(SessionError::Source(format!("cannot start the real-time thread: {e}"))),
         }
     });
-    let loop_ended = sim_backend::clock::monotonic_ns();
+    let loop_ended = franka_facts::clock::monotonic_ns();
     stats_done.store(true, Relaxed);
     // the recording is closed whatever ended the loop: what it holds is kept
     let logged = log.map(FrameLog::finish).transpose();
@@ -383,7 +383,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         duration_s: settings.duration.as_secs_f64(),
         end,
         error,
-        reflex: sim_backend::Reflex::try_from(s.reflex).ok().map(|r| r.name()),
+        reflex: franka_facts::Reflex::try_from(s.reflex).ok().map(|r| r.name()),
         ticks: s.ticks,
         frames_published: s.frames_published,
         publish_failures: s.publish_failures,

@@ -2,14 +2,15 @@
 //! virtual clock or real time, with a [`FaultPlan`] applied to the link between arm and host.
 
 use crate::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming};
-use sim_backend::clock::{monotonic_ns, Pacer, Pacing};
+use franka_facts::clock::monotonic_ns;
+use franka_facts::Reflex;
+use sim_backend::clock::{Pacer, Pacing};
 use sim_backend::faults::{Fault, FaultPlan};
 use sim_backend::world::{self, SimConfig, SimPanda};
-use sim_backend::Reflex;
 
 const PERIOD_NS: u64 = 1_000_000;
 
-pub use sim_backend::kinematics::{array_to_pose, pose_to_array};
+use franka_facts::kinematics::{array_to_pose, pose_to_array};
 
 /// Settings of [`SimBackend`].
 #[derive(Debug, Clone)]
@@ -88,7 +89,7 @@ fn to_world(c: &Command) -> world::Command {
         Command::CartesianPose(m) => match array_to_pose(m) {
             Some(p) => world::Command::CartesianPose(p),
             // Not a pose: the robot refuses it like a NaN command.
-            None => world::Command::JointPositions([f64::NAN; sim_backend::limits::JOINTS]),
+            None => world::Command::JointPositions([f64::NAN; franka_facts::limits::JOINTS]),
         },
     }
 }
@@ -187,8 +188,8 @@ impl SimBackend {
             let mut state = self.robot_state(now_ns);
             if nan_left > 0 {
                 nan_left -= 1;
-                state.q_rad = [f64::NAN; sim_backend::limits::JOINTS];
-                state.tau_j_nm = [f64::NAN; sim_backend::limits::JOINTS];
+                state.q_rad = [f64::NAN; franka_facts::limits::JOINTS];
+                state.tau_j_nm = [f64::NAN; franka_facts::limits::JOINTS];
             }
             let timing = TickTiming {
                 period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
@@ -368,9 +369,9 @@ mod tests {
 
     #[test]
     fn poses_round_trip_through_arrays_and_garbage_is_refused() {
-        let p = sim_backend::kinematics::forward(&sim_backend::limits::Q_HOME_RAD);
+        let p = franka_facts::kinematics::forward(&franka_facts::limits::Q_HOME_RAD);
         let back = array_to_pose(&pose_to_array(&p)).expect("a pose");
-        assert!(sim_backend::kinematics::pose_error(&p, &back).norm() < 1e-12);
+        assert!(franka_facts::kinematics::pose_error(&p, &back).norm() < 1e-12);
         assert!(array_to_pose(&[0.0; 16]).is_none());
         assert!(array_to_pose(&[f64::NAN; 16]).is_none());
     }

@@ -9,10 +9,10 @@ use crate::envelope::{Envelope, Refusal};
 use crate::frames::{status, JointFrame, TargetMode, TeleopTarget, JOINTS};
 use crate::limiter::{joint_target_clamped, CartesianRateLimiter, Goal, JointRateLimiter};
 use crate::ports::{FrameSink, StampClock, TargetInput};
-use crate::sim::{array_to_pose, pose_to_array};
 use crate::stats::{TickSample, TickShared};
-use sim_backend::clock::monotonic_ns;
-use sim_backend::kinematics::Pose;
+use franka_facts::clock::monotonic_ns;
+use franka_facts::kinematics::Pose;
+use franka_facts::kinematics::{array_to_pose, pose_to_array};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::sync::Arc;
 
@@ -186,7 +186,7 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             }
             ActiveTarget::Joint(q) => {
                 // judged where the arm will go: the target clamped into the joint limits
-                let ee = sim_backend::kinematics::forward(&crate::limiter::clamp_joint_target(&q));
+                let ee = franka_facts::kinematics::forward(&crate::limiter::clamp_joint_target(&q));
                 if let Err(why) = env.admit_joint_ee(&ee, self.previous_ee.as_ref()) {
                     return self.refused(why);
                 }
@@ -351,7 +351,7 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         }
 
         // The robot stops after 20 lost cycles, so a longer gap is never bridged.
-        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(sim_backend::world::MAX_LOST_COMMANDS));
+        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(franka_facts::limits::MAX_LOST_COMMANDS));
         let command = self.command(fresh, state, cycles);
         let q_cmd_rad = match &command {
             Command::JointPositions(q) => *q,

@@ -146,7 +146,7 @@ fn iceoryx2_publish_costs_one_small_allocation_per_frame_and_nothing_else_alloca
     let sink = IpcFrameSink::new(&node, &names).expect("publisher");
     let targets = IpcTargets::new(&node, &names).expect("subscriber");
     let _reader = ipc::frame_subscriber(&node, &names, 16).expect("a subscriber, so frames are delivered");
-    let (n, bytes) = count(sink, targets, sim_backend::limits::Q_HOME_RAD);
+    let (n, bytes) = count(sink, targets, franka_facts::limits::Q_HOME_RAD);
     // One `Rc` per loan inside iceoryx2 (SampleMutUninit's shared chunk state); `send_copy` loans
     // the same way, so it cannot avoid it. glibc serves it from the thread cache: no lock, no
     // syscall. If this starts failing because iceoryx2 stopped allocating, celebrate and update

@@ -5,14 +5,14 @@
 
 mod common;
 use common::*;
+use franka_facts::kinematics::pose_to_array;
+use franka_facts::kinematics::{forward, Pose};
+use franka_facts::limits::Q_HOME_RAD;
 use rt_core::envelope::{Envelope, Workspace};
 use rt_core::frames::{status, TeleopTarget};
 use rt_core::ports::{StampClock, TargetInput};
-use rt_core::sim::pose_to_array;
 use rt_core::tick::TickConfig;
 use sim_backend::faults::FaultPlan;
-use sim_backend::kinematics::{forward, Pose};
-use sim_backend::limits::Q_HOME_RAD;
 use std::sync::atomic::Ordering::Relaxed;
 
 /// Cartesian targets from a function of session time, one every `every_ms`.
@@ -126,7 +126,7 @@ fn a_target_already_older_than_the_watchdog_age_is_refused_as_stale() {
     let input = Path {
         f: |t: u64| {
             (t.is_multiple_of(8_000_000)).then(|| {
-                let now = sim_backend::clock::monotonic_ns();
+                let now = franka_facts::clock::monotonic_ns();
                 TeleopTarget::cartesian(t, now - 80_000_000, pose_to_array(&shifted(0.05, 0.0, 0.0)))
             })
         },

@@ -3,15 +3,15 @@
 
 mod common;
 use common::*;
+use franka_facts::limits::{within_position_limits, Q_HOME_RAD};
+use franka_facts::Reflex;
 use rt_core::backend::BackendError;
 use rt_core::frames::{status, TeleopTarget};
 use rt_core::ports::{StreamTargets, TargetInput};
 use rt_core::tick::TickConfig;
 use sim_backend::faults::{Fault, FaultEvent, FaultPlan};
-use sim_backend::limits::{within_position_limits, Q_HOME_RAD};
 use sim_backend::operator::{star_session, StarConfig};
 use sim_backend::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
-use sim_backend::Reflex;
 use std::sync::atomic::Ordering::Relaxed;
 
 fn star_with(faults: Vec<FaultEvent>, ticks: u64) -> Run {
@@ -96,7 +96,7 @@ impl TargetInput for BadTargets {
             302 => TeleopTarget::cartesian(
                 self.n,
                 elapsed_ns,
-                rt_core::sim::pose_to_array(&sim_backend::kinematics::forward(&Q_HOME_RAD)),
+                franka_facts::kinematics::pose_to_array(&franka_facts::kinematics::forward(&Q_HOME_RAD)),
             ),
             // past joint 1's limit (2.8973 rad): clamped to it
             303 => TeleopTarget::joint(self.n, elapsed_ns, {
@@ -149,7 +149,7 @@ fn a_recorded_end_effector_path_runs_through_the_cartesian_generator() {
         let mut worst: f64 = 0.0;
         for (f, t) in run.frames.iter().zip(r.stream.targets.iter()).skip(200) {
             let sim_backend::targets::Target::Cartesian(p) = t.target else { unreachable!() };
-            let at = sim_backend::kinematics::forward(&f.q_rad).translation.vector;
+            let at = franka_facts::kinematics::forward(&f.q_rad).translation.vector;
             worst = worst.max((at - p.translation.vector).norm());
         }
         assert!(worst < 0.01, "time scale {time_scale}: worst tracking error {worst} m");

@@ -3,13 +3,13 @@
 
 mod common;
 use common::*;
+use franka_facts::limits::*;
 use proptest::prelude::*;
 use rt_core::frames::{status, TeleopTarget};
 use rt_core::limiter::{Goal, JointRateLimiter};
 use rt_core::ports::{StreamTargets, TargetInput};
 use rt_core::tick::TickConfig;
 use sim_backend::faults::FaultPlan;
-use sim_backend::limits::*;
 use sim_backend::operator::{star_session, StarConfig};
 
 /// Checks commands as the robot does (finite differences); the first broken limit, if any.
@@ -167,7 +167,7 @@ fn a_full_star_session_stays_inside_the_limits_with_no_reflex() {
     }
     // the arm followed the operator: the end effector swept the star's width
     let ys: Vec<f64> =
-        run.frames.iter().map(|f| sim_backend::kinematics::forward(&f.q_rad).translation.vector.y).collect();
+        run.frames.iter().map(|f| franka_facts::kinematics::forward(&f.q_rad).translation.vector.y).collect();
     let span = ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min);
     assert!(span > 0.18, "the end effector swept {span} m");
 }

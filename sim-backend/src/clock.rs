@@ -2,13 +2,7 @@
 //! deterministic) or real time with absolute-time sleeps (`clock_nanosleep(TIMER_ABSTIME)` on
 //! `CLOCK_MONOTONIC`, so lateness never accumulates as drift).
 
-/// Reads `CLOCK_MONOTONIC` in ns. Allocation-free and, through the vDSO, without a syscall.
-pub fn monotonic_ns() -> u64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: `ts` is a valid, writable timespec.
-    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
+pub use franka_facts::clock::monotonic_ns;
 
 fn sleep_until_ns(deadline_ns: u64) {
     let ts = libc::timespec {

@@ -1,6 +1,6 @@
 //! Fault injection: a seeded or scripted plan of what goes wrong, and when.
 
-use crate::reflex::Reflex;
+use franka_facts::Reflex;
 
 /// One thing that goes wrong.
 #[derive(Debug, Clone, Copy, PartialEq)]

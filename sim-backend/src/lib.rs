@@ -1,11 +1,12 @@
 //! The simulated Franka Emika Panda world of twinsync: a plain, deterministic library that
-//! depends on nothing else of the project.
+//! depends only on `franka-facts`, the arm's own facts.
 //!
-//! - [`world`]: the arm behind its motion generators, with the Panda's limits and reflexes;
-//! - [`kinematics`]: forward and inverse kinematics from the published DH parameters;
+//! - [`world`]: the arm behind its motion generators, with the Panda's limits and reflexes (both
+//!   from `franka-facts`, as are its kinematics); [`gravity`]: the measured torques' model;
 //! - [`operator`], [`replay`]: motion sources (the star-drawing operator, recorded trajectories);
 //! - [`clock`]: the virtual clock and real-time pacing; [`faults`]: fault injection;
-//! - [`fci`]: the arm's network interface (FCI protocol version 5) served by the simulated arm.
+//! - [`fci`]: the arm's network interface (FCI protocol version 5, its wire format from
+//!   `franka-facts`) served by the simulated arm.
 //!
 //! # Examples
 //! ```
@@ -15,20 +16,16 @@
 //! arm.step(Some(&Command::JointPositions(stream.start_q_rad)));
 //! assert!(arm.state().reflex.is_none());
 //! assert!(matches!(stream.targets[0].target, Target::Joint(_)));
-//! # Ok::<(), sim_backend::kinematics::IkError>(())
+//! # Ok::<(), franka_facts::kinematics::IkError>(())
 //! ```
 #![warn(missing_docs)]
 
 pub mod clock;
 pub mod faults;
 pub mod fci;
-pub mod kinematics;
-pub mod limits;
+pub mod gravity;
 pub mod operator;
-pub mod reflex;
 pub mod replay;
 pub mod series;
 pub mod targets;
 pub mod world;
-
-pub use reflex::Reflex;

@@ -11,14 +11,14 @@
 //! use sim_backend::operator::{star_session, StarConfig};
 //! let s = star_session(7, &StarConfig { duration_s: 2.0, ..StarConfig::default() })?;
 //! assert_eq!(s.targets.len(), 241); // 120 Hz for 2 s, both ends included
-//! # Ok::<(), sim_backend::kinematics::IkError>(())
+//! # Ok::<(), franka_facts::kinematics::IkError>(())
 //! ```
 
-use crate::kinematics::{forward, inverse, IkError, IkOptions, Pose};
-use crate::limits::{JOINTS, Q_HOME_RAD};
 use crate::replay::tool_down;
 use crate::targets::{Target, TargetStream, TimedTarget};
 use crate::world::gauss;
+use franka_facts::kinematics::{forward, inverse, IkError, IkOptions, Pose};
+use franka_facts::limits::{JOINTS, Q_HOME_RAD};
 use nalgebra::{Translation3, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -191,7 +191,7 @@ mod tests {
             let Target::Joint(q) = tt.target else { panic!("joint targets expected") };
             let e = (forward(&q).translation.vector - pose.translation.vector).norm();
             assert!(e < 1e-5, "IK residual {e} m at {} ns", tt.t_ns);
-            assert!(crate::limits::within_position_limits(&q));
+            assert!(franka_facts::limits::within_position_limits(&q));
         }
     }
 }

@@ -6,10 +6,10 @@
 //! the measured `q`) re-runs the session exactly: with the same seed the frames come out
 //! bit-for-bit the same.
 
-use crate::kinematics::{forward, inverse, IkError, IkOptions, Pose};
-use crate::limits::{JOINTS, Q_HOME_RAD};
 use crate::series::{read_csv, read_csv_from, resample, CsvSelection, CsvSeries, ResampleReport, TrajectoryError};
 use crate::targets::{Target, TargetStream, TimedTarget};
+use franka_facts::kinematics::{forward, inverse, IkError, IkOptions, Pose};
+use franka_facts::limits::{JOINTS, Q_HOME_RAD};
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use std::path::Path;
 

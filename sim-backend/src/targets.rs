@@ -2,8 +2,8 @@
 //! must be in when the session starts. Streams are computed up front (IK, resampling), so using
 //! them in the 1 kHz loop is an index lookup.
 
-use crate::kinematics::Pose;
-use crate::limits::JOINTS;
+use franka_facts::kinematics::Pose;
+use franka_facts::limits::JOINTS;
 
 /// Where the operator (or a recording) wants the arm.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,11 +5,12 @@
 //! positions or an end-effector pose). The motion generator checks it by finite differences
 //! against the Franka limits, exactly as the robot does, then the joint impedance controller
 //! makes the (simulated) links follow with a realistic lag. A broken limit raises a
-//! [`Reflex`](crate::Reflex): the motion stops and stays stopped until [`SimPanda::recover`].
+//! [`Reflex`](franka_facts::Reflex): the motion stops and stays stopped until [`SimPanda::recover`].
 //!
 //! # Examples
 //! ```
-//! use sim_backend::{world::{Command, SimConfig, SimPanda}, limits::Q_HOME_RAD};
+//! use sim_backend::world::{Command, SimConfig, SimPanda};
+//! use franka_facts::limits::Q_HOME_RAD;
 //! let mut arm = SimPanda::new(SimConfig::default());
 //! let mut q = Q_HOME_RAD;
 //! for k in 0..1000 {
@@ -25,15 +26,15 @@
 //! assert!(arm.step(Some(&Command::JointPositions(q))).is_some());
 //! ```
 
-use crate::kinematics::{forward, gravity_torque, inverse, IkOptions, Pose};
-use crate::limits::*;
-use crate::reflex::Reflex;
+use crate::gravity::gravity_torque;
+use franka_facts::kinematics::{forward, inverse, IkOptions, Pose};
+use franka_facts::limits::*;
+use franka_facts::Reflex;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// Lost commands in a row after which the arm stops (libfranka: 20).
-pub const MAX_LOST_COMMANDS: u32 = 20;
+pub use franka_facts::limits::MAX_LOST_COMMANDS;
 
 /// Integrator sub-steps per 1 ms cycle.
 const SUBSTEPS: usize = 4;
@@ -331,7 +332,7 @@ impl SimPanda {
                 }
                 if self.state.mode != MotionMode::CartesianPose {
                     let current = forward(&self.q);
-                    if crate::kinematics::pose_error(&current, pose).norm() > START_POSE_TOLERANCE {
+                    if franka_facts::kinematics::pose_error(&current, pose).norm() > START_POSE_TOLERANCE {
                         return Some(Reflex::CartesianPositionMotionGeneratorStartPoseInvalid);
                     }
                     self.cart_origin = current;

@@ -12,7 +12,7 @@ use std::time::Duration;
 
 /// The robot's clock now, ms (slots are robot milliseconds: `CLOCK_MONOTONIC` on this host).
 pub fn slot_now() -> u64 {
-    sim_backend::clock::monotonic_ns() / 1_000_000
+    franka_facts::clock::monotonic_ns() / 1_000_000
 }
 
 /// Sends `sig` to a child.

@@ -2,15 +2,15 @@
 //! directly, and FrankaBackend -> libfranka-rs -> FCI server -> simulated Panda. Whatever
 //! path the frames take, a tick sees the same contract.
 
+use franka_facts::limits::{DQ_MAX_RAD_S, JOINTS, Q_HOME_RAD};
+use franka_facts::Reflex;
 use rt_core::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickOutput, TickTiming};
 use rt_core::frames::JointFrame;
 use rt_core::ports::{MemorySink, StreamTargets};
 use rt_core::stats::TickShared;
 use rt_core::tick::{ControlTick, FrameClock, TickConfig};
-use sim_backend::limits::{DQ_MAX_RAD_S, JOINTS, Q_HOME_RAD};
 use sim_backend::operator::{star_session, StarConfig};
 use sim_backend::targets::{Target, TargetStream};
-use sim_backend::Reflex;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
@@ -206,7 +206,7 @@ pub fn distance_from_the_path(run: &StarRun, settle_ms: u64) -> f64 {
         assert_eq!(f.reflex, 0, "no reflex");
         let i = run.stream.targets.partition_point(|t| t.t_ns <= f.stamp_ns - origin).saturating_sub(1);
         let Target::Cartesian(goal) = run.stream.targets[i].target else { panic!("a Cartesian stream") };
-        let at = sim_backend::kinematics::forward(&f.q_rad);
+        let at = franka_facts::kinematics::forward(&f.q_rad);
         worst = worst.max((at.translation.vector - goal.translation.vector).norm());
     }
     worst

@@ -2,6 +2,7 @@
 //! path (FrankaBackend -> libfranka-rs -> the FCI v5 server of sim-backend -> simulated Panda).
 
 use crate::conformance::Rig;
+use franka_facts::Reflex;
 use rt_core::franka::watchdog::HangReport;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
 use rt_core::rt::RtSettings;
@@ -10,7 +11,6 @@ use rt_core::tick::FrameClock;
 use sim_backend::faults::Fault;
 use sim_backend::fci::server::{FaultInjector, FciServer, FciServerConfig, LinkFault};
 use sim_backend::world::SimConfig;
-use sim_backend::Reflex;
 use std::net::IpAddr;
 use std::sync::mpsc::Sender;
 use std::sync::{Arc, Mutex};
@@ -25,7 +25,7 @@ pub struct SimRig {
 impl SimRig {
     /// A fresh arm at home.
     pub fn new() -> Self {
-        Self::at(sim_backend::limits::Q_HOME_RAD)
+        Self::at(franka_facts::limits::Q_HOME_RAD)
     }
 
     /// A fresh arm standing at `q`.
@@ -90,7 +90,7 @@ pub fn test_address(n: u8) -> IpAddr {
 
 /// A server for test `n`.
 pub fn server(n: u8, version: u16) -> FciServer {
-    server_at(n, version, sim_backend::limits::Q_HOME_RAD)
+    server_at(n, version, franka_facts::limits::Q_HOME_RAD)
 }
 
 /// A server for test `n` whose arm stands at `q`.
@@ -132,7 +132,7 @@ pub fn real_time_thread() {
 impl FciRig {
     /// Server and backend for test `n`; `tweak` adjusts the backend's settings.
     pub fn start(n: u8, tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
-        Self::start_at(n, sim_backend::limits::Q_HOME_RAD, tweak)
+        Self::start_at(n, franka_facts::limits::Q_HOME_RAD, tweak)
     }
 
     /// As [`FciRig::start`], with the arm standing at `q`.
@@ -140,8 +140,8 @@ impl FciRig {
         real_time_thread();
         // the witness process of the host's stalls, running before the rig is
         crate::witness::global();
-        let started_ns = sim_backend::clock::monotonic_ns();
-        let server = server_at(n, sim_backend::fci::wire::VERSION, q);
+        let started_ns = franka_facts::clock::monotonic_ns();
+        let server = server_at(n, franka_facts::fci_wire::VERSION, q);
         let hangs = Hangs::default();
         let mut cfg = backend_config(n, &hangs);
         tweak(&mut cfg);

@@ -110,7 +110,7 @@ impl Witness {
         });
         let w = Self { heard, _child: Mutex::new(child) };
         // running before anything is judged: its first mark says its threads are up
-        drop(w.wait_until(sim_backend::clock::monotonic_ns()));
+        drop(w.wait_until(franka_facts::clock::monotonic_ns()));
         w
     }
 
@@ -144,7 +144,7 @@ impl Witness {
 
     /// What the witness saw from `from` until now.
     pub fn seen_since(&self, from: u64) -> Seen {
-        self.seen(from, sim_backend::clock::monotonic_ns())
+        self.seen(from, franka_facts::clock::monotonic_ns())
     }
 }
 

@@ -58,7 +58,7 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
             (1, 1),
             "the motion ended as the tick asked: {stats:?}"
         );
-        let reference = star_run(&mut SimRig::losing(sim_backend::limits::Q_HOME_RAD, losses_of(&fci)), 4.0);
+        let reference = star_run(&mut SimRig::losing(franka_facts::limits::Q_HOME_RAD, losses_of(&fci)), 4.0);
         if judged("the star's", attempt, &rig, &reference, &fci) {
             return;
         }

@@ -1,11 +1,11 @@
 //! Faults on the real-arm path (FrankaBackend -> libfranka-rs -> FCI v5 server -> simulated
 //! Panda): each ends or recovers as it would on the arm, with a clear error, and nothing hangs.
 
+use franka_facts::Reflex;
 use rt_core::backend::{AbortCause, BackendError, Command, RobotBackend, RobotState, Tick, TickOutput, TickTiming};
 use rt_core::franka::watchdog::Call;
 use rt_core::franka::{FrankaBackend, FrankaError};
 use sim_backend::fci::server::LinkFault;
-use sim_backend::Reflex;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
 use system_tests::conformance::{distance_from_the_path, follows_the_star, star, try_stream_run_with, Hold};

@@ -13,7 +13,7 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     let summary = dir.join("demo.json");
     let ip = system_tests::live::loopback("demo");
     let witness = system_tests::witness::global();
-    let started = sim_backend::clock::monotonic_ns();
+    let started = franka_facts::clock::monotonic_ns();
     let run = std::process::Command::new(bin("twinsync"))
         .args(["demo", "--duration", "8s", "--seed", "3"])
         .args(["--http", &format!("{ip}:47110"), "--foxglove", &format!("{ip}:47111")])
@@ -45,7 +45,7 @@ fn the_demo_records_the_whole_session_and_its_profile_counts_every_packet() {
     ] {
         assert!(!s[key].is_null(), "{key} missing from the demo's JSON: {s}");
     }
-    let ended = sim_backend::clock::monotonic_ns();
+    let ended = franka_facts::clock::monotonic_ns();
     assert!(s["load"].as_f64().unwrap_or(1.0) < 0.5, "the co-design sends far less than every sample: {}", s["load"]);
     // the segments the host disturbed are a part of those counted; the rest have their own mean
     let (counted, disturbed) = (s["segments_disturbed"][0].as_u64(), s["segments_disturbed"][1].as_u64());

@@ -332,7 +332,7 @@ fn a_path_through_the_workspace_ceiling_is_clamped_the_arm_stays_inside_and_each
     // the tick takes the newest target each cycle: two poses in one late cycle count once
     assert!(clamped <= above && clamped + (u(&op["sent"]) - taken) >= above, "{clamped} clamped of {above}: {rt}");
     assert_eq!(u(&rt["targets_refused_by_envelope"]), 0, "a star is no jump: {rt}");
-    let top = frames.iter().map(|f| sim_backend::kinematics::forward(&f.1).translation.z).fold(f64::MIN, f64::max);
+    let top = frames.iter().map(|f| franka_facts::kinematics::forward(&f.1).translation.z).fold(f64::MIN, f64::max);
     assert!(top <= CEILING + 1e-3, "the hand stays under the ceiling (highest {top:.4} m)");
     assert!(top >= CEILING - 0.01, "and the path went up to it ({top:.4} m)");
     let text = std::fs::read_to_string(dir.join("session").join("frames.csv")).expect("frames");

@@ -56,7 +56,7 @@ fn a_killed_recording_is_recovered_losing_at_most_the_last_second() {
         .expect("rt-core starts");
     // mid-session: several chunks are closed, one is open
     std::thread::sleep(Duration::from_millis(4300));
-    let killed_at = sim_backend::clock::monotonic_ns();
+    let killed_at = franka_facts::clock::monotonic_ns();
     recorder.kill();
     let status = rt.wait().expect("rt-core ends");
     let rt_json = read_json(&dir.join("rt.json"));

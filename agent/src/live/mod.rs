@@ -710,13 +710,8 @@ fn finish(sum: &mut AgentSummary, mirror: &Mirror, tally: tally::Tally, event_tr
     sum.segments_csv_error = csv_error;
 }
 
-/// `CLOCK_MONOTONIC`, ns (the clock of the frames' stamps and of the bridge's statistics).
-pub fn now_ns() -> u64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes into the timespec we own; CLOCK_MONOTONIC always exists.
-    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
+/// `CLOCK_MONOTONIC` in ns: the one clock of `franka-facts`.
+pub use franka_facts::clock::monotonic_ns as now_ns;
 
 #[cfg(test)]
 mod tests {

@@ -203,13 +203,8 @@ impl core::fmt::Debug for DeviceLink {
     }
 }
 
-/// The time on the device's clock, ns (`CLOCK_MONOTONIC`, the clock of the frames' stamps).
-pub fn now_ns() -> u64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes into the timespec we own; CLOCK_MONOTONIC always exists.
-    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut ts) };
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
+/// `CLOCK_MONOTONIC` in ns: the one clock of `franka-facts`.
+pub use franka_facts::clock::monotonic_ns as now_ns;
 
 const HELLO_RETRY_NS: u64 = 200_000_000;
 const PROBE_TIMEOUT_NS: u64 = 2_000_000_000;

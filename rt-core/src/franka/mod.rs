@@ -29,7 +29,7 @@ pub mod watchdog;
 use crate::backend::{AbortCause, BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickTiming};
 use franka::exception::FrankaException;
 use franka::{CartesianPose, ControllerMode, Finishable, JointPositions, MotionFinished, RealtimeConfig, Robot};
-use sim_backend::fci::wire::reflex_of_error_index;
+use franka_facts::fci_wire::reflex_of_error_index;
 use std::net::IpAddr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Duration;
@@ -296,7 +296,7 @@ fn blank_state() -> RobotState {
 }
 
 /// The reflex code for what stopped the last motion (libfranka error index, mapped onto
-/// [`sim_backend::Reflex`]; an error twinsync has no name for becomes 1000 + its index).
+/// [`franka_facts::Reflex`]; an error twinsync has no name for becomes 1000 + its index).
 fn reflex_code(s: &franka::RobotState) -> u32 {
     let errors = if s.last_motion_errors.franka_errors.is_empty() { &s.current_errors } else { &s.last_motion_errors };
     errors.franka_errors.first().map_or(0, |e| {
@@ -388,7 +388,7 @@ impl RunState {
         let out = self.deliver(s, watchdog, tick);
         let pose = match out.command {
             Command::Idle => s.O_T_EE_c,
-            Command::CartesianPose(p) if crate::sim::array_to_pose(&p).is_some() => p,
+            Command::CartesianPose(p) if franka_facts::kinematics::array_to_pose(&p).is_some() => p,
             Command::CartesianPose(_) => return self.stop(AbortCause::CommandNotFinite, hold),
             Command::JointPositions(_) => return self.stop(AbortCause::WrongGenerator, hold),
         };

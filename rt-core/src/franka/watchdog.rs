@@ -5,7 +5,7 @@
 //!
 //! The RT thread only stores a deadline (one relaxed atomic store) per cycle.
 
-use sim_backend::clock::monotonic_ns;
+use franka_facts::clock::monotonic_ns;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicU8, Ordering::Relaxed};
 use std::sync::Arc;
 use std::thread::JoinHandle;

@@ -5,14 +5,15 @@
 //! libfranka-rs 0.9 cannot talk to. This is the peer for version 5 (Panda system 4.2.1 and
 //! later), written from the protocol's documented behaviour:
 //!
-//! - [`wire`]: the byte layout of requests, responses, states and commands;
+//! - `franka_facts::fci_wire`: the byte layout of requests, responses, states and commands;
 //! - [`requests`]: what the robot does with each TCP request;
 //! - [`server`]: the 1 kHz cycle on loopback, with faults injected on demand.
 //!
 //! # Examples
 //! A robot on 127.0.0.9 that refuses a client speaking another version:
 //! ```
-//! use sim_backend::fci::{server::{FciServer, FciServerConfig}, wire};
+//! use sim_backend::fci::server::{FciServer, FciServerConfig};
+//! use franka_facts::fci_wire as wire;
 //! use std::io::{Read, Write};
 //! let server = FciServer::start(FciServerConfig { address: [127, 0, 0, 9].into(), ..FciServerConfig::default() })?;
 //! let mut tcp = std::net::TcpStream::connect(server.address())?;
@@ -30,4 +31,3 @@
 
 pub mod requests;
 pub mod server;
-pub mod wire;

@@ -1,8 +1,8 @@
 //! The TCP side of the simulated robot: one request in, one response out, against the robot's
 //! settings and motion state. Nothing here touches sockets.
 
-use super::wire::{self, body_f64s, CommandKind, Header, MoveRequest};
 use crate::world::SimPanda;
+use franka_facts::fci_wire::{self as wire, body_f64s, CommandKind, Header, MoveRequest};
 
 /// The motion the host started with Move.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -318,7 +318,7 @@ mod tests {
             wire::setter_status::INVALID_ARGUMENT_REJECTED
         );
         // a reflex refuses motions until recovered
-        f.arm.inject_reflex(crate::Reflex::CartesianReflex);
+        f.arm.inject_reflex(franka_facts::Reflex::CartesianReflex);
         assert_eq!(status(&f.send(CommandKind::Move, 8, &body)), wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED);
         assert_eq!(status(&f.send(CommandKind::AutomaticErrorRecovery, 9, &[])), wire::recovery_status::SUCCESS);
         assert_eq!(status(&f.send(CommandKind::Move, 10, &body)), wire::move_status::MOTION_STARTED);

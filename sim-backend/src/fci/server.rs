@@ -8,11 +8,11 @@
 //! the host (the robot's clock slips instead): a real arm does not stall.
 
 use super::requests::{self, Effect, Generator, Motion, RobotSettings};
-use super::wire::{self, RobotCommand, WireState};
 use crate::clock::{Pacer, Pacing};
-use crate::kinematics::{array_to_pose, forward, pose_to_array};
 use crate::world::{Command, SimConfig, SimPanda};
-use crate::Reflex;
+use franka_facts::fci_wire::{self as wire, RobotCommand, WireState};
+use franka_facts::kinematics::{array_to_pose, forward, pose_to_array};
+use franka_facts::Reflex;
 use std::io::{ErrorKind, Read, Write};
 use std::net::{IpAddr, SocketAddr, TcpListener, TcpStream, UdpSocket};
 use std::sync::atomic::{AtomicBool, Ordering};

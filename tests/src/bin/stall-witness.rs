@@ -15,7 +15,8 @@
 //! from everything below it (rt-core, the FCI server and client, and the witness's own threads,
 //! which see it as any stall). `.ci/run` never passes it; `TWINSYNC_HOST_HOG` hands it on.
 
-use sim_backend::clock::{monotonic_ns, Pacer, Pacing};
+use franka_facts::clock::monotonic_ns;
+use sim_backend::clock::{Pacer, Pacing};
 use std::io::{Read, Write};
 use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
 use std::sync::mpsc;

@@ -10,6 +10,7 @@
 
 use anyhow::{bail, Context};
 use clap::Parser;
+use franka_facts::fci_wire::{self as wire, CommandKind, RobotCommand};
 use rt_core::backend::RobotBackend;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
 use rt_core::ports::{NullSink, StreamTargets};
@@ -17,7 +18,6 @@ use rt_core::rt::RtSettings;
 use rt_core::stats::TickShared;
 use rt_core::tick::{ControlTick, FrameClock, TickConfig};
 use sim_backend::fci::server::{FciServer, FciServerConfig, RoundTrips, ServerStats};
-use sim_backend::fci::wire::{self, CommandKind, RobotCommand};
 use sim_backend::operator::{star_session, StarConfig};
 use std::io::{Read, Write};
 use std::net::{IpAddr, TcpStream, UdpSocket};

@@ -40,7 +40,7 @@ fn main() -> anyhow::Result<()> {
     loop {
         match sub.receive() {
             Ok(Some(s)) => {
-                let now = sim_backend::clock::monotonic_ns();
+                let now = franka_facts::clock::monotonic_ns();
                 h.saturating_record(now.saturating_sub(s.sent_ns).max(1));
                 if let Some(prev) = last_seq {
                     missed += s.seq.saturating_sub(prev + 1);

@@ -104,12 +104,12 @@ fn reference_publisher(prefix: &str, seconds: u64, priority: u8, cpu: Option<usi
             if pacer.drop_missed(lateness) > 0 {
                 overruns += 1;
             }
-            let t0 = sim_backend::clock::monotonic_ns();
+            let t0 = franka_facts::clock::monotonic_ns();
             let frame = rt_core::frames::JointFrame { seq, sent_ns: t0, ..rt_core::frames::JointFrame::ZERO };
             if let Ok(s) = publisher.loan_uninit() {
                 let _ = s.write_payload(frame).send();
             }
-            cost.saturating_record((sim_backend::clock::monotonic_ns() - t0).max(1));
+            cost.saturating_record((franka_facts::clock::monotonic_ns() - t0).max(1));
         }
         Ok(Bare { publish_us: summarise_ns(&cost), lateness_us: summarise_ns(&late), overruns })
     });

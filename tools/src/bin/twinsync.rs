@@ -247,7 +247,7 @@ enum Cmd {
         #[arg(long, default_value = "127.0.0.2")]
         address: std::net::IpAddr,
         /// Protocol version to speak (5: Panda system 4.2.1 and later).
-        #[arg(long, default_value_t = sim_backend::fci::wire::VERSION)]
+        #[arg(long, default_value_t = franka_facts::fci_wire::VERSION)]
         version: u16,
         /// Seed of the simulated arm's sensor noise.
         #[arg(long, default_value_t = 0)]

@@ -504,7 +504,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     }
     let mut rec = Recording::create(&s.split.part_path(&s.out, 0), s.zstd_level)?;
     let clock = WallClock::now();
-    let now_mono = sim_backend::clock::monotonic_ns;
+    let now_mono = franka_facts::clock::monotonic_ns;
     let start = now_mono();
     let description = topics::robot_description(PANDA_URDF);
     if let Some(addr) = &s.foxglove {

@@ -2,7 +2,7 @@
 //! Panda's forward kinematics (Franka's modified DH parameters, which are also the joint origins
 //! of the robot description in `bridge/assets/panda.urdf`).
 
-use sim_backend::kinematics::frames;
+use franka_facts::kinematics::frames;
 
 /// The root every tree hangs from.
 pub const WORLD: &str = "world";
@@ -57,8 +57,8 @@ pub fn links(q: &[f64; 7]) -> [Link; 10] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sim_backend::kinematics::forward;
-    use sim_backend::limits::Q_HOME_RAD;
+    use franka_facts::kinematics::forward;
+    use franka_facts::limits::Q_HOME_RAD;
 
     #[test]
     fn composing_the_tree_gives_forward_kinematics() {

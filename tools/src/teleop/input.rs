@@ -4,8 +4,8 @@
 
 use bridge::crypto::Psk;
 use bridge::operator::{Event, Receiver, ReceiverSettings};
+use franka_facts::kinematics::{pose_to_array, Pose};
 use rt_core::frames::TeleopTarget;
-use sim_backend::kinematics::{pose_to_array, Pose};
 use std::collections::BTreeMap;
 use std::net::{SocketAddr, UdpSocket};
 use std::path::PathBuf;
@@ -256,7 +256,7 @@ pub fn spawn_input(
         let mut out = Vec::new();
         while !stop.load(Relaxed) {
             if let Ok((n, from)) = sock.recv_from(&mut buf) {
-                let step = input.on_datagram(&buf[..n], from, sim_backend::clock::monotonic_ns());
+                let step = input.on_datagram(&buf[..n], from, franka_facts::clock::monotonic_ns());
                 if let Some(t) = step.target {
                     if rt_core::ipc::send_copy(&publisher, t).is_err() {
                         publish_failures += 1;
@@ -269,7 +269,7 @@ pub fn spawn_input(
                 }
                 step.lines.into_iter().for_each(&say);
             }
-            for l in input.on_tick(sim_backend::clock::monotonic_ns(), &mut out) {
+            for l in input.on_tick(franka_facts::clock::monotonic_ns(), &mut out) {
                 say(l);
             }
             for (to, d) in out.drain(..) {

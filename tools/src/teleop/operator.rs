@@ -4,7 +4,7 @@
 
 use anyhow::Context;
 use bridge::operator::{OperatorPose, Ownership, Sender, SenderEvent};
-use sim_backend::kinematics::Pose;
+use franka_facts::kinematics::Pose;
 use std::net::UdpSocket;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
@@ -108,7 +108,7 @@ fn path_poses(o: &OperatorOptions) -> anyhow::Result<Vec<(u64, Pose)>> {
 fn drain(sock: &UdpSocket, tx: &mut Sender, sum: &mut OperatorSummary, buf: &mut [u8]) {
     while let Ok(n) = sock.recv(buf) {
         // an error is a datagram not ours, or not genuine: nothing to answer
-        if let Ok((reply, event)) = tx.handle(&buf[..n], sim_backend::clock::monotonic_ns()) {
+        if let Ok((reply, event)) = tx.handle(&buf[..n], franka_facts::clock::monotonic_ns()) {
             if let Some(r) = reply {
                 if sock.send(&r).is_err() {
                     sum.send_errors += 1;
@@ -147,7 +147,7 @@ pub fn send(o: &OperatorOptions, stop: &AtomicBool) -> anyhow::Result<OperatorSu
     let sock = UdpSocket::bind(local).context("cannot open a UDP socket")?;
     sock.connect(to).with_context(|| format!("cannot send to {to}"))?;
     sock.set_nonblocking(true).context("cannot make the socket non-blocking")?;
-    let mut tx = Sender::new(psk, sim_backend::clock::monotonic_ns())?;
+    let mut tx = Sender::new(psk, franka_facts::clock::monotonic_ns())?;
     let mut sum = OperatorSummary::default();
     let mut buf = [0u8; 512];
     let began = Instant::now();
@@ -157,7 +157,7 @@ pub fn send(o: &OperatorOptions, stop: &AtomicBool) -> anyhow::Result<OperatorSu
             "no answer from the teleop receiver at {to} within {} s (is it running, with this key?)",
             HANDSHAKE_GIVE_UP.as_secs()
         );
-        if let Some(d) = tx.poll(sim_backend::clock::monotonic_ns())? {
+        if let Some(d) = tx.poll(franka_facts::clock::monotonic_ns())? {
             if sock.send(&d).is_err() {
                 sum.send_errors += 1;
             }
@@ -174,7 +174,7 @@ pub fn send(o: &OperatorOptions, stop: &AtomicBool) -> anyhow::Result<OperatorSu
         // wait for the pose's time, answering the receiver meanwhile
         while let Some(wait) = due.checked_sub(start.elapsed()) {
             drain(&sock, &mut tx, &mut sum, &mut buf);
-            if let Some(d) = tx.poll(sim_backend::clock::monotonic_ns())? {
+            if let Some(d) = tx.poll(franka_facts::clock::monotonic_ns())? {
                 if sock.send(&d).is_err() {
                     sum.send_errors += 1;
                 }
@@ -184,7 +184,7 @@ pub fn send(o: &OperatorOptions, stop: &AtomicBool) -> anyhow::Result<OperatorSu
         let enabled = o.enable_windows.as_ref().is_none_or(|w| w.iter().any(|(a, b)| (*a..*b).contains(&due)));
         let q = pose.rotation.coords;
         let p = OperatorPose {
-            sent_ns: sim_backend::clock::monotonic_ns(),
+            sent_ns: franka_facts::clock::monotonic_ns(),
             position: [pose.translation.x, pose.translation.y, pose.translation.z],
             orientation: [q.x, q.y, q.z, q.w],
             enabled,

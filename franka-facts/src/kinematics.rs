@@ -1,18 +1,19 @@
 //! Panda kinematics from Franka's published (modified, Craig) Denavit–Hartenberg parameters:
-//! forward kinematics, the geometric Jacobian, damped-least-squares inverse kinematics and a
-//! point-mass gravity model for plausible measured torques.
+//! forward kinematics, the geometric Jacobian, damped-least-squares inverse kinematics, and the
+//! pose's column-major array form that libfranka's `O_T_EE` uses. (The simulator's gravity model
+//! lives with the simulator: it is a model, not a published fact.)
 //!
 //! # Examples
 //! ```
-//! use sim_backend::kinematics::{forward, inverse, IkOptions};
-//! use sim_backend::limits::Q_HOME_RAD;
+//! use franka_facts::kinematics::{forward, inverse, IkOptions};
+//! use franka_facts::limits::Q_HOME_RAD;
 //! let pose = forward(&Q_HOME_RAD);
 //! let q = inverse(&pose, &Q_HOME_RAD, &IkOptions::default()).expect("home pose is reachable");
 //! assert!((forward(&q).translation.vector - pose.translation.vector).norm() < 1e-6);
 //! ```
 
 use crate::limits::{JOINTS, Q_MAX_RAD, Q_MIN_RAD};
-use nalgebra::{Isometry3, Matrix6, Point3, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix6, SMatrix, Translation3, UnitQuaternion, Vector3, Vector6};
 
 /// An end-effector pose in the robot base frame (libfranka's `O_T_EE`).
 pub type Pose = Isometry3<f64>;
@@ -31,9 +32,6 @@ const DH: [(f64, f64, f64); JOINTS + 1] = [
 
 /// Distance from the flange to the Franka Hand's tool centre point, m (libfranka's default `F_T_EE`).
 pub const HAND_TCP_M: f64 = 0.1034;
-
-/// Approximate link masses (kg) for links 1..7 and the hand, used by the gravity model.
-const LINK_MASS_KG: [f64; JOINTS + 1] = [2.74, 2.74, 2.38, 2.38, 2.74, 1.55, 0.54, 0.73];
 
 fn dh_transform(a: f64, d: f64, alpha: f64, theta: f64) -> Isometry3<f64> {
     // Craig: RotX(alpha) * TransX(a) * RotZ(theta) * TransZ(d)
@@ -166,27 +164,6 @@ fn clamp_to_limits(q: &mut [f64; JOINTS]) {
     }
 }
 
-/// Gravity torques (Nm) of a point-mass model of the Panda: each link's mass sits midway between
-/// its joint frame and the next. Approximate, but of the right shape and size (J2, J4 carry most).
-pub fn gravity_torque(q: &[f64; JOINTS]) -> [f64; JOINTS] {
-    const G: f64 = 9.81;
-    let f = frames(q);
-    let mut tau = [0.0; JOINTS];
-    for link in 0..=JOINTS {
-        let a = Point3::from(f[link].translation.vector);
-        let b = Point3::from(f[link + 1].translation.vector);
-        let com = nalgebra::center(&a, &b);
-        let force = Vector3::new(0.0, 0.0, -LINK_MASS_KG[link] * G);
-        for (i, t) in tau.iter_mut().enumerate().take(link.min(JOINTS - 1) + 1) {
-            let z = f[i].rotation * Vector3::z();
-            let r = com.coords - f[i].translation.vector;
-            // torque needed to hold the link: minus the torque gravity exerts about the axis
-            *t -= z.dot(&r.cross(&force));
-        }
-    }
-    tau
-}
-
 /// Column-major 4x4 of a pose.
 pub fn pose_to_array(p: &Pose) -> [f64; 16] {
     let m = p.to_homogeneous();
@@ -268,16 +245,5 @@ mod tests {
         assert!(
             inverse(&Pose::from(target), &Q_HOME_RAD, &IkOptions { max_iterations: 50, ..Default::default() }).is_err()
         );
-    }
-
-    #[test]
-    fn gravity_loads_the_shoulder_and_elbow_but_not_the_base() {
-        let tau = gravity_torque(&Q_HOME_RAD);
-        assert!(tau[0].abs() < 1e-9, "base axis is vertical: {}", tau[0]);
-        assert!(tau[1].abs() > 1.0 && tau[1].abs() < 87.0, "J2 {}", tau[1]);
-        assert!(tau[3].abs() > 1.0 && tau[3].abs() < 87.0, "J4 {}", tau[3]);
-        for (j, t) in tau.iter().enumerate() {
-            assert!(t.abs() < crate::limits::TAU_MAX_NM[j], "joint {} {}", j + 1, t);
-        }
     }
 }

@@ -12,6 +12,10 @@ pub const PERIOD_S: f64 = 1e-3;
 /// libfranka's safety margin below each limit (`kLimitEps`).
 pub const LIMIT_EPS: f64 = 1e-3;
 
+/// Lost commands in a row after which the arm stops with a communication-constraints reflex
+/// (libfranka: 20).
+pub const MAX_LOST_COMMANDS: u32 = 20;
+
 /// Upper joint position limits, rad.
 pub const Q_MAX_RAD: [f64; JOINTS] = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973];
 /// Lower joint position limits, rad.
