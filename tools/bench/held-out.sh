@@ -97,3 +97,9 @@ done
     --no-kc-td3 --also ddpg-lag --jobs 2 --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
     --out-dir out/eval12/ddpg-kalman --json docs/data/table2-held-out-ddpg-lag-kalman.json \
     > out/eval12/ddpg-kalman.txt
+# the static senders alone with exhaustive search over every W (the learners' runs above take the
+# W grid in steps of 5): its rows sit beside the coarse grid's in Table II (held_out_table.py
+# --full-grid; 8 minutes on one core)
+./target/release/agent eval --duration-s 10 --seeds 10 --w-step 1 --predictor kalman --no-kc-td3 \
+    --held-out-seeds 10 --held-out-speed 1,2 "${rec[@]}" \
+    --json docs/data/table2-held-out-static-full-grid-kalman.json > out/held-out/static-full-grid-kalman.txt

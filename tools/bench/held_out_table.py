@@ -2,7 +2,8 @@
 """Renders the held-out tables of docs/results.md from the JSON of `agent eval --json`
 (docs/data/held-out-*.json, docs/data/table2-held-out-*.json).
 
-Usage: tools/bench/held_out_table.py [--motion PREFIX] [--scored-on LIST] [--drop LIST] [--merge] FILE.json ...
+Usage: tools/bench/held_out_table.py [--motion PREFIX] [--scored-on LIST] [--drop LIST] [--merge]
+                                    [--full-grid FILE.json] FILE.json ...
   --motion PREFIX   only the held-out rows whose motion starts with PREFIX, e.g. "recording"
   --scored-on LIST  only these motions, comma-separated ("training" is a policy's own session),
                     e.g. "training,star"
@@ -12,6 +13,10 @@ Usage: tools/bench/held_out_table.py [--motion PREFIX] [--scored-on LIST] [--dro
                     file that has it. The static senders are in every file of one evaluation; a
                     static row that differs between two files is an error (the runs did not
                     score the same thing), not a choice.
+  --full-grid FILE  with --merge: a run of the static senders alone whose exhaustive search took
+                    every W (--w-step 1); its search rows join the table as "exhaustive-search,
+                    full W grid" beside the coarse grid's, and every other row it shares with
+                    the merged files must be the same (the same sessions, tuned the same way).
 """
 import argparse
 import json
@@ -61,6 +66,19 @@ def merged(paths, drop=()):
     return groups, tails
 
 
+FULL_GRID = "exhaustive-search, full W grid"
+
+
+def with_full_grid(groups, tails, path):
+    g, t = load(path)
+    for k, rows in g.items():
+        if k[0] == "exhaustive-search":
+            groups[(FULL_GRID,) + k[1:]], tails[(FULL_GRID,) + k[1:]] = rows, t[k]
+        elif k in groups and not same_rows(groups[k], rows):
+            sys.exit(f"{k} differs between the merged files and {path}: not the same evaluation")
+    return groups, tails
+
+
 def table(groups, tails, motion=None, scored_on=None, drop=()):
     keys = [k for k in groups if k[0] not in drop]
     order = {"training": 0, "star": 1}
@@ -93,12 +111,18 @@ def main():
     ap.add_argument("--scored-on", type=lambda s: set(s.split(",")))
     ap.add_argument("--drop", type=lambda s: set(s.split(",")), default=set())
     ap.add_argument("--merge", action="store_true")
+    ap.add_argument("--full-grid")
     ap.add_argument("files", nargs="+")
     a = ap.parse_args()
     if a.merge:
-        print(f"\n{' + '.join(a.files)}\n")
-        table(*merged(a.files, a.drop), a.motion, a.scored_on, a.drop)
+        print(f"\n{' + '.join(a.files + ([a.full_grid] if a.full_grid else []))}\n")
+        groups, tails = merged(a.files, a.drop)
+        if a.full_grid:
+            groups, tails = with_full_grid(groups, tails, a.full_grid)
+        table(groups, tails, a.motion, a.scored_on, a.drop)
         return
+    if a.full_grid:
+        sys.exit("--full-grid needs --merge")
     for path in a.files:
         print(f"\n{path}\n")
         table(*load(path), a.motion, a.scored_on, a.drop)
