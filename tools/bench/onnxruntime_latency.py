@@ -23,6 +23,7 @@ def main():
     ap.add_argument("--calls", type=int, default=20000)
     ap.add_argument("--warmup", type=int, default=1000)
     ap.add_argument("--json")
+    ap.add_argument("--overhead-model", help="a model of the same input whose time is the call's overhead (call_overhead_model.py)")
     a = ap.parse_args()
     opts = ort.SessionOptions()
     opts.intra_op_num_threads = 1
@@ -37,7 +38,7 @@ def main():
     name = inp.name
     sink = 0.0
 
-    def timed(batches):
+    def timed(batches, sess=sess, name=name):
         nonlocal sink
         for k in range(a.warmup):
             sess.run(None, {name: batches[k % 64]})
@@ -52,12 +53,20 @@ def main():
     exact = timed(inputs)
     # the same rows padded with zero rows to 8, as tract's plan is (whichever is faster is the
     # reference: each runtime as it is best used)
-    padded = timed([np.vstack([x, np.zeros((8 - joints, l_in), np.float32)]) for x in inputs])
+    padded_inputs = [np.vstack([x, np.zeros((8 - joints, l_in), np.float32)]) for x in inputs]
+    padded = timed(padded_inputs)
+    best_padded = padded["p50_us"] < exact["p50_us"]
     report = {"runtime": f"onnxruntime {ort.__version__}", "model": a.model, "input": [joints, l_in],
-              "inference": min(exact, padded, key=lambda p: p["p50_us"]),
+              "inference": padded if best_padded else exact,
               "inference_exact_rows": exact, "inference_padded_to_8": padded,
               "first_outputs": [float(v) for v in sess.run(None, {name: inputs[0]})[0][0, :4]],
               "checksum": sink}
+    if a.overhead_model:
+        # the same call on the overhead model, with the rows its figure above was timed on
+        o = ort.InferenceSession(a.overhead_model, opts, providers=["CPUExecutionProvider"])
+        report["call_overhead"] = timed(padded_inputs if best_padded else inputs, o, o.get_inputs()[0].name)
+        report["overhead_model"] = a.overhead_model
+        report["checksum"] = sink
     print(json.dumps(report, indent=2))
     if a.json:
         with open(a.json, "w") as f:

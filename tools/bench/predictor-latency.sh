@@ -8,13 +8,18 @@ cd "$(dirname "$0")/../.."
 model=${1:-models/mlp-predictor.onnx}
 out=${2:-out/predictor-latency}
 mkdir -p "$out"
-python3 -c "import onnxruntime" 2>/dev/null || pip install --quiet onnxruntime numpy
+python3 -c "import onnxruntime, onnx" 2>/dev/null || pip install --quiet onnxruntime numpy onnx
+# each runtime's call overhead, measured on a model of one Relu over the same input and taken off
+# its figure (tract is called from Rust, onnxruntime from Python: only the second pays the
+# interpreter and its bindings)
+l_in=$(python3 -c "import onnx,sys; m=onnx.load(sys.argv[1]); print(m.graph.input[0].type.tensor_type.shape.dim[1].dim_value)" "$model")
+python3 tools/bench/call_overhead_model.py "$out/call-overhead.onnx" "$l_in"
 # the same package set as every other release build here (one feature set, one set of artefacts)
 cargo build --release -p rt-core -p agent -p bridge -p tools
 rounds=${ROUNDS:-6}
 for round in $(seq 1 "$rounds"); do
-    ./target/release/predictor-bench --model "$model" --json "$out/tract-$round.json" > /dev/null
-    python3 tools/bench/onnxruntime_latency.py --model "$model" --json "$out/ort-$round.json" > /dev/null
+    ./target/release/predictor-bench --model "$model" --overhead-model "$out/call-overhead.onnx" --json "$out/tract-$round.json" > /dev/null
+    python3 tools/bench/onnxruntime_latency.py --model "$model" --overhead-model "$out/call-overhead.onnx" --json "$out/ort-$round.json" > /dev/null
 done
 python3 - "$out" "$rounds" <<'PY'
 import json, statistics, sys
@@ -52,6 +57,17 @@ for r in R:
     ratios["padded"].append(t["inference"]["p50_us"] / o["inference"]["p50_us"])
     if "inference_exact_rows" in t:
         ratios["exact"].append(t["inference_exact_rows"]["p50_us"] / o["inference"]["p50_us"])
+net = []
+for r in R:
+    t = json.load(open(f"{d}/tract-{r}.json")); o = json.load(open(f"{d}/ort-{r}.json"))
+    if "call_overhead" in t and "call_overhead" in o:
+        tn = t["inference"]["p50_us"] - t["call_overhead"]["p50_us"]
+        on = o["inference"]["p50_us"] - o["call_overhead"]["p50_us"]
+        net.append(tn / on)
+        print(f"round {r}: call overhead p50 tract {t['call_overhead']['p50_us']:.2f} us, onnxruntime {o['call_overhead']['p50_us']:.2f} us; "
+              f"less its overhead tract {tn:.2f} us, onnxruntime {on:.2f} us, ratio {tn / on:.2f}")
+if net:
+    ratios["padded, each less its call overhead"] = net
 for k, v in ratios.items():
     if v:
         print(f"median over {len(v)} rounds of the p50 ratio tract ({k}) / onnxruntime: {statistics.median(v):.2f} (range {min(v):.2f}-{max(v):.2f})")

@@ -28,6 +28,10 @@ struct Cli {
     /// Write the percentiles as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// A model of the same input width whose time, run as the predictor is, is one call's
+    /// overhead (`tools/bench/call_overhead_model.py`); its figure is `call_overhead`.
+    #[arg(long)]
+    overhead_model: Option<PathBuf>,
 }
 
 /// p50, p90, p99, p99.9 and max of `ns`, in microseconds.
@@ -101,7 +105,21 @@ fn main() -> anyhow::Result<()> {
     anyhow::ensure!(mlp.failures() == 0, "tract failed {} times", mlp.failures());
     let mut kalman = KalmanCa::default();
     let predict_kalman = time(c.calls, c.warmup, |_| kalman.predict(&history, h, &mut out));
-    let report = serde_json::json!({
+    // the same runner on a model with next to nothing to compute: what one call costs tract
+    let overhead = match &c.overhead_model {
+        Some(path) => {
+            let plan = codesign::onnx::load(path, rows, l_in)?;
+            let mut runner =
+                codesign::onnx::Runner::padded(&plan, JOINTS, rows, l_in).map_err(|e| anyhow::anyhow!(e))?;
+            let ns = time(c.calls, c.warmup, |i| {
+                let x = &inputs[i % inputs.len()];
+                sink += runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
+            });
+            Some(percentiles(ns))
+        }
+        None => None,
+    };
+    let mut report = serde_json::json!({
         "runtime": "tract",
         "model": c.model.display().to_string(),
         "input": [JOINTS, l_in],
@@ -115,6 +133,10 @@ fn main() -> anyhow::Result<()> {
         "first_outputs": first,
         "checksum": sink,
     });
+    if let (Some(o), Some(path)) = (overhead, &c.overhead_model) {
+        report["call_overhead"] = o;
+        report["overhead_model"] = path.display().to_string().into();
+    }
     // a closed stdout (piped into `head`) is not an error worth a panic
     let _ = writeln!(std::io::stdout(), "{}", serde_json::to_string_pretty(&report)?);
     if let Some(p) = c.json {
