@@ -11,12 +11,14 @@
 //! streams of their own, and reordering, duplication and the rate limit from another, so they
 //! never shift those fates. Loopback addresses only; bounded in time, packets and memory.
 
-use codesign::channel::{feedback_seed, Channel, ChannelConfig, DelayModel, Fate, LossModel};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+mod relay;
+
+pub use relay::{Held, Relay, Source};
+
+use codesign::channel::{ChannelConfig, DelayModel, LossModel};
 use rt_core::config::{parse_duration, ConfigError, FileConfig};
 use rt_core::session_config::DirectionSection;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 use std::net::{SocketAddr, UdpSocket};
 use std::os::fd::AsRawFd;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
@@ -207,6 +209,8 @@ pub struct DirectionCounts {
     pub overflow_dropped: u64,
     /// Dropped by a partition.
     pub partitioned: u64,
+    /// Due, but the send to the twin or the device failed.
+    pub send_failed: u64,
 }
 
 /// The summary at exit.
@@ -235,70 +239,6 @@ pub struct ProxySummary {
 /// datagrams from forged addresses cannot make it open a socket for each.
 pub const MAX_SOURCES: usize = 64;
 
-#[derive(Debug, PartialEq, Eq)]
-struct Held {
-    at_ns: u64,
-    order: u64,
-    forward: bool,
-    is_data: bool,
-    device: SocketAddr,
-    bytes: Vec<u8>,
-}
-
-impl Ord for Held {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        // a min-heap on release time, then arrival order
-        o.at_ns.cmp(&self.at_ns).then(o.order.cmp(&self.order))
-    }
-}
-
-impl PartialOrd for Held {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
-struct Direction {
-    data: Channel,
-    control: Channel,
-    extras: Extras,
-    rng: ChaCha8Rng,
-    tokens: f64,
-    last_refill_ns: u64,
-    counts: DirectionCounts,
-}
-
-impl Direction {
-    fn fate(&mut self, forward: bool, is_data: bool) -> Fate {
-        match (forward, is_data) {
-            (true, true) => self.data.forward_fate(),
-            (true, false) => self.control.forward_fate(),
-            (false, true) => self.data.feedback_fate(),
-            (false, false) => self.control.feedback_fate(),
-        }
-    }
-
-    fn rate_ok(&mut self, now: u64) -> bool {
-        if self.extras.rate_pps <= 0.0 {
-            return true;
-        }
-        let dt = now.saturating_sub(self.last_refill_ns) as f64 / 1e9;
-        self.last_refill_ns = now;
-        self.tokens = (self.tokens + dt * self.extras.rate_pps).min(self.extras.rate_pps.max(1.0));
-        if self.tokens >= 1.0 {
-            self.tokens -= 1.0;
-            true
-        } else {
-            false
-        }
-    }
-}
-
-/// The message type byte of a twinsync datagram (None for anything else).
-fn msg_type(d: &[u8]) -> Option<u8> {
-    (d.len() > 3 && d[..3] == [b'T', b'S', bridge::wire::VERSION]).then(|| d[3])
-}
-
 fn now_ns() -> u64 {
     bridge::device::link::now_ns()
 }
@@ -317,127 +257,35 @@ pub fn run(
     let front = UdpSocket::bind(s.listen)?;
     front.set_nonblocking(true)?;
     ready(front.local_addr()?);
-    let mk = |data_seed: u64, control_seed: u64, extras: Extras, rng_seed: u64| Direction {
-        data: Channel::new(s.channel, data_seed),
-        control: Channel::new(s.channel, control_seed),
-        extras,
-        rng: ChaCha8Rng::seed_from_u64(rng_seed),
-        tokens: extras.rate_pps.max(1.0),
-        last_refill_ns: now_ns(),
-        counts: DirectionCounts::default(),
-    };
-    let mut fwd = mk(s.seed, s.seed ^ 0x5151_0000_c0c0_0001, s.forward_extras, s.seed ^ 0x00e1_7a5e_0000_0001);
-    let mut back =
-        mk(feedback_seed(s.seed), s.seed ^ 0x5151_0000_c0c0_0002, s.backward_extras, s.seed ^ 0x00e1_7a5e_0000_0002);
+    let mut relay = Relay::new(s, now_ns());
     // one upstream socket per device, so the twin tells devices apart by address
     let mut upstream: HashMap<SocketAddr, UdpSocket> = HashMap::new();
     let mut by_fd: Vec<(i32, SocketAddr)> = Vec::new();
-    let mut held: BinaryHeap<Held> = BinaryHeap::new();
-    let start = now_ns();
-    let mut order = 0u64;
-    let mut packets = 0u64;
     let mut buf = vec![0u8; 65_536];
-    // (when the partition started, datagrams dropped by it before), while one is on
-    let mut cut: Option<(u64, u64)> = None;
-    let (mut partitions, mut partitioned_ns) = (0u64, 0u64);
-    let mut sources_refused = 0u64;
-    let schedule = |dir: &mut Direction,
-                    held: &mut BinaryHeap<Held>,
-                    order: &mut u64,
-                    forward: bool,
-                    device: SocketAddr,
-                    bytes: &[u8],
-                    now: u64,
-                    cut: bool| {
-        dir.counts.received += 1;
-        let kind = msg_type(bytes);
-        let is_data = if forward {
-            kind == Some(bridge::wire::MsgType::Sample as u8)
-        } else {
-            kind == Some(bridge::wire::MsgType::Feedback as u8)
-        };
-        if is_data {
-            dir.counts.data += 1;
-        }
-        if cut {
-            // a partition: dropped, none held for later
-            dir.counts.partitioned += 1;
-            dir.counts.data_partitioned += u64::from(is_data);
-            return;
-        }
-        let fate = dir.fate(forward, is_data);
-        if fate.lost {
-            dir.counts.lost += 1;
-            dir.counts.data_lost += u64::from(is_data);
-            return;
-        }
-        if !dir.rate_ok(now) {
-            dir.counts.rate_dropped += 1;
-            return;
-        }
-        let mut delay_ns = (fate.delay_ms.max(0.0) * 1e6) as u64;
-        if dir.extras.reorder > 0.0 && dir.rng.gen::<f64>() < dir.extras.reorder {
-            dir.counts.reordered += 1;
-            delay_ns += (dir.extras.reorder_ms * 1e6) as u64;
-        }
-        let copies = if dir.extras.duplicate > 0.0 && dir.rng.gen::<f64>() < dir.extras.duplicate {
-            dir.counts.duplicated += 1;
-            let handshake = [bridge::wire::MsgType::Hello as u8, bridge::wire::MsgType::HelloAck as u8];
-            if !kind.is_some_and(|k| handshake.contains(&k)) {
-                dir.counts.duplicated_session += 1;
-            }
-            2
-        } else {
-            1
-        };
-        for _ in 0..copies {
-            if held.len() >= s.max_in_flight {
-                dir.counts.overflow_dropped += 1;
-                return;
-            }
-            *order += 1;
-            held.push(Held { at_ns: now + delay_ns, order: *order, forward, is_data, device, bytes: bytes.to_vec() });
-        }
-    };
     while !stop.load(Relaxed) {
         let now = now_ns();
-        if s.duration.is_some_and(|d| now - start > d.as_nanos() as u64) || s.max_packets.is_some_and(|m| packets >= m)
+        if s.duration.is_some_and(|d| now - relay.start_ns() > d.as_nanos() as u64)
+            || s.max_packets.is_some_and(|m| relay.packets() >= m)
         {
             break;
         }
-        match (partition.load(Relaxed), cut) {
-            (true, None) => {
-                partitions += 1;
-                cut = Some((now, fwd.counts.partitioned + back.counts.partitioned));
-                say("partition: the link between the device and the twin is cut both ways".into());
-            }
-            (false, Some((from, before))) => {
-                partitioned_ns += now - from;
-                let dropped = fwd.counts.partitioned + back.counts.partitioned - before;
-                say(format!(
-                    "partition over after {:.1} s: {dropped} datagrams were dropped by it; relaying again",
-                    (now - from) as f64 / 1e9
-                ));
-                cut = None;
-            }
-            _ => {}
+        if let Some(line) = relay.on_partition(partition.load(Relaxed), now) {
+            say(line);
         }
-        let cut_now = cut.is_some();
         // device side
         while let Ok((len, from)) = front.recv_from(&mut buf) {
-            packets += 1;
-            if upstream.len() >= MAX_SOURCES && !upstream.contains_key(&from) {
-                sources_refused += 1;
-                continue;
+            match relay.on_source(from) {
+                Source::Refused => continue,
+                Source::Known => {}
+                Source::New => {
+                    let local = if s.twin.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
+                    let up = UdpSocket::bind(local)?;
+                    up.set_nonblocking(true)?;
+                    by_fd.push((up.as_raw_fd(), from));
+                    upstream.insert(from, up);
+                }
             }
-            if let std::collections::hash_map::Entry::Vacant(v) = upstream.entry(from) {
-                let local = if s.twin.is_ipv4() { "127.0.0.1:0" } else { "[::1]:0" };
-                let up = UdpSocket::bind(local)?;
-                up.set_nonblocking(true)?;
-                by_fd.push((up.as_raw_fd(), from));
-                v.insert(up);
-            }
-            schedule(&mut fwd, &mut held, &mut order, true, from, &buf[..len], now_ns(), cut_now);
+            relay.on_datagram(true, from, &buf[..len], now_ns());
         }
         // twin side
         for (_, device) in &by_fd {
@@ -446,33 +294,21 @@ pub fn run(
                 if from != s.twin {
                     continue;
                 }
-                packets += 1;
-                schedule(&mut back, &mut held, &mut order, false, *device, &buf[..len], now_ns(), cut_now);
+                relay.on_datagram(false, *device, &buf[..len], now_ns());
             }
         }
         // release what is due
         let now = now_ns();
-        while held.peek().is_some_and(|h| h.at_ns <= now) {
-            let Some(h) = held.pop() else { break };
-            let dir = if h.forward { &mut fwd } else { &mut back };
-            if cut_now {
-                // in flight when the link was cut: lost with it
-                dir.counts.partitioned += 1;
-                dir.counts.data_partitioned += u64::from(h.is_data);
-                continue;
-            }
+        while let Some(h) = relay.due(now) {
             let sent = if h.forward {
                 upstream.get(&h.device).is_some_and(|up| up.send_to(&h.bytes, s.twin).is_ok())
             } else {
                 front.send_to(&h.bytes, h.device).is_ok()
             };
-            if sent {
-                dir.counts.delivered += 1;
-                dir.counts.data_delivered += u64::from(h.is_data);
-            }
+            relay.sent(&h, sent);
         }
         // sleep until the next release or a packet, at most 1 ms
-        let wait = held.peek().map_or(1_000_000, |h| h.at_ns.saturating_sub(now_ns()).min(1_000_000));
+        let wait = relay.wait_ns(now_ns());
         let mut fds: Vec<libc::pollfd> = std::iter::once(front.as_raw_fd())
             .chain(by_fd.iter().map(|(fd, _)| *fd))
             .map(|fd| libc::pollfd { fd, events: libc::POLLIN, revents: 0 })
@@ -481,19 +317,7 @@ pub fn run(
         // SAFETY: the pollfds and the timespec are ours for the duration of the call.
         unsafe { libc::ppoll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, &ts, std::ptr::null()) };
     }
-    if let Some((from, _)) = cut {
-        partitioned_ns += now_ns() - from;
-    }
-    Ok(ProxySummary {
-        forward: fwd.counts,
-        backward: back.counts,
-        devices: upstream.len(),
-        sources_refused,
-        seconds: (now_ns() - start) as f64 / 1e9,
-        seed: s.seed,
-        partitions,
-        partitioned_s: partitioned_ns as f64 / 1e9,
-    })
+    Ok(relay.finish(now_ns()))
 }
 
 #[cfg(test)]
