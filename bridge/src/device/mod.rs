@@ -8,20 +8,20 @@
 
 pub mod feedback;
 pub mod link;
+pub mod state;
 pub mod timeline;
 
 use crate::crypto::Psk;
 use crate::drops::DropCounts;
 use crate::probe::PathEstimate;
 use crate::wire::{Close, Sample};
-use feedback::{ChunkOutcome, Predictions, SentLog};
-use link::{DeviceLink, LinkConfig, LinkCounters, LinkEvent, Phase};
-use rt_core::frames::JointFrame;
+use link::{DeviceLink, LinkConfig, LinkCounters, Phase};
 use rt_core::ipc::{self, ServiceNames};
-use rt_core::link::{FeedbackKind, LinkFeedback, LinkState, LinkStats, PolicyId};
+use rt_core::link::{LinkFeedback, LinkState, LinkStats, TwinPrediction};
+use state::{Device, DeviceIpcFaults, Ports, RING};
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::time::Duration;
-use timeline::{Action, Timeline, TimelineConfig};
+use timeline::TimelineConfig;
 
 /// Validated settings of the bridge device.
 #[derive(Debug, Clone)]
@@ -59,7 +59,7 @@ pub enum DeviceError {
 }
 
 /// The summary at exit (`--json`).
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct DeviceSummary {
     /// Frames seen.
     pub frames_seen: u64,
@@ -106,9 +106,38 @@ pub struct DeviceSummary {
     pub seconds: f64,
     /// Feedback received, bytes per second of session.
     pub feedback_bytes_per_s: f64,
+    /// Failed hand-offs to and from the agent.
+    pub ipc: DeviceIpcFaults,
 }
 
-const RING: usize = 8192;
+/// The live ports: the device's link to the twin and its publishers to the agent.
+struct LivePorts<'a, F: FnMut(&str)> {
+    link: &'a mut DeviceLink,
+    feedback: &'a iceoryx2::port::publisher::Publisher<iceoryx2::service::ipc::Service, LinkFeedback, ()>,
+    predictions: &'a iceoryx2::port::publisher::Publisher<iceoryx2::service::ipc::Service, TwinPrediction, ()>,
+    log: F,
+}
+
+impl<F: FnMut(&str)> Ports for LivePorts<'_, F> {
+    fn epoch(&self) -> u64 {
+        self.link.epoch()
+    }
+    fn set_slot_ref(&mut self, slot: u64, stamp_ns: u64) {
+        self.link.set_slot_ref(slot, stamp_ns);
+    }
+    fn send_sample(&mut self, sample: Sample) -> bool {
+        self.link.send_sample(sample)
+    }
+    fn publish_feedback(&mut self, fb: &LinkFeedback) -> bool {
+        ipc::send_copy(self.feedback, *fb).is_ok()
+    }
+    fn publish_prediction(&mut self, p: &TwinPrediction) -> bool {
+        ipc::send_copy(self.predictions, *p).is_ok()
+    }
+    fn log(&mut self, line: &str) {
+        (self.log)(line)
+    }
+}
 
 /// Runs the bridge device until `stop`, the duration, or frames stop for `idle_exit`. `log`
 /// gets one line per thing an operator should know.
@@ -127,7 +156,6 @@ pub fn run(
     let feedback = ipc::publisher(&feedback_service, &names.link_feedback())?;
     let prediction_service = ipc::twin_prediction_service(&node, &names)?;
     let predictions = ipc::publisher(&prediction_service, &names.twin_predictions())?;
-    let mut assembly = Predictions::default();
     let stats_service = ipc::link_stats_service(&node, &names)?;
     let stats = ipc::publisher(&stats_service, &names.link_stats())?;
     let mut link =
@@ -136,189 +164,59 @@ pub fn run(
         log(&format!("sending from {a} to the twin at {}", s.link.twin));
     }
 
-    let mut ring = vec![JointFrame::ZERO; RING];
-    let mut ring_valid = vec![false; RING];
-    let mut sent = SentLog::new(RING);
-    let mut timeline = Timeline::new(s.timeline, 0);
-    let mut sum = DeviceSummary {
-        frames_seen: 0,
-        segments_by_policy: Default::default(),
-        default_segments: 0,
-        plans_used: 0,
-        plans_late: 0,
-        plans_invalid: 0,
-        frames_missing: 0,
-        reports_unmatched: 0,
-        samples_arrived: 0,
-        samples_reported: 0,
-        predictions: 0,
-        predictions_incomplete: 0,
-        segments_closed: 0,
-        link: LinkCounters::default(),
-        drops: DropCounts::default(),
-        d_max_us: 0,
-        n_min: 0,
-        path: None,
-        initial_path: None,
-        drift_ppm: 0.0,
-        seconds: 0.0,
-        feedback_bytes_per_s: 0.0,
-    };
+    let mut device = Device::new(s);
     let start = link::now_ns();
-    let mut last_plan_ns = 0u64;
-    let mut last_frame_ns = 0u64;
     let mut frames_stopped = false;
-    let mut on_default = false;
-    let mut feedback_seq = 0u64;
     let mut stats_seq = 0u64;
     let mut next_stats = start;
-    let mut last_as_of_sent = (0u64, 0u64);
-    let mut session_up_ns = 0u64;
-    let mut actions = Vec::new();
     let mut events = Vec::new();
-    let publish = |fb: &mut LinkFeedback, seq: &mut u64| {
-        *seq += 1;
-        fb.seq = *seq;
-        fb.stamp_ns = link::now_ns();
-        let _ = ipc::send_copy(&feedback, *fb);
-    };
-
     loop {
         let now = link::now_ns();
         if stop.load(Relaxed) || s.duration.is_some_and(|d| now - start > d.as_nanos() as u64) {
             break;
         }
         if let Some(idle) = s.idle_exit {
-            if last_frame_ns > 0 && now - last_frame_ns > idle.as_nanos() as u64 {
+            if device.last_frame_ns() > 0 && now - device.last_frame_ns() > idle.as_nanos() as u64 {
                 log("the arm's frames stopped (rt-core ended or died): closing the session and exiting");
                 frames_stopped = true;
                 break;
             }
         }
+        let mut io = LivePorts { link: &mut link, feedback: &feedback, predictions: &predictions, log: &mut *log };
         // the agent's plans first: a plan that arrived with this frame is used for it
-        let mut got_plan = false;
         for _ in 0..1024 {
-            let Ok(Some(p)) = plans.receive() else { break };
-            got_plan = true;
-            last_plan_ns = now;
-            match timeline.on_plan(&p, &mut actions) {
-                Ok(()) => sum.plans_used += 1,
-                Err(timeline::PlanRefused::Late) => sum.plans_late += 1,
-                Err(timeline::PlanRefused::Invalid) => sum.plans_invalid += 1,
+            match plans.receive() {
+                Ok(Some(p)) => device.on_plan(p.payload(), now),
+                Ok(None) => break,
+                Err(_) => {
+                    device.ipc_faults().receive_errors += 1;
+                    break;
+                }
             }
         }
-        if got_plan && on_default {
-            on_default = false;
-            log("plans from the agent again");
-        }
+        device.plans_done(&mut io);
         for _ in 0..RING {
-            let Ok(Some(f)) = frames.receive() else { break };
-            let f = *f.payload();
-            let slot = f.slot();
-            let i = slot as usize % RING;
-            ring[i] = f;
-            ring_valid[i] = true;
-            sum.frames_seen += 1;
-            link.set_slot_ref(slot, f.stamp_ns);
-            if last_frame_ns == 0 {
-                last_plan_ns = last_plan_ns.max(now); // the agent gets its silence limit from the first frame
+            match frames.receive() {
+                Ok(Some(f)) => device.on_frame(*f.payload(), now, &mut io),
+                Ok(None) => break,
+                Err(_) => {
+                    device.ipc_faults().receive_errors += 1;
+                    break;
+                }
             }
-            last_frame_ns = now;
-            let agent_alive = now.saturating_sub(last_plan_ns) < s.agent_silence.as_nanos() as u64;
-            if !agent_alive && !on_default {
-                on_default = true;
-                log(&format!(
-                    "no plan from the agent for {} ms: sending on the default plan (W = {}, n = {})",
-                    now.saturating_sub(last_plan_ns) / 1_000_000,
-                    s.timeline.default_plan.segment_len_slots,
-                    s.timeline.default_plan.samples_per_segment
-                ));
-            }
-            timeline.on_frame(slot, agent_alive, &mut actions);
-            handle_actions(&mut actions, &mut link, &ring, &ring_valid, &mut sent, &mut sum, &mut |fb| {
-                publish(fb, &mut feedback_seq)
-            });
         }
-        handle_actions(&mut actions, &mut link, &ring, &ring_valid, &mut sent, &mut sum, &mut |fb| {
-            publish(fb, &mut feedback_seq)
-        });
-
-        link.poll(now, &mut events);
+        device.act(&mut io);
+        io.link.poll(now, &mut events);
         for e in events.drain(..) {
-            match e {
-                LinkEvent::SessionUp { epoch, d_max_us, n_min, estimate, host_stall_us, attempts } => {
-                    session_up_ns = session_up_ns.max(link::now_ns());
-                    if sum.initial_path.is_none() {
-                        sum.initial_path = estimate;
-                    }
-                    log(&session_line(epoch, d_max_us, n_min, estimate.as_ref()));
-                    if host_stall_us > 0 {
-                        log(&format!(
-                            "this host stalled the device in each of {attempts} measurements of the path ({} ms in \
-                             the last): D_max may hold the host's delay besides the path's",
-                            host_stall_us / 1000
-                        ));
-                    }
-                    let mut fb = LinkFeedback::new(FeedbackKind::TwinSession);
-                    fb.epoch = epoch;
-                    publish(&mut fb, &mut feedback_seq);
-                }
-                LinkEvent::Reports { reports, as_of_slot } => {
-                    for r in reports {
-                        let Some(seg) = sent.get(r.segment_id) else {
-                            sum.reports_unmatched += 1;
-                            continue;
-                        };
-                        let mut fb = feedback::segment_closed(&seg, &r, as_of_slot, link.epoch());
-                        let arrived = fb.arrived_count();
-                        sum.samples_arrived += u64::from(arrived);
-                        // a report says arrived what was sent; a count that says less (the
-                        // segment's log entry reused) is held to what arrived
-                        sum.samples_reported += u64::from(sent.sent_count(r.segment_id).unwrap_or(0).max(arrived));
-                        sum.segments_closed += 1;
-                        publish(&mut fb, &mut feedback_seq);
-                    }
-                }
-                LinkEvent::AsOf(a) => {
-                    // at most one every 10 ms
-                    if a > last_as_of_sent.0 && now.saturating_sub(last_as_of_sent.1) > 10_000_000 {
-                        last_as_of_sent = (a, now);
-                        let mut fb = LinkFeedback::new(FeedbackKind::AsOf);
-                        fb.epoch = link.epoch();
-                        fb.as_of_slot = a;
-                        publish(&mut fb, &mut feedback_seq);
-                    }
-                }
-                LinkEvent::Prediction(chunk) => {
-                    match assembly.on_chunk(&chunk, sent.get(chunk.segment_id), link.epoch()) {
-                        ChunkOutcome::Unmatched => sum.reports_unmatched += 1,
-                        ChunkOutcome::Partial => {}
-                        ChunkOutcome::Whole(p) => {
-                            let _ = ipc::send_copy(&predictions, *p);
-                        }
-                    }
-                }
-                LinkEvent::TwinSilent { silent_us } => {
-                    log(&format!("the twin has been silent for {} ms", silent_us / 1000));
-                    let mut fb = LinkFeedback::new(FeedbackKind::TwinSilent);
-                    fb.epoch = link.epoch();
-                    publish(&mut fb, &mut feedback_seq);
-                }
-                LinkEvent::Reconnecting => log("the twin is gone or ended the session: opening a new session"),
-                LinkEvent::ProbeDisturbed { stalled_us, attempt } => log(&format!(
-                    "this host stalled the device for {} ms while it measured the path (a delay the path did not \
-                     add): measuring again ({attempt} of {})",
-                    stalled_us / 1000,
-                    link::PROBE_ATTEMPTS
-                )),
-            }
+            device.on_link_event(e, now, &mut io);
         }
-
         if now >= next_stats {
             next_stats = now + 50_000_000;
             stats_seq += 1;
-            let st = link_stats(&link, stats_seq, now, on_default, last_plan_ns, &sum);
-            let _ = ipc::send_copy(&stats, st);
+            let st = link_stats(&link, stats_seq, now, &device);
+            if ipc::send_copy(&stats, st).is_err() {
+                device.ipc_faults().stats_unpublished += 1;
+            }
         }
         std::thread::sleep(s.poll);
     }
@@ -332,17 +230,13 @@ pub fn run(
         std::thread::sleep(Duration::from_millis(2));
     }
     let end = link::now_ns();
+    let mut sum = device.finish(start, end, link.counters().feedback_bytes);
     sum.link = link.counters();
-    (sum.predictions, sum.predictions_incomplete) = (assembly.whole, assembly.incomplete);
     sum.drops = link.drops();
     sum.d_max_us = link.d_max_us();
     sum.n_min = link.n_min();
     sum.path = link.estimate();
     sum.drift_ppm = link.drift_ppm();
-    sum.seconds = (end - start) as f64 / 1e9;
-    if session_up_ns > 0 {
-        sum.feedback_bytes_per_s = sum.link.feedback_bytes as f64 / ((end - session_up_ns) as f64 / 1e9).max(1e-3);
-    }
     Ok(sum)
 }
 
@@ -361,14 +255,8 @@ fn session_line(epoch: u64, d_max_us: u64, n_min: u32, e: Option<&PathEstimate>)
     format!("session {epoch:016x} with the twin is up; D_max {} ms, N_min {n_min}{path}", d_max_us as f64 / 1e3)
 }
 
-fn link_stats(
-    link: &DeviceLink,
-    seq: u64,
-    now: u64,
-    on_default: bool,
-    last_plan_ns: u64,
-    sum: &DeviceSummary,
-) -> LinkStats {
+fn link_stats(link: &DeviceLink, seq: u64, now: u64, device: &Device) -> LinkStats {
+    let sum = device.summary();
     let state = match link.phase() {
         Phase::Connecting => LinkState::Connecting,
         Phase::Probing => LinkState::Probing,
@@ -381,7 +269,7 @@ fn link_stats(
         seq,
         stamp_ns: now,
         state: state as u32,
-        on_default_plan: u32::from(on_default),
+        on_default_plan: u32::from(device.on_default()),
         epoch: link.epoch(),
         d_max_us: link.d_max_us(),
         n_min: link.n_min(),
@@ -399,60 +287,8 @@ fn link_stats(
         bytes_received: c.bytes_received,
         drops: link.drops().0,
         twin_silent_us: link.twin_silent_ns(now) / 1000,
-        agent_silent_us: now.saturating_sub(last_plan_ns) / 1000,
+        agent_silent_us: now.saturating_sub(device.last_plan_ns()) / 1000,
         sessions: c.sessions,
         ..LinkStats::default()
-    }
-}
-
-fn handle_actions(
-    actions: &mut Vec<Action>,
-    link: &mut DeviceLink,
-    ring: &[JointFrame],
-    ring_valid: &[bool],
-    sent: &mut SentLog,
-    sum: &mut DeviceSummary,
-    publish: &mut dyn FnMut(&mut LinkFeedback),
-) {
-    for a in actions.drain(..) {
-        match a {
-            Action::Start(seg) => {
-                sent.insert(seg);
-                *sum.segments_by_policy.entry(seg.policy.name()).or_default() += 1;
-                if seg.policy == PolicyId::Default {
-                    sum.default_segments += 1;
-                }
-                let mut fb = LinkFeedback::new(FeedbackKind::SegmentStarted);
-                fb.epoch = link.epoch();
-                fb.policy = seg.policy as u32;
-                fb.segment_id = u64::from(seg.id);
-                fb.first_slot = seg.first_slot;
-                fb.segment_len_slots = seg.plan.segment_len_slots;
-                fb.samples_per_segment = seg.plan.samples_per_segment;
-                publish(&mut fb);
-            }
-            Action::Send(due) => {
-                let i = due.slot as usize % RING;
-                if !ring_valid[i] || ring[i].slot() != due.slot {
-                    // the robot lost that state (a late cycle): its reading does not exist
-                    sum.frames_missing += 1;
-                    continue;
-                }
-                let f = &ring[i];
-                let sent_now = link.send_sample(Sample {
-                    slot: due.slot,
-                    stamp_ns: f.stamp_ns,
-                    segment_id: due.segment.id,
-                    w: due.segment.plan.segment_len_slots as u16,
-                    n: due.segment.plan.samples_per_segment as u16,
-                    index: due.index as u16,
-                    d_max_us: 0,
-                    q: f.q_rad.map(|v| v as f32),
-                });
-                if sent_now {
-                    sent.count_sent(due.segment.id);
-                }
-            }
-        }
     }
 }
