@@ -211,18 +211,18 @@ trait PredictorFactory {
         base: f64,
         ratio: f64,
         variant: Variant,
-    ) -> Result<Outcome, String>;
+    ) -> Result<Outcome, RowError>;
     fn fixed_plan(&self, t: &Trajectory, cfg: &EvalConfig, plan: codesign::sampling::SegmentPlan) -> Outcome;
     fn actor(&self, t: &Trajectory, cfg: &EvalConfig, actor: &mut OnnxActor, bound: f64) -> Outcome;
     /// `Ok(None)`: no row without an out-dir (the actor is scored from the file training wrote).
-    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Result<Option<Outcome>, String>;
+    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Result<Option<Outcome>, RowError>;
     fn event_actor(
         &self,
         t: &Trajectory,
         cfg: &EvalConfig,
         path: &std::path::Path,
         bound: f64,
-    ) -> Result<Outcome, String>;
+    ) -> Result<Outcome, RowError>;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -235,7 +235,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
             actor.plan_for_state(&[crate::policy::action::normalise_state(e, bound)])
         })
     }
-    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Result<Option<Outcome>, String> {
+    fn event(&self, t: &Trajectory, cfg: &EvalConfig, base: f64, ratio: f64) -> Result<Option<Outcome>, RowError> {
         use crate::event_env::EventTask;
         use crate::rl::event_learning::{event_stem, train_event_recorded, EventRunFiles};
         let Some(dir) = cfg.out_dir.as_ref() else { return Ok(None) };
@@ -258,7 +258,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
                 );
             }
         });
-        run.map_err(|e| format!("training failed: {e:#}"))?;
+        run.map_err(|e| RowError::Training(format!("{e:#}")))?;
         // the row is the exported actor's, run by tract (as on held-out sessions)
         self.event_actor(t, cfg, &files.actor, ratio * base).map(Some)
     }
@@ -268,9 +268,9 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         cfg: &EvalConfig,
         path: &std::path::Path,
         bound: f64,
-    ) -> Result<Outcome, String> {
+    ) -> Result<Outcome, RowError> {
         crate::rl::event_learning::score_actor(path, &t.q, &cfg.env(), self, bound, cfg.w_range.0 as usize)
-            .map_err(|e| format!("cannot run the event-triggered actor: {e}"))
+            .map_err(|e| RowError::EventActor(e.to_string()))
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
@@ -309,7 +309,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         base: f64,
         ratio: f64,
         variant: Variant,
-    ) -> Result<Outcome, String> {
+    ) -> Result<Outcome, RowError> {
         use crate::rl::kctd3::{ActionSpace, KcTd3Config};
         use crate::runs::{stem, train_recorded, RunFiles, RunSpec};
         let space = ActionSpace {
@@ -336,7 +336,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
                 );
             }
         });
-        let record = run.map_err(|e| format!("training failed: {e:#}"))?;
+        let record = run.map_err(|e| RowError::Training(format!("{e:#}")))?;
         // the row is the deployed actor's: the ONNX file training wrote, run by tract over the
         // session (as on held-out sessions, so both splits are scored by one path); without an
         // out-dir there is none, and the training run's own record stands. An actor that was
@@ -344,10 +344,24 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
         let onnx = files.checkpoint.as_ref().map(|c| c.with_extension("onnx"));
         match onnx.as_deref().map(OnnxActor::load) {
             Some(Ok(mut actor)) => Ok(self.actor(t, cfg, &mut actor, ratio * base)),
-            Some(Err(e)) => Err(format!("the trained actor does not load: {e}")),
+            Some(Err(e)) => Err(RowError::ActorDoesNotLoad(e)),
             None => Ok(record.outcome()),
         }
     }
+}
+
+/// Why a learner's row could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum RowError {
+    /// Its training failed.
+    #[error("training failed: {0}")]
+    Training(String),
+    /// The actor training wrote does not load.
+    #[error("the trained actor does not load: {0}")]
+    ActorDoesNotLoad(codesign::onnx::OnnxError),
+    /// The event-triggered actor cannot be run.
+    #[error("cannot run the event-triggered actor: {0}")]
+    EventActor(String),
 }
 
 /// A row the evaluation could not make (a learner whose training failed, an actor that does not
@@ -402,7 +416,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig, failures: &mut Vec<RowFailure>) -
             for &(variant, name) in &cfg.learners {
                 match with_predictor(cfg, &mut |p| p.kctd3(t, cfg, base.avg_error_deg2, ratio, variant)) {
                     Ok(o) => push(name, ratio, bound, &o),
-                    Err(why) => failures.push(failure(&t.name, name, ratio, why)),
+                    Err(why) => failures.push(failure(&t.name, name, ratio, why.to_string())),
                 }
             }
         }
@@ -411,7 +425,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig, failures: &mut Vec<RowFailure>) -
             match with_predictor(cfg, &mut |p| p.event(t, cfg, base.avg_error_deg2, ratio)) {
                 Ok(Some(o)) => push(&name, ratio, bound, &o),
                 Ok(None) => {}
-                Err(why) => failures.push(failure(&t.name, &name, ratio, why)),
+                Err(why) => failures.push(failure(&t.name, &name, ratio, why.to_string())),
             }
         }
         match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
@@ -521,7 +535,7 @@ pub fn score_held_out(
             let bound = r.constraint_ratio * base.avg_error_deg2;
             match with_predictor(held_cfg, &mut |p| p.event_actor(held, held_cfg, &path, bound)) {
                 Ok(o) => push(r, &o),
-                Err(why) => failures.push(failure(&held.name, &r.policy, r.constraint_ratio, why)),
+                Err(why) => failures.push(failure(&held.name, &r.policy, r.constraint_ratio, why.to_string())),
             }
         } else if let Some(&(variant, _)) = trained_cfg.learners.iter().find(|(_, name)| *name == r.policy) {
             if variant == Variant::FullState {

@@ -159,7 +159,7 @@ pub fn twin(c: &FileConfig, duration: Option<Duration>) -> Result<(TwinSettings,
 
 /// A `--duration` flag.
 pub fn duration(key: &'static str, text: Option<&str>) -> Result<Option<Duration>, ConfigError> {
-    text.map(|t| parse_duration(t).map_err(|m| invalid(key, m))).transpose()
+    text.map(|t| parse_duration(t).map_err(|m| invalid(key, m.to_string()))).transpose()
 }
 
 #[cfg(test)]

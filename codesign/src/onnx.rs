@@ -310,38 +310,70 @@ impl core::fmt::Debug for Runner {
     }
 }
 
+/// Why a run of a loaded plan failed.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RunError {
+    /// A runner asked for more rows than the plan was made for.
+    #[error("a plan of {plan_rows} rows cannot run {batch}")]
+    PlanTooSmall {
+        /// Rows the plan was made for.
+        plan_rows: usize,
+        /// Rows asked for.
+        batch: usize,
+    },
+    /// Input of the wrong length.
+    #[error("{got} inputs for [{batch}, {width}]")]
+    InputLength {
+        /// Values given.
+        got: usize,
+        /// Rows.
+        batch: usize,
+        /// Values a row.
+        width: usize,
+    },
+    /// A tensor not as the plan promised.
+    #[error("{0}")]
+    Tensor(&'static str),
+    /// tract's own error.
+    #[error("tract: {0}")]
+    Tract(String),
+}
+
+fn tract(e: tract_onnx::prelude::TractError) -> RunError {
+    RunError::Tract(format!("{e:#}"))
+}
+
 impl Runner {
     /// A runner of `plan` for `[batch, width]` input.
-    pub fn new(plan: &Plan, batch: usize, width: usize) -> Result<Self, String> {
+    pub fn new(plan: &Plan, batch: usize, width: usize) -> Result<Self, RunError> {
         Self::padded(plan, batch, batch, width)
     }
 
     /// A runner of `batch` rows on a plan made for `plan_rows` (at least `batch`): the rows past
     /// `batch` stay zero and their outputs are not read. See [`padded_rows`].
-    pub fn padded(plan: &Plan, batch: usize, plan_rows: usize, width: usize) -> Result<Self, String> {
+    pub fn padded(plan: &Plan, batch: usize, plan_rows: usize, width: usize) -> Result<Self, RunError> {
         use tract_onnx::prelude::*;
         if plan_rows < batch {
-            return Err(format!("a plan of {plan_rows} rows cannot run {batch}"));
+            return Err(RunError::PlanTooSmall { plan_rows, batch });
         }
-        let state = plan.spawn().map_err(|e| format!("{e:#}"))?;
-        let input = std::sync::Arc::new(Tensor::zero::<f32>(&[plan_rows, width]).map_err(|e| format!("{e:#}"))?);
+        let state = plan.spawn().map_err(tract)?;
+        let input = std::sync::Arc::new(Tensor::zero::<f32>(&[plan_rows, width]).map_err(tract)?);
         Ok(Self { state: std::sync::Mutex::new((state, input)), len: batch * width, rows: batch, plan_rows })
     }
 
     /// Fills the input (row-major, `batch * width` values) with `fill`, runs the plan and hands
     /// the first output (row-major) to `read`.
-    pub fn run<R>(&mut self, fill: impl FnOnce(&mut [f32]), read: impl FnOnce(&[f32]) -> R) -> Result<R, String> {
+    pub fn run<R>(&mut self, fill: impl FnOnce(&mut [f32]), read: impl FnOnce(&[f32]) -> R) -> Result<R, RunError> {
         use tract_onnx::prelude::*;
         let (state, input) = self.state.get_mut().unwrap_or_else(std::sync::PoisonError::into_inner);
         // tract has let go of the last run's input, so this is the same buffer, not a copy
-        let mut view =
-            std::sync::Arc::make_mut(input).to_plain_array_view_mut::<f32>().map_err(|e| format!("{e:#}"))?;
-        let x = view.as_slice_mut().ok_or("the input tensor is not contiguous")?;
-        fill(x.get_mut(..self.len).ok_or("the input tensor is short")?);
-        let out = state.run(tvec!(input.clone().into_tvalue())).map_err(|e| format!("{e:#}"))?;
-        let y = out.first().ok_or("the model gave no output")?;
-        let y = y.to_plain_array_view::<f32>().map_err(|e| format!("{e:#}"))?;
-        let y = y.as_slice().ok_or("the output tensor is not contiguous")?;
+        let mut view = std::sync::Arc::make_mut(input).to_plain_array_view_mut::<f32>().map_err(tract)?;
+        let x = view.as_slice_mut().ok_or(RunError::Tensor("the input tensor is not contiguous"))?;
+        fill(x.get_mut(..self.len).ok_or(RunError::Tensor("the input tensor is short"))?);
+        let out = state.run(tvec!(input.clone().into_tvalue())).map_err(tract)?;
+        let y = out.first().ok_or(RunError::Tensor("the model gave no output"))?;
+        let y = y.to_plain_array_view::<f32>().map_err(tract)?;
+        let y = y.as_slice().ok_or(RunError::Tensor("the output tensor is not contiguous"))?;
         // the batch's rows only, not the padding's
         let keep = y.len() / self.plan_rows.max(1) * self.rows;
         Ok(read(&y[..keep.min(y.len())]))
@@ -350,9 +382,9 @@ impl Runner {
 
 /// Runs a loaded plan once on `[batch, width]` row-major input; returns the first output,
 /// row-major (a [`Runner`] for repeated calls).
-pub fn run(plan: &Plan, input: Vec<f32>, batch: usize, width: usize) -> Result<Vec<f32>, String> {
+pub fn run(plan: &Plan, input: Vec<f32>, batch: usize, width: usize) -> Result<Vec<f32>, RunError> {
     if input.len() != batch * width {
-        return Err(format!("{} inputs for [{batch}, {width}]", input.len()));
+        return Err(RunError::InputLength { got: input.len(), batch, width });
     }
     Runner::new(plan, batch, width)?.run(|x| x.copy_from_slice(&input), <[f32]>::to_vec)
 }

@@ -66,7 +66,7 @@ impl OnnxPredictor {
         let rows = onnx::padded_rows(JOINTS);
         let plan = onnx::load(path, rows, iface.input_width)?;
         let runner = Runner::padded(&plan, JOINTS, rows, iface.input_width)
-            .map_err(|message| OnnxError::Tract { path: path.display().to_string(), message })?;
+            .map_err(|e| OnnxError::Tract { path: path.display().to_string(), message: e.to_string() })?;
         Ok(Self { runner, input_len: iface.input_width, horizon: iface.output_width, scale, failures: 0, base })
     }
 

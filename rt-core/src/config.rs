@@ -301,24 +301,46 @@ impl FileConfig {
     }
 }
 
+/// Why a text is not a duration.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DurationError {
+    /// No number first.
+    #[error("`{0}` is not a duration like 500ms, 5s, 2m or 1h")]
+    NotANumber(String),
+    /// A unit other than ms, s, m or h.
+    #[error("unknown unit `{unit}` in `{text}` (use ms, s, m or h)")]
+    UnknownUnit {
+        /// The unit.
+        unit: String,
+        /// The whole text.
+        text: String,
+    },
+    /// Zero or less.
+    #[error("`{0}` must be positive")]
+    NotPositive(String),
+    /// More seconds than a `Duration` holds.
+    #[error("`{0}` is too long for a duration")]
+    TooLong(String),
+}
+
 /// Parses "250ms", "5s", "1.5s", "2m".
-pub fn parse_duration(text: &str) -> Result<Duration, String> {
+pub fn parse_duration(text: &str) -> Result<Duration, DurationError> {
     let t = text.trim();
     let split = t.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(t.len());
     let (num, unit) = t.split_at(split);
-    let value: f64 = num.parse().map_err(|_| format!("`{text}` is not a duration like 500ms, 5s, 2m or 1h"))?;
+    let value: f64 = num.parse().map_err(|_| DurationError::NotANumber(text.to_string()))?;
     let seconds = match unit.trim() {
         "ms" => value / 1e3,
         "s" | "" => value,
         "m" | "min" => value * 60.0,
         "h" => value * 3600.0,
-        other => return Err(format!("unknown unit `{other}` in `{text}` (use ms, s, m or h)")),
+        other => return Err(DurationError::UnknownUnit { unit: other.to_string(), text: text.to_string() }),
     };
     if !(seconds.is_finite() && seconds > 0.0) {
-        return Err(format!("`{text}` must be positive"));
+        return Err(DurationError::NotPositive(text.to_string()));
     }
     // beyond u64 seconds there is no Duration (and `from_secs_f64` would panic)
-    Duration::try_from_secs_f64(seconds).map_err(|_| format!("`{text}` is too long for a duration"))
+    Duration::try_from_secs_f64(seconds).map_err(|_| DurationError::TooLong(text.to_string()))
 }
 
 /// Where the session's targets come from, validated.
@@ -392,7 +414,7 @@ impl Settings {
     /// Validates a file configuration (already merged with command-line overrides).
     pub fn from_file_config(c: &FileConfig) -> Result<Self, ConfigError> {
         let duration = match &c.session.duration {
-            Some(d) => parse_duration(d).map_err(|m| invalid("session.duration", m))?,
+            Some(d) => parse_duration(d).map_err(|m| invalid("session.duration", m.to_string()))?,
             None => Duration::from_secs(5),
         };
         if duration > Duration::from_secs(24 * 3600) {
@@ -596,7 +618,7 @@ mod tests {
         let c = FileConfig::parse(&text, Path::new("find.toml")).expect("valid TOML");
         let e = Settings::from_file_config(&c).expect_err("refused").to_string();
         assert!(e.contains("session.duration") && e.contains("too long for a duration"), "{e}");
-        assert!(parse_duration("20000000000000000000s").is_err_and(|m| m.contains("too long")), "past u64 seconds");
+        assert!(matches!(parse_duration("20000000000000000000s"), Err(DurationError::TooLong(_))), "past u64 seconds");
         assert!(parse_duration("10000000000000000000s").is_ok(), "inside");
     }
 }

@@ -66,9 +66,87 @@ fn joints_of(data: &[u8]) -> Option<(u64, [f64; JOINTS])> {
     q.iter().all(|v| v.is_finite()).then_some((ns, q))
 }
 
+/// Why a recording cannot be replayed or indexed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RecordingError {
+    /// The file cannot be read, or the MCAP reader refused it.
+    #[error("cannot read the recording {path}: {message}")]
+    Unreadable {
+        /// The file.
+        path: String,
+        /// Why.
+        message: String,
+    },
+    /// It does not start with MCAP's magic.
+    #[error("{path} is not an MCAP recording (no MCAP magic at its start)")]
+    NotMcap {
+        /// The file.
+        path: String,
+    },
+    /// A record or chunk states a length it cannot have.
+    #[error("{path} is corrupt: {why}")]
+    Corrupt {
+        /// The file.
+        path: String,
+        /// What is wrong, and where.
+        why: Corruption,
+    },
+    /// Fewer than two joint states: nothing to replay.
+    #[error(
+        "the recording {path} holds {states} joint states on {JOINTS_TOPIC} ({malformed} malformed): nothing to replay"
+    )]
+    TooFewStates {
+        /// The file.
+        path: String,
+        /// Joint states read.
+        states: usize,
+        /// Joint-state messages that could not be decoded.
+        malformed: usize,
+    },
+    /// Its joint states span longer than a replay held in memory may.
+    #[error(
+        "the recording {path} spans {span_s:.3e} s from its first joint state to its last; a replay is held in \
+         memory at 1 kHz and may span at most {max_h} h"
+    )]
+    TooLong {
+        /// The file.
+        path: String,
+        /// Its span, s.
+        span_s: f64,
+        /// The most a replay may span, h.
+        max_h: f64,
+    },
+}
+
+/// What is corrupt in a recording.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Corruption {
+    /// A record or chunk states more than [`MAX_RECORD_BYTES`] (the reader's words).
+    #[error("{0} (at most {MAX_RECORD_BYTES} bytes)")]
+    TooLarge(String),
+    /// An uncompressed chunk's records run past the chunk.
+    #[error("a chunk's records run past the chunk")]
+    ChunkOverrun,
+    /// A record's header inside a chunk runs past it.
+    #[error("a record header runs past its chunk")]
+    RecordHeaderOverrun,
+    /// A record inside a chunk runs past it.
+    #[error("a record of {0} bytes runs past its chunk")]
+    RecordOverrun(u64),
+    /// An attachment too short for its checksum.
+    #[error("an attachment of {bytes} bytes ends inside its checksum (its header alone is {header} bytes)")]
+    AttachmentCut {
+        /// Its body's length.
+        bytes: usize,
+        /// Its header's.
+        header: usize,
+    },
+}
+
 /// Reads the arm's joint states of the recording at `path` as a replay.
-pub fn load_recording(path: &Path) -> Result<(JointReplay, RecordingReport), String> {
-    let data = std::fs::read(path).map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
+pub fn load_recording(path: &Path) -> Result<(JointReplay, RecordingReport), RecordingError> {
+    let data = std::fs::read(path)
+        .map_err(|e| RecordingError::Unreadable { path: path.display().to_string(), message: e.to_string() })?;
     recording_from_bytes(&data, path)
 }
 
@@ -81,9 +159,10 @@ pub const MAX_RECORD_BYTES: usize = 256 << 20;
 /// [`MAX_RECORD_BYTES`] (inside chunks too), before a reader without that limit decompresses it:
 /// a corrupt or hostile file is refused with an error instead of aborting the process. A file
 /// cut short is not refused here (its readable part is still read).
-pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
+pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), RecordingError> {
     use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
-    check_uncompressed_chunks(data).map_err(|e| format!("{} is corrupt: {e}", path.display()))?;
+    let corrupt = |why| RecordingError::Corrupt { path: path.display().to_string(), why };
+    check_uncompressed_chunks(data).map_err(corrupt)?;
     let mut r = LinearReader::new_with_options(
         LinearReaderOptions::default().with_skip_end_magic(true).with_record_length_limit(MAX_RECORD_BYTES),
     );
@@ -97,10 +176,10 @@ pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
                 pos += take;
             }
             Ok(LinearReadEvent::Record { opcode, data: body }) => {
-                check_attachment(opcode, body).map_err(|e| format!("{} is corrupt: {e}", path.display()))?;
+                check_attachment(opcode, body).map_err(corrupt)?;
             }
             Err(e @ (mcap::McapError::RecordTooLarge { .. } | mcap::McapError::ChunkTooLarge(_))) => {
-                return Err(format!("{} is corrupt: {e} (at most {MAX_RECORD_BYTES} bytes)", path.display()));
+                return Err(corrupt(Corruption::TooLarge(e.to_string())));
             }
             // a cut, or damage a reader reports as it reaches it
             Err(_) => break,
@@ -114,7 +193,7 @@ pub fn check_chunk_sizes(data: &[u8], path: &Path) -> Result<(), String> {
 /// (sans_io/linear_reader.rs:745): a record that runs past its chunk panics with overflow checks
 /// on (a fuzz find). Walks the top-level records by their length prefixes, a cut one included as
 /// far as its bytes go (the reader streams a chunk before it has all of it).
-fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
+fn check_uncompressed_chunks(data: &[u8]) -> Result<(), Corruption> {
     const CHUNK: u8 = 0x06;
     let mut pos = mcap::MAGIC.len();
     while let (Some(&op), Some(len)) = (data.get(pos), u64_at(data, pos + 1)) {
@@ -126,7 +205,7 @@ fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
         if op == CHUNK {
             match uncompressed_records(body) {
                 Some(Some(records)) => check_records(records)?,
-                Some(None) if !cut => return Err("a chunk's records run past the chunk".to_string()),
+                Some(None) if !cut => return Err(Corruption::ChunkOverrun),
                 _ => {}
             }
         }
@@ -143,7 +222,7 @@ fn check_uncompressed_chunks(data: &[u8]) -> Result<(), String> {
 /// ends there first (read.rs:176): an attachment whose body stops inside those 4 bytes panicked
 /// (a fuzz find). Checked for every record the reader gives, top-level or inside a chunk,
 /// compressed or not. A header cut shorter than its fields is left to the parser, which says so.
-fn check_attachment(opcode: u8, body: &[u8]) -> Result<(), String> {
+fn check_attachment(opcode: u8, body: &[u8]) -> Result<(), Corruption> {
     const ATTACHMENT: u8 = 0x09;
     if opcode != ATTACHMENT {
         return Ok(());
@@ -161,10 +240,7 @@ fn check_attachment(opcode: u8, body: &[u8]) -> Result<(), String> {
         return Ok(());
     }
     if header_end + 4 > body.len() {
-        return Err(format!(
-            "an attachment of {} bytes ends inside its checksum (its header alone is {header_end} bytes)",
-            body.len()
-        ));
+        return Err(Corruption::AttachmentCut { bytes: body.len(), header: header_end });
     }
     Ok(())
 }
@@ -193,14 +269,14 @@ fn uncompressed_records(body: &[u8]) -> Option<Option<&[u8]>> {
 }
 
 /// Walks a chunk's records by their length prefixes; one that runs past the chunk is an error.
-fn check_records(records: &[u8]) -> Result<(), String> {
+fn check_records(records: &[u8]) -> Result<(), Corruption> {
     let mut at = 0usize;
     while at < records.len() {
         let Some(rlen) = u64_at(records, at + 1) else {
-            return Err("a record header runs past its chunk".to_string());
+            return Err(Corruption::RecordHeaderOverrun);
         };
         if rlen > (records.len() - at).saturating_sub(9) as u64 {
-            return Err(format!("a record of {rlen} bytes runs past its chunk"));
+            return Err(Corruption::RecordOverrun(rlen));
         }
         at += 9 + rlen as usize;
     }
@@ -208,13 +284,14 @@ fn check_records(records: &[u8]) -> Result<(), String> {
 }
 
 /// [`load_recording`] of a recording's bytes; `path` only names them in errors.
-pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, RecordingReport), String> {
+pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, RecordingReport), RecordingError> {
+    let name = path.display().to_string();
     if !data.starts_with(mcap::MAGIC) {
-        return Err(format!("{} is not an MCAP recording (no MCAP magic at its start)", path.display()));
+        return Err(RecordingError::NotMcap { path: name });
     }
     check_chunk_sizes(data, path)?;
     let stream = mcap::MessageStream::new_with_options(data, mcap::read::Options::IgnoreEndMagic.into())
-        .map_err(|e| format!("cannot read the recording {}: {e}", path.display()))?;
+        .map_err(|e| RecordingError::Unreadable { path: name.clone(), message: e.to_string() })?;
     let mut report = RecordingReport::default();
     let mut t_ns: Vec<u64> = Vec::new();
     let mut rows: Vec<Vec<f64>> = Vec::new();
@@ -257,23 +334,13 @@ pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, Re
         }
     }
     if t_ns.len() < 2 {
-        return Err(format!(
-            "the recording {} holds {} joint states on {JOINTS_TOPIC} ({} malformed): nothing to replay",
-            path.display(),
-            t_ns.len(),
-            report.malformed
-        ));
+        return Err(RecordingError::TooFewStates { path: name, states: t_ns.len(), malformed: report.malformed });
     }
     let t0 = t_ns[0];
     let span_s = (t_ns[t_ns.len() - 1] - t0) as f64 / 1e9;
     if span_s > sim_backend::series::MAX_SPAN_S {
         // replayed at 1 kHz in memory: two states far apart would ask for gigabytes
-        return Err(format!(
-            "the recording {} spans {span_s:.3e} s from its first joint state to its last; a replay is held in \
-             memory at 1 kHz and may span at most {} h",
-            path.display(),
-            sim_backend::series::MAX_SPAN_S / 3600.0
-        ));
+        return Err(RecordingError::TooLong { path: name, span_s, max_h: sim_backend::series::MAX_SPAN_S / 3600.0 });
     }
     let series = CsvSeries {
         t_ns: t_ns.iter().map(|t| t - t0).collect(),
@@ -374,7 +441,8 @@ mod tests {
         let p = std::env::temp_dir().join(format!("rt-core-not-mcap-{}.mcap", std::process::id()));
         std::fs::write(&p, b"t_s,q1\n0,0\n").expect("write");
         let e = load_recording(&p).expect_err("not MCAP");
-        assert!(e.contains("not an MCAP recording"), "{e}");
+        assert!(matches!(e, RecordingError::NotMcap { .. }), "{e}");
+        assert!(e.to_string().contains("not an MCAP recording"), "{e}");
         let _ = std::fs::remove_file(&p);
     }
 }

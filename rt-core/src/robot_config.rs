@@ -150,7 +150,7 @@ pub fn validate(
         return Err(invalid("robot.cutoff-hz", format!("must be positive, got {cutoff_hz}")));
     }
     let hang_timeout = match &r.hang_timeout {
-        Some(t) => parse_duration(t).map_err(|m| invalid("robot.hang-timeout", m))?,
+        Some(t) => parse_duration(t).map_err(|m| invalid("robot.hang-timeout", m.to_string()))?,
         None => Duration::from_millis(2500),
     };
     if hang_timeout <= Duration::from_millis(1100) {

@@ -158,7 +158,8 @@ pub fn build_stream(
             Some((r.stream, Some(report)))
         }
         Source::Mcap { path } => {
-            let (r, rep) = crate::recording_source::load_recording(path).map_err(SessionError::Source)?;
+            let (r, rep) =
+                crate::recording_source::load_recording(path).map_err(|e| SessionError::Source(e.to_string()))?;
             let mut report = format!("{} joint states from the recording", rep.states);
             if rep.malformed + rep.out_of_order > 0 {
                 report

@@ -16,6 +16,17 @@ fn fuzz_mcap_chunk_claims_exabytes_is_refused_not_aborting() {
     let bytes = data("fuzz-mcap-chunk-claims-exabytes.mcap");
     let err = rt_core::recording_source::recording_from_bytes(&bytes, Path::new("fuzzed.mcap"))
         .expect_err("a chunk claiming exabytes is refused");
+    assert!(
+        matches!(
+            err,
+            rt_core::recording_source::RecordingError::Corrupt {
+                why: rt_core::recording_source::Corruption::TooLarge(_),
+                ..
+            }
+        ),
+        "{err}"
+    );
+    let err = err.to_string();
     assert!(err.contains("is corrupt") && err.contains("at most"), "{err}");
 }
 
@@ -38,7 +49,7 @@ fn fuzz_mcap_uncompressed_chunk_record_overruns_is_not_a_panic() {
         rt_core::recording_source::recording_from_bytes(&bytes, Path::new("fuzzed.mcap")).map(|(_, report)| report.cut)
     });
     let outcome = outcome.expect("reading the damaged recording does not panic");
-    let err = outcome.expect_err("the damaged recording is refused");
+    let err = outcome.expect_err("the damaged recording is refused").to_string();
     assert!(err.contains("fuzzed.mcap is corrupt") && err.contains("past its chunk"), "{err}");
 }
 
@@ -52,7 +63,7 @@ fn fuzz_mcap_attachment_ends_inside_its_checksum_is_refused_not_a_panic() {
     let outcome = std::panic::catch_unwind(|| {
         rt_core::recording_source::recording_from_bytes(&bytes, Path::new("fuzzed.mcap")).map(|(_, report)| report.cut)
     });
-    let err = outcome.expect("no panic").expect_err("the damaged recording is refused");
+    let err = outcome.expect("no panic").expect_err("the damaged recording is refused").to_string();
     assert!(err.contains("fuzzed.mcap is corrupt") && err.contains("inside its checksum"), "{err}");
 }
 
@@ -81,6 +92,6 @@ fn an_attachment_that_ends_inside_its_checksum_inside_a_chunk_is_refused_not_a_p
     let outcome = std::panic::catch_unwind(|| {
         rt_core::recording_source::recording_from_bytes(&file, Path::new("chunked.mcap")).map(|(_, report)| report.cut)
     });
-    let err = outcome.expect("no panic").expect_err("the damaged recording is refused");
+    let err = outcome.expect("no panic").expect_err("the damaged recording is refused").to_string();
     assert!(err.contains("chunked.mcap is corrupt") && err.contains("inside its checksum"), "{err}");
 }

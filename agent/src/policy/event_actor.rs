@@ -92,7 +92,7 @@ impl EventActor {
         }
         let plan = onnx::load(path, 1, EVENT_STATE_DIM)?;
         let runner = onnx::Runner::new(&plan, 1, EVENT_STATE_DIM)
-            .map_err(|message| OnnxError::Tract { path: p.clone(), message })?;
+            .map_err(|e| OnnxError::Tract { path: p.clone(), message: e.to_string() })?;
         Ok(Self { runner, space, bound_deg2, failures: 0 })
     }
 

@@ -45,7 +45,7 @@ impl OnnxActor {
         }
         let plan = onnx::load(path, 1, iface.input_width)?;
         let runner = onnx::Runner::new(&plan, 1, iface.input_width)
-            .map_err(|message| OnnxError::Tract { path: p.clone(), message })?;
+            .map_err(|e| OnnxError::Tract { path: p.clone(), message: e.to_string() })?;
         Ok(Self { runner, space, bound_deg2, state_dim: iface.input_width, failures: 0 })
     }
 

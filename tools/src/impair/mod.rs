@@ -172,7 +172,7 @@ impl ProxySettings {
                 .as_deref()
                 .map(parse_duration)
                 .transpose()
-                .map_err(|m| invalid("proxy.duration", m))?,
+                .map_err(|m| invalid("proxy.duration", m.to_string()))?,
             max_packets: p.max_packets,
             max_in_flight: p.max_in_flight.unwrap_or(65_536).clamp(16, 1 << 22),
         })

@@ -122,7 +122,7 @@ pub struct Profile {
 pub fn stages(path: &Path) -> anyhow::Result<(Vec<Stage>, Option<Value>, bool)> {
     let data = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
     anyhow::ensure!(data.starts_with(mcap::MAGIC), "{} is not an MCAP recording", path.display());
-    rt_core::recording_source::check_chunk_sizes(&data, path).map_err(anyhow::Error::msg)?;
+    rt_core::recording_source::check_chunk_sizes(&data, path)?;
     let mut rt = Stage::new("rt.deadline_to_handoff", "frame", "cycle deadline to frame handed to iceoryx2");
     let mut ipc = Stage::new("ipc.handoff_to_recorder", "frame", "handed to iceoryx2 to taken by the recorder");
     let mut link = Stage::new("link.reading_to_twin", "sample", "reading to accepted by the twin, offset taken out");

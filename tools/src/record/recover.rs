@@ -48,7 +48,7 @@ pub fn recover(input: &Path, output: &Path) -> anyhow::Result<Recovered> {
         .profile("")
         .library(concat!("twinsync-recover ", env!("CARGO_PKG_VERSION")))
         .create(std::io::BufWriter::new(file))?;
-    rt_core::recording_source::check_chunk_sizes(&data, input).map_err(anyhow::Error::msg)?;
+    rt_core::recording_source::check_chunk_sizes(&data, input)?;
     let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())
         .context("cannot start reading")?;
     for m in stream {
@@ -80,7 +80,7 @@ pub fn frames_kept(path: &Path) -> anyhow::Result<(u64, Option<u64>)> {
     if data.len() < mcap::MAGIC.len() || &data[..mcap::MAGIC.len()] != mcap::MAGIC {
         return Ok((0, None));
     }
-    rt_core::recording_source::check_chunk_sizes(&data, path).map_err(anyhow::Error::msg)?;
+    rt_core::recording_source::check_chunk_sizes(&data, path)?;
     let stream = mcap::MessageStream::new_with_options(&data, mcap::read::Options::IgnoreEndMagic.into())
         .context("cannot start reading")?;
     let topic = super::topics::Topic::FrameTiming.name();
