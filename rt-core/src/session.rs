@@ -90,6 +90,8 @@ pub struct SessionSummary {
     pub backend_us: PercentilesUs,
     /// Most subscribers attached at once.
     pub subscribers_max: u64,
+    /// Statistics snapshots whose iceoryx2 publish failed.
+    pub stats_unpublished: u64,
     /// Ticks holding.
     pub holding_ticks: u64,
     /// Holds started because targets stopped.
@@ -397,6 +399,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         publish_us: s.publish_ns.into(),
         backend_us: outcome.backend_ns.into(),
         subscribers_max: outcome.subscribers_max,
+        stats_unpublished: outcome.unpublished,
         holding_ticks: s.holding_ticks,
         watchdog_trips: s.watchdog_trips,
         targets_received: s.targets_received,

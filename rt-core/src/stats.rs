@@ -217,6 +217,8 @@ pub struct StatsOutcome {
     pub backend_ns: Percentiles,
     /// Late wake-ups whose deadline passed while the loop was still working.
     pub late_overdue: u64,
+    /// Snapshots the publish refused.
+    pub unpublished: u64,
 }
 
 /// Runs the stats thread until `done` is set. With `names`, publishes [`RtStats`] every
@@ -250,6 +252,7 @@ fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, int
     });
     let subscribers = || ports.as_ref().map_or(0, |(_, f, _)| f.dynamic_config().number_of_subscribers() as u64);
     let (mut seq, mut subscribers_max, mut last_publish) = (0u64, 0u64, Instant::now());
+    let mut unpublished = 0u64;
     loop {
         let finishing = done.load(Relaxed);
         collector.drain(shared);
@@ -257,7 +260,7 @@ fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, int
         if finishing || last_publish.elapsed() >= interval {
             let snap = collector.snapshot(shared, seq, start.elapsed(), subscribers());
             if let Some((_, _, p)) = &ports {
-                let _ = p.send_copy(snap);
+                unpublished += u64::from(p.send_copy(snap).is_err());
             }
             seq += 1;
             last_publish = Instant::now();
@@ -268,6 +271,7 @@ fn run(shared: &TickShared, done: &AtomicBool, names: Option<&ServiceNames>, int
                     published: ports.is_some(),
                     backend_ns: collector.backend(),
                     late_overdue: shared.counters.late_overdue.load(Relaxed),
+                    unpublished,
                 };
             }
         }

@@ -146,6 +146,8 @@ pub struct TwinSummary {
     pub sample_to_feedback_us: LatencyUs,
     /// Seconds run.
     pub seconds: f64,
+    /// Accepted samples whose iceoryx2 publish (`--arrivals-prefix`) failed.
+    pub arrivals_unpublished: u64,
 }
 
 /// The nonces of the Hellos that opened sessions, while their cookies could still be good (a
@@ -262,6 +264,7 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
                 arrival_to_feedback_us: LatencyUs::default(),
                 sample_to_feedback_us: LatencyUs::default(),
                 seconds: 0.0,
+                arrivals_unpublished: 0,
             },
             latency: histogram(),
             stamp_latency: histogram(),
@@ -610,6 +613,7 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
         }
         _ => None,
     };
+    let mut arrivals_unpublished = 0u64;
     while !stop.load(Relaxed) {
         let now = crate::device::link::now_ns();
         if s.duration.is_some_and(|d| now - start > d.as_nanos() as u64) {
@@ -618,7 +622,7 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
         ep.receive(4096);
         if let Some(p) = &arrivals {
             ep.drain_arrivals(&mut |a| {
-                let _ = rt_core::ipc::send_copy(p, *a);
+                arrivals_unpublished += u64::from(rt_core::ipc::send_copy(p, *a).is_err());
             });
         }
         ep.tick(crate::device::link::now_ns(), log);
@@ -630,7 +634,9 @@ pub fn run<P: Predictor, F: FnMut() -> P>(
         let into_ms = crate::device::link::now_ns() % 1_000_000;
         ep.wait(Duration::from_nanos(1_000_000 - into_ms));
     }
-    Ok(ep.summary((crate::device::link::now_ns() - start) as f64 / 1e9))
+    let mut sum = ep.summary((crate::device::link::now_ns() - start) as f64 / 1e9);
+    sum.arrivals_unpublished = arrivals_unpublished;
+    Ok(sum)
 }
 
 #[cfg(test)]
