@@ -51,7 +51,7 @@ def main():
     for i, name in enumerate(names):
         body = ""
         if i < 9:
-            body += (f'    <visual><geometry><sphere radius="0.065"/></geometry><material name="joint"/></visual>\n'
+            body += ('    <visual><geometry><sphere radius="0.065"/></geometry><material name="joint"/></visual>\n'
                      if i > 0 else
                      '    <visual><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.11" length="0.1"/></geometry>'
                      '<material name="joint"/></visual>\n')

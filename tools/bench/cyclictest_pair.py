@@ -2,7 +2,9 @@
 """docs/data/cyclictest-pair.json from the runs of tools/bench/cyclictest-pair.sh, and its table.
 Usage: cyclictest_pair.py OUT_DIR RUNS SECONDS LOAD...   (writes the JSON, prints the tables)
        cyclictest_pair.py                                (prints the tables of the committed JSON)"""
-import json, statistics, sys
+import json
+import statistics
+import sys
 
 DEST = "docs/data/cyclictest-pair.json"
 
@@ -11,13 +13,13 @@ def parse(path):
     """cyclictest -h: 'BUCKET_US COUNT' lines, then '# Max Latencies' and '# Histogram Overflows'."""
     hist, mx, over = [], None, 0
     for line in open(path):
-        l = line.strip()
-        if l.startswith("# Max Latencies:"):
-            mx = max(int(v) for v in l.split(":")[1].split())
-        elif l.startswith("# Histogram Overflows:"):
-            over = sum(int(v) for v in l.split(":")[1].split())
-        elif l and not l.startswith("#"):
-            b, c = l.split()[:2]
+        text = line.strip()
+        if text.startswith("# Max Latencies:"):
+            mx = max(int(v) for v in text.split(":")[1].split())
+        elif text.startswith("# Histogram Overflows:"):
+            over = sum(int(v) for v in text.split(":")[1].split())
+        elif text and not text.startswith("#"):
+            b, c = text.split()[:2]
             if int(c):
                 hist.append((int(b), int(c)))
     if mx is None:

@@ -12,6 +12,7 @@ cd "$(dirname "$0")/../.."
 jobs="${1:-2}"
 cargo build --release -q -p rt-core -p agent -p bridge -p tools  # the usual set: -p agent alone re-unifies features
 mkdir -p out/eval12
+# shellcheck disable=SC2054  # "1,2" is one argument: the speeds
 common=(--duration-s 10 --episodes 800 --w-step 1 --predictor mlp --no-kc-td3 --event-triggered
     --held-out-seeds 10 --held-out-speed 1,2 --jobs "$jobs")
 # the two shared recordings as held-out sessions too (the sessions without loss only)

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # The loads a timing run is made under, shared by rt-bench-series.sh and cyclictest-pair.sh
 # (sourced, not run):
 #   quiet   nothing added (whatever else the machine runs is said in the JSON: its load average)

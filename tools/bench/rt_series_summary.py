@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """docs/data/rt-bench-series.json from the runs of tools/bench/rt-bench-series.sh (out/rt-bench-series).
 Usage: tools/bench/rt_series_summary.py OUT_DIR RUNS SECONDS LOAD...   (SERIES_JSON: where to write it)"""
-import json, os, sys, statistics
+import json
+import os
+import statistics
+import sys
 dest = os.environ.get("SERIES_JSON", "docs/data/rt-bench-series.json")
 out, runs, secs, loads = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4:]
 rows = []

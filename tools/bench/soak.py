@@ -56,7 +56,7 @@ def sample(pid):
     """VmRSS in KiB and the number of open descriptors of pid (None when it is gone)."""
     try:
         with open(f"/proc/{pid}/status") as f:
-            rss = next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
+            rss = next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
         fds = len(os.listdir(f"/proc/{pid}/fd"))
         return rss, fds
     except (OSError, StopIteration, ValueError):

@@ -95,7 +95,7 @@ def recompute(frames, shown, delay_slots):
     shown pose and the arm's state at the same slot), the windows the machine disturbed, and the
     Baseline's error on the same frames (every reading shown `delay_slots` after it was read)."""
     spans = disturbed_slots(frames)
-    hit = lambda a, b: any(f <= b and a <= l for f, l in spans)
+    hit = lambda a, b: any(f <= b and a <= last for f, last in spans)
     windows = {}
     for slot, q in shown.items():
         if slot in frames:
@@ -164,7 +164,7 @@ def main(summary_path, schemas_path, profile_path=None, witness_path=None):
             if channel.topic in tf_children:
                 tf_children[channel.topic].update(t["child_frame_id"] for t in data["transforms"])
             if channel.topic == "/robot_description":
-                urdf_links = {l.get("name") for l in ET.fromstring(data["data"]).iter("link")}
+                urdf_links = {link.get("name") for link in ET.fromstring(data["data"]).iter("link")}
     recorded = summary["recorded_messages"]
     check(dict(counted) == stats, f"messages read {dict(counted)} differ from the file's statistics {stats}")
     check(dict(counted) == recorded, f"messages read {dict(counted)} differ from the demo's summary {recorded}")
@@ -179,7 +179,7 @@ def main(summary_path, schemas_path, profile_path=None, witness_path=None):
         check(validated[name + " invalid"] == 0, f"{validated[name + ' invalid']} invalid {name} messages")
     check(tf_children["/arm/tf"] == urdf_links, f"arm frames {sorted(tf_children['/arm/tf'])} are not the "
                                                 f"robot description's links {sorted(urdf_links)}")
-    check(tf_children["/twin/tf"] == {"twin/" + l for l in urdf_links}, "the twin's tree is not under twin/")
+    check(tf_children["/twin/tf"] == {"twin/" + link for link in urdf_links}, "the twin's tree is not under twin/")
     if profile_path:
         check_profile(json.load(open(profile_path)), summary, counted, check)
     check(len(timing) == len(arm_q), f"{len(timing)} frame timings against {len(arm_q)} arm states")
@@ -213,12 +213,12 @@ def judge_end(summary, witness_path, check):
         if len(f) == 4 and f[0] == "stall":
             stalls.append(tuple(int(x) for x in f[1:]))
     lo, hi = window[1] - BEFORE_END_NS, window[1]
-    near = [(w, l, m) for w, l, m in stalls if w >= lo and w - l <= hi]
+    near = [(w, length, m) for w, length, m in stalls if w >= lo and w - length <= hi]
     missed = sum(m for _, _, m in near)
     seen = (f"the witness process saw {len(near)} stalls missing {missed} 1 ms deadlines in the "
             f"{BEFORE_END_NS // 1_000_000} ms before rt-core's loop ended (longest "
-            f"{max((l for _, l, _ in near), default=0) / 1e6:.1f} ms; {len(stalls)} stalls in all)")
-    if max((l for _, l, _ in near), default=0) >= LONGEST_FOR_A_REFLEX_NS:
+            f"{max((length for _, length, _ in near), default=0) / 1e6:.1f} ms; {len(stalls)} stalls in all)")
+    if max((length for _, length, _ in near), default=0) >= LONGEST_FOR_A_REFLEX_NS:
         return f"not judged: the session ended early ({end}, {reflex}); {seen}"
     check(False, f"the session ended early ({end}, {reflex}), and not the host's doing: {seen}")
     return "not met"

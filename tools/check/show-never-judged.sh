@@ -7,7 +7,7 @@
 #
 #   tools/check/show-never-judged.sh        (root: SCHED_FIFO; about 3 minutes)
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/../.." || exit 1
 out=docs/data/never-judged-demo.log
 test=a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_bit_for_bit
 args=(--workspace --features system-tests/franka --locked)
