@@ -20,12 +20,14 @@
 //! bounded by one part's, and a crash costs at most the open part's last second.
 
 pub mod live;
+mod recorder;
 pub mod recover;
 pub mod tf;
 pub mod topics;
 
 use anyhow::Context;
-use rt_core::frames::{JointFrame, RtStats};
+use recorder::Recorder;
+use rt_core::frames::RtStats;
 use rt_core::ipc::{self, ServiceNames};
 use rt_core::link::{LinkFeedback, LinkStats, SamplingPlan};
 use std::collections::{BTreeMap, HashMap};
@@ -177,6 +179,8 @@ pub struct RecordSummary {
     pub messages_unrecorded: u64,
     /// The files of the recording in order (one unless it was split), each with its frames.
     pub parts: Vec<RecordPart>,
+    /// Receives from the iceoryx2 ports that failed (that port's drain stops until the next poll).
+    pub receive_errors: u64,
 }
 
 /// One file of a recording.
@@ -316,7 +320,7 @@ impl Recording {
                     next.display()
                 );
                 // a write error here is the recording's (said and counted by `put`)
-                let _ = self.put(Topic::RobotDescription, t, t, description);
+                self.put(Topic::RobotDescription, t, t, description);
             }
             Err(e) => self.failed(&e),
         }
@@ -351,15 +355,14 @@ fn open_part(path: &Path, level: u32) -> anyhow::Result<(McapWriter, HashMap<Top
 
 impl Recording {
     /// Writes one message; after the file failed, counts it instead. The first failure is said.
-    fn put(&mut self, topic: Topic, log_ns: u64, publish_ns: u64, data: &[u8]) -> anyhow::Result<()> {
+    fn put(&mut self, topic: Topic, log_ns: u64, publish_ns: u64, data: &[u8]) {
         if self.sum.write_error.is_some() {
             self.sum.messages_unrecorded += 1;
-            return Ok(());
+            return;
         }
         if let Err(e) = self.write(topic, log_ns, publish_ns, data) {
             self.failed(&e);
         }
-        Ok(())
     }
 
     fn failed(&mut self, e: &anyhow::Error) {
@@ -524,7 +527,7 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         }
         rec.live = Some(l);
     }
-    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &description)?;
+    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &description);
     match (s.split.every, s.split.bytes) {
         (None, None) => println!("recording to {} (ipc {})", s.out.display(), s.service_prefix),
         (every, bytes) => println!(
@@ -542,183 +545,30 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         ),
     }
 
-    let mut live = LiveStatus::default();
-    let (mut load_sum, mut load_n, mut err_sum, mut err_n) = (0.0, 0u64, 0.0, 0u64);
-    // readings an event-triggered sender asked for, and the frames since its first
-    let (mut events, mut frames_at_first_event) = (0u64, None);
-    let mut last_seq: Option<u64> = None;
-    let mut last_frame_at = Instant::now();
-    let mut frames_stopped = false;
-    let mut last_flush = Instant::now();
-    let mut last_status = Instant::now();
+    let mut r = Recorder::new(rec, clock, description, now_mono());
     let mut buf = [0u8; 2048];
     loop {
         let stopping = stop.load(Relaxed);
         let mut got = 0usize;
-        while let Some(f) = frames.receive().ok().flatten() {
-            let f: JointFrame = *f.payload();
-            let rx = now_mono();
-            got += 1;
-            match last_seq {
-                Some(l) if frames_stopped => {
-                    println!(
-                        "recorder: frames from rt-core again at frame {} after {:.1} s without ({} frames missed)",
-                        f.seq,
-                        last_frame_at.elapsed().as_secs_f64(),
-                        f.seq.saturating_sub(l + 1)
-                    );
-                    frames_stopped = false;
-                }
-                None if f.seq > 0 => println!(
-                    "recorder: joined the session at frame {} (robot time {:.3} s): the {} frames before it are not in \
-                     this recording",
-                    f.seq,
-                    f.stamp_ns as f64 / 1e9,
-                    f.seq
-                ),
-                _ => {}
-            }
-            if let Some(l) = last_seq {
-                rec.sum.frames_missed += f.seq.saturating_sub(l + 1);
-            }
-            last_seq = Some(f.seq);
-            last_frame_at = Instant::now();
-            if rec.sum.write_error.is_some() {
-                rec.sum.frames_unrecorded += 1;
-                rec.sum.messages_unrecorded += 1;
-                continue;
-            }
-            rec.took_frame(f.seq);
-            if !(f.q_rad.iter().chain(&f.dq_rad_s).chain(&f.tau_measured_nm).all(|v| v.is_finite())) {
-                rec.sum.frames_not_finite += 1;
-            }
-            let t = clock.wall(f.stamp_ns);
-            let js = topics::joint_states(t, &f.q_rad, Some(&f.dq_rad_s), Some(&f.tau_measured_nm));
-            rec.put(Topic::ArmJoints, t, clock.wall(f.sent_ns), &js)?;
-            rec.put(Topic::ArmCommanded, t, clock.wall(f.sent_ns), &topics::joint_states(t, &f.q_cmd_rad, None, None))?;
-            rec.put(Topic::FrameTiming, t, clock.wall(rx), &topics::frame_timing(&f, rx))?;
-            if f.slot().is_multiple_of(ARM_TF_EVERY_SLOTS) && f.q_rad.iter().all(|v| v.is_finite()) {
-                rec.put(Topic::ArmTf, t, t, &topics::frame_transforms(t, &f.q_rad, ""))?;
-            }
-            live.frames += 1;
-        }
-        while let Some(p) = plans.receive().ok().flatten() {
-            let p: SamplingPlan = *p.payload();
-            let rx = clock.wall(now_mono());
-            got += 1;
-            if p.kind == rt_core::link::PlanKind::Segment as u32 && p.segment_len_slots > 0 {
-                load_sum += f64::from(p.samples_per_segment) / f64::from(p.segment_len_slots);
-                load_n += 1;
-                if p.state_error_deg2.is_finite() {
-                    err_sum += p.state_error_deg2;
-                    err_n += 1;
-                }
-            }
-            if p.kind == rt_core::link::PlanKind::Event as u32 {
-                events += 1;
-                frames_at_first_event.get_or_insert(live.frames);
-            }
-            rec.put(Topic::Plans, rx, rx, &topics::plan(&p))?;
-        }
-        while let Some(fb) = feedback.receive().ok().flatten() {
-            let fb: LinkFeedback = *fb.payload();
-            let rx = clock.wall(now_mono());
-            got += 1;
-            rec.put(
-                Topic::Feedback,
-                rx,
-                if fb.stamp_ns > 0 { clock.wall(fb.stamp_ns) } else { rx },
-                &topics::feedback(&fb),
-            )?;
-        }
-        while let Some(st) = link_stats.receive().ok().flatten() {
-            let st: LinkStats = *st.payload();
-            let rx = clock.wall(now_mono());
-            got += 1;
-            live.take_link_stats(&st);
-            rec.put(
-                Topic::LinkStats,
-                rx,
-                if st.stamp_ns > 0 { clock.wall(st.stamp_ns) } else { rx },
-                &topics::link_stats(&st),
-            )?;
-        }
-        while let Some(st) = rt_stats.receive().ok().flatten() {
-            let st: RtStats = *st.payload();
-            let rx = clock.wall(now_mono());
-            got += 1;
-            if st.lateness_ns.count > 0 {
-                live.lateness_p99_us = Some(st.lateness_ns.p99 as f64 / 1e3);
-            }
-            rec.put(Topic::RtStats, rx, rx, &topics::rt_stats(&st))?;
-        }
-        while let Some(a) = arrivals.receive().ok().flatten() {
-            let a: rt_core::link::SampleArrival = *a.payload();
-            got += 1;
-            let t = clock.wall(a.stamp_ns);
-            rec.put(Topic::Arrivals, clock.wall(a.accepted_ns), t, &topics::arrival(&a))?;
-        }
+        got += drain(&frames, &mut r, |r, f| r.on_frame(f, now_mono()));
+        got += drain(&plans, &mut r, |r, p| r.on_plan(&p, now_mono()));
+        got += drain(&feedback, &mut r, |r, fb| r.on_feedback(&fb, now_mono()));
+        got += drain(&link_stats, &mut r, |r, st| r.on_link_stats(&st, now_mono()));
+        got += drain(&rt_stats, &mut r, |r, st| r.on_rt_stats(&st, now_mono()));
+        got += drain(&arrivals, &mut r, |r, a| r.on_arrival(&a));
         if let Some(sock) = &viewer {
             while let Ok((n, _)) = sock.recv_from(&mut buf) {
                 got += 1;
-                let rx = now_mono();
-                let Some(p) = bridge::viewer::Pose::decode(&buf[..n]) else {
-                    rec.sum.poses_malformed += 1;
-                    continue;
-                };
-                rec.put(Topic::TwinPose, clock.wall(rx), clock.wall(rx), &topics::twin_pose(&p))?;
-                // the shown pose is the twin's picture of the arm at that slot's robot time (a
-                // slot past any clock, from a twin gone wrong, is malformed: never an overflow)
-                let at = clock.wall_of_slot(p.slot);
-                if at.is_none() {
-                    rec.sum.poses_malformed += 1;
-                }
-                if let (Some(q), Some(t)) = (p.shown.filter(|q| q.iter().all(|v| v.is_finite())), at) {
-                    rec.put(Topic::TwinJoints, t, clock.wall(rx), &topics::joint_states(t, &q, None, None))?;
-                    rec.put(Topic::TwinTf, t, clock.wall(rx), &topics::frame_transforms(t, &q, "twin/"))?;
-                }
+                r.on_pose(&buf[..n], now_mono());
             }
         }
         while let Ok(l) = log_rx.try_recv() {
             got += 1;
-            let t = clock.wall(now_mono());
-            let (name, msg) = l.split_once(": ").unwrap_or(("demo", l.as_str()));
-            rec.put(Topic::Log, t, t, &topics::log(t, name, msg))?;
+            r.on_log(&l, now_mono());
         }
-        if let Some(l) = last_seq.filter(|_| !frames_stopped && last_frame_at.elapsed() >= FRAMES_STOPPED_AFTER) {
-            println!(
-                "recorder: no frame from rt-core for {:.1} s after frame {l}: the arm's loop has stopped (ended or died)",
-                FRAMES_STOPPED_AFTER.as_secs_f64()
-            );
-            frames_stopped = true;
-            rec.sum.frame_silences += 1;
-        }
-        if last_flush.elapsed() >= CHUNK_PERIOD {
-            if rec.sum.write_error.is_none() {
-                match rec.w.flush().context("cannot close a chunk of the recording") {
-                    Ok(()) => rec.sum.chunks_flushed += 1,
-                    Err(e) => rec.failed(&e),
-                }
-                if rec.sum.write_error.is_none() && s.split.due(rec.part_opened, &rec.part.path) {
-                    let next = s.split.part_path(&s.out, rec.sum.parts.len() + 1);
-                    let t = clock.wall(now_mono());
-                    rec.next_part(&next, s.zstd_level, &description, t);
-                }
-            }
-            last_flush = Instant::now();
-        }
-        if let Some(every) = s.status_every {
-            if last_status.elapsed() >= every {
-                // segment plans: their mean n/W; an event-triggered sender: readings per frame
-                live.load = match frames_at_first_event {
-                    _ if load_n > 0 => Some(load_sum / load_n as f64),
-                    Some(f0) if live.frames > f0 => Some(events as f64 / (live.frames - f0) as f64),
-                    _ => None,
-                };
-                live.error_deg2 = (err_n > 0).then(|| err_sum / err_n as f64);
-                println!("status {}", serde_json::to_string(&live).unwrap_or_default());
-                last_status = Instant::now();
-            }
+        r.on_tick(s, now_mono());
+        for line in r.take_lines() {
+            println!("{line}");
         }
         if stopping {
             // one last pass drained what was queued when the stop came
@@ -728,17 +578,30 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
             std::thread::sleep(Duration::from_micros(250));
         }
     }
-    rec.close_part();
-    let mut sum = std::mem::take(&mut rec.sum);
-    sum.finished = sum.write_error.is_none();
-    // a writer that failed is not finished (its index would point into a chunk cut short): the
-    // file stays as the last write left it, for `twinsync recover`, and is closed at exit
-    std::mem::forget(rec.w);
-    if sum.write_error.is_some() {
-        count_what_reached_the_disk(&mut sum);
+    Ok(r.finish())
+}
+
+/// Hands every message waiting on `sub` to `each`; a failed receive is counted and ends the
+/// drain until the next poll. Returns how many came.
+fn drain<T: core::fmt::Debug + Copy + iceoryx2::prelude::ZeroCopySend>(
+    sub: &iceoryx2::port::subscriber::Subscriber<iceoryx2::service::ipc::Service, T, ()>,
+    r: &mut Recorder,
+    mut each: impl FnMut(&mut Recorder, T),
+) -> usize {
+    let mut got = 0;
+    loop {
+        match sub.receive() {
+            Ok(Some(m)) => {
+                got += 1;
+                each(r, *m.payload());
+            }
+            Ok(None) => return got,
+            Err(_) => {
+                r.receive_failed();
+                return got;
+            }
+        }
     }
-    sum.bytes = sum.parts.iter().map(|p| p.bytes).sum();
-    Ok(sum)
 }
 
 /// After a write failed, the frames the writer took are not all in the file: those of the chunk
