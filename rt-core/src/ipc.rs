@@ -218,6 +218,9 @@ pub fn sample_arrival_service(
     open_service(node, &names.sample_arrivals(), Capacity { publishers: 2, subscribers: 8, history: 0, buffer: 4096 })
 }
 
+/// A publisher of this crate's services (what [`publisher`] makes).
+pub type IpcPublisher<T> = Publisher<ipc::Service, T, ()>;
+
 /// A publisher that never blocks (`DiscardData`) on a service opened by `service`.
 pub fn publisher<T: core::fmt::Debug + ZeroCopySend>(
     factory: &PortFactory<ipc::Service, T, ()>,

@@ -11,16 +11,18 @@ pub mod learned_sender;
 pub mod mirror;
 pub mod policy;
 pub mod stalls;
+pub mod state;
 pub mod tally;
 
-use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
+use crate::policy::deadband::DeadbandGuard;
 use crate::policy::onnx_actor::OnnxActor;
 use codesign::settings::{ModelKeys, TwinModel};
-use mirror::{Mirror, Tracked};
+use mirror::Mirror;
 use policy::LivePolicy;
 use rt_core::config::{ConfigError, FileConfig};
 use rt_core::ipc::{self, ServiceNames};
-use rt_core::link::{FeedbackKind, LinkState, LinkStats, PolicyId, SamplingPlan};
+use rt_core::link::SamplingPlan;
+use state::{LiveAgent, Ports};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::time::Duration;
@@ -313,19 +315,8 @@ fn received<T, E>(r: Result<Option<T>, E>, faults: &mut IpcFaults) -> Option<T> 
 /// Lost readings' slots the summary keeps (a 20 s session at 1 % loss has a handful).
 pub const LOST_SLOTS_KEPT: usize = 2_000;
 
-/// The display may lag the frames by D_max, a round trip and the slack, plus this much (a
-/// long segment), before the feedback counts as missing.
-const MAX_LAG_SEGMENT_SLOTS: u64 = 100;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Mode {
-    Policy,
-    Fallback,
-}
-
 /// Runs the agent until `stop`, `max_slots` or the frames stop.
 pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Result<AgentSummary, AgentError> {
-    let AgentSettings { mut policy, mut guard, .. } = s;
     let names = ServiceNames::new(&s.service_prefix);
     let node = ipc::create_node("twinsync-agent")?;
     let frames = ipc::frame_subscriber(&node, &names, ipc::FRAME_BUFFER_MAX)?;
@@ -345,369 +336,101 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
     }
     let prediction_service = ipc::twin_prediction_service(&node, &names)?;
     let predictions = ipc::subscriber(&prediction_service, &names.twin_predictions(), 256)?;
-    let mut link = LinkStats::default();
-    let mut seq = 0u64;
-    let mut plans_unpublished = 0u64;
-    let mut publish = |p: SamplingPlan| {
-        seq += 1;
-        if ipc::send_copy(&plans, SamplingPlan { seq, issued_ns: now_ns(), ..p }).is_err() {
-            plans_unpublished += 1;
-        }
-    };
-    let mut sum = AgentSummary {
-        policy: policy.name(),
-        frames: 0,
-        slots: (0, 0),
-        first_planned_slot: None,
-        load: 0.0,
-        packets_per_slot: 0.0,
-        avg_error_deg2: f64::NAN,
-        errors_known: 0,
-        errors_counted: 0,
-        bound_deg2: s.bound_deg2,
-        constraint_met: None,
-        machine_stalls: (0, 0),
-        errors_disturbed: 0,
-        undisturbed_avg_error_deg2: f64::NAN,
-        undisturbed_errors_known: 0,
-        undisturbed_constraint_met: None,
-        guard: None,
-        actor_failures: 0,
-        event_periods: None,
-        deadband_resyncs: 0,
-        deadband_lost_slots: Vec::new(),
-        ipc: IpcFaults::default(),
-        plans_published: 0,
-        fallbacks: 0,
-        fallback_slots: 0,
-        default_segments: 0,
-        epochs: 0,
-        slots_shown: 0,
-        slots_lost: 0,
-        predictions_missing: 0,
-        segments: Vec::new(),
-        segments_omitted: 0,
-        window_errors_deg2: Vec::new(),
-        windows_omitted: 0,
-        segments_csv_error: None,
-        fallback_log: Vec::new(),
-    };
-    let mut tally = tally::Tally::new(s.segments_csv.as_deref())?;
-    let mut newest: Option<u64> = None;
-    let mut next_first: Option<u64> = None;
-    let mut last_frame_ns = 0u64;
-    let mut last_keepalive_slot = 0u64;
-    let mut mode = Mode::Policy;
-    let mut twin_silent = false;
-    let mut epoch_seen = 0u64;
-    let mut states: std::collections::HashMap<u64, f64> = std::collections::HashMap::new();
+    let tally = tally::Tally::new(s.segments_csv.as_deref())?;
+    let (idle_exit, max_slots) = (s.idle_exit, s.max_slots);
+    let mut agent = LiveAgent::new(s, mirror, tally);
+    let mut io = LivePorts { plans: &plans, log };
     loop {
         let now = now_ns();
         if stop.load(Relaxed) {
             break;
         }
-        if let Some(idle) = s.idle_exit {
-            if last_frame_ns > 0 && now - last_frame_ns > idle.as_nanos() as u64 {
-                log("the frames stopped: exiting");
+        if let Some(idle) = idle_exit {
+            if agent.last_frame_ns() > 0 && now - agent.last_frame_ns() > idle.as_nanos() as u64 {
+                io.log("the frames stopped: exiting");
                 break;
             }
         }
-        if s.max_slots.is_some_and(|m| sum.frames >= m) {
+        if max_slots.is_some_and(|m| agent.frames() >= m) {
             break;
         }
-        while let Some(st) = received(stats_sub.receive(), &mut sum.ipc) {
-            link = *st.payload();
+        while let Some(st) = received(stats_sub.receive(), agent.ipc_faults()) {
+            agent.on_link_stats(*st.payload());
         }
-        // the link's feedback
-        let now_slot = newest.unwrap_or(0);
         for _ in 0..8192 {
-            let Some(fb) = received(feedback.receive(), &mut sum.ipc) else { break };
-            let fb = *fb.payload();
-            match FeedbackKind::try_from(fb.kind) {
-                Ok(FeedbackKind::SegmentStarted) => {
-                    mirror.on_started(&fb);
-                    if next_first.is_none() && !policy.is_event_triggered() {
-                        // a bridge already running segments (the agent restarted): plan from the
-                        // end of its current one
-                        next_first = Some(fb.first_slot + u64::from(fb.segment_len_slots));
-                    }
-                    if fb.policy == PolicyId::Default as u32 {
-                        sum.default_segments += 1;
-                        // the bridge ran its default: the next plan is for the slot after it
-                        let end = fb.first_slot + u64::from(fb.segment_len_slots);
-                        if !policy.is_event_triggered() || mode == Mode::Fallback {
-                            next_first = Some(next_first.map_or(end, |n| n.max(end)));
-                        }
-                    }
-                }
-                Ok(FeedbackKind::SegmentClosed) => {
-                    if fb.epoch != epoch_seen {
-                        epoch_seen = fb.epoch;
-                        sum.epochs += 1;
-                    }
-                    mirror.on_closed(&fb, now_slot);
-                    twin_silent = false;
-                    if let LivePolicy::EventTriggered(l) = &mut policy {
-                        if fb.policy == PolicyId::EventTriggered as u32 {
-                            let n = fb.samples_per_segment.min(1024);
-                            let arrived = (0..n).filter(|&i| fb.sample_arrived(i)).count();
-                            l.on_report(n, arrived as u32);
-                        }
-                    }
-                    // a reading of the deadband sender's the twin never had: out of its mirror
-                    if let LivePolicy::Deadband { sender: Some(d), .. } = &mut policy {
-                        let lost = fb.policy == PolicyId::Deadband as u32 && !fb.sample_arrived(0);
-                        if lost && sum.deadband_lost_slots.len() < LOST_SLOTS_KEPT {
-                            sum.deadband_lost_slots.push((fb.first_slot, now_slot));
-                        }
-                        if lost && d.on_lost(fb.first_slot) {
-                            sum.deadband_resyncs += 1;
-                        }
-                    }
-                }
-                Ok(FeedbackKind::AsOf) => mirror.on_as_of(&fb),
-                Ok(FeedbackKind::TwinSilent) => twin_silent = true,
-                Ok(FeedbackKind::TwinSession) => twin_silent = false,
-                Err(_) => sum.ipc.feedback_unknown += 1,
-            }
+            let Some(fb) = received(feedback.receive(), agent.ipc_faults()) else { break };
+            agent.on_feedback(fb.payload());
         }
-        while let Some(p) = received(predictions.receive(), &mut sum.ipc) {
-            mirror.on_prediction(p.payload());
+        while let Some(p) = received(predictions.receive(), agent.ipc_faults()) {
+            agent.on_prediction(p.payload());
         }
-        // the frames
         for _ in 0..ipc::FRAME_BUFFER_MAX {
-            let Some(f) = received(frames.receive(), &mut sum.ipc) else { break };
-            let f = *f.payload();
-            last_frame_ns = now;
-            sum.frames += 1;
-            let slot = f.slot();
-            if newest.is_none() {
-                sum.slots.0 = slot;
-                log(&format!("first frame: slot {slot}"));
-            }
-            if newest.is_some_and(|n| slot <= n) {
-                continue; // a frame out of order or twice: never happens with one rt-core
-            }
-            newest = Some(slot);
-            sum.slots.1 = slot;
-            mirror.on_frame(slot, f.q_rad, f.status & rt_core::frames::status::REFLEX != 0);
-
-            // feedback missing?
-            let stats_age = now.saturating_sub(link.stamp_ns);
-            let d_max = link.d_max_us.div_ceil(1000).max(1);
-            let one_way = link.one_way_us.div_ceil(1000);
-            let lag_limit = d_max + 2 * one_way + s.feedback_slack_slots + MAX_LAG_SEGMENT_SLOTS;
-            let lag = mirror.display_lag(slot);
-            let reason = if link.seq == 0 && slot.saturating_sub(sum.slots.0) > 1000 {
-                Some("no word from the bridge device".to_string())
-            } else if link.seq > 0 && stats_age > 1_000_000_000 {
-                Some(format!("no word from the bridge device for {} ms", stats_age / 1_000_000))
-            } else if twin_silent || link.state == LinkState::TwinSilent as u32 {
-                Some("the twin is silent".to_string())
-            } else if link.seq > 0 && (link.state != LinkState::Up as u32 || link.epoch == 0) {
-                Some("no session with the twin".to_string())
-            } else if lag.is_some_and(|l| l > lag_limit) {
-                Some(format!("the twin's reports are {} ms behind", lag.unwrap_or(0)))
-            } else {
-                None
-            };
-            match (mode, reason) {
-                (Mode::Policy, Some(r)) => {
-                    mode = Mode::Fallback;
-                    // an event sender's model of the twin is void once the twin gets something else
-                    match &mut policy {
-                        LivePolicy::Deadband { sender, .. } => *sender = None,
-                        LivePolicy::EventTriggered(l) => l.stop(),
-                        _ => {}
-                    }
-                    sum.fallbacks += 1;
-                    log(&format!(
-                        "slot {slot}: {r}: falling back to the safe plan (W = {}, n = {})",
-                        s.fallback.segment_len_slots, s.fallback.samples_per_segment
-                    ));
-                    sum.fallback_log.push((slot, r));
-                }
-                (Mode::Fallback, None) => {
-                    mode = Mode::Policy;
-                    log(&format!("slot {slot}: the twin's feedback is back: {} resumes", policy.name()));
-                    sum.fallback_log.push((slot, "resumed".into()));
-                }
-                _ => {}
-            }
-
-            if policy.is_event_triggered() && mode == Mode::Policy {
-                next_first = None;
-                let id = policy.id();
-                // None: the sender starts here; Some(sent): its decision on this reading
-                let decision = match &mut policy {
-                    LivePolicy::Deadband { threshold_deg, guard, sender } => match sender {
-                        None => {
-                            let predictor = s.twin.predictor();
-                            let d = DeadbandSender::new(s.twin.cfg, predictor, *threshold_deg, slot, f.q_rad);
-                            *sender = Some(d.with_guard(*guard));
-                            None
-                        }
-                        Some(d) => Some(d.on_reading(slot, &f.q_rad)),
-                    },
-                    LivePolicy::EventTriggered(l) if !l.started() => {
-                        let d = DeadbandSender::new(s.twin.cfg, s.twin.predictor(), 1.0, slot, f.q_rad);
-                        l.start(d, slot, &f.q_rad);
-                        None
-                    }
-                    LivePolicy::EventTriggered(l) => Some(l.on_reading(slot, &f.q_rad)),
-                    _ => Some(false),
-                };
-                match decision {
-                    None => {
-                        // the start reading, so the twin can anchor
-                        publish(SamplingPlan::event(0, slot, id));
-                        sum.plans_published += 1;
-                        sum.first_planned_slot.get_or_insert(slot);
-                        last_keepalive_slot = slot;
-                    }
-                    Some(true) => {
-                        publish(SamplingPlan::event(0, slot, id));
-                        sum.plans_published += 1;
-                        last_keepalive_slot = slot;
-                    }
-                    Some(false) if slot >= last_keepalive_slot + 20 => {
-                        publish(SamplingPlan::keepalive(0, id));
-                        last_keepalive_slot = slot;
-                    }
-                    Some(false) => {}
-                }
-                continue;
-            }
-            // segment plans: the next one goes out `lead` slots before it starts; the first waits
-            // for the link's N_min (the bridge's first statistics) and listens a moment for
-            // segments the bridge is already running (then it plans from their end)
-            if next_first.is_none() && (link.seq == 0 || slot.saturating_sub(sum.slots.0) < STARTUP_LISTEN_SLOTS) {
-                continue;
-            }
-            let first = *next_first.get_or_insert(slot + s.lead_slots);
-            if slot + s.lead_slots >= first {
-                let state = mirror.ledger.state_at(slot).map_or(0.0, |(_, e)| e);
-                let (plan, id) = match mode {
-                    Mode::Policy => {
-                        let p = policy.plan(state, link.n_min.max(1));
-                        (guard.as_mut().map_or(p, |g| g.apply(p)), policy.id())
-                    }
-                    Mode::Fallback => (s.fallback, PolicyId::Fallback),
-                };
-                if mode == Mode::Fallback {
-                    sum.fallback_slots += u64::from(plan.segment_len_slots);
-                }
-                publish(SamplingPlan::segment(0, first, plan.segment_len_slots, plan.samples_per_segment, id, state));
-                sum.plans_published += 1;
-                sum.first_planned_slot.get_or_insert(first);
-                states.insert(first, state);
-                next_first = Some(first + u64::from(plan.segment_len_slots));
-            }
+            let Some(f) = received(frames.receive(), agent.ipc_faults()) else { break };
+            agent.on_frame(f.payload(), now, &mut io);
         }
-        if let Some(n) = newest {
-            mirror.advance(n);
-            mirror.take_window_errors(|e, d| tally.window(e, d));
-            // segments out of the truth kept are final: counted, and forgotten (bounded memory)
-            if let Some(start) = sum.first_planned_slot {
-                mirror.retire(n, |t| count(&mut tally, &mut states, start, u64::MAX, &t));
-            }
-            for e in mirror.take_new_errors() {
-                if let Some(g) = guard.as_mut() {
-                    if g.on_error(e) {
-                        log(&format!(
-                            "slot {n}: the recent errors average {:.3e} deg^2 against the bound {:.3e}: {}",
-                            g.recent_mean(),
-                            s.bound_deg2.unwrap_or(0.0),
-                            if g.active() { format!("segments held to W <= {}", g.w_cap) } else { "released".into() }
-                        ));
-                    }
-                }
-            }
-        }
+        agent.after_frames(&mut io);
         std::thread::sleep(Duration::from_micros(200));
     }
-    mirror.flush();
-    sum.guard = guard.as_ref().map(|g| (g.engagements, g.capped_segments));
-    match &policy {
-        LivePolicy::KcTd3(actor) => sum.actor_failures = actor.failures(),
-        LivePolicy::EventTriggered(l) => {
-            sum.actor_failures = l.failures();
-            sum.event_periods = Some((l.periods, l.measured_loss()));
+    Ok(agent.finish())
+}
+
+/// The live ports: the plans' iceoryx2 publisher and the log.
+struct LivePorts<'a> {
+    plans: &'a ipc::IpcPublisher<SamplingPlan>,
+    log: &'a mut dyn FnMut(&str),
+}
+
+impl Ports for LivePorts<'_> {
+    fn publish_plan(&mut self, p: &SamplingPlan) -> bool {
+        ipc::send_copy(self.plans, *p).is_ok()
+    }
+    fn log(&mut self, line: &str) {
+        (self.log)(line)
+    }
+}
+
+impl AgentSummary {
+    /// The summary of an agent that has seen nothing yet.
+    fn empty(policy: &'static str, bound_deg2: Option<f64>) -> Self {
+        AgentSummary {
+            policy,
+            frames: 0,
+            slots: (0, 0),
+            first_planned_slot: None,
+            load: 0.0,
+            packets_per_slot: 0.0,
+            avg_error_deg2: f64::NAN,
+            errors_known: 0,
+            errors_counted: 0,
+            bound_deg2,
+            constraint_met: None,
+            machine_stalls: (0, 0),
+            errors_disturbed: 0,
+            undisturbed_avg_error_deg2: f64::NAN,
+            undisturbed_errors_known: 0,
+            undisturbed_constraint_met: None,
+            guard: None,
+            actor_failures: 0,
+            event_periods: None,
+            deadband_resyncs: 0,
+            deadband_lost_slots: Vec::new(),
+            ipc: IpcFaults::default(),
+            plans_published: 0,
+            fallbacks: 0,
+            fallback_slots: 0,
+            default_segments: 0,
+            epochs: 0,
+            slots_shown: 0,
+            slots_lost: 0,
+            predictions_missing: 0,
+            segments: Vec::new(),
+            segments_omitted: 0,
+            window_errors_deg2: Vec::new(),
+            windows_omitted: 0,
+            segments_csv_error: None,
+            fallback_log: Vec::new(),
         }
-        _ => {}
     }
-    let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
-    let end = sum.slots.1 + 1;
-    mirror.take_window_errors(|e, d| tally.window(e, d));
-    mirror.drain(|t| count(&mut tally, &mut states, start, end, &t));
-    finish(&mut sum, &mirror, tally, policy.is_event_triggered(), s.bound_deg2);
-    sum.ipc.plans_unpublished = plans_unpublished;
-    Ok(sum)
-}
-
-/// Counts segment `t` if it lies in the measured span `[start, end)`.
-fn count(
-    tally: &mut tally::Tally,
-    states: &mut std::collections::HashMap<u64, f64>,
-    start: u64,
-    end: u64,
-    t: &Tracked,
-) {
-    let state = states.remove(&t.first_slot);
-    if t.first_slot >= start && t.end_slot() <= end {
-        tally.segment(SegmentRow {
-            first_slot: t.first_slot,
-            w: t.plan.segment_len_slots,
-            n: t.plan.samples_per_segment,
-            policy: t.policy.name(),
-            error_deg2: t.error_deg2.filter(|e| e.is_finite()),
-            state_deg2: state,
-            disturbed: t.disturbed,
-        });
-    }
-}
-
-fn finish(sum: &mut AgentSummary, mirror: &Mirror, tally: tally::Tally, event_triggered: bool, bound: Option<f64>) {
-    sum.slots_shown = mirror.slots_shown;
-    sum.slots_lost = mirror.slots_filled;
-    sum.predictions_missing = mirror.predictions_missing;
-    let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
-    let end = sum.slots.1 + 1;
-    sum.packets_per_slot = tally.sent as f64 / (end.saturating_sub(start)).max(1) as f64;
-    sum.machine_stalls = (mirror.stalls.stalls, mirror.stalls.states_lost);
-    let ((errors_known, error_sum), (clean_known, clean_sum)) = if event_triggered {
-        sum.errors_counted = tally.windows_counted;
-        sum.errors_disturbed = tally.windows_disturbed;
-        (tally.window_errors, tally.undisturbed_window_errors)
-    } else {
-        sum.errors_counted = tally.segments;
-        sum.errors_disturbed = tally.segments_disturbed;
-        (tally.segment_errors, tally.undisturbed_segment_errors)
-    };
-    sum.load = if event_triggered {
-        sum.packets_per_slot
-    } else {
-        // packets over the counted segments' slots: the offline evaluation's definition
-        tally.sent as f64 / tally.slots.max(1) as f64
-    };
-    sum.errors_known = errors_known;
-    if errors_known > 0 {
-        sum.avg_error_deg2 = error_sum / errors_known as f64;
-    }
-    sum.constraint_met = bound.filter(|_| errors_known > 0).map(|b| sum.avg_error_deg2 <= b);
-    sum.undisturbed_errors_known = clean_known;
-    if clean_known > 0 {
-        sum.undisturbed_avg_error_deg2 = clean_sum / clean_known as f64;
-    }
-    sum.undisturbed_constraint_met = bound.filter(|_| clean_known > 0).map(|b| sum.undisturbed_avg_error_deg2 <= b);
-    let (rows, rows_omitted, windows, windows_omitted, csv_error) = tally.finish();
-    sum.segments = rows;
-    sum.segments_omitted = rows_omitted;
-    if event_triggered {
-        sum.window_errors_deg2 = windows;
-        sum.windows_omitted = windows_omitted;
-    }
-    sum.segments_csv_error = csv_error;
 }
 
 /// `CLOCK_MONOTONIC` in ns: the one clock of `franka-facts`.

@@ -113,8 +113,8 @@ pub struct DeviceSummary {
 /// The live ports: the device's link to the twin and its publishers to the agent.
 struct LivePorts<'a, F: FnMut(&str)> {
     link: &'a mut DeviceLink,
-    feedback: &'a iceoryx2::port::publisher::Publisher<iceoryx2::service::ipc::Service, LinkFeedback, ()>,
-    predictions: &'a iceoryx2::port::publisher::Publisher<iceoryx2::service::ipc::Service, TwinPrediction, ()>,
+    feedback: &'a ipc::IpcPublisher<LinkFeedback>,
+    predictions: &'a ipc::IpcPublisher<TwinPrediction>,
     log: F,
 }
 
