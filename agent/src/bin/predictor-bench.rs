@@ -76,6 +76,12 @@ fn main() -> anyhow::Result<()> {
         .take(4)
         .collect();
     let mut sink = 0f32;
+    // a run that failed is counted, never timed as if it had run: the bench refuses to report
+    let mut failed = 0u64;
+    let mut keep = |r: Result<f32, codesign::onnx::RunError>| match r {
+        Ok(v) => sink += v,
+        Err(_) => failed += 1,
+    };
     // as the twin runs it: one runner per session, its state and input tensor kept, the plan made
     // for the joints' rows padded to tract's tile
     let rows = codesign::onnx::padded_rows(JOINTS);
@@ -84,18 +90,20 @@ fn main() -> anyhow::Result<()> {
         codesign::onnx::Runner::padded(&padded_plan, JOINTS, rows, l_in).map_err(|e| anyhow::anyhow!(e))?;
     let tract_run = time(c.calls, c.warmup, |i| {
         let x = &inputs[i % inputs.len()];
-        sink += runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
+        keep(runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)));
     });
     // the same with the plan made for exactly the joints' rows (the twin's way until 2026-12-21)
     let mut exact = codesign::onnx::Runner::new(&plan, JOINTS, l_in).map_err(|e| anyhow::anyhow!(e))?;
     let tract_exact = time(c.calls, c.warmup, |i| {
         let x = &inputs[i % inputs.len()];
-        sink += exact.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
+        keep(exact.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)));
     });
     // the reference: tract's own SimplePlan::run, a new state and input tensor per call
     let tract_fresh = time(c.calls, c.warmup, |i| {
-        let y = codesign::onnx::run(&plan, inputs[i % inputs.len()].clone(), JOINTS, l_in).unwrap_or_default();
-        sink += y.first().copied().unwrap_or(0.0);
+        keep(
+            codesign::onnx::run(&plan, inputs[i % inputs.len()].clone(), JOINTS, l_in)
+                .map(|y| y.first().copied().unwrap_or(0.0)),
+        );
     });
     let history: Vec<[f64; JOINTS]> =
         (0..l_in).map(|i| core::array::from_fn(|j| 0.2 * ((i as f64) * 0.004 + j as f64).sin())).collect();
@@ -113,12 +121,13 @@ fn main() -> anyhow::Result<()> {
                 codesign::onnx::Runner::padded(&plan, JOINTS, rows, l_in).map_err(|e| anyhow::anyhow!(e))?;
             let ns = time(c.calls, c.warmup, |i| {
                 let x = &inputs[i % inputs.len()];
-                sink += runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)).unwrap_or_default();
+                keep(runner.run(|b| b.copy_from_slice(x), |y| y.first().copied().unwrap_or(0.0)));
             });
             Some(percentiles(ns))
         }
         None => None,
     };
+    anyhow::ensure!(failed == 0, "tract failed {failed} of the timed runs: no figure from them");
     let mut report = serde_json::json!({
         "runtime": "tract",
         "model": c.model.display().to_string(),

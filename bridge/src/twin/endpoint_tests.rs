@@ -308,7 +308,7 @@ fn latency_percentiles_of_an_empty_histogram_are_zero_and_of_a_filled_one_in_mic
     assert_eq!((empty.count, empty.p50, empty.p99, empty.p999, empty.max), (0, 0.0, 0.0, 0.0, 0.0));
     assert_eq!(h.value_at_quantile(0.5), 0, "what the shortcut stands for");
     for us in 1..=1000u64 {
-        let _ = h.record(us * 1000);
+        h.record(us * 1000).expect("within the histogram's range");
     }
     let l = LatencyUs::of(&h);
     assert_eq!(l.count, 1000);

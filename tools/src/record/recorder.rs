@@ -213,6 +213,8 @@ impl Recorder {
         if let Some(every) = s.status_every {
             if now.saturating_sub(self.last_status_ns) >= every.as_nanos() as u64 {
                 let status = self.status();
+                // LiveStatus is plain numbers and flags: serde_json cannot fail on it (it fails
+                // only on a map with keys that are not strings, or a Serialize impl that errs)
                 self.lines.push(format!("status {}", serde_json::to_string(&status).unwrap_or_default()));
                 self.last_status_ns = now;
             }
