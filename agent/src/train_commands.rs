@@ -153,13 +153,13 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     anyhow::ensure!(matches!(a.operators.as_str(), "varied" | "default"), "--operators is `varied` or `default`");
     let operator = |k: u64| {
         use rand::{Rng, SeedableRng};
-        let base = sim_backend::operator::StarConfig { duration_s: 20.0, ..Default::default() };
+        let base = motion::operator::StarConfig { duration_s: 20.0, ..Default::default() };
         if a.operators == "default" {
             return base;
         }
         // slower and smaller strokes than the evaluation's operator, down to a slow guiding hand
         let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + k);
-        sim_backend::operator::StarConfig {
+        motion::operator::StarConfig {
             radius_m: r.gen_range(0.05..0.16),
             stroke_s: r.gen_range(0.8..3.0),
             tremor_m: r.gen_range(0.0..2.0 * base.tremor_m),
@@ -404,8 +404,8 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
     let mut held_out = Vec::new();
     for seed in held_out_first_seed..held_out_first_seed + held_out_seeds {
         for &speed in &held_out_speed {
-            let base = sim_backend::operator::StarConfig::default();
-            let star = sim_backend::operator::StarConfig {
+            let base = motion::operator::StarConfig::default();
+            let star = motion::operator::StarConfig {
                 duration_s,
                 stroke_s: base.stroke_s / speed,
                 pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),

@@ -3,12 +3,12 @@
 //! path run through the simulated arm's Cartesian generator.
 
 use codesign::JOINTS;
+use motion::targets::{Target, TargetStream};
 use rt_core::backend::RobotBackend;
 use rt_core::ports::{MemorySink, StreamTargets};
 use rt_core::sim::{SimBackend, SimBackendConfig};
 use rt_core::stats::TickShared;
 use rt_core::tick::{ControlTick, TickConfig};
-use sim_backend::targets::{Target, TargetStream};
 use sim_backend::world::SimConfig;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -74,23 +74,22 @@ pub fn through_the_arm(
 
 /// The paper's scenario: the arm following a person drawing a star for `duration_s`.
 pub fn star(seed: u64, duration_s: f64) -> Result<Trajectory, TrajectoryLoadError> {
-    star_with(seed, &sim_backend::operator::StarConfig { duration_s, ..Default::default() })
+    star_with(seed, &motion::operator::StarConfig { duration_s, ..Default::default() })
 }
 
 /// A star session by an operator with other habits (size, speed, tremor).
-pub fn star_with(seed: u64, cfg: &sim_backend::operator::StarConfig) -> Result<Trajectory, TrajectoryLoadError> {
+pub fn star_with(seed: u64, cfg: &motion::operator::StarConfig) -> Result<Trajectory, TrajectoryLoadError> {
     let duration_s = cfg.duration_s;
-    let stream =
-        sim_backend::operator::star_session(seed, cfg).map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
+    let stream = motion::operator::star_session(seed, cfg).map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
     let q = through_the_arm(&stream, seed, (duration_s * 1000.0) as u64)?;
     Ok(Trajectory { name: format!("star (seed {seed}, {duration_s} s)"), q: q.into(), note: None })
 }
 
 /// A joint CSV (`t_s,q1..q7`), resampled to 1 ms; the recorded angles themselves, not re-run.
 pub fn joint_csv(path: &Path, group: Option<i64>) -> Result<Trajectory, TrajectoryLoadError> {
-    let r = sim_backend::replay::load_joint_replay(
+    let r = motion::replay::load_joint_replay(
         path,
-        &sim_backend::replay::JointReplayOptions { group, prefer_commanded: false, ..Default::default() },
+        &motion::replay::JointReplayOptions { group, prefer_commanded: false, ..Default::default() },
     )
     .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
     let q: Vec<[f64; JOINTS]> =
@@ -109,7 +108,7 @@ pub fn ee_path_csv(
     time_scale: f64,
     seed: u64,
 ) -> Result<Trajectory, TrajectoryLoadError> {
-    let r = sim_backend::replay::load_ee_path_replay(path, &sim_backend::replay::EePathOptions { group, time_scale })
+    let r = motion::replay::load_ee_path_replay(path, &motion::replay::EePathOptions { group, time_scale })
         .map_err(|e| TrajectoryLoadError::File(e.to_string()))?;
     let q = through_the_arm(&r.stream, seed, r.stream.targets.len() as u64)?;
     Ok(Trajectory {

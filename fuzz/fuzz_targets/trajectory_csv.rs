@@ -2,8 +2,8 @@
 //! 1 kHz, the stream): any bytes. Nothing may panic; a stream that loads holds finite angles.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use sim_backend::replay::{joint_replay_from_reader, JointReplayOptions};
-use sim_backend::series::{read_csv_from, CsvSelection};
+use motion::replay::{joint_replay_from_reader, JointReplayOptions};
+use motion::series::{read_csv_from, CsvSelection};
 use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {

@@ -24,8 +24,9 @@
 //! `[agent]`, `[twin]`, `[proxy]`): see [`crate::session_config`].
 
 use crate::rt::RtSettings;
+#[cfg(feature = "sim")]
 use franka_facts::Reflex;
-use sim_backend::clock::Pacing;
+#[cfg(feature = "sim")]
 use sim_backend::faults::{Fault, FaultEvent, FaultPlan};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -382,8 +383,8 @@ pub struct Settings {
     pub duration: Duration,
     /// Seed.
     pub seed: u64,
-    /// Clock.
-    pub pacing: Pacing,
+    /// Clock: virtual (the simulated Panda as fast as it goes) or real time.
+    pub clock: ClockKind,
     /// Targets.
     pub source: Source,
     /// RT setup of the loop thread.
@@ -398,7 +399,8 @@ pub struct Settings {
     pub service_prefix: String,
     /// Publish over iceoryx2.
     pub ipc: bool,
-    /// Faults.
+    /// Faults injected into the simulated Panda.
+    #[cfg(feature = "sim")]
     pub faults: FaultPlan,
     /// Frame recording.
     pub record: Option<PathBuf>,
@@ -470,26 +472,8 @@ impl Settings {
                 format!("use 1..=128 characters of [A-Za-z0-9-_/.], got `{prefix}`"),
             ));
         }
-        let mut events = Vec::with_capacity(c.faults.len());
-        for f in &c.faults {
-            let (at_ms, fault) = match f {
-                FaultSpec::Stall { at_ms, cycles } => (*at_ms, Fault::Stall { cycles: *cycles }),
-                FaultSpec::DropStates { at_ms, count } => (*at_ms, Fault::DropStates { count: *count }),
-                FaultSpec::DropCommands { at_ms, count } => (*at_ms, Fault::DropCommands { count: *count }),
-                FaultSpec::DeadLink { at_ms } => (*at_ms, Fault::DeadLink),
-                FaultSpec::NanState { at_ms, count } => (*at_ms, Fault::NanState { count: *count }),
-                FaultSpec::Reflex { at_ms, reflex } => {
-                    let r = Reflex::ALL.iter().copied().find(|r| r.name() == reflex).ok_or_else(|| {
-                        invalid(
-                            "faults.reflex",
-                            format!("unknown reflex `{reflex}` (known: {})", Reflex::ALL.map(|r| r.name()).join(", ")),
-                        )
-                    })?;
-                    (*at_ms, Fault::Reflex(r))
-                }
-            };
-            events.push(FaultEvent { at_ms, fault });
-        }
+        #[cfg(feature = "sim")]
+        let faults = fault_plan(&c.faults)?;
         let clock = c.session.clock.unwrap_or(ClockKind::RealTime);
         let backend = crate::robot_config::validate(&c.robot, kind, clock == ClockKind::Virtual, c.faults.len())?;
         let ipc = c.ipc.enabled.unwrap_or(true);
@@ -499,10 +483,7 @@ impl Settings {
         Ok(Self {
             duration,
             seed: c.session.seed.unwrap_or(0),
-            pacing: match clock {
-                ClockKind::Virtual => Pacing::Virtual,
-                ClockKind::RealTime => Pacing::RealTime,
-            },
+            clock,
             source,
             rt: RtSettings {
                 priority,
@@ -518,7 +499,8 @@ impl Settings {
             auto_recover: c.control.auto_recover.unwrap_or(0),
             service_prefix: prefix,
             ipc,
-            faults: FaultPlan::new(events),
+            #[cfg(feature = "sim")]
+            faults,
             record: c.session.record.clone(),
             json: c.session.json.clone(),
             backend,
@@ -530,6 +512,32 @@ impl Settings {
     pub fn ticks(&self) -> u64 {
         (self.duration.as_nanos() / 1_000_000) as u64
     }
+}
+
+/// The `[[faults]]` of a file as the simulated Panda's fault plan (a reflex named by its name).
+#[cfg(feature = "sim")]
+fn fault_plan(specs: &[FaultSpec]) -> Result<FaultPlan, ConfigError> {
+    let mut events = Vec::with_capacity(specs.len());
+    for f in specs {
+        let (at_ms, fault) = match f {
+            FaultSpec::Stall { at_ms, cycles } => (*at_ms, Fault::Stall { cycles: *cycles }),
+            FaultSpec::DropStates { at_ms, count } => (*at_ms, Fault::DropStates { count: *count }),
+            FaultSpec::DropCommands { at_ms, count } => (*at_ms, Fault::DropCommands { count: *count }),
+            FaultSpec::DeadLink { at_ms } => (*at_ms, Fault::DeadLink),
+            FaultSpec::NanState { at_ms, count } => (*at_ms, Fault::NanState { count: *count }),
+            FaultSpec::Reflex { at_ms, reflex } => {
+                let r = Reflex::ALL.iter().copied().find(|r| r.name() == reflex).ok_or_else(|| {
+                    invalid(
+                        "faults.reflex",
+                        format!("unknown reflex `{reflex}` (known: {})", Reflex::ALL.map(|r| r.name()).join(", ")),
+                    )
+                })?;
+                (*at_ms, Fault::Reflex(r))
+            }
+        };
+        events.push(FaultEvent { at_ms, fault });
+    }
+    Ok(FaultPlan::new(events))
 }
 
 #[cfg(test)]
@@ -545,7 +553,7 @@ mod tests {
         let s = parse("").expect("empty config is valid");
         assert_eq!(s.duration, Duration::from_secs(5));
         assert_eq!(s.source, Source::Star);
-        assert_eq!(s.pacing, Pacing::RealTime);
+        assert_eq!(s.clock, ClockKind::RealTime);
         assert_eq!(s.ticks(), 5000);
     }
 

@@ -243,6 +243,43 @@ pub fn subscriber<T: core::fmt::Debug + ZeroCopySend>(
     factory.subscriber_builder().buffer_size(buffer.clamp(1, max)).create().map_err(|e| err("subscribe to", name, e))
 }
 
+/// A subscriber to one of twinsync's services.
+pub type IpcSubscriber<T> = Subscriber<ipc::Service, T, ()>;
+
+/// What one [`drain`] took.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Drained {
+    /// Messages handed on.
+    pub received: usize,
+    /// A receive failed, which ended the drain until the next poll: the caller counts it.
+    pub failed: bool,
+}
+
+/// Hands up to `max` messages waiting on `sub` to `each`, oldest first. A failed receive ends
+/// the drain and is said in the result, never swallowed. The one drain of every process that
+/// polls iceoryx2 (the agent, the bridge device, the recorder).
+pub fn drain<T: core::fmt::Debug + ZeroCopySend>(
+    sub: &IpcSubscriber<T>,
+    max: usize,
+    mut each: impl FnMut(&T),
+) -> Drained {
+    let mut d = Drained::default();
+    while d.received < max {
+        match sub.receive() {
+            Ok(Some(m)) => {
+                d.received += 1;
+                each(m.payload());
+            }
+            Ok(None) => break,
+            Err(_) => {
+                d.failed = true;
+                break;
+            }
+        }
+    }
+    d
+}
+
 /// Publishes one sample; a failure is returned, never waited on.
 pub fn send_copy<T: core::fmt::Debug + ZeroCopySend + Copy>(
     publisher: &Publisher<ipc::Service, T, ()>,
@@ -344,5 +381,29 @@ impl TargetInput for IpcTargets {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_drain_hands_on_at_most_max_oldest_first_and_then_the_rest() {
+        let names = ServiceNames::new(&format!("test-drain-{}", std::process::id()));
+        let node = create_node("drain-test").expect("node");
+        let service = link_stats_service(&node, &names).expect("service");
+        let sub = subscriber(&service, &names.link_stats(), 16).expect("subscriber");
+        let publisher = publisher(&service, &names.link_stats()).expect("publisher");
+        for seq in 1..=5 {
+            send_copy(&publisher, LinkStats { seq, ..LinkStats::default() }).expect("sent");
+        }
+        let mut seen = Vec::new();
+        let first = drain(&sub, 3, |s| seen.push(s.seq));
+        assert_eq!(first, Drained { received: 3, failed: false });
+        let rest = drain(&sub, usize::MAX, |s| seen.push(s.seq));
+        assert_eq!(rest, Drained { received: 2, failed: false });
+        assert_eq!(seen, [1, 2, 3, 4, 5]);
+        assert_eq!(drain(&sub, usize::MAX, |_| panic!("nothing is waiting")), Drained::default());
     }
 }

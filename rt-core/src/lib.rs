@@ -2,8 +2,10 @@
 //!
 //! - [`frames`]: the IPC payloads (`JointFrame`, `TeleopTarget`, `RtStats`), defined once;
 //! - [`backend`]: the contract (the backend owns the 1 kHz loop and calls the [`backend::Tick`]);
-//! - [`sim`]: the simulated Panda behind that contract; `franka` (feature `franka`): the real arm
-//!   through libfranka-rs;
+//! - `sim` (feature `sim`, on by default): the simulated Panda behind that contract; `franka`
+//!   (feature `franka`): the real arm through libfranka-rs. A Franka-only build
+//!   (`--no-default-features --features franka`) links no simulator; the motion sources it
+//!   follows are the `motion` crate's either way;
 //! - [`tick`]: the control tick; [`envelope`]: the workspace, jump and speed limits every target
 //!   passes; [`limiter`]: rate limiting to the Panda limits;
 //! - [`link`]: the agent's plans and the link's feedback and health, beside the frames;
@@ -17,7 +19,7 @@
 //! use std::sync::{Arc, atomic::AtomicBool};
 //! use rt_core::{backend::RobotBackend, ports::{MemorySink, StreamTargets}, sim::{SimBackend, SimBackendConfig},
 //!     stats::TickShared, tick::{ControlTick, TickConfig}};
-//! use sim_backend::operator::{star_session, StarConfig};
+//! use motion::operator::{star_session, StarConfig};
 //! let stream = star_session(1, &StarConfig { duration_s: 2.0, ..StarConfig::default() })?;
 //! let cfg = TickConfig { duration_ns: 2_000_000_000, ..TickConfig::default() };
 //! let mut tick = ControlTick::new(cfg, MemorySink::with_capacity(2000), StreamTargets::new(stream.cursor()),
@@ -47,6 +49,7 @@ pub mod robot_config;
 pub mod rt;
 pub mod session;
 pub mod session_config;
+#[cfg(feature = "sim")]
 pub mod sim;
 pub mod stats;
 pub mod tick;

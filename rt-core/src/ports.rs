@@ -3,7 +3,7 @@
 
 use crate::frames::{FramesDigest, JointFrame, TeleopTarget};
 use franka_facts::kinematics::pose_to_array;
-use sim_backend::targets::{Target, TargetCursor};
+use motion::targets::{Target, TargetCursor};
 
 /// Why a frame was not published. `Copy`, no strings: produced on the real-time path.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

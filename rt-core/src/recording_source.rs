@@ -6,8 +6,8 @@
 //! whole chunk.
 
 use franka_facts::limits::JOINTS;
-use sim_backend::replay::{joint_replay_from_series, JointReplay, JointReplayOptions};
-use sim_backend::series::{CsvSeries, ResampleReport};
+use motion::replay::{joint_replay_from_series, JointReplay, JointReplayOptions};
+use motion::series::{CsvSeries, ResampleReport};
 use std::path::Path;
 
 /// The measured joints.
@@ -338,9 +338,9 @@ pub fn recording_from_bytes(data: &[u8], path: &Path) -> Result<(JointReplay, Re
     }
     let t0 = t_ns[0];
     let span_s = (t_ns[t_ns.len() - 1] - t0) as f64 / 1e9;
-    if span_s > sim_backend::series::MAX_SPAN_S {
+    if span_s > motion::series::MAX_SPAN_S {
         // replayed at 1 kHz in memory: two states far apart would ask for gigabytes
-        return Err(RecordingError::TooLong { path: name, span_s, max_h: sim_backend::series::MAX_SPAN_S / 3600.0 });
+        return Err(RecordingError::TooLong { path: name, span_s, max_h: motion::series::MAX_SPAN_S / 3600.0 });
     }
     let series = CsvSeries {
         t_ns: t_ns.iter().map(|t| t - t0).collect(),

@@ -105,6 +105,12 @@ pub fn validate(
         if r.address.is_some() || r.motion.is_some() {
             return Err(invalid("robot.address", "the sim backend has no address or motion: set backend = \"franka\""));
         }
+        if !cfg!(feature = "sim") {
+            return Err(invalid(
+                "robot.backend",
+                "this rt-core was built without the simulated Panda (feature `sim`): set backend = \"franka\"",
+            ));
+        }
         return Ok(BackendSettings::Sim);
     }
     if !cfg!(feature = "franka") {

@@ -2,21 +2,18 @@
 //! the loop on its own real-time thread, collect statistics on another, and summarise.
 
 use crate::backend::{BackendError, RobotBackend};
-use crate::config::{Settings, Source};
+use crate::config::{ClockKind, Settings, Source};
 use crate::frame_log::{FrameLog, WhenFull};
 use crate::frames::JointFrame;
 use crate::ipc::{self, IpcFrameSink, IpcTargets, ServiceNames};
 use crate::ports::{DigestSink, NoTargets, StreamTargets, TargetInput};
 use crate::robot_config::BackendSettings;
 use crate::rt::{self, RtReport};
-use crate::sim::{SimBackend, SimBackendConfig};
 use crate::stats::{self, PercentilesUs, StatsOutcome, TickShared};
 use crate::tick::{ControlTick, FrameClock, TickConfig};
-use sim_backend::clock::Pacing;
-use sim_backend::operator::{star_session, StarConfig};
-use sim_backend::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
-use sim_backend::targets::TargetStream;
-use sim_backend::world::SimConfig;
+use motion::operator::{star_session, StarConfig};
+use motion::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
+use motion::targets::TargetStream;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use std::sync::Arc;
 use std::time::Duration;
@@ -275,6 +272,40 @@ fn franka_run<T: crate::backend::Tick>(
     Err(SessionError::Robot("this rt-core was built without the `franka` feature".into()))
 }
 
+#[cfg(feature = "sim")]
+fn sim_run<T: crate::backend::Tick>(
+    settings: &Settings,
+    start_q: [f64; franka_facts::limits::JOINTS],
+    tick: &mut T,
+    stop: &AtomicBool,
+    recovered: &mut Vec<(u32, u64)>,
+) -> Result<Result<crate::backend::RunReport, BackendError>, SessionError> {
+    use crate::sim::{SimBackend, SimBackendConfig};
+    use sim_backend::clock::Pacing;
+    use sim_backend::world::SimConfig;
+    let mut backend = SimBackend::new(SimBackendConfig {
+        world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
+        pacing: match settings.clock {
+            ClockKind::Virtual => Pacing::Virtual,
+            ClockKind::RealTime => Pacing::RealTime,
+        },
+        faults: settings.faults.clone(),
+        link_timeout_ms: 100,
+    });
+    Ok(drive(&mut backend, tick, settings.auto_recover, stop, recovered))
+}
+
+#[cfg(not(feature = "sim"))]
+fn sim_run<T: crate::backend::Tick>(
+    _: &Settings,
+    _: [f64; franka_facts::limits::JOINTS],
+    _: &mut T,
+    _: &AtomicBool,
+    _: &mut Vec<(u32, u64)>,
+) -> Result<Result<crate::backend::RunReport, BackendError>, SessionError> {
+    Err(SessionError::Robot("this rt-core was built without the simulated Panda (feature `sim`)".into()))
+}
+
 /// Runs a session to its end. `stop` ends it early (e.g. on Ctrl-C).
 pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<SessionSummary, SessionError> {
     let stream = build_stream(&settings.source, settings.seed, settings.duration)?;
@@ -287,7 +318,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
     // The recording is written as frames come, so rt-core's memory does not grow with the
     // session; the virtual clock waits for its writer (it waits for no deadline), the real-time
     // clock never does. Virtual sessions are compared by their frames' digest.
-    let virtual_clock = settings.pacing == Pacing::Virtual;
+    let virtual_clock = settings.clock == ClockKind::Virtual;
     let when_full = if virtual_clock { WhenFull::Wait } else { WhenFull::Count };
     let (log, log_sink) = match &settings.record {
         Some(path) => {
@@ -316,7 +347,11 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                     limit_scale: settings.limit_scale,
                     max_target_age_ns: settings.max_target_age_ns,
                     duration_ns: settings.duration.as_nanos() as u64,
-                    clock: if settings.pacing == Pacing::Virtual { FrameClock::Virtual } else { FrameClock::Monotonic },
+                    clock: if settings.clock == ClockKind::Virtual {
+                        FrameClock::Virtual
+                    } else {
+                        FrameClock::Monotonic
+                    },
                     envelope: settings.envelope,
                 };
                 let mut tick = ControlTick::new(cfg, (sink, (digest, log_sink)), input, shared.clone(), stop.clone());
@@ -324,15 +359,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                 let mut recovered = Vec::new();
                 let mut detail = None;
                 let run = match &settings.backend {
-                    BackendSettings::Sim => {
-                        let mut backend = SimBackend::new(SimBackendConfig {
-                            world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
-                            pacing: settings.pacing,
-                            faults: settings.faults.clone(),
-                            link_timeout_ms: 100,
-                        });
-                        drive(&mut backend, &mut tick, settings.auto_recover, &stop, &mut recovered)
-                    }
+                    BackendSettings::Sim => sim_run(settings, start_q, &mut tick, &stop, &mut recovered)?,
                     BackendSettings::Franka(f) => {
                         let (run, last_error) = franka_run(f, &mut tick, settings.auto_recover, &stop, &mut recovered)?;
                         detail = last_error;
@@ -381,7 +408,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             |(s, _)| s.description.clone(),
         ),
         source_report: stream.as_ref().and_then(|(_, r)| r.clone()),
-        clock: if settings.pacing == Pacing::Virtual { "virtual" } else { "real-time" },
+        clock: if settings.clock == ClockKind::Virtual { "virtual" } else { "real-time" },
         seed: settings.seed,
         duration_s: settings.duration.as_secs_f64(),
         end,

@@ -98,11 +98,9 @@ fn count<S: FrameSink, I: TargetInput>(sink: S, input: I, start_q: [f64; 7]) -> 
 
 #[test]
 fn the_loop_never_allocates_in_joint_mode() {
-    let stream = sim_backend::operator::star_session(
-        2,
-        &sim_backend::operator::StarConfig { duration_s: 12.0, ..Default::default() },
-    )
-    .expect("star");
+    let stream =
+        motion::operator::star_session(2, &motion::operator::StarConfig { duration_s: 12.0, ..Default::default() })
+            .expect("star");
     let (n, bytes) = count(
         MemorySink::with_capacity((WARMUP + MEASURED) as usize),
         StreamTargets::new(stream.cursor()),
@@ -115,11 +113,9 @@ fn the_loop_never_allocates_in_joint_mode() {
 fn the_loop_never_allocates_into_the_recordings_queue_even_when_it_is_full() {
     // `--record` on the real-time clock: the frames go to the writer's queue. Nobody drains it
     // here, so after 4,096 frames every push finds it full and is counted.
-    let stream = sim_backend::operator::star_session(
-        3,
-        &sim_backend::operator::StarConfig { duration_s: 12.0, ..Default::default() },
-    )
-    .expect("star");
+    let stream =
+        motion::operator::star_session(3, &motion::operator::StarConfig { duration_s: 12.0, ..Default::default() })
+            .expect("star");
     let (sink, queue) = QueueSink::new(4096, WhenFull::Count);
     let probe = sink.clone();
     let (n, bytes) = count(sink, StreamTargets::new(stream.cursor()), stream.start_q_rad);
@@ -130,11 +126,8 @@ fn the_loop_never_allocates_into_the_recordings_queue_even_when_it_is_full() {
 
 #[test]
 fn the_loop_never_allocates_in_cartesian_mode() {
-    let r = sim_backend::replay::load_ee_path_replay(
-        &common::testdata("unimore-symbol17-rec0-6s.csv"),
-        &Default::default(),
-    )
-    .expect("path");
+    let r = motion::replay::load_ee_path_replay(&common::testdata("unimore-symbol17-rec0-6s.csv"), &Default::default())
+        .expect("path");
     let (n, bytes) = count(NullSink, StreamTargets::new(r.stream.cursor()), r.stream.start_q_rad);
     assert_eq!((n, bytes), (0, 0), "the Cartesian-mode loop allocated {n} times ({bytes} bytes) in {MEASURED} ticks");
 }

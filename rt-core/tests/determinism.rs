@@ -4,11 +4,11 @@
 
 mod common;
 use common::*;
+use motion::operator::{star_session, StarConfig};
+use motion::replay::{load_joint_replay, JointReplayOptions, ReplayedColumns};
 use rt_core::ports::StreamTargets;
 use rt_core::tick::TickConfig;
 use sim_backend::faults::FaultPlan;
-use sim_backend::operator::{star_session, StarConfig};
-use sim_backend::replay::{load_joint_replay, JointReplayOptions, ReplayedColumns};
 
 const TICKS: u64 = 4000;
 

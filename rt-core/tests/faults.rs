@@ -5,13 +5,13 @@ mod common;
 use common::*;
 use franka_facts::limits::{within_position_limits, Q_HOME_RAD};
 use franka_facts::Reflex;
+use motion::operator::{star_session, StarConfig};
+use motion::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
 use rt_core::backend::BackendError;
 use rt_core::frames::{status, TeleopTarget};
 use rt_core::ports::{StreamTargets, TargetInput};
 use rt_core::tick::TickConfig;
 use sim_backend::faults::{Fault, FaultEvent, FaultPlan};
-use sim_backend::operator::{star_session, StarConfig};
-use sim_backend::replay::{load_ee_path_replay, load_joint_replay, EePathOptions, JointReplayOptions};
 use std::sync::atomic::Ordering::Relaxed;
 
 fn star_with(faults: Vec<FaultEvent>, ticks: u64) -> Run {
@@ -148,7 +148,7 @@ fn a_recorded_end_effector_path_runs_through_the_cartesian_generator() {
         // the tool followed the recorded path closely (the limiter adds a few ms of lag)
         let mut worst: f64 = 0.0;
         for (f, t) in run.frames.iter().zip(r.stream.targets.iter()).skip(200) {
-            let sim_backend::targets::Target::Cartesian(p) = t.target else { unreachable!() };
+            let motion::targets::Target::Cartesian(p) = t.target else { unreachable!() };
             let at = franka_facts::kinematics::forward(&f.q_rad).translation.vector;
             worst = worst.max((at - p.translation.vector).norm());
         }

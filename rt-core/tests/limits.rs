@@ -4,13 +4,13 @@
 mod common;
 use common::*;
 use franka_facts::limits::*;
+use motion::operator::{star_session, StarConfig};
 use proptest::prelude::*;
 use rt_core::frames::{status, TeleopTarget};
 use rt_core::limiter::{Goal, JointRateLimiter};
 use rt_core::ports::{StreamTargets, TargetInput};
 use rt_core::tick::TickConfig;
 use sim_backend::faults::FaultPlan;
-use sim_backend::operator::{star_session, StarConfig};
 
 /// Checks commands as the robot does (finite differences); the first broken limit, if any.
 fn first_violation(q0: [f64; JOINTS], cmds: impl IntoIterator<Item = [f64; JOINTS]>) -> Option<String> {

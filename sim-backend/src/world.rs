@@ -30,8 +30,9 @@ use crate::gravity::gravity_torque;
 use franka_facts::kinematics::{forward, inverse, IkOptions, Pose};
 use franka_facts::limits::*;
 use franka_facts::Reflex;
+use motion::noise::gauss;
 use nalgebra::Vector3;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 pub use franka_facts::limits::MAX_LOST_COMMANDS;
@@ -515,13 +516,6 @@ fn slack(limit: f64) -> f64 {
 
 fn max_abs_diff(a: &[f64; JOINTS], b: &[f64; JOINTS]) -> f64 {
     a.iter().zip(b.iter()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
-}
-
-/// A standard normal sample (Box–Muller), from a seeded generator.
-pub fn gauss(rng: &mut ChaCha8Rng) -> f64 {
-    let u1: f64 = rng.gen::<f64>().max(f64::MIN_POSITIVE);
-    let u2: f64 = rng.gen::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * core::f64::consts::PI * u2).cos()
 }
 
 #[cfg(test)]

@@ -4,13 +4,13 @@
 
 use franka_facts::limits::{DQ_MAX_RAD_S, JOINTS, Q_HOME_RAD};
 use franka_facts::Reflex;
+use motion::operator::{star_session, StarConfig};
+use motion::targets::{Target, TargetStream};
 use rt_core::backend::{BackendError, Command, RobotBackend, RobotState, RunReport, Tick, TickOutput, TickTiming};
 use rt_core::frames::JointFrame;
 use rt_core::ports::{MemorySink, StreamTargets};
 use rt_core::stats::TickShared;
 use rt_core::tick::{ControlTick, FrameClock, TickConfig};
-use sim_backend::operator::{star_session, StarConfig};
-use sim_backend::targets::{Target, TargetStream};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 

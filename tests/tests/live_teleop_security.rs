@@ -321,9 +321,9 @@ fn a_path_through_the_workspace_ceiling_is_clamped_the_arm_stays_inside_and_each
     let op = operator(&dir, listen, &key, "operator.json", &["--duration", "3s"]);
     let (_, rt, frames) = teleop.finish();
     // the star the operator sent (its seed, 1, and rate): the poses above the ceiling
-    let star = sim_backend::operator::star_capture(
+    let star = motion::operator::star_capture(
         1,
-        &sim_backend::operator::StarConfig { duration_s: 3.0, capture_rate_hz: 120.0, ..Default::default() },
+        &motion::operator::StarConfig { duration_s: 3.0, capture_rate_hz: 120.0, ..Default::default() },
     );
     assert_eq!(star.len() as u64, u(&op["sent"]), "the operator sent this star");
     let above = star.iter().filter(|(_, p)| p.translation.z > CEILING).count() as u64;

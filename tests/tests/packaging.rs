@@ -1,6 +1,7 @@
-//! What a default build links. libfranka-rs is EUPL-1.2: it is opt-in everywhere, so
+//! What a build links. libfranka-rs is EUPL-1.2: it is opt-in everywhere, so
 //! `cargo build --release --workspace` (feature unification over every member) must not reach it.
-//! Asked of cargo's own resolver, for the whole workspace and for each shipped binary's package.
+//! Asked of cargo's own resolver, for the whole workspace and for each shipped binary's package;
+//! and a Franka-only rt-core links no simulator.
 
 use std::process::Command;
 
@@ -48,4 +49,14 @@ fn the_twin_side_links_no_training_stack() {
     let tree = resolved(&["-p", "bridge"]);
     assert!(tree.lines().any(|l| l.starts_with("tract-onnx ")), "bridge runs the predictor with tract");
     assert!(!tree.lines().any(|l| l.starts_with("candle-")), "bridge links candle:\n{tree}");
+}
+
+#[test]
+fn a_franka_only_rt_core_links_no_simulator() {
+    let tree = resolved(&["-p", "rt-core", "--no-default-features", "--features", "rt-core/franka"]);
+    assert!(links_libfranka(&tree), "the Franka-only build has no libfranka-rs:\n{tree}");
+    assert!(tree.lines().any(|l| l.starts_with("motion ")), "the Franka-only build has no motion sources:\n{tree}");
+    assert!(!tree.lines().any(|l| l.starts_with("sim-backend ")), "the Franka-only build links the simulator:\n{tree}");
+    // the check can see the simulator: the default build has it
+    assert!(resolved(&["-p", "rt-core"]).lines().any(|l| l.starts_with("sim-backend ")));
 }

@@ -304,14 +304,6 @@ pub struct IpcFaults {
     pub feedback_unknown: u64,
 }
 
-/// A receive's sample, if one was waiting; a failed receive is counted and ends the drain.
-fn received<T, E>(r: Result<Option<T>, E>, faults: &mut IpcFaults) -> Option<T> {
-    r.unwrap_or_else(|_| {
-        faults.receive_errors += 1;
-        None
-    })
-}
-
 /// Lost readings' slots the summary keeps (a 20 s session at 1 % loss has a handful).
 pub const LOST_SLOTS_KEPT: usize = 2_000;
 
@@ -354,20 +346,13 @@ pub fn run(s: AgentSettings, stop: &AtomicBool, log: &mut dyn FnMut(&str)) -> Re
         if max_slots.is_some_and(|m| agent.frames() >= m) {
             break;
         }
-        while let Some(st) = received(stats_sub.receive(), agent.ipc_faults()) {
-            agent.on_link_stats(*st.payload());
-        }
-        for _ in 0..8192 {
-            let Some(fb) = received(feedback.receive(), agent.ipc_faults()) else { break };
-            agent.on_feedback(fb.payload());
-        }
-        while let Some(p) = received(predictions.receive(), agent.ipc_faults()) {
-            agent.on_prediction(p.payload());
-        }
-        for _ in 0..ipc::FRAME_BUFFER_MAX {
-            let Some(f) = received(frames.receive(), agent.ipc_faults()) else { break };
-            agent.on_frame(f.payload(), now, &mut io);
-        }
+        let drains = [
+            ipc::drain(&stats_sub, usize::MAX, |st| agent.on_link_stats(*st)),
+            ipc::drain(&feedback, 8192, |fb| agent.on_feedback(fb)),
+            ipc::drain(&predictions, usize::MAX, |p| agent.on_prediction(p)),
+            ipc::drain(&frames, ipc::FRAME_BUFFER_MAX, |f| agent.on_frame(f, now, &mut io)),
+        ];
+        agent.ipc_faults().receive_errors += drains.iter().filter(|d| d.failed).count() as u64;
         agent.after_frames(&mut io);
         std::thread::sleep(Duration::from_micros(200));
     }

@@ -184,26 +184,12 @@ pub fn run(
         }
         let mut io = LivePorts { link: &mut link, feedback: &feedback, predictions: &predictions, log: &mut *log };
         // the agent's plans first: a plan that arrived with this frame is used for it
-        for _ in 0..1024 {
-            match plans.receive() {
-                Ok(Some(p)) => device.on_plan(p.payload(), now),
-                Ok(None) => break,
-                Err(_) => {
-                    device.ipc_faults().receive_errors += 1;
-                    break;
-                }
-            }
+        if ipc::drain(&plans, 1024, |p| device.on_plan(p, now)).failed {
+            device.ipc_faults().receive_errors += 1;
         }
         device.plans_done(&mut io);
-        for _ in 0..RING {
-            match frames.receive() {
-                Ok(Some(f)) => device.on_frame(*f.payload(), now, &mut io),
-                Ok(None) => break,
-                Err(_) => {
-                    device.ipc_faults().receive_errors += 1;
-                    break;
-                }
-            }
+        if ipc::drain(&frames, RING, |f| device.on_frame(*f, now, &mut io)).failed {
+            device.ipc_faults().receive_errors += 1;
         }
         device.act(&mut io);
         io.link.poll(now, &mut events);

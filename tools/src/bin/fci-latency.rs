@@ -11,6 +11,7 @@
 use anyhow::{bail, Context};
 use clap::Parser;
 use franka_facts::fci_wire::{self as wire, CommandKind, RobotCommand};
+use motion::operator::{star_session, StarConfig};
 use rt_core::backend::RobotBackend;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
 use rt_core::ports::{NullSink, StreamTargets};
@@ -18,7 +19,6 @@ use rt_core::rt::RtSettings;
 use rt_core::stats::TickShared;
 use rt_core::tick::{ControlTick, FrameClock, TickConfig};
 use sim_backend::fci::server::{FciServer, FciServerConfig, RoundTrips, ServerStats};
-use sim_backend::operator::{star_session, StarConfig};
 use std::io::{Read, Write};
 use std::net::{IpAddr, TcpStream, UdpSocket};
 use std::sync::atomic::AtomicBool;

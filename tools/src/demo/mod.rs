@@ -134,6 +134,7 @@ pub struct DemoSummary {
 }
 
 pub mod parts;
+pub mod session_file;
 pub mod status;
 
 use parts::{Part, Parts};
@@ -156,39 +157,10 @@ pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
     let (rt_core, agent_bin, bridge_bin) = (need("rt-core")?, need("agent")?, need("bridge")?);
     let me = std::env::current_exe().context("the demo's own binary")?;
     let pid = std::process::id();
-    let dir = match &o.out_dir {
-        Some(d) => d.clone(),
-        None => {
-            let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
-            PathBuf::from(format!("out/demo-{t}-{pid}"))
-        }
-    };
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let dir = dir.canonicalize().unwrap_or(dir);
+    let dir = out_dir(o, pid)?;
     let key = dir.join("twinsync.key");
     if !key.exists() {
         bridge::keyfile::generate(&key)?;
-    }
-    let ip = std::net::Ipv4Addr::new(127, 77, (1 + pid % 250) as u8, (1 + (pid / 250) % 250) as u8);
-    // the shipped actor of the policy (the event-triggered sender has its own)
-    let shipped = if o.policy == "event-triggered" {
-        "event-triggered-actor-star-bound-1_8.onnx"
-    } else {
-        "kc-td3-actor-star-bound-1_8.onnx"
-    };
-    let model = Path::new("models")
-        .join(shipped)
-        .canonicalize()
-        .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("../models").join(shipped));
-    let mut source = match (&o.operator, &o.trajectory) {
-        (Some(_), _) => "source = \"ipc\"".to_string(),
-        (None, Some(t)) => {
-            format!("source = \"replay\"\ntrajectory = \"{}\"", t.canonicalize().unwrap_or(t.clone()).display())
-        }
-        (None, None) => "source = \"star\"".to_string(),
-    };
-    if let Some(addr) = &o.robot {
-        source.push_str(&format!("\n[robot]\nbackend = \"franka\"\naddress = \"{addr}\""));
     }
     // the envelope and the operator's limits: the user's, checked before anything starts
     let (limits, limits_text) = match &o.limits {
@@ -196,138 +168,32 @@ pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
         Some(p) => limit_sections(p)?,
     };
     let file = dir.join("session.toml");
-    std::fs::write(
-        &file,
-        format!(
-            r#"# twinsync demo session (written by `twinsync demo`)
-[session]
-duration = "{duration}"
-seed = {seed}
-{source}
-[control]
-auto-recover = {auto_recover}
-[ipc]
-service-prefix = "twinsync-demo-{pid}"
-[link]
-twin-address = "{ip}:47101"
-key-file = "{key}"
-feedback = "{feedback}"
-[twin]
-listen = "{ip}:47100"
-viewers = ["{ip}:47200"{more_viewers}]
-publish-arrivals = true
-{http}[proxy]
-listen = "{ip}:47101"
-twin = "{ip}:47100"
-seed = {seed}
-forward = {{ delay-ms = {delay}, loss = {loss} }}
-backward = {{ delay-ms = {delay} }}
-[agent]
-policy = "{policy}"
-model = "{model}"
-{limits_text}"#,
-            duration = o.duration,
-            seed = o.seed,
-            auto_recover = o.auto_recover,
-            key = key.display(),
-            feedback = o.feedback,
-            delay = o.delay_ms,
-            loss = o.loss,
-            policy = o.policy,
-            model = model.display(),
-            more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
-            http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
-        ),
-    )?;
+    let text = session_file::text(o, &session_file::Wiring::new(pid, &key), &limits_text);
+    std::fs::write(&file, text)?;
     rt_core::config::FileConfig::load(&file)?;
     let cfg = file.display().to_string();
     let j = |n: &str| dir.join(n).display().to_string();
-    let recording = dir.join("recording.mcap");
     let log_path = dir.join("parts.log");
-    let mut log = std::io::BufWriter::new(
+    let log = std::io::BufWriter::new(
         std::fs::File::create(&log_path).with_context(|| format!("cannot create {}", log_path.display()))?,
     );
     let status = std::rc::Rc::new(std::cell::RefCell::new(StatusLine::new()));
     let (tx, rx) = channel();
-    let sink_status = status.clone();
-    let mut parts = Parts {
-        parts: Vec::new(),
-        rx,
-        sink: Box::new(move |parts: &mut [Part], name: &str, line: &str| {
-            if name == "recorder" {
-                if let Some(j) = line.strip_prefix("status ") {
-                    if let Ok(live) = serde_json::from_str(j) {
-                        sink_status.borrow_mut().update(live);
-                    }
-                    return;
-                }
-            }
-            if name == "operator" {
-                if let Some(a) = line.strip_prefix("ALARM: ") {
-                    sink_status.borrow_mut().raise(&format!("ALARM: {}", a.split(':').next().unwrap_or(a)));
-                }
-            }
-            if name == "agent" {
-                if let Some(b) = line.split("(bound ").nth(1).and_then(|r| r.split(' ').next()) {
-                    sink_status.borrow_mut().bound_deg2 = b.parse().ok();
-                }
-            }
-            let _ = writeln!(log, "{name}: {line}");
-            if let Some(r) = parts.iter_mut().find(|p| p.name == "recorder") {
-                if let Some(stdin) = r.stdin.as_mut() {
-                    let _ = writeln!(stdin, "{name}: {line}");
-                }
-            }
-            if status::notable(line) {
-                // the parts name themselves already ("agent: ..."), most of them
-                let own = line
-                    .strip_prefix(name)
-                    .or_else(|| line.strip_prefix("bridge ").and_then(|r| r.strip_prefix(name)))
-                    .and_then(|r| r.strip_prefix(": "))
-                    .unwrap_or(line);
-                sink_status.borrow().println(&format!("{name}: {own}"));
-            }
-        }),
-    };
-    let rec_args = [
-        "record",
-        "--config",
-        &cfg,
-        "--out",
-        &recording.display().to_string(),
-        "--log-stdin",
-        "--status-ms",
-        "250",
-        "--json",
-        &j("recording.json"),
-        // the demo owns its folder: a re-run into the same --out-dir replaces its recording
-        "--overwrite",
-    ]
-    .map(String::from);
-    let mut rec_args = rec_args.to_vec();
-    if let Some(f) = &o.foxglove {
-        rec_args.extend(["--foxglove".to_string(), f.clone()]);
-    }
-    if let Some(d) = &o.record_split_every {
-        rec_args.extend(["--split-every".to_string(), d.clone()]);
-    }
-    parts.parts.push(Part::spawn("recorder", &me, &rec_args, &tx, true)?);
-    parts.wait_line("recorder", "recording to")?;
+    let mut parts = Parts { parts: Vec::new(), rx, sink: line_router(status.clone(), log) };
+    let recording = dir.join("recording.mcap").display().to_string();
     parts.parts.push(Part::spawn(
-        "twin",
-        &bridge_bin,
-        &["twin".into(), "--config".into(), cfg.clone(), "--json".into(), j("twin.json")],
-        &tx,
-        false,
-    )?);
-    parts.wait_line("twin", "listening on")?;
-    parts.parts.push(Part::spawn(
-        "proxy",
+        "recorder",
         &me,
-        &["proxy".into(), "--config".into(), cfg.clone(), "--json".into(), j("proxy.json")],
+        &recorder_args(o, &cfg, &recording, &j("recording.json")),
         &tx,
-        false,
+        true,
     )?);
+    parts.wait_line("recorder", "recording to")?;
+    let twin_args = ["twin", "--config", &cfg, "--json", &j("twin.json")].map(String::from);
+    parts.parts.push(Part::spawn("twin", &bridge_bin, &twin_args, &tx, false)?);
+    parts.wait_line("twin", "listening on")?;
+    let proxy_args = ["proxy", "--config", &cfg, "--json", &j("proxy.json")].map(String::from);
+    parts.parts.push(Part::spawn("proxy", &me, &proxy_args, &tx, false)?);
     parts.wait_line("proxy", "listening on")?;
     let dev_args =
         ["device", "--config", &cfg, "--json", &j("device.json"), "--idle-exit-ms", "2000"].map(String::from);
@@ -351,7 +217,104 @@ model = "{model}"
     let rt_args = ["--config", &cfg, "--json", &j("rt.json"), "--record", &j("frames.csv")].map(String::from);
     parts.parts.push(Part::spawn("rt-core", &rt_core, &rt_args, &tx, false)?);
     status.borrow_mut().start();
-    // the arm's session: pass a Ctrl-C on to rt-core
+    follow_the_arm(&mut parts, &status, stop, &dir)?;
+    input_stop.store(true, Relaxed);
+    let operator = input.and_then(|h| h.join().ok());
+    wind_down(&mut parts, &status);
+    drop(parts);
+    summarise(o, &dir).map(|s| DemoSummary { operator, ..s })
+}
+
+/// The session's folder (`--out-dir`, or `out/demo-<time>-<pid>`), made.
+fn out_dir(o: &DemoOptions, pid: u32) -> anyhow::Result<PathBuf> {
+    let dir = match &o.out_dir {
+        Some(d) => d.clone(),
+        None => {
+            let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+            PathBuf::from(format!("out/demo-{t}-{pid}"))
+        }
+    };
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    Ok(dir.canonicalize().unwrap_or(dir))
+}
+
+/// The recorder's arguments: the whole session to `recording`, the parts' log lines on its
+/// stdin, its status four times a second.
+fn recorder_args(o: &DemoOptions, cfg: &str, recording: &str, json: &str) -> Vec<String> {
+    let mut args = [
+        "record",
+        "--config",
+        cfg,
+        "--out",
+        recording,
+        "--log-stdin",
+        "--status-ms",
+        "250",
+        "--json",
+        json,
+        // the demo owns its folder: a re-run into the same --out-dir replaces its recording
+        "--overwrite",
+    ]
+    .map(String::from)
+    .to_vec();
+    if let Some(f) = &o.foxglove {
+        args.extend(["--foxglove".to_string(), f.clone()]);
+    }
+    if let Some(d) = &o.record_split_every {
+        args.extend(["--split-every".to_string(), d.clone()]);
+    }
+    args
+}
+
+/// Where each part's line goes: the recorder's status and the agent's bound to the status line,
+/// an operator's alarm raised on it, every line to `parts.log` and to the recorder (its log
+/// channel), the notable ones printed.
+fn line_router(status: std::rc::Rc<std::cell::RefCell<StatusLine>>, mut log: impl Write + 'static) -> parts::Sink {
+    Box::new(move |parts: &mut [Part], name: &str, line: &str| {
+        if name == "recorder" {
+            if let Some(j) = line.strip_prefix("status ") {
+                if let Ok(live) = serde_json::from_str(j) {
+                    status.borrow_mut().update(live);
+                }
+                return;
+            }
+        }
+        if name == "operator" {
+            if let Some(a) = line.strip_prefix("ALARM: ") {
+                status.borrow_mut().raise(&format!("ALARM: {}", a.split(':').next().unwrap_or(a)));
+            }
+        }
+        if name == "agent" {
+            if let Some(b) = line.split("(bound ").nth(1).and_then(|r| r.split(' ').next()) {
+                status.borrow_mut().bound_deg2 = b.parse().ok();
+            }
+        }
+        let _ = writeln!(log, "{name}: {line}");
+        if let Some(r) = parts.iter_mut().find(|p| p.name == "recorder") {
+            if let Some(stdin) = r.stdin.as_mut() {
+                let _ = writeln!(stdin, "{name}: {line}");
+            }
+        }
+        if status::notable(line) {
+            // the parts name themselves already ("agent: ..."), most of them
+            let own = line
+                .strip_prefix(name)
+                .or_else(|| line.strip_prefix("bridge ").and_then(|r| r.strip_prefix(name)))
+                .and_then(|r| r.strip_prefix(": "))
+                .unwrap_or(line);
+            status.borrow().println(&format!("{name}: {own}"));
+        }
+    })
+}
+
+/// Follows the arm's session to its end, passing a Ctrl-C on to rt-core. A part that dies
+/// first fails the demo, after rt-core and the recorder have kept what they recorded.
+fn follow_the_arm(
+    parts: &mut Parts,
+    status: &std::cell::RefCell<StatusLine>,
+    stop: &AtomicBool,
+    dir: &Path,
+) -> anyhow::Result<()> {
     let mut forwarded = false;
     loop {
         parts.pump(Duration::from_millis(50));
@@ -362,14 +325,14 @@ model = "{model}"
                 rt.interrupt();
             }
         }
-        let Some(rt) = parts.get("rt-core") else { break };
+        let Some(rt) = parts.get("rt-core") else { return Ok(()) };
         if let Ok(Some(st)) = rt.child.try_wait() {
             if !st.success() && json(&dir.join("rt.json")).is_null() {
                 let words = rt.last_words();
                 status.borrow().finish();
                 bail!("rt-core failed ({st}){words}");
             }
-            break;
+            return Ok(());
         }
         if !stop.load(Relaxed) {
             if let Err(e) = parts.check_alive(&["rt-core"]) {
@@ -386,9 +349,11 @@ model = "{model}"
             }
         }
     }
-    input_stop.store(true, Relaxed);
-    let operator = input.and_then(|h| h.join().ok());
-    // the agent and the device exit once the frames stop; then the twin, the proxy, the recorder
+}
+
+/// Ends the parts in order once the arm's session has: the agent and the device exit once the
+/// frames stop; then the twin, the proxy, and last the recorder (its summary and index).
+fn wind_down(parts: &mut Parts, status: &std::cell::RefCell<StatusLine>) {
     for name in ["agent", "device"] {
         let end = Instant::now() + Duration::from_secs(10);
         while parts.get(name).is_some_and(|p| matches!(p.child.try_wait(), Ok(None))) && Instant::now() < end {
@@ -411,8 +376,6 @@ model = "{model}"
         r.stop(Duration::from_secs(20));
     }
     parts.pump(Duration::from_millis(100));
-    drop(parts);
-    summarise(o, &dir).map(|s| DemoSummary { operator, ..s })
 }
 
 /// The `[envelope]` and `[operator]` sections of the session file at `path` (any other section

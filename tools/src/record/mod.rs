@@ -550,12 +550,16 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     loop {
         let stopping = stop.load(Relaxed);
         let mut got = 0usize;
-        got += drain(&frames, &mut r, |r, f| r.on_frame(f, now_mono()));
-        got += drain(&plans, &mut r, |r, p| r.on_plan(&p, now_mono()));
-        got += drain(&feedback, &mut r, |r, fb| r.on_feedback(&fb, now_mono()));
-        got += drain(&link_stats, &mut r, |r, st| r.on_link_stats(&st, now_mono()));
-        got += drain(&rt_stats, &mut r, |r, st| r.on_rt_stats(&st, now_mono()));
-        got += drain(&arrivals, &mut r, |r, a| r.on_arrival(&a));
+        for d in [
+            ipc::drain(&frames, usize::MAX, |f| r.on_frame(*f, now_mono())),
+            ipc::drain(&plans, usize::MAX, |p| r.on_plan(p, now_mono())),
+            ipc::drain(&feedback, usize::MAX, |fb| r.on_feedback(fb, now_mono())),
+            ipc::drain(&link_stats, usize::MAX, |st| r.on_link_stats(st, now_mono())),
+            ipc::drain(&rt_stats, usize::MAX, |st| r.on_rt_stats(st, now_mono())),
+            ipc::drain(&arrivals, usize::MAX, |a| r.on_arrival(a)),
+        ] {
+            got += counted(&mut r, d);
+        }
         if let Some(sock) = &viewer {
             while let Ok((n, _)) = sock.recv_from(&mut buf) {
                 got += 1;
@@ -581,27 +585,12 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
     Ok(r.finish())
 }
 
-/// Hands every message waiting on `sub` to `each`; a failed receive is counted and ends the
-/// drain until the next poll. Returns how many came.
-fn drain<T: core::fmt::Debug + Copy + iceoryx2::prelude::ZeroCopySend>(
-    sub: &iceoryx2::port::subscriber::Subscriber<iceoryx2::service::ipc::Service, T, ()>,
-    r: &mut Recorder,
-    mut each: impl FnMut(&mut Recorder, T),
-) -> usize {
-    let mut got = 0;
-    loop {
-        match sub.receive() {
-            Ok(Some(m)) => {
-                got += 1;
-                each(r, *m.payload());
-            }
-            Ok(None) => return got,
-            Err(_) => {
-                r.receive_failed();
-                return got;
-            }
-        }
+/// How many a drain took; a failed receive (which ended it) counted in the recorder's summary.
+fn counted(r: &mut Recorder, d: ipc::Drained) -> usize {
+    if d.failed {
+        r.receive_failed();
     }
+    d.received
 }
 
 /// After a write failed, the frames the writer took are not all in the file: those of the chunk

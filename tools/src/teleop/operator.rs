@@ -75,24 +75,22 @@ pub fn parse_enable_windows(text: &str) -> anyhow::Result<Vec<(Duration, Duratio
 fn path_poses(o: &OperatorOptions) -> anyhow::Result<Vec<(u64, Pose)>> {
     match &o.path {
         None => {
-            let cfg = sim_backend::operator::StarConfig {
+            let cfg = motion::operator::StarConfig {
                 duration_s: o.duration.as_secs_f64(),
                 capture_rate_hz: o.rate_hz,
                 ..Default::default()
             };
-            Ok(sim_backend::operator::star_capture(o.seed, &cfg))
+            Ok(motion::operator::star_capture(o.seed, &cfg))
         }
         Some(p) => {
-            let r = sim_backend::replay::load_ee_path_replay(
-                p,
-                &sim_backend::replay::EePathOptions { group: None, time_scale: 1.0 },
-            )
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            let r =
+                motion::replay::load_ee_path_replay(p, &motion::replay::EePathOptions { group: None, time_scale: 1.0 })
+                    .map_err(|e| anyhow::anyhow!("{e}"))?;
             let every = (1e9 / o.rate_hz) as u64;
             let mut next = 0u64;
             let mut out = Vec::new();
             for t in &r.stream.targets {
-                if let sim_backend::targets::Target::Cartesian(pose) = t.target {
+                if let motion::targets::Target::Cartesian(pose) = t.target {
                     if t.t_ns >= next && t.t_ns <= o.duration.as_nanos() as u64 {
                         out.push((t.t_ns, pose));
                         next = t.t_ns + every;

@@ -8,15 +8,15 @@
 //!
 //! # Examples
 //! ```
-//! use sim_backend::operator::{star_session, StarConfig};
+//! use motion::operator::{star_session, StarConfig};
 //! let s = star_session(7, &StarConfig { duration_s: 2.0, ..StarConfig::default() })?;
 //! assert_eq!(s.targets.len(), 241); // 120 Hz for 2 s, both ends included
 //! # Ok::<(), franka_facts::kinematics::IkError>(())
 //! ```
 
+use crate::noise::gauss;
 use crate::replay::tool_down;
 use crate::targets::{Target, TargetStream, TimedTarget};
-use crate::world::gauss;
 use franka_facts::kinematics::{forward, inverse, IkError, IkOptions, Pose};
 use franka_facts::limits::{JOINTS, Q_HOME_RAD};
 use nalgebra::{Translation3, Vector3};
