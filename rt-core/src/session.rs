@@ -347,11 +347,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
                     limit_scale: settings.limit_scale,
                     max_target_age_ns: settings.max_target_age_ns,
                     duration_ns: settings.duration.as_nanos() as u64,
-                    clock: if settings.clock == ClockKind::Virtual {
-                        FrameClock::Virtual
-                    } else {
-                        FrameClock::Monotonic
-                    },
+                    clock: if virtual_clock { FrameClock::Virtual } else { FrameClock::Monotonic },
                     envelope: settings.envelope,
                 };
                 let mut tick = ControlTick::new(cfg, (sink, (digest, log_sink)), input, shared.clone(), stop.clone());
@@ -408,7 +404,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             |(s, _)| s.description.clone(),
         ),
         source_report: stream.as_ref().and_then(|(_, r)| r.clone()),
-        clock: if settings.clock == ClockKind::Virtual { "virtual" } else { "real-time" },
+        clock: if virtual_clock { "virtual" } else { "real-time" },
         seed: settings.seed,
         duration_s: settings.duration.as_secs_f64(),
         end,

@@ -289,9 +289,13 @@ fn line_router(status: std::rc::Rc<std::cell::RefCell<StatusLine>>, mut log: imp
                 status.borrow_mut().bound_deg2 = b.parse().ok();
             }
         }
+        // parts.log is the convenience copy: a failed write there (a full disk) loses no line,
+        // since the recording's log channel gets the same lines just below
         let _ = writeln!(log, "{name}: {line}");
         if let Some(r) = parts.iter_mut().find(|p| p.name == "recorder") {
             if let Some(stdin) = r.stdin.as_mut() {
+                // fails only when the recorder has gone, which check_alive reports as the
+                // demo's failure with the recorder's own last words
                 let _ = writeln!(stdin, "{name}: {line}");
             }
         }
