@@ -4,8 +4,8 @@ use std::process::Command;
 
 #[test]
 fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
-    let dir = std::env::temp_dir().join(format!("agent-eval-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let tmp = tempfile::Builder::new().prefix("agent-eval-").tempdir().expect("temp dir");
+    let dir = tmp.path();
     let out = dir.join("t.json");
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../testdata/schunk-run1.csv");
     let o = Command::new(env!("CARGO_BIN_EXE_agent"))
@@ -100,8 +100,8 @@ fn bad_arguments_are_clear_errors() {
 
 #[test]
 fn train_writes_a_log_and_an_actor_and_the_same_seed_repeats_them() {
-    let dir = std::env::temp_dir().join(format!("agent-train-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let tmp = tempfile::Builder::new().prefix("agent-train-").tempdir().expect("temp dir");
+    let dir = tmp.path();
     let run = |name: &str, seed: &str| {
         let (log, ckpt) = (dir.join(format!("{name}.csv")), dir.join(format!("{name}.json")));
         let o = Command::new(env!("CARGO_BIN_EXE_agent"))
@@ -123,8 +123,8 @@ fn train_writes_a_log_and_an_actor_and_the_same_seed_repeats_them() {
 
 #[test]
 fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
-    let dir = std::env::temp_dir().join(format!("agent-eval-out-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let tmp = tempfile::Builder::new().prefix("agent-eval-out-").tempdir().expect("temp dir");
+    let dir = tmp.path();
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../testdata/schunk-run1.csv");
     let eval = |json: &str| {
         Command::new(env!("CARGO_BIN_EXE_agent"))
@@ -142,7 +142,7 @@ fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
     };
     let printed = run("first.json");
     assert!(printed.contains("over 2 seeds"), "a summary over seeds: {printed}");
-    let names: Vec<String> = std::fs::read_dir(&dir)
+    let names: Vec<String> = std::fs::read_dir(dir)
         .expect("out dir")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .collect();
@@ -197,13 +197,12 @@ fn an_evaluation_with_out_dir_keeps_every_run_and_resumes_from_them() {
         of_it(&rows("first.json")),
         "the spoilt actor's row is the one missing: {lost}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn tuned_policies_are_also_scored_on_sessions_they_never_saw() {
-    let dir = std::env::temp_dir().join(format!("agent-eval-held-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let tmp = tempfile::Builder::new().prefix("agent-eval-held-").tempdir().expect("temp dir");
+    let dir = tmp.path();
     let out = dir.join("t.json");
     let o = Command::new(env!("CARGO_BIN_EXE_agent"))
         .args(["eval", "--duration-s", "3", "--w-step", "25", "--constraint-ratio", "0.125"])

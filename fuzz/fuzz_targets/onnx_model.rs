@@ -1,6 +1,7 @@
 //! An ONNX file as the live agent (its actor, the segment policy's or the learned
 //! event-triggered sender's) and the twin (its MLP predictor) load it: any
-//! bytes, written to a file in /dev/shm as the loaders read files. Nothing may panic.
+//! bytes, written to a file in the temporary folder as the loaders read files, removed after
+//! each input. Nothing may panic.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
@@ -14,4 +15,5 @@ fuzz_target!(|data: &[u8]| {
         let _ = actor.act(&[0.5; agent::policy::event_trigger::EVENT_STATE_DIM]);
     }
     let _ = codesign::onnx_predictor::OnnxPredictor::load(&path);
+    let _ = std::fs::remove_file(&path);
 });

@@ -4,7 +4,7 @@
 //! late wake-ups inside and outside a window — and the lines each part printed, so that a test
 //! can ask whether an operator was told what happened.
 
-use crate::live::{bin, read_json, root, scratch, session_file, Addresses, Session};
+use crate::live::{bin, read_json, root, scratch, session_file, Addresses, Scratch, Session};
 use crate::ChildLines;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -64,7 +64,7 @@ pub struct Campaign {
     /// The processes.
     pub s: Session,
     /// The session's scratch folder.
-    pub dir: PathBuf,
+    pub dir: Scratch,
     /// The session file.
     pub file: PathBuf,
     /// The recorder (None while it is down).
@@ -110,16 +110,16 @@ impl Campaign {
             agent: None,
             rt: None,
             file,
-            dir: dir.clone(),
+            dir,
         };
-        let out = out.map_or_else(|| dir.join("recording.mcap"), Path::to_path_buf);
+        let out = out.map_or_else(|| c.dir.join("recording.mcap"), Path::to_path_buf);
         c.start_recorder(&out, "recording.json");
         c.agent = Some(c.s.spawn_agent("agent.json"));
         c.rt = Some(
             std::process::Command::new(bin("rt-core"))
                 .args(["--config", &c.file.display().to_string(), "-q"])
-                .args(["--json", &dir.join("rt.json").display().to_string()])
-                .args(["--record", &dir.join("frames.csv").display().to_string()])
+                .args(["--json", &c.dir.join("rt.json").display().to_string()])
+                .args(["--record", &c.dir.join("frames.csv").display().to_string()])
                 .current_dir(root())
                 .stdout(std::process::Stdio::null())
                 .spawn()

@@ -31,12 +31,41 @@ pub fn loopback(test: &str) -> std::net::Ipv4Addr {
     std::net::Ipv4Addr::new(127, 20 + (h % 200) as u8, 1 + (pid % 250) as u8, 1 + ((pid / 250 + h / 200) % 250) as u8)
 }
 
-/// A scratch folder for one test.
-pub fn scratch(test: &str) -> PathBuf {
+/// A scratch folder for one test: removed when the test passes, kept (and its path printed) when it
+/// fails, so a failed run can be read and a green one leaves nothing behind. A system test writes
+/// its processes' logs and recordings here (tens of MB); kept after every run, they filled the disk.
+#[derive(Debug)]
+pub struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("test failed: its processes' logs are kept in {}", self.0.display());
+        } else if let Err(e) = std::fs::remove_dir_all(&self.0) {
+            eprintln!("cannot remove {}: {e}", self.0.display());
+        }
+    }
+}
+
+/// A fresh scratch folder for one test (see [`Scratch`]).
+pub fn scratch(test: &str) -> Scratch {
     let d = std::env::temp_dir().join(format!("twinsync-live-{}-{test}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap_or_else(|e| panic!("cannot create {}: {e}", d.display()));
-    d
+    Scratch(d)
 }
 
 /// Writes a fresh key (mode 600) to `dir/key`.

@@ -9,13 +9,13 @@ use std::collections::{BTreeMap, HashMap};
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use system_tests::live::{root, scratch, session_file, Addresses, Session, Viewer, CALM_LINK};
+use system_tests::live::{root, scratch, session_file, Addresses, Scratch, Session, Viewer, CALM_LINK};
 
 const CHANNEL: &str = "forward = { delay-ms = 20, loss = 0.01 }\nbackward = { delay-ms = 20 }";
 
 /// A session file whose twin streams to the reference viewer and to `more` viewers, with `twin`
 /// lines added to its `[twin]` section.
-fn viewers_session(test: &str, duration: &str, more: &[SocketAddr], twin: &str) -> (PathBuf, PathBuf, Addresses) {
+fn viewers_session(test: &str, duration: &str, more: &[SocketAddr], twin: &str) -> (Scratch, PathBuf, Addresses) {
     let dir = scratch(test);
     let a = Addresses::new(test);
     let file = session_file(&dir, test, &a, duration, 3, CHANNEL, CALM_LINK, "");

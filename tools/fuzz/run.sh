@@ -82,6 +82,7 @@ case "${1:-smoke}" in
         cat "../docs/data/fuzz/$t.json"
         if grep -qE "libFuzzer: (run|a child was) interrupted" "$log"; then echo "fuzz $t: stopped by hand (recorded as stopped early)"; exit 0; fi
         [ "$rc" -eq 0 ] || { echo "fuzz $t: crash, see fuzz/artifacts/$t"; tail -40 "$log"; exit 1; }
+        rm -f "$log"
         ;;
     *) echo "usage: tools/fuzz/run.sh smoke [SECONDS] | long TARGET RUNS | resume TARGET RUNS"; exit 2 ;;
 esac

@@ -93,7 +93,8 @@ mod tests {
 
     #[test]
     fn a_model_without_actor_metadata_is_refused() {
-        let path = std::env::temp_dir().join(format!("agent-not-actor-{}.onnx", std::process::id()));
+        let tmp = tempfile::tempdir().expect("temp dir");
+        let path = tmp.path().join("not-actor.onnx");
         let layers = vec![(vec![vec![1.0f32], vec![2.0]], vec![0.0, 0.0])];
         onnx::write_dense(&path, &layers, "x", "y", &[]).expect("write");
         let err = OnnxActor::load(&path).expect_err("refused");
@@ -111,7 +112,8 @@ mod tests {
         let mut model = tract_onnx::pb::ModelProto::decode(bytes.as_slice()).expect("an ONNX model");
         let graph = model.graph.as_mut().expect("a graph");
         graph.output[0].name = "nowhere".into();
-        let path = std::env::temp_dir().join(format!("agent-dangling-output-{}.onnx", std::process::id()));
+        let tmp = tempfile::tempdir().expect("temp dir");
+        let path = tmp.path().join("dangling-output.onnx");
         std::fs::write(&path, model.encode_to_vec()).expect("write");
         let err = OnnxActor::load(&path).expect_err("refused");
         assert!(err.to_string().contains("`nowhere` is made by no node"), "{err}");

@@ -39,7 +39,8 @@ mod tests {
         let agent = KcTd3::new(cfg.clone()).expect("networks");
         let space = ActionSpace { w_min: 50, w_max: 100, n_min: 2, interdependent: true };
         let ck = Checkpoint::of(&agent, &cfg, space, 0.06).expect("checkpoint");
-        let path = std::env::temp_dir().join(format!("agent-actor-{}.onnx", std::process::id()));
+        let tmp = tempfile::tempdir().expect("temp dir");
+        let path = tmp.path().join("actor.onnx");
         export(&ck, &path).expect("export");
         let mut actor = OnnxActor::load(&path).expect("load");
         assert_eq!(actor.space(), space);

@@ -140,7 +140,8 @@ mod tests {
         let agent = KcTd3::new(cfg.clone()).expect("networks");
         let space = ActionSpace { w_min: 50, w_max: 100, n_min: 2, interdependent: true };
         let c = Checkpoint::of(&agent, &cfg, space, 0.05).expect("export");
-        let path = std::env::temp_dir().join(format!("agent-ckpt-{}.json", std::process::id()));
+        let tmp = tempfile::tempdir().expect("temp dir");
+        let path = tmp.path().join("ckpt.json");
         c.save(&path).expect("save");
         let back = Checkpoint::load(&path).expect("load");
         for e in [0.0, 0.01, 0.05, 0.3, 5.0] {
@@ -151,7 +152,8 @@ mod tests {
 
     #[test]
     fn a_broken_checkpoint_is_refused() {
-        let path = std::env::temp_dir().join(format!("agent-bad-ckpt-{}.json", std::process::id()));
+        let tmp = tempfile::tempdir().expect("temp dir");
+        let path = tmp.path().join("bad-ckpt.json");
         std::fs::write(&path, r#"{"version":1,"layers":[[[[1.0,2.0]],[0.0]]],"w_min":50,"w_max":100,"n_min":2,"interdependent":true,"bound_deg2":1.0,"trained_with":null}"#).expect("write");
         assert!(matches!(Checkpoint::load(&path), Err(CheckpointError::Shape(_))));
         std::fs::write(&path, "not json").expect("write");
