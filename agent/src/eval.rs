@@ -428,27 +428,7 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig, failures: &mut Vec<RowFailure>) -
                 Err(why) => failures.push(failure(&t.name, &name, ratio, why.to_string())),
             }
         }
-        match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
-            Some(o) => push("deadband", ratio, bound, &o),
-            // even the finest threshold misses the bound: show the finest (not met)
-            None => {
-                let o = with_predictor(cfg, &mut |p| p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize));
-                push("deadband", ratio, bound, &o);
-            }
-        }
-        // the same sender with a heartbeat and loss-aware redundancy, and with a heartbeat and a
-        // mirror resynchronised from the receive reports, each tuned the same way
-        let window = cfg.w_range.0 as usize;
-        for name in [GUARDED, RESYNCED] {
-            let Some(guard) = cfg.guard_named(name) else { continue };
-            match with_predictor(cfg, &mut |p| p.guarded(t, cfg, guard, bound, window)) {
-                Some(o) => push(name, ratio, bound, &o),
-                None => {
-                    let o = with_predictor(cfg, &mut |p| p.guarded_at(t, cfg, guard, 1e-4, window));
-                    push(name, ratio, bound, &o);
-                }
-            }
-        }
+        deadband_rows(t, cfg, ratio, bound, &mut push);
     }
     if let Some(dir) = &cfg.out_dir {
         let deadband: Vec<_> = DEADBAND_CURVE_DEG
@@ -482,6 +462,39 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig, failures: &mut Vec<RowFailure>) -
         }
     }
     (base.avg_error_deg2, rows)
+}
+
+/// The deadband senders' rows at one bound: the plain one, then with a heartbeat and loss-aware
+/// redundancy, and with a heartbeat and a mirror resynchronised from the receive reports, each
+/// tuned to the bound (when even the finest threshold misses it, the finest is shown, not met).
+fn deadband_rows(
+    t: &Trajectory,
+    cfg: &EvalConfig,
+    ratio: f64,
+    bound: f64,
+    push: &mut impl FnMut(&str, f64, f64, &Outcome),
+) {
+    match with_predictor(cfg, &mut |p| p.deadband(t, cfg, bound, cfg.w_range.0 as usize)) {
+        Some(o) => push("deadband", ratio, bound, &o),
+        // even the finest threshold misses the bound: show the finest (not met)
+        None => {
+            let o = with_predictor(cfg, &mut |p| p.deadband_at(t, cfg, 1e-4, cfg.w_range.0 as usize));
+            push("deadband", ratio, bound, &o);
+        }
+    }
+    // the same sender with a heartbeat and loss-aware redundancy, and with a heartbeat and a
+    // mirror resynchronised from the receive reports, each tuned the same way
+    let window = cfg.w_range.0 as usize;
+    for name in [GUARDED, RESYNCED] {
+        let Some(guard) = cfg.guard_named(name) else { continue };
+        match with_predictor(cfg, &mut |p| p.guarded(t, cfg, guard, bound, window)) {
+            Some(o) => push(name, ratio, bound, &o),
+            None => {
+                let o = with_predictor(cfg, &mut |p| p.guarded_at(t, cfg, guard, 1e-4, window));
+                push(name, ratio, bound, &o);
+            }
+        }
+    }
 }
 
 /// The policies tuned or trained on `trained` (its rows from [`table`]) scored on `held`, a

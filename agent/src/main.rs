@@ -79,12 +79,6 @@ struct RunArgs {
     json: Option<std::path::PathBuf>,
 }
 
-static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-extern "C" fn on_signal(_: libc::c_int) {
-    STOP.store(true, std::sync::atomic::Ordering::Relaxed);
-}
-
 fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
     use anyhow::Context;
     let mut c = match &a.config {
@@ -101,11 +95,7 @@ fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
     }
     let json = c.agent.json.clone();
     let settings = agent::live::AgentSettings::from_file_config(&c)?;
-    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-    unsafe {
-        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-    }
+    let stop = rt_core::signals::stop_on_signals();
     let say = |l: &str| {
         use std::io::Write;
         let mut o = std::io::stdout().lock();
@@ -117,7 +107,7 @@ fn run_cmd(a: RunArgs) -> anyhow::Result<()> {
         settings.policy.name(),
         settings.bound_deg2.map_or("none".into(), |b| format!("{b:.4e} deg^2"))
     ));
-    let s = agent::live::run(settings, &STOP, &mut |l| say(l))?;
+    let s = agent::live::run(settings, &stop, &mut |l| say(l))?;
     say(&format!(
         "done: {} frames, load {:.2} % ({:.4} readings per slot), average error {:.3e} deg^2 over {} of {} segments{}; {} fallbacks",
         s.frames,

@@ -135,9 +135,8 @@ pub struct TrainPredictorArgs {
 }
 
 pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
-    use agent::predictor_training::{held_out_cases, horizon_errors, train_mlp, MlpTrainConfig};
+    use agent::predictor_training::{train_mlp, MlpTrainConfig};
     use codesign::onnx_predictor::{OnnxPredictor, DEFAULT_SCALE};
-    use codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
     anyhow::ensure!(
         a.spacing_ms.len() == 2 && a.spacing_ms[0] >= 1 && a.spacing_ms[0] <= a.spacing_ms[1],
         "--spacing-ms is MIN,MAX in milliseconds, 1 <= MIN <= MAX"
@@ -151,23 +150,8 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     };
     eprintln!("agent: simulating {} star sessions for training ...", a.sessions);
     anyhow::ensure!(matches!(a.operators.as_str(), "varied" | "default"), "--operators is `varied` or `default`");
-    let operator = |k: u64| {
-        use rand::{Rng, SeedableRng};
-        let base = motion::operator::StarConfig { duration_s: 20.0, ..Default::default() };
-        if a.operators == "default" {
-            return base;
-        }
-        // slower and smaller strokes than the evaluation's operator, down to a slow guiding hand
-        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + k);
-        motion::operator::StarConfig {
-            radius_m: r.gen_range(0.05..0.16),
-            stroke_s: r.gen_range(0.8..3.0),
-            tremor_m: r.gen_range(0.0..2.0 * base.tremor_m),
-            ..base
-        }
-    };
     let trajs: Vec<_> = (0..a.sessions)
-        .map(|k| agent::trajectory::star_with(101 + k, &operator(k)).map(|t| t.q))
+        .map(|k| agent::trajectory::star_with(101 + k, &training_operator(&a.operators, k)).map(|t| t.q))
         .collect::<Result<_, _>>()?;
     let start = std::time::Instant::now();
     let (layers, loss) = train_mlp(&trajs, &cfg)?;
@@ -185,6 +169,41 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     }
     codesign::onnx::write_dense(&a.out, &layers, "history", "prediction", &meta)?;
     let mlp = OnnxPredictor::load(&a.out)?;
+    let report = predictors_on_held_out(&mlp, cfg.input_len, cfg.horizon)?;
+    anyhow::ensure!(mlp.failures() == 0, "the ONNX model failed to run {} times", mlp.failures());
+    if let Some(p) = a.json {
+        std::fs::write(p, serde_json::to_string_pretty(&serde_json::json!({ "rows": report }))?)?;
+    }
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+/// The k-th training session's operator: the evaluation's (`default`), or slower and smaller
+/// strokes than it, down to a slow guiding hand (`varied`, seeded by k).
+fn training_operator(operators: &str, k: u64) -> motion::operator::StarConfig {
+    use rand::{Rng, SeedableRng};
+    let base = motion::operator::StarConfig { duration_s: 20.0, ..Default::default() };
+    if operators == "default" {
+        return base;
+    }
+    let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + k);
+    motion::operator::StarConfig {
+        radius_m: r.gen_range(0.05..0.16),
+        stroke_s: r.gen_range(0.8..3.0),
+        tremor_m: r.gen_range(0.0..2.0 * base.tremor_m),
+        ..base
+    }
+}
+
+/// Every predictor's MSE by horizon on sessions the model never saw (a star seed and a UNIMORE
+/// recording, samples 10 and 35 ms apart), printed and returned as rows.
+fn predictors_on_held_out(
+    mlp: &codesign::onnx_predictor::OnnxPredictor,
+    input_len: usize,
+    horizon: usize,
+) -> anyhow::Result<Vec<serde_json::Value>> {
+    use agent::predictor_training::{held_out_cases, horizon_errors};
+    use codesign::predict::{Hold, KalmanCa, LinearExtrapolation, Predictor};
     let held_out = vec![
         ("star seed 99 (held out)".to_string(), agent::trajectory::star(99, 20.0)?.q),
         (
@@ -202,7 +221,7 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
     let mut report = Vec::new();
     for (name, traj) in &held_out {
         for spacing in [10, 35] {
-            let cases = held_out_cases(traj, 400, spacing, cfg.input_len, cfg.horizon, 7);
+            let cases = held_out_cases(traj, 400, spacing, input_len, horizon, 7);
             println!("{name}, samples {spacing} ms apart: prediction MSE (deg^2) at horizon (ms)");
             println!("  {:<12} {}", "predictor", horizons.iter().map(|h| format!("{h:>10}")).collect::<String>());
             let mut preds: Vec<Box<dyn Predictor>> = vec![
@@ -224,12 +243,7 @@ pub fn train_predictor_cmd(a: TrainPredictorArgs) -> anyhow::Result<()> {
             }
         }
     }
-    anyhow::ensure!(mlp.failures() == 0, "the ONNX model failed to run {} times", mlp.failures());
-    if let Some(p) = a.json {
-        std::fs::write(p, serde_json::to_string_pretty(&serde_json::json!({ "rows": report }))?)?;
-    }
-    println!("wrote {}", a.out.display());
-    Ok(())
+    Ok(report)
 }
 
 /// Arguments of `agent train`.
@@ -362,56 +376,59 @@ pub fn export_actor_cmd(checkpoint: &std::path::Path, out: &std::path::Path) -> 
 }
 
 pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
-    let EvalArgs {
-        trajectory,
-        group,
-        time_scale,
-        duration_s,
-        seeds,
-        first_seed,
-        constraint_ratios,
-        delay_ms,
-        loss,
-        burst,
-        predictor,
-        model,
-        w_max,
-        w_step,
-        episodes,
-        also,
-        no_kc_td3,
-        event_triggered,
-        event_variant,
-        json,
-        out_dir,
-        jobs,
-        held_out_seeds,
-        held_out_first_seed,
-        held_out_speed,
-        held_out_trajectory,
-        joint,
-    } = a;
-    anyhow::ensure!(joint.is_none_or(|j| (1..=7).contains(&j)), "--joint must be within 1..=7");
+    anyhow::ensure!(a.joint.is_none_or(|j| (1..=7).contains(&j)), "--joint must be within 1..=7");
     anyhow::ensure!(
-        burst.is_none_or(|b| b.is_finite() && b > 1.0),
+        a.burst.is_none_or(|b| b.is_finite() && b > 1.0),
         "--burst is a mean burst length in packets, above 1 (without it the loss is Bernoulli)"
     );
-    let only = |t: agent::trajectory::Trajectory| match joint {
+    anyhow::ensure!(a.held_out_speed.iter().all(|s| *s > 0.0 && s.is_finite()), "--held-out-speed must be positive");
+    let held_out = held_out_sessions(&a)?;
+    let onnx_model = match a.predictor {
+        PredictorKind::Mlp => Some(codesign::onnx_predictor::OnnxPredictor::load(&a.model)?),
+        _ => None,
+    };
+    let choice = codesign::choice::PredictorChoice::new(a.predictor, onnx_model)?;
+    let learners = learners(a.no_kc_td3, &a.also);
+    anyhow::ensure!(a.delay_ms >= 0.0 && a.delay_ms.is_finite(), "--delay-ms must be a non-negative number");
+    anyhow::ensure!((0.0..1.0).contains(&a.loss), "--loss must be within [0, 1)");
+    anyhow::ensure!(a.constraint_ratios.iter().all(|r| *r > 0.0), "--constraint-ratio must be positive");
+    let w_min = (a.delay_ms.ceil() as u32).max(1);
+    anyhow::ensure!(a.w_max >= w_min, "--w-max {} is below D_max = {w_min} ms", a.w_max);
+    if let Some(d) = &a.out_dir {
+        std::fs::create_dir_all(d)?;
+    }
+    anyhow::ensure!(a.jobs >= 1, "--jobs must be at least 1");
+    anyhow::ensure!(
+        !a.event_triggered || (a.out_dir.is_some() && a.episodes > 0),
+        "--event-triggered needs --out-dir (its actor is written there) and --episodes"
+    );
+    let setup = EvalSetup { a: &a, w_min, choice, learners, held_out };
+    let results = evaluate_seeds(&setup);
+    report(&a, w_min, results)
+}
+
+/// `--joint`: the trajectory of that joint alone (the others held), or the whole arm.
+fn only(joint: Option<usize>, t: agent::trajectory::Trajectory) -> agent::trajectory::Trajectory {
+    match joint {
         Some(j) => t.joint_only(j - 1),
         None => t,
-    };
-    anyhow::ensure!(held_out_speed.iter().all(|s| *s > 0.0 && s.is_finite()), "--held-out-speed must be positive");
+    }
+}
+
+/// The sessions a tuned or trained policy is also scored on (seed, trajectory, motion family):
+/// the star at each `--held-out-speed` for each held-out seed, then each `--held-out-trajectory`.
+fn held_out_sessions(a: &EvalArgs) -> anyhow::Result<Vec<(u64, agent::trajectory::Trajectory, String)>> {
     let mut held_out = Vec::new();
-    for seed in held_out_first_seed..held_out_first_seed + held_out_seeds {
-        for &speed in &held_out_speed {
+    for seed in a.held_out_first_seed..a.held_out_first_seed + a.held_out_seeds {
+        for &speed in &a.held_out_speed {
             let base = motion::operator::StarConfig::default();
             let star = motion::operator::StarConfig {
-                duration_s,
+                duration_s: a.duration_s,
                 stroke_s: base.stroke_s / speed,
                 pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),
                 ..base
             };
-            let mut t = only(agent::trajectory::star_with(seed, &star)?);
+            let mut t = only(a.joint, agent::trajectory::star_with(seed, &star)?);
             let motion = if speed == 1.0 { "star".to_string() } else { format!("star at {speed}x speed") };
             if speed != 1.0 {
                 t.name = format!("{} at {speed}x speed", t.name);
@@ -419,23 +436,24 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             held_out.push((seed, t, motion));
         }
     }
-    for spec in &held_out_trajectory {
+    for spec in &a.held_out_trajectory {
         let t = only(
-            agent::trajectory::from_spec(spec, held_out_first_seed)
+            a.joint,
+            agent::trajectory::from_spec(spec, a.held_out_first_seed)
                 .map_err(|e| anyhow::anyhow!("--held-out-trajectory {e}"))?,
         );
         let path = std::path::Path::new(spec.rsplit_once('@').map_or(spec.as_str(), |(p, _)| p));
         let stem = path.file_stem().map_or_else(|| spec.clone(), |s| s.to_string_lossy().into_owned());
-        held_out.push((held_out_first_seed, t, format!("recording {stem}")));
+        held_out.push((a.held_out_first_seed, t, format!("recording {stem}")));
     }
-    let onnx_model = match predictor {
-        PredictorKind::Mlp => Some(codesign::onnx_predictor::OnnxPredictor::load(&model)?),
-        _ => None,
-    };
-    let choice = codesign::choice::PredictorChoice::new(predictor, onnx_model)?;
-    let mut learners = if no_kc_td3 { Vec::new() } else { vec![(agent::rl::kctd3::Variant::KcTd3, "kc-td3")] };
-    for v in also {
-        use agent::rl::kctd3::Variant;
+    Ok(held_out)
+}
+
+/// The learners trained and scored, each with the name its rows carry.
+fn learners(no_kc_td3: bool, also: &[agent::rl::kctd3::Variant]) -> Vec<(agent::rl::kctd3::Variant, &'static str)> {
+    use agent::rl::kctd3::Variant;
+    let mut learners = if no_kc_td3 { Vec::new() } else { vec![(Variant::KcTd3, "kc-td3")] };
+    for &v in also {
         learners.push((
             v,
             match v {
@@ -452,91 +470,110 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
             },
         ));
     }
-    anyhow::ensure!(delay_ms >= 0.0 && delay_ms.is_finite(), "--delay-ms must be a non-negative number");
-    anyhow::ensure!((0.0..1.0).contains(&loss), "--loss must be within [0, 1)");
-    anyhow::ensure!(constraint_ratios.iter().all(|r| *r > 0.0), "--constraint-ratio must be positive");
-    let w_min = (delay_ms.ceil() as u32).max(1);
-    anyhow::ensure!(w_max >= w_min, "--w-max {w_max} is below D_max = {w_min} ms");
-    if let Some(d) = &out_dir {
-        std::fs::create_dir_all(d)?;
-    }
-    anyhow::ensure!(jobs >= 1, "--jobs must be at least 1");
-    anyhow::ensure!(
-        !event_triggered || (out_dir.is_some() && episodes > 0),
-        "--event-triggered needs --out-dir (its actor is written there) and --episodes"
+    learners
+}
+
+/// What every seed of one evaluation shares.
+struct EvalSetup<'a> {
+    a: &'a EvalArgs,
+    w_min: u32,
+    choice: codesign::choice::PredictorChoice,
+    learners: Vec<(agent::rl::kctd3::Variant, &'static str)>,
+    held_out: Vec<(u64, agent::trajectory::Trajectory, String)>,
+}
+
+/// One seed's session name, Baseline error, rows (its own and the held-out ones) and the rows
+/// that could not be made.
+type Evaluated = (String, f64, Vec<agent::eval::Row>, Vec<agent::eval::RowFailure>);
+
+/// One seed: its session, Table II on it, and the tuned and trained policies scored held out.
+fn evaluate_seed(s: &EvalSetup<'_>, seed: u64) -> anyhow::Result<Evaluated> {
+    let a = s.a;
+    let t = only(
+        a.joint,
+        match &a.trajectory {
+            Some(p) => agent::trajectory::from_csv(p, a.group, a.time_scale, seed)?,
+            None => agent::trajectory::star(seed, a.duration_s)?,
+        },
     );
-    type Evaluated = (String, f64, Vec<agent::eval::Row>, Vec<agent::eval::RowFailure>);
-    let evaluate = |seed: u64| -> anyhow::Result<Evaluated> {
-        let t = only(match &trajectory {
-            Some(p) => agent::trajectory::from_csv(p, group, time_scale, seed)?,
-            None => agent::trajectory::star(seed, duration_s)?,
-        });
-        if let Some(n) = &t.note {
-            eprintln!("agent: {}: {n}", t.name);
-        }
-        let cfg = EvalConfig {
-            delay_ms,
-            loss,
-            burst,
-            outage: 1e-5,
-            constraint_ratios: constraint_ratios.clone(),
-            w_range: (w_min, w_max),
-            w_step,
-            predictor: choice.clone(),
-            seed,
-            episodes,
-            learners: learners.clone(),
-            event_triggered,
-            event_variant,
-            out_dir: out_dir.clone(),
-        };
-        let mut failures = Vec::new();
-        let (base, mut rows) = table(&t, &cfg, &mut failures);
-        for (held_seed, held, motion) in &held_out {
-            let held_cfg = EvalConfig { seed: *held_seed, out_dir: None, ..cfg.clone() };
-            let scored = agent::eval::score_held_out(&rows, &cfg, held, motion, &held_cfg, &mut failures);
-            rows.extend(scored);
-        }
-        Ok((t.name, base, rows, failures))
+    if let Some(n) = &t.note {
+        eprintln!("agent: {}: {n}", t.name);
+    }
+    let cfg = EvalConfig {
+        delay_ms: a.delay_ms,
+        loss: a.loss,
+        burst: a.burst,
+        outage: 1e-5,
+        constraint_ratios: a.constraint_ratios.clone(),
+        w_range: (s.w_min, a.w_max),
+        w_step: a.w_step,
+        predictor: s.choice.clone(),
+        seed,
+        episodes: a.episodes,
+        learners: s.learners.clone(),
+        event_triggered: a.event_triggered,
+        event_variant: a.event_variant,
+        out_dir: a.out_dir.clone(),
     };
-    // seeds are independent: `jobs` workers take them in turn; printed in seed order
-    let seed_list: Vec<u64> = (first_seed..first_seed + seeds).collect();
+    let mut failures = Vec::new();
+    let (base, mut rows) = table(&t, &cfg, &mut failures);
+    for (held_seed, held, motion) in &s.held_out {
+        let held_cfg = EvalConfig { seed: *held_seed, out_dir: None, ..cfg.clone() };
+        let scored = agent::eval::score_held_out(&rows, &cfg, held, motion, &held_cfg, &mut failures);
+        rows.extend(scored);
+    }
+    Ok((t.name, base, rows, failures))
+}
+
+/// Every seed, `--jobs` workers taking them in turn (seeds are independent); in seed order.
+fn evaluate_seeds(s: &EvalSetup<'_>) -> Vec<anyhow::Result<Evaluated>> {
+    let a = s.a;
+    let seed_list: Vec<u64> = (a.first_seed..a.first_seed + a.seeds).collect();
     let next = std::sync::atomic::AtomicUsize::new(0);
     let results = std::sync::Mutex::new(Vec::new());
     std::thread::scope(|scope| {
-        for _ in 0..jobs.min(seed_list.len()) {
+        for _ in 0..a.jobs.min(seed_list.len()) {
             scope.spawn(|| loop {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let Some(&seed) = seed_list.get(i) else { break };
-                let r = evaluate(seed);
+                let r = evaluate_seed(s, seed);
                 results.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, r));
             });
         }
     });
     let mut results = results.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
     results.sort_by_key(|(i, _)| *i);
+    results.into_iter().map(|(_, r)| r).collect()
+}
+
+/// Prints each seed's rows (and the means and pooled tails over seeds), writes `--json`, and
+/// fails, after every row that could be made is out, if any could not.
+fn report(a: &EvalArgs, w_min: u32, results: Vec<anyhow::Result<Evaluated>>) -> anyhow::Result<()> {
     let (mut all, mut failed) = (Vec::new(), Vec::new());
-    for (_, r) in results {
+    for r in results {
         let (name, base, rows, failures) = r?;
         failed.extend(failures);
-        println!("{name} — delay {delay_ms} ms, loss {loss}, W {w_min}..{w_max}, predictor {predictor:?}, baseline error {base:.3e} deg^2");
+        println!(
+            "{name} — delay {} ms, loss {}, W {w_min}..{}, predictor {:?}, baseline error {base:.3e} deg^2",
+            a.delay_ms, a.loss, a.w_max, a.predictor
+        );
         print_rows(&rows);
         all.extend(rows);
     }
-    if seeds > 1 {
-        println!("over {seeds} seeds (mean; met = seeds meeting their own bound)");
+    if a.seeds > 1 {
+        println!("over {} seeds (mean; met = seeds meeting their own bound)", a.seeds);
         print_summary(&all);
     }
     let pooled = pooled_tails(&all);
-    if seeds > 1 {
+    if a.seeds > 1 {
         print_pooled(&pooled);
     }
-    if let Some(path) = json {
+    if let Some(path) = &a.json {
         let mut doc = serde_json::json!({ "rows": all, "pooled_tails": pooled });
         if !failed.is_empty() {
             doc["failures"] = serde_json::to_value(&failed)?;
         }
-        std::fs::write(&path, serde_json::to_string_pretty(&doc)?)?;
+        std::fs::write(path, serde_json::to_string_pretty(&doc)?)?;
     }
     // every row that could be made is printed and written; those that could not end it in error
     for f in &failed {

@@ -7,7 +7,7 @@ use clap::{Parser, Subcommand};
 use rt_core::config::FileConfig;
 use std::io::Write;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 /// twinsync's UDP bridge between the arm's host and the twin's host.
 #[derive(Debug, Parser)]
@@ -84,12 +84,6 @@ enum Cmd {
     },
 }
 
-static STOP: AtomicBool = AtomicBool::new(false);
-
-extern "C" fn on_signal(_: libc::c_int) {
-    STOP.store(true, Ordering::Relaxed);
-}
-
 fn load(common: &Common) -> anyhow::Result<FileConfig> {
     let mut c = match &common.config {
         Some(p) => FileConfig::load(p)?,
@@ -115,6 +109,94 @@ fn write_json(path: &Option<PathBuf>, value: &impl serde::Serialize) -> anyhow::
     Ok(())
 }
 
+/// `bridge device`: the flags over the session file, then the device until its end.
+fn device(
+    common: Common,
+    twin: Option<String>,
+    d_max_ms: Option<f64>,
+    feedback: Option<String>,
+    service_prefix: Option<String>,
+    idle_exit_ms: Option<u64>,
+    stop: &AtomicBool,
+) -> anyhow::Result<()> {
+    let mut c = load(&common)?;
+    if let Some(t) = twin {
+        c.link.twin_address = Some(t);
+    }
+    if d_max_ms.is_some() {
+        c.link.d_max_ms = d_max_ms;
+    }
+    if feedback.is_some() {
+        c.link.feedback = feedback;
+    }
+    if service_prefix.is_some() {
+        c.ipc.service_prefix = service_prefix;
+    }
+    let duration = bridge::config::duration("duration", common.duration.as_deref())?;
+    let mut s = bridge::config::device(&c, duration)?;
+    s.idle_exit = idle_exit_ms.map(std::time::Duration::from_millis);
+    let psk = bridge::keyfile::load(&bridge::config::key_file(&c)?)?;
+    let summary = bridge::device::run(&s, psk, stop, &mut |l| say("device", l))?;
+    say(
+        "device",
+        &format!(
+            "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s",
+            summary.frames_seen,
+            summary.link.samples_sent,
+            summary.link.samples_unsent,
+            summary.samples_arrived,
+            summary.samples_reported.saturating_sub(summary.samples_arrived),
+            summary.default_segments,
+            summary.feedback_bytes_per_s
+        ),
+    );
+    write_json(&common.json, &summary)
+}
+
+/// `bridge twin`: the flags over the session file, then the twin endpoint until its end.
+fn twin(
+    common: Common,
+    listen: Option<String>,
+    viewers: Vec<String>,
+    predictor: Option<String>,
+    model: Option<PathBuf>,
+    http: Option<String>,
+    stop: &AtomicBool,
+) -> anyhow::Result<()> {
+    let mut c = load(&common)?;
+    if http.is_some() {
+        c.twin.http = http;
+    }
+    if listen.is_some() {
+        c.twin.listen = listen;
+    }
+    if !viewers.is_empty() {
+        c.twin.viewers = Some(viewers);
+    }
+    if predictor.is_some() {
+        c.twin.predictor = predictor;
+    }
+    if model.is_some() {
+        c.twin.model = model;
+    }
+    let duration = bridge::config::duration("duration", common.duration.as_deref())?;
+    let (s, m) = bridge::config::twin(&c, duration)?;
+    let psk = bridge::keyfile::load(&bridge::config::key_file(&c)?)?;
+    let summary = bridge::twin::run(&s, psk, || m.predictor(), stop, &mut |l| say("twin", l), &mut |a| {
+        say("twin", &format!("listening on {a}"))
+    })?;
+    say(
+        "twin",
+        &format!(
+            "done: {} datagrams, {} sessions, {} dropped",
+            summary.datagrams,
+            summary.sessions.len(),
+            summary.drops_total.total()
+        ),
+    );
+    write_json(&common.json, &summary)
+}
+
 fn main() -> std::process::ExitCode {
     match run() {
         Ok(()) => std::process::ExitCode::SUCCESS,
@@ -126,11 +208,7 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> anyhow::Result<()> {
-    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-    unsafe {
-        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-    }
+    let stop = rt_core::signals::stop_on_signals();
     match Cli::parse().command {
         Cmd::Keygen { out } => {
             bridge::keyfile::generate(&out)?;
@@ -138,72 +216,10 @@ fn run() -> anyhow::Result<()> {
             Ok(())
         }
         Cmd::Device { common, twin, d_max_ms, feedback, service_prefix, idle_exit_ms } => {
-            let mut c = load(&common)?;
-            if let Some(t) = twin {
-                c.link.twin_address = Some(t);
-            }
-            if d_max_ms.is_some() {
-                c.link.d_max_ms = d_max_ms;
-            }
-            if feedback.is_some() {
-                c.link.feedback = feedback;
-            }
-            if service_prefix.is_some() {
-                c.ipc.service_prefix = service_prefix;
-            }
-            let duration = bridge::config::duration("duration", common.duration.as_deref())?;
-            let mut s = bridge::config::device(&c, duration)?;
-            s.idle_exit = idle_exit_ms.map(std::time::Duration::from_millis);
-            let psk = bridge::keyfile::load(&bridge::config::key_file(&c)?)?;
-            let summary = bridge::device::run(&s, psk, &STOP, &mut |l| say("device", l))?;
-            say(
-                "device",
-                &format!(
-                    "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s",
-                    summary.frames_seen,
-                    summary.link.samples_sent,
-                    summary.link.samples_unsent,
-                    summary.samples_arrived,
-                    summary.samples_reported.saturating_sub(summary.samples_arrived),
-                    summary.default_segments,
-                    summary.feedback_bytes_per_s
-                ),
-            );
-            write_json(&common.json, &summary)
+            device(common, twin, d_max_ms, feedback, service_prefix, idle_exit_ms, &stop)
         }
         Cmd::Twin { common, listen, viewers, predictor, model, http } => {
-            let mut c = load(&common)?;
-            if http.is_some() {
-                c.twin.http = http;
-            }
-            if listen.is_some() {
-                c.twin.listen = listen;
-            }
-            if !viewers.is_empty() {
-                c.twin.viewers = Some(viewers);
-            }
-            if predictor.is_some() {
-                c.twin.predictor = predictor;
-            }
-            if model.is_some() {
-                c.twin.model = model;
-            }
-            let duration = bridge::config::duration("duration", common.duration.as_deref())?;
-            let (s, m) = bridge::config::twin(&c, duration)?;
-            let psk = bridge::keyfile::load(&bridge::config::key_file(&c)?)?;
-            let summary = bridge::twin::run(&s, psk, || m.predictor(), &STOP, &mut |l| say("twin", l), &mut |a| {
-                say("twin", &format!("listening on {a}"))
-            })?;
-            say(
-                "twin",
-                &format!(
-                    "done: {} datagrams, {} sessions, {} dropped",
-                    summary.datagrams,
-                    summary.sessions.len(),
-                    summary.drops_total.total()
-                ),
-            );
-            write_json(&common.json, &summary)
+            twin(common, listen, viewers, predictor, model, http, &stop)
         }
     }
 }

@@ -415,13 +415,16 @@ mod tests {
         x
     }
 
-    fn temp(name: &str) -> std::path::PathBuf {
-        std::env::temp_dir().join(format!("agent-onnx-{}-{name}", std::process::id()))
+    /// A file of this name in a folder of its own, removed with the folder when the test ends.
+    fn temp(name: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+        let dir = tempfile::Builder::new().prefix("codesign-onnx-").tempdir().expect("temp dir");
+        let path = dir.path().join(name);
+        (dir, path)
     }
 
     #[test]
     fn a_written_network_runs_in_tract_with_the_same_outputs() {
-        let path = temp("dense.onnx");
+        let (_dir, path) = temp("dense.onnx");
         write_dense(&path, &layers(), "x", "y", &[("twinsync.scale", "10".into())]).expect("write");
         let iface = interface(&path).expect("interface");
         assert_eq!((iface.input_width, iface.output_width), (4, 2));
@@ -436,7 +439,7 @@ mod tests {
 
     #[test]
     fn a_runner_kept_across_calls_and_its_clones_give_each_input_its_own_outputs() {
-        let path = temp("runner.onnx");
+        let (_dir, path) = temp("runner.onnx");
         write_dense(&path, &layers(), "x", "y", &[]).expect("write");
         let plan = load(&path, 2, 4).expect("tract loads it");
         let inputs: Vec<Vec<f32>> =
@@ -461,7 +464,7 @@ mod tests {
 
     #[test]
     fn a_padded_runner_gives_its_rows_what_an_exact_one_does_and_no_more() {
-        let path = temp("padded.onnx");
+        let (_dir, path) = temp("padded.onnx");
         write_dense(&path, &layers(), "x", "y", &[]).expect("write");
         let rows = 3;
         let padded = padded_rows(rows);
@@ -521,7 +524,7 @@ mod tests {
     fn a_pytorch_style_export_drops_in_as_a_predictor() {
         // a "predictor" that copies input slot k to output slot k: with L_in = H = 8 it repeats
         // the last eight slots (relative to the newest), which is easy to check
-        let path = temp("torch.onnx");
+        let (_dir, path) = temp("torch.onnx");
         pytorch_style(&path, 8, 8);
         let mut p = OnnxPredictor::load(&path).expect("loads without twinsync metadata");
         assert_eq!((p.input_len(), p.horizon()), (8, 8));
@@ -545,7 +548,7 @@ mod tests {
             row[0] = -0.5;
         }
         let layers = vec![(w, vec![0.0f32; 4])];
-        let path = temp("residual.onnx");
+        let (_dir, path) = temp("residual.onnx");
         let meta = [("twinsync.residual_over", "kalman-ca".to_string())];
         write_dense(&path, &layers, "history", "prediction", &meta).expect("written");
         let mut p = OnnxPredictor::load(&path).expect("loads");
@@ -572,7 +575,7 @@ mod tests {
     /// or initialiser makes panicked inside tract-onnx's loader (an index into its name map).
     #[test]
     fn an_output_no_node_makes_is_refused_not_a_panic() {
-        let path = temp("dangling-output.onnx");
+        let (_dir, path) = temp("dangling-output.onnx");
         let (nodes, inits) = dense_nodes(&layers(), "x", "y");
         let (in_w, out_w) = widths(&layers());
         std::fs::write(&path, model_bytes(nodes, inits, ("x", in_w), ("nowhere", out_w), &[])).expect("write");
@@ -588,7 +591,7 @@ mod tests {
 
     #[test]
     fn files_that_break_the_convention_are_refused_clearly() {
-        let path = temp("junk.onnx");
+        let (_dir, path) = temp("junk.onnx");
         std::fs::write(&path, b"\x08\x01garbage that is not protobuf \xff\xff").expect("write");
         assert!(matches!(interface(&path), Err(OnnxError::Convention { .. })));
         assert!(matches!(OnnxPredictor::load(std::path::Path::new("/nonexistent.onnx")), Err(OnnxError::Io { .. })));

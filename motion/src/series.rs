@@ -247,25 +247,7 @@ pub fn read_csv_from(
         out.report.rows_read += 1;
         let t_s = parse_cell(path, line, time_name, record.get(time_idx).unwrap_or(""))? * sel.time_scale;
         let start = *t0.get_or_insert(t_s);
-        let rel = t_s - start;
-        if rel < 0.0 {
-            out.report.backward_timestamps += 1;
-            continue;
-        }
-        if rel > MAX_SPAN_S {
-            return Err(TrajectoryError::TooLong { path: path.to_path_buf(), line, seconds: rel });
-        }
-        let t_ns = (rel * 1e9).round() as u64;
-        if let Some(&last) = out.t_ns.last() {
-            if t_ns == last {
-                out.report.repeated_timestamps += 1;
-                continue;
-            }
-            if t_ns < last {
-                out.report.backward_timestamps += 1;
-                continue;
-            }
-        }
+        let Some(t_ns) = out.time_of_row(t_s - start, path, line)? else { continue };
         let mut row = Vec::with_capacity(col_idx.len());
         for (k, idx) in col_idx.iter().enumerate() {
             row.push(match idx {
@@ -282,6 +264,33 @@ pub fn read_csv_from(
         return Err(TrajectoryError::TooShort { path: path.to_path_buf(), rows: out.t_ns.len(), group });
     }
     Ok(out)
+}
+
+impl CsvSeries {
+    /// A row's time since the first, ns, if the row is kept: one that does not move forward is
+    /// dropped and counted (a repeated or a backward timestamp); one past [`MAX_SPAN_S`] is an
+    /// error.
+    fn time_of_row(&mut self, rel_s: f64, path: &Path, line: u64) -> Result<Option<u64>, TrajectoryError> {
+        if rel_s < 0.0 {
+            self.report.backward_timestamps += 1;
+            return Ok(None);
+        }
+        if rel_s > MAX_SPAN_S {
+            return Err(TrajectoryError::TooLong { path: path.to_path_buf(), line, seconds: rel_s });
+        }
+        let t_ns = (rel_s * 1e9).round() as u64;
+        match self.t_ns.last() {
+            Some(&last) if t_ns == last => {
+                self.report.repeated_timestamps += 1;
+                Ok(None)
+            }
+            Some(&last) if t_ns < last => {
+                self.report.backward_timestamps += 1;
+                Ok(None)
+            }
+            _ => Ok(Some(t_ns)),
+        }
+    }
 }
 
 /// Interpolates `series` linearly onto a grid of `period_ns` from its first timestamp to its

@@ -205,6 +205,72 @@ pub struct IpcSection {
     pub enabled: Option<bool>,
 }
 
+impl SessionSection {
+    /// The session's length, its source's kind, and the source (with its trajectory file).
+    fn validate(&self) -> Result<(Duration, SourceKind, Source), ConfigError> {
+        let duration = match &self.duration {
+            Some(d) => parse_duration(d).map_err(|m| invalid("session.duration", m.to_string()))?,
+            None => Duration::from_secs(5),
+        };
+        if duration > Duration::from_secs(24 * 3600) {
+            return Err(invalid("session.duration", "at most 24 h"));
+        }
+        let kind = self.source.unwrap_or(SourceKind::Star);
+        let need_file = |key| {
+            self.trajectory
+                .clone()
+                .ok_or_else(|| invalid(key, "this source needs a trajectory file (--source replay FILE)"))
+        };
+        let time_scale = self.time_scale.unwrap_or(1.0);
+        if !(time_scale.is_finite() && time_scale > 0.0) {
+            return Err(invalid("session.time-scale", format!("must be positive, got {time_scale}")));
+        }
+        let source = match kind {
+            SourceKind::Star => Source::Star,
+            SourceKind::Replay => Source::Replay { path: need_file("session.trajectory")?, group: self.group },
+            SourceKind::EePath => {
+                Source::EePath { path: need_file("session.trajectory")?, group: self.group, time_scale }
+            }
+            SourceKind::Mcap => Source::Mcap { path: need_file("session.trajectory")? },
+            SourceKind::Ipc => Source::Ipc,
+            SourceKind::Hold => Source::Hold,
+        };
+        Ok((duration, kind, source))
+    }
+}
+
+impl IpcSection {
+    /// The prefix of every service name (default `twinsync`), 1..=128 of [A-Za-z0-9-_/.].
+    fn prefix(&self) -> Result<String, ConfigError> {
+        let prefix = self.service_prefix.clone().unwrap_or_else(|| "twinsync".into());
+        if prefix.is_empty()
+            || prefix.len() > 128
+            || !prefix.chars().all(|ch| ch.is_ascii_alphanumeric() || "-_/.".contains(ch))
+        {
+            return Err(invalid(
+                "ipc.service-prefix",
+                format!("use 1..=128 characters of [A-Za-z0-9-_/.], got `{prefix}`"),
+            ));
+        }
+        Ok(prefix)
+    }
+}
+
+/// `[rt] priority`: SCHED_FIFO's 1..=99 (default 80), or 0 for the normal scheduler.
+fn fifo_priority(priority: Option<u8>) -> Result<Option<u8>, ConfigError> {
+    Ok(match priority {
+        None => Some(80),
+        Some(0) => None,
+        Some(p) if p <= 99 => Some(p),
+        Some(p) => {
+            return Err(invalid(
+                "rt.priority",
+                format!("SCHED_FIFO priorities are 1..=99 (0: normal scheduler), got {p}"),
+            ))
+        }
+    })
+}
+
 /// One `[[faults]]` entry.
 #[derive(Debug, Clone, PartialEq, serde::Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
@@ -415,45 +481,8 @@ pub struct Settings {
 impl Settings {
     /// Validates a file configuration (already merged with command-line overrides).
     pub fn from_file_config(c: &FileConfig) -> Result<Self, ConfigError> {
-        let duration = match &c.session.duration {
-            Some(d) => parse_duration(d).map_err(|m| invalid("session.duration", m.to_string()))?,
-            None => Duration::from_secs(5),
-        };
-        if duration > Duration::from_secs(24 * 3600) {
-            return Err(invalid("session.duration", "at most 24 h"));
-        }
-        let kind = c.session.source.unwrap_or(SourceKind::Star);
-        let need_file = |key| {
-            c.session
-                .trajectory
-                .clone()
-                .ok_or_else(|| invalid(key, "this source needs a trajectory file (--source replay FILE)"))
-        };
-        let time_scale = c.session.time_scale.unwrap_or(1.0);
-        if !(time_scale.is_finite() && time_scale > 0.0) {
-            return Err(invalid("session.time-scale", format!("must be positive, got {time_scale}")));
-        }
-        let source = match kind {
-            SourceKind::Star => Source::Star,
-            SourceKind::Replay => Source::Replay { path: need_file("session.trajectory")?, group: c.session.group },
-            SourceKind::EePath => {
-                Source::EePath { path: need_file("session.trajectory")?, group: c.session.group, time_scale }
-            }
-            SourceKind::Mcap => Source::Mcap { path: need_file("session.trajectory")? },
-            SourceKind::Ipc => Source::Ipc,
-            SourceKind::Hold => Source::Hold,
-        };
-        let priority = match c.rt.priority {
-            None => Some(80),
-            Some(0) => None,
-            Some(p) if p <= 99 => Some(p),
-            Some(p) => {
-                return Err(invalid(
-                    "rt.priority",
-                    format!("SCHED_FIFO priorities are 1..=99 (0: normal scheduler), got {p}"),
-                ))
-            }
-        };
+        let (duration, kind, source) = c.session.validate()?;
+        let priority = fifo_priority(c.rt.priority)?;
         let age_ms = c.control.max_target_age_ms.unwrap_or(50.0);
         if !(age_ms.is_finite() && (1.0..=10_000.0).contains(&age_ms)) {
             return Err(invalid("control.max-target-age-ms", format!("must be within 1..=10000 ms, got {age_ms}")));
@@ -462,16 +491,7 @@ impl Settings {
         if !(limit_scale > 0.0 && limit_scale <= 1.0) {
             return Err(invalid("control.limit-scale", format!("must be within (0, 1], got {limit_scale}")));
         }
-        let prefix = c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into());
-        if prefix.is_empty()
-            || prefix.len() > 128
-            || !prefix.chars().all(|ch| ch.is_ascii_alphanumeric() || "-_/.".contains(ch))
-        {
-            return Err(invalid(
-                "ipc.service-prefix",
-                format!("use 1..=128 characters of [A-Za-z0-9-_/.], got `{prefix}`"),
-            ));
-        }
+        let prefix = c.ipc.prefix()?;
         #[cfg(feature = "sim")]
         let faults = fault_plan(&c.faults)?;
         let clock = c.session.clock.unwrap_or(ClockKind::RealTime);

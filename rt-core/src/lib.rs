@@ -49,6 +49,7 @@ pub mod robot_config;
 pub mod rt;
 pub mod session;
 pub mod session_config;
+pub mod signals;
 #[cfg(feature = "sim")]
 pub mod sim;
 pub mod stats;

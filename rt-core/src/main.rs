@@ -4,16 +4,6 @@
 use anyhow::Context;
 use clap::Parser;
 use rt_core::cli::Args;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, OnceLock};
-
-static STOP: OnceLock<Arc<AtomicBool>> = OnceLock::new();
-
-extern "C" fn on_signal(_: libc::c_int) {
-    if let Some(stop) = STOP.get() {
-        stop.store(true, Ordering::Relaxed);
-    }
-}
 
 fn main() -> std::process::ExitCode {
     match run() {
@@ -28,13 +18,8 @@ fn main() -> std::process::ExitCode {
 fn run() -> anyhow::Result<std::process::ExitCode> {
     let args = Args::parse();
     let settings = args.settings()?;
-    let stop = STOP.get_or_init(|| Arc::new(AtomicBool::new(false))).clone();
-    // SAFETY: the handler only loads an initialised OnceLock and stores to an atomic, both
-    // async-signal-safe; Ctrl-C ends the session at the next tick and the summary is still written.
-    unsafe {
-        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-    }
+    // Ctrl-C ends the session at the next tick and the summary is still written
+    let stop = rt_core::signals::stop_on_signals();
     let summary = rt_core::session::run_session(&settings, stop)?;
     for w in &summary.rt.warnings {
         eprintln!("rt-core: warning: {w}");

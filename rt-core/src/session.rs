@@ -309,7 +309,6 @@ fn sim_run<T: crate::backend::Tick>(
 /// Runs a session to its end. `stop` ends it early (e.g. on Ctrl-C).
 pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<SessionSummary, SessionError> {
     let stream = build_stream(&settings.source, settings.seed, settings.duration)?;
-    let start_q = stream.as_ref().map_or(franka_facts::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
     let names = ServiceNames::new(&settings.service_prefix);
     let shared = TickShared::new();
     let stats_done = Arc::new(AtomicBool::new(false));
@@ -329,43 +328,10 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
     };
 
     let loop_started = franka_facts::clock::monotonic_ns();
+    let rt_loop = RtLoop { settings, stream: &stream, names: &names, shared: &shared, stop: &stop, virtual_clock };
     let result = std::thread::scope(|scope| {
-        let handle = std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(
-            scope,
-            || -> Result<LoopResult, SessionError> {
-                // Ports first (they allocate), then RT setup, then the loop.
-                let node = if settings.ipc { Some(ipc::create_node("twinsync-rt-core")?) } else { None };
-                // no IPC: frames go nowhere (`None` is a sink that takes everything)
-                let sink = node.as_ref().map(|n| IpcFrameSink::new(n, &names)).transpose()?;
-                let input = match (&settings.source, &stream, &node) {
-                    (Source::Ipc, _, Some(n)) => Input::Ipc(IpcTargets::new(n, &names)?),
-                    (_, Some((s, _)), _) => Input::Stream(StreamTargets::new(s.cursor())),
-                    _ => Input::None(NoTargets),
-                };
-                let digest = virtual_clock.then(DigestSink::default);
-                let cfg = TickConfig {
-                    limit_scale: settings.limit_scale,
-                    max_target_age_ns: settings.max_target_age_ns,
-                    duration_ns: settings.duration.as_nanos() as u64,
-                    clock: if virtual_clock { FrameClock::Virtual } else { FrameClock::Monotonic },
-                    envelope: settings.envelope,
-                };
-                let mut tick = ControlTick::new(cfg, (sink, (digest, log_sink)), input, shared.clone(), stop.clone());
-                let rt = rt::apply(&settings.rt)?;
-                let mut recovered = Vec::new();
-                let mut detail = None;
-                let run = match &settings.backend {
-                    BackendSettings::Sim => sim_run(settings, start_q, &mut tick, &stop, &mut recovered)?,
-                    BackendSettings::Franka(f) => {
-                        let (run, last_error) = franka_run(f, &mut tick, settings.auto_recover, &stop, &mut recovered)?;
-                        detail = last_error;
-                        run
-                    }
-                };
-                let (_, (digest, _)) = tick.into_sink();
-                Ok(LoopResult { run, recovered, rt, digest: digest.map(|d| d.digest()), detail })
-            },
-        );
+        let handle =
+            std::thread::Builder::new().name("twinsync-rt".into()).spawn_scoped(scope, || rt_loop.run(log_sink));
         match handle {
             Ok(h) => h.join().map_err(|_| SessionError::LoopPanicked)?,
             Err(e) => Err(SessionError::Source(format!("cannot start the real-time thread: {e}"))),
@@ -378,9 +344,60 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
     let outcome: StatsOutcome = stats_thread.join().map_err(|_| SessionError::LoopPanicked)?;
     let result = result?;
     let logged = logged?;
-    let recorded_frames = logged.map(|l| l.written as usize);
-    let digest = result.digest.map(|(d, _)| d).or(logged.map(|l| l.digest));
-    let s = outcome.stats;
+    Ok(summarise(settings, &stream, result, outcome, logged, (loop_started, loop_ended)))
+}
+
+/// What the real-time thread needs of the session.
+struct RtLoop<'a> {
+    settings: &'a Settings,
+    stream: &'a Option<(TargetStream, Option<String>)>,
+    names: &'a ServiceNames,
+    shared: &'a Arc<TickShared>,
+    stop: &'a Arc<AtomicBool>,
+    virtual_clock: bool,
+}
+
+impl RtLoop<'_> {
+    /// The real-time thread: its ports first (they allocate), then its real-time setup, then the
+    /// loop on the session's backend.
+    fn run(&self, log_sink: Option<crate::frame_log::QueueSink>) -> Result<LoopResult, SessionError> {
+        let settings = self.settings;
+        let node = if settings.ipc { Some(ipc::create_node("twinsync-rt-core")?) } else { None };
+        // no IPC: frames go nowhere (`None` is a sink that takes everything)
+        let sink = node.as_ref().map(|n| IpcFrameSink::new(n, self.names)).transpose()?;
+        let input = match (&settings.source, self.stream, &node) {
+            (Source::Ipc, _, Some(n)) => Input::Ipc(IpcTargets::new(n, self.names)?),
+            (_, Some((s, _)), _) => Input::Stream(StreamTargets::new(s.cursor())),
+            _ => Input::None(NoTargets),
+        };
+        let digest = self.virtual_clock.then(DigestSink::default);
+        let cfg = TickConfig {
+            limit_scale: settings.limit_scale,
+            max_target_age_ns: settings.max_target_age_ns,
+            duration_ns: settings.duration.as_nanos() as u64,
+            clock: if self.virtual_clock { FrameClock::Virtual } else { FrameClock::Monotonic },
+            envelope: settings.envelope,
+        };
+        let mut tick = ControlTick::new(cfg, (sink, (digest, log_sink)), input, self.shared.clone(), self.stop.clone());
+        let rt = rt::apply(&settings.rt)?;
+        let mut recovered = Vec::new();
+        let mut detail = None;
+        let start_q = self.stream.as_ref().map_or(franka_facts::limits::Q_HOME_RAD, |(s, _)| s.start_q_rad);
+        let run = match &settings.backend {
+            BackendSettings::Sim => sim_run(settings, start_q, &mut tick, self.stop, &mut recovered)?,
+            BackendSettings::Franka(f) => {
+                let (run, last_error) = franka_run(f, &mut tick, settings.auto_recover, self.stop, &mut recovered)?;
+                detail = last_error;
+                run
+            }
+        };
+        let (_, (digest, _)) = tick.into_sink();
+        Ok(LoopResult { run, recovered, rt, digest: digest.map(|d| d.digest()), detail })
+    }
+}
+
+/// How the loop ended: its name in the summary, the error said, and the states lost.
+fn ending(result: &LoopResult) -> (&'static str, Option<String>, u64) {
     let (end, error, states_lost) = match &result.run {
         Ok(r) => ("finished", None, r.states_lost),
         Err(e @ BackendError::Reflex { report, .. }) => ("reflex", Some(e.to_string()), report.states_lost),
@@ -391,7 +408,22 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         (Some(e), Some(d)) => Some(format!("{e} (libfranka-rs: {d})")),
         (e, _) => e,
     };
-    Ok(SessionSummary {
+    (end, error, states_lost)
+}
+
+/// The session's summary from what the loop, the stats thread and the recording reported.
+fn summarise(
+    settings: &Settings,
+    stream: &Option<(TargetStream, Option<String>)>,
+    result: LoopResult,
+    outcome: StatsOutcome,
+    logged: Option<crate::frame_log::LogOutcome>,
+    loop_mono_ns: (u64, u64),
+) -> SessionSummary {
+    let digest = result.digest.map(|(d, _)| d).or(logged.map(|l| l.digest));
+    let (end, error, states_lost) = ending(&result);
+    let s = outcome.stats;
+    SessionSummary {
         backend: match settings.backend {
             BackendSettings::Sim => "sim",
             BackendSettings::Franka(_) => "franka",
@@ -404,7 +436,7 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
             |(s, _)| s.description.clone(),
         ),
         source_report: stream.as_ref().and_then(|(_, r)| r.clone()),
-        clock: if virtual_clock { "virtual" } else { "real-time" },
+        clock: if settings.clock == ClockKind::Virtual { "virtual" } else { "real-time" },
         seed: settings.seed,
         duration_s: settings.duration.as_secs_f64(),
         end,
@@ -435,12 +467,12 @@ pub fn run_session(settings: &Settings, stop: Arc<AtomicBool>) -> Result<Session
         invalid_states: s.invalid_states,
         samples_dropped: s.samples_dropped,
         frames_digest: digest.map(|d| format!("{d:016x}")),
-        recorded_frames,
+        recorded_frames: logged.map(|l| l.written as usize),
         recording_dropped: logged.map_or(0, |l| l.dropped),
         reflexes_recovered: result.recovered.iter().map(|(code, _)| crate::backend::reflex_name(*code)).collect(),
         rt: result.rt,
-        loop_mono_ns: (loop_started, loop_ended),
-    })
+        loop_mono_ns,
+    }
 }
 
 impl core::fmt::Display for SessionSummary {

@@ -112,9 +112,7 @@ impl SimBackend {
     #[allow(clippy::result_large_err)]
     fn run_with<T: Tick>(&mut self, pacer: &mut Pacer, tick: &mut T) -> Result<RunReport, BackendError> {
         let mut report = RunReport { cycles: 0, states_delivered: 0, states_lost: 0, final_state: self.robot_state(0) };
-        let (mut drop_left, mut nan_left, mut dead) = (0u32, 0u32, false);
-        let mut commands_to_drop = 0u32;
-        let mut silent_ms = 0u64;
+        let mut link = LinkFaults::default();
         // when the previous tick returned: the backend's work is timed from there (real time only)
         let mut tick_ended_ns: Option<u64> = None;
         let real_time = pacer.pacing() == Pacing::RealTime;
@@ -137,66 +135,36 @@ impl SimBackend {
             }
             report.cycles += missed;
             report.states_lost += missed;
-            let live = &self.live;
-            while let Some(f) =
-                self.cfg.faults.due(pacer.cycles()).or_else(|| live.as_ref().and_then(|rx| rx.try_recv().ok()))
-            {
-                match f {
-                    Fault::Stall { cycles } => {
-                        for _ in 0..cycles {
-                            self.arm.step(None);
-                        }
-                        report.states_lost += u64::from(cycles);
-                        report.cycles += u64::from(cycles);
-                        silent_ms += u64::from(cycles);
-                        pacer.skip(u64::from(cycles));
-                    }
-                    Fault::DropStates { count } => drop_left += count,
-                    Fault::DropCommands { count } => commands_to_drop += count,
-                    Fault::DeadLink => dead = true,
-                    Fault::Reflex(r) => self.arm.inject_reflex(r),
-                    Fault::NanState { count } => nan_left += count,
-                }
-            }
+            self.take_faults(pacer, &mut link, &mut report);
             let now_ns = time_of(pacer, wake.deadline_ns + missed * PERIOD_NS);
-            if dead || drop_left > 0 {
-                drop_left = drop_left.saturating_sub(1);
+            if link.dead || link.drop_states > 0 {
+                link.drop_states = link.drop_states.saturating_sub(1);
                 self.arm.step(None);
                 report.states_lost += 1;
-                silent_ms += 1;
-                if silent_ms > self.cfg.link_timeout_ms {
-                    return Err(BackendError::LinkLost { silent_ms, report });
+                link.silent_ms += 1;
+                if link.silent_ms > self.cfg.link_timeout_ms {
+                    return Err(BackendError::LinkLost { silent_ms: link.silent_ms, report });
                 }
                 continue;
             }
             if let Some(r) = self.arm.state().reflex {
                 let mut state = self.robot_state(now_ns);
                 state.reflex = r.code();
-                let timing = TickTiming {
-                    period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
-                    lateness_ns: wake.lateness_ns,
-                    overdue: wake.overdue(),
-                    backend_ns: backend_ns(monotonic_ns()),
-                };
+                let timing = self.timing(pacer, &wake, backend_ns(monotonic_ns()));
                 tick.on_state(&state, &timing);
                 self.last_delivery_cycle = pacer.cycles();
                 report.states_delivered += 1;
                 report.final_state = state;
                 return Err(BackendError::Reflex { code: r.code(), at_ns: now_ns, report });
             }
-            silent_ms = 0;
+            link.silent_ms = 0;
             let mut state = self.robot_state(now_ns);
-            if nan_left > 0 {
-                nan_left -= 1;
+            if link.nan_states > 0 {
+                link.nan_states -= 1;
                 state.q_rad = [f64::NAN; franka_facts::limits::JOINTS];
                 state.tau_j_nm = [f64::NAN; franka_facts::limits::JOINTS];
             }
-            let timing = TickTiming {
-                period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
-                lateness_ns: wake.lateness_ns,
-                overdue: wake.overdue(),
-                backend_ns: backend_ns(monotonic_ns()),
-            };
+            let timing = self.timing(pacer, &wake, backend_ns(monotonic_ns()));
             self.last_delivery_cycle = pacer.cycles();
             let out = tick.on_state(&state, &timing);
             if real_time {
@@ -204,9 +172,9 @@ impl SimBackend {
             }
             report.states_delivered += 1;
             report.final_state = state;
-            if commands_to_drop > 0 {
+            if link.drop_commands > 0 {
                 // lost on the way: the arm runs the cycle on its last command
-                commands_to_drop -= 1;
+                link.drop_commands -= 1;
                 self.arm.step(None);
             } else {
                 self.arm.step(Some(&to_world(&out.command)));
@@ -216,6 +184,53 @@ impl SimBackend {
             }
         }
     }
+
+    /// Applies the faults due this cycle, the plan's and those sent while it runs: a stall runs
+    /// the arm on through its cycles at once; the others are left for the cycles they last.
+    fn take_faults(&mut self, pacer: &mut Pacer, link: &mut LinkFaults, report: &mut RunReport) {
+        let live = &self.live;
+        while let Some(f) =
+            self.cfg.faults.due(pacer.cycles()).or_else(|| live.as_ref().and_then(|rx| rx.try_recv().ok()))
+        {
+            match f {
+                Fault::Stall { cycles } => {
+                    for _ in 0..cycles {
+                        self.arm.step(None);
+                    }
+                    report.states_lost += u64::from(cycles);
+                    report.cycles += u64::from(cycles);
+                    link.silent_ms += u64::from(cycles);
+                    pacer.skip(u64::from(cycles));
+                }
+                Fault::DropStates { count } => link.drop_states += count,
+                Fault::DropCommands { count } => link.drop_commands += count,
+                Fault::DeadLink => link.dead = true,
+                Fault::Reflex(r) => self.arm.inject_reflex(r),
+                Fault::NanState { count } => link.nan_states += count,
+            }
+        }
+    }
+
+    /// The timing of a state delivered on `wake`.
+    fn timing(&self, pacer: &Pacer, wake: &sim_backend::clock::Wake, backend_ns: Option<u64>) -> TickTiming {
+        TickTiming {
+            period_ns: (pacer.cycles() - self.last_delivery_cycle) * PERIOD_NS,
+            lateness_ns: wake.lateness_ns,
+            overdue: wake.overdue(),
+            backend_ns,
+        }
+    }
+}
+
+/// What the link's faults still hold back: states and commands to drop, states to spoil, and how
+/// long the arm has been silent.
+#[derive(Debug, Default)]
+struct LinkFaults {
+    drop_states: u32,
+    nan_states: u32,
+    drop_commands: u32,
+    dead: bool,
+    silent_ms: u64,
 }
 
 #[cfg(test)]

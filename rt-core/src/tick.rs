@@ -300,13 +300,12 @@ fn finite(a: &[f64]) -> bool {
     a.iter().all(|v| v.is_finite())
 }
 
-impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
-    fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
-        let t0 = monotonic_ns();
-        let origin = *self.origin_ns.get_or_insert(state.time_ns);
-        let elapsed_ns = state.time_ns.saturating_sub(origin);
+impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
+    /// The state's own status bits: invalid (and the last valid pose kept otherwise), a gap
+    /// before it, a late wake-up, a reflex.
+    #[inline]
+    fn state_bits(&mut self, state: &RobotState, timing: &TickTiming) -> u32 {
         let mut bits = 0u32;
-
         if finite(&state.q_rad) && finite(&state.dq_rad_s) && finite(&state.tau_j_nm) && finite(&state.o_t_ee) {
             self.last_valid = Some((state.q_d_rad, state.o_t_ee));
         } else {
@@ -316,14 +315,20 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         if timing.period_ns > PERIOD_NS {
             bits |= status::GAP;
         }
-        let late = timing.lateness_ns.is_some_and(|l| l > PERIOD_NS);
-        if late {
+        if timing.lateness_ns.is_some_and(|l| l > PERIOD_NS) {
             bits |= status::LATE;
         }
         if state.reflex != 0 {
             bits |= status::REFLEX;
         }
+        bits
+    }
 
+    /// Takes a new target if one came, then the watchdog: whether the target is fresh, and the
+    /// target's status bits (holding, the operator's hold, clamped by the limits or the envelope).
+    #[inline]
+    fn target_bits(&mut self, elapsed_ns: u64, t0: u64) -> (bool, u32) {
+        let mut bits = 0u32;
         if let Some(t) = self.input.poll(elapsed_ns) {
             bits |= self.take_target(&t, elapsed_ns, t0);
         }
@@ -349,20 +354,12 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
                 bits |= status::ENVELOPE_CLAMPED;
             }
         }
+        (fresh, bits)
+    }
 
-        // The robot stops after 20 lost cycles, so a longer gap is never bridged.
-        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(franka_facts::limits::MAX_LOST_COMMANDS));
-        let command = self.command(fresh, state, cycles);
-        let q_cmd_rad = match &command {
-            Command::JointPositions(q) => *q,
-            _ => state.q_d_rad,
-        };
-        match self.motion {
-            Motion::None => {}
-            Motion::Joint(_) => bits |= status::MOTION,
-            Motion::Cartesian(_) => bits |= status::MOTION | status::CARTESIAN,
-        }
-
+    /// Publishes the frame of this state and command; when the publish began.
+    #[inline]
+    fn publish_frame(&mut self, state: &RobotState, q_cmd_rad: [f64; JOINTS], bits: u32) -> u64 {
         let p0 = monotonic_ns();
         let frame = JointFrame {
             seq: self.seq,
@@ -382,17 +379,22 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
             Ok(()) => self.shared.counters.frames_published.fetch_add(1, Relaxed),
             Err(_) => self.shared.counters.publish_failures.fetch_add(1, Relaxed),
         };
-        let t1 = monotonic_ns();
+        p0
+    }
+
+    /// Counts the tick (an overrun, a late wake-up, the reflex) and hands its timing to the stats
+    /// thread (`t0` its start, `p0` its publish's, `t1` its end).
+    #[inline]
+    fn account(&mut self, state: &RobotState, timing: &TickTiming, (t0, p0, t1): (u64, u64, u64)) {
         self.seq += 1;
         self.shared.counters.ticks.fetch_add(1, Relaxed);
-
         let tick_ns = t1.saturating_sub(t0);
         // An overrun is a tick that ends after the next deadline: only meaningful against a real
         // deadline (on the virtual clock a preempted test machine is not an overrun).
         if timing.lateness_ns.is_some_and(|l| l + tick_ns > PERIOD_NS) {
             self.shared.counters.overruns.fetch_add(1, Relaxed);
         }
-        if late {
+        if timing.lateness_ns.is_some_and(|l| l > PERIOD_NS) {
             self.shared.counters.late_wakeups.fetch_add(1, Relaxed);
             if timing.overdue {
                 self.shared.counters.late_overdue.fetch_add(1, Relaxed);
@@ -408,7 +410,34 @@ impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
         if self.shared.samples.push(sample).is_err() {
             self.shared.counters.samples_dropped.fetch_add(1, Relaxed);
         }
+    }
+}
 
+impl<S: FrameSink, I: TargetInput> Tick for ControlTick<S, I> {
+    fn on_state(&mut self, state: &RobotState, timing: &TickTiming) -> TickOutput {
+        let t0 = monotonic_ns();
+        let origin = *self.origin_ns.get_or_insert(state.time_ns);
+        let elapsed_ns = state.time_ns.saturating_sub(origin);
+        let mut bits = self.state_bits(state, timing);
+        let (fresh, target_bits) = self.target_bits(elapsed_ns, t0);
+        bits |= target_bits;
+
+        // The robot stops after 20 lost cycles, so a longer gap is never bridged.
+        let cycles = (timing.period_ns / PERIOD_NS).clamp(1, u64::from(franka_facts::limits::MAX_LOST_COMMANDS));
+        let command = self.command(fresh, state, cycles);
+        let q_cmd_rad = match &command {
+            Command::JointPositions(q) => *q,
+            _ => state.q_d_rad,
+        };
+        match self.motion {
+            Motion::None => {}
+            Motion::Joint(_) => bits |= status::MOTION,
+            Motion::Cartesian(_) => bits |= status::MOTION | status::CARTESIAN,
+        }
+
+        let p0 = self.publish_frame(state, q_cmd_rad, bits);
+        let t1 = monotonic_ns();
+        self.account(state, timing, (t0, p0, t1));
         let finished = elapsed_ns.saturating_add(PERIOD_NS) >= self.cfg.duration_ns || self.stop.load(Relaxed);
         TickOutput { command, finished }
     }

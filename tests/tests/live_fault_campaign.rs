@@ -361,11 +361,17 @@ fn a_killed_rt_core_is_said_by_the_recorder_the_device_and_the_twin() {
 }
 
 /// A tmpfs of `kib` KiB at `dir` (this test runs as root, as the CI does), unmounted on drop.
-struct SmallDisk(std::path::PathBuf);
+/// A tmpfs of a few KiB mounted in a scratch folder of its own, unmounted before the folder is
+/// removed (a removal through the mount would take the recording the test still reads).
+struct SmallDisk {
+    at: std::path::PathBuf,
+    _folder: system_tests::live::Scratch,
+}
 
 impl SmallDisk {
-    fn mount(dir: &std::path::Path, kib: u64) -> Self {
-        std::fs::create_dir_all(dir).expect("mount point");
+    fn mount(folder: system_tests::live::Scratch, kib: u64) -> Self {
+        let dir = folder.join("disk");
+        std::fs::create_dir_all(&dir).expect("mount point");
         let out = std::process::Command::new("mount")
             .args(["-t", "tmpfs", "-o", &format!("size={kib}k"), "tmpfs", &dir.display().to_string()])
             .output()
@@ -375,22 +381,21 @@ impl SmallDisk {
             "cannot mount a small tmpfs (root is needed): {}",
             String::from_utf8_lossy(&out.stderr)
         );
-        Self(dir.to_path_buf())
+        Self { at: dir, _folder: folder }
     }
 }
 
 impl Drop for SmallDisk {
     fn drop(&mut self) {
-        let _ = std::process::Command::new("umount").arg("-l").arg(&self.0).status();
+        let _ = std::process::Command::new("umount").arg("-l").arg(&self.at).status();
     }
 }
 
 #[test]
 fn a_full_disk_stops_the_recording_keeps_what_it_had_and_counts_every_frame_it_lost() {
     let Some((mut c, rt, (disk, out, full, full_at))) = unless_cut_by_the_host("diskfull", || {
-        let dir = system_tests::live::scratch("diskfull-disk");
-        let disk = SmallDisk::mount(&dir.join("disk"), 512);
-        let out = disk.0.join("recording.mcap");
+        let disk = SmallDisk::mount(system_tests::live::scratch("diskfull-disk"), 512);
+        let out = disk.at.join("recording.mcap");
         let mut c = Campaign::start("diskfull", "12s", CHANNEL, LINK, Some(&out));
         let full = c
             .recorder_said

@@ -79,44 +79,7 @@ impl AgentSettings {
             reconstruction: t.reconstruction.as_deref(),
         };
         let twin = TwinModel::from_keys(&keys).map_err(|e| invalid(e.key, e.message))?;
-        let policy = match a.policy.as_deref().unwrap_or("kc-td3") {
-            "kc-td3" => {
-                let path = a.model.clone().unwrap_or_else(|| "models/kc-td3-actor-star-bound-1_8.onnx".into());
-                LivePolicy::KcTd3(OnnxActor::load(&path).map_err(|e| invalid("agent.model", e.to_string()))?)
-            }
-            "fixed" => {
-                let (w, n) = (a.w.unwrap_or(70), a.n.unwrap_or(2));
-                LivePolicy::Fixed(SegmentPlan::new(w, n).map_err(|e| invalid("agent.n", e.to_string()))?)
-            }
-            "baseline" => LivePolicy::Baseline,
-            name @ ("deadband" | "deadband-resynced") => {
-                let t = a.threshold_deg.unwrap_or(0.3);
-                if !(t.is_finite() && t > 0.0) {
-                    return Err(invalid("agent.threshold-deg", format!("must be positive, got {t}")));
-                }
-                // resynchronised: a reading at least every W_max = 100 slots, and a reading the
-                // twin's report says was lost taken out of the sender's mirror
-                let guard = if name == "deadband" { DeadbandGuard::NONE } else { DeadbandGuard::resynced(100) };
-                LivePolicy::Deadband { threshold_deg: t, guard, sender: None }
-            }
-            "event-triggered" => {
-                let path = a.model.clone().ok_or_else(|| {
-                    invalid(
-                        "agent.model",
-                        "the event-triggered policy needs its actor (agent eval --event-triggered writes it)",
-                    )
-                })?;
-                let actor = crate::policy::event_actor::EventActor::load(&path)
-                    .map_err(|e| invalid("agent.model", e.to_string()))?;
-                LivePolicy::EventTriggered(Box::new(learned_sender::LearnedSender::new(actor)))
-            }
-            other => {
-                return Err(invalid(
-                    "agent.policy",
-                    format!("`{other}`: use kc-td3, fixed, deadband, deadband-resynced, event-triggered or baseline"),
-                ))
-            }
-        };
+        let policy = live_policy(a)?;
         let bound_deg2 = a.bound_deg2.or(policy.trained_bound_deg2());
         if let Some(b) = bound_deg2 {
             if !(b.is_finite() && b > 0.0) {
@@ -160,6 +123,48 @@ impl AgentSettings {
             service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
         })
     }
+}
+
+/// The policy `[agent]` names, with its actor loaded or its parameters checked.
+fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, ConfigError> {
+    Ok(match a.policy.as_deref().unwrap_or("kc-td3") {
+        "kc-td3" => {
+            let path = a.model.clone().unwrap_or_else(|| "models/kc-td3-actor-star-bound-1_8.onnx".into());
+            LivePolicy::KcTd3(OnnxActor::load(&path).map_err(|e| invalid("agent.model", e.to_string()))?)
+        }
+        "fixed" => {
+            let (w, n) = (a.w.unwrap_or(70), a.n.unwrap_or(2));
+            LivePolicy::Fixed(SegmentPlan::new(w, n).map_err(|e| invalid("agent.n", e.to_string()))?)
+        }
+        "baseline" => LivePolicy::Baseline,
+        name @ ("deadband" | "deadband-resynced") => {
+            let t = a.threshold_deg.unwrap_or(0.3);
+            if !(t.is_finite() && t > 0.0) {
+                return Err(invalid("agent.threshold-deg", format!("must be positive, got {t}")));
+            }
+            // resynchronised: a reading at least every W_max = 100 slots, and a reading the
+            // twin's report says was lost taken out of the sender's mirror
+            let guard = if name == "deadband" { DeadbandGuard::NONE } else { DeadbandGuard::resynced(100) };
+            LivePolicy::Deadband { threshold_deg: t, guard, sender: None }
+        }
+        "event-triggered" => {
+            let path = a.model.clone().ok_or_else(|| {
+                invalid(
+                    "agent.model",
+                    "the event-triggered policy needs its actor (agent eval --event-triggered writes it)",
+                )
+            })?;
+            let actor = crate::policy::event_actor::EventActor::load(&path)
+                .map_err(|e| invalid("agent.model", e.to_string()))?;
+            LivePolicy::EventTriggered(Box::new(learned_sender::LearnedSender::new(actor)))
+        }
+        other => {
+            return Err(invalid(
+                "agent.policy",
+                format!("`{other}`: use kc-td3, fixed, deadband, deadband-resynced, event-triggered or baseline"),
+            ))
+        }
+    })
 }
 
 /// Why the agent could not run.

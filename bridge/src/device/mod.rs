@@ -206,9 +206,14 @@ pub fn run(
         }
         std::thread::sleep(s.poll);
     }
-    // goodbye, then take in what is still on the way (answers to the last probes), so every
-    // datagram the twin sent is counted
+    Ok(wind_down(link, device, start, frames_stopped))
+}
+
+/// Says goodbye, then takes in what is still on the way (answers to the last probes), so every
+/// datagram the twin sent is counted; the summary of the device and its link.
+fn wind_down(mut link: DeviceLink, device: Device, start: u64, frames_stopped: bool) -> DeviceSummary {
     link.close(if frames_stopped { Close::FRAMES_STOPPED } else { Close::SHUTTING_DOWN });
+    let mut events = Vec::new();
     let drain_until = link::now_ns() + 250_000_000;
     while link::now_ns() < drain_until {
         link.drain(&mut events);
@@ -223,7 +228,7 @@ pub fn run(
     sum.n_min = link.n_min();
     sum.path = link.estimate();
     sum.drift_ppm = link.drift_ppm();
-    Ok(sum)
+    sum
 }
 
 fn session_line(epoch: u64, d_max_us: u64, n_min: u32, e: Option<&PathEstimate>) -> String {

@@ -377,19 +377,7 @@ impl Receiver {
         }
         let cipher = self.psk.operator_stream(h.stream_id, &sender_nonce, &cookie);
         let body = cipher.open(OperatorDirection::ToReceiver, d, CONFIRM_CLEAR_LEN, h.seq)?;
-        let [t4, t5] = u64s::<2>(&body, 0).ok_or(DropReason::Malformed)?;
-        // NTP's four times: the challenge left (the cookie's time), reached the sender (t4), the
-        // confirm left it (t5) and reached us (now)
-        let t1 = CookieJar::issued_ns(&cookie);
-        let rtt = diff(now_ns, t1) - diff(t5, t4);
-        if rtt < 0 || diff(t5, t4) < 0 {
-            return Err(DropReason::Malformed);
-        }
-        if rtt > i128::from(self.s.max_rtt_ns) {
-            return Err(DropReason::Stale);
-        }
-        let offset = saturate((diff(t4, t1) + diff(t5, now_ns)) / 2);
-        let rtt = rtt as u64;
+        let (offset, rtt) = self.confirm_times(&body, &cookie, now_ns)?;
         let accept_h = Header { kind: Kind::Accept, stream_id: h.stream_id, seq: 1 };
         let accept = cipher
             .seal(
@@ -429,6 +417,22 @@ impl Receiver {
         }
         self.counters.streams_opened += 1;
         Ok((Some(accept), Some(Event::StreamUp { stream_id: h.stream_id, peer: from, offset_ns: offset, rtt_ns: rtt })))
+    }
+
+    /// The sender's clock offset and the round trip from a confirm's times: NTP's four, the
+    /// challenge left (the cookie's time), reached the sender (t4), the confirm left it (t5) and
+    /// reached us (now). A round trip below zero or past `max_rtt` refuses the stream.
+    fn confirm_times(&self, body: &[u8], cookie: &[u8; COOKIE_LEN], now_ns: u64) -> Result<(i64, u64), DropReason> {
+        let [t4, t5] = u64s::<2>(body, 0).ok_or(DropReason::Malformed)?;
+        let t1 = CookieJar::issued_ns(cookie);
+        let rtt = diff(now_ns, t1) - diff(t5, t4);
+        if rtt < 0 || diff(t5, t4) < 0 {
+            return Err(DropReason::Malformed);
+        }
+        if rtt > i128::from(self.s.max_rtt_ns) {
+            return Err(DropReason::Stale);
+        }
+        Ok((saturate((diff(t4, t1) + diff(t5, now_ns)) / 2), rtt as u64))
     }
 
     /// Drops the stream heard from longest ago (the owner only when it is silent past its

@@ -319,24 +319,7 @@ fn serve(
     // peek until the head is complete, so the WebSocket handshake can read it again; a head
     // that arrives in pieces gets the read time-out (5 s) to come whole
     let mut head = vec![0u8; MAX_HEAD];
-    let deadline = std::time::Instant::now() + HEAD_TIMEOUT;
-    let end = loop {
-        match s.peek(&mut head) {
-            Ok(0) | Err(_) => return,
-            Ok(n) => {
-                if let Some(i) = head[..n].windows(4).position(|w| w == b"\r\n\r\n") {
-                    break i + 4;
-                }
-                if n == MAX_HEAD || std::time::Instant::now() > deadline {
-                    // too long, or the client stopped sending part-way
-                    c.requests_refused.fetch_add(1, Relaxed);
-                    return respond(&mut s, "431 Request Header Fields Too Large", "text/plain", b"");
-                }
-                // peek returns at once while the same partial head waits: poll for the rest
-                std::thread::sleep(Duration::from_millis(5));
-            }
-        }
-    };
+    let Some(end) = peek_head(&mut s, &mut head, c) else { return };
     let Head { path, host, origin } = match parse_head(&head[..end]) {
         Ok(x) => x,
         Err(why) => {
@@ -379,6 +362,38 @@ fn serve(
         return;
     }
     log("a page connected");
+    send_poses(&mut ws, &rx);
+    log("a page disconnected");
+}
+
+/// Peeks until the request's head is complete (so the WebSocket handshake can read it again),
+/// polling while it comes in pieces, for up to the head's time-out; its length, or `None` when
+/// the connection ended or the head was refused (too long, or too slow).
+fn peek_head(s: &mut TcpStream, head: &mut [u8], c: &WebCounters) -> Option<usize> {
+    let deadline = std::time::Instant::now() + HEAD_TIMEOUT;
+    loop {
+        match s.peek(head) {
+            Ok(0) | Err(_) => return None,
+            Ok(n) => {
+                if let Some(i) = head[..n].windows(4).position(|w| w == b"\r\n\r\n") {
+                    return Some(i + 4);
+                }
+                if n == MAX_HEAD || std::time::Instant::now() > deadline {
+                    // too long, or the client stopped sending part-way
+                    c.requests_refused.fetch_add(1, Relaxed);
+                    respond(s, "431 Request Header Fields Too Large", "text/plain", b"");
+                    return None;
+                }
+                // peek returns at once while the same partial head waits: poll for the rest
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        }
+    }
+}
+
+/// The page's stream: every pose message as it comes, a ping after a second of none, until the
+/// page or the server goes.
+fn send_poses(ws: &mut tungstenite::WebSocket<TcpStream>, rx: &Receiver<Arc<str>>) {
     loop {
         let msg = match rx.recv_timeout(Duration::from_secs(1)) {
             Ok(m) => tungstenite::Message::text(&*m),
@@ -389,7 +404,6 @@ fn serve(
             break;
         }
     }
-    log("a page disconnected");
 }
 
 #[cfg(test)]

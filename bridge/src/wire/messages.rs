@@ -346,91 +346,9 @@ impl Body {
             MsgType::HelloAck => {
                 Body::HelloAck(HelloAck { device_nonce: r.bytes()?, twin_nonce: r.bytes()?, twin_time_ns: r.u64()? })
             }
-            MsgType::Sample => {
-                let s = Sample {
-                    slot: r.u64()?,
-                    stamp_ns: r.u64()?,
-                    segment_id: r.u32()?,
-                    w: r.u16()?,
-                    n: r.u16()?,
-                    index: r.u16()?,
-                    d_max_us: r.u32()?,
-                    q: [r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?],
-                };
-                check_plan(s.w, s.n)?;
-                if s.index >= s.n {
-                    return Err(Malformed("sample index not below n"));
-                }
-                if s.d_max_us == 0 {
-                    return Err(Malformed("D_max of 0"));
-                }
-                if !s.q.iter().all(|v| v.is_finite()) {
-                    return Err(Malformed("joint angle not finite"));
-                }
-                let offset = u64::from(s.w / s.n) * u64::from(s.index);
-                if offset > s.slot {
-                    return Err(Malformed("sample before slot 0"));
-                }
-                if s.slot > MAX_SLOT {
-                    return Err(Malformed("slot beyond any robot clock"));
-                }
-                Body::Sample(s)
-            }
-            MsgType::Feedback => {
-                let as_of_slot = r.u64()?;
-                let count = usize::from(r.u8()?);
-                if count > MAX_REPORTS {
-                    return Err(Malformed("too many reports"));
-                }
-                let mut reports = Vec::with_capacity(count);
-                for _ in 0..count {
-                    let (segment_id, effective_delta, n) = (r.u32()?, r.u32()?, r.u16()?);
-                    if u32::from(n) > MAX_SAMPLES_PER_SEGMENT {
-                        return Err(Malformed("report of more than 1024 samples"));
-                    }
-                    let mut arrived = [0u64; 16];
-                    for i in 0..usize::from(n).div_ceil(8) {
-                        arrived[i / 8] |= u64::from(r.u8()?) << ((i % 8) * 8);
-                    }
-                    // bits past n (in the last byte) must be clear
-                    let bits = usize::from(n).div_ceil(8) * 8;
-                    if (usize::from(n)..bits).any(|i| (arrived[i / 64] >> (i % 64)) & 1 != 0) {
-                        return Err(Malformed("arrival bits beyond n"));
-                    }
-                    reports.push(Report {
-                        segment_id,
-                        effective_delta,
-                        n,
-                        arrived,
-                        mean_delay_10us: r.u16()?,
-                        max_delay_10us: r.u16()?,
-                    });
-                }
-                if reports.windows(2).any(|w| w[1].segment_id != w[0].segment_id.wrapping_add(1)) {
-                    return Err(Malformed("reports not consecutive"));
-                }
-                Body::Feedback(Feedback { as_of_slot, reports })
-            }
-            MsgType::Prediction => {
-                let (segment_id, effective_delta, start_slot) = (r.u32()?, r.u32()?, r.u64()?);
-                let (total, first, count) = (r.u16()?, r.u16()?, r.u16()?);
-                let count = usize::from(count);
-                if count > PREDICTION_CHUNK_SLOTS || usize::from(total) > MAX_PREDICTION_SLOTS {
-                    return Err(Malformed("prediction chunk too long"));
-                }
-                if usize::from(first) + count > usize::from(total) {
-                    return Err(Malformed("prediction chunk beyond its total"));
-                }
-                let mut q = Vec::with_capacity(count);
-                for _ in 0..count {
-                    let row = [r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?];
-                    if !row.iter().all(|v| v.is_finite()) {
-                        return Err(Malformed("predicted angle not finite"));
-                    }
-                    q.push(row);
-                }
-                Body::Prediction(PredictionChunk { segment_id, effective_delta, start_slot, total, first, q })
-            }
+            MsgType::Sample => Body::Sample(sample(&mut r)?),
+            MsgType::Feedback => Body::Feedback(feedback(&mut r)?),
+            MsgType::Prediction => Body::Prediction(prediction(&mut r)?),
             MsgType::Probe => Body::Probe(Probe {
                 probe_id: r.u32()?,
                 t1_ns: r.u64()?,
@@ -458,6 +376,95 @@ impl Body {
         }
         Ok(body)
     }
+}
+
+/// A sample: its plan, index, D_max and angles checked, and its slot on a robot's clock.
+fn sample(r: &mut Reader<'_>) -> Result<Sample, Malformed> {
+    let s = Sample {
+        slot: r.u64()?,
+        stamp_ns: r.u64()?,
+        segment_id: r.u32()?,
+        w: r.u16()?,
+        n: r.u16()?,
+        index: r.u16()?,
+        d_max_us: r.u32()?,
+        q: [r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?],
+    };
+    check_plan(s.w, s.n)?;
+    if s.index >= s.n {
+        return Err(Malformed("sample index not below n"));
+    }
+    if s.d_max_us == 0 {
+        return Err(Malformed("D_max of 0"));
+    }
+    if !s.q.iter().all(|v| v.is_finite()) {
+        return Err(Malformed("joint angle not finite"));
+    }
+    let offset = u64::from(s.w / s.n) * u64::from(s.index);
+    if offset > s.slot {
+        return Err(Malformed("sample before slot 0"));
+    }
+    if s.slot > MAX_SLOT {
+        return Err(Malformed("slot beyond any robot clock"));
+    }
+    Ok(s)
+}
+
+/// The twin's receive reports, consecutive segments, at most MAX_REPORTS.
+fn feedback(r: &mut Reader<'_>) -> Result<Feedback, Malformed> {
+    let as_of_slot = r.u64()?;
+    let count = usize::from(r.u8()?);
+    if count > MAX_REPORTS {
+        return Err(Malformed("too many reports"));
+    }
+    let mut reports = Vec::with_capacity(count);
+    for _ in 0..count {
+        reports.push(report(r)?);
+    }
+    if reports.windows(2).any(|w| w[1].segment_id != w[0].segment_id.wrapping_add(1)) {
+        return Err(Malformed("reports not consecutive"));
+    }
+    Ok(Feedback { as_of_slot, reports })
+}
+
+/// One segment's receive report: its arrival bits within n.
+fn report(r: &mut Reader<'_>) -> Result<Report, Malformed> {
+    let (segment_id, effective_delta, n) = (r.u32()?, r.u32()?, r.u16()?);
+    if u32::from(n) > MAX_SAMPLES_PER_SEGMENT {
+        return Err(Malformed("report of more than 1024 samples"));
+    }
+    let mut arrived = [0u64; 16];
+    for i in 0..usize::from(n).div_ceil(8) {
+        arrived[i / 8] |= u64::from(r.u8()?) << ((i % 8) * 8);
+    }
+    // bits past n (in the last byte) must be clear
+    let bits = usize::from(n).div_ceil(8) * 8;
+    if (usize::from(n)..bits).any(|i| (arrived[i / 64] >> (i % 64)) & 1 != 0) {
+        return Err(Malformed("arrival bits beyond n"));
+    }
+    Ok(Report { segment_id, effective_delta, n, arrived, mean_delay_10us: r.u16()?, max_delay_10us: r.u16()? })
+}
+
+/// A chunk of the twin's prediction, within its total, every angle finite.
+fn prediction(r: &mut Reader<'_>) -> Result<PredictionChunk, Malformed> {
+    let (segment_id, effective_delta, start_slot) = (r.u32()?, r.u32()?, r.u64()?);
+    let (total, first, count) = (r.u16()?, r.u16()?, r.u16()?);
+    let count = usize::from(count);
+    if count > PREDICTION_CHUNK_SLOTS || usize::from(total) > MAX_PREDICTION_SLOTS {
+        return Err(Malformed("prediction chunk too long"));
+    }
+    if usize::from(first) + count > usize::from(total) {
+        return Err(Malformed("prediction chunk beyond its total"));
+    }
+    let mut q = Vec::with_capacity(count);
+    for _ in 0..count {
+        let row = [r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?];
+        if !row.iter().all(|v| v.is_finite()) {
+            return Err(Malformed("predicted angle not finite"));
+        }
+        q.push(row);
+    }
+    Ok(PredictionChunk { segment_id, effective_delta, start_slot, total, first, q })
 }
 
 fn check_plan(w: u16, n: u16) -> Result<(), Malformed> {

@@ -159,21 +159,7 @@ pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
                 effect: if ok { Effect::None } else { Effect::Close },
             }
         }
-        Move => {
-            let m = MoveRequest::parse(body);
-            let generator = match m.generator_mode {
-                0 => Some(Generator::JointPosition),
-                2 => Some(Generator::CartesianPose),
-                _ => None, // velocity generators are not simulated
-            };
-            match generator {
-                Some(generator) if !moving && robot.arm.state().reflex.is_none() && m.controller_mode <= 1 => {
-                    *robot.motion = Some(Motion { generator, move_id: id, controller: m.controller_mode as u8 });
-                    reply(Move, id, wire::move_status::MOTION_STARTED)
-                }
-                _ => reply(Move, id, wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED),
-            }
-        }
+        Move => start_move(robot, id, body, moving),
         StopMove => {
             let stopped = robot.motion.take();
             let mut h = reply(StopMove, id, wire::stop_status::SUCCESS);
@@ -205,19 +191,7 @@ pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
         },
         LoadModelLibrary => reply(LoadModelLibrary, id, 1), // the simulation ships no model library
         _ if moving => reply(kind, id, wire::setter_status::COMMAND_NOT_POSSIBLE_REJECTED),
-        SetCollisionBehavior => {
-            let v = body_f64s::<52>(body);
-            let (lower, upper) = (&v[14..21], &v[21..28]);
-            let ordered = v[..28].chunks(14).all(|c| c[..7].iter().zip(&c[7..]).all(|(lo, up)| lo <= up))
-                && v[28..].chunks(12).all(|c| c[..6].iter().zip(&c[6..]).all(|(lo, up)| lo <= up));
-            if !(valid(&v) && ordered) {
-                return reply(kind, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
-            }
-            robot.settings.lower_torque_nm.copy_from_slice(lower);
-            robot.settings.upper_torque_nm.copy_from_slice(upper);
-            robot.settings.setters_accepted += 1;
-            reply(kind, id, wire::setter_status::SUCCESS)
-        }
+        SetCollisionBehavior => set_collision_behavior(robot, id, body),
         SetJointImpedance => set(robot, kind, id, body_f64s::<7>(body), |s, v| s.joint_impedance = v),
         SetCartesianImpedance => set(robot, kind, id, body_f64s::<6>(body), |s, v| s.cartesian_impedance = v),
         SetGuidingMode | SetEeToK | SetNeToEe | SetLoad | SetFilters => {
@@ -225,6 +199,40 @@ pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
             reply(kind, id, wire::setter_status::SUCCESS)
         }
     }
+}
+
+/// Move: a joint-position or Cartesian-pose generator under the joint-impedance or Cartesian
+/// controller starts, if the arm is still and has no reflex; anything else is rejected.
+fn start_move(robot: &mut Robot<'_>, id: u32, body: &[u8], moving: bool) -> Handled {
+    let m = MoveRequest::parse(body);
+    let generator = match m.generator_mode {
+        0 => Some(Generator::JointPosition),
+        2 => Some(Generator::CartesianPose),
+        _ => None, // velocity generators are not simulated
+    };
+    match generator {
+        Some(generator) if !moving && robot.arm.state().reflex.is_none() && m.controller_mode <= 1 => {
+            *robot.motion = Some(Motion { generator, move_id: id, controller: m.controller_mode as u8 });
+            reply(CommandKind::Move, id, wire::move_status::MOTION_STARTED)
+        }
+        _ => reply(CommandKind::Move, id, wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED),
+    }
+}
+
+/// SetCollisionBehavior: 52 thresholds, finite, each lower at most its upper; the torque ones
+/// kept for the arm's reflexes.
+fn set_collision_behavior(robot: &mut Robot<'_>, id: u32, body: &[u8]) -> Handled {
+    let v = body_f64s::<52>(body);
+    let (lower, upper) = (&v[14..21], &v[21..28]);
+    let ordered = v[..28].chunks(14).all(|c| c[..7].iter().zip(&c[7..]).all(|(lo, up)| lo <= up))
+        && v[28..].chunks(12).all(|c| c[..6].iter().zip(&c[6..]).all(|(lo, up)| lo <= up));
+    if !(valid(&v) && ordered) {
+        return reply(CommandKind::SetCollisionBehavior, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
+    }
+    robot.settings.lower_torque_nm.copy_from_slice(lower);
+    robot.settings.upper_torque_nm.copy_from_slice(upper);
+    robot.settings.setters_accepted += 1;
+    reply(CommandKind::SetCollisionBehavior, id, wire::setter_status::SUCCESS)
 }
 
 #[cfg(test)]

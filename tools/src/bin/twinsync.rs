@@ -55,22 +55,50 @@ struct SessionArgs {
     record_split_every: Option<String>,
 }
 
+/// What a demo and a teleop session differ in.
+struct Launch {
+    duration: String,
+    trajectory: Option<std::path::PathBuf>,
+    feedback: String,
+    operator: Option<(String, std::path::PathBuf)>,
+    limits: Option<std::path::PathBuf>,
+    robot: Option<String>,
+}
+
 impl SessionArgs {
+    /// The launcher's options: these flags and what the command adds.
+    fn options(&self, l: Launch) -> tools::demo::DemoOptions {
+        tools::demo::DemoOptions {
+            duration: l.duration,
+            policy: self.policy.clone(),
+            delay_ms: self.delay_ms,
+            loss: self.loss,
+            trajectory: l.trajectory,
+            seed: self.seed,
+            auto_recover: self.auto_recover,
+            feedback: l.feedback,
+            out_dir: self.out_dir.clone(),
+            operator: l.operator,
+            limits: l.limits,
+            robot: l.robot,
+            http: self.http.clone(),
+            foxglove: self.foxglove.clone(),
+            viewers: self.viewers.clone(),
+            record_split_every: self.record_split_every.clone(),
+        }
+    }
+
     /// Checks the flags, installs the Ctrl-C handler and runs the system.
-    fn run(self, o: impl FnOnce(&Self) -> tools::demo::DemoOptions) -> anyhow::Result<tools::demo::DemoSummary> {
+    fn run(self, l: Launch) -> anyhow::Result<tools::demo::DemoSummary> {
         anyhow::ensure!(self.delay_ms.is_finite() && self.delay_ms >= 0.0, "--delay-ms must be a non-negative number");
         anyhow::ensure!((0.0..1.0).contains(&self.loss), "--loss must be within [0, 1)");
-        let o = o(&self);
+        let o = self.options(l);
         rt_core::config::parse_duration(&o.duration).map_err(anyhow::Error::msg)?;
         if let Some(d) = &o.record_split_every {
             rt_core::config::parse_duration(d).map_err(|e| anyhow::anyhow!("--record-split-every: {e}"))?;
         }
-        // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-        unsafe {
-            libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-            libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-        }
-        let s = tools::demo::run(&o, &STOP)?;
+        let stop = rt_core::signals::stop_on_signals();
+        let s = tools::demo::run(&o, &stop)?;
         println!("{s}");
         if let Some(op) = &s.operator {
             println!(
@@ -89,6 +117,65 @@ impl SessionArgs {
         }
         Ok(s)
     }
+}
+
+/// `twinsync operator`.
+#[derive(Debug, clap::Args)]
+struct OperatorArgs {
+    /// The teleop endpoint.
+    #[arg(long, default_value = "127.0.0.1:47300")]
+    to: String,
+    /// The pre-shared key file (mode 600).
+    #[arg(long)]
+    key: std::path::PathBuf,
+    /// A recorded end-effector path instead of the star.
+    #[arg(long)]
+    path: Option<std::path::PathBuf>,
+    /// Seed of the star.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Poses per second.
+    #[arg(long, default_value_t = 120.0)]
+    rate_hz: f64,
+    /// How long, e.g. 20s.
+    #[arg(long, default_value = "20s")]
+    duration: String,
+    /// When the enable (dead-man) switch is held, seconds from the first pose: `0-1.5,2-`
+    /// (default: throughout). Poses outside the windows are sent with it released.
+    #[arg(long)]
+    enable_windows: Option<String>,
+    /// Write the JSON summary here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
+}
+
+/// `twinsync profile`.
+#[derive(Debug, clap::Args)]
+struct ProfileArgs {
+    /// The recording (MCAP); with `--live`, where the live session's streams are kept.
+    recording: std::path::PathBuf,
+    /// Profile a running session instead: record its streams (the session file's `[ipc]`
+    /// prefix) for `--duration`, then report.
+    #[arg(long)]
+    live: bool,
+    /// The running session's file (with `--live`).
+    #[arg(long)]
+    config: Option<std::path::PathBuf>,
+    /// How long to watch a live session, e.g. 10s.
+    #[arg(long, default_value = "10s")]
+    duration: String,
+    /// With `--live`: also listen for the twin's pose stream here (the display-lag stage).
+    #[arg(long)]
+    viewer: Option<String>,
+    /// Where the report goes (default: `profile/` beside the recording).
+    #[arg(long, short)]
+    out: Option<std::path::PathBuf>,
+    /// A TrueType font for the plots.
+    #[arg(long, default_value = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")]
+    font: std::path::PathBuf,
+    /// Write the JSON report here.
+    #[arg(long)]
+    json: Option<std::path::PathBuf>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -133,33 +220,7 @@ enum Cmd {
     },
     /// Send an end-effector path as the operator pose stream: the synthetic star, or a recorded
     /// path (CSV, as `rt-core --source ee-path` reads).
-    Operator {
-        /// The teleop endpoint.
-        #[arg(long, default_value = "127.0.0.1:47300")]
-        to: String,
-        /// The pre-shared key file (mode 600).
-        #[arg(long)]
-        key: std::path::PathBuf,
-        /// A recorded end-effector path instead of the star.
-        #[arg(long)]
-        path: Option<std::path::PathBuf>,
-        /// Seed of the star.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Poses per second.
-        #[arg(long, default_value_t = 120.0)]
-        rate_hz: f64,
-        /// How long, e.g. 20s.
-        #[arg(long, default_value = "20s")]
-        duration: String,
-        /// When the enable (dead-man) switch is held, seconds from the first pose: `0-1.5,2-`
-        /// (default: throughout). Poses outside the windows are sent with it released.
-        #[arg(long)]
-        enable_windows: Option<String>,
-        /// Write the JSON summary here.
-        #[arg(long)]
-        json: Option<std::path::PathBuf>,
-    },
+    Operator(OperatorArgs),
     /// The impairment proxy between bridge device and twin (delay, loss, reordering, duplication,
     /// rate limit; every packet's fate seeded as the offline environment draws it). SIGUSR1 cuts
     /// the link both ways (a partition) until SIGUSR2.
@@ -214,32 +275,7 @@ enum Cmd {
     },
     /// The latency of each stage of a recorded session: HDR histograms, CCDF and histogram plots
     /// (PNG and SVG), a Markdown summary.
-    Profile {
-        /// The recording (MCAP); with `--live`, where the live session's streams are kept.
-        recording: std::path::PathBuf,
-        /// Profile a running session instead: record its streams (the session file's `[ipc]`
-        /// prefix) for `--duration`, then report.
-        #[arg(long)]
-        live: bool,
-        /// The running session's file (with `--live`).
-        #[arg(long)]
-        config: Option<std::path::PathBuf>,
-        /// How long to watch a live session, e.g. 10s.
-        #[arg(long, default_value = "10s")]
-        duration: String,
-        /// With `--live`: also listen for the twin's pose stream here (the display-lag stage).
-        #[arg(long)]
-        viewer: Option<String>,
-        /// Where the report goes (default: `profile/` beside the recording).
-        #[arg(long, short)]
-        out: Option<std::path::PathBuf>,
-        /// A TrueType font for the plots.
-        #[arg(long, default_value = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")]
-        font: std::path::PathBuf,
-        /// Write the JSON report here.
-        #[arg(long)]
-        json: Option<std::path::PathBuf>,
-    },
+    Profile(ProfileArgs),
     /// Serve the simulated Panda as an FCI v5 robot (TCP 1337, UDP state stream at 1 kHz) until
     /// Ctrl-C or `--duration`.
     FciServer {
@@ -259,12 +295,6 @@ enum Cmd {
         #[arg(long)]
         duration: Option<String>,
     },
-}
-
-static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-extern "C" fn on_signal(_: libc::c_int) {
-    STOP.store(true, std::sync::atomic::Ordering::Relaxed);
 }
 
 /// The proxy's partition: SIGUSR1 cuts the link, SIGUSR2 restores it.
@@ -299,17 +329,13 @@ fn fci_server(
         ..FciServerConfig::default()
     })
     .map_err(|e| anyhow::anyhow!("cannot serve on {address}:1337: {e}"))?;
-    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-    unsafe {
-        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-    }
+    let stop = rt_core::signals::stop_on_signals();
     println!(
         "twinsync fci-server: a simulated Panda speaking FCI v{version} on {} (rt-core --backend franka --robot {address})",
         server.address()
     );
     let start = std::time::Instant::now();
-    while !STOP.load(std::sync::atomic::Ordering::Relaxed) && limit.is_none_or(|l| start.elapsed() < l) {
+    while !stop.load(std::sync::atomic::Ordering::Relaxed) && limit.is_none_or(|l| start.elapsed() < l) {
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
     let s = server.stop();
@@ -368,10 +394,9 @@ fn proxy(
         p.duration = duration;
     }
     let s = tools::impair::ProxySettings::from_file_config(&c)?;
+    let stop = rt_core::signals::stop_on_signals();
     // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
     unsafe {
-        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
         libc::signal(libc::SIGUSR1, on_partition as *const () as libc::sighandler_t);
         libc::signal(libc::SIGUSR2, on_partition as *const () as libc::sighandler_t);
     }
@@ -383,7 +408,7 @@ fn proxy(
     };
     let sum = tools::impair::run(
         &s,
-        &STOP,
+        &stop,
         &PARTITION,
         &mut |a| {
             line(&format!(
@@ -477,12 +502,8 @@ fn record(config: Option<std::path::PathBuf>, a: RecordArgs, json: Option<std::p
             },
         },
     };
-    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-    unsafe {
-        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-    }
-    let sum = tools::record::run(&s, &STOP)?;
+    let stop = rt_core::signals::stop_on_signals();
+    let sum = tools::record::run(&s, &stop)?;
     let files = match sum.parts.as_slice() {
         [_, .., last] => format!("{} … {} ({} parts", sum.path.display(), last.path.display(), sum.parts.len()),
         _ => format!("{} (", sum.path.display()),
@@ -533,6 +554,71 @@ fn recover(
     Ok(())
 }
 
+/// `twinsync operator`: the operator's pose stream to a teleop session.
+fn operator(a: OperatorArgs) -> anyhow::Result<()> {
+    let OperatorArgs { to, key, path, seed, rate_hz, duration, enable_windows, json } = a;
+    let duration = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+    let enable_windows = enable_windows.as_deref().map(tools::teleop::operator::parse_enable_windows).transpose()?;
+    let stop = rt_core::signals::stop_on_signals();
+    let o = tools::teleop::OperatorOptions { to, key, path, seed, rate_hz, duration, enable_windows };
+    println!("twinsync operator: sending to {} at {} Hz", o.to, o.rate_hz);
+    let s = tools::teleop::send(&o, &stop)?;
+    println!(
+        "twinsync operator: {} poses sent on stream {} ({} with the enable switch held, {} send errors, {} handshakes)",
+        s.sent, s.stream_id, s.sent_enabled, s.send_errors, s.handshakes
+    );
+    if let Some(p) = json {
+        std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
+    }
+    Ok(())
+}
+
+/// `twinsync profile`: a recording's latency report (with `--live`, of a session recorded now).
+fn profile(a: ProfileArgs) -> anyhow::Result<()> {
+    let ProfileArgs { recording, live, config, duration, viewer, out, font, json } = a;
+    let out = out.unwrap_or_else(|| recording.parent().unwrap_or(std::path::Path::new(".")).join("profile"));
+    if live {
+        let c = match &config {
+            Some(p) => rt_core::config::FileConfig::load(p)?,
+            None => rt_core::config::FileConfig::default(),
+        };
+        let d = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
+        let s = tools::record::RecordSettings {
+            service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
+            out: recording.clone(),
+            viewer,
+            log_stdin: false,
+            status_every: None,
+            zstd_level: 3,
+            foxglove: None,
+            foxglove_remote: false,
+            overwrite: false,
+            split: tools::record::Split::default(),
+        };
+        let stop = rt_core::signals::stop_on_signals();
+        let timer = std::thread::spawn({
+            let stop = stop.clone();
+            move || {
+                let end = std::time::Instant::now() + d;
+                while std::time::Instant::now() < end && !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
+                stop.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
+        });
+        let r = tools::record::run(&s, &stop)?;
+        let _ = timer.join();
+        println!("watched {} for {duration}: {} messages", s.service_prefix, r.total_messages);
+    }
+    let p = tools::profile::profile(&recording, &out, &font)?;
+    print!("{}", tools::profile::markdown(&p));
+    println!("report in {}", out.display());
+    if let Some(j) = json {
+        std::fs::write(j, serde_json::to_string_pretty(&p)?)?;
+    }
+    Ok(())
+}
+
 fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
         Cmd::Demo { duration, trajectory, feedback, session } => {
@@ -543,26 +629,8 @@ fn main() -> anyhow::Result<()> {
                 100.0 * session.loss,
                 session.policy
             );
-            session
-                .run(|a| tools::demo::DemoOptions {
-                    duration,
-                    policy: a.policy.clone(),
-                    delay_ms: a.delay_ms,
-                    loss: a.loss,
-                    trajectory,
-                    seed: a.seed,
-                    auto_recover: a.auto_recover,
-                    feedback,
-                    out_dir: a.out_dir.clone(),
-                    operator: None,
-                    limits: None,
-                    robot: None,
-                    http: a.http.clone(),
-                    foxglove: a.foxglove.clone(),
-                    viewers: a.viewers.clone(),
-                    record_split_every: a.record_split_every.clone(),
-                })
-                .map(|_| ())
+            let l = Launch { duration, trajectory, feedback, operator: None, limits: None, robot: None };
+            session.run(l).map(|_| ())
         }
         Cmd::Teleop { listen, key, robot, duration, config, session } => {
             // the key is checked before anything starts
@@ -573,97 +641,17 @@ fn main() -> anyhow::Result<()> {
                 session.delay_ms,
                 100.0 * session.loss
             );
-            session
-                .run(|a| tools::demo::DemoOptions {
-                    duration,
-                    policy: a.policy.clone(),
-                    delay_ms: a.delay_ms,
-                    loss: a.loss,
-                    trajectory: None,
-                    seed: a.seed,
-                    auto_recover: a.auto_recover,
-                    feedback: "report".into(),
-                    out_dir: a.out_dir.clone(),
-                    operator: Some((listen, key)),
-                    limits: config,
-                    robot,
-                    http: a.http.clone(),
-                    foxglove: a.foxglove.clone(),
-                    viewers: a.viewers.clone(),
-                    record_split_every: a.record_split_every.clone(),
-                })
-                .map(|_| ())
+            let operator = Some((listen, key));
+            let l = Launch { duration, trajectory: None, feedback: "report".into(), operator, limits: config, robot };
+            session.run(l).map(|_| ())
         }
-        Cmd::Operator { to, key, path, seed, rate_hz, duration, enable_windows, json } => {
-            let duration = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
-            let enable_windows =
-                enable_windows.as_deref().map(tools::teleop::operator::parse_enable_windows).transpose()?;
-            // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-            unsafe {
-                libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-                libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-            }
-            let o = tools::teleop::OperatorOptions { to, key, path, seed, rate_hz, duration, enable_windows };
-            println!("twinsync operator: sending to {} at {} Hz", o.to, o.rate_hz);
-            let s = tools::teleop::send(&o, &STOP)?;
-            println!(
-                "twinsync operator: {} poses sent on stream {} ({} with the enable switch held, {} send errors, {} handshakes)",
-                s.sent, s.stream_id, s.sent_enabled, s.send_errors, s.handshakes
-            );
-            if let Some(p) = json {
-                std::fs::write(p, serde_json::to_string_pretty(&s)?)?;
-            }
-            Ok(())
-        }
+        Cmd::Operator(a) => operator(a),
         Cmd::Proxy { config, listen, twin, seed, delay_ms, loss, duration, json } => {
             proxy(config, listen, twin, seed, delay_ms, loss, duration, json)
         }
         Cmd::Record { config, json, args } => record(config, args, json),
         Cmd::Recover { input, out, json } => recover(input, out, json),
-        Cmd::Profile { recording, live, config, duration, viewer, out, font, json } => {
-            let out = out.unwrap_or_else(|| recording.parent().unwrap_or(std::path::Path::new(".")).join("profile"));
-            if live {
-                let c = match &config {
-                    Some(p) => rt_core::config::FileConfig::load(p)?,
-                    None => rt_core::config::FileConfig::default(),
-                };
-                let d = rt_core::config::parse_duration(&duration).map_err(anyhow::Error::msg)?;
-                let s = tools::record::RecordSettings {
-                    service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
-                    out: recording.clone(),
-                    viewer,
-                    log_stdin: false,
-                    status_every: None,
-                    zstd_level: 3,
-                    foxglove: None,
-                    foxglove_remote: false,
-                    overwrite: false,
-                    split: tools::record::Split::default(),
-                };
-                // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
-                unsafe {
-                    libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
-                    libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
-                }
-                let timer = std::thread::spawn(move || {
-                    let end = std::time::Instant::now() + d;
-                    while std::time::Instant::now() < end && !STOP.load(std::sync::atomic::Ordering::Relaxed) {
-                        std::thread::sleep(std::time::Duration::from_millis(20));
-                    }
-                    STOP.store(true, std::sync::atomic::Ordering::Relaxed);
-                });
-                let r = tools::record::run(&s, &STOP)?;
-                let _ = timer.join();
-                println!("watched {} for {duration}: {} messages", s.service_prefix, r.total_messages);
-            }
-            let p = tools::profile::profile(&recording, &out, &font)?;
-            print!("{}", tools::profile::markdown(&p));
-            println!("report in {}", out.display());
-            if let Some(j) = json {
-                std::fs::write(j, serde_json::to_string_pretty(&p)?)?;
-            }
-            Ok(())
-        }
+        Cmd::Profile(a) => profile(a),
         Cmd::FciServer { address, version, seed, priority, duration } => {
             fci_server(address, version, seed, priority, duration)
         }

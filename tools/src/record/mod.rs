@@ -467,83 +467,13 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         }
         None => None,
     };
-    let (log_tx, log_rx) = mpsc::channel::<String>();
-    if s.log_stdin {
-        std::thread::spawn(move || {
-            for l in std::io::stdin().lock().lines().map_while(Result::ok) {
-                if log_tx.send(l).is_err() {
-                    break;
-                }
-            }
-        });
-    }
-    if s.split.is_on() {
-        let earlier = s.split.existing_parts(&s.out);
-        if let Some(first) = earlier.first() {
-            anyhow::ensure!(
-                s.overwrite,
-                "{} exists: an earlier recording split into {} parts of this name is never overwritten (if its \
-                 recorder was killed, `twinsync recover` indexes its last part); give another --out, or --overwrite \
-                 (which removes those parts)",
-                first.display(),
-                earlier.len()
-            );
-            for p in &earlier {
-                std::fs::remove_file(p).with_context(|| format!("cannot remove {} to overwrite it", p.display()))?;
-            }
-            println!(
-                "recorder: removed the {} parts of an earlier recording named {} (--overwrite)",
-                earlier.len(),
-                first.display()
-            );
-        }
-    } else if !s.overwrite && std::fs::metadata(&s.out).is_ok_and(|m| m.len() > 0) {
-        anyhow::bail!(
-            "{} exists: an earlier recording is never overwritten (if its recorder was killed, `twinsync recover {}` \
-             indexes it); give another --out, or --overwrite",
-            s.out.display(),
-            s.out.display()
-        );
-    }
-    let mut rec = Recording::create(&s.split.part_path(&s.out, 0), s.zstd_level)?;
+    let log_rx = log_lines(s.log_stdin);
+    refuse_to_overwrite(s)?;
     let clock = WallClock::now();
     let now_mono = franka_facts::clock::monotonic_ns;
     let start = now_mono();
     let description = topics::robot_description(PANDA_URDF);
-    if let Some(addr) = &s.foxglove {
-        let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
-        anyhow::ensure!(
-            is_loopback_host(host) || s.foxglove_remote,
-            "--foxglove {addr} is not a loopback address: Foxglove live is not authenticated, and anyone who can \
-             reach it would read the whole session; add --foxglove-remote to serve it there anyway"
-        );
-        let l = live::FoxgloveLive::start(addr, &description)?;
-        let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
-        println!("foxglove live: ws://{host}:{} (open it in the Foxglove app: Open connection)", l.port());
-        if !is_loopback_host(host) {
-            println!(
-                "warning: Foxglove live is served on {addr}, not loopback: anyone who can reach it sees the session"
-            );
-        }
-        rec.live = Some(l);
-    }
-    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), &description);
-    match (s.split.every, s.split.bytes) {
-        (None, None) => println!("recording to {} (ipc {})", s.out.display(), s.service_prefix),
-        (every, bytes) => println!(
-            "recording to {} (ipc {}), a new part every {}",
-            rec.part.path.display(),
-            s.service_prefix,
-            [
-                every.map(|d| format!("{} s", d.as_secs_f64())),
-                bytes.map(|b| format!("{:.1} MiB", b as f64 / 1048576.0))
-            ]
-            .into_iter()
-            .flatten()
-            .collect::<Vec<_>>()
-            .join(" or ")
-        ),
-    }
+    let rec = open_recording(s, &clock, start, &description)?;
 
     let mut r = Recorder::new(rec, clock, description, now_mono());
     let mut buf = [0u8; 2048];
@@ -583,6 +513,95 @@ pub fn run(s: &RecordSettings, stop: &AtomicBool) -> anyhow::Result<RecordSummar
         }
     }
     Ok(r.finish())
+}
+
+/// The log lines of stdin, read on a thread of their own (none when `log_stdin` is off).
+fn log_lines(log_stdin: bool) -> mpsc::Receiver<String> {
+    let (log_tx, log_rx) = mpsc::channel::<String>();
+    if log_stdin {
+        std::thread::spawn(move || {
+            for l in std::io::stdin().lock().lines().map_while(Result::ok) {
+                if log_tx.send(l).is_err() {
+                    break;
+                }
+            }
+        });
+    }
+    log_rx
+}
+
+/// An earlier recording of this name is never overwritten without `--overwrite` (which removes
+/// every part of a split one).
+fn refuse_to_overwrite(s: &RecordSettings) -> anyhow::Result<()> {
+    if s.split.is_on() {
+        let earlier = s.split.existing_parts(&s.out);
+        if let Some(first) = earlier.first() {
+            anyhow::ensure!(
+                s.overwrite,
+                "{} exists: an earlier recording split into {} parts of this name is never overwritten (if its \
+                 recorder was killed, `twinsync recover` indexes its last part); give another --out, or --overwrite \
+                 (which removes those parts)",
+                first.display(),
+                earlier.len()
+            );
+            for p in &earlier {
+                std::fs::remove_file(p).with_context(|| format!("cannot remove {} to overwrite it", p.display()))?;
+            }
+            println!(
+                "recorder: removed the {} parts of an earlier recording named {} (--overwrite)",
+                earlier.len(),
+                first.display()
+            );
+        }
+    } else if !s.overwrite && std::fs::metadata(&s.out).is_ok_and(|m| m.len() > 0) {
+        anyhow::bail!(
+            "{} exists: an earlier recording is never overwritten (if its recorder was killed, `twinsync recover {}` \
+             indexes it); give another --out, or --overwrite",
+            s.out.display(),
+            s.out.display()
+        );
+    }
+    Ok(())
+}
+
+/// The recording's first part, with Foxglove live beside it if asked for (loopback unless
+/// `--foxglove-remote`) and the arm's description as its first message; says where it records.
+fn open_recording(s: &RecordSettings, clock: &WallClock, start: u64, description: &[u8]) -> anyhow::Result<Recording> {
+    let mut rec = Recording::create(&s.split.part_path(&s.out, 0), s.zstd_level)?;
+    if let Some(addr) = &s.foxglove {
+        let host = addr.rsplit_once(':').map_or(addr.as_str(), |(h, _)| h);
+        anyhow::ensure!(
+            is_loopback_host(host) || s.foxglove_remote,
+            "--foxglove {addr} is not a loopback address: Foxglove live is not authenticated, and anyone who can \
+             reach it would read the whole session; add --foxglove-remote to serve it there anyway"
+        );
+        let l = live::FoxgloveLive::start(addr, description)?;
+        println!("foxglove live: ws://{host}:{} (open it in the Foxglove app: Open connection)", l.port());
+        if !is_loopback_host(host) {
+            println!(
+                "warning: Foxglove live is served on {addr}, not loopback: anyone who can reach it sees the session"
+            );
+        }
+        rec.live = Some(l);
+    }
+    rec.put(Topic::RobotDescription, clock.wall(start), clock.wall(start), description);
+    match (s.split.every, s.split.bytes) {
+        (None, None) => println!("recording to {} (ipc {})", s.out.display(), s.service_prefix),
+        (every, bytes) => println!(
+            "recording to {} (ipc {}), a new part every {}",
+            rec.part.path.display(),
+            s.service_prefix,
+            [
+                every.map(|d| format!("{} s", d.as_secs_f64())),
+                bytes.map(|b| format!("{:.1} MiB", b as f64 / 1048576.0))
+            ]
+            .into_iter()
+            .flatten()
+            .collect::<Vec<_>>()
+            .join(" or ")
+        ),
+    }
+    Ok(rec)
 }
 
 /// How many a drain took; a failed receive (which ended it) counted in the recorder's summary.
