@@ -16,7 +16,8 @@ const FAST: [&str; 6] = ["--clock", "virtual", "--priority", "0", "--no-mlock", 
 
 #[test]
 fn the_summary_json_has_the_documented_fields() {
-    let out = common::temp_dir("cli-json").join("s.json");
+    let dir = common::temp_dir("cli-json");
+    let out = dir.join("s.json");
     let o = rt_core(&[&FAST[..], &["--duration", "2s", "--seed", "3", "--json", out.to_str().expect("utf8")]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v = json(&out);
@@ -33,7 +34,8 @@ fn the_summary_json_has_the_documented_fields() {
 
 #[test]
 fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
-    let out = common::temp_dir("cli-rt").join("s.json");
+    let dir = common::temp_dir("cli-rt");
+    let out = dir.join("s.json");
     let prefix = format!("test-cli-{}", std::process::id());
     // at the normal scheduler, beside a parallel test run, a VM stall can lose enough commands
     // for the arm's communication reflex; the session then recovers as deployed sessions do

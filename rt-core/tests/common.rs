@@ -18,11 +18,35 @@ pub fn testdata(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata").join(name)
 }
 
-/// A fresh temporary folder for one test.
-pub fn temp_dir(test: &str) -> PathBuf {
+/// A temporary folder for one test: removed when the test passes, kept (its path printed) when it
+/// fails. Hold it for as long as its files are used.
+#[derive(Debug)]
+pub struct TempDir(PathBuf);
+
+impl std::ops::Deref for TempDir {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("test failed: its files are kept in {}", self.0.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
+/// A fresh temporary folder for one test (see [`TempDir`]).
+#[must_use = "the folder is removed when this is dropped"]
+pub fn temp_dir(test: &str) -> TempDir {
     let d = std::env::temp_dir().join(format!("rt-core-{test}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).expect("temp dir");
-    d
+    TempDir(d)
 }
 
 /// Result of a virtual-clock run.

@@ -6,11 +6,31 @@ use tools::figures::{render_all, Inputs};
 
 const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-fn scratch(name: &str) -> PathBuf {
+/// A folder for one test: removed when the test passes, kept (its path printed) when it fails.
+struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("test failed: its files are kept in {}", self.0.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
+fn scratch(name: &str) -> Scratch {
     let d = std::env::temp_dir().join(format!("figures-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).expect("scratch dir");
-    d
+    Scratch(d)
 }
 
 fn write_run(dir: &Path, variant: &str, ratio: f64, seed: u64) {
@@ -78,14 +98,14 @@ fn every_figure_is_written_as_svg_and_png() {
     write_held_out(&held_out);
     let out = scratch("out");
     let written = render_all(&Inputs {
-        runs: Some(runs.clone()),
-        ablations: Some(ablations),
-        tradeoff: vec![runs.clone(), lossy],
+        runs: Some(runs.to_path_buf()),
+        ablations: Some(ablations.to_path_buf()),
+        tradeoff: vec![runs.to_path_buf(), lossy.to_path_buf()],
         predictors: Some(predictors),
         held_out: vec![held_out],
         font: FONT.into(),
         smooth: 5,
-        out: out.clone(),
+        out: out.to_path_buf(),
     })
     .expect("figures render");
     let names: Vec<String> =
@@ -164,7 +184,7 @@ fn a_held_out_file_written_before_its_distributions_is_a_clear_error() {
 fn a_missing_font_is_a_clear_error() {
     let out = scratch("nofont");
     let err = render_all(&Inputs {
-        runs: Some(out.clone()),
+        runs: Some(out.to_path_buf()),
         ablations: None,
         tradeoff: Vec::new(),
         predictors: None,
