@@ -7,17 +7,15 @@ fn bridge(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_bridge")).args(args).output().expect("bridge runs")
 }
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("twinsync-bridge-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("dir");
-    d
+/// A folder for one test, removed when dropped.
+fn tmp(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("twinsync-bridge-cli-{name}-")).tempdir().expect("dir")
 }
 
 #[test]
 fn a_key_file_others_can_read_is_refused_with_the_fix() {
     let d = tmp("open");
-    let key = d.join("key");
+    let key = d.path().join("key");
     let out = bridge(&["keygen", "--out", key.to_str().expect("utf8")]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let secret = std::fs::read_to_string(&key).expect("key");
@@ -41,7 +39,7 @@ fn no_key_file_and_a_bad_setting_are_clear_errors() {
     assert_eq!(out.status.code(), Some(2));
     assert!(err.contains("link.key-file") && err.contains("bridge keygen"), "{err}");
     let d = tmp("bad");
-    let cfg = d.join("s.toml");
+    let cfg = d.path().join("s.toml");
     std::fs::write(&cfg, "[link]\nfeedback = \"telepathy\"\n").expect("write");
     let out = bridge(&["device", "--config", cfg.to_str().expect("utf8")]);
     let err = String::from_utf8_lossy(&out.stderr);

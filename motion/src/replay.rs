@@ -240,12 +240,11 @@ mod tests {
     use super::*;
     use std::io::Write;
 
-    fn write(name: &str, text: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("sim-backend-replay-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).expect("temp dir");
-        let p = dir.join(name);
-        std::fs::File::create(&p).and_then(|mut f| f.write_all(text.as_bytes())).expect("write");
-        p
+    /// A file holding `text`, removed when the returned path is dropped.
+    fn write(name: &str, text: &str) -> tempfile::TempPath {
+        let mut f = tempfile::Builder::new().prefix(name).suffix(".csv").tempfile().expect("temp file");
+        f.write_all(text.as_bytes()).expect("write");
+        f.into_temp_path()
     }
 
     /// Fuzz find (`trajectory_csv`, 2026-12-18): a row 6.7e28 s after the first saturated to

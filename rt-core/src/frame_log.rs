@@ -235,15 +235,16 @@ mod tests {
             .collect()
     }
 
-    fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("twinsync-frame-log-{}-{name}", std::process::id()));
-        std::fs::create_dir_all(&dir).expect("scratch dir");
-        dir.join("frames.csv")
+    /// A folder for one test (removed when dropped) and the log's path in it.
+    fn scratch() -> (tempfile::TempDir, PathBuf) {
+        let dir = tempfile::Builder::new().prefix("twinsync-frame-log-").tempdir().expect("scratch dir");
+        let path = dir.path().join("frames.csv");
+        (dir, path)
     }
 
     #[test]
     fn the_streamed_file_is_the_one_written_at_exit_byte_for_byte() {
-        let path = scratch("same");
+        let (_dir, path) = scratch();
         let fs = frames(3000);
         let (log, mut sink) = FrameLog::start(&path, 64, WhenFull::Count).expect("start");
         assert!(partial_path(&path).exists(), "rows go to the partial file while the session runs");
@@ -275,7 +276,7 @@ mod tests {
 
     #[test]
     fn on_the_virtual_clock_the_tick_waits_for_room_and_nothing_is_dropped() {
-        let path = scratch("wait");
+        let (_dir, path) = scratch();
         let fs = frames(5000);
         let (log, mut sink) = FrameLog::start(&path, 256, WhenFull::Wait).expect("start");
         for f in &fs {

@@ -16,7 +16,8 @@ const FAST: [&str; 6] = ["--clock", "virtual", "--priority", "0", "--no-mlock", 
 
 #[test]
 fn the_summary_json_has_the_documented_fields() {
-    let dir = common::temp_dir("cli-json");
+    let tmp = common::temp_dir("cli-json");
+    let dir = tmp.path();
     let out = dir.join("s.json");
     let o = rt_core(&[&FAST[..], &["--duration", "2s", "--seed", "3", "--json", out.to_str().expect("utf8")]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -34,7 +35,8 @@ fn the_summary_json_has_the_documented_fields() {
 
 #[test]
 fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
-    let dir = common::temp_dir("cli-rt");
+    let tmp = common::temp_dir("cli-rt");
+    let dir = tmp.path();
     let out = dir.join("s.json");
     let prefix = format!("test-cli-{}", std::process::id());
     // at the normal scheduler, beside a parallel test run, a VM stall can lose enough commands
@@ -80,7 +82,8 @@ fn a_real_time_session_publishes_every_frame_over_iceoryx2() {
 
 #[test]
 fn an_unknown_config_key_is_refused_by_name() {
-    let dir = common::temp_dir("cli-config");
+    let tmp = common::temp_dir("cli-config");
+    let dir = tmp.path();
     let cfg = dir.join("bad.toml");
     std::fs::write(&cfg, "[session]\nduration = \"1s\"\n[rt]\npriorty = 80\n").expect("write");
     let o = rt_core(&["--config", cfg.to_str().expect("utf8")]);
@@ -91,7 +94,8 @@ fn an_unknown_config_key_is_refused_by_name() {
 
 #[test]
 fn a_broken_trajectory_is_a_clear_error() {
-    let dir = common::temp_dir("cli-broken");
+    let tmp = common::temp_dir("cli-broken");
+    let dir = tmp.path();
     let csv = dir.join("broken.csv");
     std::fs::write(&csv, "t_s,q1,q2\n0,0.1,0.2\n0.001,oops,0.2\n").expect("write");
     let o = rt_core(&[&FAST[..], &["--source", "replay", csv.to_str().expect("utf8")]].concat());
@@ -102,7 +106,8 @@ fn a_broken_trajectory_is_a_clear_error() {
 
 #[test]
 fn a_recording_replays_to_the_same_digest() {
-    let dir = common::temp_dir("cli-replay");
+    let tmp = common::temp_dir("cli-replay");
+    let dir = tmp.path();
     let rec = dir.join("star.csv");
     let (a, b) = (dir.join("a.json"), dir.join("b.json"));
     let o = rt_core(

@@ -18,35 +18,11 @@ pub fn testdata(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata").join(name)
 }
 
-/// A temporary folder for one test: removed when the test passes, kept (its path printed) when it
-/// fails. Hold it for as long as its files are used.
-#[derive(Debug)]
-pub struct TempDir(PathBuf);
-
-impl std::ops::Deref for TempDir {
-    type Target = std::path::Path;
-    fn deref(&self) -> &std::path::Path {
-        &self.0
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        if std::thread::panicking() {
-            eprintln!("test failed: its files are kept in {}", self.0.display());
-        } else {
-            let _ = std::fs::remove_dir_all(&self.0);
-        }
-    }
-}
-
-/// A fresh temporary folder for one test (see [`TempDir`]).
+/// A fresh temporary folder for one test, removed when dropped: hold it as long as its files
+/// are used.
 #[must_use = "the folder is removed when this is dropped"]
-pub fn temp_dir(test: &str) -> TempDir {
-    let d = std::env::temp_dir().join(format!("rt-core-{test}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("temp dir");
-    TempDir(d)
+pub fn temp_dir(test: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("rt-core-{test}-")).tempdir().expect("temp dir")
 }
 
 /// Result of a virtual-clock run.

@@ -41,7 +41,8 @@ fn the_same_seed_gives_byte_identical_frame_streams() {
 #[test]
 fn a_recorded_run_replays_to_the_same_stream() {
     let original = star_run(21);
-    let dir = temp_dir("replay");
+    let tmp = temp_dir("replay");
+    let dir = tmp.path();
     let path = dir.join("star.csv");
     rt_core::record::write_frames_file(&path, &original.frames).expect("write recording");
 

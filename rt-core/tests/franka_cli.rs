@@ -28,7 +28,8 @@ fn rt_core(last: u8, extra: &[&str]) -> Command {
 #[test]
 fn a_star_session_runs_through_libfranka_rs_to_its_end() {
     let srv = server(30, 5);
-    let dir = common::temp_dir("franka-cli");
+    let tmp = common::temp_dir("franka-cli");
+    let dir = tmp.path();
     let out = dir.join("s.json");
     let o = rt_core(30, &["--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")])
         .output()

@@ -1,36 +1,14 @@
 //! The figures tool on a small synthetic evaluation: every figure is written as SVG and PNG, the
 //! files are what they say they are, and a missing font is a clear error.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use tools::figures::{render_all, Inputs};
 
 const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-/// A folder for one test: removed when the test passes, kept (its path printed) when it fails.
-struct Scratch(PathBuf);
-
-impl std::ops::Deref for Scratch {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        &self.0
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        if std::thread::panicking() {
-            eprintln!("test failed: its files are kept in {}", self.0.display());
-        } else {
-            let _ = std::fs::remove_dir_all(&self.0);
-        }
-    }
-}
-
-fn scratch(name: &str) -> Scratch {
-    let d = std::env::temp_dir().join(format!("figures-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch dir");
-    Scratch(d)
+/// A folder for one test, removed when dropped.
+fn scratch(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("figures-{name}-")).tempdir().expect("scratch dir")
 }
 
 fn write_run(dir: &Path, variant: &str, ratio: f64, seed: u64) {
@@ -78,25 +56,29 @@ fn write_table(dir: &Path, seed: u64, loss: f64) {
 
 #[test]
 fn every_figure_is_written_as_svg_and_png() {
-    let runs = scratch("runs");
-    let ablations = scratch("ablations");
-    let lossy = scratch("lossy");
+    let runs_tmp = scratch("runs");
+    let runs = runs_tmp.path();
+    let ablations_tmp = scratch("ablations");
+    let ablations = ablations_tmp.path();
+    let lossy_tmp = scratch("lossy");
+    let lossy = lossy_tmp.path();
     for seed in 1..=2 {
         for ratio in [0.125, 0.4375] {
-            write_run(&runs, "kc-td3", ratio, seed);
+            write_run(runs, "kc-td3", ratio, seed);
         }
-        write_table(&runs, seed, 0.0);
+        write_table(runs, seed, 0.0);
         for v in ["kc-td3", "ddpg-lag", "full-state"] {
-            write_run(&ablations, v, 0.125, seed);
+            write_run(ablations, v, 0.125, seed);
         }
     }
-    write_table(&lossy, 1, 0.1);
+    write_table(lossy, 1, 0.1);
     let predictors = runs.join("predictors.json");
     let curve = r#"{"rows":[{"session":"s","spacing_ms":35,"predictor":"hold","mse_deg2_by_horizon_ms":[[10,0.01],[100,1.0]]}]}"#;
     std::fs::write(&predictors, curve).expect("predictors");
     let held_out = runs.join("held-out.json");
     write_held_out(&held_out);
-    let out = scratch("out");
+    let out_tmp = scratch("out");
+    let out = out_tmp.path();
     let written = render_all(&Inputs {
         runs: Some(runs.to_path_buf()),
         ablations: Some(ablations.to_path_buf()),
@@ -172,7 +154,8 @@ fn write_held_out(path: &Path) {
 
 #[test]
 fn a_held_out_file_written_before_its_distributions_is_a_clear_error() {
-    let dir = scratch("old-held-out");
+    let dir_tmp = scratch("old-held-out");
+    let dir = dir_tmp.path();
     let path = dir.join("old.json");
     let old = r#"{"rows":[],"pooled_tails":[{"policy":"deadband","constraint_ratio":0.125,"split":"held-out","motion":"star"}]}"#;
     std::fs::write(&path, old).expect("old");
@@ -182,7 +165,8 @@ fn a_held_out_file_written_before_its_distributions_is_a_clear_error() {
 
 #[test]
 fn a_missing_font_is_a_clear_error() {
-    let out = scratch("nofont");
+    let out_tmp = scratch("nofont");
+    let out = out_tmp.path();
     let err = render_all(&Inputs {
         runs: Some(out.to_path_buf()),
         ablations: None,
