@@ -2,6 +2,7 @@
 //! exhaustive search over all static (W, n), and a predictive deadband sender.
 
 use crate::env::EnvConfig;
+use crate::policy::calibrate::{CalibrationConfig, Calibrator};
 use crate::policy::deadband::DeadbandGuard;
 use crate::sender_sim::{ReportTiming, SenderSim};
 use codesign::error::tracking_error_deg2;
@@ -215,6 +216,40 @@ fn walked<P: Predictor>(mut sim: SenderSim<P>, window: usize, threshold_deg: f64
     window_outcome(sim.truth(), sim.shown(), sim.sent(), window, Some(threshold_deg))
 }
 
+/// The self-calibrating sender ([`Calibrator`]) over `traj`: its threshold set at every window
+/// of `window` slots from the window errors the device knows by then (those that ended one
+/// feedback delay ago: it has the readings, and the twin's reports of what it showed), with
+/// `guard`'s heartbeat and resynchronisation. It is given the bound, nothing else about the motion.
+pub fn calibrated<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    bound_deg2: f64,
+    calibration: CalibrationConfig,
+    guard: DeadbandGuard,
+    window: usize,
+) -> Outcome {
+    let mut cal = Calibrator::new(bound_deg2, calibration);
+    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
+    let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
+    let mut learnt = 0u64;
+    let mut thresholds = Vec::new();
+    while !sim.done() {
+        let now = sim.next_slot();
+        while (learnt + 1) * window + delay <= now {
+            let span = (learnt * window) as usize..((learnt + 1) * window) as usize;
+            cal.on_window_error(tracking_error_deg2(&sim.truth()[span.clone()], &sim.shown()[span]).overall_deg2);
+            learnt += 1;
+        }
+        let th = cal.next_threshold_deg();
+        thresholds.push(th);
+        sim.sender_mut().set_threshold_deg(th);
+        sim.walk_to(now + window);
+    }
+    let mean_threshold = thresholds.iter().sum::<f64>() / thresholds.len().max(1) as f64;
+    window_outcome(sim.truth(), sim.shown(), sim.sent(), window as usize, Some(mean_threshold))
+}
+
 /// [`deadband_guarded`] as a live session ran it: the readings sent in the `lost_at` slots
 /// are lost, no other ([`SenderSim::losing_at`]), and the device learns of each when the live
 /// twin would report it ([`ReportTiming::TwinCloses`]).
@@ -403,6 +438,36 @@ mod tests {
             clean.segment_errors_deg2,
             deadband_guarded(&t, &cfg(), &p, 0.3, beat, 100, &[]).segment_errors_deg2
         );
+    }
+
+    #[test]
+    fn the_calibrated_sender_meets_a_bound_it_was_only_told_on_motion_that_changes_pace() {
+        // the synthetic motion, then the same at twice the pace: one threshold cannot fit both
+        let phase = |i: usize| if i < 6000 { i as f64 } else { 6000.0 + 2.0 * (i - 6000) as f64 } * 1e-3;
+        let t: Arc<[[f64; JOINTS]]> = (0..9000)
+            .map(|i| core::array::from_fn(|j| 0.3 * (phase(i) * (1.0 + 0.3 * j as f64)).sin()))
+            .collect::<Vec<_>>()
+            .into();
+        let p = LinearExtrapolation::default();
+        let base = baseline(&t, &cfg(), 50).avg_error_deg2;
+        let guard = DeadbandGuard::resynced(200);
+        for ratio in [1.0 / 8.0, 1.0 / 4.0, 7.0 / 16.0] {
+            let bound = ratio * base;
+            let o = calibrated(&t, &cfg(), &p, bound, CalibrationConfig::default(), guard, 50);
+            // and it does not buy that by sending everything: within 1.5x of the deadband tuned
+            // on this very session
+            let tuned = tune_deadband(&t, &cfg(), &p, bound, 50).expect("reachable");
+            assert!(
+                o.avg_error_deg2 <= bound,
+                "ratio {ratio}: error {} over the bound {bound} (load {}; the tuned deadband {:?} deg: {} at {})",
+                o.avg_error_deg2,
+                o.load,
+                tuned.threshold_deg,
+                tuned.avg_error_deg2,
+                tuned.load
+            );
+            assert!(o.load <= 1.5 * tuned.load, "ratio {ratio}: load {} against the tuned {}", o.load, tuned.load);
+        }
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 use crate::baselines::{self, Outcome};
 use crate::env::EnvConfig;
+use crate::policy::calibrate::CalibrationConfig;
 use crate::policy::deadband::DeadbandGuard;
 use crate::policy::event_trigger::EventSpace;
 use crate::policy::onnx_actor::OnnxActor;
@@ -52,6 +53,10 @@ pub struct EvalConfig {
     /// Where learners keep their training logs, checkpoints and outcomes (and where finished
     /// runs are read back from instead of trained again).
     pub out_dir: Option<std::path::PathBuf>,
+    /// The self-calibrating sender's parameters: its rows ([`CALIBRATED`]) and the oracle
+    /// beside every held-out row when set.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub calibration: Option<CalibrationConfig>,
 }
 
 impl EvalConfig {
@@ -84,6 +89,14 @@ impl EvalConfig {
     /// the mirror rebuilt without each reading the twin reports lost.
     pub fn deadband_resync(&self) -> DeadbandGuard {
         DeadbandGuard::resynced(u64::from(self.w_range.1))
+    }
+
+    /// The self-calibrating sender's guard: the mirror resynchronised from the receive reports,
+    /// and a reading at the latest when the twin's prediction would run out before it arrives
+    /// ([`crate::policy::calibrate::heartbeat_slots`]).
+    pub fn calibrated_guard(&self) -> DeadbandGuard {
+        let delay = self.delay_ms.ceil().max(0.0) as u64;
+        DeadbandGuard::resynced(crate::policy::calibrate::heartbeat_slots(TwinConfig::default().horizon_slots, delay))
     }
 
     /// The guard of a guarded deadband row (`None`: not one).
@@ -147,6 +160,11 @@ pub struct Row {
     /// The motion scored on: `training` (the session's own) or a held-out class such as
     /// `star` or `star at 2x speed`.
     pub motion: String,
+    /// Held-out rows: the least load of a static choice tuned on this very session that meets
+    /// its bound (exhaustive search's plan or the deadband's threshold), the best a policy tuned
+    /// elsewhere could have done without changing its choice during the session.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub oracle_load: Option<f64>,
 }
 
 fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row {
@@ -169,6 +187,7 @@ fn row(session: &str, policy: &str, ratio: f64, bound: f64, o: &Outcome) -> Row 
         segment_errors_deg2: o.segment_errors_deg2.clone(),
         tail_windows_deg2: o.tail_windows_deg2.clone(),
         motion: "training".to_string(),
+        oracle_load: None,
     }
 }
 
@@ -223,6 +242,7 @@ trait PredictorFactory {
         path: &std::path::Path,
         bound: f64,
     ) -> Result<Outcome, RowError>;
+    fn calibrated(&self, t: &Trajectory, cfg: &EvalConfig, calibration: CalibrationConfig, bound: f64) -> Outcome;
 }
 
 impl<P: Predictor + Clone + Sync> PredictorFactory for P {
@@ -271,6 +291,10 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     ) -> Result<Outcome, RowError> {
         crate::rl::event_learning::score_actor(path, &t.q, &cfg.env(), self, bound, cfg.w_range.0 as usize)
             .map_err(|e| RowError::EventActor(e.to_string()))
+    }
+    fn calibrated(&self, t: &Trajectory, cfg: &EvalConfig, calibration: CalibrationConfig, bound: f64) -> Outcome {
+        let window = cfg.w_range.0 as usize;
+        baselines::calibrated(&t.q, &cfg.env(), self, bound, calibration, cfg.calibrated_guard(), window)
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());
@@ -429,6 +453,9 @@ pub fn table(t: &Trajectory, cfg: &EvalConfig, failures: &mut Vec<RowFailure>) -
             }
         }
         deadband_rows(t, cfg, ratio, bound, &mut push);
+        if let Some(c) = cfg.calibration {
+            push(CALIBRATED, ratio, bound, &with_predictor(cfg, &mut |p| p.calibrated(t, cfg, c, bound)));
+        }
     }
     if let Some(dir) = &cfg.out_dir {
         let deadband: Vec<_> = DEADBAND_CURVE_DEG
@@ -520,7 +547,9 @@ pub fn score_held_out(
         row.motion = motion.to_string();
         rows.push(row);
     };
-    for r in trained.iter().filter(|r| r.split == "train" && r.policy != "baseline") {
+    // the self-calibrating sender is tuned on nothing: its held-out rows are made once per
+    // session ([`untuned_held_out`]), not once per training session
+    for r in trained.iter().filter(|r| r.split == "train" && r.policy != "baseline" && r.policy != CALIBRATED) {
         if r.policy == "exhaustive-search" {
             if let Some(plan) = r.plan.and_then(|(w, n)| codesign::sampling::SegmentPlan::new(w, n).ok()) {
                 let o = with_predictor(held_cfg, &mut |p| p.fixed_plan(held, held_cfg, plan));
@@ -574,6 +603,35 @@ pub fn score_held_out(
     }
     rows
 }
+
+/// The rows of `held` for the policies tuned on nothing (the self-calibrating sender, at each
+/// bound of `cfg`), and the oracle's load at each bound: the least load of exhaustive search
+/// and of the deadband tuned on `held` itself that meets the bound (`None` where neither does).
+pub fn untuned_held_out(held: &Trajectory, motion: &str, cfg: &EvalConfig) -> (Vec<Row>, Vec<(f64, Option<f64>)>) {
+    let base = baselines::baseline(&held.q, &cfg.env(), cfg.w_range.0).avg_error_deg2;
+    let outcomes = with_predictor(cfg, &mut |p| p.sweep(held, cfg));
+    let window = cfg.w_range.0 as usize;
+    let (mut rows, mut oracle) = (Vec::new(), Vec::new());
+    for &ratio in &cfg.constraint_ratios {
+        let bound = ratio * base;
+        let search = baselines::best_static(&outcomes, bound).map(|o| o.load);
+        let deadband = with_predictor(cfg, &mut |p| p.deadband(held, cfg, bound, window)).map(|o| o.load);
+        let least = [search, deadband].into_iter().flatten().min_by(f64::total_cmp);
+        oracle.push((ratio, least));
+        if let Some(c) = cfg.calibration {
+            let o = with_predictor(cfg, &mut |p| p.calibrated(held, cfg, c, bound));
+            let mut r = row(&held.name, CALIBRATED, ratio, bound, &o);
+            r.split = "held-out";
+            r.motion = motion.to_string();
+            r.oracle_load = least;
+            rows.push(r);
+        }
+    }
+    (rows, oracle)
+}
+
+/// The row name of the self-calibrating sender ([`crate::policy::calibrate`]).
+pub const CALIBRATED: &str = "calibrated";
 
 /// The row name of the learned event-triggered sender (trained with the paper's KC-TD3).
 pub const EVENT_TRIGGERED: &str = "event-triggered";

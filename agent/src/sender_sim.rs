@@ -152,6 +152,12 @@ impl<P: Predictor> SenderSim<P> {
         &mut self.sender
     }
 
+    /// Slots between the twin showing a pose and the device learning what it showed (one
+    /// typical feedback delay).
+    pub fn feedback_slots(&self) -> u64 {
+        self.feedback_slots
+    }
+
     /// Readings sent so far.
     pub fn sent(&self) -> u64 {
         self.sent

@@ -70,6 +70,20 @@ pub struct EvalArgs {
     /// The KC-TD3 variant the event-triggered sender learns with (kc-td3, rollout-lambda, ...).
     #[arg(long, default_value = "kc-td3")]
     pub event_variant: agent::rl::kctd3::Variant,
+    /// Also run the self-calibrating sender (rows `calibrated`, tuned on nothing: its threshold
+    /// set every window from the errors the device has learnt), and give every held-out row the
+    /// oracle's load (the least static choice tuned on that session that meets its bound).
+    #[arg(long)]
+    pub calibrated: bool,
+    /// The self-calibrating sender's margin: its mean is aimed at (1 - margin) x bound.
+    #[arg(long, requires = "calibrated")]
+    pub calibration_margin: Option<f64>,
+    /// The quantile of the recent windows' error over threshold squared it takes as its model.
+    #[arg(long, requires = "calibrated")]
+    pub calibration_quantile: Option<f64>,
+    /// Windows over which it pays back a debt of its ledger (or spends a slack).
+    #[arg(long, requires = "calibrated")]
+    pub calibration_horizon: Option<f64>,
     /// Write `{"rows": [...]}` here.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -317,6 +331,7 @@ pub fn train_cmd(a: TrainArgs) -> anyhow::Result<()> {
         event_triggered: false,
         event_variant: agent::rl::kctd3::Variant::KcTd3,
         out_dir: None,
+        calibration: None,
     };
     let env = cfg.env();
     let base = agent::baselines::baseline(&t.q, &env, w_min).avg_error_deg2;
@@ -404,7 +419,21 @@ pub fn eval_cmd(a: EvalArgs) -> anyhow::Result<()> {
     );
     let setup = EvalSetup { a: &a, w_min, choice, learners, held_out };
     let results = evaluate_seeds(&setup);
-    report(&a, w_min, results)
+    let untuned = if a.calibrated { untuned_held_out(&setup) } else { (Vec::new(), Vec::new()) };
+    report(&a, w_min, results, untuned)
+}
+
+impl EvalArgs {
+    /// `--calibrated` and its parameters (the defaults where a flag is absent).
+    fn calibration(&self) -> Option<agent::policy::calibrate::CalibrationConfig> {
+        let d = agent::policy::calibrate::CalibrationConfig::default();
+        self.calibrated.then(|| agent::policy::calibrate::CalibrationConfig {
+            margin: self.calibration_margin.unwrap_or(d.margin),
+            quantile: self.calibration_quantile.unwrap_or(d.quantile),
+            horizon_windows: self.calibration_horizon.unwrap_or(d.horizon_windows),
+            ..d
+        })
+    }
 }
 
 /// `--joint`: the trajectory of that joint alone (the others held), or the whole arm.
@@ -486,20 +515,10 @@ struct EvalSetup<'a> {
 /// that could not be made.
 type Evaluated = (String, f64, Vec<agent::eval::Row>, Vec<agent::eval::RowFailure>);
 
-/// One seed: its session, Table II on it, and the tuned and trained policies scored held out.
-fn evaluate_seed(s: &EvalSetup<'_>, seed: u64) -> anyhow::Result<Evaluated> {
+/// The evaluation's settings for the session of `seed`.
+fn eval_config(s: &EvalSetup<'_>, seed: u64) -> EvalConfig {
     let a = s.a;
-    let t = only(
-        a.joint,
-        match &a.trajectory {
-            Some(p) => agent::trajectory::from_csv(p, a.group, a.time_scale, seed)?,
-            None => agent::trajectory::star(seed, a.duration_s)?,
-        },
-    );
-    if let Some(n) = &t.note {
-        eprintln!("agent: {}: {n}", t.name);
-    }
-    let cfg = EvalConfig {
+    EvalConfig {
         delay_ms: a.delay_ms,
         loss: a.loss,
         burst: a.burst,
@@ -514,7 +533,54 @@ fn evaluate_seed(s: &EvalSetup<'_>, seed: u64) -> anyhow::Result<Evaluated> {
         event_triggered: a.event_triggered,
         event_variant: a.event_variant,
         out_dir: a.out_dir.clone(),
-    };
+        calibration: a.calibration(),
+    }
+}
+
+/// The held-out rows of the policies tuned on nothing, and the oracle's load of each (held-out
+/// session, bound).
+type Untuned = (Vec<agent::eval::Row>, Vec<(String, f64, Option<f64>)>);
+
+/// The held-out sessions' rows of the policies tuned on nothing and their oracle loads
+/// (session, ratio, load), `--jobs` workers taking the sessions in turn; in session order.
+fn untuned_held_out(s: &EvalSetup<'_>) -> Untuned {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let done = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..s.a.jobs.min(s.held_out.len()) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some((seed, held, motion)) = s.held_out.get(i) else { break };
+                let cfg = EvalConfig { out_dir: None, ..eval_config(s, *seed) };
+                let r = agent::eval::untuned_held_out(held, motion, &cfg);
+                done.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, held.name.clone(), r));
+            });
+        }
+    });
+    let mut done = done.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
+    done.sort_by_key(|(i, _, _)| *i);
+    let (mut rows, mut oracle) = (Vec::new(), Vec::new());
+    for (_, name, (r, o)) in done {
+        rows.extend(r);
+        oracle.extend(o.into_iter().map(|(ratio, load)| (name.clone(), ratio, load)));
+    }
+    (rows, oracle)
+}
+
+/// One seed: its session, Table II on it, and the tuned and trained policies scored held out.
+fn evaluate_seed(s: &EvalSetup<'_>, seed: u64) -> anyhow::Result<Evaluated> {
+    let a = s.a;
+    let t = only(
+        a.joint,
+        match &a.trajectory {
+            Some(p) => agent::trajectory::from_csv(p, a.group, a.time_scale, seed)?,
+            None => agent::trajectory::star(seed, a.duration_s)?,
+        },
+    );
+    if let Some(n) = &t.note {
+        eprintln!("agent: {}: {n}", t.name);
+    }
+    let cfg = eval_config(s, seed);
     let mut failures = Vec::new();
     let (base, mut rows) = table(&t, &cfg, &mut failures);
     for (held_seed, held, motion) in &s.held_out {
@@ -548,8 +614,18 @@ fn evaluate_seeds(s: &EvalSetup<'_>) -> Vec<anyhow::Result<Evaluated>> {
 
 /// Prints each seed's rows (and the means and pooled tails over seeds), writes `--json`, and
 /// fails, after every row that could be made is out, if any could not.
-fn report(a: &EvalArgs, w_min: u32, results: Vec<anyhow::Result<Evaluated>>) -> anyhow::Result<()> {
+/// `untuned` holds the held-out rows of the policies tuned on nothing and the oracle's load of
+/// each (held-out session, bound), which every held-out row is given.
+fn report(a: &EvalArgs, w_min: u32, results: Vec<anyhow::Result<Evaluated>>, untuned: Untuned) -> anyhow::Result<()> {
     let (mut all, mut failed) = (Vec::new(), Vec::new());
+    let (untuned_rows, oracle) = untuned;
+    let with_oracle = |mut rows: Vec<agent::eval::Row>| {
+        for r in rows.iter_mut().filter(|r| r.split == "held-out") {
+            let o = oracle.iter().find(|(s, ratio, _)| *s == r.session && *ratio == r.constraint_ratio);
+            r.oracle_load = o.and_then(|o| o.2);
+        }
+        rows
+    };
     for r in results {
         let (name, base, rows, failures) = r?;
         failed.extend(failures);
@@ -557,8 +633,14 @@ fn report(a: &EvalArgs, w_min: u32, results: Vec<anyhow::Result<Evaluated>>) -> 
             "{name} — delay {} ms, loss {}, W {w_min}..{}, predictor {:?}, baseline error {base:.3e} deg^2",
             a.delay_ms, a.loss, a.w_max, a.predictor
         );
+        let rows = with_oracle(rows);
         print_rows(&rows);
         all.extend(rows);
+    }
+    if !untuned_rows.is_empty() {
+        println!("held-out sessions, policies tuned on nothing");
+        print_rows(&untuned_rows);
+        all.extend(untuned_rows);
     }
     if a.seeds > 1 {
         println!("over {} seeds (mean; met = seeds meeting their own bound)", a.seeds);
@@ -672,7 +754,11 @@ fn print_rows(rows: &[agent::eval::Row]) {
             r.p99_error_deg2,
             r.segment_errors_deg2.iter().copied().fold(f64::NAN, f64::max),
             if r.constraint_met { "yes" } else { "NO" },
-            r.tuned_on.as_ref().map(|s| format!(" (tuned on {s}, scored on {})", r.session)).unwrap_or_default()
+            match (&r.tuned_on, r.split) {
+                (Some(s), _) => format!(" (tuned on {s}, scored on {})", r.session),
+                (None, "held-out") => format!(" (tuned on nothing, scored on {})", r.session),
+                _ => String::new(),
+            }
         );
     }
 }

@@ -53,6 +53,8 @@ fn main() -> anyhow::Result<()> {
         event_variant: agent::rl::kctd3::Variant::KcTd3,
 
         out_dir: None,
+
+        calibration: None,
     };
     let env_cfg = cfg.env();
     let space = ActionSpace { w_min: 50, w_max: 100, n_min: 2, interdependent: true };

@@ -2,6 +2,7 @@
 //! the learned policy, the trained actor as ONNX (run by tract), and the deadband sender's decision.
 
 pub mod action;
+pub mod calibrate;
 pub mod deadband;
 pub mod event_actor;
 pub mod event_trigger;
