@@ -4,11 +4,13 @@
 
 Usage: tools/bench/calibrated_table.py FILE.json ...   (one table per file)
 
-For each held-out motion family and bound, each policy's share of (policy, session) pairs that
-met the bound, its mean load, the mean of its load over the oracle's on the sessions the oracle
-has a load for (the least load of a static choice tuned on that very session that met the
-bound), and the pooled p99.9 of the error over 100 ms windows (a maximum where the pool holds
-fewer than 1000 windows).
+For each held-out motion family and bound: the share of (policy, session) pairs that met the
+bound for the calibrated sender (tuned on nothing: one pair a session) and for the static senders
+tuned on star seeds 1-10 (ten pairs a session); the calibrated sender's mean load, the oracle's
+(the least load of a static choice tuned on that very session that met the bound: exhaustive
+search or the plain deadband) and the mean of the ratio of the two; the pooled p99.9 of the
+error over 100 ms windows of the calibrated sender and of the tuned deadband (a maximum where
+the pool holds fewer than 1000 windows).
 """
 import json
 import sys
@@ -24,14 +26,6 @@ def families(rows):
     return out
 
 
-def policies(rows):
-    out = []
-    for r in rows:
-        if r["split"] == "held-out" and r["policy"] not in out:
-            out.append(r["policy"])
-    return out
-
-
 def tail(doc, policy, ratio, motion):
     for p in doc["pooled_tails"]:
         if (p["policy"], p["constraint_ratio"], p["split"], p["motion"]) == (policy, ratio, "held-out", motion):
@@ -44,27 +38,39 @@ def tail(doc, policy, ratio, motion):
     return "—"
 
 
+def group(rows, motion, ratio, policy):
+    return [r for r in rows if r["split"] == "held-out" and r["motion"] == motion
+            and r["constraint_ratio"] == ratio and r["policy"] == policy]
+
+
+def met(g):
+    return f"{100 * sum(r['constraint_met'] for r in g) / len(g):.0f} %" if g else "—"
+
+
 def table(path):
     doc = json.load(open(path))
     rows = doc["rows"]
     print(f"{path}")
     print()
-    print("| motion | bound | policy | met | mean load | load / oracle | pooled p99.9 (deg²) |")
-    print("|---|---|---|---:|---:|---:|---:|")
+    print("| motion | bound | met: calibrated | deadband | deadband-resynced | exhaustive search "
+          "| load: calibrated | oracle | ratio | p99.9: calibrated | deadband |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for motion in families(rows):
         for ratio in sorted({r["constraint_ratio"] for r in rows if r["split"] == "held-out"}):
-            for policy in policies(rows):
-                g = [r for r in rows if r["split"] == "held-out" and r["motion"] == motion
-                     and r["constraint_ratio"] == ratio and r["policy"] == policy]
-                if not g:
-                    continue
-                met = sum(r["constraint_met"] for r in g)
-                load = sum(r["load"] for r in g) / len(g)
-                with_oracle = [r for r in g if r.get("oracle_load")]
-                over = (sum(r["load"] / r["oracle_load"] for r in with_oracle) / len(with_oracle)
-                        if with_oracle else float("nan"))
-                print(f"| {motion} | {RATIOS.get(ratio, ratio)} | {policy} | {met}/{len(g)} ({100 * met / len(g):.0f} %) "
-                      f"| {100 * load:.2f} % | {over:.2f} | {tail(doc, policy, ratio, motion)} |")
+            cal = group(rows, motion, ratio, "calibrated")
+            if not cal:
+                continue
+            load = sum(r["load"] for r in cal) / len(cal)
+            with_oracle = [r for r in cal if r.get("oracle_load")]
+            oracle = sum(r["oracle_load"] for r in with_oracle) / len(with_oracle) if with_oracle else float("nan")
+            over = (sum(r["load"] / r["oracle_load"] for r in with_oracle) / len(with_oracle)
+                    if with_oracle else float("nan"))
+            print(f"| {motion} | {RATIOS.get(ratio, ratio)} | {met(cal)} "
+                  f"| {met(group(rows, motion, ratio, 'deadband'))} "
+                  f"| {met(group(rows, motion, ratio, 'deadband-resynced'))} "
+                  f"| {met(group(rows, motion, ratio, 'exhaustive-search'))} "
+                  f"| {100 * load:.2f} % | {100 * oracle:.2f} % | {over:.2f} "
+                  f"| {tail(doc, 'calibrated', ratio, motion)} | {tail(doc, 'deadband', ratio, motion)} |")
     print()
 
 

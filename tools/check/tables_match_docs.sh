@@ -47,6 +47,8 @@ check docs/results.md python3 tools/bench/loss_table.py
 check docs/results.md python3 tools/bench/loss_table.py --prefix kalman- 0.0625 0.125 0.4375
 check docs/results.md python3 tools/bench/event_loss_table.py docs/data/event-triggered-loss0.01.json \
     docs/data/event-triggered-loss0.1.json docs/data/event-triggered-loss0.1-burst5.json
+check docs/results.md python3 tools/bench/calibrated_table.py docs/data/calibrated-held-out.json \
+    docs/data/calibrated-held-out-loss0.1.json docs/data/calibrated-held-out-burst0.01x5.json
 check docs/reliability.md python3 tools/bench/fault_table.py
 check docs/reliability.md python3 tools/bench/rt_series_table.py
 check docs/reliability.md python3 tools/fuzz/table.py
