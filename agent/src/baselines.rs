@@ -216,6 +216,14 @@ fn walked<P: Predictor>(mut sim: SenderSim<P>, window: usize, threshold_deg: f64
     window_outcome(sim.truth(), sim.shown(), sim.sent(), window, Some(threshold_deg))
 }
 
+/// The self-calibrating sender's guard on `cfg`: the mirror resynchronised from the receive
+/// reports, and a reading at the latest when the twin's prediction would run out before it
+/// arrives ([`crate::policy::calibrate::heartbeat_slots`]).
+pub fn calibrated_guard(cfg: &EnvConfig) -> DeadbandGuard {
+    let delay = crate::env::typical_delay_slots(&cfg.channel.forward);
+    DeadbandGuard::resynced(crate::policy::calibrate::heartbeat_slots(cfg.twin.horizon_slots, delay))
+}
+
 /// The self-calibrating sender ([`Calibrator`]) over `traj`: its threshold set at every window
 /// of `window` slots from the window errors the device knows by then (those that ended one
 /// feedback delay ago: it has the readings, and the twin's reports of what it showed), with
@@ -232,8 +240,7 @@ pub fn calibrated<P: Predictor + Clone>(
     let mut cal = Calibrator::new(bound_deg2, calibration);
     let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
     let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
-    let mut learnt = 0u64;
-    let mut thresholds = Vec::new();
+    let (mut learnt, mut windows, mut threshold_sum) = (0u64, 0u32, 0.0);
     while !sim.done() {
         let now = sim.next_slot();
         while (learnt + 1) * window + delay <= now {
@@ -242,11 +249,11 @@ pub fn calibrated<P: Predictor + Clone>(
             learnt += 1;
         }
         let th = cal.next_threshold_deg();
-        thresholds.push(th);
+        (windows, threshold_sum) = (windows + 1, threshold_sum + th);
         sim.sender_mut().set_threshold_deg(th);
         sim.walk_to(now + window);
     }
-    let mean_threshold = thresholds.iter().sum::<f64>() / thresholds.len().max(1) as f64;
+    let mean_threshold = threshold_sum / f64::from(windows.max(1));
     window_outcome(sim.truth(), sim.shown(), sim.sent(), window as usize, Some(mean_threshold))
 }
 

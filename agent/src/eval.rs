@@ -91,14 +91,6 @@ impl EvalConfig {
         DeadbandGuard::resynced(u64::from(self.w_range.1))
     }
 
-    /// The self-calibrating sender's guard: the mirror resynchronised from the receive reports,
-    /// and a reading at the latest when the twin's prediction would run out before it arrives
-    /// ([`crate::policy::calibrate::heartbeat_slots`]).
-    pub fn calibrated_guard(&self) -> DeadbandGuard {
-        let delay = self.delay_ms.ceil().max(0.0) as u64;
-        DeadbandGuard::resynced(crate::policy::calibrate::heartbeat_slots(TwinConfig::default().horizon_slots, delay))
-    }
-
     /// The guard of a guarded deadband row (`None`: not one).
     fn guard_named(&self, policy: &str) -> Option<DeadbandGuard> {
         match policy {
@@ -294,7 +286,8 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     }
     fn calibrated(&self, t: &Trajectory, cfg: &EvalConfig, calibration: CalibrationConfig, bound: f64) -> Outcome {
         let window = cfg.w_range.0 as usize;
-        baselines::calibrated(&t.q, &cfg.env(), self, bound, calibration, cfg.calibrated_guard(), window)
+        let env = cfg.env();
+        baselines::calibrated(&t.q, &env, self, bound, calibration, baselines::calibrated_guard(&env), window)
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {
         let plans = baselines::grid(cfg.w_range, cfg.w_step, cfg.n_min());

@@ -544,23 +544,12 @@ type Untuned = (Vec<agent::eval::Row>, Vec<(String, f64, Option<f64>)>);
 /// The held-out sessions' rows of the policies tuned on nothing and their oracle loads
 /// (session, ratio, load), `--jobs` workers taking the sessions in turn; in session order.
 fn untuned_held_out(s: &EvalSetup<'_>) -> Untuned {
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let done = std::sync::Mutex::new(Vec::new());
-    std::thread::scope(|scope| {
-        for _ in 0..s.a.jobs.min(s.held_out.len()) {
-            scope.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some((seed, held, motion)) = s.held_out.get(i) else { break };
-                let cfg = EvalConfig { out_dir: None, ..eval_config(s, *seed) };
-                let r = agent::eval::untuned_held_out(held, motion, &cfg);
-                done.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, held.name.clone(), r));
-            });
-        }
+    let done = in_turns(&s.held_out, s.a.jobs, |(seed, held, motion)| {
+        let cfg = EvalConfig { out_dir: None, ..eval_config(s, *seed) };
+        (held.name.clone(), agent::eval::untuned_held_out(held, motion, &cfg))
     });
-    let mut done = done.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
-    done.sort_by_key(|(i, _, _)| *i);
     let (mut rows, mut oracle) = (Vec::new(), Vec::new());
-    for (_, name, (r, o)) in done {
+    for (name, (r, o)) in done {
         rows.extend(r);
         oracle.extend(o.into_iter().map(|(ratio, load)| (name.clone(), ratio, load)));
     }
@@ -593,23 +582,28 @@ fn evaluate_seed(s: &EvalSetup<'_>, seed: u64) -> anyhow::Result<Evaluated> {
 
 /// Every seed, `--jobs` workers taking them in turn (seeds are independent); in seed order.
 fn evaluate_seeds(s: &EvalSetup<'_>) -> Vec<anyhow::Result<Evaluated>> {
-    let a = s.a;
-    let seed_list: Vec<u64> = (a.first_seed..a.first_seed + a.seeds).collect();
+    let seed_list: Vec<u64> = (s.a.first_seed..s.a.first_seed + s.a.seeds).collect();
+    in_turns(&seed_list, s.a.jobs, |&seed| evaluate_seed(s, seed))
+}
+
+/// `f` of every item, `jobs` workers taking the items in turn (they are independent); in the
+/// items' order.
+fn in_turns<T: Sync, R: Send>(items: &[T], jobs: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let results = std::sync::Mutex::new(Vec::new());
+    let done = std::sync::Mutex::new(Vec::new());
     std::thread::scope(|scope| {
-        for _ in 0..a.jobs.min(seed_list.len()) {
+        for _ in 0..jobs.min(items.len()) {
             scope.spawn(|| loop {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(&seed) = seed_list.get(i) else { break };
-                let r = evaluate_seed(s, seed);
-                results.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, r));
+                let Some(item) = items.get(i) else { break };
+                let r = f(item);
+                done.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push((i, r));
             });
         }
     });
-    let mut results = results.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
-    results.sort_by_key(|(i, _)| *i);
-    results.into_iter().map(|(_, r)| r).collect()
+    let mut done = done.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner);
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(_, r)| r).collect()
 }
 
 /// Prints each seed's rows (and the means and pooled tails over seeds), writes `--json`, and

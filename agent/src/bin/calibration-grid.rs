@@ -9,7 +9,7 @@
 
 use agent::baselines;
 use agent::env::EnvConfig;
-use agent::policy::calibrate::{heartbeat_slots, CalibrationConfig};
+use agent::policy::calibrate::CalibrationConfig;
 use agent::policy::deadband::DeadbandGuard;
 use clap::Parser;
 use codesign::channel::{ChannelConfig, DelayModel, LossModel};
@@ -104,16 +104,16 @@ fn sessions(c: &Cli, loss: f64) -> anyhow::Result<Vec<Session>> {
 
 /// One point of the grid over one loss's sessions.
 fn score(c: &Cli, cal: CalibrationConfig, sessions: &[Session]) -> serde_json::Value {
-    let guard = match c.heartbeat_slots {
-        Some(0) => DeadbandGuard { max_silence_slots: None, ..DeadbandGuard::resynced(1) },
-        Some(h) => DeadbandGuard::resynced(h),
-        None => DeadbandGuard::resynced(heartbeat_slots(TwinConfig::default().horizon_slots, 50)),
-    };
     let (mut met, mut pairs, mut worst, mut load) = (0usize, 0usize, 0.0f64, 0.0);
     let mut over_tuned = vec![0.0; c.ratios.len()];
     for s in sessions {
         for (i, &ratio) in c.ratios.iter().enumerate() {
             let bound = ratio * s.base;
+            let guard = match c.heartbeat_slots {
+                Some(0) => DeadbandGuard { max_silence_slots: None, ..DeadbandGuard::resynced(1) },
+                Some(h) => DeadbandGuard::resynced(h),
+                None => baselines::calibrated_guard(&s.env),
+            };
             let o = baselines::calibrated(&s.t.q, &s.env, &KalmanCa::default(), bound, cal, guard, WINDOW);
             pairs += 1;
             met += usize::from(o.avg_error_deg2 <= bound);
