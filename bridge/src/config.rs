@@ -29,6 +29,40 @@ fn ms(key: &'static str, v: Option<f64>, default: f64, range: (f64, f64)) -> Res
     Ok(Duration::from_secs_f64(v / 1e3))
 }
 
+/// The link's liveness: how long the twin may be quiet before the device probes it, before it
+/// counts as silent (the budget within which a dead twin is reported), and the longest the twin
+/// holds a report (and stays silent). The twin is heard at least once per feedback interval, so
+/// the silence must outlast two of them (one datagram lost is not a dead twin), and a probe is
+/// sent only once one was missed.
+fn liveness(l: &rt_core::session_config::LinkSection) -> Result<(Duration, Duration, Duration), ConfigError> {
+    let heartbeat = ms("link.heartbeat-ms", l.heartbeat_ms, 150.0, (1.0, 10_000.0))?;
+    let silence = ms("link.twin-silence-ms", l.twin_silence_ms, 250.0, (5.0, 60_000.0))?;
+    let interval = match l.feedback_interval_ms {
+        Some(v) if v == 0.0 => Duration::ZERO,
+        v => ms("link.feedback-interval-ms", v, 100.0, (1.0, 1000.0))?,
+    };
+    if !interval.is_zero() && silence < 2 * interval {
+        return Err(invalid(
+            "link.twin-silence-ms",
+            format!(
+                "must be at least twice link.feedback-interval-ms ({} ms): the twin is heard once per interval, and \
+                 one datagram lost is not a dead twin",
+                interval.as_millis()
+            ),
+        ));
+    }
+    if heartbeat < interval {
+        return Err(invalid(
+            "link.heartbeat-ms",
+            format!(
+                "must be at least link.feedback-interval-ms ({} ms): the device would probe a twin that is not late",
+                interval.as_millis()
+            ),
+        ));
+    }
+    Ok((heartbeat, silence, interval))
+}
+
 fn plan(key: &'static str, w: Option<u32>, n: Option<u32>) -> Result<SegmentPlan, ConfigError> {
     let (w, n) = (w.unwrap_or(50), n.unwrap_or(50));
     if w > rt_core::link::MAX_SEGMENT_LEN_SLOTS || n > rt_core::link::MAX_SAMPLES_PER_SEGMENT {
@@ -86,10 +120,11 @@ pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettin
         Some("predictions") => FeedbackMode::Predictions,
         Some(o) => return Err(invalid("link.feedback", format!("`{o}`: use report or predictions"))),
     };
-    let redundancy = l.feedback_redundancy.unwrap_or(4);
+    let redundancy = l.feedback_redundancy.unwrap_or(2);
     if !(1..=16).contains(&redundancy) {
         return Err(invalid("link.feedback-redundancy", format!("must be within 1..=16, got {redundancy}")));
     }
+    let (heartbeat, twin_silence, feedback_interval) = liveness(l)?;
     Ok(DeviceSettings {
         link: LinkConfig {
             twin,
@@ -99,8 +134,10 @@ pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettin
             n_min: l.n_min,
             probes,
             probe_interval: ms("link.probe-interval-ms", l.probe_interval_ms, 4.0, (0.1, 1000.0))?,
-            heartbeat: ms("link.heartbeat-ms", l.heartbeat_ms, 20.0, (1.0, 10_000.0))?,
-            twin_silence: ms("link.twin-silence-ms", l.twin_silence_ms, 75.0, (5.0, 60_000.0))?,
+            heartbeat,
+            clock_refresh: ms("link.clock-refresh-ms", l.clock_refresh_ms, 2000.0, (10.0, 60_000.0))?,
+            twin_silence,
+            feedback_interval,
             feedback,
             redundancy: redundancy as u8,
         },

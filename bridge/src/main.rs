@@ -140,14 +140,17 @@ fn device(
     say(
         "device",
         &format!(
-            "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s",
+            "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s; on the wire both ways {:.0} B/s in {:.1} datagrams/s, {:.0} B/s of it samples",
             summary.frames_seen,
             summary.link.samples_sent,
             summary.link.samples_unsent,
             summary.samples_arrived,
             summary.samples_reported.saturating_sub(summary.samples_arrived),
             summary.default_segments,
-            summary.feedback_bytes_per_s
+            summary.feedback_bytes_per_s,
+            summary.wire.wire_bytes_per_s,
+            summary.wire.datagrams_per_s.get("total").copied().unwrap_or(0.0),
+            summary.wire.sample_wire_bytes_per_s
         ),
     );
     write_json(&common.json, &summary)

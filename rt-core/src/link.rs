@@ -307,10 +307,19 @@ int_enum! {
 pub const DROP_REASON_NAMES: [&str; 8] =
     ["wrong-version", "truncated", "oversized", "unknown-session", "bad-tag", "replayed", "stale", "malformed"];
 
+/// The kinds of the bridge's datagrams, as they are counted: the index of each counter in
+/// [`LinkStats`]'s `*_by_kind` arrays. Samples; feedback (receive reports and predictions);
+/// heartbeats (probes and their answers); the handshake (Hello, Challenge, HelloAck); requests
+/// (reports asked for again); closes.
+pub const TRAFFIC_KIND_NAMES: [&str; 6] = ["sample", "feedback", "heartbeat", "handshake", "request", "close"];
+
+/// IPv4 (20) and UDP (8) headers: what a datagram costs on the wire beside its payload.
+pub const IP_UDP_HEADER_BYTES: u64 = 28;
+
 /// The link's health, published by the bridge device 20 times a second.
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, serde::Serialize)]
 #[repr(C)]
-#[type_name("twinsync::LinkStats/v1")]
+#[type_name("twinsync::LinkStats/v2")]
 pub struct LinkStats {
     /// Publication counter.
     pub seq: u64,
@@ -326,8 +335,9 @@ pub struct LinkStats {
     pub d_max_us: u64,
     /// N_min from the measured loss and the outage target.
     pub n_min: u32,
-    /// Reserved, zero.
-    pub reserved: u32,
+    /// The longest the twin holds a close's report to send it with others, and the longest it
+    /// is silent while the session lives, ms (0: a report per close, sent at once).
+    pub feedback_interval_ms: u32,
     /// Smallest round trip of the recent probes, µs.
     pub rtt_min_us: u64,
     /// Estimated device-to-twin one-way delay (median of recent probes), µs.
@@ -362,6 +372,14 @@ pub struct LinkStats {
     pub agent_silent_us: u64,
     /// Handshakes completed (1 + reconnections).
     pub sessions: u64,
+    /// Datagrams sent to the twin, by kind ([`TRAFFIC_KIND_NAMES`]).
+    pub sent_datagrams_by_kind: [u64; 6],
+    /// Their UDP payload bytes, by kind.
+    pub sent_bytes_by_kind: [u64; 6],
+    /// Datagrams from the twin accepted, by kind (those dropped are in `drops`).
+    pub received_datagrams_by_kind: [u64; 6],
+    /// Their UDP payload bytes, by kind.
+    pub received_bytes_by_kind: [u64; 6],
 }
 
 impl Default for LinkStats {
@@ -374,7 +392,7 @@ impl Default for LinkStats {
             epoch: 0,
             d_max_us: 0,
             n_min: 0,
-            reserved: 0,
+            feedback_interval_ms: 0,
             rtt_min_us: 0,
             one_way_us: 0,
             clock_offset_ns: 0,
@@ -391,6 +409,10 @@ impl Default for LinkStats {
             twin_silent_us: 0,
             agent_silent_us: 0,
             sessions: 0,
+            sent_datagrams_by_kind: [0; 6],
+            sent_bytes_by_kind: [0; 6],
+            received_datagrams_by_kind: [0; 6],
+            received_bytes_by_kind: [0; 6],
         }
     }
 }
@@ -430,6 +452,6 @@ mod tests {
                 <LinkStats as ZeroCopySend>::type_name(),
             ]
         };
-        assert_eq!(names, ["twinsync::SamplingPlan/v1", "twinsync::LinkFeedback/v1", "twinsync::LinkStats/v1"]);
+        assert_eq!(names, ["twinsync::SamplingPlan/v1", "twinsync::LinkFeedback/v1", "twinsync::LinkStats/v2"]);
     }
 }

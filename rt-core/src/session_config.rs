@@ -54,14 +54,24 @@ pub struct LinkSection {
     pub probes: Option<u32>,
     /// Spacing of those probes, ms (default 4).
     pub probe_interval_ms: Option<f64>,
-    /// Heartbeat (probe) interval once up, ms (default 20).
+    /// Once up, the device probes the path when nothing came from the twin for this long, ms
+    /// (default 150: one of the twin's feedback datagrams missed); none while the twin is heard.
     pub heartbeat_ms: Option<f64>,
-    /// The twin is silent when nothing came from it for this long, ms (default 75).
+    /// ... and at least this often whatever it hears, for the clock and path estimates, ms
+    /// (default 2000).
+    pub clock_refresh_ms: Option<f64>,
+    /// The twin is silent when nothing came from it for this long, ms (default 250: the link's
+    /// liveness budget, within which a dead twin is reported).
     pub twin_silence_ms: Option<f64>,
+    /// The longest the twin holds a close's report to send it with others (sooner when the
+    /// segment lost a sample), and the longest it stays silent while the session lives, ms
+    /// (default 100; 0: a feedback datagram per close at once, and none between).
+    pub feedback_interval_ms: Option<f64>,
     /// `report` (default: which samples arrived and when; the device re-runs the twin) or
     /// `predictions` (the twin's predicted trajectory, as the paper sends it).
     pub feedback: Option<String>,
-    /// Segment reports repeated in each feedback datagram (default 4: a lost one is covered).
+    /// Segment reports in each feedback datagram, the newest and those before it (default 2:
+    /// each report is sent twice, so one lost datagram loses none).
     pub feedback_redundancy: Option<u32>,
     /// The bridge's default plan while no plans come from the agent: W (default 50).
     pub default_w: Option<u32>,

@@ -67,6 +67,7 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
         feedback: FeedbackMode::Report,
         redundancy: 4,
         cookie: [0; bridge::cookie::COOKIE_LEN],
+        feedback_interval_ms: 0,
     });
     send_many(
         &evil,
@@ -91,6 +92,7 @@ fn junk_forgeries_and_replays_at_both_endpoints_are_dropped_and_counted_and_chan
                 feedback: FeedbackMode::Report,
                 redundancy: 4,
                 cookie,
+                feedback_interval_ms: 0,
             })
             .encode(),
         )

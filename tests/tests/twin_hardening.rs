@@ -58,6 +58,7 @@ fn hellos_captured_from_real_handshakes_and_replayed_after_a_twin_restart_keep_n
                 feedback: FeedbackMode::Report,
                 redundancy: 1,
                 cookie,
+                feedback_interval_ms: 0,
             });
             let h = Header { kind: MsgType::Hello, session_id: 0x1000 + k, seq: 0 };
             let d = psk.handshake().seal(&h, &hello.encode()).expect("seal");

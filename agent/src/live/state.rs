@@ -200,7 +200,9 @@ impl LiveAgent {
         let stats_age = now.saturating_sub(self.link.stamp_ns);
         let d_max = self.link.d_max_us.div_ceil(1000).max(1);
         let one_way = self.link.one_way_us.div_ceil(1000);
-        let lag_limit = d_max + 2 * one_way + self.feedback_slack_slots + MAX_LAG_SEGMENT_SLOTS;
+        // the twin may hold a report for its feedback interval before it sends it
+        let held = u64::from(self.link.feedback_interval_ms);
+        let lag_limit = d_max + 2 * one_way + held + self.feedback_slack_slots + MAX_LAG_SEGMENT_SLOTS;
         let lag = self.mirror.display_lag(slot);
         if self.link.seq == 0 && slot.saturating_sub(self.sum.slots.0) > 1000 {
             Some("no word from the bridge device".to_string())

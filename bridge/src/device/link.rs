@@ -3,8 +3,10 @@
 //!
 //! Phases: `Connecting` (Hello every 200 ms until a HelloAck; the twin answers the first with a
 //! stateless challenge, and the Hello carrying its cookie back opens the session), `Probing` (the path is measured:
-//! clock offset, one-way delay, loss; D_max and N_min follow), `Up` (samples go out; a probe every
-//! heartbeat keeps the estimates current). A twin silent for `twin_silence` is reported; silent
+//! clock offset, one-way delay, loss; D_max and N_min follow), `Up` (samples go out; the twin's
+//! feedback, at least one datagram per feedback interval, says it lives; a probe only when it was
+//! quiet past the heartbeat, and one per clock refresh for the estimates). A twin silent for
+//! `twin_silence` is reported; silent
 //! for `rehandshake_after` it is taken as gone (a restarted twin has forgotten the session), and
 //! a new session is opened until one answers.
 
@@ -12,6 +14,7 @@ use crate::crypto::{Direction, HandshakeCipher, Psk, SessionKeys};
 use crate::drops::{DropCounts, DropReason};
 use crate::probe::{d_max_us, PathEstimate, PathEstimator};
 use crate::replay::ReplayWindow;
+use crate::wire::traffic::Traffic;
 use crate::wire::{
     Body, Close, FeedbackMode, Header, Hello, MsgType, PredictionChunk, Probe, Report, ReportRequest, Sample,
     MAX_DATAGRAM,
@@ -50,10 +53,15 @@ pub struct LinkConfig {
     pub probes: u32,
     /// Their spacing.
     pub probe_interval: Duration,
-    /// Heartbeat interval once up.
+    /// Once up, a probe when the twin has been quiet this long (none while it is heard).
     pub heartbeat: Duration,
-    /// Silence after which the twin is reported silent.
+    /// ... and one at least this often, for the clock and path estimates.
+    pub clock_refresh: Duration,
+    /// Silence after which the twin is reported silent: the liveness budget.
     pub twin_silence: Duration,
+    /// The longest the twin may hold a report, and stay silent (asked for in the Hello; zero:
+    /// a feedback datagram per close, and none between).
+    pub feedback_interval: Duration,
     /// Feedback asked for.
     pub feedback: FeedbackMode,
     /// Reports per feedback datagram.
@@ -151,6 +159,10 @@ pub struct LinkCounters {
     /// Sessions that could not be started or datagrams not sealed (the operating system's random
     /// source or the AEAD failed): nothing is sent without fresh nonces and a tag.
     pub crypto_failures: u64,
+    /// Datagrams sent, by kind.
+    pub sent: Traffic,
+    /// Datagrams received and accepted, by kind.
+    pub received: Traffic,
 }
 
 /// The device's link.
@@ -171,6 +183,7 @@ pub struct DeviceLink {
     rx_window: ReplayWindow,
     estimator: PathEstimator,
     probe_id: u32,
+    last_probe_ns: u64,
     probes_sent_in_phase: u32,
     next_probe_ns: u64,
     next_hello_ns: u64,
@@ -244,6 +257,7 @@ impl DeviceLink {
             tx_seq: 0,
             rx_window: ReplayWindow::default(),
             probe_id: 0,
+            last_probe_ns: 0,
             probes_sent_in_phase: 0,
             next_probe_ns: 0,
             next_hello_ns: 0,
@@ -287,6 +301,11 @@ impl DeviceLink {
     /// D_max in use, µs (0 until known).
     pub fn d_max_us(&self) -> u64 {
         self.d_max_us
+    }
+
+    /// The feedback interval asked of the twin, ms.
+    pub fn feedback_interval_ms(&self) -> u32 {
+        self.cfg.feedback_interval.as_millis().min(u128::from(u16::MAX)) as u32
     }
 
     /// N_min.
@@ -341,6 +360,7 @@ impl DeviceLink {
             Ok(_) => {
                 self.counters.datagrams_sent += 1;
                 self.counters.bytes_sent += bytes.len() as u64;
+                self.counters.sent.add_datagram(bytes);
             }
             Err(_) => self.counters.send_errors += 1,
         }
@@ -394,6 +414,7 @@ impl DeviceLink {
             feedback: self.cfg.feedback,
             redundancy: self.cfg.redundancy,
             cookie: cookie.unwrap_or([0; crate::cookie::COOKIE_LEN]),
+            feedback_interval_ms: self.feedback_interval_ms() as u16,
         });
         let h = Header { kind: MsgType::Hello, session_id: self.session_id, seq: 0 };
         match self.handshake.seal(&h, &body.encode()) {
@@ -416,6 +437,7 @@ impl DeviceLink {
             d_max_us: self.d_max_us.min(u64::from(u32::MAX)) as u32,
         });
         self.estimator.sent(self.probe_id, now);
+        self.last_probe_ns = now;
         self.send_session(&body);
         self.probes_sent_in_phase += 1;
     }
@@ -478,9 +500,14 @@ impl DeviceLink {
                 }
             }
             Phase::Up => {
-                if now >= self.next_probe_ns {
+                // no heartbeat while the twin is heard (any datagram it sends is one): a probe
+                // when it has been quiet for `heartbeat` (one of its feedback datagrams missed),
+                // and one every `clock_refresh` for the clock and the path
+                let heartbeat = self.cfg.heartbeat.as_nanos() as u64;
+                let since_probe = now.saturating_sub(self.last_probe_ns);
+                let quiet = now.saturating_sub(self.last_rx_ns) >= heartbeat && since_probe >= heartbeat;
+                if quiet || since_probe >= self.cfg.clock_refresh.as_nanos() as u64 {
                     self.send_probe(now);
-                    self.next_probe_ns = now + self.cfg.heartbeat.as_nanos() as u64;
                 }
                 let silent = self.twin_silent_ns(now);
                 if silent > self.cfg.twin_silence.as_nanos() as u64 && !self.silent_reported {
@@ -589,6 +616,7 @@ impl DeviceLink {
             self.cookie = Some((c.cookie, t4));
             self.counters.challenges += 1;
             self.counters.datagrams_accepted += 1;
+            self.counters.received.add(h.kind, d.len());
             // the Hello with its cookie at once: the twin allocates the session on it
             self.send_hello(t4);
             return Ok(());
@@ -606,6 +634,7 @@ impl DeviceLink {
             self.begin_probing(t4);
             self.last_rx_ns = t4;
             self.counters.datagrams_accepted += 1;
+            self.counters.received.add(h.kind, d.len());
             return Ok(());
         }
         let keys = self.keys.as_ref().ok_or(DropReason::UnknownSession)?;
@@ -617,6 +646,7 @@ impl DeviceLink {
         self.last_rx_ns = t4;
         self.silent_reported = false;
         self.counters.datagrams_accepted += 1;
+        self.counters.received.add(h.kind, d.len());
         match body {
             Body::ProbeReply(r) => {
                 self.estimator.answered(r.probe_id, r.t1_ns, r.t2_ns, r.t3_ns, t4);
@@ -703,3 +733,7 @@ mod probing_tests;
 #[cfg(test)]
 #[path = "link_datagram_tests.rs"]
 mod datagram_tests;
+
+#[cfg(test)]
+#[path = "link_liveness_tests.rs"]
+mod liveness_tests;

@@ -20,7 +20,9 @@ fn a_datagram_handed_over_takes_the_sockets_path_junk_and_strangers_counted_the_
         probes: 4,
         probe_interval: Duration::from_millis(1),
         heartbeat: Duration::from_millis(20),
+        clock_refresh: Duration::from_secs(2),
         twin_silence: Duration::from_secs(5),
+        feedback_interval: Duration::ZERO,
         feedback: FeedbackMode::Report,
         redundancy: 1,
     };

@@ -37,7 +37,9 @@ fn open_with_stalls(stalls: u32, stall: Duration, margin_ms: f64) -> Vec<LinkEve
         probes: 32,
         probe_interval: Duration::from_millis(1),
         heartbeat: Duration::from_millis(20),
+        clock_refresh: Duration::from_secs(2),
         twin_silence: Duration::from_secs(5),
+        feedback_interval: Duration::ZERO,
         feedback: FeedbackMode::Report,
         redundancy: 1,
     };

@@ -14,6 +14,7 @@ pub mod timeline;
 use crate::crypto::Psk;
 use crate::drops::DropCounts;
 use crate::probe::PathEstimate;
+use crate::wire::traffic::TrafficRates;
 use crate::wire::{Close, Sample};
 use link::{DeviceLink, LinkConfig, LinkCounters, Phase};
 use rt_core::ipc::{self, ServiceNames};
@@ -106,6 +107,8 @@ pub struct DeviceSummary {
     pub seconds: f64,
     /// Feedback received, bytes per second of session.
     pub feedback_bytes_per_s: f64,
+    /// What the link cost, both ways, by kind, over the whole run.
+    pub wire: TrafficRates,
     /// Failed hand-offs to and from the agent.
     pub ipc: DeviceIpcFaults,
 }
@@ -223,6 +226,7 @@ fn wind_down(mut link: DeviceLink, device: Device, start: u64, frames_stopped: b
     let end = link::now_ns();
     let mut sum = device.finish(start, end, link.counters().feedback_bytes);
     sum.link = link.counters();
+    sum.wire = TrafficRates::new(sum.link.sent, sum.link.received, sum.seconds);
     sum.drops = link.drops();
     sum.d_max_us = link.d_max_us();
     sum.n_min = link.n_min();
@@ -280,6 +284,11 @@ fn link_stats(link: &DeviceLink, seq: u64, now: u64, device: &Device) -> LinkSta
         twin_silent_us: link.twin_silent_ns(now) / 1000,
         agent_silent_us: now.saturating_sub(device.last_plan_ns()) / 1000,
         sessions: c.sessions,
+        feedback_interval_ms: link.feedback_interval_ms(),
+        sent_datagrams_by_kind: c.sent.datagrams,
+        sent_bytes_by_kind: c.sent.bytes,
+        received_datagrams_by_kind: c.received.datagrams,
+        received_bytes_by_kind: c.received.bytes,
         ..LinkStats::default()
     }
 }

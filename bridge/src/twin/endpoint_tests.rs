@@ -23,7 +23,7 @@ fn open_session<P: Predictor, F: Fn() -> P>(
     psk: &Psk,
     now: u64,
 ) -> (SessionKeys, UdpSocket) {
-    open_session_with(ep, psk, now, 1)
+    open_session_with(ep, psk, now, 1, 0)
 }
 
 fn open_session_with<P: Predictor, F: Fn() -> P>(
@@ -31,6 +31,7 @@ fn open_session_with<P: Predictor, F: Fn() -> P>(
     psk: &Psk,
     now: u64,
     redundancy: u8,
+    feedback_interval_ms: u16,
 ) -> (SessionKeys, UdpSocket) {
     let device = UdpSocket::bind("127.0.0.1:0").expect("device socket");
     device.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
@@ -46,6 +47,7 @@ fn open_session_with<P: Predictor, F: Fn() -> P>(
             feedback: FeedbackMode::Report,
             redundancy,
             cookie,
+            feedback_interval_ms,
         });
         let d = psk
             .handshake()
@@ -90,6 +92,7 @@ fn regression_replayed_hellos_after_a_restart_allocate_nothing_and_get_less_than
             feedback: FeedbackMode::Report,
             redundancy: 1,
             cookie,
+            feedback_interval_ms: 0,
         });
         let d = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: 9, seq: 0 }, &hello.encode());
         let d = d.expect("seal");
@@ -252,7 +255,7 @@ fn many_closes_in_one_pass_are_reported_in_few_datagrams_and_every_one_is_report
     let s = TwinSettings { session_timeout: Duration::from_secs(60), ..settings() };
     let mut ep = TwinEndpoint::bind(s, Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default).expect("bind");
     let t0: u64 = 1_000_000_000;
-    let (keys, device) = open_session_with(&mut ep, &psk, t0, 4);
+    let (keys, device) = open_session_with(&mut ep, &psk, t0, 4, 0);
     let from = device.local_addr().expect("addr");
     let mut seq = 0;
     let mut send = |ep: &mut TwinEndpoint<_, _>, body: Body, now: u64| {
@@ -299,6 +302,68 @@ fn many_closes_in_one_pass_are_reported_in_few_datagrams_and_every_one_is_report
     let ids = reported_ids(&got);
     assert_eq!(ids, (199..=5201).collect::<Vec<u32>>(), "every closed segment is reported");
     assert!(got.len() <= 5000usize.div_ceil(61), "{} datagrams for 5000 closes", got.len());
+}
+
+/// Asked for a feedback interval (100 ms here), the twin holds the reports of the closes within
+/// it and sends them in one datagram (the newest repeating the one before: redundancy 2), sends
+/// at once a report that lost a sample, and, with nothing to report for the interval, the
+/// newest report again: at least one datagram an interval, which says it lives.
+#[test]
+fn coalesced_feedback_holds_reports_for_the_interval_sends_a_loss_at_once_and_keeps_the_device_told() {
+    let psk = Psk::from_bytes([7; 32]);
+    let s = TwinSettings { session_timeout: Duration::from_secs(60), ..settings() };
+    let mut ep = TwinEndpoint::bind(s, Psk::from_bytes([7; 32]), codesign::predict::KalmanCa::default).expect("bind");
+    let t0: u64 = 1_000_000_000;
+    let ms = |m: u64| t0 + m * 1_000_000;
+    let (keys, device) = open_session_with(&mut ep, &psk, t0, 2, 100);
+    let from = device.local_addr().expect("addr");
+    let mut log = |_: &str| {};
+    let mut seq = 0;
+    let mut send = |ep: &mut TwinEndpoint<_, _>, body: Body, now: u64| {
+        seq += 1;
+        let h = Header { kind: body.kind(), session_id: 0x5eed, seq };
+        ep.on_datagram(&keys.seal(Direction::DeviceToTwin, &h, &body.encode()).expect("seal"), from, now);
+    };
+    let probe = Probe { probe_id: 1, t1_ns: t0, offset_ns: 0, slot_ref: 0, stamp_ref_ns: t0, d_max_us: 50_000 };
+    send(&mut ep, Body::Probe(probe), t0);
+    // segments of W = 50, n = 2 from slot 40 on; each sample sent in its own slot
+    let sample = |segment_id: u32, index: u16| {
+        let slot = 40 + 50 * u64::from(segment_id) + 25 * u64::from(index);
+        Sample { slot, stamp_ns: ms(slot), segment_id, w: 50, n: 2, index, d_max_us: 50_000, q: [0.1; 7] }
+    };
+    let mut at = |ep: &mut TwinEndpoint<_, _>, segment: u32, index: u16| {
+        let s = sample(segment, index);
+        send(ep, Body::Sample(s), ms(s.slot));
+        ep.tick(ms(s.slot), &mut log);
+    };
+    let _ = feedback_received(&device, &keys); // the probe's answer
+    at(&mut ep, 0, 0);
+    at(&mut ep, 0, 1); // segment 0 closes at 65 ms, 65 ms after the last datagram to the device
+    at(&mut ep, 1, 0);
+    assert_eq!(feedback_received(&device, &keys), Vec::<Vec<u32>>::new(), "held within the interval");
+    ep.tick(ms(100), &mut |_| {});
+    assert_eq!(feedback_received(&device, &keys), vec![vec![0]], "sent when the interval is over");
+    at(&mut ep, 1, 1);
+    at(&mut ep, 2, 0);
+    at(&mut ep, 2, 1);
+    ep.tick(ms(199), &mut |_| {});
+    assert_eq!(feedback_received(&device, &keys), Vec::<Vec<u32>>::new());
+    ep.tick(ms(200), &mut |_| {});
+    assert_eq!(feedback_received(&device, &keys), vec![vec![0, 1, 2]], "two closes, one datagram");
+    // segment 3 loses its second sample (slot 215): closed at its deadline, 50 ms after it,
+    // and reported at once, not at 300 ms
+    at(&mut ep, 3, 0);
+    for m in 201..=280 {
+        ep.tick(ms(m), &mut |_| {});
+    }
+    let got = feedback_received(&device, &keys);
+    assert_eq!(got, vec![vec![2, 3]], "the loss is sent at once");
+    // nothing more to report: the newest report again, once an interval
+    for m in 281..=500 {
+        ep.tick(ms(m), &mut |_| {});
+    }
+    let got = feedback_received(&device, &keys);
+    assert_eq!(got, vec![vec![3], vec![3]], "a keepalive each 100 ms of nothing");
 }
 
 #[test]

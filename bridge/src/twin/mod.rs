@@ -350,6 +350,7 @@ impl<P: Predictor, F: FnMut() -> P> TwinEndpoint<P, F> {
             keys,
             hello.feedback,
             hello.redundancy,
+            hello.feedback_interval_ms,
             self.s.twin,
             (self.make_predictor)(),
             now,

@@ -29,6 +29,9 @@ fn keep_report(reports: &mut VecDeque<Report>, r: Report) {
     reports.push_back(r);
 }
 
+/// The longest feedback interval a device may ask for, ms.
+pub const MAX_FEEDBACK_INTERVAL_MS: u16 = 1000;
+
 /// Counters of one session.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct SessionCounters {
@@ -54,6 +57,13 @@ pub struct SessionCounters {
     pub poses: u64,
     /// Datagrams the AEAD could not seal (none is ever sent without its tag).
     pub seal_failures: u64,
+    /// Feedback datagrams sent only to say the twin lives (nothing else went to the device for
+    /// the feedback interval).
+    pub keepalives: u64,
+    /// Datagrams sent to the device, by kind.
+    pub sent: crate::wire::traffic::Traffic,
+    /// Datagrams from the device accepted, by kind.
+    pub received: crate::wire::traffic::Traffic,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -88,6 +98,14 @@ pub struct TwinSession<P: Predictor> {
     tx_seq: u64,
     feedback: FeedbackMode,
     redundancy: usize,
+    /// The longest a report is held, and the longest the device hears nothing, ns (0: a report
+    /// per close, at once, and nothing between).
+    feedback_interval_ns: u64,
+    /// When a datagram last went to the device.
+    last_sent_ns: u64,
+    /// Reports made and not yet sent, and whether one of them lost a sample (sent at once: the
+    /// device's event sender resynchronises on it).
+    pending: (usize, bool),
     offset_ns: i64,
     slot_ref: Option<(u64, u64)>,
     d_max_us: u64,
@@ -130,8 +148,10 @@ impl<P: Predictor> core::fmt::Debug for TwinSession<P> {
 /// What a session's tick produced for the endpoint's own accounting.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct TickOutcome {
-    /// Feedback datagrams sent this tick.
+    /// Feedback datagrams of reports (or predictions) sent this tick.
     pub feedback_sent: u32,
+    /// Whether a feedback datagram went only to say the twin lives.
+    pub keepalive: bool,
 }
 
 impl<P: Predictor> TwinSession<P> {
@@ -145,6 +165,7 @@ impl<P: Predictor> TwinSession<P> {
         keys: SessionKeys,
         feedback: FeedbackMode,
         redundancy: u8,
+        feedback_interval_ms: u16,
         twin: TwinConfig,
         predictor: P,
         now_ns: u64,
@@ -159,6 +180,9 @@ impl<P: Predictor> TwinSession<P> {
             tx_seq: 0,
             feedback,
             redundancy: usize::from(redundancy.clamp(1, 16)),
+            feedback_interval_ns: u64::from(feedback_interval_ms.min(MAX_FEEDBACK_INTERVAL_MS)) * 1_000_000,
+            last_sent_ns: now_ns,
+            pending: (0, false),
             offset_ns: 0,
             slot_ref: None,
             d_max_us: 0,
@@ -191,7 +215,10 @@ impl<P: Predictor> TwinSession<P> {
         self.tx_seq += 1;
         let h = Header { kind: body.kind(), session_id: self.id, seq: self.tx_seq };
         match self.keys.seal(Direction::TwinToDevice, &h, &body.encode()) {
-            Ok(bytes) => Some(Outgoing { to: self.peer, bytes }),
+            Ok(bytes) => {
+                self.counters.sent.add(h.kind, bytes.len());
+                Some(Outgoing { to: self.peer, bytes })
+            }
             Err(_) => {
                 self.counters.seal_failures += 1;
                 None
@@ -234,6 +261,7 @@ impl<P: Predictor> TwinSession<P> {
         let body = Body::decode(h.kind, &plain).map_err(|_| DropReason::Malformed)?;
         self.last_rx_ns = now_ns;
         self.used = true;
+        self.counters.received.add(h.kind, d.len());
         match body {
             Body::Sample(s) => self.on_sample(&s, now_ns)?,
             Body::Probe(p) => self.on_probe(&p, now_ns, out),
@@ -247,6 +275,7 @@ impl<P: Predictor> TwinSession<P> {
                         self.counters.reports_resent += chunk.len() as u64;
                         let as_of = self.as_of();
                         out.extend(self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk })));
+                        self.last_sent_ns = now_ns;
                     }
                 }
             }
@@ -278,6 +307,7 @@ impl<P: Predictor> TwinSession<P> {
             next_report_id: self.reports.back().map_or(0, |r| u64::from(r.segment_id) + 1),
         };
         out.extend(self.seal(&Body::ProbeReply(reply)));
+        self.last_sent_ns = t2;
     }
 
     fn on_sample(&mut self, s: &Sample, now_ns: u64) -> Result<(), DropReason> {
@@ -372,7 +402,12 @@ impl<P: Predictor> TwinSession<P> {
         out: &mut Vec<Outgoing>,
     ) -> (TickOutcome, Option<crate::viewer::Pose>) {
         let mut outcome = TickOutcome::default();
-        let Some(now_slot) = self.slot_now(now_ns) else { return (outcome, None) };
+        let Some(now_slot) = self.slot_now(now_ns) else {
+            // no slot clock yet (no frame at the device): still told the twin lives
+            let as_of = self.as_of();
+            self.keep_alive(now_ns, as_of, &mut outcome, out);
+            return (outcome, None);
+        };
         // a slot is shown once it is over, so a sample that arrives in slot s shows from s on, as
         // in the offline environment; a close never changes a slot already shown
         let show_slot = now_slot.saturating_sub(1);
@@ -384,31 +419,42 @@ impl<P: Predictor> TwinSession<P> {
                 closes.push(c);
             }
         }
-        let mut new_reports = 0usize;
         for c in closes {
             let r = self.report(&c);
             if c.known && c.points.len() < usize::from(c.segment.plan.samples_per_segment.min(2) as u16) {
                 self.counters.outages += 1;
             }
+            let lost = !c.known || c.points.len() < c.segment.plan.samples_per_segment as usize;
             self.counters.segments_closed += 1;
             keep_report(&mut self.reports, r);
             self.display.push(c);
-            new_reports += 1;
+            self.pending = (self.pending.0 + 1, self.pending.1 || lost);
             // a datagram's worth is sent at once: the reports kept are bounded, the closes of a
             // pass are not
-            if self.feedback == FeedbackMode::Report && new_reports + self.redundancy > crate::wire::MAX_REPORTS {
-                outcome.feedback_sent += self.send_new_reports(new_reports, as_of, out);
-                new_reports = 0;
+            if self.feedback == FeedbackMode::Report && self.pending.0 + self.redundancy > crate::wire::MAX_REPORTS {
+                outcome.feedback_sent += self.send_new_reports(self.pending.0, as_of, out);
+                self.pending = (0, false);
             }
         }
-        // the closes of this pass in as few feedback datagrams as hold them, each repeating the
-        // few reports before it: one close, one datagram with the last `redundancy` reports; many
-        // at once (a segment far ahead, a partition's end, a stall of this process) do not become
-        // a datagram each (a device answers a gap with a request); the rest of a pass's closes
-        // after the full datagrams sent above
-        if self.feedback == FeedbackMode::Report && new_reports > 0 {
-            outcome.feedback_sent += self.send_new_reports(new_reports, as_of, out);
+        // the reports made since the last feedback in as few datagrams as hold them, each
+        // repeating the few reports before it: one close, one datagram with the last `redundancy`
+        // reports; many at once (a segment far ahead, a partition's end, a stall of this process)
+        // do not become a datagram each (a device answers a gap with a request). They are held
+        // up to the feedback interval, so the closes of that time share a datagram, and sent at
+        // once when one lost a sample
+        let quiet_ns = now_ns.saturating_sub(self.last_sent_ns);
+        let due = self.feedback_interval_ns == 0 || self.pending.1 || quiet_ns >= self.feedback_interval_ns;
+        if self.feedback == FeedbackMode::Report && self.pending.0 > 0 && due {
+            outcome.feedback_sent += self.send_new_reports(self.pending.0, as_of, out);
+            self.pending = (0, false);
         }
+        if self.feedback == FeedbackMode::Predictions {
+            self.pending = (0, false);
+        }
+        if outcome.feedback_sent > 0 {
+            self.last_sent_ns = now_ns;
+        }
+        self.keep_alive(now_ns, as_of, &mut outcome, out);
         if self.frontier.is_some_and(|f| show_slot <= f) {
             return (outcome, None);
         }
@@ -423,6 +469,7 @@ impl<P: Predictor> TwinSession<P> {
         let as_of = show_slot.saturating_add(1);
         for (segment, effective, p) in applied {
             self.send_feedback(segment.index, as_of, out);
+            self.last_sent_ns = now_ns;
             outcome.feedback_sent += 1;
             if let Some((start, q)) = p {
                 self.send_prediction(&segment, effective, start, &q, out);
@@ -447,6 +494,20 @@ impl<P: Predictor> TwinSession<P> {
 }
 
 impl<P: Predictor> TwinSession<P> {
+    /// Nothing went to the device for the feedback interval: the newest report again (a device
+    /// that lost it sees the gap) and the as-of, which also say this twin lives.
+    fn keep_alive(&mut self, now_ns: u64, as_of: u64, outcome: &mut TickOutcome, out: &mut Vec<Outgoing>) {
+        let quiet_ns = now_ns.saturating_sub(self.last_sent_ns);
+        if self.feedback_interval_ns == 0 || !self.used || quiet_ns < self.feedback_interval_ns {
+            return;
+        }
+        let newest: Vec<Report> = self.reports.back().copied().into_iter().collect();
+        self.push_feedback(newest, as_of, out);
+        self.counters.keepalives += 1;
+        outcome.keepalive = true;
+        self.last_sent_ns = now_ns;
+    }
+
     /// The feedback datagram of segment `id`'s close: its report and the few before it.
     fn send_feedback(&mut self, id: u64, as_of: u64, out: &mut Vec<Outgoing>) {
         let end =

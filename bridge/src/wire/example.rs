@@ -28,8 +28,9 @@ pub fn datagrams() -> Vec<(&'static str, String, String)> {
         device_nonce: [0x11; 32],
         device_time_ns: 1_000_000_000,
         feedback: FeedbackMode::Report,
-        redundancy: 4,
+        redundancy: 2,
         cookie: [0; crate::cookie::COOKIE_LEN],
+        feedback_interval_ms: 100,
     });
     let hello_h = Header { kind: MsgType::Hello, session_id: SESSION, seq: 0 };
     let hello_d = psk.handshake().seal_with_nonce(&hello_h, &hello.encode(), [0x33; 24]).expect("sealed");

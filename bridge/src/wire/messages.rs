@@ -51,6 +51,11 @@ pub struct Hello {
     pub redundancy: u8,
     /// The twin's cookie from its [`Challenge`] (all zero in the first Hello).
     pub cookie: crate::cookie::Cookie,
+    /// The longest the twin may hold a close's report to coalesce it with others, ms; it also
+    /// sends feedback at least this often while the session lives (the device's proof that the
+    /// twin is alive). 0: a feedback datagram per close and none between (the Hello of before,
+    /// 82 bytes, without the field, means 0).
+    pub feedback_interval_ms: u16,
 }
 
 /// Twin to device: the stateless challenge (`crate::cookie`). No larger than the Hello it
@@ -276,7 +281,12 @@ impl Body {
         let mut w = Writer::with_capacity(128);
         match self {
             Body::Hello(h) => {
-                w.bytes(&h.device_nonce).u64(h.device_time_ns).u8(h.feedback as u8).u8(h.redundancy).bytes(&h.cookie);
+                w.bytes(&h.device_nonce)
+                    .u64(h.device_time_ns)
+                    .u8(h.feedback as u8)
+                    .u8(h.redundancy)
+                    .bytes(&h.cookie)
+                    .u16(h.feedback_interval_ms);
             }
             Body::Challenge(c) => {
                 w.u64(c.device_time_ns).bytes(&c.cookie);
@@ -341,6 +351,7 @@ impl Body {
                 },
                 redundancy: r.u8()?,
                 cookie: r.bytes()?,
+                feedback_interval_ms: if r.remaining() >= 2 { r.u16()? } else { 0 },
             }),
             MsgType::Challenge => Body::Challenge(Challenge { device_time_ns: r.u64()?, cookie: r.bytes()? }),
             MsgType::HelloAck => {
@@ -505,6 +516,7 @@ mod tests {
                 feedback: FeedbackMode::Predictions,
                 redundancy: 4,
                 cookie: [5; crate::cookie::COOKIE_LEN],
+                feedback_interval_ms: 100,
             }),
             Body::Challenge(Challenge { device_time_ns: 9, cookie: [5; crate::cookie::COOKIE_LEN] }),
             Body::HelloAck(HelloAck { device_nonce: [7; 32], twin_nonce: [8; 32], twin_time_ns: 10 }),
@@ -560,9 +572,15 @@ mod tests {
         for b in examples() {
             let bytes = b.encode();
             assert_eq!(Body::decode(b.kind(), &bytes), Ok(b.clone()), "{:?}", b.kind());
-            // every truncation is refused, never a panic
+            // every truncation is refused, never a panic, except the Hello without its last
+            // field (the feedback interval): the Hello of before, whose interval is 0
             for cut in 0..bytes.len() {
-                assert!(Body::decode(b.kind(), &bytes[..cut]).is_err(), "{:?} cut at {cut}", b.kind());
+                match (&b, Body::decode(b.kind(), &bytes[..cut])) {
+                    (Body::Hello(h), Ok(Body::Hello(old))) if cut == bytes.len() - 2 => {
+                        assert_eq!(old, Hello { feedback_interval_ms: 0, ..*h });
+                    }
+                    (_, r) => assert!(r.is_err(), "{:?} cut at {cut}", b.kind()),
+                }
             }
             let mut longer = bytes.clone();
             longer.push(0);

@@ -10,6 +10,7 @@ pub mod bytes;
 #[cfg(test)]
 mod example;
 pub mod messages;
+pub mod traffic;
 
 pub use messages::*;
 

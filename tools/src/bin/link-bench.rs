@@ -149,7 +149,9 @@ fn bridge_round(port: u16, seconds: u64) -> (Hist, Hist, u64, i64) {
         probes: 16,
         probe_interval: Duration::from_millis(2),
         heartbeat: Duration::from_millis(20),
+        clock_refresh: Duration::from_secs(2),
         twin_silence: Duration::from_millis(500),
+        feedback_interval: Duration::ZERO,
         feedback: FeedbackMode::Report,
         redundancy: 4,
     };
@@ -293,6 +295,7 @@ fn handshake(sock: &UdpSocket, twin: SocketAddr, id: u64) -> Option<bridge::cryp
             feedback: FeedbackMode::Report,
             redundancy: 4,
             cookie,
+            feedback_interval_ms: 0,
         });
         let d = hs.seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode()).ok()?;
         let _ = sock.send_to(&d, twin);
@@ -423,6 +426,7 @@ fn flood(twin: SocketAddr, rate: u64, real_ids: Vec<u64>, stop: Arc<AtomicBool>)
                             feedback: FeedbackMode::Report,
                             redundancy: 4,
                             cookie: [0; bridge::cookie::COOKIE_LEN],
+                            feedback_interval_ms: 0,
                         });
                         wrong
                             .seal(&Header { kind: MsgType::Hello, session_id: rng.gen(), seq: 0 }, &hello.encode())

@@ -102,6 +102,15 @@ pub struct DemoSummary {
     pub packets_lost: u64,
     /// Feedback received by the device, bytes per second.
     pub feedback_bytes_per_s: f64,
+    /// What the link cost both ways, IP and UDP headers included, bytes a second.
+    pub wire_bytes_per_s: f64,
+    /// Of which the samples'.
+    pub sample_wire_bytes_per_s: f64,
+    /// Datagrams a second both ways, by kind (sample, feedback, heartbeat, handshake, request,
+    /// close) and in `total`.
+    pub datagrams_per_s: std::collections::BTreeMap<String, f64>,
+    /// Bytes a second both ways, by kind.
+    pub wire_bytes_per_s_by_kind: std::collections::BTreeMap<String, f64>,
     /// D_max the probe set, ms.
     pub d_max_ms: f64,
     /// N_min.
@@ -443,6 +452,10 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         packets_sent: sent,
         packets_lost: sent.saturating_sub(accepted),
         feedback_bytes_per_s: dev["feedback_bytes_per_s"].as_f64().unwrap_or(0.0),
+        wire_bytes_per_s: dev["wire"]["wire_bytes_per_s"].as_f64().unwrap_or(f64::NAN),
+        sample_wire_bytes_per_s: dev["wire"]["sample_wire_bytes_per_s"].as_f64().unwrap_or(f64::NAN),
+        datagrams_per_s: rates(&dev["wire"]["datagrams_per_s"]),
+        wire_bytes_per_s_by_kind: rates(&dev["wire"]["wire_bytes_per_s_by_kind"]),
         d_max_ms: dev["d_max_us"].as_u64().unwrap_or(0) as f64 / 1e3,
         n_min: dev["n_min"].as_u64().unwrap_or(0),
         fallbacks: ag["fallbacks"].as_u64().unwrap_or(0),
@@ -458,6 +471,12 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         operator: None,
         dir: dir.to_path_buf(),
     })
+}
+
+/// A map of rates by name from the device's summary (empty when it has none).
+fn rates(v: &serde_json::Value) -> std::collections::BTreeMap<String, f64> {
+    v.as_object()
+        .map_or_else(Default::default, |m| m.iter().filter_map(|(k, v)| Some((k.clone(), v.as_f64()?))).collect())
 }
 
 /// The Baseline on the recorded frames and the same channel: every sample, no prediction.
@@ -505,6 +524,21 @@ impl core::fmt::Display for DemoSummary {
             "  {} frames; {} samples sent, {} lost; feedback {:.0} B/s; {} fallbacks; {} segments on the device's \
              default plan",
             s.frames_published, s.packets_sent, s.packets_lost, s.feedback_bytes_per_s, s.fallbacks, s.default_segments
+        )?;
+        let kinds: Vec<String> = s
+            .datagrams_per_s
+            .iter()
+            .filter(|(k, v)| k.as_str() != "total" && **v > 0.0)
+            .map(|(k, v)| format!("{k} {v:.1}"))
+            .collect();
+        writeln!(
+            f,
+            "  the link both ways: {:.0} B/s on the wire ({:.0} B/s of it samples, {:.2}x), {:.1} datagrams/s ({})",
+            s.wire_bytes_per_s,
+            s.sample_wire_bytes_per_s,
+            s.wire_bytes_per_s / s.sample_wire_bytes_per_s.max(1.0),
+            s.datagrams_per_s.get("total").copied().unwrap_or(0.0),
+            kinds.join(", ")
         )?;
         writeln!(
             f,

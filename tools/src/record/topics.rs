@@ -273,6 +273,13 @@ pub fn link_stats(s: &LinkStats) -> Vec<u8> {
     let drops: serde_json::Map<String, Value> =
         rt_core::link::DROP_REASON_NAMES.iter().zip(s.drops).map(|(n, c)| (n.to_string(), Value::from(c))).collect();
     v["drops"] = Value::Object(drops);
+    let by_kind = |counts: [u64; 6]| -> Value {
+        rt_core::link::TRAFFIC_KIND_NAMES.iter().zip(counts).map(|(n, c)| (n.to_string(), Value::from(c))).collect()
+    };
+    v["sent_datagrams_by_kind"] = by_kind(s.sent_datagrams_by_kind);
+    v["sent_bytes_by_kind"] = by_kind(s.sent_bytes_by_kind);
+    v["received_datagrams_by_kind"] = by_kind(s.received_datagrams_by_kind);
+    v["received_bytes_by_kind"] = by_kind(s.received_bytes_by_kind);
     if !s.drift_ppm.is_finite() {
         v["drift_ppm"] = Value::Null;
     }
