@@ -38,7 +38,7 @@ fn liveness(l: &rt_core::session_config::LinkSection) -> Result<(Duration, Durat
     let heartbeat = ms("link.heartbeat-ms", l.heartbeat_ms, 150.0, (1.0, 10_000.0))?;
     let silence = ms("link.twin-silence-ms", l.twin_silence_ms, 250.0, (5.0, 60_000.0))?;
     let interval = match l.feedback_interval_ms {
-        Some(v) if v == 0.0 => Duration::ZERO,
+        Some(0.0) => Duration::ZERO,
         v => ms("link.feedback-interval-ms", v, 100.0, (1.0, 1000.0))?,
     };
     if !interval.is_zero() && silence < 2 * interval {

@@ -72,7 +72,7 @@ fn at_ten_percent_loss_the_constraint_still_holds_live() {
 }
 
 #[test]
-fn a_killed_twin_is_noticed_at_once_and_a_restarted_one_takes_the_session_back() {
+fn a_killed_twin_is_noticed_within_the_liveness_budget_and_a_restarted_one_takes_the_session_back() {
     let test = "twinkill";
     let dir = scratch(test);
     let a = Addresses::new(test);
@@ -112,10 +112,17 @@ fn a_killed_twin_is_noticed_at_once_and_a_restarted_one_takes_the_session_back()
     let (fell, why) = log.iter().find(|(slot, _)| *slot > killed_at).cloned().expect("a fallback after the kill");
     let d_max = dev["d_max_us"].as_u64().expect("d_max") / 1000;
     let w = ag["segments"].as_array().and_then(|v| v.iter().filter_map(|s| s["w"].as_u64()).max()).unwrap_or(100);
-    eprintln!("twin killed at slot {killed_at}; the agent fell back at {fell} ({why}); D_max {d_max}, W at most {w}");
+    eprintln!(
+        "twin killed at slot {killed_at}; the agent fell back at {fell} ({why}), {} slots later; D_max {d_max}, W at \
+         most {w}",
+        fell - killed_at
+    );
     assert!(why.contains("silent") || why.contains("behind") || why.contains("session"), "{why}");
-    // no device can know sooner than the feedback's one-way delay (50 ms) after the kill
-    assert!(fell - killed_at <= 50 + d_max + w, "fell back {} slots after the kill", fell - killed_at);
+    // no device can know sooner than the feedback's one-way delay (50 ms) after the kill, and
+    // the link's liveness budget says a twin silent for 250 ms is dead (the twin sends at
+    // least once per 100 ms feedback interval, so one lost datagram is not a death)
+    let budget = 250;
+    assert!(fell - killed_at <= 50 + budget, "fell back {} slots after the kill", fell - killed_at);
     // a new handshake, and the policy back
     assert!(dev["link"]["sessions"].as_u64() >= Some(2), "{}", dev["link"]);
     let resumed = log.iter().find(|(slot, r)| *slot > fell && r == "resumed").map(|(s, _)| *s).expect("resumed");

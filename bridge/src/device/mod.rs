@@ -289,6 +289,5 @@ fn link_stats(link: &DeviceLink, seq: u64, now: u64, device: &Device) -> LinkSta
         sent_bytes_by_kind: c.sent.bytes,
         received_datagrams_by_kind: c.received.datagrams,
         received_bytes_by_kind: c.received.bytes,
-        ..LinkStats::default()
     }
 }

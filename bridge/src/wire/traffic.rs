@@ -150,7 +150,7 @@ mod tests {
         // a datagram's kind is read from its header
         let mut t = Traffic::default();
         t.add_datagram(&[b'T', b'S', 2, MsgType::Close as u8, 0]);
-        t.add_datagram(&[b'T', b'S']);
+        t.add_datagram(b"TS");
         assert_eq!((t.datagrams[5], t.bytes[5], t.total_datagrams()), (1, 5, 1));
     }
 }
