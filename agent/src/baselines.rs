@@ -298,7 +298,7 @@ pub fn window_outcome(
         avg_error_deg2: errors.iter().sum::<f64>() / errors.len().max(1) as f64,
         time_avg_error_deg2: known.iter().map(|(e, l)| e * l).sum::<f64>()
             / known.iter().map(|k| k.1).sum::<f64>().max(1.0),
-        // every reading sent is a one-slot segment: the twin answers each close with feedback
+        // every reading sent is a one-slot segment, reported in the feedback interval's datagram
         wire_bytes_per_s: codesign::wire_cost::bytes_per_s(sent, sent, traj.len() as u64),
         segment_errors_deg2: errors,
         plan: None,

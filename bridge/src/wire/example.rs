@@ -111,6 +111,13 @@ mod tests {
             Report { segment_id: 1, effective_delta: 1, n: 2, arrived: [0; 16], mean_delay_10us: 1, max_delay_10us: 1 };
         let four = Body::Feedback(Feedback { as_of_slot: 9, reports: vec![report; 4] });
         assert_eq!(sealed(Direction::TwinToDevice, MsgType::Feedback, &four), cost::FEEDBACK_DATAGRAM_BYTES);
+        let none = Body::Feedback(Feedback { as_of_slot: 9, reports: Vec::new() });
+        assert_eq!(sealed(Direction::TwinToDevice, MsgType::Feedback, &none), cost::FEEDBACK_EMPTY_BYTES);
+        let one = Body::Feedback(Feedback { as_of_slot: 9, reports: vec![report] });
+        assert_eq!(
+            sealed(Direction::TwinToDevice, MsgType::Feedback, &one),
+            cost::FEEDBACK_EMPTY_BYTES + cost::REPORT_BYTES
+        );
         let probe =
             Body::Probe(Probe { probe_id: 1, t1_ns: 2, offset_ns: 3, slot_ref: 4, stamp_ref_ns: 5, d_max_us: 6 });
         assert_eq!(sealed(Direction::DeviceToTwin, MsgType::Probe, &probe), cost::PROBE_DATAGRAM_BYTES);
