@@ -57,13 +57,16 @@ fn eval_writes_the_documented_rows_for_a_recorded_trajectory() {
     // every row was tuned and scored on this session
     assert!(rows.iter().all(|r| r["split"] == "train"));
     // one load for every policy (packets per slot) and the bytes it costs on the wire: every
-    // sample 122 bytes with IP and UDP headers, a feedback datagram (133) per closed segment,
-    // the heartbeat 11,400 bytes a second
+    // sample 122 bytes with IP and UDP headers, a report (15) per closed segment, riding on the
+    // ten feedback datagrams a second (73 bytes each, and one report repeated), a probe and its
+    // answer (228) every 2 s: the Baseline's 1,000 samples and closes a second cost 137,994
+    // bytes a second (the session's last part-interval aside)
     let bytes = |r: &serde_json::Value| r["wire_bytes_per_s"].as_f64().expect("bytes");
-    assert!((bytes(&rows[0]) - 266_400.0).abs() < 1.0, "the Baseline: {}", rows[0]);
+    let baseline = 122_000.0 + 1_010.0 * 15.0 + 10.0 * 73.0 + 228.0 / 2.0;
+    assert!((bytes(&rows[0]) - baseline).abs() < 1e-3 * baseline, "the Baseline: {}", rows[0]);
     for r in &rows[1..] {
         let samples = r["load"].as_f64().expect("load") * 122_000.0;
-        assert!(bytes(r) > samples + 11_400.0 && bytes(r) < 266_400.0, "{r}");
+        assert!(bytes(r) > samples + 10.0 * 73.0 && bytes(r) < bytes(&rows[0]), "{r}");
     }
     for r in search {
         assert_eq!(r["constraint_met"], true, "{r}");

@@ -63,6 +63,9 @@ int_enum! {
         /// The learned event-triggered sender (a deadband sender whose threshold and redundancy a
         /// trained policy sets once a period).
         EventTriggered = 6,
+        /// The self-calibrating sender (a deadband sender whose threshold is set each window
+        /// from the errors the twin's reports give, against the bound).
+        Calibrated = 7,
     }
 }
 
@@ -77,6 +80,7 @@ impl PolicyId {
             PolicyId::KcTd3 => "kc-td3",
             PolicyId::Fallback => "agent-fallback",
             PolicyId::EventTriggered => "event-triggered",
+            PolicyId::Calibrated => "calibrated",
         }
     }
 }

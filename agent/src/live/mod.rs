@@ -14,6 +14,7 @@ pub mod stalls;
 pub mod state;
 pub mod tally;
 
+use crate::policy::calibrate::CalibrationConfig;
 use crate::policy::deadband::DeadbandGuard;
 use crate::policy::onnx_actor::OnnxActor;
 use codesign::settings::{ModelKeys, TwinModel};
@@ -110,7 +111,11 @@ impl AgentSettings {
             fallback,
             feedback_slack_slots: slack.ceil() as u64,
             lead_slots: u64::from(a.lead_slots.unwrap_or(10).min(1000)),
-            error_window_slots: a.error_window_slots.unwrap_or(100).max(1),
+            error_window_slots: if a.policy.as_deref() == Some("calibrated") {
+                calibrated_window_slots(a)
+            } else {
+                a.error_window_slots.unwrap_or(100).max(1)
+            },
             max_slots: a.max_slots,
             idle_exit: (idle > 0.0).then(|| Duration::from_secs_f64(idle / 1e3)),
             display_log: a.display_log.clone(),
@@ -123,6 +128,12 @@ impl AgentSettings {
             service_prefix: c.ipc.service_prefix.clone().unwrap_or_else(|| "twinsync".into()),
         })
     }
+}
+
+/// The calibrated sender's window, slots: the agent's error window, 50 unless set (the
+/// evaluation's, its shortest W).
+fn calibrated_window_slots(a: &rt_core::session_config::AgentSection) -> u32 {
+    a.error_window_slots.unwrap_or(50).max(1)
 }
 
 /// The policy `[agent]` names, with its actor loaded or its parameters checked.
@@ -145,7 +156,24 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
             // resynchronised: a reading at least every W_max = 100 slots, and a reading the
             // twin's report says was lost taken out of the sender's mirror
             let guard = if name == "deadband" { DeadbandGuard::NONE } else { DeadbandGuard::resynced(100) };
-            LivePolicy::Deadband { threshold_deg: t, guard, sender: None }
+            LivePolicy::Deadband { threshold_deg: t, guard, sender: None, calibration: None }
+        }
+        "calibrated" => {
+            // told the bound and nothing else about the motion: its windows are the agent's
+            // error windows (50 slots unless set, as in the evaluation)
+            let bound = a.bound_deg2.ok_or_else(|| {
+                invalid("agent.bound-deg2", "the calibrated sender needs the bound it holds the error under (deg^2)")
+            })?;
+            if !(bound.is_finite() && bound > 0.0) {
+                return Err(invalid("agent.bound-deg2", format!("must be positive, got {bound}")));
+            }
+            let window = u64::from(calibrated_window_slots(a));
+            let cal = policy::LiveCalibration::new(bound, CalibrationConfig::default(), window);
+            let threshold_deg = cal.cal.threshold_deg();
+            // resynchronised; its heartbeat is set from the twin's horizon and the path's delay
+            // when the sender starts
+            let guard = DeadbandGuard::resynced(100);
+            LivePolicy::Deadband { threshold_deg, guard, sender: None, calibration: Some(Box::new(cal)) }
         }
         "event-triggered" => {
             let path = a.model.clone().ok_or_else(|| {
@@ -161,7 +189,10 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
         other => {
             return Err(invalid(
                 "agent.policy",
-                format!("`{other}`: use kc-td3, fixed, deadband, deadband-resynced, event-triggered or baseline"),
+                format!(
+                    "`{other}`: use kc-td3, fixed, deadband, deadband-resynced, calibrated, event-triggered or \
+                     baseline"
+                ),
             ))
         }
     })
@@ -255,6 +286,9 @@ pub struct AgentSummary {
     /// The learned event-triggered sender: periods it set its knobs for, and the share of its
     /// samples lost as the twin's reports showed it at the end.
     pub event_periods: Option<(u64, f64)>,
+    /// The calibrated sender's thresholds: the smallest, the mean and the largest chosen, deg,
+    /// and the windows they were chosen for.
+    pub calibrated_thresholds_deg: Option<(f64, f64, f64, u64)>,
     /// The resynchronised deadband sender: readings the twin's reports said were lost that its
     /// mirror let go of (each rebuilt the mirror).
     pub deadband_resyncs: u64,
@@ -402,6 +436,7 @@ impl AgentSummary {
             guard: None,
             actor_failures: 0,
             event_periods: None,
+            calibrated_thresholds_deg: None,
             deadband_resyncs: 0,
             deadband_lost_slots: Vec::new(),
             ipc: IpcFaults::default(),

@@ -2,6 +2,7 @@
 //! Baseline (every reading), the deadband sender and the learned event-triggered sender. Segment
 //! policies choose (W, n) from the state; the event-triggered senders decide per reading.
 
+use crate::policy::calibrate::{CalibrationConfig, Calibrator};
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::onnx_actor::OnnxActor;
 use codesign::predict::Predictor;
@@ -23,11 +24,63 @@ pub enum LivePolicy {
         /// Threshold, deg.
         threshold_deg: f64,
         /// Its heartbeat, redundancy and resynchronisation (`deadband`: none;
-        /// `deadband-resynced`: [`DeadbandGuard::resynced`]).
+        /// `deadband-resynced`: [`DeadbandGuard::resynced`]; `calibrated`: resynchronised, its
+        /// heartbeat from the twin's horizon and the path's delay when the sender starts).
         guard: DeadbandGuard,
         /// The sender, once started.
         sender: Option<DeadbandSender<Box<dyn Predictor>>>,
+        /// The threshold's controller (`calibrated`; None: the threshold stays as it is).
+        calibration: Option<Box<LiveCalibration>>,
     },
+}
+
+/// The self-calibrating sender's controller in the live agent: windows of `window_slots` from
+/// the first frame, each begun with the threshold [`Calibrator`] chooses from the window errors
+/// the device knows by then (the mirror's, final once the twin's reports cover them).
+#[derive(Debug, Clone)]
+pub struct LiveCalibration {
+    /// The controller.
+    pub cal: Calibrator,
+    /// Its windows, slots (the agent's error window).
+    pub window_slots: u64,
+    /// Windows begun.
+    pub windows: u64,
+    /// The sum of the thresholds chosen, deg (their mean in the summary).
+    pub threshold_sum_deg: f64,
+    /// Their smallest and largest, deg.
+    pub threshold_range_deg: (f64, f64),
+}
+
+impl LiveCalibration {
+    /// A controller for `bound_deg2` over windows of `window_slots`.
+    pub fn new(bound_deg2: f64, cfg: CalibrationConfig, window_slots: u64) -> Self {
+        Self {
+            cal: Calibrator::new(bound_deg2, cfg),
+            window_slots: window_slots.max(1),
+            windows: 0,
+            threshold_sum_deg: 0.0,
+            threshold_range_deg: (f64::INFINITY, 0.0),
+        }
+    }
+
+    /// The threshold for the window that `slot` (`slots_since_origin` after the first frame)
+    /// begins, if it begins one: every window is begun, in order, so the controller pairs each
+    /// error it is told with the threshold its window ran with.
+    pub fn on_slot(&mut self, slots_since_origin: u64) -> Option<f64> {
+        if slots_since_origin / self.window_slots < self.windows {
+            return None;
+        }
+        self.windows += 1;
+        let th = self.cal.next_threshold_deg();
+        self.threshold_sum_deg += th;
+        self.threshold_range_deg = (self.threshold_range_deg.0.min(th), self.threshold_range_deg.1.max(th));
+        Some(th)
+    }
+
+    /// The mean threshold chosen, deg (None before the first window).
+    pub fn mean_threshold_deg(&self) -> Option<f64> {
+        (self.windows > 0).then(|| self.threshold_sum_deg / self.windows as f64)
+    }
 }
 
 impl core::fmt::Debug for LivePolicy {
@@ -48,6 +101,7 @@ impl LivePolicy {
             LivePolicy::KcTd3(_) => PolicyId::KcTd3,
             LivePolicy::Fixed(_) => PolicyId::Fixed,
             LivePolicy::Baseline => PolicyId::Baseline,
+            LivePolicy::Deadband { calibration: Some(_), .. } => PolicyId::Calibrated,
             LivePolicy::Deadband { .. } => PolicyId::Deadband,
             LivePolicy::EventTriggered(_) => PolicyId::EventTriggered,
         }
@@ -164,6 +218,26 @@ impl ConstraintGuard {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_live_calibration_begins_every_window_once_in_order_and_pairs_each_error_with_it() {
+        let mut c = LiveCalibration::new(0.01, CalibrationConfig::default(), 50);
+        // the first frame begins window 0; the next 49 slots begin nothing
+        let first = c.on_slot(0).expect("window 0");
+        assert!((1..50).all(|s| c.on_slot(s).is_none()));
+        // a gap of frames (a stall) past two boundaries: the windows it skipped are begun too,
+        // one per slot seen, so the controller's count stays the windows' count
+        assert!(c.on_slot(160).is_some() && c.on_slot(161).is_some() && c.on_slot(162).is_some());
+        assert_eq!(c.windows, 4);
+        assert!(c.on_slot(163).is_none());
+        // errors far under the bound: the next thresholds rise, a few per cent a window
+        for _ in 0..4 {
+            c.cal.on_window_error(1e-5);
+        }
+        let next = c.on_slot(200).expect("window 4");
+        assert!(next > first && next <= first * 1.02f64.powi(5) + 1e-12, "{first} -> {next}");
+        assert_eq!(c.mean_threshold_deg().map(|m| m > 0.0), Some(true));
+    }
 
     #[test]
     fn the_guard_caps_w_above_the_bound_and_releases_well_below_it() {

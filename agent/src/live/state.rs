@@ -7,7 +7,7 @@ use super::mirror::{Mirror, Tracked};
 use super::policy::{ConstraintGuard, LivePolicy};
 use super::tally;
 use super::{AgentSettings, AgentSummary, IpcFaults, SegmentRow, LOST_SLOTS_KEPT, STARTUP_LISTEN_SLOTS};
-use crate::policy::deadband::DeadbandSender;
+use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use codesign::sampling::SegmentPlan;
 use codesign::settings::TwinModel;
 use rt_core::frames::JointFrame;
@@ -148,7 +148,8 @@ impl LiveAgent {
                 }
                 // a reading of the deadband sender's the twin never had: out of its mirror
                 if let LivePolicy::Deadband { sender: Some(d), .. } = &mut self.policy {
-                    let lost = fb.policy == PolicyId::Deadband as u32 && !fb.sample_arrived(0);
+                    let deadband = fb.policy == PolicyId::Deadband as u32 || fb.policy == PolicyId::Calibrated as u32;
+                    let lost = deadband && !fb.sample_arrived(0);
                     if lost && self.sum.deadband_lost_slots.len() < LOST_SLOTS_KEPT {
                         self.sum.deadband_lost_slots.push((fb.first_slot, now_slot));
                     }
@@ -185,6 +186,7 @@ impl LiveAgent {
         self.newest = Some(slot);
         self.sum.slots.1 = slot;
         self.mirror.on_frame(slot, f.q_rad, f.status & rt_core::frames::status::REFLEX != 0);
+        self.calibrate(slot);
         let reason = self.feedback_missing(slot, now);
         self.switch_mode(reason, slot, io);
         if self.policy.is_event_triggered() && self.mode == Mode::Policy {
@@ -251,8 +253,15 @@ impl LiveAgent {
         let id = self.policy.id();
         // None: the sender starts here; Some(sent): its decision on this reading
         let decision = match &mut self.policy {
-            LivePolicy::Deadband { threshold_deg, guard, sender } => match sender {
+            LivePolicy::Deadband { threshold_deg, guard, sender, calibration } => match sender {
                 None => {
+                    if calibration.is_some() {
+                        // the longest silence the twin's prediction covers with the reading on
+                        // its way (the path's delay as probed; the horizon before it is known)
+                        let delay = self.link.one_way_us.div_ceil(1000);
+                        let heartbeat = crate::policy::calibrate::heartbeat_slots(self.twin.cfg.horizon_slots, delay);
+                        *guard = DeadbandGuard::resynced(heartbeat);
+                    }
                     let predictor = self.twin.predictor();
                     let d = DeadbandSender::new(self.twin.cfg, predictor, *threshold_deg, slot, *q);
                     *sender = Some(d.with_guard(*guard));
@@ -322,12 +331,33 @@ impl LiveAgent {
         }
     }
 
-    /// After a poll's frames: the mirror advanced, its final segments and windows counted, the
-    /// constraint guard told the new errors.
+    /// The calibrated sender: the window that the frame of `slot` begins gets its threshold
+    /// (every window, whichever mode the agent is in, so each error it learns is paired with the
+    /// threshold its window ran with).
+    fn calibrate(&mut self, slot: u64) {
+        let since_origin = slot.saturating_sub(self.sum.slots.0);
+        if let LivePolicy::Deadband { threshold_deg, sender, calibration: Some(c), .. } = &mut self.policy {
+            if let Some(th) = c.on_slot(since_origin) {
+                *threshold_deg = th;
+                if let Some(d) = sender.as_mut() {
+                    d.set_threshold_deg(th);
+                }
+            }
+        }
+    }
+
+    /// After a poll's frames: the mirror advanced, its final segments and windows counted (and
+    /// told to the calibrated sender), the constraint guard told the new errors.
     pub fn after_frames(&mut self, io: &mut dyn Ports) {
         if let Some(n) = self.newest {
             self.mirror.advance(n);
-            self.mirror.take_window_errors(|e, d| self.tally.window(e, d));
+            let (tally, policy) = (&mut self.tally, &mut self.policy);
+            self.mirror.take_window_errors(|e, d| {
+                tally.window(e, d);
+                if let LivePolicy::Deadband { calibration: Some(c), .. } = policy {
+                    c.cal.on_window_error(e);
+                }
+            });
             // segments out of the truth kept are final: counted, and forgotten (bounded memory)
             if let Some(start) = self.sum.first_planned_slot {
                 self.mirror.retire(n, |t| count(&mut self.tally, &mut self.states, start, u64::MAX, &t));
@@ -356,6 +386,11 @@ impl LiveAgent {
             LivePolicy::EventTriggered(l) => {
                 self.sum.actor_failures = l.failures();
                 self.sum.event_periods = Some((l.periods, l.measured_loss()));
+            }
+            LivePolicy::Deadband { calibration: Some(c), .. } => {
+                self.sum.calibrated_thresholds_deg = c
+                    .mean_threshold_deg()
+                    .map(|mean| (c.threshold_range_deg.0, mean, c.threshold_range_deg.1, c.windows));
             }
             _ => {}
         }
@@ -540,6 +575,32 @@ mod tests {
         assert_eq!(s.fallbacks, 1);
         assert!(s.fallback_slots >= 50 * fallback as u64);
         assert_eq!(s.fallback_log.last().map(|(_, why)| why.as_str()), Some("resumed"));
+    }
+
+    #[test]
+    fn the_calibrated_sender_needs_its_bound_and_sends_as_itself_with_a_threshold_a_window() {
+        let text = "[agent]\npolicy = \"calibrated\"\n";
+        let c = FileConfig::parse(text, std::path::Path::new("t.toml")).expect("toml");
+        let e = AgentSettings::from_file_config(&c).expect_err("no bound").to_string();
+        assert!(e.contains("agent.bound-deg2") && e.contains("needs the bound"), "{e}");
+        let text = "[agent]\npolicy = \"calibrated\"\nbound-deg2 = 0.01\n";
+        let c = FileConfig::parse(text, std::path::Path::new("t.toml")).expect("toml");
+        assert_eq!(AgentSettings::from_file_config(&c).expect("valid").error_window_slots, 50, "the evaluation's");
+        let mut a = agent("policy = \"calibrated\"\nbound-deg2 = 0.01");
+        let mut io = Seen::default();
+        for slot in 0..400 {
+            a.on_link_stats(link_up(slot + 1, slot * MS));
+            let q1 = 0.1 + (slot as f64 * 0.01).sin() * 0.2;
+            let f = JointFrame { q_rad: [q1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1], ..frame(slot) };
+            a.on_frame(&f, slot * MS, &mut io);
+            a.after_frames(&mut io);
+        }
+        assert!(!io.plans.is_empty() && io.plans.iter().all(|p| p.policy == PolicyId::Calibrated as u32));
+        let s = a.finish();
+        assert_eq!(s.policy, "calibrated");
+        let (lo, mean, hi, windows) = s.calibrated_thresholds_deg.expect("thresholds");
+        assert_eq!(windows, 8, "a threshold each 50 slots");
+        assert!(lo > 0.0 && lo <= mean && mean <= hi, "{lo} {mean} {hi}");
     }
 
     #[test]

@@ -18,9 +18,14 @@ struct Cli {
 #[derive(Debug, clap::Args)]
 struct SessionArgs {
     /// kc-td3 (the shipped actor), fixed, deadband, deadband-resynced (a heartbeat and a mirror
-    /// rebuilt from the receive reports), event-triggered (its shipped actor) or baseline.
+    /// rebuilt from the receive reports), calibrated (a deadband whose threshold follows the
+    /// twin's reports against the bound), event-triggered (its shipped actor) or baseline.
     #[arg(long, default_value = "kc-td3")]
     policy: String,
+    /// The bound on the average error, deg^2, for the calibrated sender (default: the shipped
+    /// KC-TD3 actor's, 1/8 of the star's Baseline at 50 ms).
+    #[arg(long)]
+    bound_deg2: Option<f64>,
     /// One-way delay each way of the impairment proxy, ms.
     #[arg(long, default_value_t = 50.0)]
     delay_ms: f64,
@@ -85,6 +90,7 @@ impl SessionArgs {
             foxglove: self.foxglove.clone(),
             viewers: self.viewers.clone(),
             record_split_every: self.record_split_every.clone(),
+            bound_deg2: self.bound_deg2,
         }
     }
 

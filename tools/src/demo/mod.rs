@@ -52,6 +52,9 @@ pub struct DemoOptions {
     pub viewers: Vec<String>,
     /// Split the recording into parts, a new one every this long (`twinsync record --split-every`).
     pub record_split_every: Option<String>,
+    /// The bound on the average error, deg^2 (the calibrated sender holds it; the learned
+    /// policies were trained for their own).
+    pub bound_deg2: Option<f64>,
 }
 
 /// The demo's summary (`--json`).
@@ -102,6 +105,11 @@ pub struct DemoSummary {
     pub packets_lost: u64,
     /// Feedback received by the device, bytes per second.
     pub feedback_bytes_per_s: f64,
+    /// The calibrated sender run offline on the frames rt-core recorded, over the same channel
+    /// (the evaluation's walk): its load and average window error, deg^2.
+    pub offline: Option<(f64, f64)>,
+    /// The calibrated sender's thresholds live: smallest, mean, largest, deg.
+    pub thresholds_deg: Option<(f64, f64, f64)>,
     /// What the link cost both ways, IP and UDP headers included, bytes a second.
     pub wire_bytes_per_s: f64,
     /// Of which the samples'.
@@ -177,6 +185,7 @@ pub fn run(o: &DemoOptions, stop: &AtomicBool) -> anyhow::Result<DemoSummary> {
         Some(p) => limit_sections(p)?,
     };
     let file = dir.join("session.toml");
+    let o = &with_bound(o)?;
     let text = session_file::text(o, &session_file::Wiring::new(pid, &key), &limits_text);
     std::fs::write(&file, text)?;
     rt_core::config::FileConfig::load(&file)?;
@@ -425,7 +434,12 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
     let recorded_messages: std::collections::BTreeMap<String, u64> =
         serde_json::from_value(rec["messages"].clone()).unwrap_or_default();
     let frames_csv = dir.join("frames.csv");
-    let baseline = baseline_error(&frames_csv, o, dev["d_max_us"].as_u64().unwrap_or(50_000))?;
+    let d_max_us = dev["d_max_us"].as_u64().unwrap_or(50_000);
+    let baseline = baseline_error(&frames_csv, o, d_max_us)?;
+    let offline = match (o.policy.as_str(), ag["bound_deg2"].as_f64()) {
+        ("calibrated", Some(bound)) => Some(calibrated_offline(&frames_csv, o, d_max_us, bound)?),
+        _ => None,
+    };
     let accepted: u64 = twin["sessions"]
         .as_array()
         .map_or(0, |v| v.iter().filter_map(|s| s["counters"]["samples_accepted"].as_u64()).sum());
@@ -452,6 +466,10 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         packets_sent: sent,
         packets_lost: sent.saturating_sub(accepted),
         feedback_bytes_per_s: dev["feedback_bytes_per_s"].as_f64().unwrap_or(0.0),
+        offline,
+        thresholds_deg: ag["calibrated_thresholds_deg"]
+            .as_array()
+            .and_then(|v| Some((v.first()?.as_f64()?, v.get(1)?.as_f64()?, v.get(2)?.as_f64()?))),
         wire_bytes_per_s: dev["wire"]["wire_bytes_per_s"].as_f64().unwrap_or(f64::NAN),
         sample_wire_bytes_per_s: dev["wire"]["sample_wire_bytes_per_s"].as_f64().unwrap_or(f64::NAN),
         datagrams_per_s: rates(&dev["wire"]["datagrams_per_s"]),
@@ -483,6 +501,37 @@ fn rates(v: &serde_json::Value) -> std::collections::BTreeMap<String, f64> {
 fn baseline_error(recording: &Path, o: &DemoOptions, d_max_us: u64) -> anyhow::Result<f64> {
     let t = agent::trajectory::from_csv(recording, None, 1.0, o.seed)
         .map_err(|e| anyhow::anyhow!("cannot read the recording {}: {e}", recording.display()))?;
+    Ok(agent::baselines::baseline(&t.q, &demo_env(o, d_max_us), 50).avg_error_deg2)
+}
+
+/// The options with the calibrated sender's bound: the one given, or the shipped KC-TD3 actor's
+/// (so the two are run against the same bound).
+fn with_bound(o: &DemoOptions) -> anyhow::Result<DemoOptions> {
+    let mut o = o.clone();
+    if o.policy == "calibrated" && o.bound_deg2.is_none() {
+        let path = session_file::shipped_model("kc-td3");
+        let actor = agent::policy::onnx_actor::OnnxActor::load(&path)
+            .map_err(|e| anyhow::anyhow!("the shipped actor {} (its bound): {e}", path.display()))?;
+        o.bound_deg2 = Some(actor.bound_deg2());
+    }
+    Ok(o)
+}
+
+/// The calibrated sender offline on the recorded frames and the same channel, its windows the
+/// live agent's (50 slots): (load, average window error deg^2).
+fn calibrated_offline(recording: &Path, o: &DemoOptions, d_max_us: u64, bound: f64) -> anyhow::Result<(f64, f64)> {
+    let t = agent::trajectory::from_csv(recording, None, 1.0, o.seed)
+        .map_err(|e| anyhow::anyhow!("cannot read the recording {}: {e}", recording.display()))?;
+    let env = demo_env(o, d_max_us);
+    let guard = agent::baselines::calibrated_guard(&env);
+    let predictor = codesign::predict::KalmanCa::default();
+    let cal = agent::policy::calibrate::CalibrationConfig::default();
+    let out = agent::baselines::calibrated(&t.q, &env, &predictor, bound, cal, guard, 50);
+    Ok((out.load, out.avg_error_deg2))
+}
+
+/// The demo's channel offline: its delay each way, its loss, the probed D_max.
+fn demo_env(o: &DemoOptions, d_max_us: u64) -> EnvConfig {
     let channel = ChannelConfig {
         forward: DelayModel::Constant { ms: o.delay_ms },
         feedback: DelayModel::Constant { ms: o.delay_ms },
@@ -490,8 +539,7 @@ fn baseline_error(recording: &Path, o: &DemoOptions, d_max_us: u64) -> anyhow::R
         loss: if o.loss > 0.0 { LossModel::Bernoulli { p: o.loss } } else { LossModel::None },
         feedback_loss: LossModel::None,
     };
-    let cfg = EnvConfig::new(channel, TwinConfig::default(), o.seed);
-    Ok(agent::baselines::baseline(&t.q, &cfg, 50).avg_error_deg2)
+    EnvConfig::new(channel, TwinConfig::default(), o.seed)
 }
 
 impl core::fmt::Display for DemoSummary {
@@ -505,8 +553,20 @@ impl core::fmt::Display for DemoSummary {
         writeln!(f, "  {:<34} {:>9} {:>14}", "", "load", "error (deg^2)")?;
         writeln!(f, "  {:<34} {:>8.2}% {:>14.4e}", "every sample, no prediction", 100.0, s.baseline_avg_error_deg2)?;
         writeln!(f, "  {:<34} {:>8.2}% {:>14.4e}", format!("{} (live)", s.policy), 100.0 * s.load, s.avg_error_deg2)?;
+        if let Some((load, error)) = s.offline {
+            writeln!(
+                f,
+                "  {:<34} {:>8.2}% {:>14.4e}",
+                format!("{} (offline, same frames)", s.policy),
+                100.0 * load,
+                error
+            )?;
+        }
         if let (Some(b), Some(m)) = (s.bound_deg2, s.constraint_met) {
             writeln!(f, "  bound {b:.4e} deg^2: {}", if m { "met" } else { "NOT met" })?;
+        }
+        if let Some((lo, mean, hi)) = s.thresholds_deg {
+            writeln!(f, "  its threshold went from {lo:.3} to {hi:.3} deg, {mean:.3} on average")?;
         }
         let ((counted, disturbed), (stalls, lost)) = (s.segments_disturbed, s.machine_stalls);
         if stalls > 0 || disturbed > 0 {

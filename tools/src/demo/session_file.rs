@@ -83,7 +83,7 @@ backward = {{ delay-ms = {delay} }}
 [agent]
 policy = "{policy}"
 model = "{model}"
-{limits_text}"#,
+{bound}{limits_text}"#,
         duration = o.duration,
         seed = o.seed,
         source = source_lines(o),
@@ -96,6 +96,7 @@ model = "{model}"
         loss = o.loss,
         policy = o.policy,
         model = shipped_model(&o.policy).display(),
+        bound = o.bound_deg2.map_or(String::new(), |b| format!("bound-deg2 = {b:e}\n")),
         more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
         http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
     )
@@ -124,6 +125,7 @@ mod tests {
             foxglove: None,
             viewers: vec!["127.0.0.1:47300".into()],
             record_split_every: None,
+            bound_deg2: None,
         }
     }
 
