@@ -35,12 +35,25 @@ fn ms(key: &'static str, v: Option<f64>, default: f64, range: (f64, f64)) -> Res
 /// the silence must outlast two of them (one datagram lost is not a dead twin), and a probe is
 /// sent only once one was missed.
 fn liveness(l: &rt_core::session_config::LinkSection) -> Result<(Duration, Duration, Duration), ConfigError> {
-    let heartbeat = ms("link.heartbeat-ms", l.heartbeat_ms, 150.0, (1.0, 10_000.0))?;
     let silence = ms("link.twin-silence-ms", l.twin_silence_ms, 250.0, (5.0, 60_000.0))?;
     let interval = match l.feedback_interval_ms {
         Some(0.0) => Duration::ZERO,
         v => ms("link.feedback-interval-ms", v, 100.0, (1.0, 1000.0))?,
     };
+    // a twin that reports per close sends nothing between closes: the probes are its heartbeat
+    // then, every 20 ms of quiet as before the interval existed
+    let default_heartbeat = if interval.is_zero() { 20.0 } else { 150.0 };
+    let heartbeat = ms("link.heartbeat-ms", l.heartbeat_ms, default_heartbeat, (1.0, 10_000.0))?;
+    if interval.is_zero() && silence < 2 * heartbeat {
+        return Err(invalid(
+            "link.twin-silence-ms",
+            format!(
+                "must be at least twice link.heartbeat-ms ({} ms) when the twin reports per close \
+                 (feedback-interval-ms = 0): its probes' answers are all the device hears between closes",
+                heartbeat.as_millis()
+            ),
+        ));
+    }
     if !interval.is_zero() && silence < 2 * interval {
         return Err(invalid(
             "link.twin-silence-ms",
@@ -230,6 +243,22 @@ mod tests {
         match twin(&parse("[twin]\nviewer-rate-hz = 0\n"), None) {
             Err(ConfigError::Invalid { key, .. }) => assert_eq!(key, "twin.viewer-rate-hz"),
             other => panic!("{other:?}"),
+        }
+        // the liveness: defaults, and the combinations in which a live twin would look dead
+        let l = device(&parse(""), None).expect("defaults").link;
+        let ms = |d: Duration| d.as_millis();
+        assert_eq!((ms(l.heartbeat), ms(l.twin_silence), ms(l.feedback_interval)), (150, 250, 100));
+        let per_close = device(&parse("[link]\nfeedback-interval-ms = 0\n"), None).expect("per close").link;
+        assert_eq!((ms(per_close.heartbeat), per_close.feedback_interval), (20, Duration::ZERO));
+        for (text, key) in [
+            ("[link]\nfeedback-interval-ms = 200\n", "link.twin-silence-ms"),
+            ("[link]\nheartbeat-ms = 50\n", "link.heartbeat-ms"),
+            ("[link]\nfeedback-interval-ms = 0\nheartbeat-ms = 150\n", "link.twin-silence-ms"),
+        ] {
+            match device(&parse(text), None) {
+                Err(ConfigError::Invalid { key: k, .. }) => assert_eq!(k, key, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
         }
         let e = FileConfig::parse("[link]\ntwin-adress = \"x\"\n", std::path::Path::new("t.toml")).expect_err("typo");
         assert!(e.to_string().contains("twin-adress") && e.to_string().contains("line 2"), "{e}");

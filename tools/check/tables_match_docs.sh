@@ -49,6 +49,8 @@ check docs/results.md python3 tools/bench/event_loss_table.py docs/data/event-tr
     docs/data/event-triggered-loss0.1.json docs/data/event-triggered-loss0.1-burst5.json
 check docs/results.md python3 tools/bench/calibrated_table.py docs/data/calibrated-held-out.json \
     docs/data/calibrated-held-out-loss0.1.json docs/data/calibrated-held-out-burst0.01x5.json
+check docs/results.md python3 tools/bench/link_overhead_table.py docs/data/link-overhead/*.json
+check docs/results.md python3 tools/bench/calibrated_live_table.py docs/data/calibrated-live/*.json
 check docs/reliability.md python3 tools/bench/fault_table.py
 check docs/reliability.md python3 tools/bench/rt_series_table.py
 check docs/reliability.md python3 tools/fuzz/table.py

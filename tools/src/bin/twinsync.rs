@@ -26,6 +26,12 @@ struct SessionArgs {
     /// KC-TD3 actor's, 1/8 of the star's Baseline at 50 ms).
     #[arg(long)]
     bound_deg2: Option<f64>,
+    /// The twin's feedback interval, ms (0: a feedback datagram per closed segment, at once).
+    #[arg(long, default_value_t = 100.0)]
+    feedback_interval_ms: f64,
+    /// D_max's margin over the probed one-way delay's 99th percentile, ms.
+    #[arg(long, default_value_t = 2.0)]
+    d_max_margin_ms: f64,
     /// One-way delay each way of the impairment proxy, ms.
     #[arg(long, default_value_t = 50.0)]
     delay_ms: f64,
@@ -91,6 +97,8 @@ impl SessionArgs {
             viewers: self.viewers.clone(),
             record_split_every: self.record_split_every.clone(),
             bound_deg2: self.bound_deg2,
+            feedback_interval_ms: self.feedback_interval_ms,
+            d_max_margin_ms: self.d_max_margin_ms,
         }
     }
 

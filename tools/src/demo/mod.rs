@@ -55,6 +55,10 @@ pub struct DemoOptions {
     /// The bound on the average error, deg^2 (the calibrated sender holds it; the learned
     /// policies were trained for their own).
     pub bound_deg2: Option<f64>,
+    /// The twin's feedback interval, ms (`[link] feedback-interval-ms`).
+    pub feedback_interval_ms: f64,
+    /// D_max's margin over the probed one-way delay, ms (`[link] d-max-margin-ms`).
+    pub d_max_margin_ms: f64,
 }
 
 /// The demo's summary (`--json`).

@@ -70,6 +70,8 @@ service-prefix = "twinsync-demo-{pid}"
 twin-address = "{ip}:47101"
 key-file = "{key}"
 feedback = "{feedback}"
+feedback-interval-ms = {interval}
+d-max-margin-ms = {margin}
 [twin]
 listen = "{ip}:47100"
 viewers = ["{ip}:47200"{more_viewers}]
@@ -97,6 +99,8 @@ model = "{model}"
         policy = o.policy,
         model = shipped_model(&o.policy).display(),
         bound = o.bound_deg2.map_or(String::new(), |b| format!("bound-deg2 = {b:e}\n")),
+        interval = o.feedback_interval_ms,
+        margin = o.d_max_margin_ms,
         more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
         http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
     )
@@ -126,6 +130,8 @@ mod tests {
             viewers: vec!["127.0.0.1:47300".into()],
             record_split_every: None,
             bound_deg2: None,
+            feedback_interval_ms: 100.0,
+            d_max_margin_ms: 2.0,
         }
     }
 
