@@ -63,8 +63,10 @@ fuzz_target!(|data: &[u8]| {
         n_min: None,
         probes: 4,
         probe_interval: Duration::from_millis(1),
-        heartbeat: Duration::from_millis(20),
-        twin_silence: Duration::from_millis(75),
+        heartbeat: Duration::from_millis(150),
+        clock_refresh: Duration::from_secs(2),
+        twin_silence: Duration::from_millis(250),
+        feedback_interval: Duration::from_millis(100),
         feedback: FeedbackMode::Predictions,
         redundancy: 4,
     };

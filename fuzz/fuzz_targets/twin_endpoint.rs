@@ -72,6 +72,7 @@ fuzz_target!(|data: &[u8]| {
             feedback: FeedbackMode::Report,
             redundancy: 4,
             cookie,
+            feedback_interval_ms: 100,
         });
         let Ok(d) = psk.handshake().seal(&Header { kind: MsgType::Hello, session_id: id, seq: 0 }, &hello.encode())
         else {
