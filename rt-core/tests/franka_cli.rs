@@ -34,8 +34,17 @@ fn a_star_session_runs_through_libfranka_rs_to_its_end() {
     let o = rt_core(30, &["--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")])
         .output()
         .expect("rt-core runs");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).expect("summary")).expect("JSON");
+    // the exit status, both streams and the summary if it was written: a failure says why (CI
+    // once saw this exit non-zero in 1.5 s with nothing on stderr)
+    let summary = std::fs::read_to_string(&out).unwrap_or_default();
+    assert!(
+        o.status.success(),
+        "{}\nstderr: {}\nstdout: {}\nsummary: {summary}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr),
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let v: serde_json::Value = serde_json::from_str(&summary).expect("JSON");
     assert_eq!(v["backend"], "franka");
     assert_eq!(v["end"], "finished");
     let lost = v["states_lost"].as_u64().expect("states_lost");
