@@ -2,28 +2,12 @@
 //! heard, and a dead twin reported within the budget (the test's one thread runs both ends, so
 //! a stall of this host stalls both, and the time it took is kept beside each figure).
 
+use super::probing_tests::twin;
 use super::*;
-use crate::twin::{TwinEndpoint, TwinSettings};
-use codesign::twin::TwinConfig;
+use crate::twin::TwinEndpoint;
 use std::time::Instant;
 
 const MS: u64 = 1_000_000;
-
-fn twin(psk: Psk) -> TwinEndpoint<codesign::predict::KalmanCa, fn() -> codesign::predict::KalmanCa> {
-    let s = TwinSettings {
-        listen: ([127, 0, 0, 1], 0).into(),
-        twin: TwinConfig::default(),
-        viewers: Vec::new(),
-        pose_period: Duration::from_millis(10),
-        max_sessions: 4,
-        session_timeout: Duration::from_secs(5),
-        duration: None,
-        arrivals_prefix: None,
-        http: None,
-        http_origins: Vec::new(),
-    };
-    TwinEndpoint::bind(s, psk, codesign::predict::KalmanCa::default as fn() -> _).expect("bind the twin")
-}
 
 /// The defaults of a session file: heartbeat 150 ms, silence 250 ms, feedback interval 100 ms.
 fn device(tw: &TwinEndpoint<codesign::predict::KalmanCa, fn() -> codesign::predict::KalmanCa>) -> DeviceLink {

@@ -6,7 +6,8 @@ use super::*;
 use crate::twin::{TwinEndpoint, TwinSettings};
 use codesign::twin::TwinConfig;
 
-fn twin(psk: Psk) -> TwinEndpoint<codesign::predict::KalmanCa, fn() -> codesign::predict::KalmanCa> {
+/// A twin endpoint on loopback (the liveness tests' too).
+pub(super) fn twin(psk: Psk) -> TwinEndpoint<codesign::predict::KalmanCa, fn() -> codesign::predict::KalmanCa> {
     let s = TwinSettings {
         listen: ([127, 0, 0, 1], 0).into(),
         twin: TwinConfig::default(),
