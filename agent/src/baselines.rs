@@ -127,6 +127,56 @@ pub fn baseline(traj: &Arc<[[f64; JOINTS]]>, cfg: &EnvConfig, w_report: u32) -> 
     o
 }
 
+/// The Baseline's error measured online, reading by reading, as a device can: every reading sent,
+/// the twin showing each on arrival `delay_slots` later (the start pose before the first, as
+/// [`baseline`] with the start known). Its mean is [`baseline`]'s on a lossless channel of that
+/// constant delay; the device has the readings and the probed delay, so it can give a bound as
+/// a fraction of this without a run of the Baseline. Fixed memory: a ring of `delay_slots + 1`
+/// readings.
+#[derive(Debug, Clone)]
+pub struct BaselineMeter {
+    ring: Vec<[f64; JOINTS]>,
+    seen: u64,
+    start: Option<[f64; JOINTS]>,
+    sum_deg2: f64,
+}
+
+impl BaselineMeter {
+    /// A meter for a twin `delay_slots` behind the readings.
+    pub fn new(delay_slots: u64) -> Self {
+        let len = delay_slots.min(60_000) as usize + 1;
+        Self { ring: vec![[0.0; JOINTS]; len], seen: 0, start: None, sum_deg2: 0.0 }
+    }
+
+    /// The delay it measures, slots.
+    pub fn delay_slots(&self) -> u64 {
+        self.ring.len() as u64 - 1
+    }
+
+    /// The reading of the next slot.
+    pub fn push(&mut self, q: &[f64; JOINTS]) {
+        let start = *self.start.get_or_insert(*q);
+        let d = self.delay_slots();
+        let len = self.ring.len() as u64;
+        self.ring[(self.seen % len) as usize] = *q;
+        let shown = if self.seen >= d { self.ring[((self.seen - d) % len) as usize] } else { start };
+        self.seen += 1;
+        let e = (1.0 / JOINTS as f64)
+            * (0..JOINTS).map(|j| (q[j] - shown[j]).to_degrees().powi(2)).sum::<f64>();
+        self.sum_deg2 += e;
+    }
+
+    /// Readings seen.
+    pub fn slots(&self) -> u64 {
+        self.seen
+    }
+
+    /// The Baseline's mean error over the readings so far, deg² (NaN before any).
+    pub fn mean_deg2(&self) -> f64 {
+        self.sum_deg2 / self.seen as f64
+    }
+}
+
 /// The static plans of an exhaustive search: W from `w_range` in steps of `w_step`, every n from
 /// `n_min` to W.
 pub fn grid(w_range: (u32, u32), w_step: u32, n_min: u32) -> Vec<SegmentPlan> {
@@ -371,6 +421,25 @@ mod tests {
 
     fn cfg() -> EnvConfig {
         EnvConfig::new(ChannelConfig::table2(), TwinConfig::default(), 1)
+    }
+
+    #[test]
+    fn the_online_baseline_is_the_offline_one_on_a_lossless_channel() {
+        use codesign::channel::{DelayModel, LossModel};
+        let t = traj();
+        for delay_ms in [0.0, 1.0, 10.0, 50.0] {
+            let mut c = cfg();
+            c.channel.forward = DelayModel::Constant { ms: delay_ms };
+            c.channel.loss = LossModel::None;
+            c.channel.d_max_slots = delay_ms as u32 + 2;
+            let offline = baseline(&t, &c, 50);
+            let mut m = BaselineMeter::new(delay_ms as u64);
+            t.iter().for_each(|q| m.push(q));
+            let (on, off) = (m.mean_deg2(), offline.avg_error_deg2);
+            eprintln!("delay {delay_ms}: online {on} offline {off}");
+            // the same sum in another order: equal to rounding (a delay of 0 is a zero error)
+            assert!((on - off).abs() <= 1e-9 * on.max(off) + 1e-30, "delay {delay_ms} ms: online {} deg², offline {}", m.mean_deg2(), offline.avg_error_deg2);
+        }
     }
 
     #[test]

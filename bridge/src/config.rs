@@ -91,6 +91,19 @@ pub fn key_file(c: &FileConfig) -> Result<PathBuf, ConfigError> {
     })
 }
 
+/// D_max's margin over the probed delay when the session file gives none, ms: 2 for a sender
+/// of plans, published ahead of their slots; 10 for a sender that decides per reading, whose
+/// sample leaves the device only once the agent has read the frame and decided (two process
+/// hops, about 1 ms at the median on a shared 2-core host and past 2 ms in its tail: a sample
+/// later than D_max is dropped as stale, and the sender's mirror resynchronises on each).
+pub fn default_d_max_margin_ms(agent: &rt_core::session_config::AgentSection) -> f64 {
+    if agent.decides_per_reading() {
+        10.0
+    } else {
+        2.0
+    }
+}
+
 /// The device's settings.
 pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettings, ConfigError> {
     let l = &c.link;
@@ -108,7 +121,7 @@ pub fn device(c: &FileConfig, duration: Option<Duration>) -> Result<DeviceSettin
             if !(50.0..=100.0).contains(&percentile) {
                 return Err(invalid("link.d-max-percentile", format!("must be within 50..=100, got {percentile}")));
             }
-            let margin_ms = l.d_max_margin_ms.unwrap_or(2.0);
+            let margin_ms = l.d_max_margin_ms.unwrap_or(default_d_max_margin_ms(&c.agent));
             if !(margin_ms.is_finite() && (0.0..=1000.0).contains(&margin_ms)) {
                 return Err(invalid("link.d-max-margin-ms", format!("must be within 0..=1000, got {margin_ms}")));
             }
@@ -218,6 +231,23 @@ mod tests {
 
     fn parse(text: &str) -> FileConfig {
         FileConfig::parse(text, std::path::Path::new("t.toml")).expect("toml")
+    }
+
+    #[test]
+    fn d_max_s_margin_covers_the_agents_decision_for_a_sender_that_decides_per_reading() {
+        let margin = |text: &str| match device(&parse(text), None).expect("valid").link.d_max {
+            DMax::Probe { margin_ms, .. } => margin_ms,
+            DMax::Fixed(_) => panic!("{text}: a probed D_max"),
+        };
+        assert_eq!(margin(""), 2.0);
+        assert_eq!(margin("[agent]\npolicy = \"kc-td3\"\n"), 2.0);
+        assert_eq!(margin("[agent]\npolicy = \"fixed\"\n"), 2.0);
+        for p in rt_core::session_config::AgentSection::PER_READING {
+            assert_eq!(margin(&format!("[agent]\npolicy = \"{p}\"\n")), 10.0, "{p}");
+        }
+        // the user's word stands for either kind
+        assert_eq!(margin("[link]\nd-max-margin-ms = 4\n[agent]\npolicy = \"calibrated\"\n"), 4.0);
+        assert_eq!(margin("[link]\nd-max-margin-ms = 7\n"), 7.0);
     }
 
     #[test]

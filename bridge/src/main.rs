@@ -140,7 +140,7 @@ fn device(
     say(
         "device",
         &format!(
-            "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s; on the wire both ways {:.0} B/s in {:.1} datagrams/s, {:.0} B/s of it samples",
+            "done: {} frames, {} samples sent ({} before the link was up), {} of them reported arrived and {} reported lost; {} default segments; feedback {:.0} B/s; on the wire both ways {:.0} B/s in {:.1} datagrams/s, {:.0} B/s of it samples; a reading held {:.0} µs on this host before it was sent (median; 99th percentile {:.0}, longest {:.0})",
             summary.frames_seen,
             summary.link.samples_sent,
             summary.link.samples_unsent,
@@ -150,7 +150,10 @@ fn device(
             summary.feedback_bytes_per_s,
             summary.wire.wire_bytes_per_s,
             summary.wire.datagrams_per_s.get("total").copied().unwrap_or(0.0),
-            summary.wire.sample_wire_bytes_per_s
+            summary.wire.sample_wire_bytes_per_s,
+            summary.sample_hold_us.p50,
+            summary.sample_hold_us.p99,
+            summary.sample_hold_us.max
         ),
     );
     write_json(&common.json, &summary)

@@ -44,7 +44,8 @@ pub struct LinkSection {
     pub d_max_ms: Option<f64>,
     /// Percentile of the probed one-way delay D_max covers (default 99).
     pub d_max_percentile: Option<f64>,
-    /// Margin over that percentile, ms (default 2).
+    /// Margin over that percentile, ms (default 2 for a sender of plans, 10 for one that decides
+    /// per reading: its samples leave when the agent has decided, a hop of two processes).
     pub d_max_margin_ms: Option<f64>,
     /// Outage target for N_min (default 1e-5).
     pub outage: Option<f64>,
@@ -129,6 +130,17 @@ pub struct AgentSection {
     pub segments_csv: Option<PathBuf>,
     /// Write the JSON summary here.
     pub json: Option<PathBuf>,
+}
+
+impl AgentSection {
+    /// The session-file names of the policies that decide per reading (their samples leave the
+    /// device when the agent has decided on the frame, not at a slot planned ahead).
+    pub const PER_READING: [&'static str; 4] = ["deadband", "deadband-resynced", "calibrated", "event-triggered"];
+
+    /// Whether the policy asked for decides per reading.
+    pub fn decides_per_reading(&self) -> bool {
+        self.policy.as_deref().is_some_and(|p| Self::PER_READING.contains(&p))
+    }
 }
 
 /// `[twin]`: the twin endpoint.

@@ -109,6 +109,11 @@ pub struct DeviceSummary {
     pub feedback_bytes_per_s: f64,
     /// What the link cost, both ways, by kind, over the whole run.
     pub wire: TrafficRates,
+    /// How long each reading sent was held on this host before it was handed to the link, from
+    /// its frame's stamp, µs: the hop rt-core → (agent →) device. A sender that decides per
+    /// reading adds the agent's decision to it; a sample older than D_max when the twin gets it
+    /// is dropped as stale, so this is what D_max's margin must cover.
+    pub sample_hold_us: crate::twin::LatencyUs,
     /// Failed hand-offs to and from the agent.
     pub ipc: DeviceIpcFaults,
 }

@@ -62,6 +62,8 @@ pub struct Device {
     last_as_of_sent: (u64, u64),
     session_up_ns: u64,
     actions: Vec<Action>,
+    /// Frame stamp to the send of each reading sent, ns.
+    hold: hdrhistogram::Histogram<u64>,
 }
 
 impl Device {
@@ -84,6 +86,7 @@ impl Device {
             last_as_of_sent: (0, 0),
             session_up_ns: 0,
             actions: Vec::new(),
+            hold: crate::twin::histogram(),
         }
     }
 
@@ -209,6 +212,8 @@ impl Device {
                     });
                     if sent_now {
                         self.sent.count_sent(due.segment.id);
+                        let held = super::link::now_ns().saturating_sub(f.stamp_ns).max(1);
+                        let _ = self.hold.record(held);
                     }
                 }
             }
@@ -296,6 +301,7 @@ impl Device {
     pub fn finish(mut self, start_ns: u64, end_ns: u64, feedback_bytes: u64) -> DeviceSummary {
         (self.sum.predictions, self.sum.predictions_incomplete) = (self.assembly.whole, self.assembly.incomplete);
         self.sum.seconds = (end_ns - start_ns) as f64 / 1e9;
+        self.sum.sample_hold_us = crate::twin::LatencyUs::of(&self.hold);
         if self.session_up_ns > 0 {
             self.sum.feedback_bytes_per_s =
                 feedback_bytes as f64 / ((end_ns - self.session_up_ns) as f64 / 1e9).max(1e-3);

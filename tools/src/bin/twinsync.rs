@@ -29,9 +29,10 @@ struct SessionArgs {
     /// The twin's feedback interval, ms (0: a feedback datagram per closed segment, at once).
     #[arg(long, default_value_t = 100.0)]
     feedback_interval_ms: f64,
-    /// D_max's margin over the probed one-way delay's 99th percentile, ms.
-    #[arg(long, default_value_t = 2.0)]
-    d_max_margin_ms: f64,
+    /// D_max's margin over the probed one-way delay's 99th percentile, ms (default: 2 for a
+    /// sender of plans, 10 for one that decides per reading, whose samples wait for the agent).
+    #[arg(long)]
+    d_max_margin_ms: Option<f64>,
     /// One-way delay each way of the impairment proxy, ms.
     #[arg(long, default_value_t = 50.0)]
     delay_ms: f64,

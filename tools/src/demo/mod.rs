@@ -58,7 +58,7 @@ pub struct DemoOptions {
     /// The twin's feedback interval, ms (`[link] feedback-interval-ms`).
     pub feedback_interval_ms: f64,
     /// D_max's margin over the probed one-way delay, ms (`[link] d-max-margin-ms`).
-    pub d_max_margin_ms: f64,
+    pub d_max_margin_ms: Option<f64>,
 }
 
 /// The demo's summary (`--json`).

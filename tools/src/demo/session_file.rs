@@ -71,8 +71,7 @@ twin-address = "{ip}:47101"
 key-file = "{key}"
 feedback = "{feedback}"
 feedback-interval-ms = {interval}
-d-max-margin-ms = {margin}
-[twin]
+{margin}[twin]
 listen = "{ip}:47100"
 viewers = ["{ip}:47200"{more_viewers}]
 publish-arrivals = true
@@ -100,7 +99,7 @@ model = "{model}"
         model = shipped_model(&o.policy).display(),
         bound = o.bound_deg2.map_or(String::new(), |b| format!("bound-deg2 = {b:e}\n")),
         interval = o.feedback_interval_ms,
-        margin = o.d_max_margin_ms,
+        margin = o.d_max_margin_ms.map_or(String::new(), |m| format!("d-max-margin-ms = {m}\n")),
         more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
         http = o.http.as_ref().map_or(String::new(), |a| format!("http = \"{a}\"\n")),
     )
@@ -131,7 +130,7 @@ mod tests {
             record_split_every: None,
             bound_deg2: None,
             feedback_interval_ms: 100.0,
-            d_max_margin_ms: 2.0,
+            d_max_margin_ms: Some(2.0),
         }
     }
 
