@@ -103,6 +103,10 @@ pub struct AgentSection {
     /// The bound on the average error, deg^2 (default: the actor's own; required otherwise for
     /// `constraint_met`).
     pub bound_deg2: Option<f64>,
+    /// The calibrated sender's bound as a fraction of the session's own Baseline error (every
+    /// reading sent, none predicted), measured online by the agent from the readings and the
+    /// probed delay, instead of `bound-deg2` (e.g. 0.125: an eighth of it).
+    pub bound_fraction: Option<f64>,
     /// Keep the bound with the learned policy: while the mean of the last `guard-window` errors
     /// is above it, segments are held to the action space's shortest (default true).
     pub guard: Option<bool>,

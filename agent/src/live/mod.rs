@@ -161,14 +161,31 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
         "calibrated" => {
             // told the bound and nothing else about the motion: its windows are the agent's
             // error windows (50 slots unless set, as in the evaluation)
-            let bound = a.bound_deg2.ok_or_else(|| {
-                invalid("agent.bound-deg2", "the calibrated sender needs the bound it holds the error under (deg^2)")
-            })?;
-            if !(bound.is_finite() && bound > 0.0) {
-                return Err(invalid("agent.bound-deg2", format!("must be positive, got {bound}")));
-            }
             let window = u64::from(calibrated_window_slots(a));
-            let cal = policy::LiveCalibration::new(bound, CalibrationConfig::default(), window);
+            let cfg = CalibrationConfig::default();
+            let cal = match (a.bound_deg2, a.bound_fraction) {
+                (Some(_), Some(_)) => {
+                    return Err(invalid(
+                        "agent.bound-fraction",
+                        "give the bound in deg^2 (bound-deg2) or as a fraction of the Baseline (bound-fraction), not both",
+                    ))
+                }
+                (Some(b), None) if b.is_finite() && b > 0.0 => policy::LiveCalibration::new(b, cfg, window),
+                (Some(b), None) => return Err(invalid("agent.bound-deg2", format!("must be positive, got {b}"))),
+                (None, Some(f)) if f.is_finite() && f > 0.0 && f <= 10.0 => {
+                    policy::LiveCalibration::of_baseline(f, cfg, window)
+                }
+                (None, Some(f)) => {
+                    return Err(invalid("agent.bound-fraction", format!("must be within (0, 10], got {f}")))
+                }
+                (None, None) => {
+                    return Err(invalid(
+                        "agent.bound-deg2",
+                        "the calibrated sender needs the bound it holds the error under: bound-deg2 (deg^2) or \
+                         bound-fraction (of the session's Baseline)",
+                    ))
+                }
+            };
             let threshold_deg = cal.cal.threshold_deg();
             // resynchronised; its heartbeat is set from the twin's horizon and the path's delay
             // when the sender starts
@@ -289,6 +306,11 @@ pub struct AgentSummary {
     /// The calibrated sender's thresholds: the smallest, the mean and the largest chosen, deg,
     /// and the windows they were chosen for.
     pub calibrated_thresholds_deg: Option<(f64, f64, f64, u64)>,
+    /// The calibrated sender's bound as a fraction of the Baseline (None: absolute).
+    pub bound_fraction: Option<f64>,
+    /// The Baseline's error the agent measured online over the session (every reading, shown
+    /// on arrival one probed delay later), deg²: `bound_deg2` is `bound_fraction` of it.
+    pub baseline_online_deg2: Option<f64>,
     /// The resynchronised deadband sender: readings the twin's reports said were lost that its
     /// mirror let go of (each rebuilt the mirror).
     pub deadband_resyncs: u64,
@@ -437,6 +459,8 @@ impl AgentSummary {
             actor_failures: 0,
             event_periods: None,
             calibrated_thresholds_deg: None,
+            bound_fraction: None,
+            baseline_online_deg2: None,
             deadband_resyncs: 0,
             deadband_lost_slots: Vec::new(),
             ipc: IpcFaults::default(),

@@ -49,6 +49,12 @@ pub struct LiveCalibration {
     pub threshold_sum_deg: f64,
     /// Their smallest and largest, deg.
     pub threshold_range_deg: (f64, f64),
+    /// The bound as a fraction of the Baseline measured online, and its meter (made when the
+    /// path's delay is known); None: the bound is absolute.
+    pub baseline: Option<(f64, Option<crate::baselines::BaselineMeter>)>,
+    /// Whether the bound is known (always, for an absolute one; for a fraction, once the
+    /// Baseline measured so far is above zero).
+    pub bound_known: bool,
 }
 
 impl LiveCalibration {
@@ -60,7 +66,46 @@ impl LiveCalibration {
             windows: 0,
             threshold_sum_deg: 0.0,
             threshold_range_deg: (f64::INFINITY, 0.0),
+            baseline: None,
+            bound_known: true,
         }
+    }
+
+    /// A controller for `fraction` of the session's Baseline error, measured online (the bound
+    /// is unknown, and the threshold at its floor, until the Baseline so far is above zero).
+    pub fn of_baseline(fraction: f64, cfg: CalibrationConfig, window_slots: u64) -> Self {
+        let mut c = Self::new(f64::MIN_POSITIVE, cfg, window_slots);
+        c.baseline = Some((fraction, None));
+        c.bound_known = false;
+        c
+    }
+
+    /// The reading of the next slot, for the Baseline's meter; `delay_slots` is the path's
+    /// one-way delay once probed (the meter starts then).
+    pub fn on_reading(&mut self, q: &[f64; 7], delay_slots: Option<u64>) {
+        if let Some((_, meter)) = self.baseline.as_mut() {
+            if meter.is_none() {
+                *meter = delay_slots.map(crate::baselines::BaselineMeter::new);
+            }
+            if let Some(m) = meter.as_mut() {
+                m.push(q);
+            }
+        }
+    }
+
+    /// The bound now, deg²: the absolute one, or the fraction of the Baseline measured so far
+    /// (None while that is not above zero).
+    pub fn bound_deg2(&self) -> Option<f64> {
+        match &self.baseline {
+            None => Some(self.cal.bound_deg2()),
+            Some((f, m)) => m.as_ref().map(|m| f * m.mean_deg2()).filter(|b| b.is_finite() && *b > 0.0),
+        }
+    }
+
+    /// The Baseline's error measured online so far, deg² (None for an absolute bound, or before
+    /// the delay was known).
+    pub fn baseline_deg2(&self) -> Option<f64> {
+        self.baseline.as_ref()?.1.as_ref().map(|m| m.mean_deg2()).filter(|b| b.is_finite())
     }
 
     /// The threshold for the window that `slot` (`slots_since_origin` after the first frame)
@@ -71,6 +116,14 @@ impl LiveCalibration {
             return None;
         }
         self.windows += 1;
+        if self.baseline.is_some() {
+            if let Some(b) = self.bound_deg2() {
+                self.cal.set_bound_deg2(b);
+                if !std::mem::replace(&mut self.bound_known, true) {
+                    self.cal.restart_threshold();
+                }
+            }
+        }
         let th = self.cal.next_threshold_deg();
         self.threshold_sum_deg += th;
         self.threshold_range_deg = (self.threshold_range_deg.0.min(th), self.threshold_range_deg.1.max(th));

@@ -186,7 +186,7 @@ impl LiveAgent {
         self.newest = Some(slot);
         self.sum.slots.1 = slot;
         self.mirror.on_frame(slot, f.q_rad, f.status & rt_core::frames::status::REFLEX != 0);
-        self.calibrate(slot);
+        self.calibrate(slot, &f.q_rad);
         let reason = self.feedback_missing(slot, now);
         self.switch_mode(reason, slot, io);
         if self.policy.is_event_triggered() && self.mode == Mode::Policy {
@@ -334,9 +334,11 @@ impl LiveAgent {
     /// The calibrated sender: the window that the frame of `slot` begins gets its threshold
     /// (every window, whichever mode the agent is in, so each error it learns is paired with the
     /// threshold its window ran with).
-    fn calibrate(&mut self, slot: u64) {
+    fn calibrate(&mut self, slot: u64, q: &[f64; 7]) {
         let since_origin = slot.saturating_sub(self.sum.slots.0);
+        let delay = (self.link.one_way_us > 0).then(|| self.link.one_way_us.div_ceil(1000));
         if let LivePolicy::Deadband { threshold_deg, sender, calibration: Some(c), .. } = &mut self.policy {
+            c.on_reading(q, delay);
             if let Some(th) = c.on_slot(since_origin) {
                 *threshold_deg = th;
                 if let Some(d) = sender.as_mut() {
@@ -388,6 +390,13 @@ impl LiveAgent {
                 self.sum.event_periods = Some((l.periods, l.measured_loss()));
             }
             LivePolicy::Deadband { calibration: Some(c), .. } => {
+                if c.baseline.is_some() {
+                    // the bound a fraction of the Baseline: the Baseline over the whole session
+                    self.bound_deg2 = c.bound_deg2();
+                    self.sum.bound_deg2 = self.bound_deg2;
+                    self.sum.baseline_online_deg2 = c.baseline_deg2();
+                    self.sum.bound_fraction = c.baseline.as_ref().map(|(f, _)| *f);
+                }
                 self.sum.calibrated_thresholds_deg = c
                     .mean_threshold_deg()
                     .map(|mean| (c.threshold_range_deg.0, mean, c.threshold_range_deg.1, c.windows));
@@ -482,7 +491,7 @@ impl std::fmt::Debug for LiveAgent {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rt_core::config::FileConfig;
+    use rt_core::config::{ConfigError, FileConfig};
 
     const MS: u64 = 1_000_000;
 
@@ -601,6 +610,46 @@ mod tests {
         let (lo, mean, hi, windows) = s.calibrated_thresholds_deg.expect("thresholds");
         assert_eq!(windows, 8, "a threshold each 50 slots");
         assert!(lo > 0.0 && lo <= mean && mean <= hi, "{lo} {mean} {hi}");
+    }
+
+    #[test]
+    fn a_bound_given_as_a_fraction_of_the_baseline_is_that_fraction_of_the_baseline_measured_online() {
+        for (text, key) in [
+            ("bound-deg2 = 0.01\nbound-fraction = 0.125", "agent.bound-fraction"),
+            ("bound-fraction = 0", "agent.bound-fraction"),
+            ("bound-fraction = nan", "agent.bound-fraction"),
+            ("bound-deg2 = -1", "agent.bound-deg2"),
+        ] {
+            let c = FileConfig::parse(&format!("[agent]\npolicy = \"calibrated\"\n{text}\n"), std::path::Path::new("t"))
+                .expect("toml");
+            match AgentSettings::from_file_config(&c) {
+                Err(ConfigError::Invalid { key: k, .. }) => assert_eq!(k, key, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+        let mut a = agent("policy = \"calibrated\"\nbound-fraction = 0.125");
+        let mut io = Seen::default();
+        let q1 = |slot: u64| 0.1 + (slot as f64 * 0.01).sin() * 0.2;
+        for slot in 0..600 {
+            a.on_link_stats(link_up(slot + 1, slot * MS));
+            let f = JointFrame { q_rad: [q1(slot), 0.1, 0.1, 0.1, 0.1, 0.1, 0.1], ..frame(slot) };
+            a.on_frame(&f, slot * MS, &mut io);
+            a.after_frames(&mut io);
+        }
+        let s = a.finish();
+        // by hand: the twin 50 slots behind (the probed 50 ms), the start pose before; one joint
+        // of seven moves
+        let baseline = (0..600u64)
+            .map(|k| (q1(k) - q1(if k < 50 { 0 } else { k - 50 })).to_degrees().powi(2) / 7.0)
+            .sum::<f64>()
+            / 600.0;
+        let online = s.baseline_online_deg2.expect("measured");
+        assert!((online - baseline).abs() <= 1e-12 * baseline, "online {online}, by hand {baseline}");
+        assert_eq!(s.bound_fraction, Some(0.125));
+        assert!((s.bound_deg2.expect("bound") - 0.125 * baseline).abs() <= 1e-12 * baseline);
+        let (lo, _, hi, windows) = s.calibrated_thresholds_deg.expect("thresholds");
+        assert_eq!(windows, 12);
+        assert!(hi > 10.0 * lo, "the threshold left its floor once the Baseline was known: {lo} .. {hi}");
     }
 
     #[test]

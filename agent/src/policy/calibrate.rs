@@ -109,6 +109,21 @@ impl Calibrator {
         self.bound_deg2
     }
 
+    /// A new bound for the windows that begin from now (a bound measured as the session goes:
+    /// the ledger's mean is held under the newest).
+    pub fn set_bound_deg2(&mut self, bound_deg2: f64) {
+        if bound_deg2.is_finite() && bound_deg2 > 0.0 {
+            self.bound_deg2 = bound_deg2;
+        }
+    }
+
+    /// Sets the threshold from the model at once, without the slow rise: for a bound that was
+    /// not known until now, so the threshold starts where the bound puts it, not at the floor
+    /// it was held at while the bound was unknown.
+    pub fn restart_threshold(&mut self) {
+        self.threshold_deg = self.threshold_for(self.target_deg2(), self.ratio());
+    }
+
     /// The threshold the last decision chose, deg.
     pub fn threshold_deg(&self) -> f64 {
         self.threshold_deg

@@ -24,8 +24,12 @@ struct SessionArgs {
     policy: String,
     /// The bound on the average error, deg^2, for the calibrated sender (default: the shipped
     /// KC-TD3 actor's, 1/8 of the star's Baseline at 50 ms).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "bound_fraction")]
     bound_deg2: Option<f64>,
+    /// The calibrated sender's bound as a fraction of the session's own Baseline error (every
+    /// reading sent, none predicted), which the agent measures as the session goes (e.g. 0.125).
+    #[arg(long)]
+    bound_fraction: Option<f64>,
     /// The twin's feedback interval, ms (0: a feedback datagram per closed segment, at once).
     #[arg(long, default_value_t = 100.0)]
     feedback_interval_ms: f64,
@@ -98,6 +102,7 @@ impl SessionArgs {
             viewers: self.viewers.clone(),
             record_split_every: self.record_split_every.clone(),
             bound_deg2: self.bound_deg2,
+            bound_fraction: self.bound_fraction,
             feedback_interval_ms: self.feedback_interval_ms,
             d_max_margin_ms: self.d_max_margin_ms,
         }

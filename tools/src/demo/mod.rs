@@ -55,6 +55,9 @@ pub struct DemoOptions {
     /// The bound on the average error, deg^2 (the calibrated sender holds it; the learned
     /// policies were trained for their own).
     pub bound_deg2: Option<f64>,
+    /// The calibrated sender's bound as a fraction of the session's Baseline, measured online
+    /// (`[agent] bound-fraction`; instead of `bound_deg2`).
+    pub bound_fraction: Option<f64>,
     /// The twin's feedback interval, ms (`[link] feedback-interval-ms`).
     pub feedback_interval_ms: f64,
     /// D_max's margin over the probed one-way delay, ms (`[link] d-max-margin-ms`).
@@ -107,6 +110,14 @@ pub struct DemoSummary {
     pub packets_sent: u64,
     /// Samples the twin did not get (lost, stale or never heard of).
     pub packets_lost: u64,
+    /// How long a reading sent was held on the device's host before it was sent (frame stamp
+    /// to send: the agent's decision for a sender that decides per reading), µs: median, 99th
+    /// percentile, longest.
+    pub sample_hold_us: (f64, f64, f64),
+    /// The calibrated sender's bound as a fraction of the Baseline (None: absolute).
+    pub bound_fraction: Option<f64>,
+    /// The Baseline's error the agent measured online, deg² (the bound is the fraction of it).
+    pub baseline_online_deg2: Option<f64>,
     /// Feedback received by the device, bytes per second.
     pub feedback_bytes_per_s: f64,
     /// The calibrated sender run offline on the frames rt-core recorded, over the same channel
@@ -470,6 +481,13 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         packets_sent: sent,
         packets_lost: sent.saturating_sub(accepted),
         feedback_bytes_per_s: dev["feedback_bytes_per_s"].as_f64().unwrap_or(0.0),
+        sample_hold_us: (
+            dev["sample_hold_us"]["p50"].as_f64().unwrap_or(f64::NAN),
+            dev["sample_hold_us"]["p99"].as_f64().unwrap_or(f64::NAN),
+            dev["sample_hold_us"]["max"].as_f64().unwrap_or(f64::NAN),
+        ),
+        bound_fraction: ag["bound_fraction"].as_f64(),
+        baseline_online_deg2: ag["baseline_online_deg2"].as_f64(),
         offline,
         thresholds_deg: ag["calibrated_thresholds_deg"]
             .as_array()
@@ -512,7 +530,7 @@ fn baseline_error(recording: &Path, o: &DemoOptions, d_max_us: u64) -> anyhow::R
 /// (so the two are run against the same bound).
 fn with_bound(o: &DemoOptions) -> anyhow::Result<DemoOptions> {
     let mut o = o.clone();
-    if o.policy == "calibrated" && o.bound_deg2.is_none() {
+    if o.policy == "calibrated" && o.bound_deg2.is_none() && o.bound_fraction.is_none() {
         let path = session_file::shipped_model("kc-td3");
         let actor = agent::policy::onnx_actor::OnnxActor::load(&path)
             .map_err(|e| anyhow::anyhow!("the shipped actor {} (its bound): {e}", path.display()))?;
@@ -567,7 +585,11 @@ impl core::fmt::Display for DemoSummary {
             )?;
         }
         if let (Some(b), Some(m)) = (s.bound_deg2, s.constraint_met) {
-            writeln!(f, "  bound {b:.4e} deg^2: {}", if m { "met" } else { "NOT met" })?;
+            let of = match (s.bound_fraction, s.baseline_online_deg2) {
+                (Some(f), Some(base)) => format!(" ({f} of the Baseline the agent measured online, {base:.4e})"),
+                _ => String::new(),
+            };
+            writeln!(f, "  bound {b:.4e} deg^2{of}: {}", if m { "met" } else { "NOT met" })?;
         }
         if let Some((lo, mean, hi)) = s.thresholds_deg {
             writeln!(f, "  its threshold went from {lo:.3} to {hi:.3} deg, {mean:.3} on average")?;

@@ -97,7 +97,11 @@ model = "{model}"
         loss = o.loss,
         policy = o.policy,
         model = shipped_model(&o.policy).display(),
-        bound = o.bound_deg2.map_or(String::new(), |b| format!("bound-deg2 = {b:e}\n")),
+        bound = match (o.bound_deg2, o.bound_fraction) {
+            (Some(b), _) => format!("bound-deg2 = {b:e}\n"),
+            (None, Some(f)) => format!("bound-fraction = {f}\n"),
+            (None, None) => String::new(),
+        },
         interval = o.feedback_interval_ms,
         margin = o.d_max_margin_ms.map_or(String::new(), |m| format!("d-max-margin-ms = {m}\n")),
         more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
@@ -129,6 +133,7 @@ mod tests {
             viewers: vec!["127.0.0.1:47300".into()],
             record_split_every: None,
             bound_deg2: None,
+            bound_fraction: None,
             feedback_interval_ms: 100.0,
             d_max_margin_ms: Some(2.0),
         }
