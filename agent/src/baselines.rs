@@ -161,8 +161,7 @@ impl BaselineMeter {
         self.ring[(self.seen % len) as usize] = *q;
         let shown = if self.seen >= d { self.ring[((self.seen - d) % len) as usize] } else { start };
         self.seen += 1;
-        let e = (1.0 / JOINTS as f64)
-            * (0..JOINTS).map(|j| (q[j] - shown[j]).to_degrees().powi(2)).sum::<f64>();
+        let e = (1.0 / JOINTS as f64) * (0..JOINTS).map(|j| (q[j] - shown[j]).to_degrees().powi(2)).sum::<f64>();
         self.sum_deg2 += e;
     }
 
@@ -438,7 +437,12 @@ mod tests {
             let (on, off) = (m.mean_deg2(), offline.avg_error_deg2);
             eprintln!("delay {delay_ms}: online {on} offline {off}");
             // the same sum in another order: equal to rounding (a delay of 0 is a zero error)
-            assert!((on - off).abs() <= 1e-9 * on.max(off) + 1e-30, "delay {delay_ms} ms: online {} deg², offline {}", m.mean_deg2(), offline.avg_error_deg2);
+            assert!(
+                (on - off).abs() <= 1e-9 * on.max(off) + 1e-30,
+                "delay {delay_ms} ms: online {} deg², offline {}",
+                m.mean_deg2(),
+                offline.avg_error_deg2
+            );
         }
     }
 

@@ -51,6 +51,10 @@ check docs/results.md python3 tools/bench/calibrated_table.py docs/data/calibrat
     docs/data/calibrated-held-out-loss0.1.json docs/data/calibrated-held-out-burst0.01x5.json
 check docs/results.md python3 tools/bench/link_overhead_table.py docs/data/link-overhead/*.json
 check docs/results.md python3 tools/bench/calibrated_live_table.py docs/data/calibrated-live/*.json
+check docs/results.md python3 tools/bench/calibrated_default_table.py docs/data/calibrated-default/*.json
+check docs/results.md python3 tools/bench/oracle_beside_learners.py docs/data/calibrated-held-out.json \
+    docs/data/table2-held-out-learners-kalman.json docs/data/table2-held-out-ddpg-lag-kalman.json \
+    docs/data/table2-held-out-event-triggered-kalman-best-feasible.json
 check docs/reliability.md python3 tools/bench/fault_table.py
 check docs/reliability.md python3 tools/bench/rt_series_table.py
 check docs/reliability.md python3 tools/fuzz/table.py

@@ -164,12 +164,10 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
             let window = u64::from(calibrated_window_slots(a));
             let cfg = CalibrationConfig::default();
             let cal = match (a.bound_deg2, a.bound_fraction) {
-                (Some(_), Some(_)) => {
-                    return Err(invalid(
-                        "agent.bound-fraction",
-                        "give the bound in deg^2 (bound-deg2) or as a fraction of the Baseline (bound-fraction), not both",
-                    ))
-                }
+                (Some(_), Some(_)) => return Err(invalid(
+                    "agent.bound-fraction",
+                    "give the bound in deg^2 (bound-deg2) or as a fraction of the Baseline (bound-fraction), not both",
+                )),
                 (Some(b), None) if b.is_finite() && b > 0.0 => policy::LiveCalibration::new(b, cfg, window),
                 (Some(b), None) => return Err(invalid("agent.bound-deg2", format!("must be positive, got {b}"))),
                 (None, Some(f)) if f.is_finite() && f > 0.0 && f <= 10.0 => {

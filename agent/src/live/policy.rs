@@ -55,6 +55,9 @@ pub struct LiveCalibration {
     /// Whether the bound is known (always, for an absolute one; for a fraction, once the
     /// Baseline measured so far is above zero).
     pub bound_known: bool,
+    /// Errors still to come of the windows begun before the bound was known, dropped: the
+    /// controller starts afresh when it is, its model not taught by windows run at the floor.
+    discard: usize,
 }
 
 impl LiveCalibration {
@@ -68,6 +71,16 @@ impl LiveCalibration {
             threshold_range_deg: (f64::INFINITY, 0.0),
             baseline: None,
             bound_known: true,
+            discard: 0,
+        }
+    }
+
+    /// The error of the oldest window begun whose error was not known, as the device learns it.
+    pub fn on_window_error(&mut self, error_deg2: f64) {
+        if self.discard > 0 {
+            self.discard -= 1;
+        } else {
+            self.cal.on_window_error(error_deg2);
         }
     }
 
@@ -91,6 +104,13 @@ impl LiveCalibration {
                 m.push(q);
             }
         }
+    }
+
+    /// Whether the Baseline's meter has seen less than the controller's horizon (its
+    /// `horizon_windows` of windows) of readings: a bound measured over less is still rising.
+    fn warming_up(&self) -> bool {
+        let horizon = self.cal.config().horizon_windows.max(1.0) as u64 * self.window_slots;
+        matches!(&self.baseline, Some((_, Some(m))) if m.slots() < horizon)
     }
 
     /// The bound now, deg²: the absolute one, or the fraction of the Baseline measured so far
@@ -118,9 +138,18 @@ impl LiveCalibration {
         self.windows += 1;
         if self.baseline.is_some() {
             if let Some(b) = self.bound_deg2() {
-                self.cal.set_bound_deg2(b);
-                if !std::mem::replace(&mut self.bound_known, true) {
-                    self.cal.restart_threshold();
+                self.bound_known = true;
+                if self.warming_up() {
+                    // the Baseline so far is still that of an arm leaving rest, a small part of
+                    // the session's: the controller starts afresh at each window with the bound
+                    // as measured, as it would have at the first frame with it, its model not
+                    // taught by windows run at a bound that was a fraction of the real one (a
+                    // threshold held low gives windows whose error is the delay's own floor, whose
+                    // high ratio to θ² keeps the threshold low: measured, a climb of 8 s)
+                    self.discard += self.cal.pending_windows();
+                    self.cal = Calibrator::new(b, self.cal.config());
+                } else {
+                    self.cal.set_bound_deg2(b);
                 }
             }
         }

@@ -357,7 +357,7 @@ impl LiveAgent {
             self.mirror.take_window_errors(|e, d| {
                 tally.window(e, d);
                 if let LivePolicy::Deadband { calibration: Some(c), .. } = policy {
-                    c.cal.on_window_error(e);
+                    c.on_window_error(e);
                 }
             });
             // segments out of the truth kept are final: counted, and forgotten (bounded memory)
@@ -620,8 +620,9 @@ mod tests {
             ("bound-fraction = nan", "agent.bound-fraction"),
             ("bound-deg2 = -1", "agent.bound-deg2"),
         ] {
-            let c = FileConfig::parse(&format!("[agent]\npolicy = \"calibrated\"\n{text}\n"), std::path::Path::new("t"))
-                .expect("toml");
+            let c =
+                FileConfig::parse(&format!("[agent]\npolicy = \"calibrated\"\n{text}\n"), std::path::Path::new("t"))
+                    .expect("toml");
             match AgentSettings::from_file_config(&c) {
                 Err(ConfigError::Invalid { key: k, .. }) => assert_eq!(k, key, "{text}"),
                 other => panic!("{text}: {other:?}"),
@@ -639,10 +640,9 @@ mod tests {
         let s = a.finish();
         // by hand: the twin 50 slots behind (the probed 50 ms), the start pose before; one joint
         // of seven moves
-        let baseline = (0..600u64)
-            .map(|k| (q1(k) - q1(if k < 50 { 0 } else { k - 50 })).to_degrees().powi(2) / 7.0)
-            .sum::<f64>()
-            / 600.0;
+        let baseline =
+            (0..600u64).map(|k| (q1(k) - q1(if k < 50 { 0 } else { k - 50 })).to_degrees().powi(2) / 7.0).sum::<f64>()
+                / 600.0;
         let online = s.baseline_online_deg2.expect("measured");
         assert!((online - baseline).abs() <= 1e-12 * baseline, "online {online}, by hand {baseline}");
         assert_eq!(s.bound_fraction, Some(0.125));

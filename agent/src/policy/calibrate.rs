@@ -110,18 +110,26 @@ impl Calibrator {
     }
 
     /// A new bound for the windows that begin from now (a bound measured as the session goes:
-    /// the ledger's mean is held under the newest).
+    /// the ledger's mean is held under the newest). The threshold is scaled with it as the model
+    /// scales (`e ≈ r θ²`: θ by the square root of the bound's change) before the next window's
+    /// rise or fall, so a bound that grows as the session's Baseline does is followed at once,
+    /// not at the few per cent a window the rise allows against a pause.
     pub fn set_bound_deg2(&mut self, bound_deg2: f64) {
         if bound_deg2.is_finite() && bound_deg2 > 0.0 {
+            let (lo, hi) = self.cfg.threshold_range_deg;
+            self.threshold_deg = (self.threshold_deg * (bound_deg2 / self.bound_deg2).sqrt()).clamp(lo, hi);
             self.bound_deg2 = bound_deg2;
         }
     }
 
-    /// Sets the threshold from the model at once, without the slow rise: for a bound that was
-    /// not known until now, so the threshold starts where the bound puts it, not at the floor
-    /// it was held at while the bound was unknown.
-    pub fn restart_threshold(&mut self) {
-        self.threshold_deg = self.threshold_for(self.target_deg2(), self.ratio());
+    /// Its parameters.
+    pub fn config(&self) -> CalibrationConfig {
+        self.cfg
+    }
+
+    /// Windows begun whose error is not yet known.
+    pub fn pending_windows(&self) -> usize {
+        self.pending.len()
     }
 
     /// The threshold the last decision chose, deg.

@@ -17,10 +17,10 @@ struct Cli {
 /// What the demo and a teleop session share.
 #[derive(Debug, clap::Args)]
 struct SessionArgs {
-    /// kc-td3 (the shipped actor), fixed, deadband, deadband-resynced (a heartbeat and a mirror
-    /// rebuilt from the receive reports), calibrated (a deadband whose threshold follows the
-    /// twin's reports against the bound), event-triggered (its shipped actor) or baseline.
-    #[arg(long, default_value = "kc-td3")]
+    /// calibrated (the default: a deadband whose threshold follows the twin's reports against
+    /// the bound), kc-td3 (the shipped actor), fixed, deadband, deadband-resynced (a heartbeat and
+    /// a mirror rebuilt from the receive reports), event-triggered (its shipped actor) or baseline.
+    #[arg(long, default_value = "calibrated")]
     policy: String,
     /// The bound on the average error, deg^2, for the calibrated sender (default: the shipped
     /// KC-TD3 actor's, 1/8 of the star's Baseline at 50 ms).
