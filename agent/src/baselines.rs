@@ -2,7 +2,8 @@
 //! exhaustive search over all static (W, n), and a predictive deadband sender.
 
 use crate::env::EnvConfig;
-use crate::policy::calibrate::{CalibrationConfig, Calibrator};
+use crate::policy::calibrate::CalibrationConfig;
+use crate::policy::calibrate_bound::{BoundSpec, BoundedCalibrator};
 use crate::policy::deadband::DeadbandGuard;
 use crate::sender_sim::{ReportTiming, SenderSim};
 use codesign::error::tracking_error_deg2;
@@ -276,22 +277,30 @@ pub fn calibrated_guard(cfg: &EnvConfig) -> DeadbandGuard {
 /// The self-calibrating sender ([`Calibrator`]) over `traj`: its threshold set at every window
 /// of `window` slots from the window errors the device knows by then (those that ended one
 /// feedback delay ago: it has the readings, and the twin's reports of what it showed), with
-/// `guard`'s heartbeat and resynchronisation. It is given the bound, nothing else about the motion.
+/// `guard`'s heartbeat and resynchronisation. It is given the bound, nothing else about the motion:
+/// in deg², or as a fraction of the Baseline it measures from the readings it has, the twin one
+/// path delay behind ([`BoundedCalibrator`], the live agent's controller).
 pub fn calibrated<P: Predictor + Clone>(
     traj: &Arc<[[f64; JOINTS]]>,
     cfg: &EnvConfig,
     predictor: &P,
-    bound_deg2: f64,
+    bound: BoundSpec,
     calibration: CalibrationConfig,
     guard: DeadbandGuard,
     window: usize,
 ) -> Outcome {
-    let mut cal = Calibrator::new(bound_deg2, calibration);
+    let mut cal = BoundedCalibrator::new(bound, calibration, window.max(1) as u64);
     let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
     let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
+    let path_delay = crate::env::typical_delay_slots(&cfg.channel.forward);
     let (mut learnt, mut windows, mut threshold_sum) = (0u64, 0u32, 0.0);
+    let mut read = 0usize; // the readings the device has had, as the live agent has each frame's
     while !sim.done() {
         let now = sim.next_slot();
+        while read <= now as usize && read < traj.len() {
+            cal.on_reading(&traj[read], Some(path_delay));
+            read += 1;
+        }
         while (learnt + 1) * window + delay <= now {
             let span = (learnt * window) as usize..((learnt + 1) * window) as usize;
             cal.on_window_error(tracking_error_deg2(&sim.truth()[span.clone()], &sim.shown()[span]).overall_deg2);
@@ -533,7 +542,15 @@ mod tests {
         let guard = DeadbandGuard::resynced(200);
         for ratio in [1.0 / 8.0, 1.0 / 4.0, 7.0 / 16.0] {
             let bound = ratio * base;
-            let o = calibrated(&t, &cfg(), &p, bound, CalibrationConfig::default(), guard, 50);
+            let o = calibrated(&t, &cfg(), &p, BoundSpec::Deg2(bound), CalibrationConfig::default(), guard, 50);
+            // told only the fraction, the Baseline measured as it goes (the offline one: no loss)
+            let f =
+                calibrated(&t, &cfg(), &p, BoundSpec::BaselineFraction(ratio), CalibrationConfig::default(), guard, 50);
+            assert!(
+                f.avg_error_deg2 <= bound,
+                "ratio {ratio}, told the fraction: error {} over {bound}",
+                f.avg_error_deg2
+            );
             // and it does not buy that by sending everything: within 1.5x of the deadband tuned
             // on this very session
             let tuned = tune_deadband(&t, &cfg(), &p, bound, 50).expect("reachable");

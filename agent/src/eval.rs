@@ -287,6 +287,7 @@ impl<P: Predictor + Clone + Sync> PredictorFactory for P {
     fn calibrated(&self, t: &Trajectory, cfg: &EvalConfig, calibration: CalibrationConfig, bound: f64) -> Outcome {
         let window = cfg.w_range.0 as usize;
         let env = cfg.env();
+        let bound = crate::policy::calibrate_bound::BoundSpec::Deg2(bound);
         baselines::calibrated(&t.q, &env, self, bound, calibration, baselines::calibrated_guard(&env), window)
     }
     fn sweep(&self, t: &Trajectory, cfg: &EvalConfig) -> Vec<Outcome> {

@@ -10,6 +10,7 @@
 use agent::baselines;
 use agent::env::EnvConfig;
 use agent::policy::calibrate::CalibrationConfig;
+use agent::policy::calibrate_bound::BoundSpec;
 use agent::policy::deadband::DeadbandGuard;
 use clap::Parser;
 use codesign::channel::{ChannelConfig, DelayModel, LossModel};
@@ -114,7 +115,8 @@ fn score(c: &Cli, cal: CalibrationConfig, sessions: &[Session]) -> serde_json::V
                 Some(h) => DeadbandGuard::resynced(h),
                 None => baselines::calibrated_guard(&s.env),
             };
-            let o = baselines::calibrated(&s.t.q, &s.env, &KalmanCa::default(), bound, cal, guard, WINDOW);
+            let o =
+                baselines::calibrated(&s.t.q, &s.env, &KalmanCa::default(), BoundSpec::Deg2(bound), cal, guard, WINDOW);
             pairs += 1;
             met += usize::from(o.avg_error_deg2 <= bound);
             worst = worst.max(o.avg_error_deg2 / bound);

@@ -15,6 +15,7 @@ pub mod state;
 pub mod tally;
 
 use crate::policy::calibrate::CalibrationConfig;
+use crate::policy::calibrate_bound::BoundSpec;
 use crate::policy::deadband::DeadbandGuard;
 use crate::policy::onnx_actor::OnnxActor;
 use codesign::settings::{ModelKeys, TwinModel};
@@ -168,10 +169,12 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
                     "agent.bound-fraction",
                     "give the bound in deg^2 (bound-deg2) or as a fraction of the Baseline (bound-fraction), not both",
                 )),
-                (Some(b), None) if b.is_finite() && b > 0.0 => policy::LiveCalibration::new(b, cfg, window),
+                (Some(b), None) if b.is_finite() && b > 0.0 => {
+                    policy::LiveCalibration::new(BoundSpec::Deg2(b), cfg, window)
+                }
                 (Some(b), None) => return Err(invalid("agent.bound-deg2", format!("must be positive, got {b}"))),
                 (None, Some(f)) if f.is_finite() && f > 0.0 && f <= 10.0 => {
-                    policy::LiveCalibration::of_baseline(f, cfg, window)
+                    policy::LiveCalibration::new(BoundSpec::BaselineFraction(f), cfg, window)
                 }
                 (None, Some(f)) => {
                     return Err(invalid("agent.bound-fraction", format!("must be within (0, 10], got {f}")))

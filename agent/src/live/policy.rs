@@ -2,7 +2,8 @@
 //! Baseline (every reading), the deadband sender and the learned event-triggered sender. Segment
 //! policies choose (W, n) from the state; the event-triggered senders decide per reading.
 
-use crate::policy::calibrate::{CalibrationConfig, Calibrator};
+use crate::policy::calibrate::CalibrationConfig;
+use crate::policy::calibrate_bound::{BoundSpec, BoundedCalibrator};
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
 use crate::policy::onnx_actor::OnnxActor;
 use codesign::predict::Predictor;
@@ -35,12 +36,12 @@ pub enum LivePolicy {
 }
 
 /// The self-calibrating sender's controller in the live agent: windows of `window_slots` from
-/// the first frame, each begun with the threshold [`Calibrator`] chooses from the window errors
+/// the first frame, each begun with the threshold [`BoundedCalibrator`] chooses from the window errors
 /// the device knows by then (the mirror's, final once the twin's reports cover them).
 #[derive(Debug, Clone)]
 pub struct LiveCalibration {
-    /// The controller.
-    pub cal: Calibrator,
+    /// The controller, with its bound's source.
+    pub cal: BoundedCalibrator,
     /// Its windows, slots (the agent's error window).
     pub window_slots: u64,
     /// Windows begun.
@@ -49,83 +50,18 @@ pub struct LiveCalibration {
     pub threshold_sum_deg: f64,
     /// Their smallest and largest, deg.
     pub threshold_range_deg: (f64, f64),
-    /// The bound as a fraction of the Baseline measured online, and its meter (made when the
-    /// path's delay is known); None: the bound is absolute.
-    pub baseline: Option<(f64, Option<crate::baselines::BaselineMeter>)>,
-    /// Whether the bound is known (always, for an absolute one; for a fraction, once the
-    /// Baseline measured so far is above zero).
-    pub bound_known: bool,
-    /// Errors still to come of the windows begun before the bound was known, dropped: the
-    /// controller starts afresh when it is, its model not taught by windows run at the floor.
-    discard: usize,
 }
 
 impl LiveCalibration {
-    /// A controller for `bound_deg2` over windows of `window_slots`.
-    pub fn new(bound_deg2: f64, cfg: CalibrationConfig, window_slots: u64) -> Self {
+    /// A controller for the bound `spec` over windows of `window_slots`.
+    pub fn new(spec: BoundSpec, cfg: CalibrationConfig, window_slots: u64) -> Self {
         Self {
-            cal: Calibrator::new(bound_deg2, cfg),
+            cal: BoundedCalibrator::new(spec, cfg, window_slots),
             window_slots: window_slots.max(1),
             windows: 0,
             threshold_sum_deg: 0.0,
             threshold_range_deg: (f64::INFINITY, 0.0),
-            baseline: None,
-            bound_known: true,
-            discard: 0,
         }
-    }
-
-    /// The error of the oldest window begun whose error was not known, as the device learns it.
-    pub fn on_window_error(&mut self, error_deg2: f64) {
-        if self.discard > 0 {
-            self.discard -= 1;
-        } else {
-            self.cal.on_window_error(error_deg2);
-        }
-    }
-
-    /// A controller for `fraction` of the session's Baseline error, measured online (the bound
-    /// is unknown, and the threshold at its floor, until the Baseline so far is above zero).
-    pub fn of_baseline(fraction: f64, cfg: CalibrationConfig, window_slots: u64) -> Self {
-        let mut c = Self::new(f64::MIN_POSITIVE, cfg, window_slots);
-        c.baseline = Some((fraction, None));
-        c.bound_known = false;
-        c
-    }
-
-    /// The reading of the next slot, for the Baseline's meter; `delay_slots` is the path's
-    /// one-way delay once probed (the meter starts then).
-    pub fn on_reading(&mut self, q: &[f64; 7], delay_slots: Option<u64>) {
-        if let Some((_, meter)) = self.baseline.as_mut() {
-            if meter.is_none() {
-                *meter = delay_slots.map(crate::baselines::BaselineMeter::new);
-            }
-            if let Some(m) = meter.as_mut() {
-                m.push(q);
-            }
-        }
-    }
-
-    /// Whether the Baseline's meter has seen less than the controller's horizon (its
-    /// `horizon_windows` of windows) of readings: a bound measured over less is still rising.
-    fn warming_up(&self) -> bool {
-        let horizon = self.cal.config().horizon_windows.max(1.0) as u64 * self.window_slots;
-        matches!(&self.baseline, Some((_, Some(m))) if m.slots() < horizon)
-    }
-
-    /// The bound now, deg²: the absolute one, or the fraction of the Baseline measured so far
-    /// (None while that is not above zero).
-    pub fn bound_deg2(&self) -> Option<f64> {
-        match &self.baseline {
-            None => Some(self.cal.bound_deg2()),
-            Some((f, m)) => m.as_ref().map(|m| f * m.mean_deg2()).filter(|b| b.is_finite() && *b > 0.0),
-        }
-    }
-
-    /// The Baseline's error measured online so far, deg² (None for an absolute bound, or before
-    /// the delay was known).
-    pub fn baseline_deg2(&self) -> Option<f64> {
-        self.baseline.as_ref()?.1.as_ref().map(|m| m.mean_deg2()).filter(|b| b.is_finite())
     }
 
     /// The threshold for the window that `slot` (`slots_since_origin` after the first frame)
@@ -136,23 +72,6 @@ impl LiveCalibration {
             return None;
         }
         self.windows += 1;
-        if self.baseline.is_some() {
-            if let Some(b) = self.bound_deg2() {
-                self.bound_known = true;
-                if self.warming_up() {
-                    // the Baseline so far is still that of an arm leaving rest, a small part of
-                    // the session's: the controller starts afresh at each window with the bound
-                    // as measured, as it would have at the first frame with it, its model not
-                    // taught by windows run at a bound that was a fraction of the real one (a
-                    // threshold held low gives windows whose error is the delay's own floor, whose
-                    // high ratio to θ² keeps the threshold low: measured, a climb of 8 s)
-                    self.discard += self.cal.pending_windows();
-                    self.cal = Calibrator::new(b, self.cal.config());
-                } else {
-                    self.cal.set_bound_deg2(b);
-                }
-            }
-        }
         let th = self.cal.next_threshold_deg();
         self.threshold_sum_deg += th;
         self.threshold_range_deg = (self.threshold_range_deg.0.min(th), self.threshold_range_deg.1.max(th));
@@ -303,7 +222,7 @@ mod tests {
 
     #[test]
     fn the_live_calibration_begins_every_window_once_in_order_and_pairs_each_error_with_it() {
-        let mut c = LiveCalibration::new(0.01, CalibrationConfig::default(), 50);
+        let mut c = LiveCalibration::new(BoundSpec::Deg2(0.01), CalibrationConfig::default(), 50);
         // the first frame begins window 0; the next 49 slots begin nothing
         let first = c.on_slot(0).expect("window 0");
         assert!((1..50).all(|s| c.on_slot(s).is_none()));

@@ -338,7 +338,7 @@ impl LiveAgent {
         let since_origin = slot.saturating_sub(self.sum.slots.0);
         let delay = (self.link.one_way_us > 0).then(|| self.link.one_way_us.div_ceil(1000));
         if let LivePolicy::Deadband { threshold_deg, sender, calibration: Some(c), .. } = &mut self.policy {
-            c.on_reading(q, delay);
+            c.cal.on_reading(q, delay);
             if let Some(th) = c.on_slot(since_origin) {
                 *threshold_deg = th;
                 if let Some(d) = sender.as_mut() {
@@ -357,7 +357,7 @@ impl LiveAgent {
             self.mirror.take_window_errors(|e, d| {
                 tally.window(e, d);
                 if let LivePolicy::Deadband { calibration: Some(c), .. } = policy {
-                    c.on_window_error(e);
+                    c.cal.on_window_error(e);
                 }
             });
             // segments out of the truth kept are final: counted, and forgotten (bounded memory)
@@ -390,12 +390,12 @@ impl LiveAgent {
                 self.sum.event_periods = Some((l.periods, l.measured_loss()));
             }
             LivePolicy::Deadband { calibration: Some(c), .. } => {
-                if c.baseline.is_some() {
+                if c.cal.fraction().is_some() {
                     // the bound a fraction of the Baseline: the Baseline over the whole session
-                    self.bound_deg2 = c.bound_deg2();
+                    self.bound_deg2 = c.cal.bound_deg2();
                     self.sum.bound_deg2 = self.bound_deg2;
-                    self.sum.baseline_online_deg2 = c.baseline_deg2();
-                    self.sum.bound_fraction = c.baseline.as_ref().map(|(f, _)| *f);
+                    self.sum.baseline_online_deg2 = c.cal.baseline_deg2();
+                    self.sum.bound_fraction = c.cal.fraction();
                 }
                 self.sum.calibrated_thresholds_deg = c
                     .mean_threshold_deg()
@@ -641,8 +641,7 @@ mod tests {
         // by hand: the twin 50 slots behind (the probed 50 ms), the start pose before; one joint
         // of seven moves
         let baseline =
-            (0..600u64).map(|k| (q1(k) - q1(if k < 50 { 0 } else { k - 50 })).to_degrees().powi(2) / 7.0).sum::<f64>()
-                / 600.0;
+            (0..600u64).map(|k| (q1(k) - q1(k.saturating_sub(50))).to_degrees().powi(2) / 7.0).sum::<f64>() / 600.0;
         let online = s.baseline_online_deg2.expect("measured");
         assert!((online - baseline).abs() <= 1e-12 * baseline, "online {online}, by hand {baseline}");
         assert_eq!(s.bound_fraction, Some(0.125));

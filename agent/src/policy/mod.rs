@@ -3,6 +3,7 @@
 
 pub mod action;
 pub mod calibrate;
+pub mod calibrate_bound;
 pub mod deadband;
 pub mod event_actor;
 pub mod event_trigger;

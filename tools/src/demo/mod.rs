@@ -548,6 +548,7 @@ fn calibrated_offline(recording: &Path, o: &DemoOptions, d_max_us: u64, bound: f
     let guard = agent::baselines::calibrated_guard(&env);
     let predictor = codesign::predict::KalmanCa::default();
     let cal = agent::policy::calibrate::CalibrationConfig::default();
+    let bound = agent::policy::calibrate_bound::BoundSpec::Deg2(bound);
     let out = agent::baselines::calibrated(&t.q, &env, &predictor, bound, cal, guard, 50);
     Ok((out.load, out.avg_error_deg2))
 }
