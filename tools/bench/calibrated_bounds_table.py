@@ -3,7 +3,8 @@
 Usage: calibrated_bounds_table.py BOUNDS.json ORACLE.json [BOUNDS.json ORACLE.json ...]
 Each BOUNDS file (calibrated-bounds) is paired with the calibrated.sh file of the same loss, whose
 held-out rows give the oracle's load for each (session, bound) and the session's Baseline, which
-must equal the one the BOUNDS rows were judged against (the same session on the same channel);
+must equal (to rounding) the one the BOUNDS rows were judged against (the same session on the
+same channel);
 the script stops where it does not. For each motion family: told the fraction, the share of
 sessions that met each bound, their mean load, the oracle's and the mean of load over oracle;
 told one absolute bound, the share that met it and the mean load.
@@ -22,7 +23,9 @@ def table(bounds_path, oracle_path):
     oracle = {(r["session"], r["constraint_ratio"]): r.get("oracle_load") for r in held
               if r["policy"] == "calibrated"}
     for r in rows:
-        if base.get(r["session"]) != r["baseline_error_deg2"]:
+        theirs = base.get(r["session"])
+        # equal to rounding (the runs were built apart: a last digit may differ)
+        if theirs is None or abs(theirs - r["baseline_error_deg2"]) > 1e-12 * theirs:
             sys.exit(f"{bounds_path}: {r['session']}'s Baseline {r['baseline_error_deg2']} is not "
                      f"{oracle_path}'s {base.get(r['session'])}: not the same session and channel")
     loss = "no loss" if not doc["loss"] else (
