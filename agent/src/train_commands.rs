@@ -450,18 +450,9 @@ fn held_out_sessions(a: &EvalArgs) -> anyhow::Result<Vec<(u64, agent::trajectory
     let mut held_out = Vec::new();
     for seed in a.held_out_first_seed..a.held_out_first_seed + a.held_out_seeds {
         for &speed in &a.held_out_speed {
-            let base = motion::operator::StarConfig::default();
-            let star = motion::operator::StarConfig {
-                duration_s: a.duration_s,
-                stroke_s: base.stroke_s / speed,
-                pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),
-                ..base
-            };
-            let mut t = only(a.joint, agent::trajectory::star_with(seed, &star)?);
-            let motion = if speed == 1.0 { "star".to_string() } else { format!("star at {speed}x speed") };
-            if speed != 1.0 {
-                t.name = format!("{} at {speed}x speed", t.name);
-            }
+            let (t, motion) = agent::trajectory::star_at_speed(seed, a.duration_s, speed)?;
+            let mut t = only(a.joint, t);
+            t.name = agent::trajectory::at_speed(&t.name, speed);
             held_out.push((seed, t, motion));
         }
     }

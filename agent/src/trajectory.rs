@@ -77,6 +77,31 @@ pub fn star(seed: u64, duration_s: f64) -> Result<Trajectory, TrajectoryLoadErro
     star_with(seed, &motion::operator::StarConfig { duration_s, ..Default::default() })
 }
 
+/// The star session `seed` with its strokes and pauses `speed` times as fast, and its motion
+/// family as the evaluation names it (`star at 2x speed`); the session's own name is
+/// [`at_speed`] of its trajectory's (after any other change of the trajectory, so its name
+/// stays what the evaluation's files carry).
+pub fn star_at_speed(seed: u64, duration_s: f64, speed: f64) -> Result<(Trajectory, String), TrajectoryLoadError> {
+    let base = motion::operator::StarConfig::default();
+    let star = motion::operator::StarConfig {
+        duration_s,
+        stroke_s: base.stroke_s / speed,
+        pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),
+        ..base
+    };
+    let t = star_with(seed, &star)?;
+    Ok((t, at_speed("star", speed)))
+}
+
+/// `name` at `speed` times the star's pace, as the evaluation names it (unchanged at 1).
+pub fn at_speed(name: &str, speed: f64) -> String {
+    if speed == 1.0 {
+        name.to_string()
+    } else {
+        format!("{name} at {speed}x speed")
+    }
+}
+
 /// A star session by an operator with other habits (size, speed, tremor).
 pub fn star_with(seed: u64, cfg: &motion::operator::StarConfig) -> Result<Trajectory, TrajectoryLoadError> {
     let duration_s = cfg.duration_s;

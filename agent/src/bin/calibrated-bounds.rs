@@ -82,18 +82,8 @@ fn sessions(c: &Cli) -> anyhow::Result<Vec<(u64, agent::trajectory::Trajectory, 
     let mut out = Vec::new();
     for seed in c.first_seed..c.first_seed + c.seeds {
         for &speed in &c.speeds {
-            let base = motion::operator::StarConfig::default();
-            let star = motion::operator::StarConfig {
-                duration_s: c.duration_s,
-                stroke_s: base.stroke_s / speed,
-                pause_s: (base.pause_s.0 / speed, base.pause_s.1 / speed),
-                ..base
-            };
-            let mut t = agent::trajectory::star_with(seed, &star)?;
-            let motion = if speed == 1.0 { "star".to_string() } else { format!("star at {speed}x speed") };
-            if speed != 1.0 {
-                t.name = format!("{} at {speed}x speed", t.name);
-            }
+            let (mut t, motion) = agent::trajectory::star_at_speed(seed, c.duration_s, speed)?;
+            t.name = agent::trajectory::at_speed(&t.name, speed);
             out.push((seed, t, motion));
         }
     }
