@@ -212,8 +212,9 @@ impl Device {
                     });
                     if sent_now {
                         self.sent.count_sent(due.segment.id);
-                        let held = super::link::now_ns().saturating_sub(f.stamp_ns).max(1);
-                        let _ = self.hold.record(held);
+                        // clamped to the histogram's range (1 ns to 60 s): a longer hold is counted
+                        // as 60 s, never dropped
+                        self.hold.saturating_record(super::link::now_ns().saturating_sub(f.stamp_ns));
                     }
                 }
             }
