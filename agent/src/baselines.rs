@@ -3,6 +3,7 @@
 
 use crate::env::EnvConfig;
 use crate::policy::calibrate::CalibrationConfig;
+use crate::policy::calibrate_bank::{BankCalibrator, BankConfig};
 use crate::policy::calibrate_bound::{BoundSpec, BoundedCalibrator};
 use crate::policy::deadband::DeadbandGuard;
 use crate::sender_sim::{ReportTiming, SenderSim};
@@ -171,6 +172,11 @@ impl BaselineMeter {
         self.seen
     }
 
+    /// The sum of the Baseline's error over the readings so far, deg² slots.
+    pub fn sum_deg2(&self) -> f64 {
+        self.sum_deg2
+    }
+
     /// The Baseline's mean error over the readings so far, deg² (NaN before any).
     pub fn mean_deg2(&self) -> f64 {
         self.sum_deg2 / self.seen as f64
@@ -306,6 +312,47 @@ pub fn calibrated<P: Predictor + Clone>(
             cal.on_window_error(tracking_error_deg2(&sim.truth()[span.clone()], &sim.shown()[span]).overall_deg2);
             learnt += 1;
         }
+        let th = cal.next_threshold_deg();
+        (windows, threshold_sum) = (windows + 1, threshold_sum + th);
+        sim.sender_mut().set_threshold_deg(th);
+        sim.walk_to(now + window);
+    }
+    let mean_threshold = threshold_sum / f64::from(windows.max(1));
+    window_outcome(sim.truth(), sim.shown(), sim.sent(), window as usize, Some(mean_threshold))
+}
+
+/// [`calibrated`] with the threshold chosen from the bank of what-if senders
+/// ([`BankCalibrator`]) instead of the ratio model: the same sender, guard, windows, readings
+/// and reports.
+pub fn calibrated_bank<P: Predictor + Clone + 'static>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    bound: BoundSpec,
+    bank: BankConfig,
+    guard: DeadbandGuard,
+    window: usize,
+) -> Outcome {
+    let heartbeat = guard.max_silence_slots.unwrap_or(u64::MAX / 4);
+    let p = predictor.clone();
+    let mut cal = BankCalibrator::new(bound, bank, cfg.twin, heartbeat, window.max(1) as u64, move || p.clone());
+    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
+    let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
+    let path_delay = crate::env::typical_delay_slots(&cfg.channel.forward);
+    let (mut learnt, mut windows, mut threshold_sum) = (0u64, 0u32, 0.0);
+    let mut read = 0usize;
+    while !sim.done() {
+        let now = sim.next_slot();
+        while read < now as usize && read < traj.len() {
+            cal.on_reading(&traj[read], Some(path_delay));
+            read += 1;
+        }
+        while (learnt + 1) * window + delay <= now {
+            let span = (learnt * window) as usize..((learnt + 1) * window) as usize;
+            cal.on_window_error(tracking_error_deg2(&sim.truth()[span.clone()], &sim.shown()[span]).overall_deg2);
+            learnt += 1;
+        }
+        cal.set_measured_loss(sim.measured_loss());
         let th = cal.next_threshold_deg();
         (windows, threshold_sum) = (windows + 1, threshold_sum + th);
         sim.sender_mut().set_threshold_deg(th);

@@ -14,6 +14,7 @@
 use agent::baselines;
 use agent::env::EnvConfig;
 use agent::policy::calibrate::CalibrationConfig;
+use agent::policy::calibrate_bank::BankConfig;
 use agent::policy::calibrate_bound::BoundSpec;
 use clap::Parser;
 use codesign::channel::{ChannelConfig, DelayModel, LossModel};
@@ -52,6 +53,44 @@ struct Cli {
     /// Mean burst length of that loss (Gilbert–Elliott); absent: Bernoulli.
     #[arg(long)]
     burst: Option<f64>,
+    /// The threshold's controller: `ratio` (the model `e ≈ r θ²`, `policy::calibrate`) or
+    /// `bank` (what the twin would have shown at every threshold, `policy::calibrate_bank`).
+    #[arg(long, default_value = "ratio", value_parser = ["ratio", "bank"])]
+    controller: String,
+    /// The bank controller's quantile of a threshold's recent errors, or `mean` (default:
+    /// `BankConfig`'s).
+    #[arg(long)]
+    bank_quantile: Option<String>,
+    /// The bank controller's windows of history.
+    #[arg(long)]
+    bank_history: Option<usize>,
+    /// The bank controller's largest aim, times the target.
+    #[arg(long)]
+    bank_overspend: Option<f64>,
+    /// The bank controller's grid steps of rise a window.
+    #[arg(long)]
+    bank_rise: Option<usize>,
+    /// The bank controller's windows of the loss ratio.
+    #[arg(long)]
+    bank_loss_windows: Option<usize>,
+    /// The bank controller's first grid index.
+    #[arg(long)]
+    bank_start: Option<usize>,
+    /// The bank controller's floor tolerance.
+    #[arg(long)]
+    bank_floor_tolerance: Option<f64>,
+    /// The bank controller's quantile on a lossy channel, or `mean`.
+    #[arg(long)]
+    bank_lossy_quantile: Option<String>,
+    /// The bank controller's margin on a lossy channel.
+    #[arg(long)]
+    bank_lossy_margin: Option<f64>,
+    /// The bank controller's margin.
+    #[arg(long)]
+    bank_margin: Option<f64>,
+    /// The bank controller's horizon, windows.
+    #[arg(long)]
+    bank_horizon: Option<f64>,
     /// Write the rows here (JSON).
     #[arg(long)]
     json: Option<std::path::PathBuf>,
@@ -102,6 +141,29 @@ fn main() -> anyhow::Result<()> {
     anyhow::ensure!((0.0..1.0).contains(&c.loss), "--loss must be within [0, 1)");
     anyhow::ensure!(c.absolute_bound_deg2 > 0.0, "--absolute-bound-deg2 must be positive");
     let cal = CalibrationConfig::default();
+    let d = BankConfig::default();
+    let bank = BankConfig {
+        quantile: match c.bank_quantile.as_deref() {
+            None => d.quantile,
+            Some("mean") => None,
+            Some(q) => Some(q.parse().map_err(|e| anyhow::anyhow!("--bank-quantile {q}: {e}"))?),
+        },
+        history_windows: c.bank_history.unwrap_or(d.history_windows),
+        max_overspend: c.bank_overspend.unwrap_or(d.max_overspend),
+        max_rise_steps: c.bank_rise.unwrap_or(d.max_rise_steps),
+        horizon_windows: c.bank_horizon.unwrap_or(d.horizon_windows),
+        loss_windows: c.bank_loss_windows.unwrap_or(d.loss_windows),
+        start_index: c.bank_start.unwrap_or(d.start_index),
+        lossy_quantile: match c.bank_lossy_quantile.as_deref() {
+            None => d.lossy_quantile,
+            Some("mean") => None,
+            Some(q) => Some(q.parse().map_err(|e| anyhow::anyhow!("--bank-lossy-quantile {q}: {e}"))?),
+        },
+        margin: c.bank_margin.unwrap_or(d.margin),
+        lossy_margin: c.bank_lossy_margin.unwrap_or(d.lossy_margin),
+        floor_tolerance: c.bank_floor_tolerance.unwrap_or(d.floor_tolerance),
+        ..d
+    };
     let predictor = KalmanCa::default();
     let mut rows = Vec::new();
     for (seed, t, motion) in sessions(&c)? {
@@ -109,7 +171,11 @@ fn main() -> anyhow::Result<()> {
         let guard = baselines::calibrated_guard(&env);
         let base = baselines::baseline(&t.q, &env, WINDOW as u32).avg_error_deg2;
         let mut run = |mode: &str, spec: BoundSpec, ratio: Option<f64>, bound: f64| {
-            let o = baselines::calibrated(&t.q, &env, &predictor, spec, cal, guard, WINDOW);
+            let o = if c.controller == "bank" {
+                baselines::calibrated_bank(&t.q, &env, &predictor, spec, bank, guard, WINDOW)
+            } else {
+                baselines::calibrated(&t.q, &env, &predictor, spec, cal, guard, WINDOW)
+            };
             let met = o.avg_error_deg2 <= bound;
             println!(
                 "{:<40} {mode:<8} bound {bound:.3e}: load {:.3} %, error {:.3e}, {}",
@@ -134,7 +200,9 @@ fn main() -> anyhow::Result<()> {
     if let Some(path) = &c.json {
         let doc = serde_json::json!({
             "loss": c.loss, "burst": c.burst, "absolute_bound_deg2": c.absolute_bound_deg2,
-            "calibration": cal, "rows": rows });
+            "controller": c.controller,
+            "calibration": if c.controller == "bank" { serde_json::to_value(bank)? } else { serde_json::to_value(cal)? },
+            "rows": rows });
         std::fs::write(path, serde_json::to_string_pretty(&doc)? + "\n")?;
     }
     Ok(())

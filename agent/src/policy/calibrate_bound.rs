@@ -22,26 +22,22 @@ pub enum BoundSpec {
     BaselineFraction(f64),
 }
 
-/// The controller with its bound's source.
+/// Where the bound comes from: given in deg², or a fraction of the Baseline measured as the
+/// session goes. Shared by the controllers that hold the error under it.
 #[derive(Debug, Clone)]
-pub struct BoundedCalibrator {
-    cal: Calibrator,
+pub struct BoundSource {
+    absolute: Option<f64>,
     /// The fraction and the Baseline's meter (made when the path's delay is known).
     baseline: Option<(f64, Option<BaselineMeter>)>,
-    window_slots: u64,
-    /// Errors still to come of windows begun before the controller's last fresh start.
-    discard: usize,
 }
 
-impl BoundedCalibrator {
-    /// A controller for `spec` over windows of `window_slots`.
-    pub fn new(spec: BoundSpec, cfg: CalibrationConfig, window_slots: u64) -> Self {
-        let (bound, baseline) = match spec {
-            BoundSpec::Deg2(b) => (b, None),
-            // unknown until the Baseline so far is above zero: the threshold at its floor
-            BoundSpec::BaselineFraction(f) => (f64::MIN_POSITIVE, Some((f, None))),
-        };
-        Self { cal: Calibrator::new(bound, cfg), baseline, window_slots: window_slots.max(1), discard: 0 }
+impl BoundSource {
+    /// The source of `spec`.
+    pub fn new(spec: BoundSpec) -> Self {
+        match spec {
+            BoundSpec::Deg2(b) => Self { absolute: Some(b), baseline: None },
+            BoundSpec::BaselineFraction(f) => Self { absolute: None, baseline: Some((f, None)) },
+        }
     }
 
     /// The reading of the next slot, for the Baseline's meter; `delay_slots` is the path's
@@ -57,10 +53,68 @@ impl BoundedCalibrator {
         }
     }
 
+    /// The fraction of the Baseline, if the bound is one.
+    pub fn fraction(&self) -> Option<f64> {
+        self.baseline.as_ref().map(|(f, _)| *f)
+    }
+
+    /// The bound now, deg²: the absolute one, or the fraction of the Baseline measured so far
+    /// (None while that is not above zero).
+    pub fn bound_deg2(&self) -> Option<f64> {
+        match &self.baseline {
+            None => self.absolute,
+            Some((f, m)) => m.as_ref().map(|m| f * m.mean_deg2()).filter(|b| b.is_finite() && *b > 0.0),
+        }
+    }
+
+    /// The Baseline's error measured so far, deg² (None for an absolute bound, or before the
+    /// delay was known).
+    pub fn baseline_deg2(&self) -> Option<f64> {
+        self.baseline.as_ref()?.1.as_ref().map(BaselineMeter::mean_deg2).filter(|b| b.is_finite())
+    }
+
+    /// The Baseline's error summed over the readings so far, and the readings (None for an
+    /// absolute bound, or before the delay was known).
+    pub fn baseline_sum(&self) -> Option<(f64, u64)> {
+        self.baseline.as_ref()?.1.as_ref().map(|m| (m.sum_deg2(), m.slots()))
+    }
+
+    /// Whether the Baseline's meter has seen fewer than `slots` readings (false for an
+    /// absolute bound, and before the meter started).
+    pub fn measured_fewer_than(&self, slots: u64) -> bool {
+        matches!(&self.baseline, Some((_, Some(m))) if m.slots() < slots)
+    }
+}
+
+/// The controller with its bound's source.
+#[derive(Debug, Clone)]
+pub struct BoundedCalibrator {
+    cal: Calibrator,
+    source: BoundSource,
+    window_slots: u64,
+    /// Errors still to come of windows begun before the controller's last fresh start.
+    discard: usize,
+}
+
+impl BoundedCalibrator {
+    /// A controller for `spec` over windows of `window_slots`.
+    pub fn new(spec: BoundSpec, cfg: CalibrationConfig, window_slots: u64) -> Self {
+        let source = BoundSource::new(spec);
+        // a fraction is unknown until the Baseline so far is above zero: the threshold at its floor
+        let bound = source.bound_deg2().unwrap_or(f64::MIN_POSITIVE);
+        Self { cal: Calibrator::new(bound, cfg), source, window_slots: window_slots.max(1), discard: 0 }
+    }
+
+    /// The reading of the next slot, for the Baseline's meter; `delay_slots` is the path's
+    /// one-way delay once known (the meter starts then).
+    pub fn on_reading(&mut self, q: &[f64; 7], delay_slots: Option<u64>) {
+        self.source.on_reading(q, delay_slots);
+    }
+
     /// The threshold for the window that begins now, the bound brought up to date first.
     pub fn next_threshold_deg(&mut self) -> f64 {
-        if self.baseline.is_some() {
-            if let Some(b) = self.bound_deg2() {
+        if self.source.fraction().is_some() {
+            if let Some(b) = self.source.bound_deg2() {
                 if self.warming_up() {
                     self.discard += self.cal.pending_windows();
                     self.cal = Calibrator::new(b, self.cal.config());
@@ -88,28 +142,28 @@ impl BoundedCalibrator {
 
     /// The fraction of the Baseline, if the bound is one.
     pub fn fraction(&self) -> Option<f64> {
-        self.baseline.as_ref().map(|(f, _)| *f)
+        self.source.fraction()
     }
 
     /// The bound now, deg²: the absolute one, or the fraction of the Baseline measured so far
     /// (None while that is not above zero).
     pub fn bound_deg2(&self) -> Option<f64> {
-        match &self.baseline {
+        match self.source.fraction() {
             None => Some(self.cal.bound_deg2()),
-            Some((f, m)) => m.as_ref().map(|m| f * m.mean_deg2()).filter(|b| b.is_finite() && *b > 0.0),
+            Some(_) => self.source.bound_deg2(),
         }
     }
 
     /// The Baseline's error measured so far, deg² (None for an absolute bound, or before the
     /// delay was known).
     pub fn baseline_deg2(&self) -> Option<f64> {
-        self.baseline.as_ref()?.1.as_ref().map(BaselineMeter::mean_deg2).filter(|b| b.is_finite())
+        self.source.baseline_deg2()
     }
 
     /// Whether the Baseline's meter has seen less than the controller's horizon of readings.
     fn warming_up(&self) -> bool {
         let horizon = self.cal.config().horizon_windows.max(1.0) as u64 * self.window_slots;
-        matches!(&self.baseline, Some((_, Some(m))) if m.slots() < horizon)
+        self.source.measured_fewer_than(horizon)
     }
 }
 

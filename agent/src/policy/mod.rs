@@ -3,8 +3,10 @@
 
 pub mod action;
 pub mod calibrate;
+pub mod calibrate_bank;
 pub mod calibrate_bound;
 pub mod deadband;
 pub mod event_actor;
 pub mod event_trigger;
 pub mod onnx_actor;
+pub mod what_if;
