@@ -323,7 +323,8 @@ pub fn calibrated<P: Predictor + Clone>(
 
 /// [`calibrated`] with the threshold chosen from the bank of what-if senders
 /// ([`BankCalibrator`]) instead of the ratio model: the same sender, guard, windows, readings
-/// and reports.
+/// and reports (the bank's senders take the heartbeat of [`calibrated_guard`], from the twin's
+/// horizon and the path's delay), and the loss the device measures from them.
 pub fn calibrated_bank<P: Predictor + Clone + 'static>(
     traj: &Arc<[[f64; JOINTS]]>,
     cfg: &EnvConfig,
@@ -333,9 +334,8 @@ pub fn calibrated_bank<P: Predictor + Clone + 'static>(
     guard: DeadbandGuard,
     window: usize,
 ) -> Outcome {
-    let heartbeat = guard.max_silence_slots.unwrap_or(u64::MAX / 4);
     let p = predictor.clone();
-    let mut cal = BankCalibrator::new(bound, bank, cfg.twin, heartbeat, window.max(1) as u64, move || p.clone());
+    let mut cal = BankCalibrator::new(bound, bank, cfg.twin, window.max(1) as u64, move || p.clone());
     let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
     let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
     let path_delay = crate::env::typical_delay_slots(&cfg.channel.forward);

@@ -107,6 +107,10 @@ pub struct AgentSection {
     /// reading sent, none predicted), measured online by the agent from the readings and the
     /// probed delay, instead of `bound-deg2` (e.g. 0.125: an eighth of it).
     pub bound_fraction: Option<f64>,
+    /// How the calibrated sender sets its threshold: `ratio` (a model of the error against the
+    /// threshold, fitted to the windows it ran) or `bank` (what the twin would have shown at
+    /// every threshold, from senders the agent runs on the readings beside the real one).
+    pub calibrator: Option<String>,
     /// Keep the bound with the learned policy: while the mean of the last `guard-window` errors
     /// is above it, segments are held to the action space's shortest (default true).
     pub guard: Option<bool>,

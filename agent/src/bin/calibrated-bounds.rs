@@ -82,6 +82,9 @@ struct Cli {
     /// The bank controller's quantile on a lossy channel, or `mean`.
     #[arg(long)]
     bank_lossy_quantile: Option<String>,
+    /// The bank controller's senders on a lossless channel, whatever the loss measured.
+    #[arg(long)]
+    bank_lossless: bool,
     /// The bank controller's margin on a lossy channel.
     #[arg(long)]
     bank_lossy_margin: Option<f64>,
@@ -160,6 +163,7 @@ fn main() -> anyhow::Result<()> {
             Some(q) => Some(q.parse().map_err(|e| anyhow::anyhow!("--bank-lossy-quantile {q}: {e}"))?),
         },
         margin: c.bank_margin.unwrap_or(d.margin),
+        bank_loses: !c.bank_lossless && d.bank_loses,
         lossy_margin: c.bank_lossy_margin.unwrap_or(d.lossy_margin),
         floor_tolerance: c.bank_floor_tolerance.unwrap_or(d.floor_tolerance),
         ..d

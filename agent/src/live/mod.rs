@@ -15,6 +15,7 @@ pub mod state;
 pub mod tally;
 
 use crate::policy::calibrate::CalibrationConfig;
+use crate::policy::calibrate_bank::BankConfig;
 use crate::policy::calibrate_bound::BoundSpec;
 use crate::policy::deadband::DeadbandGuard;
 use crate::policy::onnx_actor::OnnxActor;
@@ -81,7 +82,7 @@ impl AgentSettings {
             reconstruction: t.reconstruction.as_deref(),
         };
         let twin = TwinModel::from_keys(&keys).map_err(|e| invalid(e.key, e.message))?;
-        let policy = live_policy(a)?;
+        let policy = live_policy(a, &twin)?;
         let bound_deg2 = a.bound_deg2.or(policy.trained_bound_deg2());
         if let Some(b) = bound_deg2 {
             if !(b.is_finite() && b > 0.0) {
@@ -131,6 +132,9 @@ impl AgentSettings {
     }
 }
 
+/// The calibrated sender's controller when `[agent] calibrator` is not given.
+pub const DEFAULT_CALIBRATOR: policy::CalibratorKind = policy::CalibratorKind::Ratio;
+
 /// The calibrated sender's window, slots: the agent's error window, 50 unless set (the
 /// evaluation's, its shortest W).
 fn calibrated_window_slots(a: &rt_core::session_config::AgentSection) -> u32 {
@@ -138,7 +142,7 @@ fn calibrated_window_slots(a: &rt_core::session_config::AgentSection) -> u32 {
 }
 
 /// The policy `[agent]` names, with its actor loaded or its parameters checked.
-fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, ConfigError> {
+fn live_policy(a: &rt_core::session_config::AgentSection, twin: &TwinModel) -> Result<LivePolicy, ConfigError> {
     Ok(match a.policy.as_deref().unwrap_or("kc-td3") {
         "kc-td3" => {
             let path = a.model.clone().unwrap_or_else(|| "models/kc-td3-actor-star-bound-1_8.onnx".into());
@@ -163,19 +167,19 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
             // told the bound and nothing else about the motion: its windows are the agent's
             // error windows (50 slots unless set, as in the evaluation)
             let window = u64::from(calibrated_window_slots(a));
-            let cfg = CalibrationConfig::default();
-            let cal = match (a.bound_deg2, a.bound_fraction) {
+            let kind = match a.calibrator.as_deref().unwrap_or(DEFAULT_CALIBRATOR.name()) {
+                "ratio" => policy::CalibratorKind::Ratio,
+                "bank" => policy::CalibratorKind::Bank,
+                o => return Err(invalid("agent.calibrator", format!("`{o}`: use ratio or bank"))),
+            };
+            let spec = match (a.bound_deg2, a.bound_fraction) {
                 (Some(_), Some(_)) => return Err(invalid(
                     "agent.bound-fraction",
                     "give the bound in deg^2 (bound-deg2) or as a fraction of the Baseline (bound-fraction), not both",
                 )),
-                (Some(b), None) if b.is_finite() && b > 0.0 => {
-                    policy::LiveCalibration::new(BoundSpec::Deg2(b), cfg, window)
-                }
+                (Some(b), None) if b.is_finite() && b > 0.0 => BoundSpec::Deg2(b),
                 (Some(b), None) => return Err(invalid("agent.bound-deg2", format!("must be positive, got {b}"))),
-                (None, Some(f)) if f.is_finite() && f > 0.0 && f <= 10.0 => {
-                    policy::LiveCalibration::new(BoundSpec::BaselineFraction(f), cfg, window)
-                }
+                (None, Some(f)) if f.is_finite() && f > 0.0 && f <= 10.0 => BoundSpec::BaselineFraction(f),
                 (None, Some(f)) => {
                     return Err(invalid("agent.bound-fraction", format!("must be within (0, 10], got {f}")))
                 }
@@ -186,6 +190,12 @@ fn live_policy(a: &rt_core::session_config::AgentSection) -> Result<LivePolicy, 
                          bound-fraction (of the session's Baseline)",
                     ))
                 }
+            };
+            let cal = match kind {
+                policy::CalibratorKind::Ratio => {
+                    policy::LiveCalibration::new(spec, CalibrationConfig::default(), window)
+                }
+                policy::CalibratorKind::Bank => policy::LiveCalibration::bank(spec, BankConfig::default(), window, twin),
             };
             let threshold_deg = cal.cal.threshold_deg();
             // resynchronised; its heartbeat is set from the twin's horizon and the path's delay
@@ -307,6 +317,9 @@ pub struct AgentSummary {
     /// The calibrated sender's thresholds: the smallest, the mean and the largest chosen, deg,
     /// and the windows they were chosen for.
     pub calibrated_thresholds_deg: Option<(f64, f64, f64, u64)>,
+    /// The calibrated sender's controller (`ratio` or `bank`), and the share of its readings
+    /// the twin's reports said were lost (the meter's last reading).
+    pub calibrator: Option<(String, f64)>,
     /// The calibrated sender's bound as a fraction of the Baseline (None: absolute).
     pub bound_fraction: Option<f64>,
     /// The Baseline's error the agent measured online over the session (every reading, shown
@@ -460,6 +473,7 @@ impl AgentSummary {
             actor_failures: 0,
             event_periods: None,
             calibrated_thresholds_deg: None,
+            calibrator: None,
             bound_fraction: None,
             baseline_online_deg2: None,
             deadband_resyncs: 0,

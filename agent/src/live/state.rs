@@ -157,6 +157,11 @@ impl LiveAgent {
                         self.sum.deadband_resyncs += 1;
                     }
                 }
+                if let LivePolicy::Deadband { calibration: Some(c), .. } = &mut self.policy {
+                    if fb.policy == PolicyId::Calibrated as u32 {
+                        c.on_report(fb.sample_arrived(0));
+                    }
+                }
             }
             Ok(FeedbackKind::AsOf) => self.mirror.on_as_of(&fb),
             Ok(FeedbackKind::TwinSilent) => self.twin_silent = true,
@@ -400,6 +405,7 @@ impl LiveAgent {
                 self.sum.calibrated_thresholds_deg = c
                     .mean_threshold_deg()
                     .map(|mean| (c.threshold_range_deg.0, mean, c.threshold_range_deg.1, c.windows));
+                self.sum.calibrator = Some((c.cal.kind().name().to_string(), c.loss.loss()));
             }
             _ => {}
         }
@@ -610,6 +616,44 @@ mod tests {
         let (lo, mean, hi, windows) = s.calibrated_thresholds_deg.expect("thresholds");
         assert_eq!(windows, 8, "a threshold each 50 slots");
         assert!(lo > 0.0 && lo <= mean && mean <= hi, "{lo} {mean} {hi}");
+    }
+
+    #[test]
+    fn the_calibrated_sender_runs_the_controller_named_and_refuses_an_unknown_one() {
+        let c = FileConfig::parse("[agent]\npolicy = \"calibrated\"\nbound-deg2 = 0.01\ncalibrator = \"oracle\"\n", std::path::Path::new("t"))
+            .expect("toml");
+        match AgentSettings::from_file_config(&c) {
+            Err(ConfigError::Invalid { key, message }) => {
+                assert_eq!(key, "agent.calibrator");
+                assert!(message.contains("ratio or bank"), "{message}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let runs: Vec<_> = [None, Some("ratio"), Some("bank")]
+            .into_iter()
+            .map(|kind| {
+                let extra = kind.map_or(String::new(), |k| format!("\ncalibrator = \"{k}\""));
+                let mut a = agent(&format!("policy = \"calibrated\"\nbound-deg2 = 0.01{extra}"));
+                let mut io = Seen::default();
+                for slot in 0..1000 {
+                    a.on_link_stats(link_up(slot + 1, slot * MS));
+                    let q1 = 0.1 + (slot as f64 * 0.01).sin() * 0.2;
+                    let f = JointFrame { q_rad: [q1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1], ..frame(slot) };
+                    a.on_frame(&f, slot * MS, &mut io);
+                    a.after_frames(&mut io);
+                }
+                assert!(io.plans.iter().all(|p| p.policy == PolicyId::Calibrated as u32));
+                a.finish()
+            })
+            .collect();
+        let named: Vec<_> = runs.iter().map(|s| s.calibrator.as_ref().expect("calibrated").0.as_str()).collect();
+        assert_eq!(named, [super::super::DEFAULT_CALIBRATOR.name(), "ratio", "bank"]);
+        // the two controllers choose differently on the same frames, each a threshold a window
+        let (ratio, bank) = (runs[1].calibrated_thresholds_deg.expect("ratio"), runs[2].calibrated_thresholds_deg.expect("bank"));
+        assert_eq!((ratio.3, bank.3), (20, 20));
+        assert!(ratio.1 != bank.1, "{ratio:?} {bank:?}");
+        // the bank starts at its grid's middle
+        assert!(bank.0 > 0.0 && bank.2 >= crate::policy::calibrate_bank::BankConfig::default().grid.thresholds_deg()[9] - 1e-12);
     }
 
     #[test]

@@ -62,6 +62,8 @@ pub struct BankConfig {
     pub loss_windows: usize,
     /// Grid steps the threshold may rise in a window.
     pub max_rise_steps: usize,
+    /// Whether the bank's channel loses readings at the measured rate.
+    pub bank_loses: bool,
     /// The grid index run before any window is known.
     pub start_index: usize,
     /// Where no threshold meets the aim, the widest whose expected error is within this share
@@ -83,6 +85,7 @@ impl Default for BankConfig {
             lossy_margin: 0.05,
             loss_windows: 20,
             max_rise_steps: 1,
+            bank_loses: true,
             // the grid's middle (0.45 deg)
             start_index: 9,
             floor_tolerance: 0.5,
@@ -105,7 +108,6 @@ pub struct BankCalibrator<P: Predictor> {
     cfg: BankConfig,
     source: BoundSource,
     twin: TwinConfig,
-    heartbeat_slots: u64,
     window_slots: u64,
     predictor: Box<dyn FnMut() -> P + Send>,
     bank: Option<ThresholdBank<P>>,
@@ -131,8 +133,9 @@ pub struct BankCalibrator<P: Predictor> {
     pos: f64,
     /// Slots given to the bank.
     slots: u64,
-    /// Whether the measured loss is at `lossy_at` or more.
+    /// Whether the measured loss is at `lossy_at` or more, and the measure.
     lossy: bool,
+    measured_loss: f64,
 }
 
 impl<P: Predictor> core::fmt::Debug for BankCalibrator<P> {
@@ -143,12 +146,12 @@ impl<P: Predictor> core::fmt::Debug for BankCalibrator<P> {
 
 impl<P: Predictor> BankCalibrator<P> {
     /// A controller for `spec` over windows of `window_slots`, its bank's senders with the real
-    /// one's heartbeat and `predictor`'s predictors.
+    /// one's heartbeat ([`super::calibrate::heartbeat_slots`] of the twin's horizon and the path's
+    /// delay) and `predictor`'s predictors.
     pub fn new(
         spec: BoundSpec,
         cfg: BankConfig,
         twin: TwinConfig,
-        heartbeat_slots: u64,
         window_slots: u64,
         predictor: impl FnMut() -> P + Send + 'static,
     ) -> Self {
@@ -157,7 +160,6 @@ impl<P: Predictor> BankCalibrator<P> {
             cfg,
             source: BoundSource::new(spec),
             twin,
-            heartbeat_slots,
             window_slots: window_slots.max(1),
             predictor: Box::new(predictor),
             bank: None,
@@ -173,6 +175,7 @@ impl<P: Predictor> BankCalibrator<P> {
             pos: cfg.start_index.min(cfg.grid.count.max(1) - 1) as f64,
             slots: 0,
             lossy: false,
+            measured_loss: 0.0,
         }
     }
 
@@ -187,12 +190,15 @@ impl<P: Predictor> BankCalibrator<P> {
                 self.twin,
                 || p(),
                 self.cfg.grid,
-                self.heartbeat_slots,
+                super::calibrate::heartbeat_slots(self.twin.horizon_slots, d),
                 d,
                 self.window_slots,
                 self.slots,
                 *q,
             ));
+            if let (true, Some(b)) = (self.cfg.bank_loses, self.bank.as_mut()) {
+                b.set_loss(self.measured_loss);
+            }
         }
         let Some(bank) = self.bank.as_mut() else { return };
         if bank.on_reading(self.slots, q) {
@@ -248,6 +254,10 @@ impl<P: Predictor> BankCalibrator<P> {
     /// measures it.
     pub fn set_measured_loss(&mut self, loss: f64) {
         self.lossy = loss >= self.cfg.lossy_at;
+        self.measured_loss = loss;
+        if let (true, Some(b)) = (self.cfg.bank_loses, self.bank.as_mut()) {
+            b.set_loss(loss);
+        }
     }
 
     /// The threshold for the window that begins now (every window is begun, in order, with the
@@ -355,7 +365,7 @@ impl<P: Predictor> BankCalibrator<P> {
         // where no threshold meets the aim (the delay's own error above what the bound allows
         // now), the widest that errs about as little as the narrowest: a narrower one sends more
         // and buys next to nothing
-        let reach = aim.max(expected[0] * (1.0 + self.cfg.floor_tolerance.max(0.0)));
+        let reach = if expected[0] <= aim { aim } else { expected[0] * (1.0 + self.cfg.floor_tolerance.max(0.0)) };
         let cap = (self.pos + self.cfg.max_rise_steps as f64).min((self.thresholds.len() - 1) as f64);
         let pos = match expected.iter().rposition(|&e| e <= reach) {
             None => 0.0,
@@ -396,7 +406,7 @@ mod tests {
     use codesign::predict::KalmanCa;
 
     fn controller(spec: BoundSpec) -> BankCalibrator<KalmanCa> {
-        BankCalibrator::new(spec, BankConfig::default(), TwinConfig::default(), 200, 50, KalmanCa::default)
+        BankCalibrator::new(spec, BankConfig::default(), TwinConfig::default(), 50, KalmanCa::default)
     }
 
     /// A walk of `traj` with the controller choosing each window's threshold and the device

@@ -1,17 +1,21 @@
 //! What the twin would have shown at other thresholds: a bank of predictive-deadband senders run
 //! on the device beside the real one, one per threshold of a log grid, each on the readings the
-//! device has. The device needs no report to know their error: the twin one path delay behind a
-//! sender shows at slot `k` what that sender's own mirror predicted for `k` once it had taken in
-//! reading `k − D` (the same readings, closed the same way), so each member keeps that prediction
-//! `D` slots and scores it against reading `k` when it comes. A window's row of errors is known
-//! at the window's end, a feedback delay before the twin's report of the real sender's.
+//! device has, each with a twin of its own one path delay behind it, scored against every
+//! reading as it comes. The device needs no report to know their error: a window's row of errors
+//! is known at the window's end, a feedback delay before the twin's report of the real sender's.
 //!
-//! The bank is lossless: what loss adds is the twin's reports' to tell
-//! ([`crate::policy::calibrate_bank`] keeps the ratio of the two).
+//! The channel the bank's senders use loses readings at the rate the device measures
+//! ([`ThresholdBank::set_loss`]; none until told), the same readings for every threshold (a
+//! reading of slot `k` is lost for all of them or none, so their errors differ by the threshold,
+//! not by the draw); each sender learns of a loss a round trip after the send and rebuilds its
+//! mirror without it, as the real one does. A lost reading costs a wide threshold more than a
+//! narrow one (the next reading comes later), and the bank sees that.
 
 use super::deadband::{DeadbandGuard, DeadbandSender};
 use codesign::predict::Predictor;
-use codesign::twin::TwinConfig;
+use codesign::reconstruct::Point;
+use codesign::sampling::{Segment, SegmentPlan};
+use codesign::twin::{Twin, TwinConfig};
 use codesign::JOINTS;
 use std::collections::VecDeque;
 
@@ -42,8 +46,12 @@ impl BankGrid {
 
 struct Member<P: Predictor> {
     sender: DeadbandSender<P>,
-    /// What the twin `delay` slots behind will show, for the next `delay` slots, oldest first.
-    due: VecDeque<[f64; JOINTS]>,
+    /// The twin `delay` slots behind the sender.
+    twin: Twin<P>,
+    /// Readings sent and on their way: slot, reading, whether the channel loses it.
+    in_flight: VecDeque<(u64, [f64; JOINTS], bool)>,
+    /// Slots of the readings lost, until the sender learns of them.
+    lost: VecDeque<u64>,
     err_sum: f64,
     sends: u64,
 }
@@ -59,6 +67,8 @@ pub struct ThresholdBank<P: Predictor> {
     /// The last window's row: its mean error per threshold, deg², and readings sent per threshold.
     last_errors: Vec<f64>,
     last_sends: Vec<u64>,
+    /// The share of readings the channel loses.
+    loss: f64,
 }
 
 impl<P: Predictor> core::fmt::Debug for ThresholdBank<P> {
@@ -83,12 +93,14 @@ impl<P: Predictor> ThresholdBank<P> {
         start_q: [f64; JOINTS],
     ) -> Self {
         let thresholds = grid.thresholds_deg();
-        let guard = DeadbandGuard { max_silence_slots: Some(heartbeat_slots.max(1)), copies: 1, resync: false };
+        let guard = DeadbandGuard::resynced(heartbeat_slots);
         let members = thresholds
             .iter()
             .map(|&t| Member {
                 sender: DeadbandSender::new(twin, predictor(), t, start_slot, start_q).with_guard(guard),
-                due: std::iter::repeat_n(start_q, delay_slots as usize).collect(),
+                twin: Twin::new(twin, predictor(), start_slot, start_q),
+                in_flight: VecDeque::new(),
+                lost: VecDeque::new(),
                 err_sum: 0.0,
                 sends: 0,
             })
@@ -101,7 +113,13 @@ impl<P: Predictor> ThresholdBank<P> {
             scored: 0,
             last_errors: Vec::new(),
             last_sends: Vec::new(),
+            loss: 0.0,
         }
+    }
+
+    /// The share of readings the bank's channel loses from now on (the device's measure).
+    pub fn set_loss(&mut self, loss: f64) {
+        self.loss = if loss.is_finite() { loss.clamp(0.0, 1.0) } else { 0.0 };
     }
 
     /// The thresholds, deg, lowest first.
@@ -118,14 +136,28 @@ impl<P: Predictor> ThresholdBank<P> {
     /// decides on it, and the twin behind it is scored on it. True when it closed a window, whose
     /// row [`ThresholdBank::last_row`] then holds.
     pub fn on_reading(&mut self, slot: u64, q: &[f64; JOINTS]) -> bool {
+        let d = self.delay;
+        let lost = self.loss > 0.0 && unit(slot) < self.loss;
         for m in &mut self.members {
-            let shown = m.due.pop_front().unwrap_or_else(|| m.sender.mirror_shown(slot));
-            m.err_sum += error_deg2(q, &shown);
+            while m.in_flight.front().is_some_and(|r| r.0 + d <= slot) {
+                let Some((s, p, gone)) = m.in_flight.pop_front() else { break };
+                if !gone {
+                    let seg = Segment { index: 0, start_slot: s, plan: SegmentPlan::ONE };
+                    m.twin.close_segment(&seg, &[Point { slot: s, q: p }]);
+                }
+            }
+            // the twin's report of a loss reaches the sender a round trip after the send
+            while m.lost.front().is_some_and(|&s| s + 2 * d <= slot) {
+                let Some(s) = m.lost.pop_front() else { break };
+                m.sender.on_lost(s);
+            }
+            m.err_sum += error_deg2(q, &m.twin.shown(slot));
             if m.sender.on_reading(slot, q) {
                 m.sends += 1;
-            }
-            if self.delay > 0 {
-                m.due.push_back(m.sender.mirror_shown(slot + self.delay));
+                m.in_flight.push_back((slot, *q, lost));
+                if lost {
+                    m.lost.push_back(slot);
+                }
             }
         }
         self.scored += 1;
@@ -147,6 +179,14 @@ impl<P: Predictor> ThresholdBank<P> {
     pub fn last_row(&self) -> (&[f64], &[u64]) {
         (&self.last_errors, &self.last_sends)
     }
+}
+
+/// A number in [0, 1) drawn from `slot` (splitmix64): the same for every sender of the bank.
+fn unit(slot: u64) -> f64 {
+    let mut z = slot.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    (z ^ (z >> 31)) as f64 / 2f64.powi(64)
 }
 
 /// One slot's error: the mean over the joints of the squared difference, deg² (the definition of
@@ -227,5 +267,34 @@ mod tests {
         assert!(s.windows(2).all(|p| p[0] >= p[1]), "sends {s:?}");
         assert!(s[0] > 3 * s[5], "sends {s:?}");
         assert!(e[5] > e[0], "errors {e:?}");
+    }
+
+    #[test]
+    fn a_lossy_channel_costs_a_wide_threshold_more_than_a_narrow_one() {
+        let traj = motion(6001);
+        let grid = BankGrid { lowest_deg: 0.05, step: 4.0, count: 4 };
+        let run = |loss: f64| {
+            let mut bank = ThresholdBank::new(TwinConfig::default(), KalmanCa::default, grid, 200, 50, 1000, 0, traj[0]);
+            bank.set_loss(loss);
+            let (mut e, mut sends) = (vec![0.0; 4], vec![0u64; 4]);
+            for (k, q) in traj.iter().enumerate().skip(1) {
+                if bank.on_reading(k as u64, q) {
+                    let (row, s) = bank.last_row();
+                    for j in 0..4 {
+                        e[j] += row[j];
+                        sends[j] += s[j];
+                    }
+                }
+            }
+            (e, sends)
+        };
+        let ((clean, _), (lossy, sends)) = (run(0.0), run(0.3));
+        let cost: Vec<f64> = clean.iter().zip(&lossy).map(|(c, l)| l / c).collect();
+        assert!(cost.iter().all(|&c| c > 1.0), "loss costs every threshold: {cost:?}");
+        assert!(cost[3] > cost[0], "more at the widest: {cost:?}");
+        // the same draw for every threshold: each lost about 30 % of what it sent, and a sender
+        // that learns of a loss sends again sooner than it would have
+        assert!(sends.iter().all(|&s| s > 0), "{sends:?}");
+        assert!((0..6001u64).filter(|&k| unit(k) < 0.3).count().abs_diff(1800) < 150);
     }
 }

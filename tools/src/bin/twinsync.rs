@@ -30,6 +30,11 @@ struct SessionArgs {
     /// reading sent, none predicted), which the agent measures as the session goes (e.g. 0.125).
     #[arg(long)]
     bound_fraction: Option<f64>,
+    /// How the calibrated sender sets its threshold: ratio (a model fitted to the windows it ran)
+    /// or bank (what the twin would have shown at every threshold, from senders the agent runs
+    /// beside the real one) (default: the agent's, ratio).
+    #[arg(long, value_parser = ["ratio", "bank"])]
+    calibrator: Option<String>,
     /// The twin's feedback interval, ms (0: a feedback datagram per closed segment, at once).
     #[arg(long, default_value_t = 100.0)]
     feedback_interval_ms: f64,
@@ -103,6 +108,7 @@ impl SessionArgs {
             record_split_every: self.record_split_every.clone(),
             bound_deg2: self.bound_deg2,
             bound_fraction: self.bound_fraction,
+            calibrator: self.calibrator.clone(),
             feedback_interval_ms: self.feedback_interval_ms,
             d_max_margin_ms: self.d_max_margin_ms,
         }

@@ -58,6 +58,9 @@ pub struct DemoOptions {
     /// The calibrated sender's bound as a fraction of the session's Baseline, measured online
     /// (`[agent] bound-fraction`; instead of `bound_deg2`).
     pub bound_fraction: Option<f64>,
+    /// The calibrated sender's controller, `ratio` or `bank` (`[agent] calibrator`; None: the
+    /// agent's default).
+    pub calibrator: Option<String>,
     /// The twin's feedback interval, ms (`[link] feedback-interval-ms`).
     pub feedback_interval_ms: f64,
     /// D_max's margin over the probed one-way delay, ms (`[link] d-max-margin-ms`).
@@ -116,6 +119,8 @@ pub struct DemoSummary {
     pub sample_hold_us: (f64, f64, f64),
     /// The calibrated sender's bound as a fraction of the Baseline (None: absolute).
     pub bound_fraction: Option<f64>,
+    /// The calibrated sender's controller (`ratio` or `bank`).
+    pub calibrator: Option<String>,
     /// The Baseline's error the agent measured online, deg² (the bound is the fraction of it).
     pub baseline_online_deg2: Option<f64>,
     /// Feedback received by the device, bytes per second.
@@ -487,6 +492,7 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
             dev["sample_hold_us"]["max"].as_f64().unwrap_or(f64::NAN),
         ),
         bound_fraction: ag["bound_fraction"].as_f64(),
+        calibrator: ag["calibrator"][0].as_str().map(str::to_string),
         baseline_online_deg2: ag["baseline_online_deg2"].as_f64(),
         offline,
         thresholds_deg: ag["calibrated_thresholds_deg"]
@@ -540,16 +546,24 @@ fn with_bound(o: &DemoOptions) -> anyhow::Result<DemoOptions> {
 }
 
 /// The calibrated sender offline on the recorded frames and the same channel, its windows the
-/// live agent's (50 slots): (load, average window error deg^2).
+/// live agent's (50 slots), with the live agent's controller, told the bound as the agent was (a
+/// fraction of the Baseline it measures, or `bound` in deg²): (load, average window error deg^2).
 fn calibrated_offline(recording: &Path, o: &DemoOptions, d_max_us: u64, bound: f64) -> anyhow::Result<(f64, f64)> {
+    use agent::policy::calibrate_bound::BoundSpec;
     let t = agent::trajectory::from_csv(recording, None, 1.0, o.seed)
         .map_err(|e| anyhow::anyhow!("cannot read the recording {}: {e}", recording.display()))?;
     let env = demo_env(o, d_max_us);
     let guard = agent::baselines::calibrated_guard(&env);
     let predictor = codesign::predict::KalmanCa::default();
-    let cal = agent::policy::calibrate::CalibrationConfig::default();
-    let bound = agent::policy::calibrate_bound::BoundSpec::Deg2(bound);
-    let out = agent::baselines::calibrated(&t.q, &env, &predictor, bound, cal, guard, 50);
+    let spec = o.bound_fraction.map_or(BoundSpec::Deg2(bound), BoundSpec::BaselineFraction);
+    let kind = o.calibrator.as_deref().unwrap_or(agent::live::DEFAULT_CALIBRATOR.name());
+    let out = if kind == "bank" {
+        let bank = agent::policy::calibrate_bank::BankConfig::default();
+        agent::baselines::calibrated_bank(&t.q, &env, &predictor, spec, bank, guard, 50)
+    } else {
+        let cal = agent::policy::calibrate::CalibrationConfig::default();
+        agent::baselines::calibrated(&t.q, &env, &predictor, spec, cal, guard, 50)
+    };
     Ok((out.load, out.avg_error_deg2))
 }
 
@@ -593,7 +607,8 @@ impl core::fmt::Display for DemoSummary {
             writeln!(f, "  bound {b:.4e} deg^2{of}: {}", if m { "met" } else { "NOT met" })?;
         }
         if let Some((lo, mean, hi)) = s.thresholds_deg {
-            writeln!(f, "  its threshold went from {lo:.3} to {hi:.3} deg, {mean:.3} on average")?;
+            let by = s.calibrator.as_deref().map_or(String::new(), |c| format!(" (the {c} controller)"));
+            writeln!(f, "  its threshold went from {lo:.3} to {hi:.3} deg, {mean:.3} on average{by}")?;
         }
         let ((counted, disturbed), (stalls, lost)) = (s.segments_disturbed, s.machine_stalls);
         if stalls > 0 || disturbed > 0 {

@@ -101,7 +101,7 @@ model = "{model}"
             (Some(b), _) => format!("bound-deg2 = {b:e}\n"),
             (None, Some(f)) => format!("bound-fraction = {f}\n"),
             (None, None) => String::new(),
-        },
+        } + &o.calibrator.as_ref().map_or(String::new(), |c| format!("calibrator = \"{c}\"\n")),
         interval = o.feedback_interval_ms,
         margin = o.d_max_margin_ms.map_or(String::new(), |m| format!("d-max-margin-ms = {m}\n")),
         more_viewers = o.viewers.iter().map(|v| format!(", \"{v}\"")).collect::<String>(),
@@ -134,6 +134,7 @@ mod tests {
             record_split_every: None,
             bound_deg2: None,
             bound_fraction: None,
+            calibrator: None,
             feedback_interval_ms: 100.0,
             d_max_margin_ms: Some(2.0),
         }
