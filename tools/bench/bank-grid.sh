@@ -27,6 +27,7 @@ variants=(
     "floor-tolerance-1|none|--controller bank --bank-floor-tolerance 1"
     "horizon-80|none|--controller bank --bank-horizon 80"
     "quantile-0.9|none|--controller bank --bank-quantile 0.9"
+    "loss-ratio|none|--controller bank --bank-loss-ratio"
     "ratio|loss0.1|--controller ratio --loss 0.1"
     "chosen|loss0.1|--controller bank --loss 0.1"
     "bank-lossless|loss0.1|--controller bank --loss 0.1 --bank-lossless"

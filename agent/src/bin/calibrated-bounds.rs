@@ -85,6 +85,10 @@ struct Cli {
     /// The bank controller's senders on a lossless channel, whatever the loss measured.
     #[arg(long)]
     bank_lossless: bool,
+    /// The bank controller's expected errors scaled by the reported over the bank's figure
+    /// (instead of over the expected).
+    #[arg(long)]
+    bank_loss_ratio: bool,
     /// The bank controller's margin on a lossy channel.
     #[arg(long)]
     bank_lossy_margin: Option<f64>,
@@ -164,6 +168,7 @@ fn main() -> anyhow::Result<()> {
         },
         margin: c.bank_margin.unwrap_or(d.margin),
         bank_loses: !c.bank_lossless && d.bank_loses,
+        model_ratio: !c.bank_loss_ratio && d.model_ratio,
         lossy_margin: c.bank_lossy_margin.unwrap_or(d.lossy_margin),
         floor_tolerance: c.bank_floor_tolerance.unwrap_or(d.floor_tolerance),
         ..d

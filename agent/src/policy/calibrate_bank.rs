@@ -64,6 +64,10 @@ pub struct BankConfig {
     pub max_rise_steps: usize,
     /// Whether the bank's channel loses readings at the measured rate.
     pub bank_loses: bool,
+    /// Whether, while no loss is measured, the expected errors are scaled by the reported over
+    /// the expected (true), or by the reported over the bank's figure for the threshold run
+    /// (false; always so on a lossy channel).
+    pub model_ratio: bool,
     /// The grid index run before any window is known.
     pub start_index: usize,
     /// Where no threshold meets the aim, the widest whose expected error is within this share
@@ -86,6 +90,7 @@ impl Default for BankConfig {
             loss_windows: 20,
             max_rise_steps: 1,
             bank_loses: true,
+            model_ratio: true,
             // the grid's middle (0.45 deg)
             start_index: 9,
             floor_tolerance: 0.5,
@@ -101,6 +106,8 @@ struct Begun {
     bank_deg2: Option<f64>,
     /// The Baseline's error over the window (a fractional bound), once it closed.
     baseline_deg2: Option<f64>,
+    /// The expected error of its threshold when it was chosen, before any ratio.
+    expected_deg2: f64,
 }
 
 /// The controller over one session; `P` is the twin's predictor.
@@ -126,6 +133,8 @@ pub struct BankCalibrator<P: Predictor> {
     unscored: usize,
     /// (reported, bank's) of the last known windows.
     loss: VecDeque<(f64, f64)>,
+    /// (reported, expected when chosen) of the last known windows.
+    model: VecDeque<(f64, f64)>,
     known_sum_deg2: f64,
     known_windows: u64,
     /// The threshold run now, in grid steps from the lowest (between two of the bank's, its
@@ -170,6 +179,7 @@ impl<P: Predictor> BankCalibrator<P> {
             begun: VecDeque::new(),
             unscored: 0,
             loss: VecDeque::new(),
+            model: VecDeque::new(),
             known_sum_deg2: 0.0,
             known_windows: 0,
             pos: cfg.start_index.min(cfg.grid.count.max(1) - 1) as f64,
@@ -248,6 +258,12 @@ impl<P: Predictor> BankCalibrator<P> {
                 self.loss.pop_front();
             }
         }
+        if b.expected_deg2 > 0.0 {
+            self.model.push_back((error_deg2, b.expected_deg2));
+            while self.model.len() > self.cfg.loss_windows.max(1) {
+                self.model.pop_front();
+            }
+        }
     }
 
     /// The share of the readings sent that the twin's reports say were lost, as the device
@@ -264,7 +280,8 @@ impl<P: Predictor> BankCalibrator<P> {
     /// bank's rows closing at the same boundaries).
     pub fn next_threshold_deg(&mut self) -> f64 {
         self.pos = self.choose();
-        self.begun.push_back(Begun { pos: self.pos, bank_deg2: None, baseline_deg2: None });
+        let expected_deg2 = if self.rows.is_empty() { 0.0 } else { at(&self.expected(1.0), self.pos) };
+        self.begun.push_back(Begun { pos: self.pos, bank_deg2: None, baseline_deg2: None, expected_deg2 });
         self.unscored += 1;
         self.threshold_deg()
     }
@@ -291,12 +308,15 @@ impl<P: Predictor> BankCalibrator<P> {
 
     /// Reported error over the bank's, on the last known windows (1 before any).
     fn loss_ratio(&self) -> f64 {
-        let (r, b) = self.loss.iter().fold((0.0, 0.0), |(r, b), (x, y)| (r + x, b + y));
-        if b > 0.0 {
-            (r / b).clamp(0.5, 20.0)
-        } else {
-            1.0
-        }
+        ratio_of(&self.loss)
+    }
+
+    /// Reported error over what was expected of its threshold when it was chosen, on the last
+    /// known windows (1 before any): what loss adds, and what choosing from the rows' statistic
+    /// misses (a bias the ledger alone pays back only over its horizon, so a short session
+    /// would end above its aim by the bias times the horizon over its windows).
+    fn model_ratio(&self) -> f64 {
+        ratio_of(&self.model)
     }
 
     /// Each threshold's expected error over the next window: the quantile of its recent rows, made
@@ -355,7 +375,10 @@ impl<P: Predictor> BankCalibrator<P> {
         // threshold sends the same
         let Some((allowed_known, allowed_pending, target)) = self.allowance() else { return self.pos };
         let ratio = self.loss_ratio();
-        let expected = self.expected(ratio);
+        // on a lossy channel the quantile is the reserve, and a ratio to what it expected would
+        // take it back
+        let model = self.cfg.model_ratio && !self.lossy;
+        let expected = self.expected(if model { self.model_ratio() } else { ratio });
         // the windows begun whose report is still to come: the bank's figure (times the loss
         // ratio) where their row closed, the expected error of their threshold where not
         let pending: f64 = self.begun.iter().map(|b| b.bank_deg2.map_or(at(&expected, b.pos), |e| ratio * e)).sum();
@@ -380,6 +403,16 @@ impl<P: Predictor> BankCalibrator<P> {
         }
         .min(cap);
         pos
+    }
+}
+
+/// The sum of the first over the sum of the second (1 before any), within [0.5, 20].
+fn ratio_of(pairs: &VecDeque<(f64, f64)>) -> f64 {
+    let (a, b) = pairs.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
+    if b > 0.0 {
+        (a / b).clamp(0.5, 20.0)
+    } else {
+        1.0
     }
 }
 
