@@ -312,11 +312,14 @@ impl<P: Predictor> BankCalibrator<P> {
     }
 
     /// Reported error over what was expected of its threshold when it was chosen, on the last
-    /// known windows (1 before any): what loss adds, and what choosing from the rows' statistic
+    /// known windows (1 before any, and at least 1): what choosing from the rows' statistic
     /// misses (a bias the ledger alone pays back only over its horizon, so a short session
     /// would end above its aim by the bias times the horizon over its windows).
     fn model_ratio(&self) -> f64 {
-        ratio_of(&self.model)
+        // never below one: a threshold is not expected to err less than the bank's figure says
+        // (a calm spell after the rows' busier history would open the threshold just before
+        // the next stroke)
+        ratio_of(&self.model).max(1.0)
     }
 
     /// Each threshold's expected error over the next window: the quantile of its recent rows, made
