@@ -33,7 +33,7 @@ variants=(
     "bank-lossless|loss0.1|--controller bank --loss 0.1 --bank-lossless"
     "lossy-mean|loss0.1|--controller bank --loss 0.1 --bank-lossy-quantile mean"
     "lossy-quantile-0.97|loss0.1|--controller bank --loss 0.1 --bank-lossy-quantile 0.97"
-    "lossy-margin-0.15|loss0.1|--controller bank --loss 0.1 --bank-lossy-margin 0.15"
+    "lossy-margin-0.05|loss0.1|--controller bank --loss 0.1 --bank-lossy-margin 0.05"
     "ratio|burst|--controller ratio --loss 0.01 --burst 5"
     "chosen|burst|--controller bank --loss 0.01 --burst 5"
     "bank-lossless|burst|--controller bank --loss 0.01 --burst 5 --bank-lossless"

@@ -8,7 +8,7 @@ import sys
 
 ORDER = ["ratio", "first", "mean-h200", "start-middle", "chosen", "floor-tolerance-0.1",
          "floor-tolerance-1", "horizon-80", "quantile-0.9", "loss-ratio", "bank-lossless", "lossy-mean", "lossy-quantile-0.97",
-         "lossy-margin-0.15"]
+         "lossy-margin-0.05"]
 CONDITIONS = {"none": "none", "loss0.1": "10 % Bernoulli", "burst": "1 % in bursts of 5"}
 
 

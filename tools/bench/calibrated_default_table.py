@@ -18,6 +18,7 @@ def row(path: Path) -> str:
     total = s["datagrams_per_s"]["total"]
     samples = s["datagrams_per_s"]["sample"]
     bound = f"{s['bound_deg2']:.3e}"
+    cpu = f"{s['agent_cpu_s']:.1f}" if s.get("agent_cpu_s") is not None else "—"
     if s.get("bound_fraction"):
         bound += f" ({s['bound_fraction']} of {s['baseline_online_deg2']:.3e})"
     return (
@@ -26,7 +27,7 @@ def row(path: Path) -> str:
         f"{err:.3e} | {'—' if off_err is None else f'{off_err:.3e}'} | {rel(err, off_err)} | {bound} | "
         f"{'yes' if s['constraint_met'] else 'no'} | {s['packets_sent']} | {s['packets_lost']} | {stale} | "
         f"{s['wire_bytes_per_s']:.0f} | {s['wire_bytes_per_s'] / s['sample_wire_bytes_per_s']:.2f}× | "
-        f"{total / samples:.2f}× | {s['machine_stalls'][0]} ({s['machine_stalls'][1]}) |"
+        f"{total / samples:.2f}× | {s['machine_stalls'][0]} ({s['machine_stalls'][1]}) | {cpu} |"
     )
 
 
@@ -34,9 +35,10 @@ def main() -> None:
     print(
         "| run | D_max (ms) | reading held p50 / p99 / max (ms) | load live | offline | live − offline "
         "| error live (deg²) | offline | live − offline | bound (deg²) | met live | samples sent | lost "
-        "| of them stale | B/s both ways | of samples' bytes | datagrams of samples' | host stalls (states lost) |"
+        "| of them stale | B/s both ways | of samples' bytes | datagrams of samples' | host stalls (states lost) "
+        "| agent CPU (s) |"
     )
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for p in sys.argv[1:]:
         print(row(Path(p)))
 

@@ -132,6 +132,17 @@ impl AgentSettings {
     }
 }
 
+/// This process's CPU time so far, user and system, s (NaN where it cannot be read).
+pub fn process_cpu_s() -> f64 {
+    // SAFETY: getrusage writes the struct it is given and reads nothing else
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) } != 0 {
+        return f64::NAN;
+    }
+    let s = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    s(u.ru_utime) + s(u.ru_stime)
+}
+
 /// The calibrated sender's controller when `[agent] calibrator` is not given.
 pub const DEFAULT_CALIBRATOR: policy::CalibratorKind = policy::CalibratorKind::Ratio;
 
@@ -320,6 +331,9 @@ pub struct AgentSummary {
     /// The calibrated sender's controller (`ratio` or `bank`), and the share of its readings
     /// the twin's reports said were lost (the meter's last reading).
     pub calibrator: Option<(String, f64)>,
+    /// The agent process's CPU time when the summary was made, user and system, s (the
+    /// calibrated sender's bank runs 18 senders and their twins beside the real one).
+    pub cpu_s: f64,
     /// The calibrated sender's bound as a fraction of the Baseline (None: absolute).
     pub bound_fraction: Option<f64>,
     /// The Baseline's error the agent measured online over the session (every reading, shown
@@ -474,6 +488,7 @@ impl AgentSummary {
             event_periods: None,
             calibrated_thresholds_deg: None,
             calibrator: None,
+            cpu_s: 0.0,
             bound_fraction: None,
             baseline_online_deg2: None,
             deadband_resyncs: 0,

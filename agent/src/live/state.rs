@@ -414,6 +414,7 @@ impl LiveAgent {
         self.mirror.take_window_errors(|e, d| self.tally.window(e, d));
         self.mirror.drain(|t| count(&mut self.tally, &mut self.states, start, end, &t));
         finish(&mut self.sum, &self.mirror, self.tally, self.policy.is_event_triggered(), self.bound_deg2);
+        self.sum.cpu_s = super::process_cpu_s();
         self.sum
     }
 }

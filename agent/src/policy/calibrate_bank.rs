@@ -86,7 +86,8 @@ impl Default for BankConfig {
             quantile: None,
             lossy_quantile: Some(0.9),
             lossy_at: 0.005,
-            lossy_margin: 0.05,
+            // the only one of 0.05 and 0.15 that met every bound on star seeds 1-10 at 10 % loss
+            lossy_margin: 0.15,
             loss_windows: 20,
             max_rise_steps: 1,
             bank_loses: true,

@@ -121,6 +121,8 @@ pub struct DemoSummary {
     pub bound_fraction: Option<f64>,
     /// The calibrated sender's controller (`ratio` or `bank`).
     pub calibrator: Option<String>,
+    /// The agent's CPU time over the session, user and system, s.
+    pub agent_cpu_s: f64,
     /// The Baseline's error the agent measured online, deg² (the bound is the fraction of it).
     pub baseline_online_deg2: Option<f64>,
     /// Feedback received by the device, bytes per second.
@@ -493,6 +495,7 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         ),
         bound_fraction: ag["bound_fraction"].as_f64(),
         calibrator: ag["calibrator"][0].as_str().map(str::to_string),
+        agent_cpu_s: ag["cpu_s"].as_f64().unwrap_or(f64::NAN),
         baseline_online_deg2: ag["baseline_online_deg2"].as_f64(),
         offline,
         thresholds_deg: ag["calibrated_thresholds_deg"]
