@@ -56,6 +56,8 @@ check docs/results.md python3 tools/bench/calibrated_bounds_table.py \
     docs/data/calibrated-bounds.json docs/data/calibrated-held-out.json \
     docs/data/calibrated-bounds-loss0.1.json docs/data/calibrated-held-out-loss0.1.json \
     docs/data/calibrated-bounds-burst0.01x5.json docs/data/calibrated-held-out-burst0.01x5.json
+check docs/results.md python3 tools/bench/bank_grid_table.py docs/data/bank-grid
+check docs/results.md python3 tools/bench/bank_beside_ratio.py docs/data
 check docs/results.md python3 tools/bench/oracle_beside_learners.py docs/data/calibrated-held-out.json \
     docs/data/table2-held-out-learners-kalman.json docs/data/table2-held-out-ddpg-lag-kalman.json \
     docs/data/table2-held-out-event-triggered-kalman-best-feasible.json
