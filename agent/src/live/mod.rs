@@ -206,7 +206,9 @@ fn live_policy(a: &rt_core::session_config::AgentSection, twin: &TwinModel) -> R
                 policy::CalibratorKind::Ratio => {
                     policy::LiveCalibration::new(spec, CalibrationConfig::default(), window)
                 }
-                policy::CalibratorKind::Bank => policy::LiveCalibration::bank(spec, BankConfig::default(), window, twin),
+                policy::CalibratorKind::Bank => {
+                    policy::LiveCalibration::bank(spec, BankConfig::default(), window, twin)
+                }
             };
             let threshold_deg = cal.cal.threshold_deg();
             // resynchronised; its heartbeat is set from the twin's horizon and the path's delay

@@ -5,8 +5,8 @@
 use crate::policy::calibrate::CalibrationConfig;
 use crate::policy::calibrate_bank::{BankCalibrator, BankConfig};
 use crate::policy::calibrate_bound::{BoundSpec, BoundedCalibrator};
-use crate::policy::event_trigger::LossMeter;
 use crate::policy::deadband::{DeadbandGuard, DeadbandSender};
+use crate::policy::event_trigger::LossMeter;
 use crate::policy::onnx_actor::OnnxActor;
 use codesign::predict::Predictor;
 use codesign::sampling::SegmentPlan;
@@ -61,7 +61,7 @@ impl CalibratorKind {
 /// ([`crate::baselines::calibrated`], [`crate::baselines::calibrated_bank`]).
 pub enum Controller {
     /// The ratio model.
-    Ratio(BoundedCalibrator),
+    Ratio(Box<BoundedCalibrator>),
     /// The bank, its senders on the twin's predictor.
     Bank(Box<BankCalibrator<Box<dyn Predictor>>>),
 }
@@ -171,7 +171,7 @@ pub struct LiveCalibration {
 impl LiveCalibration {
     /// The ratio controller for the bound `spec` over windows of `window_slots`.
     pub fn new(spec: BoundSpec, cfg: CalibrationConfig, window_slots: u64) -> Self {
-        Self::with(Controller::Ratio(BoundedCalibrator::new(spec, cfg, window_slots)), window_slots)
+        Self::with(Controller::Ratio(Box::new(BoundedCalibrator::new(spec, cfg, window_slots))), window_slots)
     }
 
     /// The bank controller for `spec`, its senders on `twin`'s predictor.

@@ -621,8 +621,11 @@ mod tests {
 
     #[test]
     fn the_calibrated_sender_runs_the_controller_named_and_refuses_an_unknown_one() {
-        let c = FileConfig::parse("[agent]\npolicy = \"calibrated\"\nbound-deg2 = 0.01\ncalibrator = \"oracle\"\n", std::path::Path::new("t"))
-            .expect("toml");
+        let c = FileConfig::parse(
+            "[agent]\npolicy = \"calibrated\"\nbound-deg2 = 0.01\ncalibrator = \"oracle\"\n",
+            std::path::Path::new("t"),
+        )
+        .expect("toml");
         match AgentSettings::from_file_config(&c) {
             Err(ConfigError::Invalid { key, message }) => {
                 assert_eq!(key, "agent.calibrator");
@@ -650,11 +653,15 @@ mod tests {
         let named: Vec<_> = runs.iter().map(|s| s.calibrator.as_ref().expect("calibrated").0.as_str()).collect();
         assert_eq!(named, [super::super::DEFAULT_CALIBRATOR.name(), "ratio", "bank"]);
         // the two controllers choose differently on the same frames, each a threshold a window
-        let (ratio, bank) = (runs[1].calibrated_thresholds_deg.expect("ratio"), runs[2].calibrated_thresholds_deg.expect("bank"));
+        let (ratio, bank) =
+            (runs[1].calibrated_thresholds_deg.expect("ratio"), runs[2].calibrated_thresholds_deg.expect("bank"));
         assert_eq!((ratio.3, bank.3), (20, 20));
         assert!(ratio.1 != bank.1, "{ratio:?} {bank:?}");
         // the bank starts at its grid's middle
-        assert!(bank.0 > 0.0 && bank.2 >= crate::policy::calibrate_bank::BankConfig::default().grid.thresholds_deg()[9] - 1e-12);
+        assert!(
+            bank.0 > 0.0
+                && bank.2 >= crate::policy::calibrate_bank::BankConfig::default().grid.thresholds_deg()[9] - 1e-12
+        );
     }
 
     #[test]

@@ -199,7 +199,7 @@ impl<P: Predictor> BankCalibrator<P> {
             let p = &mut self.predictor;
             self.bank = Some(ThresholdBank::new(
                 self.twin,
-                || p(),
+                p,
                 self.cfg.grid,
                 super::calibrate::heartbeat_slots(self.twin.horizon_slots, d),
                 d,
@@ -558,6 +558,8 @@ mod tests {
         assert!(pending > 0.0 && pending < 3.0 * next, "{pending} against {next} a window");
         let (sum, n) = c.source.baseline_sum().expect("measured");
         assert_eq!(n, 4000);
-        assert!((base_known + c.begun.iter().filter_map(|b| b.baseline_deg2).sum::<f64>() - sum / 50.0).abs() <= 1e-9 * sum);
+        assert!(
+            (base_known + c.begun.iter().filter_map(|b| b.baseline_deg2).sum::<f64>() - sum / 50.0).abs() <= 1e-9 * sum
+        );
     }
 }

@@ -225,7 +225,8 @@ mod tests {
             let k = k as u64;
             while sent.front().is_some_and(|(s, _)| s + delay <= k) {
                 let (s, p) = sent.pop_front().expect("front");
-                let seg = codesign::sampling::Segment { index: 0, start_slot: s, plan: codesign::sampling::SegmentPlan::ONE };
+                let seg =
+                    codesign::sampling::Segment { index: 0, start_slot: s, plan: codesign::sampling::SegmentPlan::ONE };
                 twin_behind.close_segment(&seg, &[codesign::reconstruct::Point { slot: s, q: p }]);
             }
             truth.push(*q);
@@ -274,7 +275,8 @@ mod tests {
         let traj = motion(6001);
         let grid = BankGrid { lowest_deg: 0.05, step: 4.0, count: 4 };
         let run = |loss: f64| {
-            let mut bank = ThresholdBank::new(TwinConfig::default(), KalmanCa::default, grid, 200, 50, 1000, 0, traj[0]);
+            let mut bank =
+                ThresholdBank::new(TwinConfig::default(), KalmanCa::default, grid, 200, 50, 1000, 0, traj[0]);
             bank.set_loss(loss);
             let (mut e, mut sends) = (vec![0.0; 4], vec![0u64; 4]);
             for (k, q) in traj.iter().enumerate().skip(1) {
