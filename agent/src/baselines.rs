@@ -5,6 +5,7 @@ use crate::env::EnvConfig;
 use crate::policy::calibrate::CalibrationConfig;
 use crate::policy::calibrate_bank::{BankCalibrator, BankConfig};
 use crate::policy::calibrate_bound::{BoundSpec, BoundedCalibrator};
+use crate::policy::calibrate_controller::Controller;
 use crate::policy::deadband::DeadbandGuard;
 use crate::sender_sim::{ReportTiming, SenderSim};
 use codesign::error::tracking_error_deg2;
@@ -295,36 +296,13 @@ pub fn calibrated<P: Predictor + Clone>(
     guard: DeadbandGuard,
     window: usize,
 ) -> Outcome {
-    let mut cal = BoundedCalibrator::new(bound, calibration, window.max(1) as u64);
-    let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
-    let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
-    let path_delay = crate::env::typical_delay_slots(&cfg.channel.forward);
-    let (mut learnt, mut windows, mut threshold_sum) = (0u64, 0u32, 0.0);
-    let mut read = 0usize; // the readings the device has had, as the live agent has each frame's
-    while !sim.done() {
-        let now = sim.next_slot();
-        while read <= now as usize && read < traj.len() {
-            cal.on_reading(&traj[read], Some(path_delay));
-            read += 1;
-        }
-        while (learnt + 1) * window + delay <= now {
-            let span = (learnt * window) as usize..((learnt + 1) * window) as usize;
-            cal.on_window_error(tracking_error_deg2(&sim.truth()[span.clone()], &sim.shown()[span]).overall_deg2);
-            learnt += 1;
-        }
-        let th = cal.next_threshold_deg();
-        (windows, threshold_sum) = (windows + 1, threshold_sum + th);
-        sim.sender_mut().set_threshold_deg(th);
-        sim.walk_to(now + window);
-    }
-    let mean_threshold = threshold_sum / f64::from(windows.max(1));
-    window_outcome(sim.truth(), sim.shown(), sim.sent(), window as usize, Some(mean_threshold))
+    let cal = BoundedCalibrator::new(bound, calibration, window.max(1) as u64);
+    calibrated_with::<P>(traj, cfg, predictor, Controller::Ratio(Box::new(cal)), guard, window)
 }
 
 /// [`calibrated`] with the threshold chosen from the bank of what-if senders
-/// ([`BankCalibrator`]) instead of the ratio model: the same sender, guard, windows, readings
-/// and reports (the bank's senders take the heartbeat of [`calibrated_guard`], from the twin's
-/// horizon and the path's delay), and the loss the device measures from them.
+/// ([`BankCalibrator`]) instead of the ratio model (the bank's senders take the heartbeat of
+/// [`calibrated_guard`], from the twin's horizon and the path's delay).
 pub fn calibrated_bank<P: Predictor + Clone + 'static>(
     traj: &Arc<[[f64; JOINTS]]>,
     cfg: &EnvConfig,
@@ -335,24 +313,44 @@ pub fn calibrated_bank<P: Predictor + Clone + 'static>(
     window: usize,
 ) -> Outcome {
     let p = predictor.clone();
-    let mut cal = BankCalibrator::new(bound, bank, cfg.twin, window.max(1) as u64, move || p.clone());
+    let cal = BankCalibrator::new(bound, bank, cfg.twin, window.max(1) as u64, move || p.clone());
+    calibrated_with(traj, cfg, predictor, Controller::Bank(Box::new(cal)), guard, window)
+}
+
+/// The calibrated sender over `traj` with the controller `cal`, as the live agent runs it: the
+/// readings the device has had given it before each window's decision, the errors of the windows
+/// that ended one feedback delay ago, and the loss the device measures from the twin's reports.
+pub fn calibrated_with<P: Predictor + Clone>(
+    traj: &Arc<[[f64; JOINTS]]>,
+    cfg: &EnvConfig,
+    predictor: &P,
+    mut cal: Controller<P>,
+    guard: DeadbandGuard,
+    window: usize,
+) -> Outcome {
     let mut sim = SenderSim::new(traj.clone(), cfg, predictor, cal.threshold_deg(), guard, &[]);
     let (window, delay) = (window.max(1) as u64, sim.feedback_slots());
     let path_delay = crate::env::typical_delay_slots(&cfg.channel.forward);
     let (mut learnt, mut windows, mut threshold_sum) = (0u64, 0u32, 0.0);
-    let mut read = 0usize;
+    let mut read = 0usize; // the readings the device has had, as the live agent has each frame's
+    let feed = |cal: &mut Controller<P>, read: &mut usize, upto: usize| {
+        while *read < upto.min(traj.len()) {
+            cal.on_reading(&traj[*read], Some(path_delay));
+            *read += 1;
+        }
+    };
     while !sim.done() {
         let now = sim.next_slot();
-        while read < now as usize && read < traj.len() {
-            cal.on_reading(&traj[read], Some(path_delay));
-            read += 1;
-        }
+        feed(&mut cal, &mut read, now as usize);
         while (learnt + 1) * window + delay <= now {
             let span = (learnt * window) as usize..((learnt + 1) * window) as usize;
             cal.on_window_error(tracking_error_deg2(&sim.truth()[span.clone()], &sim.shown()[span]).overall_deg2);
             learnt += 1;
         }
+        // the loss measured by now, then the reading of this slot (the bank's channel draws its
+        // fate at that loss), then the decision
         cal.set_measured_loss(sim.measured_loss());
+        feed(&mut cal, &mut read, now as usize + 1);
         let th = cal.next_threshold_deg();
         (windows, threshold_sum) = (windows + 1, threshold_sum + th);
         sim.sender_mut().set_threshold_deg(th);

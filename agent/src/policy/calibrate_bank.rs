@@ -143,8 +143,7 @@ pub struct BankCalibrator<P: Predictor> {
     pos: f64,
     /// Slots given to the bank.
     slots: u64,
-    /// Whether the measured loss is at `lossy_at` or more, and the measure.
-    lossy: bool,
+    /// The loss the device measures from the twin's reports.
     measured_loss: f64,
 }
 
@@ -185,7 +184,6 @@ impl<P: Predictor> BankCalibrator<P> {
             known_windows: 0,
             pos: cfg.start_index.min(cfg.grid.count.max(1) - 1) as f64,
             slots: 0,
-            lossy: false,
             measured_loss: 0.0,
         }
     }
@@ -270,7 +268,6 @@ impl<P: Predictor> BankCalibrator<P> {
     /// The share of the readings sent that the twin's reports say were lost, as the device
     /// measures it.
     pub fn set_measured_loss(&mut self, loss: f64) {
-        self.lossy = loss >= self.cfg.lossy_at;
         self.measured_loss = loss;
         if let (true, Some(b)) = (self.cfg.bank_loses, self.bank.as_mut()) {
             b.set_loss(loss);
@@ -307,6 +304,11 @@ impl<P: Predictor> BankCalibrator<P> {
         self.source.baseline_deg2()
     }
 
+    /// Whether the measured loss is at `lossy_at` or more.
+    fn lossy(&self) -> bool {
+        self.measured_loss >= self.cfg.lossy_at
+    }
+
     /// Reported error over the bank's, on the last known windows (1 before any).
     fn loss_ratio(&self) -> f64 {
         ratio_of(&self.loss)
@@ -330,7 +332,7 @@ impl<P: Predictor> BankCalibrator<P> {
         let mut col = Vec::with_capacity(self.rows.len());
         let mut floor = 0.0f64;
         for j in 0..self.thresholds.len() {
-            let e = match if self.lossy { self.cfg.lossy_quantile } else { self.cfg.quantile } {
+            let e = match if self.lossy() { self.cfg.lossy_quantile } else { self.cfg.quantile } {
                 None => self.rows.iter().map(|r| r[j]).sum::<f64>() / self.rows.len() as f64,
                 Some(q) => {
                     col.clear();
@@ -356,7 +358,7 @@ impl<P: Predictor> BankCalibrator<P> {
     /// (the session is judged against the fraction of the Baseline's mean, so a window of fast
     /// motion is allowed more than one of slow), the next ones the recent windows' mean.
     fn allowance(&self) -> Option<(f64, f64, f64)> {
-        let keep = 1.0 - if self.lossy { self.cfg.lossy_margin } else { self.cfg.margin }.clamp(0.0, 0.99);
+        let keep = 1.0 - if self.lossy() { self.cfg.lossy_margin } else { self.cfg.margin }.clamp(0.0, 0.99);
         match self.source.fraction() {
             None => {
                 let b = keep * self.source.bound_deg2()?;
@@ -381,7 +383,7 @@ impl<P: Predictor> BankCalibrator<P> {
         let ratio = self.loss_ratio();
         // on a lossy channel the quantile is the reserve, and a ratio to what it expected would
         // take it back
-        let model = self.cfg.model_ratio && !self.lossy;
+        let model = self.cfg.model_ratio && !self.lossy();
         let expected = self.expected(if model { self.model_ratio() } else { ratio });
         // the windows begun whose report is still to come: the bank's figure (times the loss
         // ratio) where their row closed, the expected error of their threshold where not

@@ -5,6 +5,7 @@ pub mod action;
 pub mod calibrate;
 pub mod calibrate_bank;
 pub mod calibrate_bound;
+pub mod calibrate_controller;
 pub mod deadband;
 pub mod event_actor;
 pub mod event_trigger;

@@ -58,7 +58,6 @@ struct Member<P: Predictor> {
 
 /// The bank over one session.
 pub struct ThresholdBank<P: Predictor> {
-    thresholds: Vec<f64>,
     members: Vec<Member<P>>,
     delay: u64,
     window_slots: u64,
@@ -73,7 +72,7 @@ pub struct ThresholdBank<P: Predictor> {
 
 impl<P: Predictor> core::fmt::Debug for ThresholdBank<P> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("ThresholdBank").field("thresholds", &self.thresholds.len()).field("delay", &self.delay).finish()
+        f.debug_struct("ThresholdBank").field("thresholds", &self.members.len()).field("delay", &self.delay).finish()
     }
 }
 
@@ -92,9 +91,9 @@ impl<P: Predictor> ThresholdBank<P> {
         start_slot: u64,
         start_q: [f64; JOINTS],
     ) -> Self {
-        let thresholds = grid.thresholds_deg();
         let guard = DeadbandGuard::resynced(heartbeat_slots);
-        let members = thresholds
+        let members = grid
+            .thresholds_deg()
             .iter()
             .map(|&t| Member {
                 sender: DeadbandSender::new(twin, predictor(), t, start_slot, start_q).with_guard(guard),
@@ -106,7 +105,6 @@ impl<P: Predictor> ThresholdBank<P> {
             })
             .collect();
         Self {
-            thresholds,
             members,
             delay: delay_slots,
             window_slots: window_slots.max(1),
@@ -120,16 +118,6 @@ impl<P: Predictor> ThresholdBank<P> {
     /// The share of readings the bank's channel loses from now on (the device's measure).
     pub fn set_loss(&mut self, loss: f64) {
         self.loss = if loss.is_finite() { loss.clamp(0.0, 1.0) } else { 0.0 };
-    }
-
-    /// The thresholds, deg, lowest first.
-    pub fn thresholds_deg(&self) -> &[f64] {
-        &self.thresholds
-    }
-
-    /// The twin's delay behind the senders, slots.
-    pub fn delay_slots(&self) -> u64 {
-        self.delay
     }
 
     /// The reading of `slot` (every slot in order, from the one after the start): each member
