@@ -179,7 +179,9 @@ pub struct LinkFeedback {
     pub samples_per_segment: u32,
     /// SegmentClosed: the first slot the twin showed the close in.
     pub effective_slot: u64,
-    /// The twin's "as of" slot when it sent this (SegmentClosed, AsOf).
+    /// The twin's "as of" slot when it sent this (SegmentClosed, AsOf): every close effective
+    /// before it has been handed over, this one included (0: no news, as on every report but
+    /// the last of a datagram).
     pub as_of_slot: u64,
     /// SegmentClosed: bit i set when sample i arrived in time (n <= 1024).
     pub arrived: [u64; 16],

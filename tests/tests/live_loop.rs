@@ -28,6 +28,8 @@ struct Live {
     poses: Vec<bridge::viewer::Pose>,
     rt: serde_json::Value,
     frames: Vec<(u64, [f64; 7], bool)>,
+    /// The processes' files, kept while the test runs (and after, when it fails).
+    _dir: system_tests::live::Scratch,
 }
 
 fn live(test: &str, agent_section: &str, channel: &str) -> Option<Live> {
@@ -58,6 +60,7 @@ fn live_once(test: &str, agent_section: &str, channel: &str, link: &str, viewer:
         poses: viewer.poses(),
         rt,
         frames: recorded_frames(&dir),
+        _dir: dir,
     })
 }
 
@@ -131,6 +134,8 @@ fn assert_healthy(what: &str, l: &Live) {
     eprintln!("{what}: {defaults} default segments, {late} plans late");
     assert!(late <= defaults, "{what}: {late} plans late against {defaults} default segments");
     assert_eq!(l.twin["drops_total"]["bad-tag"].as_u64(), Some(0), "{what}");
+    // the device's re-run of the twin never shows a slot a close still to come changes
+    assert_eq!(l.agent["closes_late"][0].as_u64(), Some(0), "{what}: closes shown past: {}", l.agent["closes_late"]);
     // every plan the agent made was handed to the device, every hand-off to it was read
     let ipc = &l.agent["ipc"];
     let zero = serde_json::json!({ "plans_unpublished": 0, "receive_errors": 0, "feedback_unknown": 0 });
@@ -158,12 +163,31 @@ fn a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_
         l.poses.iter().filter(|p| p.slot <= last).filter_map(|p| p.shown.map(|q| (p.slot, q))).collect();
     assert!(shown.len() > 1000, "poses at 100 Hz for 20 s: {}", shown.len());
     let mut compared = 0;
+    let mut differ = Vec::new();
     for (slot, q) in &shown {
         if let Some(d) = by_slot.get(slot) {
-            assert_eq!(d.map(f64::to_bits), q.map(f64::to_bits), "slot {slot}: device {d:?} twin {q:?}");
+            if d.map(f64::to_bits) != q.map(f64::to_bits) {
+                differ.push((*slot, *d, *q));
+            }
             compared += 1;
         }
     }
+    if let (Some(first), Some(last)) = (differ.first(), differ.last()) {
+        // what a failure needs to be understood: the span, and the segments around it
+        let near = |s: &&serde_json::Value| {
+            let f = s["first_slot"].as_u64().unwrap_or(0);
+            f + 300 >= first.0 && f <= last.0 + 100
+        };
+        let segs: Vec<_> = l.agent["segments"].as_array().map(|a| a.iter().filter(near).collect()).unwrap_or_default();
+        eprintln!(
+            "{} of {compared} poses differ, slots {}..={}; segments near: {segs:?}",
+            differ.len(),
+            first.0,
+            last.0
+        );
+        eprintln!("device: {}\ntwin: {}", l.device, l.twin);
+    }
+    assert!(differ.is_empty(), "slot {}: device {:?} twin {:?}", differ[0].0, differ[0].1, differ[0].2);
     assert!(compared + 5 >= shown.len(), "compared {compared} of {}", shown.len());
     // the compact feedback: a report per segment, about a hundred bytes each
     let fb = l.device["feedback_bytes_per_s"].as_f64().expect("feedback");

@@ -117,7 +117,36 @@ pub struct Mirror {
     predicted_early: std::collections::VecDeque<u64>,
     /// Reported closes with samples whose prediction never came (lost on the way).
     pub predictions_missing: u64,
+    /// Closes that came after the mirror had shown a slot they change (their effective slot
+    /// already shown): the display of those slots is not the twin's. The first
+    /// [`LATE_CLOSES_KEPT`], with what the mirror had been told when it showed past them.
+    pub closes_late: Vec<LateClose>,
+    /// Closes that came late, counted (all of them, not only those kept).
+    pub closes_late_count: u64,
+    /// The newest as-of the twin gave, and the slot of the newest frame when it came.
+    last_as_of: (u64, u64),
 }
+
+/// A close that came after the mirror had shown past its effective slot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct LateClose {
+    /// The segment.
+    pub segment_id: u64,
+    /// Its effective slot (the twin showed it from there on).
+    pub effective_slot: u64,
+    /// The slot the mirror had shown up to (exclusive) when the close came.
+    pub shown_until: u64,
+    /// The as-of the close came with.
+    pub as_of_slot: u64,
+    /// The newest as-of the mirror had been told before it, and the newest frame's slot when
+    /// that came.
+    pub as_of_before: (u64, u64),
+    /// The newest frame's slot when the close came.
+    pub received_at: u64,
+}
+
+/// Late closes kept in [`Mirror::closes_late`].
+pub const LATE_CLOSES_KEPT: usize = 16;
 
 impl core::fmt::Debug for Mirror {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
@@ -164,6 +193,9 @@ impl Mirror {
             awaiting: std::collections::VecDeque::new(),
             predicted_early: std::collections::VecDeque::new(),
             predictions_missing: 0,
+            closes_late: Vec::new(),
+            closes_late_count: 0,
+            last_as_of: (0, 0),
         }
     }
 
@@ -301,7 +333,21 @@ impl Mirror {
         }
         self.ledger.report(fb.segment_id, now_slot);
         self.next_unreported = Some(fb.segment_id + 1);
-        self.as_of = self.as_of.max(fb.as_of_slot);
+        let shown_until = self.shown_until.unwrap_or(0);
+        if fb.arrived_count() > 0 && fb.effective_slot < shown_until {
+            self.closes_late_count += 1;
+            if self.closes_late.len() < LATE_CLOSES_KEPT {
+                self.closes_late.push(LateClose {
+                    segment_id: fb.segment_id,
+                    effective_slot: fb.effective_slot,
+                    shown_until,
+                    as_of_slot: fb.as_of_slot,
+                    as_of_before: self.last_as_of,
+                    received_at: now_slot,
+                });
+            }
+        }
+        self.note_as_of(fb.as_of_slot, now_slot);
         let segment = Segment { index: fb.segment_id, start_slot: t.first_slot, plan: t.plan };
         let step = u64::from(t.plan.segment_len_slots / t.plan.samples_per_segment.max(1));
         let mut points = Vec::new();
@@ -340,10 +386,17 @@ impl Mirror {
     }
 
     /// The twin's as-of (feedback `AsOf`).
-    pub fn on_as_of(&mut self, fb: &LinkFeedback) {
+    pub fn on_as_of(&mut self, fb: &LinkFeedback, now_slot: u64) {
         if fb.epoch == self.epoch {
-            self.as_of = self.as_of.max(fb.as_of_slot);
+            self.note_as_of(fb.as_of_slot, now_slot);
         }
+    }
+
+    fn note_as_of(&mut self, as_of: u64, now_slot: u64) {
+        if as_of > self.as_of {
+            self.last_as_of = (as_of, now_slot);
+        }
+        self.as_of = self.as_of.max(as_of);
     }
 
     /// The oldest segment of this epoch without a report, if any.
@@ -606,6 +659,48 @@ mod tests {
         let unknown: Vec<_> =
             segs.iter().filter(|s| !s.2 && (50..4900).contains(&s.0) && !s.1.is_some_and(f64::is_finite)).collect();
         assert!(unknown.is_empty(), "the rest are known: {unknown:?}");
+    }
+
+    /// A close that comes after the mirror showed past its effective slot (told by an as-of
+    /// that ran ahead of it) is counted late, with what the mirror had been told; one in time
+    /// is not.
+    #[test]
+    fn a_close_shown_past_is_counted_late_and_one_in_time_is_not() {
+        let mut m = Mirror::new(TwinModel::default_twin(), 100, None);
+        for id in 0..3u64 {
+            let mut fb = LinkFeedback::new(FeedbackKind::SegmentStarted);
+            (fb.epoch, fb.segment_id, fb.first_slot) = (1, id, id * 50);
+            (fb.segment_len_slots, fb.samples_per_segment) = (50, 2);
+            m.on_started(&fb);
+        }
+        for slot in 0..300 {
+            m.on_frame(slot, [0.1; 7], false);
+        }
+        let close = |id: u64, as_of: u64| {
+            let mut fb = LinkFeedback::new(FeedbackKind::SegmentClosed);
+            (fb.epoch, fb.segment_id, fb.first_slot) = (1, id, id * 50);
+            (fb.segment_len_slots, fb.samples_per_segment) = (50, 2);
+            (fb.effective_slot, fb.as_of_slot) = (id * 50 + 75, as_of);
+            (0..2).for_each(|i| fb.set_arrived(i));
+            fb
+        };
+        m.on_closed(&close(0, 0), 130);
+        m.advance(299);
+        assert_eq!(m.display_lag(299), Some(299 - 50), "held at segment 1's first slot");
+        // an as-of past segment 1's close (effective 125), before that close came
+        let mut as_of = LinkFeedback::new(FeedbackKind::AsOf);
+        (as_of.epoch, as_of.as_of_slot) = (1, 200);
+        m.on_as_of(&as_of, 180);
+        m.advance(299);
+        m.on_closed(&close(1, 200), 190);
+        assert_eq!(m.closes_late_count, 1);
+        let late = m.closes_late[0];
+        assert_eq!((late.segment_id, late.effective_slot, late.shown_until), (1, 125, 200));
+        assert_eq!((late.as_of_before, late.received_at), ((200, 180), 190));
+        // segment 2's close (effective 175) after the mirror showed to 200 is late too; had it
+        // come first it would not have been
+        m.on_closed(&close(2, 0), 195);
+        assert_eq!(m.closes_late_count, 2);
     }
 
     fn prediction(segment_id: u64, effective_slot: u64) -> rt_core::link::TwinPrediction {

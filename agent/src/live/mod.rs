@@ -365,6 +365,9 @@ pub struct AgentSummary {
     pub slots_lost: u64,
     /// Feedback mode `predictions`: closes whose prediction never came.
     pub predictions_missing: u64,
+    /// Closes the twin reported after the agent had shown a slot they change (the re-run of
+    /// the twin's display is wrong there): counted, and the first few with what the agent knew.
+    pub closes_late: (u64, Vec<mirror::LateClose>),
     /// The segments counted, the first [`tally::ROWS_KEPT`] of them (every one is in the
     /// segments file, if one was asked for).
     pub segments: Vec<SegmentRow>,
@@ -504,6 +507,7 @@ impl AgentSummary {
             slots_shown: 0,
             slots_lost: 0,
             predictions_missing: 0,
+            closes_late: (0, Vec::new()),
             segments: Vec::new(),
             segments_omitted: 0,
             window_errors_deg2: Vec::new(),

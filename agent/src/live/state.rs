@@ -163,7 +163,7 @@ impl LiveAgent {
                     }
                 }
             }
-            Ok(FeedbackKind::AsOf) => self.mirror.on_as_of(&fb),
+            Ok(FeedbackKind::AsOf) => self.mirror.on_as_of(&fb, now_slot),
             Ok(FeedbackKind::TwinSilent) => self.twin_silent = true,
             Ok(FeedbackKind::TwinSession) => self.twin_silent = false,
             Err(_) => self.sum.ipc.feedback_unknown += 1,
@@ -445,6 +445,7 @@ fn finish(sum: &mut AgentSummary, mirror: &Mirror, tally: tally::Tally, event_tr
     sum.slots_shown = mirror.slots_shown;
     sum.slots_lost = mirror.slots_filled;
     sum.predictions_missing = mirror.predictions_missing;
+    sum.closes_late = (mirror.closes_late_count, mirror.closes_late.clone());
     let start = sum.first_planned_slot.unwrap_or(sum.slots.0);
     let end = sum.slots.1 + 1;
     sum.packets_per_slot = tally.sent as f64 / (end.saturating_sub(start)).max(1) as f64;

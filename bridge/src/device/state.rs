@@ -244,12 +244,23 @@ impl Device {
                 self.publish(&mut fb, io);
             }
             LinkEvent::Reports { reports, as_of_slot } => {
-                for r in reports {
+                // the datagram's as-of holds once all of its reports are in, and the agent may
+                // act between two of them (it reads what has been published when it wakes): only
+                // the last carries it, the others say 0 (no news)
+                let last = reports.len().saturating_sub(1);
+                for (i, r) in reports.into_iter().enumerate() {
+                    let as_of = if i == last { as_of_slot } else { 0 };
                     let Some(seg) = self.sent.get(r.segment_id) else {
                         self.sum.reports_unmatched += 1;
+                        if i == last && as_of > 0 {
+                            let mut fb = LinkFeedback::new(FeedbackKind::AsOf);
+                            fb.epoch = io.epoch();
+                            fb.as_of_slot = as_of;
+                            self.publish(&mut fb, io);
+                        }
                         continue;
                     };
-                    let mut fb = feedback::segment_closed(&seg, &r, as_of_slot, io.epoch());
+                    let mut fb = feedback::segment_closed(&seg, &r, as_of, io.epoch());
                     let arrived = fb.arrived_count();
                     self.sum.samples_arrived += u64::from(arrived);
                     // a report says arrived what was sent; a count that says less (the
@@ -430,9 +441,12 @@ mod tests {
             Report { segment_id: 0, effective_delta: 50, n: 2, arrived, mean_delay_10us: 5, max_delay_10us: 5 };
         let unknown = Report { segment_id: 999, ..report };
         d.on_link_event(LinkEvent::Reports { reports: vec![report, unknown], as_of_slot: 160 }, 160 * MS, &mut io);
-        let closed = io.feedback.last().expect("feedback");
+        let [closed, as_of] = &io.feedback[io.feedback.len() - 2..] else { panic!("feedback") };
         assert_eq!(closed.kind, FeedbackKind::SegmentClosed as u32);
-        assert_eq!((closed.epoch, closed.as_of_slot, closed.arrived_count()), (3, 160, 1));
+        // not the datagram's last report: its as-of is not yet true
+        assert_eq!((closed.epoch, closed.as_of_slot, closed.arrived_count()), (3, 0, 1));
+        // the last was unmatched: its as-of goes to the agent on its own
+        assert_eq!((as_of.kind, as_of.as_of_slot), (FeedbackKind::AsOf as u32, 160));
         let s = d.summary();
         assert_eq!((s.samples_arrived, s.samples_reported, s.segments_closed, s.reports_unmatched), (1, 2, 1, 1));
     }

@@ -225,6 +225,11 @@ fn regression_a_segment_closed_under_a_wild_clock_offset_is_timed_not_a_panic() 
 
 /// Every report a device is sent, as (datagrams, the segment ids of each).
 fn feedback_received(device: &UdpSocket, keys: &SessionKeys) -> Vec<Vec<u32>> {
+    feedback_with_as_of(device, keys).into_iter().map(|(ids, _)| ids).collect()
+}
+
+/// [`feedback_received`], each datagram with its as-of.
+fn feedback_with_as_of(device: &UdpSocket, keys: &SessionKeys) -> Vec<(Vec<u32>, u64)> {
     device.set_nonblocking(true).expect("nonblocking");
     let mut buf = [0u8; 2048];
     let mut got = Vec::new();
@@ -232,7 +237,7 @@ fn feedback_received(device: &UdpSocket, keys: &SessionKeys) -> Vec<Vec<u32>> {
         let h = Header::parse(&buf[..n]).expect("a header");
         let plain = keys.open(Direction::TwinToDevice, &h, &buf[..n]).expect("sealed under the session");
         if let Ok(Body::Feedback(f)) = Body::decode(h.kind, &plain) {
-            got.push(f.reports.iter().map(|r| r.segment_id).collect());
+            got.push((f.reports.iter().map(|r| r.segment_id).collect(), f.as_of_slot));
         }
     }
     got
@@ -281,7 +286,11 @@ fn many_closes_in_one_pass_are_reported_in_few_datagrams_and_every_one_is_report
     // its second sample completes it: segments 1 to 200 close in this one pass
     let (s200b, at) = sample(200, 1);
     send(&mut ep, Body::Sample(s200b), at + 1_000_000);
-    let got = feedback_received(&device, &keys);
+    let (got, as_of): (Vec<Vec<u32>>, Vec<u64>) = feedback_with_as_of(&device, &keys).into_iter().unzip();
+    // the device may hand a datagram's reports to the agent before the next datagram comes:
+    // only the pass's last says how far the closes are all reported
+    assert!(as_of[..as_of.len() - 1].iter().all(|&a| a == 0), "{as_of:?}");
+    assert!(as_of.last().is_some_and(|&a| a > 40 + 50 * 200), "{as_of:?}");
     let ids = reported_ids(&got);
     assert_eq!(ids, (0..=200).collect::<Vec<u32>>(), "every closed segment is reported");
     // sent 61 new at a time with the 3 before them (the first time there is 1 before), the

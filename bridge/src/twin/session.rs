@@ -271,9 +271,14 @@ impl<P: Predictor> TwinSession<P> {
                     let from = r.from_segment_id.wrapping_sub(first) as usize;
                     let wanted: Vec<Report> =
                         self.reports.iter().skip(from).take(usize::from(r.count).max(1)).copied().collect();
-                    for chunk in pack(&wanted) {
+                    // old reports again: they say nothing of the closes held for the feedback
+                    // interval, so the as-of only goes with them when none is held (and only on
+                    // the last datagram)
+                    let chunks = pack(&wanted);
+                    let last = chunks.len().saturating_sub(1);
+                    for (i, chunk) in chunks.into_iter().enumerate() {
                         self.counters.reports_resent += chunk.len() as u64;
-                        let as_of = self.as_of();
+                        let as_of = if i == last && self.pending.0 == 0 { self.as_of() } else { 0 };
                         out.extend(self.seal(&Body::Feedback(Feedback { as_of_slot: as_of, reports: chunk })));
                         self.last_sent_ns = now_ns;
                     }
@@ -432,7 +437,8 @@ impl<P: Predictor> TwinSession<P> {
             // a datagram's worth is sent at once: the reports kept are bounded, the closes of a
             // pass are not
             if self.feedback == FeedbackMode::Report && self.pending.0 + self.redundancy > crate::wire::MAX_REPORTS {
-                outcome.feedback_sent += self.send_new_reports(self.pending.0, as_of, out);
+                // more closes of this pass follow: this datagram's as-of cannot say them reported
+                outcome.feedback_sent += self.send_new_reports(self.pending.0, 0, out);
                 self.pending = (0, false);
             }
         }
@@ -527,14 +533,17 @@ impl<P: Predictor> TwinSession<P> {
     }
 
     /// The `new` newest reports, with the `redundancy - 1` before them, in the fewest feedback
-    /// datagrams that hold them; how many were sent.
+    /// datagrams that hold them; how many were sent. Only the last carries `as_of`: the device
+    /// may hand the agent one datagram's reports before the next has come, and an as-of in the
+    /// first would say the closes in the others reported (the others say 0, no news).
     fn send_new_reports(&mut self, new: usize, as_of: u64, out: &mut Vec<Outgoing>) -> u32 {
         let take = (new + self.redundancy.saturating_sub(1)).min(self.reports.len());
         let recent: Vec<Report> = self.reports.iter().skip(self.reports.len() - take).copied().collect();
         let chunks = pack(&recent);
         let sent = chunks.len() as u32;
-        for chunk in chunks {
-            self.push_feedback(chunk, as_of, out);
+        let last = chunks.len().saturating_sub(1);
+        for (i, chunk) in chunks.into_iter().enumerate() {
+            self.push_feedback(chunk, if i == last { as_of } else { 0 }, out);
         }
         sent
     }

@@ -128,7 +128,8 @@ impl Report {
 /// covered by the next).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Feedback {
-    /// Every close effective before this slot has been reported.
+    /// Every close effective before this slot has been reported, in this datagram or before
+    /// it (0: no news, as in every datagram but the last of several sent at once).
     pub as_of_slot: u64,
     /// Reports, in segment order.
     pub reports: Vec<Report>,
