@@ -4,7 +4,8 @@
 # setting at its default: D_max's margin 10 ms for a sender that decides per reading, 2 ms for
 # KC-TD3's plans) on seeds 1-3, for the calibrated sender at the shipped KC-TD3 actor's bound and
 # at 1/8 of the Baseline it measures online, each with the ratio controller and with the bank
-# controller, and KC-TD3 itself.
+# controller, and KC-TD3 itself. Each calibrated run is also walked offline over 8 channel seeds
+# (the demo's `offline_seeds`), the spread a live run of a closed loop is judged against.
 # Usage: tools/bench/calibrated-default.sh   (about 10 minutes; TWINSYNC may be a debug binary,
 # the dev profile is optimised)
 set -euo pipefail

@@ -130,6 +130,10 @@ pub struct DemoSummary {
     /// The calibrated sender run offline on the frames rt-core recorded, over the same channel
     /// (the evaluation's walk): its load and average window error, deg^2.
     pub offline: Option<(f64, f64)>,
+    /// The same walk over [`OFFLINE_SEEDS`] channel seeds (the demo's and the ones after it):
+    /// where a live run of a closed loop should fall, since which readings the dice take and a
+    /// report a slot early or late part the thresholds' paths.
+    pub offline_seeds: Option<OfflineSpread>,
     /// The calibrated sender's thresholds live: smallest, mean, largest, deg.
     pub thresholds_deg: Option<(f64, f64, f64)>,
     /// What the link cost both ways, IP and UDP headers included, bytes a second.
@@ -458,10 +462,12 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
     let frames_csv = dir.join("frames.csv");
     let d_max_us = dev["d_max_us"].as_u64().unwrap_or(50_000);
     let baseline = baseline_error(&frames_csv, o, d_max_us)?;
-    let offline = match (o.policy.as_str(), ag["bound_deg2"].as_f64()) {
-        ("calibrated", Some(bound)) => Some(calibrated_offline(&frames_csv, o, d_max_us, bound)?),
-        _ => None,
+    let walks = match (o.policy.as_str(), ag["bound_deg2"].as_f64()) {
+        ("calibrated", Some(bound)) => calibrated_offline(&frames_csv, o, d_max_us, bound)?,
+        _ => Vec::new(),
     };
+    let offline = walks.first().copied();
+    let offline_seeds = OfflineSpread::of(&walks, ag["load"].as_f64().unwrap_or(0.0));
     let accepted: u64 = twin["sessions"]
         .as_array()
         .map_or(0, |v| v.iter().filter_map(|s| s["counters"]["samples_accepted"].as_u64()).sum());
@@ -498,6 +504,7 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         agent_cpu_s: ag["cpu_s"].as_f64().unwrap_or(f64::NAN),
         baseline_online_deg2: ag["baseline_online_deg2"].as_f64(),
         offline,
+        offline_seeds,
         thresholds_deg: ag["calibrated_thresholds_deg"]
             .as_array()
             .and_then(|v| Some((v.first()?.as_f64()?, v.get(1)?.as_f64()?, v.get(2)?.as_f64()?))),
@@ -548,26 +555,73 @@ fn with_bound(o: &DemoOptions) -> anyhow::Result<DemoOptions> {
     Ok(o)
 }
 
+/// Channel seeds the calibrated sender's offline walk is run on (the demo's first).
+pub const OFFLINE_SEEDS: u64 = 8;
+
+/// The offline walk over several channel seeds: means and sample standard deviations, and
+/// whether the live load falls where they do (within 2 % of the mean, or three standard
+/// deviations where those are wider: the system tests' rule for a policy in a closed loop).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct OfflineSpread {
+    /// Seeds walked.
+    pub seeds: u64,
+    /// Load: mean and standard deviation.
+    pub load: (f64, f64),
+    /// Average window error, deg²: mean and standard deviation.
+    pub error_deg2: (f64, f64),
+    /// The live load within 2 % of the mean load, or three standard deviations.
+    pub live_load_within: bool,
+}
+
+impl OfflineSpread {
+    fn of(walks: &[(f64, f64)], live_load: f64) -> Option<Self> {
+        if walks.len() < 2 {
+            return None;
+        }
+        let stats = |f: fn(&(f64, f64)) -> f64| {
+            let n = walks.len() as f64;
+            let m = walks.iter().map(f).sum::<f64>() / n;
+            (m, (walks.iter().map(|w| (f(w) - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt())
+        };
+        let (load, error_deg2) = (stats(|w| w.0), stats(|w| w.1));
+        let live_load_within = (live_load - load.0).abs() <= (0.02 * load.0).max(3.0 * load.1);
+        Some(Self { seeds: walks.len() as u64, load, error_deg2, live_load_within })
+    }
+}
+
 /// The calibrated sender offline on the recorded frames and the same channel, its windows the
 /// live agent's (50 slots), with the live agent's controller, told the bound as the agent was (a
-/// fraction of the Baseline it measures, or `bound` in deg²): (load, average window error deg^2).
-fn calibrated_offline(recording: &Path, o: &DemoOptions, d_max_us: u64, bound: f64) -> anyhow::Result<(f64, f64)> {
+/// fraction of the Baseline it measures, or `bound` in deg²): (load, average window error deg^2)
+/// for each of [`OFFLINE_SEEDS`] channel seeds, the demo's first (two walks at a time).
+fn calibrated_offline(recording: &Path, o: &DemoOptions, d_max_us: u64, bound: f64) -> anyhow::Result<Vec<(f64, f64)>> {
     use agent::policy::calibrate_bound::BoundSpec;
     let t = agent::trajectory::from_csv(recording, None, 1.0, o.seed)
         .map_err(|e| anyhow::anyhow!("cannot read the recording {}: {e}", recording.display()))?;
-    let env = demo_env(o, d_max_us);
-    let guard = agent::baselines::calibrated_guard(&env);
-    let predictor = codesign::predict::KalmanCa::default();
     let spec = o.bound_fraction.map_or(BoundSpec::Deg2(bound), BoundSpec::BaselineFraction);
-    let kind = o.calibrator.as_deref().unwrap_or(agent::live::DEFAULT_CALIBRATOR.name());
-    let out = if kind == "bank" {
-        let bank = agent::policy::calibrate_bank::BankConfig::default();
-        agent::baselines::calibrated_bank(&t.q, &env, &predictor, spec, bank, guard, 50)
-    } else {
-        let cal = agent::policy::calibrate::CalibrationConfig::default();
-        agent::baselines::calibrated(&t.q, &env, &predictor, spec, cal, guard, 50)
+    let bank = o.calibrator.as_deref().unwrap_or(agent::live::DEFAULT_CALIBRATOR.name()) == "bank";
+    let walk = |seed: u64| {
+        let env = EnvConfig { seed, ..demo_env(o, d_max_us) };
+        let guard = agent::baselines::calibrated_guard(&env);
+        let predictor = codesign::predict::KalmanCa::default();
+        let out = if bank {
+            let cfg = agent::policy::calibrate_bank::BankConfig::default();
+            agent::baselines::calibrated_bank(&t.q, &env, &predictor, spec, cfg, guard, 50)
+        } else {
+            let cal = agent::policy::calibrate::CalibrationConfig::default();
+            agent::baselines::calibrated(&t.q, &env, &predictor, spec, cal, guard, 50)
+        };
+        (out.load, out.avg_error_deg2)
     };
-    Ok((out.load, out.avg_error_deg2))
+    let walk = &walk;
+    let seeds: Vec<u64> = (0..OFFLINE_SEEDS).map(|i| o.seed.wrapping_add(i)).collect();
+    let mut out = Vec::with_capacity(seeds.len());
+    for pair in seeds.chunks(2) {
+        std::thread::scope(|s| {
+            let handles: Vec<_> = pair.iter().map(|&seed| s.spawn(move || walk(seed))).collect();
+            out.extend(handles.into_iter().filter_map(|h| h.join().ok()));
+        });
+    }
+    Ok(out)
 }
 
 /// The demo's channel offline: its delay each way, its loss, the probed D_max.
@@ -600,6 +654,18 @@ impl core::fmt::Display for DemoSummary {
                 format!("{} (offline, same frames)", s.policy),
                 100.0 * load,
                 error
+            )?;
+        }
+        if let Some(o) = s.offline_seeds {
+            writeln!(
+                f,
+                "  offline over {} channel seeds: load {:.2} ± {:.2} %, error {:.4e} ± {:.1e}; live load {}",
+                o.seeds,
+                100.0 * o.load.0,
+                100.0 * o.load.1,
+                o.error_deg2.0,
+                o.error_deg2.1,
+                if o.live_load_within { "within them" } else { "NOT within them" }
             )?;
         }
         if let (Some(b), Some(m)) = (s.bound_deg2, s.constraint_met) {
@@ -655,5 +721,24 @@ impl core::fmt::Display for DemoSummary {
             if s.recording_finished { "" } else { "; NOT finished: twinsync recover mends it" }
         )?;
         write!(f, "  session files {}", s.dir.display())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::OfflineSpread;
+
+    /// A live load is judged against the walks' spread: 2 % of their mean where they agree, three
+    /// standard deviations where they spread wider; fewer than two walks give no spread.
+    #[test]
+    fn a_live_load_falls_within_the_offline_walks_by_two_percent_or_three_deviations() {
+        let same = [(0.010, 0.05), (0.010, 0.05), (0.010, 0.05)];
+        assert!(OfflineSpread::of(&same, 0.01019).expect("a spread").live_load_within);
+        assert!(!OfflineSpread::of(&same, 0.0103).expect("a spread").live_load_within);
+        let wide = [(0.008, 0.05), (0.010, 0.05), (0.012, 0.05)]; // standard deviation 0.002
+        let s = OfflineSpread::of(&wide, 0.0159).expect("a spread");
+        assert!((s.load.0 - 0.010).abs() < 1e-12 && (s.load.1 - 0.002).abs() < 1e-12, "{s:?}");
+        assert!(s.live_load_within && !OfflineSpread::of(&wide, 0.0161).expect("a spread").live_load_within);
+        assert!(OfflineSpread::of(&same[..1], 0.01).is_none());
     }
 }
