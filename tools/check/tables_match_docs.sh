@@ -61,6 +61,7 @@ check docs/results.md python3 tools/bench/bank_beside_ratio.py docs/data
 check docs/results.md python3 tools/bench/oracle_beside_learners.py docs/data/calibrated-held-out.json \
     docs/data/table2-held-out-learners-kalman.json docs/data/table2-held-out-ddpg-lag-kalman.json \
     docs/data/table2-held-out-event-triggered-kalman-best-feasible.json
+check docs/benchmarks.md python3 tools/bench/calibrator_cost_table.py docs/data/calibrator-cost.json
 check docs/reliability.md python3 tools/bench/fault_table.py
 check docs/reliability.md python3 tools/bench/rt_series_table.py
 check docs/reliability.md python3 tools/fuzz/table.py
