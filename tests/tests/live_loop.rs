@@ -178,6 +178,7 @@ fn a_fixed_plan_live_agrees_with_offline_and_the_device_knows_the_twins_display_
             let f = s["first_slot"].as_u64().unwrap_or(0);
             f + 300 >= first.0 && f <= last.0 + 100
         };
+        // a diagnostic only: `span` above has already required the segments
         let segs: Vec<_> = l.agent["segments"].as_array().map(|a| a.iter().filter(near).collect()).unwrap_or_default();
         eprintln!(
             "{} of {compared} poses differ, slots {}..={}; segments near: {segs:?}",

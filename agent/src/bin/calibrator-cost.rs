@@ -90,14 +90,15 @@ fn run(kind: &str, cli: &Cli, q: &[[f64; JOINTS]]) -> Vec<u64> {
     times
 }
 
-/// p50, p99, p99.9 and the largest, µs.
-fn percentiles(mut ns: Vec<u64>) -> serde_json::Value {
-    ns.sort_unstable();
-    let at = |p: f64| ns[((ns.len() as f64 - 1.0) * p).round() as usize] as f64 / 1e3;
-    let mean = ns.iter().sum::<u64>() as f64 / ns.len().max(1) as f64 / 1e3;
+/// p50, p99, p99.9, the largest and the mean, µs (the project's percentiles,
+/// [`rt_core::stats::percentiles_us`]).
+fn percentiles(ns: &[u64]) -> serde_json::Value {
+    let mut h = rt_core::stats::histogram_ns();
+    ns.iter().for_each(|&v| h.saturating_record(v));
+    let p = rt_core::stats::percentiles_us(&h);
     serde_json::json!({
-        "frames": ns.len(), "mean_us": mean, "p50_us": at(0.5), "p99_us": at(0.99), "p999_us": at(0.999),
-        "max_us": at(1.0),
+        "frames": p.count, "mean_us": h.mean() / 1e3, "p50_us": p.p50, "p99_us": p.p99, "p999_us": p.p999,
+        "max_us": p.max,
     })
 }
 
@@ -108,15 +109,15 @@ fn main() -> anyhow::Result<()> {
     let kinds = ["deadband", "ratio", "bank"];
     let mut all: Vec<Vec<u64>> = vec![Vec::new(); kinds.len()];
     for _ in 0..cli.rounds {
-        for (k, kind) in kinds.iter().enumerate() {
-            all[k].extend(run(kind, &cli, &t.q));
+        for (kind, ns) in kinds.iter().zip(all.iter_mut()) {
+            ns.extend(run(kind, &cli, &t.q));
         }
     }
     let rows: Vec<serde_json::Value> = kinds
         .iter()
-        .zip(all)
-        .map(|(k, ns)| {
-            let mut p = percentiles(ns);
+        .zip(&all)
+        .map(|(k, h)| {
+            let mut p = percentiles(h);
             p["controller"] = serde_json::json!(k);
             p
         })

@@ -125,6 +125,14 @@ impl Device {
         }
     }
 
+    /// The twin's as-of on its own (feedback `AsOf`).
+    fn publish_as_of(&mut self, as_of: u64, io: &mut dyn Ports) {
+        let mut fb = LinkFeedback::new(FeedbackKind::AsOf);
+        fb.epoch = io.epoch();
+        fb.as_of_slot = as_of;
+        self.publish(&mut fb, io);
+    }
+
     /// A plan from the agent at `now` (the plans of one poll come before its frames, so a plan
     /// that came with a frame is used for it).
     pub fn on_plan(&mut self, p: &SamplingPlan, now: u64) {
@@ -253,10 +261,7 @@ impl Device {
                     let Some(seg) = self.sent.get(r.segment_id) else {
                         self.sum.reports_unmatched += 1;
                         if i == last && as_of > 0 {
-                            let mut fb = LinkFeedback::new(FeedbackKind::AsOf);
-                            fb.epoch = io.epoch();
-                            fb.as_of_slot = as_of;
-                            self.publish(&mut fb, io);
+                            self.publish_as_of(as_of, io);
                         }
                         continue;
                     };
@@ -275,10 +280,7 @@ impl Device {
                 // at most one every 10 ms
                 if a > self.last_as_of_sent.0 && now.saturating_sub(self.last_as_of_sent.1) > 10_000_000 {
                     self.last_as_of_sent = (a, now);
-                    let mut fb = LinkFeedback::new(FeedbackKind::AsOf);
-                    fb.epoch = io.epoch();
-                    fb.as_of_slot = a;
-                    self.publish(&mut fb, io);
+                    self.publish_as_of(a, io);
                 }
             }
             LinkEvent::Prediction(chunk) => {
