@@ -146,9 +146,15 @@ fn thirty_percent_bursty_loss_is_ridden_out_and_every_sample_accounted_for() {
         accepted + dup + dropped >= fwd["data_delivered"].as_u64().unwrap_or(0),
         "a delivered sample is unaccounted for"
     );
-    // the device measured the loss and raised its samples per segment over it
+    // the device measured the loss and raised its samples per segment over it: on the samples
+    // the twin reported (the probes of a session opened in a good spell of the bursts can see
+    // almost nothing lost), so N_min is at least what a tenth of the 30 % needs
     let n_min = dev["n_min"].as_u64().unwrap_or(0);
-    eprintln!("the device's N_min {n_min}, measured loss {}", dev["path"]["loss"]);
+    let lw = &dev["loss_watch"];
+    eprintln!(
+        "the device's N_min {n_min}, probed loss {}, {} of the last {} samples lost, N_min raised {} and lowered {} times on them",
+        dev["path"]["loss"], lw["window_lost"], lw["window_reported"], lw["raised"], lw["lowered"]
+    );
     report(
         "30 % bursty loss both ways (mean burst 4)",
         &rt,
@@ -157,10 +163,12 @@ fn thirty_percent_bursty_loss_is_ridden_out_and_every_sample_accounted_for() {
         json!({
             "late_wakeups": rt["late_wakeups"], "samples_sent": sent, "samples_lost_by_channel": fwd["data_lost"],
             "samples_delivered": fwd["data_delivered"], "samples_accepted": accepted, "twin_drops": dropped,
-            "n_min": n_min, "probed_loss": dev["path"]["loss"], "frames_recorded_of_published": "all",
+            "n_min": n_min, "probed_loss": dev["path"]["loss"], "loss_watch": lw,
+            "frames_recorded_of_published": "all",
         }),
     );
-    assert!(n_min >= 5, "N_min {n_min} at 30 % loss");
+    let floor = codesign::outage::min_samples(0.1, 1e-5, 1024).expect("N_min at 10 %");
+    assert!(n_min >= u64::from(floor), "N_min {n_min} at 30 % loss (10 % alone needs {floor})");
     // the twin went on showing the arm to the end
     let frames = recorded_frames(&c.dir.join("recording.mcap"));
     let end = frames.last().map_or(0, |f| f.1 / 1_000_000);

@@ -10,6 +10,7 @@
 //! for `rehandshake_after` it is taken as gone (a restarted twin has forgotten the session), and
 //! a new session is opened until one answers.
 
+use super::loss_watch::{LossWatch, LossWatchSummary, NminChange};
 use crate::crypto::{Direction, HandshakeCipher, Psk, SessionKeys};
 use crate::drops::{DropCounts, DropReason};
 use crate::probe::{d_max_us, PathEstimate, PathEstimator};
@@ -208,6 +209,8 @@ pub struct DeviceLink {
     probe_stall_ns: u64,
     /// Measurements of this session's path begun.
     probe_attempts: u32,
+    /// The samples' loss, which moves N_min within a session.
+    loss_watch: LossWatch,
 }
 
 impl core::fmt::Debug for DeviceLink {
@@ -276,6 +279,7 @@ impl DeviceLink {
             last_poll_ns: 0,
             probe_stall_ns: 0,
             probe_attempts: 0,
+            loss_watch: LossWatch::default(),
         })
     }
 
@@ -311,6 +315,24 @@ impl DeviceLink {
     /// N_min.
     pub fn n_min(&self) -> u32 {
         self.n_min
+    }
+
+    /// Takes the device's cumulative counts of samples reported and arrived (the twin's word on
+    /// the forward loss) and moves N_min when they say the session's is wrong (never when N_min
+    /// is configured): the change, for the log.
+    pub fn watch_loss(&mut self, reported: u64, arrived: u64) -> Option<NminChange> {
+        self.loss_watch.observe(reported, arrived);
+        if self.cfg.n_min.is_some() || self.phase != Phase::Up {
+            return None;
+        }
+        let c = self.loss_watch.decide(self.n_min, self.cfg.outage)?;
+        self.n_min = c.to;
+        Some(c)
+    }
+
+    /// What the loss watch saw.
+    pub fn loss_watch(&self) -> LossWatchSummary {
+        self.loss_watch.summary()
     }
 
     /// The path estimate now.
@@ -560,6 +582,7 @@ impl DeviceLink {
         if self.cfg.n_min.is_none() {
             let loss = estimate.as_ref().map_or(0.0, |e| e.loss);
             self.n_min = codesign::outage::min_samples(loss, self.cfg.outage, 1024).unwrap_or(1024);
+            self.loss_watch.reset_since_change();
         }
         self.phase = Phase::Up;
         self.counters.sessions += 1;

@@ -8,6 +8,7 @@
 
 pub mod feedback;
 pub mod link;
+pub mod loss_watch;
 pub mod state;
 pub mod timeline;
 
@@ -95,8 +96,10 @@ pub struct DeviceSummary {
     pub drops: DropCounts,
     /// D_max in use, µs.
     pub d_max_us: u64,
-    /// N_min.
+    /// N_min at exit.
     pub n_min: u32,
+    /// The samples' loss over the last window reported, and the changes of N_min it made.
+    pub loss_watch: loss_watch::LossWatchSummary,
     /// The path estimate at exit.
     pub path: Option<PathEstimate>,
     /// The estimate when the first session came up.
@@ -206,6 +209,17 @@ pub fn run(
         }
         if now >= next_stats {
             next_stats = now + 50_000_000;
+            let sum = device.summary();
+            if let Some(c) = link.watch_loss(sum.samples_reported, sum.samples_arrived) {
+                log(&format!(
+                    "N_min {} -> {}: {} of the last {} samples reported were lost ({:.1} %)",
+                    c.from,
+                    c.to,
+                    c.lost,
+                    c.reported,
+                    100.0 * c.loss()
+                ));
+            }
             stats_seq += 1;
             let st = link_stats(&link, stats_seq, now, &device);
             if ipc::send_copy(&stats, st).is_err() {
@@ -235,6 +249,7 @@ fn wind_down(mut link: DeviceLink, device: Device, start: u64, frames_stopped: b
     sum.drops = link.drops();
     sum.d_max_us = link.d_max_us();
     sum.n_min = link.n_min();
+    sum.loss_watch = link.loss_watch();
     sum.path = link.estimate();
     sum.drift_ppm = link.drift_ppm();
     sum
