@@ -19,7 +19,7 @@ use nalgebra::{Isometry3, Matrix6, SMatrix, Translation3, UnitQuaternion, Vector
 pub type Pose = Isometry3<f64>;
 
 /// Modified DH rows `(a_m, d_m, alpha_rad)` for joints 1..7, then the flange (theta = 0).
-const DH: [(f64, f64, f64); JOINTS + 1] = [
+pub(crate) const DH: [(f64, f64, f64); JOINTS + 1] = [
     (0.0, 0.333, 0.0),
     (0.0, 0.0, -core::f64::consts::FRAC_PI_2),
     (0.0, 0.316, core::f64::consts::FRAC_PI_2),

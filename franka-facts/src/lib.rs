@@ -4,8 +4,10 @@
 //!
 //! - [`limits`]: the published joint and Cartesian limits, the home pose, libfranka's margins;
 //! - [`kinematics`]: the DH forward kinematics, Jacobian and inverse kinematics, [`kinematics::Pose`];
+//! - [`model`]: the Panda or the FR3: each one's limits, protocol and kinematic URDF;
 //! - [`reflex`]: the reflex errors the arm reports, with their stable integer codes;
-//! - [`fci_wire`]: the byte layout of the arm's network interface (FCI protocol version 5);
+//! - [`fci_wire`]: the byte layout of the arm's network interface (FCI protocol 5, the Panda's,
+//!   and 10, the FR3's);
 //! - [`clock`]: the one monotonic clock.
 //!
 //! # Examples
@@ -21,6 +23,7 @@ pub mod clock;
 pub mod fci_wire;
 pub mod kinematics;
 pub mod limits;
+pub mod model;
 pub mod reflex;
 
 pub use reflex::Reflex;

@@ -1,17 +1,20 @@
-//! The `rt-core` process on the franka backend, against the simulated arm's FCI v5 server: a
-//! session runs to its end, and a robot that goes away or speaks another version ends the
-//! process with a clear message instead of a hang or a panic.
+//! The `rt-core` process on the franka backend, against the simulated arm's FCI server: a
+//! session runs to its end on the Panda's (protocol 5), and a robot that goes away or speaks
+//! another version (the simulated FR3's 10) ends the process with a clear message instead of a
+//! hang or a panic.
 #![cfg(feature = "franka")]
 
 mod common;
+use franka_facts::model::RobotModel;
 use sim_backend::fci::server::{FciServer, FciServerConfig, LinkFault};
+use sim_backend::world::SimConfig;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn server(last: u8, version: u16) -> FciServer {
+fn server(last: u8, model: RobotModel) -> FciServer {
     FciServer::start(FciServerConfig {
         address: [127, 0, 0, last].into(),
-        version,
+        world: SimConfig { model, ..SimConfig::default() },
         fifo_priority: Some(80),
         ..FciServerConfig::default()
     })
@@ -27,7 +30,7 @@ fn rt_core(last: u8, extra: &[&str]) -> Command {
 
 #[test]
 fn a_star_session_runs_through_libfranka_rs_to_its_end() {
-    let srv = server(30, 5);
+    let srv = server(30, RobotModel::Panda);
     let tmp = common::temp_dir("franka-cli");
     let dir = tmp.path();
     let out = dir.join("s.json");
@@ -56,7 +59,7 @@ fn a_star_session_runs_through_libfranka_rs_to_its_end() {
 
 #[test]
 fn a_robot_that_goes_away_ends_the_process_with_a_message() {
-    let srv = server(31, 5);
+    let srv = server(31, RobotModel::Panda);
     let mut child = rt_core(31, &["--source", "star", "--duration", "20s"])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
@@ -87,9 +90,9 @@ fn a_robot_that_goes_away_ends_the_process_with_a_message() {
 
 #[test]
 fn a_robot_speaking_another_version_is_refused_by_name() {
-    let _srv = server(32, 4);
+    let _srv = server(32, RobotModel::Fr3);
     let o = rt_core(32, &["--source", "hold", "--duration", "1s"]).output().expect("rt-core runs");
     assert_eq!(o.status.code(), Some(2));
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains("FCI protocol version 4") && e.contains("only version 5"), "{e}");
+    assert!(e.contains("FCI protocol version 10") && e.contains("only version 5"), "{e}");
 }

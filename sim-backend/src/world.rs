@@ -29,6 +29,7 @@
 use crate::gravity::gravity_torque;
 use franka_facts::kinematics::{forward, inverse, IkOptions, Pose};
 use franka_facts::limits::*;
+use franka_facts::model::{JointLimits, RobotModel};
 use franka_facts::Reflex;
 use motion::noise::gauss;
 use nalgebra::Vector3;
@@ -83,6 +84,8 @@ pub struct SimConfig {
     pub dq_noise_rad_s: f64,
     /// Standard deviation of the torque measurement, Nm.
     pub tau_noise_nm: f64,
+    /// Which arm: its joint limits (the FR3's velocity limits narrow near its position limits).
+    pub model: RobotModel,
 }
 
 impl Default for SimConfig {
@@ -94,6 +97,7 @@ impl Default for SimConfig {
             q_noise_rad: 2e-6,
             dq_noise_rad_s: 2e-4,
             tau_noise_nm: 0.02,
+            model: RobotModel::Panda,
         }
     }
 }
@@ -139,6 +143,8 @@ impl<const N: usize> Differences<N> {
 #[derive(Debug, Clone)]
 pub struct SimPanda {
     cfg: SimConfig,
+    /// The model's joint limits (its reflexes, the generator's checks, the controller's torque).
+    lim: &'static JointLimits,
     rng: ChaCha8Rng,
     state: SimState,
     /// True (noise-free) joint angles and velocities.
@@ -155,9 +161,10 @@ pub struct SimPanda {
 impl SimPanda {
     /// A resting arm at `cfg.start_q_rad` (clamped into the limits).
     pub fn new(cfg: SimConfig) -> Self {
+        let lim = cfg.model.limits();
         let mut q = cfg.start_q_rad;
         for j in 0..JOINTS {
-            q[j] = q[j].clamp(Q_MIN_RAD[j], Q_MAX_RAD[j]);
+            q[j] = q[j].clamp(lim.q_min_rad[j], lim.q_max_rad[j]);
         }
         let pose = forward(&q);
         let state = SimState {
@@ -172,6 +179,7 @@ impl SimPanda {
             lost_commands: 0,
         };
         Self {
+            lim,
             rng: ChaCha8Rng::seed_from_u64(cfg.seed),
             cfg,
             state,
@@ -289,8 +297,8 @@ impl SimPanda {
     fn extrapolate_joints(&mut self) {
         let mut h = self.joint_cmd;
         for j in 0..JOINTS {
-            h.v[j] = (h.v[j] + h.a[j] * PERIOD_S).clamp(-DQ_MAX_RAD_S[j], DQ_MAX_RAD_S[j]);
-            h.x[j] = (h.x[j] + h.v[j] * PERIOD_S).clamp(Q_MIN_RAD[j], Q_MAX_RAD[j]);
+            h.v[j] = (h.v[j] + h.a[j] * PERIOD_S).clamp(-self.lim.dq_max_rad_s[j], self.lim.dq_max_rad_s[j]);
+            h.x[j] = (h.x[j] + h.v[j] * PERIOD_S).clamp(self.lim.q_min_rad[j], self.lim.q_max_rad[j]);
         }
         self.joint_cmd = h;
         self.state.q_d_rad = h.x;
@@ -354,20 +362,25 @@ impl SimPanda {
         let dt = PERIOD_S;
         let h = self.joint_cmd;
         let mut next = h;
+        // the velocity each joint may have where the last command left it (the FR3's narrows
+        // near its position limits; the Panda's is flat)
+        let (v_lo, v_hi) = self.lim.velocity_range(&h.x);
         for j in 0..JOINTS {
-            if qc[j] < Q_MIN_RAD[j] - slack(Q_MIN_RAD[j]) || qc[j] > Q_MAX_RAD[j] + slack(Q_MAX_RAD[j]) {
+            if qc[j] < self.lim.q_min_rad[j] - slack(self.lim.q_min_rad[j])
+                || qc[j] > self.lim.q_max_rad[j] + slack(self.lim.q_max_rad[j])
+            {
                 return Some(Reflex::JointMotionGeneratorPositionLimitsViolation);
             }
             let v = (qc[j] - h.x[j]) / dt;
             let a = (v - h.v[j]) / dt;
             let jerk = (a - h.a[j]) / dt;
-            if v.abs() > DQ_MAX_RAD_S[j] + slack(DQ_MAX_RAD_S[j]) {
+            if v > v_hi[j] + slack(self.lim.dq_max_rad_s[j]) || v < v_lo[j] - slack(self.lim.dq_max_rad_s[j]) {
                 return Some(Reflex::JointMotionGeneratorVelocityLimitsViolation);
             }
-            if a.abs() > DDQ_MAX_RAD_S2[j] + slack(DDQ_MAX_RAD_S2[j]) {
+            if a.abs() > self.lim.ddq_max_rad_s2[j] + slack(self.lim.ddq_max_rad_s2[j]) {
                 return Some(Reflex::JointMotionGeneratorVelocityDiscontinuity);
             }
-            if jerk.abs() > DDDQ_MAX_RAD_S3[j] + slack(DDDQ_MAX_RAD_S3[j]) {
+            if jerk.abs() > self.lim.dddq_max_rad_s3[j] + slack(self.lim.dddq_max_rad_s3[j]) {
                 return Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity);
             }
             next.x[j] = qc[j];
@@ -428,12 +441,12 @@ impl SimPanda {
             return Some(Reflex::CartesianMotionGeneratorJointPositionLimitsViolation);
         };
         for j in 0..JOINTS {
-            let near_limit = qc[j] <= Q_MIN_RAD[j] + 1e-9 || qc[j] >= Q_MAX_RAD[j] - 1e-9;
+            let near_limit = qc[j] <= self.lim.q_min_rad[j] + 1e-9 || qc[j] >= self.lim.q_max_rad[j] - 1e-9;
             if near_limit {
                 return Some(Reflex::CartesianMotionGeneratorJointPositionLimitsViolation);
             }
             let vj = (qc[j] - self.joint_cmd.x[j]) / dt;
-            if vj.abs() > DQ_MAX_RAD_S[j] + slack(DQ_MAX_RAD_S[j]) {
+            if vj.abs() > self.lim.dq_max_rad_s[j] + slack(self.lim.dq_max_rad_s[j]) {
                 return Some(Reflex::CartesianMotionGeneratorJointVelocityLimitsViolation);
             }
         }
@@ -470,7 +483,7 @@ impl SimPanda {
             for _ in 0..SUBSTEPS {
                 for j in 0..JOINTS {
                     let wanted = wn * wn * (q_d[j] - self.q[j]) + 2.0 * wn * (v_d[j] - self.dq[j]);
-                    let room = (0.95 * TAU_MAX_NM[j] - g[j].abs()).max(0.0) / JOINT_INERTIA[j];
+                    let room = (0.95 * self.lim.tau_max_nm[j] - g[j].abs()).max(0.0) / JOINT_INERTIA[j];
                     let ddq = wanted.clamp(-room, room);
                     self.dq[j] += ddq * h;
                     self.q[j] += self.dq[j] * h;
@@ -495,13 +508,13 @@ impl SimPanda {
             self.state.q_rad[j] = self.q[j] + nq;
             self.state.dq_rad_s[j] = self.dq[j] + ndq;
             self.state.tau_j_nm[j] += ntau;
-            if self.q[j] < Q_MIN_RAD[j] || self.q[j] > Q_MAX_RAD[j] {
+            if self.q[j] < self.lim.q_min_rad[j] || self.q[j] > self.lim.q_max_rad[j] {
                 raised = raised.or(Some(Reflex::JointPositionLimitsViolation));
             }
-            if self.dq[j].abs() > DQ_MAX_RAD_S[j] {
+            if self.dq[j].abs() > self.lim.dq_max_rad_s[j] {
                 raised = raised.or(Some(Reflex::JointVelocityViolation));
             }
-            if self.state.tau_j_nm[j].abs() > TAU_MAX_NM[j] {
+            if self.state.tau_j_nm[j].abs() > self.lim.tau_max_nm[j] {
                 raised = raised.or(Some(Reflex::TauJRangeViolation));
             }
         }

@@ -2,6 +2,7 @@
 //! path (FrankaBackend -> libfranka-rs -> the FCI v5 server of sim-backend -> simulated Panda).
 
 use crate::conformance::Rig;
+pub use franka_facts::model::RobotModel;
 use franka_facts::Reflex;
 use rt_core::franka::watchdog::HangReport;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
@@ -88,17 +89,16 @@ pub fn test_address(n: u8) -> IpAddr {
     IpAddr::from([127, 0, 0, 10 + n])
 }
 
-/// A server for test `n`.
-pub fn server(n: u8, version: u16) -> FciServer {
-    server_at(n, version, franka_facts::limits::Q_HOME_RAD)
+/// A server for test `n`: the simulated `model`.
+pub fn server(n: u8, model: RobotModel) -> FciServer {
+    server_at(n, model, franka_facts::limits::Q_HOME_RAD)
 }
 
-/// A server for test `n` whose arm stands at `q`.
-pub fn server_at(n: u8, version: u16, q: [f64; 7]) -> FciServer {
+/// A server for test `n` whose arm (the simulated `model`) stands at `q`.
+pub fn server_at(n: u8, model: RobotModel, q: [f64; 7]) -> FciServer {
     FciServer::start(FciServerConfig {
         address: test_address(n),
-        version,
-        world: SimConfig { start_q_rad: q, ..SimConfig::default() },
+        world: SimConfig { start_q_rad: q, model, ..SimConfig::default() },
         fifo_priority: Some(80),
         ..FciServerConfig::default()
     })
@@ -141,7 +141,7 @@ impl FciRig {
         // the witness process of the host's stalls, running before the rig is
         crate::witness::global();
         let started_ns = franka_facts::clock::monotonic_ns();
-        let server = server_at(n, franka_facts::fci_wire::VERSION, q);
+        let server = server_at(n, RobotModel::Panda, q);
         let hangs = Hangs::default();
         let mut cfg = backend_config(n, &hangs);
         tweak(&mut cfg);

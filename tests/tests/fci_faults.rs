@@ -9,7 +9,9 @@ use sim_backend::fci::server::LinkFault;
 use std::sync::mpsc::channel;
 use std::time::{Duration, Instant};
 use system_tests::conformance::{distance_from_the_path, follows_the_star, star, try_stream_run_with, Hold};
-use system_tests::fci::{backend_config, cut_by_the_host, real_time_thread, run_again, server, FciRig, Hangs, RUNS};
+use system_tests::fci::{
+    backend_config, cut_by_the_host, real_time_thread, run_again, server, FciRig, Hangs, RobotModel, RUNS,
+};
 
 fn at(k: usize, rig: &FciRig, fault: LinkFault) -> Hold {
     let f = rig.faults();
@@ -95,13 +97,15 @@ fn a_push_above_the_collision_threshold_is_a_joint_reflex_and_below_it_a_contact
 }
 
 #[test]
-fn a_version_mismatch_fails_with_both_versions_named() {
-    let server = server(7, 4);
+fn an_fr3_refuses_the_panda_client_and_both_versions_are_named() {
+    // the simulated FR3 answers libfranka-rs's Connect (version 5) as an FR3 does: with
+    // kIncompatibleLibraryVersion and its own version, 10
+    let server = server(7, RobotModel::Fr3);
     let hangs = Hangs::default();
-    let e = FrankaBackend::connect(backend_config(7, &hangs)).expect_err("version 4 is refused");
-    assert!(matches!(e, FrankaError::VersionMismatch { server: 4, library: 5, .. }), "{e:?}");
+    let e = FrankaBackend::connect(backend_config(7, &hangs)).expect_err("an FR3 refuses version 5");
+    assert!(matches!(e, FrankaError::VersionMismatch { server: 10, library: 5, .. }), "{e:?}");
     let msg = e.to_string();
-    for part in ["version 4", "version 5", "4.2.1", "FR3"] {
+    for part in ["version 10", "version 5", "4.2.1", "FR3"] {
         assert!(msg.contains(part), "`{part}` missing from: {msg}");
     }
     assert_eq!(server.stats().version_refusals, 1);
@@ -117,7 +121,7 @@ fn no_robot_at_the_address_is_a_clear_error() {
 
 #[test]
 fn no_state_after_connecting_is_a_clear_error_not_a_panic() {
-    let server = server(9, 5);
+    let server = server(9, RobotModel::Panda);
     server.inject_now(LinkFault::Silence);
     let hangs = Hangs::default();
     let e = FrankaBackend::connect(backend_config(9, &hangs)).expect_err("no UDP state");
@@ -226,7 +230,7 @@ fn an_unanswered_request_is_reported_instead_of_hanging() {
 
 #[test]
 fn enforced_real_time_without_a_real_time_kernel_says_what_to_do() {
-    let _server = server(16, 5);
+    let _server = server(16, RobotModel::Panda);
     let hangs = Hangs::default();
     let mut cfg = backend_config(16, &hangs);
     cfg.realtime = rt_core::franka::Realtime::Enforce;

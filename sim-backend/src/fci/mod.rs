@@ -1,16 +1,14 @@
-//! The Panda's network interface (FCI, protocol version 5), served by the simulated arm, so that
-//! libfranka-rs can be run and tested without the arm.
-//!
-//! The public simulator that speaks FCI (franky-sim) speaks version 10 for the FR3, which
-//! libfranka-rs 0.9 cannot talk to. This is the peer for version 5 (Panda system 4.2.1 and
-//! later), written from the protocol's documented behaviour:
+//! The arm's network interface (FCI), served by the simulated arm so that FCI clients can be run
+//! and tested without the arm: protocol 5 as a Panda (system 4.2.1 and later; libfranka-rs 0.9's
+//! protocol) and protocol 10 as an FR3 (system 5.9 and later), by the model of its
+//! [`crate::world::SimConfig`]. Written from the protocol's message definitions:
 //!
 //! - `franka_facts::fci_wire`: the byte layout of requests, responses, states and commands;
 //! - [`requests`]: what the robot does with each TCP request;
 //! - [`server`]: the 1 kHz cycle on loopback, with faults injected on demand.
 //!
 //! # Examples
-//! A robot on 127.0.0.9 that refuses a client speaking another version:
+//! A Panda on 127.0.0.9 that refuses a client speaking another version:
 //! ```
 //! use sim_backend::fci::server::{FciServer, FciServerConfig};
 //! use franka_facts::fci_wire as wire;

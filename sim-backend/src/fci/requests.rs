@@ -2,7 +2,9 @@
 //! settings and motion state. Nothing here touches sockets.
 
 use crate::world::SimPanda;
-use franka_facts::fci_wire::{self as wire, body_f64s, CommandKind, Header, MoveRequest};
+use franka_facts::fci_wire::{
+    self as wire, body_f64s, CommandKind, Header, MoveRequest, MoveStatus, Protocol, RecoveryStatus, StopStatus,
+};
 
 /// The motion the host started with Move.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -72,8 +74,19 @@ pub struct Handled {
     pub effect: Effect,
 }
 
-fn reply(kind: CommandKind, id: u32, status: u8) -> Handled {
-    Handled { reply: Some(wire::response(kind, id, status, &[])), effect: Effect::None }
+fn reply(kind: CommandKind, p: Protocol, id: u32, status: u8) -> Handled {
+    Handled { reply: Some(wire::response(kind, p, id, status, &[])), effect: Effect::None }
+}
+
+/// A status's wire value on `p`, for the statuses every protocol has (the ones this robot
+/// sends); `u8::MAX` for another, which no client would take for success.
+pub fn status_on(v: Option<u8>) -> u8 {
+    v.unwrap_or(u8::MAX)
+}
+
+/// A Move response (the first, or the motion's end) of protocol `p`.
+pub fn move_response(p: Protocol, id: u32, s: MoveStatus) -> Vec<u8> {
+    wire::response(CommandKind::Move, p, id, status_on(s.wire(p)), &[])
 }
 
 fn valid(values: &[f64]) -> bool {
@@ -89,11 +102,11 @@ fn set<const N: usize>(
     store: impl FnOnce(&mut RobotSettings, [f64; N]),
 ) -> Handled {
     if !valid(&v) {
-        return reply(kind, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
+        return reply(kind, robot.protocol, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
     }
     store(robot.settings, v);
     robot.settings.setters_accepted += 1;
-    reply(kind, id, wire::setter_status::SUCCESS)
+    reply(kind, robot.protocol, id, wire::setter_status::SUCCESS)
 }
 
 /// What the next request of a connection's byte stream is.
@@ -129,8 +142,8 @@ pub struct Robot<'a> {
     pub motion: &'a mut Option<Motion>,
     /// Settings.
     pub settings: &'a mut RobotSettings,
-    /// Protocol version the robot speaks.
-    pub version: u16,
+    /// The protocol the robot speaks.
+    pub protocol: Protocol,
     /// Whether Connect has been handled on this connection.
     pub connected: &'a mut bool,
 }
@@ -139,8 +152,11 @@ pub struct Robot<'a> {
 /// cannot parse closes the connection, as the arm does.
 pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
     let close = Handled { reply: None, effect: Effect::Close };
-    let Some(kind) = CommandKind::from_wire(header.command) else { return close };
-    if msg.len() != kind.request_bytes() || (kind == CommandKind::Connect) == *robot.connected {
+    let p = robot.protocol;
+    // Connect is command 0 of the same layout on every protocol: a client of another one is
+    // answered (with this robot's version), not dropped
+    let Some(kind) = CommandKind::from_wire(header.command, p) else { return close };
+    if msg.len() != kind.request_bytes(p) || (kind == CommandKind::Connect) == *robot.connected {
         return close;
     }
     let id = header.command_id;
@@ -150,19 +166,19 @@ pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
     match kind {
         Connect => {
             let version = u16::from_le_bytes([body[0], body[1]]);
-            let ok = version == robot.version;
+            let ok = version == p.version();
             let status =
                 if ok { wire::connect_status::SUCCESS } else { wire::connect_status::INCOMPATIBLE_LIBRARY_VERSION };
             *robot.connected = ok;
             Handled {
-                reply: Some(wire::response(Connect, id, status, &robot.version.to_le_bytes())),
+                reply: Some(wire::response(Connect, p, id, status, &p.version().to_le_bytes())),
                 effect: if ok { Effect::None } else { Effect::Close },
             }
         }
         Move => start_move(robot, id, body, moving),
         StopMove => {
             let stopped = robot.motion.take();
-            let mut h = reply(StopMove, id, wire::stop_status::SUCCESS);
+            let mut h = reply(StopMove, p, id, status_on(StopStatus::Success.wire(p)));
             if let Some(m) = stopped {
                 robot.arm.step(Some(&crate::world::Command::Idle));
                 h.effect = Effect::Preempted(m);
@@ -171,51 +187,71 @@ pub fn handle(robot: &mut Robot<'_>, header: &Header, msg: &[u8]) -> Handled {
         }
         AutomaticErrorRecovery => {
             let status = if moving {
-                wire::recovery_status::COMMAND_NOT_POSSIBLE_REJECTED
+                RecoveryStatus::CommandNotPossibleRejected
             } else if robot.arm.recover().is_ok() {
-                wire::recovery_status::SUCCESS
+                RecoveryStatus::Success
             } else {
-                wire::recovery_status::MANUAL_ERROR_RECOVERY_REQUIRED_REJECTED
+                RecoveryStatus::ManualErrorRecoveryRequiredRejected
             };
-            reply(AutomaticErrorRecovery, id, status)
+            reply(AutomaticErrorRecovery, p, id, status_on(status.wire(p)))
         }
         GetCartesianLimit => Handled {
             // no virtual walls are configured: the id is not one
             reply: Some(wire::response(
                 GetCartesianLimit,
+                p,
                 id,
                 wire::setter_status::INVALID_ARGUMENT_REJECTED,
                 &[0u8; 24 + 128 + 1],
             )),
             effect: Effect::None,
         },
-        LoadModelLibrary => reply(LoadModelLibrary, id, 1), // the simulation ships no model library
-        _ if moving => reply(kind, id, wire::setter_status::COMMAND_NOT_POSSIBLE_REJECTED),
+        LoadModelLibrary => reply(LoadModelLibrary, p, id, 1), // the simulation ships no model library
+        GetRobotModel => Handled {
+            // the arm's own description, as an FR3 serves it (libfranka 0.21 reads its joints'
+            // limits and position-based velocity limits from it)
+            reply: Some(wire::response(
+                GetRobotModel,
+                p,
+                id,
+                wire::setter_status::SUCCESS,
+                franka_facts::model::kinematic_urdf(robot.arm.config().model).as_bytes(),
+            )),
+            effect: Effect::None,
+        },
+        _ if moving => reply(kind, p, id, wire::setter_status::COMMAND_NOT_POSSIBLE_REJECTED),
         SetCollisionBehavior => set_collision_behavior(robot, id, body),
         SetJointImpedance => set(robot, kind, id, body_f64s::<7>(body), |s, v| s.joint_impedance = v),
         SetCartesianImpedance => set(robot, kind, id, body_f64s::<6>(body), |s, v| s.cartesian_impedance = v),
         SetGuidingMode | SetEeToK | SetNeToEe | SetLoad | SetFilters => {
             robot.settings.setters_accepted += 1;
-            reply(kind, id, wire::setter_status::SUCCESS)
+            reply(kind, p, id, wire::setter_status::SUCCESS)
         }
     }
 }
 
 /// Move: a joint-position or Cartesian-pose generator under the joint-impedance or Cartesian
-/// controller starts, if the arm is still and has no reflex; anything else is rejected.
+/// controller starts, if the arm is still and has no reflex; anything else (velocity generators,
+/// torques alone, protocol 10's asynchronous generator) is rejected. A Move whose flag is not a
+/// boolean closes the connection.
 fn start_move(robot: &mut Robot<'_>, id: u32, body: &[u8], moving: bool) -> Handled {
-    let m = MoveRequest::parse(body);
+    let p = robot.protocol;
+    let Some(m) = MoveRequest::parse(body, p) else { return Handled { reply: None, effect: Effect::Close } };
     let generator = match m.generator_mode {
         0 => Some(Generator::JointPosition),
         2 => Some(Generator::CartesianPose),
         _ => None, // velocity generators are not simulated
     };
     match generator {
-        Some(generator) if !moving && robot.arm.state().reflex.is_none() && m.controller_mode <= 1 => {
+        Some(generator)
+            if !moving && !m.asynchronous && robot.arm.state().reflex.is_none() && m.controller_mode <= 1 =>
+        {
             *robot.motion = Some(Motion { generator, move_id: id, controller: m.controller_mode as u8 });
-            reply(CommandKind::Move, id, wire::move_status::MOTION_STARTED)
+            Handled { reply: Some(move_response(p, id, MoveStatus::MotionStarted)), effect: Effect::None }
         }
-        _ => reply(CommandKind::Move, id, wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED),
+        _ => {
+            Handled { reply: Some(move_response(p, id, MoveStatus::CommandNotPossibleRejected)), effect: Effect::None }
+        }
     }
 }
 
@@ -227,12 +263,17 @@ fn set_collision_behavior(robot: &mut Robot<'_>, id: u32, body: &[u8]) -> Handle
     let ordered = v[..28].chunks(14).all(|c| c[..7].iter().zip(&c[7..]).all(|(lo, up)| lo <= up))
         && v[28..].chunks(12).all(|c| c[..6].iter().zip(&c[6..]).all(|(lo, up)| lo <= up));
     if !(valid(&v) && ordered) {
-        return reply(CommandKind::SetCollisionBehavior, id, wire::setter_status::INVALID_ARGUMENT_REJECTED);
+        return reply(
+            CommandKind::SetCollisionBehavior,
+            robot.protocol,
+            id,
+            wire::setter_status::INVALID_ARGUMENT_REJECTED,
+        );
     }
     robot.settings.lower_torque_nm.copy_from_slice(lower);
     robot.settings.upper_torque_nm.copy_from_slice(upper);
     robot.settings.setters_accepted += 1;
-    reply(CommandKind::SetCollisionBehavior, id, wire::setter_status::SUCCESS)
+    reply(CommandKind::SetCollisionBehavior, robot.protocol, id, wire::setter_status::SUCCESS)
 }
 
 #[cfg(test)]
@@ -241,9 +282,13 @@ mod tests {
     use crate::world::SimConfig;
 
     fn request(kind: CommandKind, id: u32, body: &[u8]) -> (Header, Vec<u8>) {
+        request_on(Protocol::V5, kind, id, body)
+    }
+
+    fn request_on(p: Protocol, kind: CommandKind, id: u32, body: &[u8]) -> (Header, Vec<u8>) {
         let size = (wire::HEADER_BYTES + body.len()) as u32;
         let mut m = Vec::new();
-        for v in [kind as u32, id, size] {
+        for v in [kind.wire(p).expect("a command of the protocol"), id, size] {
             m.extend_from_slice(&v.to_le_bytes());
         }
         m.extend_from_slice(body);
@@ -259,28 +304,40 @@ mod tests {
         motion: Option<Motion>,
         settings: RobotSettings,
         connected: bool,
+        protocol: Protocol,
     }
 
     impl Fixture {
         fn new() -> Self {
+            Self::of(franka_facts::model::RobotModel::Panda)
+        }
+        fn of(model: franka_facts::model::RobotModel) -> Self {
             Self {
-                arm: SimPanda::new(SimConfig::default()),
+                arm: SimPanda::new(SimConfig { model, ..SimConfig::default() }),
                 motion: None,
                 settings: RobotSettings::default(),
                 connected: false,
+                protocol: model.protocol(),
             }
         }
         fn send(&mut self, kind: CommandKind, id: u32, body: &[u8]) -> Handled {
-            let (h, m) = request(kind, id, body);
+            let (h, m) = request_on(self.protocol, kind, id, body);
+            self.handle(&h, &m)
+        }
+        fn handle(&mut self, h: &Header, m: &[u8]) -> Handled {
             let mut r = Robot {
                 arm: &mut self.arm,
                 motion: &mut self.motion,
                 settings: &mut self.settings,
-                version: wire::VERSION,
+                protocol: self.protocol,
                 connected: &mut self.connected,
             };
-            handle(&mut r, &h, &m)
+            handle(&mut r, h, m)
         }
+    }
+
+    fn mv(s: MoveStatus) -> u8 {
+        status_on(s.wire(Protocol::V5))
     }
 
     fn status(h: &Handled) -> u8 {
@@ -306,17 +363,17 @@ mod tests {
         f.send(CommandKind::Connect, 1, &[5, 0, 0, 0]);
         let joint_move = [0u32.to_le_bytes(), 0u32.to_le_bytes()].concat();
         let body = [joint_move.clone(), vec![0; 48]].concat();
-        assert_eq!(status(&f.send(CommandKind::Move, 2, &body)), wire::move_status::MOTION_STARTED);
+        assert_eq!(status(&f.send(CommandKind::Move, 2, &body)), mv(MoveStatus::MotionStarted));
         assert_eq!(f.motion.map(|m| m.move_id), Some(2));
         // a second motion, or a setter, while one runs
-        assert_eq!(status(&f.send(CommandKind::Move, 3, &body)), wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED);
+        assert_eq!(status(&f.send(CommandKind::Move, 3, &body)), mv(MoveStatus::CommandNotPossibleRejected));
         let k = f64_body(&[1000.0; 7]);
         assert_eq!(
             status(&f.send(CommandKind::SetJointImpedance, 4, &k)),
             wire::setter_status::COMMAND_NOT_POSSIBLE_REJECTED
         );
         let h = f.send(CommandKind::StopMove, 5, &[]);
-        assert_eq!(status(&h), wire::stop_status::SUCCESS);
+        assert_eq!(status(&h), 0);
         assert!(matches!(h.effect, Effect::Preempted(m) if m.move_id == 2));
         assert_eq!(status(&f.send(CommandKind::SetJointImpedance, 6, &k)), wire::setter_status::SUCCESS);
         assert_eq!(f.settings.joint_impedance, [1000.0; 7]);
@@ -327,13 +384,13 @@ mod tests {
         );
         // a reflex refuses motions until recovered
         f.arm.inject_reflex(franka_facts::Reflex::CartesianReflex);
-        assert_eq!(status(&f.send(CommandKind::Move, 8, &body)), wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED);
-        assert_eq!(status(&f.send(CommandKind::AutomaticErrorRecovery, 9, &[])), wire::recovery_status::SUCCESS);
-        assert_eq!(status(&f.send(CommandKind::Move, 10, &body)), wire::move_status::MOTION_STARTED);
+        assert_eq!(status(&f.send(CommandKind::Move, 8, &body)), mv(MoveStatus::CommandNotPossibleRejected));
+        assert_eq!(status(&f.send(CommandKind::AutomaticErrorRecovery, 9, &[])), 0);
+        assert_eq!(status(&f.send(CommandKind::Move, 10, &body)), mv(MoveStatus::MotionStarted));
         // torque control and velocity generators are not simulated
         f.motion = None;
         let external = [[2u32.to_le_bytes(), 0u32.to_le_bytes()].concat(), vec![0; 48]].concat();
-        assert_eq!(status(&f.send(CommandKind::Move, 11, &external)), wire::move_status::COMMAND_NOT_POSSIBLE_REJECTED);
+        assert_eq!(status(&f.send(CommandKind::Move, 11, &external)), mv(MoveStatus::CommandNotPossibleRejected));
     }
 
     #[test]
@@ -353,6 +410,47 @@ mod tests {
         );
         // a message whose size does not match its command closes the connection
         assert_eq!(f.send(CommandKind::SetCollisionBehavior, 4, &[0; 8]).effect, Effect::Close);
+    }
+
+    #[test]
+    fn an_fr3_speaks_protocol_10_and_tells_a_panda_client_its_version() {
+        use franka_facts::model::RobotModel;
+        let mut f = Fixture::of(RobotModel::Fr3);
+        // a libfranka 0.9 client (version 5) is answered with the FR3's version and let go
+        let h = f.send(CommandKind::Connect, 1, &[5, 0, 0x39, 0x30]);
+        assert_eq!(status(&h), wire::connect_status::INCOMPATIBLE_LIBRARY_VERSION);
+        assert_eq!(&h.reply.as_ref().expect("a reply")[13..], &10u16.to_le_bytes());
+        assert_eq!(h.effect, Effect::Close);
+        let h = f.send(CommandKind::Connect, 2, &[10, 0, 0x39, 0x30]);
+        assert_eq!(status(&h), wire::connect_status::SUCCESS);
+        // the URDF, with every joint's position-based velocity limits
+        let h = f.send(CommandKind::GetRobotModel, 3, &[]);
+        let reply = h.reply.expect("a reply");
+        assert_eq!(reply[..4], 11u32.to_le_bytes(), "GetRobotModel is command 11");
+        assert_eq!(u32::from_le_bytes(reply[8..12].try_into().expect("4 bytes")) as usize, reply.len());
+        let urdf = std::str::from_utf8(&reply[13..]).expect("UTF-8");
+        assert_eq!(urdf.matches("<position_based_velocity_limits").count(), 7);
+        // Move is 113 bytes after its header; its statuses shifted by the two safety ones
+        let mut body = [0u32.to_le_bytes(), 0u32.to_le_bytes()].concat();
+        body.extend([0u8; 48 + 1 + 56]);
+        let v10 = |s: MoveStatus| status_on(s.wire(Protocol::V10));
+        assert_eq!(status(&f.send(CommandKind::Move, 4, &body)), v10(MoveStatus::MotionStarted));
+        assert_eq!(status(&f.send(CommandKind::Move, 5, &body)), 5, "kCommandNotPossibleRejected is 5 on 10");
+        f.motion = None;
+        // the asynchronous generator is not simulated; a flag that is not a boolean is a protocol error
+        body[56] = 1;
+        assert_eq!(status(&f.send(CommandKind::Move, 6, &body)), 5);
+        body[56] = 3;
+        assert_eq!(f.send(CommandKind::Move, 7, &body).effect, Effect::Close);
+        // a protocol 5 Move (56 bytes) is the wrong size on 10
+        let mut g = Fixture::of(RobotModel::Fr3);
+        g.send(CommandKind::Connect, 1, &[10, 0, 0, 0]);
+        assert_eq!(g.send(CommandKind::Move, 2, &body[..56]).effect, Effect::Close);
+        // protocol 5's commands it does not have are protocol errors (11 is GetRobotModel, 12 nothing)
+        let mut h = Fixture::of(RobotModel::Fr3);
+        h.send(CommandKind::Connect, 1, &[10, 0, 0, 0]);
+        let (hd, m) = request(CommandKind::AutomaticErrorRecovery, 2, &[]); // 12 on protocol 5
+        assert_eq!(h.handle(&hd, &m).effect, Effect::Close);
     }
 
     /// Writes (`TWINSYNC_WRITE_FUZZ_SEEDS=1`) or checks a fuzzer's seed in `fuzz/seeds/`.
@@ -383,14 +481,7 @@ mod tests {
         let mut f = Fixture::new();
         let mut inbox = stream.clone();
         while let Framed::Request(h, m) = next_request(&mut inbox) {
-            let mut r = Robot {
-                arm: &mut f.arm,
-                motion: &mut f.motion,
-                settings: &mut f.settings,
-                version: wire::VERSION,
-                connected: &mut f.connected,
-            };
-            assert_ne!(handle(&mut r, &h, &m).effect, Effect::Close, "request {} of the seed", h.command_id);
+            assert_ne!(f.handle(&h, &m).effect, Effect::Close, "request {} of the seed", h.command_id);
         }
         assert!(inbox.is_empty());
         fuzz_seed("fci_requests/connect-and-move", &stream);

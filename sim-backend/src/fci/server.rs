@@ -27,9 +27,8 @@ pub struct FciServerConfig {
     pub address: IpAddr,
     /// TCP port (libfranka-rs always connects to 1337).
     pub port: u16,
-    /// Protocol version the robot speaks (5 for Panda system 4.2.1 and later).
-    pub version: u16,
-    /// The simulated arm.
+    /// The simulated arm; its model sets the protocol the robot speaks (the Panda 5, the FR3 10)
+    /// and its limits.
     pub world: SimConfig,
     /// SCHED_FIFO priority of the server thread, if permitted.
     pub fifo_priority: Option<u8>,
@@ -40,7 +39,6 @@ impl Default for FciServerConfig {
         Self {
             address: IpAddr::from([127, 0, 0, 1]),
             port: wire::COMMAND_PORT,
-            version: wire::VERSION,
             world: SimConfig::default(),
             fifo_priority: None,
         }
@@ -314,13 +312,16 @@ struct Robot {
     /// Histogram of state-to-command round trips, 1 µs buckets (the last: 1 ms or more).
     round_trip_us: Box<[u64; ROUND_TRIP_BUCKETS]>,
     stats: ServerStats,
-    out: Box<[u8; wire::STATE_BYTES]>,
+    out: Box<[u8; wire::MAX_STATE_BYTES]>,
+    protocol: wire::Protocol,
 }
 
 impl Robot {
     fn new(cfg: FciServerConfig, listener: TcpListener, udp: UdpSocket, fault_rx: Receiver<LinkFault>) -> Self {
         let arm = SimPanda::new(cfg.world.clone());
+        let protocol = cfg.world.model.protocol();
         Self {
+            protocol,
             cfg,
             listener,
             udp,
@@ -346,7 +347,7 @@ impl Robot {
             lost_log: Vec::with_capacity(LOST_LOG),
             lost_logged: 0,
             stats: ServerStats::default(),
-            out: Box::new([0u8; wire::STATE_BYTES]),
+            out: Box::new([0u8; wire::MAX_STATE_BYTES]),
         }
     }
 
@@ -470,9 +471,10 @@ impl Robot {
                 arm: &mut self.arm,
                 motion: &mut self.motion,
                 settings: &mut self.settings,
-                version: self.cfg.version,
+                protocol: self.protocol,
                 connected: &mut self.connected,
             };
+            let is_connect = wire::CommandKind::from_wire(h.command, self.protocol) == Some(wire::CommandKind::Connect);
             let was_moving = robot.motion.is_some();
             let handled = requests::handle(&mut robot, &h, &msg);
             if self.motion.is_some() && !was_moving {
@@ -485,7 +487,7 @@ impl Robot {
             }
             // the UDP port of a Connect the robot took (a second, short Connect on a connection
             // already connected is answered by `handle` and carries no port to read)
-            if h.command == wire::CommandKind::Connect as u32 && self.connected {
+            if is_connect && self.connected {
                 if let Some(&[lo, hi]) = msg.get(14..16) {
                     if let Some(c) = self.conn.as_mut() {
                         c.client_udp = Some(SocketAddr::new(peer, u16::from_le_bytes([lo, hi])));
@@ -498,7 +500,7 @@ impl Robot {
             match handled.effect {
                 Effect::None => {}
                 Effect::Close => {
-                    if h.command == wire::CommandKind::Connect as u32 {
+                    if is_connect {
                         self.stats.version_refusals += 1;
                     } else {
                         self.stats.protocol_errors += 1;
@@ -507,7 +509,7 @@ impl Robot {
                 }
                 Effect::Preempted(m) => {
                     self.stats.motions_preempted += 1;
-                    self.send(wire::response(wire::CommandKind::Move, m.move_id, wire::move_status::PREEMPTED, &[]));
+                    self.send(requests::move_response(self.protocol, m.move_id, wire::MoveStatus::Preempted));
                 }
             }
         }
@@ -540,10 +542,10 @@ impl Robot {
     }
 
     fn receive_udp(&mut self) {
-        let mut buf = [0u8; wire::COMMAND_BYTES + 1];
+        let mut buf = [0u8; wire::MAX_COMMAND_BYTES + 1];
         loop {
             match self.udp.recv_from(&mut buf) {
-                Ok((n, _)) => match RobotCommand::parse(&buf[..n]) {
+                Ok((n, _)) => match RobotCommand::parse(&buf[..n], self.protocol) {
                     Some(c) if c.message_id == self.last_sent && !self.silent => self.pending = Some(c),
                     Some(_) => {} // late, or sent into the silence: lost
                     None => self.stats.bad_datagrams += 1,
@@ -599,11 +601,11 @@ impl Robot {
             self.stats.motions_aborted += 1;
             self.stats.last_reflex = Some(r);
             self.motion = None;
-            self.send(wire::response(wire::CommandKind::Move, motion.move_id, wire::move_status::REFLEX_ABORTED, &[]));
+            self.send(requests::move_response(self.protocol, motion.move_id, wire::MoveStatus::ReflexAborted));
         } else if command.is_some_and(|c| c.motion_finished) {
             self.motion = None;
             self.stats.motions_finished += 1;
-            self.send(wire::response(wire::CommandKind::Move, motion.move_id, wire::move_status::SUCCESS, &[]));
+            self.send(requests::move_response(self.protocol, motion.move_id, wire::MoveStatus::Success));
         }
     }
 
@@ -682,8 +684,8 @@ impl Robot {
                 0.0
             },
         };
-        state.encode(&mut self.out);
-        if self.udp.send_to(&self.out[..], to).is_ok() {
+        let n = state.encode(self.protocol, &mut self.out);
+        if self.udp.send_to(&self.out[..n], to).is_ok() {
             self.stats.states_sent += 1;
         }
         self.last_sent = message_id;
@@ -738,7 +740,7 @@ mod tests {
     fn regression_a_second_short_connect_is_answered_not_a_panic() {
         let connect = |len: u32, version: u16| {
             let mut m = Vec::new();
-            m.extend_from_slice(&(wire::CommandKind::Connect as u32).to_le_bytes());
+            m.extend_from_slice(&0u32.to_le_bytes()); // Connect, on every protocol
             m.extend_from_slice(&1u32.to_le_bytes());
             m.extend_from_slice(&len.to_le_bytes());
             m.extend_from_slice(&version.to_le_bytes());

@@ -10,7 +10,7 @@
 
 use anyhow::{bail, Context};
 use clap::Parser;
-use franka_facts::fci_wire::{self as wire, CommandKind, RobotCommand};
+use franka_facts::fci_wire::{self as wire, CommandKind, Protocol, RobotCommand};
 use motion::operator::{star_session, StarConfig};
 use rt_core::backend::RobotBackend;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
@@ -49,47 +49,50 @@ struct Args {
     idle_poll: bool,
 }
 
-fn request(kind: CommandKind, id: u32, body: &[u8]) -> Vec<u8> {
+fn request(kind: CommandKind, p: Protocol, id: u32, body: &[u8]) -> Vec<u8> {
     let mut m = Vec::new();
-    for v in [kind as u32, id, (wire::HEADER_BYTES + body.len()) as u32] {
+    for v in [kind.wire(p).unwrap_or(u32::MAX), id, (wire::HEADER_BYTES + body.len()) as u32] {
         m.extend_from_slice(&v.to_le_bytes());
     }
     m.extend_from_slice(body);
     m
 }
 
-/// The minimal FCI client: connect, start a joint-position motion, answer every state with its
-/// own desired pose.
-fn bare_client(address: IpAddr, seconds: u64) -> anyhow::Result<()> {
+/// The minimal FCI client of protocol `p`: connect, start a joint-position motion, answer every
+/// state with its own desired pose.
+fn bare_client(address: IpAddr, seconds: u64, p: Protocol) -> anyhow::Result<()> {
     let udp = UdpSocket::bind(("0.0.0.0", 0))?; // as libfranka: the robot answers the TCP peer address
     udp.set_read_timeout(Some(Duration::from_secs(1)))?;
     let port = udp.local_addr()?.port();
     let mut tcp = TcpStream::connect((address, wire::COMMAND_PORT))?;
     tcp.set_nodelay(true)?;
-    let body = [wire::VERSION.to_le_bytes(), port.to_le_bytes()].concat();
-    tcp.write_all(&request(CommandKind::Connect, 0, &body))?;
+    let body = [p.version().to_le_bytes(), port.to_le_bytes()].concat();
+    tcp.write_all(&request(CommandKind::Connect, p, 0, &body))?;
     let mut response = [0u8; 15];
     tcp.read_exact(&mut response)?;
     if response[12] != wire::connect_status::SUCCESS {
         bail!("the server refused the connection");
     }
-    let mut buf = [0u8; wire::STATE_BYTES];
+    let mut buf = [0u8; wire::MAX_STATE_BYTES];
     let (n, server) = udp.recv_from(&mut buf)?;
     wire::peek_state(&buf[..n]).context("not a state")?;
-    tcp.write_all(&request(CommandKind::Move, 1, &[0u8; 56]))?;
+    let move_body = vec![0u8; CommandKind::Move.request_bytes(p) - wire::HEADER_BYTES];
+    tcp.write_all(&request(CommandKind::Move, p, 1, &move_body))?;
     let mut response = [0u8; 13];
     tcp.read_exact(&mut response)?;
-    if response[12] != wire::move_status::MOTION_STARTED {
+    if Some(response[12]) != wire::MoveStatus::MotionStarted.wire(p) {
         bail!("the server refused the motion: status {}", response[12]);
     }
     let end = Instant::now() + Duration::from_secs(seconds);
     let mut finished = false;
     loop {
         let (n, _) = udp.recv_from(&mut buf)?;
-        let Some((message_id, q_d)) = wire::peek_state(&buf[..n]) else { continue };
+        let Some((_, message_id, q_d)) = wire::peek_state(&buf[..n]) else { continue };
         let done = Instant::now() >= end;
         let c = RobotCommand { message_id, q_c: q_d, dq_c: [0.0; 7], o_t_ee_c: [0.0; 16], motion_finished: done };
-        udp.send_to(&c.encode(), server)?;
+        let mut out = [0u8; wire::MAX_COMMAND_BYTES];
+        let len = c.encode(p, &mut out);
+        udp.send_to(&out[..len], server)?;
         if finished {
             break;
         }
@@ -125,7 +128,7 @@ fn round(a: &Args, libfranka: bool) -> anyhow::Result<ServerStats> {
     if libfranka {
         franka_client(a.address, a.seconds)?;
     } else {
-        bare_client(a.address, a.seconds)?;
+        bare_client(a.address, a.seconds, Protocol::V5)?;
     }
     Ok(server.stop())
 }

@@ -302,15 +302,16 @@ enum Cmd {
     /// The latency of each stage of a recorded session: HDR histograms, CCDF and histogram plots
     /// (PNG and SVG), a Markdown summary.
     Profile(ProfileArgs),
-    /// Serve the simulated Panda as an FCI v5 robot (TCP 1337, UDP state stream at 1 kHz) until
-    /// Ctrl-C or `--duration`.
+    /// Serve the simulated arm as an FCI robot (TCP 1337, UDP state stream at 1 kHz) until
+    /// Ctrl-C or `--duration`: a Panda speaking protocol 5 or an FR3 speaking 10.
     FciServer {
         /// Address to serve on (libfranka-rs's port is fixed: one robot per address).
         #[arg(long, default_value = "127.0.0.2")]
         address: std::net::IpAddr,
-        /// Protocol version to speak (5: Panda system 4.2.1 and later).
-        #[arg(long, default_value_t = franka_facts::fci_wire::VERSION)]
-        version: u16,
+        /// Which arm: `panda` (protocol 5, Panda system 4.2.1 and later) or `fr3` (protocol 10,
+        /// FR3 system 5.9 and later), with its joint limits.
+        #[arg(long, default_value = "panda", value_parser = parse_robot_model)]
+        robot_model: franka_facts::model::RobotModel,
         /// Seed of the simulated arm's sensor noise.
         #[arg(long, default_value_t = 0)]
         seed: u64,
@@ -330,9 +331,14 @@ extern "C" fn on_partition(sig: libc::c_int) {
     PARTITION.store(sig == libc::SIGUSR1, std::sync::atomic::Ordering::Relaxed);
 }
 
+/// `panda` or `fr3`.
+fn parse_robot_model(s: &str) -> Result<franka_facts::model::RobotModel, String> {
+    franka_facts::model::RobotModel::from_name(s).ok_or_else(|| format!("`{s}` is not a robot model: panda or fr3"))
+}
+
 fn fci_server(
     address: std::net::IpAddr,
-    version: u16,
+    model: franka_facts::model::RobotModel,
     seed: u64,
     priority: u8,
     duration: Option<String>,
@@ -349,16 +355,22 @@ fn fci_server(
     }
     let server = FciServer::start(FciServerConfig {
         address,
-        version,
-        world: sim_backend::world::SimConfig { seed, ..Default::default() },
+        world: sim_backend::world::SimConfig { seed, model, ..Default::default() },
         fifo_priority: (priority > 0).then_some(priority),
         ..FciServerConfig::default()
     })
     .map_err(|e| anyhow::anyhow!("cannot serve on {address}:1337: {e}"))?;
     let stop = rt_core::signals::stop_on_signals();
     println!(
-        "twinsync fci-server: a simulated Panda speaking FCI v{version} on {} (rt-core --backend franka --robot {address})",
-        server.address()
+        "twinsync fci-server: a simulated {} speaking FCI v{} on {}{}",
+        if model == franka_facts::model::RobotModel::Fr3 { "FR3" } else { "Panda" },
+        model.protocol().version(),
+        server.address(),
+        if model == franka_facts::model::RobotModel::Panda {
+            format!(" (rt-core --backend franka --robot {address})")
+        } else {
+            String::new()
+        }
     );
     let start = std::time::Instant::now();
     while !stop.load(std::sync::atomic::Ordering::Relaxed) && limit.is_none_or(|l| start.elapsed() < l) {
@@ -678,8 +690,8 @@ fn main() -> anyhow::Result<()> {
         Cmd::Record { config, json, args } => record(config, args, json),
         Cmd::Recover { input, out, json } => recover(input, out, json),
         Cmd::Profile(a) => profile(a),
-        Cmd::FciServer { address, version, seed, priority, duration } => {
-            fci_server(address, version, seed, priority, duration)
+        Cmd::FciServer { address, robot_model, seed, priority, duration } => {
+            fci_server(address, robot_model, seed, priority, duration)
         }
     }
 }
