@@ -3,7 +3,8 @@
 //! the tick returns, until the tick says it has finished.
 //!
 //! The same contract is implemented by [`crate::sim::SimBackend`] (the simulated Panda) and, with
-//! the `franka` feature, by `crate::franka::FrankaBackend` (libfranka-rs, FCI protocol version 5).
+//! the `franka` feature, by `crate::franka::FrankaBackend` (libfranka-rs, FCI protocol 5, the
+//! Panda) and with `fr3` by `crate::fr3::Fr3Backend` (franka-rs, protocol 10, the FR3).
 
 use crate::frames::JOINTS;
 

@@ -15,6 +15,10 @@ pub struct Args {
     /// The arm's FCI address (franka backend), e.g. 172.16.0.2.
     #[arg(long)]
     pub robot: Option<String>,
+    /// Which arm on the franka backend: `panda` (libfranka-rs, protocol 5, default) or `fr3`
+    /// (franka-rs, protocol 10; needs the `fr3` feature).
+    #[arg(long)]
+    pub robot_model: Option<String>,
     /// Motion generator on the arm: `monitor`, `joint-position` or `cartesian-pose` (default: from
     /// the source).
     #[arg(long)]
@@ -113,6 +117,9 @@ impl Args {
         }
         if let Some(a) = &self.robot {
             c.robot.address = Some(a.clone());
+        }
+        if let Some(m) = &self.robot_model {
+            c.robot.model = Some(parse_kebab("robot-model", m)?);
         }
         if let Some(clock) = &self.clock {
             s.clock = Some(parse_kebab::<ClockKind>("clock", clock)?);

@@ -3,11 +3,12 @@
 //! - [`frames`]: the IPC payloads (`JointFrame`, `TeleopTarget`, `RtStats`), defined once;
 //! - [`backend`]: the contract (the backend owns the 1 kHz loop and calls the [`backend::Tick`]);
 //! - `sim` (feature `sim`, on by default): the simulated Panda behind that contract; `franka`
-//!   (feature `franka`): the real arm through libfranka-rs. A Franka-only build
-//!   (`--no-default-features --features franka`) links no simulator; the motion sources it
-//!   follows are the `motion` crate's either way;
+//!   (feature `franka`): the Panda through libfranka-rs; `fr3` (feature `fr3`): the FR3
+//!   through franka-rs; `arm`: what those two share. A build for the arm alone
+//!   (`--no-default-features --features franka` or `fr3`) links no simulator; the motion
+//!   sources it follows are the `motion` crate's either way;
 //! - [`tick`]: the control tick; [`envelope`]: the workspace, jump and speed limits every target
-//!   passes; [`limiter`]: rate limiting to the Panda limits;
+//!   passes; [`limiter`]: rate limiting to the arm's limits;
 //! - [`link`]: the agent's plans and the link's feedback and health, beside the frames;
 //! - [`ipc`]: iceoryx2 services and ports; [`stats`]: loop statistics off the RT thread;
 //! - [`rt`]: real-time setup; [`config`]: validated settings; [`session`]: a whole run;
@@ -31,10 +32,14 @@
 //! ```
 #![warn(missing_docs)]
 
+#[cfg(any(feature = "franka", feature = "fr3"))]
+pub mod arm;
 pub mod backend;
 pub mod cli;
 pub mod config;
 pub mod envelope;
+#[cfg(feature = "fr3")]
+pub mod fr3;
 pub mod frame_log;
 pub mod frames;
 #[cfg(feature = "franka")]

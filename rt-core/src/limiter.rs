@@ -234,12 +234,20 @@ pub const JOINT_MARGIN_RAD: f64 = 0.01;
 /// The joint limits of the Panda scaled by `scale` (velocity, acceleration, jerk), with target
 /// positions kept [`JOINT_MARGIN_RAD`] inside the position limits.
 pub fn panda_joint_limits(scale: f64) -> [AxisLimits; JOINTS] {
+    joint_limits(&franka_facts::model::PANDA_LIMITS, scale)
+}
+
+/// An arm's joint limits scaled by `scale`, as [`panda_joint_limits`]. The FR3's
+/// position-based velocity limits are not planned with: its flat limits are (so a target near
+/// an FR3 position limit, approached fast, is stopped by the arm; the star and the recordings
+/// keep well away).
+pub fn joint_limits(l: &franka_facts::model::JointLimits, scale: f64) -> [AxisLimits; JOINTS] {
     core::array::from_fn(|j| AxisLimits {
-        min: Q_MIN_RAD[j] + JOINT_MARGIN_RAD,
-        max: Q_MAX_RAD[j] - JOINT_MARGIN_RAD,
-        v: (DQ_MAX_RAD_S[j] - LIMIT_EPS) * scale,
-        a: (DDQ_MAX_RAD_S2[j] - LIMIT_EPS) * scale,
-        j: (DDDQ_MAX_RAD_S3[j] - LIMIT_EPS) * scale,
+        min: l.q_min_rad[j] + JOINT_MARGIN_RAD,
+        max: l.q_max_rad[j] - JOINT_MARGIN_RAD,
+        v: (l.dq_max_rad_s[j] - LIMIT_EPS) * scale,
+        a: (l.ddq_max_rad_s2[j] - LIMIT_EPS) * scale,
+        j: (l.dddq_max_rad_s3[j] - LIMIT_EPS) * scale,
     })
 }
 
@@ -253,6 +261,11 @@ impl JointRateLimiter {
     /// At rest at `q0`, using `scale` (0..=1] of the Panda's limits.
     pub fn new(q0: [f64; JOINTS], scale: f64) -> Self {
         Self { tracker: JerkLimitedTracker::new(panda_joint_limits(scale), q0) }
+    }
+
+    /// At rest at `q0`, using `scale` of an arm's limits `l`.
+    pub fn with_limits(q0: [f64; JOINTS], scale: f64, l: &franka_facts::model::JointLimits) -> Self {
+        Self { tracker: JerkLimitedTracker::new(joint_limits(l, scale), q0) }
     }
 
     /// The next joint command.

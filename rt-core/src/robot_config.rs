@@ -3,6 +3,7 @@
 //! ```toml
 //! [robot]
 //! backend = "franka"          # or "sim" (default)
+//! model = "panda"             # or "fr3": libfranka-rs on protocol 5, or franka-rs on 10
 //! address = "172.16.0.2"      # the arm's FCI address
 //! motion = "joint-position"   # monitor | joint-position | cartesian-pose (default: from the source)
 //! realtime = "ignore"         # or "enforce" (libfranka-rs demands /sys/kernel/realtime)
@@ -23,6 +24,26 @@ pub enum BackendKind {
     Sim,
     /// The Panda through libfranka-rs (feature `franka`).
     Franka,
+}
+
+/// Which Franka arm (`[robot] model`, `--robot-model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelName {
+    /// The Panda: libfranka-rs, protocol 5 (feature `franka`).
+    #[default]
+    Panda,
+    /// The FR3: franka-rs, protocol 10 (feature `fr3`).
+    Fr3,
+}
+
+impl From<ModelName> for franka_facts::model::RobotModel {
+    fn from(m: ModelName) -> Self {
+        match m {
+            ModelName::Panda => Self::Panda,
+            ModelName::Fr3 => Self::Fr3,
+        }
+    }
 }
 
 /// Which motion a run on the real arm is.
@@ -54,6 +75,8 @@ pub enum Realtime {
 pub struct RobotSection {
     /// Backend.
     pub backend: Option<BackendKind>,
+    /// Which arm (franka backend).
+    pub model: Option<ModelName>,
     /// The arm's address.
     pub address: Option<String>,
     /// Motion generator.
@@ -71,6 +94,8 @@ pub struct RobotSection {
 /// The real arm's settings, validated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrankaSettings {
+    /// Which arm, and so which client library and protocol.
+    pub model: franka_facts::model::RobotModel,
     /// Address.
     pub address: IpAddr,
     /// Motion of each run.
@@ -105,6 +130,13 @@ pub fn validate(
         if r.address.is_some() || r.motion.is_some() {
             return Err(invalid("robot.address", "the sim backend has no address or motion: set backend = \"franka\""));
         }
+        if r.model.is_some_and(|m| m != ModelName::Panda) {
+            return Err(invalid(
+                "robot.model",
+                "the sim backend simulates the Panda; the simulated FR3 is served over FCI by `twinsync fci-server \
+                 --robot-model fr3`, reached with backend = \"franka\" and model = \"fr3\"",
+            ));
+        }
         if !cfg!(feature = "sim") {
             return Err(invalid(
                 "robot.backend",
@@ -113,11 +145,19 @@ pub fn validate(
         }
         return Ok(BackendSettings::Sim);
     }
-    if !cfg!(feature = "franka") {
+    let model = r.model.unwrap_or_default();
+    if model == ModelName::Panda && !cfg!(feature = "franka") {
         return Err(invalid(
             "robot.backend",
             "this rt-core was built without the `franka` feature (libfranka-rs is EUPL-1.2, see the README): \
              cargo build --release -p rt-core --features franka",
+        ));
+    }
+    if model == ModelName::Fr3 && !cfg!(feature = "fr3") {
+        return Err(invalid(
+            "robot.model",
+            "this rt-core was built without the `fr3` feature (franka-rs, for the FR3): \
+             cargo build --release -p rt-core --features fr3",
         ));
     }
     let text =
@@ -126,7 +166,7 @@ pub fn validate(
         .parse()
         .map_err(|_| invalid("robot.address", format!("`{text}` is not an IP address (FCI: e.g. 172.16.0.2)")))?;
     if address.is_ipv6() {
-        return Err(invalid("robot.address", format!("`{text}`: libfranka-rs speaks IPv4 only")));
+        return Err(invalid("robot.address", format!("`{text}`: the arm's clients speak IPv4 only")));
     }
     if virtual_clock {
         return Err(invalid("session.clock", "the real arm runs in real time: drop clock = \"virtual\""));
@@ -160,9 +200,10 @@ pub fn validate(
         None => Duration::from_millis(2500),
     };
     if hang_timeout <= Duration::from_millis(1100) {
-        return Err(invalid("robot.hang-timeout", "must exceed libfranka-rs's own 1 s UDP timeout"));
+        return Err(invalid("robot.hang-timeout", "must exceed the clients' own 1 s UDP timeout"));
     }
     Ok(BackendSettings::Franka(FrankaSettings {
+        model: model.into(),
         address,
         motion,
         realtime: r.realtime.unwrap_or(Realtime::Ignore),
@@ -193,6 +234,24 @@ mod tests {
     fn the_sim_is_the_default_and_takes_no_address() {
         assert_eq!(parse("").expect("valid").backend, BackendSettings::Sim);
         assert_eq!(key_of("[robot]\naddress = \"10.0.0.2\"\n"), "robot.address");
+    }
+
+    #[test]
+    fn the_model_chooses_the_client_and_the_sim_stays_the_pandas() {
+        // the simulated FR3 is reached over FCI, not as the sim backend
+        assert_eq!(key_of("[robot]\nmodel = \"fr3\"\n"), "robot.model");
+        assert_eq!(parse("[robot]\nmodel = \"panda\"\n").expect("valid").backend, BackendSettings::Sim);
+        let ur5 = parse("[robot]\nmodel = \"ur5\"\n").expect_err("not a Franka arm").to_string();
+        assert!(ur5.contains("unknown variant `ur5`, expected `panda` or `fr3`"), "{ur5}");
+        let fr3 = "[robot]\nbackend = \"franka\"\nmodel = \"fr3\"\naddress = \"10.0.0.2\"\n";
+        if cfg!(feature = "fr3") {
+            assert!(matches!(
+                parse(fr3).expect("valid").backend,
+                BackendSettings::Franka(f) if f.model == franka_facts::model::RobotModel::Fr3
+            ));
+        } else {
+            assert_eq!(key_of(fr3), "robot.model");
+        }
     }
 
     #[test]

@@ -247,8 +247,22 @@ fn drive<B: RobotBackend, T: crate::backend::Tick>(
 
 type FrankaOutcome = (Result<crate::backend::RunReport, BackendError>, Option<String>);
 
-#[cfg(feature = "franka")]
+/// A session on the real arm: the Panda through libfranka-rs, the FR3 through franka-rs.
 fn franka_run<T: crate::backend::Tick>(
+    f: &crate::robot_config::FrankaSettings,
+    tick: &mut T,
+    auto_recover: u32,
+    stop: &AtomicBool,
+    recovered: &mut Vec<(u32, u64)>,
+) -> Result<FrankaOutcome, SessionError> {
+    match f.model {
+        franka_facts::model::RobotModel::Panda => panda_run(f, tick, auto_recover, stop, recovered),
+        franka_facts::model::RobotModel::Fr3 => fr3_run(f, tick, auto_recover, stop, recovered),
+    }
+}
+
+#[cfg(feature = "franka")]
+fn panda_run<T: crate::backend::Tick>(
     f: &crate::robot_config::FrankaSettings,
     tick: &mut T,
     auto_recover: u32,
@@ -262,7 +276,7 @@ fn franka_run<T: crate::backend::Tick>(
 }
 
 #[cfg(not(feature = "franka"))]
-fn franka_run<T: crate::backend::Tick>(
+fn panda_run<T: crate::backend::Tick>(
     _: &crate::robot_config::FrankaSettings,
     _: &mut T,
     _: u32,
@@ -270,6 +284,31 @@ fn franka_run<T: crate::backend::Tick>(
     _: &mut Vec<(u32, u64)>,
 ) -> Result<FrankaOutcome, SessionError> {
     Err(SessionError::Robot("this rt-core was built without the `franka` feature".into()))
+}
+
+#[cfg(feature = "fr3")]
+fn fr3_run<T: crate::backend::Tick>(
+    f: &crate::robot_config::FrankaSettings,
+    tick: &mut T,
+    auto_recover: u32,
+    stop: &AtomicBool,
+    recovered: &mut Vec<(u32, u64)>,
+) -> Result<FrankaOutcome, SessionError> {
+    let cfg = crate::fr3::FrankaConfig::from_settings(f);
+    let mut backend = crate::fr3::Fr3Backend::connect(cfg).map_err(|e| SessionError::Robot(e.to_string()))?;
+    let run = drive(&mut backend, tick, auto_recover, stop, recovered);
+    Ok((run, backend.last_error().map(str::to_string)))
+}
+
+#[cfg(not(feature = "fr3"))]
+fn fr3_run<T: crate::backend::Tick>(
+    _: &crate::robot_config::FrankaSettings,
+    _: &mut T,
+    _: u32,
+    _: &AtomicBool,
+    _: &mut Vec<(u32, u64)>,
+) -> Result<FrankaOutcome, SessionError> {
+    Err(SessionError::Robot("this rt-core was built without the `fr3` feature".into()))
 }
 
 #[cfg(feature = "sim")]
@@ -373,6 +412,10 @@ impl RtLoop<'_> {
         let digest = self.virtual_clock.then(DigestSink::default);
         let cfg = TickConfig {
             limit_scale: settings.limit_scale,
+            model: match &settings.backend {
+                BackendSettings::Franka(f) => f.model,
+                BackendSettings::Sim => franka_facts::model::RobotModel::Panda,
+            },
             max_target_age_ns: settings.max_target_age_ns,
             duration_ns: settings.duration.as_nanos() as u64,
             clock: if self.virtual_clock { FrameClock::Virtual } else { FrameClock::Monotonic },

@@ -30,8 +30,11 @@ pub enum FrameClock {
 /// Validated settings of the tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TickConfig {
-    /// Fraction (0, 1] of the Panda limits the rate limiter uses.
+    /// Fraction (0, 1] of the arm's limits the rate limiter uses.
     pub limit_scale: f64,
+    /// The arm whose joint limits the rate limiter plans within (the FR3's jerk limit is 5000
+    /// rad/s³ on every joint, the Panda's joint 1 7500: a plan for one stops the other).
+    pub model: franka_facts::model::RobotModel,
     /// The arm holds when the newest target is older than this, ns.
     pub max_target_age_ns: u64,
     /// Session length in robot time, ns: the tick whose cycle ends at or after it is the last
@@ -47,6 +50,7 @@ impl Default for TickConfig {
     fn default() -> Self {
         Self {
             limit_scale: crate::limiter::DEFAULT_LIMIT_SCALE,
+            model: franka_facts::model::RobotModel::Panda,
             max_target_age_ns: 50_000_000,
             duration_ns: u64::MAX,
             clock: FrameClock::Virtual,
@@ -252,7 +256,9 @@ impl<S: FrameSink, I: TargetInput> ControlTick<S, I> {
             // generator refuses a first command away from its current pose.
             cycles = 1;
             self.motion = match t {
-                ActiveTarget::Joint(_) => Motion::Joint(JointRateLimiter::new(q, self.cfg.limit_scale)),
+                ActiveTarget::Joint(_) => {
+                    Motion::Joint(JointRateLimiter::with_limits(q, self.cfg.limit_scale, self.cfg.model.limits()))
+                }
                 ActiveTarget::Cartesian(_) => match array_to_pose(&pose) {
                     Some(p) => Motion::Cartesian(CartesianRateLimiter::in_envelope(
                         &p,

@@ -57,6 +57,52 @@ fn a_star_session_runs_through_libfranka_rs_to_its_end() {
     assert_eq!((s.motions_started, s.motions_finished, s.motions_aborted), (1, 1, 0), "{s:?}");
 }
 
+/// The FR3 through franka-rs (protocol 10) against the simulated FR3, as the Panda above.
+#[cfg(feature = "fr3")]
+#[test]
+fn a_star_session_runs_through_franka_rs_on_the_fr3_to_its_end() {
+    let srv = server(33, RobotModel::Fr3);
+    let tmp = common::temp_dir("fr3-cli");
+    let out = tmp.path().join("s.json");
+    let o = rt_core(
+        33,
+        &["--robot-model", "fr3", "--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")],
+    )
+    .output()
+    .expect("rt-core runs");
+    let summary = std::fs::read_to_string(&out).unwrap_or_default();
+    assert!(
+        o.status.success(),
+        "{}\nstderr: {}\nstdout: {}\nsummary: {summary}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr),
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let v: serde_json::Value = serde_json::from_str(&summary).expect("JSON");
+    assert_eq!(v["end"], "finished");
+    let lost = v["states_lost"].as_u64().expect("states_lost");
+    assert!(v["ticks"].as_u64().expect("ticks") + lost >= 1999, "{v}");
+    let s = srv.stop();
+    assert_eq!((s.motions_started, s.motions_finished, s.motions_aborted), (1, 1, 0), "{s:?}");
+    assert_eq!(s.bad_datagrams, 0, "franka-rs's commands are protocol 10's");
+}
+
+/// The Panda's client told version 10 by an FR3, and the FR3's told 5 by a Panda: each says
+/// which arm speaks which version and how to choose the other.
+#[cfg(feature = "fr3")]
+#[test]
+fn a_model_that_is_not_the_arm_is_refused_with_the_way_to_the_right_one() {
+    let _srv = server(34, RobotModel::Panda);
+    let o =
+        rt_core(34, &["--robot-model", "fr3", "--source", "hold", "--duration", "1s"]).output().expect("rt-core runs");
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("FCI protocol version 5") && e.contains("only version 10") && e.contains("model = \"panda\""),
+        "{e}"
+    );
+}
+
 #[test]
 fn a_robot_that_goes_away_ends_the_process_with_a_message() {
     let srv = server(31, RobotModel::Panda);

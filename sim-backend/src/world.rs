@@ -299,9 +299,24 @@ impl SimPanda {
         for j in 0..JOINTS {
             h.v[j] = (h.v[j] + h.a[j] * PERIOD_S).clamp(-self.lim.dq_max_rad_s[j], self.lim.dq_max_rad_s[j]);
             h.x[j] = (h.x[j] + h.v[j] * PERIOD_S).clamp(self.lim.q_min_rad[j], self.lim.q_max_rad[j]);
+            h.v[j] = self.as_reported(h.v[j]);
+            h.x[j] = self.as_reported(h.x[j]);
         }
         self.joint_cmd = h;
         self.state.q_d_rad = h.x;
+    }
+
+    /// The joint generator's history as the state reports it: the FR3's protocol 10 sends it in
+    /// floats, and a client plans its next command from what it read. Checked against the
+    /// doubles instead, a command its rate limiter holds at the jerk limit would be seen ~100
+    /// rad/s³ past it (a float's 1.2e-7 rad at 2.4 rad, differenced three times over 1 ms) and
+    /// stopped; so the simulated FR3 keeps the history it reports (docs/franka.md, findings).
+    fn as_reported(&self, v: f64) -> f64 {
+        if self.cfg.model == RobotModel::Fr3 {
+            f64::from(v as f32)
+        } else {
+            v
+        }
     }
 
     fn stop_with(&mut self, reflex: Reflex) {
@@ -383,12 +398,12 @@ impl SimPanda {
             if jerk.abs() > self.lim.dddq_max_rad_s3[j] + slack(self.lim.dddq_max_rad_s3[j]) {
                 return Some(Reflex::JointMotionGeneratorAccelerationDiscontinuity);
             }
-            next.x[j] = qc[j];
-            next.v[j] = v;
-            next.a[j] = a;
+            next.x[j] = self.as_reported(qc[j]);
+            next.v[j] = self.as_reported(v);
+            next.a[j] = self.as_reported(a);
         }
         self.joint_cmd = next;
-        self.state.q_d_rad = *qc;
+        self.state.q_d_rad = next.x;
         None
     }
 

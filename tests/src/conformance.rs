@@ -24,6 +24,15 @@ pub trait Rig {
     fn reflex_injector(&mut self) -> Box<dyn FnMut(Reflex)>;
     /// Clock of the frame timestamps.
     fn frame_clock(&self) -> FrameClock;
+    /// The arm (its limits are the tick's).
+    fn model(&self) -> franka_facts::model::RobotModel {
+        franka_facts::model::RobotModel::Panda
+    }
+    /// How closely the state says the desired angles, rad: a double's on protocol 5, a float's
+    /// (about 1.2e-7 at 2.4 rad) on the FR3's protocol 10.
+    fn angle_resolution(&self) -> f64 {
+        1e-9
+    }
 }
 
 /// A tick that holds the arm for `ticks` states and keeps what it saw; `at` calls `inject`
@@ -81,7 +90,12 @@ pub fn holds_still(rig: &mut impl Rig) {
         assert_eq!(s.reflex, 0);
         for j in 0..JOINTS {
             assert!((s.q_rad[j] - Q_HOME_RAD[j]).abs() < 1e-3, "joint {j} moved: {}", s.q_rad[j]);
-            assert!((s.q_d_rad[j] - Q_HOME_RAD[j]).abs() < 1e-9, "joint {j}'s desired angle moved");
+            assert!(
+                (s.q_d_rad[j] - Q_HOME_RAD[j]).abs() < rig.angle_resolution(),
+                "joint {j}'s desired angle moved: {} from {}",
+                s.q_d_rad[j],
+                Q_HOME_RAD[j]
+            );
         }
     }
 }
@@ -176,7 +190,12 @@ pub fn try_stream_run_with(
     events: Vec<(usize, Box<dyn FnMut()>)>,
 ) -> Result<StarRun, BackendError> {
     let ticks = (seconds * 1000.0) as u64;
-    let cfg = TickConfig { duration_ns: ticks * 1_000_000, clock: rig.frame_clock(), ..TickConfig::default() };
+    let cfg = TickConfig {
+        duration_ns: ticks * 1_000_000,
+        clock: rig.frame_clock(),
+        model: rig.model(),
+        ..TickConfig::default()
+    };
     let inner = ControlTick::new(
         cfg,
         MemorySink::with_capacity(ticks as usize + 10),

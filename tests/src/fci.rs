@@ -4,6 +4,8 @@
 use crate::conformance::Rig;
 pub use franka_facts::model::RobotModel;
 use franka_facts::Reflex;
+use rt_core::backend::RobotBackend;
+use rt_core::fr3::Fr3Backend;
 use rt_core::franka::watchdog::HangReport;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
 use rt_core::rt::RtSettings;
@@ -21,6 +23,7 @@ use std::sync::{Arc, Mutex};
 pub struct SimRig {
     backend: SimBackend,
     faults: Sender<Fault>,
+    model: RobotModel,
 }
 
 impl SimRig {
@@ -37,10 +40,15 @@ impl SimRig {
     /// A fresh arm standing at `q` whose link loses what `faults` says (a real-time run's losses
     /// replayed: [`crate::replayed_losses::losses_of`]).
     pub fn losing(q: [f64; 7], faults: sim_backend::faults::FaultPlan) -> Self {
-        let world = SimConfig { start_q_rad: q, ..SimConfig::default() };
+        Self::model_losing(RobotModel::Panda, q, faults)
+    }
+
+    /// As [`SimRig::losing`], the simulated `model` (its limits, the tick's too).
+    pub fn model_losing(model: RobotModel, q: [f64; 7], faults: sim_backend::faults::FaultPlan) -> Self {
+        let world = SimConfig { start_q_rad: q, model, ..SimConfig::default() };
         let mut backend = SimBackend::new(SimBackendConfig { world, faults, ..SimBackendConfig::default() });
         let faults = backend.fault_injector();
-        Self { backend, faults }
+        Self { backend, faults, model }
     }
 }
 
@@ -64,27 +72,34 @@ impl Rig for SimRig {
     fn frame_clock(&self) -> FrameClock {
         FrameClock::Virtual
     }
+    fn model(&self) -> RobotModel {
+        self.model
+    }
 }
 
 /// Hangs the watchdog saw (tests record them instead of exiting).
 pub type Hangs = Arc<Mutex<Vec<HangReport>>>;
 
-/// An FCI server on its own loopback address (libfranka-rs's port is fixed, so parallel tests
-/// each take one) and a FrankaBackend connected to it, in real time.
+/// An FCI server on its own loopback address (the FCI port is fixed, so parallel tests each take
+/// one) and a backend connected to it, in real time: a FrankaBackend (libfranka-rs) on the
+/// simulated Panda, or an Fr3Backend (franka-rs) on the simulated FR3 ([`FciRig::start_fr3`]).
 #[derive(Debug)]
-pub struct FciRig {
+pub struct FciRig<B = FrankaBackend> {
     /// The simulated robot's network interface.
     pub server: FciServer,
     /// The backend under test.
-    pub backend: FrankaBackend,
+    pub backend: B,
     /// Hangs reported by the backend's watchdog.
     pub hangs: Hangs,
     /// When the rig started on `CLOCK_MONOTONIC` (ns): the witness's window opens here.
     pub started_ns: u64,
+    /// The simulated arm.
+    pub model: RobotModel,
 }
 
-/// The address of test number `n`: 127.0.0.(10 + n). Taken: 1-3, 14, 15 (backend_conformance),
-/// 4-13, 16-19 (fci_faults); rt-core's own process tests use 127.0.0.30-32.
+/// The address of test number `n`: 127.0.0.(10 + n). Taken: 1-3, 14, 15, 28, 29, 33
+/// (backend_conformance), 4-13, 16-19 (fci_faults), 25-27 (fr3_client); rt-core's own process
+/// tests use 127.0.0.30-34.
 pub fn test_address(n: u8) -> IpAddr {
     IpAddr::from([127, 0, 0, 10 + n])
 }
@@ -137,18 +152,42 @@ impl FciRig {
 
     /// As [`FciRig::start`], with the arm standing at `q`.
     pub fn start_at(n: u8, q: [f64; 7], tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
-        real_time_thread();
-        // the witness process of the host's stalls, running before the rig is
-        crate::witness::global();
-        let started_ns = franka_facts::clock::monotonic_ns();
-        let server = server_at(n, RobotModel::Panda, q);
-        let hangs = Hangs::default();
-        let mut cfg = backend_config(n, &hangs);
-        tweak(&mut cfg);
+        let (server, hangs, cfg, started_ns) = rig_parts(n, RobotModel::Panda, q, tweak);
         let backend = FrankaBackend::connect(cfg).unwrap_or_else(|e| panic!("cannot connect: {e}"));
-        Self { server, backend, hangs, started_ns }
+        Self { server, backend, hangs, started_ns, model: RobotModel::Panda }
     }
+}
 
+impl FciRig<Fr3Backend> {
+    /// The simulated FR3 (protocol 10) and an Fr3Backend (franka-rs) connected to it, for test
+    /// `n`; `tweak` adjusts the backend's settings.
+    pub fn start_fr3(n: u8, tweak: impl FnOnce(&mut FrankaConfig)) -> Self {
+        let (server, hangs, cfg, started_ns) = rig_parts(n, RobotModel::Fr3, franka_facts::limits::Q_HOME_RAD, tweak);
+        let backend = Fr3Backend::connect(cfg).unwrap_or_else(|e| panic!("cannot connect: {e}"));
+        Self { server, backend, hangs, started_ns, model: RobotModel::Fr3 }
+    }
+}
+
+/// The server, the hang log, the backend's settings and the start time of a rig.
+fn rig_parts(
+    n: u8,
+    model: RobotModel,
+    q: [f64; 7],
+    tweak: impl FnOnce(&mut FrankaConfig),
+) -> (FciServer, Hangs, FrankaConfig, u64) {
+    real_time_thread();
+    // the witness process of the host's stalls, running before the rig is
+    crate::witness::global();
+    let started_ns = franka_facts::clock::monotonic_ns();
+    let server = server_at(n, model, q);
+    let hangs = Hangs::default();
+    let mut cfg = backend_config(n, &hangs);
+    cfg.model = model;
+    tweak(&mut cfg);
+    (server, hangs, cfg, started_ns)
+}
+
+impl<B> FciRig<B> {
     /// Whether the machine's stalls account for the path's losses so far (`states_lost` states
     /// and the commands the server lost): a cycle the host took costs the path at most its state
     /// and its command, so its witnesses must have missed at least one deadline per two losses
@@ -191,7 +230,7 @@ pub use crate::{run_again, RUNS};
 pub fn cut_by_the_host(
     what: &str,
     attempt: usize,
-    rig: &FciRig,
+    rig: &FciRig<impl RobotBackend>,
     error: rt_core::backend::BackendError,
     injected: u64,
 ) -> bool {
@@ -214,9 +253,9 @@ pub fn cut_by_the_host(
     run_again(&said, host, attempt)
 }
 
-impl Rig for FciRig {
-    type Backend = FrankaBackend;
-    fn backend(&mut self) -> &mut FrankaBackend {
+impl<B: RobotBackend> Rig for FciRig<B> {
+    type Backend = B;
+    fn backend(&mut self) -> &mut B {
         &mut self.backend
     }
     fn reflex_injector(&mut self) -> Box<dyn FnMut(Reflex)> {
@@ -225,6 +264,16 @@ impl Rig for FciRig {
     }
     fn frame_clock(&self) -> FrameClock {
         FrameClock::Monotonic
+    }
+    fn model(&self) -> RobotModel {
+        self.model
+    }
+    fn angle_resolution(&self) -> f64 {
+        match self.model {
+            RobotModel::Panda => 1e-9,
+            // half a float's spacing at |q| < 4 rad, and the double's
+            RobotModel::Fr3 => 2.5e-7,
+        }
     }
 }
 

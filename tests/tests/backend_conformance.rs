@@ -1,5 +1,6 @@
-//! The backend conformance suite on both paths: the simulated Panda directly, and
-//! FrankaBackend -> libfranka-rs -> FCI v5 server -> simulated Panda over loopback.
+//! The backend conformance suite on three paths: the simulated Panda directly;
+//! FrankaBackend -> libfranka-rs -> FCI protocol 5 server -> simulated Panda; and
+//! Fr3Backend -> franka-rs -> FCI protocol 10 server -> simulated FR3, over loopback.
 
 use rt_core::config::Source;
 use rt_core::franka::Motion;
@@ -7,7 +8,7 @@ use system_tests::conformance::{
     follows_the_path, follows_the_star, holds_still, largest_difference, reflex_then_recovery, star, star_run,
     stream_run, try_stream_run_with, StarRun,
 };
-use system_tests::fci::{cut_by_the_host, run_again, FciRig, SimRig, RUNS};
+use system_tests::fci::{cut_by_the_host, run_again, FciRig, RobotModel, SimRig, RUNS};
 use system_tests::replayed_losses::{commands_lost_unseen, losses_of};
 
 #[test]
@@ -26,6 +27,16 @@ fn fci_monitoring_holds_still_without_a_motion() {
     let mut rig = FciRig::start(15, |c| c.motion = Motion::Monitor);
     holds_still(&mut rig);
     assert_eq!(rig.server.stats().motions_started, 0);
+}
+
+#[test]
+fn fr3_holds_still() {
+    holds_still(&mut FciRig::start_fr3(28, |_| {}));
+}
+
+#[test]
+fn fr3_reflex_then_recovery() {
+    reflex_then_recovery(&mut FciRig::start_fr3(29, |_| {}));
 }
 
 #[test]
@@ -65,12 +76,37 @@ fn both_paths_follow_the_star_operator_within_the_limits() {
     }
 }
 
+/// The FR3's path follows the star as the Panda's does, and the direct path on the simulated FR3
+/// (the tick planning within the FR3's limits on both) within 5 mrad on every frame (franka-rs
+/// filters the commands as libfranka does).
+#[test]
+fn the_fr3_path_follows_the_star_operator_within_the_limits() {
+    for attempt in 1..=RUNS {
+        let mut rig = FciRig::start_fr3(33, |_| {});
+        let fr3 = match try_stream_run_with(&mut rig, star(4.0), 4.0, Vec::new()) {
+            Ok(run) => run,
+            Err(e) if cut_by_the_host("the star on the FR3", attempt, &rig, e, 0) => continue,
+            Err(_) => return,
+        };
+        let worst = follows_the_star(&fr3, 0, 0.1);
+        eprintln!("run {attempt}: worst distance from the operator on the FR3 path: {worst:.4} rad");
+        let stats = rig.server.stats();
+        assert_eq!((stats.motions_started, stats.motions_finished), (1, 1), "{stats:?}");
+        assert_eq!(stats.bad_datagrams, 0, "every command parsed as protocol 10's");
+        let q0 = franka_facts::limits::Q_HOME_RAD;
+        let reference = star_run(&mut SimRig::model_losing(RobotModel::Fr3, q0, losses_of(&fr3)), 4.0);
+        if judged("the star's (FR3)", attempt, &rig, &reference, &fr3) {
+            return;
+        }
+    }
+}
+
 /// Judges run `attempt`'s distance from the direct path (`reference`: the same session on the
 /// virtual clock, losing the states `run` lost): within 5 mrad on every frame (libfranka's
 /// 100 Hz command filter delays the arm by ~1.6 ms, 1.6 mrad at 1 rad/s). Farther, with the
 /// host's stalls accounting for the losses, another run is made (the last said not judged:
 /// false then); else the test fails.
-fn judged(what: &str, attempt: usize, rig: &FciRig, reference: &StarRun, run: &StarRun) -> bool {
+fn judged<B>(what: &str, attempt: usize, rig: &FciRig<B>, reference: &StarRun, run: &StarRun) -> bool {
     let (apart, compared) = largest_difference(reference, run);
     let unseen = commands_lost_unseen(run, &rig.server.lost_commands_ms()).len();
     let (host, seen) = rig.host_stalled(run.report.states_lost);

@@ -1,5 +1,6 @@
-//! A deadline on every call into libfranka-rs. Some of its waits have no timeout (the TCP
-//! response to a request; on a closed connection it spins forever), so a thread of its own
+//! A deadline on every call into the arm's client library (libfranka-rs, franka-rs). Some of
+//! their waits have no timeout (the TCP response to a request; on a closed connection
+//! libfranka-rs spins forever), so a thread of its own
 //! watches: when a call overruns, the [`HangHandler`] runs — by default it reports the hang and
 //! exits the process, instead of leaving an operator in front of a frozen controller.
 //!
@@ -11,7 +12,7 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::Duration;
 
-/// The libfranka-rs call being watched.
+/// The client library's call being watched.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(u8)]
 pub enum Call {
@@ -52,13 +53,16 @@ pub struct HangReport {
     pub silent: Duration,
     /// The robot's address.
     pub address: String,
+    /// The client library (`libfranka-rs`, `franka-rs`).
+    pub client: &'static str,
 }
 
 impl core::fmt::Display for HangReport {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(
             f,
-            "libfranka-rs got no answer from the robot at {} for {} ms during {}: the connection is lost",
+            "{} got no answer from the robot at {} for {} ms during {}: the connection is lost",
+            self.client,
             self.address,
             self.silent.as_millis(),
             self.call.what()
@@ -103,7 +107,7 @@ impl core::fmt::Debug for Watchdog {
 
 impl Watchdog {
     /// Starts the watching thread (it checks every 10 ms).
-    pub fn spawn(address: String, on_hang: HangHandler) -> std::io::Result<Self> {
+    pub fn spawn(address: String, client: &'static str, on_hang: HangHandler) -> std::io::Result<Self> {
         let shared = Arc::new(Shared::default());
         let s = shared.clone();
         let thread = std::thread::Builder::new().name("franka-watchdog".into()).spawn(move || {
@@ -116,6 +120,7 @@ impl Watchdog {
                         call: Call::from_u8(s.call.load(Relaxed)).unwrap_or(Call::Loop),
                         silent: Duration::from_nanos(now.saturating_sub(s.armed_at_ns.load(Relaxed))),
                         address: address.clone(),
+                        client,
                     };
                     on_hang(&report);
                 }
@@ -164,8 +169,12 @@ mod tests {
     #[test]
     fn a_call_that_overruns_is_reported_once_and_a_fed_one_is_not() {
         let (tx, rx) = std::sync::mpsc::channel();
-        let w = Watchdog::spawn("127.0.0.1".into(), Arc::new(move |r: &HangReport| tx.send(r.clone()).expect("open")))
-            .expect("thread");
+        let w = Watchdog::spawn(
+            "127.0.0.1".into(),
+            "libfranka-rs",
+            Arc::new(move |r: &HangReport| tx.send(r.clone()).expect("open")),
+        )
+        .expect("thread");
         // fed far inside its deadline for 200 ms: never reported
         w.arm(Call::Loop, Duration::from_secs(5));
         for _ in 0..10 {
