@@ -474,6 +474,9 @@ pub struct Settings {
     pub json: Option<PathBuf>,
     /// The backend.
     pub backend: crate::robot_config::BackendSettings,
+    /// The arm (`[robot] model`): the simulated arm's limits on the sim backend, the client on
+    /// the franka backend, and the tick's limits on both.
+    pub model: franka_facts::model::RobotModel,
     /// The envelope every target passes.
     pub envelope: crate::envelope::Envelope,
 }
@@ -524,6 +527,7 @@ impl Settings {
             record: c.session.record.clone(),
             json: c.session.json.clone(),
             backend,
+            model: c.robot.model.unwrap_or_default().into(),
             envelope: c.envelope.envelope()?,
         })
     }

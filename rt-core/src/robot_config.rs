@@ -130,13 +130,6 @@ pub fn validate(
         if r.address.is_some() || r.motion.is_some() {
             return Err(invalid("robot.address", "the sim backend has no address or motion: set backend = \"franka\""));
         }
-        if r.model.is_some_and(|m| m != ModelName::Panda) {
-            return Err(invalid(
-                "robot.model",
-                "the sim backend simulates the Panda; the simulated FR3 is served over FCI by `twinsync fci-server \
-                 --robot-model fr3`, reached with backend = \"franka\" and model = \"fr3\"",
-            ));
-        }
         if !cfg!(feature = "sim") {
             return Err(invalid(
                 "robot.backend",
@@ -237,10 +230,11 @@ mod tests {
     }
 
     #[test]
-    fn the_model_chooses_the_client_and_the_sim_stays_the_pandas() {
-        // the simulated FR3 is reached over FCI, not as the sim backend
-        assert_eq!(key_of("[robot]\nmodel = \"fr3\"\n"), "robot.model");
-        assert_eq!(parse("[robot]\nmodel = \"panda\"\n").expect("valid").backend, BackendSettings::Sim);
+    fn the_model_chooses_the_client_and_the_simulated_arm() {
+        use franka_facts::model::RobotModel;
+        let sim_fr3 = parse("[robot]\nmodel = \"fr3\"\n").expect("valid");
+        assert_eq!((sim_fr3.backend, sim_fr3.model), (BackendSettings::Sim, RobotModel::Fr3));
+        assert_eq!(parse("").expect("valid").model, RobotModel::Panda);
         let ur5 = parse("[robot]\nmodel = \"ur5\"\n").expect_err("not a Franka arm").to_string();
         assert!(ur5.contains("unknown variant `ur5`, expected `panda` or `fr3`"), "{ur5}");
         let fr3 = "[robot]\nbackend = \"franka\"\nmodel = \"fr3\"\naddress = \"10.0.0.2\"\n";

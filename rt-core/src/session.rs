@@ -46,6 +46,8 @@ pub enum SessionError {
 pub struct SessionSummary {
     /// "sim" or "franka".
     pub backend: &'static str,
+    /// The arm: "panda" or "fr3".
+    pub robot_model: &'static str,
     /// What drove the arm.
     pub source: String,
     /// What loading the source did (resampling report), if anything.
@@ -323,7 +325,7 @@ fn sim_run<T: crate::backend::Tick>(
     use sim_backend::clock::Pacing;
     use sim_backend::world::SimConfig;
     let mut backend = SimBackend::new(SimBackendConfig {
-        world: SimConfig { seed: settings.seed, start_q_rad: start_q, ..SimConfig::default() },
+        world: SimConfig { seed: settings.seed, start_q_rad: start_q, model: settings.model, ..SimConfig::default() },
         pacing: match settings.clock {
             ClockKind::Virtual => Pacing::Virtual,
             ClockKind::RealTime => Pacing::RealTime,
@@ -412,10 +414,7 @@ impl RtLoop<'_> {
         let digest = self.virtual_clock.then(DigestSink::default);
         let cfg = TickConfig {
             limit_scale: settings.limit_scale,
-            model: match &settings.backend {
-                BackendSettings::Franka(f) => f.model,
-                BackendSettings::Sim => franka_facts::model::RobotModel::Panda,
-            },
+            model: settings.model,
             max_target_age_ns: settings.max_target_age_ns,
             duration_ns: settings.duration.as_nanos() as u64,
             clock: if self.virtual_clock { FrameClock::Virtual } else { FrameClock::Monotonic },
@@ -471,6 +470,7 @@ fn summarise(
             BackendSettings::Sim => "sim",
             BackendSettings::Franka(_) => "franka",
         },
+        robot_model: settings.model.name(),
         source: stream.as_ref().map_or_else(
             || match settings.source {
                 Source::Ipc => "teleop targets over iceoryx2".to_string(),

@@ -241,3 +241,14 @@ fn a_motion_that_starts_right_after_a_gap_starts_at_the_current_pose() {
     let moved = run.frames.last().map(|f| f.q_cmd_rad[0] - Q_HOME_RAD[0]).unwrap_or_default();
     assert!(moved > 0.5, "the arm moved towards the target: {moved}");
 }
+
+/// The simulated FR3 (its limits, and the tick planning within them): the star runs to its end
+/// without a reflex. Planned within the Panda's limits instead, it stopped: the FR3's jerk limit
+/// is 5000 rad/s³ on every joint, the Panda's joint 1 is 7500.
+#[test]
+fn the_star_runs_on_the_simulated_fr3_within_its_limits() {
+    let toml = "[session]\nduration = \"5s\"\nclock = \"virtual\"\nseed = 3\nsource = \"star\"\n[robot]\nmodel = \"fr3\"\n[ipc]\nenabled = false\n";
+    let summary = session(toml);
+    assert_eq!((summary.end, summary.robot_model), ("finished", "fr3"), "{summary:?}");
+    assert!(summary.ticks >= 4999, "{} ticks", summary.ticks);
+}

@@ -79,7 +79,7 @@ fn a_star_session_runs_through_franka_rs_on_the_fr3_to_its_end() {
         String::from_utf8_lossy(&o.stdout)
     );
     let v: serde_json::Value = serde_json::from_str(&summary).expect("JSON");
-    assert_eq!(v["end"], "finished");
+    assert_eq!((&v["end"], &v["robot_model"]), (&serde_json::json!("finished"), &serde_json::json!("fr3")));
     let lost = v["states_lost"].as_u64().expect("states_lost");
     assert!(v["ticks"].as_u64().expect("ticks") + lost >= 1999, "{v}");
     let s = srv.stop();

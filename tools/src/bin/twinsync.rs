@@ -61,6 +61,10 @@ struct SessionArgs {
     /// Write the JSON summary here.
     #[arg(long)]
     json: Option<std::path::PathBuf>,
+    /// Which arm: `panda` (default) or `fr3` (the simulated FR3's limits, or with `--robot` the
+    /// FR3 through franka-rs on protocol 10).
+    #[arg(long, default_value = "panda", value_parser = ["panda", "fr3"])]
+    robot_model: String,
     /// Serve the twin's page (the Panda in three.js, live) here, e.g. 127.0.0.1:8080.
     #[arg(long)]
     http: Option<String>,
@@ -102,6 +106,7 @@ impl SessionArgs {
             operator: l.operator,
             limits: l.limits,
             robot: l.robot,
+            robot_model: self.robot_model.clone(),
             http: self.http.clone(),
             foxglove: self.foxglove.clone(),
             viewers: self.viewers.clone(),
@@ -661,7 +666,8 @@ fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
         Cmd::Demo { duration, trajectory, feedback, session } => {
             println!(
-                "twinsync demo: the simulated Panda, {duration} of the {}, {} ms each way and {:.0} % loss, the {} policy",
+                "twinsync demo: the simulated {}, {duration} of the {}, {} ms each way and {:.0} % loss, the {} policy",
+                if session.robot_model == "fr3" { "FR3" } else { "Panda" },
                 if trajectory.is_some() { "recorded trajectory" } else { "star operator" },
                 session.delay_ms,
                 100.0 * session.loss,

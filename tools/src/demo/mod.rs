@@ -42,8 +42,11 @@ pub struct DemoOptions {
     /// A session file whose `[envelope]` and `[operator]` sections this session takes (the
     /// workspace and teleop limits, the stream's max-age and owner time-out).
     pub limits: Option<PathBuf>,
-    /// The real arm's FCI address (rt-core built with `franka`), instead of the simulated Panda.
+    /// The real arm's FCI address (rt-core built with `franka`, or `fr3` for an FR3), instead of
+    /// the simulated arm.
     pub robot: Option<String>,
+    /// Which arm: `panda` or `fr3` (the simulated one's limits, or the client to the real one).
+    pub robot_model: String,
     /// Serve the twin's page here.
     pub http: Option<String>,
     /// Serve the recorder's channels to Foxglove live here.
@@ -70,6 +73,8 @@ pub struct DemoOptions {
 /// The demo's summary (`--json`).
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct DemoSummary {
+    /// The arm (rt-core's word for it: `panda`, `fr3`).
+    pub robot_model: String,
     /// The policy.
     pub policy: String,
     /// Mean n/W over the agent's segments.
@@ -473,6 +478,7 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         .map_or(0, |v| v.iter().filter_map(|s| s["counters"]["samples_accepted"].as_u64()).sum());
     let sent = dev["link"]["samples_sent"].as_u64().unwrap_or(0);
     Ok(DemoSummary {
+        robot_model: rt["robot_model"].as_str().unwrap_or("panda").to_string(),
         policy: o.policy.clone(),
         load: ag["load"].as_f64().unwrap_or(f64::NAN),
         packets_per_slot: ag["packets_per_slot"].as_f64().unwrap_or(f64::NAN),
@@ -641,8 +647,11 @@ impl core::fmt::Display for DemoSummary {
         let s = self;
         writeln!(
             f,
-            "twinsync demo: {} over the impaired link (D_max {:.0} ms, N_min {})",
-            s.policy, s.d_max_ms, s.n_min
+            "twinsync demo: {} over the impaired link (D_max {:.0} ms, N_min {}), the {}",
+            s.policy,
+            s.d_max_ms,
+            s.n_min,
+            if s.robot_model == "fr3" { "FR3" } else { "Panda" }
         )?;
         writeln!(f, "  {:<34} {:>9} {:>14}", "", "load", "error (deg^2)")?;
         writeln!(f, "  {:<34} {:>8.2}% {:>14.4e}", "every sample, no prediction", 100.0, s.baseline_avg_error_deg2)?;

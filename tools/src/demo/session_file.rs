@@ -48,8 +48,9 @@ fn source_lines(o: &DemoOptions) -> String {
         }
         (None, None) => "source = \"star\"".to_string(),
     };
+    source.push_str(&format!("\n[robot]\nmodel = \"{}\"", o.robot_model));
     if let Some(addr) = &o.robot {
-        source.push_str(&format!("\n[robot]\nbackend = \"franka\"\naddress = \"{addr}\""));
+        source.push_str(&format!("\nbackend = \"franka\"\naddress = \"{addr}\""));
     }
     source
 }
@@ -128,6 +129,7 @@ mod tests {
             operator: None,
             limits: None,
             robot: None,
+            robot_model: "panda".into(),
             http: Some("127.0.0.1:8080".into()),
             foxglove: None,
             viewers: vec!["127.0.0.1:47300".into()],
