@@ -257,60 +257,30 @@ fn franka_run<T: crate::backend::Tick>(
     stop: &AtomicBool,
     recovered: &mut Vec<(u32, u64)>,
 ) -> Result<FrankaOutcome, SessionError> {
+    use franka_facts::model::RobotModel;
+    #[cfg(any(feature = "franka", feature = "fr3"))]
+    let refused = |e: crate::arm::FrankaError| SessionError::Robot(e.to_string());
     match f.model {
-        franka_facts::model::RobotModel::Panda => panda_run(f, tick, auto_recover, stop, recovered),
-        franka_facts::model::RobotModel::Fr3 => fr3_run(f, tick, auto_recover, stop, recovered),
+        #[cfg(feature = "franka")]
+        RobotModel::Panda => {
+            let mut b =
+                crate::franka::FrankaBackend::connect(crate::arm::FrankaConfig::from_settings(f)).map_err(refused)?;
+            Ok((drive(&mut b, tick, auto_recover, stop, recovered), b.last_error().map(str::to_string)))
+        }
+        #[cfg(feature = "fr3")]
+        RobotModel::Fr3 => {
+            let mut b = crate::fr3::Fr3Backend::connect(crate::arm::FrankaConfig::from_settings(f)).map_err(refused)?;
+            Ok((drive(&mut b, tick, auto_recover, stop, recovered), b.last_error().map(str::to_string)))
+        }
+        #[allow(unreachable_patterns)]
+        m => {
+            let _ = (&tick, auto_recover, stop, &recovered);
+            Err(SessionError::Robot(format!(
+                "this rt-core was built without the `{}` feature",
+                if m == RobotModel::Panda { "franka" } else { "fr3" }
+            )))
+        }
     }
-}
-
-#[cfg(feature = "franka")]
-fn panda_run<T: crate::backend::Tick>(
-    f: &crate::robot_config::FrankaSettings,
-    tick: &mut T,
-    auto_recover: u32,
-    stop: &AtomicBool,
-    recovered: &mut Vec<(u32, u64)>,
-) -> Result<FrankaOutcome, SessionError> {
-    let cfg = crate::franka::FrankaConfig::from_settings(f);
-    let mut backend = crate::franka::FrankaBackend::connect(cfg).map_err(|e| SessionError::Robot(e.to_string()))?;
-    let run = drive(&mut backend, tick, auto_recover, stop, recovered);
-    Ok((run, backend.last_error().map(str::to_string)))
-}
-
-#[cfg(not(feature = "franka"))]
-fn panda_run<T: crate::backend::Tick>(
-    _: &crate::robot_config::FrankaSettings,
-    _: &mut T,
-    _: u32,
-    _: &AtomicBool,
-    _: &mut Vec<(u32, u64)>,
-) -> Result<FrankaOutcome, SessionError> {
-    Err(SessionError::Robot("this rt-core was built without the `franka` feature".into()))
-}
-
-#[cfg(feature = "fr3")]
-fn fr3_run<T: crate::backend::Tick>(
-    f: &crate::robot_config::FrankaSettings,
-    tick: &mut T,
-    auto_recover: u32,
-    stop: &AtomicBool,
-    recovered: &mut Vec<(u32, u64)>,
-) -> Result<FrankaOutcome, SessionError> {
-    let cfg = crate::fr3::FrankaConfig::from_settings(f);
-    let mut backend = crate::fr3::Fr3Backend::connect(cfg).map_err(|e| SessionError::Robot(e.to_string()))?;
-    let run = drive(&mut backend, tick, auto_recover, stop, recovered);
-    Ok((run, backend.last_error().map(str::to_string)))
-}
-
-#[cfg(not(feature = "fr3"))]
-fn fr3_run<T: crate::backend::Tick>(
-    _: &crate::robot_config::FrankaSettings,
-    _: &mut T,
-    _: u32,
-    _: &AtomicBool,
-    _: &mut Vec<(u32, u64)>,
-) -> Result<FrankaOutcome, SessionError> {
-    Err(SessionError::Robot("this rt-core was built without the `fr3` feature".into()))
 }
 
 #[cfg(feature = "sim")]

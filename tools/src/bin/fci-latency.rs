@@ -1,16 +1,18 @@
-//! `fci-latency`: how long the libfranka-rs path takes to answer the robot, against a bare UDP
-//! client on the same machine in the same run.
+//! `fci-latency`: how long the arm's client paths take to answer the robot, against a bare UDP
+//! client of the same protocol on the same machine in the same run: libfranka-rs on the
+//! simulated Panda (protocol 5) and franka-rs on the simulated FR3 (protocol 10).
 //!
 //! The simulated arm's FCI server times every cycle of a motion from sending the state to the
-//! command that answers it. Rounds alternate: a minimal client that answers each state at once
-//! (std sockets, no libfranka-rs, no tick: the floor of this machine's loopback and scheduler),
-//! then FrankaBackend running the control tick on the star operator. Both clients run
-//! SCHED_FIFO at the same priority where permitted. Printed and written as JSON: percentiles per
-//! round and the ratio of the libfranka-rs path to the bare client.
+//! command that answers it. Rounds alternate, per protocol: a minimal client that answers each
+//! state at once (std sockets, no client library, no tick: the floor of this machine's loopback
+//! and scheduler), then the backend (FrankaBackend, Fr3Backend) running the control tick on the
+//! star operator. Every client runs SCHED_FIFO at the same priority where permitted. Printed and
+//! written as JSON: percentiles per round and each library's ratio to its bare client.
 
 use anyhow::{bail, Context};
 use clap::Parser;
 use franka_facts::fci_wire::{self as wire, CommandKind, Protocol, RobotCommand};
+use franka_facts::model::RobotModel;
 use motion::operator::{star_session, StarConfig};
 use rt_core::backend::RobotBackend;
 use rt_core::franka::{FrankaBackend, FrankaConfig};
@@ -25,7 +27,8 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Times the robot's state-to-command round trip through libfranka-rs and through a bare client.
+/// Times the robot's state-to-command round trip through libfranka-rs and franka-rs, each against
+/// a bare client of its protocol.
 #[derive(Debug, Parser)]
 struct Args {
     /// Seconds per round.
@@ -102,10 +105,15 @@ fn bare_client(address: IpAddr, seconds: u64, p: Protocol) -> anyhow::Result<()>
     Ok(())
 }
 
-fn franka_client(address: IpAddr, seconds: u64) -> anyhow::Result<()> {
+/// The backend of `model` running the control tick on the star operator for `seconds`.
+fn library_client(address: IpAddr, seconds: u64, model: RobotModel) -> anyhow::Result<()> {
     let stream = star_session(1, &StarConfig { duration_s: seconds as f64, ..StarConfig::default() })?;
-    let cfg =
-        TickConfig { duration_ns: seconds * 1_000_000_000, clock: FrameClock::Monotonic, ..TickConfig::default() };
+    let cfg = TickConfig {
+        duration_ns: seconds * 1_000_000_000,
+        clock: FrameClock::Monotonic,
+        model,
+        ..TickConfig::default()
+    };
     let mut tick = ControlTick::new(
         cfg,
         NullSink,
@@ -113,24 +121,45 @@ fn franka_client(address: IpAddr, seconds: u64) -> anyhow::Result<()> {
         TickShared::new(),
         Arc::new(AtomicBool::new(false)),
     );
-    let mut backend = FrankaBackend::connect(FrankaConfig::new(address))?;
-    backend.run(&mut tick).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let backend_cfg = FrankaConfig { model, ..FrankaConfig::new(address) };
+    match model {
+        RobotModel::Panda => {
+            let mut backend = FrankaBackend::connect(backend_cfg)?;
+            backend.run(&mut tick).map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        RobotModel::Fr3 => {
+            let mut backend = rt_core::fr3::Fr3Backend::connect(backend_cfg)?;
+            backend.run(&mut tick).map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+    }
     Ok(())
 }
 
-fn round(a: &Args, libfranka: bool) -> anyhow::Result<ServerStats> {
+/// One round on the simulated `model`: its bare client, or its library's.
+fn round(a: &Args, model: RobotModel, library: bool) -> anyhow::Result<ServerStats> {
     let server = FciServer::start(FciServerConfig {
         address: a.address,
         fifo_priority: Some(a.priority.saturating_add(5).min(99)),
+        world: sim_backend::world::SimConfig { model, ..Default::default() },
         ..FciServerConfig::default()
     })
     .with_context(|| format!("cannot serve on {}", a.address))?;
-    if libfranka {
-        franka_client(a.address, a.seconds)?;
+    if library {
+        library_client(a.address, a.seconds, model)?;
     } else {
-        bare_client(a.address, a.seconds, Protocol::V5)?;
+        bare_client(a.address, a.seconds, model.protocol())?;
     }
     Ok(server.stop())
+}
+
+/// The client's name in the output.
+fn client_name(model: RobotModel, library: bool) -> &'static str {
+    match (model, library) {
+        (RobotModel::Panda, false) => "bare-udp",
+        (RobotModel::Panda, true) => "libfranka-rs",
+        (RobotModel::Fr3, false) => "bare-udp-v10",
+        (RobotModel::Fr3, true) => "franka-rs",
+    }
 }
 
 fn line(name: &str, r: &RoundTrips, s: &ServerStats) -> String {
@@ -155,29 +184,37 @@ fn main() -> anyhow::Result<()> {
     }
     let mut rows = Vec::new();
     for k in 0..a.rounds {
-        for libfranka in [false, true] {
-            let before = tools::steal::steal_ms();
-            let s = round(&a, libfranka)?;
-            let steal = tools::steal::steal_during(&before, &tools::steal::steal_ms());
-            let name = if libfranka { "libfranka-rs" } else { "bare UDP" };
-            println!("round {}: {}; steal {steal:?} ms per CPU", k + 1, line(name, &s.round_trip_us, &s));
-            rows.push((libfranka, s, steal));
+        for model in RobotModel::ALL {
+            for library in [false, true] {
+                let before = tools::steal::steal_ms();
+                let s = round(&a, model, library)?;
+                let steal = tools::steal::steal_during(&before, &tools::steal::steal_ms());
+                let name = client_name(model, library);
+                println!("round {}: {}; steal {steal:?} ms per CPU", k + 1, line(name, &s.round_trip_us, &s));
+                rows.push((model, library, s, steal));
+            }
         }
     }
-    let pick = |lf: bool| rows.iter().filter(move |(l, _, _)| *l == lf).map(|(_, s, _)| s.round_trip_us);
-    let median = |lf: bool, f: fn(&RoundTrips) -> u32| {
-        let mut v: Vec<u32> = pick(lf).map(|r| f(&r)).collect();
+    let pick = |m: RobotModel, lib: bool| {
+        rows.iter().filter(move |(rm, l, _, _)| *rm == m && *l == lib).map(|(_, _, s, _)| s.round_trip_us)
+    };
+    let median = |m: RobotModel, lib: bool, f: fn(&RoundTrips) -> u32| {
+        let mut v: Vec<u32> = pick(m, lib).map(|r| f(&r)).collect();
         v.sort_unstable();
         v[v.len() / 2]
     };
-    let ratio = |f: fn(&RoundTrips) -> u32| f64::from(median(true, f)) / f64::from(median(false, f).max(1));
-    let (r50, r99) = (ratio(|r| r.p50), ratio(|r| r.p99));
-    println!("libfranka-rs / bare UDP (median over rounds): p50 {r50:.2}x, p99 {r99:.2}x");
+    let ratio = |m: RobotModel, f: fn(&RoundTrips) -> u32| {
+        f64::from(median(m, true, f)) / f64::from(median(m, false, f).max(1))
+    };
+    let (r50, r99) = (ratio(RobotModel::Panda, |r| r.p50), ratio(RobotModel::Panda, |r| r.p99));
+    let (f50, f99) = (ratio(RobotModel::Fr3, |r| r.p50), ratio(RobotModel::Fr3, |r| r.p99));
+    println!("libfranka-rs / bare UDP on protocol 5 (median over rounds): p50 {r50:.2}x, p99 {r99:.2}x");
+    println!("franka-rs / bare UDP on protocol 10 (median over rounds): p50 {f50:.2}x, p99 {f99:.2}x");
     if let Some(path) = &a.json {
-        let round_json = |(lf, s, steal): &(bool, ServerStats, Vec<f64>)| {
+        let round_json = |(m, lib, s, steal): &(RobotModel, bool, ServerStats, Vec<f64>)| {
             let r = s.round_trip_us;
             serde_json::json!({
-                "client": if *lf { "libfranka-rs" } else { "bare-udp" },
+                "client": client_name(*m, *lib), "protocol": m.protocol().version(), "robot_model": m.name(),
                 "round_trips": r.count, "p50_us": r.p50, "p99_us": r.p99, "p999_us": r.p999, "max_us": r.max,
                 "commands_lost": s.commands_lost, "max_lost_in_a_row": s.max_lost_in_a_row,
                 "steal_ms_per_cpu": steal,
@@ -188,6 +225,8 @@ fn main() -> anyhow::Result<()> {
             "rounds": rows.iter().map(round_json).collect::<Vec<_>>(),
             "ratio_p50": r50,
             "ratio_p99": r99,
+            "fr3_ratio_p50": f50,
+            "fr3_ratio_p99": f99,
             "fifo": rt.fifo_priority,
             "idle_poll": rt.idle_poll,
         });
