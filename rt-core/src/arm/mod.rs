@@ -326,3 +326,226 @@ impl RunState {
         BackendError::Reflex { code, at_ns: state.time_ns, report }
     }
 }
+
+/// The contract's state from a state of either library, which both name after libfranka's
+/// fields (`$time_ns`: its robot time, ns).
+macro_rules! contract_state {
+    ($s:expr, $time_ns:expr) => {
+        $crate::backend::RobotState {
+            time_ns: $time_ns,
+            q_rad: $s.q,
+            dq_rad_s: $s.dq,
+            tau_j_nm: $s.tau_J,
+            q_d_rad: $s.q_d,
+            dq_d_rad_s: $s.dq_d,
+            ddq_d_rad_s2: $s.ddq_d,
+            o_t_ee: $s.O_T_EE,
+            o_t_ee_c: $s.O_T_EE_c,
+            o_dp_ee_c: [$s.O_dP_EE_c, $s.O_ddP_EE_c],
+            reflex: 0,
+        }
+    };
+}
+pub(crate) use contract_state;
+
+/// libfranka's `setCollisionBehavior` on either library's robot, the same thresholds in the
+/// acceleration and nominal phases.
+macro_rules! set_collision_behavior {
+    ($robot:ty, $this:expr, $c:expr) => {
+        <$robot>::set_collision_behavior(
+            $this,
+            $c.lower_torque_nm,
+            $c.upper_torque_nm,
+            $c.lower_torque_nm,
+            $c.upper_torque_nm,
+            $c.lower_force,
+            $c.upper_force,
+            $c.lower_force,
+            $c.upper_force,
+        )
+    };
+}
+pub(crate) use set_collision_behavior;
+
+/// What a client library of the arm offers the guarded flow both backends share
+/// ([`Guarded`]): its settings, reading a state and recovering, and how to read its states and
+/// errors.
+pub(crate) trait Library: Sized {
+    /// Its robot state.
+    type State;
+    /// Its error.
+    type Error: std::fmt::Display;
+    /// Its name in messages (`libfranka-rs`, `franka-rs`).
+    const NAME: &'static str;
+    /// `setCollisionBehavior`, the same thresholds in the acceleration and nominal phases.
+    fn set_collision_behavior(&mut self, c: &CollisionBehavior) -> Result<(), Self::Error>;
+    /// `setJointImpedance`.
+    fn set_joint_impedance(&mut self, k: [f64; 7]) -> Result<(), Self::Error>;
+    /// One state.
+    fn read_once(&mut self) -> Result<Self::State, Self::Error>;
+    /// `automaticErrorRecovery`.
+    fn recover(&mut self) -> Result<(), Self::Error>;
+    /// Its state as the contract's.
+    fn convert(s: &Self::State) -> RobotState;
+    /// The reflex code of what stopped the last motion (0: none).
+    fn reflex_code(s: &Self::State) -> u32;
+    /// The link died (the library gave up waiting for the robot).
+    fn is_network(e: &Self::Error) -> bool;
+    /// The robot refused a command.
+    fn is_command(e: &Self::Error) -> bool;
+    /// Runs one motion of kind `m` (with the library's rate limiter if `limit_rate`, its
+    /// low-pass filter at `cutoff_hz`), asking `step` for each state's command: `Continue`
+    /// for a reading loop, `Joint` or `Cartesian` for the generators (the other kind never
+    /// comes for a motion).
+    fn motion(
+        &mut self,
+        m: Motion,
+        limit_rate: bool,
+        cutoff_hz: f64,
+        step: &mut dyn FnMut(&Self::State) -> Step,
+    ) -> Result<(), Self::Error>;
+}
+
+/// What the tick made of one state, for [`Library::motion`].
+pub(crate) enum Step {
+    /// A reading loop: whether it goes on.
+    Continue(bool),
+    /// Joint angles, and whether they finish the motion.
+    Joint([f64; 7], bool),
+    /// A pose (`O_T_EE`, column-major), and whether it finishes the motion.
+    Cartesian([f64; 16], bool),
+}
+
+/// A connected client library under the guards: every call under `catch_unwind` and the watchdog.
+pub(crate) struct Guarded<L> {
+    pub(crate) robot: Option<L>,
+    pub(crate) cfg: FrankaConfig,
+    pub(crate) watchdog: Watchdog,
+    pub(crate) last_error: Option<String>,
+}
+
+impl<L: Library> Guarded<L> {
+    /// The connected `robot`, with the collision behaviour and impedance of `cfg` applied.
+    pub(crate) fn configure(mut robot: L, cfg: FrankaConfig, watchdog: Watchdog) -> Result<Self, FrankaError> {
+        use std::panic::{catch_unwind, AssertUnwindSafe};
+        let address = cfg.address;
+        let set = |what: &'static str, r: Result<Result<(), L::Error>, _>| match r {
+            Ok(Ok(())) => Ok(()),
+            Ok(Err(e)) => Err(FrankaError::Refused { address, what, detail: e.to_string() }),
+            Err(_) => Err(FrankaError::Refused { address, what, detail: format!("{} panicked", L::NAME) }),
+        };
+        watchdog.arm(watchdog::Call::Setter, cfg.hang_timeout);
+        let c = cfg.collision;
+        set("the collision behaviour", catch_unwind(AssertUnwindSafe(|| robot.set_collision_behavior(&c))))?;
+        let k = cfg.joint_impedance;
+        set("the joint impedance", catch_unwind(AssertUnwindSafe(|| robot.set_joint_impedance(k))))?;
+        watchdog.disarm();
+        Ok(Self { robot: Some(robot), cfg, watchdog, last_error: None })
+    }
+
+    /// `automatic_error_recovery` under the guards; whether it succeeded.
+    pub(crate) fn recover(&mut self) -> bool {
+        use std::panic::{catch_unwind, AssertUnwindSafe};
+        let Some(robot) = self.robot.as_mut() else { return false };
+        self.watchdog.arm(watchdog::Call::Recovery, self.cfg.hang_timeout);
+        let r = catch_unwind(AssertUnwindSafe(|| robot.recover()));
+        self.watchdog.disarm();
+        match r {
+            Ok(Ok(())) => true,
+            Ok(Err(e)) => {
+                self.last_error = Some(e.to_string());
+                false
+            }
+            Err(_) => {
+                self.robot = None;
+                self.last_error = Some(format!("{} panicked during error recovery", L::NAME));
+                false
+            }
+        }
+    }
+
+    /// One run: a motion of the configured kind with the tick inside the library's callback.
+    #[allow(clippy::result_large_err)]
+    pub(crate) fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError> {
+        use std::panic::{catch_unwind, AssertUnwindSafe};
+        let mut run = RunState::new(self.cfg.hang_timeout);
+        let Some(robot) = self.robot.as_mut() else {
+            return Err(BackendError::Aborted { cause: AbortCause::Disconnected, report: run.report });
+        };
+        let wd = &self.watchdog;
+        let (motion, limit_rate, cutoff) = (self.cfg.motion, self.cfg.limit_rate, self.cfg.cutoff_hz);
+        wd.arm(watchdog::Call::Loop, self.cfg.hang_timeout);
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            robot.motion(motion, limit_rate, cutoff, &mut |s| {
+                let state = L::convert(s);
+                match motion {
+                    Motion::Monitor => Step::Continue(!run.deliver(state, wd, tick).finished),
+                    Motion::JointPosition => {
+                        let (q, finished) = run.joint(state, wd, tick);
+                        Step::Joint(q, finished)
+                    }
+                    Motion::CartesianPose => {
+                        let (pose, finished) = run.cartesian(state, wd, tick);
+                        Step::Cartesian(pose, finished)
+                    }
+                }
+            })
+        }));
+        wd.disarm();
+        match result {
+            Ok(Ok(())) => run.finished(),
+            Ok(Err(e)) => self.after_error(e, run, tick),
+            Err(_) => {
+                self.robot = None;
+                self.last_error = Some(format!("{} panicked during the motion", L::NAME));
+                Err(BackendError::Aborted { cause: AbortCause::LibraryPanicked, report: run.report })
+            }
+        }
+    }
+
+    /// A motion ended with an error: find out from the robot's state whether a reflex stopped it.
+    #[allow(clippy::result_large_err)]
+    pub(crate) fn after_error<T: Tick>(
+        &mut self,
+        e: L::Error,
+        run: RunState,
+        tick: &mut T,
+    ) -> Result<RunReport, BackendError> {
+        use std::panic::{catch_unwind, AssertUnwindSafe};
+        self.last_error = Some(e.to_string());
+        if L::is_network(&e) {
+            // the library gave up after its UDP timeout, or the connection closed
+            return Err(BackendError::LinkLost { silent_ms: 1000, report: run.report });
+        }
+        let Some(robot) = self.robot.as_mut() else {
+            return Err(BackendError::Aborted { cause: AbortCause::Disconnected, report: run.report });
+        };
+        self.watchdog.arm(watchdog::Call::ReadState, self.cfg.hang_timeout);
+        let state = catch_unwind(AssertUnwindSafe(|| robot.read_once()));
+        self.watchdog.disarm();
+        match state {
+            Ok(Ok(s)) => match L::reflex_code(&s) {
+                0 => {
+                    let cause = if L::is_command(&e) { AbortCause::MotionRejected } else { AbortCause::LibraryFailed };
+                    Err(BackendError::Aborted { cause, report: run.report })
+                }
+                code => Err(run.reflex(L::convert(&s), code, tick)),
+            },
+            Ok(Err(_)) => Err(BackendError::LinkLost { silent_ms: 1000, report: run.report }),
+            Err(_) => {
+                self.robot = None;
+                Err(BackendError::Aborted { cause: AbortCause::LibraryPanicked, report: run.report })
+            }
+        }
+    }
+}
+
+impl<L> core::fmt::Debug for Guarded<L> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Guarded")
+            .field("cfg", &self.cfg)
+            .field("connected", &self.robot.is_some())
+            .field("last_error", &self.last_error)
+            .finish()
+    }
+}

@@ -20,32 +20,80 @@
 pub use crate::arm::watchdog;
 pub use crate::arm::{CollisionBehavior, FrankaConfig, FrankaError, Motion, Realtime};
 
-use crate::arm::{reflex_code_of, RunState};
-use crate::backend::{AbortCause, BackendError, RobotBackend, RobotState, RunReport, Tick};
+use crate::arm::{reflex_code_of, Guarded, Library, Step};
+use crate::backend::{BackendError, RobotBackend, RobotState, RunReport, Tick};
 use fr3_client::{
     CartesianPose, ControllerMode, FciVersion, FrankaError as ClientError, JointPositions, RealtimeConfig, Robot,
     RobotOptions, VersionPolicy,
 };
 use franka_facts::model::RobotModel;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::catch_unwind;
 use std::time::Duration;
 use watchdog::{Call, Watchdog};
 
 /// The FR3 through franka-rs.
-pub struct Fr3Backend {
-    robot: Option<Robot>,
-    cfg: FrankaConfig,
-    watchdog: Watchdog,
-    last_error: Option<String>,
-}
+#[derive(Debug)]
+pub struct Fr3Backend(Guarded<Robot>);
 
-impl core::fmt::Debug for Fr3Backend {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("Fr3Backend")
-            .field("cfg", &self.cfg)
-            .field("connected", &self.robot.is_some())
-            .field("last_error", &self.last_error)
-            .finish()
+impl Library for Robot {
+    type State = fr3_client::RobotState;
+    type Error = ClientError;
+    const NAME: &'static str = "franka-rs";
+    fn set_collision_behavior(&mut self, c: &CollisionBehavior) -> Result<(), ClientError> {
+        crate::arm::set_collision_behavior!(Robot, self, c)
+    }
+    fn set_joint_impedance(&mut self, k: [f64; 7]) -> Result<(), ClientError> {
+        Robot::set_joint_impedance(self, k)
+    }
+    fn read_once(&mut self) -> Result<fr3_client::RobotState, ClientError> {
+        Robot::read_once(self)
+    }
+    fn recover(&mut self) -> Result<(), ClientError> {
+        self.automatic_error_recovery()
+    }
+    fn convert(s: &fr3_client::RobotState) -> RobotState {
+        crate::arm::contract_state!(s, s.time.as_millis() * 1_000_000)
+    }
+    fn reflex_code(s: &fr3_client::RobotState) -> u32 {
+        let errors = if s.last_motion_errors.any() { &s.last_motion_errors } else { &s.current_errors };
+        reflex_code_of(errors.0.iter().position(|e| *e))
+    }
+    fn is_network(e: &ClientError) -> bool {
+        matches!(e, ClientError::Network(_))
+    }
+    fn is_command(e: &ClientError) -> bool {
+        matches!(e, ClientError::Command(_))
+    }
+    fn motion(
+        &mut self,
+        m: Motion,
+        limit_rate: bool,
+        cutoff_hz: f64,
+        step: &mut dyn FnMut(&fr3_client::RobotState) -> Step,
+    ) -> Result<(), ClientError> {
+        match m {
+            Motion::Monitor => self.read(|s| matches!(step(s), Step::Continue(true))),
+            Motion::JointPosition => self.control_joint_positions(
+                |s, _| match step(s) {
+                    Step::Joint(q, finished) => JointPositions { motion_finished: finished, ..JointPositions::new(q) },
+                    _ => JointPositions { motion_finished: true, ..JointPositions::new(s.q_d) },
+                },
+                ControllerMode::JointImpedance,
+                limit_rate,
+                cutoff_hz,
+            ),
+            Motion::CartesianPose => self.control_cartesian_pose(
+                |s, _| match step(s) {
+                    Step::Cartesian(pose, finished) => {
+                        CartesianPose { motion_finished: finished, ..CartesianPose::new(pose) }
+                    }
+                    _ => CartesianPose { motion_finished: true, ..CartesianPose::new(s.O_T_EE_c) },
+                },
+                ControllerMode::CartesianImpedance,
+                limit_rate,
+                cutoff_hz,
+            ),
+        }
     }
 }
 
@@ -86,166 +134,32 @@ impl Fr3Backend {
             Ok(Err(e)) => return Err(FrankaError::Unreachable { address, detail: e.to_string() }),
             Err(_) => return Err(FrankaError::NoState { address }),
         };
-        let c = cfg.collision;
-        let set = |what: &'static str, r: Result<fr3_client::FrankaResult<()>, _>| match r {
-            Ok(Ok(())) => Ok(()),
-            Ok(Err(e)) => Err(FrankaError::Refused { address, what, detail: e.to_string() }),
-            Err(_) => Err(FrankaError::Refused { address, what, detail: "franka-rs panicked".into() }),
-        };
-        watchdog.arm(Call::Setter, cfg.hang_timeout);
-        let r = catch_unwind(AssertUnwindSafe(|| {
-            robot.set_collision_behavior(
-                c.lower_torque_nm,
-                c.upper_torque_nm,
-                c.lower_torque_nm,
-                c.upper_torque_nm,
-                c.lower_force,
-                c.upper_force,
-                c.lower_force,
-                c.upper_force,
-            )
-        }));
-        set("the collision behaviour", r)?;
-        let k = cfg.joint_impedance;
-        set("the joint impedance", catch_unwind(AssertUnwindSafe(|| robot.set_joint_impedance(k))))?;
-        watchdog.disarm();
-        Ok(Self { robot: Some(robot), cfg, watchdog, last_error: None })
+        Guarded::configure(robot, cfg, watchdog).map(Self)
     }
 
     /// franka-rs's message for the last failure, if any.
     pub fn last_error(&self) -> Option<&str> {
-        self.last_error.as_deref()
+        self.0.last_error.as_deref()
     }
 
     /// Whether the connection is still usable.
     pub fn is_connected(&self) -> bool {
-        self.robot.is_some()
+        self.0.robot.is_some()
     }
 
     /// The settings.
     pub fn config(&self) -> &FrankaConfig {
-        &self.cfg
-    }
-}
-
-/// The reflex code for what stopped the last motion.
-fn reflex_code(s: &fr3_client::RobotState) -> u32 {
-    let errors = if s.last_motion_errors.any() { &s.last_motion_errors } else { &s.current_errors };
-    reflex_code_of(errors.0.iter().position(|e| *e))
-}
-
-fn convert(s: &fr3_client::RobotState) -> RobotState {
-    RobotState {
-        time_ns: s.time.as_millis() * 1_000_000,
-        q_rad: s.q,
-        dq_rad_s: s.dq,
-        tau_j_nm: s.tau_J,
-        q_d_rad: s.q_d,
-        dq_d_rad_s: s.dq_d,
-        ddq_d_rad_s2: s.ddq_d,
-        o_t_ee: s.O_T_EE,
-        o_t_ee_c: s.O_T_EE_c,
-        o_dp_ee_c: [s.O_dP_EE_c, s.O_ddP_EE_c],
-        reflex: 0,
+        &self.0.cfg
     }
 }
 
 impl RobotBackend for Fr3Backend {
     #[allow(clippy::result_large_err)]
     fn run<T: Tick>(&mut self, tick: &mut T) -> Result<RunReport, BackendError> {
-        let mut run = RunState::new(self.cfg.hang_timeout);
-        let Some(robot) = self.robot.as_mut() else {
-            return Err(BackendError::Aborted { cause: AbortCause::Disconnected, report: run.report });
-        };
-        let wd = &self.watchdog;
-        let (limit_rate, cutoff) = (self.cfg.limit_rate, self.cfg.cutoff_hz);
-        wd.arm(Call::Loop, self.cfg.hang_timeout);
-        let result = catch_unwind(AssertUnwindSafe(|| match self.cfg.motion {
-            Motion::Monitor => robot.read(|s| !run.deliver(convert(s), wd, tick).finished),
-            Motion::JointPosition => robot.control_joint_positions(
-                |s, _| {
-                    let (q, finished) = run.joint(convert(s), wd, tick);
-                    JointPositions { motion_finished: finished, ..JointPositions::new(q) }
-                },
-                ControllerMode::JointImpedance,
-                limit_rate,
-                cutoff,
-            ),
-            Motion::CartesianPose => robot.control_cartesian_pose(
-                |s, _| {
-                    let (pose, finished) = run.cartesian(convert(s), wd, tick);
-                    CartesianPose { motion_finished: finished, ..CartesianPose::new(pose) }
-                },
-                ControllerMode::CartesianImpedance,
-                limit_rate,
-                cutoff,
-            ),
-        }));
-        wd.disarm();
-        match result {
-            Ok(Ok(())) => run.finished(),
-            Ok(Err(e)) => self.after_error(e, run, tick),
-            Err(_) => {
-                self.robot = None;
-                self.last_error = Some("franka-rs panicked during the motion".into());
-                Err(BackendError::Aborted { cause: AbortCause::LibraryPanicked, report: run.report })
-            }
-        }
+        self.0.run(tick)
     }
 
     fn recover(&mut self) -> bool {
-        let Some(robot) = self.robot.as_mut() else { return false };
-        self.watchdog.arm(Call::Recovery, self.cfg.hang_timeout);
-        let r = catch_unwind(AssertUnwindSafe(|| robot.automatic_error_recovery()));
-        self.watchdog.disarm();
-        match r {
-            Ok(Ok(())) => true,
-            Ok(Err(e)) => {
-                self.last_error = Some(e.to_string());
-                false
-            }
-            Err(_) => {
-                self.robot = None;
-                self.last_error = Some("franka-rs panicked during error recovery".into());
-                false
-            }
-        }
-    }
-}
-
-impl Fr3Backend {
-    /// A motion ended with an error: find out from the robot's state whether a reflex stopped it.
-    #[allow(clippy::result_large_err)]
-    fn after_error<T: Tick>(&mut self, e: ClientError, run: RunState, tick: &mut T) -> Result<RunReport, BackendError> {
-        let network = matches!(e, ClientError::Network(_));
-        self.last_error = Some(e.to_string());
-        if network {
-            // franka-rs gave up after its UDP timeout, or the connection closed
-            return Err(BackendError::LinkLost { silent_ms: 1000, report: run.report });
-        }
-        let Some(robot) = self.robot.as_mut() else {
-            return Err(BackendError::Aborted { cause: AbortCause::Disconnected, report: run.report });
-        };
-        self.watchdog.arm(Call::ReadState, self.cfg.hang_timeout);
-        let state = catch_unwind(AssertUnwindSafe(|| robot.read_once()));
-        self.watchdog.disarm();
-        match state {
-            Ok(Ok(s)) => {
-                let code = reflex_code(&s);
-                if code == 0 {
-                    let cause = match e {
-                        ClientError::Command(_) => AbortCause::MotionRejected,
-                        _ => AbortCause::LibraryFailed,
-                    };
-                    return Err(BackendError::Aborted { cause, report: run.report });
-                }
-                Err(run.reflex(convert(&s), code, tick))
-            }
-            Ok(Err(_)) => Err(BackendError::LinkLost { silent_ms: 1000, report: run.report }),
-            Err(_) => {
-                self.robot = None;
-                Err(BackendError::Aborted { cause: AbortCause::LibraryPanicked, report: run.report })
-            }
-        }
+        self.0.recover()
     }
 }
