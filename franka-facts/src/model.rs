@@ -99,6 +99,14 @@ impl RobotModel {
         }
     }
 
+    /// The name people call it by (`Panda`, `FR3`).
+    pub fn display_name(self) -> &'static str {
+        match self {
+            RobotModel::Panda => "Panda",
+            RobotModel::Fr3 => "FR3",
+        }
+    }
+
     /// The model of a name.
     pub fn from_name(s: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|m| m.name() == s)

@@ -274,6 +274,7 @@ fn franka_run<T: crate::backend::Tick>(
         }
         #[allow(unreachable_patterns)]
         m => {
+            // not an error swallowed: the arguments are unused in a build without the features
             let _ = (&tick, auto_recover, stop, &recovered);
             Err(SessionError::Robot(format!(
                 "this rt-core was built without the `{}` feature",

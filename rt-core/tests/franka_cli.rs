@@ -28,17 +28,16 @@ fn rt_core(last: u8, extra: &[&str]) -> Command {
     c
 }
 
-#[test]
-fn a_star_session_runs_through_libfranka_rs_to_its_end() {
-    let srv = server(30, RobotModel::Panda);
-    let tmp = common::temp_dir("franka-cli");
-    let dir = tmp.path();
-    let out = dir.join("s.json");
-    let o = rt_core(30, &["--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")])
-        .output()
-        .expect("rt-core runs");
-    // the exit status, both streams and the summary if it was written: a failure says why (CI
-    // once saw this exit non-zero in 1.5 s with nothing on stderr)
+/// A 2 s star session of `rt-core` on the arm at 127.0.0.`last` (`extra`: more flags), run to its
+/// end: its JSON summary. A failure says why: the exit status, both streams and the summary if it
+/// was written (CI once saw this exit non-zero in 1.5 s with nothing on stderr; the summary read
+/// as empty there only adds nothing to that message).
+fn star_session(last: u8, extra: &[&str], dir: &str) -> serde_json::Value {
+    let tmp = common::temp_dir(dir);
+    let out = tmp.path().join("s.json");
+    let mut args = vec!["--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")];
+    args.extend_from_slice(extra);
+    let o = rt_core(last, &args).output().expect("rt-core runs");
     let summary = std::fs::read_to_string(&out).unwrap_or_default();
     assert!(
         o.status.success(),
@@ -53,6 +52,14 @@ fn a_star_session_runs_through_libfranka_rs_to_its_end() {
     let lost = v["states_lost"].as_u64().expect("states_lost");
     assert_eq!(v["frames_published"].as_u64(), Some(v["ticks"].as_u64().expect("ticks")));
     assert!(v["ticks"].as_u64().expect("ticks") + lost >= 1999, "{v}");
+    v
+}
+
+#[test]
+fn a_star_session_runs_through_libfranka_rs_to_its_end() {
+    let srv = server(30, RobotModel::Panda);
+    let v = star_session(30, &[], "franka-cli");
+    assert_eq!(v["robot_model"], "panda");
     let s = srv.stop();
     assert_eq!((s.motions_started, s.motions_finished, s.motions_aborted), (1, 1, 0), "{s:?}");
 }
@@ -62,26 +69,8 @@ fn a_star_session_runs_through_libfranka_rs_to_its_end() {
 #[test]
 fn a_star_session_runs_through_franka_rs_on_the_fr3_to_its_end() {
     let srv = server(33, RobotModel::Fr3);
-    let tmp = common::temp_dir("fr3-cli");
-    let out = tmp.path().join("s.json");
-    let o = rt_core(
-        33,
-        &["--robot-model", "fr3", "--source", "star", "--duration", "2s", "--json", out.to_str().expect("utf8")],
-    )
-    .output()
-    .expect("rt-core runs");
-    let summary = std::fs::read_to_string(&out).unwrap_or_default();
-    assert!(
-        o.status.success(),
-        "{}\nstderr: {}\nstdout: {}\nsummary: {summary}",
-        o.status,
-        String::from_utf8_lossy(&o.stderr),
-        String::from_utf8_lossy(&o.stdout)
-    );
-    let v: serde_json::Value = serde_json::from_str(&summary).expect("JSON");
-    assert_eq!((&v["end"], &v["robot_model"]), (&serde_json::json!("finished"), &serde_json::json!("fr3")));
-    let lost = v["states_lost"].as_u64().expect("states_lost");
-    assert!(v["ticks"].as_u64().expect("ticks") + lost >= 1999, "{v}");
+    let v = star_session(33, &["--robot-model", "fr3"], "fr3-cli");
+    assert_eq!(v["robot_model"], "fr3");
     let s = srv.stop();
     assert_eq!((s.motions_started, s.motions_finished, s.motions_aborted), (1, 1, 0), "{s:?}");
     assert_eq!(s.bad_datagrams, 0, "franka-rs's commands are protocol 10's");

@@ -312,7 +312,7 @@ impl SimPanda {
     /// rad/s³ past it (a float's 1.2e-7 rad at 2.4 rad, differenced three times over 1 ms) and
     /// stopped; so the simulated FR3 keeps the history it reports (docs/franka.md, findings).
     fn as_reported(&self, v: f64) -> f64 {
-        if self.cfg.model == RobotModel::Fr3 {
+        if self.cfg.model.protocol() == franka_facts::fci_wire::Protocol::V10 {
             f64::from(v as f32)
         } else {
             v

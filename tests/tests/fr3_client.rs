@@ -21,10 +21,23 @@ const REFLEX: u8 = 27;
 /// A cosine move of joint 4 by `rad` over `seconds` from where the arm stands; the last command
 /// finishes the motion.
 fn move_joint_4(robot: &Robot, rad: f64, seconds: f64) -> fr3_client::FrankaResult<[f64; 7]> {
+    move_joint_4_with(robot, rad, seconds, |_| {})
+}
+
+/// As [`move_joint_4`], calling `at_cycle` with the number of each cycle of the motion.
+fn move_joint_4_with(
+    robot: &Robot,
+    rad: f64,
+    seconds: f64,
+    mut at_cycle: impl FnMut(u64),
+) -> fr3_client::FrankaResult<[f64; 7]> {
     let q0 = robot.read_once()?.q_d;
     let mut t = 0.0;
+    let mut cycle = 0;
     robot.control_joint_positions(
         |_, period| {
+            cycle += 1;
+            at_cycle(cycle);
             t += period.as_secs_f64();
             let mut q = q0;
             q[3] += rad * 0.5 * (1.0 - (std::f64::consts::PI * (t / seconds).min(1.0)).cos());
@@ -98,14 +111,14 @@ fn a_reflex_of_the_simulated_fr3_reaches_franka_rs_by_name_and_is_recovered_from
     real_time_thread();
     let srv = server(REFLEX, RobotModel::Fr3);
     let robot = Robot::new(&test_address(REFLEX).to_string(), RealtimeConfig::Ignore).expect("franka-rs connects");
-    // a push of 30 Nm on joint 2 (above the 20 Nm collision threshold) half a second in
+    // a push of 30 Nm on joint 2 (above the 20 Nm collision threshold) 500 cycles into the motion
     let faults = srv.injector();
-    let pusher = std::thread::spawn(move || {
-        std::thread::sleep(std::time::Duration::from_millis(500));
-        faults.inject(LinkFault::Push { joint: 1, torque_nm: 30.0, cycles: 50 });
-    });
-    let e = move_joint_4(&robot, 0.2, 3.0).expect_err("the push stops the motion");
-    pusher.join().expect("the pusher");
+    let push = |cycle| {
+        if cycle == 500 {
+            faults.inject(LinkFault::Push { joint: 1, torque_nm: 30.0, cycles: 50 });
+        }
+    };
+    let e = move_joint_4_with(&robot, 0.2, 3.0, push).expect_err("the push stops the motion");
     // the Move's final status (ReflexAborted, 8 on protocol 10) and the reflex in the state's
     // float-layout error flags, as franka-rs reads them
     let msg = e.to_string();

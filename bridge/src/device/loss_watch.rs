@@ -72,9 +72,9 @@ pub struct LossWatch {
     lost: u64,
     /// Samples reported since N_min last changed (by this watch or by a session's probes).
     since_change: u64,
-    /// Samples reported since the last decision (the first is taken at [`MIN_EVIDENCE`]).
-    since_decision: u64,
-    decided_once: bool,
+    /// Samples still to be reported before the next decision (0: at the next observation with
+    /// [`MIN_EVIDENCE`] in the window).
+    until_decision: u64,
     /// The device's cumulative (reported, arrived) at the last observation.
     last: (u64, u64),
     sum: LossWatchSummary,
@@ -96,7 +96,7 @@ impl LossWatch {
         self.reported += r;
         self.lost += lost;
         self.since_change += r;
-        self.since_decision += r;
+        self.until_decision = self.until_decision.saturating_sub(r);
         // the oldest blocks go while the window stays full without them
         while let Some(&(r0, l0)) = self.blocks.front() {
             if self.reported - r0 < WINDOW {
@@ -113,17 +113,16 @@ impl LossWatch {
     /// and a lowering waits for a new window.
     pub fn reset_since_change(&mut self) {
         self.since_change = 0;
-        self.decided_once = false;
+        self.until_decision = 0;
     }
 
     /// The N_min the window's evidence asks for instead of `n_min`, if any, at outage target
     /// `outage`.
     pub fn decide(&mut self, n_min: u32, outage: f64) -> Option<NminChange> {
-        if self.reported < MIN_EVIDENCE || (self.decided_once && self.since_decision < DECIDE_EVERY) {
+        if self.reported < MIN_EVIDENCE || self.until_decision > 0 {
             return None;
         }
-        self.decided_once = true;
-        self.since_decision = 0;
+        self.until_decision = DECIDE_EVERY;
         let need = |p: f64| codesign::outage::min_samples(p, outage, 1024).unwrap_or(1024);
         let (low, high) = codesign::outage::loss_interval(self.lost, self.reported, Z);
         let estimate = self.lost as f64 / self.reported as f64;

@@ -63,8 +63,8 @@ struct SessionArgs {
     json: Option<std::path::PathBuf>,
     /// Which arm: `panda` (default) or `fr3` (the simulated FR3's limits, or with `--robot` the
     /// FR3 through franka-rs on protocol 10).
-    #[arg(long, default_value = "panda", value_parser = ["panda", "fr3"])]
-    robot_model: String,
+    #[arg(long, default_value = "panda", value_parser = parse_robot_model)]
+    robot_model: franka_facts::model::RobotModel,
     /// Serve the twin's page (the Panda in three.js, live) here, e.g. 127.0.0.1:8080.
     #[arg(long)]
     http: Option<String>,
@@ -106,7 +106,7 @@ impl SessionArgs {
             operator: l.operator,
             limits: l.limits,
             robot: l.robot,
-            robot_model: self.robot_model.clone(),
+            robot_model: self.robot_model,
             http: self.http.clone(),
             foxglove: self.foxglove.clone(),
             viewers: self.viewers.clone(),
@@ -368,7 +368,7 @@ fn fci_server(
     let stop = rt_core::signals::stop_on_signals();
     println!(
         "twinsync fci-server: a simulated {} speaking FCI v{} on {}{}",
-        if model == franka_facts::model::RobotModel::Fr3 { "FR3" } else { "Panda" },
+        model.display_name(),
         model.protocol().version(),
         server.address(),
         if model == franka_facts::model::RobotModel::Panda {
@@ -667,7 +667,7 @@ fn main() -> anyhow::Result<()> {
         Cmd::Demo { duration, trajectory, feedback, session } => {
             println!(
                 "twinsync demo: the simulated {}, {duration} of the {}, {} ms each way and {:.0} % loss, the {} policy",
-                if session.robot_model == "fr3" { "FR3" } else { "Panda" },
+                session.robot_model.display_name(),
                 if trajectory.is_some() { "recorded trajectory" } else { "star operator" },
                 session.delay_ms,
                 100.0 * session.loss,

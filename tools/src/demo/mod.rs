@@ -45,8 +45,8 @@ pub struct DemoOptions {
     /// The real arm's FCI address (rt-core built with `franka`, or `fr3` for an FR3), instead of
     /// the simulated arm.
     pub robot: Option<String>,
-    /// Which arm: `panda` or `fr3` (the simulated one's limits, or the client to the real one).
-    pub robot_model: String,
+    /// Which arm (the simulated one's limits, or the client to the real one).
+    pub robot_model: franka_facts::model::RobotModel,
     /// Serve the twin's page here.
     pub http: Option<String>,
     /// Serve the recorder's channels to Foxglove live here.
@@ -478,7 +478,8 @@ fn summarise(o: &DemoOptions, dir: &Path) -> anyhow::Result<DemoSummary> {
         .map_or(0, |v| v.iter().filter_map(|s| s["counters"]["samples_accepted"].as_u64()).sum());
     let sent = dev["link"]["samples_sent"].as_u64().unwrap_or(0);
     Ok(DemoSummary {
-        robot_model: rt["robot_model"].as_str().unwrap_or("panda").to_string(),
+        // rt-core's own word for the arm it ran (its summary always has it)
+        robot_model: rt["robot_model"].as_str().unwrap_or("not said by rt-core").to_string(),
         policy: o.policy.clone(),
         load: ag["load"].as_f64().unwrap_or(f64::NAN),
         packets_per_slot: ag["packets_per_slot"].as_f64().unwrap_or(f64::NAN),
@@ -651,7 +652,8 @@ impl core::fmt::Display for DemoSummary {
             s.policy,
             s.d_max_ms,
             s.n_min,
-            if s.robot_model == "fr3" { "FR3" } else { "Panda" }
+            franka_facts::model::RobotModel::from_name(&s.robot_model)
+                .map_or(s.robot_model.as_str(), |m| m.display_name())
         )?;
         writeln!(f, "  {:<34} {:>9} {:>14}", "", "load", "error (deg^2)")?;
         writeln!(f, "  {:<34} {:>8.2}% {:>14.4e}", "every sample, no prediction", 100.0, s.baseline_avg_error_deg2)?;

@@ -48,7 +48,7 @@ fn source_lines(o: &DemoOptions) -> String {
         }
         (None, None) => "source = \"star\"".to_string(),
     };
-    source.push_str(&format!("\n[robot]\nmodel = \"{}\"", o.robot_model));
+    source.push_str(&format!("\n[robot]\nmodel = \"{}\"", o.robot_model.name()));
     if let Some(addr) = &o.robot {
         source.push_str(&format!("\nbackend = \"franka\"\naddress = \"{addr}\""));
     }
@@ -129,7 +129,7 @@ mod tests {
             operator: None,
             limits: None,
             robot: None,
-            robot_model: "panda".into(),
+            robot_model: franka_facts::model::RobotModel::Panda,
             http: Some("127.0.0.1:8080".into()),
             foxglove: None,
             viewers: vec!["127.0.0.1:47300".into()],
